@@ -1,0 +1,53 @@
+# TIN Edge Detection — set-up, tests, demo, benchmarks and packaging.
+# The repository root is the plugin folder; QGIS finds it as
+# build/qgis-plugins/tin_edge_detection (a link back to this folder).
+
+PLUGIN := tin_edge_detection
+ROOT := $(abspath .)
+VENV := $(ROOT)/.venv
+PY := $(VENV)/bin/python
+PLUGIN_PATH := $(ROOT)/build/qgis-plugins
+QGIS_PROFILE ?= default
+QGIS_PROFILES_DIR ?= $(HOME)/.local/share/QGIS/QGIS3/profiles
+VERSION := $(shell sed -n 's/^version=//p' metadata.txt)
+export QT_QPA_PLATFORM := offscreen
+export QGIS_PLUGINPATH := $(PLUGIN_PATH)
+
+.PHONY: setup test demo bench package deploy clean
+
+setup: $(VENV)/.ready
+
+$(VENV)/.ready: scripts/setup-debian.sh requirements.txt requirements-test.txt
+	bash scripts/setup-debian.sh all
+	touch $@
+
+$(PLUGIN_PATH)/$(PLUGIN):
+	mkdir -p $(PLUGIN_PATH)
+	ln -sfn $(ROOT) $@
+
+test: setup $(PLUGIN_PATH)/$(PLUGIN)
+	$(PY) -m pytest tests
+
+demo: setup $(PLUGIN_PATH)/$(PLUGIN)
+	bash scripts/demo.sh
+
+bench: setup $(PLUGIN_PATH)/$(PLUGIN)
+	$(PY) -m bench
+
+package:
+	rm -rf build/package && mkdir -p build/package/$(PLUGIN) dist
+	git archive --format=tar HEAD | tar -x -C build/package/$(PLUGIN)
+	cd build/package/$(PLUGIN) && rm -rf tests bench .ci scripts docs .gitignore Makefile \
+		requirements-test.txt
+	cd build/package && zip -qr $(ROOT)/dist/$(PLUGIN)-$(VERSION).zip $(PLUGIN)
+	@echo "dist/$(PLUGIN)-$(VERSION).zip"
+
+deploy: package
+	mkdir -p $(QGIS_PROFILES_DIR)/$(QGIS_PROFILE)/python/plugins
+	rm -rf $(QGIS_PROFILES_DIR)/$(QGIS_PROFILE)/python/plugins/$(PLUGIN)
+	cd $(QGIS_PROFILES_DIR)/$(QGIS_PROFILE)/python/plugins && unzip -q $(ROOT)/dist/$(PLUGIN)-$(VERSION).zip
+	[ ! -d ext-libs ] || cp -r ext-libs $(QGIS_PROFILES_DIR)/$(QGIS_PROFILE)/python/plugins/$(PLUGIN)/
+	@echo "Installed into $(QGIS_PROFILES_DIR)/$(QGIS_PROFILE)/python/plugins/$(PLUGIN)"
+
+clean:
+	rm -rf build dist demo-output .pytest_cache

@@ -1,0 +1,346 @@
+"""tinedges:detectedges — edges where adjacent triangles meet at more than a threshold angle."""
+import os
+
+import numpy as np
+from qgis.core import (
+    Qgis,
+    QgsFeatureSink,
+    QgsField,
+    QgsFields,
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingMultiStepFeedback,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterCrs,
+    QgsProcessingParameterDefinition,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterNumber,
+    QgsVectorFileWriter,
+)
+from qgis.PyQt.QtCore import QMetaType
+
+from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, FLAT, dihedral_angles
+from ..core.mesh_io import clean_mesh, read_mesh, temporary_sibling, write_obj
+from ..core.polylines import merge_segments
+from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
+from .base import TinEdgesAlgorithm, add_mesh_input, resolve_mesh_input, run_core
+from .output import GraduatedStyle, angle_breaks, discard_output, output_crs, transform_xyz, write_features
+
+CONVEXITY_NAMES = {CONVEX: "convex", CONCAVE: "concave", FLAT: "flat"}
+
+
+def _fields(*specs):
+    fields = QgsFields()
+    for name, kind in specs:
+        fields.append(QgsField(name, kind))
+    return fields
+
+
+SEGMENT_FIELDS = (
+    ("angle_deg", QMetaType.Type.Double),
+    ("convexity", QMetaType.Type.QString),
+    ("face_a", QMetaType.Type.LongLong),
+    ("face_b", QMetaType.Type.LongLong),
+    ("length_3d", QMetaType.Type.Double),
+)
+LINE_FIELDS = (
+    ("line_id", QMetaType.Type.LongLong),
+    ("convexity", QMetaType.Type.QString),
+    ("segments", QMetaType.Type.LongLong),
+    ("length_3d", QMetaType.Type.Double),
+    ("mean_angle", QMetaType.Type.Double),
+    ("max_angle", QMetaType.Type.Double),
+)
+FACE_FIELDS = (("face_id", QMetaType.Type.LongLong), ("max_angle", QMetaType.Type.Double))
+
+
+class DetectEdgesAlgorithm(TinEdgesAlgorithm):
+    NAME = "detectedges"
+    GROUP = "edges"
+    INPUT, THRESHOLD, EDGE_TYPE, MERGE, MIN_LENGTH, MESH_CRS = (
+        "INPUT", "THRESHOLD", "EDGE_TYPE", "MERGE_LINES", "MIN_LINE_LENGTH", "MESH_CRS",
+    )
+    EDGES, FACES, OUTPUT_OBJ, OUTPUT_DXF = "EDGES", "FACES", "OUTPUT_OBJ", "OUTPUT_DXF"
+
+    def display_name(self):
+        return self.tr("Detect edges (dihedral angle)")
+
+    def short_help(self):
+        return self.tr(
+            "Finds terrain edges (breaklines such as terrace rims, quarry walls, road cuts and embankments) "
+            "in a TIN. For every interior edge shared by two triangles it measures the angle between their "
+            "normals (0° = coplanar) and keeps the edges above the threshold, as in 'Edge detection using "
+            "triangular network decimation'.<br><br>"
+            "The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), "
+            "and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show "
+            "as false 180° edges. Boundary edges are never candidates; edges shared by more than two faces "
+            "(non-manifold) are counted in the log.<br><br>"
+            "Convex edges are crests and rims, concave edges valleys and toes of slopes. "
+            "Results are written in the project CRS."
+        )
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))
+
+        threshold = QgsProcessingParameterNumber(
+            self.THRESHOLD, self.tr("Threshold angle (degrees)"), Qgis.ProcessingNumberParameterType.Double,
+            30.0, False, 0.0, 180.0,
+        )
+        threshold.setHelp(self.tr(
+            "Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard "
+            "terraces and 35° for a quarry; the angle histogram algorithm helps to choose."
+        ))
+        self.addParameter(threshold)
+
+        kind = QgsProcessingParameterEnum(
+            self.EDGE_TYPE, self.tr("Edges to keep"),
+            [self.tr("All"), self.tr("Convex only (crests, rims)"), self.tr("Concave only (valleys, toes)")],
+            defaultValue=0,
+        )
+        kind.setHelp(self.tr("Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall)."))
+        self.addParameter(kind)
+
+        merge = QgsProcessingParameterBoolean(self.MERGE, self.tr("Merge segments into breaklines"), False)
+        merge.setHelp(self.tr(
+            "Join connected selected edges of the same convexity into polylines, broken where three or more "
+            "meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge."
+        ))
+        self.addParameter(merge)
+
+        min_length = QgsProcessingParameterNumber(
+            self.MIN_LENGTH, self.tr("Minimum breakline length (map units)"),
+            Qgis.ProcessingNumberParameterType.Double, 0.0, False, 0.0,
+        )
+        min_length.setHelp(self.tr("With merging on, drop breaklines shorter than this (isolated noise)."))
+        min_length.setFlags(min_length.flags() | Qgis.ProcessingParameterFlag.Advanced)
+        self.addParameter(min_length)
+
+        crs = QgsProcessingParameterCrs(self.MESH_CRS, self.tr("Mesh CRS (override)"), optional=True)
+        crs.setHelp(self.tr(
+            "The CRS of the mesh coordinates. Empty: the mesh layer's CRS, else the CRS stored in a PLY "
+            "written by this plugin, else the project CRS."
+        ))
+        crs.setFlags(crs.flags() | Qgis.ProcessingParameterFlag.Advanced)
+        self.addParameter(crs)
+
+        edges = QgsProcessingParameterFeatureSink(
+            self.EDGES, self.tr("Edges"), QgsProcessing.SourceType.TypeVectorLine
+        )
+        edges.setHelp(self.tr("3D lines of the selected edges, with angle, convexity, faces and 3D length."))
+        self.addParameter(edges)
+
+        faces = QgsProcessingParameterFeatureSink(
+            self.FACES, self.tr("Faces at the edges"), QgsProcessing.SourceType.TypeVectorPolygon,
+            optional=True, createByDefault=False,
+        )
+        faces.setHelp(self.tr("3D triangles that touch a selected edge, with the largest selected angle at each."))
+        self.addParameter(faces)
+
+        obj = QgsProcessingParameterFileDestination(
+            self.OUTPUT_OBJ, self.tr("Faces at the edges as OBJ"), self.tr("Wavefront OBJ (*.obj)"),
+            optional=True, createByDefault=False,
+        )
+        obj.setHelp(self.tr("The same triangles as a Wavefront OBJ mesh, as the paper's script exported."))
+        self.addParameter(obj)
+
+        dxf = QgsProcessingParameterFileDestination(
+            self.OUTPUT_DXF, self.tr("Edges as DXF"), self.tr("DXF (*.dxf)"), optional=True, createByDefault=False,
+        )
+        dxf.setHelp(self.tr("The selected edges as 3D DXF lines, for CAD."))
+        self.addParameter(dxf)
+
+        for name, description in (
+            ("INTERIOR_EDGES", self.tr("Interior edges")),
+            ("SELECTED_EDGES", self.tr("Selected edges")),
+            ("SELECTED_PERCENT", self.tr("Selected edges (%)")),
+            ("OUTPUT_FEATURES", self.tr("Features written")),
+        ):
+            self.addOutput(QgsProcessingOutputNumber(name, description))
+
+    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        # Runs on the thread that owns the layers; each run has its own instance.
+        override = self.parameterAsCrs(parameters, self.MESH_CRS, context)
+        self._mesh = resolve_mesh_input(self, parameters, self.INPUT, context, override)
+        return True
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        threshold = self.parameterAsDouble(parameters, self.THRESHOLD, context)
+        if not 0.0 <= threshold <= 180.0:
+            raise QgsProcessingException(self.tr("The threshold angle must lie between 0 and 180 degrees."))
+        kind = EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
+        merge = self.parameterAsBoolean(parameters, self.MERGE, context)
+        min_length = self.parameterAsDouble(parameters, self.MIN_LENGTH, context)
+        obj_path = self.parameterAsFileOutput(parameters, self.OUTPUT_OBJ, context)
+        dxf_path = self.parameterAsFileOutput(parameters, self.OUTPUT_DXF, context)
+        mesh = self._mesh
+        steps = QgsProcessingMultiStepFeedback(5, feedback)
+
+        feedback.pushInfo(self.tr("Reading {}").format(mesh.path))
+        loaded = run_core(self, steps, _read_and_clean, mesh.path)
+        if loaded is None:
+            return {}
+        vertices, faces, report = loaded
+        for line in report.lines():
+            feedback.pushInfo(line)
+
+        steps.setCurrentStep(1)
+        table = run_core(self, steps, dihedral_angles, vertices, faces)
+        if table is None:
+            return {}
+        self._log_table(table, feedback)
+        selected = table.select(threshold, kind)
+        n_selected = int(selected.sum())
+        percent = 100.0 * n_selected / max(table.interior_edges, 1)
+        feedback.pushInfo(self.tr("{:,} of {:,} interior edges are above {:g}° ({:.2f} %)").format(
+            n_selected, table.interior_edges, threshold, percent))
+
+        target_crs = output_crs(context, mesh.crs)
+        if not target_crs.isValid():
+            feedback.pushWarning(self.tr("Neither the mesh nor the project has a CRS; the outputs have none."))
+        want_faces = self.FACES in parameters and parameters[self.FACES] is not None
+        face_ids, face_angle = table.face_max_angle(selected) if (want_faces or obj_path) else (None, None)
+        used = [table.edge_vertices[selected].ravel()]
+        if face_ids is not None:
+            used.append(table.faces[face_ids].ravel())
+        used = np.unique(np.concatenate(used))
+        xyz = table.vertices.copy()
+        xyz[used] = transform_xyz(table.vertices[used], mesh.crs, target_crs, context)
+
+        steps.setCurrentStep(2)
+        if merge:
+            fields, wkbs, attributes = self._breaklines(table, selected, xyz, min_length)
+        else:
+            fields, wkbs, attributes = self._segments(table, selected, xyz)
+        sink, edges_id = self.parameterAsSink(
+            parameters, self.EDGES, context, fields, Qgis.WkbType.LineStringZ, target_crs
+        )
+        if sink is None:
+            raise QgsProcessingException(self.invalidSinkError(parameters, self.EDGES))
+        outputs = [edges_id]
+        if not write_features(sink, fields, wkbs, attributes, steps):
+            return self._cancel(sink, outputs, context)
+        del sink
+
+        steps.setCurrentStep(3)
+        results = {self.EDGES: edges_id}
+        if want_faces:
+            face_fields = _fields(*FACE_FIELDS)
+            face_sink, faces_id = self.parameterAsSink(
+                parameters, self.FACES, context, face_fields, Qgis.WkbType.PolygonZ, target_crs
+            )
+            if face_sink is not None:
+                outputs.append(faces_id)
+                corners = xyz[table.faces[face_ids]]
+                face_values = [list(v) for v in zip(face_ids.tolist(), np.round(face_angle, 6).tolist())]
+                if not write_features(face_sink, face_fields, triangles_wkb(corners), face_values, steps):
+                    return self._cancel(face_sink, outputs, context)
+                del face_sink
+                results[self.FACES] = faces_id
+                GraduatedStyle.attach(context, faces_id, "max_angle", angle_breaks(threshold, face_angle.max(initial=0)))
+
+        steps.setCurrentStep(4)
+        if obj_path:
+            write_obj(obj_path, xyz, table.faces[face_ids])
+            results[self.OUTPUT_OBJ] = obj_path
+        if dxf_path:
+            if not self._write_dxf(dxf_path, fields, wkbs, target_crs, context, steps):
+                return self._cancel(None, outputs, context)
+            results[self.OUTPUT_DXF] = dxf_path
+
+        angle_field = "max_angle" if merge else "angle_deg"
+        GraduatedStyle.attach(context, edges_id, angle_field, angle_breaks(threshold, table.angle_deg.max(initial=0)))
+        results.update(
+            INTERIOR_EDGES=table.interior_edges,
+            SELECTED_EDGES=n_selected,
+            SELECTED_PERCENT=percent,
+            OUTPUT_FEATURES=len(wkbs),
+        )
+        return results
+
+    def _log_table(self, table, feedback):
+        feedback.pushInfo(self.tr("{:,} interior edges, {:,} boundary edges, {:,} non-manifold edges").format(
+            table.interior_edges, table.boundary_edges, table.non_manifold_edges))
+        if table.is_25d:
+            feedback.pushInfo(self.tr("2.5D terrain: {:,} faces turned to face up").format(table.flipped_faces))
+        else:
+            feedback.pushInfo(self.tr(
+                "Not a 2.5D terrain (overhangs or vertical faces): orientation propagated across neighbours, "
+                "{:,} faces flipped").format(table.flipped_faces))
+        if table.non_manifold_edges:
+            feedback.pushWarning(self.tr(
+                "{:,} edges are shared by more than two faces (non-manifold); they are not measured."
+            ).format(table.non_manifold_edges))
+        if table.inconsistent_edges:
+            feedback.pushWarning(self.tr(
+                "{:,} edges join faces that cannot be oriented alike (a non-orientable mesh)."
+            ).format(table.inconsistent_edges))
+
+    def _segments(self, table, selected, xyz):
+        ev = table.edge_vertices[selected]
+        wkbs = segments_wkb(xyz[ev[:, 0]], xyz[ev[:, 1]])
+        names = np.array([CONVEXITY_NAMES[c] for c in (CONCAVE, FLAT, CONVEX)])[table.convexity[selected] + 1]
+        attributes = zip(
+            np.round(table.angle_deg[selected], 6).tolist(),
+            names.tolist(),
+            table.face_a[selected].tolist(),
+            table.face_b[selected].tolist(),
+            np.round(table.edge_lengths(selected), 4).tolist(),
+        )
+        return _fields(*SEGMENT_FIELDS), wkbs, [list(a) for a in attributes]
+
+    def _breaklines(self, table, selected, xyz, min_length):
+        fields = _fields(*LINE_FIELDS)
+        wkbs, attributes = [], []
+        lengths = table.edge_lengths()
+        for convexity in (CONVEX, CONCAVE):
+            pick = np.flatnonzero(selected & (table.convexity == convexity))
+            lines = merge_segments(table.edge_vertices[pick], len(table.vertices))
+            if lines.count == 0:
+                continue
+            length = np.bincount(lines.segments, weights=lengths[pick], minlength=lines.count)
+            angles = table.angle_deg[pick]
+            segments = np.bincount(lines.segments, minlength=lines.count)
+            mean = np.bincount(lines.segments, weights=angles, minlength=lines.count) / segments
+            largest = np.zeros(lines.count)
+            np.maximum.at(largest, lines.segments, angles)
+            for line in np.flatnonzero(length >= min_length):
+                wkbs.append(linestring_wkb(xyz[lines.vertex_ids[line]]))
+                attributes.append([
+                    len(attributes) + 1, CONVEXITY_NAMES[convexity], int(segments[line]),
+                    round(float(length[line]), 4), round(float(mean[line]), 6), round(float(largest[line]), 6),
+                ])
+        return fields, wkbs, attributes
+
+    def _write_dxf(self, path, fields, wkbs, crs, context, feedback):
+        options = QgsVectorFileWriter.SaveVectorOptions()
+        options.driverName = "DXF"
+        tmp = temporary_sibling(path)
+        try:
+            writer = QgsVectorFileWriter.create(
+                tmp, QgsFields(), Qgis.WkbType.LineStringZ, crs, context.transformContext(), options
+            )
+            if writer.hasError() != QgsVectorFileWriter.WriterError.NoError:
+                raise QgsProcessingException(self.tr("Cannot write DXF: {}").format(writer.errorMessage()))
+            ok = write_features(writer, QgsFields(), wkbs, [[]] * len(wkbs), feedback)
+            del writer
+            if ok:
+                os.replace(tmp, path)
+            return ok
+        finally:
+            if os.path.exists(tmp):
+                os.remove(tmp)
+
+    def _cancel(self, sink, outputs, context):
+        del sink
+        for destination in outputs:
+            discard_output(destination, context)
+        return {}
+
+
+def _read_and_clean(path, progress, is_canceled):
+    vertices, faces = read_mesh(path)
+    progress(0.5)
+    return clean_mesh(vertices, faces)

@@ -1,0 +1,202 @@
+"""Dihedral angles between adjacent faces of a TIN, vectorised over all edges."""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import MeshError, check_canceled
+from .mesh_io import face_cross, local_frame
+
+CONVEX, FLAT, CONCAVE = 1, 0, -1
+EDGE_KINDS = ("all", "convex", "concave")
+
+
+@dataclass
+class EdgeTable:
+    """Every interior (two-face) edge of an oriented mesh and its dihedral angle."""
+
+    vertices: np.ndarray  # (n, 3) float64, world coordinates
+    faces: np.ndarray  # (m, 3) oriented faces
+    edge_vertices: np.ndarray  # (k, 2) vertex ids of each interior edge, in face_a's winding
+    face_a: np.ndarray  # (k,)
+    face_b: np.ndarray  # (k,)
+    angle_deg: np.ndarray  # (k,) 0 = coplanar
+    convexity: np.ndarray  # (k,) int8: CONVEX, FLAT or CONCAVE
+    boundary_edges: int
+    non_manifold_edges: int
+    flipped_faces: int
+    is_25d: bool
+    inconsistent_edges: int  # edges whose faces could not be oriented alike (non-orientable)
+
+    @property
+    def interior_edges(self):
+        return len(self.angle_deg)
+
+    def select(self, threshold_deg, kind="all"):
+        """Mask of the edges whose angle exceeds the threshold, of the given convexity."""
+        if not 0 <= threshold_deg <= 180:
+            raise MeshError(f"The threshold angle must lie between 0 and 180 degrees, not {threshold_deg}")
+        mask = self.angle_deg > threshold_deg
+        if kind == "convex":
+            mask &= self.convexity == CONVEX
+        elif kind == "concave":
+            mask &= self.convexity == CONCAVE
+        elif kind != "all":
+            raise MeshError(f"Unknown edge type '{kind}': use one of {', '.join(EDGE_KINDS)}")
+        return mask
+
+    def edge_lengths(self, mask=None):
+        ev = self.edge_vertices if mask is None else self.edge_vertices[mask]
+        return np.linalg.norm(self.vertices[ev[:, 1]] - self.vertices[ev[:, 0]], axis=1)
+
+    def face_max_angle(self, mask):
+        """Faces that touch a selected edge, and the largest selected angle at each."""
+        best = np.full(len(self.faces), -1.0)
+        np.maximum.at(best, self.face_a[mask], self.angle_deg[mask])
+        np.maximum.at(best, self.face_b[mask], self.angle_deg[mask])
+        faces = np.flatnonzero(best >= 0)
+        return faces, best[faces]
+
+
+@dataclass
+class _Adjacency:
+    first: np.ndarray  # (k,) directed-edge slot (3 * face + corner) of the first face
+    second: np.ndarray
+    boundary_edges: int
+    non_manifold_edges: int
+
+
+def _adjacency(faces, n_vertices):
+    """Pair the directed edges of the faces by their undirected vertex pair."""
+    a = faces.ravel()
+    b = np.roll(faces, -1, axis=1).ravel()  # slot 3f+j holds edge (corner j, corner j+1)
+    key = np.minimum(a, b).astype(np.int64) * n_vertices + np.maximum(a, b)
+    del a, b
+    order = np.argsort(key, kind="stable")
+    sorted_key = key[order]
+    del key
+    starts = np.flatnonzero(np.r_[True, sorted_key[1:] != sorted_key[:-1]])
+    del sorted_key
+    counts = np.diff(np.r_[starts, len(order)])
+    pairs = starts[counts == 2]
+    return _Adjacency(
+        first=order[pairs],
+        second=order[pairs + 1],
+        boundary_edges=int((counts == 1).sum()),
+        non_manifold_edges=int((counts > 2).sum()),
+    )
+
+
+def _slot_vertices(faces, slot):
+    """(start, end, opposite) vertex ids of directed-edge slots."""
+    f, j = np.divmod(slot, 3)
+    return faces[f, j], faces[f, (j + 1) % 3], faces[f, (j + 2) % 3]
+
+
+def _consistent(faces, adj):
+    """True where the two faces traverse their shared edge in opposite directions."""
+    start_a = _slot_vertices(faces, adj.first)[0]
+    end_b = _slot_vertices(faces, adj.second)[1]
+    return start_a == end_b
+
+
+def _propagate_orientation(faces, adj, local, cross):
+    """Flip faces so neighbours agree, each connected part facing mostly up.
+
+    Solves flip[a] xor flip[b] = parity over a breadth-first spanning forest,
+    with pointer jumping instead of a per-face walk. A closed part, whose XY
+    area sums to zero, faces outward (positive volume) instead.
+    """
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import breadth_first_order, connected_components
+
+    m = len(faces)
+    fa, fb = adj.first // 3, adj.second // 3
+    parity = (~_consistent(faces, adj)).astype(np.int8)
+    graph = coo_matrix((np.ones(len(fa)), (fa, fb)), shape=(m, m)).tocsr()
+    n_parts, part = connected_components(graph, directed=False)
+    # a virtual root (node m) joined to the first face of every part gives one spanning forest
+    roots = np.unique(part, return_index=True)[1]
+    rows = np.r_[fa, np.full(len(roots), m)]
+    cols = np.r_[fb, roots]
+    par = np.r_[parity, np.zeros(len(roots), np.int8)]
+    forest = coo_matrix((par.astype(float) + 1, (rows, cols)), shape=(m + 1, m + 1)).tocsr()
+    forest = forest + forest.T
+    _, pred = breadth_first_order(forest, m, directed=False, return_predecessors=True)
+    pred[m] = m
+    flip = np.zeros(m + 1, dtype=np.int8)
+    tree = np.arange(m)
+    flip[tree] = np.asarray(forest[tree, pred[tree]]).ravel().astype(np.int8) - 1
+    step = pred.copy()
+    while (step != m).any():
+        flip ^= flip[step]
+        step = step[step]
+    flip = flip[:m].astype(bool)
+    sign = np.where(flip, -1.0, 1.0)
+    up = np.bincount(part, weights=sign * cross[:, 2], minlength=n_parts)
+    area = np.bincount(part, weights=np.linalg.norm(cross, axis=1), minlength=n_parts)
+    volume = np.bincount(part, weights=sign * (local[faces[:, 0]] * cross).sum(axis=1), minlength=n_parts)
+    closed = np.abs(up) <= 1e-9 * area
+    facing = np.where(closed, volume, up)
+    flip ^= facing[part] < 0
+    return flip
+
+
+def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
+    """Orient the faces and measure the angle at every interior edge.
+
+    A 2.5D terrain gets every face counter-clockwise in XY (normal up); any
+    other mesh keeps one orientation propagated across neighbours.
+    """
+    report = progress or (lambda fraction: None)
+    _, local = local_frame(vertices)
+    cross = face_cross(local, faces)
+    up = cross[:, 2] < 0
+    faces = faces.copy()
+    faces[up] = faces[up][:, [0, 2, 1]]
+    cross[up] *= -1
+    flipped = up
+    report(0.2)
+    check_canceled(is_canceled)
+
+    adj = _adjacency(faces, len(vertices))
+    report(0.6)
+    check_canceled(is_canceled)
+    consistent = _consistent(faces, adj)
+    is_25d = bool(consistent.all() and (cross[:, 2] > 0).all())
+    if not is_25d:
+        flip = _propagate_orientation(faces, adj, local, cross)
+        faces[flip] = faces[flip][:, [0, 2, 1]]
+        cross[flip] *= -1
+        # swapping corners 1 and 2 moves the edge of slot j to slot 2 - j
+        for slots in (adj.first, adj.second):
+            f, j = np.divmod(slots, 3)
+            slots[:] = np.where(flip[f], 3 * f + 2 - j, slots)
+        flipped = flipped ^ flip
+        consistent = _consistent(faces, adj)
+    check_canceled(is_canceled)
+
+    normals = cross / np.linalg.norm(cross, axis=1, keepdims=True)
+    del cross
+    start, end, _ = _slot_vertices(faces, adj.first)
+    face_a, face_b = adj.first // 3, adj.second // 3
+    opposite_b = _slot_vertices(faces, adj.second)[2]
+    na, nb = normals[face_a], normals[face_b]
+    angle = np.degrees(np.arctan2(np.linalg.norm(np.cross(na, nb), axis=1), (na * nb).sum(axis=1)))
+    # B's far vertex below A's plane means the surface turns down: a crest (convex)
+    side = ((local[opposite_b] - local[start]) * na).sum(axis=1)
+    convexity = np.where(angle > 0, np.where(side < 0, CONVEX, CONCAVE), FLAT).astype(np.int8)
+    report(1.0)
+    return EdgeTable(
+        vertices=vertices,
+        faces=faces,
+        edge_vertices=np.column_stack([start, end]),
+        face_a=face_a,
+        face_b=face_b,
+        angle_deg=angle,
+        convexity=convexity,
+        boundary_edges=adj.boundary_edges,
+        non_manifold_edges=adj.non_manifold_edges,
+        flipped_faces=int(flipped.sum()),
+        is_25d=is_25d,
+        inconsistent_edges=int((~consistent).sum()),
+    )

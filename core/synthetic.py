@@ -1,0 +1,45 @@
+"""Synthetic terrain with known edges, for the tests and the built-in demo."""
+import numpy as np
+
+
+def grid_mesh(x, y, z):
+    """TIN of a height grid z (len(y), len(x)); each cell is split along the same diagonal."""
+    xx, yy = np.meshgrid(np.asarray(x, float), np.asarray(y, float))
+    vertices = np.column_stack([xx.ravel(), yy.ravel(), np.asarray(z, float).ravel()])
+    nx = len(x)
+    i, j = np.meshgrid(np.arange(nx - 1), np.arange(len(y) - 1))
+    v00 = (j * nx + i).ravel()
+    v10, v01, v11 = v00 + 1, v00 + nx, v00 + nx + 1
+    faces = np.concatenate([np.column_stack([v00, v10, v11]), np.column_stack([v00, v11, v01])])
+    return vertices, faces
+
+
+def step_profile(x, steps):
+    """Piecewise-linear heights: steps is a list of (x_start, x_end, rise) risers."""
+    z = np.zeros_like(np.asarray(x, float))
+    for x0, x1, rise in steps:
+        z += rise * np.clip((x - x0) / (x1 - x0), 0.0, 1.0)
+    return z
+
+
+def terrace_quarry_terrain(size=400.0, spacing=2.0, noise=0.05, seed=7):
+    """A vineyard-terrace slope beside a quarry with stepped benches.
+
+    Terraces: 6 risers of 2.5 m over 2 m on the western half, running north-south.
+    Quarry: a pit in the east with three 8 m benches and near-vertical walls.
+    Noise: Gaussian height jitter (m), as on real ground points.
+    """
+    rng = np.random.default_rng(seed)
+    x = np.arange(0.0, size + spacing / 2, spacing)
+    y = np.arange(0.0, size + spacing / 2, spacing)
+    xx, yy = np.meshgrid(x, y)
+    half = size / 2
+    risers = [(half * k / 7, half * k / 7 + 2.0, 2.5) for k in range(1, 7)]
+    z = 150.0 + step_profile(xx, risers) + 0.01 * yy
+    # quarry: rings of distance from the pit centre, each bench 8 m down over a 2 m wall
+    r = np.hypot(xx - 0.72 * size, yy - 0.5 * size)
+    for ring in (0.22, 0.15, 0.08):
+        wall = ring * size
+        z -= 8.0 * np.clip((wall - r) / 2.0, 0.0, 1.0)
+    z += rng.normal(0.0, noise, z.shape) if noise else 0.0
+    return grid_mesh(x, y, z)

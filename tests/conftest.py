@@ -1,0 +1,38 @@
+"""Test set-up: the plugin is imported as the package `tin_edge_detection`.
+
+Core tests need no QGIS. Integration tests take the `provider` fixture, which
+registers the plugin's provider on pytest-qgis's `qgis_processing`.
+"""
+import os
+import sys
+
+import pytest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+PLUGIN_PATH = os.path.join(ROOT, "build", "qgis-plugins")
+SHARED_DATA = os.path.join(os.path.dirname(ROOT), "shared", "data")
+
+if not os.path.isdir(os.path.join(PLUGIN_PATH, "tin_edge_detection")):
+    os.makedirs(PLUGIN_PATH, exist_ok=True)
+    os.symlink(ROOT, os.path.join(PLUGIN_PATH, "tin_edge_detection"))
+sys.path.insert(0, PLUGIN_PATH)
+
+
+def shared_sample(name):
+    """Path of a real sample in ../shared/data, or skip the test with the reason."""
+    path = os.path.join(SHARED_DATA, name)
+    if not os.path.isfile(path):
+        pytest.skip(f"real sample {name} not available ({SHARED_DATA} is absent)")
+    return path
+
+
+@pytest.fixture(scope="session")
+def provider(qgis_processing):
+    from qgis.core import QgsApplication
+
+    from tin_edge_detection.processing_provider.provider import TinEdgesProvider
+
+    registry = QgsApplication.processingRegistry()
+    if registry.providerById("tinedges") is None:
+        registry.addProvider(TinEdgesProvider())  # the registry takes ownership
+    yield registry.providerById("tinedges")

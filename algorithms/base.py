@@ -28,6 +28,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
 
     NAME = ""
     GROUP = "edges"
+    MESH_INPUTS = ()  # names of the mesh parameters added with add_mesh_input
 
     def tr(self, text):
         return QCoreApplication.translate(type(self).__name__, text)
@@ -53,6 +54,22 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
     def icon(self):
         return QIcon(os.path.join(PLUGIN_DIR, "icons", "tin_edges.svg"))
 
+    def checkParameterValues(self, parameters, context):  # noqa: N802
+        """Let mesh files that QGIS cannot open as layers (OBJ, STL, OFF, broken PLY) through.
+
+        QGIS accepts a mesh-layer value only if it loads; these files are read by
+        core instead, which reports a clear error for a bad one.
+        """
+        checked = dict(parameters)
+        for name in self.MESH_INPUTS:
+            if not _is_mesh_path(checked.get(name)):
+                continue
+            del checked[name]
+        for name in self.MESH_INPUTS:
+            if name not in checked and not _is_mesh_path(parameters.get(name)):
+                return False, self.tr("No input mesh was given.")
+        return super().checkParameterValues(checked, context)
+
     def display_name(self):
         raise NotImplementedError
 
@@ -63,11 +80,21 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
 @dataclass(frozen=True)
 class MeshInput:
     path: str
-    crs: QgsCoordinateReferenceSystem
+    crs: QgsCoordinateReferenceSystem  # invalid until known
+    fallback_crs: QgsCoordinateReferenceSystem  # the project's, for files without one
+
+
+def _is_mesh_path(value):
+    return isinstance(value, str) and value.lower().endswith(MESH_EXTENSIONS)
 
 
 def add_mesh_input(algorithm, name, description):
-    parameter = QgsProcessingParameterMeshLayer(name, description)
+    """A mesh-layer parameter that also takes PLY/OBJ/STL/OFF paths.
+
+    It is flagged optional only so that QGIS's own check lets unloadable files
+    through; TinEdgesAlgorithm.checkParameterValues still requires a value.
+    """
+    parameter = QgsProcessingParameterMeshLayer(name, description, optional=True)
     parameter.setHelp(
         algorithm.tr(
             "A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), "
@@ -78,10 +105,10 @@ def add_mesh_input(algorithm, name, description):
 
 
 def resolve_mesh_input(algorithm, parameters, name, context, crs_override=None):
-    """The mesh file behind a mesh-layer parameter, and its CRS.
+    """The mesh file behind a mesh-layer parameter, and its CRS; call it in prepareAlgorithm.
 
-    The CRS is the override if valid, else the layer's, else the one written in
-    the PLY header, else the project's.
+    The CRS is the override if valid, else the layer's, else the project's;
+    check_mesh_input() later validates the file and reads a CRS stored in it.
     """
     layer = algorithm.parameterAsMeshLayer(parameters, name, context)
     crs = QgsCoordinateReferenceSystem()
@@ -91,6 +118,15 @@ def resolve_mesh_input(algorithm, parameters, name, context, crs_override=None):
         crs = layer.crs()
     else:
         path = algorithm.parameterAsString(parameters, name, context)
+    if crs_override is not None and crs_override.isValid():
+        crs = crs_override
+    project_crs = context.project().crs() if context.project() else QgsCoordinateReferenceSystem()
+    return MeshInput(path, crs, project_crs)
+
+
+def check_mesh_input(algorithm, mesh):
+    """Validate the file in processAlgorithm (where exceptions reach the user intact)."""
+    path = mesh.path
     if not path:
         raise QgsProcessingException(algorithm.tr("No input mesh was given."))
     if not os.path.isfile(path):
@@ -99,20 +135,18 @@ def resolve_mesh_input(algorithm, parameters, name, context, crs_override=None):
         raise QgsProcessingException(
             algorithm.tr("Unsupported mesh format: {}. Use PLY, OBJ, STL or OFF.").format(os.path.basename(path))
         )
-    if crs_override is not None and crs_override.isValid():
-        crs = crs_override
-    if not crs.isValid():
-        try:
-            stored = read_ply_crs(path)
-        except OSError as exc:
-            raise QgsProcessingException(algorithm.tr("Cannot read {}: {}").format(path, exc)) from exc
-        if stored:
-            crs = QgsCoordinateReferenceSystem.fromWkt(stored)
-            if not crs.isValid():
-                crs = QgsCoordinateReferenceSystem(stored)
-    if not crs.isValid():
-        crs = context.project().crs() if context.project() else QgsCoordinateReferenceSystem()
-    return MeshInput(path, crs)
+    if mesh.crs.isValid():
+        return mesh
+    try:
+        stored = read_ply_crs(path)
+    except OSError as exc:
+        raise QgsProcessingException(algorithm.tr("Cannot read {}: {}").format(path, exc)) from exc
+    crs = QgsCoordinateReferenceSystem()
+    if stored:
+        crs = QgsCoordinateReferenceSystem.fromWkt(stored)
+        if not crs.isValid():
+            crs = QgsCoordinateReferenceSystem(stored)
+    return MeshInput(path, crs if crs.isValid() else mesh.fallback_crs, mesh.fallback_crs)
 
 
 def run_core(algorithm, feedback, function, *args, **kwargs):

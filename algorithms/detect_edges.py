@@ -26,7 +26,7 @@ from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, FLAT, dihedral_angles
 from ..core.mesh_io import clean_mesh, read_mesh, temporary_sibling, write_obj
 from ..core.polylines import merge_segments
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
-from .base import TinEdgesAlgorithm, add_mesh_input, resolve_mesh_input, run_core
+from .base import TinEdgesAlgorithm, add_mesh_input, check_mesh_input, resolve_mesh_input, run_core
 from .output import GraduatedStyle, angle_breaks, discard_output, output_crs, transform_xyz, write_features
 
 CONVEXITY_NAMES = {CONVEX: "convex", CONCAVE: "concave", FLAT: "flat"}
@@ -60,6 +60,7 @@ FACE_FIELDS = (("face_id", QMetaType.Type.LongLong), ("max_angle", QMetaType.Typ
 class DetectEdgesAlgorithm(TinEdgesAlgorithm):
     NAME = "detectedges"
     GROUP = "edges"
+    MESH_INPUTS = ("INPUT",)
     INPUT, THRESHOLD, EDGE_TYPE, MERGE, MIN_LENGTH, MESH_CRS = (
         "INPUT", "THRESHOLD", "EDGE_TYPE", "MERGE_LINES", "MIN_LINE_LENGTH", "MESH_CRS",
     )
@@ -175,7 +176,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         min_length = self.parameterAsDouble(parameters, self.MIN_LENGTH, context)
         obj_path = self.parameterAsFileOutput(parameters, self.OUTPUT_OBJ, context)
         dxf_path = self.parameterAsFileOutput(parameters, self.OUTPUT_DXF, context)
-        mesh = self._mesh
+        mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(5, feedback)
 
         feedback.pushInfo(self.tr("Reading {}").format(mesh.path))

@@ -70,7 +70,7 @@ def write_features(sink, fields, wkbs, attributes, feedback, progress_range=(0.0
     if batch and not sink.addFeatures(batch, QgsFeatureSink.Flag.FastInsert):
         raise QgsProcessingException(f"Could not write features: {sink.lastError()}")
     feedback.setProgress(hi)
-    return True
+    return not feedback.isCanceled()
 
 
 def discard_output(destination, context):

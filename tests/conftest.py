@@ -36,3 +36,29 @@ def provider(qgis_processing):
     if registry.providerById("tinedges") is None:
         registry.addProvider(TinEdgesProvider())  # the registry takes ownership
     yield registry.providerById("tinedges")
+
+
+def qgis_process_env():
+    return {**os.environ, "QGIS_PLUGINPATH": PLUGIN_PATH, "QT_QPA_PLATFORM": "offscreen"}
+
+
+def run_qgis_process(algorithm, params, timeout=600):
+    """Run `qgis_process --json run ALGORITHM -- KEY=VALUE…` headless; returns (returncode, results, stderr).
+
+    The plugin is enabled first if it is not yet (enabling twice is an error).
+    """
+    import json
+    import subprocess
+
+    env = qgis_process_env()
+    listing = subprocess.run(["qgis_process", "plugins"], env=env, capture_output=True, text=True).stdout
+    if "* tin_edge_detection" not in listing:
+        subprocess.run(["qgis_process", "plugins", "enable", "tin_edge_detection"], env=env, check=True,
+                       capture_output=True)
+    args = [f"{key}={value}" for key, value in params.items()]
+    proc = subprocess.run(["qgis_process", "--json", "run", algorithm, "--", *args],
+                          env=env, capture_output=True, text=True, timeout=timeout)
+    results = {}
+    if proc.returncode == 0:
+        results = json.loads(proc.stdout[proc.stdout.index("{"):])["results"]
+    return proc.returncode, results, proc.stderr

@@ -1,0 +1,213 @@
+"""tinedges:detectedges through processing.run and qgis_process."""
+import os
+
+import numpy as np
+import pytest
+
+from tests.conftest import run_qgis_process
+from tin_edge_detection.core import synthetic
+from tin_edge_detection.core.dihedral import dihedral_angles
+from tin_edge_detection.core.mesh_io import clean_mesh, write_ply
+
+UTM32 = "EPSG:32632"
+
+
+@pytest.fixture(scope="module")
+def terrain_ply(tmp_path_factory):
+    """The demo terrain on UTM 32N coordinates, with its CRS in the PLY header."""
+    vertices, faces = synthetic.terrace_quarry_terrain(size=200.0, spacing=2.0)
+    vertices = vertices + [450000.0, 5400000.0, 0.0]
+    path = str(tmp_path_factory.mktemp("mesh") / "terrain.ply")
+    from qgis.core import QgsCoordinateReferenceSystem
+
+    write_ply(path, vertices, faces, QgsCoordinateReferenceSystem(UTM32).toWkt())
+    return path, vertices, faces
+
+
+def core_counts(vertices, faces, threshold, kind="all"):
+    table = dihedral_angles(*clean_mesh(vertices, faces)[:2])
+    return table.interior_edges, int(table.select(threshold, kind).sum())
+
+
+def run(params):
+    import processing
+
+    return processing.run("tinedges:detectedges", params)
+
+
+@pytest.mark.parametrize("kind_index, kind", [(0, "all"), (1, "convex"), (2, "concave")])
+def test_counts_equal_core(provider, terrain_ply, tmp_path, kind_index, kind):
+    from qgis.core import QgsVectorLayer
+
+    path, vertices, faces = terrain_ply
+    result = run({"INPUT": path, "THRESHOLD": 30.0, "EDGE_TYPE": kind_index, "EDGES": str(tmp_path / "e.gpkg")})
+    interior, selected = core_counts(vertices, faces, 30.0, kind)
+    assert result["INTERIOR_EDGES"] == interior
+    assert result["SELECTED_EDGES"] == selected > 0
+    assert result["SELECTED_PERCENT"] == pytest.approx(100.0 * selected / interior)
+    layer = QgsVectorLayer(result["EDGES"])
+    assert layer.featureCount() == selected
+    assert layer.crs().authid() == UTM32
+    assert [f.name() for f in layer.fields()][1:] == ["angle_deg", "convexity", "face_a", "face_b", "length_3d"]
+    angles = np.array([f["angle_deg"] for f in layer.getFeatures()])
+    assert angles.min() > 30.0
+    if kind != "all":
+        assert {f["convexity"] for f in layer.getFeatures()} == {kind}
+
+
+def test_outputs_are_3d_and_match_the_mesh(provider, terrain_ply, tmp_path):
+    from qgis.core import Qgis, QgsVectorLayer
+
+    path, vertices, _ = terrain_ply
+    result = run({
+        "INPUT": path, "THRESHOLD": 40.0, "EDGES": str(tmp_path / "e.gpkg"), "FACES": str(tmp_path / "f.gpkg"),
+        "OUTPUT_OBJ": str(tmp_path / "faces.obj"), "OUTPUT_DXF": str(tmp_path / "edges.dxf"),
+    })
+    edges = QgsVectorLayer(result["EDGES"])
+    assert edges.wkbType() == Qgis.WkbType.LineStringZ
+    feature = next(edges.getFeatures())
+    points = np.array([[p.x(), p.y(), p.z()] for p in feature.geometry().vertices()])
+    assert np.abs(vertices[:, None, :] - points[None]).sum(axis=2).min(axis=0).max() < 1e-6
+    assert np.linalg.norm(points[1] - points[0]) == pytest.approx(feature["length_3d"], abs=1e-4)
+
+    faces = QgsVectorLayer(result["FACES"])
+    assert faces.wkbType() == Qgis.WkbType.PolygonZ
+    ids = {f["face_a"] for f in edges.getFeatures()} | {f["face_b"] for f in edges.getFeatures()}
+    assert faces.featureCount() == len(ids)
+    assert min(f["max_angle"] for f in faces.getFeatures()) > 40.0
+
+    obj_faces = sum(1 for line in open(result["OUTPUT_OBJ"]) if line.startswith("f "))
+    assert obj_faces == faces.featureCount()
+    dxf = QgsVectorLayer(result["OUTPUT_DXF"])
+    assert dxf.featureCount() == edges.featureCount()
+    assert not [n for n in os.listdir(tmp_path) if n.startswith(".tmp-")]
+
+
+def test_breaklines_merge_segments(provider, terrain_ply, tmp_path):
+    from qgis.core import QgsVectorLayer
+
+    path, _, _ = terrain_ply
+    segments = run({"INPUT": path, "THRESHOLD": 30.0, "EDGES": str(tmp_path / "s.gpkg")})
+    lines = run({"INPUT": path, "THRESHOLD": 30.0, "MERGE_LINES": True, "EDGES": str(tmp_path / "l.gpkg")})
+    layer = QgsVectorLayer(lines["EDGES"])
+    total_segments = sum(f["segments"] for f in layer.getFeatures())
+    assert total_segments == segments["SELECTED_EDGES"]
+    assert layer.featureCount() < total_segments / 2
+    long_only = run({
+        "INPUT": path, "THRESHOLD": 30.0, "MERGE_LINES": True, "MIN_LINE_LENGTH": 50.0,
+        "EDGES": str(tmp_path / "long.gpkg"),
+    })
+    kept = QgsVectorLayer(long_only["EDGES"])
+    assert 0 < kept.featureCount() < layer.featureCount()
+    assert min(f["length_3d"] for f in kept.getFeatures()) >= 50.0
+
+
+def test_results_go_to_the_project_crs(provider, terrain_ply, tmp_path):
+    from qgis.core import QgsCoordinateReferenceSystem, QgsProject, QgsVectorLayer
+
+    path, vertices, _ = terrain_ply
+    project = QgsProject.instance()
+    project.setCrs(QgsCoordinateReferenceSystem("EPSG:4326"))
+    try:
+        result = run({"INPUT": path, "THRESHOLD": 30.0, "EDGES": str(tmp_path / "wgs.gpkg")})
+    finally:
+        project.setCrs(QgsCoordinateReferenceSystem())
+    layer = QgsVectorLayer(result["EDGES"])
+    assert layer.crs().authid() == "EPSG:4326"
+    box = layer.extent()
+    assert 6.0 < box.xMinimum() < box.xMaximum() < 9.5 and 48.0 < box.yMinimum() < 49.5
+    z = [p.z() for f in layer.getFeatures() for p in f.geometry().vertices()]
+    assert vertices[:, 2].min() - 1e-6 <= min(z) <= max(z) <= vertices[:, 2].max() + 1e-6
+
+
+def test_layer_input_and_crs_override(provider, terrain_ply, tmp_path):
+    from qgis.core import QgsMeshLayer, QgsProject, QgsVectorLayer
+
+    path, _, _ = terrain_ply
+    mesh = QgsMeshLayer(path, "terrain", "mdal")
+    assert mesh.isValid()
+    QgsProject.instance().addMapLayer(mesh)
+    try:
+        result = run({"INPUT": mesh.id(), "THRESHOLD": 30.0, "MESH_CRS": "EPSG:25832",
+                      "EDGES": str(tmp_path / "o.gpkg")})
+    finally:
+        QgsProject.instance().removeMapLayer(mesh.id())
+    assert QgsVectorLayer(result["EDGES"]).crs().authid() == "EPSG:25832"
+
+
+@pytest.mark.parametrize(
+    "make_input, message",
+    [
+        (lambda d: str(d / "missing.ply"), "not found"),
+        (lambda d: _write(d / "garbage.ply", b"\x00\xffnot a mesh" * 100), "Cannot read mesh"),
+        (lambda d: _write(d / "points.ply", b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                          b"property float y\nproperty float z\nend_header\n0 0 0\n"), "no faces"),
+        (lambda d: _write(d / "mesh.txt", b"hello"), "Incorrect parameter value for INPUT"),
+        (lambda d: "", "No input mesh"),
+    ],
+)
+def test_bad_input_is_a_clear_error_and_leaves_no_output(provider, tmp_path, make_input, message):
+    from qgis.core import QgsProcessingException
+
+    output = tmp_path / "edges.gpkg"
+    with pytest.raises(QgsProcessingException, match=message):
+        run({"INPUT": make_input(tmp_path), "THRESHOLD": 30.0, "EDGES": str(output)})
+    assert not output.exists()
+
+
+def test_threshold_outside_range_is_refused(provider, terrain_ply, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(QgsProcessingException):
+        run({"INPUT": terrain_ply[0], "THRESHOLD": 200.0, "EDGES": str(tmp_path / "e.gpkg")})
+    assert not (tmp_path / "e.gpkg").exists()
+
+
+def test_cancel_leaves_no_output(provider, terrain_ply, tmp_path):
+    from qgis.core import QgsProcessingFeedback
+
+    import processing
+
+    feedback = QgsProcessingFeedback()
+    feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 50 else None)
+    output = tmp_path / "edges.gpkg"
+    result = processing.run(
+        "tinedges:detectedges", {"INPUT": terrain_ply[0], "THRESHOLD": 0.0, "EDGES": str(output)}, feedback=feedback
+    )
+    assert feedback.isCanceled()
+    assert "SELECTED_EDGES" not in result
+    assert not output.exists()
+
+
+def _write(path, content):
+    path.write_bytes(content)
+    return str(path)
+
+
+def test_qgis_process_writes_a_gpkg_that_reopens(provider, terrain_ply, tmp_path):
+    from qgis.core import QgsVectorLayer
+
+    path, vertices, faces = terrain_ply
+    output = tmp_path / "edges Rača.gpkg"
+    code, results, stderr = run_qgis_process(
+        "tinedges:detectedges", {"INPUT": path, "THRESHOLD": 35, "EDGES": output}
+    )
+    assert code == 0, stderr
+    _, selected = core_counts(vertices, faces, 35.0)
+    assert results["SELECTED_EDGES"] == selected
+    layer = QgsVectorLayer(str(output))
+    assert layer.featureCount() == selected
+    assert layer.crs().authid() == UTM32
+
+
+def test_every_algorithm_dialog_opens(provider, qgis_iface):
+    from qgis.gui import QgsBrowserGuiModel
+
+    import processing
+
+    browser = QgsBrowserGuiModel()
+    qgis_iface.browserModel = lambda: browser
+    for algorithm in provider.algorithms():
+        dialog = processing.createAlgorithmDialog(algorithm.id())
+        assert dialog is not None, algorithm.id()
+        dialog.close()

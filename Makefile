@@ -38,7 +38,7 @@ package:
 	rm -rf build/package && mkdir -p build/package/$(PLUGIN) dist
 	git archive --format=tar HEAD | tar -x -C build/package/$(PLUGIN)
 	cd build/package/$(PLUGIN) && rm -rf tests bench .ci scripts docs .gitignore Makefile \
-		requirements-test.txt
+		requirements-test.txt pytest.ini
 	cd build/package && zip -qr $(ROOT)/dist/$(PLUGIN)-$(VERSION).zip $(PLUGIN)
 	@echo "dist/$(PLUGIN)-$(VERSION).zip"
 

@@ -50,7 +50,7 @@ write_backports_source() {
 }
 
 install_debian_packages() {
-    local wanted="xvfb xauth python3-venv python3-pip python3-scipy python3-matplotlib qttools5-dev-tools"
+    local wanted="xvfb xauth zip unzip python3-venv python3-pip python3-scipy python3-matplotlib qttools5-dev-tools"
     local missing=""
     for p in $wanted; do dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"; done
     if ! qgis_is_recent; then

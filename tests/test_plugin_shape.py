@@ -1,0 +1,99 @@
+"""The plugin as QGIS and users see it: metadata, lazy imports, provider, package, styles."""
+import configparser
+import os
+import subprocess
+import sys
+import zipfile
+
+import pytest
+
+from tests.conftest import PLUGIN_PATH, ROOT
+
+
+def test_metadata_declares_the_supported_qgis_range():
+    parser = configparser.ConfigParser()
+    parser.read(os.path.join(ROOT, "metadata.txt"), encoding="utf-8")
+    general = parser["general"]
+    assert general["qgisMinimumVersion"] == "3.40"
+    assert general["qgisMaximumVersion"] == "4.99"
+    assert general["supportsQt6"] == "True"
+    assert general["hasProcessingProvider"] == "yes"
+    assert os.path.isfile(os.path.join(ROOT, general["icon"]))
+
+
+def test_core_imports_without_qgis():
+    code = (
+        "import sys; sys.path.insert(0, %r)\n"
+        "import tin_edge_detection.core.dihedral, tin_edge_detection.core.mesh_io, tin_edge_detection.core.polylines\n"
+        "assert not [m for m in sys.modules if m.startswith(('qgis', 'PyQt'))], 'core pulled in QGIS'\n" % PLUGIN_PATH
+    )
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_provider_lists_its_algorithms(provider):
+    from tin_edge_detection.processing_provider.provider import plugin_version
+
+    assert provider.id() == "tinedges"
+    assert provider.name() == "TIN edge detection"
+    assert provider.versionInfo() == plugin_version() != "0"
+    ids = {a.id() for a in provider.algorithms()}
+    assert "tinedges:detectedges" in ids
+    for algorithm in provider.algorithms():
+        assert algorithm.shortHelpString()
+        for parameter in algorithm.parameterDefinitions():
+            assert parameter.help(), f"{algorithm.id()}: {parameter.name()} has no help text"
+
+
+def test_plugin_adds_and_removes_the_provider(qgis_processing):
+    from qgis.core import QgsApplication
+
+    import tin_edge_detection
+
+    plugin = tin_edge_detection.classFactory(None)
+    registry = QgsApplication.processingRegistry()
+    existing = registry.providerById("tinedges")
+    if existing is not None:
+        registry.removeProvider(existing)
+    plugin.initProcessing()
+    assert registry.providerById("tinedges") is not None
+    plugin.unload()
+    assert registry.providerById("tinedges") is None
+    from tin_edge_detection.processing_provider.provider import TinEdgesProvider
+
+    registry.addProvider(TinEdgesProvider())
+
+
+def test_loaded_edges_are_styled_by_angle(provider, tmp_path):
+    from qgis.core import QgsGraduatedSymbolRenderer, QgsProject
+
+    import processing
+    from tin_edge_detection.core import synthetic
+    from tin_edge_detection.core.mesh_io import write_ply
+
+    vertices, faces = synthetic.terrace_quarry_terrain(size=100.0, spacing=2.0)
+    path = str(tmp_path / "terrain.ply")
+    write_ply(path, vertices, faces, "EPSG:32632")
+    result = processing.runAndLoadResults(
+        "tinedges:detectedges", {"INPUT": path, "THRESHOLD": 30.0, "EDGES": str(tmp_path / "edges.gpkg")}
+    )
+    layers = [layer for layer in QgsProject.instance().mapLayers().values() if layer.source().startswith(result["EDGES"])]
+    assert len(layers) == 1
+    renderer = layers[0].renderer()
+    assert isinstance(renderer, QgsGraduatedSymbolRenderer)
+    assert renderer.classAttribute() == "angle_deg"
+    assert renderer.ranges()[0].lowerValue() == 30.0
+    QgsProject.instance().removeAllMapLayers()
+
+
+@pytest.mark.skipif(not os.path.isdir(os.path.join(ROOT, ".git")), reason="make package archives the git HEAD")
+def test_package_holds_the_plugin_without_tests(tmp_path):
+    subprocess.run(["make", "-s", "package"], cwd=ROOT, check=True, capture_output=True)
+    version = configparser.ConfigParser()
+    version.read(os.path.join(ROOT, "metadata.txt"))
+    archive = os.path.join(ROOT, "dist", f"tin_edge_detection-{version['general']['version']}.zip")
+    names = zipfile.ZipFile(archive).namelist()
+    assert all(name.startswith("tin_edge_detection/") for name in names)
+    assert "tin_edge_detection/metadata.txt" in names
+    assert "tin_edge_detection/core/dihedral.py" in names
+    for excluded in ("tests/", "bench/", ".ci/", "Makefile"):
+        assert not any(name.startswith("tin_edge_detection/" + excluded) for name in names), excluded

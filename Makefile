@@ -13,7 +13,9 @@ VERSION := $(shell sed -n 's/^version=//p' metadata.txt)
 export QT_QPA_PLATFORM := offscreen
 export QGIS_PLUGINPATH := $(PLUGIN_PATH)
 
-.PHONY: setup test demo bench package deploy clean
+.PHONY: setup test demo bench package deploy clean translations docs
+
+QM := $(patsubst %.ts,%.qm,$(wildcard i18n/*.ts))
 
 setup: $(VENV)/.ready
 
@@ -25,18 +27,30 @@ $(PLUGIN_PATH)/$(PLUGIN):
 	mkdir -p $(PLUGIN_PATH)
 	ln -sfn $(ROOT) $@
 
-test: setup $(PLUGIN_PATH)/$(PLUGIN)
+test: setup $(PLUGIN_PATH)/$(PLUGIN) $(QM)
 	$(PY) -m pytest tests
 
-demo: setup $(PLUGIN_PATH)/$(PLUGIN)
+demo: setup $(PLUGIN_PATH)/$(PLUGIN) $(QM)
 	bash scripts/demo.sh
 
 bench: setup $(PLUGIN_PATH)/$(PLUGIN)
 	$(PY) -m bench
 
-package:
+# Qt 5's lrelease (Debian's qttools5-dev-tools) compiles a translation
+i18n/%.qm: i18n/%.ts
+	lrelease -silent $< -qm $@
+
+docs: setup $(PLUGIN_PATH)/$(PLUGIN)
+	$(PY) scripts/docs.py
+
+translations:
+	/usr/bin/python3 scripts/translations.py
+	$(MAKE) $(QM)
+
+package: $(QM)
 	rm -rf build/package && mkdir -p build/package/$(PLUGIN) dist
 	git archive --format=tar HEAD | tar -x -C build/package/$(PLUGIN)
+	cp $(QM) build/package/$(PLUGIN)/i18n/
 	cd build/package/$(PLUGIN) && rm -rf tests bench .ci scripts docs .gitignore Makefile \
 		requirements-test.txt pytest.ini
 	cd build/package && zip -qr $(ROOT)/dist/$(PLUGIN)-$(VERSION).zip $(PLUGIN)

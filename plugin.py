@@ -1,13 +1,32 @@
-"""The plugin object QGIS loads: it adds the Processing provider."""
+"""The plugin object QGIS loads: it adds the Processing provider and the translation."""
+import os
+
 from qgis.core import QgsApplication
+from qgis.PyQt.QtCore import QCoreApplication, QTranslator
 
 from .processing_provider.provider import TinEdgesProvider
+
+I18N_DIR = os.path.join(os.path.dirname(__file__), "i18n")
+
+
+def install_translator():
+    """Install the .qm for QGIS's locale (e.g. 'sk' for Slovak), if there is one."""
+    language = (QgsApplication.locale() or "en")[:2]
+    path = os.path.join(I18N_DIR, f"tin_edge_detection_{language}.qm")
+    if not os.path.isfile(path):
+        return None
+    translator = QTranslator()
+    if not translator.load(path):
+        return None
+    QCoreApplication.installTranslator(translator)
+    return translator
 
 
 class TinEdgeDetectionPlugin:
     def __init__(self, iface):
         self.iface = iface  # None under qgis_process
         self.provider = None
+        self.translator = install_translator()
 
     def initProcessing(self):  # noqa: N802 (QGIS API name)
         self.provider = TinEdgesProvider()
@@ -20,3 +39,6 @@ class TinEdgeDetectionPlugin:
         if self.provider is not None:
             QgsApplication.processingRegistry().removeProvider(self.provider)
             self.provider = None
+        if self.translator is not None:
+            QCoreApplication.removeTranslator(self.translator)
+            self.translator = None

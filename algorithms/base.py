@@ -4,6 +4,7 @@ from dataclasses import dataclass
 
 from qgis.core import (
     QgsCoordinateReferenceSystem,
+    QgsMeshLayer,
     QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingParameterMeshLayer,
@@ -17,9 +18,21 @@ from ..core.mesh_io import MESH_EXTENSIONS, read_ply_crs
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
 
+TRANSLATION_CONTEXT = "TinEdgeDetection"  # one context, so scripts/translations.py can collect every string
+
+
+def tr(text):
+    return QCoreApplication.translate(TRANSLATION_CONTEXT, text)
+
+
+def tr_noop(text):
+    """Marks a string for translation where it is defined; tr() translates it where shown."""
+    return text
+
+
 GROUPS = {
-    "tin": "TIN creation and decimation",
-    "edges": "Edge detection",
+    "tin": tr_noop("TIN creation and decimation"),
+    "edges": tr_noop("Edge detection"),
 }
 
 
@@ -31,7 +44,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
     MESH_INPUTS = ()  # names of the mesh parameters added with add_mesh_input
 
     def tr(self, text):
-        return QCoreApplication.translate(type(self).__name__, text)
+        return tr(text)
 
     def createInstance(self):  # noqa: N802 (QGIS API name)
         return type(self)()
@@ -43,7 +56,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         return self.display_name()
 
     def group(self):
-        return QCoreApplication.translate("TinEdgesAlgorithm", GROUPS[self.GROUP])
+        return tr(GROUPS[self.GROUP])
 
     def groupId(self):  # noqa: N802
         return self.GROUP
@@ -110,14 +123,22 @@ def resolve_mesh_input(algorithm, parameters, name, context, crs_override=None):
     The CRS is the override if valid, else the layer's, else the project's;
     check_mesh_input() later validates the file and reads a CRS stored in it.
     """
-    layer = algorithm.parameterAsMeshLayer(parameters, name, context)
+    value = algorithm.parameterAsMeshLayer(parameters, name, context)
+    if value is None or not value.isValid():
+        value = algorithm.parameterAsString(parameters, name, context)
+    return mesh_input_from(value, context, crs_override)
+
+
+def mesh_input_from(layer_or_path, context, crs_override=None):
+    """The MeshInput of one value: a valid mesh layer (its file and CRS), else a file path as given."""
     crs = QgsCoordinateReferenceSystem()
-    if layer is not None and layer.isValid():
+    if isinstance(layer_or_path, QgsMeshLayer) and layer_or_path.isValid():
+        layer = layer_or_path
         path = QgsProviderRegistry.instance().decodeUri(layer.providerType(), layer.source()).get("path")
         path = path or layer.source()
         crs = layer.crs()
     else:
-        path = algorithm.parameterAsString(parameters, name, context)
+        path = layer_or_path if isinstance(layer_or_path, str) else ""
     if crs_override is not None and crs_override.isValid():
         crs = crs_override
     project_crs = context.project().crs() if context.project() else QgsCoordinateReferenceSystem()

@@ -3,9 +3,9 @@ import configparser
 import os
 
 from qgis.core import QgsProcessingProvider
-from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
+from ..algorithms.base import tr
 from ..algorithms.detect_edges import DetectEdgesAlgorithm
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
@@ -26,7 +26,7 @@ class TinEdgesProvider(QgsProcessingProvider):
         return "tinedges"
 
     def name(self):
-        return QCoreApplication.translate("TinEdgesProvider", "TIN edge detection")
+        return tr("TIN edge detection")
 
     def longName(self):  # noqa: N802
         return f"{self.name()} {self.versionInfo()}"

@@ -97,3 +97,33 @@ def test_package_holds_the_plugin_without_tests(tmp_path):
     assert "tin_edge_detection/core/dihedral.py" in names
     for excluded in ("tests/", "bench/", ".ci/", "Makefile"):
         assert not any(name.startswith("tin_edge_detection/" + excluded) for name in names), excluded
+
+
+def test_translations_are_up_to_date_with_the_sources():
+    subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "translations.py"), "--check"], check=True)
+
+
+def test_slovak_locale_translates_the_algorithm_names(qgis_processing):
+    from qgis.core import QgsSettings
+
+    import tin_edge_detection
+    from tin_edge_detection.algorithms.detect_edges import DetectEdgesAlgorithm
+
+    settings = QgsSettings()
+    saved = settings.value("locale/userLocale", ""), settings.value("locale/overrideFlag", False)
+    settings.setValue("locale/overrideFlag", True)
+    settings.setValue("locale/userLocale", "sk_SK")
+    try:
+        plugin = tin_edge_detection.classFactory(None)
+        assert plugin.translator is not None
+        assert DetectEdgesAlgorithm().displayName() == "Detekcia hrán (uhol normál)"
+        plugin.unload()
+    finally:
+        settings.setValue("locale/userLocale", saved[0])
+        settings.setValue("locale/overrideFlag", saved[1])
+    assert DetectEdgesAlgorithm().displayName() == "Detect edges (dihedral angle)"
+
+
+def test_parameter_reference_is_generated_from_the_definitions():
+    subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "docs.py"), "--check"], check=True,
+                   env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})

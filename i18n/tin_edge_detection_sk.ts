@@ -46,7 +46,7 @@
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Detect edges (dihedral angle)</source>
-      <translation type="unfinished" />
+      <translation>Detekcia hrán (uhol normál)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />

@@ -23,7 +23,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QMetaType
 
 from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, FLAT, dihedral_angles
-from ..core.mesh_io import clean_mesh, read_mesh, temporary_sibling, write_obj
+from ..core.mesh_io import read_clean_mesh, temporary_sibling, write_obj
 from ..core.polylines import merge_segments
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
 from .base import TinEdgesAlgorithm, add_mesh_input, check_mesh_input, resolve_mesh_input, run_core
@@ -180,7 +180,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         steps = QgsProcessingMultiStepFeedback(5, feedback)
 
         feedback.pushInfo(self.tr("Reading {}").format(mesh.path))
-        loaded = run_core(self, steps, _read_and_clean, mesh.path)
+        loaded = run_core(self, steps, read_clean_mesh, mesh.path)
         if loaded is None:
             return {}
         vertices, faces, report = loaded
@@ -339,9 +339,3 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         for destination in outputs:
             discard_output(destination, context)
         return {}
-
-
-def _read_and_clean(path, progress, is_canceled):
-    vertices, faces = read_mesh(path)
-    progress(0.5)
-    return clean_mesh(vertices, faces)

@@ -4,9 +4,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import MeshError, check_canceled
-from .mesh_io import face_cross, local_frame
+from .mesh_io import cross_rows, face_cross, local_frame
 
 CONVEX, FLAT, CONCAVE = 1, 0, -1
+BLOCK = 1 << 20  # edges per block of the angle computation
 EDGE_KINDS = ("all", "convex", "concave")
 
 
@@ -71,25 +72,34 @@ def _adjacency(faces, n_vertices):
     b = np.roll(faces, -1, axis=1).ravel()  # slot 3f+j holds edge (corner j, corner j+1)
     key = np.minimum(a, b).astype(np.int64) * n_vertices + np.maximum(a, b)
     del a, b
-    order = np.argsort(key, kind="stable")
+    order = np.argsort(key, kind="stable")  # timsort: fast on the sorted runs of real meshes
     sorted_key = key[order]
     del key
     starts = np.flatnonzero(np.r_[True, sorted_key[1:] != sorted_key[:-1]])
     del sorted_key
     counts = np.diff(np.r_[starts, len(order)])
     pairs = starts[counts == 2]
+    first, second = order[pairs], order[pairs + 1]
+    swap = first > second  # the lower face first, whatever the sort did with ties
+    first[swap], second[swap] = second[swap], first[swap]
     return _Adjacency(
-        first=order[pairs],
-        second=order[pairs + 1],
+        first=first,
+        second=second,
         boundary_edges=int((counts == 1).sum()),
         non_manifold_edges=int((counts > 2).sum()),
     )
 
 
+def _as_index(values):
+    return values.astype(np.int32) if len(values) and values.max() < 2**31 - 1 else values
+
+
 def _slot_vertices(faces, slot):
-    """(start, end, opposite) vertex ids of directed-edge slots."""
-    f, j = np.divmod(slot, 3)
-    return faces[f, j], faces[f, (j + 1) % 3], faces[f, (j + 2) % 3]
+    """(start, end, opposite) vertex ids of directed-edge slots (slot 3f+j: corners j, j+1)."""
+    flat = faces.reshape(-1)
+    base = slot - slot % 3
+    j = slot - base
+    return flat[slot], flat[base + (j + 1) % 3], flat[base + (j + 2) % 3]
 
 
 def _consistent(faces, adj):
@@ -178,13 +188,19 @@ def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
     normals = cross / np.linalg.norm(cross, axis=1, keepdims=True)
     del cross
     start, end, _ = _slot_vertices(faces, adj.first)
-    face_a, face_b = adj.first // 3, adj.second // 3
     opposite_b = _slot_vertices(faces, adj.second)[2]
-    na, nb = normals[face_a], normals[face_b]
-    angle = np.degrees(np.arctan2(np.linalg.norm(np.cross(na, nb), axis=1), (na * nb).sum(axis=1)))
-    # B's far vertex below A's plane means the surface turns down: a crest (convex)
-    side = ((local[opposite_b] - local[start]) * na).sum(axis=1)
-    convexity = np.where(angle > 0, np.where(side < 0, CONVEX, CONCAVE), FLAT).astype(np.int8)
+    face_a, face_b = _as_index(adj.first // 3), _as_index(adj.second // 3)
+    angle = np.empty(len(face_a))
+    convexity = np.empty(len(face_a), dtype=np.int8)
+    # in blocks, so the gathered normals never take more than a few tens of MB
+    for lo in range(0, len(face_a), BLOCK):
+        hi = lo + BLOCK
+        na, nb = normals[face_a[lo:hi]], normals[face_b[lo:hi]]
+        angle[lo:hi] = np.degrees(np.arctan2(np.linalg.norm(cross_rows(na, nb), axis=1), (na * nb).sum(axis=1)))
+        # B's far vertex below A's plane means the surface turns down: a crest (convex)
+        side = ((local[opposite_b[lo:hi]] - local[start[lo:hi]]) * na).sum(axis=1)
+        convexity[lo:hi] = np.where(angle[lo:hi] > 0, np.where(side < 0, CONVEX, CONCAVE), FLAT)
+        check_canceled(is_canceled)
     report(1.0)
     return EdgeTable(
         vertices=vertices,

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import MeshError
+from .errors import MeshError, check_canceled
 
 MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".off")
 
@@ -47,7 +47,10 @@ def read_mesh(path):
     import trimesh
 
     try:
-        loaded = trimesh.load(path, force="mesh", process=False, validate=False, maintain_order=True)
+        # not force="mesh": that copies and re-hashes even a single mesh through a Scene (0.4 s per 1M faces)
+        loaded = trimesh.load(path, process=False, validate=False, maintain_order=True)
+        if isinstance(loaded, trimesh.Scene):
+            loaded = loaded.to_mesh()
     except Exception as exc:  # trimesh raises many types on corrupt input
         raise MeshError(f"Cannot read mesh {os.path.basename(path)}: {exc or type(exc).__name__}") from exc
     faces = np.asarray(getattr(loaded, "faces", np.empty((0, 3))), dtype=np.int64).reshape(-1, 3)
@@ -62,7 +65,9 @@ def validate_mesh(vertices, faces, name="mesh"):
         raise MeshError(f"{name} has no faces (it is {what}); a triangle mesh (TIN) is needed")
     if faces.min() < 0 or faces.max() >= len(vertices):
         raise MeshError(f"{name} is corrupt: faces refer to vertices past the {len(vertices):,} it holds")
-    used = vertices[np.unique(faces)]
+    referenced = np.zeros(len(vertices), dtype=bool)
+    referenced[faces.ravel()] = True  # a mask, not np.unique: no sort of every corner
+    used = vertices[referenced]
     if not np.isfinite(used).all():
         bad = int((~np.isfinite(used)).any(axis=1).sum())
         raise MeshError(f"{name} has {bad:,} vertices with NaN or infinite coordinates")
@@ -74,24 +79,66 @@ def local_frame(vertices):
     return origin, vertices - origin
 
 
+def _row_hash(rows):
+    """A 64-bit hash of each row of a 2-D float or int array (equal rows, equal hash)."""
+    if rows.dtype.kind == "f":
+        rows = rows.astype(np.float64) + 0.0  # -0.0 becomes 0.0, which it equals
+    bits = np.ascontiguousarray(rows).view(np.uint64) if rows.dtype.itemsize == 8 else rows.astype(np.uint64)
+    h = np.full(len(rows), 0x9E3779B97F4A7C15, dtype=np.uint64)
+    for column in bits.T:
+        h ^= column
+        h *= np.uint64(0xBF58476D1CE4E5B9)
+        h ^= h >> np.uint64(31)
+    return h
+
+
 def first_occurrence(rows):
-    """For each row, the index of the first row equal to it (rows (k, c), any dtype)."""
-    order = np.lexsort(rows.T[::-1])
+    """For each row, the index of the first row equal to it (rows (k, c), any dtype).
+
+    One sort of a row hash instead of a lexicographic sort of every column; a
+    hash collision (not seen in practice) falls back to the lexicographic sort.
+    """
+    key = _row_hash(rows)
+    order = np.argsort(key)
     ordered = rows[order]
     starts = np.ones(len(rows), dtype=bool)
     starts[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
-    group = np.cumsum(starts) - 1
-    # lexsort is stable, so the first member of each group is its smallest index
-    first = order[starts]
+    sorted_key = key[order]
+    if (starts[1:] & (sorted_key[1:] == sorted_key[:-1])).any():
+        order = np.lexsort(rows.T[::-1])
+        ordered = rows[order]
+        starts[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
+    group_starts = np.flatnonzero(starts)
+    first = np.minimum.reduceat(order, group_starts)
     rep = np.empty(len(rows), dtype=np.int64)
-    rep[order] = first[group]
+    rep[order] = np.repeat(first, np.diff(np.r_[group_starts, len(rows)]))
     return rep
+
+
+def index_dtype(count):
+    """int32 indices where they fit: half the memory and faster gathers than int64."""
+    return np.int32 if count < 2**31 - 1 else np.int64
+
+
+def face_edges(local_vertices, faces):
+    """The three edge vectors of each face: corner 0->1, 1->2, 2->0 (each (m, 3))."""
+    v0, v1, v2 = (local_vertices[faces[:, i]] for i in range(3))
+    return v1 - v0, v2 - v1, v0 - v2
+
+
+def cross_rows(a, b):
+    """Row-wise cross product; column arithmetic is several times faster than np.cross here."""
+    out = np.empty_like(a)
+    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return out
 
 
 def face_cross(local_vertices, faces):
     """Un-normalised face normals (cross products), in the local frame."""
-    v0 = local_vertices[faces[:, 0]]
-    return np.cross(local_vertices[faces[:, 1]] - v0, local_vertices[faces[:, 2]] - v0)
+    e01, _, e20 = face_edges(local_vertices, faces)
+    return cross_rows(e01, -e20)
 
 
 def clean_mesh(vertices, faces):
@@ -106,10 +153,10 @@ def clean_mesh(vertices, faces):
         faces = rep[faces]
 
     _, local = local_frame(vertices)
-    cross = face_cross(local, faces)
-    longest2 = np.max(
-        [((local[faces[:, i]] - local[faces[:, (i + 1) % 3]]) ** 2).sum(axis=1) for i in range(3)], axis=0
-    )
+    e01, e12, e20 = face_edges(local, faces)
+    cross = cross_rows(e01, -e20)
+    longest2 = np.maximum(np.maximum((e01**2).sum(axis=1), (e12**2).sum(axis=1)), (e20**2).sum(axis=1))
+    del e01, e12, e20
     # |cross| = |a||b| sin(angle): below 1e-12 of the longest edge squared the face has no area
     degenerate = (cross**2).sum(axis=1) <= (1e-12 * longest2) ** 2
     degenerate |= (faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2]) | (faces[:, 2] == faces[:, 0])
@@ -136,7 +183,16 @@ def clean_mesh(vertices, faces):
         vertices_out=kept_vertices,
         faces_out=len(faces),
     )
-    return vertices[used], new_index[faces], report
+    return vertices[used], new_index.astype(index_dtype(kept_vertices))[faces], report
+
+
+def read_clean_mesh(path, progress=None, is_canceled=None):
+    """read_mesh then clean_mesh: (vertices, faces, CleanReport), as every algorithm measures meshes."""
+    vertices, faces = read_mesh(path)
+    if progress is not None:
+        progress(0.5)
+    check_canceled(is_canceled)
+    return clean_mesh(vertices, faces)
 
 
 def temporary_sibling(path):

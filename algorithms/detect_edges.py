@@ -23,7 +23,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QMetaType
 
 from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, FLAT, dihedral_angles
-from ..core.mesh_io import read_clean_mesh, temporary_sibling, write_obj
+from ..core.mesh_io import publish, read_clean_mesh, temporary_sibling, write_obj
 from ..core.polylines import merge_segments
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
 from .base import TinEdgesAlgorithm, add_mesh_input, check_mesh_input, resolve_mesh_input, run_core
@@ -328,7 +328,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             ok = write_features(writer, QgsFields(), wkbs, [[]] * len(wkbs), feedback)
             del writer
             if ok:
-                os.replace(tmp, path)
+                publish(tmp, path)
             return ok
         finally:
             if os.path.exists(tmp):

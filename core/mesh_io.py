@@ -92,14 +92,30 @@ def _row_hash(rows):
     return h
 
 
-def first_occurrence(rows):
+def _sorted_corners(faces):
+    """Each face's vertex ids in ascending order, by column min/max (faster than np.sort per row)."""
+    low = np.minimum(np.minimum(faces[:, 0], faces[:, 1]), faces[:, 2])
+    high = np.maximum(np.maximum(faces[:, 0], faces[:, 1]), faces[:, 2])
+    middle = faces.sum(axis=1, dtype=np.int64) - low - high
+    return np.column_stack([low, middle.astype(faces.dtype), high])
+
+
+def _packed_key(faces, n_vertices):
+    """An exact int64 key of the sorted corners while n_vertices**3 fits, else None."""
+    if n_vertices >= 2**21:
+        return None
+    corners = _sorted_corners(faces).astype(np.int64)
+    return (corners[:, 0] * n_vertices + corners[:, 1]) * n_vertices + corners[:, 2]
+
+
+def first_occurrence(rows, exact_key=None):
     """For each row, the index of the first row equal to it (rows (k, c), any dtype).
 
-    One sort of a row hash instead of a lexicographic sort of every column; a
-    hash collision (not seen in practice) falls back to the lexicographic sort.
+    One stable sort of a single key: an exact one when given, else a row hash;
+    a hash collision (not seen in practice) falls back to a lexicographic sort.
     """
-    key = _row_hash(rows)
-    order = np.argsort(key)
+    key = _row_hash(rows) if exact_key is None else exact_key
+    order = np.argsort(key, kind="stable")
     ordered = rows[order]
     starts = np.ones(len(rows), dtype=bool)
     starts[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
@@ -165,7 +181,7 @@ def clean_mesh(vertices, faces):
         raise MeshError(f"All {m_in:,} faces are degenerate (zero area); nothing is left to measure")
     faces = faces[keep]
 
-    face_rep = first_occurrence(np.sort(faces, axis=1))
+    face_rep = first_occurrence(_sorted_corners(faces), exact_key=_packed_key(faces, n_in))
     unique_faces = face_rep == np.arange(len(faces))
     faces = faces[unique_faces]
 
@@ -203,6 +219,14 @@ def temporary_sibling(path):
     return tmp
 
 
+def publish(tmp, path):
+    """Rename a finished temporary file over `path`, with the mode a new file gets (not mkstemp's 0600)."""
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)
+    os.replace(tmp, path)
+
+
 @contextmanager
 def atomic_output(path, mode="wb"):
     """Write to a temporary file beside `path`, renamed over it only on success."""
@@ -210,7 +234,7 @@ def atomic_output(path, mode="wb"):
     try:
         with open(tmp, mode) as handle:
             yield handle
-        os.replace(tmp, path)
+        publish(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
             os.unlink(tmp)

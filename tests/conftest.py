@@ -26,6 +26,9 @@ def shared_sample(name):
     return path
 
 
+_KEEP_ALIVE = []
+
+
 @pytest.fixture(scope="session")
 def provider(qgis_processing):
     from qgis.core import QgsApplication
@@ -34,7 +37,8 @@ def provider(qgis_processing):
 
     registry = QgsApplication.processingRegistry()
     if registry.providerById("tinedges") is None:
-        registry.addProvider(TinEdgesProvider())  # the registry takes ownership
+        _KEEP_ALIVE.append(TinEdgesProvider())  # Python must hold the provider it registers
+        registry.addProvider(_KEEP_ALIVE[-1])
     yield registry.providerById("tinedges")
 
 

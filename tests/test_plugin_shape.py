@@ -44,23 +44,27 @@ def test_provider_lists_its_algorithms(provider):
             assert parameter.help(), f"{algorithm.id()}: {parameter.name()} has no help text"
 
 
-def test_plugin_adds_and_removes_the_provider(qgis_processing):
-    from qgis.core import QgsApplication
-
-    import tin_edge_detection
-
-    plugin = tin_edge_detection.classFactory(None)
-    registry = QgsApplication.processingRegistry()
-    existing = registry.providerById("tinedges")
-    if existing is not None:
-        registry.removeProvider(existing)
-    plugin.initProcessing()
-    assert registry.providerById("tinedges") is not None
-    plugin.unload()
-    assert registry.providerById("tinedges") is None
-    from tin_edge_detection.processing_provider.provider import TinEdgesProvider
-
-    registry.addProvider(TinEdgesProvider())
+def test_plugin_adds_and_removes_the_provider():
+    """In a fresh QGIS (a subprocess), as qgis_process loads it: classFactory(None)."""
+    code = f"""
+import sys
+sys.path.insert(0, {PLUGIN_PATH!r})
+from qgis.core import QgsApplication
+app = QgsApplication([], False)
+app.initQgis()
+import tin_edge_detection
+plugin = tin_edge_detection.classFactory(None)
+registry = QgsApplication.processingRegistry()
+plugin.initProcessing()
+assert registry.providerById("tinedges") is not None
+assert registry.algorithmById("tinedges:detectedges") is not None
+plugin.unload()
+assert registry.providerById("tinedges") is None
+print("ok")
+"""
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})
+    assert proc.stdout.strip().endswith("ok"), proc.stderr
 
 
 def test_loaded_edges_are_styled_by_angle(provider, tmp_path):

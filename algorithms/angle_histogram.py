@@ -1,0 +1,453 @@
+"""tinedges:anglehistogram — histograms and CDFs of the dihedral angles per level, and threshold suggestions."""
+import os
+
+from qgis.core import (
+    Qgis,
+    QgsCoordinateReferenceSystem,
+    QgsField,
+    QgsFields,
+    QgsMapLayer,
+    QgsMeshLayer,
+    QgsProcessing,
+    QgsProcessingAlgorithm,
+    QgsProcessingException,
+    QgsProcessingMultiStepFeedback,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterNumber,
+    QgsProcessingUtils,
+    QgsProperty,
+)
+from qgis.PyQt.QtCore import QMetaType
+
+from ..core.dihedral import dihedral_angles
+from ..core.errors import MeshError
+from ..core.histogram import (
+    SUGGESTION_METHODS,
+    analyse_angles,
+    check_bin_width,
+    check_suggestion_parameters,
+    check_threshold,
+)
+from ..core.mesh_io import MESH_EXTENSIONS, read_clean_mesh
+from ..core.report import IMAGE_FORMATS, write_html, write_image
+from .base import TinEdgesAlgorithm, check_mesh_input, mesh_input_from, run_core
+from .output import discard_output, write_features
+
+METHODS = tuple(SUGGESTION_METHODS)  # the enum's order
+SUGGESTION_FIELDS = {"rosin": "suggest_rosin", "otsu": "suggest_otsu", "mad": "suggest_mad",
+                     "top_percent": "suggest_top_p"}
+BIN_FIELDS = (
+    ("level", QMetaType.Type.Int),
+    ("bin_start", QMetaType.Type.Double),
+    ("bin_end", QMetaType.Type.Double),
+    ("count", QMetaType.Type.LongLong),
+    ("relative_frequency", QMetaType.Type.Double),
+    ("cumulative", QMetaType.Type.Double),
+)
+SUMMARY_FIELDS = (
+    ("level", QMetaType.Type.Int),
+    ("mesh", QMetaType.Type.QString),
+    ("faces", QMetaType.Type.LongLong),
+    ("interior_edges", QMetaType.Type.LongLong),
+    ("threshold", QMetaType.Type.Double),
+    ("edges_above", QMetaType.Type.LongLong),
+    ("percent_above", QMetaType.Type.Double),
+    ("mean", QMetaType.Type.Double),
+    ("median", QMetaType.Type.Double),
+    ("p90", QMetaType.Type.Double),
+    ("p95", QMetaType.Type.Double),
+    ("p99", QMetaType.Type.Double),
+) + tuple((field, QMetaType.Type.Double) for field in SUGGESTION_FIELDS.values())
+
+
+def _fields(specs):
+    fields = QgsFields()
+    for name, kind in specs:
+        fields.append(QgsField(name, kind))
+    return fields
+
+
+def _mesh_values(value):
+    """The entries of a multiple-layer value, which may also be one layer or a string.
+
+    A string is split at ';', as the decimation algorithm's Level files output joins its paths.
+    """
+    if value is None:
+        return []
+    entries = []
+    for entry in value if isinstance(value, (list, tuple)) else [value]:
+        if isinstance(entry, str):
+            entries += [part.strip() for part in ([entry] if os.path.isfile(entry) else entry.split(";"))]
+        else:
+            entries.append(entry)
+    return [entry for entry in entries if entry is not None and entry != ""]
+
+
+def _mesh_layer_or_path(value, context):
+    """One entry as a mesh layer (a layer, its id or name) or as a mesh file path.
+
+    A path with a mesh file's extension is kept as a path, so that core reads
+    OBJ, STL and OFF, which QGIS cannot open as layers, and no file is loaded twice.
+    """
+    if isinstance(value, QgsProperty):
+        value = value.valueAsString(context.expressionContext())
+    if isinstance(value, QgsMapLayer):
+        return value
+    value = str(value)
+    if value.lower().endswith(MESH_EXTENSIONS):
+        return value
+    layer = QgsProcessingUtils.mapLayerFromString(value, context, True, QgsProcessingUtils.LayerHint.Mesh)
+    return layer if isinstance(layer, QgsMeshLayer) else value
+
+
+class AngleHistogramAlgorithm(TinEdgesAlgorithm):
+    NAME = "anglehistogram"
+    GROUP = "edges"
+    MESH_INPUTS = ("INPUT",)  # a list here, checked by this class's checkParameterValues
+    INPUT, BIN_WIDTH, THRESHOLD, METHOD, MAD_K, TOP_PERCENT = (
+        "INPUT", "BIN_WIDTH", "THRESHOLD", "METHOD", "MAD_K", "TOP_PERCENT",
+    )
+    OUTPUT_HTML, OUTPUT_IMAGE, BINS, SUMMARY = "OUTPUT_HTML", "OUTPUT_IMAGE", "BINS", "SUMMARY"
+
+    def display_name(self):
+        return self.tr("Angle histograms and threshold suggestion")
+
+    def method_help(self):
+        return {
+            "rosin": self.tr(
+                "Rosin's unimodal method (Rosin 2001): a straight line from the histogram's peak to its last "
+                "non-empty bin; the bin lying furthest below that line is the corner where the mass of "
+                "near-coplanar edges (smooth ground and noise) gives way to the tail of breaks. The threshold is "
+                "that bin's end. No parameter; the same for any scale of the axes."
+            ),
+            "otsu": self.tr(
+                "Otsu's method (Otsu 1979): the bin end that splits the angles into the two classes with the "
+                "largest between-class variance. It assumes two populations; a terrain histogram usually has one "
+                "peak and a tail, so it may land anywhere in the tail."
+            ),
+            "mad": self.tr(
+                "Median + k·1.4826·MAD: k robust standard deviations above the median angle (MAD = median "
+                "absolute deviation from the median; 1.4826·MAD estimates the standard deviation of normal noise). "
+                "It treats the near-flat edges as Gaussian noise and needs k (default 3)."
+            ),
+            "top_percent": self.tr(
+                "Top p %: the angle that the steepest p % of the edges exceed (default 5 %, about the share the "
+                "paper's thresholds kept: 3.85 % above 30° in Rača, 6.4 % above 35° in the quarry). It fixes the "
+                "share of edges in advance instead of reading a break from the data."
+            ),
+        }
+
+    def row_limit_note(self):
+        return self.tr(
+            "Counts are exact over all interior edges, at any mesh size. The paper's level-1 totals (1,048,575 "
+            "edges in every dataset) are the row limit of a spreadsheet (2²⁰ − 1 rows), not the real count: a TIN "
+            "of 1,000,000 faces has about 1,500,000 interior edges (three edges a face, nearly all shared by two "
+            "faces), so its totals and percentages differ from the paper's Tab. 5."
+        )
+
+    def short_help(self):
+        methods = "".join(f"<li>{self.method_help()[name]}</li>" for name in METHODS)
+        return self.tr(
+            "Histograms of the dihedral angles of one or more TINs — for example the levels of a decimation — to "
+            "choose the threshold of <i>Detect edges</i>, as the paper's Fig. 7–9 and Tab. 5 do. For each level the "
+            "HTML report shows the relative frequency of the angles (bars), their cumulative distribution (line, "
+            "second axis), the threshold as a black dashed line and every suggested threshold; a last plot overlays "
+            "the CDFs of all levels. Tables give the bins and, per level, the faces, interior edges, edges above "
+            "the threshold, mean, median, 90th/95th/99th percentiles and the suggestions.<br><br>"
+            "The meshes are read, cleaned and measured exactly as <i>Detect edges</i> does, so the counts and the "
+            "percentage above a threshold equal its output for the same mesh. Bins are closed on the right, "
+            "[0, w], (w, 2w], …, so the CDF at a bin end is the share of edges at or below that angle.<br><br>"
+            "{}<br><br>"
+            "Threshold suggestions, side by side because on real terrain they disagree:<ul>{}</ul>"
+            "The default suggestion is Rosin's: the angle histogram of a terrain is unimodal — a peak of "
+            "near-coplanar edges near 0° and a long tail of breaks — which is the case the method is made for; it "
+            "reads the break from the data, needs no parameter and changes little between fine bin widths. Otsu "
+            "assumes two classes, the MAD rule Gaussian noise and a k, the top-p rule fixes the share in advance. "
+            "Edges above Rosin's threshold are unlikely to be noise; raise the threshold to keep only the most "
+            "prominent breaklines (the paper chose 30° and 35°, which kept 4–6 % of the edges). The output "
+            "<i>Suggested threshold</i> (first level, chosen method) can feed <i>Detect edges</i> in a model."
+        ).format(self.row_limit_note(), methods)
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        meshes = QgsProcessingParameterMultipleLayers(
+            self.INPUT, self.tr("Input TIN meshes (levels)"), Qgis.ProcessingSourceType.Mesh, optional=True,
+        )
+        meshes.setHelp(self.tr(
+            "One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for "
+            "example the input TIN and the decimation algorithm's levels (its Level files output, paths "
+            "separated by ';', is accepted as it is). Each becomes one level of the report. "
+            "(Flagged optional only so that QGIS lets OBJ, STL and OFF files through; at least one is needed.)"
+        ))
+        self.addParameter(meshes)
+
+        width = QgsProcessingParameterNumber(
+            self.BIN_WIDTH, self.tr("Bin width (degrees)"), Qgis.ProcessingNumberParameterType.Double,
+            1.0, False, 0.001, 90.0,
+        )
+        width.setHelp(self.tr("Width of the histogram bins; the paper's figures use 1°."))
+        self.addParameter(width)
+
+        threshold = QgsProcessingParameterNumber(
+            self.THRESHOLD, self.tr("Threshold angle to mark and count (degrees)"),
+            Qgis.ProcessingNumberParameterType.Double, None, True, 0.0, 180.0,
+        )
+        threshold.setHelp(self.tr(
+            "Drawn as a black dashed line and counted on every level (edges above it, and their percentage). "
+            "Empty: the first level's suggested threshold (by the method below) is used for all levels."
+        ))
+        self.addParameter(threshold)
+
+        method = QgsProcessingParameterEnum(
+            self.METHOD, self.tr("Suggestion to output"),
+            [self.tr("Rosin (unimodal)"), self.tr("Otsu"), self.tr("Median + k·1.4826·MAD"), self.tr("Top p %")],
+            defaultValue=0,
+        )
+        method.setHelp(self.tr(
+            "Which suggestion becomes the output Suggested threshold (and the threshold, when none is given). "
+            "All four are computed, tabulated and drawn."
+        ))
+        self.addParameter(method)
+
+        mad_k = QgsProcessingParameterNumber(
+            self.MAD_K, self.tr("k of median + k·1.4826·MAD"), Qgis.ProcessingNumberParameterType.Double,
+            3.0, False, 0.01,
+        )
+        mad_k.setHelp(self.tr("How many robust standard deviations above the median angle (default 3)."))
+        mad_k.setFlags(mad_k.flags() | Qgis.ProcessingParameterFlag.Advanced)
+        self.addParameter(mad_k)
+
+        top = QgsProcessingParameterNumber(
+            self.TOP_PERCENT, self.tr("p of the top p % rule"), Qgis.ProcessingNumberParameterType.Double,
+            5.0, False, 0.001, 99.999,
+        )
+        top.setHelp(self.tr("The share of the steepest edges that the top-p rule keeps, in percent (default 5)."))
+        top.setFlags(top.flags() | Qgis.ProcessingParameterFlag.Advanced)
+        self.addParameter(top)
+
+        report = QgsProcessingParameterFileDestination(
+            self.OUTPUT_HTML, self.tr("Report"), self.tr("HTML files (*.html)"),
+        )
+        report.setHelp(self.tr("A stand-alone HTML page: the summary tables and the figures, embedded as SVG."))
+        self.addParameter(report)
+
+        image = QgsProcessingParameterFileDestination(
+            self.OUTPUT_IMAGE, self.tr("Figure as PNG or SVG"), self.tr("PNG image (*.png);;SVG image (*.svg)"),
+            optional=True, createByDefault=False,
+        )
+        image.setHelp(self.tr("All levels' panels and the CDF overlay in one image, by the file's extension."))
+        self.addParameter(image)
+
+        bins = QgsProcessingParameterFeatureSink(
+            self.BINS, self.tr("Histogram bins"), QgsProcessing.SourceType.TypeVector, optional=True,
+        )
+        bins.setHelp(self.tr(
+            "A table without geometry: level, bin_start, bin_end, count, relative_frequency and cumulative (the "
+            "share of the level's edges at or below bin_end)."
+        ))
+        self.addParameter(bins)
+
+        summary = QgsProcessingParameterFeatureSink(
+            self.SUMMARY, self.tr("Summary per level"), QgsProcessing.SourceType.TypeVector, optional=True,
+        )
+        summary.setHelp(self.tr(
+            "A table without geometry, one row a level: mesh, faces, interior edges, threshold, edges above it and "
+            "their percentage, mean, median, p90, p95, p99 and each suggested threshold (as the paper's Tab. 5)."
+        ))
+        self.addParameter(summary)
+
+        for name, description in (
+            ("SUGGESTED_THRESHOLD", self.tr("Suggested threshold (first level, chosen method)")),
+            ("THRESHOLD_USED", self.tr("Threshold marked and counted")),
+            ("PERCENT_ABOVE", self.tr("Edges above the threshold, first level (%)")),
+            ("LEVELS", self.tr("Levels")),
+        ) + tuple(
+            (f"SUGGESTED_{name.upper()}", self.tr("Suggested threshold, first level: {}").format(label))
+            for name, label in SUGGESTION_METHODS.items()
+        ):
+            self.addOutput(QgsProcessingOutputNumber(name, description))
+
+    def checkParameterValues(self, parameters, context):  # noqa: N802
+        """Clear messages for bad settings; mesh files QGIS cannot open are checked in processAlgorithm."""
+        if not _mesh_values(parameters.get(self.INPUT)):
+            return False, self.tr("No input meshes were given: add one or more mesh layers or PLY, OBJ, STL or "
+                                  "OFF files.")
+        try:
+            self._settings(parameters, context)
+        except MeshError as exc:
+            return False, str(exc)
+        # QGIS would refuse OBJ, STL and OFF files in a mesh-layer list, so the list skips its check (and the
+        # base class's, which handles single mesh inputs)
+        checked = {name: value for name, value in parameters.items() if name != self.INPUT}
+        return QgsProcessingAlgorithm.checkParameterValues(self, checked, context)
+
+    def _settings(self, parameters, context):
+        """(bin width, threshold or None, method, k, p), checked; raises MeshError."""
+        bin_width = self.parameterAsDouble(parameters, self.BIN_WIDTH, context)
+        check_bin_width(bin_width)
+        threshold = parameters.get(self.THRESHOLD)
+        if threshold is not None and not (isinstance(threshold, str) and not threshold.strip()):
+            threshold = self.parameterAsDouble(parameters, self.THRESHOLD, context)
+            check_threshold(threshold)
+        else:
+            threshold = None
+        mad_k = self.parameterAsDouble(parameters, self.MAD_K, context)
+        top_percent = self.parameterAsDouble(parameters, self.TOP_PERCENT, context)
+        check_suggestion_parameters(mad_k, top_percent)
+        method = METHODS[self.parameterAsEnum(parameters, self.METHOD, context)]
+        return bin_width, threshold, method, mad_k, top_percent
+
+    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        # Layers are looked up on the thread that owns them; each run has its own instance.
+        self._meshes = [
+            mesh_input_from(_mesh_layer_or_path(value, context), context)
+            for value in _mesh_values(parameters.get(self.INPUT))
+        ]
+        return True
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        if not self._meshes:
+            raise QgsProcessingException(self.tr("No input meshes were given."))
+        try:
+            bin_width, threshold, method, mad_k, top_percent = self._settings(parameters, context)
+        except MeshError as exc:
+            raise QgsProcessingException(str(exc)) from exc
+        html_path = self.parameterAsFileOutput(parameters, self.OUTPUT_HTML, context)
+        image_path = self.parameterAsFileOutput(parameters, self.OUTPUT_IMAGE, context)
+        if image_path and os.path.splitext(image_path)[1].lower() not in IMAGE_FORMATS:
+            raise QgsProcessingException(self.tr("The figure can be written as PNG or SVG: use a .png or .svg file, "
+                                                 "not {}").format(os.path.basename(image_path)))
+        meshes = [check_mesh_input(self, mesh) for mesh in self._meshes]
+        steps = QgsProcessingMultiStepFeedback(2 * len(meshes) + 1, feedback)
+
+        levels = []
+        for number, mesh in enumerate(meshes, start=1):
+            steps.setCurrentStep(2 * number - 2)
+            feedback.pushInfo(self.tr("Level {}: reading {}").format(number, mesh.path))
+            loaded = run_core(self, steps, read_clean_mesh, mesh.path)
+            if loaded is None:
+                return {}
+            vertices, faces, report = loaded
+            for line in report.lines():
+                feedback.pushInfo(line)
+            steps.setCurrentStep(2 * number - 1)
+            table = run_core(self, steps, dihedral_angles, vertices, faces)
+            if table is None:
+                return {}
+            # without a threshold, the first level's suggestion is counted on every level, as the paper used one
+            level_threshold = levels[0].threshold if threshold is None and levels else threshold
+            try:
+                level = analyse_angles(
+                    os.path.basename(mesh.path), len(faces), table.angle_deg, bin_width, level_threshold,
+                    mad_k, top_percent, method,
+                )
+            except MeshError as exc:
+                raise QgsProcessingException(self.tr("Level {} ({}): {}").format(
+                    number, os.path.basename(mesh.path), exc)) from exc
+            del vertices, faces, table
+            levels.append(level)
+            self._log_level(number, level, feedback)
+        if threshold is None:
+            feedback.pushInfo(self.tr("No threshold given: the first level's {} suggestion, {:.4g}°, is marked and "
+                                      "counted on every level.").format(SUGGESTION_METHODS[method], levels[0].threshold))
+
+        steps.setCurrentStep(2 * len(meshes))
+        results = self._write_tables(parameters, context, levels, steps)
+        if results is None:
+            return {}
+        version = self.provider().versionInfo() if self.provider() else ""
+        settings = [
+            (self.tr("Levels"), ", ".join(level.name for level in levels)),
+            (self.tr("Bin width"), f"{bin_width:g}°"),
+            (self.tr("Threshold"), f"{levels[0].threshold:.4g}°" + (
+                "" if threshold is not None else self.tr(" (the first level's {} suggestion)").format(
+                    SUGGESTION_METHODS[method]))),
+            (self.tr("Suggestion parameters"), f"k = {mad_k:g}, p = {top_percent:g} %"),
+            (self.tr("Made by"), f"tinedges:anglehistogram, TIN Edge Detection {version}".strip()),
+        ]
+        written = []
+        try:
+            write_html(html_path, levels, method, settings, self.method_help(), [self.row_limit_note()])
+            written.append(html_path)
+            if image_path:
+                write_image(image_path, levels, method)
+        except (OSError, MeshError) as exc:
+            # all or nothing: the tables and the report of this run go too
+            for output in [*results.values(), *written]:
+                discard_output(output, context)
+            raise QgsProcessingException(self.tr("Cannot write the report: {}").format(exc)) from exc
+        results[self.OUTPUT_HTML] = html_path
+        if image_path:
+            results[self.OUTPUT_IMAGE] = image_path
+
+        first = levels[0]
+        results.update(
+            SUGGESTED_THRESHOLD=first.suggestions[method],
+            THRESHOLD_USED=first.threshold,
+            PERCENT_ABOVE=first.percent_above,
+            LEVELS=len(levels),
+            **{f"SUGGESTED_{name.upper()}": value for name, value in first.suggestions.items()},
+        )
+        return results
+
+    def _write_tables(self, parameters, context, levels, feedback):
+        """The bins and summary tables that were asked for: {name: destination}, or None when canceled."""
+        results = {}
+        for name, fields, rows in (
+            (self.BINS, BIN_FIELDS, self._bin_rows(levels)),
+            (self.SUMMARY, SUMMARY_FIELDS, self._summary_rows(levels)),
+        ):
+            if parameters.get(name) is None:
+                continue
+            table_fields = _fields(fields)
+            sink, destination = self.parameterAsSink(
+                parameters, name, context, table_fields, Qgis.WkbType.NoGeometry, QgsCoordinateReferenceSystem()
+            )
+            if sink is None:
+                raise QgsProcessingException(self.invalidSinkError(parameters, name))
+            # no geometry: an empty WKB is a null geometry
+            written = write_features(sink, table_fields, [b""] * len(rows), rows, feedback)
+            del sink
+            results[name] = destination
+            if not written:
+                for output in results.values():
+                    discard_output(output, context)
+                return None
+        return results
+
+    def _log_level(self, number, level, feedback):
+        suggestions = ", ".join(
+            f"{level.suggestion_label(name)} {value:.2f}°" for name, value in level.suggestions.items()
+        )
+        feedback.pushInfo(self.tr(
+            "Level {}: {:,} faces, {:,} interior edges, {:,} above {:.4g}° ({:.2f} %); median {:.2f}°, p95 {:.2f}°; "
+            "suggestions: {}"
+        ).format(number, level.faces, level.interior_edges, level.edges_above, level.threshold,
+                 level.percent_above, level.statistics.median, level.statistics.p95, suggestions))
+
+    @staticmethod
+    def _bin_rows(levels):
+        rows = []
+        for number, level in enumerate(levels, start=1):
+            hist = level.histogram
+            rows += [
+                [number, start, end, count, relative, cumulative]
+                for start, end, count, relative, cumulative in zip(
+                    hist.starts.tolist(), hist.ends.tolist(), hist.counts.tolist(), hist.relative.tolist(),
+                    hist.cumulative.tolist(),
+                )
+            ]
+        return rows
+
+    @staticmethod
+    def _summary_rows(levels):
+        return [
+            [number, level.name, level.faces, level.interior_edges, level.threshold, level.edges_above,
+             level.percent_above, level.statistics.mean, level.statistics.median, level.statistics.p90,
+             level.statistics.p95, level.statistics.p99]
+            + [level.suggestions[name] for name in SUGGESTION_FIELDS]
+            for number, level in enumerate(levels, start=1)
+        ]

@@ -1,0 +1,283 @@
+"""Figures and the stand-alone HTML report of the angle histograms.
+
+Figures are built with matplotlib's object API (matplotlib.figure.Figure),
+which renders through Agg/SVG canvases without pyplot: inside QGIS no GUI
+backend is touched and no other plugin's backend choice is changed.
+"""
+import html
+import io
+import math
+import os
+import re
+
+import matplotlib
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.legend_handler import HandlerTuple
+from matplotlib.lines import Line2D
+from matplotlib.transforms import blended_transform_factory
+
+from .errors import MeshError
+from .hierarchy import level_colour
+from .histogram import SUGGESTION_METHODS
+from .mesh_io import atomic_output
+
+IMAGE_FORMATS = (".png", ".svg")
+BAR_COLOUR = "#9ecae1"
+BAR_EDGE = "#6baed6"
+CDF_COLOUR = "#08519c"
+RIM_COLOUR = "#4d4d4d"
+# colour, marker and line style of each suggestion, told apart in print too
+SUGGESTION_STYLE = {
+    "rosin": ("#d62728", "v", (0, (1.5, 1.5))),
+    "otsu": ("#9467bd", "D", (0, (5, 2, 1, 2))),
+    "mad": ("#2ca02c", "s", (0, (3, 1.5))),
+    "top_percent": ("#e6550d", "o", (0, (1, 3))),
+}
+CDF_VIEW = 0.98  # the x axis ends where every level's CDF has passed this share
+PANEL_SIZE = (7.2, 4.0)  # inches
+
+
+def level_label(number, level):
+    return f"Level {number} — {level.name}"
+
+
+def x_limit(levels):
+    """A common right end for every plot: past CDF_VIEW, the threshold and every suggestion."""
+    reach = 0.0
+    for level in levels:
+        cumulative = level.histogram.cumulative
+        seen = level.histogram.ends[min(int(np.searchsorted(cumulative, CDF_VIEW)), len(cumulative) - 1)]
+        reach = max(reach, seen, level.threshold, *level.suggestions.values())
+    step = 10.0 if reach > 30 else 5.0
+    return float(min(180.0, step * math.ceil(reach * 1.08 / step)))
+
+
+def draw_level(ax, number, level, method, x_max, fontsize=9):
+    """Relative-frequency bars, the CDF on a twin axis, the threshold dashed black, every suggestion marked."""
+    hist = level.histogram
+    bars = ax.bar(hist.starts, 100.0 * hist.relative, width=np.diff(hist.edges), align="edge",
+                  color=BAR_COLOUR, edgecolor=BAR_EDGE, linewidth=0.4, label="Relative frequency", zorder=2)
+    ax.set_xlim(0.0, x_max)
+    ax.set_ylim(0.0, 100.0 * hist.relative.max() * 1.12)
+    ax.set_xlabel("Dihedral angle (°)", fontsize=fontsize)
+    ax.set_ylabel(f"Relative frequency (%), {hist.edges[1] - hist.edges[0]:g}° bins", fontsize=fontsize)
+    ax.grid(axis="y", color="#e6e6e6", linewidth=0.6, zorder=0)
+    ax.set_axisbelow(True)
+
+    cdf_ax = ax.twinx()
+    cdf_ax.plot(np.r_[0.0, hist.ends], 100.0 * np.r_[0.0, hist.cumulative], color=CDF_COLOUR, linewidth=1.8,
+                label="Cumulative (CDF)", zorder=3, gid="cdf")
+    cdf_ax.set_ylim(0.0, 102.0)
+    cdf_ax.set_ylabel("Cumulative share of edges (%)", fontsize=fontsize, color=CDF_COLOUR)
+    cdf_ax.tick_params(axis="y", colors=CDF_COLOUR, labelsize=fontsize - 1)
+    ax.tick_params(labelsize=fontsize - 1)
+
+    ax.axvline(level.threshold, color="black", linestyle="--", linewidth=1.5, zorder=4, gid="threshold")
+    handles = [
+        bars,
+        cdf_ax.lines[0],
+        Line2D([], [], color="black", linestyle="--", linewidth=1.5,
+               label=f"Threshold {level.threshold:.4g}° ({level.percent_above:.2f} % above)"),
+    ]
+    top = blended_transform_factory(ax.transData, ax.transAxes)
+    for rank, (name, value) in enumerate(level.suggestions.items()):
+        colour, marker, dashes = SUGGESTION_STYLE[name]
+        ax.axvline(value, color=colour, linestyle=dashes, linewidth=1.3, zorder=4, gid=f"suggestion-{name}")
+        # staggered markers keep suggestions that coincide apart
+        ax.plot([value], [0.96 - 0.06 * rank], marker=marker, color=colour, markersize=6, transform=top,
+                clip_on=False, zorder=5, linestyle="none")
+        share = level.percent_of(level.suggestions_above[name])
+        default = " (default)" if name == method else ""
+        handles.append(Line2D([], [], color=colour, linestyle=dashes, marker=marker, markersize=5, linewidth=1.3,
+                              label=f"{level.suggestion_label(name)}{default}: {value:.1f}° ({share:.1f} % above)"))
+    ax.legend(handles=handles, loc="center right", fontsize=fontsize - 1.5, framealpha=0.92, edgecolor="#cccccc")
+    ax.set_title(f"{level_label(number, level)}: {level.interior_edges:,} interior edges, {level.faces:,} faces",
+                 fontsize=fontsize + 0.5, loc="left")
+
+
+def draw_overlay(ax, levels, x_max, fontsize=9):
+    """Every level's CDF on one axis in the paper's level colours, with the threshold dashed black."""
+    handles, labels = [], []
+    for number, level in enumerate(levels, start=1):
+        x, y = np.r_[0.0, level.histogram.ends], 100.0 * np.r_[0.0, level.histogram.cumulative]
+        # a dark rim below keeps the light colours of fine levels visible on white
+        (rim,) = ax.plot(x, y, color=RIM_COLOUR, linewidth=3.4, solid_capstyle="butt")
+        (line,) = ax.plot(x, y, color=level_colour(number, len(levels)), linewidth=2.0, solid_capstyle="butt",
+                          gid=f"cdf-level-{number}")
+        handles.append((rim, line))
+        labels.append(f"{level_label(number, level)} ({level.interior_edges:,} edges)")
+    thresholds = sorted({level.threshold for level in levels})
+    for rank, threshold in enumerate(thresholds):
+        ax.axvline(threshold, color="black", linestyle="--", linewidth=1.5,
+                   gid="threshold" if rank == 0 else f"threshold-{rank + 1}")
+    handles.append(Line2D([], [], color="black", linestyle="--", linewidth=1.5))
+    labels.append("Threshold " + ", ".join(f"{t:.4g}°" for t in thresholds))
+    ax.set_xlim(0.0, x_max)
+    ax.set_ylim(0.0, 102.0)
+    ax.set_xlabel("Dihedral angle (°)", fontsize=fontsize)
+    ax.set_ylabel("Cumulative share of edges (%)", fontsize=fontsize)
+    ax.tick_params(labelsize=fontsize - 1)
+    ax.grid(color="#e6e6e6", linewidth=0.6)
+    ax.legend(handles, labels, handler_map={tuple: HandlerTuple(ndivide=None)}, loc="lower right",
+              fontsize=fontsize - 1.5, framealpha=0.92, edgecolor="#cccccc")
+    ax.set_title("All levels: cumulative distribution of the angles", fontsize=fontsize + 0.5, loc="left")
+
+
+def level_figure(number, level, method, x_max):
+    figure = Figure(figsize=PANEL_SIZE, layout="constrained")
+    draw_level(figure.add_subplot(), number, level, method, x_max)
+    return figure
+
+
+def overlay_figure(levels, x_max):
+    figure = Figure(figsize=PANEL_SIZE, layout="constrained")
+    draw_overlay(figure.add_subplot(), levels, x_max)
+    return figure
+
+
+def combined_figure(levels, method):
+    """One panel per level and, with several levels, the CDF overlay: two panels a row."""
+    x_max = x_limit(levels)
+    panels = len(levels) + (1 if len(levels) > 1 else 0)
+    columns = 1 if panels == 1 else 2
+    rows = math.ceil(panels / columns)
+    figure = Figure(figsize=(PANEL_SIZE[0] * columns, PANEL_SIZE[1] * rows), layout="constrained")
+    axes = figure.subplots(rows, columns, squeeze=False).ravel()
+    for number, (ax, level) in enumerate(zip(axes, levels), start=1):
+        draw_level(ax, number, level, method, x_max)
+    if len(levels) > 1:
+        draw_overlay(axes[len(levels)], levels, x_max)
+    for ax in axes[panels:]:
+        ax.set_visible(False)
+    return figure
+
+
+def svg_markup(figure, prefix):
+    """The figure as an inline <svg> element whose ids all start with `prefix`, unique within a page."""
+    buffer = io.StringIO()
+    with matplotlib.rc_context({"svg.fonttype": "none", "svg.hashsalt": prefix}):
+        figure.savefig(buffer, format="svg", metadata={"Date": None})
+    text = buffer.getvalue()
+    text = text[text.index("<svg"):]
+    # without a fixed size the viewBox lets the page scale the figure
+    text = re.sub(r'^<svg([^>]*?) width="[^"]+" height="[^"]+"', r"<svg\1", text, count=1)
+    text = re.sub(r'\bid="([^"]+)"', rf'id="{prefix}\1"', text)
+    text = re.sub(r'href="#([^"]+)"', rf'href="#{prefix}\1"', text)
+    return re.sub(r"url\(#([^)]+)\)", rf"url(#{prefix}\1)", text)
+
+
+def write_image(path, levels, method, dpi=150):
+    """The combined figure as PNG or SVG, by the file's extension."""
+    extension = os.path.splitext(path)[1].lower()
+    if extension not in IMAGE_FORMATS:
+        raise MeshError(f"The figure can be written as PNG or SVG, not '{extension or os.path.basename(path)}'")
+    figure = combined_figure(levels, method)
+    with atomic_output(path) as handle:
+        figure.savefig(handle, format=extension[1:], dpi=dpi, metadata={"Date": None} if extension == ".svg" else {})
+
+
+EDGE_COLUMNS = (  # the paper's Tab. 5
+    ("Level", lambda n, lv: str(n)),
+    ("Mesh", lambda n, lv: lv.name),
+    ("Faces", lambda n, lv: f"{lv.faces:,}"),
+    ("Interior edges", lambda n, lv: f"{lv.interior_edges:,}"),
+    ("Threshold", lambda n, lv: f"{lv.threshold:.4g}°"),
+    ("Edges above", lambda n, lv: f"{lv.edges_above:,}"),
+    ("% above", lambda n, lv: f"{lv.percent_above:.2f}"),
+)
+STATISTIC_COLUMNS = (
+    ("Level", lambda n, lv: str(n)),
+    ("Mean", lambda n, lv: f"{lv.statistics.mean:.2f}°"),
+    ("Median", lambda n, lv: f"{lv.statistics.median:.2f}°"),
+    ("P90", lambda n, lv: f"{lv.statistics.p90:.2f}°"),
+    ("P95", lambda n, lv: f"{lv.statistics.p95:.2f}°"),
+    ("P99", lambda n, lv: f"{lv.statistics.p99:.2f}°"),
+)
+
+
+def suggestion_columns(levels):
+    """(header, cell(number, level)) per suggestion, labelled with its parameters."""
+    return tuple(
+        (levels[0].suggestion_label(name), lambda n, lv, name=name: f"{lv.suggestions[name]:.2f}°")
+        for name in SUGGESTION_METHODS
+    )
+
+
+def table_html(levels, columns, css_class):
+    esc = html.escape
+    align = {"Mesh": ' class="text"'}
+    rows = ["<tr>" + "".join(f"<th{align.get(label, '')}>{esc(label)}</th>" for label, _ in columns) + "</tr>"]
+    rows += [
+        "<tr>" + "".join(f"<td{align.get(label, '')}>{esc(cell(number, level))}</td>" for label, cell in columns)
+        + "</tr>"
+        for number, level in enumerate(levels, start=1)
+    ]
+    return f'<div class="scroll"><table class="{css_class}">' + "".join(rows) + "</table></div>"
+
+
+STYLE = """
+body { font-family: 'DejaVu Sans', Arial, Helvetica, sans-serif; margin: 1.5em auto; max-width: 1100px;
+       color: #222; line-height: 1.45; padding: 0 1em; }
+h1 { font-size: 1.5em; margin-bottom: 0.2em; } h2 { font-size: 1.2em; margin-top: 1.6em; }
+table { border-collapse: collapse; font-size: 0.8em; margin: 0.6em 0; }
+th, td { border: 1px solid #d0d0d0; padding: 0.25em 0.45em; text-align: right; }
+.scroll { overflow-x: auto; }
+th { background: #f0f4f8; } td.text, th.text { text-align: left; }
+figure { margin: 1.2em 0; } figure svg { width: 100%; max-width: 980px; height: auto; }
+figcaption { font-size: 0.85em; color: #555; }
+dt { font-weight: bold; margin-top: 0.5em; } .note { font-size: 0.9em; color: #444; }
+"""
+
+
+def report_html(levels, method, settings, method_help, notes=()):
+    """The report page: settings, the summary tables, one figure per level, the CDF overlay, the methods.
+
+    settings: (label, value) pairs shown at the top; method_help: method name -> explanation;
+    notes: paragraphs of plain text shown at the end.
+    """
+    x_max = x_limit(levels)
+    esc = html.escape
+    parts = [
+        "<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',
+        "<title>Dihedral angle histograms</title>", f"<style>{STYLE}</style>", "</head>", "<body>",
+        "<h1>Dihedral angle histograms</h1>",
+        "<table class=\"settings\">",
+    ]
+    parts += [f'<tr><th class="text">{esc(k)}</th><td class="text">{esc(v)}</td></tr>' for k, v in settings]
+    parts += [
+        "</table>",
+        "<h2>Edges per level</h2>", table_html(levels, EDGE_COLUMNS, "edges"),
+        "<h2>Angle statistics and suggested thresholds</h2>",
+        table_html(levels, STATISTIC_COLUMNS + suggestion_columns(levels), "statistics"),
+    ]
+
+    parts.append("<h2>Histograms</h2>")
+    for number, level in enumerate(levels, start=1):
+        svg = svg_markup(level_figure(number, level, method, x_max), f"level-{number}-")
+        parts.append(
+            f'<figure class="level" id="level-{number}">{svg}<figcaption>{esc(level_label(number, level))}: '
+            "relative frequency of the dihedral angles (bars) and their cumulative distribution (line). "
+            f"The black dashed line marks the threshold, {level.threshold:.4g}°, which "
+            f"{level.edges_above:,} of {level.interior_edges:,} interior edges exceed "
+            f"({level.percent_above:.2f} %); the coloured lines mark the suggested thresholds.</figcaption></figure>"
+        )
+    if len(levels) > 1:
+        svg = svg_markup(overlay_figure(levels, x_max), "overlay-")
+        parts.append(f'<figure class="overlay" id="cdf-overlay">{svg}<figcaption>The cumulative distributions of '
+                     "all levels, with the threshold dashed black.</figcaption></figure>")
+
+    parts += ["<h2>Threshold suggestions</h2>", "<dl>"]
+    for name, label in SUGGESTION_METHODS.items():
+        default = " (default)" if name == method else ""
+        parts.append(f"<dt>{esc(label)}{default}</dt><dd>{esc(method_help[name])}</dd>")
+    parts.append("</dl>")
+    parts += [f'<p class="note">{esc(note)}</p>' for note in notes]
+    parts += ["</body>", "</html>", ""]
+    return "\n".join(parts)
+
+
+def write_html(path, levels, method, settings, method_help, notes=()):
+    text = report_html(levels, method, settings, method_help, notes)
+    with atomic_output(path) as handle:
+        handle.write(text.encode("utf-8"))

@@ -1,0 +1,344 @@
+"""tinedges:decimatemesh — MeshLab's Quadric Edge Collapse Decimation into levels of detail.
+
+pymeshlab cannot share a process with QGIS, so the decimation runs in a child
+Python (core/decimate_worker.py); this algorithm only reads the mesh, hands it
+over through core.decimate and writes the levels.
+"""
+import os
+from contextlib import suppress
+
+from qgis.core import (
+    Qgis,
+    QgsCoordinateReferenceSystem,
+    QgsFeature,
+    QgsFeatureSink,
+    QgsProcessing,
+    QgsProcessingContext,
+    QgsProcessingException,
+    QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingMultiStepFeedback,
+    QgsProcessingOutputFile,
+    QgsProcessingOutputNumber,
+    QgsProcessingOutputString,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterCrs,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFolderDestination,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterString,
+    QgsProcessingUtils,
+    QgsSettings,
+)
+from qgis.PyQt.QtCore import QMetaType
+
+from ..core.decimate import (
+    INTERPRETER_SETTING,
+    QecdOptions,
+    WorkerError,
+    check_pymeshlab,
+    decimate_in_worker,
+    find_interpreter,
+)
+from ..core.errors import Canceled, MeshError, check_canceled
+from ..core.levels import expected_faces, parse_levels
+from ..core.mesh_io import read_clean_mesh, write_ply
+from .base import TinEdgesAlgorithm, add_mesh_input, check_mesh_input, resolve_mesh_input, run_core
+from .detect_edges import _fields
+
+TABLE_FIELDS = (
+    ("level", QMetaType.Type.Int),
+    ("step", QMetaType.Type.QString),
+    ("vertices", QMetaType.Type.LongLong),
+    ("faces", QMetaType.Type.LongLong),
+)
+_DEFAULTS = QecdOptions()
+
+
+def configured_interpreter():
+    """The Python set in the provider setting, or '' to use the one beside QGIS's Python."""
+    return str(QgsSettings().value(INTERPRETER_SETTING, "", type=str) or "").strip()
+
+
+_POST_PROCESSORS = []  # Processing keeps only a raw pointer, so Python holds them
+
+
+class AssignCrs(QgsProcessingLayerPostProcessorInterface):
+    """Gives a loaded level the input's CRS (QGIS's PLY reader does not read it from the header)."""
+
+    def __init__(self, crs):
+        super().__init__()
+        self.crs = QgsCoordinateReferenceSystem(crs)
+
+    def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
+        if layer is not None and layer.isValid() and self.crs.isValid():
+            layer.setCrs(self.crs)
+
+
+class DecimateMeshAlgorithm(TinEdgesAlgorithm):
+    NAME = "decimatemesh"
+    GROUP = "tin"
+    MESH_INPUTS = ("INPUT",)
+    INPUT, LEVELS, PRESERVE_BOUNDARY, MESH_CRS = "INPUT", "LEVELS", "PRESERVE_BOUNDARY", "MESH_CRS"
+    OUTPUT_FOLDER, TABLE = "OUTPUT_FOLDER", "TABLE"
+    LEVEL_FILES, LAST_LEVEL, LEVEL_COUNT, LAST_VERTICES, LAST_FACES = (
+        "LEVEL_FILES", "LAST_LEVEL", "LEVEL_COUNT", "LAST_VERTICES", "LAST_FACES",
+    )
+
+    def display_name(self):
+        return self.tr("Decimate mesh into levels (QECD)")
+
+    def short_help(self):
+        return self.tr(
+            "Simplifies a TIN into a sequence of levels of detail with MeshLab's Quadric Edge Collapse "
+            "Decimation (Garland and Heckbert's quadric error metrics), run through pymeshlab, so that the "
+            "results are MeshLab's own, as in 'Edge detection using triangular network decimation'.<br><br>"
+            "Each level is decimated from the one before. The paper's sequences were "
+            "'1000000, 0.2, 0.2, 0.2, 0.2' (a target of 1,000,000 faces, then 20 % of the previous level four "
+            "times) and '1000000, 0.1, 0.1, 0.1'.<br><br>"
+            "Every level is written as a binary PLY named after its face count, with the CRS in its header, "
+            "and loaded as a mesh layer. The level table lists the vertices and faces of the input and of "
+            "each level (the paper's Tab. 3 and 4). The mesh is moved to a local origin for the decimation, "
+            "so the result does not depend on where the data lies on the national grid.<br><br>"
+            "pymeshlab runs in a separate Python process (it cannot be loaded beside QGIS). That Python is "
+            "found beside QGIS's own; the QGIS setting {} can name another one."
+        ).format(INTERPRETER_SETTING)
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))
+
+        levels = QgsProcessingParameterString(self.LEVELS, self.tr("Level sequence"), "0.2")
+        levels.setHelp(self.tr(
+            "The levels to make, separated by commas: a whole number of 1 or more is a target face count, "
+            "a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. "
+            "One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'."
+        ))
+        self.addParameter(levels)
+
+        boundary = QgsProcessingParameterBoolean(
+            self.PRESERVE_BOUNDARY, self.tr("Preserve boundary"), _DEFAULTS.preserve_boundary
+        )
+        boundary.setHelp(self.tr(
+            "Keep the vertices on the mesh's outer and hole boundaries, so the footprint of the TIN does "
+            "not shrink (on in the paper)."
+        ))
+        self.addParameter(boundary)
+
+        for name, field, label, help_text, minimum, maximum in self._number_options():
+            number = QgsProcessingParameterNumber(
+                name, label, Qgis.ProcessingNumberParameterType.Double, getattr(_DEFAULTS, field), False,
+                minimum, maximum,
+            )
+            number.setHelp(help_text)
+            number.setFlags(number.flags() | Qgis.ProcessingParameterFlag.Advanced)
+            self.addParameter(number)
+        for name, field, label, help_text in self._boolean_options():
+            flag = QgsProcessingParameterBoolean(name, label, getattr(_DEFAULTS, field))
+            flag.setHelp(help_text)
+            flag.setFlags(flag.flags() | Qgis.ProcessingParameterFlag.Advanced)
+            self.addParameter(flag)
+
+        crs = QgsProcessingParameterCrs(self.MESH_CRS, self.tr("Mesh CRS (override)"), optional=True)
+        crs.setHelp(self.tr(
+            "The CRS of the mesh coordinates, written into every level. Empty: the mesh layer's CRS, else the "
+            "CRS stored in a PLY written by this plugin, else the project CRS."
+        ))
+        crs.setFlags(crs.flags() | Qgis.ProcessingParameterFlag.Advanced)
+        self.addParameter(crs)
+
+        folder = QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr("Output folder for the levels"))
+        folder.setHelp(self.tr(
+            "One binary PLY per level is written here, named <input>_level<n>_<faces>faces.ply."
+        ))
+        self.addParameter(folder)
+
+        table = QgsProcessingParameterFeatureSink(
+            self.TABLE, self.tr("Level table"), QgsProcessing.SourceType.TypeVector
+        )
+        table.setHelp(self.tr(
+            "A table without geometry, one row for the input (level 0) and one per level: level, step as "
+            "given, vertices and faces."
+        ))
+        self.addParameter(table)
+
+        self.addOutput(QgsProcessingOutputString(self.LEVEL_FILES, self.tr("Level files (separated by ';')")))
+        self.addOutput(QgsProcessingOutputFile(self.LAST_LEVEL, self.tr("Last level")))
+        for name, description in (
+            (self.LEVEL_COUNT, self.tr("Levels")),
+            (self.LAST_VERTICES, self.tr("Vertices of the last level")),
+            (self.LAST_FACES, self.tr("Faces of the last level")),
+        ):
+            self.addOutput(QgsProcessingOutputNumber(name, description))
+
+    def _number_options(self):
+        return (
+            ("QUALITY_THRESHOLD", "quality_threshold", self.tr("Quality threshold"), self.tr(
+                "Penalises badly shaped faces, from 0 (accept any face) to 1; a face of quality below the "
+                "threshold is penalised in proportion to its shape. MeshLab's default: 0.3."), 0.0, 1.0),
+            ("BOUNDARY_WEIGHT", "boundary_weight", self.tr("Boundary preserving weight"), self.tr(
+                "The importance of the boundary: 1 is the same as the rest of the mesh, more keeps more "
+                "boundary vertices. MeshLab's default: 1."), 0.0, 1e9),
+            ("PLANAR_WEIGHT", "planar_weight", self.tr("Planar simplification weight"), self.tr(
+                "With planar simplification on, how strongly triangles in flat regions are kept; lower "
+                "simplifies flat areas more. MeshLab's default: 0.001."), 0.0, 1e9),
+        )
+
+    def _boolean_options(self):
+        return (
+            ("PRESERVE_NORMAL", "preserve_normal", self.tr("Preserve normal"), self.tr(
+                "Avoid collapses that flip faces, keeping the surface's orientation. MeshLab's default: off.")),
+            ("PRESERVE_TOPOLOGY", "preserve_topology", self.tr("Preserve topology"), self.tr(
+                "Avoid collapses that change the topology (closing holes, squeezing handles), so the genus "
+                "stays the same. MeshLab's default: off.")),
+            ("OPTIMAL_PLACEMENT", "optimal_placement", self.tr("Optimal position of simplified vertices"), self.tr(
+                "Place each collapsed vertex where the quadric error is least; off: on one of the two original "
+                "vertices, so the levels keep a subset of the input's vertices. MeshLab's default: on.")),
+            ("PLANAR_QUADRIC", "planar_quadric", self.tr("Planar simplification"), self.tr(
+                "Add constraints that simplify flat parts better: more, better-shaped triangles stay in flat "
+                "areas. MeshLab's default: off.")),
+            ("QUALITY_WEIGHTING", "quality_weighting", self.tr("Weighted simplification"), self.tr(
+                "Use the per-vertex quality as an error amplification weight. MeshLab's default: off.")),
+            ("POST_CLEAN", "post_clean", self.tr("Post-simplification cleaning"), self.tr(
+                "Remove unreferenced vertices and bad faces after each level. MeshLab's default: on.")),
+        )
+
+    def canExecute(self):  # noqa: N802 (QGIS API name)
+        # pymeshlab is imported in the child interpreter, never in QGIS
+        try:
+            check_pymeshlab(find_interpreter(configured_interpreter()))
+        except WorkerError as exc:
+            return False, str(exc)
+        return True, ""
+
+    def checkParameterValues(self, parameters, context):  # noqa: N802
+        try:
+            parse_levels(self.parameterAsString(parameters, self.LEVELS, context))
+        except MeshError as exc:
+            return False, str(exc)
+        return super().checkParameterValues(parameters, context)
+
+    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        override = self.parameterAsCrs(parameters, self.MESH_CRS, context)
+        self._mesh = resolve_mesh_input(self, parameters, self.INPUT, context, override)
+        return True
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        try:
+            levels = parse_levels(self.parameterAsString(parameters, self.LEVELS, context))
+            interpreter = find_interpreter(configured_interpreter())
+        except (MeshError, WorkerError) as exc:
+            raise QgsProcessingException(str(exc)) from exc
+        options = QecdOptions(
+            preserve_boundary=self.parameterAsBoolean(parameters, self.PRESERVE_BOUNDARY, context),
+            **{field: self.parameterAsDouble(parameters, name, context) for name, field, *_ in self._number_options()},
+            **{field: self.parameterAsBoolean(parameters, name, context) for name, field, *_ in self._boolean_options()},
+        )
+        folder = self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context)
+        mesh = check_mesh_input(self, self._mesh)
+        steps = QgsProcessingMultiStepFeedback(3, feedback)
+
+        feedback.pushInfo(self.tr("Reading {}").format(mesh.path))
+        loaded = run_core(self, steps, read_clean_mesh, mesh.path)
+        if loaded is None:
+            return {}
+        vertices, faces, report = loaded
+        for line in report.lines():
+            feedback.pushInfo(line)
+        aims = expected_faces(levels, len(faces))
+        feedback.pushInfo(self.tr("Target face counts: {}").format(", ".join(f"{n:,}" for n in aims)))
+
+        steps.setCurrentStep(1)
+        feedback.pushInfo(self.tr("Decimating with pymeshlab in {}").format(interpreter))
+        counts = [len(faces)]
+
+        def log_level(number, n_vertices, n_faces):
+            level = levels[number - 1]
+            feedback.pushInfo(self.tr("Level {} ({}): {:,} faces, {:,} vertices").format(
+                number, level.text, n_faces, n_vertices))
+            target = level.target(counts[-1])
+            if target >= counts[-1]:
+                feedback.pushWarning(self.tr(
+                    "Level {} asks for {:,} faces, but the mesh it starts from has {:,}: it is left as it is."
+                ).format(number, target, counts[-1]))
+            elif n_faces > 1.01 * target:  # MeshLab otherwise stops at its target or just below it
+                feedback.pushWarning(self.tr(
+                    "Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may "
+                    "collapse (the preserved boundary or topology keeps the rest)."
+                ).format(number, n_faces, target))
+            counts.append(n_faces)
+
+        try:
+            decimated = run_core(
+                self, steps, decimate_in_worker, interpreter, vertices, faces, levels, options,
+                on_level=log_level, temp_dir=QgsProcessingUtils.tempFolder(),
+            )
+        except WorkerError as exc:
+            raise QgsProcessingException(str(exc)) from exc
+        if decimated is None:
+            return {}
+
+        steps.setCurrentStep(2)
+        try:
+            paths = self._write_levels(folder, mesh, decimated, steps)
+        except Canceled:
+            return {}
+        fields = _fields(*TABLE_FIELDS)
+        sink, table_id = self.parameterAsSink(
+            parameters, self.TABLE, context, fields, Qgis.WkbType.NoGeometry, QgsCoordinateReferenceSystem()
+        )
+        if sink is None:
+            raise QgsProcessingException(self.invalidSinkError(parameters, self.TABLE))
+        rows = [[0, "input", len(vertices), len(faces)]]
+        rows += [[k, level.text, len(v), len(f)] for k, (level, (v, f)) in enumerate(zip(levels, decimated), 1)]
+        for values in rows:
+            feature = QgsFeature(fields)
+            feature.setAttributes(values)
+            sink.addFeature(feature, QgsFeatureSink.Flag.FastInsert)
+        del sink
+
+        self._load_levels(context, mesh, paths, decimated)
+        last_vertices, last_faces = decimated[-1]
+        return {
+            self.OUTPUT_FOLDER: folder,
+            self.TABLE: table_id,
+            self.LEVEL_FILES: ";".join(paths),
+            self.LAST_LEVEL: paths[-1],
+            self.LEVEL_COUNT: len(paths),
+            self.LAST_VERTICES: len(last_vertices),
+            self.LAST_FACES: len(last_faces),
+        }
+
+    def _write_levels(self, folder, mesh, decimated, feedback):
+        """One PLY per level, each written atomically; a cancel or an error leaves none of them behind."""
+        created = not os.path.isdir(folder)
+        os.makedirs(folder, exist_ok=True)
+        stem = os.path.splitext(os.path.basename(mesh.path))[0]
+        crs_wkt = mesh.crs.toWkt(Qgis.CrsWktVariant.Preferred) if mesh.crs.isValid() else None
+        paths = []
+        try:
+            for number, (level_vertices, level_faces) in enumerate(decimated, 1):
+                check_canceled(feedback.isCanceled)
+                path = os.path.join(folder, f"{stem}_level{number}_{len(level_faces)}faces.ply")
+                write_ply(path, level_vertices, level_faces, crs_wkt)
+                paths.append(path)
+                feedback.setProgress(100.0 * number / len(decimated))
+        except BaseException:
+            for path in paths:
+                os.remove(path)
+            if created:
+                with suppress(OSError):  # not if something else was put there meanwhile
+                    os.rmdir(folder)
+            raise
+        return paths
+
+    def _load_levels(self, context, mesh, paths, decimated):
+        """Load the levels as mesh layers with the input's CRS, level 1 on top."""
+        stem = os.path.splitext(os.path.basename(mesh.path))[0]
+        for number, (path, (_, level_faces)) in enumerate(zip(paths, decimated), 1):
+            name = self.tr("{} level {} ({:,} faces)").format(stem, number, len(level_faces))
+            details = QgsProcessingContext.LayerDetails(name, context.project(), name, QgsProcessingUtils.LayerHint.Mesh)
+            details.forceName = True
+            details.layerSortKey = len(paths) - number
+            assign = AssignCrs(mesh.crs)  # one each: the context deletes every layer's post-processor
+            _POST_PROCESSORS.append(assign)
+            details.setPostProcessor(assign)
+            context.addLayerToLoadOnCompletion(path, details)

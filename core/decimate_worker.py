@@ -1,0 +1,70 @@
+"""The child process of tinedges:decimatemesh: `python3 core/decimate_worker.py [JOB] < JOB`.
+
+pymeshlab cannot be imported where QGIS is loaded, so the decimation runs here,
+in a plain Python that imports only the plugin's core package and pymeshlab.
+It is started with a clean environment, so it sets up sys.path itself.
+
+The job is JSON (see core.decimate.decimate_in_worker), read from the first
+argument (the JSON text, or a file holding it) or else from stdin. `--check`
+only imports pymeshlab. On stdout it prints `PROGRESS <fraction>` and
+`LEVEL <number> <vertices> <faces>` lines; errors go to stderr and the exit
+code is non-zero.
+"""
+import importlib
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+PLUGIN_DIR = os.path.dirname(HERE)
+
+
+def _import_core():
+    """core.decimate as part of the plugin's package, with ext-libs (pymeshlab, trimesh) on the path.
+
+    Both go after the interpreter's own paths, so that a pymeshlab installed
+    there wins over an ext-libs one built for another Python.
+    """
+    sys.path[:] = [p for p in sys.path if os.path.realpath(p or os.curdir) != os.path.realpath(HERE)]
+    for folder in (os.path.dirname(PLUGIN_DIR), os.path.join(PLUGIN_DIR, "ext-libs")):
+        if folder not in sys.path:
+            sys.path.append(folder)
+    return importlib.import_module(f"{os.path.basename(PLUGIN_DIR)}.core.decimate")
+
+
+def _read_job(args):
+    if not args:
+        return json.load(sys.stdin)
+    if args[0].lstrip().startswith("{"):
+        return json.loads(args[0])
+    with open(args[0], encoding="utf-8") as handle:
+        return json.load(handle)
+
+
+def main(args):
+    decimate = _import_core()
+    try:
+        import pymeshlab  # its absence is the one failure with its own exit code
+    except ImportError as exc:
+        print(f"Python {sys.version.split()[0]} at {sys.executable}: {exc}", file=sys.stderr)
+        return decimate.EXIT_NO_PYMESHLAB
+    if args == ["--check"]:
+        print(f"pymeshlab from {os.path.dirname(pymeshlab.__file__)} on Python {sys.version.split()[0]} at {sys.executable}")
+        return 0
+
+    def progress(fraction):
+        print(f"{decimate.PROGRESS} {fraction:.6f}", flush=True)
+
+    def on_level(number, vertices, faces):
+        print(f"{decimate.LEVEL} {number} {vertices} {faces}", flush=True)
+
+    try:
+        decimate.run_job(_read_job(args), progress, on_level)
+    except decimate.MeshError as exc:
+        print(exc, file=sys.stderr)
+        return decimate.EXIT_MESH_ERROR
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

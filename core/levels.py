@@ -1,0 +1,70 @@
+"""The level-of-detail sequence of a decimation, as the user writes it: "1000000, 0.2, 0.2".
+
+A whole number of 1 or more is a target face count; a number below 1 (or a
+percentage such as "20 %") is a share of the previous level's faces, which is
+how the paper simplified its TINs in MeshLab.
+"""
+import math
+import re
+from dataclasses import dataclass
+
+from .errors import MeshError
+
+
+@dataclass(frozen=True)
+class Level:
+    """One decimation step: a target face count, or a share (0..1) of the previous level."""
+
+    faces: int = 0
+    share: float = 0.0
+
+    @property
+    def text(self):
+        return str(self.faces) if self.faces else f"{self.share:g}"
+
+    def target(self, previous_faces):
+        """The face count the step aims at; MeshLab truncates a share of the face count."""
+        return self.faces if self.faces else int(previous_faces * self.share)
+
+
+def parse_levels(text):
+    """Levels from a list separated by commas, semicolons or spaces; MeshError says what is wrong."""
+    tokens = [t for t in re.split(r"[,;\s]+", re.sub(r"\s+%", "%", (text or "").strip())) if t]
+    if not tokens:
+        raise MeshError(
+            "The level sequence is empty: give target face counts and/or shares of the previous level, "
+            "such as '1000000, 0.2, 0.2'"
+        )
+    return tuple(_parse_level(token, position) for position, token in enumerate(tokens, 1))
+
+
+def _parse_level(token, position):
+    percent = token.endswith("%")
+    try:
+        value = float(token[:-1] if percent else token)
+    except ValueError:
+        raise MeshError(f"Level {position} ('{token}') is not a number") from None
+    if percent:
+        if not 0 < value < 100:
+            raise MeshError(f"Level {position} ('{token}'): a percentage must lie between 0 and 100")
+        return Level(share=value / 100.0)
+    if not math.isfinite(value) or value <= 0:
+        raise MeshError(f"Level {position} ('{token}') must be a face count of 1 or more or a share between 0 and 1")
+    if value < 1:
+        return Level(share=value)
+    if not value.is_integer():
+        raise MeshError(
+            f"Level {position} ('{token}') is neither a face count (a whole number of 1 or more) "
+            "nor a share of the previous level (a number below 1)"
+        )
+    return Level(faces=int(value))
+
+
+def expected_faces(levels, input_faces):
+    """The face count each level aims at, from the input's; decimation never adds faces."""
+    counts = []
+    previous = input_faces
+    for level in levels:
+        previous = min(level.target(previous), previous)
+        counts.append(previous)
+    return counts

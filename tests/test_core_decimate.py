@@ -1,0 +1,358 @@
+"""core.levels and core.decimate: level sequences, the worker process and MeshLab's QECD.
+
+pytest-qgis loads QGIS into this process and pymeshlab cannot share a process
+with it, so every pymeshlab call here happens in a child: the plugin's worker,
+or an independent pymeshlab script run with /usr/bin/python3.
+"""
+import json
+import os
+import stat
+import subprocess
+
+import numpy as np
+import pytest
+from scipy.spatial import Delaunay, cKDTree
+
+from tin_edge_detection.core import decimate
+from tin_edge_detection.core.decimate import (
+    EXT_LIBS,
+    WORKER,
+    QecdOptions,
+    WorkerError,
+    check_pymeshlab,
+    clean_environment,
+    decimate_in_worker,
+    find_interpreter,
+    python_version,
+    running_version,
+)
+from tin_edge_detection.core.errors import Canceled, MeshError
+from tin_edge_detection.core.levels import Level, expected_faces, parse_levels
+from tin_edge_detection.core.synthetic import terrace_quarry_terrain
+
+SYSTEM_PYTHON = "/usr/bin/python3"
+NATIONAL_GRID_SHIFT = np.array([-5.0e5, -1.2e6, 0.0])  # S-JTSK-like easting and northing
+
+
+# ---------------------------------------------------------------- helpers shared with test_alg_decimate
+
+
+def hundred_k_mesh():
+    """A 100,352-face terrace-and-quarry TIN whose minimum corner is the origin."""
+    vertices, faces = terrace_quarry_terrain(size=224.0, spacing=1.0)
+    vertices[:, 2] -= vertices[:, 2].min()
+    return vertices, faces
+
+
+def disc_mesh(radius=50.0, spacing=1.0):
+    """A hill on a disc: rings of points triangulated by Delaunay; the outer ring is the boundary."""
+    points = [np.zeros((1, 2))]
+    for r in np.arange(spacing, radius + spacing / 2, spacing):
+        n = int(round(2 * np.pi * r / spacing))
+        angle = (np.arange(n) + 0.5 * (round(r / spacing) % 2)) * 2 * np.pi / n
+        points.append(np.column_stack([r * np.cos(angle), r * np.sin(angle)]))
+    xy = np.vstack(points)
+    faces = Delaunay(xy).simplices.astype(np.int64)
+    e1, e2 = xy[faces[:, 1]] - xy[faces[:, 0]], xy[faces[:, 2]] - xy[faces[:, 0]]
+    clockwise = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0] < 0
+    faces[clockwise] = faces[clockwise][:, [0, 2, 1]]
+    z = 5 * np.sin(xy[:, 0] / 7) + 3 * np.cos(xy[:, 1] / 5)
+    return np.column_stack([xy, z]), faces
+
+
+def boundary_vertices(faces):
+    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    unique, counts = np.unique(edges, axis=0, return_counts=True)
+    return np.unique(unique[counts == 1])
+
+
+def direct_pymeshlab(tmp_path, vertices, faces, steps, **common):
+    """Decimate with pymeshlab directly, independently of core.decimate, in a plain /usr/bin/python3.
+
+    steps: one dict of filter arguments per level; common: arguments of every level
+    (the rest are pymeshlab's own defaults, which are MeshLab's).
+    """
+    if not os.path.isfile(SYSTEM_PYTHON):
+        pytest.skip(f"{SYSTEM_PYTHON} is needed for the independent pymeshlab run")
+    source, result = tmp_path / "direct-in.npz", tmp_path / "direct-out.npz"
+    np.savez(source, vertices=vertices, faces=faces)
+    script = (
+        "import json, sys\n"
+        "import numpy as np\n"
+        "import pymeshlab\n"
+        "data = np.load(sys.argv[1])\n"
+        "mesh_set = pymeshlab.MeshSet()\n"
+        "mesh_set.add_mesh(pymeshlab.Mesh(data['vertices'], data['faces'].astype(np.int32)))\n"
+        "out = {}\n"
+        "for k, step in enumerate(json.loads(sys.argv[3])):\n"
+        "    mesh_set.meshing_decimation_quadric_edge_collapse(**step, **json.loads(sys.argv[4]))\n"
+        "    out[f'v{k}'] = mesh_set.current_mesh().vertex_matrix()\n"
+        "    out[f'f{k}'] = mesh_set.current_mesh().face_matrix()\n"
+        "np.savez(sys.argv[2], **out)\n"
+    )
+    done = subprocess.run(
+        [SYSTEM_PYTHON, "-c", script, str(source), str(result), json.dumps(steps), json.dumps(common)],
+        capture_output=True, text=True, env={"PATH": os.environ.get("PATH", ""), "PYTHONPATH": EXT_LIBS},
+    )
+    assert done.returncode == 0, done.stderr
+    with np.load(result) as data:
+        return [(data[f"v{k}"], data[f"f{k}"]) for k in range(len(steps))]
+
+
+def worker_children():
+    """PIDs of this process's children that run the decimation worker (Linux /proc)."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as handle:
+                parent = int(handle.read().rsplit(")", 1)[1].split()[1])
+            with open(f"/proc/{entry}/cmdline", "rb") as handle:
+                command = handle.read()
+        except (OSError, ValueError, IndexError):
+            continue
+        if parent == os.getpid() and b"decimate_worker.py" in command:
+            pids.append(int(entry))
+    return pids
+
+
+def fake_python(folder, name, job_code, check_too=False):
+    """A test double of the interpreter: real Python for the version probe (and for --check unless
+    check_too), and `job_code` (Python without single quotes) instead of the worker's job."""
+    real = find_interpreter()
+    path = os.path.join(folder, name)
+    check = "" if check_too else f'case "$2" in --check) exec "{real}" "$@";; esac\n'
+    with open(path, "w") as handle:
+        handle.write(
+            "#!/bin/sh\n"
+            f'case "$1" in -c) exec "{real}" "$@";; esac\n'
+            f"{check}"
+            f"exec \"{real}\" -c '{job_code}' \"$@\"\n"
+        )
+    os.chmod(path, os.stat(path).st_mode | stat.S_IEXEC)
+    return path
+
+
+# a worker that dies like a segfaulting pymeshlab, after it has started to report
+CRASHING_JOB = (
+    'import os, sys; print("PROGRESS 0.0", flush=True); '
+    'sys.stderr.write("simulated crash inside pymeshlab\\n"); sys.stderr.flush(); os.abort()'
+)
+# the real worker, in a Python where pymeshlab cannot be imported
+NO_PYMESHLAB = (
+    'import runpy, sys; sys.modules["pymeshlab"] = None; sys.argv = sys.argv[1:]; '
+    'runpy.run_path(sys.argv[0], run_name="__main__")'
+)
+
+
+# ---------------------------------------------------------------- level sequences
+
+
+def test_paper_sequence_parses_into_a_count_then_shares():
+    levels = parse_levels("1000000, 0.2, 0.2, 0.2, 0.2")
+    assert levels == (Level(faces=1000000),) + (Level(share=0.2),) * 4
+    assert [level.text for level in levels] == ["1000000", "0.2", "0.2", "0.2", "0.2"]
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        ("0.1; 0.1 0.1", (Level(share=0.1),) * 3),
+        ("20 %, 5%", (Level(share=0.2), Level(share=0.05))),
+        ("1e6", (Level(faces=1000000),)),
+        ("1", (Level(faces=1),)),
+        ("  500,  ", (Level(faces=500),)),
+    ],
+)
+def test_level_forms(text, expected):
+    assert parse_levels(text) == expected
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("", "empty"),
+        (" , ", "empty"),
+        ("0.2, abc", "Level 2 ('abc') is not a number"),
+        ("0", "Level 1 ('0') must be"),
+        ("-5", "Level 1 ('-5') must be"),
+        ("nan", "Level 1 ('nan') must be"),
+        ("1.5", "neither a face count"),
+        ("100%", "between 0 and 100"),
+    ],
+)
+def test_bad_levels_say_what_is_wrong(text, message):
+    with pytest.raises(MeshError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        parse_levels(text)
+
+
+def test_expected_faces_follow_the_paper():
+    # quarry sequence 2: 49,493,434 faces, then 1,000,000 and 10 % three times
+    assert expected_faces(parse_levels("1000000, 0.1, 0.1, 0.1"), 49_493_434) == [1000000, 100000, 10000, 1000]
+    # a target above the faces there are leaves the mesh as it is
+    assert expected_faces(parse_levels("500, 0.5"), 100) == [100, 50]
+
+
+# ---------------------------------------------------------------- the child process
+
+
+def test_clean_environment_drops_qgis_qt_and_python_paths():
+    environ = {
+        "PATH": "/usr/bin", "HOME": "/home/u", "LANG": "sk_SK.UTF-8", "TMPDIR": "/tmp/x", "LC_NUMERIC": "C",
+        "QGIS_PREFIX_PATH": "/usr", "QGIS_PLUGINPATH": "/p", "QT_QPA_PLATFORM": "offscreen",
+        "QT_PLUGIN_PATH": "/q", "PYTHONPATH": "/x", "PYTHONHOME": "/y", "LD_LIBRARY_PATH": "/z",
+        "GDAL_DATA": "/g", "PROJ_LIB": "/proj", "PROJ_DATA": "/proj",
+    }
+    env = clean_environment(environ)
+    assert set(env) == {"PATH", "HOME", "LANG", "TMPDIR", "LC_NUMERIC", "PYTHONIOENCODING"}
+    assert env["PATH"] == "/usr/bin" and env["LANG"] == "sk_SK.UTF-8"
+
+
+def test_interpreter_is_found_beside_this_python_and_matches_its_version():
+    interpreter = find_interpreter()
+    assert python_version(interpreter) == running_version()
+    import sys
+
+    assert interpreter.startswith((sys.prefix, sys.base_prefix))
+
+
+def test_an_override_that_does_not_run_is_refused(tmp_path):
+    with pytest.raises(WorkerError, match="tinedges/python_interpreter does not run"):
+        find_interpreter(str(tmp_path / "no-python"))
+
+
+def test_worker_check_sees_pymeshlab_without_importing_qgis():
+    check_pymeshlab(find_interpreter())
+    probe = (
+        "import runpy, sys\n"
+        f"sys.argv = [{WORKER!r}, '--check']\n"
+        "try:\n"
+        "    runpy.run_path(sys.argv[0], run_name='__main__')\n"
+        "except SystemExit as exit:\n"
+        "    assert exit.code == 0, exit.code\n"
+        "print(sorted({m.split('.')[0] for m in sys.modules} & {'qgis', 'PyQt5', 'PyQt6', 'pymeshlab'}))\n"
+    )
+    done = subprocess.run(
+        [find_interpreter(), "-c", probe], capture_output=True, text=True, env=clean_environment()
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip().splitlines()[-1] == "['pymeshlab']"
+
+
+def test_worker_reads_a_job_from_argv_and_streams_lines(tmp_path):
+    vertices, faces = terrace_quarry_terrain(size=40.0, spacing=1.0)
+    decimate.save_arrays(tmp_path / "input.npz", vertices, faces)
+    job = {
+        "input": str(tmp_path / "input.npz"), "folder": str(tmp_path),
+        "levels": [{"faces": 1000, "share": 0.0}, {"faces": 0, "share": 0.5}],
+        "options": {"preserve_boundary": True},
+    }
+    done = subprocess.run(
+        [find_interpreter(), WORKER, json.dumps(job)], capture_output=True, text=True, env=clean_environment()
+    )
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.split("\n")
+    assert lines[0] == f"PROGRESS {decimate.LOADED:.6f}"
+    levels = [line.split() for line in lines if line.startswith("LEVEL")]
+    assert [(int(n), int(f)) for _, n, _, f in levels] == [(1, 1000), (2, 500)]
+    assert lines[-2:] == ["PROGRESS 1.000000", ""]
+    level_vertices, level_faces = decimate.load_arrays(decimate.level_path(str(tmp_path), 2))
+    assert len(level_faces) == 500 and level_faces.max() < len(level_vertices)
+
+
+def test_levels_match_a_direct_pymeshlab_call(tmp_path):
+    vertices, faces = hundred_k_mesh()
+    progress = []
+    levels = decimate_in_worker(find_interpreter(), vertices, faces, parse_levels("0.2, 0.2"), progress=progress.append)
+    direct = direct_pymeshlab(tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True)
+    assert [len(f) for _, f in levels] == [len(f) for _, f in direct]
+    for (v, f), (dv, df) in zip(levels, direct):
+        np.testing.assert_array_equal(f, df)
+        np.testing.assert_allclose(v, dv, rtol=0, atol=1e-9)
+    # "about 20k and then 4k": MeshLab stops at or just below its target
+    first, second = (len(f) for _, f in levels)
+    assert 0.19 * len(faces) <= first <= 0.2 * len(faces)
+    assert 0.19 * first <= second <= 0.2 * first
+    n = len(faces)
+    assert progress == [decimate.LOADED, pytest.approx(decimate.LOADED + (1 - decimate.LOADED) * n / (n + n // 5)), 1.0]
+
+
+def test_preserve_boundary_keeps_every_boundary_vertex_of_a_disc():
+    vertices, faces = disc_mesh()
+    boundary = vertices[boundary_vertices(faces)]
+    assert len(boundary) == 314
+    interpreter = find_interpreter()
+
+    def surviving(options):
+        (out_vertices, out_faces), = decimate_in_worker(interpreter, vertices, faces, [Level(share=0.1)], options)
+        distance, _ = cKDTree(out_vertices).query(boundary)
+        return int((distance < 1e-9).sum()), len(boundary_vertices(out_faces)), len(out_faces)
+
+    kept, out_boundary, out_faces = surviving(QecdOptions(preserve_boundary=True))
+    assert (kept, out_boundary) == (len(boundary), len(boundary))
+    assert out_faces <= 0.1 * len(faces)
+    kept_without, _, _ = surviving(QecdOptions(preserve_boundary=False))
+    assert kept_without < 0.5 * len(boundary)
+
+
+def test_shifted_national_grid_coordinates_give_the_shifted_result(tmp_path):
+    vertices, faces = terrace_quarry_terrain(size=120.0, spacing=0.8)
+    vertices[:, :2] += 0.123456789  # coordinates that binary floating point cannot hold exactly
+    shifted = vertices + NATIONAL_GRID_SHIFT
+    interpreter = find_interpreter()
+    (near_vertices, near_faces), = decimate_in_worker(interpreter, vertices, faces, [Level(share=0.2)])
+    (far_vertices, far_faces), = decimate_in_worker(interpreter, shifted, faces, [Level(share=0.2)])
+    np.testing.assert_array_equal(far_faces, near_faces)
+    assert np.abs(far_vertices - NATIONAL_GRID_SHIFT - near_vertices).max() < 1e-3
+
+    # the control: without the local origin, MeshLab's result depends on the position
+    (near_direct, _), (far_direct, _) = (
+        direct_pymeshlab(tmp_path, v, faces, [{"targetperc": 0.2}], preserveboundary=True)[0]
+        for v in (vertices, shifted)
+    )
+    distance, _ = cKDTree(near_direct).query(far_direct - NATIONAL_GRID_SHIFT)
+    assert (distance > 1e-3).mean() > 0.1
+
+
+def test_cancel_kills_the_worker_and_removes_the_transfer_files(tmp_path):
+    vertices, faces = hundred_k_mesh()
+    seen = []
+
+    def progress(fraction):
+        seen.extend(worker_children())
+
+    with pytest.raises(Canceled):
+        decimate_in_worker(
+            find_interpreter(), vertices, faces, [Level(share=0.2)], progress=progress,
+            is_canceled=lambda: bool(seen), temp_dir=str(tmp_path),
+        )
+    assert seen, "the worker never reported progress"
+    assert not any(os.path.exists(f"/proc/{pid}") for pid in seen)
+    assert worker_children() == []
+    assert os.listdir(tmp_path) == []
+
+
+def test_a_crashing_worker_raises_with_its_stderr(tmp_path):
+    crashing = fake_python(str(tmp_path), "crashing-python", CRASHING_JOB)
+    vertices, faces = terrace_quarry_terrain(size=20.0, spacing=1.0)
+    work = tmp_path / "work"
+    work.mkdir()
+    with pytest.raises(WorkerError, match=r"(?s)SIGABRT.*simulated crash inside pymeshlab"):
+        decimate_in_worker(crashing, vertices, faces, [Level(share=0.5)], temp_dir=str(work))
+    assert os.listdir(work) == []
+
+
+def test_a_failing_job_raises_with_the_traceback(tmp_path):
+    job = {"input": str(tmp_path / "missing.npz"), "folder": str(tmp_path), "levels": [], "options": {}}
+    with pytest.raises(WorkerError, match=r"(?s)exit code 1.*missing\.npz"):
+        decimate.run_worker(find_interpreter(), job)
+
+
+def test_missing_pymeshlab_says_exactly_how_to_install_it(tmp_path):
+    hiding = fake_python(str(tmp_path), "python-without-pymeshlab", NO_PYMESHLAB, check_too=True)
+    with pytest.raises(WorkerError) as raised:
+        check_pymeshlab(hiding)
+    message = str(raised.value)
+    assert f'"{hiding}" -m pip install --no-deps --target "{EXT_LIBS}" pymeshlab==' in message
+    assert "tinedges/python_interpreter" in message

@@ -15,10 +15,16 @@ def level_colour(level, levels):
     return "#" + "".join(f"{int(round(v)):02x}" for v in channel)
 
 
-def default_tolerance(median_edge_length):
-    """Half the level's median interior edge length: a coarse edge can sit anywhere within
-    its triangle strip, about that far from the fine edge it stands for."""
-    return 0.5 * float(median_edge_length)
+def default_tolerance(finest_median_edge, finest_faces, level_faces):
+    """Half the edge length expected at a level: a coarse edge stands for a strip of fine
+    triangles about one coarse edge wide, so it lies up to half that from the fine edge.
+
+    The expected length is the finest level's median edge length times the square root
+    of the face ratio (a mesh of 1/k the faces has edges about sqrt(k) times longer); the
+    level's own median would be misled by the long fan triangles that a preserved
+    boundary leaves on small coarse levels.
+    """
+    return 0.5 * float(finest_median_edge) * float(np.sqrt(finest_faces / max(level_faces, 1)))
 
 
 def _point_segment_distance(points, start, end):

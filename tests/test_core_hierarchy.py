@@ -1,7 +1,7 @@
 """core: persistence of edges across levels, and the level colours."""
 import numpy as np
 
-from tin_edge_detection.core.hierarchy import level_colour, near_any_segment, persistence
+from tin_edge_detection.core.hierarchy import default_tolerance, level_colour, near_any_segment, persistence
 
 
 def test_paper_colours_for_five_levels():
@@ -40,3 +40,8 @@ def test_persistence_is_the_coarsest_matching_level():
     # a concave edge does not match a convex one at the same place
     concave = persistence((rim[:3], -np.ones(3, int)), levels, [2.0, 2.0, 2.0])
     assert (concave == 1).all()
+
+
+def test_default_tolerance_follows_the_expected_edge_length():
+    assert default_tolerance(2.0, 1_000_000, 1_000_000) == 1.0
+    assert default_tolerance(2.0, 1_000_000, 10_000) == 10.0  # 100 times fewer faces, 10 times longer edges

@@ -13,9 +13,7 @@ from qgis.core import (
     QgsFeature,
     QgsFeatureSink,
     QgsProcessing,
-    QgsProcessingContext,
     QgsProcessingException,
-    QgsProcessingLayerPostProcessorInterface,
     QgsProcessingMultiStepFeedback,
     QgsProcessingOutputFile,
     QgsProcessingOutputNumber,
@@ -43,7 +41,7 @@ from ..core.errors import Canceled, MeshError, check_canceled
 from ..core.levels import expected_faces, parse_levels
 from ..core.mesh_io import read_clean_mesh, write_ply
 from .base import TinEdgesAlgorithm, add_mesh_input, check_mesh_input, resolve_mesh_input, run_core
-from .detect_edges import _fields
+from .output import MeshLayerStyle, make_fields
 
 TABLE_FIELDS = (
     ("level", QMetaType.Type.Int),
@@ -57,21 +55,6 @@ _DEFAULTS = QecdOptions()
 def configured_interpreter():
     """The Python set in the provider setting, or '' to use the one beside QGIS's Python."""
     return str(QgsSettings().value(INTERPRETER_SETTING, "", type=str) or "").strip()
-
-
-_POST_PROCESSORS = []  # Processing keeps only a raw pointer, so Python holds them
-
-
-class AssignCrs(QgsProcessingLayerPostProcessorInterface):
-    """Gives a loaded level the input's CRS (QGIS's PLY reader does not read it from the header)."""
-
-    def __init__(self, crs):
-        super().__init__()
-        self.crs = QgsCoordinateReferenceSystem(crs)
-
-    def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
-        if layer is not None and layer.isValid() and self.crs.isValid():
-            layer.setCrs(self.crs)
 
 
 class DecimateMeshAlgorithm(TinEdgesAlgorithm):
@@ -281,7 +264,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             paths = self._write_levels(folder, mesh, decimated, steps)
         except Canceled:
             return {}
-        fields = _fields(*TABLE_FIELDS)
+        fields = make_fields(TABLE_FIELDS)
         sink, table_id = self.parameterAsSink(
             parameters, self.TABLE, context, fields, Qgis.WkbType.NoGeometry, QgsCoordinateReferenceSystem()
         )
@@ -335,10 +318,4 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         stem = os.path.splitext(os.path.basename(mesh.path))[0]
         for number, (path, (_, level_faces)) in enumerate(zip(paths, decimated), 1):
             name = self.tr("{} level {} ({:,} faces)").format(stem, number, len(level_faces))
-            details = QgsProcessingContext.LayerDetails(name, context.project(), name, QgsProcessingUtils.LayerHint.Mesh)
-            details.forceName = True
-            details.layerSortKey = len(paths) - number
-            assign = AssignCrs(mesh.crs)  # one each: the context deletes every layer's post-processor
-            _POST_PROCESSORS.append(assign)
-            details.setPostProcessor(assign)
-            context.addLayerToLoadOnCompletion(path, details)
+            MeshLayerStyle.load(context, path, name, mesh.crs, sort_key=len(paths) - number)

@@ -1,0 +1,197 @@
+"""tinedges:edgehierarchy: persistence on terrain with known rims, agreement with the single algorithms."""
+import collections
+import csv
+
+import numpy as np
+import pytest
+
+from tests.conftest import run_qgis_process, shared_sample
+from tin_edge_detection.core import synthetic
+from tin_edge_detection.core.hierarchy import level_colour
+from tin_edge_detection.core.mesh_io import write_ply
+
+RISERS = [(30.0, 32.0, 2.5), (60.0, 62.0, 2.5), (90.0, 92.0, 2.5)]
+RIM_LINES = [x for riser in RISERS for x in riser[:2]]
+BUMP_HALF_WIDTH = 1.0
+LEVELS = "1000000, 0.05, 0.5"  # the input, then 5 %, then half of that
+
+
+def terraces_with_bumps(seed=3):
+    """Three 2.5 m terrace risers (rim and toe lines at RIM_LINES) on a 120 × 80 m grid of 1 m,
+    30 small pyramids (0.3 m high, 2 m wide) away from them, and 3 cm of noise."""
+    x, y = np.arange(0.0, 121.0), np.arange(0.0, 81.0)
+    xx, yy = np.meshgrid(x, y)
+    z = synthetic.step_profile(xx, RISERS)
+    rng = np.random.default_rng(seed)
+    bumps = []
+    while len(bumps) < 30:
+        bx, by = rng.integers(5, 116), rng.integers(5, 76)
+        if min(abs(bx - line) for line in RIM_LINES) > BUMP_HALF_WIDTH + 4:
+            bumps.append((bx, by))
+    for bx, by in bumps:
+        z += np.clip(0.3 - 0.3 * np.maximum(abs(xx - bx), abs(yy - by)) / BUMP_HALF_WIDTH, 0.0, None)
+    z += rng.normal(0.0, 0.03, z.shape)
+    vertices, faces = synthetic.grid_mesh(x, y, z)
+    return vertices, faces, bumps
+
+
+@pytest.fixture(scope="module")
+def terraces(tmp_path_factory):
+    vertices, faces, bumps = terraces_with_bumps()
+    path = str(tmp_path_factory.mktemp("terraces") / "terraces.ply")
+    write_ply(path, vertices, faces, "EPSG:32632")
+    return path, bumps
+
+
+@pytest.fixture(scope="module")
+def hierarchy(provider, terraces, tmp_path_factory):
+    import processing
+
+    folder = tmp_path_factory.mktemp("hierarchy")
+    result = processing.run("tinedges:edgehierarchy", {
+        "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD": 15.0, "LEVELS_FOLDER": str(folder / "levels"),
+        "EDGES": str(folder / "edges.gpkg"), "SUMMARY": str(folder / "summary.csv"),
+        "REPORT": str(folder / "report.html"),
+    })
+    return result, folder
+
+
+def read_summary(path):
+    with open(path, newline="", encoding="utf-8") as handle:
+        return list(csv.DictReader(handle))
+
+
+def test_rims_persist_to_the_coarsest_level_and_bumps_do_not(hierarchy, terraces):
+    from qgis.core import QgsVectorLayer
+
+    result, _ = hierarchy
+    levels = result["LEVEL_COUNT"]
+    assert levels == 3
+    kinds = collections.Counter()
+    for feature in QgsVectorLayer(result["EDGES"]).getFeatures():
+        if feature["level"] != 1:
+            assert feature["persistence"] is None or str(feature["persistence"]) == "NULL"
+            continue
+        point = feature.geometry().centroid().asPoint()
+        if min(abs(point.x() - line) for line in RIM_LINES) < 1e-6:
+            kinds["rim", feature["persistence"]] += 1
+        elif min(max(abs(point.x() - bx), abs(point.y() - by)) for bx, by in terraces[1]) <= BUMP_HALF_WIDTH:
+            kinds["bump", feature["persistence"]] += 1
+    assert kinds["rim", levels] == len(RIM_LINES) * 80  # every rim and toe segment, at every level
+    assert sum(n for (kind, p), n in kinds.items() if kind == "rim" and p != levels) == 0
+    assert kinds["bump", 1] > 100
+    assert sum(n for (kind, p), n in kinds.items() if kind == "bump" and p != 1) == 0
+    assert result["PERSISTENT_EDGES"] >= kinds["rim", levels]
+
+
+def test_summary_matches_detect_edges_on_every_level(hierarchy, terraces):
+    import processing
+
+    result, folder = hierarchy
+    rows = read_summary(result["SUMMARY"])
+    files = [terraces[0]] + sorted(
+        (str(p) for p in (folder / "levels").glob("*_level*faces.ply")), key=lambda p: int(p.split("_level")[1][0])
+    )
+    assert len(rows) == len(files) == 3
+    for row, path in zip(rows, files):
+        single = processing.run("tinedges:detectedges", {"INPUT": path, "THRESHOLD": 15.0, "EDGES": "TEMPORARY_OUTPUT"})
+        assert int(row["interior_edges"]) == single["INTERIOR_EDGES"]
+        assert int(row["edges_above"]) == single["SELECTED_EDGES"]
+        assert float(row["percent_above"]) == pytest.approx(single["SELECTED_PERCENT"])
+    faces = [int(r["faces"]) for r in rows]
+    assert faces[0] == 19200 and faces[0] > faces[1] > faces[2]
+    report = open(result["REPORT"], encoding="utf-8").read()
+    assert report.count("<svg") >= 3
+
+
+def test_suggested_thresholds_follow_each_level(provider, terraces, tmp_path):
+    import processing
+
+    result = processing.run("tinedges:edgehierarchy", {
+        "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD_MODE": 1, "LEVELS_FOLDER": str(tmp_path / "levels"),
+        "EDGES": "TEMPORARY_OUTPUT", "SUMMARY": str(tmp_path / "summary.csv"),
+    })
+    rows = read_summary(result["SUMMARY"])
+    files = [terraces[0]] + [str(p) for p in sorted((tmp_path / "levels").glob("*.ply"))]
+    for row, path in zip(rows, files):
+        single = processing.run("tinedges:anglehistogram", {"INPUT": [path], "OUTPUT_HTML": "TEMPORARY_OUTPUT"})
+        assert float(row["threshold"]) == pytest.approx(single["SUGGESTED_THRESHOLD"], abs=1e-6)
+
+
+def test_edges_are_styled_by_level_in_2d_and_3d(provider, terraces, tmp_path):
+    from qgis.core import QgsCategorizedSymbolRenderer, QgsMeshLayer, QgsProject
+
+    import processing
+
+    result = processing.runAndLoadResults("tinedges:edgehierarchy", {
+        "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD": 15.0, "LEVELS_FOLDER": str(tmp_path / "levels"),
+        "EDGES": str(tmp_path / "edges.gpkg"), "SUMMARY": "TEMPORARY_OUTPUT",
+    })
+    project = QgsProject.instance()
+    try:
+        edges = [layer for layer in project.mapLayers().values() if layer.source().startswith(result["EDGES"])][0]
+        renderer = edges.renderer()
+        assert isinstance(renderer, QgsCategorizedSymbolRenderer) and renderer.classAttribute() == "level"
+        colours = {int(c.value()): c.symbol().color().name() for c in renderer.categories()}
+        assert colours == {n: level_colour(n, 3) for n in (1, 2, 3)}
+        assert edges.renderer3D() is not None and edges.renderer3D().type() == "rulebased"
+        meshes = [layer for layer in project.mapLayers().values() if isinstance(layer, QgsMeshLayer)]
+        assert len(meshes) == 3
+        for mesh in meshes:
+            assert mesh.crs().authid() == "EPSG:32632"
+            assert mesh.renderer3D() is not None and mesh.renderer3D().type() == "mesh"
+    finally:
+        project.removeAllMapLayers()
+
+
+def test_cancel_stops_the_run_and_the_child(provider, terraces, tmp_path):
+    import processing
+    from qgis.core import QgsProcessingFeedback
+
+    feedback = QgsProcessingFeedback()
+    feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 20 else None)
+    result = processing.run("tinedges:edgehierarchy", {
+        "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD": 15.0, "LEVELS_FOLDER": str(tmp_path / "levels"),
+        "EDGES": str(tmp_path / "edges.gpkg"), "SUMMARY": str(tmp_path / "summary.csv"),
+    }, feedback=feedback)
+    assert feedback.isCanceled()
+    assert "LEVEL_COUNT" not in result
+    assert not (tmp_path / "edges.gpkg").exists() and not (tmp_path / "summary.csv").exists()
+
+
+def test_qgis_process_runs_the_hierarchy(provider, terraces, tmp_path):
+    code, results, stderr = run_qgis_process("tinedges:edgehierarchy", {
+        "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD": 15, "LEVELS_FOLDER": tmp_path / "levels",
+        "EDGES": tmp_path / "edges.gpkg", "SUMMARY": tmp_path / "summary.csv",
+    })
+    assert code == 0, stderr
+    assert results["LEVEL_COUNT"] == 3
+    assert len(read_summary(tmp_path / "summary.csv")) == 3
+
+
+@pytest.mark.realdata
+def test_quarry_hierarchy_matches_the_single_algorithms(provider, tmp_path):
+    import processing
+
+    from tests.test_realdata_detect import scipy_tin
+
+    vertices, faces = scipy_tin(shared_sample("isprs_samp53_quarry_utm32.laz"))
+    path = str(tmp_path / "quarry.ply")
+    write_ply(path, vertices, faces, "EPSG:32632")
+    result = processing.run("tinedges:edgehierarchy", {
+        "INPUT": path, "LEVELS": "1000000, 0.2, 0.2, 0.2", "THRESHOLD": 35.0,
+        "LEVELS_FOLDER": str(tmp_path / "levels"), "EDGES": "TEMPORARY_OUTPUT",
+        "SUMMARY": str(tmp_path / "summary.csv"),
+    })
+    rows = read_summary(result["SUMMARY"])
+    assert len(rows) == result["LEVEL_COUNT"] == 4
+    files = [path] + sorted((str(p) for p in (tmp_path / "levels").glob("*.ply")),
+                            key=lambda p: int(p.split("_level")[1].split("_")[0]))
+    above = []
+    for row, level_path in zip(rows, files):
+        single = processing.run("tinedges:detectedges", {"INPUT": level_path, "THRESHOLD": 35.0,
+                                                         "EDGES": "TEMPORARY_OUTPUT"})
+        assert int(row["edges_above"]) == single["SELECTED_EDGES"]
+        assert int(row["interior_edges"]) == single["INTERIOR_EDGES"]
+        above.append(single["SELECTED_EDGES"])
+    assert above == sorted(above, reverse=True) and above[0] > above[-1]

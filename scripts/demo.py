@@ -1,4 +1,11 @@
-"""`make demo`: the plugin's workflow headless through qgis_process, on a built-in sample."""
+"""`make demo`: the paper's whole workflow headless through qgis_process, on a built-in sample.
+
+Points -> ground TIN -> QECD levels -> edges per level with their persistence
+-> angle histograms, plus the breaklines, faces, DXF and OBJ of the finest level.
+The sample is ../shared/data/isprs_samp53_quarry_utm32.laz when present, else a
+synthetic terrace-and-quarry survey made here (core/synthetic.py).
+"""
+import csv
 import json
 import os
 import subprocess
@@ -7,6 +14,8 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PLUGIN_PATH = os.path.join(ROOT, "build", "qgis-plugins")
 OUT = os.path.join(ROOT, "demo-output")
+QUARRY = os.path.join(os.path.dirname(ROOT), "shared", "data", "isprs_samp53_quarry_utm32.laz")
+LEVELS = "1000000, 0.2, 0.2, 0.2, 0.2"  # the paper's sequence; the first target is capped at the TIN's size
 sys.path.insert(0, PLUGIN_PATH)
 
 ENV = {**os.environ, "QGIS_PLUGINPATH": PLUGIN_PATH, "QT_QPA_PLATFORM": "offscreen"}
@@ -29,31 +38,58 @@ def enable_plugin():
                        capture_output=True)
 
 
-def main():
-    from tin_edge_detection.core import synthetic
-    from tin_edge_detection.core.mesh_io import write_ply
+def sample():
+    """(point cloud path, description, threshold): the quarry as the paper used 35° for its quarry."""
+    if os.path.isfile(QUARRY):
+        return QUARRY, "ISPRS sample 53, a quarry with benches (../shared/data)", 35
+    from tin_edge_detection.core.synthetic import write_synthetic_las
 
+    path = os.path.join(OUT, "synthetic_terrace_quarry.laz")
+    write_synthetic_las(path, origin=(450000.0, 5400000.0), epsg=32632)
+    return path, "built-in synthetic terraces and quarry (core/synthetic.py)", 30
+
+
+def print_table(rows, threshold):
+    """The summary as the paper's Tab. 3 and Tab. 5 read: one column per level."""
+    print(f"\n{'levels':<22}" + "".join(f"{row['level']:>12}" for row in rows))
+    lines = [
+        ("faces", "faces", "{:,}"), ("vertices", "vertices", "{:,}"), ("total edges", "interior_edges", "{:,}"),
+        (f"edges > {threshold}°", "edges_above", "{:,}"), ("% above", "percent_above", "{:.2f}"),
+    ]
+    for label, key, form in lines:
+        print(f"{label:<22}" + "".join(f"{form.format(float(row[key]) if '.' in form else int(row[key])):>12}"
+                                      for row in rows))
+
+
+def main():
     os.makedirs(OUT, exist_ok=True)
     enable_plugin()
-    mesh = os.path.join(OUT, "terrace_quarry_tin.ply")
-    vertices, faces = synthetic.terrace_quarry_terrain()
-    # a UTM 32N position, so the outputs carry a real CRS
-    write_ply(mesh, vertices + [450000.0, 5400000.0, 0.0], faces, "EPSG:32632")
-    print(f"Built-in terrace-and-quarry TIN: {len(vertices):,} vertices, {len(faces):,} faces -> {mesh}")
+    cloud, description, threshold = sample()
+    print(f"Sample: {description}\n  {cloud}")
 
-    edges = qgis_process(
-        "tinedges:detectedges", INPUT=mesh, THRESHOLD=30, EDGES=os.path.join(OUT, "edges.gpkg"),
-        FACES=os.path.join(OUT, "edge_faces.gpkg"), OUTPUT_DXF=os.path.join(OUT, "edges.dxf"),
+    tin = qgis_process("tinedges:triangulateground", INPUT=cloud, OUTPUT=os.path.join(OUT, "ground_tin.ply"))
+    print(f"  ground TIN: {tin['VERTICES']:,} vertices, {tin['FACES']:,} faces from {tin['POINTS_KEPT']:,} "
+          f"of {tin['POINTS_READ']:,} points")
+
+    summary_path = os.path.join(OUT, "level_summary.csv")
+    hierarchy = qgis_process(
+        "tinedges:edgehierarchy", INPUT=tin["OUTPUT"], LEVELS=LEVELS, THRESHOLD=threshold,
+        LEVELS_FOLDER=os.path.join(OUT, "levels"), EDGES=os.path.join(OUT, "edges_all_levels.gpkg"),
+        SUMMARY=summary_path, REPORT=os.path.join(OUT, "angle_histograms.html"),
     )
-    lines = qgis_process(
-        "tinedges:detectedges", INPUT=mesh, THRESHOLD=30, MERGE_LINES="true", MIN_LINE_LENGTH=20,
-        EDGES=os.path.join(OUT, "breaklines.gpkg"),
+    finest = qgis_process(
+        "tinedges:detectedges", INPUT=tin["OUTPUT"], THRESHOLD=threshold, MERGE_LINES="true", MIN_LINE_LENGTH=10,
+        EDGES=os.path.join(OUT, "breaklines.gpkg"), FACES=os.path.join(OUT, "edge_faces.gpkg"),
+        OUTPUT_OBJ=os.path.join(OUT, "edge_faces.obj"), OUTPUT_DXF=os.path.join(OUT, "breaklines.dxf"),
     )
-    print()
-    print(f"{'interior edges':<28}{edges['INTERIOR_EDGES']:>12,}")
-    print(f"{'edges above 30°':<28}{edges['SELECTED_EDGES']:>12,}  ({edges['SELECTED_PERCENT']:.2f} %)")
-    print(f"{'breaklines ≥ 20 m':<28}{lines['OUTPUT_FEATURES']:>12,}")
-    print(f"\nOutputs in {OUT}: {', '.join(sorted(os.listdir(OUT)))}")
+    with open(summary_path, newline="", encoding="utf-8") as handle:
+        rows = list(csv.DictReader(handle))
+    print_table(rows, threshold)
+    print(f"\n{hierarchy['PERSISTENT_EDGES']:,} of {hierarchy['FINEST_EDGES']:,} level-1 edges persist to level "
+          f"{hierarchy['LEVEL_COUNT']}; {finest['OUTPUT_FEATURES']:,} breaklines of 10 m or more at level 1.")
+    print(f"\nOutputs in {OUT}:")
+    for name in sorted(os.listdir(OUT)):
+        print(f"  {name}")
 
 
 if __name__ == "__main__":

@@ -13,7 +13,7 @@ VERSION := $(shell sed -n 's/^version=//p' metadata.txt)
 export QT_QPA_PLATFORM := offscreen
 export QGIS_PLUGINPATH := $(PLUGIN_PATH)
 
-.PHONY: setup test demo bench package deploy clean translations docs
+.PHONY: setup test demo bench package deploy clean translations docs figures
 
 QM := $(patsubst %.ts,%.qm,$(wildcard i18n/*.ts))
 
@@ -42,6 +42,10 @@ i18n/%.qm: i18n/%.ts
 
 docs: setup $(PLUGIN_PATH)/$(PLUGIN)
 	$(PY) scripts/docs.py
+
+# the README's pictures, from the demo's outputs through a QGIS print layout
+figures: demo
+	$(PY) scripts/render_docs.py
 
 translations:
 	/usr/bin/python3 scripts/translations.py

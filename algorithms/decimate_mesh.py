@@ -40,6 +40,7 @@ from ..core.decimate import (
 from ..core.errors import Canceled, MeshError, check_canceled
 from ..core.levels import expected_faces, parse_levels
 from ..core.mesh_io import read_clean_mesh, write_ply
+from ..core.resources import BYTES_PER_FACE_DECIMATE
 from .base import TinEdgesAlgorithm, add_mesh_input, check_mesh_input, resolve_mesh_input, run_core
 from .output import MeshLayerStyle, make_fields
 
@@ -220,7 +221,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         steps = QgsProcessingMultiStepFeedback(3, feedback)
 
         feedback.pushInfo(self.tr("Reading {}").format(mesh.path))
-        loaded = run_core(self, steps, read_clean_mesh, mesh.path)
+        loaded = run_core(self, steps, read_clean_mesh, mesh.path, bytes_per_face=BYTES_PER_FACE_DECIMATE)
         if loaded is None:
             return {}
         vertices, faces, report = loaded

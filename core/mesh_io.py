@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import MeshError, check_canceled
+from .resources import BYTES_PER_FACE_DETECT, check_memory
 
 MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".off")
 
@@ -202,9 +203,38 @@ def clean_mesh(vertices, faces):
     return vertices[used], new_index.astype(index_dtype(kept_vertices))[faces], report
 
 
-def read_clean_mesh(path, progress=None, is_canceled=None):
-    """read_mesh then clean_mesh: (vertices, faces, CleanReport), as every algorithm measures meshes."""
+def declared_faces(path):
+    """The face count a PLY, OFF or binary STL declares before its data, or None."""
+    ext = os.path.splitext(path)[1].lower()
+    try:
+        with open(path, "rb") as handle:
+            head = handle.read(4096)
+        if ext == ".ply":
+            match = re.search(rb"^element face (\d+)", head, re.MULTILINE)
+            return int(match.group(1)) if match else None
+        if ext == ".off":
+            numbers = re.search(rb"\A\s*OFF\s+(\d+)\s+(\d+)", head)
+            return int(numbers.group(2)) if numbers else None
+        if ext == ".stl" and not head.lstrip().startswith(b"solid") and len(head) >= 84:
+            return int(np.frombuffer(head[80:84], "<u4")[0])
+    except OSError:
+        return None
+    return None
+
+
+def read_clean_mesh(path, progress=None, is_canceled=None, bytes_per_face=BYTES_PER_FACE_DETECT):
+    """read_mesh then clean_mesh: (vertices, faces, CleanReport), as every algorithm measures meshes.
+
+    The memory the following work needs (bytes_per_face) is checked first, from the
+    face count the file declares, or else right after reading.
+    """
+    declared = declared_faces(path)
+    what = f"{os.path.basename(path)} ({{:,}} faces)"
+    if declared:
+        check_memory(declared, bytes_per_face, what.format(declared))
     vertices, faces = read_mesh(path)
+    if not declared:
+        check_memory(len(faces), bytes_per_face, what.format(len(faces)))
     if progress is not None:
         progress(0.5)
     check_canceled(is_canceled)

@@ -203,3 +203,18 @@ def test_threshold_outside_range_is_refused():
     table = measure(*riser_mesh())
     with pytest.raises(MeshError, match="between 0 and 180"):
         table.select(181.0)
+
+
+def test_a_mesh_too_large_for_the_memory_is_refused_up_front(tmp_path, monkeypatch):
+    from tin_edge_detection.core import mesh_io, resources
+
+    vertices, faces = riser_mesh()
+    path = str(tmp_path / "riser.ply")
+    write_ply(path, vertices, faces)
+    assert mesh_io.declared_faces(path) == len(faces)
+    monkeypatch.setattr(resources, "available_memory", lambda: 1000)
+    read = []
+    monkeypatch.setattr(mesh_io, "read_mesh", lambda p: read.append(p))
+    with pytest.raises(MeshError, match=r"needs about .* GiB of memory, but only"):
+        mesh_io.read_clean_mesh(path)
+    assert not read  # refused before reading

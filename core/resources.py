@@ -1,0 +1,36 @@
+"""Memory checks made before the work starts, so a mesh too large for the machine is refused
+with a message instead of ending in an out-of-memory kill halfway through."""
+import os
+
+from .errors import MeshError
+
+# peak bytes of working memory per unit, measured with bench/bench_scale.py (see bench/RESULTS.md)
+BYTES_PER_FACE_DETECT = 300
+BYTES_PER_FACE_DECIMATE = 160  # in the pymeshlab child, beside the parent's copy
+BYTES_PER_POINT_TRIANGULATE = 450
+
+
+def available_memory():
+    """Bytes the system can still give (MemAvailable), or None where that is not known."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as handle:
+            for line in handle:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def check_memory(units, bytes_per_unit, what, available=None):
+    """Raise MeshError when `units` of work need more memory than is available."""
+    available = available_memory() if available is None else available
+    needed = units * bytes_per_unit
+    if available is not None and needed > available:
+        raise MeshError(
+            f"{what} needs about {needed / 2**30:.1f} GiB of memory, but only {available / 2**30:.1f} GiB is "
+            "available. Decimate the mesh first, clip it to a smaller extent, or close other programs."
+        )

@@ -14,7 +14,7 @@ import math
 import os
 import subprocess
 
-from .common import ROOT, row, run_measured
+from .common import QGIS_PRELUDE, ROOT, row, run_measured
 
 BENCH_DIR = os.path.join(ROOT, "build", "bench")
 XXHASH_DIR = os.path.join(ROOT, "build", "bench-xxhash")
@@ -56,18 +56,7 @@ from bench.reference_script import main
 RESULT = main({path!r}, {shp!r}, {threshold}, {crs!r})
 """
 
-END_TO_END_CODE = """
-import os
-from qgis.core import QgsApplication, QgsVectorLayer
-app = QgsApplication([], False)
-app.initQgis()
-sys.path.append(os.path.join(QgsApplication.pkgDataPath(), "python", "plugins"))
-import processing
-from processing.core.Processing import Processing
-Processing.initialize()
-from tin_edge_detection.processing_provider.provider import TinEdgesProvider
-provider = TinEdgesProvider()  # without a Python reference its algorithms lose their Python side
-QgsApplication.processingRegistry().addProvider(provider)
+END_TO_END_CODE = QGIS_PRELUDE + """
 start = time.perf_counter()
 outputs = processing.run("tinedges:detectedges", {{"INPUT": {path!r}, "THRESHOLD": {threshold}, "EDGES": {gpkg!r}}})
 seconds = time.perf_counter() - start

@@ -38,5 +38,21 @@ def run_measured(code, env=None):
     return data["seconds"], data["rss_mib"], data["result"]
 
 
+# Python code that starts QGIS with Processing and the plugin's provider, for run_measured children
+QGIS_PRELUDE = """
+import os
+from qgis.core import QgsApplication, QgsVectorLayer
+app = QgsApplication([], False)
+app.initQgis()
+sys.path.append(os.path.join(QgsApplication.pkgDataPath(), "python", "plugins"))
+import processing
+from processing.core.Processing import Processing
+Processing.initialize()
+from tin_edge_detection.processing_provider.provider import TinEdgesProvider
+provider = TinEdgesProvider()  # without a Python reference its algorithms lose their Python side
+QgsApplication.processingRegistry().addProvider(provider)
+"""
+
+
 def row(label, *values):
     print(f"  {label:<48}" + "".join(f"{v:>16}" for v in values), flush=True)

@@ -150,6 +150,8 @@ def check_mesh_input(algorithm, mesh):
     path = mesh.path
     if not path:
         raise QgsProcessingException(algorithm.tr("No input mesh was given."))
+    if os.path.isdir(path):
+        raise QgsProcessingException(algorithm.tr("{} is a folder, not a mesh file.").format(path))
     if not os.path.isfile(path):
         raise QgsProcessingException(algorithm.tr("Mesh file not found: {}").format(path))
     if not path.lower().endswith(MESH_EXTENSIONS):

@@ -195,8 +195,6 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         return True
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        import processing
-
         try:
             levels = parse_levels(self.parameterAsString(parameters, self.LEVELS, context))
         except MeshError as exc:
@@ -207,6 +205,24 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         kind = EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
         tolerance = self.parameterAsDouble(parameters, self.TOLERANCE, context)
         folder = self.parameterAsFileOutput(parameters, self.LEVELS_FOLDER, context)
+        created = not os.path.isdir(folder)
+        written = []  # the files this run put into the folder, removed again if it fails
+        results = None
+        try:
+            results = self._run(parameters, context, feedback, levels, threshold, method, kind, tolerance,
+                                folder, written)
+        finally:
+            if not results:
+                for path in written:
+                    if os.path.isfile(path):
+                        os.remove(path)
+                if created and os.path.isdir(folder) and not os.listdir(folder):
+                    os.rmdir(folder)
+        return results
+
+    def _run(self, parameters, context, feedback, levels, threshold, method, kind, tolerance, folder, written):
+        import processing
+
         report_path = self.parameterAsFileOutput(parameters, self.REPORT, context)
         os.makedirs(folder, exist_ok=True)
         cloud = parameters.get(self.POINT_CLOUD)
@@ -218,6 +234,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                 "tinedges:triangulateground", {"INPUT": cloud, "OUTPUT": os.path.join(folder, "ground_tin.ply")},
                 context=context, feedback=steps, is_child_algorithm=True,
             )
+            written.append(tin["OUTPUT"])
             mesh = check_mesh_input(self, resolve_mesh_input(self, {self.INPUT: tin["OUTPUT"]}, self.INPUT, context))
         else:
             mesh = check_mesh_input(self, self._mesh)
@@ -228,6 +245,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         level_files = self._decimate(mesh, levels, folder, context, steps)
         if level_files is None:
             return {}
+        written += [path for path in level_files if path != mesh.path]
 
         measured = []
         for number, path in enumerate(level_files, 1):

@@ -40,6 +40,8 @@ class CleanReport:
 
 def read_mesh(path):
     """Return (vertices float64 (n, 3), faces int64 (m, 3)) of a PLY/OBJ/STL/OFF file."""
+    if os.path.isdir(path):
+        raise MeshError(f"{path} is a folder, not a mesh file")
     if not os.path.isfile(path):
         raise MeshError(f"Mesh file not found: {path}")
     ext = os.path.splitext(path)[1].lower()
@@ -62,7 +64,7 @@ def read_mesh(path):
 
 def validate_mesh(vertices, faces, name="mesh"):
     if len(faces) == 0:
-        what = "a point cloud" if len(vertices) else "empty"
+        what = "a point cloud" if len(vertices) else "empty, or not a mesh"
         raise MeshError(f"{name} has no faces (it is {what}); a triangle mesh (TIN) is needed")
     if faces.min() < 0 or faces.max() >= len(vertices):
         raise MeshError(f"{name} is corrupt: faces refer to vertices past the {len(vertices):,} it holds")

@@ -1,0 +1,117 @@
+"""Every mesh algorithm over the corpus of broken inputs, with processing.run and qgis_process.
+
+Each case must give its clear message, leave no output behind and keep what was there.
+"""
+import os
+import re
+
+import pytest
+
+from tests.conftest import run_qgis_process
+from tests.corpus import mesh_cases, non_manifold_fan, small_terrain
+from tin_edge_detection.core.mesh_io import write_ply
+
+CASES = mesh_cases(os.path.join(os.environ.get("TMPDIR", "/tmp"), f"tinedges-corpus-{os.getpid()}"))
+
+
+def mesh_run(algorithm, source, out):
+    """The parameters of one mesh algorithm, with every output in the folder `out`."""
+    out = str(out)
+    params = {
+        "tinedges:detectedges": {"EDGES": "edges.gpkg", "OUTPUT_DXF": "edges.dxf"},
+        "tinedges:anglehistogram": {"OUTPUT_HTML": "report.html", "SUMMARY": "summary.csv"},
+        "tinedges:decimatemesh": {"LEVELS": "0.5", "OUTPUT_FOLDER": "levels", "TABLE": "levels.csv"},
+        "tinedges:edgehierarchy": {"LEVELS": "0.5", "LEVELS_FOLDER": "hierarchy", "EDGES": "all.gpkg",
+                                   "SUMMARY": "all.csv"},
+    }[algorithm]
+    joined = {k: (v if k == "LEVELS" else os.path.join(out, v)) for k, v in params.items()}
+    return {"INPUT": source, **joined}
+
+
+ALGORITHMS = ["tinedges:detectedges", "tinedges:anglehistogram", "tinedges:decimatemesh", "tinedges:edgehierarchy"]
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_processing_run_refuses_the_case_cleanly(provider, tmp_path, algorithm, case):
+    from qgis.core import QgsProcessingException
+
+    import processing
+
+    source, message = CASES[case]
+    with pytest.raises(QgsProcessingException, match=message):
+        processing.run(algorithm, mesh_run(algorithm, source, tmp_path))
+    assert os.listdir(tmp_path) == []
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+def test_qgis_process_refuses_every_case_cleanly(provider, tmp_path, algorithm):
+    for case, (source, message) in sorted(CASES.items()):
+        out = tmp_path / case.replace(" ", "_")
+        out.mkdir()
+        code, _, stderr = run_qgis_process(algorithm, mesh_run(algorithm, source, out))
+        assert code != 0, case
+        assert re.search(message, stderr), f"{case}: {stderr[-500:]}"
+        assert os.listdir(out) == [], case
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+def test_a_failed_run_keeps_the_existing_output(provider, tmp_path, algorithm):
+    from qgis.core import QgsProcessingException
+
+    import processing
+
+    params = mesh_run(algorithm, CASES["truncated .ply"][0], tmp_path)
+    existing = [v for k, v in params.items() if k != "INPUT" and os.path.splitext(v)[1]]
+    for path in existing:
+        with open(path, "w", encoding="utf-8") as handle:
+            handle.write("the user's data")
+    with pytest.raises(QgsProcessingException):
+        processing.run(algorithm, params)
+    for path in existing:
+        assert open(path, encoding="utf-8").read() == "the user's data"
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+def test_paths_with_spaces_and_slovak_letters_work(provider, tmp_path, algorithm):
+    import processing
+
+    folder = tmp_path / "Rohožník lom" / "Rača vinice"
+    folder.mkdir(parents=True)
+    source = str(folder / "terén úroveň 1.ply")
+    write_ply(source, *small_terrain(), "EPSG:5514")
+    result = processing.run(algorithm, mesh_run(algorithm, source, folder))
+    assert result
+    assert len(os.listdir(folder)) > 1
+
+
+def test_an_output_that_cannot_be_created_is_a_clear_error(provider, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    import processing
+
+    source = str(tmp_path / "terrain.ply")
+    write_ply(source, *small_terrain())
+    blocker = tmp_path / "not a folder"
+    blocker.write_text("a file where a folder is expected")
+    with pytest.raises(QgsProcessingException, match="(?i)could not create|cannot|unable"):
+        processing.run("tinedges:detectedges", {"INPUT": source, "EDGES": str(blocker / "edges.gpkg")})
+    assert blocker.read_text() == "a file where a folder is expected"
+
+
+def test_a_non_manifold_fan_is_measured_and_counted(provider, tmp_path):
+    from qgis.core import QgsProcessingFeedback
+
+    import processing
+
+    messages = []
+
+    class Recorder(QgsProcessingFeedback):
+        def pushWarning(self, text):  # noqa: N802 (QGIS API name)
+            messages.append(text)
+
+    source = non_manifold_fan(str(tmp_path / "fan.ply"))
+    result = processing.run("tinedges:detectedges", {"INPUT": source, "THRESHOLD": 30.0,
+                                                     "EDGES": str(tmp_path / "e.gpkg")}, feedback=Recorder())
+    assert result["SELECTED_EDGES"] > 0
+    assert any("1 edges are shared by more than two faces" in m for m in messages)

@@ -43,3 +43,28 @@ def terrace_quarry_terrain(size=400.0, spacing=2.0, noise=0.05, seed=7):
         z -= 8.0 * np.clip((wall - r) / 2.0, 0.0, 1.0)
     z += rng.normal(0.0, noise, z.shape) if noise else 0.0
     return grid_mesh(x, y, z)
+
+
+def write_synthetic_las(
+    path, size=400.0, spacing=2.0, jitter=0.3, vegetation_fraction=0.25, noise=0.05,
+    origin=(0.0, 0.0), epsg=None, seed=7,
+):
+    """A LAS/LAZ survey of terrace_quarry_terrain: ground (class 2) plus high vegetation (class 5).
+
+    Ground points are the terrain's grid vertices moved by up to jitter × spacing
+    in X and Y (keeping their height), so the triangulation is unique; vegetation
+    points stand 2–15 m above random ground points. origin shifts the coordinates
+    into a national grid. Returns (ground, vegetation) coordinates as stored.
+    """
+    from .pointcloud import GROUND, HIGH_VEGETATION, write_las
+
+    rng = np.random.default_rng(seed + 1)
+    ground, _ = terrace_quarry_terrain(size, spacing, noise, seed)
+    ground[:, :2] += rng.uniform(-jitter, jitter, (len(ground), 2)) * spacing + np.asarray(origin, float)
+    canopy = rng.choice(len(ground), int(round(vegetation_fraction * len(ground))), replace=False)
+    vegetation = ground[canopy] + np.column_stack([
+        rng.uniform(-0.4, 0.4, (len(canopy), 2)) * spacing, rng.uniform(2.0, 15.0, len(canopy)),
+    ])
+    classes = np.r_[np.full(len(ground), GROUND), np.full(len(vegetation), HIGH_VEGETATION)]
+    stored = write_las(path, np.vstack([ground, vegetation]), classes, epsg=epsg)
+    return stored[: len(ground)], stored[len(ground):]

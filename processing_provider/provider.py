@@ -2,13 +2,18 @@
 import configparser
 import os
 
-from qgis.core import QgsProcessingProvider
+from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingProvider
 from qgis.PyQt.QtGui import QIcon
 
+from ..algorithms.angle_histogram import AngleHistogramAlgorithm
 from ..algorithms.base import tr
+from ..algorithms.decimate_mesh import DecimateMeshAlgorithm
 from ..algorithms.detect_edges import DetectEdgesAlgorithm
+from ..algorithms.edge_hierarchy import EdgeHierarchyAlgorithm
+from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
+MODELS_DIR = os.path.join(PLUGIN_DIR, "models")
 
 
 def plugin_version():
@@ -19,8 +24,14 @@ def plugin_version():
 
 class TinEdgesProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
-        for algorithm in (DetectEdgesAlgorithm(),):
+        for algorithm in (DetectEdgesAlgorithm(), DecimateMeshAlgorithm(), AngleHistogramAlgorithm(),
+                          TriangulateGroundAlgorithm(), EdgeHierarchyAlgorithm()):
             self.addAlgorithm(algorithm)
+        # the shipped graphical models, which users can open and adapt in the modeler
+        for name in sorted(os.listdir(MODELS_DIR)):
+            model = QgsProcessingModelAlgorithm()
+            if name.endswith(".model3") and model.fromFile(os.path.join(MODELS_DIR, name)):
+                self.addAlgorithm(model)
 
     def id(self):
         return "tinedges"

@@ -1,0 +1,404 @@
+"""tinedges:triangulateground — a 2.5D Delaunay TIN of LiDAR ground points, vector points or a DEM."""
+import math
+import os
+
+import numpy as np
+from qgis.core import (
+    Qgis,
+    QgsCoordinateReferenceSystem,
+    QgsFeatureRequest,
+    QgsPointCloudLayer,
+    QgsProcessing,
+    QgsProcessingContext,
+    QgsProcessingException,
+    QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingMultiStepFeedback,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterBand,
+    QgsProcessingParameterEnum,
+    QgsProcessingParameterExtent,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterField,
+    QgsProcessingParameterFileDestination,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterPointCloudLayer,
+    QgsProcessingParameterRasterLayer,
+    QgsProcessingUtils,
+    QgsProviderRegistry,
+    QgsRasterRange,
+    QgsRectangle,
+    QgsWkbTypes,
+)
+
+from ..core.errors import MeshError
+from ..core.mesh_io import write_ply
+from ..core.pointcloud import ASPRS_CLASSES, GROUND, LAS_EXTENSIONS, las_file_crs, read_class_points
+from ..core.triangulate import DUPLICATE_RULES, grid_points, triangulate
+from .base import TinEdgesAlgorithm, run_core
+from .output import _POST_PROCESSORS
+
+RASTER_STRIP_CELLS = 4_000_000  # cells read per block from a DEM
+FEATURE_CHECK_EVERY = 10_000
+
+
+class MeshLayerCrs(QgsProcessingLayerPostProcessorInterface):
+    """Gives the loaded mesh layer the input's CRS (MDAL does not read it from a PLY)."""
+
+    def __init__(self, crs):
+        super().__init__()
+        self.crs = crs
+
+    def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
+        if layer is not None and layer.isValid() and self.crs.isValid():
+            layer.setCrs(self.crs)
+
+    @staticmethod
+    def load_on_completion(context, path, name, output_name, crs):
+        details = QgsProcessingContext.LayerDetails(
+            name, context.project(), output_name, QgsProcessingUtils.LayerHint.Mesh
+        )
+        processor = MeshLayerCrs(crs)
+        _POST_PROCESSORS.append(processor)
+        details.setPostProcessor(processor)
+        context.addLayerToLoadOnCompletion(path, details)
+
+
+def _is_las_path(value):
+    return isinstance(value, str) and value.lower().endswith(LAS_EXTENSIONS)
+
+
+def _crs_from_text(text):
+    """A CRS from the WKT or authority id ("EPSG:2154") stored in a file; invalid when there is none."""
+    if not text:
+        return QgsCoordinateReferenceSystem()
+    crs = QgsCoordinateReferenceSystem.fromWkt(text)
+    return crs if crs.isValid() else QgsCoordinateReferenceSystem(text)
+
+
+def _in_ranges(values, ranges):
+    """True where a value lies in one of the layer's user no-data ranges (QgsRasterRange)."""
+    bounds = QgsRasterRange.BoundsType
+    inside = np.zeros(values.shape, dtype=bool)
+    for limits in ranges:
+        lo, hi, kind = limits.min(), limits.max(), limits.bounds()
+        with_min = kind in (bounds.IncludeMinAndMax, bounds.IncludeMin)
+        with_max = kind in (bounds.IncludeMinAndMax, bounds.IncludeMax)
+        above = True if math.isnan(lo) else (values >= lo if with_min else values > lo)
+        below = True if math.isnan(hi) else (values <= hi if with_max else values < hi)
+        inside |= above & below
+    return inside
+
+
+class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
+    NAME = "triangulateground"
+    GROUP = "tin"
+    INPUT, POINTS, Z_FIELD, DEM, BAND = "INPUT", "POINTS", "Z_FIELD", "DEM", "BAND"
+    CLASSES, EXTENT, DUPLICATES, MAX_EDGE, OUTPUT = "CLASSES", "EXTENT", "DUPLICATES", "MAX_EDGE_LENGTH", "OUTPUT"
+
+    def display_name(self):
+        return self.tr("Triangulate ground points (2.5D Delaunay TIN)")
+
+    def short_help(self):
+        return self.tr(
+            "Builds a 2.5D Delaunay triangulation (TIN) of terrain points, the first step of 'Edge detection "
+            "using triangular network decimation': from a LiDAR point cloud (LAS, LAZ or COPC) only the points "
+            "of the chosen classes are used, by default ASPRS class 2 (ground). A vector point layer (Z from the "
+            "geometry or a field) or a DEM raster band (one vertex per cell centre, no-data cells skipped) can "
+            "be triangulated instead; give exactly one of the three inputs.<br><br>"
+            "Points with the same X and Y are merged into one vertex (keeping the lowest, the highest or the "
+            "first). An optional maximum edge length removes the long, thin triangles on the outer boundary "
+            "and across data gaps. Coordinates stay in double precision.<br><br>"
+            "The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the "
+            "PLY header), ready for the decimation and edge detection algorithms. The triangulation uses "
+            "startinpy."
+        )
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        cloud = QgsProcessingParameterPointCloudLayer(
+            self.INPUT, self.tr("Point cloud (LAS, LAZ or COPC)"), optional=True
+        )
+        cloud.setHelp(self.tr(
+            "A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read "
+            "in chunks, so files of tens of millions of points fit in memory."
+        ))
+        self.addParameter(cloud)
+
+        points = QgsProcessingParameterFeatureSource(
+            self.POINTS, self.tr("Vector points (instead of a point cloud)"),
+            [QgsProcessing.SourceType.TypeVectorPoint], optional=True,
+        )
+        points.setHelp(self.tr("A point layer; each point (or part of a multipoint) becomes a vertex."))
+        self.addParameter(points)
+
+        z_field = QgsProcessingParameterField(
+            self.Z_FIELD, self.tr("Height field of the vector points"), parentLayerParameterName=self.POINTS,
+            type=Qgis.ProcessingFieldParameterDataType.Numeric, optional=True,
+        )
+        z_field.setHelp(self.tr(
+            "The field holding each point's height. Empty: the Z of the geometry. Points with no height are skipped."
+        ))
+        self.addParameter(z_field)
+
+        dem = QgsProcessingParameterRasterLayer(
+            self.DEM, self.tr("DEM raster (instead of a point cloud)"), optional=True
+        )
+        dem.setHelp(self.tr(
+            "A terrain raster such as a national DTM; every cell centre with a value becomes a vertex."
+        ))
+        self.addParameter(dem)
+
+        band = QgsProcessingParameterBand(self.BAND, self.tr("DEM band"), 1, self.DEM, optional=True)
+        band.setHelp(self.tr("The band holding the heights."))
+        self.addParameter(band)
+
+        classes = QgsProcessingParameterEnum(
+            self.CLASSES, self.tr("Point classes to keep"),
+            [f"{code} — {name}" for code, name in sorted(ASPRS_CLASSES.items())],
+            allowMultiple=True, defaultValue=[GROUND],
+        )
+        classes.setHelp(self.tr(
+            "ASPRS classification codes of the point cloud points to triangulate; 2 is ground. "
+            "Not used for vector or raster inputs."
+        ))
+        self.addParameter(classes)
+
+        extent = QgsProcessingParameterExtent(self.EXTENT, self.tr("Clip to extent"), optional=True)
+        extent.setHelp(self.tr("Only points inside this rectangle are used (the paper cut 1 × 1 km study areas)."))
+        self.addParameter(extent)
+
+        duplicates = QgsProcessingParameterEnum(
+            self.DUPLICATES, self.tr("Points with the same X and Y"),
+            [self.tr("Keep the lowest"), self.tr("Keep the highest"), self.tr("Keep the first")], defaultValue=0,
+        )
+        duplicates.setHelp(self.tr(
+            "A TIN has one height per position: of the points sharing X and Y, keep the lowest, the highest or "
+            "the first in input order. The log reports how many were merged."
+        ))
+        self.addParameter(duplicates)
+
+        max_edge = QgsProcessingParameterNumber(
+            self.MAX_EDGE, self.tr("Maximum triangle edge length (0 = off)"),
+            Qgis.ProcessingNumberParameterType.Double, 0.0, False, 0.0,
+        )
+        max_edge.setHelp(self.tr(
+            "Remove triangles with an edge longer than this, measured in plan view (X, Y) so that steep walls "
+            "stay: the long, thin triangles along the outer boundary and across data gaps, as CloudCompare's "
+            "maximum edge length or LAStools' concavity do. In map units; 0 keeps every triangle."
+        ))
+        self.addParameter(max_edge)
+
+        output = QgsProcessingParameterFileDestination(self.OUTPUT, self.tr("TIN mesh"), self.tr("PLY mesh (*.ply)"))
+        output.setHelp(self.tr(
+            "The TIN as a binary PLY file with double-precision vertices and the CRS in its header."
+        ))
+        self.addParameter(output)
+
+        for name, description in (
+            ("POINTS_READ", self.tr("Points read")),
+            ("POINTS_KEPT", self.tr("Points kept (classes and extent)")),
+            ("DUPLICATES_MERGED", self.tr("Duplicate XY points merged")),
+            ("LONG_FACES_REMOVED", self.tr("Faces removed by the maximum edge length")),
+            ("VERTICES", self.tr("Vertices")),
+            ("FACES", self.tr("Faces")),
+        ):
+            self.addOutput(QgsProcessingOutputNumber(name, description))
+
+    def checkParameterValues(self, parameters, context):  # noqa: N802
+        """Let LAS/LAZ paths through: QGIS opens them as layers only with its PDAL provider; laspy reads them."""
+        checked = dict(parameters)
+        if _is_las_path(checked.get(self.INPUT)):
+            del checked[self.INPUT]
+        given = [name for name in (self.INPUT, self.POINTS, self.DEM) if parameters.get(name) not in (None, "")]
+        if len(given) != 1:
+            return False, self.tr(
+                "Give exactly one input: a point cloud, a vector point layer or a DEM raster."
+            )
+        return super().checkParameterValues(checked, context)
+
+    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        # Runs on the thread that owns the layers; each run has its own instance.
+        self._crs = QgsCoordinateReferenceSystem()
+        if parameters.get(self.INPUT) not in (None, ""):
+            self._read = self._read_cloud
+            flags = QgsProcessing.LayerOptionsFlag.SkipIndexGeneration
+            layer = self.parameterAsPointCloudLayer(parameters, self.INPUT, context, flags)
+            if isinstance(layer, QgsPointCloudLayer) and layer.isValid():
+                decoded = QgsProviderRegistry.instance().decodeUri(layer.providerType(), layer.source())
+                self._cloud_path = decoded.get("path") or layer.source()
+                self._crs = layer.crs()
+            else:
+                self._cloud_path = self.parameterAsString(parameters, self.INPUT, context)
+        elif parameters.get(self.DEM) not in (None, ""):
+            self._read = self._read_raster
+            layer = self.parameterAsRasterLayer(parameters, self.DEM, context)
+            self._raster = None
+            if layer is not None and layer.isValid():
+                # a clone of the provider can be read from the algorithm's thread
+                provider = layer.dataProvider().clone()
+                self._raster = (provider, layer.extent(), layer.width(), layer.height(), layer.name())
+                self._crs = layer.crs()
+        else:
+            self._read = self._read_vector
+        return True
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        output = self.parameterAsFileOutput(parameters, self.OUTPUT, context)
+        duplicates = DUPLICATE_RULES[self.parameterAsEnum(parameters, self.DUPLICATES, context)]
+        max_edge = self.parameterAsDouble(parameters, self.MAX_EDGE, context)
+        steps = QgsProcessingMultiStepFeedback(3, feedback)
+
+        loaded = self._read(parameters, context, steps)
+        if loaded is None:
+            return {}
+        xyz, points_read, crs = loaded
+        feedback.pushInfo(self.tr("{:,} points read, {:,} kept").format(points_read, len(xyz)))
+        if not crs.isValid():
+            project = context.project()
+            if project is not None and project.crs().isValid():
+                crs = project.crs()
+                feedback.pushWarning(self.tr("The input has no CRS; the project CRS {} is used.").format(crs.authid()))
+            else:
+                feedback.pushWarning(self.tr("Neither the input nor the project has a CRS; the TIN has none."))
+
+        steps.setCurrentStep(1)
+        tin = run_core(self, steps, triangulate, xyz, duplicates, max_edge)
+        if tin is None:
+            return {}
+        for line in tin.lines():
+            feedback.pushInfo(line)
+
+        steps.setCurrentStep(2)
+        write_ply(output, tin.vertices, tin.faces, crs.toWkt(Qgis.CrsWktVariant.Preferred) if crs.isValid() else None)
+        MeshLayerCrs.load_on_completion(context, output, self.tr("Ground TIN"), self.OUTPUT, crs)
+        steps.setProgress(100)
+        return {
+            self.OUTPUT: output,
+            "POINTS_READ": points_read,
+            "POINTS_KEPT": len(xyz),
+            "DUPLICATES_MERGED": tin.merged_duplicates,
+            "LONG_FACES_REMOVED": tin.long_faces_removed,
+            "VERTICES": len(tin.vertices),
+            "FACES": len(tin.faces),
+        }
+
+    def _extent(self, parameters, context, crs):
+        """The clip extent in the input's CRS as (xmin, ymin, xmax, ymax), or None."""
+        if parameters.get(self.EXTENT) in (None, ""):
+            return None
+        box = self.parameterAsExtent(parameters, self.EXTENT, context, crs)
+        if box.isNull():
+            return None
+        return box.xMinimum(), box.yMinimum(), box.xMaximum(), box.yMaximum()
+
+    def _read_cloud(self, parameters, context, feedback):
+        path = self._cloud_path
+        if not os.path.isfile(path) or not path.lower().endswith(LAS_EXTENSIONS):
+            raise QgsProcessingException(self.tr(
+                "The point cloud must be a LAS, LAZ or COPC file; {} is not one."
+            ).format(path))
+        crs = self._crs
+        if not crs.isValid():
+            try:
+                crs = _crs_from_text(las_file_crs(path))
+            except MeshError as exc:
+                raise QgsProcessingException(str(exc)) from exc
+        classes = self.parameterAsEnums(parameters, self.CLASSES, context) or [GROUND]
+        extent = self._extent(parameters, context, crs)
+        feedback.pushInfo(self.tr("Reading {}").format(path))
+        cloud = run_core(self, feedback, read_class_points, path, classes, extent)
+        if cloud is None:
+            return None
+        return cloud.xyz, cloud.points_read, crs
+
+    def _read_vector(self, parameters, context, feedback):
+        source = self.parameterAsSource(parameters, self.POINTS, context)
+        if source is None:
+            raise QgsProcessingException(self.invalidSourceError(parameters, self.POINTS))
+        z_field = self.parameterAsString(parameters, self.Z_FIELD, context)
+        if not z_field and not QgsWkbTypes.hasZ(source.wkbType()):
+            raise QgsProcessingException(self.tr(
+                "The point layer has no Z values: choose the field that holds the heights."
+            ))
+        crs = source.sourceCrs()
+        extent = self._extent(parameters, context, crs)
+        request = QgsFeatureRequest()
+        if z_field:
+            request.setSubsetOfAttributes([z_field], source.fields())
+        else:
+            request.setNoAttributes()
+        if extent is not None:
+            request.setFilterRect(QgsRectangle(*extent))
+        x, y, z = [], [], []
+        total = max(source.featureCount(), 1)
+        for i, feature in enumerate(source.getFeatures(request)):
+            if i % FEATURE_CHECK_EVERY == 0:
+                if feedback.isCanceled():
+                    return None
+                feedback.setProgress(100.0 * i / total)
+            height = None
+            if z_field:
+                value = feature[z_field]
+                height = float(value) if isinstance(value, (int, float)) else math.nan
+            for vertex in feature.geometry().vertices():
+                x.append(vertex.x())
+                y.append(vertex.y())
+                z.append(vertex.z() if height is None else height)
+        xyz = np.column_stack([np.asarray(x, float), np.asarray(y, float), np.asarray(z, float)])
+        inside = np.isfinite(xyz[:, 2])
+        if extent is not None:
+            xmin, ymin, xmax, ymax = extent
+            inside &= (xyz[:, 0] >= xmin) & (xyz[:, 0] <= xmax) & (xyz[:, 1] >= ymin) & (xyz[:, 1] <= ymax)
+        if not inside.any():
+            raise QgsProcessingException(self.tr(
+                "No point with a height was found in the vector layer{}."
+            ).format(self.tr(" inside the extent") if extent is not None else ""))
+        return xyz[inside], len(xyz), crs
+
+    def _read_raster(self, parameters, context, feedback):
+        if self._raster is None:
+            raise QgsProcessingException(self.invalidRasterError(parameters, self.DEM))
+        provider, full, width, height, name = self._raster
+        band = self.parameterAsInt(parameters, self.BAND, context) or 1
+        if not 1 <= band <= provider.bandCount():
+            raise QgsProcessingException(self.tr("The DEM has no band {}.").format(band))
+        xres, yres = full.width() / width, full.height() / height
+        cols, rows = np.arange(width), np.arange(height)
+        extent = self._extent(parameters, context, self._crs)
+        x_centres = full.xMinimum() + (cols + 0.5) * xres
+        y_centres = full.yMaximum() - (rows + 0.5) * yres
+        if extent is not None:
+            xmin, ymin, xmax, ymax = extent
+            cols = cols[(x_centres >= xmin) & (x_centres <= xmax)]
+            rows = rows[(y_centres >= ymin) & (y_centres <= ymax)]
+            if len(cols) == 0 or len(rows) == 0:
+                raise QgsProcessingException(self.tr("The extent misses the cells of the DEM {}.").format(name))
+        c0, c1 = int(cols[0]), int(cols[-1]) + 1
+        strip = max(1, RASTER_STRIP_CELLS // (c1 - c0))
+        no_data_ranges = provider.userNoDataValues(band)
+        parts = []
+        for r0 in range(int(rows[0]), int(rows[-1]) + 1, strip):
+            r1 = min(r0 + strip, int(rows[-1]) + 1)
+            box = QgsRectangle(full.xMinimum() + c0 * xres, full.yMaximum() - r1 * yres,
+                               full.xMinimum() + c1 * xres, full.yMaximum() - r0 * yres)
+            block = provider.block(band, box, c1 - c0, r1 - r0)
+            try:
+                raw = block.as_numpy(use_masking=False)
+            except ValueError as exc:
+                message = self.tr("Band {} of {} does not hold numbers.").format(band, name)
+                raise QgsProcessingException(message) from exc
+            values = raw.astype(np.float64)
+            valid = np.isfinite(values) & ~_in_ranges(values, no_data_ranges)
+            if block.hasNoDataValue():
+                # compared in the band's own type, as the no-data value was stored
+                valid &= raw != raw.dtype.type(block.noDataValue())
+            parts.append(grid_points(values, valid, x_centres[c0:c1], y_centres[r0:r1]))
+            if feedback.isCanceled():
+                return None
+            feedback.setProgress(100.0 * (r1 - rows[0]) / len(rows))
+        xyz = np.concatenate(parts)
+        cells = len(rows) * (c1 - c0)
+        if len(xyz) == 0:
+            raise QgsProcessingException(self.tr(
+                "All {:,} cells of band {} of {} are no-data{}: there is nothing to triangulate."
+            ).format(cells, band, name, self.tr(" inside the extent") if extent is not None else ""))
+        return xyz, cells, self._crs

@@ -1,0 +1,213 @@
+"""Ground-point triangulation, LAZ to PLY, against startinpy's bare insertion on the same points.
+
+Synthetic terrace-and-quarry surveys (core.synthetic.write_synthetic_las: jittered ground
+points of class 2 plus 25 % vegetation of class 5, S-JTSK coordinates) as LAZ files in
+build/bench/, and the dense IGN field sample from ../shared/data when present. Every figure
+comes from a fresh process, so each peak RSS is that run's alone; best of REPEATS runs where
+that is cheap (noise only ever adds time), the plugin's and startinpy's runs taken in turns:
+- the plugin's core: read_class_points + triangulate + write_ply;
+- startinpy alone: DT.insert of the same deduplicated points, already in Morton order (its
+  best case; the sort is not timed), and, for information, the same plus the DT.triangles
+  export every use needs, and the insertion in the file's order;
+- for information: 100k points inserted in random order against Morton order, and scipy's
+  Delaunay (Qhull) on the same 1M points;
+- the whole tinedges:triangulateground algorithm at 1M points, timed around processing.run.
+BENCH_LARGE=1 adds 10M ground points (about 15 s to generate once, 1.5 minutes to run).
+"""
+import os
+
+from .common import ROOT, SHARED_DATA, row, run_measured
+
+BENCH_DIR = os.path.join(ROOT, "build", "bench")
+ORIGIN = (-600000.0, -1200000.0)  # S-JTSK (EPSG:5514)
+EPSG = 5514
+REPEATS = 3
+SURVEYS = {  # ground points: (size m, spacing m), 1001² and 3163² grid points
+    1_000_000: (400.0, 0.4),
+    10_000_000: (1000.0, 1000.0 / 3162),
+}
+DENSE_SAMPLE = "ignlidarhd_dense_field_LA93.laz"
+RANDOM_ORDER_POINTS = 100_000
+MAX_SECONDS = {1_000_000: 6.0, 10_000_000: 90.0}
+MAX_RATIO = 1.5
+MAX_RSS_MIB_LARGE = 6e9 / 2**20  # 6 GB
+
+PIPELINE_CODE = """
+from tin_edge_detection.core.mesh_io import write_ply
+from tin_edge_detection.core.pointcloud import las_file_crs, read_class_points
+from tin_edge_detection.core.triangulate import triangulate
+import startinpy  # imported before the clock starts, as in the bare run
+start = time.perf_counter()
+cloud = read_class_points({path!r})
+read = time.perf_counter()
+tin = triangulate(cloud.xyz)
+triangulated = time.perf_counter()
+write_ply({ply!r}, tin.vertices, tin.faces, las_file_crs({path!r}))
+done = time.perf_counter()
+RESULT = {{"points_read": cloud.points_read, "ground": len(cloud.xyz), "vertices": len(tin.vertices),
+          "faces": len(tin.faces), "merged": tin.merged_duplicates,
+          "seconds": {{"read": read - start, "triangulate": triangulated - read, "write": done - triangulated,
+                      "total": done - start}}}}
+"""
+
+BARE_CODE = """
+import numpy as np
+import startinpy
+from tin_edge_detection.core.mesh_io import local_frame
+from tin_edge_detection.core.pointcloud import read_class_points
+from tin_edge_detection.core.triangulate import SNAP_TOLERANCE, spatial_order_unique
+xyz = read_class_points({path!r}).xyz
+keep = spatial_order_unique(xyz)
+orders = {{"morton": keep, "file": np.sort(keep)}}
+if {random_points}:
+    pick = np.random.default_rng(0).choice(keep, {random_points}, replace=False)
+    orders["random_subset"] = pick
+    orders["morton_subset"] = keep[np.isin(keep, pick)]
+RESULT = {{}}
+for name in {orders!r}:
+    _, local = local_frame(xyz[orders[name]])
+    dt = startinpy.DT()
+    dt.snap_tolerance = SNAP_TOLERANCE
+    start = time.perf_counter()
+    dt.insert(local)
+    inserted = time.perf_counter()
+    faces = len(dt.triangles)
+    RESULT[name] = {{"seconds": inserted - start, "export_seconds": time.perf_counter() - inserted,
+                    "points": len(local), "faces": faces}}
+"""
+
+SCIPY_CODE = """
+from scipy.spatial import Delaunay
+from tin_edge_detection.core.mesh_io import local_frame
+from tin_edge_detection.core.pointcloud import read_class_points
+from tin_edge_detection.core.triangulate import spatial_order_unique
+xyz = read_class_points({path!r}).xyz
+_, local = local_frame(xyz[spatial_order_unique(xyz), :2])
+start = time.perf_counter()
+faces = len(Delaunay(local).simplices)
+RESULT = {{"seconds": time.perf_counter() - start, "points": len(local), "faces": faces}}
+"""
+
+END_TO_END_CODE = """
+import os
+from qgis.core import QgsApplication
+app = QgsApplication([], False)
+app.initQgis()
+sys.path.append(os.path.join(QgsApplication.pkgDataPath(), "python", "plugins"))
+import processing
+from processing.core.Processing import Processing
+Processing.initialize()
+from tin_edge_detection.processing_provider.provider import TinEdgesProvider
+provider = TinEdgesProvider()  # without a Python reference its algorithms lose their Python side
+QgsApplication.processingRegistry().addProvider(provider)
+start = time.perf_counter()
+outputs = processing.run("tinedges:triangulateground", {{"INPUT": {path!r}, "OUTPUT": {ply!r}}})
+RESULT = {{"seconds": time.perf_counter() - start, "faces": int(outputs["FACES"])}}
+app.exitQgis()
+"""
+
+
+def synthetic_laz(ground_points):
+    """The survey LAZ with about ground_points ground points, made once."""
+    size, spacing = SURVEYS[ground_points]
+    path = os.path.join(BENCH_DIR, f"survey_{ground_points // 1000}k_ground.laz")
+    if not os.path.isfile(path):
+        from tin_edge_detection.core.synthetic import write_synthetic_las
+
+        os.makedirs(BENCH_DIR, exist_ok=True)
+        tmp = path + ".part.laz"
+        write_synthetic_las(tmp, size=size, spacing=spacing, origin=ORIGIN, epsg=EPSG)
+        os.replace(tmp, path)
+    return path
+
+
+def _seconds(result):
+    return result["seconds"]["total"] if isinstance(result["seconds"], dict) else result["seconds"]
+
+
+def bare_code(path, orders, random_points=0):
+    return BARE_CODE.format(path=path, orders=list(orders), random_points=random_points)
+
+
+def pipeline_and_bare(path, repeats):
+    """Pipeline and bare runs taken in turns, so that both meet the machine's load alike.
+
+    Returns (largest pipeline peak RSS MiB, fastest pipeline result, fastest bare run of each order).
+    """
+    code = PIPELINE_CODE.format(path=path, ply=os.path.join(BENCH_DIR, "tin.ply"))
+    pipelines, bares = [], []
+    for _ in range(repeats):
+        pipelines.append(run_measured(code)[1:])
+        bares.append(run_measured(bare_code(path, ("morton", "file")))[2])
+    fastest = {name: min((run[name] for run in bares), key=_seconds) for name in bares[0]}
+    return max(rss for rss, _ in pipelines), min((r for _, r in pipelines), key=_seconds), fastest
+
+
+def verdict(ok):
+    return "PASS" if ok else "FAIL"
+
+
+def report(label, path, repeats, targets, max_seconds=None, max_rss_mib=None):
+    """One survey's row, with bare insertion plus export and in file order for information; appends its targets."""
+    rss, result, inserts = pipeline_and_bare(path, repeats)
+    s = result["seconds"]
+    ratio = s["total"] / inserts["morton"]["seconds"]
+    if inserts["morton"]["faces"] != result["faces"]:
+        print(f"  WARNING: bare startinpy made {inserts['morton']['faces']:,} faces, the pipeline {result['faces']:,}")
+    row(label, f"{result['ground']:,}", f"{s['read']:.2f}", f"{s['triangulate']:.2f}", f"{s['write']:.2f}",
+        f"{s['total']:.2f}", f"{inserts['morton']['seconds']:.2f}", f"{ratio:.2f}x", f"{rss:.0f}")
+    with_export = inserts["morton"]["seconds"] + inserts["morton"]["export_seconds"]
+    row("  info: bare insertion + DT.triangles export", "", "", "", "", "", f"{with_export:.2f}",
+        f"{s['total'] / with_export:.2f}x")
+    file_order = inserts["file"]["seconds"]
+    row("  info: bare insertion in the file's order", "", "", "", "", "", f"{file_order:.2f}",
+        f"{s['total'] / file_order:.2f}x")
+    targets.append((f"{label}: total / bare insertion", f"{ratio:.2f}x", f"<= {MAX_RATIO:g}x", ratio <= MAX_RATIO))
+    if max_seconds is not None:
+        targets.append((f"{label}: core total", f"{s['total']:.2f} s", f"<= {max_seconds:g} s",
+                        s["total"] <= max_seconds))
+    if max_rss_mib is not None:
+        targets.append((f"{label}: peak RSS", f"{rss:.0f} MiB", f"< {max_rss_mib:.0f} MiB", rss < max_rss_mib))
+
+
+def main():
+    large = os.environ.get("BENCH_LARGE") == "1"
+    print(f"LAZ (class 2 of EPSG:{EPSG}) to PLY: read_class_points + triangulate + write_ply, "
+          f"best of {REPEATS} fresh runs{' (10M: one run)' if large else ''}")
+    print("bare = startinpy DT.insert alone on the same deduplicated points in Morton order (sort not timed)")
+    row("survey", "ground points", "read s", "triangulate s", "write s", "total s", "bare s", "total/bare",
+        "peak RSS MiB")
+    targets = []
+    one_million = synthetic_laz(1_000_000)
+    report("synthetic 1M", one_million, REPEATS, targets, max_seconds=MAX_SECONDS[1_000_000])
+    dense = os.path.join(SHARED_DATA, DENSE_SAMPLE)
+    if os.path.isfile(dense):
+        report(f"real {DENSE_SAMPLE}", dense, REPEATS, targets)
+    else:
+        print(f"  (real sample {DENSE_SAMPLE} not available: {SHARED_DATA} is absent)")
+    if large:
+        report("synthetic 10M", synthetic_laz(10_000_000), 1, targets,
+               max_seconds=MAX_SECONDS[10_000_000], max_rss_mib=MAX_RSS_MIB_LARGE)
+    else:
+        print("  (10M points: set BENCH_LARGE=1)")
+
+    print(f"\nWhy sorted insertion and startinpy: {RANDOM_ORDER_POINTS:,} points of the 1M survey, and scipy on all")
+    orders = run_measured(bare_code(one_million, ("morton_subset", "random_subset"), RANDOM_ORDER_POINTS))[2]
+    row("order", "points", "insert s")
+    for name in ("morton_subset", "random_subset"):
+        row(f"  startinpy, {name.split('_')[0]} order", f"{orders[name]['points']:,}", f"{orders[name]['seconds']:.2f}")
+    _, qhull = run_measured(SCIPY_CODE.format(path=one_million))[1:]
+    row("  scipy Delaunay (Qhull), Morton order", f"{qhull['points']:,}", f"{qhull['seconds']:.2f}")
+
+    print("\nEnd to end: tinedges:triangulateground, LAZ to PLY, timed around processing.run (QGIS start-up excluded)")
+    ply = os.path.join(BENCH_DIR, "tin_end_to_end.ply")
+    e2e_rss, e2e = run_measured(END_TO_END_CODE.format(path=one_million, ply=ply))[1:]
+    row("survey", "faces", "algorithm s", "peak RSS MiB")
+    row("synthetic 1M", f"{e2e['faces']:,}", f"{e2e['seconds']:.2f}", f"{e2e_rss:.0f}")
+    targets.insert(0, ("synthetic 1M: end to end (processing.run)", f"{e2e['seconds']:.2f} s",
+                       f"<= {MAX_SECONDS[1_000_000]:g} s", e2e["seconds"] <= MAX_SECONDS[1_000_000]))
+
+    print("\nTargets")
+    row("target", "measured", "wanted", "")
+    for label, measured, wanted, ok in targets:
+        row(label, measured, wanted, verdict(ok))

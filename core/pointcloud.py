@@ -1,0 +1,179 @@
+"""Reading classified LiDAR points from LAS/LAZ files with laspy, chunk by chunk.
+
+Only the kept points' coordinates stay in memory (24 bytes each); the rest of
+every record is dropped with its chunk, so files of tens of millions of points
+read in bounded memory.
+"""
+import os
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import MeshError, check_canceled
+
+LAS_EXTENSIONS = (".las", ".laz")
+GROUND, HIGH_VEGETATION = 2, 5
+CHUNK_POINTS = 2_000_000
+GEOKEY_GEOGRAPHIC, GEOKEY_PROJECTED = 2048, 3072
+ASPRS_CLASSES = {
+    0: "never classified", 1: "unclassified", 2: "ground", 3: "low vegetation", 4: "medium vegetation",
+    5: "high vegetation", 6: "building", 7: "low point (noise)", 8: "model key / reserved", 9: "water",
+    10: "rail", 11: "road surface", 12: "overlap / reserved", 13: "wire guard", 14: "wire conductor",
+    15: "transmission tower", 16: "wire connector", 17: "bridge deck", 18: "high noise",
+}
+
+
+@dataclass(frozen=True)
+class ClassPoints:
+    xyz: np.ndarray  # (n, 3) float64, the kept points in file order
+    points_read: int  # every point of the file
+    points_in_classes: int  # of the wanted classes, before the extent clip
+
+
+def class_label(code):
+    name = ASPRS_CLASSES.get(int(code))
+    return f"{int(code)} ({name})" if name else str(int(code))
+
+
+def las_crs(header):
+    """The CRS of a LAS header: its WKT record, else its GeoTIFF EPSG key, else ""."""
+    import laspy
+
+    records = list(header.vlrs) + list(header.evlrs or [])
+    for record in records:
+        if isinstance(record, laspy.vlrs.known.WktCoordinateSystemVlr) and record.string.strip():
+            return record.string.strip()
+    for record in records:
+        if isinstance(record, laspy.vlrs.known.GeoKeyDirectoryVlr):
+            keys = {key.id: key.value_offset for key in record.geo_keys if key.tiff_tag_location == 0}
+            for key_id in (GEOKEY_PROJECTED, GEOKEY_GEOGRAPHIC):
+                # codes 1024..32766 are EPSG codes; 32767 means user-defined
+                if 1024 <= keys.get(key_id, 0) <= 32766:
+                    return f"EPSG:{keys[key_id]}"
+    return ""
+
+
+def las_file_crs(path):
+    """The CRS stored in a LAS/LAZ file (WKT or "EPSG:n"), or ""; reads the header only."""
+    with _open(path) as reader:
+        return las_crs(reader.header)
+
+
+def _open(path):
+    import laspy
+
+    if not os.path.isfile(path):
+        raise MeshError(f"Point cloud file not found: {path}")
+    if not path.lower().endswith(LAS_EXTENSIONS):
+        raise MeshError(f"{os.path.basename(path)} is not a LAS or LAZ file (.las, .laz, .copc.laz)")
+    # LAZ 1.4 compresses fields in separate layers: decode only those read here
+    wanted = laspy.DecompressionSelection
+    try:
+        return laspy.open(path, decompression_selection=wanted.XY_RETURNS_CHANNEL | wanted.Z | wanted.CLASSIFICATION)
+    except MemoryError:
+        raise
+    except Exception as exc:  # laspy raises several types on a bad header
+        raise MeshError(f"Cannot read {os.path.basename(path)}: it is not a valid LAS/LAZ file ({exc})") from exc
+
+
+def _check_extent_overlaps(header, extent, name):
+    xmin, ymin, xmax, ymax = extent
+    (x0, y0, _), (x1, y1, _) = header.mins, header.maxs
+    if xmin > x1 or xmax < x0 or ymin > y1 or ymax < y0:
+        raise MeshError(
+            f"The extent ({xmin:.2f}, {ymin:.2f}) – ({xmax:.2f}, {ymax:.2f}) misses the data of {name}, "
+            f"which covers ({x0:.2f}, {y0:.2f}) – ({x1:.2f}, {y1:.2f})"
+        )
+
+
+def read_class_points(path, classes=(GROUND,), extent=None, chunk_points=CHUNK_POINTS, progress=None, is_canceled=None):
+    """Coordinates (float64) of the points of the given classes, optionally inside extent (xmin, ymin, xmax, ymax).
+
+    Raises MeshError for a missing, corrupt or truncated file, for no point of
+    the classes (naming the classes the file does hold), and for an extent that
+    holds none of them.
+    """
+    report = progress or (lambda fraction: None)
+    name = os.path.basename(path)
+    codes = sorted({int(c) for c in classes})
+    if not codes or codes[0] < 0 or codes[-1] > 255:
+        raise MeshError(f"Point classes must be codes from 0 to 255, not {list(classes)}")
+    wanted = np.zeros(256, dtype=bool)
+    wanted[codes] = True
+    histogram = np.zeros(256, dtype=np.int64)
+    kept = []
+    in_classes = 0
+    with _open(path) as reader:
+        header = reader.header
+        total = int(header.point_count)
+        if extent is not None:
+            _check_extent_overlaps(header, extent, name)
+        scale, offset = np.asarray(header.scales), np.asarray(header.offsets)
+        read = 0
+        chunks = reader.chunk_iterator(chunk_points)
+        while True:
+            try:
+                chunk = next(chunks, None)
+            except MemoryError:
+                raise
+            except Exception as exc:  # lazrs / laspy errors on corrupt or truncated data
+                raise MeshError(
+                    f"{name} is corrupt or truncated: reading failed after {read:,} of {total:,} points ({exc})"
+                ) from exc
+            if chunk is None or len(chunk) == 0:
+                break
+            read += len(chunk)
+            classification = np.asarray(chunk.classification, dtype=np.uint8)
+            histogram += np.bincount(classification, minlength=256)
+            select = wanted[classification]
+            xyz = np.empty((int(select.sum()), 3))
+            in_classes += len(xyz)
+            for axis, raw in enumerate((chunk.X, chunk.Y, chunk.Z)):
+                xyz[:, axis] = np.asarray(raw)[select] * scale[axis] + offset[axis]
+            if extent is not None:
+                xmin, ymin, xmax, ymax = extent
+                x, y = xyz[:, 0], xyz[:, 1]
+                xyz = xyz[(x >= xmin) & (x <= xmax) & (y >= ymin) & (y <= ymax)]
+            kept.append(xyz)
+            report(read / max(total, 1))
+            check_canceled(is_canceled)
+        if read < total:
+            raise MeshError(f"{name} is truncated: it holds {read:,} of the {total:,} points its header announces")
+
+    wanted_names = ", ".join(class_label(c) for c in codes)
+    if in_classes == 0:
+        present = np.flatnonzero(histogram)
+        held = "; ".join(f"class {class_label(c)}: {histogram[c]:,}" for c in present) or "no points at all"
+        raise MeshError(f"{name} has no point of class {wanted_names}. It holds {held}")
+    xyz = np.concatenate(kept) if len(kept) > 1 else kept[0]
+    if len(xyz) == 0:
+        raise MeshError(f"None of the {in_classes:,} points of class {wanted_names} in {name} lies inside the extent")
+    return ClassPoints(xyz=xyz, points_read=read, points_in_classes=in_classes)
+
+
+def write_las(path, xyz, classification, epsg=None, scale=0.01):
+    """Write points as LAS 1.4 (point format 6), or LAZ by the extension; for tests, bench and demo data.
+
+    The CRS goes into a GeoTIFF key record as a projected EPSG code. Returns the
+    coordinates as stored, rounded to the scale.
+    """
+    import laspy
+
+    xyz = np.asarray(xyz, dtype=np.float64)
+    header = laspy.LasHeader(point_format=6, version="1.4")
+    header.scales = np.full(3, scale)
+    header.offsets = np.floor(xyz.min(axis=0)) if len(xyz) else np.zeros(3)
+    if epsg:
+        geokeys = laspy.vlrs.known.GeoKeyDirectoryVlr()
+        geokeys.geo_keys_header.number_of_keys = 2
+        model = laspy.vlrs.known.GeoKeyEntryStruct()
+        model.id, model.count, model.value_offset = 1024, 1, 1  # GTModelTypeGeoKey: projected
+        projected = laspy.vlrs.known.GeoKeyEntryStruct()
+        projected.id, projected.count, projected.value_offset = GEOKEY_PROJECTED, 1, int(epsg)
+        geokeys.geo_keys = [model, projected]
+        header.vlrs.append(geokeys)
+    las = laspy.LasData(header)
+    las.x, las.y, las.z = xyz[:, 0], xyz[:, 1], xyz[:, 2]
+    las.classification = np.asarray(classification, dtype=np.uint8)
+    las.write(path)
+    return np.column_stack([las.x, las.y, las.z])

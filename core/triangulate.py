@@ -1,0 +1,189 @@
+"""2.5D Delaunay triangulation (TIN) of terrain points with startinpy.
+
+startinpy inserts points one by one and walks from the last triangle to the
+next point, so the insertion order decides the speed: in Morton (Z-order)
+order a million points take about 2 s, in random order minutes. The Morton
+sort also brings equal XY positions together, which makes merging duplicates
+exact and cheap.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import MeshError, check_canceled
+from .mesh_io import local_frame
+
+DUPLICATE_RULES = ("lowest", "highest", "first")
+# points per startinpy call, between progress reports and cancel checks: measured, many small
+# calls insert up to 20 % slower at 10M points than one call, 2M-point calls about as fast
+INSERT_BATCH = 2_000_000
+# startinpy merges points closer than this in XY (it refuses 0); exact duplicates are merged beforehand
+SNAP_TOLERANCE = 1e-9
+MORTON_BITS = 32
+
+
+@dataclass(frozen=True)
+class Tin:
+    vertices: np.ndarray  # (n, 3) float64, the input coordinates unchanged
+    faces: np.ndarray  # (m, 3) int64, counter-clockwise in XY (normals up), as startinpy gives them
+    points_in: int
+    merged_duplicates: int  # points dropped because another had the same XY (or lay within SNAP_TOLERANCE)
+    long_faces_removed: int  # faces with an XY edge longer than the maximum
+    orphaned_vertices: int  # vertices left without a face by that removal, dropped
+
+    def lines(self):
+        text = [
+            f"{self.points_in:,} points; {self.merged_duplicates:,} duplicate XY points merged",
+            f"TIN: {len(self.vertices):,} vertices, {len(self.faces):,} faces",
+        ]
+        if self.long_faces_removed:
+            text.insert(1, f"Removed {self.long_faces_removed:,} faces with an edge over the maximum length, "
+                           f"and {self.orphaned_vertices:,} vertices left without a face")
+        return text
+
+
+def _spread_bits(values):
+    """Insert a zero bit between the bits of 32-bit integers (Morton interleave)."""
+    v = values.astype(np.uint64)
+    for shift, mask in ((16, 0x0000FFFF0000FFFF), (8, 0x00FF00FF00FF00FF), (4, 0x0F0F0F0F0F0F0F0F),
+                        (2, 0x3333333333333333), (1, 0x5555555555555555)):
+        v = (v | (v << np.uint64(shift))) & np.uint64(mask)
+    return v
+
+
+def morton_codes(local_xy):
+    """Z-order codes of XY offsets from the minimum corner, on a 2^32 grid over the larger span."""
+    span = float(local_xy.max()) if len(local_xy) else 0.0
+    cells = (local_xy * ((2**MORTON_BITS - 1) / span)) if span > 0 else np.zeros_like(local_xy)
+    cells = np.minimum(cells, 2**MORTON_BITS - 1).astype(np.uint64)
+    return _spread_bits(cells[:, 0]) | (_spread_bits(cells[:, 1]) << np.uint64(1))
+
+
+def spatial_order_unique(xyz, duplicates="lowest"):
+    """Indices of one point per distinct XY, in Morton order.
+
+    Among points with the same XY the rule keeps the lowest Z, the highest Z or
+    the first in input order. Points of one Morton cell sit together after the
+    sort; only those cells are sorted again by exact X, Y and the rule.
+    """
+    if duplicates not in DUPLICATE_RULES:
+        raise MeshError(f"Unknown duplicate rule '{duplicates}': use one of {', '.join(DUPLICATE_RULES)}")
+    _, local = local_frame(xyz[:, :2])
+    codes = morton_codes(local)
+    order = np.argsort(codes)
+    codes = codes[order]
+    same_cell = np.flatnonzero(codes[1:] == codes[:-1])
+    keep = np.ones(len(order), dtype=bool)
+    if len(same_cell):
+        slots = np.union1d(same_cell, same_cell + 1)
+        rows = order[slots]
+        rule_key = {"lowest": xyz[rows, 2], "highest": -xyz[rows, 2], "first": rows}[duplicates]
+        rows = rows[np.lexsort((rule_key, xyz[rows, 1], xyz[rows, 0], codes[slots]))]
+        order[slots] = rows
+        # within a cell, a point repeats the one before it when its X and Y are equal
+        xy = xyz[rows, :2]
+        repeat = np.zeros(len(rows), dtype=bool)
+        repeat[1:] = (codes[slots[1:]] == codes[slots[:-1]]) & (xy[1:] == xy[:-1]).all(axis=1)
+        keep[slots[repeat]] = False
+    return order[keep]
+
+
+def _as_complex(xy):
+    """Each exact (x, y) as one complex number, for vectorised row matching."""
+    return np.ascontiguousarray(xy[:, :2]).view(np.complex128).ravel()
+
+
+def _insert(points, progress, is_canceled):
+    """Faces of the Delaunay triangulation, and which rows of points became its vertices.
+
+    startinpy numbers new vertices from 1 in insertion order (0 is its vertex at
+    infinity) and merges a point closer than the snap tolerance to a vertex into
+    it; every finite triangle comes counter-clockwise.
+    """
+    import startinpy
+
+    dt = startinpy.DT()
+    dt.snap_tolerance = SNAP_TOLERANCE
+    for start in range(0, len(points), INSERT_BATCH):
+        dt.insert(points[start : start + INSERT_BATCH])
+        progress(min(start + INSERT_BATCH, len(points)) / len(points))
+        check_canceled(is_canceled)
+    kept = np.ones(len(points), dtype=bool)
+    if dt.number_of_vertices() != len(points):
+        # distinct points closer than the snap tolerance: the vertices are the first of each, in order
+        kept = np.isin(_as_complex(points), _as_complex(dt.points[1:]))
+    faces = dt.triangles
+    faces -= np.uint64(1)
+    return faces.view(np.int64), kept
+
+
+def _long_faces(vertices, faces, max_edge_length):
+    """Faces with an edge longer than max_edge_length in plan view (XY)."""
+    xy = vertices[:, :2]
+    limit = max_edge_length**2
+    long_edge = np.zeros(len(faces), dtype=bool)
+    for i in range(3):
+        d = xy[faces[:, i]] - xy[faces[:, (i + 1) % 3]]
+        long_edge |= (d**2).sum(axis=1) > limit
+    return long_edge
+
+
+def triangulate(points, duplicates="lowest", max_edge_length=0.0, progress=None, is_canceled=None):
+    """2.5D Delaunay TIN of (n, 3) points; max_edge_length > 0 drops faces with a longer XY edge.
+
+    The output vertices are the input rows themselves, so national-grid
+    coordinates keep every digit; startinpy's exact predicates need no shift
+    to a local origin (measured: the same triangles, no slower).
+    """
+    report = progress or (lambda fraction: None)
+    points = np.asarray(points, dtype=np.float64)
+    if points.ndim != 2 or points.shape[1] != 3:
+        raise MeshError(f"Points must be an (n, 3) array of X, Y, Z, not of shape {points.shape}")
+    finite = np.isfinite(points).all(axis=1)
+    if not finite.all():
+        raise MeshError(f"{int((~finite).sum()):,} points have NaN or infinite coordinates")
+    if max_edge_length < 0:
+        raise MeshError(f"The maximum edge length must be 0 (off) or positive, not {max_edge_length}")
+    keep = spatial_order_unique(points, duplicates)
+    report(0.1)
+    check_canceled(is_canceled)
+    if len(keep) < 3:
+        raise MeshError(f"A TIN needs at least 3 points at distinct XY positions; there are {len(keep)}")
+
+    vertices = points[keep]
+    faces, inserted = _insert(vertices, lambda f: report(0.1 + 0.8 * f), is_canceled)
+    if not inserted.all():
+        vertices = vertices[inserted]
+    if len(faces) == 0:
+        raise MeshError(f"All {len(vertices):,} points lie on one line in XY: they form no triangle")
+
+    long_faces_removed = orphaned = 0
+    if max_edge_length > 0:
+        long_edge = _long_faces(vertices, faces, max_edge_length)
+        long_faces_removed = int(long_edge.sum())
+        if long_faces_removed == len(faces):
+            raise MeshError(
+                f"Every triangle has an edge longer than {max_edge_length:g}: raise the maximum edge length"
+            )
+        faces = faces[~long_edge]
+        used = np.zeros(len(vertices), dtype=bool)
+        used[faces.ravel()] = True
+        orphaned = int((~used).sum())
+        if orphaned:
+            vertices = vertices[used]
+            faces = (np.cumsum(used) - 1)[faces]
+    report(1.0)
+    return Tin(
+        vertices=vertices,
+        faces=faces,
+        points_in=len(points),
+        merged_duplicates=len(points) - int(inserted.sum()),
+        long_faces_removed=long_faces_removed,
+        orphaned_vertices=orphaned,
+    )
+
+
+def grid_points(values, valid, x_centres, y_centres):
+    """(k, 3) points of the valid cells of a height grid (rows, cols), at the given cell centres."""
+    rows, cols = np.nonzero(valid)
+    return np.column_stack([x_centres[cols], y_centres[rows], values[rows, cols]])

@@ -4,8 +4,6 @@ import os
 from qgis.core import (
     Qgis,
     QgsCoordinateReferenceSystem,
-    QgsField,
-    QgsFields,
     QgsMapLayer,
     QgsMeshLayer,
     QgsProcessing,
@@ -35,7 +33,7 @@ from ..core.histogram import (
 from ..core.mesh_io import MESH_EXTENSIONS, read_clean_mesh
 from ..core.report import IMAGE_FORMATS, write_html, write_image
 from .base import TinEdgesAlgorithm, check_mesh_input, mesh_input_from, run_core
-from .output import discard_output, write_features
+from .output import discard_output, make_fields, write_features
 
 METHODS = tuple(SUGGESTION_METHODS)  # the enum's order
 SUGGESTION_FIELDS = {"rosin": "suggest_rosin", "otsu": "suggest_otsu", "mad": "suggest_mad",
@@ -62,13 +60,6 @@ SUMMARY_FIELDS = (
     ("p95", QMetaType.Type.Double),
     ("p99", QMetaType.Type.Double),
 ) + tuple((field, QMetaType.Type.Double) for field in SUGGESTION_FIELDS.values())
-
-
-def _fields(specs):
-    fields = QgsFields()
-    for name, kind in specs:
-        fields.append(QgsField(name, kind))
-    return fields
 
 
 def _mesh_values(value):
@@ -402,7 +393,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         ):
             if parameters.get(name) is None:
                 continue
-            table_fields = _fields(fields)
+            table_fields = make_fields(fields)
             sink, destination = self.parameterAsSink(
                 parameters, name, context, table_fields, Qgis.WkbType.NoGeometry, QgsCoordinateReferenceSystem()
             )

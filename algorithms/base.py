@@ -15,6 +15,7 @@ from qgis.PyQt.QtGui import QIcon
 
 from ..core.errors import Canceled, MeshError
 from ..core.mesh_io import MESH_EXTENSIONS, read_ply_crs
+from ..core.pointcloud import LAS_EXTENSIONS
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
 
@@ -42,6 +43,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
     NAME = ""
     GROUP = "edges"
     MESH_INPUTS = ()  # names of the mesh parameters added with add_mesh_input
+    POINT_CLOUD_INPUTS = ()  # names of point cloud parameters that also take LAS/LAZ paths
 
     def tr(self, text):
         return tr(text)
@@ -68,20 +70,23 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         return QIcon(os.path.join(PLUGIN_DIR, "icons", "tin_edges.svg"))
 
     def checkParameterValues(self, parameters, context):  # noqa: N802
-        """Let mesh files that QGIS cannot open as layers (OBJ, STL, OFF, broken PLY) through.
+        """Let through the files that core reads but QGIS cannot open as layers.
 
-        QGIS accepts a mesh-layer value only if it loads; these files are read by
-        core instead, which reports a clear error for a bad one.
+        QGIS accepts a layer value only if it loads: OBJ, STL and OFF meshes (and
+        broken PLYs) never do, LAS/LAZ only with its PDAL provider. Core reads
+        them instead and reports a clear error for a bad one.
         """
-        checked = dict(parameters)
-        for name in self.MESH_INPUTS:
-            if not _is_mesh_path(checked.get(name)):
-                continue
-            del checked[name]
-        for name in self.MESH_INPUTS:
-            if name not in checked and not _is_mesh_path(parameters.get(name)):
-                return False, self.tr("No input mesh was given.")
+        if not self.input_given(parameters):
+            return False, self.tr("No input mesh was given.")
+        checked = {
+            name: value for name, value in parameters.items()
+            if not (name in self.MESH_INPUTS and _is_mesh_path(value))
+            and not (name in self.POINT_CLOUD_INPUTS and _is_las_path(value))
+        }
         return super().checkParameterValues(checked, context)
+
+    def input_given(self, parameters):
+        return all(parameters.get(name) not in (None, "") for name in self.MESH_INPUTS)
 
     def display_name(self):
         raise NotImplementedError
@@ -99,6 +104,18 @@ class MeshInput:
 
 def _is_mesh_path(value):
     return isinstance(value, str) and value.lower().endswith(MESH_EXTENSIONS)
+
+
+def _is_las_path(value):
+    return isinstance(value, str) and value.lower().endswith(LAS_EXTENSIONS)
+
+
+def crs_from_text(text):
+    """A CRS from the WKT or authority id ("EPSG:2154") stored in a file; invalid when there is none."""
+    if not text:
+        return QgsCoordinateReferenceSystem()
+    crs = QgsCoordinateReferenceSystem.fromWkt(text)
+    return crs if crs.isValid() else QgsCoordinateReferenceSystem(text)
 
 
 def add_mesh_input(algorithm, name, description):
@@ -161,14 +178,9 @@ def check_mesh_input(algorithm, mesh):
     if mesh.crs.isValid():
         return mesh
     try:
-        stored = read_ply_crs(path)
+        crs = crs_from_text(read_ply_crs(path))
     except OSError as exc:
         raise QgsProcessingException(algorithm.tr("Cannot read {}: {}").format(path, exc)) from exc
-    crs = QgsCoordinateReferenceSystem()
-    if stored:
-        crs = QgsCoordinateReferenceSystem.fromWkt(stored)
-        if not crs.isValid():
-            crs = QgsCoordinateReferenceSystem(stored)
     return MeshInput(path, crs if crs.isValid() else mesh.fallback_crs, mesh.fallback_crs)
 
 

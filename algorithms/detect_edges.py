@@ -4,8 +4,6 @@ import os
 import numpy as np
 from qgis.core import (
     Qgis,
-    QgsFeatureSink,
-    QgsField,
     QgsFields,
     QgsProcessing,
     QgsProcessingException,
@@ -13,7 +11,6 @@ from qgis.core import (
     QgsProcessingOutputNumber,
     QgsProcessingParameterBoolean,
     QgsProcessingParameterCrs,
-    QgsProcessingParameterDefinition,
     QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFileDestination,
@@ -27,16 +24,17 @@ from ..core.mesh_io import publish, read_clean_mesh, temporary_sibling, write_ob
 from ..core.polylines import merge_segments
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
 from .base import TinEdgesAlgorithm, add_mesh_input, check_mesh_input, resolve_mesh_input, run_core
-from .output import GraduatedStyle, angle_breaks, discard_output, output_crs, transform_xyz, write_features
+from .output import (
+    GraduatedStyle,
+    angle_breaks,
+    discard_output,
+    make_fields,
+    output_crs,
+    transform_xyz,
+    write_features,
+)
 
 CONVEXITY_NAMES = {CONVEX: "convex", CONCAVE: "concave", FLAT: "flat"}
-
-
-def _fields(*specs):
-    fields = QgsFields()
-    for name, kind in specs:
-        fields.append(QgsField(name, kind))
-    return fields
 
 
 SEGMENT_FIELDS = (
@@ -228,7 +226,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         steps.setCurrentStep(3)
         results = {self.EDGES: edges_id}
         if want_faces:
-            face_fields = _fields(*FACE_FIELDS)
+            face_fields = make_fields(FACE_FIELDS)
             face_sink, faces_id = self.parameterAsSink(
                 parameters, self.FACES, context, face_fields, Qgis.WkbType.PolygonZ, target_crs
             )
@@ -290,10 +288,10 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             table.face_b[selected].tolist(),
             np.round(table.edge_lengths(selected), 4).tolist(),
         )
-        return _fields(*SEGMENT_FIELDS), wkbs, [list(a) for a in attributes]
+        return make_fields(SEGMENT_FIELDS), wkbs, [list(a) for a in attributes]
 
     def _breaklines(self, table, selected, xyz, min_length):
-        fields = _fields(*LINE_FIELDS)
+        fields = make_fields(LINE_FIELDS)
         wkbs, attributes = [], []
         lengths = table.edge_lengths()
         for convexity in (CONVEX, CONCAVE):

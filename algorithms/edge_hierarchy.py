@@ -59,6 +59,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     NAME = "edgehierarchy"
     GROUP = "edges"
     MESH_INPUTS = ("INPUT",)
+    POINT_CLOUD_INPUTS = ("POINT_CLOUD",)
     INPUT, POINT_CLOUD, LEVELS, THRESHOLD_MODE, THRESHOLD, METHOD, EDGE_TYPE, TOLERANCE = (
         "INPUT", "POINT_CLOUD", "LEVELS", "THRESHOLD_MODE", "THRESHOLD", "METHOD", "EDGE_TYPE", "TOLERANCE",
     )
@@ -186,9 +187,10 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             parse_levels(self.parameterAsString(parameters, self.LEVELS, context))
         except MeshError as exc:
             return False, str(exc)
-        if parameters.get(self.POINT_CLOUD) and not parameters.get(self.INPUT):
-            parameters = {**parameters, self.INPUT: "points.ply"}  # the TIN is made from the points
         return super().checkParameterValues(parameters, context)
+
+    def input_given(self, parameters):
+        return any(parameters.get(name) not in (None, "") for name in (self.INPUT, self.POINT_CLOUD))
 
     def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
         self._mesh = resolve_mesh_input(self, parameters, self.INPUT, context)

@@ -206,9 +206,11 @@ class MeshLayerStyle(QgsProcessingLayerPostProcessorInterface):
         set_mesh_3d_renderer(layer)
 
     @staticmethod
-    def load(context, path, name, crs, sort_key=0):
+    def load(context, path, name, crs, sort_key=0, output_name=None):
         """Load a mesh file as a layer when the algorithm completes."""
-        details = QgsProcessingContext.LayerDetails(name, context.project(), name, QgsProcessingUtils.LayerHint.Mesh)
+        details = QgsProcessingContext.LayerDetails(
+            name, context.project(), output_name or name, QgsProcessingUtils.LayerHint.Mesh
+        )
         details.forceName = True
         details.layerSortKey = sort_key
         _attach(details, MeshLayerStyle(crs))

@@ -9,9 +9,7 @@ from qgis.core import (
     QgsFeatureRequest,
     QgsPointCloudLayer,
     QgsProcessing,
-    QgsProcessingContext,
     QgsProcessingException,
-    QgsProcessingLayerPostProcessorInterface,
     QgsProcessingMultiStepFeedback,
     QgsProcessingOutputNumber,
     QgsProcessingParameterBand,
@@ -23,7 +21,6 @@ from qgis.core import (
     QgsProcessingParameterNumber,
     QgsProcessingParameterPointCloudLayer,
     QgsProcessingParameterRasterLayer,
-    QgsProcessingUtils,
     QgsProviderRegistry,
     QgsRasterRange,
     QgsRectangle,
@@ -34,45 +31,11 @@ from ..core.errors import MeshError
 from ..core.mesh_io import write_ply
 from ..core.pointcloud import ASPRS_CLASSES, GROUND, LAS_EXTENSIONS, las_file_crs, read_class_points
 from ..core.triangulate import DUPLICATE_RULES, grid_points, triangulate
-from .base import TinEdgesAlgorithm, run_core
-from .output import _POST_PROCESSORS
+from .base import TinEdgesAlgorithm, crs_from_text, run_core
+from .output import MeshLayerStyle
 
 RASTER_STRIP_CELLS = 4_000_000  # cells read per block from a DEM
 FEATURE_CHECK_EVERY = 10_000
-
-
-class MeshLayerCrs(QgsProcessingLayerPostProcessorInterface):
-    """Gives the loaded mesh layer the input's CRS (MDAL does not read it from a PLY)."""
-
-    def __init__(self, crs):
-        super().__init__()
-        self.crs = crs
-
-    def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
-        if layer is not None and layer.isValid() and self.crs.isValid():
-            layer.setCrs(self.crs)
-
-    @staticmethod
-    def load_on_completion(context, path, name, output_name, crs):
-        details = QgsProcessingContext.LayerDetails(
-            name, context.project(), output_name, QgsProcessingUtils.LayerHint.Mesh
-        )
-        processor = MeshLayerCrs(crs)
-        _POST_PROCESSORS.append(processor)
-        details.setPostProcessor(processor)
-        context.addLayerToLoadOnCompletion(path, details)
-
-
-def _is_las_path(value):
-    return isinstance(value, str) and value.lower().endswith(LAS_EXTENSIONS)
-
-
-def _crs_from_text(text):
-    """A CRS from the WKT or authority id ("EPSG:2154") stored in a file; invalid when there is none."""
-    if not text:
-        return QgsCoordinateReferenceSystem()
-    crs = QgsCoordinateReferenceSystem.fromWkt(text)
-    return crs if crs.isValid() else QgsCoordinateReferenceSystem(text)
 
 
 def _in_ranges(values, ranges):
@@ -92,6 +55,7 @@ def _in_ranges(values, ranges):
 class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
     NAME = "triangulateground"
     GROUP = "tin"
+    POINT_CLOUD_INPUTS = ("INPUT",)
     INPUT, POINTS, Z_FIELD, DEM, BAND = "INPUT", "POINTS", "Z_FIELD", "DEM", "BAND"
     CLASSES, EXTENT, DUPLICATES, MAX_EDGE, OUTPUT = "CLASSES", "EXTENT", "DUPLICATES", "MAX_EDGE_LENGTH", "OUTPUT"
 
@@ -205,15 +169,12 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
 
     def checkParameterValues(self, parameters, context):  # noqa: N802
         """Let LAS/LAZ paths through: QGIS opens them as layers only with its PDAL provider; laspy reads them."""
-        checked = dict(parameters)
-        if _is_las_path(checked.get(self.INPUT)):
-            del checked[self.INPUT]
         given = [name for name in (self.INPUT, self.POINTS, self.DEM) if parameters.get(name) not in (None, "")]
         if len(given) != 1:
             return False, self.tr(
                 "Give exactly one input: a point cloud, a vector point layer or a DEM raster."
             )
-        return super().checkParameterValues(checked, context)
+        return super().checkParameterValues(parameters, context)
 
     def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
         # Runs on the thread that owns the layers; each run has its own instance.
@@ -269,7 +230,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
 
         steps.setCurrentStep(2)
         write_ply(output, tin.vertices, tin.faces, crs.toWkt(Qgis.CrsWktVariant.Preferred) if crs.isValid() else None)
-        MeshLayerCrs.load_on_completion(context, output, self.tr("Ground TIN"), self.OUTPUT, crs)
+        MeshLayerStyle.load(context, output, self.tr("Ground TIN"), crs, output_name=self.OUTPUT)
         steps.setProgress(100)
         return {
             self.OUTPUT: output,
@@ -299,7 +260,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         crs = self._crs
         if not crs.isValid():
             try:
-                crs = _crs_from_text(las_file_crs(path))
+                crs = crs_from_text(las_file_crs(path))
             except MeshError as exc:
                 raise QgsProcessingException(str(exc)) from exc
         classes = self.parameterAsEnums(parameters, self.CLASSES, context) or [GROUND]

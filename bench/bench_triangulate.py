@@ -16,7 +16,7 @@ BENCH_LARGE=1 adds 10M ground points (about 15 s to generate once, 1.5 minutes t
 """
 import os
 
-from .common import ROOT, SHARED_DATA, row, run_measured
+from .common import QGIS_PRELUDE, ROOT, SHARED_DATA, row, run_measured
 
 BENCH_DIR = os.path.join(ROOT, "build", "bench")
 ORIGIN = (-600000.0, -1200000.0)  # S-JTSK (EPSG:5514)
@@ -88,18 +88,7 @@ faces = len(Delaunay(local).simplices)
 RESULT = {{"seconds": time.perf_counter() - start, "points": len(local), "faces": faces}}
 """
 
-END_TO_END_CODE = """
-import os
-from qgis.core import QgsApplication
-app = QgsApplication([], False)
-app.initQgis()
-sys.path.append(os.path.join(QgsApplication.pkgDataPath(), "python", "plugins"))
-import processing
-from processing.core.Processing import Processing
-Processing.initialize()
-from tin_edge_detection.processing_provider.provider import TinEdgesProvider
-provider = TinEdgesProvider()  # without a Python reference its algorithms lose their Python side
-QgsApplication.processingRegistry().addProvider(provider)
+END_TO_END_CODE = QGIS_PRELUDE + """
 start = time.perf_counter()
 outputs = processing.run("tinedges:triangulateground", {{"INPUT": {path!r}, "OUTPUT": {ply!r}}})
 RESULT = {{"seconds": time.perf_counter() - start, "faces": int(outputs["FACES"])}}

@@ -31,6 +31,9 @@ class TinEdgesProvider(QgsProcessingProvider):
         for name in sorted(os.listdir(MODELS_DIR)):
             model = QgsProcessingModelAlgorithm()
             if name.endswith(".model3") and model.fromFile(os.path.join(MODELS_DIR, name)):
+                # a model input's help lives in the help content; show it in the dialog too
+                for definition in model.parameterDefinitions():
+                    definition.setHelp(definition.help() or model.helpContent().get(definition.name(), ""))
                 self.addAlgorithm(model)
 
     def id(self):

@@ -25,11 +25,17 @@ def build():
     from qgis.PyQt.QtCore import QPointF
 
     model = QgsProcessingModelAlgorithm("TIN edge workflow (paper)", "TIN edge detection", "tinedgeworkflow")
+    helps = {
+        "pointcloud": "A LAS, LAZ or COPC point cloud; its ground points (class 2) are triangulated.",
+        "levels": "Decimation levels: target face counts, or shares (below 1) of the previous level.",
+        "threshold": "Edges whose dihedral angle is above this are detected, and it is marked in the histograms.",
+    }
+    # the modeler keeps an input's help in the model's help content, under the input's name
     model.setHelpContent({"ALG_DESC": (
         "The paper's workflow in one model: triangulate the ground points of a point cloud, decimate the TIN "
         "into levels (QECD), detect the edges of the last level and draw the angle histograms of every level. "
         "Open it in the graphical modeler to adapt it."
-    )})
+    ), **helps})
     inputs = [
         # a file, not a point cloud layer: QGIS opens LAS/LAZ as layers only with its PDAL provider
         (QgsProcessingParameterFile("pointcloud", "Point cloud (LAS/LAZ)",
@@ -39,13 +45,7 @@ def build():
                                       QgsProcessingParameterNumber.Type.Double, 30.0, False, 0.0, 180.0),
          QPointF(720, 60)),
     ]
-    helps = {
-        "pointcloud": "A LAS, LAZ or COPC point cloud; its ground points (class 2) are triangulated.",
-        "levels": "Decimation levels: target face counts, or shares (below 1) of the previous level.",
-        "threshold": "Edges whose dihedral angle is above this are detected, and it is marked in the histograms.",
-    }
     for definition, position in inputs:
-        definition.setHelp(helps[definition.name()])
         component = QgsProcessingModelParameter(definition.name())
         component.setPosition(position)
         model.addModelParameter(definition, component)

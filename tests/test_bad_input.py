@@ -62,7 +62,7 @@ def test_a_failed_run_keeps_the_existing_output(provider, tmp_path, algorithm):
     import processing
 
     params = mesh_run(algorithm, CASES["truncated .ply"][0], tmp_path)
-    existing = [v for k, v in params.items() if k != "INPUT" and os.path.splitext(v)[1]]
+    existing = [v for k, v in params.items() if k not in ("INPUT", "LEVELS") and os.path.splitext(v)[1]]
     for path in existing:
         with open(path, "w", encoding="utf-8") as handle:
             handle.write("the user's data")

@@ -131,3 +131,9 @@ def test_slovak_locale_translates_the_algorithm_names(qgis_processing):
 def test_parameter_reference_is_generated_from_the_definitions():
     subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "docs.py"), "--check"], check=True,
                    env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})
+
+
+def test_sources_have_no_unused_imports_or_undefined_names():
+    folders = ["algorithms", "core", "processing_provider", "plugin.py", "__init__.py", "scripts", "bench", "tests"]
+    proc = subprocess.run([sys.executable, "-m", "pyflakes", *folders], cwd=ROOT, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout + proc.stderr

@@ -31,6 +31,7 @@ from qgis.PyQt.QtCore import QMetaType
 
 from ..core.decimate import (
     INTERPRETER_SETTING,
+    INTERPRETER_SETTING_LABEL,
     QecdOptions,
     WorkerError,
     check_pymeshlab,
@@ -84,8 +85,8 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             "each level (the paper's Tab. 3 and 4). The mesh is moved to a local origin for the decimation, "
             "so the result does not depend on where the data lies on the national grid.<br><br>"
             "pymeshlab runs in a separate Python process (it cannot be loaded beside QGIS). That Python is "
-            "found beside QGIS's own; the QGIS setting {} can name another one."
-        ).format(INTERPRETER_SETTING)
+            "found beside QGIS's own; {} can name another one."
+        ).format(INTERPRETER_SETTING_LABEL)
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))

@@ -29,7 +29,12 @@ CORE_DIR = os.path.dirname(os.path.abspath(__file__))
 PLUGIN_DIR = os.path.dirname(CORE_DIR)
 EXT_LIBS = os.path.join(PLUGIN_DIR, "ext-libs")
 WORKER = os.path.join(CORE_DIR, "decimate_worker.py")
-INTERPRETER_SETTING = "tinedges/python_interpreter"
+# the provider's Processing setting (Settings > Options > Processing > Providers), as stored in QGIS's settings
+INTERPRETER_SETTING_NAME = "TINEDGES_PYTHON_INTERPRETER"
+INTERPRETER_SETTING = "Processing/Configuration/" + INTERPRETER_SETTING_NAME
+INTERPRETER_SETTING_LABEL = (
+    "Settings ▸ Options ▸ Processing ▸ Providers ▸ TIN edge detection ▸ Python interpreter for the decimation"
+)
 
 # the worker's exit codes and the lines it prints on stdout
 EXIT_MESH_ERROR = 2
@@ -201,7 +206,7 @@ def find_interpreter(override=""):
     if override:
         if python_version(override) is None:
             raise WorkerError(
-                f"The Python interpreter set in the QGIS setting {INTERPRETER_SETTING} does not run: {override}. "
+                f"The Python interpreter set in {INTERPRETER_SETTING_LABEL} does not run: {override}. "
                 "Correct the path or clear the setting to use the Python that runs QGIS."
             )
         return override
@@ -214,8 +219,8 @@ def find_interpreter(override=""):
             tried.append(f"{candidate} ({'does not run' if version is None else 'Python ' + version})")
     raise WorkerError(
         f"No Python {running_version()} interpreter was found beside QGIS's Python (prefix {sys.prefix}); tried: "
-        + (", ".join(tried) or "nothing") + f". Set the path of a Python with pymeshlab in the QGIS setting "
-        f"{INTERPRETER_SETTING}."
+        + (", ".join(tried) or "nothing") + f". Set the path of a Python with pymeshlab in "
+        f"{INTERPRETER_SETTING_LABEL}."
     )
 
 
@@ -237,7 +242,7 @@ def install_instructions(interpreter):
         f"Install it into the plugin's ext-libs folder with:\n"
         f'"{interpreter}" -m pip install --no-deps --target "{EXT_LIBS}" {_pymeshlab_requirement()}\n'
         "(--no-deps keeps the numpy this Python already has) and run the algorithm again; QGIS need not "
-        f"restart. To use another Python that has pymeshlab, set its path in the QGIS setting {INTERPRETER_SETTING}."
+        f"restart. To use another Python that has pymeshlab, set its path in {INTERPRETER_SETTING_LABEL}."
     )
 
 

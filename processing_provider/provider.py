@@ -11,6 +11,7 @@ from ..algorithms.decimate_mesh import DecimateMeshAlgorithm
 from ..algorithms.detect_edges import DetectEdgesAlgorithm
 from ..algorithms.edge_hierarchy import EdgeHierarchyAlgorithm
 from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
+from ..core.decimate import INTERPRETER_SETTING_NAME
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
 MODELS_DIR = os.path.join(PLUGIN_DIR, "models")
@@ -23,6 +24,30 @@ def plugin_version():
 
 
 class TinEdgesProvider(QgsProcessingProvider):
+    def load(self):
+        """Adds the provider's setting to Processing's options (Settings > Options > Processing)."""
+        try:
+            from processing.core.ProcessingConfig import ProcessingConfig, Setting
+        except ImportError:  # QGIS without its Processing plugin: the setting is read from QgsSettings alone
+            return super().load()
+        ProcessingConfig.settingIcons[self.name()] = self.icon()
+        ProcessingConfig.addSetting(Setting(
+            self.name(), INTERPRETER_SETTING_NAME,
+            tr("Python interpreter for the decimation (empty: the one beside QGIS's Python)"), "",
+            valuetype=Setting.FILE,
+        ))
+        ProcessingConfig.readSettings()
+        self.refreshAlgorithms()
+        return True
+
+    def unload(self):
+        try:
+            from processing.core.ProcessingConfig import ProcessingConfig
+        except ImportError:
+            return
+        if INTERPRETER_SETTING_NAME in ProcessingConfig.settings:
+            ProcessingConfig.removeSetting(INTERPRETER_SETTING_NAME)
+
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
         for algorithm in (DetectEdgesAlgorithm(), DecimateMeshAlgorithm(), AngleHistogramAlgorithm(),
                           TriangulateGroundAlgorithm(), EdgeHierarchyAlgorithm()):

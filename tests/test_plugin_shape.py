@@ -137,3 +137,19 @@ def test_sources_have_no_unused_imports_or_undefined_names():
     folders = ["algorithms", "core", "processing_provider", "plugin.py", "__init__.py", "scripts", "bench", "tests"]
     proc = subprocess.run([sys.executable, "-m", "pyflakes", *folders], cwd=ROOT, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
+
+
+def test_the_interpreter_override_is_a_processing_setting(provider):
+    from processing.core.ProcessingConfig import ProcessingConfig
+    from qgis.core import QgsSettings
+
+    from tin_edge_detection.core.decimate import INTERPRETER_SETTING, INTERPRETER_SETTING_NAME
+
+    setting = ProcessingConfig.settings[INTERPRETER_SETTING_NAME]
+    assert setting.group == provider.name()
+    assert setting.qname == INTERPRETER_SETTING
+    ProcessingConfig.setSettingValue(INTERPRETER_SETTING_NAME, "/usr/bin/python3")
+    try:
+        assert QgsSettings().value(INTERPRETER_SETTING) == "/usr/bin/python3"
+    finally:
+        ProcessingConfig.setSettingValue(INTERPRETER_SETTING_NAME, "")

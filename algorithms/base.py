@@ -176,12 +176,25 @@ def check_mesh_input(algorithm, mesh):
             algorithm.tr("Unsupported mesh format: {}. Use PLY, OBJ, STL or OFF.").format(os.path.basename(path))
         )
     if mesh.crs.isValid():
+        refuse_geographic(algorithm, mesh.crs)
         return mesh
     try:
         crs = crs_from_text(read_ply_crs(path))
     except OSError as exc:
         raise QgsProcessingException(algorithm.tr("Cannot read {}: {}").format(path, exc)) from exc
+    refuse_geographic(algorithm, crs)
     return MeshInput(path, crs if crs.isValid() else mesh.fallback_crs, mesh.fallback_crs)
+
+
+def refuse_geographic(algorithm, crs):
+    """Data in degrees (a geographic CRS) is refused: with heights in metres, triangle normals and
+    lengths would mean nothing."""
+    if crs.isValid() and crs.isGeographic():
+        raise QgsProcessingException(algorithm.tr(
+            "The data is in a geographic CRS ({}), in degrees: with heights in metres, the angles between "
+            "triangles would be meaningless. Reproject it to a projected CRS (for example the national grid "
+            "or UTM, in metres) first."
+        ).format(crs.authid() or crs.description()))
 
 
 def run_core(algorithm, feedback, function, *args, **kwargs):

@@ -31,7 +31,7 @@ from ..core.errors import MeshError
 from ..core.mesh_io import write_ply
 from ..core.pointcloud import ASPRS_CLASSES, GROUND, LAS_EXTENSIONS, las_file_crs, read_class_points
 from ..core.triangulate import DUPLICATE_RULES, grid_points, triangulate
-from .base import TinEdgesAlgorithm, crs_from_text, run_core
+from .base import TinEdgesAlgorithm, crs_from_text, refuse_geographic, run_core
 from .output import MeshLayerStyle
 
 RASTER_STRIP_CELLS = 4_000_000  # cells read per block from a DEM
@@ -212,6 +212,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         if loaded is None:
             return {}
         xyz, points_read, crs = loaded
+        refuse_geographic(self, crs)
         feedback.pushInfo(self.tr("{:,} points read, {:,} kept").format(points_read, len(xyz)))
         if not crs.isValid():
             project = context.project()

@@ -5,6 +5,7 @@ Each case must give its clear message, leave no output behind and keep what was 
 import os
 import re
 
+import numpy as np
 import pytest
 
 from tests.conftest import run_qgis_process
@@ -115,3 +116,64 @@ def test_a_non_manifold_fan_is_measured_and_counted(provider, tmp_path):
                                                      "EDGES": str(tmp_path / "e.gpkg")}, feedback=Recorder())
     assert result["SELECTED_EDGES"] > 0
     assert any("1 edges are shared by more than two faces" in m for m in messages)
+
+
+def test_a_point_cloud_in_degrees_is_refused(provider, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    import processing
+    from tin_edge_detection.core.synthetic import write_synthetic_las
+
+    cloud = str(tmp_path / "wgs84.laz")
+    write_synthetic_las(cloud, size=0.01, spacing=0.0005, origin=(17.15, 48.21), epsg=4326)
+    with pytest.raises(QgsProcessingException, match=r"geographic CRS \(EPSG:4326\), in degrees"):
+        processing.run("tinedges:triangulateground", {"INPUT": cloud, "OUTPUT": str(tmp_path / "tin.ply")})
+    assert sorted(os.listdir(tmp_path)) == ["wgs84.laz"]
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+def test_a_mesh_in_degrees_is_refused(provider, tmp_path, algorithm):
+    from qgis.core import QgsProcessingException
+
+    import processing
+
+    source = str(tmp_path / "wgs84.ply")
+    vertices, faces = small_terrain()
+    write_ply(source, vertices * [1e-4, 1e-4, 1.0] + [17.15, 48.21, 150.0], faces, "EPSG:4326")
+    out = tmp_path / "out"
+    out.mkdir()
+    with pytest.raises(QgsProcessingException, match="geographic CRS"):
+        processing.run(algorithm, mesh_run(algorithm, source, out))
+    assert os.listdir(out) == []
+
+
+@pytest.mark.parametrize(
+    "name, content, message",
+    [
+        ("random.laz", np.random.default_rng(5).bytes(4096), "not a valid LAS/LAZ"),
+        ("empty.las", b"", "not a valid LAS/LAZ"),
+    ],
+)
+def test_broken_point_clouds_are_refused_through_qgis_process(provider, tmp_path, name, content, message):
+    cloud = tmp_path / name
+    cloud.write_bytes(content)
+    out = tmp_path / "out"
+    out.mkdir()
+    code, _, stderr = run_qgis_process("tinedges:triangulateground", {"INPUT": cloud, "OUTPUT": out / "tin.ply"})
+    assert code != 0 and re.search(message, stderr), stderr[-500:]
+    assert os.listdir(out) == []
+
+
+def test_a_las_header_that_promises_more_points_than_it_holds(provider, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    import processing
+    from tin_edge_detection.core.synthetic import write_synthetic_las
+
+    cloud = tmp_path / "short.las"
+    write_synthetic_las(str(cloud), size=40.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
+    data = cloud.read_bytes()
+    cloud.write_bytes(data[: len(data) - 4000])  # the header still counts the points cut off
+    with pytest.raises(QgsProcessingException, match="truncated|holds fewer|corrupt"):
+        processing.run("tinedges:triangulateground", {"INPUT": str(cloud), "OUTPUT": str(tmp_path / "tin.ply")})
+    assert not (tmp_path / "tin.ply").exists()

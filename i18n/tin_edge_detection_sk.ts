@@ -6,522 +6,527 @@
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Angle histograms and threshold suggestion</source>
-      <translation type="unfinished" />
+      <translation>Histogramy uhlov a návrh prahovej hodnoty</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Rosin's unimodal method (Rosin 2001): a straight line from the histogram's peak to its last non-empty bin; the bin lying furthest below that line is the corner where the mass of near-coplanar edges (smooth ground and noise) gives way to the tail of breaks. The threshold is that bin's end. No parameter; the same for any scale of the axes.</source>
-      <translation type="unfinished" />
+      <translation>Rosinova unimodálna metóda (Rosin 2001): priamka od maxima histogramu po jeho posledný neprázdny interval; interval, ktorý leží najďalej pod touto priamkou, je koleno, kde masa takmer koplanárnych hrán (hladký terén a šum) prechádza do chvosta lomov terénu. Prahová hodnota je koniec tohto intervalu. Bez parametra; rovnaká pri akejkoľvek mierke osí.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Otsu's method (Otsu 1979): the bin end that splits the angles into the two classes with the largest between-class variance. It assumes two populations; a terrain histogram usually has one peak and a tail, so it may land anywhere in the tail.</source>
-      <translation type="unfinished" />
+      <translation>Otsuova metóda (Otsu 1979): koniec intervalu, ktorý rozdelí uhly do dvoch tried s najväčším medzitriednym rozptylom. Predpokladá dve populácie; histogram terénu má zvyčajne jedno maximum a chvost, takže prahová hodnota môže padnúť kamkoľvek do chvosta.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Median + k·1.4826·MAD: k robust standard deviations above the median angle (MAD = median absolute deviation from the median; 1.4826·MAD estimates the standard deviation of normal noise). It treats the near-flat edges as Gaussian noise and needs k (default 3).</source>
-      <translation type="unfinished" />
+      <translation>Medián + k·1.4826·MAD: k robustných smerodajných odchýlok nad mediánom uhlov (MAD = medián absolútnych odchýlok od mediánu; 1.4826·MAD odhaduje smerodajnú odchýlku normálneho šumu). Takmer rovinné hrany považuje za gaussovský šum a potrebuje k (predvolene 3).</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Top p %: the angle that the steepest p % of the edges exceed (default 5 %, about the share the paper's thresholds kept: 3.85 % above 30° in Rača, 6.4 % above 35° in the quarry). It fixes the share of edges in advance instead of reading a break from the data.</source>
-      <translation type="unfinished" />
+      <translation>Horných p %: uhol, ktorý prekračuje najstrmších p % hrán (predvolene 5 %, približne podiel, ktorý ponechali prahové hodnoty v článku: 3.85 % nad 30° v Rači, 6.4 % nad 35° v lome). Podiel hrán určuje vopred namiesto toho, aby lom terénu odčítal z dát.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Counts are exact over all interior edges, at any mesh size. The paper's level-1 totals (1,048,575 edges in every dataset) are the row limit of a spreadsheet (2²⁰ − 1 rows), not the real count: a TIN of 1,000,000 faces has about 1,500,000 interior edges (three edges a face, nearly all shared by two faces), so its totals and percentages differ from the paper's Tab. 5.</source>
-      <translation type="unfinished" />
+      <translation>Počty sú presné a zahŕňajú všetky vnútorné hrany pri akejkoľvek veľkosti siete. Súčty úrovne 1 v článku (1,048,575 hrán v každom súbore údajov) sú limitom počtu riadkov tabuľkového procesora (2²⁰ − 1 riadkov), nie skutočným počtom: TIN s 1,000,000 trojuholníkov má asi 1,500,000 vnútorných hrán (tri hrany na trojuholník, takmer všetky zdieľané dvoma trojuholníkmi), takže jej súčty a percentá sa líšia od Tab. 5 v článku.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Histograms of the dihedral angles of one or more TINs — for example the levels of a decimation — to choose the threshold of &lt;i&gt;Detect edges&lt;/i&gt;, as the paper's Fig. 7–9 and Tab. 5 do. For each level the HTML report shows the relative frequency of the angles (bars), their cumulative distribution (line, second axis), the threshold as a black dashed line and every suggested threshold; a last plot overlays the CDFs of all levels. Tables give the bins and, per level, the faces, interior edges, edges above the threshold, mean, median, 90th/95th/99th percentiles and the suggestions.&lt;br&gt;&lt;br&gt;The meshes are read, cleaned and measured exactly as &lt;i&gt;Detect edges&lt;/i&gt; does, so the counts and the percentage above a threshold equal its output for the same mesh. Bins are closed on the right, [0, w], (w, 2w], …, so the CDF at a bin end is the share of edges at or below that angle.&lt;br&gt;&lt;br&gt;{}&lt;br&gt;&lt;br&gt;Threshold suggestions, side by side because on real terrain they disagree:&lt;ul&gt;{}&lt;/ul&gt;The default suggestion is Rosin's: the angle histogram of a terrain is unimodal — a peak of near-coplanar edges near 0° and a long tail of breaks — which is the case the method is made for; it reads the break from the data, needs no parameter and changes little between fine bin widths. Otsu assumes two classes, the MAD rule Gaussian noise and a k, the top-p rule fixes the share in advance. Edges above Rosin's threshold are unlikely to be noise; raise the threshold to keep only the most prominent breaklines (the paper chose 30° and 35°, which kept 4–6 % of the edges). The output &lt;i&gt;Suggested threshold&lt;/i&gt; (first level, chosen method) can feed &lt;i&gt;Detect edges&lt;/i&gt; in a model.</source>
-      <translation type="unfinished" />
+      <translation>Histogramy uhlov medzi normálami jednej alebo viacerých sietí TIN — napríklad úrovní decimácie — na výber prahovej hodnoty pre algoritmus &lt;i&gt;Detekcia hrán&lt;/i&gt;, ako v obr. 7–9 a Tab. 5 v článku. Pre každú úroveň zobrazuje správa HTML relatívnu početnosť uhlov (stĺpce), ich kumulatívnu distribučnú funkciu (čiara, druhá os), prahovú hodnotu ako čiernu prerušovanú čiaru a všetky navrhnuté prahové hodnoty; posledný graf prekrýva CDF všetkých úrovní. Tabuľky uvádzajú intervaly a pre každú úroveň trojuholníky, vnútorné hrany, hrany nad prahovou hodnotou, priemer, medián, 90./95./99. percentil a návrhy.&lt;br&gt;&lt;br&gt;Siete sa načítajú, vyčistia a zmerajú presne tak ako v algoritme &lt;i&gt;Detekcia hrán&lt;/i&gt;, takže počty a percento nad prahovou hodnotou sa zhodujú s jeho výstupom pre tú istú sieť. Intervaly sú sprava uzavreté, [0, w], (w, 2w], …, takže CDF na konci intervalu je podiel hrán s uhlom menším alebo rovným tomuto uhlu.&lt;br&gt;&lt;br&gt;{}&lt;br&gt;&lt;br&gt;Návrhy prahovej hodnoty sú uvedené vedľa seba, pretože na skutočnom teréne sa líšia:&lt;ul&gt;{}&lt;/ul&gt;Predvolený je Rosinov návrh: histogram uhlov terénu je unimodálny — maximum takmer koplanárnych hrán blízko 0° a dlhý chvost lomov terénu —, čo je presne prípad, pre ktorý je metóda určená; lom odčíta z dát, nepotrebuje parameter a pri jemných šírkach intervalov sa mení len málo. Otsu predpokladá dve triedy, pravidlo MAD gaussovský šum a k, pravidlo horných p % určuje podiel vopred. Hrany nad Rosinovou prahovou hodnotou sú sotva šum; ak chcete ponechať len najvýraznejšie lomové čiary, prahovú hodnotu zvýšte (článok zvolil 30° a 35°, čím sa ponechalo 4–6 % hrán). Výstup &lt;i&gt;Navrhnutá prahová hodnota&lt;/i&gt; (prvá úroveň, zvolená metóda) môže v modeli slúžiť ako vstup algoritmu &lt;i&gt;Detekcia hrán&lt;/i&gt;.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Input TIN meshes (levels)</source>
-      <translation type="unfinished" />
+      <translation>Vstupné siete TIN (úrovne)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for example the input TIN and the decimation algorithm's levels (its Level files output, paths separated by ';', is accepted as it is). Each becomes one level of the report. (Flagged optional only so that QGIS lets OBJ, STL and OFF files through; at least one is needed.)</source>
-      <translation type="unfinished" />
+      <translation>Jedna alebo viac sietí TIN ako vrstvy sietí alebo súbory PLY, OBJ, STL či OFF, v poradí úrovní od najjemnejšej: napríklad vstupná TIN a úrovne z algoritmu decimácie (jeho výstup Súbory úrovní, cesty oddelené ';', sa prijme tak, ako je). Každá sa stane jednou úrovňou správy. (Označené ako voliteľné len preto, aby QGIS prepustil súbory OBJ, STL a OFF; potrebná je aspoň jedna.)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Bin width (degrees)</source>
-      <translation type="unfinished" />
+      <translation>Šírka intervalu (stupne)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Width of the histogram bins; the paper's figures use 1°.</source>
-      <translation type="unfinished" />
+      <translation>Šírka intervalov histogramu; obrázky v článku používajú 1°.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Threshold angle to mark and count (degrees)</source>
-      <translation type="unfinished" />
+      <translation>Prahová hodnota uhla na vyznačenie a spočítanie (stupne)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Drawn as a black dashed line and counted on every level (edges above it, and their percentage). Empty: the first level's suggested threshold (by the method below) is used for all levels.</source>
-      <translation type="unfinished" />
+      <translation>Vykreslí sa ako čierna prerušovaná čiara a na každej úrovni sa spočítajú hrany nad ňou a ich percento. Prázdne: pre všetky úrovne sa použije navrhnutá prahová hodnota prvej úrovne (podľa metódy nižšie).</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Suggestion to output</source>
-      <translation type="unfinished" />
+      <translation>Návrh na výstup</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Rosin (unimodal)</source>
-      <translation type="unfinished" />
+      <translation>Rosin (unimodálny)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Otsu</source>
-      <translation type="unfinished" />
+      <translation>Otsu</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Median + k·1.4826·MAD</source>
-      <translation type="unfinished" />
+      <translation>Medián + k·1.4826·MAD</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Top p %</source>
-      <translation type="unfinished" />
+      <translation>Horných p %</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Which suggestion becomes the output Suggested threshold (and the threshold, when none is given). All four are computed, tabulated and drawn.</source>
-      <translation type="unfinished" />
+      <translation>Ktorý návrh sa stane výstupom Navrhnutá prahová hodnota (a prahovou hodnotou, ak nie je zadaná). Všetky štyri sa vypočítajú, uvedú v tabuľkách a vykreslia.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>k of median + k·1.4826·MAD</source>
-      <translation type="unfinished" />
+      <translation>k pre medián + k·1.4826·MAD</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>How many robust standard deviations above the median angle (default 3).</source>
-      <translation type="unfinished" />
+      <translation>Koľko robustných smerodajných odchýlok nad mediánom uhlov (predvolene 3).</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>p of the top p % rule</source>
-      <translation type="unfinished" />
+      <translation>p pre pravidlo horných p %</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>The share of the steepest edges that the top-p rule keeps, in percent (default 5).</source>
-      <translation type="unfinished" />
+      <translation>Podiel najstrmších hrán, ktorý pravidlo horných p % ponechá, v percentách (predvolene 5).</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Report</source>
-      <translation type="unfinished" />
+      <translation>Správa</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>HTML files (*.html)</source>
-      <translation type="unfinished" />
+      <translation>Súbory HTML (*.html)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>A stand-alone HTML page: the summary tables and the figures, embedded as SVG.</source>
-      <translation type="unfinished" />
+      <translation>Samostatná stránka HTML: súhrnné tabuľky a obrázky vložené ako SVG.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Figure as PNG or SVG</source>
-      <translation type="unfinished" />
+      <translation>Obrázok ako PNG alebo SVG</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>PNG image (*.png);;SVG image (*.svg)</source>
-      <translation type="unfinished" />
+      <translation>Obrázok PNG (*.png);;Obrázok SVG (*.svg)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>All levels' panels and the CDF overlay in one image, by the file's extension.</source>
-      <translation type="unfinished" />
+      <translation>Panely všetkých úrovní a prekrytie CDF v jednom obrázku, formát podľa prípony súboru.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Histogram bins</source>
-      <translation type="unfinished" />
+      <translation>Intervaly histogramu</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>A table without geometry: level, bin_start, bin_end, count, relative_frequency and cumulative (the share of the level's edges at or below bin_end).</source>
-      <translation type="unfinished" />
+      <translation>Tabuľka bez geometrie: level, bin_start, bin_end, count, relative_frequency a cumulative (podiel hrán úrovne s uhlom menším alebo rovným bin_end).</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Summary per level</source>
-      <translation type="unfinished" />
+      <translation>Súhrn podľa úrovní</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>A table without geometry, one row a level: mesh, faces, interior edges, threshold, edges above it and their percentage, mean, median, p90, p95, p99 and each suggested threshold (as the paper's Tab. 5).</source>
-      <translation type="unfinished" />
+      <translation>Tabuľka bez geometrie, jeden riadok na úroveň: sieť, trojuholníky, vnútorné hrany, prahová hodnota, hrany nad ňou a ich percento, priemer, medián, p90, p95, p99 a každá navrhnutá prahová hodnota (ako Tab. 5 v článku).</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Suggested threshold (first level, chosen method)</source>
-      <translation type="unfinished" />
+      <translation>Navrhnutá prahová hodnota (prvá úroveň, zvolená metóda)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Threshold marked and counted</source>
-      <translation type="unfinished" />
+      <translation>Vyznačená a spočítaná prahová hodnota</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Edges above the threshold, first level (%)</source>
-      <translation type="unfinished" />
+      <translation>Hrany nad prahovou hodnotou, prvá úroveň (%)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Suggested threshold, first level: {}</source>
-      <translation type="unfinished" />
+      <translation>Navrhnutá prahová hodnota, prvá úroveň: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>No input meshes were given: add one or more mesh layers or PLY, OBJ, STL or OFF files.</source>
-      <translation type="unfinished" />
+      <translation>Neboli zadané žiadne vstupné siete: pridajte jednu alebo viac vrstiev sietí alebo súborov PLY, OBJ, STL či OFF.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>No input meshes were given.</source>
-      <translation type="unfinished" />
+      <translation>Neboli zadané žiadne vstupné siete.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>The figure can be written as PNG or SVG: use a .png or .svg file, not {}</source>
-      <translation type="unfinished" />
+      <translation>Obrázok možno zapísať ako PNG alebo SVG: použite súbor .png alebo .svg, nie {}</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Level {}: reading {}</source>
-      <translation type="unfinished" />
+      <translation>Úroveň {}: načítava sa {}</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Level {} ({}): {}</source>
-      <translation type="unfinished" />
+      <translation>Úroveň {} ({}): {}</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>No threshold given: the first level's {} suggestion, {:.4g}°, is marked and counted on every level.</source>
-      <translation type="unfinished" />
+      <translation>Prahová hodnota nie je zadaná: návrh metódy {} pre prvú úroveň, {:.4g}°, sa vyznačí a spočíta na každej úrovni.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <location filename="../algorithms/decimate_mesh.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Levels</source>
-      <translation type="unfinished" />
+      <translation>Úrovne</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Bin width</source>
-      <translation type="unfinished" />
+      <translation>Šírka intervalu</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Threshold</source>
-      <translation type="unfinished" />
+      <translation>Prahová hodnota</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source> (the first level's {} suggestion)</source>
-      <translation type="unfinished" />
+      <translation> (návrh metódy {} pre prvú úroveň)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Suggestion parameters</source>
-      <translation type="unfinished" />
+      <translation>Parametre návrhov</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Made by</source>
-      <translation type="unfinished" />
+      <translation>Vytvorené</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Cannot write the report: {}</source>
-      <translation type="unfinished" />
+      <translation>Správu nemožno zapísať: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Level {}: {:,} faces, {:,} interior edges, {:,} above {:.4g}° ({:.2f} %); median {:.2f}°, p95 {:.2f}°; suggestions: {}</source>
-      <translation type="unfinished" />
+      <translation>Úroveň {}: {:,} trojuholníkov, {:,} vnútorných hrán, {:,} nad {:.4g}° ({:.2f} %); medián {:.2f}°, p95 {:.2f}°; návrhy: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>TIN creation and decimation</source>
-      <translation type="unfinished" />
+      <translation>Tvorba a decimácia TIN</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>Edge detection</source>
-      <translation type="unfinished" />
+      <translation>Detekcia hrán</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), such as the output of the triangulation or decimation algorithms.</source>
-      <translation type="unfinished" />
+      <translation>TIN ako vrstva siete alebo súbor siete (PLY, OBJ, STL alebo OFF), napríklad výstup algoritmov triangulácie alebo decimácie.</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>No input mesh was given.</source>
-      <translation type="unfinished" />
+      <translation>Nebola zadaná vstupná sieť.</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>{} is a folder, not a mesh file.</source>
-      <translation type="unfinished" />
+      <translation>{} je priečinok, nie súbor siete.</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>Mesh file not found: {}</source>
-      <translation type="unfinished" />
+      <translation>Súbor siete sa nenašiel: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>Unsupported mesh format: {}. Use PLY, OBJ, STL or OFF.</source>
-      <translation type="unfinished" />
+      <translation>Nepodporovaný formát siete: {}. Použite PLY, OBJ, STL alebo OFF.</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>Cannot read {}: {}</source>
-      <translation type="unfinished" />
+      <translation>Nemožno načítať {}: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>The data is in a geographic CRS ({}), in degrees: with heights in metres, the angles between triangles would be meaningless. Reproject it to a projected CRS (for example the national grid or UTM, in metres) first.</source>
+      <translation>Údaje sú v geografickom SRS ({}), v stupňoch: pri výškach v metroch by uhly medzi trojuholníkmi nemali zmysel. Najprv ich transformujte do projekčného SRS (napríklad národného súradnicového systému alebo UTM, v metroch).</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>Not enough memory for this mesh.</source>
-      <translation type="unfinished" />
+      <translation>Pre túto sieť nie je dostatok pamäte.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Decimate mesh into levels (QECD)</source>
-      <translation type="unfinished" />
+      <translation>Decimácia siete na úrovne (QECD)</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Simplifies a TIN into a sequence of levels of detail with MeshLab's Quadric Edge Collapse Decimation (Garland and Heckbert's quadric error metrics), run through pymeshlab, so that the results are MeshLab's own, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;Each level is decimated from the one before. The paper's sequences were '1000000, 0.2, 0.2, 0.2, 0.2' (a target of 1,000,000 faces, then 20 % of the previous level four times) and '1000000, 0.1, 0.1, 0.1'.&lt;br&gt;&lt;br&gt;Every level is written as a binary PLY named after its face count, with the CRS in its header, and loaded as a mesh layer. The level table lists the vertices and faces of the input and of each level (the paper's Tab. 3 and 4). The mesh is moved to a local origin for the decimation, so the result does not depend on where the data lies on the national grid.&lt;br&gt;&lt;br&gt;pymeshlab runs in a separate Python process (it cannot be loaded beside QGIS). That Python is found beside QGIS's own; the QGIS setting {} can name another one.</source>
-      <translation type="unfinished" />
+      <source>Simplifies a TIN into a sequence of levels of detail with MeshLab's Quadric Edge Collapse Decimation (Garland and Heckbert's quadric error metrics), run through pymeshlab, so that the results are MeshLab's own, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;Each level is decimated from the one before. The paper's sequences were '1000000, 0.2, 0.2, 0.2, 0.2' (a target of 1,000,000 faces, then 20 % of the previous level four times) and '1000000, 0.1, 0.1, 0.1'.&lt;br&gt;&lt;br&gt;Every level is written as a binary PLY named after its face count, with the CRS in its header, and loaded as a mesh layer. The level table lists the vertices and faces of the input and of each level (the paper's Tab. 3 and 4). The mesh is moved to a local origin for the decimation, so the result does not depend on where the data lies on the national grid.&lt;br&gt;&lt;br&gt;pymeshlab runs in a separate Python process (it cannot be loaded beside QGIS). That Python is found beside QGIS's own; {} can name another one.</source>
+      <translation>Zjednoduší TIN na postupnosť úrovní podrobnosti metódou Quadric Edge Collapse Decimation programu MeshLab (kvadratické chybové metriky Garlanda a Heckberta), spustenou cez pymeshlab, takže výsledky sú rovnaké ako v samotnom programe MeshLab, ako v článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“.&lt;br&gt;&lt;br&gt;Každá úroveň sa decimuje z predchádzajúcej. Postupnosti v článku boli '1000000, 0.2, 0.2, 0.2, 0.2' (cieľ 1,000,000 trojuholníkov, potom štyrikrát 20 % predchádzajúcej úrovne) a '1000000, 0.1, 0.1, 0.1'.&lt;br&gt;&lt;br&gt;Každá úroveň sa zapíše ako binárny PLY pomenovaný podľa počtu trojuholníkov, so SRS v hlavičke, a načíta sa ako vrstva siete. Tabuľka úrovní uvádza vrcholy a trojuholníky vstupu a každej úrovne (Tab. 3 a 4 v článku). Na decimáciu sa sieť presunie do lokálneho počiatku, takže výsledok nezávisí od toho, kde údaje ležia v národnom súradnicovom systéme.&lt;br&gt;&lt;br&gt;pymeshlab beží v samostatnom procese Pythonu (nemožno ho načítať vedľa QGIS). Tento Python sa hľadá vedľa vlastného Pythonu QGIS; iný môže určiť nastavenie {}.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Input TIN mesh</source>
-      <translation type="unfinished" />
+      <translation>Vstupná sieť TIN</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Level sequence</source>
-      <translation type="unfinished" />
+      <translation>Postupnosť úrovní</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>The levels to make, separated by commas: a whole number of 1 or more is a target face count, a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'.</source>
-      <translation type="unfinished" />
+      <translation>Úrovne, ktoré sa majú vytvoriť, oddelené čiarkami: celé číslo 1 alebo väčšie je cieľový počet trojuholníkov, číslo menšie ako 1 (alebo percento, napr. 20 %) podiel trojuholníkov predchádzajúcej úrovne. Bežným prípadom je jedna úroveň; článok použil '1000000, 0.2, 0.2, 0.2, 0.2'.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Preserve boundary</source>
-      <translation type="unfinished" />
+      <translation>Zachovať okraj</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Keep the vertices on the mesh's outer and hole boundaries, so the footprint of the TIN does not shrink (on in the paper).</source>
-      <translation type="unfinished" />
+      <translation>Ponechá vrcholy na vonkajšom okraji siete a na okrajoch otvorov, aby sa pôdorys TIN nezmenšil (v článku zapnuté).</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <location filename="../algorithms/detect_edges.py" />
       <source>Mesh CRS (override)</source>
-      <translation type="unfinished" />
+      <translation>SRS siete (vynútiť)</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>The CRS of the mesh coordinates, written into every level. Empty: the mesh layer's CRS, else the CRS stored in a PLY written by this plugin, else the project CRS.</source>
-      <translation type="unfinished" />
+      <translation>SRS súradníc siete, zapísaný do každej úrovne. Prázdne: SRS vrstvy siete, inak SRS uložený v súbore PLY zapísanom týmto zásuvným modulom, inak SRS projektu.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Output folder for the levels</source>
-      <translation type="unfinished" />
+      <translation>Výstupný priečinok pre úrovne</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>One binary PLY per level is written here, named &lt;input&gt;_level&lt;n&gt;_&lt;faces&gt;faces.ply.</source>
-      <translation type="unfinished" />
+      <translation>Pre každú úroveň sa sem zapíše jeden binárny PLY s názvom &lt;input&gt;_level&lt;n&gt;_&lt;faces&gt;faces.ply.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Level table</source>
-      <translation type="unfinished" />
+      <translation>Tabuľka úrovní</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>A table without geometry, one row for the input (level 0) and one per level: level, step as given, vertices and faces.</source>
-      <translation type="unfinished" />
+      <translation>Tabuľka bez geometrie, jeden riadok pre vstup (úroveň 0) a jeden pre každú úroveň: úroveň, krok v zadanom tvare, vrcholy a trojuholníky.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Level files (separated by ';')</source>
-      <translation type="unfinished" />
+      <translation>Súbory úrovní (oddelené ';')</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Last level</source>
-      <translation type="unfinished" />
+      <translation>Posledná úroveň</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Vertices of the last level</source>
-      <translation type="unfinished" />
+      <translation>Vrcholy poslednej úrovne</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Faces of the last level</source>
-      <translation type="unfinished" />
+      <translation>Trojuholníky poslednej úrovne</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Quality threshold</source>
-      <translation type="unfinished" />
+      <translation>Prahová hodnota kvality</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Penalises badly shaped faces, from 0 (accept any face) to 1; a face of quality below the threshold is penalised in proportion to its shape. MeshLab's default: 0.3.</source>
-      <translation type="unfinished" />
+      <translation>Penalizuje zle tvarované trojuholníky, od 0 (prijme akýkoľvek trojuholník) po 1; trojuholník s kvalitou pod prahovou hodnotou sa penalizuje úmerne svojmu tvaru. Predvolené v MeshLab: 0.3.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Boundary preserving weight</source>
-      <translation type="unfinished" />
+      <translation>Váha zachovania okraja</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>The importance of the boundary: 1 is the same as the rest of the mesh, more keeps more boundary vertices. MeshLab's default: 1.</source>
-      <translation type="unfinished" />
+      <translation>Dôležitosť okraja: 1 znamená rovnakú ako zvyšok siete, vyššia hodnota zachová viac okrajových vrcholov. Predvolené v MeshLab: 1.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Planar simplification weight</source>
-      <translation type="unfinished" />
+      <translation>Váha rovinného zjednodušenia</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>With planar simplification on, how strongly triangles in flat regions are kept; lower simplifies flat areas more. MeshLab's default: 0.001.</source>
-      <translation type="unfinished" />
+      <translation>Pri zapnutom rovinnom zjednodušení určuje, ako silno sa zachovávajú trojuholníky v rovinných oblastiach; nižšia hodnota zjednoduší rovinné oblasti viac. Predvolené v MeshLab: 0.001.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Preserve normal</source>
-      <translation type="unfinished" />
+      <translation>Zachovať normálu</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Avoid collapses that flip faces, keeping the surface's orientation. MeshLab's default: off.</source>
-      <translation type="unfinished" />
+      <translation>Zabráni kolapsom hrán, ktoré prevracajú trojuholníky, a zachová tak orientáciu povrchu. Predvolené v MeshLab: vypnuté.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Preserve topology</source>
-      <translation type="unfinished" />
+      <translation>Zachovať topológiu</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Avoid collapses that change the topology (closing holes, squeezing handles), so the genus stays the same. MeshLab's default: off.</source>
-      <translation type="unfinished" />
+      <translation>Zabráni kolapsom hrán, ktoré menia topológiu (uzatvorenie otvorov, zaškrtenie tunelov), takže rod (genus) zostane rovnaký. Predvolené v MeshLab: vypnuté.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Optimal position of simplified vertices</source>
-      <translation type="unfinished" />
+      <translation>Optimálna poloha zjednodušených vrcholov</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Place each collapsed vertex where the quadric error is least; off: on one of the two original vertices, so the levels keep a subset of the input's vertices. MeshLab's default: on.</source>
-      <translation type="unfinished" />
+      <translation>Každý zlúčený vrchol umiestni tam, kde je kvadratická chyba najmenšia; vypnuté: na jeden z dvoch pôvodných vrcholov, takže úrovne ponechajú podmnožinu vrcholov vstupu. Predvolené v MeshLab: zapnuté.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Planar simplification</source>
-      <translation type="unfinished" />
+      <translation>Rovinné zjednodušenie</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Add constraints that simplify flat parts better: more, better-shaped triangles stay in flat areas. MeshLab's default: off.</source>
-      <translation type="unfinished" />
+      <translation>Pridá obmedzenia, ktoré lepšie zjednodušujú rovinné časti: v rovinných oblastiach zostane viac lepšie tvarovaných trojuholníkov. Predvolené v MeshLab: vypnuté.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Weighted simplification</source>
-      <translation type="unfinished" />
+      <translation>Vážené zjednodušenie</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Use the per-vertex quality as an error amplification weight. MeshLab's default: off.</source>
-      <translation type="unfinished" />
+      <translation>Použije kvalitu vrcholov ako váhu zosilnenia chyby. Predvolené v MeshLab: vypnuté.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Post-simplification cleaning</source>
-      <translation type="unfinished" />
+      <translation>Čistenie po zjednodušení</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Remove unreferenced vertices and bad faces after each level. MeshLab's default: on.</source>
-      <translation type="unfinished" />
+      <translation>Po každej úrovni odstráni nepoužité vrcholy a chybné trojuholníky. Predvolené v MeshLab: zapnuté.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Reading {}</source>
-      <translation type="unfinished" />
+      <translation>Načítava sa {}</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Target face counts: {}</source>
-      <translation type="unfinished" />
+      <translation>Cieľové počty trojuholníkov: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Decimating with pymeshlab in {}</source>
-      <translation type="unfinished" />
+      <translation>Decimácia pomocou pymeshlab v {}</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Level {} ({}): {:,} faces, {:,} vertices</source>
-      <translation type="unfinished" />
+      <translation>Úroveň {} ({}): {:,} trojuholníkov, {:,} vrcholov</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Level {} asks for {:,} faces, but the mesh it starts from has {:,}: it is left as it is.</source>
-      <translation type="unfinished" />
+      <translation>Úroveň {} požaduje {:,} trojuholníkov, ale sieť, z ktorej vychádza, ich má {:,}: ponechá sa bez zmeny.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may collapse (the preserved boundary or topology keeps the rest).</source>
-      <translation type="unfinished" />
+      <translation>Úroveň {} sa zastavila na {:,} trojuholníkoch, nad svojím cieľom {:,}: nezostala žiadna hrana, ktorú by bolo možné zlúčiť (zvyšok drží zachovaný okraj alebo topológia).</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>{} level {} ({:,} faces)</source>
-      <translation type="unfinished" />
+      <translation>{} úroveň {} ({:,} trojuholníkov)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -531,574 +536,579 @@
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Finds terrain edges (breaklines such as terrace rims, quarry walls, road cuts and embankments) in a TIN. For every interior edge shared by two triangles it measures the angle between their normals (0° = coplanar) and keeps the edges above the threshold, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show as false 180° edges. Boundary edges are never candidates; edges shared by more than two faces (non-manifold) are counted in the log.&lt;br&gt;&lt;br&gt;Convex edges are crests and rims, concave edges valleys and toes of slopes. Results are written in the project CRS.</source>
-      <translation type="unfinished" />
+      <translation>Nájde terénne hrany (lomové čiary, napr. okraje terás, steny lomov, zárezy ciest a násypy) v TIN. Pre každú vnútornú hranu zdieľanú dvoma trojuholníkmi zmeria uhol medzi ich normálami (0° = koplanárne) a ponechá hrany nad prahovou hodnotou, ako v článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“.&lt;br&gt;&lt;br&gt;Sieť sa najprv vyčistí (duplicitné vrcholy sa zlúčia, duplicitné trojuholníky a trojuholníky s nulovou plochou sa vypustia) a každý trojuholník 2.5D terénu sa otočí lícom nahor, aby sa nesprávne orientované trojuholníky neprejavili ako falošné hrany s uhlom 180°. Hraničné hrany nikdy nie sú kandidátmi; hrany zdieľané viac ako dvoma trojuholníkmi (non-manifold) sa uvedú v protokole.&lt;br&gt;&lt;br&gt;Konvexné hrany sú hrebene a okraje, konkávne hrany údolia a päty svahov. Výsledky sa zapíšu v SRS projektu.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Threshold angle (degrees)</source>
-      <translation type="unfinished" />
+      <translation>Prahová hodnota uhla (stupne)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard terraces and 35° for a quarry; the angle histogram algorithm helps to choose.</source>
-      <translation type="unfinished" />
+      <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota. Článok použil 30° pre terasy viníc a 35° pre lom; pri výbere pomôže algoritmus „Histogramy uhlov a návrh prahovej hodnoty“.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Edges to keep</source>
-      <translation type="unfinished" />
+      <translation>Ponechať hrany</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>All</source>
-      <translation type="unfinished" />
+      <translation>Všetky</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Convex only (crests, rims)</source>
-      <translation type="unfinished" />
+      <translation>Len konvexné (hrebene, okraje)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Concave only (valleys, toes)</source>
-      <translation type="unfinished" />
+      <translation>Len konkávne (údolia, päty svahov)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall).</source>
-      <translation type="unfinished" />
+      <translation>Konvexné hrany sa lámu nadol (okraj terasy), konkávne hrany nahor (päta steny).</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Merge segments into breaklines</source>
-      <translation type="unfinished" />
+      <translation>Spojiť úseky do lomových čiar</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Join connected selected edges of the same convexity into polylines, broken where three or more meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge.</source>
-      <translation type="unfinished" />
+      <translation>Spojí súvislé vybrané hrany rovnakej konvexnosti do línií, prerušených tam, kde sa stretávajú tri alebo viac hrán. Každá línia nesie svoju dĺžku a priemerný a najväčší uhol. Vypnuté: jedna línia na každú hranu trojuholníka.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Minimum breakline length (map units)</source>
-      <translation type="unfinished" />
+      <translation>Minimálna dĺžka lomovej čiary (mapové jednotky)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>With merging on, drop breaklines shorter than this (isolated noise).</source>
-      <translation type="unfinished" />
+      <translation>Pri zapnutom spájaní vypustí lomové čiary kratšie ako táto hodnota (izolovaný šum).</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>The CRS of the mesh coordinates. Empty: the mesh layer's CRS, else the CRS stored in a PLY written by this plugin, else the project CRS.</source>
-      <translation type="unfinished" />
+      <translation>SRS súradníc siete. Prázdne: SRS vrstvy siete, inak SRS uložený v súbore PLY zapísanom týmto zásuvným modulom, inak SRS projektu.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Edges</source>
-      <translation type="unfinished" />
+      <translation>Hrany</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>3D lines of the selected edges, with angle, convexity, faces and 3D length.</source>
-      <translation type="unfinished" />
+      <translation>3D línie vybraných hrán s uhlom, konvexnosťou, trojuholníkmi a 3D dĺžkou.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Faces at the edges</source>
-      <translation type="unfinished" />
+      <translation>Trojuholníky pri hranách</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>3D triangles that touch a selected edge, with the largest selected angle at each.</source>
-      <translation type="unfinished" />
+      <translation>3D trojuholníky, ktoré sa dotýkajú vybranej hrany, s najväčším vybraným uhlom pri každom z nich.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Faces at the edges as OBJ</source>
-      <translation type="unfinished" />
+      <translation>Trojuholníky pri hranách ako OBJ</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Wavefront OBJ (*.obj)</source>
-      <translation type="unfinished" />
+      <translation>Wavefront OBJ (*.obj)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>The same triangles as a Wavefront OBJ mesh, as the paper's script exported.</source>
-      <translation type="unfinished" />
+      <translation>Tie isté trojuholníky ako sieť Wavefront OBJ, ako ich exportoval skript z článku.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Edges as DXF</source>
-      <translation type="unfinished" />
+      <translation>Hrany ako DXF</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>DXF (*.dxf)</source>
-      <translation type="unfinished" />
+      <translation>DXF (*.dxf)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>The selected edges as 3D DXF lines, for CAD.</source>
-      <translation type="unfinished" />
+      <translation>Vybrané hrany ako 3D čiary DXF pre CAD.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Interior edges</source>
-      <translation type="unfinished" />
+      <translation>Vnútorné hrany</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Selected edges</source>
-      <translation type="unfinished" />
+      <translation>Vybrané hrany</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Selected edges (%)</source>
-      <translation type="unfinished" />
+      <translation>Vybrané hrany (%)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Features written</source>
-      <translation type="unfinished" />
+      <translation>Zapísané prvky</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>The threshold angle must lie between 0 and 180 degrees.</source>
-      <translation type="unfinished" />
+      <translation>Prahová hodnota uhla musí byť medzi 0 a 180 stupňami.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>{:,} of {:,} interior edges are above {:g}° ({:.2f} %)</source>
-      <translation type="unfinished" />
+      <translation>{:,} z {:,} vnútorných hrán je nad {:g}° ({:.2f} %)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Neither the mesh nor the project has a CRS; the outputs have none.</source>
-      <translation type="unfinished" />
+      <translation>Sieť ani projekt nemajú SRS; výstupy nebudú mať žiadny.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>{:,} interior edges, {:,} boundary edges, {:,} non-manifold edges</source>
-      <translation type="unfinished" />
+      <translation>{:,} vnútorných hrán, {:,} hraničných hrán, {:,} hrán non-manifold</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>2.5D terrain: {:,} faces turned to face up</source>
-      <translation type="unfinished" />
+      <translation>2.5D terén: {:,} trojuholníkov otočených lícom nahor</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Not a 2.5D terrain (overhangs or vertical faces): orientation propagated across neighbours, {:,} faces flipped</source>
-      <translation type="unfinished" />
+      <translation>Nejde o 2.5D terén (previsy alebo zvislé trojuholníky): orientácia sa šírila cez susedné trojuholníky, prevrátených trojuholníkov: {:,}</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>{:,} edges are shared by more than two faces (non-manifold); they are not measured.</source>
-      <translation type="unfinished" />
+      <translation>{:,} hrán zdieľa viac ako dva trojuholníky (non-manifold); tieto hrany sa nemerajú.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>{:,} edges join faces that cannot be oriented alike (a non-orientable mesh).</source>
-      <translation type="unfinished" />
+      <translation>{:,} hrán spája trojuholníky, ktoré nemožno orientovať rovnako (neorientovateľná sieť).</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Cannot write DXF: {}</source>
-      <translation type="unfinished" />
+      <translation>Nemožno zapísať DXF: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Edge hierarchy across decimation levels</source>
-      <translation type="unfinished" />
+      <translation>Hierarchia hrán naprieč úrovňami decimácie</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>The paper's central idea as one run: decimate a TIN into levels of detail (MeshLab's QECD), detect the edges at every level and find which of them survive. Terrace rims and quarry walls stay prominent up to the coarsest level, while minor breaks vanish after the first.&lt;br&gt;&lt;br&gt;Each edge of the finest level gets a persistence: the coarsest level at which an edge of the same convexity was still detected within the tolerance (1 = found at the finest level only). All levels' edges go into one layer with a level field, coloured as in the paper (level 2 yellow, 3 orange, 4 red, 5 burgundy, finer levels light), and drawn in the 3D view as lines slightly above the surface. The summary table joins the paper's Tab. 3 and Tab. 5; the report shows the angle histograms of every level.&lt;br&gt;&lt;br&gt;Give a mesh, or a point cloud: its ground points are then triangulated first with the triangulation algorithm's defaults.</source>
-      <translation type="unfinished" />
+      <translation>Hlavná myšlienka článku v jednom behu: decimuje TIN na úrovne podrobnosti (QECD programu MeshLab), zistí hrany na každej úrovni a určí, ktoré z nich pretrvajú. Okraje terás a steny lomov zostávajú výrazné až po najhrubšiu úroveň, kým menšie lomy terénu po prvej úrovni zmiznú.&lt;br&gt;&lt;br&gt;Každá hrana najjemnejšej úrovne dostane perzistenciu: najhrubšiu úroveň, na ktorej sa v rámci tolerancie ešte zistila hrana rovnakej konvexnosti (1 = nájdená len na najjemnejšej úrovni). Hrany všetkých úrovní idú do jednej vrstvy s poľom úrovne, zafarbené ako v článku (úroveň 2 žltá, 3 oranžová, 4 červená, 5 bordová, jemnejšie úrovne svetlé), a v 3D zobrazení sa kreslia ako čiary mierne nad povrchom. Súhrnná tabuľka spája Tab. 3 a Tab. 5 z článku; správa zobrazuje histogramy uhlov každej úrovne.&lt;br&gt;&lt;br&gt;Zadajte sieť alebo mračno bodov: jeho body terénu sa potom najprv striangulujú s predvolenými nastaveniami algoritmu triangulácie.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Or: point cloud to triangulate first</source>
-      <translation type="unfinished" />
+      <translation>Alebo: mračno bodov, ktoré sa najprv strianguluje</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>A LAS/LAZ point cloud used instead of a mesh: its ground points (class 2) are triangulated with the defaults of 'Triangulate ground points'.</source>
-      <translation type="unfinished" />
+      <translation>Mračno bodov LAS/LAZ použité namiesto siete: jeho body terénu (trieda 2) sa striangulujú s predvolenými nastaveniami algoritmu „Triangulácia bodov terénu“.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of the previous level. A first target at or above the input's size is capped: the input itself is level 1. The default is the paper's sequence.</source>
-      <translation type="unfinished" />
+      <translation>Ako v algoritme decimácie: celé číslo je cieľový počet trojuholníkov, číslo menšie ako 1 podiel predchádzajúcej úrovne. Prvý cieľ rovný veľkosti vstupu alebo väčší sa obmedzí: úrovňou 1 je samotný vstup. Predvolená je postupnosť z článku.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>One angle for every level</source>
-      <translation type="unfinished" />
+      <translation>Jeden uhol pre všetky úrovne</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Suggested per level (angle histogram)</source>
-      <translation type="unfinished" />
+      <translation>Navrhnutý pre každú úroveň (histogram uhlov)</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>One angle for all levels, as in the paper, or each level's own suggestion from its angle histogram (coarser levels have larger angles).</source>
-      <translation type="unfinished" />
+      <translation>Jeden uhol pre všetky úrovne ako v článku, alebo vlastný návrh každej úrovne z jej histogramu uhlov (hrubšie úrovne majú väčšie uhly).</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>With one angle for every level: edges above it are detected (paper: 30–35°).</source>
-      <translation type="unfinished" />
+      <translation>Pri jednom uhle pre všetky úrovne: zistia sa hrany nad ním (článok: 30–35°).</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Suggestion method</source>
-      <translation type="unfinished" />
+      <translation>Metóda návrhu</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>With suggested thresholds: the histogram method (see 'Angle histograms').</source>
-      <translation type="unfinished" />
+      <translation>Pri navrhnutých prahových hodnotách: metóda histogramu (pozri „Histogramy uhlov a návrh prahovej hodnoty“).</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Match tolerance (map units, 0 = automatic)</source>
-      <translation type="unfinished" />
+      <translation>Tolerancia zhody (mapové jednotky, 0 = automaticky)</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>How far (in plan) an edge of a coarser level may lie from a finest-level edge and still count as the same edge. 0: half the edge length expected at that level (the finest level's median edge length times the square root of the face ratio), since a coarse edge stands for a strip of fine triangles about one coarse edge wide.</source>
-      <translation type="unfinished" />
+      <translation>Ako ďaleko (v pôdoryse) môže hrana hrubšej úrovne ležať od hrany najjemnejšej úrovne, aby sa ešte považovala za tú istú hranu. 0: polovica očakávanej dĺžky hrany na danej úrovni (medián dĺžky hrán najjemnejšej úrovne krát odmocnina z pomeru počtov trojuholníkov), keďže hrubá hrana zastupuje pás jemných trojuholníkov široký asi jednu hrubú hranu.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Folder for the level meshes</source>
-      <translation type="unfinished" />
+      <translation>Priečinok pre siete úrovní</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>The level PLYs (and the TIN of a point cloud) are written here and loaded.</source>
-      <translation type="unfinished" />
+      <translation>Súbory PLY úrovní (a TIN z mračna bodov) sa sem zapíšu a odtiaľto načítajú.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Edges of all levels</source>
-      <translation type="unfinished" />
+      <translation>Hrany všetkých úrovní</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>3D lines of the detected edges of every level: level, angle, convexity, 3D length, and on the finest level the persistence.</source>
-      <translation type="unfinished" />
+      <translation>3D línie zistených hrán každej úrovne: úroveň, uhol, konvexnosť, 3D dĺžka a na najjemnejšej úrovni perzistencia.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Level summary</source>
-      <translation type="unfinished" />
+      <translation>Súhrn úrovní</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>One row per level: faces, vertices, interior edges, threshold, edges above it and their percent, and the match tolerance (the paper's Tab. 3 and 5).</source>
-      <translation type="unfinished" />
+      <translation>Jeden riadok na úroveň: trojuholníky, vrcholy, vnútorné hrany, prahová hodnota, hrany nad ňou a ich percento a tolerancia zhody (Tab. 3 a 5 v článku).</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Histogram report</source>
-      <translation type="unfinished" />
+      <translation>Správa s histogramami</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>The angle histograms and CDFs of every level, with the thresholds (HTML).</source>
-      <translation type="unfinished" />
+      <translation>Histogramy uhlov a CDF každej úrovne s prahovými hodnotami (HTML).</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Edges detected at the finest level</source>
-      <translation type="unfinished" />
+      <translation>Hrany zistené na najjemnejšej úrovni</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Finest-level edges that persist to the coarsest level</source>
-      <translation type="unfinished" />
+      <translation>Hrany najjemnejšej úrovne, ktoré pretrvajú po najhrubšiu úroveň</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Triangulating the ground points of the point cloud</source>
-      <translation type="unfinished" />
+      <translation>Triangulácia bodov terénu z mračna bodov</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°</source>
-      <translation type="unfinished" />
+      <translation>Úroveň {}: {:,} trojuholníkov, {:,} z {:,} vnútorných hrán nad {:.2f}°</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>{:,} of {:,} finest-level edges persist to level {}</source>
-      <translation type="unfinished" />
+      <translation>{:,} z {:,} hrán najjemnejšej úrovne pretrvá po úroveň {}</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>The input ({:,} faces) is level 1: the first target of {:,} faces is capped</source>
-      <translation type="unfinished" />
+      <translation>Vstup ({:,} trojuholníkov) je úrovňou 1: prvý cieľ {:,} trojuholníkov sa obmedzí</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>{} level 1 ({:,} faces)</source>
-      <translation type="unfinished" />
+      <translation>{} úroveň 1 ({:,} trojuholníkov)</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Level {}</source>
-      <translation type="unfinished" />
+      <translation>Úroveň {}</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>suggested per level ({})</source>
-      <translation type="unfinished" />
+      <translation>navrhnutá pre každú úroveň ({})</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>{:g}° at every level</source>
-      <translation type="unfinished" />
+      <translation>{:g}° na každej úrovni</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Triangulate ground points (2.5D Delaunay TIN)</source>
-      <translation type="unfinished" />
+      <translation>Triangulácia bodov terénu (2.5D Delaunayova TIN)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Builds a 2.5D Delaunay triangulation (TIN) of terrain points, the first step of 'Edge detection using triangular network decimation': from a LiDAR point cloud (LAS, LAZ or COPC) only the points of the chosen classes are used, by default ASPRS class 2 (ground). A vector point layer (Z from the geometry or a field) or a DEM raster band (one vertex per cell centre, no-data cells skipped) can be triangulated instead; give exactly one of the three inputs.&lt;br&gt;&lt;br&gt;Points with the same X and Y are merged into one vertex (keeping the lowest, the highest or the first). An optional maximum edge length removes the long, thin triangles on the outer boundary and across data gaps. Coordinates stay in double precision.&lt;br&gt;&lt;br&gt;The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the PLY header), ready for the decimation and edge detection algorithms. The triangulation uses startinpy.</source>
-      <translation type="unfinished" />
+      <translation>Vytvorí 2.5D Delaunayovu trianguláciu (TIN) bodov terénu, prvý krok článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“: z mračna bodov LiDAR (LAS, LAZ alebo COPC) sa použijú len body zvolených tried, predvolene trieda ASPRS 2 (terén). Namiesto toho možno triangulovať vektorovú bodovú vrstvu (Z z geometrie alebo z poľa) alebo pásmo rastra DMR (jeden vrchol na stred bunky, bunky bez údajov sa preskočia); zadajte práve jeden z troch vstupov.&lt;br&gt;&lt;br&gt;Body s rovnakými X a Y sa zlúčia do jedného vrcholu (ponechá sa najnižší, najvyšší alebo prvý). Voliteľná maximálna dĺžka hrany odstráni dlhé úzke trojuholníky na vonkajšom okraji a cez medzery v údajoch. Súradnice zostávajú v dvojitej presnosti.&lt;br&gt;&lt;br&gt;Výsledkom je binárna sieť PLY, načítaná ako vrstva siete so SRS vstupu (zapísaným aj v hlavičke PLY), pripravená pre algoritmy decimácie a detekcie hrán. Trianguláciu vykonáva startinpy.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Point cloud (LAS, LAZ or COPC)</source>
-      <translation type="unfinished" />
+      <translation>Mračno bodov (LAS, LAZ alebo COPC)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read in chunks, so files of tens of millions of points fit in memory.</source>
-      <translation type="unfinished" />
+      <translation>Vrstva mračna bodov založená na súbore LAS, LAZ alebo COPC, alebo cesta k súboru LAS/LAZ. Číta sa po častiach, takže do pamäte sa zmestia aj súbory s desiatkami miliónov bodov.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Vector points (instead of a point cloud)</source>
-      <translation type="unfinished" />
+      <translation>Vektorové body (namiesto mračna bodov)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>A point layer; each point (or part of a multipoint) becomes a vertex.</source>
-      <translation type="unfinished" />
+      <translation>Bodová vrstva; každý bod (alebo časť multibodu) sa stane vrcholom.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Height field of the vector points</source>
-      <translation type="unfinished" />
+      <translation>Pole výšky vektorových bodov</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>The field holding each point's height. Empty: the Z of the geometry. Points with no height are skipped.</source>
-      <translation type="unfinished" />
+      <translation>Pole s výškou každého bodu. Prázdne: Z z geometrie. Body bez výšky sa preskočia.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>DEM raster (instead of a point cloud)</source>
-      <translation type="unfinished" />
+      <translation>Raster DMR (namiesto mračna bodov)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>A terrain raster such as a national DTM; every cell centre with a value becomes a vertex.</source>
-      <translation type="unfinished" />
+      <translation>Terénny raster, napríklad národný DMR; každý stred bunky s hodnotou sa stane vrcholom.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>DEM band</source>
-      <translation type="unfinished" />
+      <translation>Pásmo DMR</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>The band holding the heights.</source>
-      <translation type="unfinished" />
+      <translation>Pásmo s výškami.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Point classes to keep</source>
-      <translation type="unfinished" />
+      <translation>Ponechané triedy bodov</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>ASPRS classification codes of the point cloud points to triangulate; 2 is ground. Not used for vector or raster inputs.</source>
-      <translation type="unfinished" />
+      <translation>Klasifikačné kódy ASPRS bodov mračna, ktoré sa majú triangulovať; 2 je terén. Pri vektorových alebo rastrových vstupoch sa nepoužíva.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Clip to extent</source>
-      <translation type="unfinished" />
+      <translation>Orezať na rozsah</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Only points inside this rectangle are used (the paper cut 1 × 1 km study areas).</source>
-      <translation type="unfinished" />
+      <translation>Použijú sa len body vnútri tohto obdĺžnika (článok vyrezal študijné územia 1 × 1 km).</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Points with the same X and Y</source>
-      <translation type="unfinished" />
+      <translation>Body s rovnakými X a Y</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Keep the lowest</source>
-      <translation type="unfinished" />
+      <translation>Ponechať najnižší</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Keep the highest</source>
-      <translation type="unfinished" />
+      <translation>Ponechať najvyšší</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Keep the first</source>
-      <translation type="unfinished" />
+      <translation>Ponechať prvý</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>A TIN has one height per position: of the points sharing X and Y, keep the lowest, the highest or the first in input order. The log reports how many were merged.</source>
-      <translation type="unfinished" />
+      <translation>TIN má na každej polohe jednu výšku: z bodov so spoločnými X a Y sa ponechá najnižší, najvyšší alebo prvý v poradí vstupu. Protokol uvádza, koľko bodov sa zlúčilo.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Maximum triangle edge length (0 = off)</source>
-      <translation type="unfinished" />
+      <translation>Maximálna dĺžka hrany trojuholníka (0 = vypnuté)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Remove triangles with an edge longer than this, measured in plan view (X, Y) so that steep walls stay: the long, thin triangles along the outer boundary and across data gaps, as CloudCompare's maximum edge length or LAStools' concavity do. In map units; 0 keeps every triangle.</source>
-      <translation type="unfinished" />
+      <translation>Odstráni trojuholníky s hranou dlhšou ako táto hodnota, meranou v pôdoryse (X, Y), aby strmé steny zostali: dlhé úzke trojuholníky pozdĺž vonkajšieho okraja a cez medzery v údajoch, ako to robí maximálna dĺžka hrany v CloudCompare alebo concavity v LAStools. V mapových jednotkách; 0 ponechá všetky trojuholníky.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>TIN mesh</source>
-      <translation type="unfinished" />
+      <translation>Sieť TIN</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>PLY mesh (*.ply)</source>
-      <translation type="unfinished" />
+      <translation>Sieť PLY (*.ply)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>The TIN as a binary PLY file with double-precision vertices and the CRS in its header.</source>
-      <translation type="unfinished" />
+      <translation>TIN ako binárny súbor PLY s vrcholmi v dvojitej presnosti a SRS v hlavičke.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Points read</source>
-      <translation type="unfinished" />
+      <translation>Načítané body</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Points kept (classes and extent)</source>
-      <translation type="unfinished" />
+      <translation>Ponechané body (triedy a rozsah)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Duplicate XY points merged</source>
-      <translation type="unfinished" />
+      <translation>Zlúčené duplicitné body XY</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Faces removed by the maximum edge length</source>
-      <translation type="unfinished" />
+      <translation>Trojuholníky odstránené maximálnou dĺžkou hrany</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Vertices</source>
-      <translation type="unfinished" />
+      <translation>Vrcholy</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Faces</source>
-      <translation type="unfinished" />
+      <translation>Trojuholníky</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Give exactly one input: a point cloud, a vector point layer or a DEM raster.</source>
-      <translation type="unfinished" />
+      <translation>Zadajte práve jeden vstup: mračno bodov, vektorovú bodovú vrstvu alebo raster DMR.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>{:,} points read, {:,} kept</source>
-      <translation type="unfinished" />
+      <translation>{:,} načítaných bodov, {:,} ponechaných</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>The input has no CRS; the project CRS {} is used.</source>
-      <translation type="unfinished" />
+      <translation>Vstup nemá SRS; použije sa SRS projektu {}.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Neither the input nor the project has a CRS; the TIN has none.</source>
-      <translation type="unfinished" />
+      <translation>Vstup ani projekt nemajú SRS; TIN nebude mať žiadny.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Ground TIN</source>
-      <translation type="unfinished" />
+      <translation>TIN terénu</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>The point cloud must be a LAS, LAZ or COPC file; {} is not one.</source>
-      <translation type="unfinished" />
+      <translation>Mračno bodov musí byť súbor LAS, LAZ alebo COPC; {} ním nie je.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>The point layer has no Z values: choose the field that holds the heights.</source>
-      <translation type="unfinished" />
+      <translation>Bodová vrstva nemá hodnoty Z: zvoľte pole, ktoré obsahuje výšky.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>No point with a height was found in the vector layer{}.</source>
-      <translation type="unfinished" />
+      <translation>Vo vektorovej vrstve{} sa nenašiel žiadny bod s výškou.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source> inside the extent</source>
-      <translation type="unfinished" />
+      <translation> vnútri rozsahu</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>The DEM has no band {}.</source>
-      <translation type="unfinished" />
+      <translation>DMR nemá pásmo {}.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>The extent misses the cells of the DEM {}.</source>
-      <translation type="unfinished" />
+      <translation>Rozsah sa neprekrýva s bunkami DMR {}.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Band {} of {} does not hold numbers.</source>
-      <translation type="unfinished" />
+      <translation>Pásmo {} rastra {} neobsahuje čísla.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>All {:,} cells of band {} of {} are no-data{}: there is nothing to triangulate.</source>
-      <translation type="unfinished" />
+      <translation>Všetkých {:,} buniek pásma {} rastra {} je bez údajov{}: nie je čo triangulovať.</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/provider.py" />
+      <source>Python interpreter for the decimation (empty: the one beside QGIS's Python)</source>
+      <translation>Interpreter Pythonu pre decimáciu (prázdne: ten vedľa Pythonu QGIS)</translation>
     </message>
     <message>
       <location filename="../processing_provider/provider.py" />
       <source>TIN edge detection</source>
-      <translation type="unfinished" />
+      <translation>Detekcia hrán v TIN</translation>
     </message>
   </context>
 </TS>

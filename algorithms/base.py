@@ -3,10 +3,13 @@ import os
 from dataclasses import dataclass
 
 from qgis.core import (
+    Qgis,
     QgsCoordinateReferenceSystem,
     QgsMeshLayer,
     QgsProcessingAlgorithm,
     QgsProcessingException,
+    QgsProcessingParameterCrs,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterMeshLayer,
     QgsProviderRegistry,
 )
@@ -100,6 +103,26 @@ class MeshInput:
     path: str
     crs: QgsCoordinateReferenceSystem  # invalid until known
     fallback_crs: QgsCoordinateReferenceSystem  # the project's, for files without one
+
+
+def add_parameter(algorithm, parameter, help_text, advanced=False):
+    """Add a parameter with its help text (every parameter has one), under Advanced if asked."""
+    parameter.setHelp(help_text)
+    if advanced:
+        parameter.setFlags(parameter.flags() | Qgis.ProcessingParameterFlag.Advanced)
+    algorithm.addParameter(parameter)
+
+
+def add_edge_type_input(algorithm, name):
+    """The all / convex / concave choice, in core.dihedral.EDGE_KINDS order."""
+    options = [tr("All"), tr("Convex only (crests, rims)"), tr("Concave only (valleys, toes)")]
+    add_parameter(algorithm, QgsProcessingParameterEnum(name, tr("Edges to keep"), options, defaultValue=0),
+                  tr("Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall)."))
+
+
+def add_mesh_crs_input(algorithm, name, help_text):
+    add_parameter(algorithm, QgsProcessingParameterCrs(name, tr("Mesh CRS (override)"), optional=True),
+                  help_text, advanced=True)
 
 
 def _is_mesh_path(value):

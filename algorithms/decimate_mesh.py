@@ -19,7 +19,6 @@ from qgis.core import (
     QgsProcessingOutputNumber,
     QgsProcessingOutputString,
     QgsProcessingParameterBoolean,
-    QgsProcessingParameterCrs,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFolderDestination,
     QgsProcessingParameterNumber,
@@ -42,7 +41,14 @@ from ..core.errors import Canceled, MeshError, check_canceled
 from ..core.levels import expected_faces, parse_levels
 from ..core.mesh_io import read_clean_mesh, write_ply
 from ..core.resources import BYTES_PER_FACE_DECIMATE
-from .base import TinEdgesAlgorithm, add_mesh_input, check_mesh_input, resolve_mesh_input, run_core
+from .base import (
+    TinEdgesAlgorithm,
+    add_mesh_crs_input,
+    add_mesh_input,
+    check_mesh_input,
+    resolve_mesh_input,
+    run_core,
+)
 from .output import MeshLayerStyle, make_fields
 
 TABLE_FIELDS = (
@@ -122,13 +128,10 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             flag.setFlags(flag.flags() | Qgis.ProcessingParameterFlag.Advanced)
             self.addParameter(flag)
 
-        crs = QgsProcessingParameterCrs(self.MESH_CRS, self.tr("Mesh CRS (override)"), optional=True)
-        crs.setHelp(self.tr(
+        add_mesh_crs_input(self, self.MESH_CRS, self.tr(
             "The CRS of the mesh coordinates, written into every level. Empty: the mesh layer's CRS, else the "
             "CRS stored in a PLY written by this plugin, else the project CRS."
         ))
-        crs.setFlags(crs.flags() | Qgis.ProcessingParameterFlag.Advanced)
-        self.addParameter(crs)
 
         folder = QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr("Output folder for the levels"))
         folder.setHelp(self.tr(

@@ -10,8 +10,6 @@ from qgis.core import (
     QgsProcessingMultiStepFeedback,
     QgsProcessingOutputNumber,
     QgsProcessingParameterBoolean,
-    QgsProcessingParameterCrs,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterNumber,
@@ -19,11 +17,19 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, FLAT, dihedral_angles
+from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, convexity_names, dihedral_angles
 from ..core.mesh_io import publish, read_clean_mesh, temporary_sibling, write_obj
 from ..core.polylines import merge_segments
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
-from .base import TinEdgesAlgorithm, add_mesh_input, check_mesh_input, resolve_mesh_input, run_core
+from .base import (
+    TinEdgesAlgorithm,
+    add_edge_type_input,
+    add_mesh_crs_input,
+    add_mesh_input,
+    check_mesh_input,
+    resolve_mesh_input,
+    run_core,
+)
 from .output import (
     GraduatedStyle,
     angle_breaks,
@@ -34,7 +40,6 @@ from .output import (
     write_features,
 )
 
-CONVEXITY_NAMES = {CONVEX: "convex", CONCAVE: "concave", FLAT: "flat"}
 
 
 SEGMENT_FIELDS = (
@@ -94,13 +99,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         ))
         self.addParameter(threshold)
 
-        kind = QgsProcessingParameterEnum(
-            self.EDGE_TYPE, self.tr("Edges to keep"),
-            [self.tr("All"), self.tr("Convex only (crests, rims)"), self.tr("Concave only (valleys, toes)")],
-            defaultValue=0,
-        )
-        kind.setHelp(self.tr("Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall)."))
-        self.addParameter(kind)
+        add_edge_type_input(self, self.EDGE_TYPE)
 
         merge = QgsProcessingParameterBoolean(self.MERGE, self.tr("Merge segments into breaklines"), False)
         merge.setHelp(self.tr(
@@ -117,13 +116,10 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         min_length.setFlags(min_length.flags() | Qgis.ProcessingParameterFlag.Advanced)
         self.addParameter(min_length)
 
-        crs = QgsProcessingParameterCrs(self.MESH_CRS, self.tr("Mesh CRS (override)"), optional=True)
-        crs.setHelp(self.tr(
+        add_mesh_crs_input(self, self.MESH_CRS, self.tr(
             "The CRS of the mesh coordinates. Empty: the mesh layer's CRS, else the CRS stored in a PLY "
             "written by this plugin, else the project CRS."
         ))
-        crs.setFlags(crs.flags() | Qgis.ProcessingParameterFlag.Advanced)
-        self.addParameter(crs)
 
         edges = QgsProcessingParameterFeatureSink(
             self.EDGES, self.tr("Edges"), QgsProcessing.SourceType.TypeVectorLine
@@ -280,10 +276,9 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
     def _segments(self, table, selected, xyz):
         ev = table.edge_vertices[selected]
         wkbs = segments_wkb(xyz[ev[:, 0]], xyz[ev[:, 1]])
-        names = np.array([CONVEXITY_NAMES[c] for c in (CONCAVE, FLAT, CONVEX)])[table.convexity[selected] + 1]
         attributes = zip(
             np.round(table.angle_deg[selected], 6).tolist(),
-            names.tolist(),
+            convexity_names(table.convexity[selected]).tolist(),
             table.face_a[selected].tolist(),
             table.face_b[selected].tolist(),
             np.round(table.edge_lengths(selected), 4).tolist(),
@@ -308,7 +303,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             for line in np.flatnonzero(length >= min_length):
                 wkbs.append(linestring_wkb(xyz[lines.vertex_ids[line]]))
                 attributes.append([
-                    len(attributes) + 1, CONVEXITY_NAMES[convexity], int(segments[line]),
+                    len(attributes) + 1, str(convexity_names(convexity)), int(segments[line]),
                     round(float(length[line]), 4), round(float(mean[line]), 6), round(float(largest[line]), 6),
                 ])
         return fields, wkbs, attributes

@@ -21,7 +21,7 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, FLAT, dihedral_angles
+from ..core.dihedral import EDGE_KINDS, convexity_names, dihedral_angles
 from ..core.errors import MeshError
 from ..core.hierarchy import default_tolerance, level_colour, persistence
 from ..core.histogram import DEFAULT_METHOD, SUGGESTION_METHODS, analyse_angles
@@ -29,12 +29,18 @@ from ..core.levels import parse_levels
 from ..core.mesh_io import read_clean_mesh
 from ..core.report import write_html
 from ..core.wkb import segments_wkb
-from .base import TinEdgesAlgorithm, add_mesh_input, check_mesh_input, resolve_mesh_input, run_core
+from .base import (
+    TinEdgesAlgorithm,
+    add_edge_type_input,
+    add_mesh_input,
+    check_mesh_input,
+    resolve_mesh_input,
+    run_core,
+)
 from .angle_histogram import AngleHistogramAlgorithm
 from .output import LevelStyle, MeshLayerStyle, discard_output, make_fields, output_crs, transform_xyz, write_features
 
 METHODS = tuple(SUGGESTION_METHODS)
-CONVEXITY_NAMES = np.array(["concave", "flat", "convex"])  # indexed by convexity + 1
 EDGE_FIELDS = (
     ("level", QMetaType.Type.Int),
     ("angle_deg", QMetaType.Type.Double),
@@ -52,7 +58,6 @@ SUMMARY_FIELDS = (
     ("percent_above", QMetaType.Type.Double),
     ("tolerance", QMetaType.Type.Double),
 )
-assert CONVEXITY_NAMES[CONVEX + 1] == "convex" and CONVEXITY_NAMES[CONCAVE + 1] == "concave" and FLAT == 0
 
 
 class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
@@ -128,13 +133,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         method.setFlags(method.flags() | Qgis.ProcessingParameterFlag.Advanced)
         self.addParameter(method)
 
-        kind = QgsProcessingParameterEnum(
-            self.EDGE_TYPE, self.tr("Edges to keep"),
-            [self.tr("All"), self.tr("Convex only (crests, rims)"), self.tr("Concave only (valleys, toes)")],
-            defaultValue=0,
-        )
-        kind.setHelp(self.tr("Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall)."))
-        self.addParameter(kind)
+        add_edge_type_input(self, self.EDGE_TYPE)
 
         tolerance = QgsProcessingParameterNumber(
             self.TOLERANCE, self.tr("Match tolerance (map units, 0 = automatic)"),
@@ -359,7 +358,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                                   else [None] * len(lengths))
             attributes = [list(row) for row in zip(
                 [number] * len(lengths), np.round(level["angle"], 6).tolist(),
-                CONVEXITY_NAMES[level["convexity"] + 1].tolist(), lengths, persistence_values,
+                convexity_names(level["convexity"]).tolist(), lengths, persistence_values,
             )]
             band = (100.0 * (number - 1) / len(measured), 100.0 * number / len(measured))
             if not write_features(sink, fields, segments_wkb(start, end), attributes, feedback, band):

@@ -7,6 +7,7 @@ from .errors import MeshError, check_canceled
 from .mesh_io import cross_rows, face_cross, local_frame
 
 CONVEX, FLAT, CONCAVE = 1, 0, -1
+CONVEXITY_NAMES = ("concave", "flat", "convex")  # indexed by convexity + 1
 BLOCK = 1 << 20  # edges per block of the angle computation
 EDGE_KINDS = ("all", "convex", "concave")
 
@@ -56,6 +57,11 @@ class EdgeTable:
         np.maximum.at(best, self.face_b[mask], self.angle_deg[mask])
         faces = np.flatnonzero(best >= 0)
         return faces, best[faces]
+
+
+def convexity_names(codes):
+    """'convex', 'flat' or 'concave' for each convexity code."""
+    return np.array(CONVEXITY_NAMES)[np.asarray(codes) + 1]
 
 
 @dataclass

@@ -274,6 +274,36 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <source>All</source>
+      <translation>Všetky</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>Convex only (crests, rims)</source>
+      <translation>Len konvexné (hrebene, okraje)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>Concave only (valleys, toes)</source>
+      <translation>Len konkávne (údolia, päty svahov)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>Edges to keep</source>
+      <translation>Ponechať hrany</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall).</source>
+      <translation>Konvexné hrany sa lámu nadol (okraj terasy), konkávne hrany nahor (päta steny).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>Mesh CRS (override)</source>
+      <translation>SRS siete (vynútiť)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
       <source>A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), such as the output of the triangulation or decimation algorithms.</source>
       <translation>TIN ako vrstva siete alebo súbor siete (PLY, OBJ, STL alebo OFF), napríklad výstup algoritmov triangulácie alebo decimácie.</translation>
     </message>
@@ -349,12 +379,6 @@
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Keep the vertices on the mesh's outer and hole boundaries, so the footprint of the TIN does not shrink (on in the paper).</source>
       <translation>Ponechá vrcholy na vonkajšom okraji siete a na okrajoch otvorov, aby sa pôdorys TIN nezmenšil (v článku zapnuté).</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <location filename="../algorithms/detect_edges.py" />
-      <source>Mesh CRS (override)</source>
-      <translation>SRS siete (vynútiť)</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -548,36 +572,6 @@
       <location filename="../algorithms/detect_edges.py" />
       <source>Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard terraces and 35° for a quarry; the angle histogram algorithm helps to choose.</source>
       <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota. Článok použil 30° pre terasy viníc a 35° pre lom; pri výbere pomôže algoritmus „Histogramy uhlov a návrh prahovej hodnoty“.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Edges to keep</source>
-      <translation>Ponechať hrany</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>All</source>
-      <translation>Všetky</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Convex only (crests, rims)</source>
-      <translation>Len konvexné (hrebene, okraje)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Concave only (valleys, toes)</source>
-      <translation>Len konkávne (údolia, päty svahov)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall).</source>
-      <translation>Konvexné hrany sa lámu nadol (okraj terasy), konkávne hrany nahor (päta steny).</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />

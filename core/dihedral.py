@@ -76,7 +76,9 @@ def _adjacency(faces, n_vertices):
     """Pair the directed edges of the faces by their undirected vertex pair."""
     a = faces.ravel()
     b = np.roll(faces, -1, axis=1).ravel()  # slot 3f+j holds edge (corner j, corner j+1)
-    key = np.minimum(a, b).astype(np.int64) * n_vertices + np.maximum(a, b)
+    key = np.minimum(a, b).astype(np.int64)
+    key *= n_vertices
+    key += np.maximum(a, b)
     del a, b
     order = np.argsort(key, kind="stable")  # timsort: fast on the sorted runs of real meshes
     sorted_key = key[order]
@@ -191,8 +193,8 @@ def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
         consistent = _consistent(faces, adj)
     check_canceled(is_canceled)
 
-    normals = cross / np.linalg.norm(cross, axis=1, keepdims=True)
-    del cross
+    cross /= np.linalg.norm(cross, axis=1, keepdims=True)
+    normals = cross  # normalised in place: one (m, 3) array less
     start, end, _ = _slot_vertices(faces, adj.first)
     opposite_b = _slot_vertices(faces, adj.second)[2]
     face_a, face_b = _as_index(adj.first // 3), _as_index(adj.second // 3)

@@ -58,8 +58,9 @@ def read_mesh(path):
         raise MeshError(f"Cannot read mesh {os.path.basename(path)}: {exc or type(exc).__name__}") from exc
     faces = np.asarray(getattr(loaded, "faces", np.empty((0, 3))), dtype=np.int64).reshape(-1, 3)
     vertices = np.asarray(getattr(loaded, "vertices", np.empty((0, 3))), dtype=np.float64).reshape(-1, 3)
+    del loaded
     validate_mesh(vertices, faces, os.path.basename(path))
-    return vertices, faces
+    return vertices, faces.astype(index_dtype(len(vertices)))
 
 
 def validate_mesh(vertices, faces, name="mesh"):
@@ -139,10 +140,7 @@ def index_dtype(count):
     return np.int32 if count < 2**31 - 1 else np.int64
 
 
-def face_edges(local_vertices, faces):
-    """The three edge vectors of each face: corner 0->1, 1->2, 2->0 (each (m, 3))."""
-    v0, v1, v2 = (local_vertices[faces[:, i]] for i in range(3))
-    return v1 - v0, v2 - v1, v0 - v2
+BLOCK = 1 << 21  # faces per block where a computation would otherwise hold several (m, 3) temporaries
 
 
 def cross_rows(a, b):
@@ -154,10 +152,23 @@ def cross_rows(a, b):
     return out
 
 
-def face_cross(local_vertices, faces):
-    """Un-normalised face normals (cross products), in the local frame."""
-    e01, _, e20 = face_edges(local_vertices, faces)
-    return cross_rows(e01, -e20)
+def face_cross(local_vertices, faces, longest=False):
+    """Un-normalised face normals (cross products) in the local frame, in blocks to bound memory.
+
+    With longest=True also the squared length of each face's longest edge.
+    """
+    cross = np.empty((len(faces), 3))
+    longest2 = np.empty(len(faces)) if longest else None
+    for lo in range(0, len(faces), BLOCK):
+        block = faces[lo : lo + BLOCK]
+        v0, v1, v2 = (local_vertices[block[:, i]] for i in range(3))
+        e01, e02 = v1 - v0, v2 - v0
+        cross[lo : lo + BLOCK] = cross_rows(e01, e02)
+        if longest:
+            longest2[lo : lo + BLOCK] = np.maximum(
+                np.maximum((e01**2).sum(axis=1), (e02**2).sum(axis=1)), ((v2 - v1) ** 2).sum(axis=1)
+            )
+    return (cross, longest2) if longest else cross
 
 
 def clean_mesh(vertices, faces):
@@ -172,10 +183,8 @@ def clean_mesh(vertices, faces):
         faces = rep[faces]
 
     _, local = local_frame(vertices)
-    e01, e12, e20 = face_edges(local, faces)
-    cross = cross_rows(e01, -e20)
-    longest2 = np.maximum(np.maximum((e01**2).sum(axis=1), (e12**2).sum(axis=1)), (e20**2).sum(axis=1))
-    del e01, e12, e20
+    cross, longest2 = face_cross(local, faces, longest=True)
+    del local
     # |cross| = |a||b| sin(angle): below 1e-12 of the longest edge squared the face has no area
     degenerate = (cross**2).sum(axis=1) <= (1e-12 * longest2) ** 2
     degenerate |= (faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2]) | (faces[:, 2] == faces[:, 0])

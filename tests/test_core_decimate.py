@@ -6,6 +6,7 @@ or an independent pymeshlab script run with /usr/bin/python3.
 """
 import json
 import os
+import re
 import stat
 import subprocess
 
@@ -16,6 +17,7 @@ from scipy.spatial import Delaunay, cKDTree
 from tin_edge_detection.core import decimate
 from tin_edge_detection.core.decimate import (
     EXT_LIBS,
+    INTERPRETER_SETTING_LABEL,
     WORKER,
     QecdOptions,
     WorkerError,
@@ -218,7 +220,7 @@ def test_interpreter_is_found_beside_this_python_and_matches_its_version():
 
 
 def test_an_override_that_does_not_run_is_refused(tmp_path):
-    with pytest.raises(WorkerError, match="tinedges/python_interpreter does not run"):
+    with pytest.raises(WorkerError, match=re.escape(INTERPRETER_SETTING_LABEL) + " does not run"):
         find_interpreter(str(tmp_path / "no-python"))
 
 
@@ -355,4 +357,4 @@ def test_missing_pymeshlab_says_exactly_how_to_install_it(tmp_path):
         check_pymeshlab(hiding)
     message = str(raised.value)
     assert f'"{hiding}" -m pip install --no-deps --target "{EXT_LIBS}" pymeshlab==' in message
-    assert "tinedges/python_interpreter" in message
+    assert INTERPRETER_SETTING_LABEL in message

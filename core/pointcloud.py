@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import MeshError, check_canceled
+from .resources import BYTES_PER_POINT_TRIANGULATE, check_memory
 
 LAS_EXTENSIONS = (".las", ".laz")
 GROUND, HIGH_VEGETATION = 2, 5
@@ -109,6 +110,7 @@ def read_class_points(path, classes=(GROUND,), extent=None, chunk_points=CHUNK_P
     with _open(path) as reader:
         header = reader.header
         total = int(header.point_count)
+        check_memory(total, BYTES_PER_POINT_TRIANGULATE, f"Triangulating {name} ({total:,} points)")
         if extent is not None:
             _check_extent_overlaps(header, extent, name)
         scale, offset = np.asarray(header.scales), np.asarray(header.offsets)

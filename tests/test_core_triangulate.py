@@ -309,3 +309,13 @@ def test_real_sample_matches_scipy_delaunay(name):
     assert len(tin.faces) == len(scipy_faces(tin.vertices))
     assert (xy_cross(tin.vertices, tin.faces) > 0).all()
     assert las_file_crs(path)
+
+
+def test_a_cloud_too_large_for_the_memory_is_refused_before_reading(tmp_path, monkeypatch):
+    from tin_edge_detection.core import resources
+
+    path = str(tmp_path / "survey.laz")
+    write_synthetic_las(path, size=40.0, spacing=2.0, origin=SJTSK)
+    monkeypatch.setattr(resources, "available_memory", lambda: 1000)
+    with pytest.raises(MeshError, match=r"Triangulating survey.laz \(.* points\) needs about"):
+        read_class_points(path)

@@ -163,9 +163,11 @@ def resolve_mesh_input(algorithm, parameters, name, context, crs_override=None):
     The CRS is the override if valid, else the layer's, else the project's;
     check_mesh_input() later validates the file and reads a CRS stored in it.
     """
-    value = algorithm.parameterAsMeshLayer(parameters, name, context)
-    if value is None or not value.isValid():
-        value = algorithm.parameterAsString(parameters, name, context)
+    value = parameters.get(name)
+    if not _is_mesh_path(value):  # a file path needs no layer: loading one makes QGIS parse the whole mesh
+        value = algorithm.parameterAsMeshLayer(parameters, name, context)
+        if value is None or not value.isValid():
+            value = algorithm.parameterAsString(parameters, name, context)
     return mesh_input_from(value, context, crs_override)
 
 

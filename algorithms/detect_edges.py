@@ -18,7 +18,7 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QMetaType
 
 from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, convexity_names, dihedral_angles
-from ..core.mesh_io import publish, read_clean_mesh, temporary_sibling, write_obj
+from ..core.mesh_io import index_dtype, publish, read_clean_mesh, temporary_sibling, write_obj
 from ..core.polylines import merge_segments
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
 from .base import (
@@ -58,6 +58,22 @@ LINE_FIELDS = (
     ("max_angle", QMetaType.Type.Double),
 )
 FACE_FIELDS = (("face_id", QMetaType.Type.LongLong), ("max_angle", QMetaType.Type.Double))
+
+
+class OutputPoints:
+    """The used vertices in the output CRS, indexed by mesh vertex id: only those are transformed
+    and held, not a copy of every vertex (a 32M-face mesh has 16M)."""
+
+    def __init__(self, vertices, used, points):
+        self.points = points
+        self.position = np.full(len(vertices), -1, dtype=index_dtype(len(used)))
+        self.position[used] = np.arange(len(used))
+
+    def index(self, vertex_ids):
+        return self.position[vertex_ids]
+
+    def __getitem__(self, vertex_ids):
+        return self.points[self.position[vertex_ids]]
 
 
 class DetectEdgesAlgorithm(TinEdgesAlgorithm):
@@ -178,11 +194,13 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         if loaded is None:
             return {}
         vertices, faces, report = loaded
+        del loaded
         for line in report.lines():
             feedback.pushInfo(line)
 
         steps.setCurrentStep(1)
         table = run_core(self, steps, dihedral_angles, vertices, faces)
+        del vertices, faces  # the table holds the vertices and its own oriented faces
         if table is None:
             return {}
         self._log_table(table, feedback)
@@ -201,8 +219,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         if face_ids is not None:
             used.append(table.faces[face_ids].ravel())
         used = np.unique(np.concatenate(used))
-        xyz = table.vertices.copy()
-        xyz[used] = transform_xyz(table.vertices[used], mesh.crs, target_crs, context)
+        xyz = OutputPoints(table.vertices, used, transform_xyz(table.vertices[used], mesh.crs, target_crs, context))
 
         steps.setCurrentStep(2)
         if merge:
@@ -238,7 +255,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
 
         steps.setCurrentStep(4)
         if obj_path:
-            write_obj(obj_path, xyz, table.faces[face_ids])
+            write_obj(obj_path, xyz.points, xyz.index(table.faces[face_ids]))
             results[self.OUTPUT_OBJ] = obj_path
         if dxf_path:
             if not self._write_dxf(dxf_path, fields, wkbs, target_crs, context, steps):

@@ -81,10 +81,14 @@ def _adjacency(faces, n_vertices):
     key += np.maximum(a, b)
     del a, b
     order = np.argsort(key, kind="stable")  # timsort: fast on the sorted runs of real meshes
-    sorted_key = key[order]
+    # where a new key starts, compared block by block instead of through a sorted copy of the keys
+    new_key = np.ones(len(order), dtype=bool)
+    for lo in range(1, len(order), BLOCK):
+        hi = min(lo + BLOCK, len(order))
+        new_key[lo:hi] = key[order[lo:hi]] != key[order[lo - 1 : hi - 1]]
     del key
-    starts = np.flatnonzero(np.r_[True, sorted_key[1:] != sorted_key[:-1]])
-    del sorted_key
+    starts = np.flatnonzero(new_key)
+    del new_key
     counts = np.diff(np.r_[starts, len(order)])
     pairs = starts[counts == 2]
     first, second = order[pairs], order[pairs + 1]
@@ -96,6 +100,17 @@ def _adjacency(faces, n_vertices):
         boundary_edges=int((counts == 1).sum()),
         non_manifold_edges=int((counts > 2).sum()),
     )
+
+
+def _up_area(local, faces):
+    """Twice each face's signed area in plan (XY): positive when counter-clockwise, facing up."""
+    area = np.empty(len(faces))
+    xy = local[:, :2]
+    for lo in range(0, len(faces), BLOCK):
+        block = faces[lo : lo + BLOCK]
+        a, b, c = (xy[block[:, i]] for i in range(3))
+        area[lo : lo + BLOCK] = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+    return area
 
 
 def _as_index(values):
@@ -167,12 +182,12 @@ def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
     """
     report = progress or (lambda fraction: None)
     _, local = local_frame(vertices)
-    cross = face_cross(local, faces)
-    up = cross[:, 2] < 0
+    up_area = _up_area(local, faces)
+    down = up_area < 0
     faces = faces.copy()
-    faces[up] = faces[up][:, [0, 2, 1]]
-    cross[up] *= -1
-    flipped = up
+    faces[down] = faces[down][:, [0, 2, 1]]
+    up_area[down] *= -1
+    flipped = down
     report(0.2)
     check_canceled(is_canceled)
 
@@ -180,11 +195,11 @@ def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
     report(0.6)
     check_canceled(is_canceled)
     consistent = _consistent(faces, adj)
-    is_25d = bool(consistent.all() and (cross[:, 2] > 0).all())
+    is_25d = bool(consistent.all() and (up_area > 0).all())
+    del up_area
     if not is_25d:
-        flip = _propagate_orientation(faces, adj, local, cross)
+        flip = _propagate_orientation(faces, adj, local, face_cross(local, faces))
         faces[flip] = faces[flip][:, [0, 2, 1]]
-        cross[flip] *= -1
         # swapping corners 1 and 2 moves the edge of slot j to slot 2 - j
         for slots in (adj.first, adj.second):
             f, j = np.divmod(slots, 3)
@@ -193,11 +208,15 @@ def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
         consistent = _consistent(faces, adj)
     check_canceled(is_canceled)
 
-    cross /= np.linalg.norm(cross, axis=1, keepdims=True)
-    normals = cross  # normalised in place: one (m, 3) array less
-    start, end, _ = _slot_vertices(faces, adj.first)
+    # the normals only now, after the edge sort, so the two never hold memory at once
+    normals = face_cross(local, faces)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    edge_vertices = np.column_stack(_slot_vertices(faces, adj.first)[:2])
+    start = edge_vertices[:, 0]
     opposite_b = _slot_vertices(faces, adj.second)[2]
     face_a, face_b = _as_index(adj.first // 3), _as_index(adj.second // 3)
+    counts = adj.boundary_edges, adj.non_manifold_edges, int((~consistent).sum())
+    del adj, consistent  # the slots are the largest arrays left; the table needs only these
     angle = np.empty(len(face_a))
     convexity = np.empty(len(face_a), dtype=np.int8)
     # in blocks, so the gathered normals never take more than a few tens of MB
@@ -213,14 +232,14 @@ def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
     return EdgeTable(
         vertices=vertices,
         faces=faces,
-        edge_vertices=np.column_stack([start, end]),
+        edge_vertices=edge_vertices,
         face_a=face_a,
         face_b=face_b,
         angle_deg=angle,
         convexity=convexity,
-        boundary_edges=adj.boundary_edges,
-        non_manifold_edges=adj.non_manifold_edges,
+        boundary_edges=counts[0],
+        non_manifold_edges=counts[1],
         flipped_faces=int(flipped.sum()),
         is_25d=is_25d,
-        inconsistent_edges=int((~consistent).sum()),
+        inconsistent_edges=counts[2],
     )

@@ -104,31 +104,39 @@ def _sorted_corners(faces):
     return np.column_stack([low, middle.astype(faces.dtype), high])
 
 
-def _packed_key(faces, n_vertices):
-    """An exact int64 key of the sorted corners while n_vertices**3 fits, else None."""
+def _packed_key(corners, n_vertices):
+    """An exact int64 key of sorted corners while n_vertices**3 fits, else None."""
     if n_vertices >= 2**21:
         return None
-    corners = _sorted_corners(faces).astype(np.int64)
-    return (corners[:, 0] * n_vertices + corners[:, 1]) * n_vertices + corners[:, 2]
+    key = corners[:, 0].astype(np.int64)
+    for column in (1, 2):
+        key *= n_vertices
+        key += corners[:, column]
+    return key
 
 
 def first_occurrence(rows, exact_key=None):
     """For each row, the index of the first row equal to it (rows (k, c), any dtype).
 
-    One stable sort of a single key: an exact one when given, else a row hash;
-    a hash collision (not seen in practice) falls back to a lexicographic sort.
+    One stable sort of a single key: an exact one when given, else a row hash.
+    Rows are compared only where their hashes are equal, and a hash collision
+    (not seen in practice) falls back to a lexicographic sort.
     """
     key = _row_hash(rows) if exact_key is None else exact_key
     order = np.argsort(key, kind="stable")
-    ordered = rows[order]
-    starts = np.ones(len(rows), dtype=bool)
-    starts[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
     sorted_key = key[order]
-    if (starts[1:] & (sorted_key[1:] == sorted_key[:-1])).any():
-        order = np.lexsort(rows.T[::-1])
-        ordered = rows[order]
-        starts[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
+    del key
+    starts = np.ones(len(rows), dtype=bool)
+    np.not_equal(sorted_key[1:], sorted_key[:-1], out=starts[1:])
+    del sorted_key
+    if exact_key is None:
+        equal = np.flatnonzero(~starts[1:])
+        if (rows[order[equal + 1]] != rows[order[equal]]).any():
+            order = np.lexsort(rows.T[::-1])
+            ordered = rows[order]
+            starts[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
     group_starts = np.flatnonzero(starts)
+    del starts
     first = np.minimum.reduceat(order, group_starts)
     rep = np.empty(len(rows), dtype=np.int64)
     rep[order] = np.repeat(first, np.diff(np.r_[group_starts, len(rows)]))
@@ -188,12 +196,15 @@ def clean_mesh(vertices, faces):
     # |cross| = |a||b| sin(angle): below 1e-12 of the longest edge squared the face has no area
     degenerate = (cross**2).sum(axis=1) <= (1e-12 * longest2) ** 2
     degenerate |= (faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2]) | (faces[:, 2] == faces[:, 0])
+    del cross, longest2
     keep = ~degenerate
     if not keep.any():
         raise MeshError(f"All {m_in:,} faces are degenerate (zero area); nothing is left to measure")
     faces = faces[keep]
 
-    face_rep = first_occurrence(_sorted_corners(faces), exact_key=_packed_key(faces, n_in))
+    corners = _sorted_corners(faces)
+    face_rep = first_occurrence(corners, exact_key=_packed_key(corners, n_in))
+    del corners
     unique_faces = face_rep == np.arange(len(faces))
     faces = faces[unique_faces]
 

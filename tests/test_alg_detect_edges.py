@@ -211,3 +211,17 @@ def test_every_algorithm_dialog_opens(provider, qgis_iface):
         dialog = processing.createAlgorithmDialog(algorithm.id())
         assert dialog is not None, algorithm.id()
         dialog.close()
+
+
+def test_a_mesh_file_path_is_not_loaded_as_a_layer(provider, terrain_ply):
+    """QGIS would parse the whole mesh for a layer that is only asked for its path (2.3 GB at 32M faces)."""
+    from qgis.core import QgsProcessingContext
+
+    from tin_edge_detection.algorithms.base import resolve_mesh_input
+
+    class NoLayers:
+        def parameterAsMeshLayer(self, *args):  # noqa: N802 (QGIS API name)
+            raise AssertionError("a file path was loaded as a mesh layer")
+
+    mesh = resolve_mesh_input(NoLayers(), {"INPUT": terrain_ply[0]}, "INPUT", QgsProcessingContext())
+    assert mesh.path == terrain_ply[0]

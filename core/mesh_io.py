@@ -313,8 +313,9 @@ def write_ply(path, vertices, faces, crs_wkt=None):
     face_records["v"] = faces
     with atomic_output(path) as handle:
         handle.write(header)
-        handle.write(np.ascontiguousarray(vertices, dtype="<f8").tobytes())
-        handle.write(face_records.tobytes())
+        # the arrays' own buffers, not byte copies of them
+        handle.write(np.ascontiguousarray(vertices, dtype="<f8").data)
+        handle.write(face_records.data)
 
 
 _CRS_COMMENT = re.compile(rb"^comment crs (.+)$", re.MULTILINE)

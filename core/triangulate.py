@@ -47,7 +47,8 @@ def _spread_bits(values):
     v = values.astype(np.uint64)
     for shift, mask in ((16, 0x0000FFFF0000FFFF), (8, 0x00FF00FF00FF00FF), (4, 0x0F0F0F0F0F0F0F0F),
                         (2, 0x3333333333333333), (1, 0x5555555555555555)):
-        v = (v | (v << np.uint64(shift))) & np.uint64(mask)
+        v |= v << np.uint64(shift)  # in place: no new array per step
+        v &= np.uint64(mask)
     return v
 
 

@@ -57,6 +57,7 @@ package: $(QM)
 	cp $(QM) build/package/$(PLUGIN)/i18n/
 	cd build/package/$(PLUGIN) && rm -rf tests bench .ci scripts docs .gitignore Makefile \
 		requirements-test.txt pytest.ini
+	rm -f dist/$(PLUGIN)-$(VERSION).zip  # zip would add to an old archive, keeping files removed since
 	cd build/package && zip -qr $(ROOT)/dist/$(PLUGIN)-$(VERSION).zip $(PLUGIN)
 	@echo "dist/$(PLUGIN)-$(VERSION).zip"
 

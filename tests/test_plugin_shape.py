@@ -99,7 +99,8 @@ def test_package_holds_the_plugin_without_tests(tmp_path):
     assert all(name.startswith("tin_edge_detection/") for name in names)
     assert "tin_edge_detection/metadata.txt" in names
     assert "tin_edge_detection/core/dihedral.py" in names
-    for excluded in ("tests/", "bench/", ".ci/", "Makefile"):
+    assert "tin_edge_detection/i18n/tin_edge_detection_sk.qm" in names
+    for excluded in ("tests/", "bench/", ".ci/", "scripts/", "Makefile", "pytest.ini", "requirements-test.txt"):
         assert not any(name.startswith("tin_edge_detection/" + excluded) for name in names), excluded
 
 

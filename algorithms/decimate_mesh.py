@@ -9,9 +9,6 @@ from contextlib import suppress
 
 from qgis.core import (
     Qgis,
-    QgsCoordinateReferenceSystem,
-    QgsFeature,
-    QgsFeatureSink,
     QgsProcessing,
     QgsProcessingException,
     QgsProcessingMultiStepFeedback,
@@ -49,7 +46,7 @@ from .base import (
     resolve_mesh_input,
     run_core,
 )
-from .output import MeshLayerStyle, make_fields
+from .output import MeshLayerStyle, write_table
 
 TABLE_FIELDS = (
     ("level", QMetaType.Type.Int),
@@ -269,19 +266,9 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             paths = self._write_levels(folder, mesh, decimated, steps)
         except Canceled:
             return {}
-        fields = make_fields(TABLE_FIELDS)
-        sink, table_id = self.parameterAsSink(
-            parameters, self.TABLE, context, fields, Qgis.WkbType.NoGeometry, QgsCoordinateReferenceSystem()
-        )
-        if sink is None:
-            raise QgsProcessingException(self.invalidSinkError(parameters, self.TABLE))
         rows = [[0, "input", len(vertices), len(faces)]]
         rows += [[k, level.text, len(v), len(f)] for k, (level, (v, f)) in enumerate(zip(levels, decimated), 1)]
-        for values in rows:
-            feature = QgsFeature(fields)
-            feature.setAttributes(values)
-            sink.addFeature(feature, QgsFeatureSink.Flag.FastInsert)
-        del sink
+        table_id = write_table(self, parameters, self.TABLE, context, TABLE_FIELDS, rows)
 
         self._load_levels(context, mesh, paths, decimated)
         last_vertices, last_faces = decimated[-1]

@@ -4,9 +4,6 @@ import os
 import numpy as np
 from qgis.core import (
     Qgis,
-    QgsCoordinateReferenceSystem,
-    QgsFeature,
-    QgsFeatureSink,
     QgsProcessing,
     QgsProcessingException,
     QgsProcessingMultiStepFeedback,
@@ -38,7 +35,16 @@ from .base import (
     run_core,
 )
 from .angle_histogram import AngleHistogramAlgorithm
-from .output import LevelStyle, MeshLayerStyle, discard_output, make_fields, output_crs, transform_xyz, write_features
+from .output import (
+    LevelStyle,
+    MeshLayerStyle,
+    discard_output,
+    make_fields,
+    output_crs,
+    transform_xyz,
+    write_features,
+    write_table,
+)
 
 METHODS = tuple(SUGGESTION_METHODS)
 EDGE_FIELDS = (
@@ -368,19 +374,10 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         return edges_id
 
     def _write_summary(self, parameters, context, measured):
-        fields = make_fields(SUMMARY_FIELDS)
-        sink, summary_id = self.parameterAsSink(parameters, self.SUMMARY, context, fields,
-                                                Qgis.WkbType.NoGeometry, QgsCoordinateReferenceSystem())
-        if sink is None:
-            raise QgsProcessingException(self.invalidSinkError(parameters, self.SUMMARY))
         rows = [[n, m["analysis"].faces, m["vertices"], m["analysis"].interior_edges, round(m["analysis"].threshold, 6),
                  len(m["angle"]), 100.0 * len(m["angle"]) / max(m["analysis"].interior_edges, 1),
                  round(m["tolerance"], 4)] for n, m in enumerate(measured, 1)]
-        for values in rows:
-            feature = QgsFeature(fields)
-            feature.setAttributes(values)
-            sink.addFeature(feature, QgsFeatureSink.Flag.FastInsert)
-        return summary_id
+        return write_table(self, parameters, self.SUMMARY, context, SUMMARY_FIELDS, rows)
 
     def _report_settings(self, threshold, method, kind):
         if threshold is None:

@@ -93,6 +93,24 @@ def write_features(sink, fields, wkbs, attributes, feedback, progress_range=(0.0
     return not feedback.isCanceled()
 
 
+def write_table(algorithm, parameters, name, context, field_specs, rows):
+    """A table without geometry from a few rows of values (a summary): its destination."""
+    fields = make_fields(field_specs)
+    sink, destination = algorithm.parameterAsSink(
+        parameters, name, context, fields, Qgis.WkbType.NoGeometry, QgsCoordinateReferenceSystem()
+    )
+    if sink is None:
+        raise QgsProcessingException(algorithm.invalidSinkError(parameters, name))
+    features = []
+    for values in rows:
+        feature = QgsFeature(fields)
+        feature.setAttributes(values)
+        features.append(feature)
+    if not sink.addFeatures(features, QgsFeatureSink.Flag.FastInsert):
+        raise QgsProcessingException(f"Could not write the table: {sink.lastError()}")
+    return destination
+
+
 def discard_output(destination, context):
     """Remove a half-written file output (after a cancel); memory layers need nothing."""
     layer = QgsProcessingUtils.mapLayerFromString(destination, context, False)

@@ -23,7 +23,7 @@ from ..core.errors import MeshError
 from ..core.hierarchy import default_tolerance, level_colour, persistence
 from ..core.histogram import DEFAULT_METHOD, SUGGESTION_METHODS, analyse_angles
 from ..core.levels import parse_levels
-from ..core.mesh_io import read_clean_mesh
+from ..core.mesh_io import declared_faces, read_clean_mesh
 from ..core.report import write_html
 from ..core.wkb import segments_wkb
 from .base import (
@@ -298,11 +298,13 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         """The level files, finest first; a first target at or above the input's size keeps the input."""
         import processing
 
-        loaded = run_core(self, feedback, read_clean_mesh, mesh.path)
-        if loaded is None:
-            return None
-        input_faces = len(loaded[1])
-        del loaded
+        input_faces = declared_faces(mesh.path)  # from the header: no need to read the whole mesh twice
+        if input_faces is None:
+            loaded = run_core(self, feedback, read_clean_mesh, mesh.path)
+            if loaded is None:
+                return None
+            input_faces = len(loaded[1])
+            del loaded
         keep_input = bool(levels[0].faces) and levels[0].faces >= input_faces
         if keep_input:
             feedback.pushInfo(self.tr("The input ({:,} faces) is level 1: the first target of {:,} faces is capped")

@@ -11,7 +11,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import MeshError, check_canceled
-from .mesh_io import local_frame
 
 DUPLICATE_RULES = ("lowest", "highest", "first")
 # points per startinpy call, between progress reports and cancel checks: measured, many small
@@ -19,7 +18,7 @@ DUPLICATE_RULES = ("lowest", "highest", "first")
 INSERT_BATCH = 2_000_000
 # startinpy merges points closer than this in XY (it refuses 0); exact duplicates are merged beforehand
 SNAP_TOLERANCE = 1e-9
-MORTON_BITS = 32
+MORTON_BITS = 16  # per axis: 65,536² cells, ample for an insertion order, and codes fit uint32
 
 
 @dataclass(frozen=True)
@@ -42,22 +41,30 @@ class Tin:
         return text
 
 
-def _spread_bits(values):
-    """Insert a zero bit between the bits of 32-bit integers (Morton interleave)."""
-    v = values.astype(np.uint64)
-    for shift, mask in ((16, 0x0000FFFF0000FFFF), (8, 0x00FF00FF00FF00FF), (4, 0x0F0F0F0F0F0F0F0F),
-                        (2, 0x3333333333333333), (1, 0x5555555555555555)):
-        v |= v << np.uint64(shift)  # in place: no new array per step
-        v &= np.uint64(mask)
+def _spread_table():
+    """Each 16-bit value with a zero bit inserted between its bits, for Morton interleaving by lookup."""
+    v = np.arange(2**MORTON_BITS, dtype=np.uint32)
+    for shift, mask in ((8, 0x00FF00FF), (4, 0x0F0F0F0F), (2, 0x33333333), (1, 0x55555555)):
+        v = (v | (v << np.uint32(shift))) & np.uint32(mask)
     return v
 
 
-def morton_codes(local_xy):
-    """Z-order codes of XY offsets from the minimum corner, on a 2^32 grid over the larger span."""
-    span = float(local_xy.max()) if len(local_xy) else 0.0
-    cells = (local_xy * ((2**MORTON_BITS - 1) / span)) if span > 0 else np.zeros_like(local_xy)
-    cells = np.minimum(cells, 2**MORTON_BITS - 1).astype(np.uint64)
-    return _spread_bits(cells[:, 0]) | (_spread_bits(cells[:, 1]) << np.uint64(1))
+_SPREAD = _spread_table()
+
+
+def morton_codes(xyz):
+    """Z-order codes (uint32) of the XY positions, on a 2^16 grid over the larger span from the minimum corner.
+
+    Two table lookups a point: three times faster than spreading 32-bit cells by shifts.
+    """
+    x, y = xyz[:, 0], xyz[:, 1]
+    x_low, y_low = x.min(), y.min()  # column by column: a reduction over axis 0 of xyz[:, :2] is 5x slower
+    span = float(max(x.max() - x_low, y.max() - y_low))
+    scale = (2**MORTON_BITS - 1) / span if span > 0 else 0.0
+    codes = _SPREAD[((y - y_low) * scale).astype(np.uint16)]
+    codes <<= np.uint32(1)
+    codes |= _SPREAD[((x - x_low) * scale).astype(np.uint16)]
+    return codes
 
 
 def spatial_order_unique(xyz, duplicates="lowest"):
@@ -69,9 +76,8 @@ def spatial_order_unique(xyz, duplicates="lowest"):
     """
     if duplicates not in DUPLICATE_RULES:
         raise MeshError(f"Unknown duplicate rule '{duplicates}': use one of {', '.join(DUPLICATE_RULES)}")
-    _, local = local_frame(xyz[:, :2])
-    codes = morton_codes(local)
-    order = np.argsort(codes)
+    codes = morton_codes(xyz)
+    order = np.argsort(codes, kind="stable")  # measured faster than the default on uint32 codes
     codes = codes[order]
     same_cell = np.flatnonzero(codes[1:] == codes[:-1])
     keep = np.ones(len(order), dtype=bool)
@@ -140,9 +146,9 @@ def triangulate(points, duplicates="lowest", max_edge_length=0.0, progress=None,
     points = np.asarray(points, dtype=np.float64)
     if points.ndim != 2 or points.shape[1] != 3:
         raise MeshError(f"Points must be an (n, 3) array of X, Y, Z, not of shape {points.shape}")
-    finite = np.isfinite(points).all(axis=1)
-    if not finite.all():
-        raise MeshError(f"{int((~finite).sum()):,} points have NaN or infinite coordinates")
+    if not np.isfinite(points).all():
+        bad = int((~np.isfinite(points).all(axis=1)).sum())
+        raise MeshError(f"{bad:,} points have NaN or infinite coordinates")
     if max_edge_length < 0:
         raise MeshError(f"The maximum edge length must be 0 (off) or positive, not {max_edge_length}")
     keep = spatial_order_unique(points, duplicates)

@@ -101,7 +101,7 @@ def test_duplicates_are_merged_by_the_rule(tmp_path, rule, expected_z):
 
 
 def test_distinct_points_in_one_morton_cell_are_kept():
-    # 1e-7 apart on a 1e4 span: one 2^32 Morton cell, but different points
+    # 1e-7 apart on a 1e4 span: one 2^16 Morton cell, but different points
     points = np.array([[0.0, 0.0, 1.0], [1e4, 0.0, 1.0], [0.0, 1e4, 1.0], [5000.0, 5000.0, 2.0],
                        [5000.0 + 1e-7, 5000.0, 3.0], [5000.0, 5000.0, 4.0]])
     keep = spatial_order_unique(points, "highest")

@@ -1,7 +1,7 @@
 """tinedges:decimatemesh — MeshLab's Quadric Edge Collapse Decimation into levels of detail.
 
 pymeshlab cannot share a process with QGIS, so the decimation runs in a child
-Python (core/decimate_worker.py); this algorithm only reads the mesh, hands it
+Python (core/worker.py); this algorithm only reads the mesh, hands it
 over through core.decimate and writes the levels.
 """
 import os

@@ -1,8 +1,8 @@
 """Quadric Edge Collapse Decimation into levels of detail, with MeshLab's own filter (pymeshlab).
 
 pymeshlab and QGIS cannot share a process (each breaks the other's Qt and curl
-symbols), so the plugin decimates in a child Python, core/decimate_worker.py.
-This module holds both sides and never imports qgis:
+symbols), so the plugin decimates in a child Python, core/worker.py. This
+module holds both sides and never imports qgis:
 
 - the child's: `decimate_levels` (usable in any plain Python) and `run_job`;
 - the parent's: finding the interpreter, a clean environment, and
@@ -28,7 +28,7 @@ from .mesh_io import local_frame
 CORE_DIR = os.path.dirname(os.path.abspath(__file__))
 PLUGIN_DIR = os.path.dirname(CORE_DIR)
 EXT_LIBS = os.path.join(PLUGIN_DIR, "ext-libs")
-WORKER = os.path.join(CORE_DIR, "decimate_worker.py")
+WORKER = os.path.join(CORE_DIR, "worker.py")
 # the provider's Processing setting (Settings > Options > Processing > Providers), as stored in QGIS's settings
 INTERPRETER_SETTING_NAME = "TINEDGES_PYTHON_INTERPRETER"
 INTERPRETER_SETTING = "Processing/Configuration/" + INTERPRETER_SETTING_NAME
@@ -76,7 +76,7 @@ class QecdOptions:
 
 
 class WorkerError(RuntimeError):
-    """The decimation process could not start, crashed or failed; the message is meant for the user."""
+    """The worker process could not start, crashed or failed; the message is meant for the user."""
 
 
 # ---------------------------------------------------------------- the child's side
@@ -282,7 +282,7 @@ def describe_failure(interpreter, returncode, stderr):
     else:
         how = f"exit code {returncode}"
     tail = stderr.strip()[-4000:] or "(none)"
-    return f"The decimation process ({interpreter}) crashed or failed ({how}). Its error output:\n{tail}"
+    return f"The worker process ({interpreter}) crashed or failed ({how}). Its error output:\n{tail}"
 
 
 def _pump(stream, sink):
@@ -290,8 +290,10 @@ def _pump(stream, sink):
         sink(line)
 
 
-def run_worker(interpreter, job, progress=None, is_canceled=None, on_level=None, poll_seconds=0.1):
+def run_worker(interpreter, job, progress=None, is_canceled=None, on_level=None, poll_seconds=0.1, started=None):
     """Run the worker on a job until it exits; kill it, and wait for it, as soon as is_canceled() is true.
+
+    started() is called once the child runs and has its job.
 
     Raises Canceled after a cancel and WorkerError, with the child's stderr, when it fails.
     """
@@ -321,7 +323,7 @@ def run_worker(interpreter, job, progress=None, is_canceled=None, on_level=None,
             **_no_console(),
         )
     except OSError as exc:
-        raise WorkerError(f"Cannot start the decimation process {interpreter}: {exc}") from exc
+        raise WorkerError(f"Cannot start the worker process {interpreter}: {exc}") from exc
     with process:
         readers = [
             threading.Thread(target=_pump, args=(process.stdout, take_line), daemon=True),
@@ -335,6 +337,8 @@ def run_worker(interpreter, job, progress=None, is_canceled=None, on_level=None,
                 process.stdin.close()
             except OSError:
                 pass  # it died at once: its exit code and stderr say why
+            if started is not None:
+                started()
             while True:
                 dispatch()
                 check_canceled(is_canceled)

@@ -114,7 +114,7 @@ def worker_children():
                 command = handle.read()
         except (OSError, ValueError, IndexError):
             continue
-        if parent == os.getpid() and b"decimate_worker.py" in command:
+        if parent == os.getpid() and b"worker.py" in command:
             pids.append(int(entry))
     return pids
 

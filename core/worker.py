@@ -1,12 +1,13 @@
-"""The child process of tinedges:decimatemesh: `python3 core/decimate_worker.py [JOB] < JOB`.
+"""The plugin's child process: `python3 core/worker.py [JOB] < JOB`.
 
 pymeshlab cannot be imported where QGIS is loaded, so the decimation runs here,
 in a plain Python that imports only the plugin's core package and pymeshlab.
 It is started with a clean environment, so it sets up sys.path itself.
 
 The job is JSON (see core.decimate.decimate_in_worker), read from the first
-argument (the JSON text, or a file holding it) or else from stdin. `--check`
-only imports pymeshlab. On stdout it prints `PROGRESS <fraction>` and
+argument (the JSON text, or a file holding it) or else from stdin; its "task" names the core
+module whose run_job does it (the decimation when absent). `--check` only
+imports pymeshlab. On stdout it prints `PROGRESS <fraction>` and
 `LEVEL <number> <vertices> <faces>` lines; errors go to stderr and the exit
 code is non-zero.
 """
@@ -19,8 +20,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 PLUGIN_DIR = os.path.dirname(HERE)
 
 
-def _import_core():
-    """core.decimate as part of the plugin's package, with ext-libs (pymeshlab, trimesh) on the path.
+DECIMATE = "decimate"
+TASKS = (DECIMATE,)  # core modules with a run_job(job, progress, on_level)
+
+
+def _import_core(task):
+    """The task's core module as part of the plugin's package, with ext-libs (pymeshlab, startinpy) on the path.
 
     Both go after the interpreter's own paths, so that a pymeshlab installed
     there wins over an ext-libs one built for another Python.
@@ -29,7 +34,7 @@ def _import_core():
     for folder in (os.path.dirname(PLUGIN_DIR), os.path.join(PLUGIN_DIR, "ext-libs")):
         if folder not in sys.path:
             sys.path.append(folder)
-    return importlib.import_module(f"{os.path.basename(PLUGIN_DIR)}.core.decimate")
+    return importlib.import_module(f"{os.path.basename(PLUGIN_DIR)}.core.{task}")
 
 
 def _read_job(args):
@@ -42,15 +47,22 @@ def _read_job(args):
 
 
 def main(args):
-    decimate = _import_core()
-    try:
-        import pymeshlab  # its absence is the one failure with its own exit code
-    except ImportError as exc:
-        print(f"Python {sys.version.split()[0]} at {sys.executable}: {exc}", file=sys.stderr)
-        return decimate.EXIT_NO_PYMESHLAB
-    if args == ["--check"]:
-        print(f"pymeshlab from {os.path.dirname(pymeshlab.__file__)} on Python {sys.version.split()[0]} at {sys.executable}")
-        return 0
+    job = None if args == ["--check"] else _read_job(args)
+    task = DECIMATE if job is None else job.get("task", DECIMATE)
+    if task not in TASKS:
+        print(f"Unknown task {task!r}: one of {', '.join(TASKS)}", file=sys.stderr)
+        return 1
+    decimate = _import_core(DECIMATE)  # the exit codes
+    module = _import_core(task)
+    if task == DECIMATE:
+        try:
+            import pymeshlab  # its absence is the one failure with its own exit code
+        except ImportError as exc:
+            print(f"Python {sys.version.split()[0]} at {sys.executable}: {exc}", file=sys.stderr)
+            return decimate.EXIT_NO_PYMESHLAB
+        if job is None:
+            print(f"pymeshlab from {os.path.dirname(pymeshlab.__file__)} on Python {sys.version.split()[0]} at {sys.executable}")
+            return 0
 
     def progress(fraction):
         print(f"{decimate.PROGRESS} {fraction:.6f}", flush=True)
@@ -59,7 +71,7 @@ def main(args):
         print(f"{decimate.LEVEL} {number} {vertices} {faces}", flush=True)
 
     try:
-        decimate.run_job(_read_job(args), progress, on_level)
+        module.run_job(job, progress, on_level)
     except decimate.MeshError as exc:
         print(exc, file=sys.stderr)
         return decimate.EXIT_MESH_ERROR

@@ -1,8 +1,9 @@
 """Quadric Edge Collapse Decimation into levels of detail, with MeshLab's own filter (pymeshlab).
 
 pymeshlab and QGIS cannot share a process (each breaks the other's Qt and curl
-symbols), so the plugin decimates in a child Python, core/worker.py. This
-module holds both sides and never imports qgis:
+symbols), so the plugin decimates in a child Python, core/worker.py (which also
+runs half of a triangulation, core/split_delaunay.py). This module holds both
+sides and never imports qgis:
 
 - the child's: `decimate_levels` (usable in any plain Python) and `run_job`;
 - the parent's: finding the interpreter, a clean environment, and

@@ -16,6 +16,9 @@ DUPLICATE_RULES = ("lowest", "highest", "first")
 # points per startinpy call, between progress reports and cancel checks: measured, many small
 # calls insert up to 20 % slower at 10M points than one call, 2M-point calls about as fast
 INSERT_BATCH = 2_000_000
+# below this many points the second process's start-up (about 0.15 s) outweighs what the split saves
+# (measured: 150k points 0.39 s in one process, 0.45 s split; 490k points 1.54 s, 1.09 s)
+SPLIT_MIN_POINTS = 250_000
 # startinpy merges points closer than this in XY (it refuses 0); exact duplicates are merged beforehand
 SNAP_TOLERANCE = 1e-9
 MORTON_BITS = 16  # per axis: 65,536² cells, ample for an insertion order, and codes fit uint32
@@ -29,12 +32,13 @@ class Tin:
     merged_duplicates: int  # points dropped because another had the same XY (or lay within SNAP_TOLERANCE)
     long_faces_removed: int  # faces with an XY edge longer than the maximum
     orphaned_vertices: int  # vertices left without a face by that removal, dropped
+    note: str = ""  # why the triangulation ran in one process after all, if it did
 
     def lines(self):
         text = [
             f"{self.points_in:,} points; {self.merged_duplicates:,} duplicate XY points merged",
             f"TIN: {len(self.vertices):,} vertices, {len(self.faces):,} faces",
-        ]
+        ] + ([self.note] if self.note else [])
         if self.long_faces_removed:
             text.insert(1, f"Removed {self.long_faces_removed:,} faces with an edge over the maximum length, "
                            f"and {self.orphaned_vertices:,} vertices left without a face")
@@ -100,28 +104,57 @@ def _as_complex(xy):
     return np.ascontiguousarray(xy[:, :2]).view(np.complex128).ravel()
 
 
-def _insert(points, progress, is_canceled):
-    """Faces of the Delaunay triangulation, and which rows of points became its vertices.
-
-    startinpy numbers new vertices from 1 in insertion order (0 is its vertex at
-    infinity) and merges a point closer than the snap tolerance to a vertex into
-    it; every finite triangle comes counter-clockwise.
-    """
+def insert_points(points, progress=None, is_canceled=None):
+    """A startinpy DT of the points, inserted in batches between progress reports and cancel checks."""
     import startinpy
 
+    report = progress or (lambda fraction: None)
     dt = startinpy.DT()
     dt.snap_tolerance = SNAP_TOLERANCE
     for start in range(0, len(points), INSERT_BATCH):
         dt.insert(points[start : start + INSERT_BATCH])
-        progress(min(start + INSERT_BATCH, len(points)) / len(points))
+        report(min(start + INSERT_BATCH, len(points)) / len(points))
         check_canceled(is_canceled)
-    kept = np.ones(len(points), dtype=bool)
+    return dt
+
+
+def finite_faces(dt):
+    """startinpy's finite triangles as int64 indices from 0 (its vertex 0 is the one at infinity)."""
+    faces = dt.triangles.view(np.int64)
+    faces -= 1
+    return faces
+
+
+def _insert(points, progress, is_canceled):
+    """(vertices, faces) of the Delaunay triangulation in this process.
+
+    startinpy numbers new vertices from 1 in insertion order and merges a point
+    closer than the snap tolerance to a vertex into it; every finite triangle
+    comes counter-clockwise.
+    """
+    dt = insert_points(points, progress, is_canceled)
     if dt.number_of_vertices() != len(points):
         # distinct points closer than the snap tolerance: the vertices are the first of each, in order
-        kept = np.isin(_as_complex(points), _as_complex(dt.points[1:]))
-    faces = dt.triangles
-    faces -= np.uint64(1)
-    return faces.view(np.int64), kept
+        points = points[np.isin(_as_complex(points), _as_complex(dt.points[1:]))]
+    return points, finite_faces(dt)
+
+
+def _delaunay(vertices, interpreter, progress, is_canceled):
+    """(vertices, faces, note): on two cores when an interpreter is given and the points are many.
+
+    The note says why one process did the work after all (the split's checks
+    failed, or its child could not run); "" otherwise.
+    """
+    if interpreter and len(vertices) >= SPLIT_MIN_POINTS:
+        from .split_delaunay import SplitFailed, triangulate_split
+
+        try:
+            order, faces = triangulate_split(vertices, interpreter, progress, is_canceled)
+            return vertices[order], faces, ""
+        except SplitFailed as exc:
+            note = f"Triangulated in one process: the split over two cores failed ({exc})"
+        return (*_insert(vertices, progress, is_canceled), note)
+    return (*_insert(vertices, progress, is_canceled), "")
 
 
 def _long_faces(vertices, faces, max_edge_length):
@@ -135,12 +168,14 @@ def _long_faces(vertices, faces, max_edge_length):
     return long_edge
 
 
-def triangulate(points, duplicates="lowest", max_edge_length=0.0, progress=None, is_canceled=None):
+def triangulate(points, duplicates="lowest", max_edge_length=0.0, progress=None, is_canceled=None, interpreter=None):
     """2.5D Delaunay TIN of (n, 3) points; max_edge_length > 0 drops faces with a longer XY edge.
 
     The output vertices are the input rows themselves, so national-grid
     coordinates keep every digit; startinpy's exact predicates need no shift
-    to a local origin (measured: the same triangles, no slower).
+    to a local origin (measured: the same triangles, no slower). With a Python
+    interpreter (core.decimate.find_interpreter), many points are triangulated
+    on two cores (core/split_delaunay.py).
     """
     report = progress or (lambda fraction: None)
     points = np.asarray(points, dtype=np.float64)
@@ -157,10 +192,7 @@ def triangulate(points, duplicates="lowest", max_edge_length=0.0, progress=None,
     if len(keep) < 3:
         raise MeshError(f"A TIN needs at least 3 points at distinct XY positions; there are {len(keep)}")
 
-    vertices = points[keep]
-    faces, inserted = _insert(vertices, lambda f: report(0.1 + 0.8 * f), is_canceled)
-    if not inserted.all():
-        vertices = vertices[inserted]
+    vertices, faces, note = _delaunay(points[keep], interpreter, lambda f: report(0.1 + 0.8 * f), is_canceled)
     if len(faces) == 0:
         raise MeshError(f"All {len(vertices):,} points lie on one line in XY: they form no triangle")
 
@@ -184,9 +216,10 @@ def triangulate(points, duplicates="lowest", max_edge_length=0.0, progress=None,
         vertices=vertices,
         faces=faces,
         points_in=len(points),
-        merged_duplicates=len(points) - int(inserted.sum()),
+        merged_duplicates=len(points) - len(vertices),
         long_faces_removed=long_faces_removed,
         orphaned_vertices=orphaned,
+        note=note,
     )
 
 

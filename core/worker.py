@@ -1,11 +1,14 @@
 """The plugin's child process: `python3 core/worker.py [JOB] < JOB`.
 
 pymeshlab cannot be imported where QGIS is loaded, so the decimation runs here,
-in a plain Python that imports only the plugin's core package and pymeshlab.
-It is started with a clean environment, so it sets up sys.path itself.
+in a plain Python that imports only the plugin's core package and pymeshlab;
+so does the second half of a triangulation on two cores (startinpy holds the
+GIL, so a thread would not run beside it). It is started with a clean
+environment, so it sets up sys.path itself.
 
-The job is JSON (see core.decimate.decimate_in_worker), read from the first
-argument (the JSON text, or a file holding it) or else from stdin; its "task" names the core
+The job is JSON (see core.decimate.decimate_in_worker and
+core.split_delaunay.triangulate_split), read from the first argument (the JSON
+text, or a file holding it) or else from stdin; its "task" names the core
 module whose run_job does it (the decimation when absent). `--check` only
 imports pymeshlab. On stdout it prints `PROGRESS <fraction>` and
 `LEVEL <number> <vertices> <faces>` lines; errors go to stderr and the exit
@@ -21,7 +24,7 @@ PLUGIN_DIR = os.path.dirname(HERE)
 
 
 DECIMATE = "decimate"
-TASKS = (DECIMATE,)  # core modules with a run_job(job, progress, on_level)
+TASKS = (DECIMATE, "split_delaunay")  # core modules with a run_job(job, progress, on_level)
 
 
 def _import_core(task):

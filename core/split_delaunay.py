@@ -1,0 +1,254 @@
+"""The Delaunay triangulation on two cores: a half in each process, then a checked merge.
+
+startinpy holds the GIL while it inserts, so a second core needs a second
+process: a child triangulates the points west of a seam (a vertical line at the
+median X) while this process triangulates those east of it. A half's triangle
+whose circumcircle stays clear of the seam is empty of every point of both
+halves, so it is a triangle of the whole TIN ("kept"). The rest of the TIN
+(along the seam, along the hull, across gaps in the data) is made of the
+vertices the kept triangles leave open (the "band"): it is the band's own
+Delaunay triangulation, cut to the region the kept triangles do not cover by a
+flood fill that stops at their open edges.
+
+The merge is checked: every open edge met from the other side or lying on the
+hull, the face count from Euler's formula, no point merged by the snap
+tolerance, and the empty-circle test across every join (with the halves' and
+the band's own triangles Delaunay, that makes the whole Delaunay). When a check
+fails, as it can on exactly cocircular points such as a grid, the caller
+triangulates in one process instead.
+"""
+import os
+import tempfile
+import threading
+
+import numpy as np
+
+from .errors import Canceled, check_canceled
+from .triangulate import finite_faces, insert_points
+
+TASK = "split_delaunay"  # this module, as the worker (core/worker.py) finds it
+CIRCLE_BLOCK = 1 << 20  # faces per block of the circumcircle test, to bound its memory
+# a kept triangle's circumcircle stays this share of the data's span away from the seam, so that
+# rounding can only move a triangle into the band (costing time), never out of it
+SEAM_MARGIN = 1e-7
+# the empty-circle test across the joins is in floating point: a violation must exceed this share of
+# the quad's size to the 4th power, so exactly cocircular points pass
+INCIRCLE_TOLERANCE = 1e-9
+# the child's share of the points: a little under half, as it also starts Python and passes files
+WEST_SHARE = 0.45
+
+
+class SplitFailed(Exception):
+    """The two-process triangulation could not be used; the message says why."""
+
+
+def seam_x(vertices):
+    """The X of the vertical seam, at the WEST_SHARE quantile of the points' X."""
+    return float(np.quantile(vertices[:, 0], WEST_SHARE))
+
+
+def clear_of_seam(x, y, faces, seam, west, margin):
+    """Whether each face's circumcircle lies wholly west (or east) of the seam, by more than margin."""
+    clear = np.empty(len(faces), dtype=bool)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for lo in range(0, len(faces), CIRCLE_BLOCK):
+            block = faces[lo : lo + CIRCLE_BLOCK]
+            ax, ay = x[block[:, 0]], y[block[:, 0]]
+            bx, by = x[block[:, 1]] - ax, y[block[:, 1]] - ay
+            cx, cy = x[block[:, 2]] - ax, y[block[:, 2]] - ay
+            b2, c2 = bx * bx + by * by, cx * cx + cy * cy
+            twice_area = 2.0 * (bx * cy - by * cx)
+            ux = (cy * b2 - by * c2) / twice_area  # circumcentre relative to the first vertex
+            uy = (bx * c2 - cx * b2) / twice_area
+            radius = np.hypot(ux, uy)
+            centre = (ax - seam) + ux
+            # NaN (a degenerate face) compares false: into the band
+            clear[lo : lo + CIRCLE_BLOCK] = (centre + radius < -margin) if west else (centre - radius > margin)
+    return clear
+
+
+def triangulate_half(points, seam, west, margin, progress=None, is_canceled=None):
+    """startinpy's TIN of one half, split for the merge: (kept, border, band, merged), indices into points.
+
+    kept: the faces whose circumcircle is clear of the seam; band: the vertices
+    of the others and of the hull (whose outer side is open too); border: the
+    kept faces with two or more band vertices, the only ones that can have an
+    open edge. merged counts the points startinpy snapped onto others; when it
+    is not 0 the indices do not match the rows of points and the split fails.
+    """
+    dt = insert_points(points, progress, is_canceled)
+    merged = len(points) - dt.number_of_vertices()
+    faces = finite_faces(dt)
+    hull = dt.convex_hull().astype(np.int64) - 1  # every vertex on the hull, collinear ones too
+    del dt
+    clear = clear_of_seam(points[:, 0], points[:, 1], faces, seam, west, margin)
+    in_band = np.zeros(len(points), dtype=bool)
+    in_band[faces[~clear].ravel()] = True
+    in_band[hull] = True
+    kept = faces[clear]
+    band_corners = sum(in_band[kept[:, k]].astype(np.int8) for k in range(3))
+    return kept, kept[band_corners >= 2], np.flatnonzero(in_band), merged
+
+
+def run_job(job, progress, on_level):
+    """The worker's task: the west half's TIN from job["input"] into job["output"] (.npz)."""
+    points = np.load(job["input"])
+    kept, border, band, merged = triangulate_half(points, job["seam"], True, job["margin"], progress)
+    index = np.int32 if len(points) < 2**31 else np.int64  # half the transfer file
+    with open(job["output"], "wb") as handle:
+        np.savez(handle, kept=kept.astype(index), border=border, band=band, merged=merged)
+
+
+def load_half(path):
+    with np.load(path) as data:
+        return data["kept"], data["border"], data["band"], int(data["merged"])
+
+
+def _directed_edges(faces):
+    """Each face's edges (a, b), (b, c), (c, a) in rows 3i..3i+2, with the vertex opposite each."""
+    return faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), faces[:, [2, 0, 1]].ravel()
+
+
+class _EdgeIndex:
+    """Rows of directed edges by (a, b), for vectorised lookup."""
+
+    def __init__(self, edges, count):
+        self.count = count
+        keys = self.keys(edges)
+        self.order = np.argsort(keys)
+        self.sorted = keys[self.order]
+
+    def keys(self, edges):
+        return edges[:, 0] * self.count + edges[:, 1]
+
+    def find(self, edges):
+        """The row of each edge, or -1."""
+        if len(self.sorted) == 0:
+            return np.full(len(edges), -1, dtype=np.int64)
+        keys = self.keys(edges)
+        at = np.minimum(np.searchsorted(self.sorted, keys), len(self.sorted) - 1)
+        return np.where(self.sorted[at] == keys, self.order[at], -1)
+
+
+def _violates_empty_circle(vertices, a, b, c, d):
+    """Whether d lies clearly inside the circle through a, b, c (counter-clockwise), per row."""
+    ad, bd, cd = (vertices[v, :2] - vertices[d, :2] for v in (a, b, c))
+    ad2, bd2, cd2 = ((w * w).sum(axis=1) for w in (ad, bd, cd))
+    det = (ad2 * (bd[:, 0] * cd[:, 1] - cd[:, 0] * bd[:, 1])
+           + bd2 * (cd[:, 0] * ad[:, 1] - ad[:, 0] * cd[:, 1])
+           + cd2 * (ad[:, 0] * bd[:, 1] - bd[:, 0] * ad[:, 1]))
+    size = np.maximum(np.maximum(ad2, bd2), cd2)
+    return det > INCIRCLE_TOLERANCE * size * size
+
+
+def merge(vertices, halves, is_canceled=None):
+    """The whole TIN's faces from the halves' (offset, kept, border, band), indices from their offset.
+
+    Raises SplitFailed when a check fails.
+    """
+    count = len(vertices)
+    in_band = np.zeros(count, dtype=bool)
+    for offset, _, _, band in halves:
+        in_band[offset + band] = True
+    border = np.concatenate([offset + border for offset, _, border, _ in halves])
+    band = np.flatnonzero(in_band)  # in each half's Morton order: a fast insertion
+    dt = insert_points(vertices[band])
+    if dt.number_of_vertices() != len(band):
+        raise SplitFailed("points along the seam lie within the snap tolerance of each other")
+    band_faces = band[finite_faces(dt)]
+    hull_count = len(dt.convex_hull())  # the band holds every hull point of the whole set
+    del dt
+    check_canceled(is_canceled)
+
+    # open edges of the kept triangles: between two band vertices, no kept triangle on the other side
+    edges, opposite = _directed_edges(border)
+    between = in_band[edges].all(axis=1)
+    edges, opposite = edges[between], opposite[between]
+    open_ = _EdgeIndex(edges, count).find(edges[:, ::-1]) < 0
+    edges, opposite = edges[open_], opposite[open_]
+
+    band_edges, band_opposite = _directed_edges(band_faces)
+    index = _EdgeIndex(band_edges, count)
+    near, far = index.find(edges), index.find(edges[:, ::-1])
+    if (near < 0).any():
+        raise SplitFailed(f"{int((near < 0).sum()):,} open edges of the kept triangles are not in the band's TIN")
+    joins = far >= 0  # the others lie on the hull
+    if _violates_empty_circle(vertices, edges[joins, 0], edges[joins, 1], opposite[joins], band_opposite[far[joins]]).any():
+        raise SplitFailed("a triangle across the seam fails the empty-circle test")
+
+    neighbour = index.find(band_edges[:, ::-1])
+    passable = neighbour >= 0
+    passable[near] = passable[far[joins]] = False
+    neighbour_face = neighbour // 3
+    filled = np.zeros(len(band_faces), dtype=bool)
+    frontier = np.unique(far[joins] // 3)
+    while len(frontier):
+        filled[frontier] = True
+        rows = (frontier[:, None] * 3 + np.arange(3)).ravel()
+        rows = rows[passable[rows]]
+        frontier = np.unique(neighbour_face[rows][~filled[neighbour_face[rows]]])
+        check_canceled(is_canceled)
+    faces = np.concatenate([offset + kept.astype(np.int64) for offset, kept, _, _ in halves] + [band_faces[filled]])
+    expected = 2 * count - 2 - hull_count  # Euler's formula for a triangulated point set
+    if len(faces) != expected:
+        raise SplitFailed(f"the merge has {len(faces):,} faces where a TIN of these points has {expected:,}")
+    return faces
+
+
+def triangulate_split(vertices, interpreter, progress=None, is_canceled=None, temp_dir=None):
+    """(order, faces): the TIN of vertices[order], its west half made by a child process.
+
+    order puts the west half's vertices first, each half in its input order;
+    faces are counter-clockwise. vertices must be distinct in XY and in a
+    spatially coherent order. Raises SplitFailed when the child cannot run or a
+    check of the merge fails, and Canceled when is_canceled() turns true (the
+    child is killed then).
+    """
+    from .decimate import WorkerError, run_worker
+
+    report = progress or (lambda fraction: None)
+    seam = seam_x(vertices)
+    west = vertices[:, 0] < seam
+    order = np.concatenate([np.flatnonzero(west), np.flatnonzero(~west)])
+    west_count = int(west.sum())
+    if min(west_count, len(vertices) - west_count) < 3:
+        raise SplitFailed("the points do not spread on both sides of a seam")
+    vertices = vertices[order]
+    margin = SEAM_MARGIN * max(np.ptp(vertices[:, 0]), np.ptp(vertices[:, 1]))
+    stop = threading.Event()
+    launched = threading.Event()
+    outcome = {}
+
+    with tempfile.TemporaryDirectory(prefix="tinedges-tin-", dir=temp_dir) as folder:
+        job = {"task": TASK, "folder": folder, "input": os.path.join(folder, "west.npy"),
+               "output": os.path.join(folder, "west.npz"), "seam": seam, "margin": margin}
+        np.save(job["input"], vertices[:west_count])
+
+        def child():
+            try:
+                run_worker(interpreter, job, is_canceled=stop.is_set, started=launched.set)
+            except (WorkerError, Canceled) as exc:
+                outcome["error"] = exc
+            finally:
+                launched.set()
+
+        runner = threading.Thread(target=child, name="tinedges-west-half", daemon=True)
+        runner.start()
+        launched.wait()  # before this process holds the GIL in startinpy for seconds
+        try:
+            east = triangulate_half(vertices[west_count:], seam, False, margin, lambda f: report(0.8 * f), is_canceled)
+            while runner.is_alive():
+                runner.join(0.1)
+                check_canceled(is_canceled)
+        except BaseException:
+            stop.set()
+            raise
+        finally:
+            runner.join()
+        if "error" in outcome:
+            raise SplitFailed(f"the second process failed: {outcome['error']}")
+        west_half = load_half(job["output"])
+    if west_half[3] or east[3]:
+        raise SplitFailed("startinpy merged points within the snap tolerance")
+    report(0.85)
+    return order, merge(vertices, [(0, *west_half[:3]), (west_count, *east[:3])], is_canceled)

@@ -1,0 +1,129 @@
+"""core.split_delaunay: the TIN on two cores equals the one-process TIN and scipy's; failed checks fall back."""
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+from tests.conftest import shared_sample
+from tests.test_core_decimate import worker_children
+from tests.test_core_triangulate import REAL_SAMPLES, SJTSK, face_set, jittered_grid, scipy_faces, xy_cross
+from tin_edge_detection.core import split_delaunay, triangulate as triangulate_module
+from tin_edge_detection.core.decimate import WORKER, clean_environment, find_interpreter
+from tin_edge_detection.core.errors import Canceled
+from tin_edge_detection.core.pointcloud import read_class_points
+from tin_edge_detection.core.triangulate import triangulate
+
+
+@pytest.fixture
+def split_always(monkeypatch):
+    """Split even the small meshes of the tests; returns the interpreter for the second process."""
+    monkeypatch.setattr(triangulate_module, "SPLIT_MIN_POINTS", 0)
+    return find_interpreter()
+
+
+def with_gap(points, centre, radius):
+    """The points without a round gap (a building, a pond) at centre."""
+    return points[np.hypot(*(points[:, :2] - centre).T) > radius]
+
+
+def xy_face_set(tin):
+    """The faces by their corners' XY, which do not depend on the vertex order."""
+    corners = tin.vertices[tin.faces][:, :, :2]
+    return {tuple(sorted(map(tuple, face))) for face in corners.tolist()}
+
+
+def terrains():
+    grid = jittered_grid(90, 70, spacing=0.5, seed=3, origin=SJTSK)
+    seam = np.quantile(grid[:, 0], split_delaunay.WEST_SHARE)
+    return {
+        "jittered grid (S-JTSK)": grid,
+        "gap across the seam": with_gap(grid, (seam, SJTSK[1] + 17.0), 6.0),
+        "tall and narrow": jittered_grid(12, 400, seed=4),
+        "points on a circle and inside": np.vstack([
+            np.column_stack([np.cos(t := np.linspace(0, 2 * np.pi, 300, endpoint=False)) * 50.0,
+                             np.sin(t) * 50.0, np.zeros(300)]),
+            jittered_grid(40, 40, spacing=2.0, seed=5, origin=(-40.0, -40.0)),
+        ]),
+    }
+
+
+@pytest.mark.parametrize("name", list(terrains()))
+def test_two_processes_give_the_one_process_tin(split_always, name):
+    points = terrains()[name]
+    one = triangulate(points)
+    two = triangulate(points, interpreter=split_always)
+    assert two.note == ""
+    assert len(two.faces) == len(one.faces) == len(scipy_faces(two.vertices))
+    assert xy_face_set(two) == xy_face_set(one)
+    assert face_set(two.faces) == face_set(scipy_faces(two.vertices))  # an independent Delaunay
+    assert (xy_cross(two.vertices, two.faces) > 0).all()  # counter-clockwise, normals up
+    assert np.array_equal(np.unique(two.vertices, axis=0), np.unique(one.vertices, axis=0))
+
+
+def test_cocircular_grid_is_triangulated_either_way(split_always):
+    # exact cell centres: every quad is cocircular, so either diagonal is Delaunay and the
+    # halves may choose differently; the merge's checks pass or the fallback runs
+    xx, yy = np.meshgrid(np.arange(120.0), np.arange(80.0))
+    points = np.column_stack([xx.ravel(), yy.ravel(), np.sin(xx.ravel() / 9.0)])
+    two = triangulate(points, interpreter=split_always)
+    assert two.note == "" or two.note.startswith("Triangulated in one process")
+    assert len(two.faces) == 2 * (120 - 1) * (80 - 1)
+    assert (xy_cross(two.vertices, two.faces) > 0).all()
+
+
+def test_a_wrong_half_fails_the_checks_and_falls_back(split_always, monkeypatch):
+    # a negative margin keeps triangles whose circles cross the seam: the merge must notice
+    monkeypatch.setattr(split_delaunay, "SEAM_MARGIN", -0.05)
+    points = terrains()["jittered grid (S-JTSK)"]
+    two = triangulate(points, interpreter=split_always)
+    assert two.note.startswith("Triangulated in one process: the split over two cores failed")
+    assert xy_face_set(two) == xy_face_set(triangulate(points))
+
+
+def test_merge_raises_when_the_halves_overlap():
+    vertices = jittered_grid(40, 30, seed=8)
+    seam = split_delaunay.seam_x(vertices)
+    half = split_delaunay.triangulate_half(vertices, seam, True, margin=-1e3)  # the whole TIN, all "kept"
+    with pytest.raises(split_delaunay.SplitFailed, match="faces where a TIN of these points has"):
+        split_delaunay.merge(vertices, [(0, *half[:3]), (0, *half[:3])])
+
+
+def test_a_second_process_that_fails_falls_back(split_always, tmp_path):
+    failing = tmp_path / "python"
+    failing.write_text("#!/bin/sh\necho 'no startinpy here' >&2\nexit 1\n")
+    failing.chmod(0o755)
+    points = terrains()["tall and narrow"]
+    two = triangulate(points, interpreter=str(failing))
+    assert "the second process failed" in two.note and "no startinpy here" in two.note
+    assert xy_face_set(two) == xy_face_set(triangulate(points))
+
+
+def test_cancel_kills_the_second_process(split_always, monkeypatch):
+    monkeypatch.setattr(split_delaunay, "WEST_SHARE", 0.9)  # the child outlasts this process's half
+    points = jittered_grid(400, 400, seed=9)
+    calls = []
+
+    def cancel_once_the_child_runs():
+        calls.append(time.perf_counter())
+        return len(calls) > 1 and bool(worker_children())
+
+    with pytest.raises(Canceled):
+        triangulate(points, is_canceled=cancel_once_the_child_runs, interpreter=split_always)
+    assert worker_children() == []
+    assert triangulate(points[:1000], interpreter=split_always).note == ""  # the next run works
+
+
+def test_worker_refuses_an_unknown_task():
+    done = subprocess.run([find_interpreter(), WORKER, '{"task": "os"}'], capture_output=True, text=True,
+                          env=clean_environment())
+    assert done.returncode == 1 and "Unknown task 'os'" in done.stderr
+
+
+@pytest.mark.realdata
+@pytest.mark.parametrize("name", REAL_SAMPLES)
+def test_real_samples_split_as_in_one_process(split_always, name):
+    xyz = read_class_points(shared_sample(name)).xyz
+    two = triangulate(xyz, interpreter=split_always)
+    assert two.note == ""
+    assert xy_face_set(two) == xy_face_set(triangulate(xyz))

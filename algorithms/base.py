@@ -12,10 +12,12 @@ from qgis.core import (
     QgsProcessingParameterEnum,
     QgsProcessingParameterMeshLayer,
     QgsProviderRegistry,
+    QgsSettings,
 )
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
+from ..core.decimate import INTERPRETER_SETTING, WorkerError, find_interpreter
 from ..core.errors import Canceled, MeshError
 from ..core.mesh_io import MESH_EXTENSIONS, read_ply_crs
 from ..core.pointcloud import LAS_EXTENSIONS
@@ -220,6 +222,20 @@ def refuse_geographic(algorithm, crs):
             "triangles would be meaningless. Reproject it to a projected CRS (for example the national grid "
             "or UTM, in metres) first."
         ).format(crs.authid() or crs.description()))
+
+
+def configured_interpreter():
+    """The Python set in the provider setting, or '' to use the one beside QGIS's Python."""
+    return str(QgsSettings().value(INTERPRETER_SETTING, "", type=str) or "").strip()
+
+
+def helper_interpreter(algorithm, feedback):
+    """The Python for a second process (core/worker.py), or None, said in the log, when none runs."""
+    try:
+        return find_interpreter(configured_interpreter())
+    except WorkerError as exc:
+        feedback.pushInfo(algorithm.tr("No second process: {}").format(exc))
+        return None
 
 
 def run_core(algorithm, feedback, function, *args, **kwargs):

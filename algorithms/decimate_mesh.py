@@ -21,12 +21,10 @@ from qgis.core import (
     QgsProcessingParameterNumber,
     QgsProcessingParameterString,
     QgsProcessingUtils,
-    QgsSettings,
 )
 from qgis.PyQt.QtCore import QMetaType
 
 from ..core.decimate import (
-    INTERPRETER_SETTING,
     INTERPRETER_SETTING_LABEL,
     QecdOptions,
     WorkerError,
@@ -41,6 +39,7 @@ from ..core.resources import BYTES_PER_FACE_DECIMATE
 from .base import (
     TinEdgesAlgorithm,
     add_mesh_crs_input,
+    configured_interpreter,
     add_mesh_input,
     check_mesh_input,
     resolve_mesh_input,
@@ -55,11 +54,6 @@ TABLE_FIELDS = (
     ("faces", QMetaType.Type.LongLong),
 )
 _DEFAULTS = QecdOptions()
-
-
-def configured_interpreter():
-    """The Python set in the provider setting, or '' to use the one beside QGIS's Python."""
-    return str(QgsSettings().value(INTERPRETER_SETTING, "", type=str) or "").strip()
 
 
 class DecimateMeshAlgorithm(TinEdgesAlgorithm):

@@ -30,8 +30,8 @@ from qgis.core import (
 from ..core.errors import MeshError
 from ..core.mesh_io import write_ply
 from ..core.pointcloud import ASPRS_CLASSES, GROUND, LAS_EXTENSIONS, las_file_crs, read_class_points
-from ..core.triangulate import DUPLICATE_RULES, grid_points, triangulate
-from .base import TinEdgesAlgorithm, crs_from_text, refuse_geographic, run_core
+from ..core.triangulate import DUPLICATE_RULES, SPLIT_MIN_POINTS, grid_points, triangulate
+from .base import TinEdgesAlgorithm, crs_from_text, helper_interpreter, refuse_geographic, run_core
 from .output import MeshLayerStyle
 
 RASTER_STRIP_CELLS = 4_000_000  # cells read per block from a DEM
@@ -74,7 +74,10 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             "and across data gaps. Coordinates stay in double precision.<br><br>"
             "The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the "
             "PLY header), ready for the decimation and edge detection algorithms. The triangulation uses "
-            "startinpy."
+            "startinpy. From 250,000 points on it runs on two cores: a second Python process (the one the "
+            "decimation uses) triangulates the western part while QGIS triangulates the rest, and the halves "
+            "are merged along the seam and checked; should that fail, one process does it all and the log "
+            "says why."
         )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
@@ -223,7 +226,9 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
                 feedback.pushWarning(self.tr("Neither the input nor the project has a CRS; the TIN has none."))
 
         steps.setCurrentStep(1)
-        tin = run_core(self, steps, triangulate, xyz, duplicates, max_edge)
+        # many points are triangulated on two cores, half of them in a second process
+        interpreter = helper_interpreter(self, feedback) if len(xyz) >= SPLIT_MIN_POINTS else None
+        tin = run_core(self, steps, triangulate, xyz, duplicates, max_edge, interpreter=interpreter)
         if tin is None:
             return {}
         for line in tin.lines():

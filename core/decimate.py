@@ -34,7 +34,7 @@ WORKER = os.path.join(CORE_DIR, "worker.py")
 INTERPRETER_SETTING_NAME = "TINEDGES_PYTHON_INTERPRETER"
 INTERPRETER_SETTING = "Processing/Configuration/" + INTERPRETER_SETTING_NAME
 INTERPRETER_SETTING_LABEL = (
-    "Settings ▸ Options ▸ Processing ▸ Providers ▸ TIN edge detection ▸ Python interpreter for the decimation"
+    "Settings ▸ Options ▸ Processing ▸ Providers ▸ TIN edge detection ▸ Python interpreter for the worker processes"
 )
 
 # the worker's exit codes and the lines it prints on stdout

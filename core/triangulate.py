@@ -19,6 +19,7 @@ INSERT_BATCH = 2_000_000
 # below this many points the second process's start-up (about 0.15 s) outweighs what the split saves
 # (measured: 150k points 0.39 s in one process, 0.45 s split; 490k points 1.54 s, 1.09 s)
 SPLIT_MIN_POINTS = 250_000
+TWO_CORES = "Triangulated on two cores (half of the points in a second process)"
 # startinpy merges points closer than this in XY (it refuses 0); exact duplicates are merged beforehand
 SNAP_TOLERANCE = 1e-9
 MORTON_BITS = 16  # per axis: 65,536² cells, ample for an insertion order, and codes fit uint32
@@ -32,7 +33,7 @@ class Tin:
     merged_duplicates: int  # points dropped because another had the same XY (or lay within SNAP_TOLERANCE)
     long_faces_removed: int  # faces with an XY edge longer than the maximum
     orphaned_vertices: int  # vertices left without a face by that removal, dropped
-    note: str = ""  # why the triangulation ran in one process after all, if it did
+    note: str = ""  # on how many cores it was triangulated, and why on one if a split failed
 
     def lines(self):
         text = [
@@ -142,15 +143,16 @@ def _insert(points, progress, is_canceled):
 def _delaunay(vertices, interpreter, progress, is_canceled):
     """(vertices, faces, note): on two cores when an interpreter is given and the points are many.
 
-    The note says why one process did the work after all (the split's checks
-    failed, or its child could not run); "" otherwise.
+    The note says that two cores did the work, or why one did it after all
+    (the split's checks failed, or its child could not run); "" when no split
+    was tried.
     """
     if interpreter and len(vertices) >= SPLIT_MIN_POINTS:
         from .split_delaunay import SplitFailed, triangulate_split
 
         try:
             order, faces = triangulate_split(vertices, interpreter, progress, is_canceled)
-            return vertices[order], faces, ""
+            return vertices[order], faces, TWO_CORES
         except SplitFailed as exc:
             note = f"Triangulated in one process: the split over two cores failed ({exc})"
         return (*_insert(vertices, progress, is_canceled), note)

@@ -339,6 +339,11 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <source>No second process: {}</source>
+      <translation>Bez druhého procesu: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
       <source>Not enough memory for this mesh.</source>
       <translation>Pre túto sieť nie je dostatok pamäte.</translation>
     </message>
@@ -876,8 +881,8 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Builds a 2.5D Delaunay triangulation (TIN) of terrain points, the first step of 'Edge detection using triangular network decimation': from a LiDAR point cloud (LAS, LAZ or COPC) only the points of the chosen classes are used, by default ASPRS class 2 (ground). A vector point layer (Z from the geometry or a field) or a DEM raster band (one vertex per cell centre, no-data cells skipped) can be triangulated instead; give exactly one of the three inputs.&lt;br&gt;&lt;br&gt;Points with the same X and Y are merged into one vertex (keeping the lowest, the highest or the first). An optional maximum edge length removes the long, thin triangles on the outer boundary and across data gaps. Coordinates stay in double precision.&lt;br&gt;&lt;br&gt;The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the PLY header), ready for the decimation and edge detection algorithms. The triangulation uses startinpy.</source>
-      <translation>Vytvorí 2.5D Delaunayovu trianguláciu (TIN) bodov terénu, prvý krok článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“: z mračna bodov LiDAR (LAS, LAZ alebo COPC) sa použijú len body zvolených tried, predvolene trieda ASPRS 2 (terén). Namiesto toho možno triangulovať vektorovú bodovú vrstvu (Z z geometrie alebo z poľa) alebo pásmo rastra DMR (jeden vrchol na stred bunky, bunky bez údajov sa preskočia); zadajte práve jeden z troch vstupov.&lt;br&gt;&lt;br&gt;Body s rovnakými X a Y sa zlúčia do jedného vrcholu (ponechá sa najnižší, najvyšší alebo prvý). Voliteľná maximálna dĺžka hrany odstráni dlhé úzke trojuholníky na vonkajšom okraji a cez medzery v údajoch. Súradnice zostávajú v dvojitej presnosti.&lt;br&gt;&lt;br&gt;Výsledkom je binárna sieť PLY, načítaná ako vrstva siete so SRS vstupu (zapísaným aj v hlavičke PLY), pripravená pre algoritmy decimácie a detekcie hrán. Trianguláciu vykonáva startinpy.</translation>
+      <source>Builds a 2.5D Delaunay triangulation (TIN) of terrain points, the first step of 'Edge detection using triangular network decimation': from a LiDAR point cloud (LAS, LAZ or COPC) only the points of the chosen classes are used, by default ASPRS class 2 (ground). A vector point layer (Z from the geometry or a field) or a DEM raster band (one vertex per cell centre, no-data cells skipped) can be triangulated instead; give exactly one of the three inputs.&lt;br&gt;&lt;br&gt;Points with the same X and Y are merged into one vertex (keeping the lowest, the highest or the first). An optional maximum edge length removes the long, thin triangles on the outer boundary and across data gaps. Coordinates stay in double precision.&lt;br&gt;&lt;br&gt;The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the PLY header), ready for the decimation and edge detection algorithms. The triangulation uses startinpy. From 250,000 points on it runs on two cores: a second Python process (the one the decimation uses) triangulates the western part while QGIS triangulates the rest, and the halves are merged along the seam and checked; should that fail, one process does it all and the log says why.</source>
+      <translation>Vytvorí 2.5D Delaunayovu trianguláciu (TIN) bodov terénu, prvý krok článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“: z mračna bodov LiDAR (LAS, LAZ alebo COPC) sa použijú len body zvolených tried, predvolene trieda ASPRS 2 (terén). Namiesto toho možno triangulovať vektorovú bodovú vrstvu (Z z geometrie alebo z poľa) alebo pásmo rastra DMR (jeden vrchol na stred bunky, bunky bez údajov sa preskočia); zadajte práve jeden z troch vstupov.&lt;br&gt;&lt;br&gt;Body s rovnakými X a Y sa zlúčia do jedného vrcholu (ponechá sa najnižší, najvyšší alebo prvý). Voliteľná maximálna dĺžka hrany odstráni dlhé úzke trojuholníky na vonkajšom okraji a cez medzery v údajoch. Súradnice zostávajú v dvojitej presnosti.&lt;br&gt;&lt;br&gt;Výsledkom je binárna sieť PLY, načítaná ako vrstva siete so SRS vstupu (zapísaným aj v hlavičke PLY), pripravená pre algoritmy decimácie a detekcie hrán. Trianguláciu vykonáva startinpy. Od 250 000 bodov pracuje na dvoch jadrách: druhý proces Pythonu (ten, ktorý používa decimácia) trianguluje západnú časť, kým QGIS trianguluje zvyšok, a obe polovice sa zlúčia pozdĺž švu a overia; ak to zlyhá, všetko spraví jeden proces a záznam uvedie prečo.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1096,8 +1101,8 @@
     </message>
     <message>
       <location filename="../processing_provider/provider.py" />
-      <source>Python interpreter for the decimation (empty: the one beside QGIS's Python)</source>
-      <translation>Interpreter Pythonu pre decimáciu (prázdne: ten vedľa Pythonu QGIS)</translation>
+      <source>Python interpreter for the worker processes: decimation, second core of the triangulation (empty: the one beside QGIS's Python)</source>
+      <translation>Interpreter Pythonu pre pomocné procesy: decimácia, druhé jadro triangulácie (prázdne: ten vedľa Pythonu QGIS)</translation>
     </message>
     <message>
       <location filename="../processing_provider/provider.py" />

@@ -33,7 +33,7 @@ class TinEdgesProvider(QgsProcessingProvider):
         ProcessingConfig.settingIcons[self.name()] = self.icon()
         ProcessingConfig.addSetting(Setting(
             self.name(), INTERPRETER_SETTING_NAME,
-            tr("Python interpreter for the decimation (empty: the one beside QGIS's Python)"), "",
+            tr("Python interpreter for the worker processes: decimation, second core of the triangulation (empty: the one beside QGIS's Python)"), "",
             valuetype=Setting.FILE,
         ))
         ProcessingConfig.readSettings()

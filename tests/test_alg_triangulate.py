@@ -60,6 +60,36 @@ def test_point_cloud_file_to_ply_mesh(provider, survey, tmp_path):
     assert not [n for n in os.listdir(tmp_path) if n.startswith(".tmp-")]
 
 
+def test_many_points_are_triangulated_on_two_cores(provider, survey, tmp_path, monkeypatch):
+    from qgis.core import QgsProcessingFeedback
+
+    from tin_edge_detection.algorithms import triangulate_ground
+    from tin_edge_detection.core import triangulate as triangulate_module
+
+    messages = []
+
+    class Recorder(QgsProcessingFeedback):
+        def pushInfo(self, text):  # noqa: N802 (QGIS API name)
+            messages.append(text)
+
+    path, ground, _ = survey
+    outputs = {}
+    for threshold in (0, 10**9):  # split, then one process
+        monkeypatch.setattr(triangulate_module, "SPLIT_MIN_POINTS", threshold)
+        monkeypatch.setattr(triangulate_ground, "SPLIT_MIN_POINTS", threshold)
+        outputs[threshold] = read_mesh(run({"INPUT": path, "OUTPUT": str(tmp_path / f"tin{threshold}.ply")},
+                                           feedback=Recorder())["OUTPUT"])
+        assert (triangulate_module.TWO_CORES in messages) == (threshold == 0)
+        messages.clear()
+    (split_vertices, split_faces), (one_vertices, one_faces) = outputs[0], outputs[10**9]
+    assert len(split_faces) == len(one_faces)
+
+    def corners(vertices, faces):
+        return {tuple(sorted(map(tuple, face))) for face in vertices[faces][:, :, :2].tolist()}
+
+    assert corners(split_vertices, split_faces) == corners(one_vertices, one_faces)
+
+
 def test_crs_reaches_the_loaded_mesh_layer_and_the_ply(provider, survey, tmp_path):
     from qgis.core import QgsMapLayerType, QgsProject
 

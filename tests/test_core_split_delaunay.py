@@ -12,7 +12,7 @@ from tin_edge_detection.core import split_delaunay, triangulate as triangulate_m
 from tin_edge_detection.core.decimate import WORKER, clean_environment, find_interpreter
 from tin_edge_detection.core.errors import Canceled
 from tin_edge_detection.core.pointcloud import read_class_points
-from tin_edge_detection.core.triangulate import triangulate
+from tin_edge_detection.core.triangulate import TWO_CORES, triangulate
 
 
 @pytest.fixture
@@ -53,7 +53,7 @@ def test_two_processes_give_the_one_process_tin(split_always, name):
     points = terrains()[name]
     one = triangulate(points)
     two = triangulate(points, interpreter=split_always)
-    assert two.note == ""
+    assert two.note == TWO_CORES
     assert len(two.faces) == len(one.faces) == len(scipy_faces(two.vertices))
     assert xy_face_set(two) == xy_face_set(one)
     assert face_set(two.faces) == face_set(scipy_faces(two.vertices))  # an independent Delaunay
@@ -67,7 +67,7 @@ def test_cocircular_grid_is_triangulated_either_way(split_always):
     xx, yy = np.meshgrid(np.arange(120.0), np.arange(80.0))
     points = np.column_stack([xx.ravel(), yy.ravel(), np.sin(xx.ravel() / 9.0)])
     two = triangulate(points, interpreter=split_always)
-    assert two.note == "" or two.note.startswith("Triangulated in one process")
+    assert two.note == TWO_CORES or two.note.startswith("Triangulated in one process")
     assert len(two.faces) == 2 * (120 - 1) * (80 - 1)
     assert (xy_cross(two.vertices, two.faces) > 0).all()
 
@@ -111,7 +111,7 @@ def test_cancel_kills_the_second_process(split_always, monkeypatch):
     with pytest.raises(Canceled):
         triangulate(points, is_canceled=cancel_once_the_child_runs, interpreter=split_always)
     assert worker_children() == []
-    assert triangulate(points[:1000], interpreter=split_always).note == ""  # the next run works
+    assert triangulate(points[:1000], interpreter=split_always).note == TWO_CORES  # the next run works
 
 
 def test_worker_refuses_an_unknown_task():
@@ -125,5 +125,5 @@ def test_worker_refuses_an_unknown_task():
 def test_real_samples_split_as_in_one_process(split_always, name):
     xyz = read_class_points(shared_sample(name)).xyz
     two = triangulate(xyz, interpreter=split_always)
-    assert two.note == ""
+    assert two.note == TWO_CORES
     assert xy_face_set(two) == xy_face_set(triangulate(xyz))

@@ -1,7 +1,7 @@
 """The paper's scale: 32M-face TINs and 16M ground points (BENCH_SCALE=1; several minutes).
 
 - tinedges:detectedges on a 32M-face TIN, PLY to GPKG: target <= 10 GB peak RSS;
-- tinedges:triangulateground on 16M ground points (LAZ): target <= 10 GB;
+- tinedges:triangulateground on 16M ground points (LAZ): target <= 10 GB for both of its processes;
 - tinedges:decimatemesh from 32M to 1M faces: completes, with progress (the child's peak RSS is shown).
 Each runs in a fresh process that starts QGIS, so each peak RSS is that run's own. The
 figures go into bench/RESULTS.md by hand, with the date and the machine.
@@ -77,9 +77,10 @@ def main():
     checks.append(("detectedges 32M faces: peak RSS", rss))
     rss, result = measure("tinedges:triangulateground", {"INPUT": survey,
                                                          "OUTPUT": os.path.join(BENCH_DIR, "scale_tin.ply")})
-    row("triangulateground, 16M ground points", f"{result['seconds']:.1f}", f"{rss:.0f}", "",
-        f"{result['outputs']['FACES']:,} faces")
-    checks.append(("triangulateground 16M points: peak RSS", rss))
+    row("triangulateground, 16M ground points", f"{result['seconds']:.1f}", f"{rss:.0f}",
+        f"{result['child_rss_mib']:.0f}", f"{result['outputs']['FACES']:,} faces")
+    # the second process (half of the points) runs beside this one: both count
+    checks.append(("triangulateground 16M points: peak RSS, both processes", rss + result["child_rss_mib"]))
     rss, result = measure("tinedges:decimatemesh", {"INPUT": tin, "LEVELS": "1000000",
                                                     "OUTPUT_FOLDER": os.path.join(BENCH_DIR, "scale_levels"),
                                                     "TABLE": "TEMPORARY_OUTPUT"})

@@ -3,9 +3,11 @@
 Synthetic terrace-and-quarry surveys (core.synthetic.write_synthetic_las: jittered ground
 points of class 2 plus 25 % vegetation of class 5, S-JTSK coordinates) as LAZ files in
 build/bench/, and the dense IGN field sample from ../shared/data when present. Every figure
-comes from a fresh process, so each peak RSS is that run's alone; best of REPEATS runs where
-that is cheap (noise only ever adds time), the plugin's and startinpy's runs taken in turns:
-- the plugin's core: read_class_points + triangulate + write_ply;
+comes from a fresh process, so each peak RSS is that run's alone (parent plus child for the
+split); best of REPEATS runs where that is cheap (noise only ever adds time), the plugin's and
+startinpy's runs taken in turns:
+- the plugin's core: read_class_points + triangulate + write_ply, on two cores as the algorithm
+  runs it (finding the second process's interpreter included), and, for information, in one;
 - startinpy alone: DT.insert of the same deduplicated points, already in Morton order (its
   best case; the sort is not timed), and, for information, the same plus the DT.triangles
   export every use needs, and the insertion in the file's order;
@@ -33,6 +35,7 @@ MAX_RATIO = 1.5
 MAX_RSS_MIB_LARGE = 6e9 / 2**20  # 6 GB
 
 PIPELINE_CODE = """
+from tin_edge_detection.core.decimate import find_interpreter
 from tin_edge_detection.core.mesh_io import write_ply
 from tin_edge_detection.core.pointcloud import las_file_crs, read_class_points
 from tin_edge_detection.core.triangulate import triangulate
@@ -40,14 +43,15 @@ import startinpy  # imported before the clock starts, as in the bare run
 start = time.perf_counter()
 cloud = read_class_points({path!r})
 read = time.perf_counter()
-tin = triangulate(cloud.xyz)
+tin = triangulate(cloud.xyz, interpreter=find_interpreter() if {split} else None)
 triangulated = time.perf_counter()
 write_ply({ply!r}, tin.vertices, tin.faces, las_file_crs({path!r}))
 done = time.perf_counter()
 RESULT = {{"points_read": cloud.points_read, "ground": len(cloud.xyz), "vertices": len(tin.vertices),
-          "faces": len(tin.faces), "merged": tin.merged_duplicates,
+          "faces": len(tin.faces), "merged": tin.merged_duplicates, "note": tin.note,
           "seconds": {{"read": read - start, "triangulate": triangulated - read, "write": done - triangulated,
-                      "total": done - start}}}}
+                      "total": done - start}},
+          "child_rss_mib": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024}}
 """
 
 BARE_CODE = """
@@ -91,7 +95,8 @@ RESULT = {{"seconds": time.perf_counter() - start, "points": len(local), "faces"
 END_TO_END_CODE = QGIS_PRELUDE + """
 start = time.perf_counter()
 outputs = processing.run("tinedges:triangulateground", {{"INPUT": {path!r}, "OUTPUT": {ply!r}}})
-RESULT = {{"seconds": time.perf_counter() - start, "faces": int(outputs["FACES"])}}
+RESULT = {{"seconds": time.perf_counter() - start, "faces": int(outputs["FACES"]),
+          "child_rss_mib": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024}}
 app.exitQgis()
 """
 
@@ -119,17 +124,22 @@ def bare_code(path, orders, random_points=0):
 
 
 def pipeline_and_bare(path, repeats):
-    """Pipeline and bare runs taken in turns, so that both meet the machine's load alike.
+    """Pipeline runs (two processes, and one) and bare runs taken in turns, so that all meet the machine's load alike.
 
-    Returns (largest pipeline peak RSS MiB, fastest pipeline result, fastest bare run of each order).
+    Returns (largest peak RSS MiB of the two-process pipeline, parent plus child, fastest result of each
+    pipeline, fastest bare run of each order).
     """
-    code = PIPELINE_CODE.format(path=path, ply=os.path.join(BENCH_DIR, "tin.ply"))
-    pipelines, bares = [], []
+    codes = {split: PIPELINE_CODE.format(path=path, ply=os.path.join(BENCH_DIR, "tin.ply"), split=split)
+             for split in (True, False)}
+    pipelines, bares = {True: [], False: []}, []
     for _ in range(repeats):
-        pipelines.append(run_measured(code)[1:])
+        for split, code in codes.items():
+            pipelines[split].append(run_measured(code)[1:])
         bares.append(run_measured(bare_code(path, ("morton", "file")))[2])
     fastest = {name: min((run[name] for run in bares), key=_seconds) for name in bares[0]}
-    return max(rss for rss, _ in pipelines), min((r for _, r in pipelines), key=_seconds), fastest
+    rss = max(parent + result["child_rss_mib"] for parent, result in pipelines[True])
+    best = {split: min((r for _, r in runs), key=_seconds) for split, runs in pipelines.items()}
+    return rss, best, fastest
 
 
 def verdict(ok):
@@ -137,15 +147,22 @@ def verdict(ok):
 
 
 def report(label, path, repeats, targets, max_seconds=None, max_rss_mib=None):
-    """One survey's row, with bare insertion plus export and in file order for information; appends its targets."""
-    rss, result, inserts = pipeline_and_bare(path, repeats)
+    """One survey's rows: two cores (the algorithm's way), one process, bare insertion; appends its targets."""
+    rss, best, inserts = pipeline_and_bare(path, repeats)
+    result = best[True]
     s = result["seconds"]
-    ratio = s["total"] / inserts["morton"]["seconds"]
+    bare = inserts["morton"]["seconds"]
+    ratio = s["total"] / bare
     if inserts["morton"]["faces"] != result["faces"]:
         print(f"  WARNING: bare startinpy made {inserts['morton']['faces']:,} faces, the pipeline {result['faces']:,}")
+    if result["note"]:
+        print(f"  WARNING: {result['note']}")
     row(label, f"{result['ground']:,}", f"{s['read']:.2f}", f"{s['triangulate']:.2f}", f"{s['write']:.2f}",
-        f"{s['total']:.2f}", f"{inserts['morton']['seconds']:.2f}", f"{ratio:.2f}x", f"{rss:.0f}")
-    with_export = inserts["morton"]["seconds"] + inserts["morton"]["export_seconds"]
+        f"{s['total']:.2f}", f"{bare:.2f}", f"{ratio:.2f}x", f"{rss:.0f}")
+    one = best[False]["seconds"]
+    row("  info: in one process (no second core)", "", f"{one['read']:.2f}", f"{one['triangulate']:.2f}",
+        f"{one['write']:.2f}", f"{one['total']:.2f}", f"{bare:.2f}", f"{one['total'] / bare:.2f}x")
+    with_export = bare + inserts["morton"]["export_seconds"]
     row("  info: bare insertion + DT.triangles export", "", "", "", "", "", f"{with_export:.2f}",
         f"{s['total'] / with_export:.2f}x")
     file_order = inserts["file"]["seconds"]
@@ -156,13 +173,15 @@ def report(label, path, repeats, targets, max_seconds=None, max_rss_mib=None):
         targets.append((f"{label}: core total", f"{s['total']:.2f} s", f"<= {max_seconds:g} s",
                         s["total"] <= max_seconds))
     if max_rss_mib is not None:
-        targets.append((f"{label}: peak RSS", f"{rss:.0f} MiB", f"< {max_rss_mib:.0f} MiB", rss < max_rss_mib))
+        targets.append((f"{label}: peak RSS (both processes)", f"{rss:.0f} MiB", f"< {max_rss_mib:.0f} MiB",
+                        rss < max_rss_mib))
 
 
 def main():
     large = os.environ.get("BENCH_LARGE") == "1"
     print(f"LAZ (class 2 of EPSG:{EPSG}) to PLY: read_class_points + triangulate + write_ply, "
           f"best of {REPEATS} fresh runs{' (10M: one run)' if large else ''}")
+    print("the plugin triangulates on two cores (half the points in a second process, core/split_delaunay.py)")
     print("bare = startinpy DT.insert alone on the same deduplicated points in Morton order (sort not timed)")
     row("survey", "ground points", "read s", "triangulate s", "write s", "total s", "bare s", "total/bare",
         "peak RSS MiB")
@@ -191,8 +210,8 @@ def main():
     print("\nEnd to end: tinedges:triangulateground, LAZ to PLY, timed around processing.run (QGIS start-up excluded)")
     ply = os.path.join(BENCH_DIR, "tin_end_to_end.ply")
     e2e_rss, e2e = run_measured(END_TO_END_CODE.format(path=one_million, ply=ply))[1:]
-    row("survey", "faces", "algorithm s", "peak RSS MiB")
-    row("synthetic 1M", f"{e2e['faces']:,}", f"{e2e['seconds']:.2f}", f"{e2e_rss:.0f}")
+    row("survey", "faces", "algorithm s", "peak RSS MiB", "child's MiB")
+    row("synthetic 1M", f"{e2e['faces']:,}", f"{e2e['seconds']:.2f}", f"{e2e_rss:.0f}", f"{e2e['child_rss_mib']:.0f}")
     targets.insert(0, ("synthetic 1M: end to end (processing.run)", f"{e2e['seconds']:.2f} s",
                        f"<= {MAX_SECONDS[1_000_000]:g} s", e2e["seconds"] <= MAX_SECONDS[1_000_000]))
 

@@ -7,7 +7,7 @@ from .errors import MeshError
 # peak bytes of working memory per unit, measured with bench/bench_scale.py (see bench/RESULTS.md)
 BYTES_PER_FACE_DETECT = 300  # 7.4 GiB peak at 32M faces end to end in QGIS (bench/RESULTS.md), with a margin
 BYTES_PER_FACE_DECIMATE = 660  # MeshLab in the child (500, measured at 32M faces) plus the parent holding the mesh
-BYTES_PER_POINT_TRIANGULATE = 400  # per point of the file: 6.2 GB for 20M points (16M ground)
+BYTES_PER_POINT_TRIANGULATE = 400  # per point of the file: 7.0 GB for 20M points (16M ground), both processes
 
 
 def available_memory():

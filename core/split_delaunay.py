@@ -204,8 +204,6 @@ def triangulate_split(vertices, interpreter, progress=None, is_canceled=None, te
     check of the merge fails, and Canceled when is_canceled() turns true (the
     child is killed then).
     """
-    from .decimate import WorkerError, run_worker
-
     report = progress or (lambda fraction: None)
     seam = seam_x(vertices)
     west = vertices[:, 0] < seam
@@ -215,10 +213,23 @@ def triangulate_split(vertices, interpreter, progress=None, is_canceled=None, te
         raise SplitFailed("the points do not spread on both sides of a seam")
     vertices = vertices[order]
     margin = SEAM_MARGIN * max(np.ptp(vertices[:, 0]), np.ptp(vertices[:, 1]))
+    try:
+        west_half, east = _halves(vertices, west_count, seam, margin, interpreter, report, is_canceled, temp_dir)
+    except OSError as exc:  # the temporary files: a full or unwritable temporary folder
+        raise SplitFailed(f"the files for the second process: {exc}") from exc
+    if west_half[3] or east[3]:
+        raise SplitFailed("startinpy merged points within the snap tolerance")
+    report(0.85)
+    return order, merge(vertices, [(0, *west_half[:3]), (west_count, *east[:3])], is_canceled)
+
+
+def _halves(vertices, west_count, seam, margin, interpreter, report, is_canceled, temp_dir):
+    """triangulate_half of the west part in the child and of the east part here, at the same time."""
+    from .decimate import WorkerError, run_worker
+
     stop = threading.Event()
     launched = threading.Event()
     outcome = {}
-
     with tempfile.TemporaryDirectory(prefix="tinedges-tin-", dir=temp_dir) as folder:
         job = {"task": TASK, "folder": folder, "input": os.path.join(folder, "west.npy"),
                "output": os.path.join(folder, "west.npz"), "seam": seam, "margin": margin}
@@ -247,8 +258,4 @@ def triangulate_split(vertices, interpreter, progress=None, is_canceled=None, te
             runner.join()
         if "error" in outcome:
             raise SplitFailed(f"the second process failed: {outcome['error']}")
-        west_half = load_half(job["output"])
-    if west_half[3] or east[3]:
-        raise SplitFailed("startinpy merged points within the snap tolerance")
-    report(0.85)
-    return order, merge(vertices, [(0, *west_half[:3]), (west_count, *east[:3])], is_canceled)
+        return load_half(job["output"]), east

@@ -99,6 +99,13 @@ def test_a_second_process_that_fails_falls_back(split_always, tmp_path):
     assert xy_face_set(two) == xy_face_set(triangulate(points))
 
 
+def test_an_unwritable_temporary_folder_is_a_failed_split(split_always, tmp_path):
+    not_a_folder = tmp_path / "file"
+    not_a_folder.write_text("")
+    with pytest.raises(split_delaunay.SplitFailed, match="the files for the second process"):
+        split_delaunay.triangulate_split(jittered_grid(30, 30), split_always, temp_dir=str(not_a_folder))
+
+
 def test_cancel_kills_the_second_process(split_always, monkeypatch):
     monkeypatch.setattr(split_delaunay, "WEST_SHARE", 0.9)  # the child outlasts this process's half
     points = jittered_grid(400, 400, seed=9)

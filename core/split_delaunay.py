@@ -1,8 +1,8 @@
 """The Delaunay triangulation on two cores: a half in each process, then a checked merge.
 
 startinpy holds the GIL while it inserts, so a second core needs a second
-process: a child triangulates the points west of a seam (a vertical line at the
-median X) while this process triangulates those east of it. A half's triangle
+process: a child triangulates the points west of a seam (a vertical line a
+little west of the median X) while this process triangulates those east of it. A half's triangle
 whose circumcircle stays clear of the seam is empty of every point of both
 halves, so it is a triangle of the whole TIN ("kept"). The rest of the TIN
 (along the seam, along the hull, across gaps in the data) is made of the
@@ -14,7 +14,8 @@ The merge is checked: every open edge met from the other side or lying on the
 hull, the face count from Euler's formula, no point merged by the snap
 tolerance, and the empty-circle test across every join (with the halves' and
 the band's own triangles Delaunay, that makes the whole Delaunay). When a check
-fails, as it can on exactly cocircular points such as a grid, the caller
+fails (cocircular points could make the halves and the band choose different
+diagonals; none did in the tests, an exact grid included), the caller
 triangulates in one process instead.
 """
 import os

@@ -3,7 +3,6 @@ import os
 
 from qgis.core import (
     Qgis,
-    QgsCoordinateReferenceSystem,
     QgsMapLayer,
     QgsMeshLayer,
     QgsProcessing,
@@ -33,7 +32,7 @@ from ..core.histogram import (
 from ..core.mesh_io import MESH_EXTENSIONS, read_clean_mesh
 from ..core.report import IMAGE_FORMATS, write_html, write_image
 from .base import TinEdgesAlgorithm, check_mesh_input, mesh_input_from, run_core
-from .output import discard_output, make_fields, write_features
+from .output import discard_output, write_table
 
 METHODS = tuple(SUGGESTION_METHODS)  # the enum's order
 SUGGESTION_FIELDS = {"rosin": "suggest_rosin", "otsu": "suggest_otsu", "mad": "suggest_mad",
@@ -346,8 +345,10 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
                                       "counted on every level.").format(SUGGESTION_METHODS[method], levels[0].threshold))
 
         steps.setCurrentStep(2 * len(meshes))
-        results = self._write_tables(parameters, context, levels, steps)
-        if results is None:
+        results = self._write_tables(parameters, context, levels)
+        if feedback.isCanceled():
+            for output in results.values():
+                discard_output(output, context)
             return {}
         version = self.provider().versionInfo() if self.provider() else ""
         settings = [
@@ -384,30 +385,14 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         )
         return results
 
-    def _write_tables(self, parameters, context, levels, feedback):
-        """The bins and summary tables that were asked for: {name: destination}, or None when canceled."""
-        results = {}
-        for name, fields, rows in (
-            (self.BINS, BIN_FIELDS, self._bin_rows(levels)),
-            (self.SUMMARY, SUMMARY_FIELDS, self._summary_rows(levels)),
-        ):
-            if parameters.get(name) is None:
-                continue
-            table_fields = make_fields(fields)
-            sink, destination = self.parameterAsSink(
-                parameters, name, context, table_fields, Qgis.WkbType.NoGeometry, QgsCoordinateReferenceSystem()
-            )
-            if sink is None:
-                raise QgsProcessingException(self.invalidSinkError(parameters, name))
-            # no geometry: an empty WKB is a null geometry
-            written = write_features(sink, table_fields, [b""] * len(rows), rows, feedback)
-            del sink
-            results[name] = destination
-            if not written:
-                for output in results.values():
-                    discard_output(output, context)
-                return None
-        return results
+    def _write_tables(self, parameters, context, levels):
+        """The bins and summary tables that were asked for: {name: destination}."""
+        tables = ((self.BINS, BIN_FIELDS, self._bin_rows), (self.SUMMARY, SUMMARY_FIELDS, self._summary_rows))
+        return {
+            name: write_table(self, parameters, name, context, fields, rows(levels))
+            for name, fields, rows in tables
+            if parameters.get(name) is not None
+        }
 
     def _log_level(self, number, level, feedback):
         suggestions = ", ".join(

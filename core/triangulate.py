@@ -19,7 +19,7 @@ INSERT_BATCH = 2_000_000
 # below this many points the second process's start-up (about 0.15 s) outweighs what the split saves
 # (measured: 150k points 0.39 s in one process, 0.45 s split; 490k points 1.54 s, 1.09 s)
 SPLIT_MIN_POINTS = 250_000
-TWO_CORES = "Triangulated on two cores (half of the points in a second process)"
+TWO_CORES = "Triangulated on two cores (the western part of the points in a second Python process)"
 # startinpy merges points closer than this in XY (it refuses 0); exact duplicates are merged beforehand
 SNAP_TOLERANCE = 1e-9
 MORTON_BITS = 16  # per axis: 65,536² cells, ample for an insertion order, and codes fit uint32

@@ -69,7 +69,7 @@ def test_cocircular_grid_is_triangulated_either_way(split_always):
     two = triangulate(points, interpreter=split_always)
     assert two.note == TWO_CORES or two.note.startswith("Triangulated in one process")
     assert len(two.faces) == 2 * (120 - 1) * (80 - 1)
-    assert (xy_cross(two.vertices, two.faces) > 0).all()
+    assert np.allclose(xy_cross(two.vertices, two.faces), 1.0)  # every face half a cell, counter-clockwise
 
 
 def test_a_wrong_half_fails_the_checks_and_falls_back(split_always, monkeypatch):

@@ -25,10 +25,10 @@ import threading
 import numpy as np
 
 from .errors import Canceled, check_canceled
+from .mesh_io import BLOCK, index_dtype
 from .triangulate import finite_faces, insert_points
 
 TASK = "split_delaunay"  # this module, as the worker (core/worker.py) finds it
-CIRCLE_BLOCK = 1 << 20  # faces per block of the circumcircle test, to bound its memory
 # a kept triangle's circumcircle stays this share of the data's span away from the seam, so that
 # rounding can only move a triangle into the band (costing time), never out of it
 SEAM_MARGIN = 1e-7
@@ -52,8 +52,8 @@ def clear_of_seam(x, y, faces, seam, west, margin):
     """Whether each face's circumcircle lies wholly west (or east) of the seam, by more than margin."""
     clear = np.empty(len(faces), dtype=bool)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        for lo in range(0, len(faces), CIRCLE_BLOCK):
-            block = faces[lo : lo + CIRCLE_BLOCK]
+        for lo in range(0, len(faces), BLOCK):  # blocks bound the memory of the temporaries
+            block = faces[lo : lo + BLOCK]
             ax, ay = x[block[:, 0]], y[block[:, 0]]
             bx, by = x[block[:, 1]] - ax, y[block[:, 1]] - ay
             cx, cy = x[block[:, 2]] - ax, y[block[:, 2]] - ay
@@ -64,7 +64,7 @@ def clear_of_seam(x, y, faces, seam, west, margin):
             radius = np.hypot(ux, uy)
             centre = (ax - seam) + ux
             # NaN (a degenerate face) compares false: into the band
-            clear[lo : lo + CIRCLE_BLOCK] = (centre + radius < -margin) if west else (centre - radius > margin)
+            clear[lo : lo + BLOCK] = (centre + radius < -margin) if west else (centre - radius > margin)
     return clear
 
 
@@ -95,9 +95,8 @@ def run_job(job, progress, on_level):
     """The worker's task: the west half's TIN from job["input"] into job["output"] (.npz)."""
     points = np.load(job["input"])
     kept, border, band, merged = triangulate_half(points, job["seam"], True, job["margin"], progress)
-    index = np.int32 if len(points) < 2**31 else np.int64  # half the transfer file
-    with open(job["output"], "wb") as handle:
-        np.savez(handle, kept=kept.astype(index), border=border, band=band, merged=merged)
+    with open(job["output"], "wb") as handle:  # int32 where it fits: half the transfer file
+        np.savez(handle, kept=kept.astype(index_dtype(len(points))), border=border, band=band, merged=merged)
 
 
 def load_half(path):

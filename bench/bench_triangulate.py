@@ -181,7 +181,7 @@ def main():
     large = os.environ.get("BENCH_LARGE") == "1"
     print(f"LAZ (class 2 of EPSG:{EPSG}) to PLY: read_class_points + triangulate + write_ply, "
           f"best of {REPEATS} fresh runs{' (10M: one run)' if large else ''}")
-    print("the plugin triangulates on two cores (half the points in a second process, core/split_delaunay.py)")
+    print("the plugin triangulates on two cores (the western 45 % of the points in a second process, core/split_delaunay.py)")
     print("bare = startinpy DT.insert alone on the same deduplicated points in Morton order (sort not timed)")
     row("survey", "ground points", "read s", "triangulate s", "write s", "total s", "bare s", "total/bare",
         "peak RSS MiB")

@@ -29,7 +29,8 @@ from ..core.histogram import (
     check_suggestion_parameters,
     check_threshold,
 )
-from ..core.mesh_io import MESH_EXTENSIONS, read_clean_mesh
+from ..core.cleaning import read_clean_mesh
+from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.report import IMAGE_FORMATS, write_html, write_image
 from .base import TinEdgesAlgorithm, check_mesh_input, mesh_input_from, run_core
 from .output import discard_output, write_table

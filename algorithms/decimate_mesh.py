@@ -34,7 +34,8 @@ from ..core.decimate import (
 )
 from ..core.errors import Canceled, MeshError, check_canceled
 from ..core.levels import expected_faces, parse_levels
-from ..core.mesh_io import read_clean_mesh, write_ply
+from ..core.cleaning import read_clean_mesh
+from ..core.mesh_io import write_ply
 from ..core.resources import BYTES_PER_FACE_DECIMATE
 from .base import (
     TinEdgesAlgorithm,

@@ -18,7 +18,10 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QMetaType
 
 from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, convexity_names, dihedral_angles
-from ..core.mesh_io import index_dtype, publish, read_clean_mesh, temporary_sibling, write_obj
+from ..core.cleaning import read_clean_mesh
+from ..core.files import publish, temporary_sibling
+from ..core.geometry import index_dtype
+from ..core.mesh_io import write_obj
 from ..core.polylines import merge_segments
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
 from .base import (

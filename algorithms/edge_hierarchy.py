@@ -23,7 +23,8 @@ from ..core.errors import MeshError
 from ..core.hierarchy import default_tolerance, level_colour, persistence
 from ..core.histogram import DEFAULT_METHOD, SUGGESTION_METHODS, analyse_angles
 from ..core.levels import parse_levels
-from ..core.mesh_io import declared_faces, read_clean_mesh
+from ..core.cleaning import read_clean_mesh
+from ..core.mesh_io import declared_faces
 from ..core.report import write_html
 from ..core.wkb import segments_wkb
 from .base import (

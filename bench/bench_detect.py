@@ -34,7 +34,8 @@ MAX_RSS_MIB = 1.5e9 / 2**20  # 1.5 GB
 CORE_CODE = """
 import trimesh  # imported before the clock starts, as in the reference script
 from tin_edge_detection.core.dihedral import dihedral_angles
-from tin_edge_detection.core.mesh_io import clean_mesh, read_mesh
+from tin_edge_detection.core.cleaning import clean_mesh
+from tin_edge_detection.core.mesh_io import read_mesh
 start = time.perf_counter()
 vertices, faces = read_mesh({path!r})
 read = time.perf_counter()

@@ -57,7 +57,7 @@ RESULT = {{"points_read": cloud.points_read, "ground": len(cloud.xyz), "vertices
 BARE_CODE = """
 import numpy as np
 import startinpy
-from tin_edge_detection.core.mesh_io import local_frame
+from tin_edge_detection.core.geometry import local_frame
 from tin_edge_detection.core.pointcloud import read_class_points
 from tin_edge_detection.core.triangulate import SNAP_TOLERANCE, spatial_order_unique
 xyz = read_class_points({path!r}).xyz
@@ -82,7 +82,7 @@ for name in {orders!r}:
 
 SCIPY_CODE = """
 from scipy.spatial import Delaunay
-from tin_edge_detection.core.mesh_io import local_frame
+from tin_edge_detection.core.geometry import local_frame
 from tin_edge_detection.core.pointcloud import read_class_points
 from tin_edge_detection.core.triangulate import spatial_order_unique
 xyz = read_class_points({path!r}).xyz

@@ -24,7 +24,7 @@ import numpy as np
 
 from .errors import MeshError, check_canceled
 from .levels import Level, expected_faces
-from .mesh_io import local_frame
+from .geometry import local_frame
 
 CORE_DIR = os.path.dirname(os.path.abspath(__file__))
 PLUGIN_DIR = os.path.dirname(CORE_DIR)

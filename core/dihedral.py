@@ -4,7 +4,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import MeshError, check_canceled
-from .mesh_io import cross_rows, face_cross, local_frame
+from .geometry import cross_rows, face_cross, index_dtype, local_frame
 
 CONVEX, FLAT, CONCAVE = 1, 0, -1
 CONVEXITY_NAMES = ("concave", "flat", "convex")  # indexed by convexity + 1
@@ -113,10 +113,6 @@ def _up_area(local, faces):
     return area
 
 
-def _as_index(values):
-    return values.astype(np.int32) if len(values) and values.max() < 2**31 - 1 else values
-
-
 def _slot_vertices(faces, slot):
     """(start, end, opposite) vertex ids of directed-edge slots (slot 3f+j: corners j, j+1)."""
     flat = faces.reshape(-1)
@@ -214,7 +210,8 @@ def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
     edge_vertices = np.column_stack(_slot_vertices(faces, adj.first)[:2])
     start = edge_vertices[:, 0]
     opposite_b = _slot_vertices(faces, adj.second)[2]
-    face_a, face_b = _as_index(adj.first // 3), _as_index(adj.second // 3)
+    face_index = index_dtype(len(faces))
+    face_a, face_b = (adj.first // 3).astype(face_index), (adj.second // 3).astype(face_index)
     counts = adj.boundary_edges, adj.non_manifold_edges, int((~consistent).sum())
     del adj, consistent  # the slots are the largest arrays left; the table needs only these
     angle = np.empty(len(face_a))

@@ -20,7 +20,7 @@ from matplotlib.transforms import blended_transform_factory
 from .errors import MeshError
 from .hierarchy import level_colour
 from .histogram import SUGGESTION_METHODS
-from .mesh_io import atomic_output
+from .files import atomic_output
 
 IMAGE_FORMATS = (".png", ".svg")
 BAR_COLOUR = "#9ecae1"

@@ -25,7 +25,7 @@ import threading
 import numpy as np
 
 from .errors import Canceled, check_canceled
-from .mesh_io import BLOCK, index_dtype
+from .geometry import BLOCK, index_dtype
 from .triangulate import finite_faces, insert_points
 
 TASK = "split_delaunay"  # this module, as the worker (core/worker.py) finds it

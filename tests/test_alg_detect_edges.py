@@ -7,7 +7,8 @@ import pytest
 from tests.conftest import run_qgis_process
 from tin_edge_detection.core import synthetic
 from tin_edge_detection.core.dihedral import dihedral_angles
-from tin_edge_detection.core.mesh_io import clean_mesh, write_ply
+from tin_edge_detection.core.cleaning import clean_mesh
+from tin_edge_detection.core.mesh_io import write_ply
 
 UTM32 = "EPSG:32632"
 

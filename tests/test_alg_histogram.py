@@ -10,7 +10,8 @@ from tests.conftest import qgis_process_env, run_qgis_process, shared_sample
 from tin_edge_detection.core import synthetic
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.histogram import analyse_angles
-from tin_edge_detection.core.mesh_io import read_clean_mesh, write_obj, write_ply
+from tin_edge_detection.core.cleaning import read_clean_mesh
+from tin_edge_detection.core.mesh_io import write_obj, write_ply
 
 LEVEL_NAMES = ("terrain.ply", "coarse.obj", "coarser.stl")
 

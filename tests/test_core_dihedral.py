@@ -5,7 +5,8 @@ import pytest
 from tin_edge_detection.core import synthetic
 from tin_edge_detection.core.dihedral import CONCAVE, CONVEX, dihedral_angles
 from tin_edge_detection.core.errors import Canceled, MeshError
-from tin_edge_detection.core.mesh_io import clean_mesh, read_mesh, write_ply
+from tin_edge_detection.core.cleaning import clean_mesh
+from tin_edge_detection.core.mesh_io import read_mesh, write_ply
 from tin_edge_detection.core.polylines import merge_segments
 
 NY = 11
@@ -206,7 +207,7 @@ def test_threshold_outside_range_is_refused():
 
 
 def test_a_mesh_too_large_for_the_memory_is_refused_up_front(tmp_path, monkeypatch):
-    from tin_edge_detection.core import mesh_io, resources
+    from tin_edge_detection.core import cleaning, mesh_io, resources
 
     vertices, faces = riser_mesh()
     path = str(tmp_path / "riser.ply")
@@ -214,7 +215,7 @@ def test_a_mesh_too_large_for_the_memory_is_refused_up_front(tmp_path, monkeypat
     assert mesh_io.declared_faces(path) == len(faces)
     monkeypatch.setattr(resources, "available_memory", lambda: 1000)
     read = []
-    monkeypatch.setattr(mesh_io, "read_mesh", lambda p: read.append(p))
+    monkeypatch.setattr(cleaning, "read_mesh", lambda p: read.append(p))
     with pytest.raises(MeshError, match=r"needs about .* GiB of memory, but only"):
-        mesh_io.read_clean_mesh(path)
+        cleaning.read_clean_mesh(path)
     assert not read  # refused before reading

@@ -4,7 +4,7 @@ import pytest
 
 from tests.conftest import shared_sample
 from tin_edge_detection.core.dihedral import dihedral_angles
-from tin_edge_detection.core.mesh_io import clean_mesh
+from tin_edge_detection.core.cleaning import clean_mesh
 
 SAMPLES = [
     "isprs_samp53_quarry_utm32.laz",

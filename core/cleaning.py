@@ -1,0 +1,159 @@
+"""Cleaning a triangle mesh before it is measured: duplicate vertices and faces, degenerate and unused parts.
+
+Every change is counted in a CleanReport, which the algorithms log.
+"""
+import os
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import MeshError, check_canceled
+from .geometry import face_cross, index_dtype, local_frame
+from .mesh_io import declared_faces, read_mesh
+from .resources import BYTES_PER_FACE_DETECT, check_memory
+
+
+@dataclass(frozen=True)
+class CleanReport:
+    vertices_in: int
+    faces_in: int
+    merged_vertices: int
+    degenerate_faces: int
+    duplicate_faces: int
+    unreferenced_vertices: int
+    vertices_out: int
+    faces_out: int
+
+    def lines(self):
+        return [
+            f"Mesh before cleaning: {self.vertices_in:,} vertices, {self.faces_in:,} faces",
+            f"Merged {self.merged_vertices:,} duplicate vertices, dropped {self.degenerate_faces:,} "
+            f"degenerate (zero-area) faces, {self.duplicate_faces:,} duplicate faces and "
+            f"{self.unreferenced_vertices:,} unreferenced vertices",
+            f"Mesh after cleaning: {self.vertices_out:,} vertices, {self.faces_out:,} faces",
+        ]
+
+
+def _row_hash(rows):
+    """A 64-bit hash of each row of a 2-D float or int array (equal rows, equal hash)."""
+    if rows.dtype.kind == "f":
+        rows = rows.astype(np.float64) + 0.0  # -0.0 becomes 0.0, which it equals
+    bits = np.ascontiguousarray(rows).view(np.uint64) if rows.dtype.itemsize == 8 else rows.astype(np.uint64)
+    h = np.full(len(rows), 0x9E3779B97F4A7C15, dtype=np.uint64)
+    for column in bits.T:
+        h ^= column
+        h *= np.uint64(0xBF58476D1CE4E5B9)
+        h ^= h >> np.uint64(31)
+    return h
+
+
+def _sorted_corners(faces):
+    """Each face's vertex ids in ascending order, by column min/max (faster than np.sort per row)."""
+    low = np.minimum(np.minimum(faces[:, 0], faces[:, 1]), faces[:, 2])
+    high = np.maximum(np.maximum(faces[:, 0], faces[:, 1]), faces[:, 2])
+    middle = faces.sum(axis=1, dtype=np.int64) - low - high
+    return np.column_stack([low, middle.astype(faces.dtype), high])
+
+
+def _packed_key(corners, n_vertices):
+    """An exact int64 key of sorted corners while n_vertices**3 fits, else None."""
+    if n_vertices >= 2**21:
+        return None
+    key = corners[:, 0].astype(np.int64)
+    for column in (1, 2):
+        key *= n_vertices
+        key += corners[:, column]
+    return key
+
+
+def first_occurrence(rows, exact_key=None):
+    """For each row, the index of the first row equal to it (rows (k, c), any dtype).
+
+    One stable sort of a single key: an exact one when given, else a row hash.
+    Rows are compared only where their hashes are equal, and a hash collision
+    (not seen in practice) falls back to a lexicographic sort.
+    """
+    key = _row_hash(rows) if exact_key is None else exact_key
+    order = np.argsort(key, kind="stable")
+    sorted_key = key[order]
+    del key
+    starts = np.ones(len(rows), dtype=bool)
+    np.not_equal(sorted_key[1:], sorted_key[:-1], out=starts[1:])
+    del sorted_key
+    if exact_key is None:
+        equal = np.flatnonzero(~starts[1:])
+        if (rows[order[equal + 1]] != rows[order[equal]]).any():
+            order = np.lexsort(rows.T[::-1])
+            ordered = rows[order]
+            starts[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
+    group_starts = np.flatnonzero(starts)
+    del starts
+    first = np.minimum.reduceat(order, group_starts)
+    rep = np.empty(len(rows), dtype=np.int64)
+    rep[order] = np.repeat(first, np.diff(np.r_[group_starts, len(rows)]))
+    return rep
+
+
+def clean_mesh(vertices, faces):
+    """Merge duplicate vertices, drop degenerate and duplicate faces and unused vertices.
+
+    The survivors keep their input order, so face numbers stay comparable.
+    """
+    n_in, m_in = len(vertices), len(faces)
+    rep = first_occurrence(vertices)
+    merged = int((rep != np.arange(n_in)).sum())
+    if merged:
+        faces = rep[faces]
+
+    _, local = local_frame(vertices)
+    cross, longest2 = face_cross(local, faces, longest=True)
+    del local
+    # |cross| = |a||b| sin(angle): below 1e-12 of the longest edge squared the face has no area
+    degenerate = (cross**2).sum(axis=1) <= (1e-12 * longest2) ** 2
+    degenerate |= (faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2]) | (faces[:, 2] == faces[:, 0])
+    del cross, longest2
+    keep = ~degenerate
+    if not keep.any():
+        raise MeshError(f"All {m_in:,} faces are degenerate (zero area); nothing is left to measure")
+    faces = faces[keep]
+
+    corners = _sorted_corners(faces)
+    face_rep = first_occurrence(corners, exact_key=_packed_key(corners, n_in))
+    del corners
+    unique_faces = face_rep == np.arange(len(faces))
+    faces = faces[unique_faces]
+
+    used = np.zeros(n_in, dtype=bool)
+    used[faces.ravel()] = True
+    kept_vertices = int(used.sum())
+    new_index = np.cumsum(used) - 1
+    report = CleanReport(
+        vertices_in=n_in,
+        faces_in=m_in,
+        merged_vertices=merged,
+        degenerate_faces=int(degenerate.sum()),
+        duplicate_faces=int((~unique_faces).sum()),
+        unreferenced_vertices=n_in - merged - kept_vertices,
+        vertices_out=kept_vertices,
+        faces_out=len(faces),
+    )
+    return vertices[used], new_index.astype(index_dtype(kept_vertices))[faces], report
+
+
+def read_clean_mesh(path, progress=None, is_canceled=None, bytes_per_face=BYTES_PER_FACE_DETECT):
+    """read_mesh then clean_mesh: (vertices, faces, CleanReport), as every algorithm measures meshes.
+
+    The memory the following work needs (bytes_per_face) is checked first, from the
+    face count the file declares, or else right after reading.
+    """
+    declared = declared_faces(path)
+    what = f"{os.path.basename(path)} ({{:,}} faces)"
+    if declared:
+        check_memory(declared, bytes_per_face, what.format(declared))
+    vertices, faces = read_mesh(path)
+    if not declared:
+        check_memory(len(faces), bytes_per_face, what.format(len(faces)))
+    if progress is not None:
+        progress(0.5)
+    check_canceled(is_canceled)
+    return clean_mesh(vertices, faces)

@@ -17,7 +17,8 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
-from ..core.decimate import INTERPRETER_SETTING, WorkerError, find_interpreter
+from ..core.child import WorkerError
+from ..core.interpreter import INTERPRETER_SETTING, find_interpreter
 from ..core.errors import Canceled, MeshError
 from ..core.mesh_io import MESH_EXTENSIONS, read_ply_crs
 from ..core.pointcloud import LAS_EXTENSIONS

@@ -24,14 +24,9 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.decimate import (
-    INTERPRETER_SETTING_LABEL,
-    QecdOptions,
-    WorkerError,
-    check_pymeshlab,
-    decimate_in_worker,
-    find_interpreter,
-)
+from ..core.child import WorkerError
+from ..core.decimate import QecdOptions, check_pymeshlab, decimate_in_worker
+from ..core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter
 from ..core.errors import Canceled, MeshError, check_canceled
 from ..core.levels import expected_faces, parse_levels
 from ..core.cleaning import read_clean_mesh

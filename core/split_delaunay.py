@@ -24,6 +24,7 @@ import threading
 
 import numpy as np
 
+from .child import WorkerError, run_worker
 from .errors import Canceled, check_canceled
 from .geometry import BLOCK, index_dtype
 from .triangulate import finite_faces, insert_points
@@ -225,8 +226,6 @@ def triangulate_split(vertices, interpreter, progress=None, is_canceled=None, te
 
 def _halves(vertices, west_count, seam, margin, interpreter, report, is_canceled, temp_dir):
     """triangulate_half of the west part in the child and of the east part here, at the same time."""
-    from .decimate import WorkerError, run_worker
-
     stop = threading.Event()
     launched = threading.Event()
     outcome = {}

@@ -177,7 +177,7 @@ def triangulate(points, duplicates="lowest", max_edge_length=0.0, progress=None,
     The output vertices are the input rows themselves, so national-grid
     coordinates keep every digit; startinpy's exact predicates need no shift
     to a local origin (measured: the same triangles, no slower). With a Python
-    interpreter (core.decimate.find_interpreter), many points are triangulated
+    interpreter (core.interpreter.find_interpreter), many points are triangulated
     on two cores (core/split_delaunay.py).
     """
     report = progress or (lambda fraction: None)

@@ -55,29 +55,30 @@ def main(args):
     if task not in TASKS:
         print(f"Unknown task {task!r}: one of {', '.join(TASKS)}", file=sys.stderr)
         return 1
-    decimate = _import_core(DECIMATE)  # the exit codes
+    child = _import_core("child")  # the exit codes and the words of the protocol
+    errors = _import_core("errors")
     module = _import_core(task)
     if task == DECIMATE:
         try:
             import pymeshlab  # its absence is the one failure with its own exit code
         except ImportError as exc:
             print(f"Python {sys.version.split()[0]} at {sys.executable}: {exc}", file=sys.stderr)
-            return decimate.EXIT_NO_PYMESHLAB
+            return child.EXIT_NO_PYMESHLAB
         if job is None:
             print(f"pymeshlab from {os.path.dirname(pymeshlab.__file__)} on Python {sys.version.split()[0]} at {sys.executable}")
             return 0
 
     def progress(fraction):
-        print(f"{decimate.PROGRESS} {fraction:.6f}", flush=True)
+        print(f"{child.PROGRESS} {fraction:.6f}", flush=True)
 
     def on_level(number, vertices, faces):
-        print(f"{decimate.LEVEL} {number} {vertices} {faces}", flush=True)
+        print(f"{child.LEVEL} {number} {vertices} {faces}", flush=True)
 
     try:
         module.run_job(job, progress, on_level)
-    except decimate.MeshError as exc:
+    except errors.MeshError as exc:
         print(exc, file=sys.stderr)
-        return decimate.EXIT_MESH_ERROR
+        return child.EXIT_MESH_ERROR
     return 0
 
 

@@ -11,7 +11,7 @@ from ..algorithms.decimate_mesh import DecimateMeshAlgorithm
 from ..algorithms.detect_edges import DetectEdgesAlgorithm
 from ..algorithms.edge_hierarchy import EdgeHierarchyAlgorithm
 from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
-from ..core.decimate import INTERPRETER_SETTING_NAME
+from ..core.interpreter import INTERPRETER_SETTING_NAME
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
 MODELS_DIR = os.path.join(PLUGIN_DIR, "models")

@@ -15,19 +15,9 @@ import pytest
 from scipy.spatial import Delaunay, cKDTree
 
 from tin_edge_detection.core import decimate
-from tin_edge_detection.core.decimate import (
-    EXT_LIBS,
-    INTERPRETER_SETTING_LABEL,
-    WORKER,
-    QecdOptions,
-    WorkerError,
-    check_pymeshlab,
-    clean_environment,
-    decimate_in_worker,
-    find_interpreter,
-    python_version,
-    running_version,
-)
+from tin_edge_detection.core.child import WORKER, WorkerError, clean_environment, run_worker
+from tin_edge_detection.core.decimate import EXT_LIBS, QecdOptions, check_pymeshlab, decimate_in_worker
+from tin_edge_detection.core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter, python_version, running_version
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.levels import Level, expected_faces, parse_levels
 from tin_edge_detection.core.synthetic import terrace_quarry_terrain
@@ -348,7 +338,7 @@ def test_a_crashing_worker_raises_with_its_stderr(tmp_path):
 def test_a_failing_job_raises_with_the_traceback(tmp_path):
     job = {"input": str(tmp_path / "missing.npz"), "folder": str(tmp_path), "levels": [], "options": {}}
     with pytest.raises(WorkerError, match=r"(?s)exit code 1.*missing\.npz"):
-        decimate.run_worker(find_interpreter(), job)
+        run_worker(find_interpreter(), job)
 
 
 def test_missing_pymeshlab_says_exactly_how_to_install_it(tmp_path):

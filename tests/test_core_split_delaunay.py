@@ -9,7 +9,8 @@ from tests.conftest import shared_sample
 from tests.test_core_decimate import worker_children
 from tests.test_core_triangulate import REAL_SAMPLES, SJTSK, face_set, jittered_grid, scipy_faces, xy_cross
 from tin_edge_detection.core import split_delaunay, triangulate as triangulate_module
-from tin_edge_detection.core.decimate import WORKER, clean_environment, find_interpreter
+from tin_edge_detection.core.child import WORKER, clean_environment
+from tin_edge_detection.core.interpreter import find_interpreter
 from tin_edge_detection.core.errors import Canceled
 from tin_edge_detection.core.pointcloud import read_class_points
 from tin_edge_detection.core.triangulate import TWO_CORES, triangulate

@@ -144,7 +144,7 @@ def test_the_interpreter_override_is_a_processing_setting(provider):
     from processing.core.ProcessingConfig import ProcessingConfig
     from qgis.core import QgsSettings
 
-    from tin_edge_detection.core.decimate import INTERPRETER_SETTING, INTERPRETER_SETTING_NAME
+    from tin_edge_detection.core.interpreter import INTERPRETER_SETTING, INTERPRETER_SETTING_NAME
 
     setting = ProcessingConfig.settings[INTERPRETER_SETTING_NAME]
     assert setting.group == provider.name()

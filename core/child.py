@@ -1,0 +1,140 @@
+"""Running the plugin's child process (core/worker.py) and the words it speaks.
+
+A child gets a clean environment (no QGIS, Qt, GDAL or Python path variables),
+its job as JSON on stdin, and reports `PROGRESS <fraction>` and
+`LEVEL <number> <vertices> <faces>` lines on stdout; it is killed, and waited
+for, as soon as the run is canceled, so it never outlives its parent.
+"""
+import json
+import os
+import signal
+import subprocess
+import threading
+
+from .errors import check_canceled
+
+WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker.py")
+
+# the worker's exit codes and the lines it prints on stdout
+EXIT_MESH_ERROR = 2
+EXIT_NO_PYMESHLAB = 3
+PROGRESS = "PROGRESS"
+LEVEL = "LEVEL"
+
+
+class WorkerError(RuntimeError):
+    """The worker process could not start, crashed or failed; the message is meant for the user."""
+
+
+_KEPT_VARIABLES = {
+    "PATH", "HOME", "LANG", "LANGUAGE", "TMPDIR", "TEMP", "TMP", "USER", "LOGNAME",
+    # Windows cannot start Python without some of these
+    "SYSTEMROOT", "SYSTEMDRIVE", "WINDIR", "COMSPEC", "PATHEXT", "USERPROFILE", "APPDATA", "LOCALAPPDATA",
+}
+
+
+def clean_environment(environ=None):
+    """Only what a plain Python needs: no QGIS, Qt, GDAL, PROJ, library or Python path variables."""
+    environ = os.environ if environ is None else environ
+    env = {k: v for k, v in environ.items() if k.upper() in _KEPT_VARIABLES or k.upper().startswith("LC_")}
+    env["PYTHONIOENCODING"] = "utf-8"
+    return env
+
+
+def no_console():
+    """On Windows, keep the child from opening a console window."""
+    return {"creationflags": getattr(subprocess, "CREATE_NO_WINDOW", 0)} if os.name == "nt" else {}
+
+
+def describe_failure(interpreter, returncode, stderr):
+    """A user's message for a worker that exited non-zero, with its error output."""
+    if returncode == EXIT_MESH_ERROR:
+        return stderr.strip()
+    if returncode < 0:
+        try:
+            how = f"killed by signal {signal.Signals(-returncode).name}"
+        except ValueError:
+            how = f"killed by signal {-returncode}"
+    elif returncode > 0xFFFF:  # a Windows exception code such as 0xC0000005
+        how = f"exit code {returncode & 0xFFFFFFFF:#010x}"
+    else:
+        how = f"exit code {returncode}"
+    tail = stderr.strip()[-4000:] or "(none)"
+    return f"The worker process ({interpreter}) crashed or failed ({how}). Its error output:\n{tail}"
+
+
+def _pump(stream, sink):
+    for line in stream:
+        sink(line)
+
+
+def run_worker(
+    interpreter, job, progress=None, is_canceled=None, on_level=None, poll_seconds=0.1, started=None,
+    describe=describe_failure,
+):
+    """Run the worker on a job until it exits; kill it, and wait for it, as soon as is_canceled() is true.
+
+    started() is called once the child runs and has its job; describe(interpreter,
+    returncode, stderr) words a failure for the user.
+
+    Raises Canceled after a cancel and WorkerError, with the child's stderr, when it fails.
+    """
+    report = progress or (lambda fraction: None)
+    lines, errors = [], []
+    lock = threading.Lock()
+
+    def take_line(line):
+        with lock:
+            lines.append(line)
+
+    def dispatch():
+        with lock:
+            pending = lines[:]
+            del lines[:]
+        for line in pending:
+            word, _, rest = line.strip().partition(" ")
+            if word == PROGRESS:
+                report(float(rest))
+            elif word == LEVEL and on_level is not None:
+                on_level(*(int(value) for value in rest.split()))
+
+    try:
+        process = subprocess.Popen(
+            [interpreter, WORKER], stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+            env=clean_environment(), cwd=job["folder"], text=True, encoding="utf-8", errors="replace",
+            **no_console(),
+        )
+    except OSError as exc:
+        raise WorkerError(f"Cannot start the worker process {interpreter}: {exc}") from exc
+    with process:
+        readers = [
+            threading.Thread(target=_pump, args=(process.stdout, take_line), daemon=True),
+            threading.Thread(target=_pump, args=(process.stderr, errors.append), daemon=True),
+        ]
+        for reader in readers:
+            reader.start()
+        try:
+            try:
+                process.stdin.write(json.dumps(job))
+                process.stdin.close()
+            except OSError:
+                pass  # it died at once: its exit code and stderr say why
+            if started is not None:
+                started()
+            while True:
+                dispatch()
+                check_canceled(is_canceled)
+                try:
+                    process.wait(timeout=poll_seconds)
+                    break
+                except subprocess.TimeoutExpired:
+                    continue
+        finally:
+            if process.poll() is None:
+                process.kill()
+            process.wait()
+            for reader in readers:
+                reader.join()
+    dispatch()
+    if process.returncode != 0:
+        raise WorkerError(describe(interpreter, process.returncode, "".join(errors)))

@@ -59,7 +59,8 @@ import numpy as np
 import startinpy
 from tin_edge_detection.core.geometry import local_frame
 from tin_edge_detection.core.pointcloud import read_class_points
-from tin_edge_detection.core.triangulate import SNAP_TOLERANCE, spatial_order_unique
+from tin_edge_detection.core.startin import SNAP_TOLERANCE
+from tin_edge_detection.core.triangulate import spatial_order_unique
 xyz = read_class_points({path!r}).xyz
 keep = spatial_order_unique(xyz)
 orders = {{"morton": keep, "file": np.sort(keep)}}

@@ -27,7 +27,7 @@ import numpy as np
 from .child import WorkerError, run_worker
 from .errors import Canceled, check_canceled
 from .geometry import BLOCK, index_dtype
-from .triangulate import finite_faces, insert_points
+from .startin import finite_faces, hull_vertices, insert_points, vertex_count
 
 TASK = "split_delaunay"  # this module, as the worker (core/worker.py) finds it
 # a kept triangle's circumcircle stays this share of the data's span away from the seam, so that
@@ -79,9 +79,9 @@ def triangulate_half(points, seam, west, margin, progress=None, is_canceled=None
     is not 0 the indices do not match the rows of points and the split fails.
     """
     dt = insert_points(points, progress, is_canceled)
-    merged = len(points) - dt.number_of_vertices()
+    merged = len(points) - vertex_count(dt)
     faces = finite_faces(dt)
-    hull = dt.convex_hull().astype(np.int64) - 1  # every vertex on the hull, collinear ones too
+    hull = hull_vertices(dt)
     del dt
     clear = clear_of_seam(points[:, 0], points[:, 1], faces, seam, west, margin)
     in_band = np.zeros(len(points), dtype=bool)
@@ -154,10 +154,10 @@ def merge(vertices, halves, is_canceled=None):
     border = np.concatenate([offset + border for offset, _, border, _ in halves])
     band = np.flatnonzero(in_band)  # in each half's Morton order: a fast insertion
     dt = insert_points(vertices[band])
-    if dt.number_of_vertices() != len(band):
+    if vertex_count(dt) != len(band):
         raise SplitFailed("points along the seam lie within the snap tolerance of each other")
     band_faces = band[finite_faces(dt)]
-    hull_count = len(dt.convex_hull())  # the band holds every hull point of the whole set
+    hull_count = len(hull_vertices(dt))  # the band holds every hull point of the whole set
     del dt
     check_canceled(is_canceled)
 

@@ -11,17 +11,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import MeshError, check_canceled
+from .split_delaunay import SplitFailed, triangulate_split
+from .startin import finite_faces, insert_points, vertex_count, vertex_points
 
 DUPLICATE_RULES = ("lowest", "highest", "first")
-# points per startinpy call, between progress reports and cancel checks: measured, many small
-# calls insert up to 20 % slower at 10M points than one call, 2M-point calls about as fast
-INSERT_BATCH = 2_000_000
 # below this many points the second process's start-up (about 0.15 s) outweighs what the split saves
 # (measured: 150k points 0.39 s in one process, 0.45 s split; 490k points 1.54 s, 1.09 s)
 SPLIT_MIN_POINTS = 250_000
 TWO_CORES = "Triangulated on two cores (the western part of the points in a second Python process)"
-# startinpy merges points closer than this in XY (it refuses 0); exact duplicates are merged beforehand
-SNAP_TOLERANCE = 1e-9
 MORTON_BITS = 16  # per axis: 65,536² cells, ample for an insertion order, and codes fit uint32
 
 
@@ -106,38 +103,15 @@ def _as_complex(xy):
     return np.ascontiguousarray(xy[:, :2]).view(np.complex128).ravel()
 
 
-def insert_points(points, progress=None, is_canceled=None):
-    """A startinpy DT of the points, inserted in batches between progress reports and cancel checks."""
-    import startinpy
-
-    report = progress or (lambda fraction: None)
-    dt = startinpy.DT()
-    dt.snap_tolerance = SNAP_TOLERANCE
-    for start in range(0, len(points), INSERT_BATCH):
-        dt.insert(points[start : start + INSERT_BATCH])
-        report(min(start + INSERT_BATCH, len(points)) / len(points))
-        check_canceled(is_canceled)
-    return dt
-
-
-def finite_faces(dt):
-    """startinpy's finite triangles as int64 indices from 0 (its vertex 0 is the one at infinity)."""
-    faces = dt.triangles.view(np.int64)
-    faces -= 1
-    return faces
-
-
 def _insert(points, progress, is_canceled):
     """(vertices, faces) of the Delaunay triangulation in this process.
 
-    startinpy numbers new vertices from 1 in insertion order and merges a point
-    closer than the snap tolerance to a vertex into it; every finite triangle
-    comes counter-clockwise.
+    The snap tolerance can merge distinct points (core/startin.py); the
+    vertices are then the first of each, in order.
     """
     dt = insert_points(points, progress, is_canceled)
-    if dt.number_of_vertices() != len(points):
-        # distinct points closer than the snap tolerance: the vertices are the first of each, in order
-        points = points[np.isin(_as_complex(points), _as_complex(dt.points[1:]))]
+    if vertex_count(dt) != len(points):
+        points = points[np.isin(_as_complex(points), _as_complex(vertex_points(dt)))]
     return points, finite_faces(dt)
 
 
@@ -149,8 +123,6 @@ def _delaunay(vertices, interpreter, progress, is_canceled):
     was tried.
     """
     if interpreter and len(vertices) >= SPLIT_MIN_POINTS:
-        from .split_delaunay import SplitFailed, triangulate_split
-
         try:
             order, faces = triangulate_split(vertices, interpreter, progress, is_canceled)
             return vertices[order], faces, TWO_CORES

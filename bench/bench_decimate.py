@@ -61,7 +61,7 @@ def synthetic_npz():
     path = os.path.join(BENCH_DIR, f"decimate_terrace_quarry_{CELLS}x{CELLS}.npz")
     if not os.path.isfile(path):
         import numpy as np
-        from tin_edge_detection.core.synthetic import terrace_quarry_terrain
+        from tests.synthetic import terrace_quarry_terrain
 
         os.makedirs(BENCH_DIR, exist_ok=True)
         vertices, faces = terrace_quarry_terrain(size=float(CELLS), spacing=1.0)

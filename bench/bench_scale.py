@@ -17,7 +17,7 @@ MAX_RSS_MIB = 10e9 / 2**20
 
 MAKE_TIN = """
 import numpy as np
-from tin_edge_detection.core import synthetic
+from tests import synthetic
 from tin_edge_detection.core.mesh_io import write_ply
 x = np.arange({grid}, dtype=float)
 rng = np.random.default_rng(0)
@@ -31,7 +31,7 @@ RESULT = len(faces)
 """
 
 MAKE_SURVEY = """
-from tin_edge_detection.core.synthetic import write_synthetic_las
+from tests.synthetic import write_synthetic_las
 ground, vegetation = write_synthetic_las({path!r}, size={size}, spacing={spacing}, origin=(-600000.0, -1200000.0),
                                          epsg=5514)
 RESULT = len(ground)

@@ -24,6 +24,7 @@ def run_measured(code, env=None):
     wrapper = (
         "import json, resource, sys, time\n"
         f"sys.path.insert(0, {PLUGIN_PATH!r})\n"
+        f"sys.path.append({ROOT!r})\n"  # for tests.synthetic
         "_t = time.perf_counter()\n"
         f"{code}\n"
         "print(json.dumps({'seconds': time.perf_counter() - _t, "

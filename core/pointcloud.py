@@ -154,31 +154,3 @@ def read_class_points(path, classes=(GROUND,), extent=None, chunk_points=CHUNK_P
     if len(xyz) == 0:
         raise MeshError(f"None of the {in_classes:,} points of class {wanted_names} in {name} lies inside the extent")
     return ClassPoints(xyz=xyz, points_read=read, points_in_classes=in_classes)
-
-
-def write_las(path, xyz, classification, epsg=None, scale=0.01):
-    """Write points as LAS 1.4 (point format 6), or LAZ by the extension; for tests, bench and demo data.
-
-    The CRS goes into a GeoTIFF key record as a projected EPSG code. Returns the
-    coordinates as stored, rounded to the scale.
-    """
-    import laspy
-
-    xyz = np.asarray(xyz, dtype=np.float64)
-    header = laspy.LasHeader(point_format=6, version="1.4")
-    header.scales = np.full(3, scale)
-    header.offsets = np.floor(xyz.min(axis=0)) if len(xyz) else np.zeros(3)
-    if epsg:
-        geokeys = laspy.vlrs.known.GeoKeyDirectoryVlr()
-        geokeys.geo_keys_header.number_of_keys = 2
-        model = laspy.vlrs.known.GeoKeyEntryStruct()
-        model.id, model.count, model.value_offset = 1024, 1, 1  # GTModelTypeGeoKey: projected
-        projected = laspy.vlrs.known.GeoKeyEntryStruct()
-        projected.id, projected.count, projected.value_offset = GEOKEY_PROJECTED, 1, int(epsg)
-        geokeys.geo_keys = [model, projected]
-        header.vlrs.append(geokeys)
-    las = laspy.LasData(header)
-    las.x, las.y, las.z = xyz[:, 0], xyz[:, 1], xyz[:, 2]
-    las.classification = np.asarray(classification, dtype=np.uint8)
-    las.write(path)
-    return np.column_stack([las.x, las.y, las.z])

@@ -7,7 +7,7 @@ import os
 
 import numpy as np
 
-from tin_edge_detection.core import synthetic
+from tests import synthetic
 from tin_edge_detection.core.mesh_io import write_ply
 
 ASCII_PLY = (

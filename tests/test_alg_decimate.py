@@ -21,7 +21,7 @@ from tests.test_realdata_detect import scipy_tin
 from tin_edge_detection.core.interpreter import INTERPRETER_SETTING
 from tin_edge_detection.core.cleaning import read_clean_mesh
 from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs, write_ply
-from tin_edge_detection.core.synthetic import terrace_quarry_terrain
+from tests.synthetic import terrace_quarry_terrain
 
 KROVAK = "EPSG:5514"
 UTM32 = "EPSG:32632"

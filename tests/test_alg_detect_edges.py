@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from tests.conftest import run_qgis_process
-from tin_edge_detection.core import synthetic
+from tests import synthetic
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.cleaning import clean_mesh
 from tin_edge_detection.core.mesh_io import write_ply

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tests.conftest import run_qgis_process, shared_sample
-from tin_edge_detection.core import synthetic
+from tests import synthetic
 from tin_edge_detection.core.hierarchy import level_colour
 from tin_edge_detection.core.mesh_io import write_ply
 

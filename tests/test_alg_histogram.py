@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from tests.conftest import qgis_process_env, run_qgis_process, shared_sample
-from tin_edge_detection.core import synthetic
+from tests import synthetic
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.histogram import analyse_angles
 from tin_edge_detection.core.cleaning import read_clean_mesh

@@ -122,7 +122,7 @@ def test_a_point_cloud_in_degrees_is_refused(provider, tmp_path):
     from qgis.core import QgsProcessingException
 
     import processing
-    from tin_edge_detection.core.synthetic import write_synthetic_las
+    from tests.synthetic import write_synthetic_las
 
     cloud = str(tmp_path / "wgs84.laz")
     write_synthetic_las(cloud, size=0.01, spacing=0.0005, origin=(17.15, 48.21), epsg=4326)
@@ -168,7 +168,7 @@ def test_a_las_header_that_promises_more_points_than_it_holds(provider, tmp_path
     from qgis.core import QgsProcessingException
 
     import processing
-    from tin_edge_detection.core.synthetic import write_synthetic_las
+    from tests.synthetic import write_synthetic_las
 
     cloud = tmp_path / "short.las"
     write_synthetic_las(str(cloud), size=40.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)

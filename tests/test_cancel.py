@@ -7,7 +7,7 @@ import pytest
 
 from tests.test_core_decimate import hundred_k_mesh, worker_children
 from tin_edge_detection.core.mesh_io import write_ply
-from tin_edge_detection.core.synthetic import write_synthetic_las
+from tests.synthetic import write_synthetic_las
 
 LATENCY = 1.0  # seconds from the cancel to the return
 

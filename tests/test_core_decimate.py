@@ -20,7 +20,7 @@ from tin_edge_detection.core.decimate import EXT_LIBS, QecdOptions, check_pymesh
 from tin_edge_detection.core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter, python_version, running_version
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.levels import Level, expected_faces, parse_levels
-from tin_edge_detection.core.synthetic import terrace_quarry_terrain
+from tests.synthetic import terrace_quarry_terrain
 
 SYSTEM_PYTHON = "/usr/bin/python3"
 NATIONAL_GRID_SHIFT = np.array([-5.0e5, -1.2e6, 0.0])  # S-JTSK-like easting and northing

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from tin_edge_detection.core import synthetic
+from tests import synthetic
 from tin_edge_detection.core.dihedral import CONCAVE, CONVEX, dihedral_angles
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.cleaning import clean_mesh

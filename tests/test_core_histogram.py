@@ -13,7 +13,7 @@ from tin_edge_detection.core import histogram, report
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.errors import MeshError
 from tin_edge_detection.core.cleaning import clean_mesh
-from tin_edge_detection.core.synthetic import grid_mesh, step_profile
+from tests.synthetic import grid_mesh, step_profile
 
 METHOD_HELP = {name: f"how {name} works" for name in histogram.SUGGESTION_METHODS}
 

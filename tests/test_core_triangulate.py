@@ -8,8 +8,8 @@ from scipy.spatial import Delaunay
 from tests.conftest import SHARED_DATA, shared_sample
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.mesh_io import read_mesh, write_ply
-from tin_edge_detection.core.pointcloud import las_file_crs, read_class_points, write_las
-from tin_edge_detection.core.synthetic import write_synthetic_las
+from tin_edge_detection.core.pointcloud import las_file_crs, read_class_points
+from tests.synthetic import write_las, write_synthetic_las
 from tin_edge_detection.core.triangulate import grid_points, spatial_order_unique, triangulate
 
 SJTSK = (-600000.0, -1200000.0)  # S-JTSK (EPSG:5514) coordinates, negative and large

@@ -18,7 +18,7 @@ def test_model_file_runs_through_processing(provider, tmp_path):
     from qgis.core import QgsProcessingModelAlgorithm, QgsVectorLayer
 
     import processing
-    from tin_edge_detection.core.synthetic import write_synthetic_las
+    from tests.synthetic import write_synthetic_las
 
     cloud = str(tmp_path / "survey.laz")
     write_synthetic_las(cloud, size=200.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)

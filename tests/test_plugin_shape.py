@@ -71,7 +71,7 @@ def test_loaded_edges_are_styled_by_angle(provider, tmp_path):
     from qgis.core import QgsGraduatedSymbolRenderer, QgsProject
 
     import processing
-    from tin_edge_detection.core import synthetic
+    from tests import synthetic
     from tin_edge_detection.core.mesh_io import write_ply
 
     vertices, faces = synthetic.terrace_quarry_terrain(size=100.0, spacing=2.0)

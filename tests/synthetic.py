@@ -1,5 +1,10 @@
-"""Synthetic terrain with known edges, for the tests and the built-in demo."""
+"""Synthetic terrain with known edges, and LAS files of it, for the tests, the benchmarks and the demo.
+
+It lives with the tests so that the plugin's package does not ship it.
+"""
 import numpy as np
+
+from tin_edge_detection.core.pointcloud import GEOKEY_PROJECTED, GROUND, HIGH_VEGETATION
 
 
 def grid_mesh(x, y, z):
@@ -56,8 +61,6 @@ def write_synthetic_las(
     points stand 2–15 m above random ground points. origin shifts the coordinates
     into a national grid. Returns (ground, vegetation) coordinates as stored.
     """
-    from .pointcloud import GROUND, HIGH_VEGETATION, write_las
-
     rng = np.random.default_rng(seed + 1)
     ground, _ = terrace_quarry_terrain(size, spacing, noise, seed)
     ground[:, :2] += rng.uniform(-jitter, jitter, (len(ground), 2)) * spacing + np.asarray(origin, float)
@@ -68,3 +71,31 @@ def write_synthetic_las(
     classes = np.r_[np.full(len(ground), GROUND), np.full(len(vegetation), HIGH_VEGETATION)]
     stored = write_las(path, np.vstack([ground, vegetation]), classes, epsg=epsg)
     return stored[: len(ground)], stored[len(ground):]
+
+
+def write_las(path, xyz, classification, epsg=None, scale=0.01):
+    """Write points as LAS 1.4 (point format 6), or LAZ by the extension, for test, bench and demo data.
+
+    The CRS goes into a GeoTIFF key record as a projected EPSG code. Returns the
+    coordinates as stored, rounded to the scale.
+    """
+    import laspy
+
+    xyz = np.asarray(xyz, dtype=np.float64)
+    header = laspy.LasHeader(point_format=6, version="1.4")
+    header.scales = np.full(3, scale)
+    header.offsets = np.floor(xyz.min(axis=0)) if len(xyz) else np.zeros(3)
+    if epsg:
+        geokeys = laspy.vlrs.known.GeoKeyDirectoryVlr()
+        geokeys.geo_keys_header.number_of_keys = 2
+        model = laspy.vlrs.known.GeoKeyEntryStruct()
+        model.id, model.count, model.value_offset = 1024, 1, 1  # GTModelTypeGeoKey: projected
+        projected = laspy.vlrs.known.GeoKeyEntryStruct()
+        projected.id, projected.count, projected.value_offset = GEOKEY_PROJECTED, 1, int(epsg)
+        geokeys.geo_keys = [model, projected]
+        header.vlrs.append(geokeys)
+    las = laspy.LasData(header)
+    las.x, las.y, las.z = xyz[:, 0], xyz[:, 1], xyz[:, 2]
+    las.classification = np.asarray(classification, dtype=np.uint8)
+    las.write(path)
+    return np.column_stack([las.x, las.y, las.z])

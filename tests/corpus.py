@@ -32,40 +32,72 @@ def small_terrain():
     return synthetic.grid_mesh(x, x, synthetic.step_profile(xx, [(5.0, 6.0, 1.0)]))
 
 
-def mesh_cases(folder):
-    """{case name: (input path, message regex)} of mesh inputs every mesh algorithm must refuse."""
-    os.makedirs(folder, exist_ok=True)
+def _put(path, content):
+    with open(path, "wb") as handle:
+        handle.write(content)
+    return path
+
+
+def _random_bytes(draw):
+    """The draw-th 4096 random bytes of one seeded generator."""
     rng = np.random.default_rng(11)
+    return [rng.bytes(4096) for _ in range(draw + 1)][-1]
+
+
+def _truncated_ply(path):
     vertices, faces = small_terrain()
-    good = os.path.join(folder, "good.ply")
-    write_ply(good, vertices, faces)
-    blob = open(good, "rb").read()
+    write_ply(path, vertices, faces)
+    with open(path, "rb") as handle:
+        blob = handle.read()
+    return _put(path, blob[: len(blob) // 2])
 
-    def put(name, content):
-        path = os.path.join(folder, name)
-        with open(path, "wb") as handle:
-            handle.write(content)
-        return path
 
-    os.makedirs(os.path.join(folder, "a folder.ply"), exist_ok=True)
-    nan = vertices.copy()
-    nan[3, 2] = np.nan
-    inf = vertices.copy()
-    inf[5, 0] = np.inf
+def _folder(path):
+    os.makedirs(path, exist_ok=True)
+    return path
+
+
+def _with_bad_coordinate(path, vertex, axis, value):
+    vertices, faces = small_terrain()
+    vertices[vertex, axis] = value
+    return _ascii_ply(path, vertices, faces)
+
+
+def _past_the_vertex_list(path):
+    vertices, faces = small_terrain()
+    return _ascii_ply(path, vertices[:10], faces[:20])
+
+
+def _no_faces(path):
+    return _ascii_ply(path, small_terrain()[0], [])
+
+
+def _all_degenerate(path):
     line = np.column_stack([np.arange(6.0), np.arange(6.0), np.zeros(6)])
+    return _ascii_ply(path, line, [[0, 1, 2], [2, 3, 4]])
+
+
+# case name: (file name, builder of the file at a path, message regex) of the mesh inputs every mesh
+# algorithm must refuse; the files are built by build_mesh_cases, when the tests run
+MESH_CASES = {
+    "missing file": ("missing.ply", lambda path: path, "not found"),
+    "a folder": ("a folder.ply", _folder, "is a folder"),
+    "random bytes .ply": ("random.ply", lambda path: _put(path, _random_bytes(0)), "Cannot read mesh"),
+    "random bytes .obj": ("random.obj", lambda path: _put(path, _random_bytes(1)), "no faces"),
+    "truncated .ply": ("truncated.ply", _truncated_ply, "Cannot read mesh"),
+    "faces past the vertex list": ("past.ply", _past_the_vertex_list, "corrupt: faces refer to vertices past"),
+    "NaN coordinates": ("nan.ply", lambda path: _with_bad_coordinate(path, 3, 2, np.nan), "NaN or infinite"),
+    "Inf coordinates": ("inf.ply", lambda path: _with_bad_coordinate(path, 5, 0, np.inf), "NaN or infinite"),
+    "zero faces": ("points.ply", _no_faces, "no faces"),
+    "all faces degenerate": ("sliver.ply", _all_degenerate, "degenerate"),
+}
+
+
+def build_mesh_cases(folder):
+    """{case name: (input path, message regex)}, each case's file built in folder."""
     return {
-        "missing file": (os.path.join(folder, "missing.ply"), "not found"),
-        "a folder": (os.path.join(folder, "a folder.ply"), "is a folder"),
-        "random bytes .ply": (put("random.ply", rng.bytes(4096)), "Cannot read mesh"),
-        "random bytes .obj": (put("random.obj", rng.bytes(4096)), "no faces"),
-        "truncated .ply": (put("truncated.ply", blob[: len(blob) // 2]), "Cannot read mesh"),
-        "faces past the vertex list": (_ascii_ply(os.path.join(folder, "past.ply"), vertices[:10], faces[:20]),
-                                       "corrupt: faces refer to vertices past"),
-        "NaN coordinates": (_ascii_ply(os.path.join(folder, "nan.ply"), nan, faces), "NaN or infinite"),
-        "Inf coordinates": (_ascii_ply(os.path.join(folder, "inf.ply"), inf, faces), "NaN or infinite"),
-        "zero faces": (_ascii_ply(os.path.join(folder, "points.ply"), vertices, []), "no faces"),
-        "all faces degenerate": (_ascii_ply(os.path.join(folder, "sliver.ply"), line, [[0, 1, 2], [2, 3, 4]]),
-                                 "degenerate"),
+        name: (build(os.path.join(folder, file_name)), message)
+        for name, (file_name, build, message) in MESH_CASES.items()
     }
 
 

@@ -9,15 +9,15 @@ import numpy as np
 import pytest
 
 from tests.conftest import run_qgis_process, shared_sample
-from tests.test_core_decimate import (
+from tests.helpers import (
     CRASHING_JOB,
     NO_PYMESHLAB,
     direct_pymeshlab,
     fake_python,
     hundred_k_mesh,
+    scipy_tin,
     worker_children,
 )
-from tests.test_realdata_detect import scipy_tin
 from tin_edge_detection.core.interpreter import INTERPRETER_SETTING
 from tin_edge_detection.core.cleaning import read_clean_mesh
 from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs, write_ply

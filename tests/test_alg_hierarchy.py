@@ -173,7 +173,7 @@ def test_qgis_process_runs_the_hierarchy(provider, terraces, tmp_path):
 def test_quarry_hierarchy_matches_the_single_algorithms(provider, tmp_path):
     import processing
 
-    from tests.test_realdata_detect import scipy_tin
+    from tests.helpers import scipy_tin
 
     vertices, faces = scipy_tin(shared_sample("isprs_samp53_quarry_utm32.laz"))
     path = str(tmp_path / "quarry.ply")

@@ -255,7 +255,7 @@ def test_qgis_process_runs_several_levels_headless(provider, levels, tmp_path):
 
 @pytest.mark.realdata
 def test_quarry_sample_report_and_percent_match_detect_edges(provider, tmp_path):
-    from tests.test_realdata_detect import scipy_tin
+    from tests.helpers import scipy_tin
 
     vertices, faces = scipy_tin(shared_sample("isprs_samp53_quarry_utm32.laz"))
     mesh = str(tmp_path / "quarry.ply")

@@ -5,12 +5,11 @@ import numpy as np
 import pytest
 
 from tests.conftest import run_qgis_process, shared_sample
+from tests.helpers import SJTSK
 from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs
 from tin_edge_detection.core.pointcloud import read_class_points
 from tests.synthetic import write_las, write_synthetic_las
 from tin_edge_detection.core.triangulate import triangulate
-
-SJTSK = (-600000.0, -1200000.0)
 
 
 @pytest.fixture(scope="module")

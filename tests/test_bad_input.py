@@ -9,10 +9,14 @@ import numpy as np
 import pytest
 
 from tests.conftest import run_qgis_process
-from tests.corpus import mesh_cases, non_manifold_fan, small_terrain
+from tests.corpus import MESH_CASES, build_mesh_cases, non_manifold_fan, small_terrain
 from tin_edge_detection.core.mesh_io import write_ply
 
-CASES = mesh_cases(os.path.join(os.environ.get("TMPDIR", "/tmp"), f"tinedges-corpus-{os.getpid()}"))
+
+@pytest.fixture(scope="module")
+def cases(tmp_path_factory):
+    """The corpus of broken meshes, built once for this module's tests."""
+    return build_mesh_cases(str(tmp_path_factory.mktemp("corpus")))
 
 
 def mesh_run(algorithm, source, out):
@@ -33,21 +37,21 @@ ALGORITHMS = ["tinedges:detectedges", "tinedges:anglehistogram", "tinedges:decim
 
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
-@pytest.mark.parametrize("case", sorted(CASES))
-def test_processing_run_refuses_the_case_cleanly(provider, tmp_path, algorithm, case):
+@pytest.mark.parametrize("case", sorted(MESH_CASES))
+def test_processing_run_refuses_the_case_cleanly(provider, tmp_path, cases, algorithm, case):
     from qgis.core import QgsProcessingException
 
     import processing
 
-    source, message = CASES[case]
+    source, message = cases[case]
     with pytest.raises(QgsProcessingException, match=message):
         processing.run(algorithm, mesh_run(algorithm, source, tmp_path))
     assert os.listdir(tmp_path) == []
 
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
-def test_qgis_process_refuses_every_case_cleanly(provider, tmp_path, algorithm):
-    for case, (source, message) in sorted(CASES.items()):
+def test_qgis_process_refuses_every_case_cleanly(provider, tmp_path, cases, algorithm):
+    for case, (source, message) in sorted(cases.items()):
         out = tmp_path / case.replace(" ", "_")
         out.mkdir()
         code, _, stderr = run_qgis_process(algorithm, mesh_run(algorithm, source, out))
@@ -57,12 +61,12 @@ def test_qgis_process_refuses_every_case_cleanly(provider, tmp_path, algorithm):
 
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
-def test_a_failed_run_keeps_the_existing_output(provider, tmp_path, algorithm):
+def test_a_failed_run_keeps_the_existing_output(provider, tmp_path, cases, algorithm):
     from qgis.core import QgsProcessingException
 
     import processing
 
-    params = mesh_run(algorithm, CASES["truncated .ply"][0], tmp_path)
+    params = mesh_run(algorithm, cases["truncated .ply"][0], tmp_path)
     existing = [v for k, v in params.items() if k not in ("INPUT", "LEVELS") and os.path.splitext(v)[1]]
     for path in existing:
         with open(path, "w", encoding="utf-8") as handle:
@@ -148,15 +152,15 @@ def test_a_mesh_in_degrees_is_refused(provider, tmp_path, algorithm):
 
 
 @pytest.mark.parametrize(
-    "name, content, message",
+    "name, size, message",
     [
-        ("random.laz", np.random.default_rng(5).bytes(4096), "not a valid LAS/LAZ"),
-        ("empty.las", b"", "not a valid LAS/LAZ"),
+        ("random.laz", 4096, "not a valid LAS/LAZ"),
+        ("empty.las", 0, "not a valid LAS/LAZ"),
     ],
 )
-def test_broken_point_clouds_are_refused_through_qgis_process(provider, tmp_path, name, content, message):
+def test_broken_point_clouds_are_refused_through_qgis_process(provider, tmp_path, name, size, message):
     cloud = tmp_path / name
-    cloud.write_bytes(content)
+    cloud.write_bytes(np.random.default_rng(5).bytes(size))  # random bytes, or none
     out = tmp_path / "out"
     out.mkdir()
     code, _, stderr = run_qgis_process("tinedges:triangulateground", {"INPUT": cloud, "OUTPUT": out / "tin.ply"})

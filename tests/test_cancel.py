@@ -5,7 +5,7 @@ import time
 
 import pytest
 
-from tests.test_core_decimate import hundred_k_mesh, worker_children
+from tests.helpers import hundred_k_mesh, worker_children
 from tin_edge_detection.core.mesh_io import write_ply
 from tests.synthetic import write_synthetic_las
 

@@ -7,13 +7,13 @@ or an independent pymeshlab script run with /usr/bin/python3.
 import json
 import os
 import re
-import stat
 import subprocess
 
 import numpy as np
 import pytest
 from scipy.spatial import Delaunay, cKDTree
 
+from tests.helpers import CRASHING_JOB, NO_PYMESHLAB, direct_pymeshlab, fake_python, hundred_k_mesh, worker_children
 from tin_edge_detection.core import decimate
 from tin_edge_detection.core.child import WORKER, WorkerError, clean_environment, run_worker
 from tin_edge_detection.core.decimate import EXT_LIBS, QecdOptions, check_pymeshlab, decimate_in_worker
@@ -22,18 +22,7 @@ from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.levels import Level, expected_faces, parse_levels
 from tests.synthetic import terrace_quarry_terrain
 
-SYSTEM_PYTHON = "/usr/bin/python3"
 NATIONAL_GRID_SHIFT = np.array([-5.0e5, -1.2e6, 0.0])  # S-JTSK-like easting and northing
-
-
-# ---------------------------------------------------------------- helpers shared with test_alg_decimate
-
-
-def hundred_k_mesh():
-    """A 100,352-face terrace-and-quarry TIN whose minimum corner is the origin."""
-    vertices, faces = terrace_quarry_terrain(size=224.0, spacing=1.0)
-    vertices[:, 2] -= vertices[:, 2].min()
-    return vertices, faces
 
 
 def disc_mesh(radius=50.0, spacing=1.0):
@@ -56,86 +45,6 @@ def boundary_vertices(faces):
     edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
     unique, counts = np.unique(edges, axis=0, return_counts=True)
     return np.unique(unique[counts == 1])
-
-
-def direct_pymeshlab(tmp_path, vertices, faces, steps, **common):
-    """Decimate with pymeshlab directly, independently of core.decimate, in a plain /usr/bin/python3.
-
-    steps: one dict of filter arguments per level; common: arguments of every level
-    (the rest are pymeshlab's own defaults, which are MeshLab's).
-    """
-    if not os.path.isfile(SYSTEM_PYTHON):
-        pytest.skip(f"{SYSTEM_PYTHON} is needed for the independent pymeshlab run")
-    source, result = tmp_path / "direct-in.npz", tmp_path / "direct-out.npz"
-    np.savez(source, vertices=vertices, faces=faces)
-    script = (
-        "import json, sys\n"
-        "import numpy as np\n"
-        "import pymeshlab\n"
-        "data = np.load(sys.argv[1])\n"
-        "mesh_set = pymeshlab.MeshSet()\n"
-        "mesh_set.add_mesh(pymeshlab.Mesh(data['vertices'], data['faces'].astype(np.int32)))\n"
-        "out = {}\n"
-        "for k, step in enumerate(json.loads(sys.argv[3])):\n"
-        "    mesh_set.meshing_decimation_quadric_edge_collapse(**step, **json.loads(sys.argv[4]))\n"
-        "    out[f'v{k}'] = mesh_set.current_mesh().vertex_matrix()\n"
-        "    out[f'f{k}'] = mesh_set.current_mesh().face_matrix()\n"
-        "np.savez(sys.argv[2], **out)\n"
-    )
-    done = subprocess.run(
-        [SYSTEM_PYTHON, "-c", script, str(source), str(result), json.dumps(steps), json.dumps(common)],
-        capture_output=True, text=True, env={"PATH": os.environ.get("PATH", ""), "PYTHONPATH": EXT_LIBS},
-    )
-    assert done.returncode == 0, done.stderr
-    with np.load(result) as data:
-        return [(data[f"v{k}"], data[f"f{k}"]) for k in range(len(steps))]
-
-
-def worker_children():
-    """PIDs of this process's children that run the decimation worker (Linux /proc)."""
-    pids = []
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open(f"/proc/{entry}/stat") as handle:
-                parent = int(handle.read().rsplit(")", 1)[1].split()[1])
-            with open(f"/proc/{entry}/cmdline", "rb") as handle:
-                command = handle.read()
-        except (OSError, ValueError, IndexError):
-            continue
-        if parent == os.getpid() and b"worker.py" in command:
-            pids.append(int(entry))
-    return pids
-
-
-def fake_python(folder, name, job_code, check_too=False):
-    """A test double of the interpreter: real Python for the version probe (and for --check unless
-    check_too), and `job_code` (Python without single quotes) instead of the worker's job."""
-    real = find_interpreter()
-    path = os.path.join(folder, name)
-    check = "" if check_too else f'case "$2" in --check) exec "{real}" "$@";; esac\n'
-    with open(path, "w") as handle:
-        handle.write(
-            "#!/bin/sh\n"
-            f'case "$1" in -c) exec "{real}" "$@";; esac\n'
-            f"{check}"
-            f"exec \"{real}\" -c '{job_code}' \"$@\"\n"
-        )
-    os.chmod(path, os.stat(path).st_mode | stat.S_IEXEC)
-    return path
-
-
-# a worker that dies like a segfaulting pymeshlab, after it has started to report
-CRASHING_JOB = (
-    'import os, sys; print("PROGRESS 0.0", flush=True); '
-    'sys.stderr.write("simulated crash inside pymeshlab\\n"); sys.stderr.flush(); os.abort()'
-)
-# the real worker, in a Python where pymeshlab cannot be imported
-NO_PYMESHLAB = (
-    'import runpy, sys; sys.modules["pymeshlab"] = None; sys.argv = sys.argv[1:]; '
-    'runpy.run_path(sys.argv[0], run_name="__main__")'
-)
 
 
 # ---------------------------------------------------------------- level sequences

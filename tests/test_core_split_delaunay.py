@@ -6,8 +6,7 @@ import numpy as np
 import pytest
 
 from tests.conftest import shared_sample
-from tests.test_core_decimate import worker_children
-from tests.test_core_triangulate import REAL_SAMPLES, SJTSK, face_set, jittered_grid, scipy_faces, xy_cross
+from tests.helpers import REAL_SAMPLES, SJTSK, face_set, jittered_grid, scipy_faces, worker_children, xy_cross
 from tin_edge_detection.core import split_delaunay, triangulate as triangulate_module
 from tin_edge_detection.core.child import WORKER, clean_environment
 from tin_edge_detection.core.interpreter import find_interpreter
@@ -34,24 +33,35 @@ def xy_face_set(tin):
     return {tuple(sorted(map(tuple, face))) for face in corners.tolist()}
 
 
-def terrains():
-    grid = jittered_grid(90, 70, spacing=0.5, seed=3, origin=SJTSK)
+def _grid():
+    return jittered_grid(90, 70, spacing=0.5, seed=3, origin=SJTSK)
+
+
+def _gap_across_seam():
+    grid = _grid()
     seam = np.quantile(grid[:, 0], split_delaunay.WEST_SHARE)
-    return {
-        "jittered grid (S-JTSK)": grid,
-        "gap across the seam": with_gap(grid, (seam, SJTSK[1] + 17.0), 6.0),
-        "tall and narrow": jittered_grid(12, 400, seed=4),
-        "points on a circle and inside": np.vstack([
-            np.column_stack([np.cos(t := np.linspace(0, 2 * np.pi, 300, endpoint=False)) * 50.0,
-                             np.sin(t) * 50.0, np.zeros(300)]),
-            jittered_grid(40, 40, spacing=2.0, seed=5, origin=(-40.0, -40.0)),
-        ]),
-    }
+    return with_gap(grid, (seam, SJTSK[1] + 17.0), 6.0)
 
 
-@pytest.mark.parametrize("name", list(terrains()))
+def _circle_and_inside():
+    t = np.linspace(0, 2 * np.pi, 300, endpoint=False)
+    return np.vstack([
+        np.column_stack([np.cos(t) * 50.0, np.sin(t) * 50.0, np.zeros(300)]),
+        jittered_grid(40, 40, spacing=2.0, seed=5, origin=(-40.0, -40.0)),
+    ])
+
+
+TERRAINS = {  # each built when a test runs, not when the tests are collected
+    "jittered grid (S-JTSK)": _grid,
+    "gap across the seam": _gap_across_seam,
+    "tall and narrow": lambda: jittered_grid(12, 400, seed=4),
+    "points on a circle and inside": _circle_and_inside,
+}
+
+
+@pytest.mark.parametrize("name", list(TERRAINS))
 def test_two_processes_give_the_one_process_tin(split_always, name):
-    points = terrains()[name]
+    points = TERRAINS[name]()
     one = triangulate(points)
     two = triangulate(points, interpreter=split_always)
     assert two.note == TWO_CORES
@@ -76,7 +86,7 @@ def test_cocircular_grid_is_triangulated_either_way(split_always):
 def test_a_wrong_half_fails_the_checks_and_falls_back(split_always, monkeypatch):
     # a negative margin keeps triangles whose circles cross the seam: the merge must notice
     monkeypatch.setattr(split_delaunay, "SEAM_MARGIN", -0.05)
-    points = terrains()["jittered grid (S-JTSK)"]
+    points = TERRAINS["jittered grid (S-JTSK)"]()
     two = triangulate(points, interpreter=split_always)
     assert two.note.startswith("Triangulated in one process: the split over two cores failed")
     assert xy_face_set(two) == xy_face_set(triangulate(points))
@@ -94,7 +104,7 @@ def test_a_second_process_that_fails_falls_back(split_always, tmp_path):
     failing = tmp_path / "python"
     failing.write_text("#!/bin/sh\necho 'no startinpy here' >&2\nexit 1\n")
     failing.chmod(0o755)
-    points = terrains()["tall and narrow"]
+    points = TERRAINS["tall and narrow"]()
     two = triangulate(points, interpreter=str(failing))
     assert "the second process failed" in two.note and "no startinpy here" in two.note
     assert xy_face_set(two) == xy_face_set(triangulate(points))

@@ -1,41 +1,14 @@
 """core.pointcloud and core.triangulate: LAS reading, duplicate merging, edge filter, agreement with scipy."""
-import os
-
 import numpy as np
 import pytest
-from scipy.spatial import Delaunay
 
-from tests.conftest import SHARED_DATA, shared_sample
+from tests.conftest import shared_sample
+from tests.helpers import REAL_SAMPLES, SJTSK, face_set, jittered_grid, scipy_faces, xy_cross
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.mesh_io import read_mesh, write_ply
 from tin_edge_detection.core.pointcloud import las_file_crs, read_class_points
 from tests.synthetic import write_las, write_synthetic_las
 from tin_edge_detection.core.triangulate import grid_points, spatial_order_unique, triangulate
-
-SJTSK = (-600000.0, -1200000.0)  # S-JTSK (EPSG:5514) coordinates, negative and large
-
-
-def jittered_grid(nx, ny, spacing=1.0, jitter=0.3, seed=0, origin=(0.0, 0.0)):
-    rng = np.random.default_rng(seed)
-    xx, yy = np.meshgrid(np.arange(nx) * spacing, np.arange(ny) * spacing)
-    xy = np.column_stack([xx.ravel(), yy.ravel()]) + rng.uniform(-jitter, jitter, (nx * ny, 2)) * spacing
-    z = 100.0 + np.sin(xy[:, 0] / 7.0) * 5.0 + rng.normal(0.0, 0.1, nx * ny)
-    return np.column_stack([xy + origin, z])
-
-
-def face_set(faces):
-    return {tuple(f) for f in np.sort(faces, axis=1).tolist()}
-
-
-def scipy_faces(vertices):
-    return Delaunay(vertices[:, :2] - vertices[:, :2].min(axis=0)).simplices
-
-
-def xy_cross(vertices, faces):
-    local = vertices[:, :2] - vertices[:, :2].min(axis=0)
-    a, b, c = local[faces[:, 0]], local[faces[:, 1]], local[faces[:, 2]]
-    return (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
-
 
 def las_tin(tmp_path, xyz, classes=None, name="points.las", **kwargs):
     path = str(tmp_path / name)
@@ -287,11 +260,6 @@ def _vegetation_only(directory):
     points = jittered_grid(7, 7)
     write_las(path, points, np.full(len(points), 5))
     return path
-
-
-REAL_SAMPLES = sorted(
-    name for name in (os.listdir(SHARED_DATA) if os.path.isdir(SHARED_DATA) else []) if name.endswith((".las", ".laz"))
-) or ["isprs_samp53_quarry_utm32.laz"]
 
 
 @pytest.mark.realdata

@@ -3,6 +3,7 @@ import numpy as np
 import pytest
 
 from tests.conftest import shared_sample
+from tests.helpers import scipy_tin
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.cleaning import clean_mesh
 
@@ -11,23 +12,6 @@ SAMPLES = [
     "isprs_samp61_embankment_utm32.laz",
     "pdal_hexbin_crop_mountain.las",
 ]
-
-
-def scipy_tin(path):
-    """Ground points triangulated by scipy (Qhull), each face turned counter-clockwise."""
-    import laspy
-    from scipy.spatial import Delaunay
-
-    cloud = laspy.read(path)
-    ground = np.asarray(cloud.classification) == 2
-    xyz = np.column_stack([cloud.x, cloud.y, cloud.z])[ground]
-    xyz = xyz[np.unique(xyz[:, :2], axis=0, return_index=True)[1]]
-    faces = Delaunay(xyz[:, :2] - xyz[:, :2].min(axis=0)).simplices.astype(np.int64)
-    d = xyz[:, :2] - xyz[:, :2].min(axis=0)
-    a, b, c = d[faces[:, 0]], d[faces[:, 1]], d[faces[:, 2]]
-    clockwise = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]) < 0
-    faces[clockwise] = faces[clockwise][:, ::-1]
-    return xyz, faces
 
 
 @pytest.mark.realdata

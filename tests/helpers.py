@@ -1,0 +1,152 @@
+"""Builders and probes shared by several test modules (test modules do not import each other)."""
+import json
+import os
+import stat
+import subprocess
+
+import numpy as np
+import pytest
+from scipy.spatial import Delaunay
+
+from tests.conftest import SHARED_DATA
+from tests.synthetic import terrace_quarry_terrain
+from tin_edge_detection.core.decimate import EXT_LIBS
+from tin_edge_detection.core.interpreter import find_interpreter
+
+SYSTEM_PYTHON = "/usr/bin/python3"
+SJTSK = (-600000.0, -1200000.0)  # S-JTSK (EPSG:5514) coordinates, negative and large
+REAL_SAMPLES = sorted(
+    name for name in (os.listdir(SHARED_DATA) if os.path.isdir(SHARED_DATA) else []) if name.endswith((".las", ".laz"))
+) or ["isprs_samp53_quarry_utm32.laz"]
+
+
+# ---------------------------------------------------------------- meshes and TINs
+
+
+def hundred_k_mesh():
+    """A 100,352-face terrace-and-quarry TIN whose minimum corner is the origin."""
+    vertices, faces = terrace_quarry_terrain(size=224.0, spacing=1.0)
+    vertices[:, 2] -= vertices[:, 2].min()
+    return vertices, faces
+
+
+def jittered_grid(nx, ny, spacing=1.0, jitter=0.3, seed=0, origin=(0.0, 0.0)):
+    rng = np.random.default_rng(seed)
+    xx, yy = np.meshgrid(np.arange(nx) * spacing, np.arange(ny) * spacing)
+    xy = np.column_stack([xx.ravel(), yy.ravel()]) + rng.uniform(-jitter, jitter, (nx * ny, 2)) * spacing
+    z = 100.0 + np.sin(xy[:, 0] / 7.0) * 5.0 + rng.normal(0.0, 0.1, nx * ny)
+    return np.column_stack([xy + origin, z])
+
+
+def face_set(faces):
+    return {tuple(f) for f in np.sort(faces, axis=1).tolist()}
+
+
+def scipy_faces(vertices):
+    return Delaunay(vertices[:, :2] - vertices[:, :2].min(axis=0)).simplices
+
+
+def xy_cross(vertices, faces):
+    local = vertices[:, :2] - vertices[:, :2].min(axis=0)
+    a, b, c = local[faces[:, 0]], local[faces[:, 1]], local[faces[:, 2]]
+    return (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+
+
+def scipy_tin(path):
+    """Ground points triangulated by scipy (Qhull), each face turned counter-clockwise."""
+    import laspy
+    from scipy.spatial import Delaunay
+
+    cloud = laspy.read(path)
+    ground = np.asarray(cloud.classification) == 2
+    xyz = np.column_stack([cloud.x, cloud.y, cloud.z])[ground]
+    xyz = xyz[np.unique(xyz[:, :2], axis=0, return_index=True)[1]]
+    faces = Delaunay(xyz[:, :2] - xyz[:, :2].min(axis=0)).simplices.astype(np.int64)
+    d = xyz[:, :2] - xyz[:, :2].min(axis=0)
+    a, b, c = d[faces[:, 0]], d[faces[:, 1]], d[faces[:, 2]]
+    clockwise = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]) < 0
+    faces[clockwise] = faces[clockwise][:, ::-1]
+    return xyz, faces
+
+
+# ---------------------------------------------------------------- the worker process
+
+
+def direct_pymeshlab(tmp_path, vertices, faces, steps, **common):
+    """Decimate with pymeshlab directly, independently of core.decimate, in a plain /usr/bin/python3.
+
+    steps: one dict of filter arguments per level; common: arguments of every level
+    (the rest are pymeshlab's own defaults, which are MeshLab's).
+    """
+    if not os.path.isfile(SYSTEM_PYTHON):
+        pytest.skip(f"{SYSTEM_PYTHON} is needed for the independent pymeshlab run")
+    source, result = tmp_path / "direct-in.npz", tmp_path / "direct-out.npz"
+    np.savez(source, vertices=vertices, faces=faces)
+    script = (
+        "import json, sys\n"
+        "import numpy as np\n"
+        "import pymeshlab\n"
+        "data = np.load(sys.argv[1])\n"
+        "mesh_set = pymeshlab.MeshSet()\n"
+        "mesh_set.add_mesh(pymeshlab.Mesh(data['vertices'], data['faces'].astype(np.int32)))\n"
+        "out = {}\n"
+        "for k, step in enumerate(json.loads(sys.argv[3])):\n"
+        "    mesh_set.meshing_decimation_quadric_edge_collapse(**step, **json.loads(sys.argv[4]))\n"
+        "    out[f'v{k}'] = mesh_set.current_mesh().vertex_matrix()\n"
+        "    out[f'f{k}'] = mesh_set.current_mesh().face_matrix()\n"
+        "np.savez(sys.argv[2], **out)\n"
+    )
+    done = subprocess.run(
+        [SYSTEM_PYTHON, "-c", script, str(source), str(result), json.dumps(steps), json.dumps(common)],
+        capture_output=True, text=True, env={"PATH": os.environ.get("PATH", ""), "PYTHONPATH": EXT_LIBS},
+    )
+    assert done.returncode == 0, done.stderr
+    with np.load(result) as data:
+        return [(data[f"v{k}"], data[f"f{k}"]) for k in range(len(steps))]
+
+
+def worker_children():
+    """PIDs of this process's children that run the decimation worker (Linux /proc)."""
+    pids = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as handle:
+                parent = int(handle.read().rsplit(")", 1)[1].split()[1])
+            with open(f"/proc/{entry}/cmdline", "rb") as handle:
+                command = handle.read()
+        except (OSError, ValueError, IndexError):
+            continue
+        if parent == os.getpid() and b"worker.py" in command:
+            pids.append(int(entry))
+    return pids
+
+
+def fake_python(folder, name, job_code, check_too=False):
+    """A test double of the interpreter: real Python for the version probe (and for --check unless
+    check_too), and `job_code` (Python without single quotes) instead of the worker's job."""
+    real = find_interpreter()
+    path = os.path.join(folder, name)
+    check = "" if check_too else f'case "$2" in --check) exec "{real}" "$@";; esac\n'
+    with open(path, "w") as handle:
+        handle.write(
+            "#!/bin/sh\n"
+            f'case "$1" in -c) exec "{real}" "$@";; esac\n'
+            f"{check}"
+            f"exec \"{real}\" -c '{job_code}' \"$@\"\n"
+        )
+    os.chmod(path, os.stat(path).st_mode | stat.S_IEXEC)
+    return path
+
+
+# a worker that dies like a segfaulting pymeshlab, after it has started to report
+CRASHING_JOB = (
+    'import os, sys; print("PROGRESS 0.0", flush=True); '
+    'sys.stderr.write("simulated crash inside pymeshlab\\n"); sys.stderr.flush(); os.abort()'
+)
+# the real worker, in a Python where pymeshlab cannot be imported
+NO_PYMESHLAB = (
+    'import runpy, sys; sys.modules["pymeshlab"] = None; sys.argv = sys.argv[1:]; '
+    'runpy.run_path(sys.argv[0], run_name="__main__")'
+)

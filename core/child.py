@@ -68,6 +68,62 @@ def _pump(stream, sink):
         sink(line)
 
 
+class _Protocol:
+    """The child's stdout lines: taken by a reader thread, dispatched in the caller's thread."""
+
+    def __init__(self, progress, on_level):
+        self.report = progress or (lambda fraction: None)
+        self.on_level = on_level
+        self.lines = []
+        self.lock = threading.Lock()
+
+    def take(self, line):
+        with self.lock:
+            self.lines.append(line)
+
+    def dispatch(self):
+        with self.lock:
+            pending = self.lines[:]
+            del self.lines[:]
+        for line in pending:
+            word, _, rest = line.strip().partition(" ")
+            if word == PROGRESS:
+                self.report(float(rest))
+            elif word == LEVEL and self.on_level is not None:
+                self.on_level(*(int(value) for value in rest.split()))
+
+
+def _start(interpreter, job):
+    try:
+        return subprocess.Popen(
+            [interpreter, WORKER], stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+            env=clean_environment(), cwd=job["folder"], text=True, encoding="utf-8", errors="replace",
+            **no_console(),
+        )
+    except OSError as exc:
+        raise WorkerError(f"Cannot start the worker process {interpreter}: {exc}") from exc
+
+
+def _hand_over(process, job):
+    try:
+        process.stdin.write(json.dumps(job))
+        process.stdin.close()
+    except OSError:
+        pass  # it died at once: its exit code and stderr say why
+
+
+def _wait(process, protocol, is_canceled, poll_seconds):
+    """Dispatch the child's lines until it exits; Canceled as soon as is_canceled() is true."""
+    while True:
+        protocol.dispatch()
+        check_canceled(is_canceled)
+        try:
+            process.wait(timeout=poll_seconds)
+            return
+        except subprocess.TimeoutExpired:
+            continue
+
+
 def run_worker(
     interpreter, job, progress=None, is_canceled=None, on_level=None, poll_seconds=0.1, started=None,
     describe=describe_failure,
@@ -79,62 +135,26 @@ def run_worker(
 
     Raises Canceled after a cancel and WorkerError, with the child's stderr, when it fails.
     """
-    report = progress or (lambda fraction: None)
-    lines, errors = [], []
-    lock = threading.Lock()
-
-    def take_line(line):
-        with lock:
-            lines.append(line)
-
-    def dispatch():
-        with lock:
-            pending = lines[:]
-            del lines[:]
-        for line in pending:
-            word, _, rest = line.strip().partition(" ")
-            if word == PROGRESS:
-                report(float(rest))
-            elif word == LEVEL and on_level is not None:
-                on_level(*(int(value) for value in rest.split()))
-
-    try:
-        process = subprocess.Popen(
-            [interpreter, WORKER], stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-            env=clean_environment(), cwd=job["folder"], text=True, encoding="utf-8", errors="replace",
-            **no_console(),
-        )
-    except OSError as exc:
-        raise WorkerError(f"Cannot start the worker process {interpreter}: {exc}") from exc
+    protocol, errors = _Protocol(progress, on_level), []
+    process = _start(interpreter, job)
     with process:
         readers = [
-            threading.Thread(target=_pump, args=(process.stdout, take_line), daemon=True),
+            threading.Thread(target=_pump, args=(process.stdout, protocol.take), daemon=True),
             threading.Thread(target=_pump, args=(process.stderr, errors.append), daemon=True),
         ]
         for reader in readers:
             reader.start()
         try:
-            try:
-                process.stdin.write(json.dumps(job))
-                process.stdin.close()
-            except OSError:
-                pass  # it died at once: its exit code and stderr say why
+            _hand_over(process, job)
             if started is not None:
                 started()
-            while True:
-                dispatch()
-                check_canceled(is_canceled)
-                try:
-                    process.wait(timeout=poll_seconds)
-                    break
-                except subprocess.TimeoutExpired:
-                    continue
+            _wait(process, protocol, is_canceled, poll_seconds)
         finally:
             if process.poll() is None:
                 process.kill()
             process.wait()
             for reader in readers:
                 reader.join()
-    dispatch()
+    protocol.dispatch()
     if process.returncode != 0:
         raise WorkerError(describe(interpreter, process.returncode, "".join(errors)))

@@ -170,6 +170,39 @@ def _propagate_orientation(faces, adj, local, cross):
     return flip
 
 
+def _orient_alike(faces, adj, local):
+    """Flip faces so neighbours agree (in place, with adj's edge slots); returns the flipped mask."""
+    flip = _propagate_orientation(faces, adj, local, face_cross(local, faces))
+    faces[flip] = faces[flip][:, [0, 2, 1]]
+    # swapping corners 1 and 2 moves the edge of slot j to slot 2 - j
+    for slots in (adj.first, adj.second):
+        f, j = np.divmod(slots, 3)
+        slots[:] = np.where(flip[f], 3 * f + 2 - j, slots)
+    return flip
+
+
+def _edge_angles(local, faces, face_a, face_b, start, opposite_b, is_canceled):
+    """(angle in degrees, convexity) at each edge between face_a and face_b.
+
+    start is a vertex of the edge, opposite_b face_b's vertex off it.
+    """
+    # the normals only now, after the edge sort, so the two never hold memory at once
+    normals = face_cross(local, faces)
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    angle = np.empty(len(face_a))
+    convexity = np.empty(len(face_a), dtype=np.int8)
+    # in blocks, so the gathered normals never take more than a few tens of MB
+    for lo in range(0, len(face_a), BLOCK):
+        hi = lo + BLOCK
+        na, nb = normals[face_a[lo:hi]], normals[face_b[lo:hi]]
+        angle[lo:hi] = np.degrees(np.arctan2(np.linalg.norm(cross_rows(na, nb), axis=1), (na * nb).sum(axis=1)))
+        # B's far vertex below A's plane means the surface turns down: a crest (convex)
+        side = ((local[opposite_b[lo:hi]] - local[start[lo:hi]]) * na).sum(axis=1)
+        convexity[lo:hi] = np.where(angle[lo:hi] > 0, np.where(side < 0, CONVEX, CONCAVE), FLAT)
+        check_canceled(is_canceled)
+    return angle, convexity
+
+
 def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
     """Orient the faces and measure the angle at every interior edge.
 
@@ -194,19 +227,10 @@ def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
     is_25d = bool(consistent.all() and (up_area > 0).all())
     del up_area
     if not is_25d:
-        flip = _propagate_orientation(faces, adj, local, face_cross(local, faces))
-        faces[flip] = faces[flip][:, [0, 2, 1]]
-        # swapping corners 1 and 2 moves the edge of slot j to slot 2 - j
-        for slots in (adj.first, adj.second):
-            f, j = np.divmod(slots, 3)
-            slots[:] = np.where(flip[f], 3 * f + 2 - j, slots)
-        flipped = flipped ^ flip
+        flipped = flipped ^ _orient_alike(faces, adj, local)
         consistent = _consistent(faces, adj)
     check_canceled(is_canceled)
 
-    # the normals only now, after the edge sort, so the two never hold memory at once
-    normals = face_cross(local, faces)
-    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
     edge_vertices = np.column_stack(_slot_vertices(faces, adj.first)[:2])
     start = edge_vertices[:, 0]
     opposite_b = _slot_vertices(faces, adj.second)[2]
@@ -214,17 +238,7 @@ def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
     face_a, face_b = (adj.first // 3).astype(face_index), (adj.second // 3).astype(face_index)
     counts = adj.boundary_edges, adj.non_manifold_edges, int((~consistent).sum())
     del adj, consistent  # the slots are the largest arrays left; the table needs only these
-    angle = np.empty(len(face_a))
-    convexity = np.empty(len(face_a), dtype=np.int8)
-    # in blocks, so the gathered normals never take more than a few tens of MB
-    for lo in range(0, len(face_a), BLOCK):
-        hi = lo + BLOCK
-        na, nb = normals[face_a[lo:hi]], normals[face_b[lo:hi]]
-        angle[lo:hi] = np.degrees(np.arctan2(np.linalg.norm(cross_rows(na, nb), axis=1), (na * nb).sum(axis=1)))
-        # B's far vertex below A's plane means the surface turns down: a crest (convex)
-        side = ((local[opposite_b[lo:hi]] - local[start[lo:hi]]) * na).sum(axis=1)
-        convexity[lo:hi] = np.where(angle[lo:hi] > 0, np.where(side < 0, CONVEX, CONCAVE), FLAT)
-        check_canceled(is_canceled)
+    angle, convexity = _edge_angles(local, faces, face_a, face_b, start, opposite_b, is_canceled)
     report(1.0)
     return EdgeTable(
         vertices=vertices,

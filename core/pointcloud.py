@@ -90,6 +90,46 @@ def _check_extent_overlaps(header, extent, name):
         )
 
 
+def inside_extent(xyz, extent):
+    """Mask of the points (n, 3) whose XY lies inside extent (xmin, ymin, xmax, ymax), borders included."""
+    xmin, ymin, xmax, ymax = extent
+    x, y = xyz[:, 0], xyz[:, 1]
+    return (x >= xmin) & (x <= xmax) & (y >= ymin) & (y <= ymax)
+
+
+def _chunks(reader, chunk_points, name, total):
+    """The reader's chunks; MeshError when one cannot be decoded (corrupt or truncated data)."""
+    chunks = reader.chunk_iterator(chunk_points)
+    read = 0
+    while True:
+        try:
+            chunk = next(chunks, None)
+        except MemoryError:
+            raise
+        except Exception as exc:  # lazrs / laspy errors on corrupt or truncated data
+            raise MeshError(
+                f"{name} is corrupt or truncated: reading failed after {read:,} of {total:,} points ({exc})"
+            ) from exc
+        if chunk is None or len(chunk) == 0:
+            return
+        read += len(chunk)
+        yield chunk
+
+
+def _scaled(chunk, select, scale, offset):
+    """(k, 3) float64 coordinates of the selected points of a chunk."""
+    xyz = np.empty((int(select.sum()), 3))
+    for axis, raw in enumerate((chunk.X, chunk.Y, chunk.Z)):
+        xyz[:, axis] = np.asarray(raw)[select] * scale[axis] + offset[axis]
+    return xyz
+
+
+def _no_class_points(name, wanted_names, histogram):
+    present = np.flatnonzero(histogram)
+    held = "; ".join(f"class {class_label(c)}: {histogram[c]:,}" for c in present) or "no points at all"
+    return MeshError(f"{name} has no point of class {wanted_names}. It holds {held}")
+
+
 def read_class_points(path, classes=(GROUND,), extent=None, chunk_points=CHUNK_POINTS, progress=None, is_canceled=None):
     """Coordinates (float64) of the points of the given classes, optionally inside extent (xmin, ymin, xmax, ymax).
 
@@ -106,7 +146,7 @@ def read_class_points(path, classes=(GROUND,), extent=None, chunk_points=CHUNK_P
     wanted[codes] = True
     histogram = np.zeros(256, dtype=np.int64)
     kept = []
-    in_classes = 0
+    read = in_classes = 0
     with _open(path) as reader:
         header = reader.header
         total = int(header.point_count)
@@ -114,32 +154,13 @@ def read_class_points(path, classes=(GROUND,), extent=None, chunk_points=CHUNK_P
         if extent is not None:
             _check_extent_overlaps(header, extent, name)
         scale, offset = np.asarray(header.scales), np.asarray(header.offsets)
-        read = 0
-        chunks = reader.chunk_iterator(chunk_points)
-        while True:
-            try:
-                chunk = next(chunks, None)
-            except MemoryError:
-                raise
-            except Exception as exc:  # lazrs / laspy errors on corrupt or truncated data
-                raise MeshError(
-                    f"{name} is corrupt or truncated: reading failed after {read:,} of {total:,} points ({exc})"
-                ) from exc
-            if chunk is None or len(chunk) == 0:
-                break
+        for chunk in _chunks(reader, chunk_points, name, total):
             read += len(chunk)
             classification = np.asarray(chunk.classification, dtype=np.uint8)
             histogram += np.bincount(classification, minlength=256)
-            select = wanted[classification]
-            xyz = np.empty((int(select.sum()), 3))
+            xyz = _scaled(chunk, wanted[classification], scale, offset)
             in_classes += len(xyz)
-            for axis, raw in enumerate((chunk.X, chunk.Y, chunk.Z)):
-                xyz[:, axis] = np.asarray(raw)[select] * scale[axis] + offset[axis]
-            if extent is not None:
-                xmin, ymin, xmax, ymax = extent
-                x, y = xyz[:, 0], xyz[:, 1]
-                xyz = xyz[(x >= xmin) & (x <= xmax) & (y >= ymin) & (y <= ymax)]
-            kept.append(xyz)
+            kept.append(xyz if extent is None else xyz[inside_extent(xyz, extent)])
             report(read / max(total, 1))
             check_canceled(is_canceled)
         if read < total:
@@ -147,9 +168,7 @@ def read_class_points(path, classes=(GROUND,), extent=None, chunk_points=CHUNK_P
 
     wanted_names = ", ".join(class_label(c) for c in codes)
     if in_classes == 0:
-        present = np.flatnonzero(histogram)
-        held = "; ".join(f"class {class_label(c)}: {histogram[c]:,}" for c in present) or "no points at all"
-        raise MeshError(f"{name} has no point of class {wanted_names}. It holds {held}")
+        raise _no_class_points(name, wanted_names, histogram)
     xyz = np.concatenate(kept) if len(kept) > 1 else kept[0]
     if len(xyz) == 0:
         raise MeshError(f"None of the {in_classes:,} points of class {wanted_names} in {name} lies inside the extent")

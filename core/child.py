@@ -10,8 +10,9 @@ import os
 import signal
 import subprocess
 import threading
+from typing import Callable, Dict, Mapping, Optional
 
-from .errors import check_canceled
+from .errors import CancelCheck, Progress, check_canceled
 
 WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker.py")
 
@@ -20,6 +21,7 @@ EXIT_MESH_ERROR = 2
 EXIT_NO_PYMESHLAB = 3
 PROGRESS = "PROGRESS"
 LEVEL = "LEVEL"
+OnLevel = Callable[[int, int, int], None]  # told a LEVEL line's number, vertex and face counts
 
 
 class WorkerError(RuntimeError):
@@ -33,7 +35,7 @@ _KEPT_VARIABLES = {
 }
 
 
-def clean_environment(environ=None):
+def clean_environment(environ: Optional[Mapping[str, str]] = None) -> Dict[str, str]:
     """Only what a plain Python needs: no QGIS, Qt, GDAL, PROJ, library or Python path variables."""
     environ = os.environ if environ is None else environ
     env = {k: v for k, v in environ.items() if k.upper() in _KEPT_VARIABLES or k.upper().startswith("LC_")}
@@ -41,12 +43,12 @@ def clean_environment(environ=None):
     return env
 
 
-def no_console():
+def no_console() -> Dict[str, int]:
     """On Windows, keep the child from opening a console window."""
     return {"creationflags": getattr(subprocess, "CREATE_NO_WINDOW", 0)} if os.name == "nt" else {}
 
 
-def describe_failure(interpreter, returncode, stderr):
+def describe_failure(interpreter: str, returncode: int, stderr: str) -> str:
     """A user's message for a worker that exited non-zero, with its error output."""
     if returncode == EXIT_MESH_ERROR:
         return stderr.strip()
@@ -125,9 +127,10 @@ def _wait(process, protocol, is_canceled, poll_seconds):
 
 
 def run_worker(
-    interpreter, job, progress=None, is_canceled=None, on_level=None, poll_seconds=0.1, started=None,
-    describe=describe_failure,
-):
+    interpreter: str, job: dict, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+    on_level: Optional[OnLevel] = None, poll_seconds: float = 0.1,
+    started: Optional[Callable[[], None]] = None, describe: Callable[[str, int, str], str] = describe_failure,
+) -> None:
     """Run the worker on a job until it exits; kill it, and wait for it, as soon as is_canceled() is true.
 
     started() is called once the child runs and has its job; describe(interpreter,

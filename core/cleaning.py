@@ -4,10 +4,11 @@ Every change is counted in a CleanReport, which the algorithms log.
 """
 import os
 from dataclasses import dataclass
+from typing import List, Optional, Tuple
 
 import numpy as np
 
-from .errors import MeshError, check_canceled
+from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import face_cross, index_dtype, local_frame
 from .mesh_io import declared_faces, read_mesh
 from .resources import BYTES_PER_FACE_DETECT, check_memory
@@ -24,7 +25,8 @@ class CleanReport:
     vertices_out: int
     faces_out: int
 
-    def lines(self):
+    def lines(self) -> List[str]:
+        """The report as log lines."""
         return [
             f"Mesh before cleaning: {self.vertices_in:,} vertices, {self.faces_in:,} faces",
             f"Merged {self.merged_vertices:,} duplicate vertices, dropped {self.degenerate_faces:,} "
@@ -66,8 +68,8 @@ def _packed_key(corners, n_vertices):
     return key
 
 
-def first_occurrence(rows, exact_key=None):
-    """For each row, the index of the first row equal to it (rows (k, c), any dtype).
+def first_occurrence(rows: np.ndarray, exact_key: Optional[np.ndarray] = None) -> np.ndarray:
+    """For each row, the index (k,) int64 of the first row equal to it (rows (k, c), any dtype).
 
     One stable sort of a single key: an exact one when given, else a row hash.
     Rows are compared only where their hashes are equal, and a hash collision
@@ -94,10 +96,12 @@ def first_occurrence(rows, exact_key=None):
     return rep
 
 
-def clean_mesh(vertices, faces):
+def clean_mesh(vertices: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.ndarray, CleanReport]:
     """Merge duplicate vertices, drop degenerate and duplicate faces and unused vertices.
 
-    The survivors keep their input order, so face numbers stay comparable.
+    vertices (n, 3) float64, faces (m, 3) int; returns (vertices (n', 3), faces
+    (m', 3) int32 where it fits, CleanReport). The survivors keep their input
+    order, so face numbers stay comparable.
     """
     n_in, m_in = len(vertices), len(faces)
     rep = first_occurrence(vertices)
@@ -140,7 +144,10 @@ def clean_mesh(vertices, faces):
     return vertices[used], new_index.astype(index_dtype(kept_vertices))[faces], report
 
 
-def read_clean_mesh(path, progress=None, is_canceled=None, bytes_per_face=BYTES_PER_FACE_DETECT):
+def read_clean_mesh(
+    path: str, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+    bytes_per_face: int = BYTES_PER_FACE_DETECT,
+) -> Tuple[np.ndarray, np.ndarray, CleanReport]:
     """read_mesh then clean_mesh: (vertices, faces, CleanReport), as every algorithm measures meshes.
 
     The memory the following work needs (bytes_per_face) is checked first, from the

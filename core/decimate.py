@@ -13,13 +13,14 @@ import os
 import subprocess
 import tempfile
 from dataclasses import asdict, dataclass
+from typing import Dict, Iterator, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
 from .child import (
-    EXIT_NO_PYMESHLAB, WORKER, WorkerError, clean_environment, describe_failure, no_console, run_worker,
+    EXIT_NO_PYMESHLAB, WORKER, OnLevel, WorkerError, clean_environment, describe_failure, no_console, run_worker,
 )
-from .errors import MeshError, check_canceled
+from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import local_frame
 from .interpreter import INTERPRETER_SETTING_LABEL
 from .levels import Level, expected_faces
@@ -44,7 +45,7 @@ class QecdOptions:
     quality_weighting: bool = False
     post_clean: bool = True
 
-    def filter_arguments(self):
+    def filter_arguments(self) -> Dict[str, Union[bool, float]]:
         """The arguments of pymeshlab's meshing_decimation_quadric_edge_collapse."""
         return dict(
             qualitythr=float(self.quality_threshold),
@@ -63,8 +64,11 @@ class QecdOptions:
 # ---------------------------------------------------------------- the child's side
 
 
-def decimate_levels(vertices, faces, levels, options=QecdOptions(), progress=None, is_canceled=None):
-    """Yield (vertices, faces) of each level, each decimated from the one before it.
+def decimate_levels(
+    vertices: np.ndarray, faces: np.ndarray, levels: Sequence[Level], options: QecdOptions = QecdOptions(),
+    progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+) -> Iterator[Tuple[np.ndarray, np.ndarray]]:
+    """Yield (vertices (n, 3) float64, faces (m, 3) int64) of each level, each decimated from the one before it.
 
     pymeshlab gets the mesh relative to its minimum corner and the results are
     moved back: the quadric error metric is badly conditioned at national-grid
@@ -96,22 +100,25 @@ def decimate_levels(vertices, faces, levels, options=QecdOptions(), progress=Non
         report(float(done))  # once the caller has taken the level
 
 
-def save_arrays(path, vertices, faces):
-    """The transfer file between the two processes: an uncompressed .npz, written in one pass."""
+def save_arrays(path: str, vertices: np.ndarray, faces: np.ndarray) -> None:
+    """The transfer file between the two processes: an uncompressed .npz of vertices (n, 3) and faces (m, 3),
+    written in one pass."""
     with open(path, "wb") as handle:
         np.savez(handle, vertices=np.asarray(vertices, dtype="<f8"), faces=np.asarray(faces, dtype="<i4"))
 
 
-def load_arrays(path):
+def load_arrays(path: str) -> Tuple[np.ndarray, np.ndarray]:
+    """(vertices (n, 3) float64, faces (m, 3) int64) of a transfer file."""
     with np.load(path) as data:
         return data["vertices"], data["faces"].astype(np.int64)
 
 
-def level_path(folder, number):
+def level_path(folder: str, number: int) -> str:
+    """The transfer file of level number (from 1) in the job's folder."""
     return os.path.join(folder, f"level-{number}.npz")
 
 
-def run_job(job, progress, on_level):
+def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
     """The worker's task: decimate the job's input into one transfer file per level, in the job's folder."""
     vertices, faces = load_arrays(job["input"])
     levels = [Level(**spec) for spec in job["levels"]]
@@ -136,7 +143,8 @@ def _pymeshlab_requirement():
     return "pymeshlab"
 
 
-def install_instructions(interpreter):
+def install_instructions(interpreter: str) -> str:
+    """How to install pymeshlab for that interpreter, or to choose another, in the user's words."""
     return (
         f"pymeshlab is not installed for the Python that runs the decimation ({interpreter}). "
         f"Install it into the plugin's ext-libs folder with:\n"
@@ -149,7 +157,7 @@ def install_instructions(interpreter):
 _WORKING = set()
 
 
-def check_pymeshlab(interpreter):
+def check_pymeshlab(interpreter: str) -> None:
     """Import pymeshlab in the child interpreter (never here); WorkerError says how to install it."""
     if interpreter in _WORKING:
         return
@@ -166,7 +174,7 @@ def check_pymeshlab(interpreter):
     _WORKING.add(interpreter)
 
 
-def describe_decimation_failure(interpreter, returncode, stderr):
+def describe_decimation_failure(interpreter: str, returncode: int, stderr: str) -> str:
     """describe_failure, with how to install pymeshlab when the child lacks it."""
     if returncode == EXIT_NO_PYMESHLAB:
         return install_instructions(interpreter) + f"\n({stderr.strip()})"
@@ -174,10 +182,11 @@ def describe_decimation_failure(interpreter, returncode, stderr):
 
 
 def decimate_in_worker(
-    interpreter, vertices, faces, levels, options=QecdOptions(), progress=None, is_canceled=None, on_level=None,
-    temp_dir=None,
-):
-    """decimate_levels in a child process: a list of (vertices, faces), one per level.
+    interpreter: str, vertices: np.ndarray, faces: np.ndarray, levels: Sequence[Level],
+    options: QecdOptions = QecdOptions(), progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None, on_level: Optional[OnLevel] = None, temp_dir: Optional[str] = None,
+) -> List[Tuple[np.ndarray, np.ndarray]]:
+    """decimate_levels in a child process: a list of (vertices (n, 3), faces (m, 3) int64), one per level.
 
     The mesh travels in a temporary folder that is removed afterwards, also after
     a cancel or a crash, so nothing half-written is left behind.

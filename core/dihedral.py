@@ -1,9 +1,10 @@
 """Dihedral angles between adjacent faces of a TIN, vectorised over all edges."""
 from dataclasses import dataclass
+from typing import Optional, Tuple
 
 import numpy as np
 
-from .errors import MeshError, check_canceled
+from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import cross_rows, face_cross, index_dtype, local_frame
 
 CONVEX, FLAT, CONCAVE = 1, 0, -1
@@ -30,11 +31,12 @@ class EdgeTable:
     inconsistent_edges: int  # edges whose faces could not be oriented alike (non-orientable)
 
     @property
-    def interior_edges(self):
+    def interior_edges(self) -> int:
+        """The count of edges with two faces."""
         return len(self.angle_deg)
 
-    def select(self, threshold_deg, kind="all"):
-        """Mask of the edges whose angle exceeds the threshold, of the given convexity."""
+    def select(self, threshold_deg: float, kind: str = "all") -> np.ndarray:
+        """Mask (k,) bool of the edges whose angle exceeds the threshold, of the given convexity."""
         if not 0 <= threshold_deg <= 180:
             raise MeshError(f"The threshold angle must lie between 0 and 180 degrees, not {threshold_deg}")
         mask = self.angle_deg > threshold_deg
@@ -46,12 +48,13 @@ class EdgeTable:
             raise MeshError(f"Unknown edge type '{kind}': use one of {', '.join(EDGE_KINDS)}")
         return mask
 
-    def edge_lengths(self, mask=None):
+    def edge_lengths(self, mask: Optional[np.ndarray] = None) -> np.ndarray:
+        """The 3D length (k,) of each edge, or of the masked ones."""
         ev = self.edge_vertices if mask is None else self.edge_vertices[mask]
         return np.linalg.norm(self.vertices[ev[:, 1]] - self.vertices[ev[:, 0]], axis=1)
 
-    def face_max_angle(self, mask):
-        """Faces that touch a selected edge, and the largest selected angle at each."""
+    def face_max_angle(self, mask: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+        """Faces (f,) that touch a selected edge, and the largest selected angle (f,) at each."""
         best = np.full(len(self.faces), -1.0)
         np.maximum.at(best, self.face_a[mask], self.angle_deg[mask])
         np.maximum.at(best, self.face_b[mask], self.angle_deg[mask])
@@ -59,7 +62,7 @@ class EdgeTable:
         return faces, best[faces]
 
 
-def convexity_names(codes):
+def convexity_names(codes: np.ndarray) -> np.ndarray:
     """'convex', 'flat' or 'concave' for each convexity code."""
     return np.array(CONVEXITY_NAMES)[np.asarray(codes) + 1]
 
@@ -203,8 +206,11 @@ def _edge_angles(local, faces, face_a, face_b, start, opposite_b, is_canceled):
     return angle, convexity
 
 
-def dihedral_angles(vertices, faces, progress=None, is_canceled=None):
-    """Orient the faces and measure the angle at every interior edge.
+def dihedral_angles(
+    vertices: np.ndarray, faces: np.ndarray, progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+) -> EdgeTable:
+    """Orient the faces (m, 3) int and measure the angle at every interior edge; vertices (n, 3) float64.
 
     A 2.5D terrain gets every face counter-clockwise in XY (normal up); any
     other mesh keeps one orientation propagated across neighbours.

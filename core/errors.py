@@ -1,4 +1,8 @@
-"""Exceptions that carry a message meant for the user."""
+"""Exceptions that carry a message meant for the user, and the callbacks of long work."""
+from typing import Callable, Optional
+
+Progress = Callable[[float], None]  # told the fraction done, 0..1
+CancelCheck = Callable[[], bool]  # true once the user has canceled
 
 
 class MeshError(ValueError):
@@ -9,6 +13,7 @@ class Canceled(RuntimeError):
     """The user canceled the run."""
 
 
-def check_canceled(is_canceled):
+def check_canceled(is_canceled: Optional[CancelCheck]) -> None:
+    """Raise Canceled once is_canceled() is true; None never cancels."""
     if is_canceled is not None and is_canceled():
         raise Canceled("canceled")

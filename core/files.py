@@ -2,9 +2,10 @@
 import os
 import tempfile
 from contextlib import contextmanager
+from typing import IO, Iterator
 
 
-def temporary_sibling(path):
+def temporary_sibling(path: str) -> str:
     """A new, closed temporary file beside `path`, with the same extension."""
     folder = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=os.path.splitext(path)[1], dir=folder)
@@ -12,7 +13,7 @@ def temporary_sibling(path):
     return tmp
 
 
-def publish(tmp, path):
+def publish(tmp: str, path: str) -> None:
     """Rename a finished temporary file over `path`, with the mode a new file gets (not mkstemp's 0600)."""
     umask = os.umask(0)
     os.umask(umask)
@@ -21,7 +22,7 @@ def publish(tmp, path):
 
 
 @contextmanager
-def atomic_output(path, mode="wb"):
+def atomic_output(path: str, mode: str = "wb") -> Iterator[IO]:
     """Write to a temporary file beside `path`, renamed over it only on success."""
     tmp = temporary_sibling(path)
     try:

@@ -1,27 +1,30 @@
 """Geometry shared by the mesh computations: a local frame, face cross products, index types and block size."""
+from typing import Tuple, Union
+
 import numpy as np
 
 BLOCK = 1 << 21  # faces per block where a computation would otherwise hold several (m, 3) temporaries
 
 
-def index_dtype(count):
+def index_dtype(count: int) -> type:
     """int32 indices where they fit: half the memory and faster gathers than int64."""
     return np.int32 if count < 2**31 - 1 else np.int64
 
 
-def local_frame(vertices):
-    """Vertices relative to their minimum corner, so national-grid coordinates keep their precision."""
+def local_frame(vertices: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """(origin (3,), vertices (n, 3) minus origin): relative to the minimum corner, so national-grid
+    coordinates keep their precision."""
     origin = column_min(vertices)
     return origin, vertices - origin
 
 
-def column_min(values):
-    """The minimum of each column of a 2-D array, taken column by column: 4x faster than min(axis=0)."""
+def column_min(values: np.ndarray) -> np.ndarray:
+    """The minimum (c,) of each column of values (n, c), taken column by column: 4x faster than min(axis=0)."""
     return np.array([values[:, k].min() for k in range(values.shape[1])])
 
 
-def cross_rows(a, b):
-    """Row-wise cross product; column arithmetic is several times faster than np.cross here."""
+def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross product (n, 3) of a and b (n, 3); column arithmetic is several times faster than np.cross."""
     out = np.empty_like(a)
     out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
     out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
@@ -29,10 +32,13 @@ def cross_rows(a, b):
     return out
 
 
-def face_cross(local_vertices, faces, longest=False):
-    """Un-normalised face normals (cross products) in the local frame, in blocks to bound memory.
+def face_cross(
+    local_vertices: np.ndarray, faces: np.ndarray, longest: bool = False
+) -> Union[np.ndarray, Tuple[np.ndarray, np.ndarray]]:
+    """Un-normalised face normals (m, 3), cross products in the local frame, in blocks to bound memory.
 
-    With longest=True also the squared length of each face's longest edge.
+    local_vertices (n, 3) float64, faces (m, 3) int. With longest=True also the
+    squared length (m,) of each face's longest edge.
     """
     cross = np.empty((len(faces), 3))
     longest2 = np.empty(len(faces)) if longest else None

@@ -7,6 +7,7 @@ import os
 import subprocess
 import sys
 from functools import lru_cache
+from typing import List, Optional
 
 from .child import WorkerError, clean_environment, no_console
 
@@ -18,7 +19,7 @@ INTERPRETER_SETTING_LABEL = (
 )
 
 
-def interpreter_candidates():
+def interpreter_candidates() -> List[str]:
     """The Python executables beside the Python QGIS runs (sys.executable is QGIS itself there)."""
     version = f"{sys.version_info[0]}.{sys.version_info[1]}"
     candidates = []
@@ -32,11 +33,12 @@ def interpreter_candidates():
     return list(dict.fromkeys(candidates))
 
 
-def running_version():
+def running_version() -> str:
+    """This Python's (major, minor), as python_version gives another's."""
     return str(tuple(sys.version_info[:2]))
 
 
-def python_version(interpreter):
+def python_version(interpreter: str) -> Optional[str]:
     """The (major, minor) an interpreter reports, as text, or None when it does not run."""
     try:
         stamp = os.stat(interpreter).st_mtime_ns
@@ -57,7 +59,7 @@ def _python_version(interpreter, stamp):
     return done.stdout.strip() if done.returncode == 0 else None
 
 
-def find_interpreter(override=""):
+def find_interpreter(override: str = "") -> str:
     """The Python to run the worker: the override if set, else the first candidate of QGIS's own version."""
     if override:
         if python_version(override) is None:

@@ -7,6 +7,7 @@ how the paper simplified its TINs in MeshLab.
 import math
 import re
 from dataclasses import dataclass
+from typing import List, Sequence, Tuple
 
 from .errors import MeshError
 
@@ -19,15 +20,16 @@ class Level:
     share: float = 0.0
 
     @property
-    def text(self):
+    def text(self) -> str:
+        """The step as the user writes it."""
         return str(self.faces) if self.faces else f"{self.share:g}"
 
-    def target(self, previous_faces):
+    def target(self, previous_faces: int) -> int:
         """The face count the step aims at; MeshLab truncates a share of the face count."""
         return self.faces if self.faces else int(previous_faces * self.share)
 
 
-def parse_levels(text):
+def parse_levels(text: str) -> Tuple[Level, ...]:
     """Levels from a list separated by commas, semicolons or spaces; MeshError says what is wrong."""
     tokens = [t for t in re.split(r"[,;\s]+", re.sub(r"\s+%", "%", (text or "").strip())) if t]
     if not tokens:
@@ -60,7 +62,7 @@ def _parse_level(token, position):
     return Level(faces=int(value))
 
 
-def expected_faces(levels, input_faces):
+def expected_faces(levels: Sequence[Level], input_faces: int) -> List[int]:
     """The face count each level aims at, from the input's; decimation never adds faces."""
     counts = []
     previous = input_faces

@@ -5,6 +5,7 @@ that every change to the mesh is made (and counted) in core/cleaning.py.
 """
 import os
 import re
+from typing import Optional, Tuple
 
 import numpy as np
 
@@ -16,8 +17,8 @@ MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".off")
 _CRS_COMMENT = re.compile(rb"^comment crs (.+)$", re.MULTILINE)
 
 
-def read_mesh(path):
-    """Return (vertices float64 (n, 3), faces int64 (m, 3)) of a PLY/OBJ/STL/OFF file."""
+def read_mesh(path: str) -> Tuple[np.ndarray, np.ndarray]:
+    """(vertices (n, 3) float64, faces (m, 3) int32 where it fits) of a PLY/OBJ/STL/OFF file."""
     if os.path.isdir(path):
         raise MeshError(f"{path} is a folder, not a mesh file")
     if not os.path.isfile(path):
@@ -41,7 +42,8 @@ def read_mesh(path):
     return vertices, faces.astype(index_dtype(len(vertices)))
 
 
-def validate_mesh(vertices, faces, name="mesh"):
+def validate_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -> None:
+    """MeshError unless faces (m, 3) refer to vertices (n, 3) that exist, with finite coordinates."""
     if len(faces) == 0:
         what = "a point cloud" if len(vertices) else "empty, or not a mesh"
         raise MeshError(f"{name} has no faces (it is {what}); a triangle mesh (TIN) is needed")
@@ -55,7 +57,7 @@ def validate_mesh(vertices, faces, name="mesh"):
         raise MeshError(f"{name} has {bad:,} vertices with NaN or infinite coordinates")
 
 
-def declared_faces(path):
+def declared_faces(path: str) -> Optional[int]:
     """The face count a PLY, OFF or binary STL declares before its data, or None."""
     ext = os.path.splitext(path)[1].lower()
     try:
@@ -74,8 +76,8 @@ def declared_faces(path):
     return None
 
 
-def write_ply(path, vertices, faces, crs_wkt=None):
-    """Binary little-endian PLY with double vertices; the CRS goes into a header comment."""
+def write_ply(path: str, vertices: np.ndarray, faces: np.ndarray, crs_wkt: Optional[str] = None) -> None:
+    """Binary little-endian PLY of vertices (n, 3) as doubles and faces (m, 3); the CRS goes into a header comment."""
     comments = ""
     if crs_wkt:
         comments = "comment crs " + " ".join(crs_wkt.split()) + "\n"
@@ -99,7 +101,7 @@ def write_ply(path, vertices, faces, crs_wkt=None):
         handle.write(face_records.data)
 
 
-def read_ply_crs(path):
+def read_ply_crs(path: str) -> Optional[str]:
     """The CRS (WKT or authority id) stored in a PLY header comment, or None."""
     if not path.lower().endswith(".ply"):
         return None
@@ -110,8 +112,8 @@ def read_ply_crs(path):
     return match.group(1).decode("utf-8", "replace").strip() if match else None
 
 
-def write_obj(path, vertices, faces):
-    """Wavefront OBJ of the given faces, with only the vertices they use."""
+def write_obj(path: str, vertices: np.ndarray, faces: np.ndarray) -> None:
+    """Wavefront OBJ of the given faces (m, 3), with only the vertices (n, 3) they use."""
     used, inverse = np.unique(faces, return_inverse=True)
     with atomic_output(path, "w") as handle:
         handle.write("# written by TIN Edge Detection\n")

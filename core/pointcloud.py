@@ -6,11 +6,15 @@ read in bounded memory.
 """
 import os
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, Iterable, Optional, Tuple
 
 import numpy as np
 
-from .errors import MeshError, check_canceled
+from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .resources import BYTES_PER_POINT_TRIANGULATE, check_memory
+
+if TYPE_CHECKING:
+    import laspy
 
 LAS_EXTENSIONS = (".las", ".laz")
 GROUND, HIGH_VEGETATION = 2, 5
@@ -31,12 +35,13 @@ class ClassPoints:
     points_in_classes: int  # of the wanted classes, before the extent clip
 
 
-def class_label(code):
+def class_label(code: int) -> str:
+    """An ASPRS class code with its name, such as '2 (ground)'."""
     name = ASPRS_CLASSES.get(int(code))
     return f"{int(code)} ({name})" if name else str(int(code))
 
 
-def las_crs(header):
+def las_crs(header: "laspy.LasHeader") -> str:
     """The CRS of a LAS header: its WKT record, else its GeoTIFF EPSG key, else ""."""
     import laspy
 
@@ -54,7 +59,7 @@ def las_crs(header):
     return ""
 
 
-def las_file_crs(path):
+def las_file_crs(path: str) -> str:
     """The CRS stored in a LAS/LAZ file (WKT or "EPSG:n"), or ""; reads the header only."""
     with _open(path) as reader:
         return las_crs(reader.header)
@@ -90,7 +95,7 @@ def _check_extent_overlaps(header, extent, name):
         )
 
 
-def inside_extent(xyz, extent):
+def inside_extent(xyz: np.ndarray, extent: Tuple[float, float, float, float]) -> np.ndarray:
     """Mask of the points (n, 3) whose XY lies inside extent (xmin, ymin, xmax, ymax), borders included."""
     xmin, ymin, xmax, ymax = extent
     x, y = xyz[:, 0], xyz[:, 1]
@@ -130,8 +135,11 @@ def _no_class_points(name, wanted_names, histogram):
     return MeshError(f"{name} has no point of class {wanted_names}. It holds {held}")
 
 
-def read_class_points(path, classes=(GROUND,), extent=None, chunk_points=CHUNK_POINTS, progress=None, is_canceled=None):
-    """Coordinates (float64) of the points of the given classes, optionally inside extent (xmin, ymin, xmax, ymax).
+def read_class_points(
+    path: str, classes: Iterable[int] = (GROUND,), extent: Optional[Tuple[float, float, float, float]] = None,
+    chunk_points: int = CHUNK_POINTS, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+) -> ClassPoints:
+    """Coordinates (n, 3) float64 of the points of the given classes, optionally inside extent (xmin, ymin, xmax, ymax).
 
     Raises MeshError for a missing, corrupt or truncated file, for no point of
     the classes (naming the classes the file does hold), and for an extent that

@@ -1,6 +1,7 @@
 """Memory checks made before the work starts, so a mesh too large for the machine is refused
 with a message instead of ending in an out-of-memory kill halfway through."""
 import os
+from typing import Optional
 
 from .errors import MeshError
 
@@ -10,7 +11,7 @@ BYTES_PER_FACE_DECIMATE = 660  # MeshLab in the child (500, measured at 32M face
 BYTES_PER_POINT_TRIANGULATE = 400  # per point of the file: 7.0 GB for 20M points (16M ground), both processes
 
 
-def available_memory():
+def available_memory() -> Optional[int]:
     """Bytes the system can still give (MemAvailable), or None where that is not known."""
     try:
         with open("/proc/meminfo", encoding="ascii") as handle:
@@ -25,7 +26,7 @@ def available_memory():
         return None
 
 
-def check_memory(units, bytes_per_unit, what, available=None):
+def check_memory(units: int, bytes_per_unit: int, what: str, available: Optional[int] = None) -> None:
     """Raise MeshError when `units` of work need more memory than is available."""
     available = available_memory() if available is None else available
     needed = units * bytes_per_unit

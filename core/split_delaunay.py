@@ -21,11 +21,12 @@ triangulates in one process instead.
 import os
 import tempfile
 import threading
+from typing import Optional, Sequence, Tuple
 
 import numpy as np
 
-from .child import WorkerError, run_worker
-from .errors import Canceled, check_canceled
+from .child import OnLevel, WorkerError, run_worker
+from .errors import CancelCheck, Canceled, Progress, check_canceled
 from .geometry import BLOCK, index_dtype
 from .startin import finite_faces, hull_vertices, insert_points, vertex_count
 
@@ -44,13 +45,15 @@ class SplitFailed(Exception):
     """The two-process triangulation could not be used; the message says why."""
 
 
-def seam_x(vertices):
+def seam_x(vertices: np.ndarray) -> float:
     """The X of the vertical seam, at the WEST_SHARE quantile of the points' X."""
     return float(np.quantile(vertices[:, 0], WEST_SHARE))
 
 
-def clear_of_seam(x, y, faces, seam, west, margin):
-    """Whether each face's circumcircle lies wholly west (or east) of the seam, by more than margin."""
+def clear_of_seam(
+    x: np.ndarray, y: np.ndarray, faces: np.ndarray, seam: float, west: bool, margin: float
+) -> np.ndarray:
+    """Whether (m,) bool each face's circumcircle lies wholly west (or east) of the seam, by more than margin."""
     clear = np.empty(len(faces), dtype=bool)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         for lo in range(0, len(faces), BLOCK):  # blocks bound the memory of the temporaries
@@ -69,7 +72,10 @@ def clear_of_seam(x, y, faces, seam, west, margin):
     return clear
 
 
-def triangulate_half(points, seam, west, margin, progress=None, is_canceled=None):
+def triangulate_half(
+    points: np.ndarray, seam: float, west: bool, margin: float, progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+) -> Tuple[np.ndarray, np.ndarray, np.ndarray, int]:
     """startinpy's TIN of one half, split for the merge: (kept, border, band, merged), indices into points.
 
     kept: the faces whose circumcircle is clear of the seam; band: the vertices
@@ -92,7 +98,7 @@ def triangulate_half(points, seam, west, margin, progress=None, is_canceled=None
     return kept, kept[band_corners >= 2], np.flatnonzero(in_band), merged
 
 
-def run_job(job, progress, on_level):
+def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
     """The worker's task: the west half's TIN from job["input"] into job["output"] (.npz)."""
     points = np.load(job["input"])
     kept, border, band, merged = triangulate_half(points, job["seam"], True, job["margin"], progress)
@@ -100,7 +106,8 @@ def run_job(job, progress, on_level):
         np.savez(handle, kept=kept.astype(index_dtype(len(points))), border=border, band=band, merged=merged)
 
 
-def load_half(path):
+def load_half(path: str) -> Tuple[np.ndarray, np.ndarray, np.ndarray, int]:
+    """The child's (kept, border, band, merged), as triangulate_half gives them."""
     with np.load(path) as data:
         return data["kept"], data["border"], data["band"], int(data["merged"])
 
@@ -142,8 +149,8 @@ def _violates_empty_circle(vertices, a, b, c, d):
     return det > INCIRCLE_TOLERANCE * size * size
 
 
-def merge(vertices, halves, is_canceled=None):
-    """The whole TIN's faces from the halves' (offset, kept, border, band), indices from their offset.
+def merge(vertices: np.ndarray, halves: Sequence[tuple], is_canceled: Optional[CancelCheck] = None) -> np.ndarray:
+    """The whole TIN's faces (m, 3) int64 from the halves' (offset, kept, border, band), indices from their offset.
 
     Raises SplitFailed when a check fails.
     """
@@ -196,8 +203,11 @@ def merge(vertices, halves, is_canceled=None):
     return faces
 
 
-def triangulate_split(vertices, interpreter, progress=None, is_canceled=None, temp_dir=None):
-    """(order, faces): the TIN of vertices[order], its west half made by a child process.
+def triangulate_split(
+    vertices: np.ndarray, interpreter: str, progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None, temp_dir: Optional[str] = None,
+) -> Tuple[np.ndarray, np.ndarray]:
+    """(order (n,), faces (m, 3) int64): the TIN of vertices (n, 3) [order], its west half made by a child process.
 
     order puts the west half's vertices first, each half in its input order;
     faces are counter-clockwise. vertices must be distinct in XY and in a

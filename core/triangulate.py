@@ -7,10 +7,11 @@ sort also brings equal XY positions together, which makes merging duplicates
 exact and cheap.
 """
 from dataclasses import dataclass
+from typing import List, Optional
 
 import numpy as np
 
-from .errors import MeshError, check_canceled
+from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .split_delaunay import SplitFailed, triangulate_split
 from .startin import finite_faces, insert_points, vertex_count, vertex_points
 
@@ -32,7 +33,8 @@ class Tin:
     orphaned_vertices: int  # vertices left without a face by that removal, dropped
     note: str = ""  # on how many cores it was triangulated, and why on one if a split failed
 
-    def lines(self):
+    def lines(self) -> List[str]:
+        """The TIN's counts as log lines."""
         text = [
             f"{self.points_in:,} points; {self.merged_duplicates:,} duplicate XY points merged",
             f"TIN: {len(self.vertices):,} vertices, {len(self.faces):,} faces",
@@ -54,8 +56,9 @@ def _spread_table():
 _SPREAD = _spread_table()
 
 
-def morton_codes(xyz):
-    """Z-order codes (uint32) of the XY positions, on a 2^16 grid over the larger span from the minimum corner.
+def morton_codes(xyz: np.ndarray) -> np.ndarray:
+    """Z-order codes (n,) uint32 of the XY positions of xyz (n, 3), on a 2^16 grid over the larger span
+    from the minimum corner.
 
     Two table lookups a point (measured at 1M points: 0.025 s, against 0.09 s for spreading 32-bit
     cells by shifts after a minimum over axis 0).
@@ -70,8 +73,8 @@ def morton_codes(xyz):
     return codes
 
 
-def spatial_order_unique(xyz, duplicates="lowest"):
-    """Indices of one point per distinct XY, in Morton order.
+def spatial_order_unique(xyz: np.ndarray, duplicates: str = "lowest") -> np.ndarray:
+    """Indices (k,) of one point of xyz (n, 3) per distinct XY, in Morton order.
 
     Among points with the same XY the rule keeps the lowest Z, the highest Z or
     the first in input order. Points of one Morton cell sit together after the
@@ -143,7 +146,10 @@ def _long_faces(vertices, faces, max_edge_length):
     return long_edge
 
 
-def triangulate(points, duplicates="lowest", max_edge_length=0.0, progress=None, is_canceled=None, interpreter=None):
+def triangulate(
+    points: np.ndarray, duplicates: str = "lowest", max_edge_length: float = 0.0, progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None, interpreter: Optional[str] = None,
+) -> Tin:
     """2.5D Delaunay TIN of (n, 3) points; max_edge_length > 0 drops faces with a longer XY edge.
 
     The output vertices are the input rows themselves, so national-grid
@@ -198,7 +204,7 @@ def triangulate(points, duplicates="lowest", max_edge_length=0.0, progress=None,
     )
 
 
-def grid_points(values, valid, x_centres, y_centres):
+def grid_points(values: np.ndarray, valid: np.ndarray, x_centres: np.ndarray, y_centres: np.ndarray) -> np.ndarray:
     """(k, 3) points of the valid cells of a height grid (rows, cols), at the given cell centres."""
     rows, cols = np.nonzero(valid)
     return np.column_stack([x_centres[cols], y_centres[rows], values[rows, cols]])

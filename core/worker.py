@@ -18,6 +18,7 @@ import importlib
 import json
 import os
 import sys
+from typing import List
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PLUGIN_DIR = os.path.dirname(HERE)
@@ -49,7 +50,8 @@ def _read_job(args):
         return json.load(handle)
 
 
-def main(args):
+def main(args: List[str]) -> int:
+    """Run the job the arguments or stdin give; the process's exit code."""
     job = None if args == ["--check"] else _read_job(args)
     task = DECIMATE if job is None else job.get("task", DECIMATE)
     if task not in TASKS:

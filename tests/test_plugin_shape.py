@@ -89,7 +89,7 @@ def test_loaded_edges_are_styled_by_angle(provider, tmp_path):
     QgsProject.instance().removeAllMapLayers()
 
 
-@pytest.mark.skipif(not os.path.isdir(os.path.join(ROOT, ".git")), reason="make package archives the git HEAD")
+@pytest.mark.skipif(not os.path.exists(os.path.join(ROOT, ".git")), reason="make package archives the git HEAD")
 def test_package_holds_the_plugin_without_tests(tmp_path):
     subprocess.run(["make", "-s", "package"], cwd=ROOT, check=True, capture_output=True)
     version = configparser.ConfigParser()
@@ -99,6 +99,7 @@ def test_package_holds_the_plugin_without_tests(tmp_path):
     assert all(name.startswith("tin_edge_detection/") for name in names)
     assert "tin_edge_detection/metadata.txt" in names
     assert "tin_edge_detection/core/dihedral.py" in names
+    assert "tin_edge_detection/core/synthetic.py" not in names  # test data lives in tests/synthetic.py
     assert "tin_edge_detection/i18n/tin_edge_detection_sk.qm" in names
     for excluded in ("tests/", "bench/", ".ci/", "scripts/", "Makefile", "pytest.ini", "requirements-test.txt"):
         assert not any(name.startswith("tin_edge_detection/" + excluded) for name in names), excluded

@@ -24,7 +24,9 @@ def test_metadata_declares_the_supported_qgis_range():
 def test_core_imports_without_qgis():
     code = (
         "import sys; sys.path.insert(0, %r)\n"
-        "import tin_edge_detection.core.dihedral, tin_edge_detection.core.mesh_io, tin_edge_detection.core.polylines\n"
+        "import importlib, pkgutil, tin_edge_detection.core as core\n"
+        "for module in pkgutil.iter_modules(core.__path__):\n"
+        "    importlib.import_module('tin_edge_detection.core.' + module.name)\n"
         "assert not [m for m in sys.modules if m.startswith(('qgis', 'PyQt'))], 'core pulled in QGIS'\n" % PLUGIN_PATH
     )
     subprocess.run([sys.executable, "-c", code], check=True)

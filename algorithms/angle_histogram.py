@@ -10,7 +10,6 @@ from qgis.core import (
     QgsProcessingException,
     QgsProcessingMultiStepFeedback,
     QgsProcessingOutputNumber,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterMultipleLayers,
@@ -34,10 +33,8 @@ from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.report import IMAGE_FORMATS, write_html, write_image
 from .base import TinEdgesAlgorithm, check_mesh_input, mesh_input_from, run_core
 from .output import discard_output, write_table
+from .suggestions import METHODS, add_method_input, chosen_method, method_help, method_label
 
-METHODS = tuple(SUGGESTION_METHODS)  # the enum's order
-SUGGESTION_FIELDS = {"rosin": "suggest_rosin", "otsu": "suggest_otsu", "mad": "suggest_mad",
-                     "top_percent": "suggest_top_p"}
 BIN_FIELDS = (
     ("level", QMetaType.Type.Int),
     ("bin_start", QMetaType.Type.Double),
@@ -59,7 +56,7 @@ SUMMARY_FIELDS = (
     ("p90", QMetaType.Type.Double),
     ("p95", QMetaType.Type.Double),
     ("p99", QMetaType.Type.Double),
-) + tuple((field, QMetaType.Type.Double) for field in SUGGESTION_FIELDS.values())
+) + tuple((method.field, QMetaType.Type.Double) for method in SUGGESTION_METHODS.values())
 
 
 def _mesh_values(value):
@@ -107,31 +104,6 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
     def display_name(self):
         return self.tr("Angle histograms and threshold suggestion")
 
-    def method_help(self):
-        return {
-            "rosin": self.tr(
-                "Rosin's unimodal method (Rosin 2001): a straight line from the histogram's peak to its last "
-                "non-empty bin; the bin lying furthest below that line is the corner where the mass of "
-                "near-coplanar edges (smooth ground and noise) gives way to the tail of breaks. The threshold is "
-                "that bin's end. No parameter; the same for any scale of the axes."
-            ),
-            "otsu": self.tr(
-                "Otsu's method (Otsu 1979): the bin end that splits the angles into the two classes with the "
-                "largest between-class variance. It assumes two populations; a terrain histogram usually has one "
-                "peak and a tail, so it may land anywhere in the tail."
-            ),
-            "mad": self.tr(
-                "Median + k·1.4826·MAD: k robust standard deviations above the median angle (MAD = median "
-                "absolute deviation from the median; 1.4826·MAD estimates the standard deviation of normal noise). "
-                "It treats the near-flat edges as Gaussian noise and needs k (default 3)."
-            ),
-            "top_percent": self.tr(
-                "Top p %: the angle that the steepest p % of the edges exceed (default 5 %, about the share the "
-                "paper's thresholds kept: 3.85 % above 30° in Rača, 6.4 % above 35° in the quarry). It fixes the "
-                "share of edges in advance instead of reading a break from the data."
-            ),
-        }
-
     def row_limit_note(self):
         return self.tr(
             "Counts are exact over all interior edges, at any mesh size. The paper's level-1 totals (1,048,575 "
@@ -141,7 +113,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         )
 
     def short_help(self):
-        methods = "".join(f"<li>{self.method_help()[name]}</li>" for name in METHODS)
+        methods = "".join(f"<li>{text}</li>" for text in method_help().values())
         return self.tr(
             "Histograms of the dihedral angles of one or more TINs — for example the levels of a decimation — to "
             "choose the threshold of <i>Detect edges</i>, as the paper's Fig. 7–9 and Tab. 5 do. For each level the "
@@ -192,16 +164,10 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         ))
         self.addParameter(threshold)
 
-        method = QgsProcessingParameterEnum(
-            self.METHOD, self.tr("Suggestion to output"),
-            [self.tr("Rosin (unimodal)"), self.tr("Otsu"), self.tr("Median + k·1.4826·MAD"), self.tr("Top p %")],
-            defaultValue=0,
-        )
-        method.setHelp(self.tr(
+        add_method_input(self, self.METHOD, self.tr("Suggestion to output"), self.tr(
             "Which suggestion becomes the output Suggested threshold (and the threshold, when none is given). "
-            "All four are computed, tabulated and drawn."
+            "All of them are computed, tabulated and drawn."
         ))
-        self.addParameter(method)
 
         mad_k = QgsProcessingParameterNumber(
             self.MAD_K, self.tr("k of median + k·1.4826·MAD"), Qgis.ProcessingNumberParameterType.Double,
@@ -256,8 +222,8 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             ("PERCENT_ABOVE", self.tr("Edges above the threshold, first level (%)")),
             ("LEVELS", self.tr("Levels")),
         ) + tuple(
-            (f"SUGGESTED_{name.upper()}", self.tr("Suggested threshold, first level: {}").format(label))
-            for name, label in SUGGESTION_METHODS.items()
+            (method.output, self.tr("Suggested threshold, first level: {}").format(method_label(name)))
+            for name, method in SUGGESTION_METHODS.items()
         ):
             self.addOutput(QgsProcessingOutputNumber(name, description))
 
@@ -288,7 +254,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         mad_k = self.parameterAsDouble(parameters, self.MAD_K, context)
         top_percent = self.parameterAsDouble(parameters, self.TOP_PERCENT, context)
         check_suggestion_parameters(mad_k, top_percent)
-        method = METHODS[self.parameterAsEnum(parameters, self.METHOD, context)]
+        method = chosen_method(self, parameters, self.METHOD, context)
         return bin_width, threshold, method, mad_k, top_percent
 
     def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
@@ -343,7 +309,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             self._log_level(number, level, feedback)
         if threshold is None:
             feedback.pushInfo(self.tr("No threshold given: the first level's {} suggestion, {:.4g}°, is marked and "
-                                      "counted on every level.").format(SUGGESTION_METHODS[method], levels[0].threshold))
+                                      "counted on every level.").format(method_label(method), levels[0].threshold))
 
         steps.setCurrentStep(2 * len(meshes))
         results = self._write_tables(parameters, context, levels)
@@ -357,13 +323,13 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             (self.tr("Bin width"), f"{bin_width:g}°"),
             (self.tr("Threshold"), f"{levels[0].threshold:.4g}°" + (
                 "" if threshold is not None else self.tr(" (the first level's {} suggestion)").format(
-                    SUGGESTION_METHODS[method]))),
+                    method_label(method)))),
             (self.tr("Suggestion parameters"), f"k = {mad_k:g}, p = {top_percent:g} %"),
             (self.tr("Made by"), f"tinedges:anglehistogram, TIN Edge Detection {version}".strip()),
         ]
         written = []
         try:
-            write_html(html_path, levels, method, settings, self.method_help(), [self.row_limit_note()])
+            write_html(html_path, levels, method, settings, method_help(), [self.row_limit_note()])
             written.append(html_path)
             if image_path:
                 write_image(image_path, levels, method)
@@ -382,7 +348,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             THRESHOLD_USED=first.threshold,
             PERCENT_ABOVE=first.percent_above,
             LEVELS=len(levels),
-            **{f"SUGGESTED_{name.upper()}": value for name, value in first.suggestions.items()},
+            **{SUGGESTION_METHODS[name].output: value for name, value in first.suggestions.items()},
         )
         return results
 
@@ -425,6 +391,6 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             [number, level.name, level.faces, level.interior_edges, level.threshold, level.edges_above,
              level.percent_above, level.statistics.mean, level.statistics.median, level.statistics.p90,
              level.statistics.p95, level.statistics.p99]
-            + [level.suggestions[name] for name in SUGGESTION_FIELDS]
+            + [level.suggestions[name] for name in METHODS]
             for number, level in enumerate(levels, start=1)
         ]

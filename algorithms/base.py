@@ -20,6 +20,7 @@ from qgis.PyQt.QtGui import QIcon
 from ..core.child import WorkerError
 from ..core.interpreter import INTERPRETER_SETTING, find_interpreter
 from ..core.errors import Canceled, MeshError
+from ..core.i18n import tr_noop
 from ..core.mesh_io import MESH_EXTENSIONS, read_ply_crs
 from ..core.pointcloud import LAS_EXTENSIONS
 
@@ -30,11 +31,6 @@ TRANSLATION_CONTEXT = "TinEdgeDetection"  # one context, so scripts/translations
 
 def tr(text):
     return QCoreApplication.translate(TRANSLATION_CONTEXT, text)
-
-
-def tr_noop(text):
-    """Marks a string for translation where it is defined; tr() translates it where shown."""
-    return text
 
 
 GROUPS = {

@@ -21,7 +21,7 @@ from qgis.PyQt.QtCore import QMetaType
 from ..core.dihedral import EDGE_KINDS, convexity_names, dihedral_angles
 from ..core.errors import MeshError
 from ..core.hierarchy import default_tolerance, level_colour, persistence
-from ..core.histogram import DEFAULT_METHOD, SUGGESTION_METHODS, analyse_angles
+from ..core.histogram import analyse_angles
 from ..core.levels import parse_levels
 from ..core.cleaning import read_clean_mesh
 from ..core.mesh_io import declared_faces
@@ -35,7 +35,6 @@ from .base import (
     resolve_mesh_input,
     run_core,
 )
-from .angle_histogram import AngleHistogramAlgorithm
 from .output import (
     LevelStyle,
     MeshLayerStyle,
@@ -46,8 +45,8 @@ from .output import (
     write_features,
     write_table,
 )
+from .suggestions import add_method_input, chosen_method, method_help, method_label
 
-METHODS = tuple(SUGGESTION_METHODS)
 EDGE_FIELDS = (
     ("level", QMetaType.Type.Int),
     ("angle_deg", QMetaType.Type.Double),
@@ -132,13 +131,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         threshold.setHelp(self.tr("With one angle for every level: edges above it are detected (paper: 30–35°)."))
         self.addParameter(threshold)
 
-        method = QgsProcessingParameterEnum(
-            self.METHOD, self.tr("Suggestion method"), [SUGGESTION_METHODS[m] for m in METHODS],
-            defaultValue=METHODS.index(DEFAULT_METHOD),
-        )
-        method.setHelp(self.tr("With suggested thresholds: the histogram method (see 'Angle histograms')."))
-        method.setFlags(method.flags() | Qgis.ProcessingParameterFlag.Advanced)
-        self.addParameter(method)
+        add_method_input(self, self.METHOD, self.tr("Suggestion method"), self.tr(
+            "With suggested thresholds: the histogram method (see 'Angle histograms')."), advanced=True)
 
         add_edge_type_input(self, self.EDGE_TYPE)
 
@@ -209,7 +203,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             raise QgsProcessingException(str(exc)) from exc
         suggested = self.parameterAsEnum(parameters, self.THRESHOLD_MODE, context) == 1
         threshold = None if suggested else self.parameterAsDouble(parameters, self.THRESHOLD, context)
-        method = METHODS[self.parameterAsEnum(parameters, self.METHOD, context)]
+        method = chosen_method(self, parameters, self.METHOD, context)
         kind = EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
         tolerance = self.parameterAsDouble(parameters, self.TOLERANCE, context)
         folder = self.parameterAsFileOutput(parameters, self.LEVELS_FOLDER, context)
@@ -289,7 +283,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         results = {self.LEVELS_FOLDER: folder, self.EDGES: edges_id, self.SUMMARY: summary_id}
         if report_path:
             write_html(report_path, [m["analysis"] for m in measured], method,
-                       self._report_settings(threshold, method, kind), AngleHistogramAlgorithm.method_help(self))
+                       self._report_settings(threshold, method, kind), method_help())
             results[self.REPORT] = report_path
         LevelStyle.attach(context, edges_id, {n: level_colour(n, len(measured)) for n in range(1, len(measured) + 1)})
         results.update(LEVEL_COUNT=len(measured), FINEST_EDGES=len(finest["angle"]), PERSISTENT_EDGES=persistent)
@@ -384,7 +378,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
 
     def _report_settings(self, threshold, method, kind):
         if threshold is None:
-            chosen = self.tr("suggested per level ({})").format(SUGGESTION_METHODS[method])
+            chosen = self.tr("suggested per level ({})").format(method_label(method))
         else:
             chosen = self.tr("{:g}° at every level").format(threshold)
         return [(self.tr("Threshold"), chosen), (self.tr("Edges"), kind)]

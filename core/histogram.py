@@ -6,22 +6,15 @@ the cumulative share at a bin end b is the share of edges with angle <= b,
 and 1 minus it is exactly the share that `EdgeTable.select(b)` keeps.
 """
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 
 from .errors import MeshError
+from .i18n import tr_noop
 
 MAX_ANGLE = 180.0
 MAD_SCALE = 1.4826  # makes the MAD estimate the standard deviation of a normal distribution
-
-# name -> label, in the order the report shows them
-SUGGESTION_METHODS = {
-    "rosin": "Rosin (unimodal)",
-    "otsu": "Otsu",
-    "mad": "median + k·1.4826·MAD",
-    "top_percent": "top p %",
-}
-DEFAULT_METHOD = "rosin"
 
 
 def check_bin_width(bin_width):
@@ -181,6 +174,77 @@ def top_percent_threshold(angles, percent=5.0):
 
 
 @dataclass(frozen=True)
+class SuggestionInput:
+    """What a suggestion method may read of one level."""
+
+    angles: np.ndarray  # (e,) float64 degrees, every interior edge
+    histogram: AngleHistogram
+    statistics: AngleStatistics
+    mad_k: float
+    top_percent: float
+
+
+@dataclass(frozen=True)
+class SuggestionMethod:
+    """One threshold-suggestion method: all that the enum, help, report, tables and outputs show of it.
+
+    The strings are plain English marked with tr_noop; the algorithms translate them with tr().
+    """
+
+    name: str  # key of LevelAnalysis.suggestions
+    label: str  # enum option, report heading
+    parameter_label: str  # the label with this run's parameters: {k} and {p} are filled in
+    help: str
+    field: str  # column of the summary tables
+    style: tuple  # (colour, marker, dash pattern) of its lines in the figures, told apart in print too
+    suggest: Callable[[SuggestionInput], float]  # the threshold in degrees
+
+    @property
+    def output(self):
+        """The name of the algorithm output that holds the first level's suggestion."""
+        return f"SUGGESTED_{self.name.upper()}"
+
+    def label_with(self, mad_k, top_percent):
+        return self.parameter_label.format(k=f"{mad_k:g}", p=f"{top_percent:g}")
+
+
+# in the enum's order: a new method goes at the end, so that saved models keep their choices
+SUGGESTION_METHODS = {method.name: method for method in (
+    SuggestionMethod(
+        "rosin", tr_noop("Rosin (unimodal)"), "Rosin (unimodal)", tr_noop(
+            "Rosin's unimodal method (Rosin 2001): a straight line from the histogram's peak to its last "
+            "non-empty bin; the bin lying furthest below that line is the corner where the mass of "
+            "near-coplanar edges (smooth ground and noise) gives way to the tail of breaks. The threshold is "
+            "that bin's end. No parameter; the same for any scale of the axes."),
+        "suggest_rosin", ("#d62728", "v", (0, (1.5, 1.5))), lambda level: rosin_threshold(level.histogram),
+    ),
+    SuggestionMethod(
+        "otsu", tr_noop("Otsu"), "Otsu", tr_noop(
+            "Otsu's method (Otsu 1979): the bin end that splits the angles into the two classes with the "
+            "largest between-class variance. It assumes two populations; a terrain histogram usually has one "
+            "peak and a tail, so it may land anywhere in the tail."),
+        "suggest_otsu", ("#9467bd", "D", (0, (5, 2, 1, 2))), lambda level: otsu_threshold(level.histogram),
+    ),
+    SuggestionMethod(
+        "mad", tr_noop("Median + k·1.4826·MAD"), "median + {k}·1.4826·MAD", tr_noop(
+            "Median + k·1.4826·MAD: k robust standard deviations above the median angle (MAD = median "
+            "absolute deviation from the median; 1.4826·MAD estimates the standard deviation of normal noise). "
+            "It treats the near-flat edges as Gaussian noise and needs k (default 3)."),
+        "suggest_mad", ("#2ca02c", "s", (0, (3, 1.5))), lambda level: mad_threshold(level.statistics, level.mad_k),
+    ),
+    SuggestionMethod(
+        "top_percent", tr_noop("Top p %"), "top {p} %", tr_noop(
+            "Top p %: the angle that the steepest p % of the edges exceed (default 5 %, about the share the "
+            "paper's thresholds kept: 3.85 % above 30° in Rača, 6.4 % above 35° in the quarry). It fixes the "
+            "share of edges in advance instead of reading a break from the data."),
+        "suggest_top_p", ("#e6550d", "o", (0, (1, 3))),
+        lambda level: top_percent_threshold(level.angles, level.top_percent),
+    ),
+)}
+DEFAULT_METHOD = "rosin"
+
+
+@dataclass(frozen=True)
 class LevelAnalysis:
     """Everything the report and the tables show for one mesh (decimation level)."""
 
@@ -205,11 +269,7 @@ class LevelAnalysis:
 
     def suggestion_label(self, name):
         """The method's name with this analysis's parameters, e.g. 'median + 3·1.4826·MAD'."""
-        if name == "mad":
-            return f"median + {self.mad_k:g}·1.4826·MAD"
-        if name == "top_percent":
-            return f"top {self.top_percent:g} %"
-        return SUGGESTION_METHODS[name]
+        return SUGGESTION_METHODS[name].label_with(self.mad_k, self.top_percent)
 
     def percent_of(self, edges):
         # the same expression as tinedges:detectedges' SELECTED_PERCENT, so the two agree to the bit
@@ -229,12 +289,8 @@ def analyse_angles(name, faces, angles, bin_width, threshold=None, mad_k=3.0, to
     angles = _checked_angles(angles)
     histogram = bin_angles(angles, bin_width)
     statistics = angle_statistics(angles)
-    suggestions = {
-        "rosin": rosin_threshold(histogram),
-        "otsu": otsu_threshold(histogram),
-        "mad": mad_threshold(statistics, mad_k),
-        "top_percent": top_percent_threshold(angles, top_percent),
-    }
+    data = SuggestionInput(angles, histogram, statistics, float(mad_k), float(top_percent))
+    suggestions = {name: method.suggest(data) for name, method in SUGGESTION_METHODS.items()}
     if threshold is None:
         threshold = suggestions[method]
     check_threshold(threshold)

@@ -27,13 +27,6 @@ BAR_COLOUR = "#9ecae1"
 BAR_EDGE = "#6baed6"
 CDF_COLOUR = "#08519c"
 RIM_COLOUR = "#4d4d4d"
-# colour, marker and line style of each suggestion, told apart in print too
-SUGGESTION_STYLE = {
-    "rosin": ("#d62728", "v", (0, (1.5, 1.5))),
-    "otsu": ("#9467bd", "D", (0, (5, 2, 1, 2))),
-    "mad": ("#2ca02c", "s", (0, (3, 1.5))),
-    "top_percent": ("#e6550d", "o", (0, (1, 3))),
-}
 CDF_VIEW = 0.98  # the x axis ends where every level's CDF has passed this share
 PANEL_SIZE = (7.2, 4.0)  # inches
 
@@ -82,7 +75,7 @@ def draw_level(ax, number, level, method, x_max, fontsize=9):
     ]
     top = blended_transform_factory(ax.transData, ax.transAxes)
     for rank, (name, value) in enumerate(level.suggestions.items()):
-        colour, marker, dashes = SUGGESTION_STYLE[name]
+        colour, marker, dashes = SUGGESTION_METHODS[name].style
         ax.axvline(value, color=colour, linestyle=dashes, linewidth=1.3, zorder=4, gid=f"suggestion-{name}")
         # staggered markers keep suggestions that coincide apart
         ax.plot([value], [0.96 - 0.06 * rank], marker=marker, color=colour, markersize=6, transform=top,
@@ -268,9 +261,9 @@ def report_html(levels, method, settings, method_help, notes=()):
                      "all levels, with the threshold dashed black.</figcaption></figure>")
 
     parts += ["<h2>Threshold suggestions</h2>", "<dl>"]
-    for name, label in SUGGESTION_METHODS.items():
+    for name, suggestion in SUGGESTION_METHODS.items():
         default = " (default)" if name == method else ""
-        parts.append(f"<dt>{esc(label)}{default}</dt><dd>{esc(method_help[name])}</dd>")
+        parts.append(f"<dt>{esc(suggestion.label)}{default}</dt><dd>{esc(method_help[name])}</dd>")
     parts.append("</dl>")
     parts += [f'<p class="note">{esc(note)}</p>' for note in notes]
     parts += ["</body>", "</html>", ""]

@@ -10,26 +10,6 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>Rosin's unimodal method (Rosin 2001): a straight line from the histogram's peak to its last non-empty bin; the bin lying furthest below that line is the corner where the mass of near-coplanar edges (smooth ground and noise) gives way to the tail of breaks. The threshold is that bin's end. No parameter; the same for any scale of the axes.</source>
-      <translation>Rosinova unimodálna metóda (Rosin 2001): priamka od maxima histogramu po jeho posledný neprázdny interval; interval, ktorý leží najďalej pod touto priamkou, je koleno, kde masa takmer koplanárnych hrán (hladký terén a šum) prechádza do chvosta lomov terénu. Prahová hodnota je koniec tohto intervalu. Bez parametra; rovnaká pri akejkoľvek mierke osí.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
-      <source>Otsu's method (Otsu 1979): the bin end that splits the angles into the two classes with the largest between-class variance. It assumes two populations; a terrain histogram usually has one peak and a tail, so it may land anywhere in the tail.</source>
-      <translation>Otsuova metóda (Otsu 1979): koniec intervalu, ktorý rozdelí uhly do dvoch tried s najväčším medzitriednym rozptylom. Predpokladá dve populácie; histogram terénu má zvyčajne jedno maximum a chvost, takže prahová hodnota môže padnúť kamkoľvek do chvosta.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
-      <source>Median + k·1.4826·MAD: k robust standard deviations above the median angle (MAD = median absolute deviation from the median; 1.4826·MAD estimates the standard deviation of normal noise). It treats the near-flat edges as Gaussian noise and needs k (default 3).</source>
-      <translation>Medián + k·1.4826·MAD: k robustných smerodajných odchýlok nad mediánom uhlov (MAD = medián absolútnych odchýlok od mediánu; 1.4826·MAD odhaduje smerodajnú odchýlku normálneho šumu). Takmer rovinné hrany považuje za gaussovský šum a potrebuje k (predvolene 3).</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
-      <source>Top p %: the angle that the steepest p % of the edges exceed (default 5 %, about the share the paper's thresholds kept: 3.85 % above 30° in Rača, 6.4 % above 35° in the quarry). It fixes the share of edges in advance instead of reading a break from the data.</source>
-      <translation>Horných p %: uhol, ktorý prekračuje najstrmších p % hrán (predvolene 5 %, približne podiel, ktorý ponechali prahové hodnoty v článku: 3.85 % nad 30° v Rači, 6.4 % nad 35° v lome). Podiel hrán určuje vopred namiesto toho, aby lom terénu odčítal z dát.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
       <source>Counts are exact over all interior edges, at any mesh size. The paper's level-1 totals (1,048,575 edges in every dataset) are the row limit of a spreadsheet (2²⁰ − 1 rows), not the real count: a TIN of 1,000,000 faces has about 1,500,000 interior edges (three edges a face, nearly all shared by two faces), so its totals and percentages differ from the paper's Tab. 5.</source>
       <translation>Počty sú presné a zahŕňajú všetky vnútorné hrany pri akejkoľvek veľkosti siete. Súčty úrovne 1 v článku (1,048,575 hrán v každom súbore údajov) sú limitom počtu riadkov tabuľkového procesora (2²⁰ − 1 riadkov), nie skutočným počtom: TIN s 1,000,000 trojuholníkov má asi 1,500,000 vnútorných hrán (tri hrany na trojuholník, takmer všetky zdieľané dvoma trojuholníkmi), takže jej súčty a percentá sa líšia od Tab. 5 v článku.</translation>
     </message>
@@ -75,28 +55,8 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>Rosin (unimodal)</source>
-      <translation>Rosin (unimodálny)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
-      <source>Otsu</source>
-      <translation>Otsu</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
-      <source>Median + k·1.4826·MAD</source>
-      <translation>Medián + k·1.4826·MAD</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
-      <source>Top p %</source>
-      <translation>Horných p %</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
-      <source>Which suggestion becomes the output Suggested threshold (and the threshold, when none is given). All four are computed, tabulated and drawn.</source>
-      <translation>Ktorý návrh sa stane výstupom Navrhnutá prahová hodnota (a prahovou hodnotou, ak nie je zadaná). Všetky štyri sa vypočítajú, uvedú v tabuľkách a vykreslia.</translation>
+      <source>Which suggestion becomes the output Suggested threshold (and the threshold, when none is given). All of them are computed, tabulated and drawn.</source>
+      <translation>Ktorý návrh sa stane výstupom Navrhnutá prahová hodnota (a prahovou hodnotou, ak nie je zadaná). Všetky sa vypočítajú, uvedú v tabuľkách a vykreslia.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -1098,6 +1058,46 @@
       <location filename="../algorithms/triangulate_ground.py" />
       <source>All {:,} cells of band {} of {} are no-data{}: there is nothing to triangulate.</source>
       <translation>Všetkých {:,} buniek pásma {} rastra {} je bez údajov{}: nie je čo triangulovať.</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>Rosin (unimodal)</source>
+      <translation>Rosin (unimodálny)</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>Rosin's unimodal method (Rosin 2001): a straight line from the histogram's peak to its last non-empty bin; the bin lying furthest below that line is the corner where the mass of near-coplanar edges (smooth ground and noise) gives way to the tail of breaks. The threshold is that bin's end. No parameter; the same for any scale of the axes.</source>
+      <translation>Rosinova unimodálna metóda (Rosin 2001): priamka od maxima histogramu po jeho posledný neprázdny interval; interval, ktorý leží najďalej pod touto priamkou, je koleno, kde masa takmer koplanárnych hrán (hladký terén a šum) prechádza do chvosta lomov terénu. Prahová hodnota je koniec tohto intervalu. Bez parametra; rovnaká pri akejkoľvek mierke osí.</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>Otsu</source>
+      <translation>Otsu</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>Otsu's method (Otsu 1979): the bin end that splits the angles into the two classes with the largest between-class variance. It assumes two populations; a terrain histogram usually has one peak and a tail, so it may land anywhere in the tail.</source>
+      <translation>Otsuova metóda (Otsu 1979): koniec intervalu, ktorý rozdelí uhly do dvoch tried s najväčším medzitriednym rozptylom. Predpokladá dve populácie; histogram terénu má zvyčajne jedno maximum a chvost, takže prahová hodnota môže padnúť kamkoľvek do chvosta.</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>Median + k·1.4826·MAD</source>
+      <translation>Medián + k·1.4826·MAD</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>Median + k·1.4826·MAD: k robust standard deviations above the median angle (MAD = median absolute deviation from the median; 1.4826·MAD estimates the standard deviation of normal noise). It treats the near-flat edges as Gaussian noise and needs k (default 3).</source>
+      <translation>Medián + k·1.4826·MAD: k robustných smerodajných odchýlok nad mediánom uhlov (MAD = medián absolútnych odchýlok od mediánu; 1.4826·MAD odhaduje smerodajnú odchýlku normálneho šumu). Takmer rovinné hrany považuje za gaussovský šum a potrebuje k (predvolene 3).</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>Top p %</source>
+      <translation>Horných p %</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>Top p %: the angle that the steepest p % of the edges exceed (default 5 %, about the share the paper's thresholds kept: 3.85 % above 30° in Rača, 6.4 % above 35° in the quarry). It fixes the share of edges in advance instead of reading a break from the data.</source>
+      <translation>Horných p %: uhol, ktorý prekračuje najstrmších p % hrán (predvolene 5 %, približne podiel, ktorý ponechali prahové hodnoty v článku: 3.85 % nad 30° v Rači, 6.4 % nad 35° v lome). Podiel hrán určuje vopred namiesto toho, aby lom terénu odčítal z dát.</translation>
     </message>
     <message>
       <location filename="../processing_provider/provider.py" />

@@ -2,7 +2,9 @@
 
 Strings are the literal first arguments of tr(...), self.tr(...), algorithm.tr(...)
 and tr_noop(...) calls; the plugin translates them all in one context (see
-algorithms/base.py). Usage: python3 scripts/translations.py [--check]
+algorithms/base.py). Core, which cannot import QGIS, marks its user-visible
+strings with core.i18n.tr_noop, and the algorithms translate them where shown.
+Usage: python3 scripts/translations.py [--check]
 --check exits 1 when a .ts file is not up to date with the sources.
 """
 import ast
@@ -13,7 +15,7 @@ import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONTEXT = "TinEdgeDetection"
-SOURCES = ("plugin.py", "processing_provider/*.py", "algorithms/*.py")
+SOURCES = ("plugin.py", "processing_provider/*.py", "algorithms/*.py", "core/*.py")
 LANGUAGES = {"sk": "sk_SK"}
 
 

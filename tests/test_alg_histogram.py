@@ -286,3 +286,20 @@ def test_a_report_that_cannot_be_written_takes_the_tables_with_it(provider, leve
     with pytest.raises(QgsProcessingException, match="Cannot write the report"):
         run({"INPUT": levels[:1], "OUTPUT_HTML": str(blocked / "report.html"), "BINS": str(bins)})
     assert not bins.exists()
+
+
+def test_the_method_choices_and_outputs_follow_the_suggestion_registry(provider):
+    from qgis.core import QgsApplication
+
+    from tin_edge_detection.core.histogram import SUGGESTION_METHODS
+
+    registry = QgsApplication.processingRegistry()
+    labels = [method.label for method in SUGGESTION_METHODS.values()]
+    for algorithm in ("tinedges:anglehistogram", "tinedges:edgehierarchy"):
+        choice = registry.algorithmById(algorithm).parameterDefinition("METHOD")
+        assert choice.options() == labels
+        assert choice.defaultValue() == list(SUGGESTION_METHODS).index("rosin")
+    histogram = registry.algorithmById("tinedges:anglehistogram")
+    outputs = {output.name() for output in histogram.outputDefinitions()}
+    assert {method.output for method in SUGGESTION_METHODS.values()} <= outputs
+    assert "Rosin's unimodal method" in histogram.shortHelpString()

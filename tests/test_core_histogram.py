@@ -255,6 +255,26 @@ def test_html_report_stands_alone_with_one_figure_per_level(tmp_path):
     assert not [n for n in os.listdir(tmp_path) if n.startswith(".tmp-")]
 
 
+def test_a_method_added_to_the_registry_is_computed_labelled_and_drawn(tmp_path, monkeypatch):
+    median = histogram.SuggestionMethod(
+        "median", "The median", "the median", "Half of the edges are steeper.", "suggest_median",
+        ("#123456", "x", (0, (2, 2))), lambda level: level.statistics.median,
+    )
+    monkeypatch.setitem(histogram.SUGGESTION_METHODS, "median", median)
+    table, faces = staircase(noise=0.01)
+    level = histogram.analyse_angles("steps.ply", faces, table.angle_deg, 1.0, method="median")
+    assert level.threshold == level.suggestions["median"] == pytest.approx(np.median(table.angle_deg))
+    assert level.suggestions_above["median"] == int((table.angle_deg > level.threshold).sum())
+    assert median.output == "SUGGESTED_MEDIAN" and level.suggestion_label("median") == "the median"
+    help_text = {**METHOD_HELP, "median": median.help}
+    text = report.report_html([level], "median", [], help_text)
+    page = _Page()
+    page.feed(text)
+    assert "level-1-suggestion-median" in page.ids
+    assert "<dt>The median (default)</dt><dd>Half of the edges are steeper.</dd>" in text
+    assert "<th>the median</th>" in text
+
+
 def _attributes(text):
     found = []
 

@@ -11,6 +11,8 @@ from typing import List, Sequence, Tuple
 
 from .errors import MeshError
 
+MAX_FACES = 2**31 - 1  # MeshLab (and the worker's pybind11 calls) count faces in 32-bit integers
+
 
 @dataclass(frozen=True)
 class Level:
@@ -59,6 +61,9 @@ def _parse_level(token, position):
             f"Level {position} ('{token}') is neither a face count (a whole number of 1 or more) "
             "nor a share of the previous level (a number below 1)"
         )
+    if value > MAX_FACES:
+        raise MeshError(f"Level {position} ('{token}') asks for more faces than MeshLab can count: "
+                        f"a face count is at most {MAX_FACES:,}")
     return Level(faces=int(value))
 
 

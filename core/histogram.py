@@ -5,6 +5,7 @@ Bins are closed on the right: the first holds [0, w], the others (a, b]. So
 the cumulative share at a bin end b is the share of edges with angle <= b,
 and 1 minus it is exactly the share that `EdgeTable.select(b)` keeps.
 """
+import math
 from dataclasses import dataclass
 from typing import Callable
 
@@ -65,6 +66,15 @@ class AngleHistogram:
     def cumulative(self):
         """Share of edges with an angle up to each bin end."""
         return np.cumsum(self.counts) / self.total
+
+    def coarsened(self, max_bins):
+        """At most `max_bins` bins, each merging whole bins of this one: the counts stay exact at its limits."""
+        factor = math.ceil(len(self.counts) / max_bins)
+        if factor <= 1:
+            return self
+        starts = np.arange(0, len(self.counts), factor)
+        return AngleHistogram(edges=np.r_[self.edges[starts], self.edges[-1]],
+                              counts=np.add.reduceat(self.counts, starts))
 
 
 def bin_edges(bin_width):

@@ -15,6 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.legend_handler import HandlerTuple
 from matplotlib.lines import Line2D
+from matplotlib.text import Text
 from matplotlib.transforms import blended_transform_factory
 
 from .errors import MeshError
@@ -27,8 +28,16 @@ BAR_COLOUR = "#9ecae1"
 BAR_EDGE = "#6baed6"
 CDF_COLOUR = "#08519c"
 RIM_COLOUR = "#4d4d4d"
+MAX_DRAWN_BINS = 720  # bars a panel draws at most: finer bins are merged in the figures, the tables keep them
 CDF_VIEW = 0.98  # the x axis ends where every level's CDF has passed this share
 PANEL_SIZE = (7.2, 4.0)  # inches
+
+
+def plain_text(figure):
+    """Every text of the figure shown as written: a file name such as 'dollar $\\foo$.ply' is no mathtext."""
+    for text in figure.findobj(Text):
+        text.set_parse_math(False)
+    return figure
 
 
 def level_label(number, level):
@@ -48,7 +57,7 @@ def x_limit(levels):
 
 def draw_level(ax, number, level, method, x_max, fontsize=9):
     """Relative-frequency bars, the CDF on a twin axis, the threshold dashed black, every suggestion marked."""
-    hist = level.histogram
+    hist = level.histogram.coarsened(MAX_DRAWN_BINS)
     bars = ax.bar(hist.starts, 100.0 * hist.relative, width=np.diff(hist.edges), align="edge",
                   color=BAR_COLOUR, edgecolor=BAR_EDGE, linewidth=0.4, label="Relative frequency", zorder=2)
     ax.set_xlim(0.0, x_max)
@@ -93,7 +102,8 @@ def draw_overlay(ax, levels, x_max, fontsize=9):
     """Every level's CDF on one axis in the paper's level colours, with the threshold dashed black."""
     handles, labels = [], []
     for number, level in enumerate(levels, start=1):
-        x, y = np.r_[0.0, level.histogram.ends], 100.0 * np.r_[0.0, level.histogram.cumulative]
+        hist = level.histogram.coarsened(MAX_DRAWN_BINS)
+        x, y = np.r_[0.0, hist.ends], 100.0 * np.r_[0.0, hist.cumulative]
         # a dark rim below keeps the light colours of fine levels visible on white
         (rim,) = ax.plot(x, y, color=RIM_COLOUR, linewidth=3.4, solid_capstyle="butt")
         (line,) = ax.plot(x, y, color=level_colour(number, len(levels)), linewidth=2.0, solid_capstyle="butt",
@@ -120,13 +130,13 @@ def draw_overlay(ax, levels, x_max, fontsize=9):
 def level_figure(number, level, method, x_max):
     figure = Figure(figsize=PANEL_SIZE, layout="constrained")
     draw_level(figure.add_subplot(), number, level, method, x_max)
-    return figure
+    return plain_text(figure)
 
 
 def overlay_figure(levels, x_max):
     figure = Figure(figsize=PANEL_SIZE, layout="constrained")
     draw_overlay(figure.add_subplot(), levels, x_max)
-    return figure
+    return plain_text(figure)
 
 
 def combined_figure(levels, method):
@@ -143,7 +153,7 @@ def combined_figure(levels, method):
         draw_overlay(axes[len(levels)], levels, x_max)
     for ax in axes[panels:]:
         ax.set_visible(False)
-    return figure
+    return plain_text(figure)
 
 
 def svg_markup(figure, prefix):
@@ -209,6 +219,18 @@ def table_html(levels, columns, css_class):
     return f'<div class="scroll"><table class="{css_class}">' + "".join(rows) + "</table></div>"
 
 
+def level_caption(number, level):
+    text = (f"{level_label(number, level)}: relative frequency of the dihedral angles (bars) and their cumulative "
+            f"distribution (line). The black dashed line marks the threshold, {level.threshold:.4g}°, which "
+            f"{level.edges_above:,} of {level.interior_edges:,} interior edges exceed ({level.percent_above:.2f} %); "
+            "the coloured lines mark the suggested thresholds.")
+    drawn = level.histogram.coarsened(MAX_DRAWN_BINS)
+    if drawn is not level.histogram:
+        width, drawn_width = level.histogram.edges[1], drawn.edges[1]
+        text += f" The bars merge the {width:g}° bins into {drawn_width:g}° ones; the tables count the {width:g}° bins."
+    return text
+
+
 STYLE = """
 body { font-family: 'DejaVu Sans', Arial, Helvetica, sans-serif; margin: 1.5em auto; max-width: 1100px;
        color: #222; line-height: 1.45; padding: 0 1em; }
@@ -248,13 +270,8 @@ def report_html(levels, method, settings, method_help, notes=()):
     parts.append("<h2>Histograms</h2>")
     for number, level in enumerate(levels, start=1):
         svg = svg_markup(level_figure(number, level, method, x_max), f"level-{number}-")
-        parts.append(
-            f'<figure class="level" id="level-{number}">{svg}<figcaption>{esc(level_label(number, level))}: '
-            "relative frequency of the dihedral angles (bars) and their cumulative distribution (line). "
-            f"The black dashed line marks the threshold, {level.threshold:.4g}°, which "
-            f"{level.edges_above:,} of {level.interior_edges:,} interior edges exceed "
-            f"({level.percent_above:.2f} %); the coloured lines mark the suggested thresholds.</figcaption></figure>"
-        )
+        parts.append(f'<figure class="level" id="level-{number}">{svg}<figcaption>'
+                     f"{esc(level_caption(number, level))}</figcaption></figure>")
     if len(levels) > 1:
         svg = svg_markup(overlay_figure(levels, x_max), "overlay-")
         parts.append(f'<figure class="overlay" id="cdf-overlay">{svg}<figcaption>The cumulative distributions of '

@@ -1,4 +1,5 @@
 """core.histogram and core.report: exact bins, statistics, threshold suggestions, the report files."""
+import html
 import html.parser
 import os
 import subprocess
@@ -324,3 +325,31 @@ def test_histogram_and_report_import_without_qgis():
         "assert not [m for m in sys.modules if m.startswith(('qgis', 'PyQt', 'matplotlib.pyplot'))], 'pulled in QGIS'\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_fine_bins_are_drawn_merged_and_the_counts_stay_exact():
+    table, faces = staircase(noise=0.01)
+    fine = histogram.analyse_angles("fine.ply", faces, table.angle_deg, 0.001, threshold=30.0)
+    merged_width = 180.0 / report.MAX_DRAWN_BINS
+    coarse = histogram.analyse_angles("fine.ply", faces, table.angle_deg, merged_width, threshold=30.0)
+    drawn = fine.histogram.coarsened(report.MAX_DRAWN_BINS)
+    assert len(fine.histogram.counts) == 180_000 and len(drawn.counts) == report.MAX_DRAWN_BINS
+    np.testing.assert_allclose(drawn.edges, coarse.histogram.edges)
+    np.testing.assert_array_equal(drawn.counts, coarse.histogram.counts)
+    assert fine.histogram.coarsened(200_000) is fine.histogram
+    fine_page = report.report_html([fine, fine], "rosin", [], METHOD_HELP)
+    coarse_page = report.report_html([coarse, coarse], "rosin", [], METHOD_HELP)
+    assert len(fine_page) < 1.1 * len(coarse_page)  # the figures draw as many bars either way
+    assert f"The bars merge the 0.001° bins into {merged_width:g}° ones" in fine_page
+    assert "The bars merge" not in coarse_page
+
+
+def test_file_names_that_look_like_mathtext_are_shown_as_written(tmp_path):
+    table, faces = staircase()
+    name = "dollar $\\foo$.ply"
+    level = histogram.analyse_angles(name, faces, table.angle_deg, 1.0)
+    report.write_image(str(tmp_path / "figure.png"), [level, level], "rosin")
+    report.write_image(str(tmp_path / "figure.svg"), [level, level], "rosin")
+    page = html.unescape(report.report_html([level, level], "rosin", [], METHOD_HELP))
+    assert page.count(f"Level 1 — {name}") >= 3  # the panel's title, the overlay's legend, the caption
+    assert f"Level 1 — {name}" in (tmp_path / "figure.svg").read_text(encoding="utf-8")

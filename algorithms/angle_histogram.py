@@ -6,13 +6,11 @@ from qgis.core import (
     QgsMapLayer,
     QgsMeshLayer,
     QgsProcessing,
-    QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingMultiStepFeedback,
     QgsProcessingOutputNumber,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFileDestination,
-    QgsProcessingParameterMultipleLayers,
     QgsProcessingParameterNumber,
     QgsProcessingUtils,
     QgsProperty,
@@ -31,8 +29,9 @@ from ..core.histogram import (
 from ..core.cleaning import read_clean_mesh
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.report import IMAGE_FORMATS, write_html, write_image
-from .base import TinEdgesAlgorithm, check_mesh_input, mesh_input_from, run_core
+from .base import TinEdgesAlgorithm, check_mesh_input, mesh_entries, mesh_input_from, run_core
 from .output import discard_output, write_table
+from .parameters import MeshListInput
 from .suggestions import METHODS, add_method_input, chosen_method, method_help, method_label
 
 BIN_FIELDS = (
@@ -59,22 +58,6 @@ SUMMARY_FIELDS = (
 ) + tuple((method.field, QMetaType.Type.Double) for method in SUGGESTION_METHODS.values())
 
 
-def _mesh_values(value):
-    """The entries of a multiple-layer value, which may also be one layer or a string.
-
-    A string is split at ';', as the decimation algorithm's Level files output joins its paths.
-    """
-    if value is None:
-        return []
-    entries = []
-    for entry in value if isinstance(value, (list, tuple)) else [value]:
-        if isinstance(entry, str):
-            entries += [part.strip() for part in ([entry] if os.path.isfile(entry) else entry.split(";"))]
-        else:
-            entries.append(entry)
-    return [entry for entry in entries if entry is not None and entry != ""]
-
-
 def _mesh_layer_or_path(value, context):
     """One entry as a mesh layer (a layer, its id or name) or as a mesh file path.
 
@@ -95,7 +78,7 @@ def _mesh_layer_or_path(value, context):
 class AngleHistogramAlgorithm(TinEdgesAlgorithm):
     NAME = "anglehistogram"
     GROUP = "edges"
-    MESH_INPUTS = ("INPUT",)  # a list here, checked by this class's checkParameterValues
+    MESH_INPUTS = ("INPUT",)  # a list here
     INPUT, BIN_WIDTH, THRESHOLD, METHOD, MAD_K, TOP_PERCENT = (
         "INPUT", "BIN_WIDTH", "THRESHOLD", "METHOD", "MAD_K", "TOP_PERCENT",
     )
@@ -136,14 +119,11 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         ).format(self.row_limit_note(), methods)
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        meshes = QgsProcessingParameterMultipleLayers(
-            self.INPUT, self.tr("Input TIN meshes (levels)"), Qgis.ProcessingSourceType.Mesh, optional=True,
-        )
+        meshes = MeshListInput(self.INPUT, self.tr("Input TIN meshes (levels)"))
         meshes.setHelp(self.tr(
             "One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for "
-            "example the input TIN and the decimation algorithm's levels (its Level files output, paths "
-            "separated by ';', is accepted as it is). Each becomes one level of the report. "
-            "(Flagged optional only so that QGIS lets OBJ, STL and OFF files through; at least one is needed.)"
+            "example the input TIN and the decimation algorithm's levels (its Level files output). "
+            "Each becomes one level of the report."
         ))
         self.addParameter(meshes)
 
@@ -227,19 +207,18 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         ):
             self.addOutput(QgsProcessingOutputNumber(name, description))
 
-    def checkParameterValues(self, parameters, context):  # noqa: N802
-        """Clear messages for bad settings; mesh files QGIS cannot open are checked in processAlgorithm."""
-        if not _mesh_values(parameters.get(self.INPUT)):
-            return False, self.tr("No input meshes were given: add one or more mesh layers or PLY, OBJ, STL or "
-                                  "OFF files.")
+    def refusal(self, parameters, context):
+        """Clear messages for bad settings; the mesh files themselves are checked in processAlgorithm."""
+        if not mesh_entries(parameters.get(self.INPUT)):
+            return self.tr("No input meshes were given: add one or more mesh layers or PLY, OBJ, STL or OFF files.")
+        message = super().refusal(parameters, context)
+        if message:
+            return message
         try:
             self._settings(parameters, context)
         except MeshError as exc:
-            return False, str(exc)
-        # QGIS would refuse OBJ, STL and OFF files in a mesh-layer list, so the list skips its check (and the
-        # base class's, which handles single mesh inputs)
-        checked = {name: value for name, value in parameters.items() if name != self.INPUT}
-        return QgsProcessingAlgorithm.checkParameterValues(self, checked, context)
+            return str(exc)
+        return None
 
     def _settings(self, parameters, context):
         """(bin width, threshold or None, method, k, p), checked; raises MeshError."""
@@ -261,7 +240,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         # Layers are looked up on the thread that owns them; each run has its own instance.
         self._meshes = [
             mesh_input_from(_mesh_layer_or_path(value, context), context)
-            for value in _mesh_values(parameters.get(self.INPUT))
+            for value in mesh_entries(parameters.get(self.INPUT))
         ]
         return True
 

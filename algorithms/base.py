@@ -1,4 +1,5 @@
-"""What every TIN Edge Detection algorithm shares: tr(), groups, help, core calls."""
+"""What every TIN Edge Detection algorithm shares: tr(), groups, help, checks, core calls."""
+import math
 import os
 from dataclasses import dataclass
 
@@ -10,7 +11,7 @@ from qgis.core import (
     QgsProcessingException,
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
-    QgsProcessingParameterMeshLayer,
+    QgsProperty,
     QgsProviderRegistry,
     QgsSettings,
 )
@@ -44,8 +45,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
 
     NAME = ""
     GROUP = "edges"
-    MESH_INPUTS = ()  # names of the mesh parameters added with add_mesh_input
-    POINT_CLOUD_INPUTS = ()  # names of point cloud parameters that also take LAS/LAZ paths
+    MESH_INPUTS = ()  # names of the mesh parameters (algorithms/parameters.py)
 
     def tr(self, text):
         return tr(text)
@@ -72,20 +72,21 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         return QIcon(os.path.join(PLUGIN_DIR, "icons", "tin_edges.svg"))
 
     def checkParameterValues(self, parameters, context):  # noqa: N802
-        """Let through the files that core reads but QGIS cannot open as layers.
+        """Clear messages first; the mesh and point cloud parameters let the files core reads through."""
+        message = self.refusal(parameters, context)
+        if message:
+            return False, message
+        return super().checkParameterValues(parameters, context)
 
-        QGIS accepts a layer value only if it loads: OBJ, STL and OFF meshes (and
-        broken PLYs) never do, LAS/LAZ only with its PDAL provider. Core reads
-        them instead and reports a clear error for a bad one.
-        """
+    def refusal(self, parameters, context):
+        """Why the parameters cannot run, in words; None when they can (as far as can be told before reading)."""
         if not self.input_given(parameters):
-            return False, self.tr("No input mesh was given.")
-        checked = {
-            name: value for name, value in parameters.items()
-            if not (name in self.MESH_INPUTS and _is_mesh_path(value))
-            and not (name in self.POINT_CLOUD_INPUTS and _is_las_path(value))
-        }
-        return super().checkParameterValues(checked, context)
+            return self.tr("No input mesh was given.")
+        for name in self.MESH_INPUTS:
+            clouds = [entry for entry in mesh_entries(parameters.get(name)) if is_las_path(entry)]
+            if clouds:
+                return point_cloud_refusal(self, name, clouds[0])
+        return number_or_crs_refusal(self, parameters, context)
 
     def input_given(self, parameters):
         return all(parameters.get(name) not in (None, "") for name in self.MESH_INPUTS)
@@ -101,7 +102,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
 class MeshInput:
     path: str
     crs: QgsCoordinateReferenceSystem  # invalid until known
-    fallback_crs: QgsCoordinateReferenceSystem  # the project's, for files without one
+    fallback_crs: QgsCoordinateReferenceSystem  # the project's if projected, for files without one
 
 
 def add_parameter(algorithm, parameter, help_text, advanced=False):
@@ -124,12 +125,67 @@ def add_mesh_crs_input(algorithm, name, help_text):
                   help_text, advanced=True)
 
 
-def _is_mesh_path(value):
+def is_mesh_path(value):
     return isinstance(value, str) and value.lower().endswith(MESH_EXTENSIONS)
 
 
-def _is_las_path(value):
+def is_las_path(value):
     return isinstance(value, str) and value.lower().endswith(LAS_EXTENSIONS)
+
+
+def split_paths(text):
+    """The paths of a ';'-separated list, where a path may itself hold ';'.
+
+    From each part on, the fewest parts that join into an existing file are one
+    path; a part that starts no existing file stays a path of its own.
+    """
+    parts = text.split(";")
+    paths, start = [], 0
+    while start < len(parts):
+        end = next((end for end in range(start + 1, len(parts) + 1)
+                    if os.path.isfile(";".join(parts[start:end]).strip())), start + 1)
+        paths.append(";".join(parts[start:end]).strip())
+        start = end
+    return [path for path in paths if path]
+
+
+def mesh_entries(value):
+    """The entries of a multiple-layer value, which may also be one layer or a string of ';'-joined paths."""
+    if value is None:
+        return []
+    entries = []
+    for entry in value if isinstance(value, (list, tuple)) else [value]:
+        entries += split_paths(entry) if isinstance(entry, str) else [entry]
+    return [entry for entry in entries if entry is not None and entry != ""]
+
+
+NUMBER_TYPES = ("number", "distance", "duration", "scale")
+
+
+def number_or_crs_refusal(algorithm, parameters, context):
+    """A message for a number that is NaN or infinite, or a CRS that QGIS does not know; else None.
+
+    QGIS lets both through: NaN passes every range check, and an unknown CRS becomes "no CRS".
+    """
+    for definition in algorithm.parameterDefinitions():
+        name, value = definition.name(), parameters.get(definition.name())
+        if value is None or isinstance(value, (QgsProperty, QgsCoordinateReferenceSystem)) or value == "":
+            continue
+        if definition.type() in NUMBER_TYPES and not math.isfinite(algorithm.parameterAsDouble(parameters, name,
+                                                                                                 context)):
+            return tr("{} must be a finite number, not {}.").format(definition.description(), value)
+        if definition.type() == "crs" and not algorithm.parameterAsCrs(parameters, name, context).isValid():
+            return tr("{}: '{}' is not a coordinate reference system QGIS knows. Give one such as EPSG:5514, "
+                      "or leave it empty.").format(definition.description(), value)
+    return None
+
+
+def point_cloud_refusal(algorithm, name, path):
+    return tr(
+        "{} is a point cloud (LAS/LAZ), but '{}' takes a TIN mesh: a mesh layer or a PLY, OBJ, STL or OFF file. "
+        "Triangulate the point cloud first with 'Triangulate ground points' (tinedges:triangulateground), or give "
+        "it to 'Edge hierarchy across decimation levels' (tinedges:edgehierarchy), which triangulates it itself."
+    ).format(os.path.basename(path), algorithm.parameterDefinition(name).description())
 
 
 def crs_from_text(text):
@@ -140,22 +196,6 @@ def crs_from_text(text):
     return crs if crs.isValid() else QgsCoordinateReferenceSystem(text)
 
 
-def add_mesh_input(algorithm, name, description):
-    """A mesh-layer parameter that also takes PLY/OBJ/STL/OFF paths.
-
-    It is flagged optional only so that QGIS's own check lets unloadable files
-    through; TinEdgesAlgorithm.checkParameterValues still requires a value.
-    """
-    parameter = QgsProcessingParameterMeshLayer(name, description, optional=True)
-    parameter.setHelp(
-        algorithm.tr(
-            "A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), "
-            "such as the output of the triangulation or decimation algorithms."
-        )
-    )
-    algorithm.addParameter(parameter)
-
-
 def resolve_mesh_input(algorithm, parameters, name, context, crs_override=None):
     """The mesh file behind a mesh-layer parameter, and its CRS; call it in prepareAlgorithm.
 
@@ -163,7 +203,7 @@ def resolve_mesh_input(algorithm, parameters, name, context, crs_override=None):
     check_mesh_input() later validates the file and reads a CRS stored in it.
     """
     value = parameters.get(name)
-    if not _is_mesh_path(value):  # a file path needs no layer: loading one makes QGIS parse the whole mesh
+    if not is_mesh_path(value):  # a file path needs no layer: loading one makes QGIS parse the whole mesh
         value = algorithm.parameterAsMeshLayer(parameters, name, context)
         if value is None or not value.isValid():
             value = algorithm.parameterAsString(parameters, name, context)
@@ -182,8 +222,7 @@ def mesh_input_from(layer_or_path, context, crs_override=None):
         path = layer_or_path if isinstance(layer_or_path, str) else ""
     if crs_override is not None and crs_override.isValid():
         crs = crs_override
-    project_crs = context.project().crs() if context.project() else QgsCoordinateReferenceSystem()
-    return MeshInput(path, crs, project_crs)
+    return MeshInput(path, crs, projected_project_crs(context))
 
 
 def check_mesh_input(algorithm, mesh):
@@ -208,6 +247,13 @@ def check_mesh_input(algorithm, mesh):
         raise QgsProcessingException(algorithm.tr("Cannot read {}: {}").format(path, exc)) from exc
     refuse_geographic(algorithm, crs)
     return MeshInput(path, crs if crs.isValid() else mesh.fallback_crs, mesh.fallback_crs)
+
+
+def projected_project_crs(context):
+    """The project's CRS where it can hold terrain coordinates; invalid where it is unset or geographic
+    (an empty project has EPSG:4326: metres labelled as degrees would be wrong)."""
+    crs = context.project().crs() if context.project() else QgsCoordinateReferenceSystem()
+    return crs if crs.isValid() and not crs.isGeographic() else QgsCoordinateReferenceSystem()
 
 
 def refuse_geographic(algorithm, crs):

@@ -13,8 +13,8 @@ from qgis.core import (
     QgsProcessingException,
     QgsProcessingMultiStepFeedback,
     QgsProcessingOutputFile,
+    QgsProcessingOutputMultipleLayers,
     QgsProcessingOutputNumber,
-    QgsProcessingOutputString,
     QgsProcessingParameterBoolean,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFolderDestination,
@@ -36,11 +36,11 @@ from .base import (
     TinEdgesAlgorithm,
     add_mesh_crs_input,
     configured_interpreter,
-    add_mesh_input,
     check_mesh_input,
     resolve_mesh_input,
     run_core,
 )
+from .parameters import add_mesh_input
 from .output import MeshLayerStyle, write_table
 
 TABLE_FIELDS = (
@@ -135,7 +135,8 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         ))
         self.addParameter(table)
 
-        self.addOutput(QgsProcessingOutputString(self.LEVEL_FILES, self.tr("Level files (separated by ';')")))
+        # a list, not a ';'-joined string: a path may hold ';'
+        self.addOutput(QgsProcessingOutputMultipleLayers(self.LEVEL_FILES, self.tr("Level files")))
         self.addOutput(QgsProcessingOutputFile(self.LAST_LEVEL, self.tr("Last level")))
         for name, description in (
             (self.LEVEL_COUNT, self.tr("Levels")),
@@ -265,7 +266,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         return {
             self.OUTPUT_FOLDER: folder,
             self.TABLE: table_id,
-            self.LEVEL_FILES: ";".join(paths),
+            self.LEVEL_FILES: paths,
             self.LAST_LEVEL: paths[-1],
             self.LEVEL_COUNT: len(paths),
             self.LAST_VERTICES: len(last_vertices),

@@ -28,11 +28,11 @@ from .base import (
     TinEdgesAlgorithm,
     add_edge_type_input,
     add_mesh_crs_input,
-    add_mesh_input,
     check_mesh_input,
     resolve_mesh_input,
     run_core,
 )
+from .parameters import add_mesh_input
 from .output import (
     GraduatedStyle,
     angle_breaks,
@@ -102,7 +102,8 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             "as false 180° edges. Boundary edges are never candidates; edges shared by more than two faces "
             "(non-manifold) are counted in the log.<br><br>"
             "Convex edges are crests and rims, concave edges valleys and toes of slopes. "
-            "Results are written in the project CRS."
+            "Results are written in the project CRS, or in the mesh's where the project's is geographic (in "
+            "degrees) or not set."
         )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
@@ -213,9 +214,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         feedback.pushInfo(self.tr("{:,} of {:,} interior edges are above {:g}° ({:.2f} %)").format(
             n_selected, table.interior_edges, threshold, percent))
 
-        target_crs = output_crs(context, mesh.crs)
-        if not target_crs.isValid():
-            feedback.pushWarning(self.tr("Neither the mesh nor the project has a CRS; the outputs have none."))
+        target_crs = output_crs(context, mesh.crs, feedback)
         want_faces = self.FACES in parameters and parameters[self.FACES] is not None
         face_ids, face_angle = table.face_max_angle(selected) if (want_faces or obj_path) else (None, None)
         used = [table.edge_vertices[selected].ravel()]

@@ -13,7 +13,6 @@ from qgis.core import (
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterFolderDestination,
     QgsProcessingParameterNumber,
-    QgsProcessingParameterPointCloudLayer,
     QgsProcessingParameterString,
 )
 from qgis.PyQt.QtCore import QMetaType
@@ -30,7 +29,6 @@ from ..core.wkb import segments_wkb
 from .base import (
     TinEdgesAlgorithm,
     add_edge_type_input,
-    add_mesh_input,
     check_mesh_input,
     resolve_mesh_input,
     run_core,
@@ -45,6 +43,7 @@ from .output import (
     write_features,
     write_table,
 )
+from .parameters import PointCloudInput, add_mesh_input
 from .suggestions import add_method_input, chosen_method, method_help, method_label
 
 EDGE_FIELDS = (
@@ -70,7 +69,6 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     NAME = "edgehierarchy"
     GROUP = "edges"
     MESH_INPUTS = ("INPUT",)
-    POINT_CLOUD_INPUTS = ("POINT_CLOUD",)
     INPUT, POINT_CLOUD, LEVELS, THRESHOLD_MODE, THRESHOLD, METHOD, EDGE_TYPE, TOLERANCE = (
         "INPUT", "POINT_CLOUD", "LEVELS", "THRESHOLD_MODE", "THRESHOLD", "METHOD", "EDGE_TYPE", "TOLERANCE",
     )
@@ -95,10 +93,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))
-        cloud = QgsProcessingParameterPointCloudLayer(
-            self.POINT_CLOUD, self.tr("Or: point cloud to triangulate first"), optional=True
-        )
+        add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"), optional=True)  # or the point cloud
+        cloud = PointCloudInput(self.POINT_CLOUD, self.tr("Or: point cloud to triangulate first"), optional=True)
         cloud.setHelp(self.tr(
             "A LAS/LAZ point cloud used instead of a mesh: its ground points (class 2) are triangulated with "
             "the defaults of 'Triangulate ground points'."
@@ -275,7 +271,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             persistent, len(finest["angle"]), len(measured)))
 
         steps.setCurrentStep(len(levels) + 3)
-        target_crs = output_crs(context, mesh.crs)
+        target_crs = output_crs(context, mesh.crs, feedback)
         edges_id = self._write_edges(parameters, context, measured, mesh.crs, target_crs, steps)
         if edges_id is None:
             return {}
@@ -317,7 +313,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             }, context=context, feedback=feedback, is_child_algorithm=True)
             if feedback.isCanceled() or not result:
                 return None
-            files += result["LEVEL_FILES"].split(";")
+            files += result["LEVEL_FILES"]
         return files
 
     def _measure(self, number, path, threshold, method, kind, feedback):

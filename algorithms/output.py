@@ -31,6 +31,8 @@ from qgis.core import (
 from qgis.PyQt.QtGui import QColor
 from qgis.PyQt.QtXml import QDomDocument
 
+from .base import projected_project_crs, tr
+
 BATCH = 20000
 LIFT = 0.3  # metres the 3D edge lines float above the surface, so that none hides beneath it
 
@@ -43,11 +45,18 @@ def make_fields(specs):
     return fields
 
 
-def output_crs(context, mesh_crs):
-    """Results go in the project CRS; without a project CRS, in the mesh's."""
-    project = context.project()
-    if project is not None and project.crs().isValid():
-        return project.crs()
+def output_crs(context, mesh_crs, feedback):
+    """Results go in the project CRS; where it is geographic or unset, in the mesh's, never in degrees."""
+    project = context.project().crs() if context.project() else QgsCoordinateReferenceSystem()
+    target = projected_project_crs(context)
+    if target.isValid():
+        return target
+    if mesh_crs.isValid():
+        feedback.pushInfo(tr("The results are in the mesh's CRS, {}: the project's is {}.").format(
+            mesh_crs.authid() or mesh_crs.description(),
+            tr("geographic ({}), in degrees").format(project.authid()) if project.isValid() else tr("not set")))
+    else:
+        feedback.pushWarning(tr("Neither the mesh nor the project has a projected CRS; the outputs have none."))
     return mesh_crs
 
 

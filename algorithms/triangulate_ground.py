@@ -19,7 +19,6 @@ from qgis.core import (
     QgsProcessingParameterField,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterNumber,
-    QgsProcessingParameterPointCloudLayer,
     QgsProcessingParameterRasterLayer,
     QgsProviderRegistry,
     QgsRasterRange,
@@ -31,8 +30,17 @@ from ..core.errors import MeshError
 from ..core.mesh_io import write_ply
 from ..core.pointcloud import ASPRS_CLASSES, GROUND, LAS_EXTENSIONS, las_file_crs, read_class_points
 from ..core.triangulate import DUPLICATE_RULES, SPLIT_MIN_POINTS, grid_points, triangulate
-from .base import TinEdgesAlgorithm, crs_from_text, helper_interpreter, refuse_geographic, run_core
+from .base import (
+    TinEdgesAlgorithm,
+    crs_from_text,
+    helper_interpreter,
+    is_las_path,
+    projected_project_crs,
+    refuse_geographic,
+    run_core,
+)
 from .output import MeshLayerStyle
+from .parameters import PointCloudInput
 
 RASTER_STRIP_CELLS = 4_000_000  # cells read per block from a DEM
 FEATURE_CHECK_EVERY = 10_000
@@ -55,7 +63,6 @@ def _in_ranges(values, ranges):
 class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
     NAME = "triangulateground"
     GROUP = "tin"
-    POINT_CLOUD_INPUTS = ("INPUT",)
     INPUT, POINTS, Z_FIELD, DEM, BAND = "INPUT", "POINTS", "Z_FIELD", "DEM", "BAND"
     CLASSES, EXTENT, DUPLICATES, MAX_EDGE, OUTPUT = "CLASSES", "EXTENT", "DUPLICATES", "MAX_EDGE_LENGTH", "OUTPUT"
 
@@ -81,9 +88,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        cloud = QgsProcessingParameterPointCloudLayer(
-            self.INPUT, self.tr("Point cloud (LAS, LAZ or COPC)"), optional=True
-        )
+        cloud = PointCloudInput(self.INPUT, self.tr("Point cloud (LAS, LAZ or COPC)"), optional=True)
         cloud.setHelp(self.tr(
             "A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read "
             "in chunks, so files of tens of millions of points fit in memory."
@@ -171,7 +176,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             self.addOutput(QgsProcessingOutputNumber(name, description))
 
     def checkParameterValues(self, parameters, context):  # noqa: N802
-        """Let LAS/LAZ paths through: QGIS opens them as layers only with its PDAL provider; laspy reads them."""
+        """Exactly one of the three inputs."""
         given = [name for name in (self.INPUT, self.POINTS, self.DEM) if parameters.get(name) not in (None, "")]
         if len(given) != 1:
             return False, self.tr(
@@ -184,14 +189,15 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         self._crs = QgsCoordinateReferenceSystem()
         if parameters.get(self.INPUT) not in (None, ""):
             self._read = self._read_cloud
+            self._cloud_path = self.parameterAsString(parameters, self.INPUT, context)
+            if is_las_path(self._cloud_path):  # laspy reads it: no layer is loaded (nor noise logged) for it
+                return True
             flags = QgsProcessing.LayerOptionsFlag.SkipIndexGeneration
             layer = self.parameterAsPointCloudLayer(parameters, self.INPUT, context, flags)
             if isinstance(layer, QgsPointCloudLayer) and layer.isValid():
                 decoded = QgsProviderRegistry.instance().decodeUri(layer.providerType(), layer.source())
                 self._cloud_path = decoded.get("path") or layer.source()
                 self._crs = layer.crs()
-            else:
-                self._cloud_path = self.parameterAsString(parameters, self.INPUT, context)
         elif parameters.get(self.DEM) not in (None, ""):
             self._read = self._read_raster
             layer = self.parameterAsRasterLayer(parameters, self.DEM, context)
@@ -218,12 +224,12 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         refuse_geographic(self, crs)
         feedback.pushInfo(self.tr("{:,} points read, {:,} kept").format(points_read, len(xyz)))
         if not crs.isValid():
-            project = context.project()
-            if project is not None and project.crs().isValid():
-                crs = project.crs()
+            crs = projected_project_crs(context)
+            if crs.isValid():
                 feedback.pushWarning(self.tr("The input has no CRS; the project CRS {} is used.").format(crs.authid()))
             else:
-                feedback.pushWarning(self.tr("Neither the input nor the project has a CRS; the TIN has none."))
+                feedback.pushWarning(self.tr("Neither the input nor the project has a projected CRS; the TIN has "
+                                             "none."))
 
         steps.setCurrentStep(1)
         # many points are triangulated on two cores, half of them in a second process

@@ -25,8 +25,8 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for example the input TIN and the decimation algorithm's levels (its Level files output, paths separated by ';', is accepted as it is). Each becomes one level of the report. (Flagged optional only so that QGIS lets OBJ, STL and OFF files through; at least one is needed.)</source>
-      <translation>Jedna alebo viac sietí TIN ako vrstvy sietí alebo súbory PLY, OBJ, STL či OFF, v poradí úrovní od najjemnejšej: napríklad vstupná TIN a úrovne z algoritmu decimácie (jeho výstup Súbory úrovní, cesty oddelené ';', sa prijme tak, ako je). Každá sa stane jednou úrovňou správy. (Označené ako voliteľné len preto, aby QGIS prepustil súbory OBJ, STL a OFF; potrebná je aspoň jedna.)</translation>
+      <source>One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for example the input TIN and the decimation algorithm's levels (its Level files output). Each becomes one level of the report.</source>
+      <translation>Jedna alebo viac sietí TIN ako vrstvy sietí alebo súbory PLY, OBJ, STL či OFF, v poradí úrovní od najjemnejšej: napríklad vstupná TIN a úrovne z algoritmu decimácie (jeho výstup Súbory úrovní). Každá sa stane jednou úrovňou správy.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -234,6 +234,11 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <source>No input mesh was given.</source>
+      <translation>Nebola zadaná vstupná sieť.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
       <source>All</source>
       <translation>Všetky</translation>
     </message>
@@ -264,13 +269,18 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
-      <source>A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), such as the output of the triangulation or decimation algorithms.</source>
-      <translation>TIN ako vrstva siete alebo súbor siete (PLY, OBJ, STL alebo OFF), napríklad výstup algoritmov triangulácie alebo decimácie.</translation>
+      <source>{} must be a finite number, not {}.</source>
+      <translation>{} musí byť konečné číslo, nie {}.</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
-      <source>No input mesh was given.</source>
-      <translation>Nebola zadaná vstupná sieť.</translation>
+      <source>{}: '{}' is not a coordinate reference system QGIS knows. Give one such as EPSG:5514, or leave it empty.</source>
+      <translation>{}: '{}' nie je súradnicový referenčný systém, ktorý QGIS pozná. Zadajte napríklad EPSG:5514 alebo nechajte pole prázdne.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>{} is a point cloud (LAS/LAZ), but '{}' takes a TIN mesh: a mesh layer or a PLY, OBJ, STL or OFF file. Triangulate the point cloud first with 'Triangulate ground points' (tinedges:triangulateground), or give it to 'Edge hierarchy across decimation levels' (tinedges:edgehierarchy), which triangulates it itself.</source>
+      <translation>{} je mračno bodov (LAS/LAZ), ale '{}' očakáva sieť TIN: vrstvu siete alebo súbor PLY, OBJ, STL či OFF. Mračno bodov najprv triangulujte algoritmom 'Triangulácia bodov terénu' (tinedges:triangulateground) alebo ho zadajte algoritmu 'Hierarchia hrán naprieč úrovňami decimácie' (tinedges:edgehierarchy), ktorý ho trianguluje sám.</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
@@ -372,8 +382,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Level files (separated by ';')</source>
-      <translation>Súbory úrovní (oddelené ';')</translation>
+      <source>Level files</source>
+      <translation>Súbory úrovní</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -524,8 +534,8 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>Finds terrain edges (breaklines such as terrace rims, quarry walls, road cuts and embankments) in a TIN. For every interior edge shared by two triangles it measures the angle between their normals (0° = coplanar) and keeps the edges above the threshold, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show as false 180° edges. Boundary edges are never candidates; edges shared by more than two faces (non-manifold) are counted in the log.&lt;br&gt;&lt;br&gt;Convex edges are crests and rims, concave edges valleys and toes of slopes. Results are written in the project CRS.</source>
-      <translation>Nájde terénne hrany (lomové čiary, napr. okraje terás, steny lomov, zárezy ciest a násypy) v TIN. Pre každú vnútornú hranu zdieľanú dvoma trojuholníkmi zmeria uhol medzi ich normálami (0° = koplanárne) a ponechá hrany nad prahovou hodnotou, ako v článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“.&lt;br&gt;&lt;br&gt;Sieť sa najprv vyčistí (duplicitné vrcholy sa zlúčia, duplicitné trojuholníky a trojuholníky s nulovou plochou sa vypustia) a každý trojuholník 2.5D terénu sa otočí lícom nahor, aby sa nesprávne orientované trojuholníky neprejavili ako falošné hrany s uhlom 180°. Hraničné hrany nikdy nie sú kandidátmi; hrany zdieľané viac ako dvoma trojuholníkmi (non-manifold) sa uvedú v protokole.&lt;br&gt;&lt;br&gt;Konvexné hrany sú hrebene a okraje, konkávne hrany údolia a päty svahov. Výsledky sa zapíšu v SRS projektu.</translation>
+      <source>Finds terrain edges (breaklines such as terrace rims, quarry walls, road cuts and embankments) in a TIN. For every interior edge shared by two triangles it measures the angle between their normals (0° = coplanar) and keeps the edges above the threshold, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show as false 180° edges. Boundary edges are never candidates; edges shared by more than two faces (non-manifold) are counted in the log.&lt;br&gt;&lt;br&gt;Convex edges are crests and rims, concave edges valleys and toes of slopes. Results are written in the project CRS, or in the mesh's where the project's is geographic (in degrees) or not set.</source>
+      <translation>Nájde terénne hrany (lomové čiary, napr. okraje terás, steny lomov, zárezy ciest a násypy) v TIN. Pre každú vnútornú hranu zdieľanú dvoma trojuholníkmi zmeria uhol medzi ich normálami (0° = koplanárne) a ponechá hrany nad prahovou hodnotou, ako v článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“.&lt;br&gt;&lt;br&gt;Sieť sa najprv vyčistí (duplicitné vrcholy sa zlúčia, duplicitné trojuholníky a trojuholníky s nulovou plochou sa vypustia) a každý trojuholník 2.5D terénu sa otočí lícom nahor, aby sa nesprávne orientované trojuholníky neprejavili ako falošné hrany s uhlom 180°. Hraničné hrany nikdy nie sú kandidátmi; hrany zdieľané viac ako dvoma trojuholníkmi (non-manifold) sa uvedú v protokole.&lt;br&gt;&lt;br&gt;Konvexné hrany sú hrebene a okraje, konkávne hrany údolia a päty svahov. Výsledky sa zapíšu v SRS projektu, alebo v SRS siete, ak je SRS projektu geografický (v stupňoch) alebo nenastavený.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -643,11 +653,6 @@
       <location filename="../algorithms/detect_edges.py" />
       <source>{:,} of {:,} interior edges are above {:g}° ({:.2f} %)</source>
       <translation>{:,} z {:,} vnútorných hrán je nad {:g}° ({:.2f} %)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
-      <source>Neither the mesh nor the project has a CRS; the outputs have none.</source>
-      <translation>Sieť ani projekt nemajú SRS; výstupy nebudú mať žiadny.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -835,6 +840,41 @@
       <translation>{:g}° na každej úrovni</translation>
     </message>
     <message>
+      <location filename="../algorithms/output.py" />
+      <source>The results are in the mesh's CRS, {}: the project's is {}.</source>
+      <translation>Výsledky sú v SRS siete, {}: SRS projektu je {}.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/output.py" />
+      <source>not set</source>
+      <translation>nenastavený</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/output.py" />
+      <source>geographic ({}), in degrees</source>
+      <translation>geografický ({}), v stupňoch</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/output.py" />
+      <source>Neither the mesh nor the project has a projected CRS; the outputs have none.</source>
+      <translation>Sieť ani projekt nemajú projektovaný SRS; výstupy nebudú mať žiadny.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>TIN meshes (*.ply *.obj *.stl *.off)</source>
+      <translation>Siete TIN (*.ply *.obj *.stl *.off)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>LAS, LAZ and COPC point clouds (*.las *.laz *.copc.laz)</source>
+      <translation>Mračná bodov LAS, LAZ a COPC (*.las *.laz *.copc.laz)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), such as the output of the triangulation or decimation algorithms.</source>
+      <translation>TIN ako vrstva siete alebo súbor siete (PLY, OBJ, STL alebo OFF), napríklad výstup algoritmov triangulácie alebo decimácie.</translation>
+    </message>
+    <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Triangulate ground points (2.5D Delaunay TIN)</source>
       <translation>Triangulácia bodov terénu (2.5D Delaunayova TIN)</translation>
@@ -1011,8 +1051,8 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Neither the input nor the project has a CRS; the TIN has none.</source>
-      <translation>Vstup ani projekt nemajú SRS; TIN nebude mať žiadny.</translation>
+      <source>Neither the input nor the project has a projected CRS; the TIN has none.</source>
+      <translation>Vstup ani projekt nemajú projektovaný SRS; TIN nebude mať žiadny.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />

@@ -83,7 +83,7 @@ def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, 
     direct = direct_pymeshlab(tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True)
     counts = [(len(v), len(f)) for v, f in direct]
 
-    files = result["LEVEL_FILES"].split(";")
+    files = result["LEVEL_FILES"]
     assert [os.path.basename(f) for f in files] == [f"terrain_level{k}_{n}faces.ply" for k, (_, n) in
                                                      enumerate(counts, 1)]
     assert result["LAST_LEVEL"] == files[-1]
@@ -188,8 +188,8 @@ def test_qgis_process_runs_headless(krovak_ply, tmp_path):
     )
     assert code == 0, stderr
     assert results["LEVEL_COUNT"] == 2 and 0.99 * 2000 <= results["LAST_FACES"] <= 2000
-    assert [os.path.dirname(p) for p in results["LEVEL_FILES"].split(";")] == [str(folder)] * 2
-    assert all(os.path.isfile(p) for p in results["LEVEL_FILES"].split(";"))
+    assert [os.path.dirname(p) for p in results["LEVEL_FILES"]] == [str(folder)] * 2
+    assert all(os.path.isfile(p) for p in results["LEVEL_FILES"])
     assert table.read_text().splitlines()[0].replace('"', "") == "level,step,vertices,faces"
 
 
@@ -235,7 +235,7 @@ def test_quarry_levels_chain_into_detect_edges_in_a_model(provider, tmp_path):
     results, ok = model.run({"detect:edges": str(tmp_path / "edges.gpkg")}, context, feedback)
     assert ok, feedback.textLog()
     decimated, detected = results["CHILD_RESULTS"]["decimate"], results["CHILD_RESULTS"]["detect"]
-    levels = decimated["LEVEL_FILES"].split(";")
+    levels = decimated["LEVEL_FILES"]
     assert len(levels) == 2 and decimated["LAST_LEVEL"] == levels[-1] and os.path.isfile(levels[-1])
     aim = int(int(len(faces) * 0.2) * 0.2)
     assert 0.99 * aim <= decimated["LAST_FACES"] <= aim

@@ -1,0 +1,94 @@
+"""Input parameters that take, besides QGIS layers, the files core reads itself.
+
+QGIS accepts a layer parameter's value only if the file loads as a layer: OBJ,
+STL and OFF meshes never do, LAS/LAZ only with the PDAL provider, and loading a
+mesh hands its header to MDAL unchecked. These parameters let such paths through
+to core, which reads and checks them, so that the inputs can be required (not
+"[optional]") and their file dialogs offer the files in every QGIS build.
+"""
+from qgis.core import (
+    Qgis,
+    QgsProcessingParameterMeshLayer,
+    QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterPointCloudLayer,
+)
+
+from ..core.mesh_io import MESH_EXTENSIONS
+from ..core.pointcloud import LAS_EXTENSIONS
+from ..core.i18n import tr_noop
+from .base import is_las_path, mesh_entries, tr
+
+
+class _CoreReadsFiles:
+    """Accepts the paths that core reads (by extension) without loading them as layers."""
+
+    EXTENSIONS = ()
+    FILE_FILTER = ""
+
+    def checkValueIsAcceptable(self, value, context=None):  # noqa: N802 (QGIS API name)
+        if isinstance(value, str) and value.lower().endswith(self.EXTENSIONS):
+            return True
+        return super().checkValueIsAcceptable(value, context)
+
+    def createFileFilter(self):  # noqa: N802
+        return ";;".join((tr(self.FILE_FILTER), super().createFileFilter()))
+
+    def clone(self):
+        """The same parameter as this class (the dialog's widgets work on clones)."""
+        copy = type(self)(self.name(), self.description())
+        copy.setFlags(self.flags())
+        copy.setHelp(self.help())
+        copy.setDefaultValue(self.defaultValue())
+        copy.setMetadata(self.metadata())
+        return copy
+
+
+class MeshInput(_CoreReadsFiles, QgsProcessingParameterMeshLayer):
+    """A mesh layer or a PLY, OBJ, STL or OFF file; a LAS/LAZ path is refused without being opened."""
+
+    EXTENSIONS = MESH_EXTENSIONS
+    FILE_FILTER = tr_noop("TIN meshes (*.ply *.obj *.stl *.off)")
+
+    def checkValueIsAcceptable(self, value, context=None):  # noqa: N802
+        return not is_las_path(value) and super().checkValueIsAcceptable(value, context)
+
+
+class PointCloudInput(_CoreReadsFiles, QgsProcessingParameterPointCloudLayer):
+    """A point cloud layer or a LAS, LAZ or COPC file, read by laspy with or without QGIS's PDAL provider."""
+
+    EXTENSIONS = LAS_EXTENSIONS
+    FILE_FILTER = tr_noop("LAS, LAZ and COPC point clouds (*.las *.laz *.copc.laz)")
+
+
+class MeshListInput(_CoreReadsFiles, QgsProcessingParameterMultipleLayers):
+    """Mesh layers and mesh files; a string may join paths with ';' (a path may hold ';' too)."""
+
+    EXTENSIONS = MESH_EXTENSIONS
+    FILE_FILTER = MeshInput.FILE_FILTER
+
+    def __init__(self, name, description):
+        super().__init__(name, description, Qgis.ProcessingSourceType.Mesh)
+
+    def checkValueIsAcceptable(self, value, context=None):  # noqa: N802
+        """Paths are read and checked by core, with clearer messages; layers are QGIS's to check."""
+        entries = mesh_entries(value)
+        if not entries:
+            return bool(self.flags() & Qgis.ProcessingParameterFlag.Optional)
+        layers = [entry for entry in entries if not isinstance(entry, str)]
+        return not any(is_las_path(entry) for entry in entries) and (
+            not layers or QgsProcessingParameterMultipleLayers.checkValueIsAcceptable(self, layers, context))
+
+    def valueAsJsonObject(self, value, context):  # noqa: N802
+        """Paths as they are: QGIS would load every file as a layer only to print the inputs."""
+        return [entry if isinstance(entry, str) else entry.id() if hasattr(entry, "id") else str(entry)
+                for entry in mesh_entries(value)]
+
+
+def add_mesh_input(algorithm, name, description, optional=False):
+    """A required mesh input that also takes PLY, OBJ, STL and OFF paths."""
+    parameter = MeshInput(name, description, optional=optional)
+    parameter.setHelp(tr(
+        "A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), "
+        "such as the output of the triangulation or decimation algorithms."
+    ))
+    algorithm.addParameter(parameter)

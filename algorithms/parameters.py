@@ -78,11 +78,6 @@ class MeshListInput(_CoreReadsFiles, QgsProcessingParameterMultipleLayers):
         return not any(is_las_path(entry) for entry in entries) and (
             not layers or QgsProcessingParameterMultipleLayers.checkValueIsAcceptable(self, layers, context))
 
-    def valueAsJsonObject(self, value, context):  # noqa: N802
-        """Paths as they are: QGIS would load every file as a layer only to print the inputs."""
-        return [entry if isinstance(entry, str) else entry.id() if hasattr(entry, "id") else str(entry)
-                for entry in mesh_entries(value)]
-
 
 def add_mesh_input(algorithm, name, description, optional=False):
     """A required mesh input that also takes PLY, OBJ, STL and OFF paths."""

@@ -11,7 +11,7 @@ import pytest
 
 from tests.conftest import run_qgis_process
 from tests.corpus import small_terrain
-from tin_edge_detection.core.mesh_io import write_ply
+from tin_edge_detection.core.mesh_io import write_obj, write_ply
 
 MESH_ALGORITHMS = ("tinedges:detectedges", "tinedges:anglehistogram", "tinedges:decimatemesh",
                    "tinedges:edgehierarchy")
@@ -20,7 +20,7 @@ MESH_ALGORITHMS = ("tinedges:detectedges", "tinedges:anglehistogram", "tinedges:
 @pytest.fixture(scope="module")
 def inputs(tmp_path_factory):
     """A small terrain mesh (PLY, EPSG:32632) and a point cloud (LAZ)."""
-    from tin_edge_detection.core.synthetic import write_synthetic_las
+    from tests.synthetic import write_synthetic_las
 
     folder = tmp_path_factory.mktemp("inputs")
     mesh = str(folder / "terrain.ply")
@@ -161,6 +161,15 @@ def test_a_point_cloud_run_logs_no_layer_loading_noise(provider, inputs, tmp_pat
         "EDGES": tmp_path / "edges.gpkg", "SUMMARY": tmp_path / "summary.csv"})
     assert code == 0, stderr[-500:]
     assert not re.search(r"\[OGR\]|Cannot open|Unable to load mesh", stderr), stderr[-500:]
+
+
+def test_obj_levels_are_read_by_core_without_qgis_trying_them(provider, tmp_path):
+    obj = str(tmp_path / "terrain.obj")
+    write_obj(obj, *small_terrain())
+    for algorithm, run in (("tinedges:anglehistogram", {"INPUT": obj, "OUTPUT_HTML": tmp_path / "report.html"}),
+                           ("tinedges:detectedges", {"INPUT": obj, "EDGES": tmp_path / "edges.gpkg"})):
+        code, _, stderr = run_qgis_process(algorithm, run)
+        assert code == 0 and "Unable to load mesh" not in stderr, stderr[-500:]
 
 
 def test_paths_with_semicolons_go_through_the_hierarchy(provider, tmp_path):

@@ -108,15 +108,15 @@ def test_results_go_to_the_project_crs(provider, terrain_ply, tmp_path):
 
     path, vertices, _ = terrain_ply
     project = QgsProject.instance()
-    project.setCrs(QgsCoordinateReferenceSystem("EPSG:4326"))
+    project.setCrs(QgsCoordinateReferenceSystem("EPSG:3035"))  # projected: a geographic one keeps the mesh's
     try:
-        result = run({"INPUT": path, "THRESHOLD": 30.0, "EDGES": str(tmp_path / "wgs.gpkg")})
+        result = run({"INPUT": path, "THRESHOLD": 30.0, "EDGES": str(tmp_path / "laea.gpkg")})
     finally:
         project.setCrs(QgsCoordinateReferenceSystem())
     layer = QgsVectorLayer(result["EDGES"])
-    assert layer.crs().authid() == "EPSG:4326"
-    box = layer.extent()
-    assert 6.0 < box.xMinimum() < box.xMaximum() < 9.5 and 48.0 < box.yMinimum() < 49.5
+    assert layer.crs().authid() == "EPSG:3035"
+    box = layer.extent()  # 8.3° E 48.8° N in the European equal-area grid
+    assert 4.0e6 < box.xMinimum() < box.xMaximum() < 4.3e6 and 2.7e6 < box.yMinimum() < box.yMaximum() < 2.9e6
     z = [p.z() for f in layer.getFeatures() for p in f.geometry().vertices()]
     assert vertices[:, 2].min() - 1e-6 <= min(z) <= max(z) <= vertices[:, 2].max() + 1e-6
 

@@ -69,6 +69,18 @@ def scipy_tin(path):
     return xyz, faces
 
 
+def mesh_and_cloud(folder, mesh, cloud_size, cloud_spacing):
+    """A mesh (vertices, faces) as a PLY in EPSG:32632 and a synthetic LAZ there: {"mesh": path, "cloud": path}."""
+    from tests.synthetic import write_synthetic_las
+    from tin_edge_detection.core.mesh_io import write_ply
+
+    paths = {"mesh": str(folder / "terrain.ply"), "cloud": str(folder / "survey.laz")}
+    write_ply(paths["mesh"], *mesh, "EPSG:32632")
+    write_synthetic_las(paths["cloud"], size=cloud_size, spacing=cloud_spacing, origin=(450000.0, 5400000.0),
+                        epsg=32632)
+    return paths
+
+
 # ---------------------------------------------------------------- the worker process
 
 

@@ -11,6 +11,7 @@ import pytest
 
 from tests.conftest import run_qgis_process
 from tests.corpus import small_terrain
+from tests.helpers import mesh_and_cloud
 from tin_edge_detection.core.mesh_io import write_obj, write_ply
 
 MESH_ALGORITHMS = ("tinedges:detectedges", "tinedges:anglehistogram", "tinedges:decimatemesh",
@@ -20,14 +21,7 @@ MESH_ALGORITHMS = ("tinedges:detectedges", "tinedges:anglehistogram", "tinedges:
 @pytest.fixture(scope="module")
 def inputs(tmp_path_factory):
     """A small terrain mesh (PLY, EPSG:32632) and a point cloud (LAZ)."""
-    from tests.synthetic import write_synthetic_las
-
-    folder = tmp_path_factory.mktemp("inputs")
-    mesh = str(folder / "terrain.ply")
-    write_ply(mesh, *small_terrain(), "EPSG:32632")
-    cloud = str(folder / "survey.laz")
-    write_synthetic_las(cloud, size=40.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
-    return {"mesh": mesh, "cloud": cloud}
+    return mesh_and_cloud(tmp_path_factory.mktemp("inputs"), small_terrain(), cloud_size=40.0, cloud_spacing=2.0)
 
 
 OUTPUTS = {

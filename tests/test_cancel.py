@@ -5,9 +5,7 @@ import time
 
 import pytest
 
-from tests.helpers import hundred_k_mesh, worker_children
-from tin_edge_detection.core.mesh_io import write_ply
-from tests.synthetic import write_synthetic_las
+from tests.helpers import hundred_k_mesh, mesh_and_cloud, worker_children
 
 LATENCY = 1.0  # seconds from the cancel to the return
 
@@ -32,12 +30,7 @@ class CancelAt:
 
 @pytest.fixture(scope="module")
 def inputs(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("cancel")
-    mesh = str(folder / "terrain.ply")
-    write_ply(mesh, *hundred_k_mesh(), "EPSG:32632")
-    cloud = str(folder / "survey.laz")
-    write_synthetic_las(cloud, size=400.0, spacing=1.0, origin=(450000.0, 5400000.0), epsg=32632)
-    return {"mesh": mesh, "cloud": cloud}
+    return mesh_and_cloud(tmp_path_factory.mktemp("cancel"), hundred_k_mesh(), cloud_size=400.0, cloud_spacing=1.0)
 
 
 RUNS = {

@@ -133,6 +133,12 @@ def is_las_path(value):
     return isinstance(value, str) and value.lower().endswith(LAS_EXTENSIONS)
 
 
+def is_file_path(value):
+    """A file's path, not a layer's id or name: core reads it and says what is wrong with it, and no layer
+    is loaded for it (QGIS would hand any file to MDAL, OGR and GDAL in turn)."""
+    return isinstance(value, str) and os.path.isfile(value)
+
+
 def split_paths(text):
     """The paths of a ';'-separated list, where a path may itself hold ';'.
 
@@ -203,7 +209,7 @@ def resolve_mesh_input(algorithm, parameters, name, context, crs_override=None):
     check_mesh_input() later validates the file and reads a CRS stored in it.
     """
     value = parameters.get(name)
-    if not is_mesh_path(value):  # a file path needs no layer: loading one makes QGIS parse the whole mesh
+    if not (is_mesh_path(value) or is_file_path(value)):  # loading a layer would make QGIS parse the whole file
         value = algorithm.parameterAsMeshLayer(parameters, name, context)
         if value is None or not value.isValid():
             value = algorithm.parameterAsString(parameters, name, context)

@@ -16,17 +16,17 @@ from qgis.core import (
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.pointcloud import LAS_EXTENSIONS
 from ..core.i18n import tr_noop
-from .base import is_las_path, mesh_entries, tr
+from .base import is_file_path, is_las_path, mesh_entries, tr
 
 
 class _CoreReadsFiles:
-    """Accepts the paths that core reads (by extension) without loading them as layers."""
+    """Accepts the paths that core reads (by extension), and files core refuses in words, without loading them."""
 
     EXTENSIONS = ()
     FILE_FILTER = ""
 
     def checkValueIsAcceptable(self, value, context=None):  # noqa: N802 (QGIS API name)
-        if isinstance(value, str) and value.lower().endswith(self.EXTENSIONS):
+        if (isinstance(value, str) and value.lower().endswith(self.EXTENSIONS)) or is_file_path(value):
             return True
         return super().checkValueIsAcceptable(value, context)
 

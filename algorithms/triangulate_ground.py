@@ -34,6 +34,7 @@ from .base import (
     TinEdgesAlgorithm,
     crs_from_text,
     helper_interpreter,
+    is_file_path,
     is_las_path,
     projected_project_crs,
     refuse_geographic,
@@ -190,7 +191,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         if parameters.get(self.INPUT) not in (None, ""):
             self._read = self._read_cloud
             self._cloud_path = self.parameterAsString(parameters, self.INPUT, context)
-            if is_las_path(self._cloud_path):  # laspy reads it: no layer is loaded (nor noise logged) for it
+            if is_las_path(self._cloud_path) or is_file_path(self._cloud_path):  # core reads it, QGIS loads nothing
                 return True
             flags = QgsProcessing.LayerOptionsFlag.SkipIndexGeneration
             layer = self.parameterAsPointCloudLayer(parameters, self.INPUT, context, flags)

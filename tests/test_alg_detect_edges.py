@@ -143,7 +143,7 @@ def test_layer_input_and_crs_override(provider, terrain_ply, tmp_path):
         (lambda d: _write(d / "garbage.ply", b"\x00\xffnot a mesh" * 100), "Cannot read mesh"),
         (lambda d: _write(d / "points.ply", b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
                           b"property float y\nproperty float z\nend_header\n0 0 0\n"), "no faces"),
-        (lambda d: _write(d / "mesh.txt", b"hello"), "Incorrect parameter value for INPUT"),
+        (lambda d: _write(d / "mesh.txt", b"hello"), r"Unsupported mesh format: mesh\.txt\. Use PLY, OBJ"),
         (lambda d: "", "No input mesh"),
     ],
 )

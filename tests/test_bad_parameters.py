@@ -166,6 +166,24 @@ def test_obj_levels_are_read_by_core_without_qgis_trying_them(provider, tmp_path
         assert code == 0 and "Unable to load mesh" not in stderr, stderr[-500:]
 
 
+
+@pytest.mark.parametrize("algorithm, name, message", [
+    ("tinedges:detectedges", "INPUT", r"Unsupported mesh format: notes.txt\. Use PLY, OBJ, STL or OFF"),
+    ("tinedges:triangulateground", "INPUT", r"must be a LAS, LAZ or COPC file; .*notes.txt is not one"),
+])
+def test_a_file_of_another_kind_is_refused_by_name_without_qgis_trying_it(provider, tmp_path, algorithm, name,
+                                                                          message):
+    notes = tmp_path / "notes.txt"
+    notes.write_text("not a mesh, not a point cloud")
+    out = tmp_path / "out"
+    out.mkdir()
+    run = {name: notes, **{k: out / v for k, v in OUTPUTS[algorithm].items()}}
+    code, _, stderr = run_qgis_process(algorithm, run)
+    assert code != 0 and re.search(message, stderr), stderr[-500:]
+    assert not re.search(r"Unable to load mesh|\[OGR\]|Incorrect parameter value", stderr), stderr[-500:]
+    assert os.listdir(out) == []
+
+
 def test_paths_with_semicolons_go_through_the_hierarchy(provider, tmp_path):
     import processing
 

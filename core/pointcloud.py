@@ -138,11 +138,13 @@ def _no_class_points(name, wanted_names, histogram):
 def read_class_points(
     path: str, classes: Iterable[int] = (GROUND,), extent: Optional[Tuple[float, float, float, float]] = None,
     chunk_points: int = CHUNK_POINTS, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+    allow_empty: bool = False,
 ) -> ClassPoints:
     """Coordinates (n, 3) float64 of the points of the given classes, optionally inside extent (xmin, ymin, xmax, ymax).
 
-    Raises MeshError for a missing, corrupt or truncated file, for no point of
-    the classes (naming the classes the file does hold), and for an extent that
+    Raises MeshError for a missing, corrupt or truncated file, and, unless
+    allow_empty (a neighbour tile's halo may hold none), for no point of the
+    classes (naming the classes the file does hold) and for an extent that
     holds none of them.
     """
     report = progress or (lambda fraction: None)
@@ -159,7 +161,7 @@ def read_class_points(
         header = reader.header
         total = int(header.point_count)
         check_memory(total, BYTES_PER_POINT_TRIANGULATE, f"Triangulating {name} ({total:,} points)")
-        if extent is not None:
+        if extent is not None and not allow_empty:
             _check_extent_overlaps(header, extent, name)
         scale, offset = np.asarray(header.scales), np.asarray(header.offsets)
         for chunk in _chunks(reader, chunk_points, name, total):
@@ -174,10 +176,12 @@ def read_class_points(
         if read < total:
             raise MeshError(f"{name} is truncated: it holds {read:,} of the {total:,} points its header announces")
 
+    xyz = np.concatenate(kept) if kept else np.empty((0, 3))
+    if allow_empty:
+        return ClassPoints(xyz=xyz, points_read=read, points_in_classes=in_classes)
     wanted_names = ", ".join(class_label(c) for c in codes)
     if in_classes == 0:
         raise _no_class_points(name, wanted_names, histogram)
-    xyz = np.concatenate(kept) if len(kept) > 1 else kept[0]
     if len(xyz) == 0:
         raise MeshError(f"None of the {in_classes:,} points of class {wanted_names} in {name} lies inside the extent")
     return ClassPoints(xyz=xyz, points_read=read, points_in_classes=in_classes)

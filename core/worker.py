@@ -25,7 +25,7 @@ PLUGIN_DIR = os.path.dirname(HERE)
 
 
 DECIMATE = "decimate"
-TASKS = (DECIMATE, "split_delaunay")  # core modules with a run_job(job, progress, on_level)
+TASKS = (DECIMATE, "split_delaunay", "tile_job")  # core modules with a run_job(job, progress, on_level)
 
 
 def _import_core(task):

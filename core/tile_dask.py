@@ -1,0 +1,70 @@
+"""Running the tiles on a Dask cluster (dask.distributed, an optional dependency).
+
+The scheduler gets one task per tile. What a worker runs is shipped by value
+(cloudpickle), so a worker needs no copy of the plugin under a package name:
+only distributed, the plugin's core libraries (numpy, scipy, laspy with lazrs,
+startinpy, and pymeshlab for levels) and the plugin folder, the tiles and the
+output folder at the same paths as here (a shared file system).
+"""
+import os
+import sys
+
+from .errors import MeshError
+
+CORE_DIR = os.path.dirname(os.path.abspath(__file__))
+PLUGIN_DIR = os.path.dirname(CORE_DIR)
+CONNECT_SECONDS = 10
+
+
+def run_on_worker(plugin_dir, job):
+    """On a Dask worker: import the plugin's core from its folder and run the tile job."""
+    import importlib
+    import sys as worker_sys
+
+    parent, package = os.path.split(plugin_dir)
+    if parent not in worker_sys.path:
+        worker_sys.path.append(parent)
+    try:
+        module = importlib.import_module(f"{package}.core.tile_job")
+    except ImportError as exc:
+        raise RuntimeError(f"This Dask worker cannot import the plugin from {plugin_dir} ({exc}): "
+                           "it needs the plugin folder at the same path and the plugin's libraries") from exc
+    return module.run_tile(job)
+
+
+class DaskPool:
+    """The tiles as tasks of a Dask cluster at `address` (tcp://host:8786)."""
+
+    def __init__(self, address):
+        try:
+            import cloudpickle
+            from distributed import Client
+        except ImportError as exc:
+            raise MeshError(f"Running on a Dask cluster needs the Python package 'distributed' ({exc}); "
+                            "install it as the plugin's other libraries, or leave the scheduler empty") from exc
+        cloudpickle.register_pickle_by_value(sys.modules[__name__])
+        try:
+            self.client = Client(address, timeout=CONNECT_SECONDS, set_as_default=False)
+        except (OSError, TimeoutError) as exc:
+            raise MeshError(f"No Dask scheduler answers at {address}: {exc}") from exc
+        self.workers = len(self.client.scheduler_info().get("workers", {}))
+        self._futures = []
+
+    def submit(self, job, progress):
+        future = self.client.submit(run_on_worker, PLUGIN_DIR, job, key=f"tile-{job['name']}-{os.path.basename(job['output'])}",
+                                    pure=False)
+        self._futures.append(future)
+        return future
+
+    def wait(self, futures, timeout):
+        from distributed import wait
+
+        try:
+            return wait(futures, timeout=timeout, return_when="FIRST_COMPLETED").done
+        except TimeoutError:
+            return set()
+
+    def close(self, cancel=False):
+        if cancel:
+            self.client.cancel(self._futures, force=True)
+        self.client.close()

@@ -1,0 +1,229 @@
+"""One tile of a region run: its points with a halo, TIN, optional levels, edges, persistence, clipped to its core.
+
+It runs in a plain Python (the plugin's worker child, core/worker.py, or a
+Dask worker), never in QGIS's process, since the levels need pymeshlab. The
+result is one .npz in the output folder, written atomically, holding the
+edges whose midpoint lies in the tile's core and the tile's figures.
+
+Why the result is exact along the cuts: a triangle of the tile's TIN whose
+circumcircle lies where the tile sees every point of the region (the box it
+read, or beyond the region's bounds, where there are none) is empty of the
+region's points too, so it is a triangle of the region's TIN. When every
+triangle over the core is such a one, the two TINs are the same over the core
+and so are the edges whose midpoint is in it, with the same angles. The tile
+counts the triangles over its core for which this is not shown
+(`unverified_faces`, a conservative count: it holds the slivers of the
+region's outer hull, whose huge circles reach past the halo). On IGN's 1 km²
+sample cut 2x2, a 50 m halo with a 50 m maximum edge length gives the region's
+edges exactly, with 0 to 1 such faces per tile.
+"""
+import json
+import os
+import time
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from .errors import MeshError, check_canceled
+from .tile_layout import in_core
+
+DEFAULT_HALO = 50.0  # metres: wider than the circumcircles of the ground TIN over buildings of IGN's 1 km tiles
+RESULT_ARRAYS = ("start", "end", "angle_deg", "convexity", "face_a", "face_b", "level", "persistence")
+NO_PERSISTENCE = -1  # coarser levels' edges have no persistence of their own
+TASK = "tile_job"
+
+
+@dataclass(frozen=True)
+class TileParams:
+    """What a tile's result depends on besides its points; the manifest is keyed by it."""
+
+    classes: tuple = (2,)
+    halo: float = DEFAULT_HALO
+    max_edge_length: float = 0.0
+    threshold: float = 30.0
+    edge_kind: str = "all"
+    levels: str = ""  # decimation steps after the tile's TIN (core.levels.parse_levels); "" = none
+    tolerance: float = 0.0  # persistence match distance (XY); 0 = core.hierarchy.default_tolerance
+    write_meshes: bool = False
+
+    def as_job(self):
+        return {**asdict(self), "classes": list(self.classes)}
+
+    @classmethod
+    def from_job(cls, values):
+        return cls(**{**values, "classes": tuple(values["classes"])})
+
+
+def read_halo_points(sources, classes, box, is_canceled=None):
+    """(n, 3) points of the classes inside box from the tile (first) and its neighbours; (own, halo) counts."""
+    from .pointcloud import read_class_points
+
+    parts = []
+    for number, path in enumerate(sources):
+        parts.append(read_class_points(path, classes, box, is_canceled=is_canceled, allow_empty=number > 0).xyz)
+    return np.concatenate(parts), (len(parts[0]), sum(len(p) for p in parts[1:]))
+
+
+def circumcircles(a, b, c):
+    """Centres (k, 2) and radii (k,) of the triangles' circumcircles in XY; infinite for degenerate ones."""
+    u, v = b - a, c - a
+    d = 2.0 * (u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0])
+    uu, vv = (u**2).sum(axis=1), (v**2).sum(axis=1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        centre = np.column_stack([v[:, 1] * uu - u[:, 1] * vv, u[:, 0] * vv - v[:, 0] * uu]) / d[:, None]
+    radius = np.where(d != 0, np.hypot(centre[:, 0], centre[:, 1]), np.inf)
+    return a + np.nan_to_num(centre), radius
+
+
+def _box_distance(centre, box):
+    """(k,) XY distance from points (k, 2) to a box (x0, y0, x1, y1)."""
+    gap = np.maximum(np.maximum(box[:2] - centre, centre - box[2:]), 0.0)
+    return np.hypot(gap[:, 0], gap[:, 1])
+
+
+def unverified_faces(vertices, faces, core, read_box, region):
+    """How many faces over the core have a circumcircle reaching where the tile did not read the points.
+
+    That is the region's bounds outside the box the tile read: up to four
+    strips, each tested against the circles exactly (beyond the region's
+    bounds there are no points).
+    """
+    origin = vertices[:, :2].min(axis=0)
+    xy = vertices[:, :2] - origin
+    shift = np.r_[origin, origin]
+    core, read_box, region = (np.asarray(box, dtype=np.float64) - shift for box in (core, read_box, region))
+    a, b, c = xy[faces[:, 0]], xy[faces[:, 1]], xy[faces[:, 2]]
+    low, high = np.minimum(np.minimum(a, b), c), np.maximum(np.maximum(a, b), c)
+    over = (high[:, 0] >= core[0]) & (low[:, 0] <= core[2]) & (high[:, 1] >= core[1]) & (low[:, 1] <= core[3])
+    centre, radius = circumcircles(a[over], b[over], c[over])
+    leaves = np.zeros(len(centre), dtype=bool)
+    for axis in (0, 1):
+        for side, box in ((0, region.copy()), (1, region.copy())):
+            edge = read_box[axis + 2 * side]
+            box[axis + 2 * (1 - side)] = edge  # the strip of the region beyond that side of the read box
+            if box[axis] < box[axis + 2]:
+                leaves |= _box_distance(centre, box) <= radius
+    return int(leaves.sum())
+
+
+def _levels(vertices, faces, params, is_canceled):
+    """[(vertices, faces)] of the tile's TIN, then of each decimation level (MeshLab's QECD, in this process)."""
+    meshes = [(vertices, faces)]
+    if not params.levels:
+        return meshes
+    from .decimate import decimate_levels
+    from .levels import parse_levels
+
+    try:
+        meshes += list(decimate_levels(vertices, faces, parse_levels(params.levels), is_canceled=is_canceled))
+    except ImportError as exc:
+        raise MeshError(f"The decimation levels need pymeshlab in the Python that runs the tiles: {exc}") from exc
+    return meshes
+
+
+def _selected(vertices, faces, params, is_canceled):
+    """The selected edges of one mesh as arrays, and its median edge length and interior edge count."""
+    from .dihedral import dihedral_angles
+
+    table = dihedral_angles(vertices, faces, is_canceled=is_canceled)
+    mask = table.select(params.threshold, params.edge_kind)
+    ev = table.edge_vertices[mask]
+    edges = {
+        "start": vertices[ev[:, 0]], "end": vertices[ev[:, 1]], "angle_deg": table.angle_deg[mask],
+        "convexity": table.convexity[mask], "face_a": table.face_a[mask].astype(np.int64),
+        "face_b": table.face_b[mask].astype(np.int64),
+    }
+    return edges, float(np.median(table.edge_lengths())), table.interior_edges
+
+
+def _with_persistence(measured, params):
+    """Each level's edges with their level number, and the finest level's persistence across the others."""
+    from .hierarchy import default_tolerance, persistence
+
+    finest, finest_faces = measured[0]["edges"], measured[0]["faces"]
+    tolerances = [params.tolerance or default_tolerance(measured[0]["median"], finest_faces, m["faces"])
+                  for m in measured[1:]]
+    levels = np.full(len(finest["angle_deg"]), NO_PERSISTENCE)
+    if len(measured) > 1:
+        midpoints = 0.5 * (finest["start"][:, :2] + finest["end"][:, :2])
+        coarser = [(m["edges"]["start"][:, :2], m["edges"]["end"][:, :2], m["edges"]["convexity"]) for m in measured[1:]]
+        levels = persistence((midpoints, finest["convexity"]), coarser, tolerances)
+    for number, m in enumerate(measured, 1):
+        count = len(m["edges"]["angle_deg"])
+        m["edges"]["level"] = np.full(count, number)
+        m["edges"]["persistence"] = levels if number == 1 else np.full(count, NO_PERSISTENCE)
+    return tolerances
+
+
+def _clip(edges, core):
+    """The edges whose XY midpoint lies in the half-open core."""
+    keep = in_core(0.5 * (edges["start"][:, :2] + edges["end"][:, :2]), core)
+    return {name: values[keep] for name, values in edges.items()}
+
+
+def _write_meshes(job, meshes):
+    """Each level's faces whose centroid lies in the core, as PLY files named after the tile and level."""
+    from .mesh_io import write_ply
+
+    names = []
+    for number, (vertices, faces) in enumerate(meshes, 1):
+        centroid = vertices[faces].mean(axis=1)
+        kept = faces[in_core(centroid[:, :2], job["core"])]
+        used, kept = np.unique(kept, return_inverse=True)
+        name = f"{job['name']}-level-{number}.ply"
+        write_ply(os.path.join(job["meshes"], name), vertices[used], kept.reshape(-1, 3), job.get("crs") or None)
+        names.append(name)
+    return names
+
+
+def run_tile(job, progress=None, is_canceled=None):
+    """Process one tile job (see core.tile_run.tile_job) into its result file; returns the tile's figures."""
+    from .files import atomic_output
+    from .triangulate import triangulate
+
+    report = progress or (lambda fraction: None)
+    started = time.perf_counter()
+    params = TileParams.from_job(job["params"])
+    points, (own, halo) = read_halo_points(job["sources"], params.classes, job["read_box"], is_canceled)
+    report(0.2)
+    tin = triangulate(points, max_edge_length=params.max_edge_length, is_canceled=is_canceled)
+    del points
+    report(0.4)
+    meshes = _levels(tin.vertices, tin.faces, params, is_canceled)
+    report(0.7)
+    measured = []
+    for vertices, faces in meshes:
+        edges, median, interior = _selected(vertices, faces, params, is_canceled)
+        measured.append({"edges": edges, "median": median, "interior": interior, "faces": len(faces)})
+        check_canceled(is_canceled)
+    tolerances = _with_persistence(measured, params)
+    clipped = [_clip(m["edges"], job["core"]) for m in measured]
+    figures = {
+        "tile": job["name"], "points": own, "halo_points": halo, "vertices": len(tin.vertices),
+        "faces": [m["faces"] for m in measured], "interior_edges": [m["interior"] for m in measured],
+        "edges": [len(c["angle_deg"]) for c in clipped], "tolerances": tolerances,
+        "unverified_faces": unverified_faces(tin.vertices, tin.faces, job["core"], job["read_box"], job["region"]),
+        "meshes": _write_meshes(job, meshes) if params.write_meshes and job.get("meshes") else [],
+    }
+    arrays = {name: np.concatenate([c[name] for c in clipped]) for name in RESULT_ARRAYS}
+    figures["seconds"] = round(time.perf_counter() - started, 3)
+    with atomic_output(job["output"]) as handle:
+        np.savez(handle, figures=np.array(json.dumps(figures)), **arrays)
+    report(1.0)
+    return figures
+
+
+def read_result(path):
+    """(figures, {array name: array}) of a tile's result file."""
+    with np.load(path) as data:
+        return json.loads(str(data["figures"])), {name: data[name] for name in RESULT_ARRAYS}
+
+
+def read_figures(path):
+    with np.load(path) as data:
+        return json.loads(str(data["figures"]))
+
+
+def run_job(job, progress, on_level):
+    """The worker child's task (core/worker.py): one tile."""
+    run_tile(job, progress)

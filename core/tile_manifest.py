@@ -1,0 +1,71 @@
+"""The manifest of a region run: which tiles are done, for which parameters and inputs.
+
+One JSON file in the output folder, rewritten whole (atomically) after each
+finished tile, so it is consistent whenever the run stops: a tile is listed
+only once its result file is complete. Entries are grouped by the key of the
+parameters, so a rerun with the same parameters skips the tiles already done,
+and a run with other parameters neither uses nor loses them. A tile is done
+again when its file or a neighbour it read changed (size or modification time).
+"""
+import hashlib
+import json
+import os
+
+MANIFEST = "manifest.json"
+FORMAT = 1
+
+
+def parameters_key(parameters):
+    """A short stable key of a JSON-able parameter dict."""
+    return hashlib.sha256(json.dumps(parameters, sort_keys=True).encode("utf-8")).hexdigest()[:16]
+
+
+def input_signature(paths):
+    """[path, size, mtime_ns] of each input file: a changed tile or neighbour is processed again."""
+    signature = []
+    for path in paths:
+        stat = os.stat(path)
+        signature.append([os.path.abspath(path), stat.st_size, stat.st_mtime_ns])
+    return signature
+
+
+class Manifest:
+    def __init__(self, folder, parameters):
+        self.path = os.path.join(folder, MANIFEST)
+        self.key = parameters_key(parameters)
+        self.data = self._load()
+        self.run = self.data["runs"].setdefault(self.key, {"parameters": parameters, "tiles": {}})
+
+    def _load(self):
+        if not os.path.isfile(self.path):
+            return {"format": FORMAT, "runs": {}}
+        try:
+            with open(self.path, encoding="utf-8") as handle:
+                data = json.load(handle)
+        except (OSError, ValueError):
+            data = {}
+        if data.get("format") != FORMAT or not isinstance(data.get("runs"), dict):
+            return {"format": FORMAT, "runs": {}}  # unreadable or foreign: start again, the results are redone
+        return data
+
+    def result_path(self, name):
+        return os.path.join(os.path.dirname(self.path), f"{name}-{self.key}.npz")
+
+    def done(self, name, signature):
+        """True when the tile has a complete result for these parameters and unchanged inputs."""
+        entry = self.run["tiles"].get(name)
+        return bool(entry) and entry["inputs"] == signature and os.path.isfile(self.result_path(name))
+
+    def figures(self, name):
+        return self.run["tiles"][name]["figures"]
+
+    def record(self, name, signature, figures):
+        self.run["tiles"][name] = {"file": os.path.basename(self.result_path(name)), "inputs": signature,
+                                   "figures": figures}
+        self.save()
+
+    def save(self):
+        from .files import atomic_output
+
+        with atomic_output(self.path, "w") as handle:
+            json.dump(self.data, handle, indent=1)

@@ -8,12 +8,14 @@ output folder at the same paths as here (a shared file system).
 """
 import os
 import sys
+import time
 
 from .errors import MeshError
 
 CORE_DIR = os.path.dirname(os.path.abspath(__file__))
 PLUGIN_DIR = os.path.dirname(CORE_DIR)
 CONNECT_SECONDS = 10
+LOOK_SECONDS = 0.02
 
 
 def run_on_worker(plugin_dir, job):
@@ -35,7 +37,7 @@ def run_on_worker(plugin_dir, job):
 class DaskPool:
     """The tiles as tasks of a Dask cluster at `address` (tcp://host:8786)."""
 
-    def __init__(self, address):
+    def __init__(self, address, connect_seconds=CONNECT_SECONDS):
         try:
             import cloudpickle
             from distributed import Client
@@ -44,7 +46,7 @@ class DaskPool:
                             "install it as the plugin's other libraries, or leave the scheduler empty") from exc
         cloudpickle.register_pickle_by_value(sys.modules[__name__])
         try:
-            self.client = Client(address, timeout=CONNECT_SECONDS, set_as_default=False)
+            self.client = Client(address, timeout=connect_seconds, set_as_default=False)
         except (OSError, TimeoutError) as exc:
             raise MeshError(f"No Dask scheduler answers at {address}: {exc}") from exc
         self.workers = len(self.client.scheduler_info().get("workers", {}))
@@ -57,12 +59,13 @@ class DaskPool:
         return future
 
     def wait(self, futures, timeout):
-        from distributed import wait
-
-        try:
-            return wait(futures, timeout=timeout, return_when="FIRST_COMPLETED").done
-        except TimeoutError:
-            return set()
+        """The futures done within timeout seconds (looked at every LOOK_SECONDS: no default client needed)."""
+        deadline = time.monotonic() + timeout
+        while True:
+            done = {future for future in futures if future.done()}
+            if done or time.monotonic() >= deadline:
+                return done
+            time.sleep(LOOK_SECONDS)
 
     def close(self, cancel=False):
         if cancel:

@@ -225,5 +225,12 @@ def read_figures(path):
 
 
 def run_job(job, progress, on_level):
-    """The worker child's task (core/worker.py): one tile."""
+    """The worker child's task (core/worker.py): one tile.
+
+    The child's clean environment has no PROJ data, which pyproj (imported by
+    laspy, and not needed to read points) warns about on every import.
+    """
+    import warnings
+
+    warnings.filterwarnings("ignore", message="Valid PROJ data directory not found")
     run_tile(job, progress)

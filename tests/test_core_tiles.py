@@ -1,0 +1,240 @@
+"""Tiled region runs (core/tile_*.py): layout, exact seams, resume, failures, cancel, and the Dask path."""
+import json
+import os
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from tin_edge_detection.core.decimate import find_interpreter
+from tin_edge_detection.core.dihedral import dihedral_angles
+from tin_edge_detection.core.errors import Canceled, MeshError
+from tin_edge_detection.core.pointcloud import read_class_points, write_las
+from tin_edge_detection.core.tile_job import TileParams, circumcircles, read_result, unverified_faces
+from tin_edge_detection.core.tile_layout import in_core, read_layout
+from tin_edge_detection.core.tile_manifest import MANIFEST
+from tin_edge_detection.core.tile_run import LocalPool, TilesFailed, run_region
+from tin_edge_detection.core.triangulate import triangulate
+
+from .conftest import shared_sample
+
+IGN = "ignlidarhd_0292_6833_decimated_LA93.laz"
+# the seam test's triangulation: IGN's default halo, and long hull slivers dropped as in a single run
+SEAM_PARAMS = TileParams(max_edge_length=50.0)
+
+
+def split_las(source, folder, parts=2):
+    """Write the file's points as parts x parts LAZ tiles cut at round coordinates; their paths."""
+    import laspy
+
+    las = laspy.read(source)
+    (x0, y0), (x1, y1) = las.header.mins[:2], las.header.maxs[:2]
+    xs = np.floor(np.linspace(x0, x1, parts + 1)[1:-1])
+    ys = np.floor(np.linspace(y0, y1, parts + 1)[1:-1])
+    column, row = np.searchsorted(xs, las.x, side="right"), np.searchsorted(ys, las.y, side="right")
+    paths = []
+    for i in range(parts):
+        for j in range(parts):
+            tile = laspy.LasData(las.header)
+            tile.points = las.points[(column == i) & (row == j)]
+            paths.append(os.path.join(folder, f"tile_{i}_{j}.laz"))
+            tile.write(paths[-1])
+    return paths
+
+
+def edge_keys(start, end):
+    """Each edge as its two XY(Z) end points in sorted order, for set comparison."""
+    return [tuple(sorted((tuple(a), tuple(b)))) for a, b in zip(start.tolist(), end.tolist())]
+
+
+def region_edges(outcomes):
+    keys, angles = [], []
+    for outcome in outcomes:
+        _, arrays = read_result(outcome.result)
+        keys += edge_keys(arrays["start"], arrays["end"])
+        angles += arrays["angle_deg"].tolist()
+    return keys, angles
+
+
+def single_run_edges(path, params):
+    """The edges of one run on the whole file, as the tiles' parameters make them."""
+    tin = triangulate(read_class_points(path, params.classes).xyz, max_edge_length=params.max_edge_length)
+    table = dihedral_angles(tin.vertices, tin.faces)
+    mask = table.select(params.threshold, params.edge_kind)
+    ev = table.edge_vertices[mask]
+    return dict(zip(edge_keys(tin.vertices[ev[:, 0]], tin.vertices[ev[:, 1]]), table.angle_deg[mask]))
+
+
+@pytest.fixture(scope="module")
+def ign_tiles(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("ign_tiles")
+    return shared_sample(IGN), split_las(shared_sample(IGN), str(folder)), str(folder)
+
+
+# ---------------------------------------------------------------- layout
+
+
+def square_tiles(folder, size=100.0, n=2, spacing=5.0, classes=2):
+    """n x n LAS tiles of a plane grid of points, cut at multiples of `size`; their paths."""
+    paths = []
+    inner = np.arange(spacing / 2, size, spacing)
+    gx, gy = np.meshgrid(inner, inner)
+    for i in range(n):
+        for j in range(n):
+            xyz = np.column_stack([gx.ravel() + 500000 + i * size, gy.ravel() + 5000000 + j * size, gx.ravel() * 0.1])
+            paths.append(os.path.join(folder, f"sq_{i}{j}.las"))
+            write_las(paths[-1], xyz, np.full(len(xyz), classes))
+    return paths
+
+
+def test_cores_share_their_cuts_midway_between_the_headers_and_open_outwards(tmp_path):
+    square_tiles(str(tmp_path))
+    tiles = read_layout(str(tmp_path))
+    assert [t.name for t in tiles] == ["sq_00", "sq_01", "sq_10", "sq_11"]
+    # header bounds 500002.5 .. 500097.5 and 500102.5 ..: the cut lies at 500100
+    assert tiles[0].core == (-np.inf, -np.inf, 500100.0, 5000100.0)
+    assert tiles[3].core == (500100.0, 5000100.0, np.inf, np.inf)
+    seam = np.array([[500100.0, 5000050.0], [500099.999, 5000100.0], [-1e9, 1e9]])
+    owners = np.array([in_core(seam, t.core) for t in tiles])
+    assert owners.sum(axis=0).tolist() == [1, 1, 1]  # every point of the plane in exactly one core
+    assert owners[:, 0].tolist() == [False, False, True, False]
+
+
+def test_a_vpc_lists_tiles_by_relative_href_and_proj_bbox(tmp_path):
+    paths = square_tiles(str(tmp_path))
+    features = [{
+        "type": "Feature", "id": os.path.basename(p), "bbox": [0, 0, 1, 1],
+        "properties": {"proj:bbox": [*b, 0.0, *c, 10.0], "pc:count": 400},
+        "assets": {"data": {"href": "./" + os.path.basename(p), "roles": ["data"]}},
+    } for p, b, c in zip(paths, [(500002.5, 5000002.5), (500002.5, 5000102.5), (500102.5, 5000002.5),
+                                 (500102.5, 5000102.5)], [(500097.5, 5000097.5), (500097.5, 5000197.5),
+                                                          (500197.5, 5000097.5), (500197.5, 5000197.5)])]
+    vpc = tmp_path / "region.vpc"
+    vpc.write_text(json.dumps({"type": "FeatureCollection", "features": features}))
+    from_vpc, from_folder = read_layout(str(vpc)), read_layout(str(tmp_path))
+    assert [(t.path, t.core) for t in from_vpc] == [(t.path, t.core) for t in from_folder]
+
+
+def test_tiles_that_cover_each_other_are_refused(tmp_path):
+    first = square_tiles(str(tmp_path))[0]
+    copy = tmp_path / "copy.las"
+    copy.write_bytes(open(first, "rb").read())
+    with pytest.raises(MeshError, match="cover the same ground"):
+        read_layout([first, str(copy)])
+
+
+# ---------------------------------------------------------------- the proof of exactness
+
+
+def test_circumcircles_of_a_right_triangle_centre_on_its_hypotenuse():
+    centre, radius = circumcircles(np.array([[0.0, 0.0]]), np.array([[4.0, 0.0]]), np.array([[0.0, 3.0]]))
+    assert centre.tolist() == [[2.0, 1.5]] and radius.tolist() == [2.5]
+
+
+def test_a_face_whose_circle_reaches_past_the_read_box_is_counted():
+    vertices = np.array([[0.0, 0, 0], [4, 0, 0], [0, 3, 0], [10, 10, 0]])
+    faces = np.array([[0, 1, 2]])
+    region = (-100.0, -100.0, 100.0, 100.0)
+    core = (0.0, 0.0, 1.0, 1.0)
+    assert unverified_faces(vertices, faces, core, (-1.0, -1.1, 4.6, 4.1), region) == 0  # circle: x -0.5 .. 4.5, y -1 .. 4
+    assert unverified_faces(vertices, faces, core, (-1.0, -1.1, 4.4, 4.1), region) == 1
+    # beyond the region's bounds there are no points: a circle reaching there is fine
+    assert unverified_faces(vertices, faces, core, (-1.0, -1.1, 4.4, 4.1), (-100.0, -100.0, 4.4, 100.0)) == 0
+
+
+# ---------------------------------------------------------------- region runs
+
+
+def test_ign_sample_in_2x2_tiles_gives_exactly_the_single_runs_edges(ign_tiles, tmp_path):
+    source, paths, _ = ign_tiles
+    tiles = read_layout(paths)
+    outcomes = run_region(tiles, SEAM_PARAMS, str(tmp_path / "out"), LocalPool(find_interpreter(), 2))
+    keys, angles = region_edges(outcomes)
+    single = single_run_edges(source, SEAM_PARAMS)
+    assert len(keys) == len(set(keys))  # no seam edge twice
+    assert set(keys) == set(single)  # none missing along the cuts, none extra
+    assert np.allclose(angles, [single[k] for k in keys], atol=1e-9)
+    cut_x, cut_y = tiles[0].core[2:]
+    crossing = [k for k in keys if (k[0][0] - cut_x) * (k[1][0] - cut_x) < 0 or (k[0][1] - cut_y) * (k[1][1] - cut_y) < 0]
+    assert len(crossing) == 20  # edges across the cuts, each kept once (the single run has these 20 too)
+    assert all(o.figures["unverified_faces"] <= 2 for o in outcomes)
+
+
+def test_a_rerun_with_the_same_parameters_skips_every_tile(ign_tiles, tmp_path):
+    _, paths, _ = ign_tiles
+    tiles = read_layout(paths)
+    params = TileParams(max_edge_length=50.0, threshold=40.0)
+    first = run_region(tiles, params, str(tmp_path), LocalPool(find_interpreter(), 2))
+    again = run_region(tiles, params, str(tmp_path), LocalPool(find_interpreter(), 2))
+    assert [o.skipped for o in first] == [False] * 4 and [o.skipped for o in again] == [True] * 4
+    assert [o.figures for o in again] == [o.figures for o in first]
+    other = run_region(tiles[:1], TileParams(max_edge_length=50.0, threshold=45.0), str(tmp_path),
+                       LocalPool(find_interpreter(), 1))
+    assert not other[0].skipped and other[0].result != first[0].result
+    runs = json.loads((tmp_path / MANIFEST).read_text())["runs"]
+    assert sorted(len(run["tiles"]) for run in runs.values()) == [1, 4]
+
+
+def test_a_failed_tile_is_named_the_others_are_done_and_nothing_merges(ign_tiles, tmp_path):
+    _, paths, _ = ign_tiles
+    broken = tmp_path / "tile_9_9.las"  # far from the others, so that no neighbour reads it for its halo
+    points = read_class_points(paths[0]).xyz + [5000.0, 0.0, 0.0]
+    write_las(str(broken), points, np.full(len(points), 2))
+    with open(broken, "r+b") as handle:
+        handle.truncate(os.path.getsize(broken) // 3)  # the header is intact, the points are cut short
+    tiles = read_layout(paths[1:] + [str(broken)])
+    seen = []
+    with pytest.raises(TilesFailed, match=r"1 of 4 tiles failed; nothing was merged\. tile_9_9: .*truncated"):
+        run_region(tiles, SEAM_PARAMS, str(tmp_path / "out"), LocalPool(find_interpreter(), 2), log=seen.append)
+    assert sorted(o.name for o in seen if not o.error) == ["tile_0_1", "tile_1_0", "tile_1_1"]
+    manifest = json.loads((tmp_path / "out" / MANIFEST).read_text())
+    (run,) = manifest["runs"].values()
+    assert sorted(run["tiles"]) == ["tile_0_1", "tile_1_0", "tile_1_1"]
+
+
+def test_cancel_stops_the_scheduled_tiles_within_a_second_and_the_manifest_lists_only_finished_ones(
+        ign_tiles, tmp_path):
+    _, paths, _ = ign_tiles
+    tiles = read_layout(paths)
+    finished, stop, canceled_at = [], threading.Event(), []
+
+    def log(outcome):
+        finished.append(outcome.name)
+        canceled_at.append(time.monotonic())
+        stop.set()  # cancel as soon as one tile is done, while the next one runs
+
+    with pytest.raises(Canceled):
+        run_region(tiles, TileParams(max_edge_length=50.0, levels="0.2, 0.2, 0.2"), str(tmp_path),
+                   LocalPool(find_interpreter(), 1), log=log, is_canceled=stop.is_set)
+    assert time.monotonic() - canceled_at[0] < 1.0
+    (run,) = json.loads((tmp_path / MANIFEST).read_text())["runs"].values()
+    assert list(run["tiles"]) == finished == [tiles[0].name]
+    assert sorted(f for f in os.listdir(tmp_path) if f.endswith(".npz")) == [run["tiles"][finished[0]]["file"]]
+
+
+def test_the_dask_path_gives_the_local_paths_edges(ign_tiles, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    from tin_edge_detection.core.tile_dask import DaskPool
+
+    _, paths, _ = ign_tiles
+    tiles = read_layout(paths)
+    params = TileParams(max_edge_length=50.0, levels="0.2")
+    local = run_region(tiles, params, str(tmp_path / "local"), LocalPool(find_interpreter(), 2))
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster:
+        pool = DaskPool(cluster.scheduler_address)
+        assert pool.workers == 2
+        remote = run_region(tiles, params, str(tmp_path / "dask"), pool)
+    for a, b in zip(local, remote):
+        (_, ours), (_, theirs) = read_result(a.result), read_result(b.result)
+        assert all(np.array_equal(ours[name], theirs[name]) for name in ours)
+    assert sum(o.figures["edges"][1] for o in remote) > 0  # the level was decimated on the cluster
+
+
+def test_no_scheduler_at_the_address_is_a_clear_error():
+    pytest.importorskip("distributed")
+    from tin_edge_detection.core.tile_dask import DaskPool
+
+    with pytest.raises(MeshError, match="No Dask scheduler answers at tcp://127.0.0.1:1"):
+        DaskPool("tcp://127.0.0.1:1", connect_seconds=1)

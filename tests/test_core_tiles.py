@@ -45,7 +45,7 @@ def split_las(source, folder, parts=2):
 
 def edge_keys(start, end):
     """Each edge as its two XY(Z) end points in sorted order, for set comparison."""
-    return [tuple(sorted((tuple(a), tuple(b)))) for a, b in zip(start.tolist(), end.tolist())]
+    return [tuple(sorted((tuple(a), tuple(b)))) for a, b in zip(np.asarray(start).tolist(), np.asarray(end).tolist())]
 
 
 def region_edges(outcomes):

@@ -1,0 +1,270 @@
+"""tinedges:tiledworkflow — many LAS/LAZ tiles, one seamless edges layer, on local cores or a Dask cluster."""
+import os
+import re
+
+import numpy as np
+from qgis.core import (
+    Qgis,
+    QgsProcessingException,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFolderDestination,
+    QgsProcessingParameterNumber,
+    QgsProcessingParameterString,
+)
+from qgis.PyQt.QtCore import QMetaType
+
+from ..core.decimate import WorkerError, find_interpreter
+from ..core.dihedral import EDGE_KINDS, convexity_names
+from ..core.errors import Canceled, MeshError
+from ..core.hierarchy import level_colour
+from ..core.levels import parse_levels
+from ..core.pointcloud import las_file_crs
+from ..core.tile_job import DEFAULT_HALO, NO_PERSISTENCE, TileParams, read_result
+from ..core.tile_layout import read_layout
+from ..core.tile_run import LocalPool, local_workers, run_region
+from ..core.wkb import segments_wkb
+from .base import TinEdgesAlgorithm, add_edge_type_input, add_parameter, configured_interpreter, crs_from_text, refuse_geographic
+from .output import LevelStyle, discard_output, make_fields, output_crs, transform_xyz, write_features, write_table
+
+EDGE_FIELDS = (
+    ("tile", QMetaType.Type.QString),
+    ("level", QMetaType.Type.Int),
+    ("angle_deg", QMetaType.Type.Double),
+    ("convexity", QMetaType.Type.QString),
+    ("face_a", QMetaType.Type.LongLong),
+    ("face_b", QMetaType.Type.LongLong),
+    ("length_3d", QMetaType.Type.Double),
+    ("persistence", QMetaType.Type.Int),
+)
+SUMMARY_FIELDS = (
+    ("tile", QMetaType.Type.QString),
+    ("points", QMetaType.Type.LongLong),
+    ("halo_points", QMetaType.Type.LongLong),
+    ("vertices", QMetaType.Type.LongLong),
+    ("faces", QMetaType.Type.LongLong),
+    ("interior_edges", QMetaType.Type.LongLong),
+    ("edges", QMetaType.Type.LongLong),
+    ("edges_all_levels", QMetaType.Type.LongLong),
+    ("unverified_faces", QMetaType.Type.LongLong),
+    ("seconds", QMetaType.Type.Double),
+    ("reused", QMetaType.Type.Bool),
+)
+SCHEDULER_PATTERN = re.compile(r"^(tcp|tls|ucx|inproc)://\S+$")
+RUN_SHARE = 80.0  # percent of the progress for the tiles; the merge takes the rest
+
+
+class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
+    NAME = "tiledworkflow"
+    GROUP = "edges"
+    INPUT, CLASSES, HALO, MAX_EDGE, LEVELS, THRESHOLD, EDGE_TYPE, TOLERANCE = (
+        "INPUT", "CLASSES", "HALO", "MAX_EDGE_LENGTH", "LEVELS", "THRESHOLD", "EDGE_TYPE", "TOLERANCE",
+    )
+    WORKERS, SCHEDULER, OUTPUT_FOLDER, MESHES, EDGES, SUMMARY = (
+        "WORKERS", "SCHEDULER", "OUTPUT_FOLDER", "WRITE_MESHES", "EDGES", "SUMMARY",
+    )
+
+    def display_name(self):
+        return self.tr("Tiled workflow over a region")
+
+    def short_help(self):
+        return self.tr(
+            "Edge detection over many LAS/LAZ tiles (a national survey's 1 km² files) with one seamless result. "
+            "Each tile is triangulated with a halo of its neighbours' points, optionally decimated into levels, "
+            "its edges detected (and their persistence across the levels), and only the edges whose midpoint "
+            "lies in the tile's own core are kept: an edge across a tile border is found, and kept exactly "
+            "once.<br><br>The tiles run in worker processes, as many at once as cores and memory allow, or on "
+            "a Dask cluster given its scheduler address. Per-tile results and a manifest go into the output "
+            "folder: run again with the same parameters and the tiles already done are skipped. A tile that "
+            "fails is named with its error; the others go on, and the run then ends with an error listing "
+            "the failed tiles, without merging."
+        )
+
+    def input_given(self, parameters):
+        return parameters.get(self.INPUT) not in (None, "")
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        add_parameter(self, QgsProcessingParameterString(self.INPUT, self.tr("Tiles")), self.tr(
+            "A folder of LAS/LAZ/COPC tiles, a virtual point cloud (.vpc, as QGIS makes), or tile files "
+            "separated by ';'. The layout comes from the file headers (bounds), not from the names."))
+        add_parameter(self, QgsProcessingParameterString(self.CLASSES, self.tr("Point classes"), "2"), self.tr(
+            "ASPRS classes of the points to triangulate, separated by commas (2 = ground)."))
+        add_parameter(self, self._number(self.HALO, self.tr("Halo width (m)"), DEFAULT_HALO), self.tr(
+            "Each tile is triangulated with its neighbours' points up to this distance beyond its bounds, so "
+            "that its triangles along the cuts are the region's own. 50 m is enough for IGN LiDAR HD ground "
+            "points (the 2x2 test of a 1 km² sample gives the single run's edges exactly); raise it where "
+            "gaps in the ground points (large buildings, water) are wider. The summary's unverified_faces "
+            "counts the triangles over a core whose circumcircle reaches past the halo."))
+        add_parameter(self, self._number(self.MAX_EDGE, self.tr("Maximum edge length (m)"), 50.0), self.tr(
+            "Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep "
+            "all): long slivers along the region's outline and across gaps are not terrain."))
+        add_parameter(self, QgsProcessingParameterString(self.LEVELS, self.tr("Decimation levels after the TIN"), "",
+                                                         optional=True), self.tr(
+            "Empty: detection on each tile's TIN only. Otherwise QECD levels as in the decimation algorithm "
+            "(for example '0.2, 0.2, 0.2, 0.2': each 20 % of the previous), and the finest level's edges get "
+            "their persistence across them."))
+        add_parameter(self, self._number(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 180.0),
+                      self.tr("Edges whose dihedral angle is larger than this are selected, at every level."))
+        add_edge_type_input(self, self.EDGE_TYPE)
+        add_parameter(self, self._number(self.TOLERANCE, self.tr("Persistence tolerance (m)"), 0.0), self.tr(
+            "How near (in plan) a coarser level's edge must be to count as the same edge; 0 = half the "
+            "expected edge length of each level, as in the edge hierarchy algorithm."), advanced=True)
+        workers = QgsProcessingParameterNumber(self.WORKERS, self.tr("Local worker processes"),
+                                               Qgis.ProcessingNumberParameterType.Integer, 0, False, 0)
+        add_parameter(self, workers, self.tr(
+            "How many tiles run at once on this machine; 0 = one per core, fewer when memory would not hold "
+            "that many tiles."), advanced=True)
+        add_parameter(self, QgsProcessingParameterString(self.SCHEDULER, self.tr("Dask scheduler address"), "",
+                                                         optional=True), self.tr(
+            "Empty: local worker processes. Otherwise a dask.distributed scheduler such as tcp://host:8786; its "
+            "workers need the plugin folder, the tiles and the output folder at the same paths as here "
+            "(a shared file system), and the plugin's libraries (see the README)."))
+        add_parameter(self, QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr(
+            "Folder for the per-tile results")), self.tr(
+            "One .npz per tile and the manifest.json that lets a rerun skip the tiles already done."))
+        add_parameter(self, QgsProcessingParameterBoolean(self.MESHES, self.tr("Write per-tile level meshes"), False),
+                      self.tr("Also write each tile's TIN and levels (its core's faces) as PLY files into a 'meshes' "
+                              "folder inside the results folder."))
+        edges = QgsProcessingParameterFeatureSink(self.EDGES, self.tr("Edges of the region"),
+                                                  Qgis.ProcessingSourceType.VectorLine)
+        add_parameter(self, edges, self.tr(
+            "3D lines: the fields of the edge detection and edge hierarchy algorithms plus the tile that holds "
+            "each edge's midpoint. face_a and face_b number the faces of that tile's TIN or level."))
+        summary = QgsProcessingParameterFeatureSink(self.SUMMARY, self.tr("Summary per tile"),
+                                                    Qgis.ProcessingSourceType.Vector)
+        add_parameter(self, summary, self.tr("One row per tile: points, halo points, TIN size, edges, time."))
+        for name, description in (("TILES", self.tr("Tiles")), ("EDGE_COUNT", self.tr("Edges"))):
+            self.addOutput(QgsProcessingOutputNumber(name, description))
+
+    def _number(self, name, description, default, maximum=None):
+        return QgsProcessingParameterNumber(name, description, Qgis.ProcessingNumberParameterType.Double, default,
+                                            False, 0.0, maximum if maximum is not None else 1e9)
+
+    def checkParameterValues(self, parameters, context):  # noqa: N802
+        levels = self.parameterAsString(parameters, self.LEVELS, context).strip()
+        scheduler = self.parameterAsString(parameters, self.SCHEDULER, context).strip()
+        try:
+            if levels:
+                parse_levels(levels)
+            self._classes(parameters, context)
+        except MeshError as exc:
+            return False, str(exc)
+        if scheduler and not SCHEDULER_PATTERN.match(scheduler):
+            return False, self.tr("The Dask scheduler address must look like tcp://host:8786, not '{}'.").format(scheduler)
+        return super().checkParameterValues(parameters, context)
+
+    def _classes(self, parameters, context):
+        text = self.parameterAsString(parameters, self.CLASSES, context)
+        try:
+            classes = tuple(sorted({int(c) for c in re.split(r"[,;\s]+", text.strip()) if c}))
+        except ValueError:
+            raise MeshError(self.tr("Point classes must be whole numbers separated by commas, not '{}'").format(text))
+        if not classes or classes[0] < 0 or classes[-1] > 255:
+            raise MeshError(self.tr("Point classes must be codes from 0 to 255, not '{}'").format(text))
+        return classes
+
+    def _params(self, parameters, context):
+        return TileParams(
+            classes=self._classes(parameters, context),
+            halo=self.parameterAsDouble(parameters, self.HALO, context),
+            max_edge_length=self.parameterAsDouble(parameters, self.MAX_EDGE, context),
+            threshold=self.parameterAsDouble(parameters, self.THRESHOLD, context),
+            edge_kind=EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)],
+            levels=self.parameterAsString(parameters, self.LEVELS, context).strip(),
+            tolerance=self.parameterAsDouble(parameters, self.TOLERANCE, context),
+            write_meshes=self.parameterAsBoolean(parameters, self.MESHES, context),
+        )
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        text = self.parameterAsString(parameters, self.INPUT, context)
+        folder = self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context)
+        try:
+            params = self._params(parameters, context)
+            tiles = read_layout([part.strip() for part in text.split(";") if part.strip()])
+            crs = las_file_crs(tiles[0].path)
+        except MeshError as exc:
+            raise QgsProcessingException(str(exc)) from exc
+        source_crs = crs_from_text(crs)
+        refuse_geographic(self, source_crs)
+        feedback.pushInfo(self.tr("{} tiles, {:,} points in their headers").format(
+            len(tiles), sum(t.points for t in tiles)))
+        outcomes = self._run(parameters, context, feedback, tiles, params, folder, crs)
+        if outcomes is None:
+            return {}
+        target_crs = output_crs(context, source_crs)
+        edges_id, count = self._merge(parameters, context, feedback, outcomes, source_crs, target_crs)
+        if edges_id is None:
+            return {}
+        summary_id = write_table(self, parameters, self.SUMMARY, context, SUMMARY_FIELDS, [
+            self._summary_row(o) for o in outcomes])
+        levels = 1 + (len(parse_levels(params.levels)) if params.levels else 0)
+        LevelStyle.attach(context, edges_id, {n: level_colour(n, levels) for n in range(1, levels + 1)})
+        return {self.EDGES: edges_id, self.SUMMARY: summary_id, self.OUTPUT_FOLDER: folder,
+                "TILES": len(outcomes), "EDGE_COUNT": count}
+
+    def _pool(self, parameters, context, feedback, tiles):
+        scheduler = self.parameterAsString(parameters, self.SCHEDULER, context).strip()
+        if scheduler:
+            from ..core.tile_dask import DaskPool
+
+            pool = DaskPool(scheduler)
+            feedback.pushInfo(self.tr("On the Dask cluster at {} ({} workers)").format(scheduler, pool.workers))
+            return pool
+        workers = self.parameterAsInt(parameters, self.WORKERS, context) or local_workers(tiles)
+        feedback.pushInfo(self.tr("On {} local worker processes").format(workers))
+        return LocalPool(find_interpreter(configured_interpreter()), workers)
+
+    def _run(self, parameters, context, feedback, tiles, params, folder, crs):
+        """The tiles' outcomes, or None after a cancel."""
+        meshes = os.path.join(folder, "meshes") if params.write_meshes else None
+        try:
+            pool = self._pool(parameters, context, feedback, tiles)
+            return run_region(tiles, params, folder, pool, lambda f: feedback.setProgress(RUN_SHARE * f),
+                              feedback.isCanceled, lambda outcome: self._log(feedback, outcome), meshes, crs)
+        except Canceled:
+            return None
+        except (MeshError, WorkerError) as exc:
+            raise QgsProcessingException(str(exc)) from exc
+
+    def _log(self, feedback, outcome):
+        if outcome.error:
+            feedback.reportError(self.tr("Tile {} failed: {}").format(outcome.name, outcome.error))
+            return
+        f = outcome.figures
+        feedback.pushInfo(self.tr(
+            "Tile {}{}: {:,} points + {:,} from the halo; TIN {:,} faces; edges per level {}; "
+            "{} unverified faces over the core; {:.1f} s").format(
+            outcome.name, self.tr(" (done before)") if outcome.skipped else "", f["points"], f["halo_points"],
+            f["faces"][0], ", ".join(f"{n:,}" for n in f["edges"]), f["unverified_faces"], f["seconds"]))
+
+    def _summary_row(self, outcome):
+        f = outcome.figures
+        return [outcome.name, f["points"], f["halo_points"], f["vertices"], f["faces"][0], f["interior_edges"][0],
+                f["edges"][0], sum(f["edges"]), f["unverified_faces"], f["seconds"], outcome.skipped]
+
+    def _merge(self, parameters, context, feedback, outcomes, source_crs, target_crs):
+        """The region's edges layer, written tile by tile (one tile's edges in memory at a time)."""
+        fields = make_fields(EDGE_FIELDS)
+        sink, edges_id = self.parameterAsSink(parameters, self.EDGES, context, fields, Qgis.WkbType.LineStringZ,
+                                              target_crs)
+        if sink is None:
+            raise QgsProcessingException(self.invalidSinkError(parameters, self.EDGES))
+        count = 0
+        for number, outcome in enumerate(outcomes):
+            _, edges = read_result(outcome.result)
+            start = transform_xyz(edges["start"], source_crs, target_crs, context)
+            end = transform_xyz(edges["end"], source_crs, target_crs, context)
+            persistence = [None if p == NO_PERSISTENCE else p for p in edges["persistence"].tolist()]
+            attributes = [list(row) for row in zip(
+                [outcome.name] * len(start), edges["level"].tolist(), np.round(edges["angle_deg"], 6).tolist(),
+                convexity_names(edges["convexity"]).tolist(), edges["face_a"].tolist(), edges["face_b"].tolist(),
+                np.round(np.linalg.norm(edges["end"] - edges["start"], axis=1), 4).tolist(), persistence)]
+            band = (RUN_SHARE + (100 - RUN_SHARE) * number / len(outcomes),
+                    RUN_SHARE + (100 - RUN_SHARE) * (number + 1) / len(outcomes))
+            if not write_features(sink, fields, segments_wkb(start, end), attributes, feedback, band):
+                del sink
+                discard_output(edges_id, context)
+                return None, 0
+            count += len(start)
+        return edges_id, count

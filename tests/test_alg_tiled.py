@@ -1,0 +1,82 @@
+"""tinedges:tiledworkflow: one region layer from 2x2 tiles, equal to the core's per-tile results, and failures."""
+import csv
+import json
+import os
+
+import pytest
+
+from tests.conftest import shared_sample
+from tests.test_core_tiles import IGN, edge_keys, single_run_edges, split_las
+from tin_edge_detection.core.tile_job import TileParams
+from tin_edge_detection.core.tile_manifest import MANIFEST
+
+
+@pytest.fixture(scope="module")
+def tiled(provider, tmp_path_factory):
+    import processing
+
+    folder = tmp_path_factory.mktemp("tiled")
+    paths = split_las(shared_sample(IGN), str(folder))
+    vpc = folder / "region.vpc"  # the tiles by a virtual point cloud whose features give no proj:bbox
+    vpc.write_text(json.dumps({"type": "FeatureCollection", "features": [
+        {"type": "Feature", "id": os.path.basename(p), "properties": {},
+         "assets": {"data": {"href": os.path.basename(p), "roles": ["data"]}}} for p in paths]}))
+    result = processing.run("tinedges:tiledworkflow", {
+        "INPUT": str(vpc), "LEVELS": "0.2", "WORKERS": 2, "OUTPUT_FOLDER": str(folder / "results"),
+        "WRITE_MESHES": True, "EDGES": str(folder / "edges.gpkg"), "SUMMARY": str(folder / "summary.csv"),
+    })
+    return result, folder, paths
+
+
+def test_the_region_layer_reopens_with_every_tiles_edges_and_fields(tiled):
+    from qgis.core import QgsVectorLayer
+
+    result, folder, _ = tiled
+    layer = QgsVectorLayer(result["EDGES"], "edges", "ogr")
+    assert layer.isValid() and layer.crs().authid() == "EPSG:2154"
+    assert [f.name() for f in layer.fields()][1:] == [
+        "tile", "level", "angle_deg", "convexity", "face_a", "face_b", "length_3d", "persistence"]
+    assert layer.featureCount() == result["EDGE_COUNT"]
+    rows = list(csv.DictReader(open(folder / "summary.csv", newline="", encoding="utf-8")))
+    assert [r["tile"] for r in rows] == ["tile_0_0", "tile_0_1", "tile_1_0", "tile_1_1"]
+    assert sum(int(r["edges_all_levels"]) for r in rows) == result["EDGE_COUNT"] and result["TILES"] == 4
+    by_tile_level = {}
+    for feature in layer.getFeatures():
+        key = (feature["tile"], feature["level"])
+        by_tile_level[key] = by_tile_level.get(key, 0) + 1
+        assert (feature["persistence"] in (1, 2)) == (feature["level"] == 1)  # NULL on the coarser level
+    assert {t: by_tile_level[(t, 1)] for t, _ in by_tile_level} == {r["tile"]: int(r["edges"]) for r in rows}
+    assert sorted(os.listdir(folder / "results" / "meshes"))[:2] == ["tile_0_0-level-1.ply", "tile_0_0-level-2.ply"]
+
+
+def test_level_one_of_the_region_is_the_single_runs_detection(tiled):
+    from qgis.core import QgsVectorLayer
+
+    result, _, _ = tiled
+    layer = QgsVectorLayer(result["EDGES"], "edges", "ogr")
+    layer.setSubsetString('"level" = 1')
+    keys = []
+    for feature in layer.getFeatures():
+        line = feature.geometry().constGet()
+        keys += edge_keys([[line.xAt(0), line.yAt(0), line.zAt(0)]], [[line.xAt(1), line.yAt(1), line.zAt(1)]])
+    assert sorted(keys) == sorted(single_run_edges(shared_sample(IGN), TileParams(max_edge_length=50.0)))
+
+
+def test_a_failed_tile_ends_the_run_with_its_name_and_no_layer(provider, tmp_path):
+    import processing
+    from qgis.core import QgsProcessingException
+
+    import laspy
+
+    paths = split_las(shared_sample(IGN), str(tmp_path))
+    unclassified = laspy.read(paths[3])
+    unclassified.classification[:] = 1  # no ground point left in this tile: it fails, its neighbours do not
+    unclassified.write(paths[3])
+    with pytest.raises(QgsProcessingException,
+                       match=r"1 of 4 tiles failed; nothing was merged\. tile_1_1: tile_1_1.laz has no point of class 2"):
+        processing.run("tinedges:tiledworkflow", {
+            "INPUT": ";".join(paths), "OUTPUT_FOLDER": str(tmp_path / "results"),
+            "EDGES": str(tmp_path / "edges.gpkg"), "SUMMARY": str(tmp_path / "summary.csv"),
+        })
+    assert not (tmp_path / "edges.gpkg").exists()
+    assert (tmp_path / "results" / MANIFEST).exists()

@@ -15,10 +15,11 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.decimate import WorkerError, find_interpreter
+from ..core.child import WorkerError
 from ..core.dihedral import EDGE_KINDS, convexity_names
 from ..core.errors import Canceled, MeshError
 from ..core.hierarchy import level_colour
+from ..core.interpreter import find_interpreter
 from ..core.levels import parse_levels
 from ..core.pointcloud import las_file_crs
 from ..core.tile_job import DEFAULT_HALO, NO_PERSISTENCE, TileParams, read_result

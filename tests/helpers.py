@@ -12,6 +12,7 @@ from tests.conftest import SHARED_DATA
 from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core.decimate import EXT_LIBS
 from tin_edge_detection.core.interpreter import find_interpreter
+from tin_edge_detection.core.tile_job import TileParams
 
 SYSTEM_PYTHON = "/usr/bin/python3"
 SJTSK = (-600000.0, -1200000.0)  # S-JTSK (EPSG:5514) coordinates, negative and large
@@ -150,3 +151,47 @@ NO_PYMESHLAB = (
     'import runpy, sys; sys.modules["pymeshlab"] = None; sys.argv = sys.argv[1:]; '
     'runpy.run_path(sys.argv[0], run_name="__main__")'
 )
+
+
+# ---------------------------------------------------------------- tiles (test_core_tiles, test_alg_tiled)
+
+IGN = "ignlidarhd_0292_6833_decimated_LA93.laz"
+# the seam test's triangulation: IGN's default halo, and long hull slivers dropped as in a single run
+SEAM_PARAMS = TileParams(max_edge_length=50.0)
+
+
+def split_las(source, folder, parts=2):
+    """Write the file's points as parts x parts LAZ tiles cut at round coordinates; their paths."""
+    import laspy
+
+    las = laspy.read(source)
+    (x0, y0), (x1, y1) = las.header.mins[:2], las.header.maxs[:2]
+    xs = np.floor(np.linspace(x0, x1, parts + 1)[1:-1])
+    ys = np.floor(np.linspace(y0, y1, parts + 1)[1:-1])
+    column, row = np.searchsorted(xs, las.x, side="right"), np.searchsorted(ys, las.y, side="right")
+    paths = []
+    for i in range(parts):
+        for j in range(parts):
+            tile = laspy.LasData(las.header)
+            tile.points = las.points[(column == i) & (row == j)]
+            paths.append(os.path.join(folder, f"tile_{i}_{j}.laz"))
+            tile.write(paths[-1])
+    return paths
+
+
+def edge_keys(start, end):
+    """Each edge as its two XY(Z) end points in sorted order, for set comparison."""
+    return [tuple(sorted((tuple(a), tuple(b)))) for a, b in zip(np.asarray(start).tolist(), np.asarray(end).tolist())]
+
+
+def single_run_edges(path, params):
+    """The edges of one run on the whole file, as the tiles' parameters make them: {edge_keys key: angle}."""
+    from tin_edge_detection.core.dihedral import dihedral_angles
+    from tin_edge_detection.core.pointcloud import read_class_points
+    from tin_edge_detection.core.triangulate import triangulate
+
+    tin = triangulate(read_class_points(path, params.classes).xyz, max_edge_length=params.max_edge_length)
+    table = dihedral_angles(tin.vertices, tin.faces)
+    mask = table.select(params.threshold, params.edge_kind)
+    ev = table.edge_vertices[mask]
+    return dict(zip(edge_keys(tin.vertices[ev[:, 0]], tin.vertices[ev[:, 1]]), table.angle_deg[mask]))

@@ -6,8 +6,7 @@ import os
 import pytest
 
 from tests.conftest import shared_sample
-from tests.test_core_tiles import IGN, edge_keys, single_run_edges, split_las
-from tin_edge_detection.core.tile_job import TileParams
+from tests.helpers import IGN, SEAM_PARAMS, edge_keys, single_run_edges, split_las
 from tin_edge_detection.core.tile_manifest import MANIFEST
 
 
@@ -59,7 +58,7 @@ def test_level_one_of_the_region_is_the_single_runs_detection(tiled):
     for feature in layer.getFeatures():
         line = feature.geometry().constGet()
         keys += edge_keys([[line.xAt(0), line.yAt(0), line.zAt(0)]], [[line.xAt(1), line.yAt(1), line.zAt(1)]])
-    assert sorted(keys) == sorted(single_run_edges(shared_sample(IGN), TileParams(max_edge_length=50.0)))
+    assert sorted(keys) == sorted(single_run_edges(shared_sample(IGN), SEAM_PARAMS))
 
 
 def test_a_failed_tile_ends_the_run_with_its_name_and_no_layer(provider, tmp_path):

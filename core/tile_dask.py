@@ -18,7 +18,7 @@ CONNECT_SECONDS = 10
 LOOK_SECONDS = 0.02
 
 
-def run_on_worker(plugin_dir, job):
+def run_on_worker(plugin_dir: str, job: dict) -> dict:
     """On a Dask worker: import the plugin's core from its folder and run the tile job."""
     import importlib
     import sys as worker_sys
@@ -37,7 +37,7 @@ def run_on_worker(plugin_dir, job):
 class DaskPool:
     """The tiles as tasks of a Dask cluster at `address` (tcp://host:8786)."""
 
-    def __init__(self, address, connect_seconds=CONNECT_SECONDS):
+    def __init__(self, address: str, connect_seconds: float = CONNECT_SECONDS):
         try:
             import cloudpickle
             from distributed import Client

@@ -21,10 +21,11 @@ import json
 import os
 import time
 from dataclasses import asdict, dataclass
+from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .errors import MeshError, check_canceled
+from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .tile_layout import in_core
 
 DEFAULT_HALO = 50.0  # metres: wider than the circumcircles of the ground TIN over buildings of IGN's 1 km tiles
@@ -46,15 +47,17 @@ class TileParams:
     tolerance: float = 0.0  # persistence match distance (XY); 0 = core.hierarchy.default_tolerance
     write_meshes: bool = False
 
-    def as_job(self):
+    def as_job(self) -> dict:
         return {**asdict(self), "classes": list(self.classes)}
 
     @classmethod
-    def from_job(cls, values):
+    def from_job(cls, values: dict) -> "TileParams":
         return cls(**{**values, "classes": tuple(values["classes"])})
 
 
-def read_halo_points(sources, classes, box, is_canceled=None):
+def read_halo_points(
+    sources: Sequence[str], classes: Sequence[int], box: Sequence[float], is_canceled: Optional[CancelCheck] = None,
+) -> Tuple[np.ndarray, Tuple[int, int]]:
     """(n, 3) points of the classes inside box from the tile (first) and its neighbours; (own, halo) counts."""
     from .pointcloud import read_class_points
 
@@ -64,7 +67,7 @@ def read_halo_points(sources, classes, box, is_canceled=None):
     return np.concatenate(parts), (len(parts[0]), sum(len(p) for p in parts[1:]))
 
 
-def circumcircles(a, b, c):
+def circumcircles(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
     """Centres (k, 2) and radii (k,) of the triangles' circumcircles in XY; infinite for degenerate ones."""
     u, v = b - a, c - a
     d = 2.0 * (u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0])
@@ -81,7 +84,9 @@ def _box_distance(centre, box):
     return np.hypot(gap[:, 0], gap[:, 1])
 
 
-def unverified_faces(vertices, faces, core, read_box, region):
+def unverified_faces(
+    vertices: np.ndarray, faces: np.ndarray, core: Sequence[float], read_box: Sequence[float], region: Sequence[float],
+) -> int:
     """How many faces over the core have a circumcircle reaching where the tile did not read the points.
 
     That is the region's bounds outside the box the tile read: up to four
@@ -176,7 +181,7 @@ def _write_meshes(job, meshes):
     return names
 
 
-def run_tile(job, progress=None, is_canceled=None):
+def run_tile(job: dict, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None) -> dict:
     """Process one tile job (see core.tile_run.tile_job) into its result file; returns the tile's figures."""
     from .files import atomic_output
     from .triangulate import triangulate
@@ -213,18 +218,18 @@ def run_tile(job, progress=None, is_canceled=None):
     return figures
 
 
-def read_result(path):
+def read_result(path: str) -> Tuple[dict, Dict[str, np.ndarray]]:
     """(figures, {array name: array}) of a tile's result file."""
     with np.load(path) as data:
         return json.loads(str(data["figures"])), {name: data[name] for name in RESULT_ARRAYS}
 
 
-def read_figures(path):
+def read_figures(path: str) -> dict:
     with np.load(path) as data:
         return json.loads(str(data["figures"]))
 
 
-def run_job(job, progress, on_level):
+def run_job(job: dict, progress: Progress, on_level) -> None:
     """The worker child's task (core/worker.py): one tile.
 
     The child's clean environment has no PROJ data, which pyproj (imported by

@@ -14,6 +14,7 @@ them); the outer sides of the region are open to infinity.
 import json
 import os
 from dataclasses import dataclass
+from typing import List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -29,9 +30,9 @@ CUT_GAP_SHARE = 0.25
 class Tile:
     name: str  # the file name without its extension, unique in the layout
     path: str
-    bounds: tuple  # (xmin, ymin, xmax, ymax) of its points, from the header
+    bounds: Tuple[float, float, float, float]  # (xmin, ymin, xmax, ymax) of its points, from the header
     points: int  # every point of the file, from the header
-    core: tuple = None  # (x0, y0, x1, y1), half-open, +-inf on the region's outer sides
+    core: Optional[Tuple[float, float, float, float]] = None  # (x0, y0, x1, y1), half-open, +-inf outwards
 
 
 def _las_files(folder):
@@ -93,7 +94,7 @@ def _vpc_tiles(path):
     return tiles
 
 
-def read_layout(inputs):
+def read_layout(inputs: Union[str, Sequence[str]]) -> List[Tile]:
     """The tiles of a folder, of a .vpc, or of a list of LAS/LAZ paths, with their cores; sorted by name."""
     inputs = [inputs] if isinstance(inputs, str) else list(inputs)
     tiles = []
@@ -125,7 +126,7 @@ def _cuts(lows, highs, min_size):
     return cut[np.searchsorted(values, lows)], cut[np.searchsorted(values, highs)]
 
 
-def with_cores(tiles):
+def with_cores(tiles: Sequence[Tile]) -> List[Tile]:
     """The tiles with their cores set; MeshError when two cores overlap (tiles that cover each other)."""
     bounds = np.array([t.bounds for t in tiles], dtype=np.float64)
     size = np.maximum(bounds[:, 2:] - bounds[:, :2], 1e-9)
@@ -149,24 +150,24 @@ def _boxes_overlap(a, b, closed=True):
     return (a[..., 0] < b[..., 2]) & (b[..., 0] < a[..., 2]) & (a[..., 1] < b[..., 3]) & (b[..., 1] < a[..., 3])
 
 
-def region_bounds(tiles):
+def region_bounds(tiles: Sequence[Tile]) -> Tuple[float, float, float, float]:
     bounds = np.array([t.bounds for t in tiles])
     return (*bounds[:, :2].min(axis=0), *bounds[:, 2:].max(axis=0))
 
 
-def halo_box(tile, halo):
+def halo_box(tile: Tile, halo: float) -> Tuple[float, float, float, float]:
     """The box whose points the tile's triangulation takes: its own bounds widened by the halo (metres)."""
     x0, y0, x1, y1 = tile.bounds
     return (x0 - halo, y0 - halo, x1 + halo, y1 + halo)
 
 
-def sources(tiles, tile, halo):
+def sources(tiles: Sequence[Tile], tile: Tile, halo: float) -> List[str]:
     """Paths of the tiles whose points reach into the tile's halo box, the tile itself first."""
     hits = _boxes_overlap([halo_box(tile, halo)], [t.bounds for t in tiles])[0]
     return [tile.path] + [t.path for t, hit in zip(tiles, hits) if hit and t.path != tile.path]
 
 
-def in_core(xy, core):
+def in_core(xy: np.ndarray, core: Sequence[float]) -> np.ndarray:
     """(n,) bool: points (n, 2) inside the half-open core [x0, x1) x [y0, y1)."""
     x0, y0, x1, y1 = core
     return (xy[:, 0] >= x0) & (xy[:, 0] < x1) & (xy[:, 1] >= y0) & (xy[:, 1] < y1)

@@ -10,17 +10,18 @@ again when its file or a neighbour it read changed (size or modification time).
 import hashlib
 import json
 import os
+from typing import List, Sequence
 
 MANIFEST = "manifest.json"
 FORMAT = 1
 
 
-def parameters_key(parameters):
+def parameters_key(parameters: dict) -> str:
     """A short stable key of a JSON-able parameter dict."""
     return hashlib.sha256(json.dumps(parameters, sort_keys=True).encode("utf-8")).hexdigest()[:16]
 
 
-def input_signature(paths):
+def input_signature(paths: Sequence[str]) -> List[list]:
     """[path, size, mtime_ns] of each input file: a changed tile or neighbour is processed again."""
     signature = []
     for path in paths:
@@ -30,7 +31,7 @@ def input_signature(paths):
 
 
 class Manifest:
-    def __init__(self, folder, parameters):
+    def __init__(self, folder: str, parameters: dict):
         self.path = os.path.join(folder, MANIFEST)
         self.key = parameters_key(parameters)
         self.data = self._load()
@@ -48,23 +49,23 @@ class Manifest:
             return {"format": FORMAT, "runs": {}}  # unreadable or foreign: start again, the results are redone
         return data
 
-    def result_path(self, name):
+    def result_path(self, name: str) -> str:
         return os.path.join(os.path.dirname(self.path), f"{name}-{self.key}.npz")
 
-    def done(self, name, signature):
+    def done(self, name: str, signature: List[list]) -> bool:
         """True when the tile has a complete result for these parameters and unchanged inputs."""
         entry = self.run["tiles"].get(name)
         return bool(entry) and entry["inputs"] == signature and os.path.isfile(self.result_path(name))
 
-    def figures(self, name):
+    def figures(self, name: str) -> dict:
         return self.run["tiles"][name]["figures"]
 
-    def record(self, name, signature, figures):
+    def record(self, name: str, signature: List[list], figures: dict) -> None:
         self.run["tiles"][name] = {"file": os.path.basename(self.result_path(name)), "inputs": signature,
                                    "figures": figures}
         self.save()
 
-    def save(self):
+    def save(self) -> None:
         from .files import atomic_output
 
         with atomic_output(self.path, "w") as handle:

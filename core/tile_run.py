@@ -11,10 +11,11 @@ import concurrent.futures
 import os
 import threading
 from dataclasses import dataclass
+from typing import Callable, List, Optional, Sequence
 
-from .errors import MeshError, check_canceled
-from .tile_job import TASK, read_figures
-from .tile_layout import halo_box, region_bounds, sources
+from .errors import CancelCheck, MeshError, Progress, check_canceled
+from .tile_job import TASK, TileParams, read_figures
+from .tile_layout import Tile, halo_box, region_bounds, sources
 from .tile_manifest import Manifest, input_signature
 
 POLL_SECONDS = 0.2  # how often the schedule looks at cancel and progress: a cancel stops it within a second
@@ -34,7 +35,7 @@ class TileOutcome:
     error: str = ""  # why the tile failed; empty when it is done
 
 
-def local_workers(tiles, halo_share=0.25, available=None):
+def local_workers(tiles: Sequence[Tile], halo_share: float = 0.25, available: Optional[int] = None) -> int:
     """Worker children to run at once: one per core, fewer when memory would not hold that many tiles."""
     from .resources import available_memory
 
@@ -49,7 +50,7 @@ def local_workers(tiles, halo_share=0.25, available=None):
 class LocalPool:
     """Each tile as a worker-child job (core/worker.py), up to `workers` at once; cancel kills the children."""
 
-    def __init__(self, interpreter, workers):
+    def __init__(self, interpreter: str, workers: int):
         self.interpreter = interpreter
         self.workers = workers
         self._executor = concurrent.futures.ThreadPoolExecutor(max_workers=workers)
@@ -69,7 +70,10 @@ class LocalPool:
         self._executor.shutdown(wait=True, cancel_futures=cancel)
 
 
-def tile_job(tiles, tile, params, folder, result_path, meshes_folder=None, crs=""):
+def tile_job(
+    tiles: Sequence[Tile], tile: Tile, params: TileParams, folder: str, result_path: str,
+    meshes_folder: Optional[str] = None, crs: str = "",
+) -> dict:
     """The JSON job of one tile: what it reads, where its core and the region lie, where it writes."""
     return {
         "task": TASK, "name": tile.name, "folder": folder, "output": result_path,
@@ -92,7 +96,11 @@ def _schedule(tiles, params, folder, manifest, meshes_folder, crs):
     return done, todo
 
 
-def run_region(tiles, params, folder, pool, progress=None, is_canceled=None, log=None, meshes_folder=None, crs=""):
+def run_region(
+    tiles: Sequence[Tile], params: TileParams, folder: str, pool, progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None, log: Optional[Callable[["TileOutcome"], None]] = None,
+    meshes_folder: Optional[str] = None, crs: str = "",
+) -> List["TileOutcome"]:
     """Run every tile not done yet on the pool; the outcomes of all tiles in layout order.
 
     log(outcome) is called once per tile as it finishes (skipped ones first).

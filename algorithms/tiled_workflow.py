@@ -21,9 +21,8 @@ from ..core.errors import Canceled, MeshError
 from ..core.hierarchy import level_colour
 from ..core.interpreter import find_interpreter
 from ..core.levels import parse_levels
-from ..core.pointcloud import las_file_crs
 from ..core.tile_job import DEFAULT_HALO, NO_PERSISTENCE, TileParams, read_result
-from ..core.tile_layout import read_layout
+from ..core.tile_layout import read_layout, region_crs
 from ..core.tile_run import LocalPool, local_workers, run_region
 from ..core.wkb import segments_wkb
 from .base import TinEdgesAlgorithm, add_edge_type_input, add_parameter, configured_interpreter, crs_from_text, refuse_geographic
@@ -183,7 +182,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         try:
             params = self._params(parameters, context)
             tiles = read_layout([part.strip() for part in text.split(";") if part.strip()])
-            crs = las_file_crs(tiles[0].path)
+            crs = region_crs(tiles)
         except MeshError as exc:
             raise QgsProcessingException(str(exc)) from exc
         source_crs = crs_from_text(crs)

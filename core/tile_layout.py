@@ -150,6 +150,19 @@ def _boxes_overlap(a, b, closed=True):
     return (a[..., 0] < b[..., 2]) & (b[..., 0] < a[..., 2]) & (a[..., 1] < b[..., 3]) & (b[..., 1] < a[..., 3])
 
 
+def region_crs(tiles: Sequence[Tile]) -> str:
+    """The CRS the tiles' headers share (WKT or "EPSG:n", "" when none says); MeshError when they differ."""
+    from .pointcloud import las_file_crs
+
+    found = {}
+    for tile in tiles:
+        found.setdefault(las_file_crs(tile.path), tile.name)
+    if len(found) > 1:
+        named = "; ".join(f"{name}: {crs[:60] or 'none'}" for crs, name in found.items())
+        raise MeshError(f"The tiles are not all in one CRS ({named}): reproject them to one first")
+    return next(iter(found))
+
+
 def region_bounds(tiles: Sequence[Tile]) -> Tuple[float, float, float, float]:
     bounds = np.array([t.bounds for t in tiles])
     return (*bounds[:, :2].min(axis=0), *bounds[:, 2:].max(axis=0))

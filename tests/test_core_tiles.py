@@ -14,7 +14,7 @@ from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.interpreter import find_interpreter
 from tin_edge_detection.core.pointcloud import read_class_points
 from tin_edge_detection.core.tile_job import TileParams, circumcircles, read_result, unverified_faces
-from tin_edge_detection.core.tile_layout import in_core, read_layout
+from tin_edge_detection.core.tile_layout import in_core, read_layout, region_crs
 from tin_edge_detection.core.tile_manifest import MANIFEST
 from tin_edge_detection.core.tile_run import LocalPool, TilesFailed, run_region
 
@@ -75,6 +75,18 @@ def test_a_vpc_lists_tiles_by_relative_href_and_proj_bbox(tmp_path):
     vpc.write_text(json.dumps({"type": "FeatureCollection", "features": features}))
     from_vpc, from_folder = read_layout(str(vpc)), read_layout(str(tmp_path))
     assert [(t.path, t.core) for t in from_vpc] == [(t.path, t.core) for t in from_folder]
+
+
+def test_tiles_in_two_crss_are_refused_and_one_crs_is_the_regions(tmp_path):
+    paths = square_tiles(str(tmp_path))
+    assert region_crs(read_layout(paths)) == ""
+    other = tmp_path / "other.las"
+    write_las(str(other), [[500400.0, 5000000.0, 0], [500410, 5000000, 0], [500400, 5000010, 0]], [2, 2, 2], epsg=5514)
+    mine = tmp_path / "mine.las"
+    write_las(str(mine), [[500600.0, 5000000.0, 0], [500610, 5000000, 0], [500600, 5000010, 0]], [2, 2, 2], epsg=2154)
+    assert region_crs(read_layout([str(mine)])) == "EPSG:2154"
+    with pytest.raises(MeshError, match="not all in one CRS"):
+        region_crs(read_layout([str(mine), str(other)]))
 
 
 def test_tiles_that_cover_each_other_are_refused(tmp_path):

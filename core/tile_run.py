@@ -96,6 +96,19 @@ def _schedule(tiles, params, folder, manifest, meshes_folder, crs):
     return done, todo
 
 
+def _finish(future, name, todo, manifest, failures):
+    """The outcome of a finished tile: recorded in the manifest when done, its error kept when it failed."""
+    job, signature = todo[name]
+    try:
+        future.result()
+        figures = read_figures(job["output"])
+    except Exception as exc:  # a tile's failure, of whatever kind, is reported and the others go on
+        failures[name] = str(exc).strip() or type(exc).__name__
+        return TileOutcome(name, job["output"], {}, error=failures[name])
+    manifest.record(name, signature, figures)
+    return TileOutcome(name, job["output"], figures)
+
+
 def run_region(
     tiles: Sequence[Tile], params: TileParams, folder: str, pool, progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None, log: Optional[Callable[["TileOutcome"], None]] = None,
@@ -115,9 +128,7 @@ def run_region(
     outcomes, todo = _schedule(tiles, params, folder, manifest, meshes_folder, crs)
     for outcome in outcomes:
         tell(outcome)
-    fractions = dict.fromkeys(todo, 0.0)
-    failures = {}
-    pending = {}
+    fractions, failures, pending = dict.fromkeys(todo, 0.0), {}, {}
     try:
         for name, (job, _) in todo.items():
             pending[pool.submit(job, lambda f, name=name: fractions.__setitem__(name, f))] = name
@@ -125,19 +136,10 @@ def run_region(
             check_canceled(is_canceled)
             for future in pool.wait(list(pending), POLL_SECONDS):
                 name = pending.pop(future)
-                job, signature = todo[name]
-                try:
-                    future.result()
-                    figures = read_figures(job["output"])
-                except Exception as exc:  # a tile's failure, of whatever kind, is reported and the others go on
-                    failures[name] = str(exc).strip() or type(exc).__name__
-                    tell(TileOutcome(name, job["output"], {}, error=failures[name]))
-                    continue
-                finally:
-                    fractions[name] = 1.0
-                manifest.record(name, signature, figures)
-                outcomes.append(TileOutcome(name, job["output"], figures))
-                tell(outcomes[-1])
+                fractions[name] = 1.0
+                outcome = _finish(future, name, todo, manifest, failures)
+                outcomes += [] if outcome.error else [outcome]
+                tell(outcome)
             report((len(tiles) - len(todo) + sum(fractions.values())) / len(tiles))
     except BaseException:
         pool.close(cancel=True)

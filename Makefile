@@ -43,9 +43,10 @@ i18n/%.qm: i18n/%.ts
 docs: setup $(PLUGIN_PATH)/$(PLUGIN)
 	$(PY) scripts/docs.py
 
-# the README's pictures, from the demo's outputs through a QGIS print layout
+# the README's pictures, from the demo's outputs through a QGIS print layout, and a 2x2 region run of IGN's sample
 figures: demo
 	$(PY) scripts/render_docs.py
+	$(PY) scripts/render_tiles.py
 
 translations:
 	/usr/bin/python3 scripts/translations.py

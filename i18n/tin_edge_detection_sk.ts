@@ -540,6 +540,7 @@
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
+      <location filename="../algorithms/tiled_workflow.py" />
       <source>Threshold angle (degrees)</source>
       <translation>Prahová hodnota uhla (stupne)</translation>
     </message>
@@ -576,6 +577,7 @@
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
+      <location filename="../algorithms/tiled_workflow.py" />
       <source>Edges</source>
       <translation>Hrany</translation>
     </message>
@@ -873,6 +875,186 @@
       <location filename="../algorithms/parameters.py" />
       <source>A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), such as the output of the triangulation or decimation algorithms.</source>
       <translation>TIN ako vrstva siete alebo súbor siete (PLY, OBJ, STL alebo OFF), napríklad výstup algoritmov triangulácie alebo decimácie.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Tiled workflow over a region</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Edge detection over many LAS/LAZ tiles (a national survey's 1 km² files) with one seamless result. Each tile is triangulated with a halo of its neighbours' points, optionally decimated into levels, its edges detected (and their persistence across the levels), and only the edges whose midpoint lies in the tile's own core are kept: an edge across a tile border is found, and kept exactly once.&lt;br&gt;&lt;br&gt;The tiles run in worker processes, as many at once as cores and memory allow, or on a Dask cluster given its scheduler address. Per-tile results and a manifest go into the output folder: run again with the same parameters and the tiles already done are skipped. A tile that fails is named with its error; the others go on, and the run then ends with an error listing the failed tiles, without merging.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>A folder of LAS/LAZ/COPC tiles, a virtual point cloud (.vpc, as QGIS makes), or tile files separated by ';'. The layout comes from the file headers (bounds), not from the names.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Tiles</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>ASPRS classes of the points to triangulate, separated by commas (2 = ground).</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Point classes</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Each tile is triangulated with its neighbours' points up to this distance beyond its bounds, so that its triangles along the cuts are the region's own. 50 m is enough for IGN LiDAR HD ground points (the 2x2 test of a 1 km² sample gives the single run's edges exactly); raise it where gaps in the ground points (large buildings, water) are wider. The summary's unverified_faces counts the triangles over a core whose circumcircle reaches past the halo.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Halo width (m)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep all): long slivers along the region's outline and across gaps are not terrain.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Maximum edge length (m)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Decimation levels after the TIN</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Empty: detection on each tile's TIN only. Otherwise QECD levels as in the decimation algorithm (for example '0.2, 0.2, 0.2, 0.2': each 20 % of the previous), and the finest level's edges get their persistence across them.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Edges whose dihedral angle is larger than this are selected, at every level.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>How near (in plan) a coarser level's edge must be to count as the same edge; 0 = half the expected edge length of each level, as in the edge hierarchy algorithm.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Persistence tolerance (m)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Local worker processes</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>How many tiles run at once on this machine; 0 = one per core, fewer when memory would not hold that many tiles.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Dask scheduler address</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Empty: local worker processes. Otherwise a dask.distributed scheduler such as tcp://host:8786; its workers need the plugin folder, the tiles and the output folder at the same paths as here (a shared file system), and the plugin's libraries (see the README).</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Folder for the per-tile results</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>One .npz per tile and the manifest.json that lets a rerun skip the tiles already done.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Write per-tile level meshes</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Also write each tile's TIN and levels (its core's faces) as PLY files into a 'meshes' folder inside the results folder.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Edges of the region</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>3D lines: the fields of the edge detection and edge hierarchy algorithms plus the tile that holds each edge's midpoint. face_a and face_b number the faces of that tile's TIN or level.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Summary per tile</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>One row per tile: points, halo points, TIN size, edges, time.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>The Dask scheduler address must look like tcp://host:8786, not '{}'.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Point classes must be whole numbers separated by commas, not '{}'</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Point classes must be codes from 0 to 255, not '{}'</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>{} tiles, {:,} points in their headers</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>On the Dask cluster at {} ({} workers)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>On {} local worker processes</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Tile {} failed: {}</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Tile {}{}: {:,} points + {:,} from the halo; TIN {:,} faces; edges per level {}; {} unverified faces over the core; {:.1f} s</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source> (done before)</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />

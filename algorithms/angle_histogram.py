@@ -5,16 +5,12 @@ from qgis.core import (
     Qgis,
     QgsMapLayer,
     QgsMeshLayer,
-    QgsProcessing,
-    QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingMultiStepFeedback,
-    QgsProcessingOutputNumber,
     QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFileDestination,
     QgsProcessingParameterMultipleLayers,
-    QgsProcessingParameterNumber,
     QgsProcessingUtils,
     QgsProperty,
 )
@@ -29,11 +25,9 @@ from ..core.histogram import (
     check_suggestion_parameters,
     check_threshold,
 )
-from ..core.cleaning import read_clean_mesh
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.report import IMAGE_FORMATS, write_html, write_image
-from .base import TinEdgesAlgorithm, check_mesh_input, mesh_input_from, run_core
-from .output import discard_output, write_table
+from .base import TinEdgesAlgorithm, check_mesh_input, mesh_input_from, number_parameter, run_core, tr_noop
 
 METHODS = tuple(SUGGESTION_METHODS)  # the enum's order
 SUGGESTION_FIELDS = {"rosin": "suggest_rosin", "otsu": "suggest_otsu", "mad": "suggest_mad",
@@ -98,7 +92,8 @@ def _mesh_layer_or_path(value, context):
 class AngleHistogramAlgorithm(TinEdgesAlgorithm):
     NAME = "anglehistogram"
     GROUP = "edges"
-    MESH_INPUTS = ("INPUT",)  # a list here, checked by this class's checkParameterValues
+    MESH_INPUTS = ("INPUT",)  # a list here, every entry read and checked by core
+    NO_INPUT = tr_noop("No input meshes were given: add one or more mesh layers or PLY, OBJ, STL or OFF files.")
     INPUT, BIN_WIDTH, THRESHOLD, METHOD, MAD_K, TOP_PERCENT = (
         "INPUT", "BIN_WIDTH", "THRESHOLD", "METHOD", "MAD_K", "TOP_PERCENT",
     )
@@ -164,93 +159,54 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         ).format(self.row_limit_note(), methods)
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        meshes = QgsProcessingParameterMultipleLayers(
+        self.add(QgsProcessingParameterMultipleLayers(
             self.INPUT, self.tr("Input TIN meshes (levels)"), Qgis.ProcessingSourceType.Mesh, optional=True,
-        )
-        meshes.setHelp(self.tr(
+        ), self.tr(
             "One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for "
             "example the input TIN and the decimation algorithm's levels (its Level files output, paths "
             "separated by ';', is accepted as it is). Each becomes one level of the report. "
             "(Flagged optional only so that QGIS lets OBJ, STL and OFF files through; at least one is needed.)"
         ))
-        self.addParameter(meshes)
-
-        width = QgsProcessingParameterNumber(
-            self.BIN_WIDTH, self.tr("Bin width (degrees)"), Qgis.ProcessingNumberParameterType.Double,
-            1.0, False, 0.001, 90.0,
-        )
-        width.setHelp(self.tr("Width of the histogram bins; the paper's figures use 1°."))
-        self.addParameter(width)
-
-        threshold = QgsProcessingParameterNumber(
-            self.THRESHOLD, self.tr("Threshold angle to mark and count (degrees)"),
-            Qgis.ProcessingNumberParameterType.Double, None, True, 0.0, 180.0,
-        )
-        threshold.setHelp(self.tr(
+        self.add(number_parameter(self.BIN_WIDTH, self.tr("Bin width (degrees)"), 1.0, 0.001, 90.0),
+                 self.tr("Width of the histogram bins; the paper's figures use 1°."))
+        self.add(number_parameter(self.THRESHOLD, self.tr("Threshold angle to mark and count (degrees)"), None,
+                                  0.0, 180.0, optional=True), self.tr(
             "Drawn as a black dashed line and counted on every level (edges above it, and their percentage). "
             "Empty: the first level's suggested threshold (by the method below) is used for all levels."
         ))
-        self.addParameter(threshold)
-
-        method = QgsProcessingParameterEnum(
+        self.add(QgsProcessingParameterEnum(
             self.METHOD, self.tr("Suggestion to output"),
             [self.tr("Rosin (unimodal)"), self.tr("Otsu"), self.tr("Median + k·1.4826·MAD"), self.tr("Top p %")],
             defaultValue=0,
-        )
-        method.setHelp(self.tr(
+        ), self.tr(
             "Which suggestion becomes the output Suggested threshold (and the threshold, when none is given). "
             "All four are computed, tabulated and drawn."
         ))
-        self.addParameter(method)
-
-        mad_k = QgsProcessingParameterNumber(
-            self.MAD_K, self.tr("k of median + k·1.4826·MAD"), Qgis.ProcessingNumberParameterType.Double,
-            3.0, False, 0.01,
-        )
-        mad_k.setHelp(self.tr("How many robust standard deviations above the median angle (default 3)."))
-        mad_k.setFlags(mad_k.flags() | Qgis.ProcessingParameterFlag.Advanced)
-        self.addParameter(mad_k)
-
-        top = QgsProcessingParameterNumber(
-            self.TOP_PERCENT, self.tr("p of the top p % rule"), Qgis.ProcessingNumberParameterType.Double,
-            5.0, False, 0.001, 99.999,
-        )
-        top.setHelp(self.tr("The share of the steepest edges that the top-p rule keeps, in percent (default 5)."))
-        top.setFlags(top.flags() | Qgis.ProcessingParameterFlag.Advanced)
-        self.addParameter(top)
-
-        report = QgsProcessingParameterFileDestination(
+        self.add(number_parameter(self.MAD_K, self.tr("k of median + k·1.4826·MAD"), 3.0, 0.01),
+                 self.tr("How many robust standard deviations above the median angle (default 3)."), advanced=True)
+        self.add(number_parameter(self.TOP_PERCENT, self.tr("p of the top p % rule"), 5.0, 0.001, 99.999),
+                 self.tr("The share of the steepest edges that the top-p rule keeps, in percent (default 5)."),
+                 advanced=True)
+        self.add(QgsProcessingParameterFileDestination(
             self.OUTPUT_HTML, self.tr("Report"), self.tr("HTML files (*.html)"),
-        )
-        report.setHelp(self.tr("A stand-alone HTML page: the summary tables and the figures, embedded as SVG."))
-        self.addParameter(report)
-
-        image = QgsProcessingParameterFileDestination(
+        ), self.tr("A stand-alone HTML page: the summary tables and the figures, embedded as SVG."))
+        self.add(QgsProcessingParameterFileDestination(
             self.OUTPUT_IMAGE, self.tr("Figure as PNG or SVG"), self.tr("PNG image (*.png);;SVG image (*.svg)"),
             optional=True, createByDefault=False,
-        )
-        image.setHelp(self.tr("All levels' panels and the CDF overlay in one image, by the file's extension."))
-        self.addParameter(image)
-
-        bins = QgsProcessingParameterFeatureSink(
-            self.BINS, self.tr("Histogram bins"), QgsProcessing.SourceType.TypeVector, optional=True,
-        )
-        bins.setHelp(self.tr(
+        ), self.tr("All levels' panels and the CDF overlay in one image, by the file's extension."))
+        self.add(QgsProcessingParameterFeatureSink(
+            self.BINS, self.tr("Histogram bins"), Qgis.ProcessingSourceType.Vector, optional=True,
+        ), self.tr(
             "A table without geometry: level, bin_start, bin_end, count, relative_frequency and cumulative (the "
             "share of the level's edges at or below bin_end)."
         ))
-        self.addParameter(bins)
-
-        summary = QgsProcessingParameterFeatureSink(
-            self.SUMMARY, self.tr("Summary per level"), QgsProcessing.SourceType.TypeVector, optional=True,
-        )
-        summary.setHelp(self.tr(
+        self.add(QgsProcessingParameterFeatureSink(
+            self.SUMMARY, self.tr("Summary per level"), Qgis.ProcessingSourceType.Vector, optional=True,
+        ), self.tr(
             "A table without geometry, one row a level: mesh, faces, interior edges, threshold, edges above it and "
             "their percentage, mean, median, p90, p95, p99 and each suggested threshold (as the paper's Tab. 5)."
         ))
-        self.addParameter(summary)
-
-        for name, description in (
+        self.add_number_outputs((
             ("SUGGESTED_THRESHOLD", self.tr("Suggested threshold (first level, chosen method)")),
             ("THRESHOLD_USED", self.tr("Threshold marked and counted")),
             ("PERCENT_ABOVE", self.tr("Edges above the threshold, first level (%)")),
@@ -258,22 +214,16 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         ) + tuple(
             (f"SUGGESTED_{name.upper()}", self.tr("Suggested threshold, first level: {}").format(label))
             for name, label in SUGGESTION_METHODS.items()
-        ):
-            self.addOutput(QgsProcessingOutputNumber(name, description))
+        ))
 
-    def checkParameterValues(self, parameters, context):  # noqa: N802
-        """Clear messages for bad settings; mesh files QGIS cannot open are checked in processAlgorithm."""
-        if not _mesh_values(parameters.get(self.INPUT)):
-            return False, self.tr("No input meshes were given: add one or more mesh layers or PLY, OBJ, STL or "
-                                  "OFF files.")
-        try:
-            self._settings(parameters, context)
-        except MeshError as exc:
-            return False, str(exc)
-        # QGIS would refuse OBJ, STL and OFF files in a mesh-layer list, so the list skips its check (and the
-        # base class's, which handles single mesh inputs)
-        checked = {name: value for name, value in parameters.items() if name != self.INPUT}
-        return QgsProcessingAlgorithm.checkParameterValues(self, checked, context)
+    def input_given(self, parameters):
+        return bool(_mesh_values(parameters.get(self.INPUT)))
+
+    def _read_by_core(self, name, value):
+        return name == self.INPUT  # QGIS would refuse OBJ, STL and OFF files in a mesh-layer list
+
+    def check_settings(self, parameters, context):
+        self._settings(parameters, context)
 
     def _settings(self, parameters, context):
         """(bin width, threshold or None, method, k, p), checked; raises MeshError."""
@@ -299,13 +249,13 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         ]
         return True
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def input_paths(self):
+        return [mesh.path for mesh in self._meshes]
+
+    def process(self, parameters, context, feedback, outputs):
         if not self._meshes:
             raise QgsProcessingException(self.tr("No input meshes were given."))
-        try:
-            bin_width, threshold, method, mad_k, top_percent = self._settings(parameters, context)
-        except MeshError as exc:
-            raise QgsProcessingException(str(exc)) from exc
+        bin_width, threshold, method, mad_k, top_percent = self._settings(parameters, context)
         html_path = self.parameterAsFileOutput(parameters, self.OUTPUT_HTML, context)
         image_path = self.parameterAsFileOutput(parameters, self.OUTPUT_IMAGE, context)
         if image_path and os.path.splitext(image_path)[1].lower() not in IMAGE_FORMATS:
@@ -313,44 +263,18 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
                                                  "not {}").format(os.path.basename(image_path)))
         meshes = [check_mesh_input(self, mesh) for mesh in self._meshes]
         steps = QgsProcessingMultiStepFeedback(2 * len(meshes) + 1, feedback)
-
         levels = []
         for number, mesh in enumerate(meshes, start=1):
-            steps.setCurrentStep(2 * number - 2)
-            feedback.pushInfo(self.tr("Level {}: reading {}").format(number, mesh.path))
-            loaded = run_core(self, steps, read_clean_mesh, mesh.path)
-            if loaded is None:
-                return {}
-            vertices, faces, report = loaded
-            for line in report.lines():
-                feedback.pushInfo(line)
-            steps.setCurrentStep(2 * number - 1)
-            table = run_core(self, steps, dihedral_angles, vertices, faces)
-            if table is None:
-                return {}
             # without a threshold, the first level's suggestion is counted on every level, as the paper used one
             level_threshold = levels[0].threshold if threshold is None and levels else threshold
-            try:
-                level = analyse_angles(
-                    os.path.basename(mesh.path), len(faces), table.angle_deg, bin_width, level_threshold,
-                    mad_k, top_percent, method,
-                )
-            except MeshError as exc:
-                raise QgsProcessingException(self.tr("Level {} ({}): {}").format(
-                    number, os.path.basename(mesh.path), exc)) from exc
-            del vertices, faces, table
-            levels.append(level)
-            self._log_level(number, level, feedback)
+            levels.append(self._analyse(number, mesh, steps, (bin_width, level_threshold, mad_k, top_percent, method)))
+            self._log_level(number, levels[-1], feedback)
         if threshold is None:
             feedback.pushInfo(self.tr("No threshold given: the first level's {} suggestion, {:.4g}°, is marked and "
                                       "counted on every level.").format(SUGGESTION_METHODS[method], levels[0].threshold))
 
         steps.setCurrentStep(2 * len(meshes))
-        results = self._write_tables(parameters, context, levels)
-        if feedback.isCanceled():
-            for output in results.values():
-                discard_output(output, context)
-            return {}
+        results = self._write_tables(outputs, parameters, levels)
         version = self.provider().versionInfo() if self.provider() else ""
         settings = [
             (self.tr("Levels"), ", ".join(level.name for level in levels)),
@@ -361,21 +285,15 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             (self.tr("Suggestion parameters"), f"k = {mad_k:g}, p = {top_percent:g} %"),
             (self.tr("Made by"), f"tinedges:anglehistogram, TIN Edge Detection {version}".strip()),
         ]
-        written = []
         try:
-            write_html(html_path, levels, method, settings, self.method_help(), [self.row_limit_note()])
-            written.append(html_path)
+            write_html(outputs.file(html_path), levels, method, settings, self.method_help(), [self.row_limit_note()])
             if image_path:
-                write_image(image_path, levels, method)
+                write_image(outputs.file(image_path), levels, method)
         except (OSError, MeshError) as exc:
-            # all or nothing: the tables and the report of this run go too
-            for output in [*results.values(), *written]:
-                discard_output(output, context)
             raise QgsProcessingException(self.tr("Cannot write the report: {}").format(exc)) from exc
         results[self.OUTPUT_HTML] = html_path
         if image_path:
             results[self.OUTPUT_IMAGE] = image_path
-
         first = levels[0]
         results.update(
             SUGGESTED_THRESHOLD=first.suggestions[method],
@@ -386,11 +304,25 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         )
         return results
 
-    def _write_tables(self, parameters, context, levels):
+    def _analyse(self, number, mesh, steps, settings):
+        """The angle analysis of one level; settings: (bin width, threshold or None, k, p, method)."""
+        steps.setCurrentStep(2 * number - 2)
+        vertices, faces = self.read_mesh(steps, mesh.path)
+        steps.setCurrentStep(2 * number - 1)
+        table = run_core(steps, dihedral_angles, vertices, faces)
+        bin_width, threshold, mad_k, top_percent, method = settings
+        try:
+            return analyse_angles(os.path.basename(mesh.path), len(faces), table.angle_deg, bin_width, threshold,
+                                  mad_k, top_percent, method)
+        except MeshError as exc:
+            raise QgsProcessingException(self.tr("Level {} ({}): {}").format(
+                number, os.path.basename(mesh.path), exc)) from exc
+
+    def _write_tables(self, outputs, parameters, levels):
         """The bins and summary tables that were asked for: {name: destination}."""
         tables = ((self.BINS, BIN_FIELDS, self._bin_rows), (self.SUMMARY, SUMMARY_FIELDS, self._summary_rows))
         return {
-            name: write_table(self, parameters, name, context, fields, rows(levels))
+            name: outputs.table(name, fields, rows(levels))
             for name, fields, rows in tables
             if parameters.get(name) is not None
         }

@@ -1,4 +1,5 @@
-"""What every TIN Edge Detection algorithm shares: tr(), groups, help, core calls."""
+"""What every TIN Edge Detection algorithm shares: tr(), groups, parameters with help, inputs, core calls,
+and the one place a run ends early."""
 import os
 from dataclasses import dataclass
 
@@ -8,9 +9,11 @@ from qgis.core import (
     QgsMeshLayer,
     QgsProcessingAlgorithm,
     QgsProcessingException,
+    QgsProcessingOutputNumber,
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
     QgsProcessingParameterMeshLayer,
+    QgsProcessingParameterNumber,
     QgsProviderRegistry,
     QgsSettings,
 )
@@ -18,10 +21,13 @@ from qgis.PyQt.QtCore import QCoreApplication
 from qgis.PyQt.QtGui import QIcon
 
 from ..core.child import WorkerError
+from ..core.cleaning import read_clean_mesh
+from ..core.errors import Canceled, MeshError, check_canceled
 from ..core.interpreter import INTERPRETER_SETTING, find_interpreter
-from ..core.errors import Canceled, MeshError
+from ..core.levels import parse_levels
 from ..core.mesh_io import MESH_EXTENSIONS, read_ply_crs
 from ..core.pointcloud import LAS_EXTENSIONS
+from .run_outputs import RunOutputs
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
 
@@ -44,12 +50,18 @@ GROUPS = {
 
 
 class TinEdgesAlgorithm(QgsProcessingAlgorithm):
-    """Base class: subclasses set NAME, GROUP, display_name() and short_help()."""
+    """Base class: subclasses set NAME, GROUP, display_name(), short_help() and run().
+
+    processAlgorithm runs process() with the run's outputs (run_outputs.RunOutputs) and
+    handles, in this one place, what ends a run early: a cancel or an error removes
+    what the run wrote and leaves what was there before.
+    """
 
     NAME = ""
     GROUP = "edges"
     MESH_INPUTS = ()  # names of the mesh parameters added with add_mesh_input
     POINT_CLOUD_INPUTS = ()  # names of point cloud parameters that also take LAS/LAZ paths
+    NO_INPUT = tr_noop("No input mesh was given.")
 
     def tr(self, text):
         return tr(text)
@@ -75,30 +87,108 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
     def icon(self):
         return QIcon(os.path.join(PLUGIN_DIR, "icons", "tin_edges.svg"))
 
+    def add(self, parameter, help_text, advanced=False, optional=False):
+        """Add a parameter with its help text (every parameter has one), under Advanced or optional if asked."""
+        parameter.setHelp(help_text)
+        for wanted, flag in ((advanced, Qgis.ProcessingParameterFlag.Advanced),
+                             (optional, Qgis.ProcessingParameterFlag.Optional)):
+            if wanted:
+                parameter.setFlags(parameter.flags() | flag)
+        self.addParameter(parameter)
+        return parameter
+
+    def add_number_outputs(self, outputs):
+        """Numeric outputs from (name, description) pairs."""
+        for name, description in outputs:
+            self.addOutput(QgsProcessingOutputNumber(name, description))
+
     def checkParameterValues(self, parameters, context):  # noqa: N802
-        """Let through the files that core reads but QGIS cannot open as layers.
+        """Clear messages for bad settings, and let through the files that core reads but QGIS cannot
+        open as layers.
 
         QGIS accepts a layer value only if it loads: OBJ, STL and OFF meshes (and
         broken PLYs) never do, LAS/LAZ only with its PDAL provider. Core reads
         them instead and reports a clear error for a bad one.
         """
         if not self.input_given(parameters):
-            return False, self.tr("No input mesh was given.")
-        checked = {
-            name: value for name, value in parameters.items()
-            if not (name in self.MESH_INPUTS and _is_mesh_path(value))
-            and not (name in self.POINT_CLOUD_INPUTS and _is_las_path(value))
-        }
+            return False, tr(self.NO_INPUT)
+        try:
+            self.check_settings(parameters, context)
+        except MeshError as exc:
+            return False, str(exc)
+        checked = {name: value for name, value in parameters.items() if not self._read_by_core(name, value)}
         return super().checkParameterValues(checked, context)
+
+    def _read_by_core(self, name, value):
+        if name in self.MESH_INPUTS:
+            return _is_mesh_path(value)
+        return name in self.POINT_CLOUD_INPUTS and _is_las_path(value)
+
+    def check_settings(self, parameters, context):
+        """Raise MeshError for a setting core would refuse; subclasses check theirs."""
 
     def input_given(self, parameters):
         return all(parameters.get(name) not in (None, "") for name in self.MESH_INPUTS)
+
+    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        """The mesh input's file and CRS, looked up on the thread that owns the layers (each run has its
+        own instance); the CRS override is the MESH_CRS parameter, where there is one."""
+        crs = self.parameterAsCrs(parameters, "MESH_CRS", context) if self.parameterDefinition("MESH_CRS") else None
+        self._mesh = resolve_mesh_input(self, parameters, "INPUT", context, crs) if self.MESH_INPUTS else None
+        return True
+
+    def input_paths(self):
+        """The files this run reads: no output may be written over one."""
+        mesh = getattr(self, "_mesh", None)
+        return [mesh.path] if mesh is not None else []
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        outputs = RunOutputs(self, parameters, context)
+        try:
+            outputs.protect(self.input_paths())
+            outputs.claim_parameters()
+            results = self.process(parameters, context, feedback, outputs)
+            check_canceled(feedback.isCanceled)
+            outputs.commit()
+        except Canceled as exc:
+            outputs.discard()
+            raise QgsProcessingException(self.tr(
+                "Canceled: nothing this run wrote is kept, and what was there before is unchanged.")) from exc
+        except (MeshError, WorkerError) as exc:
+            outputs.discard()
+            raise QgsProcessingException(str(exc)) from exc
+        except MemoryError as exc:
+            outputs.discard()
+            raise QgsProcessingException(self.tr("Not enough memory for this mesh.")) from exc
+        except BaseException:
+            outputs.discard()
+            raise
+        return results
+
+    def process(self, parameters, context, feedback, outputs):
+        """The algorithm's work: its results; every output goes through `outputs`."""
+        raise NotImplementedError
+
+    def read_mesh(self, feedback, path, **kwargs):
+        """A mesh read and cleaned as every algorithm measures meshes, its cleaning in the log: (vertices, faces)."""
+        feedback.pushInfo(self.tr("Reading {}").format(path))
+        vertices, faces, report = run_core(feedback, read_clean_mesh, path, **kwargs)
+        for line in report.lines():
+            feedback.pushInfo(line)
+        return vertices, faces
 
     def display_name(self):
         raise NotImplementedError
 
     def short_help(self):
         raise NotImplementedError
+
+
+def number_parameter(name, description, default, minimum=None, maximum=None, optional=False):
+    """A real-number parameter, its bounds by name."""
+    bounds = {key: value for key, value in (("minValue", minimum), ("maxValue", maximum)) if value is not None}
+    return QgsProcessingParameterNumber(name, description, Qgis.ProcessingNumberParameterType.Double, default,
+                                        optional, **bounds)
 
 
 @dataclass(frozen=True)
@@ -108,24 +198,16 @@ class MeshInput:
     fallback_crs: QgsCoordinateReferenceSystem  # the project's, for files without one
 
 
-def add_parameter(algorithm, parameter, help_text, advanced=False):
-    """Add a parameter with its help text (every parameter has one), under Advanced if asked."""
-    parameter.setHelp(help_text)
-    if advanced:
-        parameter.setFlags(parameter.flags() | Qgis.ProcessingParameterFlag.Advanced)
-    algorithm.addParameter(parameter)
-
-
 def add_edge_type_input(algorithm, name):
     """The all / convex / concave choice, in core.dihedral.EDGE_KINDS order."""
     options = [tr("All"), tr("Convex only (crests, rims)"), tr("Concave only (valleys, toes)")]
-    add_parameter(algorithm, QgsProcessingParameterEnum(name, tr("Edges to keep"), options, defaultValue=0),
+    algorithm.add(QgsProcessingParameterEnum(name, tr("Edges to keep"), options, defaultValue=0),
                   tr("Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall)."))
 
 
 def add_mesh_crs_input(algorithm, name, help_text):
-    add_parameter(algorithm, QgsProcessingParameterCrs(name, tr("Mesh CRS (override)"), optional=True),
-                  help_text, advanced=True)
+    algorithm.add(QgsProcessingParameterCrs(name, tr("Mesh CRS (override)"), optional=True), help_text,
+                  advanced=True)
 
 
 def _is_mesh_path(value):
@@ -150,14 +232,10 @@ def add_mesh_input(algorithm, name, description):
     It is flagged optional only so that QGIS's own check lets unloadable files
     through; TinEdgesAlgorithm.checkParameterValues still requires a value.
     """
-    parameter = QgsProcessingParameterMeshLayer(name, description, optional=True)
-    parameter.setHelp(
-        algorithm.tr(
-            "A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), "
-            "such as the output of the triangulation or decimation algorithms."
-        )
-    )
-    algorithm.addParameter(parameter)
+    algorithm.add(QgsProcessingParameterMeshLayer(name, description, optional=True), algorithm.tr(
+        "A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), "
+        "such as the output of the triangulation or decimation algorithms."
+    ))
 
 
 def resolve_mesh_input(algorithm, parameters, name, context, crs_override=None):
@@ -239,18 +317,13 @@ def helper_interpreter(algorithm, feedback):
         return None
 
 
-def run_core(algorithm, feedback, function, *args, **kwargs):
-    """Call a core function with the feedback's progress and cancel check.
+def run_core(feedback, function, *args, **kwargs):
+    """Call a core function with the feedback's progress and cancel check; its Canceled, MeshError and
+    MemoryError reach TinEdgesAlgorithm.processAlgorithm."""
+    return function(*args, progress=lambda fraction: feedback.setProgress(100.0 * fraction),
+                    is_canceled=feedback.isCanceled, **kwargs)
 
-    Returns None when the user canceled; a MeshError becomes a QgsProcessingException.
-    """
-    try:
-        return function(
-            *args, progress=lambda fraction: feedback.setProgress(100.0 * fraction), is_canceled=feedback.isCanceled, **kwargs
-        )
-    except Canceled:
-        return None
-    except MeshError as exc:
-        raise QgsProcessingException(str(exc)) from exc
-    except MemoryError as exc:
-        raise QgsProcessingException(algorithm.tr("Not enough memory for this mesh.")) from exc
+
+def levels_of(algorithm, parameters, context):
+    """The LEVELS parameter parsed (core.levels); raises MeshError for a bad sequence."""
+    return parse_levels(algorithm.parameterAsString(parameters, "LEVELS", context))

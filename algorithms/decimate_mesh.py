@@ -5,20 +5,16 @@ Python (core/worker.py); this algorithm only reads the mesh, hands it
 over through core.decimate and writes the levels.
 """
 import os
-from contextlib import suppress
+import re
 
 from qgis.core import (
     Qgis,
-    QgsProcessing,
-    QgsProcessingException,
     QgsProcessingMultiStepFeedback,
     QgsProcessingOutputFile,
-    QgsProcessingOutputNumber,
     QgsProcessingOutputString,
     QgsProcessingParameterBoolean,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFolderDestination,
-    QgsProcessingParameterNumber,
     QgsProcessingParameterString,
     QgsProcessingUtils,
 )
@@ -26,23 +22,25 @@ from qgis.PyQt.QtCore import QMetaType
 
 from ..core.child import WorkerError
 from ..core.decimate import QecdOptions, check_pymeshlab, decimate_in_worker
+from ..core.errors import check_canceled
 from ..core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter
-from ..core.errors import Canceled, MeshError, check_canceled
-from ..core.levels import expected_faces, parse_levels
-from ..core.cleaning import read_clean_mesh
+from ..core.levels import expected_faces
 from ..core.mesh_io import write_ply
 from ..core.resources import BYTES_PER_FACE_DECIMATE
 from .base import (
     TinEdgesAlgorithm,
     add_mesh_crs_input,
-    configured_interpreter,
     add_mesh_input,
     check_mesh_input,
-    resolve_mesh_input,
+    configured_interpreter,
+    levels_of,
+    number_parameter,
     run_core,
+    tr,
 )
-from .output import MeshLayerStyle, write_table
+from .styles import MeshLayerStyle
 
+LEVEL_FILE = "{stem}_level{number}_{faces}faces.ply"
 TABLE_FIELDS = (
     ("level", QMetaType.Type.Int),
     ("step", QMetaType.Type.QString),
@@ -83,66 +81,37 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))
-
-        levels = QgsProcessingParameterString(self.LEVELS, self.tr("Level sequence"), "0.2")
-        levels.setHelp(self.tr(
+        self.add(QgsProcessingParameterString(self.LEVELS, self.tr("Level sequence"), "0.2"), self.tr(
             "The levels to make, separated by commas: a whole number of 1 or more is a target face count, "
             "a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. "
             "One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'."
         ))
-        self.addParameter(levels)
-
-        boundary = QgsProcessingParameterBoolean(
+        self.add(QgsProcessingParameterBoolean(
             self.PRESERVE_BOUNDARY, self.tr("Preserve boundary"), _DEFAULTS.preserve_boundary
-        )
-        boundary.setHelp(self.tr(
+        ), self.tr(
             "Keep the vertices on the mesh's outer and hole boundaries, so the footprint of the TIN does "
             "not shrink (on in the paper)."
         ))
-        self.addParameter(boundary)
-
         for name, field, label, help_text, minimum, maximum in self._number_options():
-            number = QgsProcessingParameterNumber(
-                name, label, Qgis.ProcessingNumberParameterType.Double, getattr(_DEFAULTS, field), False,
-                minimum, maximum,
-            )
-            number.setHelp(help_text)
-            number.setFlags(number.flags() | Qgis.ProcessingParameterFlag.Advanced)
-            self.addParameter(number)
+            self.add(number_parameter(name, label, getattr(_DEFAULTS, field), minimum, maximum), help_text, advanced=True)
         for name, field, label, help_text in self._boolean_options():
-            flag = QgsProcessingParameterBoolean(name, label, getattr(_DEFAULTS, field))
-            flag.setHelp(help_text)
-            flag.setFlags(flag.flags() | Qgis.ProcessingParameterFlag.Advanced)
-            self.addParameter(flag)
-
+            self.add(QgsProcessingParameterBoolean(name, label, getattr(_DEFAULTS, field)), help_text, advanced=True)
         add_mesh_crs_input(self, self.MESH_CRS, self.tr(
             "The CRS of the mesh coordinates, written into every level. Empty: the mesh layer's CRS, else the "
             "CRS stored in a PLY written by this plugin, else the project CRS."
         ))
-
-        folder = QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr("Output folder for the levels"))
-        folder.setHelp(self.tr(
-            "One binary PLY per level is written here, named <input>_level<n>_<faces>faces.ply."
-        ))
-        self.addParameter(folder)
-
-        table = QgsProcessingParameterFeatureSink(
-            self.TABLE, self.tr("Level table"), QgsProcessing.SourceType.TypeVector
-        )
-        table.setHelp(self.tr(
-            "A table without geometry, one row for the input (level 0) and one per level: level, step as "
-            "given, vertices and faces."
-        ))
-        self.addParameter(table)
-
+        self.add(QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr("Output folder for the levels")),
+                 self.tr("One binary PLY per level is written here, named <input>_level<n>_<faces>faces.ply."))
+        self.add(QgsProcessingParameterFeatureSink(self.TABLE, self.tr("Level table"), Qgis.ProcessingSourceType.Vector),
+                 self.tr("A table without geometry, one row for the input (level 0) and one per level: level, step "
+                         "as given, vertices and faces."))
         self.addOutput(QgsProcessingOutputString(self.LEVEL_FILES, self.tr("Level files (separated by ';')")))
         self.addOutput(QgsProcessingOutputFile(self.LAST_LEVEL, self.tr("Last level")))
-        for name, description in (
+        self.add_number_outputs((
             (self.LEVEL_COUNT, self.tr("Levels")),
             (self.LAST_VERTICES, self.tr("Vertices of the last level")),
             (self.LAST_FACES, self.tr("Faces of the last level")),
-        ):
-            self.addOutput(QgsProcessingOutputNumber(name, description))
+        ))
 
     def _number_options(self):
         return (
@@ -184,46 +153,50 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             return False, str(exc)
         return True, ""
 
-    def checkParameterValues(self, parameters, context):  # noqa: N802
-        try:
-            parse_levels(self.parameterAsString(parameters, self.LEVELS, context))
-        except MeshError as exc:
-            return False, str(exc)
-        return super().checkParameterValues(parameters, context)
+    def check_settings(self, parameters, context):
+        levels_of(self, parameters, context)
 
-    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        override = self.parameterAsCrs(parameters, self.MESH_CRS, context)
-        self._mesh = resolve_mesh_input(self, parameters, self.INPUT, context, override)
-        return True
-
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        try:
-            levels = parse_levels(self.parameterAsString(parameters, self.LEVELS, context))
-            interpreter = find_interpreter(configured_interpreter())
-        except (MeshError, WorkerError) as exc:
-            raise QgsProcessingException(str(exc)) from exc
+    def process(self, parameters, context, feedback, outputs):
+        levels = levels_of(self, parameters, context)
+        interpreter = find_interpreter(configured_interpreter())
         options = QecdOptions(
             preserve_boundary=self.parameterAsBoolean(parameters, self.PRESERVE_BOUNDARY, context),
             **{field: self.parameterAsDouble(parameters, name, context) for name, field, *_ in self._number_options()},
             **{field: self.parameterAsBoolean(parameters, name, context) for name, field, *_ in self._boolean_options()},
         )
-        folder = self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context)
+        folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(3, feedback)
-
-        feedback.pushInfo(self.tr("Reading {}").format(mesh.path))
-        loaded = run_core(self, steps, read_clean_mesh, mesh.path, bytes_per_face=BYTES_PER_FACE_DECIMATE)
-        if loaded is None:
-            return {}
-        vertices, faces, report = loaded
-        for line in report.lines():
-            feedback.pushInfo(line)
+        vertices, faces = self.read_mesh(steps, mesh.path, bytes_per_face=BYTES_PER_FACE_DECIMATE)
         aims = expected_faces(levels, len(faces))
         feedback.pushInfo(self.tr("Target face counts: {}").format(", ".join(f"{n:,}" for n in aims)))
 
         steps.setCurrentStep(1)
         feedback.pushInfo(self.tr("Decimating with pymeshlab in {}").format(interpreter))
-        counts = [len(faces)]
+        decimated = run_core(steps, decimate_in_worker, interpreter, vertices, faces, levels, options,
+                             on_level=self._level_logger(levels, len(faces), feedback),
+                             temp_dir=QgsProcessingUtils.tempFolder())
+
+        steps.setCurrentStep(2)
+        paths = self._write_levels(outputs, folder, mesh, decimated, steps)
+        rows = [[0, "input", len(vertices), len(faces)]]
+        rows += [[k, level.text, len(v), len(f)] for k, (level, (v, f)) in enumerate(zip(levels, decimated), 1)]
+        table_id = outputs.table(self.TABLE, TABLE_FIELDS, rows)
+        load_levels(context, mesh, paths, [len(f) for _, f in decimated])
+        last_vertices, last_faces = decimated[-1]
+        return {
+            self.OUTPUT_FOLDER: folder,
+            self.TABLE: table_id,
+            self.LEVEL_FILES: ";".join(paths),
+            self.LAST_LEVEL: paths[-1],
+            self.LEVEL_COUNT: len(paths),
+            self.LAST_VERTICES: len(last_vertices),
+            self.LAST_FACES: len(last_faces),
+        }
+
+    def _level_logger(self, levels, input_faces, feedback):
+        """The worker's on_level callback: each level in the log, with a warning where it missed its target."""
+        counts = [input_faces]
 
         def log_level(number, n_vertices, n_faces):
             level = levels[number - 1]
@@ -241,63 +214,38 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
                 ).format(number, n_faces, target))
             counts.append(n_faces)
 
-        try:
-            decimated = run_core(
-                self, steps, decimate_in_worker, interpreter, vertices, faces, levels, options,
-                on_level=log_level, temp_dir=QgsProcessingUtils.tempFolder(),
-            )
-        except WorkerError as exc:
-            raise QgsProcessingException(str(exc)) from exc
-        if decimated is None:
-            return {}
+        return log_level
 
-        steps.setCurrentStep(2)
-        try:
-            paths = self._write_levels(folder, mesh, decimated, steps)
-        except Canceled:
-            return {}
-        rows = [[0, "input", len(vertices), len(faces)]]
-        rows += [[k, level.text, len(v), len(f)] for k, (level, (v, f)) in enumerate(zip(levels, decimated), 1)]
-        table_id = write_table(self, parameters, self.TABLE, context, TABLE_FIELDS, rows)
-
-        self._load_levels(context, mesh, paths, decimated)
-        last_vertices, last_faces = decimated[-1]
-        return {
-            self.OUTPUT_FOLDER: folder,
-            self.TABLE: table_id,
-            self.LEVEL_FILES: ";".join(paths),
-            self.LAST_LEVEL: paths[-1],
-            self.LEVEL_COUNT: len(paths),
-            self.LAST_VERTICES: len(last_vertices),
-            self.LAST_FACES: len(last_faces),
-        }
-
-    def _write_levels(self, folder, mesh, decimated, feedback):
-        """One PLY per level, each written atomically; a cancel or an error leaves none of them behind."""
-        created = not os.path.isdir(folder)
-        os.makedirs(folder, exist_ok=True)
-        stem = os.path.splitext(os.path.basename(mesh.path))[0]
+    def _write_levels(self, outputs, folder, mesh, decimated, feedback):
+        """One PLY per level, staged in `outputs` (published when the run completes): their paths."""
+        stem = _stem(mesh)
         crs_wkt = mesh.crs.toWkt(Qgis.CrsWktVariant.Preferred) if mesh.crs.isValid() else None
         paths = []
-        try:
-            for number, (level_vertices, level_faces) in enumerate(decimated, 1):
-                check_canceled(feedback.isCanceled)
-                path = os.path.join(folder, f"{stem}_level{number}_{len(level_faces)}faces.ply")
-                write_ply(path, level_vertices, level_faces, crs_wkt)
-                paths.append(path)
-                feedback.setProgress(100.0 * number / len(decimated))
-        except BaseException:
-            for path in paths:
-                os.remove(path)
-            if created:
-                with suppress(OSError):  # not if something else was put there meanwhile
-                    os.rmdir(folder)
-            raise
+        for number, (level_vertices, level_faces) in enumerate(decimated, 1):
+            check_canceled(feedback.isCanceled)
+            path = os.path.join(folder, LEVEL_FILE.format(stem=stem, number=number, faces=len(level_faces)))
+            write_ply(outputs.file(path), level_vertices, level_faces, crs_wkt)
+            paths.append(path)
+            feedback.setProgress(100.0 * number / len(decimated))
         return paths
 
-    def _load_levels(self, context, mesh, paths, decimated):
-        """Load the levels as mesh layers with the input's CRS, level 1 on top."""
-        stem = os.path.splitext(os.path.basename(mesh.path))[0]
-        for number, (path, (_, level_faces)) in enumerate(zip(paths, decimated), 1):
-            name = self.tr("{} level {} ({:,} faces)").format(stem, number, len(level_faces))
-            MeshLayerStyle.load(context, path, name, mesh.crs, sort_key=len(paths) - number)
+
+def _stem(mesh):
+    return os.path.splitext(os.path.basename(mesh.path))[0]
+
+
+def level_files_in(folder, mesh):
+    """The level files of `mesh` that this algorithm wrote into `folder`, finest first: [(path, faces)]."""
+    pattern = re.compile(re.escape(_stem(mesh)) + r"_level(\d+)_(\d+)faces\.ply")
+    found = sorted((int(m.group(1)), int(m.group(2)), name) for name in os.listdir(folder)
+                   if (m := pattern.fullmatch(name)))
+    return [(os.path.join(folder, name), faces) for _, faces, name in found]
+
+
+def load_levels(context, mesh, paths, face_counts, first=1, last=None):
+    """Load level files as mesh layers named '<input> level <n> (<faces> faces)', with the input's CRS,
+    the finest on top (last: the number of the coarsest level, when more follow)."""
+    last = first + len(paths) - 1 if last is None else last
+    for number, (path, faces) in enumerate(zip(paths, face_counts), first):
+        name = tr("{} level {} ({:,} faces)").format(_stem(mesh), number, faces)
+        MeshLayerStyle.load(context, path, name, mesh.crs, sort_key=last - number)

@@ -1,25 +1,18 @@
 """tinedges:detectedges — edges where adjacent triangles meet at more than a threshold angle."""
-import os
-
 import numpy as np
 from qgis.core import (
     Qgis,
     QgsFields,
-    QgsProcessing,
     QgsProcessingException,
     QgsProcessingMultiStepFeedback,
-    QgsProcessingOutputNumber,
     QgsProcessingParameterBoolean,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFileDestination,
-    QgsProcessingParameterNumber,
     QgsVectorFileWriter,
 )
 from qgis.PyQt.QtCore import QMetaType
 
 from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, convexity_names, dihedral_angles
-from ..core.cleaning import read_clean_mesh
-from ..core.files import publish, temporary_sibling
 from ..core.geometry import index_dtype
 from ..core.mesh_io import write_obj
 from ..core.polylines import merge_segments
@@ -30,20 +23,11 @@ from .base import (
     add_mesh_crs_input,
     add_mesh_input,
     check_mesh_input,
-    resolve_mesh_input,
+    number_parameter,
     run_core,
 )
-from .output import (
-    GraduatedStyle,
-    angle_breaks,
-    discard_output,
-    make_fields,
-    output_crs,
-    transform_xyz,
-    write_features,
-)
-
-
+from .sinks import make_fields, output_crs, transform_xyz, write_features
+from .styles import GraduatedStyle, angle_breaks
 
 SEGMENT_FIELDS = (
     ("angle_deg", QMetaType.Type.Double),
@@ -79,6 +63,15 @@ class OutputPoints:
         return self.points[self.position[vertex_ids]]
 
 
+def _output_points(table, selected, face_ids, crs_pair, context):
+    """The vertices the outputs use (of the selected edges and of the faces asked for), transformed."""
+    used = [table.edge_vertices[selected].ravel()]
+    if face_ids is not None:
+        used.append(table.faces[face_ids].ravel())
+    used = np.unique(np.concatenate(used))
+    return OutputPoints(table.vertices, used, transform_xyz(table.vertices[used], *crs_pair, context))
+
+
 class DetectEdgesAlgorithm(TinEdgesAlgorithm):
     NAME = "detectedges"
     GROUP = "edges"
@@ -107,172 +100,104 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))
-
-        threshold = QgsProcessingParameterNumber(
-            self.THRESHOLD, self.tr("Threshold angle (degrees)"), Qgis.ProcessingNumberParameterType.Double,
-            30.0, False, 0.0, 180.0,
-        )
-        threshold.setHelp(self.tr(
+        self.add(number_parameter(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 0.0, 180.0), self.tr(
             "Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard "
             "terraces and 35° for a quarry; the angle histogram algorithm helps to choose."
         ))
-        self.addParameter(threshold)
-
         add_edge_type_input(self, self.EDGE_TYPE)
-
-        merge = QgsProcessingParameterBoolean(self.MERGE, self.tr("Merge segments into breaklines"), False)
-        merge.setHelp(self.tr(
+        self.add(QgsProcessingParameterBoolean(self.MERGE, self.tr("Merge segments into breaklines"), False), self.tr(
             "Join connected selected edges of the same convexity into polylines, broken where three or more "
             "meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge."
         ))
-        self.addParameter(merge)
-
-        min_length = QgsProcessingParameterNumber(
-            self.MIN_LENGTH, self.tr("Minimum breakline length (map units)"),
-            Qgis.ProcessingNumberParameterType.Double, 0.0, False, 0.0,
-        )
-        min_length.setHelp(self.tr("With merging on, drop breaklines shorter than this (isolated noise)."))
-        min_length.setFlags(min_length.flags() | Qgis.ProcessingParameterFlag.Advanced)
-        self.addParameter(min_length)
-
+        self.add(number_parameter(self.MIN_LENGTH, self.tr("Minimum breakline length (map units)"), 0.0, 0.0),
+                 self.tr("With merging on, drop breaklines shorter than this (isolated noise)."), advanced=True)
         add_mesh_crs_input(self, self.MESH_CRS, self.tr(
             "The CRS of the mesh coordinates. Empty: the mesh layer's CRS, else the CRS stored in a PLY "
             "written by this plugin, else the project CRS."
         ))
-
-        edges = QgsProcessingParameterFeatureSink(
-            self.EDGES, self.tr("Edges"), QgsProcessing.SourceType.TypeVectorLine
-        )
-        edges.setHelp(self.tr("3D lines of the selected edges, with angle, convexity, faces and 3D length."))
-        self.addParameter(edges)
-
-        faces = QgsProcessingParameterFeatureSink(
-            self.FACES, self.tr("Faces at the edges"), QgsProcessing.SourceType.TypeVectorPolygon,
-            optional=True, createByDefault=False,
-        )
-        faces.setHelp(self.tr("3D triangles that touch a selected edge, with the largest selected angle at each."))
-        self.addParameter(faces)
-
-        obj = QgsProcessingParameterFileDestination(
+        self.add(QgsProcessingParameterFeatureSink(self.EDGES, self.tr("Edges"), Qgis.ProcessingSourceType.VectorLine),
+                 self.tr("3D lines of the selected edges, with angle, convexity, faces and 3D length."))
+        self.add(QgsProcessingParameterFeatureSink(
+            self.FACES, self.tr("Faces at the edges"), Qgis.ProcessingSourceType.VectorPolygon, optional=True,
+            createByDefault=False,
+        ), self.tr("3D triangles that touch a selected edge, with the largest selected angle at each."))
+        self.add(QgsProcessingParameterFileDestination(
             self.OUTPUT_OBJ, self.tr("Faces at the edges as OBJ"), self.tr("Wavefront OBJ (*.obj)"),
             optional=True, createByDefault=False,
-        )
-        obj.setHelp(self.tr("The same triangles as a Wavefront OBJ mesh, as the paper's script exported."))
-        self.addParameter(obj)
-
-        dxf = QgsProcessingParameterFileDestination(
+        ), self.tr("The same triangles as a Wavefront OBJ mesh, as the paper's script exported."))
+        self.add(QgsProcessingParameterFileDestination(
             self.OUTPUT_DXF, self.tr("Edges as DXF"), self.tr("DXF (*.dxf)"), optional=True, createByDefault=False,
-        )
-        dxf.setHelp(self.tr("The selected edges as 3D DXF lines, for CAD."))
-        self.addParameter(dxf)
-
-        for name, description in (
+        ), self.tr("The selected edges as 3D DXF lines, for CAD."))
+        self.add_number_outputs((
             ("INTERIOR_EDGES", self.tr("Interior edges")),
             ("SELECTED_EDGES", self.tr("Selected edges")),
             ("SELECTED_PERCENT", self.tr("Selected edges (%)")),
             ("OUTPUT_FEATURES", self.tr("Features written")),
-        ):
-            self.addOutput(QgsProcessingOutputNumber(name, description))
+        ))
 
-    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
-        # Runs on the thread that owns the layers; each run has its own instance.
-        override = self.parameterAsCrs(parameters, self.MESH_CRS, context)
-        self._mesh = resolve_mesh_input(self, parameters, self.INPUT, context, override)
-        return True
-
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback, outputs):
         threshold = self.parameterAsDouble(parameters, self.THRESHOLD, context)
         if not 0.0 <= threshold <= 180.0:
             raise QgsProcessingException(self.tr("The threshold angle must lie between 0 and 180 degrees."))
         kind = EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
-        merge = self.parameterAsBoolean(parameters, self.MERGE, context)
-        min_length = self.parameterAsDouble(parameters, self.MIN_LENGTH, context)
-        obj_path = self.parameterAsFileOutput(parameters, self.OUTPUT_OBJ, context)
-        dxf_path = self.parameterAsFileOutput(parameters, self.OUTPUT_DXF, context)
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(5, feedback)
-
-        feedback.pushInfo(self.tr("Reading {}").format(mesh.path))
-        loaded = run_core(self, steps, read_clean_mesh, mesh.path)
-        if loaded is None:
-            return {}
-        vertices, faces, report = loaded
-        del loaded
-        for line in report.lines():
-            feedback.pushInfo(line)
-
+        vertices, faces = self.read_mesh(steps, mesh.path)
         steps.setCurrentStep(1)
-        table = run_core(self, steps, dihedral_angles, vertices, faces)
+        table = run_core(steps, dihedral_angles, vertices, faces)
         del vertices, faces  # the table holds the vertices and its own oriented faces
-        if table is None:
-            return {}
         self._log_table(table, feedback)
         selected = table.select(threshold, kind)
         n_selected = int(selected.sum())
         percent = 100.0 * n_selected / max(table.interior_edges, 1)
         feedback.pushInfo(self.tr("{:,} of {:,} interior edges are above {:g}° ({:.2f} %)").format(
             n_selected, table.interior_edges, threshold, percent))
-
         target_crs = output_crs(context, mesh.crs)
         if not target_crs.isValid():
             feedback.pushWarning(self.tr("Neither the mesh nor the project has a CRS; the outputs have none."))
-        want_faces = self.FACES in parameters and parameters[self.FACES] is not None
+        results = self._write_outputs(parameters, context, steps, outputs, table, selected, threshold,
+                                      (mesh.crs, target_crs))
+        results.update(INTERIOR_EDGES=table.interior_edges, SELECTED_EDGES=n_selected, SELECTED_PERCENT=percent)
+        return results
+
+    def _write_outputs(self, parameters, context, steps, outputs, table, selected, threshold, crs_pair):
+        """Edges, and the faces, OBJ and DXF asked for: their results."""
+        merge = self.parameterAsBoolean(parameters, self.MERGE, context)
+        obj_path = self.parameterAsFileOutput(parameters, self.OUTPUT_OBJ, context)
+        dxf_path = self.parameterAsFileOutput(parameters, self.OUTPUT_DXF, context)
+        want_faces = parameters.get(self.FACES) is not None
         face_ids, face_angle = table.face_max_angle(selected) if (want_faces or obj_path) else (None, None)
-        used = [table.edge_vertices[selected].ravel()]
-        if face_ids is not None:
-            used.append(table.faces[face_ids].ravel())
-        used = np.unique(np.concatenate(used))
-        xyz = OutputPoints(table.vertices, used, transform_xyz(table.vertices[used], mesh.crs, target_crs, context))
+        xyz = _output_points(table, selected, face_ids, crs_pair, context)
+        target_crs = crs_pair[1]
 
         steps.setCurrentStep(2)
         if merge:
+            min_length = self.parameterAsDouble(parameters, self.MIN_LENGTH, context)
             fields, wkbs, attributes = self._breaklines(table, selected, xyz, min_length)
         else:
             fields, wkbs, attributes = self._segments(table, selected, xyz)
-        sink, edges_id = self.parameterAsSink(
-            parameters, self.EDGES, context, fields, Qgis.WkbType.LineStringZ, target_crs
-        )
-        if sink is None:
-            raise QgsProcessingException(self.invalidSinkError(parameters, self.EDGES))
-        outputs = [edges_id]
-        if not write_features(sink, fields, wkbs, attributes, steps):
-            return self._cancel(sink, outputs, context)
-        del sink
+        sink, edges_id = outputs.sink(self.EDGES, fields, Qgis.WkbType.LineStringZ, target_crs)
+        write_features(sink, fields, wkbs, attributes, steps)
+        results = {self.EDGES: edges_id, "OUTPUT_FEATURES": len(wkbs)}
+        angle_field = "max_angle" if merge else "angle_deg"
+        GraduatedStyle.attach(context, edges_id, angle_field, angle_breaks(threshold, table.angle_deg.max(initial=0)))
 
         steps.setCurrentStep(3)
-        results = {self.EDGES: edges_id}
-        if want_faces:
-            face_fields = make_fields(FACE_FIELDS)
-            face_sink, faces_id = self.parameterAsSink(
-                parameters, self.FACES, context, face_fields, Qgis.WkbType.PolygonZ, target_crs
-            )
-            if face_sink is not None:
-                outputs.append(faces_id)
-                corners = xyz[table.faces[face_ids]]
-                face_values = [list(v) for v in zip(face_ids.tolist(), np.round(face_angle, 6).tolist())]
-                if not write_features(face_sink, face_fields, triangles_wkb(corners), face_values, steps):
-                    return self._cancel(face_sink, outputs, context)
-                del face_sink
-                results[self.FACES] = faces_id
-                GraduatedStyle.attach(context, faces_id, "max_angle", angle_breaks(threshold, face_angle.max(initial=0)))
+        face_sink, faces_id = outputs.sink(self.FACES, make_fields(FACE_FIELDS), Qgis.WkbType.PolygonZ, target_crs)
+        if face_sink is not None:
+            face_values = [list(v) for v in zip(face_ids.tolist(), np.round(face_angle, 6).tolist())]
+            write_features(face_sink, make_fields(FACE_FIELDS), triangles_wkb(xyz[table.faces[face_ids]]),
+                           face_values, steps)
+            results[self.FACES] = faces_id
+            GraduatedStyle.attach(context, faces_id, "max_angle", angle_breaks(threshold, face_angle.max(initial=0)))
 
         steps.setCurrentStep(4)
         if obj_path:
-            write_obj(obj_path, xyz.points, xyz.index(table.faces[face_ids]))
+            write_obj(outputs.file(obj_path), xyz.points, xyz.index(table.faces[face_ids]), steps.isCanceled)
             results[self.OUTPUT_OBJ] = obj_path
         if dxf_path:
-            if not self._write_dxf(dxf_path, fields, wkbs, target_crs, context, steps):
-                return self._cancel(None, outputs, context)
+            self._write_dxf(outputs.file(dxf_path, suffix=".dxf"), wkbs, target_crs, context, steps)
             results[self.OUTPUT_DXF] = dxf_path
-
-        angle_field = "max_angle" if merge else "angle_deg"
-        GraduatedStyle.attach(context, edges_id, angle_field, angle_breaks(threshold, table.angle_deg.max(initial=0)))
-        results.update(
-            INTERIOR_EDGES=table.interior_edges,
-            SELECTED_EDGES=n_selected,
-            SELECTED_PERCENT=percent,
-            OUTPUT_FEATURES=len(wkbs),
-        )
         return results
 
     def _log_table(self, table, feedback):
@@ -328,27 +253,15 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
                 ])
         return fields, wkbs, attributes
 
-    def _write_dxf(self, path, fields, wkbs, crs, context, feedback):
+    def _write_dxf(self, path, wkbs, crs, context, feedback):
+        """The edges as DXF lines into `path`, a staged file ending in .dxf (the writer insists on it)."""
         options = QgsVectorFileWriter.SaveVectorOptions()
         options.driverName = "DXF"
-        tmp = temporary_sibling(path)
+        writer = QgsVectorFileWriter.create(path, QgsFields(), Qgis.WkbType.LineStringZ, crs,
+                                            context.transformContext(), options)
+        if writer.hasError() != QgsVectorFileWriter.WriterError.NoError:
+            raise QgsProcessingException(self.tr("Cannot write DXF: {}").format(writer.errorMessage()))
         try:
-            writer = QgsVectorFileWriter.create(
-                tmp, QgsFields(), Qgis.WkbType.LineStringZ, crs, context.transformContext(), options
-            )
-            if writer.hasError() != QgsVectorFileWriter.WriterError.NoError:
-                raise QgsProcessingException(self.tr("Cannot write DXF: {}").format(writer.errorMessage()))
-            ok = write_features(writer, QgsFields(), wkbs, [[]] * len(wkbs), feedback)
-            del writer
-            if ok:
-                publish(tmp, path)
-            return ok
+            write_features(writer, QgsFields(), wkbs, [[]] * len(wkbs), feedback)
         finally:
-            if os.path.exists(tmp):
-                os.remove(tmp)
-
-    def _cancel(self, sink, outputs, context):
-        del sink
-        for destination in outputs:
-            discard_output(destination, context)
-        return {}
+            del writer  # closes the file

@@ -11,14 +11,12 @@ from qgis.core import (
     QgsProcessing,
     QgsProcessingException,
     QgsProcessingMultiStepFeedback,
-    QgsProcessingOutputNumber,
     QgsProcessingParameterBand,
     QgsProcessingParameterEnum,
     QgsProcessingParameterExtent,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
     QgsProcessingParameterFileDestination,
-    QgsProcessingParameterNumber,
     QgsProcessingParameterPointCloudLayer,
     QgsProcessingParameterRasterLayer,
     QgsProviderRegistry,
@@ -27,12 +25,26 @@ from qgis.core import (
     QgsWkbTypes,
 )
 
-from ..core.errors import MeshError
+from ..core.errors import check_canceled
 from ..core.mesh_io import write_ply
-from ..core.pointcloud import ASPRS_CLASSES, GROUND, LAS_EXTENSIONS, las_file_crs, read_class_points
+from ..core.pointcloud import (
+    ASPRS_CLASSES,
+    GROUND,
+    LAS_EXTENSIONS,
+    inside_extent,
+    las_file_crs,
+    read_class_points,
+)
 from ..core.triangulate import DUPLICATE_RULES, SPLIT_MIN_POINTS, grid_points, triangulate
-from .base import TinEdgesAlgorithm, crs_from_text, helper_interpreter, refuse_geographic, run_core
-from .output import MeshLayerStyle
+from .base import (
+    TinEdgesAlgorithm,
+    crs_from_text,
+    helper_interpreter,
+    number_parameter,
+    refuse_geographic,
+    run_core,
+)
+from .styles import MeshLayerStyle
 
 RASTER_STRIP_CELLS = 4_000_000  # cells read per block from a DEM
 FEATURE_CHECK_EVERY = 10_000
@@ -58,6 +70,9 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
     POINT_CLOUD_INPUTS = ("INPUT",)
     INPUT, POINTS, Z_FIELD, DEM, BAND = "INPUT", "POINTS", "Z_FIELD", "DEM", "BAND"
     CLASSES, EXTENT, DUPLICATES, MAX_EDGE, OUTPUT = "CLASSES", "EXTENT", "DUPLICATES", "MAX_EDGE_LENGTH", "OUTPUT"
+    POINTS_READ, POINTS_KEPT, DUPLICATES_MERGED, LONG_FACES_REMOVED, VERTICES, FACES = (
+        "POINTS_READ", "POINTS_KEPT", "DUPLICATES_MERGED", "LONG_FACES_REMOVED", "VERTICES", "FACES",
+    )
 
     def display_name(self):
         return self.tr("Triangulate ground points (2.5D Delaunay TIN)")
@@ -81,94 +96,60 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        cloud = QgsProcessingParameterPointCloudLayer(
+        self.add(QgsProcessingParameterPointCloudLayer(
             self.INPUT, self.tr("Point cloud (LAS, LAZ or COPC)"), optional=True
-        )
-        cloud.setHelp(self.tr(
+        ), self.tr(
             "A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read "
             "in chunks, so files of tens of millions of points fit in memory."
         ))
-        self.addParameter(cloud)
-
-        points = QgsProcessingParameterFeatureSource(
+        self.add(QgsProcessingParameterFeatureSource(
             self.POINTS, self.tr("Vector points (instead of a point cloud)"),
-            [QgsProcessing.SourceType.TypeVectorPoint], optional=True,
-        )
-        points.setHelp(self.tr("A point layer; each point (or part of a multipoint) becomes a vertex."))
-        self.addParameter(points)
-
-        z_field = QgsProcessingParameterField(
+            [Qgis.ProcessingSourceType.VectorPoint], optional=True,
+        ), self.tr("A point layer; each point (or part of a multipoint) becomes a vertex."))
+        self.add(QgsProcessingParameterField(
             self.Z_FIELD, self.tr("Height field of the vector points"), parentLayerParameterName=self.POINTS,
             type=Qgis.ProcessingFieldParameterDataType.Numeric, optional=True,
-        )
-        z_field.setHelp(self.tr(
+        ), self.tr(
             "The field holding each point's height. Empty: the Z of the geometry. Points with no height are skipped."
         ))
-        self.addParameter(z_field)
-
-        dem = QgsProcessingParameterRasterLayer(
-            self.DEM, self.tr("DEM raster (instead of a point cloud)"), optional=True
-        )
-        dem.setHelp(self.tr(
-            "A terrain raster such as a national DTM; every cell centre with a value becomes a vertex."
-        ))
-        self.addParameter(dem)
-
-        band = QgsProcessingParameterBand(self.BAND, self.tr("DEM band"), 1, self.DEM, optional=True)
-        band.setHelp(self.tr("The band holding the heights."))
-        self.addParameter(band)
-
-        classes = QgsProcessingParameterEnum(
+        self.add(QgsProcessingParameterRasterLayer(self.DEM, self.tr("DEM raster (instead of a point cloud)"),
+                                                   optional=True),
+                 self.tr("A terrain raster such as a national DTM; every cell centre with a value becomes a vertex."))
+        self.add(QgsProcessingParameterBand(self.BAND, self.tr("DEM band"), 1, self.DEM, optional=True),
+                 self.tr("The band holding the heights."))
+        self.add(QgsProcessingParameterEnum(
             self.CLASSES, self.tr("Point classes to keep"),
             [f"{code} — {name}" for code, name in sorted(ASPRS_CLASSES.items())],
             allowMultiple=True, defaultValue=[GROUND],
-        )
-        classes.setHelp(self.tr(
+        ), self.tr(
             "ASPRS classification codes of the point cloud points to triangulate; 2 is ground. "
             "Not used for vector or raster inputs."
         ))
-        self.addParameter(classes)
-
-        extent = QgsProcessingParameterExtent(self.EXTENT, self.tr("Clip to extent"), optional=True)
-        extent.setHelp(self.tr("Only points inside this rectangle are used (the paper cut 1 × 1 km study areas)."))
-        self.addParameter(extent)
-
-        duplicates = QgsProcessingParameterEnum(
+        self.add(QgsProcessingParameterExtent(self.EXTENT, self.tr("Clip to extent"), optional=True),
+                 self.tr("Only points inside this rectangle are used (the paper cut 1 × 1 km study areas)."))
+        self.add(QgsProcessingParameterEnum(
             self.DUPLICATES, self.tr("Points with the same X and Y"),
             [self.tr("Keep the lowest"), self.tr("Keep the highest"), self.tr("Keep the first")], defaultValue=0,
-        )
-        duplicates.setHelp(self.tr(
+        ), self.tr(
             "A TIN has one height per position: of the points sharing X and Y, keep the lowest, the highest or "
             "the first in input order. The log reports how many were merged."
         ))
-        self.addParameter(duplicates)
-
-        max_edge = QgsProcessingParameterNumber(
-            self.MAX_EDGE, self.tr("Maximum triangle edge length (0 = off)"),
-            Qgis.ProcessingNumberParameterType.Double, 0.0, False, 0.0,
-        )
-        max_edge.setHelp(self.tr(
+        self.add(number_parameter(self.MAX_EDGE, self.tr("Maximum triangle edge length (0 = off)"), 0.0, 0.0),
+                 self.tr(
             "Remove triangles with an edge longer than this, measured in plan view (X, Y) so that steep walls "
             "stay: the long, thin triangles along the outer boundary and across data gaps, as CloudCompare's "
             "maximum edge length or LAStools' concavity do. In map units; 0 keeps every triangle."
         ))
-        self.addParameter(max_edge)
-
-        output = QgsProcessingParameterFileDestination(self.OUTPUT, self.tr("TIN mesh"), self.tr("PLY mesh (*.ply)"))
-        output.setHelp(self.tr(
-            "The TIN as a binary PLY file with double-precision vertices and the CRS in its header."
+        self.add(QgsProcessingParameterFileDestination(self.OUTPUT, self.tr("TIN mesh"), self.tr("PLY mesh (*.ply)")),
+                 self.tr("The TIN as a binary PLY file with double-precision vertices and the CRS in its header."))
+        self.add_number_outputs((
+            (self.POINTS_READ, self.tr("Points read")),
+            (self.POINTS_KEPT, self.tr("Points kept (classes and extent)")),
+            (self.DUPLICATES_MERGED, self.tr("Duplicate XY points merged")),
+            (self.LONG_FACES_REMOVED, self.tr("Faces removed by the maximum edge length")),
+            (self.VERTICES, self.tr("Vertices")),
+            (self.FACES, self.tr("Faces")),
         ))
-        self.addParameter(output)
-
-        for name, description in (
-            ("POINTS_READ", self.tr("Points read")),
-            ("POINTS_KEPT", self.tr("Points kept (classes and extent)")),
-            ("DUPLICATES_MERGED", self.tr("Duplicate XY points merged")),
-            ("LONG_FACES_REMOVED", self.tr("Faces removed by the maximum edge length")),
-            ("VERTICES", self.tr("Vertices")),
-            ("FACES", self.tr("Faces")),
-        ):
-            self.addOutput(QgsProcessingOutputNumber(name, description))
 
     def checkParameterValues(self, parameters, context):  # noqa: N802
         """Let LAS/LAZ paths through: QGIS opens them as layers only with its PDAL provider; laspy reads them."""
@@ -182,6 +163,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
     def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
         # Runs on the thread that owns the layers; each run has its own instance.
         self._crs = QgsCoordinateReferenceSystem()
+        self._input_path = ""  # the file read, which no output may replace
         if parameters.get(self.INPUT) not in (None, ""):
             self._read = self._read_cloud
             flags = QgsProcessing.LayerOptionsFlag.SkipIndexGeneration
@@ -192,6 +174,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
                 self._crs = layer.crs()
             else:
                 self._cloud_path = self.parameterAsString(parameters, self.INPUT, context)
+            self._input_path = self._cloud_path
         elif parameters.get(self.DEM) not in (None, ""):
             self._read = self._read_raster
             layer = self.parameterAsRasterLayer(parameters, self.DEM, context)
@@ -200,21 +183,22 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
                 # a clone of the provider can be read from the algorithm's thread
                 provider = layer.dataProvider().clone()
                 self._raster = (provider, layer.extent(), layer.width(), layer.height(), layer.name())
+                self._input_path = layer.source().split("|")[0]
                 self._crs = layer.crs()
         else:
             self._read = self._read_vector
         return True
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def input_paths(self):
+        return [self._input_path]
+
+    def process(self, parameters, context, feedback, outputs):
         output = self.parameterAsFileOutput(parameters, self.OUTPUT, context)
         duplicates = DUPLICATE_RULES[self.parameterAsEnum(parameters, self.DUPLICATES, context)]
         max_edge = self.parameterAsDouble(parameters, self.MAX_EDGE, context)
         steps = QgsProcessingMultiStepFeedback(3, feedback)
 
-        loaded = self._read(parameters, context, steps)
-        if loaded is None:
-            return {}
-        xyz, points_read, crs = loaded
+        xyz, points_read, crs = self._read(parameters, context, steps)
         refuse_geographic(self, crs)
         feedback.pushInfo(self.tr("{:,} points read, {:,} kept").format(points_read, len(xyz)))
         if not crs.isValid():
@@ -228,24 +212,23 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         steps.setCurrentStep(1)
         # many points are triangulated on two cores, half of them in a second process
         interpreter = helper_interpreter(self, feedback) if len(xyz) >= SPLIT_MIN_POINTS else None
-        tin = run_core(self, steps, triangulate, xyz, duplicates, max_edge, interpreter=interpreter)
-        if tin is None:
-            return {}
+        tin = run_core(steps, triangulate, xyz, duplicates, max_edge, interpreter=interpreter)
         for line in tin.lines():
             feedback.pushInfo(line)
 
         steps.setCurrentStep(2)
-        write_ply(output, tin.vertices, tin.faces, crs.toWkt(Qgis.CrsWktVariant.Preferred) if crs.isValid() else None)
+        crs_wkt = crs.toWkt(Qgis.CrsWktVariant.Preferred) if crs.isValid() else None
+        write_ply(outputs.file(output), tin.vertices, tin.faces, crs_wkt)
         MeshLayerStyle.load(context, output, self.tr("Ground TIN"), crs, output_name=self.OUTPUT)
         steps.setProgress(100)
         return {
             self.OUTPUT: output,
-            "POINTS_READ": points_read,
-            "POINTS_KEPT": len(xyz),
-            "DUPLICATES_MERGED": tin.merged_duplicates,
-            "LONG_FACES_REMOVED": tin.long_faces_removed,
-            "VERTICES": len(tin.vertices),
-            "FACES": len(tin.faces),
+            self.POINTS_READ: points_read,
+            self.POINTS_KEPT: len(xyz),
+            self.DUPLICATES_MERGED: tin.merged_duplicates,
+            self.LONG_FACES_REMOVED: tin.long_faces_removed,
+            self.VERTICES: len(tin.vertices),
+            self.FACES: len(tin.faces),
         }
 
     def _extent(self, parameters, context, crs):
@@ -265,16 +248,11 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             ).format(path))
         crs = self._crs
         if not crs.isValid():
-            try:
-                crs = crs_from_text(las_file_crs(path))
-            except MeshError as exc:
-                raise QgsProcessingException(str(exc)) from exc
+            crs = crs_from_text(las_file_crs(path))
         classes = self.parameterAsEnums(parameters, self.CLASSES, context) or [GROUND]
         extent = self._extent(parameters, context, crs)
         feedback.pushInfo(self.tr("Reading {}").format(path))
-        cloud = run_core(self, feedback, read_class_points, path, classes, extent)
-        if cloud is None:
-            return None
+        cloud = run_core(feedback, read_class_points, path, classes, extent)
         return cloud.xyz, cloud.points_read, crs
 
     def _read_vector(self, parameters, context, feedback):
@@ -299,8 +277,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         total = max(source.featureCount(), 1)
         for i, feature in enumerate(source.getFeatures(request)):
             if i % FEATURE_CHECK_EVERY == 0:
-                if feedback.isCanceled():
-                    return None
+                check_canceled(feedback.isCanceled)
                 feedback.setProgress(100.0 * i / total)
             height = None
             if z_field:
@@ -313,8 +290,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         xyz = np.column_stack([np.asarray(x, float), np.asarray(y, float), np.asarray(z, float)])
         inside = np.isfinite(xyz[:, 2])
         if extent is not None:
-            xmin, ymin, xmax, ymax = extent
-            inside &= (xyz[:, 0] >= xmin) & (xyz[:, 0] <= xmax) & (xyz[:, 1] >= ymin) & (xyz[:, 1] <= ymax)
+            inside &= inside_extent(xyz, extent)
         if not inside.any():
             raise QgsProcessingException(self.tr(
                 "No point with a height was found in the vector layer{}."
@@ -359,8 +335,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
                 # compared in the band's own type, as the no-data value was stored
                 valid &= raw != raw.dtype.type(block.noDataValue())
             parts.append(grid_points(values, valid, x_centres[c0:c1], y_centres[r0:r1]))
-            if feedback.isCanceled():
-                return None
+            check_canceled(feedback.isCanceled)
             feedback.setProgress(100.0 * (r1 - rows[0]) / len(rows))
         xyz = np.concatenate(parts)
         cells = len(rows) * (c1 - c0)

@@ -1,28 +1,102 @@
-"""Output files that appear whole or not at all: written beside their path, renamed over it on success."""
+"""Output files that appear whole or not at all: written beside their path, renamed over it on success.
+
+A temporary name is `.tinedges-tmp-<pid>-<token>-<name>`: recognisable, and tied to the
+process that writes it, so that the next run removes what a killed run left behind.
+"""
 import os
-import tempfile
+import re
+import secrets
+import shutil
+import stat
 from contextlib import contextmanager
-from typing import IO, Iterator
+
+from .errors import MeshError
+
+TEMPORARY_PREFIX = ".tinedges-tmp-"
+_TEMPORARY = re.compile(re.escape(TEMPORARY_PREFIX) + r"(\d+)-")
 
 
-def temporary_sibling(path: str) -> str:
-    """A new, closed temporary file beside `path`, with the same extension."""
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=os.path.splitext(path)[1], dir=folder)
-    os.close(fd)
+def real_target(path):
+    """The file a path names, through symbolic links: what an output writes to."""
+    return os.path.realpath(os.path.abspath(path))
+
+
+def temporary_name(path, suffix=""):
+    """A fresh, unused name beside the file `path` names (beside a link's target), ending in
+    `path`'s own name and then `suffix` (for writers that insist on an extension)."""
+    folder, name = os.path.split(real_target(path))
+    return os.path.join(folder, f"{TEMPORARY_PREFIX}{os.getpid()}-{secrets.token_hex(4)}-{name}{suffix}")
+
+
+def temporary_sibling(path):
+    """A new, empty temporary file beside `path`, with the same extension."""
+    tmp = temporary_name(path)
+    with open(tmp, "xb"):
+        pass
     return tmp
 
 
-def publish(tmp: str, path: str) -> None:
-    """Rename a finished temporary file over `path`, with the mode a new file gets (not mkstemp's 0600)."""
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)
-    os.replace(tmp, path)
+def check_replaceable(path):
+    """Refuse a destination that a file must not replace: a folder, a FIFO, a device, a socket."""
+    target = real_target(path)
+    if os.path.exists(target) and not os.path.isfile(target):
+        what = "a folder" if os.path.isdir(target) else "not a regular file (a FIFO, device or socket)"
+        raise MeshError(f"{path} is {what}: an output file cannot replace it")
+
+
+def publish(tmp, path):
+    """Rename a finished temporary file over `path` (over a link's target).
+
+    A file that is replaced keeps its mode; a new one gets the mode the umask gives
+    (not mkstemp's 0600). Anything but a regular file is refused, never replaced.
+    """
+    target = real_target(path)
+    check_replaceable(target)
+    if os.path.isfile(target):
+        mode = stat.S_IMODE(os.stat(target).st_mode)
+    else:
+        umask = os.umask(0)
+        os.umask(umask)
+        mode = 0o666 & ~umask
+    os.chmod(tmp, mode)
+    os.replace(tmp, target)
+
+
+def remove_quietly(path):
+    """Remove a temporary file or folder of this run, if it is there."""
+    if os.path.isdir(path) and not os.path.islink(path):
+        shutil.rmtree(path, ignore_errors=True)
+    elif os.path.lexists(path):
+        os.remove(path)
+
+
+def _alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # another user's live process
+        return True
+    return True
+
+
+def remove_stale_temporaries(folder):
+    """Remove the temporary files and folders that runs of processes no longer alive left in `folder`."""
+    try:
+        names = os.listdir(folder)
+    except OSError:
+        return []
+    stale = []
+    for name in names:
+        match = _TEMPORARY.match(name)
+        if match and int(match.group(1)) != os.getpid() and not _alive(int(match.group(1))):
+            remove_quietly(os.path.join(folder, name))
+            stale.append(name)
+    return stale
 
 
 @contextmanager
-def atomic_output(path: str, mode: str = "wb") -> Iterator[IO]:
+def atomic_output(path, mode="wb"):
     """Write to a temporary file beside `path`, renamed over it only on success."""
     tmp = temporary_sibling(path)
     try:
@@ -30,6 +104,5 @@ def atomic_output(path: str, mode: str = "wb") -> Iterator[IO]:
             yield handle
         publish(tmp, path)
     except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+        remove_quietly(tmp)
         raise

@@ -9,11 +9,12 @@ from typing import Optional, Tuple
 
 import numpy as np
 
-from .errors import MeshError
+from .errors import CancelCheck, MeshError, check_canceled
 from .files import atomic_output
 from .geometry import index_dtype
 
 MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".off")
+OBJ_ROWS = 200_000  # rows written between two cancel checks
 _CRS_COMMENT = re.compile(rb"^comment crs (.+)$", re.MULTILINE)
 
 
@@ -112,10 +113,15 @@ def read_ply_crs(path: str) -> Optional[str]:
     return match.group(1).decode("utf-8", "replace").strip() if match else None
 
 
-def write_obj(path: str, vertices: np.ndarray, faces: np.ndarray) -> None:
-    """Wavefront OBJ of the given faces (m, 3), with only the vertices (n, 3) they use."""
+def write_obj(path: str, vertices: np.ndarray, faces: np.ndarray, is_canceled: Optional[CancelCheck] = None,
+              rows: int = OBJ_ROWS) -> None:
+    """Wavefront OBJ of the given faces (m, 3), with only the vertices (n, 3) they use; canceled between
+    blocks of rows."""
     used, inverse = np.unique(faces, return_inverse=True)
+    corners = inverse.reshape(-1, 3) + 1
     with atomic_output(path, "w") as handle:
         handle.write("# written by TIN Edge Detection\n")
-        np.savetxt(handle, vertices[used], fmt="v %.6f %.6f %.6f")
-        np.savetxt(handle, inverse.reshape(-1, 3) + 1, fmt="f %d %d %d")
+        for values, fmt in ((vertices[used], "v %.6f %.6f %.6f"), (corners, "f %d %d %d")):
+            for lo in range(0, len(values), rows):
+                check_canceled(is_canceled)
+                np.savetxt(handle, values[lo : lo + rows], fmt=fmt)

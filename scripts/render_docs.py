@@ -35,7 +35,7 @@ def main():
 
     app = QgsApplication([], False)
     app.initQgis()
-    from tin_edge_detection.algorithms.output import LevelStyle
+    from tin_edge_detection.algorithms.styles import LevelStyle
     from tin_edge_detection.core.hierarchy import level_colour
 
     project = QgsProject.instance()

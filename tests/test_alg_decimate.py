@@ -113,7 +113,7 @@ def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, 
 
 
 def test_cancel_kills_the_child_and_leaves_no_output(provider, tmp_path):
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     vertices, faces = hundred_k_mesh()
     path = write_mesh(tmp_path / "big.ply", vertices, faces, UTM32)
@@ -128,12 +128,10 @@ def test_cancel_kills_the_child_and_leaves_no_output(provider, tmp_path):
 
     feedback.progressChanged.connect(cancel_once_the_worker_decimates)
     out = tmp_path / "out"
-    result = run(
-        {"INPUT": path, "LEVELS": "0.2", "OUTPUT_FOLDER": str(out / "levels"), "TABLE": str(out / "table.csv")},
-        feedback=feedback,
-    )
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
+        run({"INPUT": path, "LEVELS": "0.2", "OUTPUT_FOLDER": str(out / "levels"), "TABLE": str(out / "table.csv")},
+            feedback=feedback)
     assert killed, "the worker never started"
-    assert "LAST_LEVEL" not in result
     assert not any(os.path.exists(f"/proc/{pid}") for pid in killed)
     assert worker_children() == []
     assert not out.exists()

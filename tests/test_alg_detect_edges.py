@@ -165,18 +165,17 @@ def test_threshold_outside_range_is_refused(provider, terrain_ply, tmp_path):
 
 
 def test_cancel_leaves_no_output(provider, terrain_ply, tmp_path):
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     import processing
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 50 else None)
     output = tmp_path / "edges.gpkg"
-    result = processing.run(
-        "tinedges:detectedges", {"INPUT": terrain_ply[0], "THRESHOLD": 0.0, "EDGES": str(output)}, feedback=feedback
-    )
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
+        processing.run("tinedges:detectedges", {"INPUT": terrain_ply[0], "THRESHOLD": 0.0, "EDGES": str(output)},
+                       feedback=feedback)
     assert feedback.isCanceled()
-    assert "SELECTED_EDGES" not in result
     assert not output.exists()
 
 

@@ -146,16 +146,16 @@ def test_edges_are_styled_by_level_in_2d_and_3d(provider, terraces, tmp_path):
 
 def test_cancel_stops_the_run_and_the_child(provider, terraces, tmp_path):
     import processing
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 20 else None)
-    result = processing.run("tinedges:edgehierarchy", {
-        "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD": 15.0, "LEVELS_FOLDER": str(tmp_path / "levels"),
-        "EDGES": str(tmp_path / "edges.gpkg"), "SUMMARY": str(tmp_path / "summary.csv"),
-    }, feedback=feedback)
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
+        processing.run("tinedges:edgehierarchy", {
+            "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD": 15.0, "LEVELS_FOLDER": str(tmp_path / "levels"),
+            "EDGES": str(tmp_path / "edges.gpkg"), "SUMMARY": str(tmp_path / "summary.csv"),
+        }, feedback=feedback)
     assert feedback.isCanceled()
-    assert "LEVEL_COUNT" not in result
     assert not (tmp_path / "edges.gpkg").exists() and not (tmp_path / "summary.csv").exists()
 
 

@@ -219,14 +219,14 @@ def test_bad_input_is_a_clear_error_and_leaves_no_report(provider, levels, tmp_p
 
 
 def test_cancel_writes_nothing(provider, levels, tmp_path):
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 40 else None)
     report = tmp_path / "report.html"
-    result = run({"INPUT": levels, "OUTPUT_HTML": str(report)}, feedback)
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
+        run({"INPUT": levels, "OUTPUT_HTML": str(report)}, feedback)
     assert feedback.isCanceled()
-    assert "SUGGESTED_THRESHOLD" not in result
     assert not report.exists()
 
 

@@ -270,14 +270,14 @@ def _vegetation_only(directory):
 
 
 def test_cancel_leaves_no_ply(provider, survey, tmp_path):
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 40 else None)
     output = tmp_path / "tin.ply"
-    result = run({"INPUT": survey[0], "OUTPUT": str(output)}, feedback=feedback)
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
+        run({"INPUT": survey[0], "OUTPUT": str(output)}, feedback=feedback)
     assert feedback.isCanceled()
-    assert "FACES" not in result
     assert os.listdir(tmp_path) == []
 
 

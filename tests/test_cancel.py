@@ -56,6 +56,8 @@ RUNS = {
 
 @pytest.mark.parametrize("algorithm", sorted(RUNS))
 def test_cancel_returns_promptly_and_cleanly(provider, inputs, tmp_path, algorithm):
+    from qgis.core import QgsProcessingException
+
     import processing
 
     make_params, percent, need_worker = RUNS[algorithm]
@@ -63,11 +65,11 @@ def test_cancel_returns_promptly_and_cleanly(provider, inputs, tmp_path, algorit
     out.mkdir()
     params = {k: str(v) if isinstance(v, os.PathLike) else v for k, v in make_params(inputs, out).items()}
     cancel = CancelAt(percent, need_worker)
-    result = processing.run(algorithm, params, feedback=cancel.feedback)
+    with pytest.raises(QgsProcessingException, match="^Canceled"):  # a canceled run is no success
+        processing.run(algorithm, params, feedback=cancel.feedback)
     returned = time.monotonic()
     assert cancel.canceled_at is not None, "the run ended before the cancel point"
     assert returned - cancel.canceled_at < LATENCY
-    assert result == {}  # no outputs are reported for a canceled run
     assert os.listdir(out) == []
     assert worker_children() == []
     if need_worker:

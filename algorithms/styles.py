@@ -1,24 +1,14 @@
-"""Writing results through QGIS: CRS, transforms, batched sinks, styles, clean-up."""
-import os
-
+"""How results look when loaded: graduated and per-level colours, mesh layers with CRS and 3D renderers."""
 import numpy as np
 from qgis.core import (
     Qgis,
     QgsApplication,
     QgsCategorizedSymbolRenderer,
     QgsCoordinateReferenceSystem,
-    QgsCoordinateTransform,
-    QgsField,
-    QgsFields,
-    QgsFeature,
-    QgsFeatureSink,
-    QgsGeometry,
     QgsGradientColorRamp,
     QgsGraduatedSymbolRenderer,
-    QgsLineString,
-    QgsProcessingException,
-    QgsProcessingLayerPostProcessorInterface,
     QgsProcessingContext,
+    QgsProcessingLayerPostProcessorInterface,
     QgsProcessingUtils,
     QgsProject,
     QgsReadWriteContext,
@@ -31,94 +21,7 @@ from qgis.core import (
 from qgis.PyQt.QtGui import QColor
 from qgis.PyQt.QtXml import QDomDocument
 
-BATCH = 20000
 LIFT = 0.3  # metres the 3D edge lines float above the surface, so that none hides beneath it
-
-
-def make_fields(specs):
-    """QgsFields from (name, QMetaType.Type) pairs."""
-    fields = QgsFields()
-    for name, kind in specs:
-        fields.append(QgsField(name, kind))
-    return fields
-
-
-def output_crs(context, mesh_crs):
-    """Results go in the project CRS; without a project CRS, in the mesh's."""
-    project = context.project()
-    if project is not None and project.crs().isValid():
-        return project.crs()
-    return mesh_crs
-
-
-def transform_xyz(xyz, source_crs, target_crs, context):
-    """Transform (n, 3) coordinates in one C++ call; Z is passed through."""
-    if len(xyz) == 0 or not source_crs.isValid() or not target_crs.isValid() or source_crs == target_crs:
-        return xyz
-    transform = QgsCoordinateTransform(source_crs, target_crs, context.transformContext())
-    line = QgsLineString(xyz[:, 0].tolist(), xyz[:, 1].tolist(), xyz[:, 2].tolist())
-    line.transform(transform)
-    wkb = bytes(line.asWkb())
-    coords = np.frombuffer(wkb, dtype="<f8", offset=9).reshape(-1, 3)
-    if not np.isfinite(coords).all():
-        raise QgsProcessingException(
-            f"The mesh cannot be transformed from {source_crs.authid()} to {target_crs.authid()}: "
-            "some coordinates fall outside the target CRS."
-        )
-    return coords.copy()
-
-
-def write_features(sink, fields, wkbs, attributes, feedback, progress_range=(0.0, 100.0)):
-    """Add features in batches; returns False when canceled."""
-    lo, hi = progress_range
-    total = max(len(wkbs), 1)
-    batch = []
-    for i, (wkb, values) in enumerate(zip(wkbs, attributes)):
-        feature = QgsFeature(fields)
-        geometry = QgsGeometry()
-        geometry.fromWkb(wkb)
-        feature.setGeometry(geometry)
-        feature.setAttributes(values)
-        batch.append(feature)
-        if len(batch) == BATCH:
-            if feedback.isCanceled():
-                return False
-            if not sink.addFeatures(batch, QgsFeatureSink.Flag.FastInsert):
-                raise QgsProcessingException(f"Could not write features: {sink.lastError()}")
-            batch = []
-            feedback.setProgress(lo + (hi - lo) * (i + 1) / total)
-    if batch and not sink.addFeatures(batch, QgsFeatureSink.Flag.FastInsert):
-        raise QgsProcessingException(f"Could not write features: {sink.lastError()}")
-    feedback.setProgress(hi)
-    return not feedback.isCanceled()
-
-
-def write_table(algorithm, parameters, name, context, field_specs, rows):
-    """A table without geometry from a few rows of values (a summary): its destination."""
-    fields = make_fields(field_specs)
-    sink, destination = algorithm.parameterAsSink(
-        parameters, name, context, fields, Qgis.WkbType.NoGeometry, QgsCoordinateReferenceSystem()
-    )
-    if sink is None:
-        raise QgsProcessingException(algorithm.invalidSinkError(parameters, name))
-    features = []
-    for values in rows:
-        feature = QgsFeature(fields)
-        feature.setAttributes(values)
-        features.append(feature)
-    if not sink.addFeatures(features, QgsFeatureSink.Flag.FastInsert):
-        raise QgsProcessingException(f"Could not write the table: {sink.lastError()}")
-    return destination
-
-
-def discard_output(destination, context):
-    """Remove a half-written file output (after a cancel); memory layers need nothing."""
-    layer = QgsProcessingUtils.mapLayerFromString(destination, context, False)
-    if layer is not None:
-        return
-    path = destination.split("|")[0]
-    if os.path.isfile(path):
-        os.remove(path)
 
 
 _POST_PROCESSORS = []  # Processing keeps only a raw pointer, so Python holds them

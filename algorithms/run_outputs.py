@@ -292,14 +292,10 @@ class RunOutputs:
 def copy_layer(source, layer, destination):
     """Copy one layer into an existing GeoPackage (replacing a layer of that name) in one transaction,
     so that its other layers never see a half layer, even if the process is killed."""
-    from osgeo import gdal, ogr
+    from osgeo import gdal
 
-    gdal.UseExceptions()
-    source_data = ogr.Open(source)
-    target = ogr.Open(destination, update=1)
-    try:
-        target.StartTransaction()
-        target.CopyLayer(source_data.GetLayerByName(layer), layer, ["OVERWRITE=YES"])
-        target.CommitTransaction()
-    finally:
-        target = source_data = None
+    copied = gdal.VectorTranslate(destination, source, options=[
+        "-update", "-overwrite", "-gt", "unlimited", "-nln", layer, layer])
+    if copied is None:
+        raise MeshError(f"Could not add the layer {layer} to {destination}: {gdal.GetLastErrorMsg()}")
+    copied = None

@@ -160,6 +160,10 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         except MemoryError as exc:
             outputs.discard()
             raise QgsProcessingException(self.tr("Not enough memory for this mesh.")) from exc
+        except OSError as exc:  # a full disk, a folder that cannot be written
+            outputs.discard()
+            raise QgsProcessingException(self.tr("Cannot write or read {}: {}").format(
+                exc.filename or "", exc.strerror or exc)) from exc
         except BaseException:
             outputs.discard()
             raise

@@ -93,7 +93,8 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             "not shrink (on in the paper)."
         ))
         for name, field, label, help_text, minimum, maximum in self._number_options():
-            self.add(number_parameter(name, label, getattr(_DEFAULTS, field), minimum, maximum), help_text, advanced=True)
+            self.add(number_parameter(name, label, getattr(_DEFAULTS, field), minimum, maximum), help_text,
+                     advanced=True)
         for name, field, label, help_text in self._boolean_options():
             self.add(QgsProcessingParameterBoolean(name, label, getattr(_DEFAULTS, field)), help_text, advanced=True)
         add_mesh_crs_input(self, self.MESH_CRS, self.tr(
@@ -102,7 +103,8 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         ))
         self.add(QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr("Output folder for the levels")),
                  self.tr("One binary PLY per level is written here, named <input>_level<n>_<faces>faces.ply."))
-        self.add(QgsProcessingParameterFeatureSink(self.TABLE, self.tr("Level table"), Qgis.ProcessingSourceType.Vector),
+        self.add(QgsProcessingParameterFeatureSink(self.TABLE, self.tr("Level table"),
+                                                   Qgis.ProcessingSourceType.Vector),
                  self.tr("A table without geometry, one row for the input (level 0) and one per level: level, step "
                          "as given, vertices and faces."))
         self.addOutput(QgsProcessingOutputString(self.LEVEL_FILES, self.tr("Level files (separated by ';')")))

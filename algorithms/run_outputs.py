@@ -102,14 +102,28 @@ class RunOutputs:
         """Refuse, before any work, an output that is an input or that another output also writes."""
         for definition in self.algorithm.destinationParameterDefinitions():
             target = self._parameter_destination(definition)
-            if target.path:
-                self.claim(target, definition.description())
-                if not isinstance(definition, QgsProcessingParameterFolderDestination):
-                    check_replaceable(target.path)
-            if isinstance(definition, QgsProcessingParameterFolderDestination) and target.path:
-                if os.path.exists(target.path) and not os.path.isdir(target.path):
-                    raise MeshError(self.algorithm.tr("{} is a file, not a folder: {}").format(
-                        definition.description(), target.path))
+            if not target.path:
+                continue
+            self.claim(target, definition.description())
+            is_folder = isinstance(definition, QgsProcessingParameterFolderDestination)
+            if is_folder and os.path.exists(target.path) and not os.path.isdir(target.path):
+                raise MeshError(self.algorithm.tr("{} is a file, not a folder: {}").format(
+                    definition.description(), target.path))
+            if not is_folder:
+                check_replaceable(target.path)
+            self._check_creatable(target.path if is_folder else os.path.dirname(real_target(target.path)),
+                                  definition.description())
+
+    def _check_creatable(self, folder, label):
+        """The folder an output goes to exists or can be made there, and can be written."""
+        existing = os.path.abspath(folder)
+        while not os.path.exists(existing):
+            existing = os.path.dirname(existing)
+        if not os.path.isdir(existing):
+            raise MeshError(self.algorithm.tr("{}: the folder {} cannot be created, {} is a file.").format(
+                label, folder, existing))
+        if not os.access(existing, os.W_OK | os.X_OK):
+            raise MeshError(self.algorithm.tr("{}: the folder {} cannot be written.").format(label, existing))
 
     def claim(self, target, label):
         """Refuse a destination that is an input or that an earlier claim writes too (two layers of one
@@ -159,13 +173,17 @@ class RunOutputs:
 
     def file(self, path, suffix=""):
         """The temporary path to write the output file `path` to; published over `path` when the run completes."""
-        if _identity(path) in self._inputs:
-            raise MeshError(self.algorithm.tr("An output would overwrite the input {}.").format(path))
-        check_replaceable(path)
+        self._check_target(path)
         self.folder(os.path.dirname(real_target(path)))
         tmp = temporary_name(path, suffix)
         self._staged.append((tmp, lambda: self._publish_family(tmp, path)))
         return tmp
+
+    def _check_target(self, path):
+        """Every file a run publishes, declared or not (a level file): never an input, never a FIFO."""
+        if _identity(path) in self._inputs:
+            raise MeshError(self.algorithm.tr("An output would overwrite the input {}.").format(path))
+        check_replaceable(path)
 
     def staging_folder(self, folder):
         """A temporary folder inside `folder` for a child algorithm's files, adopted one by one."""
@@ -176,9 +194,7 @@ class RunOutputs:
 
     def adopt(self, staged, path):
         """A file a child algorithm wrote into a staging folder: it becomes `path` when the run completes."""
-        if _identity(path) in self._inputs:
-            raise MeshError(self.algorithm.tr("An output would overwrite the input {}.").format(path))
-        check_replaceable(path)
+        self._check_target(path)
         self._staged.insert(0, (staged, lambda: publish(staged, path)))  # before its folder goes
         layers = self.context.layersToLoadOnCompletion()
         if staged in layers:  # the caller loads it under its own path

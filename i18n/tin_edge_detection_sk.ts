@@ -5,6 +5,11 @@
     <name>TinEdgeDetection</name>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
+      <source>No input meshes were given: add one or more mesh layers or PLY, OBJ, STL or OFF files.</source>
+      <translation>Neboli zadané žiadne vstupné siete: pridajte jednu alebo viac vrstiev sietí alebo súborov PLY, OBJ, STL či OFF.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/angle_histogram.py" />
       <source>Angle histograms and threshold suggestion</source>
       <translation>Histogramy uhlov a návrh prahovej hodnoty</translation>
     </message>
@@ -191,11 +196,6 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>No input meshes were given: add one or more mesh layers or PLY, OBJ, STL or OFF files.</source>
-      <translation>Neboli zadané žiadne vstupné siete: pridajte jednu alebo viac vrstiev sietí alebo súborov PLY, OBJ, STL či OFF.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
       <source>No input meshes were given.</source>
       <translation>Neboli zadané žiadne vstupné siete.</translation>
     </message>
@@ -203,16 +203,6 @@
       <location filename="../algorithms/angle_histogram.py" />
       <source>The figure can be written as PNG or SVG: use a .png or .svg file, not {}</source>
       <translation>Obrázok možno zapísať ako PNG alebo SVG: použite súbor .png alebo .svg, nie {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
-      <source>Level {}: reading {}</source>
-      <translation>Úroveň {}: načítava sa {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
-      <source>Level {} ({}): {}</source>
-      <translation>Úroveň {} ({}): {}</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -259,6 +249,11 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
+      <source>Level {} ({}): {}</source>
+      <translation>Úroveň {} ({}): {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/angle_histogram.py" />
       <source>Level {}: {:,} faces, {:,} interior edges, {:,} above {:.4g}° ({:.2f} %); median {:.2f}°, p95 {:.2f}°; suggestions: {}</source>
       <translation>Úroveň {}: {:,} trojuholníkov, {:,} vnútorných hrán, {:,} nad {:.4g}° ({:.2f} %); medián {:.2f}°, p95 {:.2f}°; návrhy: {}</translation>
     </message>
@@ -271,6 +266,27 @@
       <location filename="../algorithms/base.py" />
       <source>Edge detection</source>
       <translation>Detekcia hrán</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>No input mesh was given.</source>
+      <translation>Nebola zadaná vstupná sieť.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>Canceled: nothing this run wrote is kept, and what was there before is unchanged.</source>
+      <translation>Zrušené: nič z toho, čo tento beh zapísal, nezostalo a čo tu bolo predtým, je nezmenené.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>Not enough memory for this mesh.</source>
+      <translation>Pre túto sieť nie je dostatok pamäte.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <location filename="../algorithms/triangulate_ground.py" />
+      <source>Reading {}</source>
+      <translation>Načítava sa {}</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
@@ -309,11 +325,6 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
-      <source>No input mesh was given.</source>
-      <translation>Nebola zadaná vstupná sieť.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
       <source>{} is a folder, not a mesh file.</source>
       <translation>{} je priečinok, nie súbor siete.</translation>
     </message>
@@ -343,11 +354,6 @@
       <translation>Bez druhého procesu: {}</translation>
     </message>
     <message>
-      <location filename="../algorithms/base.py" />
-      <source>Not enough memory for this mesh.</source>
-      <translation>Pre túto sieť nie je dostatok pamäte.</translation>
-    </message>
-    <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Decimate mesh into levels (QECD)</source>
       <translation>Decimácia siete na úrovne (QECD)</translation>
@@ -366,14 +372,14 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Level sequence</source>
-      <translation>Postupnosť úrovní</translation>
+      <source>The levels to make, separated by commas: a whole number of 1 or more is a target face count, a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'.</source>
+      <translation>Úrovne, ktoré sa majú vytvoriť, oddelené čiarkami: celé číslo 1 alebo väčšie je cieľový počet trojuholníkov, číslo menšie ako 1 (alebo percento, napr. 20 %) podiel trojuholníkov predchádzajúcej úrovne. Bežným prípadom je jedna úroveň; článok použil '1000000, 0.2, 0.2, 0.2, 0.2'.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>The levels to make, separated by commas: a whole number of 1 or more is a target face count, a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'.</source>
-      <translation>Úrovne, ktoré sa majú vytvoriť, oddelené čiarkami: celé číslo 1 alebo väčšie je cieľový počet trojuholníkov, číslo menšie ako 1 (alebo percento, napr. 20 %) podiel trojuholníkov predchádzajúcej úrovne. Bežným prípadom je jedna úroveň; článok použil '1000000, 0.2, 0.2, 0.2, 0.2'.</translation>
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <source>Level sequence</source>
+      <translation>Postupnosť úrovní</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -522,13 +528,6 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <location filename="../algorithms/detect_edges.py" />
-      <location filename="../algorithms/triangulate_ground.py" />
-      <source>Reading {}</source>
-      <translation>Načítava sa {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
       <source>Target face counts: {}</source>
       <translation>Cieľové počty trojuholníkov: {}</translation>
     </message>
@@ -569,24 +568,24 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
+      <source>Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard terraces and 35° for a quarry; the angle histogram algorithm helps to choose.</source>
+      <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota. Článok použil 30° pre terasy viníc a 35° pre lom; pri výbere pomôže algoritmus „Histogramy uhlov a návrh prahovej hodnoty“.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Threshold angle (degrees)</source>
       <translation>Prahová hodnota uhla (stupne)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard terraces and 35° for a quarry; the angle histogram algorithm helps to choose.</source>
-      <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota. Článok použil 30° pre terasy viníc a 35° pre lom; pri výbere pomôže algoritmus „Histogramy uhlov a návrh prahovej hodnoty“.</translation>
+      <source>Join connected selected edges of the same convexity into polylines, broken where three or more meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge.</source>
+      <translation>Spojí súvislé vybrané hrany rovnakej konvexnosti do línií, prerušených tam, kde sa stretávajú tri alebo viac hrán. Každá línia nesie svoju dĺžku a priemerný a najväčší uhol. Vypnuté: jedna línia na každú hranu trojuholníka.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Merge segments into breaklines</source>
       <translation>Spojiť úseky do lomových čiar</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
-      <source>Join connected selected edges of the same convexity into polylines, broken where three or more meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge.</source>
-      <translation>Spojí súvislé vybrané hrany rovnakej konvexnosti do línií, prerušených tam, kde sa stretávajú tri alebo viac hrán. Každá línia nesie svoju dĺžku a priemerný a najväčší uhol. Vypnuté: jedna línia na každú hranu trojuholníka.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -836,18 +835,19 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Triangulating the ground points of the point cloud</source>
-      <translation>Triangulácia bodov terénu z mračna bodov</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
       <source>Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°</source>
       <translation>Úroveň {}: {:,} trojuholníkov, {:,} z {:,} vnútorných hrán nad {:.2f}°</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>{:,} of {:,} finest-level edges persist to level {}</source>
-      <translation>{:,} z {:,} hrán najjemnejšej úrovne pretrvá po úroveň {}</translation>
+      <source>Triangulating the ground points of the point cloud</source>
+      <translation>Triangulácia bodov terénu z mračna bodov</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <location filename="../algorithms/triangulate_ground.py" />
+      <source>Ground TIN</source>
+      <translation>TIN terénu</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -856,13 +856,13 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>{} level 1 ({:,} faces)</source>
-      <translation>{} úroveň 1 ({:,} trojuholníkov)</translation>
+      <source>Level {}</source>
+      <translation>Úroveň {}</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Level {}</source>
-      <translation>Úroveň {}</translation>
+      <source>{:,} of {:,} finest-level edges persist to level {}</source>
+      <translation>{:,} z {:,} hrán najjemnejšej úrovne pretrvá po úroveň {}</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -873,6 +873,31 @@
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>{:g}° at every level</source>
       <translation>{:g}° na každej úrovni</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/run_outputs.py" />
+      <source>{} is a file, not a folder: {}</source>
+      <translation>{} je súbor, nie priečinok: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/run_outputs.py" />
+      <source>{} would overwrite the input {}: choose another file.</source>
+      <translation>{} by prepísal vstup {}: zvoľte iný súbor.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/run_outputs.py" />
+      <source>{} and {} would both be written to {}: choose two different files.</source>
+      <translation>{} aj {} by sa zapísali do {}: zvoľte dva rôzne súbory.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/run_outputs.py" />
+      <source>An output would overwrite the input {}.</source>
+      <translation>Výstup by prepísal vstup {}.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/run_outputs.py" />
+      <source>Could not write the table: {}</source>
+      <translation>Tabuľku nemožno zapísať: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1053,11 +1078,6 @@
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Neither the input nor the project has a CRS; the TIN has none.</source>
       <translation>Vstup ani projekt nemajú SRS; TIN nebude mať žiadny.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/triangulate_ground.py" />
-      <source>Ground TIN</source>
-      <translation>TIN terénu</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />

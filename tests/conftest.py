@@ -46,6 +46,18 @@ def qgis_process_env():
     return {**os.environ, "QGIS_PLUGINPATH": PLUGIN_PATH, "QT_QPA_PLATFORM": "offscreen"}
 
 
+def enable_plugin():
+    """Enable the plugin for qgis_process if it is not yet (enabling twice is an error); its environment."""
+    import subprocess
+
+    env = qgis_process_env()
+    listing = subprocess.run(["qgis_process", "plugins"], env=env, capture_output=True, text=True).stdout
+    if "* tin_edge_detection" not in listing:
+        subprocess.run(["qgis_process", "plugins", "enable", "tin_edge_detection"], env=env, check=True,
+                       capture_output=True)
+    return env
+
+
 def run_qgis_process(algorithm, params, timeout=600):
     """Run `qgis_process --json run ALGORITHM -- KEY=VALUE…` headless; returns (returncode, results, stderr).
 
@@ -54,11 +66,7 @@ def run_qgis_process(algorithm, params, timeout=600):
     import json
     import subprocess
 
-    env = qgis_process_env()
-    listing = subprocess.run(["qgis_process", "plugins"], env=env, capture_output=True, text=True).stdout
-    if "* tin_edge_detection" not in listing:
-        subprocess.run(["qgis_process", "plugins", "enable", "tin_edge_detection"], env=env, check=True,
-                       capture_output=True)
+    env = enable_plugin()
     args = [f"{key}={value}" for key, value in params.items()]
     proc = subprocess.run(["qgis_process", "--json", "run", algorithm, "--", *args],
                           env=env, capture_output=True, text=True, timeout=timeout)

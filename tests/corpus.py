@@ -1,14 +1,16 @@
-"""A corpus of broken inputs, built into a folder, with the message each must produce.
+"""A corpus of broken inputs, built into a folder, with the message each must produce, and of outputs
+that must be refused before any work (over an input, or two on one path).
 
-Shared by tests/test_bad_input.py; every case is a file (or path) and a regular
-expression the user-facing error must match.
+Shared by tests/test_bad_input.py and tests/test_output_safety.py; every case ends in a
+regular expression the user-facing error must match.
 """
 import os
 
 import numpy as np
 
 from tests import synthetic
-from tin_edge_detection.core.mesh_io import write_ply
+from tests.synthetic import write_synthetic_las
+from tin_edge_detection.core.mesh_io import write_obj, write_ply
 
 ASCII_PLY = (
     "ply\nformat ascii 1.0\nelement vertex {n}\nproperty double x\nproperty double y\nproperty double z\n"
@@ -110,3 +112,57 @@ def non_manifold_fan(path):
     fin_top = [[1.5, 1.0, 4.0]]
     write_ply(path, np.vstack([vertices, fin_top]), np.vstack([faces, [[13, 14, len(vertices)]]]))
     return path
+
+
+SAME_AS_INPUT = "would overwrite the input"
+TWO_OUTPUTS = "would both be written to"
+
+
+def _gpkg(out):
+    return str(out / "edges.gpkg")
+
+
+# outputs that must be refused before any work: {case: (algorithm, parameters from the files, message)}
+OUTPUT_CASES = {
+    "LAS over its own input": ("tinedges:triangulateground",
+                               lambda f: {"INPUT": f["las"], "OUTPUT": f["las"]}, SAME_AS_INPUT),
+    "OBJ over the input OBJ": ("tinedges:detectedges", lambda f: {
+        "INPUT": f["obj"], "EDGES": _gpkg(f["out"]), "OUTPUT_OBJ": f["obj"]}, SAME_AS_INPUT),
+    "DXF over the input PLY": ("tinedges:detectedges", lambda f: {
+        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_DXF": f["ply"]}, SAME_AS_INPUT),
+    "HTML over the input mesh": ("tinedges:anglehistogram", lambda f: {
+        "INPUT": f["ply"], "OUTPUT_HTML": f["ply"]}, SAME_AS_INPUT),
+    "REPORT over the input mesh": ("tinedges:edgehierarchy", lambda f: {
+        "INPUT": f["ply"], "LEVELS": "0.5", "LEVELS_FOLDER": str(f["out"] / "levels"), "EDGES": _gpkg(f["out"]),
+        "SUMMARY": str(f["out"] / "summary.csv"), "REPORT": f["ply"]}, SAME_AS_INPUT),
+    "EDGES = FACES": ("tinedges:detectedges", lambda f: {
+        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "FACES": _gpkg(f["out"])}, TWO_OUTPUTS),
+    "DXF = the EDGES GeoPackage": ("tinedges:detectedges", lambda f: {
+        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_DXF": _gpkg(f["out"])}, TWO_OUTPUTS),
+    "OBJ = the EDGES GeoPackage": ("tinedges:detectedges", lambda f: {
+        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_OBJ": _gpkg(f["out"])}, TWO_OUTPUTS),
+    "HTML = SUMMARY": ("tinedges:anglehistogram", lambda f: {
+        "INPUT": f["ply"], "OUTPUT_HTML": str(f["out"] / "x.csv"), "SUMMARY": str(f["out"] / "x.csv")}, TWO_OUTPUTS),
+    "EDGES = SUMMARY of the hierarchy": ("tinedges:edgehierarchy", lambda f: {
+        "INPUT": f["ply"], "LEVELS": "0.5", "LEVELS_FOLDER": str(f["out"] / "levels"), "EDGES": _gpkg(f["out"]),
+        "SUMMARY": _gpkg(f["out"])}, TWO_OUTPUTS),
+    "a layer of the GeoPackage twice": ("tinedges:detectedges", lambda f: {
+        "INPUT": f["ply"], "EDGES": f"ogr:dbname='{_gpkg(f['out'])}' table=\"a\" (geom)",
+        "FACES": f"ogr:dbname='{_gpkg(f['out'])}' table=\"a\" (geom)"}, TWO_OUTPUTS),
+    "the level folder is a file": ("tinedges:decimatemesh", lambda f: {
+        "INPUT": f["ply"], "LEVELS": "0.5", "OUTPUT_FOLDER": f["obj"], "TABLE": str(f["out"] / "t.csv")},
+        "is a file, not a folder"),
+}
+
+
+def output_case_files(folder):
+    """A small terrain as PLY and OBJ, a LAS survey, and a folder for the outputs."""
+    folder.mkdir(parents=True)
+    vertices, faces = small_terrain()
+    ply, obj, las = folder / "terrain.ply", folder / "terrain.obj", folder / "survey.las"
+    write_ply(str(ply), vertices, faces, "EPSG:32632")
+    write_obj(str(obj), vertices, faces)
+    write_synthetic_las(str(las), size=30.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
+    out = folder / "out"
+    out.mkdir()
+    return {"ply": str(ply), "obj": str(obj), "las": str(las), "out": out}

@@ -81,7 +81,7 @@ def test_outputs_are_3d_and_match_the_mesh(provider, terrain_ply, tmp_path):
     assert obj_faces == faces.featureCount()
     dxf = QgsVectorLayer(result["OUTPUT_DXF"])
     assert dxf.featureCount() == edges.featureCount()
-    assert not [n for n in os.listdir(tmp_path) if n.startswith(".tmp-")]
+    assert not [n for n in os.listdir(tmp_path) if n.startswith(".")]
 
 
 def test_breaklines_merge_segments(provider, terrain_ply, tmp_path):

@@ -215,7 +215,7 @@ def test_bad_input_is_a_clear_error_and_leaves_no_report(provider, levels, tmp_p
     with pytest.raises(QgsProcessingException, match=message):
         run(params)
     assert not report.exists()
-    assert not [n for n in tmp_path.iterdir() if n.name.startswith(".tmp-")]
+    assert not [n for n in tmp_path.iterdir() if n.name.startswith(".")]
 
 
 def test_cancel_writes_nothing(provider, levels, tmp_path):

@@ -56,7 +56,7 @@ def test_point_cloud_file_to_ply_mesh(provider, survey, tmp_path):
     assert layer.dataProvider().faceCount() == result["FACES"]
     vertices, faces = read_mesh(output)
     assert np.array_equal(np.unique(vertices, axis=0), np.unique(ground, axis=0))
-    assert not [n for n in os.listdir(tmp_path) if n.startswith(".tmp-")]
+    assert not [n for n in os.listdir(tmp_path) if n.startswith(".")]
 
 
 def test_many_points_are_triangulated_on_two_cores(provider, survey, tmp_path, monkeypatch):

@@ -252,7 +252,7 @@ def test_html_report_stands_alone_with_one_figure_per_level(tmp_path):
     assert len(all_ids) == len(set(all_ids))
     assert "terraces coarse.obj" in text and "how rosin works" in text and "A note on counts." in text
     assert f"{levels[0].edges_above:,}" in text
-    assert not [n for n in os.listdir(tmp_path) if n.startswith(".tmp-")]
+    assert not [n for n in os.listdir(tmp_path) if n.startswith(".")]
 
 
 def _attributes(text):

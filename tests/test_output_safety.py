@@ -12,56 +12,19 @@ import time
 
 import pytest
 
-from tests.conftest import qgis_process_env, run_qgis_process
-from tests.corpus import small_terrain
-from tests.synthetic import terrace_quarry_terrain, write_synthetic_las
+from tests.conftest import enable_plugin, run_qgis_process
+from tests.corpus import OUTPUT_CASES, output_case_files
+from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core.files import TEMPORARY_PREFIX
-from tin_edge_detection.core.mesh_io import write_obj, write_ply
-
-SAME_AS_INPUT = "would overwrite the input"
-TWO_OUTPUTS = "would both be written to"
-
+from tin_edge_detection.core.mesh_io import write_ply
 
 @pytest.fixture
 def files(tmp_path):
-    return _make_files(tmp_path / "case")
+    return output_case_files(tmp_path / "case")
 
 
-def _gpkg(out, name="edges.gpkg"):
-    return str(out / name)
-
-
-# (algorithm, parameters from the files, message)
-CASES = {
-    "LAS over its own input": ("tinedges:triangulateground",
-                               lambda f: {"INPUT": f["las"], "OUTPUT": f["las"]}, SAME_AS_INPUT),
-    "OBJ over the input OBJ": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["obj"], "EDGES": _gpkg(f["out"]), "OUTPUT_OBJ": f["obj"]}, SAME_AS_INPUT),
-    "DXF over the input PLY": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_DXF": f["ply"]}, SAME_AS_INPUT),
-    "HTML over the input mesh": ("tinedges:anglehistogram", lambda f: {
-        "INPUT": f["ply"], "OUTPUT_HTML": f["ply"]}, SAME_AS_INPUT),
-    "REPORT over the input mesh": ("tinedges:edgehierarchy", lambda f: {
-        "INPUT": f["ply"], "LEVELS": "0.5", "LEVELS_FOLDER": str(f["out"] / "levels"), "EDGES": _gpkg(f["out"]),
-        "SUMMARY": str(f["out"] / "summary.csv"), "REPORT": f["ply"]}, SAME_AS_INPUT),
-    "EDGES = FACES": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "FACES": _gpkg(f["out"])}, TWO_OUTPUTS),
-    "DXF = the EDGES GeoPackage": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_DXF": _gpkg(f["out"])}, TWO_OUTPUTS),
-    "OBJ = the EDGES GeoPackage": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_OBJ": _gpkg(f["out"])}, TWO_OUTPUTS),
-    "HTML = SUMMARY": ("tinedges:anglehistogram", lambda f: {
-        "INPUT": f["ply"], "OUTPUT_HTML": str(f["out"] / "x.csv"), "SUMMARY": str(f["out"] / "x.csv")}, TWO_OUTPUTS),
-    "EDGES = SUMMARY of the hierarchy": ("tinedges:edgehierarchy", lambda f: {
-        "INPUT": f["ply"], "LEVELS": "0.5", "LEVELS_FOLDER": str(f["out"] / "levels"), "EDGES": _gpkg(f["out"]),
-        "SUMMARY": _gpkg(f["out"])}, TWO_OUTPUTS),
-    "a layer of the GeoPackage twice": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["ply"], "EDGES": f"ogr:dbname='{_gpkg(f['out'])}' table=\"a\" (geom)",
-        "FACES": f"ogr:dbname='{_gpkg(f['out'])}' table=\"a\" (geom)"}, TWO_OUTPUTS),
-    "the level folder is a file": ("tinedges:decimatemesh", lambda f: {
-        "INPUT": f["ply"], "LEVELS": "0.5", "OUTPUT_FOLDER": f["obj"], "TABLE": str(f["out"] / "t.csv")},
-        "is a file, not a folder"),
-}
+def _gpkg(out):
+    return str(out / "edges.gpkg")
 
 
 def _fingerprint(files):
@@ -70,13 +33,13 @@ def _fingerprint(files):
     return {p: hashlib.sha256(open(p, "rb").read()).hexdigest() for p in paths if os.path.isfile(p)}
 
 
-@pytest.mark.parametrize("case", sorted(CASES))
+@pytest.mark.parametrize("case", sorted(OUTPUT_CASES))
 def test_processing_run_refuses_before_any_work(provider, files, case):
     from qgis.core import QgsProcessingException
 
     import processing
 
-    algorithm, params, message = CASES[case]
+    algorithm, params, message = OUTPUT_CASES[case]
     before = _fingerprint(files)
     with pytest.raises(QgsProcessingException, match=message):
         processing.run(algorithm, params(files))
@@ -84,25 +47,12 @@ def test_processing_run_refuses_before_any_work(provider, files, case):
 
 
 def test_qgis_process_refuses_every_case(provider, tmp_path):
-    for case, (algorithm, params, message) in sorted(CASES.items()):
-        case_files = _make_files(tmp_path / case.replace(" ", "_"))
+    for case, (algorithm, params, message) in sorted(OUTPUT_CASES.items()):
+        case_files = output_case_files(tmp_path / case.replace(" ", "_"))
         before = _fingerprint(case_files)
         code, _, stderr = run_qgis_process(algorithm, params(case_files))
         assert code != 0 and re.search(message, stderr), f"{case}: {stderr[-400:]}"
         assert _fingerprint(case_files) == before, case
-
-
-def _make_files(folder):
-    """A small terrain as PLY and OBJ, a LAS survey, and a folder for the outputs."""
-    folder.mkdir(parents=True)
-    vertices, faces = small_terrain()
-    ply, obj, las = folder / "terrain.ply", folder / "terrain.obj", folder / "survey.las"
-    write_ply(str(ply), vertices, faces, "EPSG:32632")
-    write_obj(str(obj), vertices, faces)
-    write_synthetic_las(str(las), size=30.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
-    out = folder / "out"
-    out.mkdir()
-    return {"ply": str(ply), "obj": str(obj), "las": str(las), "out": out}
 
 
 def test_two_layers_of_one_geopackage_are_two_outputs(provider, files):
@@ -164,22 +114,49 @@ def test_a_cancel_keeps_the_other_layers_of_the_geopackage(provider, tmp_path):
     assert _layers(gpkg) == ["edges", "rivers", "roads"]
 
 
-def test_a_failed_hierarchy_keeps_the_level_files_of_the_run_before(provider, files):
+def _levels_state(files):
+    folder = files["out"] / "levels"
+    return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in folder.iterdir()}
+
+
+def test_a_hierarchy_that_fails_late_keeps_the_level_files_of_the_run_before(provider, files, monkeypatch):
+    from qgis.core import QgsProcessingException
+
+    import processing
+    from tin_edge_detection.algorithms import edge_hierarchy
+    from tin_edge_detection.core.errors import MeshError
+
+    params = {"INPUT": files["ply"], "LEVELS": "0.5", "THRESHOLD": 10.0, "LEVELS_FOLDER": str(files["out"] / "levels"),
+              "EDGES": _gpkg(files["out"]), "SUMMARY": str(files["out"] / "summary.csv"),
+              "REPORT": str(files["out"] / "report.html")}
+    processing.run("tinedges:edgehierarchy", params)
+    before = _fingerprint(files)
+    assert len(_levels_state(files)) == 1
+
+    def full_disk(*args, **kwargs):
+        raise MeshError("No space left on device")
+
+    monkeypatch.setattr(edge_hierarchy, "write_html", full_disk)  # the very last output fails
+    with pytest.raises(QgsProcessingException, match="No space left"):
+        processing.run("tinedges:edgehierarchy", {**params, "LEVELS": "0.5, 0.5"})
+    assert _fingerprint(files) == before  # the first run's levels, edges, summary and report, as they were
+    assert not [p for p in files["out"].rglob(TEMPORARY_PREFIX + "*")]
+
+
+def test_an_unwritable_report_is_refused_before_any_work(provider, files):
     from qgis.core import QgsProcessingException
 
     import processing
 
-    folder = files["out"] / "levels"
-    params = {"INPUT": files["ply"], "LEVELS": "0.5", "THRESHOLD": 10.0, "LEVELS_FOLDER": str(folder),
-              "EDGES": _gpkg(files["out"]), "SUMMARY": str(files["out"] / "summary.csv")}
-    processing.run("tinedges:edgehierarchy", params)
-    first = _fingerprint({"ply": files["ply"], "obj": files["obj"], "las": files["las"], "out": folder})
     blocked = files["out"] / "blocked"
     blocked.write_text("a file where the report's folder should be")
-    with pytest.raises(QgsProcessingException):
-        processing.run("tinedges:edgehierarchy", {**params, "LEVELS": "0.4", "REPORT": str(blocked / "r.html")})
-    assert _fingerprint({"ply": files["ply"], "obj": files["obj"], "las": files["las"], "out": folder}) == first
-    assert not [n for n in os.listdir(folder) if n.startswith(TEMPORARY_PREFIX)]
+    before = _fingerprint(files)
+    with pytest.raises(QgsProcessingException, match="cannot be created, .*blocked is a file"):
+        processing.run("tinedges:edgehierarchy", {
+            "INPUT": files["ply"], "LEVELS": "0.5", "LEVELS_FOLDER": str(files["out"] / "levels"),
+            "EDGES": _gpkg(files["out"]), "SUMMARY": str(files["out"] / "summary.csv"),
+            "REPORT": str(blocked / "r.html")})
+    assert _fingerprint(files) == before
 
 
 @pytest.mark.parametrize("name", ["edges", "edges.txt"])
@@ -196,36 +173,39 @@ def test_a_dxf_path_without_dxf_gets_the_dxf(provider, files, name):
     assert sorted(os.listdir(files["out"])) == sorted(["edges.gpkg", os.path.basename(written)])
 
 
-def _long_write(tmp_path):
-    """A mesh whose edges take seconds to write, and a GeoPackage of the user's where they go."""
-    mesh = str(tmp_path / "big.ply")
-    write_ply(mesh, *terrace_quarry_terrain(size=1000.0, spacing=1.0), "EPSG:32632")
+@pytest.fixture(scope="module")
+def big_mesh(tmp_path_factory):
+    """A mesh whose 1.08M edges above 0° take seconds to write."""
+    mesh = str(tmp_path_factory.mktemp("big") / "big.ply")
+    write_ply(mesh, *terrace_quarry_terrain(size=600.0, spacing=1.0), "EPSG:32632")
     return mesh
 
 
-@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL])
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL], ids=["SIGINT", "SIGTERM", "SIGKILL"])
 @pytest.mark.parametrize("destination", ["file", "layer"])
-def test_a_killed_qgis_process_leaves_the_old_geopackage(provider, tmp_path, sig, destination):
-    mesh = _long_write(tmp_path)
-    out = tmp_path / "out"
-    out.mkdir()
+def test_a_killed_qgis_process_leaves_the_old_geopackage(provider, big_mesh, files, sig, destination):
+    """Ctrl+C cancels (no success, nothing left); SIGTERM and SIGKILL end the process where it is: the
+    user's GeoPackage is untouched either way, and the next run removes the dead run's temporary file."""
+    mesh, out = big_mesh, files["out"]
     gpkg = _user_geopackage(str(out / "edges.gpkg"))
     before = open(gpkg, "rb").read()
     edges = gpkg if destination == "file" else f"ogr:dbname='{gpkg}' table=\"edges\" (geom)"
-    run_qgis_process("tinedges:detectedges", {"INPUT": mesh, "THRESHOLD": 89.0, "EDGES": str(out / "warm.gpkg")})
-    os.remove(out / "warm.gpkg")  # the plugin is enabled and warm
     process = subprocess.Popen(["qgis_process", "run", "tinedges:detectedges", "--", f"INPUT={mesh}",
-                                "THRESHOLD=0", f"EDGES={edges}"], env=qgis_process_env(),
+                                "THRESHOLD=0", f"EDGES={edges}"], env=enable_plugin(),
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     staged = _wait_for_writing(out, process)
     process.send_signal(sig)
-    process.wait(timeout=30)
+    code = process.wait(timeout=60)
+    assert code != 0
     assert open(gpkg, "rb").read() == before  # not a byte of the user's file changed
     assert _layers(gpkg) == ["rivers", "roads"]
     assert [n for n in os.listdir(out) if not n.startswith(TEMPORARY_PREFIX)] == ["edges.gpkg"]
     assert staged.startswith(f"{TEMPORARY_PREFIX}{process.pid}-")
+    if sig == signal.SIGINT:  # a cancel: the run removed its own temporary file
+        assert os.listdir(out) == ["edges.gpkg"]
     # the next run removes what the killed one left, and writes its own
-    code, _, stderr = run_qgis_process("tinedges:detectedges", {"INPUT": mesh, "THRESHOLD": 60.0, "EDGES": edges})
+    code, _, stderr = run_qgis_process("tinedges:detectedges", {"INPUT": files["ply"], "THRESHOLD": 10.0,
+                                                                "EDGES": edges})
     assert code == 0, stderr[-400:]
     assert not [n for n in os.listdir(out) if n.startswith(TEMPORARY_PREFIX)]
 
@@ -236,8 +216,23 @@ def _wait_for_writing(out, process, timeout=120.0):
     while time.monotonic() < deadline:
         assert process.poll() is None, "qgis_process ended before it was killed"
         staged = [n for n in os.listdir(out) if n.startswith(TEMPORARY_PREFIX) and n.endswith(".gpkg")]
-        if staged and os.path.getsize(out / staged[0]) > 2_000_000:
+        if staged and os.path.getsize(out / staged[0]) > 1_000_000:
             return staged[0]
         time.sleep(0.05)
     process.kill()
     raise AssertionError("the GeoPackage write never started")
+
+
+def test_qgis_process_adds_a_layer_and_writes_a_dxf_under_the_name_given(provider, files):
+    from qgis.core import QgsVectorLayer
+
+    gpkg = _user_geopackage(_gpkg(files["out"]))
+    dxf = files["out"] / "edges for CAD"
+    code, results, stderr = run_qgis_process("tinedges:detectedges", {
+        "INPUT": files["ply"], "THRESHOLD": 10.0, "EDGES": f"ogr:dbname='{gpkg}' table=\"edges\" (geom)",
+        "OUTPUT_DXF": dxf})
+    assert code == 0, stderr[-400:]
+    assert _layers(gpkg) == ["edges", "rivers", "roads"]
+    assert results["OUTPUT_DXF"] == str(dxf)
+    assert QgsVectorLayer(f"{dxf}|layername=entities", "dxf", "ogr").featureCount() == results["SELECTED_EDGES"] > 0
+    assert sorted(os.listdir(files["out"])) == ["edges for CAD", "edges.gpkg"]

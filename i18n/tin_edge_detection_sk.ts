@@ -284,6 +284,11 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <source>Cannot write or read {}: {}</source>
+      <translation>Nemožno zapísať ani čítať {}: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Reading {}</source>
       <translation>Načítava sa {}</translation>
@@ -878,6 +883,16 @@
       <location filename="../algorithms/run_outputs.py" />
       <source>{} is a file, not a folder: {}</source>
       <translation>{} je súbor, nie priečinok: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/run_outputs.py" />
+      <source>{}: the folder {} cannot be created, {} is a file.</source>
+      <translation>{}: priečinok {} nemožno vytvoriť, {} je súbor.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/run_outputs.py" />
+      <source>{}: the folder {} cannot be written.</source>
+      <translation>{}: do priečinka {} nemožno zapisovať.</translation>
     </message>
     <message>
       <location filename="../algorithms/run_outputs.py" />

@@ -277,12 +277,16 @@ def test_quarry_sample_report_and_percent_match_detect_edges(provider, tmp_path)
     assert len(set(np.round(suggestions, 1))) >= 3
 
 
-def test_a_report_that_cannot_be_written_takes_the_tables_with_it(provider, levels, tmp_path):
+def test_a_report_that_cannot_be_written_takes_the_tables_with_it(provider, levels, tmp_path, monkeypatch):
     from qgis.core import QgsProcessingException
 
-    blocked = tmp_path / "blocked"
-    blocked.write_text("a file where the report's folder should be")
+    from tin_edge_detection.algorithms import angle_histogram
+
+    def full_disk(path, *args, **kwargs):
+        raise OSError(28, "No space left on device", path)
+
+    monkeypatch.setattr(angle_histogram, "write_html", full_disk)  # fails after the tables are written
     bins = tmp_path / "bins.gpkg"
-    with pytest.raises(QgsProcessingException, match="Cannot write the report"):
-        run({"INPUT": levels[:1], "OUTPUT_HTML": str(blocked / "report.html"), "BINS": str(bins)})
-    assert not bins.exists()
+    with pytest.raises(QgsProcessingException, match="Cannot write the report: .*No space left on device"):
+        run({"INPUT": levels[:1], "OUTPUT_HTML": str(tmp_path / "report.html"), "BINS": str(bins)})
+    assert list(tmp_path.iterdir()) == []

@@ -122,6 +122,12 @@ def _gpkg(out):
     return str(out / "edges.gpkg")
 
 
+def _fifo(path):
+    if not os.path.exists(path):
+        os.mkfifo(path)
+    return str(path)
+
+
 # outputs that must be refused before any work: {case: (algorithm, parameters from the files, message)}
 OUTPUT_CASES = {
     "LAS over its own input": ("tinedges:triangulateground",
@@ -149,6 +155,9 @@ OUTPUT_CASES = {
     "a layer of the GeoPackage twice": ("tinedges:detectedges", lambda f: {
         "INPUT": f["ply"], "EDGES": f"ogr:dbname='{_gpkg(f['out'])}' table=\"a\" (geom)",
         "FACES": f"ogr:dbname='{_gpkg(f['out'])}' table=\"a\" (geom)"}, TWO_OUTPUTS),
+    "a FIFO as the DXF": ("tinedges:detectedges", lambda f: {
+        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_DXF": _fifo(f["out"] / "pipe.dxf")},
+        "not a regular file"),
     "the level folder is a file": ("tinedges:decimatemesh", lambda f: {
         "INPUT": f["ply"], "LEVELS": "0.5", "OUTPUT_FOLDER": f["obj"], "TABLE": str(f["out"] / "t.csv")},
         "is a file, not a folder"),

@@ -7,6 +7,7 @@ import hashlib
 import os
 import re
 import signal
+import stat
 import subprocess
 import time
 
@@ -236,3 +237,28 @@ def test_qgis_process_adds_a_layer_and_writes_a_dxf_under_the_name_given(provide
     assert results["OUTPUT_DXF"] == str(dxf)
     assert QgsVectorLayer(f"{dxf}|layername=entities", "dxf", "ogr").featureCount() == results["SELECTED_EDGES"] > 0
     assert sorted(os.listdir(files["out"])) == ["edges for CAD", "edges.gpkg"]
+
+
+@pytest.mark.parametrize("runner", ["processing.run", "qgis_process"])
+def test_a_replaced_file_keeps_its_mode_and_a_link_stays_a_link(provider, files, runner):
+    import processing
+
+    tin, obj_target = files["out"] / "tin.ply", files["out"] / "cad" / "faces.obj"
+    tin.write_text("an older TIN")
+    tin.chmod(0o600)
+    obj_target.parent.mkdir()
+    obj_target.write_text("an older OBJ")
+    link = files["out"] / "faces.obj"
+    link.symlink_to(obj_target)
+    runs = [("tinedges:triangulateground", {"INPUT": files["las"], "OUTPUT": str(tin)}),
+            ("tinedges:detectedges", {"INPUT": files["ply"], "THRESHOLD": 10.0, "EDGES": _gpkg(files["out"]),
+                                      "FACES": str(files["out"] / "faces.gpkg"), "OUTPUT_OBJ": str(link)})]
+    for algorithm, params in runs:
+        if runner == "qgis_process":
+            code, _, stderr = run_qgis_process(algorithm, params)
+            assert code == 0, stderr[-400:]
+        else:
+            processing.run(algorithm, params)
+    assert tin.read_bytes().startswith(b"ply") and stat.S_IMODE(tin.stat().st_mode) == 0o600
+    assert link.is_symlink() and obj_target.read_text().startswith("# written by TIN Edge Detection")
+    assert not [p for p in files["out"].rglob(".*")]

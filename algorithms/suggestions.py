@@ -2,7 +2,7 @@
 from qgis.core import QgsProcessingParameterEnum
 
 from ..core.histogram import DEFAULT_METHOD, SUGGESTION_METHODS
-from .base import add_parameter, tr
+from .base import tr
 
 METHODS = tuple(SUGGESTION_METHODS)  # the enum's order
 
@@ -20,7 +20,7 @@ def add_method_input(algorithm, name, description, help_text, advanced=False):
     """The choice of a suggestion method, one option per registered method."""
     options = [method_label(method) for method in METHODS]
     parameter = QgsProcessingParameterEnum(name, description, options, defaultValue=METHODS.index(DEFAULT_METHOD))
-    add_parameter(algorithm, parameter, help_text, advanced)
+    algorithm.add(parameter, help_text, advanced)
 
 
 def chosen_method(algorithm, parameters, name, context):

@@ -5,7 +5,6 @@ import re
 import numpy as np
 from qgis.core import (
     Qgis,
-    QgsProcessingException,
     QgsProcessingOutputNumber,
     QgsProcessingParameterBoolean,
     QgsProcessingParameterFeatureSink,
@@ -15,9 +14,8 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.child import WorkerError
 from ..core.dihedral import EDGE_KINDS, convexity_names
-from ..core.errors import Canceled, MeshError
+from ..core.errors import MeshError
 from ..core.hierarchy import level_colour
 from ..core.interpreter import find_interpreter
 from ..core.levels import parse_levels
@@ -25,8 +23,9 @@ from ..core.tile_job import DEFAULT_HALO, NO_PERSISTENCE, TileParams, read_resul
 from ..core.tile_layout import read_layout, region_crs
 from ..core.tile_run import LocalPool, local_workers, run_region
 from ..core.wkb import segments_wkb
-from .base import TinEdgesAlgorithm, add_edge_type_input, add_parameter, configured_interpreter, crs_from_text, refuse_geographic
-from .output import LevelStyle, discard_output, make_fields, output_crs, transform_xyz, write_features, write_table
+from .base import TinEdgesAlgorithm, add_edge_type_input, configured_interpreter, crs_from_text, refuse_geographic
+from .sinks import make_fields, output_crs, transform_xyz, write_features
+from .styles import LevelStyle
 
 EDGE_FIELDS = (
     ("tile", QMetaType.Type.QString),
@@ -85,55 +84,55 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         return parameters.get(self.INPUT) not in (None, "")
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        add_parameter(self, QgsProcessingParameterString(self.INPUT, self.tr("Tiles")), self.tr(
+        self.add(QgsProcessingParameterString(self.INPUT, self.tr("Tiles")), self.tr(
             "A folder of LAS/LAZ/COPC tiles, a virtual point cloud (.vpc, as QGIS makes), or tile files "
             "separated by ';'. The layout comes from the file headers (bounds), not from the names."))
-        add_parameter(self, QgsProcessingParameterString(self.CLASSES, self.tr("Point classes"), "2"), self.tr(
+        self.add(QgsProcessingParameterString(self.CLASSES, self.tr("Point classes"), "2"), self.tr(
             "ASPRS classes of the points to triangulate, separated by commas (2 = ground)."))
-        add_parameter(self, self._number(self.HALO, self.tr("Halo width (m)"), DEFAULT_HALO), self.tr(
+        self.add(self._number(self.HALO, self.tr("Halo width (m)"), DEFAULT_HALO), self.tr(
             "Each tile is triangulated with its neighbours' points up to this distance beyond its bounds, so "
             "that its triangles along the cuts are the region's own. 50 m is enough for IGN LiDAR HD ground "
             "points (the 2x2 test of a 1 km² sample gives the single run's edges exactly); raise it where "
             "gaps in the ground points (large buildings, water) are wider. The summary's unverified_faces "
             "counts the triangles over a core whose circumcircle reaches past the halo."))
-        add_parameter(self, self._number(self.MAX_EDGE, self.tr("Maximum edge length (m)"), 50.0), self.tr(
+        self.add(self._number(self.MAX_EDGE, self.tr("Maximum edge length (m)"), 50.0), self.tr(
             "Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep "
             "all): long slivers along the region's outline and across gaps are not terrain."))
-        add_parameter(self, QgsProcessingParameterString(self.LEVELS, self.tr("Decimation levels after the TIN"), "",
+        self.add(QgsProcessingParameterString(self.LEVELS, self.tr("Decimation levels after the TIN"), "",
                                                          optional=True), self.tr(
             "Empty: detection on each tile's TIN only. Otherwise QECD levels as in the decimation algorithm "
             "(for example '0.2, 0.2, 0.2, 0.2': each 20 % of the previous), and the finest level's edges get "
             "their persistence across them."))
-        add_parameter(self, self._number(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 180.0),
+        self.add(self._number(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 180.0),
                       self.tr("Edges whose dihedral angle is larger than this are selected, at every level."))
         add_edge_type_input(self, self.EDGE_TYPE)
-        add_parameter(self, self._number(self.TOLERANCE, self.tr("Persistence tolerance (m)"), 0.0), self.tr(
+        self.add(self._number(self.TOLERANCE, self.tr("Persistence tolerance (m)"), 0.0), self.tr(
             "How near (in plan) a coarser level's edge must be to count as the same edge; 0 = half the "
             "expected edge length of each level, as in the edge hierarchy algorithm."), advanced=True)
         workers = QgsProcessingParameterNumber(self.WORKERS, self.tr("Local worker processes"),
                                                Qgis.ProcessingNumberParameterType.Integer, 0, False, 0)
-        add_parameter(self, workers, self.tr(
+        self.add(workers, self.tr(
             "How many tiles run at once on this machine; 0 = one per core, fewer when memory would not hold "
             "that many tiles."), advanced=True)
-        add_parameter(self, QgsProcessingParameterString(self.SCHEDULER, self.tr("Dask scheduler address"), "",
+        self.add(QgsProcessingParameterString(self.SCHEDULER, self.tr("Dask scheduler address"), "",
                                                          optional=True), self.tr(
             "Empty: local worker processes. Otherwise a dask.distributed scheduler such as tcp://host:8786; its "
             "workers need the plugin folder, the tiles and the output folder at the same paths as here "
             "(a shared file system), and the plugin's libraries (see the README)."))
-        add_parameter(self, QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr(
+        self.add(QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr(
             "Folder for the per-tile results")), self.tr(
             "One .npz per tile and the manifest.json that lets a rerun skip the tiles already done."))
-        add_parameter(self, QgsProcessingParameterBoolean(self.MESHES, self.tr("Write per-tile level meshes"), False),
+        self.add(QgsProcessingParameterBoolean(self.MESHES, self.tr("Write per-tile level meshes"), False),
                       self.tr("Also write each tile's TIN and levels (its core's faces) as PLY files into a 'meshes' "
                               "folder inside the results folder."))
         edges = QgsProcessingParameterFeatureSink(self.EDGES, self.tr("Edges of the region"),
                                                   Qgis.ProcessingSourceType.VectorLine)
-        add_parameter(self, edges, self.tr(
+        self.add(edges, self.tr(
             "3D lines: the fields of the edge detection and edge hierarchy algorithms plus the tile that holds "
             "each edge's midpoint. face_a and face_b number the faces of that tile's TIN or level."))
         summary = QgsProcessingParameterFeatureSink(self.SUMMARY, self.tr("Summary per tile"),
                                                     Qgis.ProcessingSourceType.Vector)
-        add_parameter(self, summary, self.tr("One row per tile: points, halo points, TIN size, edges, time."))
+        self.add(summary, self.tr("One row per tile: points, halo points, TIN size, edges, time."))
         for name, description in (("TILES", self.tr("Tiles")), ("EDGE_COUNT", self.tr("Edges"))):
             self.addOutput(QgsProcessingOutputNumber(name, description))
 
@@ -141,18 +140,15 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         return QgsProcessingParameterNumber(name, description, Qgis.ProcessingNumberParameterType.Double, default,
                                             False, 0.0, maximum if maximum is not None else 1e9)
 
-    def checkParameterValues(self, parameters, context):  # noqa: N802
+    def check_settings(self, parameters, context):
         levels = self.parameterAsString(parameters, self.LEVELS, context).strip()
         scheduler = self.parameterAsString(parameters, self.SCHEDULER, context).strip()
-        try:
-            if levels:
-                parse_levels(levels)
-            self._classes(parameters, context)
-        except MeshError as exc:
-            return False, str(exc)
+        if levels:
+            parse_levels(levels)
+        self._classes(parameters, context)
         if scheduler and not SCHEDULER_PATTERN.match(scheduler):
-            return False, self.tr("The Dask scheduler address must look like tcp://host:8786, not '{}'.").format(scheduler)
-        return super().checkParameterValues(parameters, context)
+            raise MeshError(self.tr("The Dask scheduler address must look like tcp://host:8786, not '{}'.").format(
+                scheduler))
 
     def _classes(self, parameters, context):
         text = self.parameterAsString(parameters, self.CLASSES, context)
@@ -176,28 +172,20 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             write_meshes=self.parameterAsBoolean(parameters, self.MESHES, context),
         )
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback, outputs):
         text = self.parameterAsString(parameters, self.INPUT, context)
-        folder = self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context)
-        try:
-            params = self._params(parameters, context)
-            tiles = read_layout([part.strip() for part in text.split(";") if part.strip()])
-            crs = region_crs(tiles)
-        except MeshError as exc:
-            raise QgsProcessingException(str(exc)) from exc
+        folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
+        params = self._params(parameters, context)
+        tiles = read_layout([part.strip() for part in text.split(";") if part.strip()])
+        crs = region_crs(tiles)
         source_crs = crs_from_text(crs)
         refuse_geographic(self, source_crs)
         feedback.pushInfo(self.tr("{} tiles, {:,} points in their headers").format(
             len(tiles), sum(t.points for t in tiles)))
         outcomes = self._run(parameters, context, feedback, tiles, params, folder, crs)
-        if outcomes is None:
-            return {}
-        target_crs = output_crs(context, source_crs)
-        edges_id, count = self._merge(parameters, context, feedback, outcomes, source_crs, target_crs)
-        if edges_id is None:
-            return {}
-        summary_id = write_table(self, parameters, self.SUMMARY, context, SUMMARY_FIELDS, [
-            self._summary_row(o) for o in outcomes])
+        target_crs = output_crs(context, source_crs, feedback)
+        edges_id, count = self._merge(outputs, context, feedback, outcomes, source_crs, target_crs)
+        summary_id = outputs.table(self.SUMMARY, SUMMARY_FIELDS, [self._summary_row(o) for o in outcomes])
         levels = 1 + (len(parse_levels(params.levels)) if params.levels else 0)
         LevelStyle.attach(context, edges_id, {n: level_colour(n, levels) for n in range(1, levels + 1)})
         return {self.EDGES: edges_id, self.SUMMARY: summary_id, self.OUTPUT_FOLDER: folder,
@@ -216,16 +204,11 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         return LocalPool(find_interpreter(configured_interpreter()), workers)
 
     def _run(self, parameters, context, feedback, tiles, params, folder, crs):
-        """The tiles' outcomes, or None after a cancel."""
+        """The tiles' outcomes; a cancel (core's Canceled) ends the run in the base class."""
         meshes = os.path.join(folder, "meshes") if params.write_meshes else None
-        try:
-            pool = self._pool(parameters, context, feedback, tiles)
-            return run_region(tiles, params, folder, pool, lambda f: feedback.setProgress(RUN_SHARE * f),
-                              feedback.isCanceled, lambda outcome: self._log(feedback, outcome), meshes, crs)
-        except Canceled:
-            return None
-        except (MeshError, WorkerError) as exc:
-            raise QgsProcessingException(str(exc)) from exc
+        pool = self._pool(parameters, context, feedback, tiles)
+        return run_region(tiles, params, folder, pool, lambda f: feedback.setProgress(RUN_SHARE * f),
+                          feedback.isCanceled, lambda outcome: self._log(feedback, outcome), meshes, crs)
 
     def _log(self, feedback, outcome):
         if outcome.error:
@@ -243,13 +226,10 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         return [outcome.name, f["points"], f["halo_points"], f["vertices"], f["faces"][0], f["interior_edges"][0],
                 f["edges"][0], sum(f["edges"]), f["unverified_faces"], f["seconds"], outcome.skipped]
 
-    def _merge(self, parameters, context, feedback, outcomes, source_crs, target_crs):
+    def _merge(self, outputs, context, feedback, outcomes, source_crs, target_crs):
         """The region's edges layer, written tile by tile (one tile's edges in memory at a time)."""
         fields = make_fields(EDGE_FIELDS)
-        sink, edges_id = self.parameterAsSink(parameters, self.EDGES, context, fields, Qgis.WkbType.LineStringZ,
-                                              target_crs)
-        if sink is None:
-            raise QgsProcessingException(self.invalidSinkError(parameters, self.EDGES))
+        sink, edges_id = outputs.sink(self.EDGES, fields, Qgis.WkbType.LineStringZ, target_crs)
         count = 0
         for number, outcome in enumerate(outcomes):
             _, edges = read_result(outcome.result)
@@ -262,9 +242,6 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
                 np.round(np.linalg.norm(edges["end"] - edges["start"], axis=1), 4).tolist(), persistence)]
             band = (RUN_SHARE + (100 - RUN_SHARE) * number / len(outcomes),
                     RUN_SHARE + (100 - RUN_SHARE) * (number + 1) / len(outcomes))
-            if not write_features(sink, fields, segments_wkb(start, end), attributes, feedback, band):
-                del sink
-                discard_output(edges_id, context)
-                return None, 0
+            write_features(sink, fields, segments_wkb(start, end), attributes, feedback, band)
             count += len(start)
         return edges_id, count

@@ -81,7 +81,7 @@ def test_outputs_are_3d_and_match_the_mesh(provider, terrain_ply, tmp_path):
     assert obj_faces == faces.featureCount()
     dxf = QgsVectorLayer(result["OUTPUT_DXF"])
     assert dxf.featureCount() == edges.featureCount()
-    assert not [n for n in os.listdir(tmp_path) if n.startswith(".tmp-")]
+    assert not [n for n in os.listdir(tmp_path) if n.startswith(".")]
 
 
 def test_breaklines_merge_segments(provider, terrain_ply, tmp_path):
@@ -165,18 +165,17 @@ def test_threshold_outside_range_is_refused(provider, terrain_ply, tmp_path):
 
 
 def test_cancel_leaves_no_output(provider, terrain_ply, tmp_path):
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     import processing
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 50 else None)
     output = tmp_path / "edges.gpkg"
-    result = processing.run(
-        "tinedges:detectedges", {"INPUT": terrain_ply[0], "THRESHOLD": 0.0, "EDGES": str(output)}, feedback=feedback
-    )
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
+        processing.run("tinedges:detectedges", {"INPUT": terrain_ply[0], "THRESHOLD": 0.0, "EDGES": str(output)},
+                       feedback=feedback)
     assert feedback.isCanceled()
-    assert "SELECTED_EDGES" not in result
     assert not output.exists()
 
 

@@ -215,18 +215,18 @@ def test_bad_input_is_a_clear_error_and_leaves_no_report(provider, levels, tmp_p
     with pytest.raises(QgsProcessingException, match=message):
         run(params)
     assert not report.exists()
-    assert not [n for n in tmp_path.iterdir() if n.name.startswith(".tmp-")]
+    assert not [n for n in tmp_path.iterdir() if n.name.startswith(".")]
 
 
 def test_cancel_writes_nothing(provider, levels, tmp_path):
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 40 else None)
     report = tmp_path / "report.html"
-    result = run({"INPUT": levels, "OUTPUT_HTML": str(report)}, feedback)
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
+        run({"INPUT": levels, "OUTPUT_HTML": str(report)}, feedback)
     assert feedback.isCanceled()
-    assert "SUGGESTED_THRESHOLD" not in result
     assert not report.exists()
 
 
@@ -277,15 +277,19 @@ def test_quarry_sample_report_and_percent_match_detect_edges(provider, tmp_path)
     assert len(set(np.round(suggestions, 1))) >= 3
 
 
-def test_a_report_that_cannot_be_written_takes_the_tables_with_it(provider, levels, tmp_path):
+def test_a_report_that_cannot_be_written_takes_the_tables_with_it(provider, levels, tmp_path, monkeypatch):
     from qgis.core import QgsProcessingException
 
-    blocked = tmp_path / "blocked"
-    blocked.write_text("a file where the report's folder should be")
+    from tin_edge_detection.algorithms import angle_histogram
+
+    def full_disk(path, *args, **kwargs):
+        raise OSError(28, "No space left on device", path)
+
+    monkeypatch.setattr(angle_histogram, "write_html", full_disk)  # fails after the tables are written
     bins = tmp_path / "bins.gpkg"
-    with pytest.raises(QgsProcessingException, match="Cannot write the report"):
-        run({"INPUT": levels[:1], "OUTPUT_HTML": str(blocked / "report.html"), "BINS": str(bins)})
-    assert not bins.exists()
+    with pytest.raises(QgsProcessingException, match="Cannot write the report: .*No space left on device"):
+        run({"INPUT": levels[:1], "OUTPUT_HTML": str(tmp_path / "report.html"), "BINS": str(bins)})
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_the_method_choices_and_outputs_follow_the_suggestion_registry(provider):

@@ -56,7 +56,7 @@ def test_point_cloud_file_to_ply_mesh(provider, survey, tmp_path):
     assert layer.dataProvider().faceCount() == result["FACES"]
     vertices, faces = read_mesh(output)
     assert np.array_equal(np.unique(vertices, axis=0), np.unique(ground, axis=0))
-    assert not [n for n in os.listdir(tmp_path) if n.startswith(".tmp-")]
+    assert not [n for n in os.listdir(tmp_path) if n.startswith(".")]
 
 
 def test_many_points_are_triangulated_on_two_cores(provider, survey, tmp_path, monkeypatch):
@@ -270,14 +270,14 @@ def _vegetation_only(directory):
 
 
 def test_cancel_leaves_no_ply(provider, survey, tmp_path):
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 40 else None)
     output = tmp_path / "tin.ply"
-    result = run({"INPUT": survey[0], "OUTPUT": str(output)}, feedback=feedback)
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
+        run({"INPUT": survey[0], "OUTPUT": str(output)}, feedback=feedback)
     assert feedback.isCanceled()
-    assert "FACES" not in result
     assert os.listdir(tmp_path) == []
 
 

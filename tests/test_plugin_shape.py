@@ -19,6 +19,8 @@ def test_metadata_declares_the_supported_qgis_range():
     assert general["supportsQt6"] == "True"
     assert general["hasProcessingProvider"] == "yes"
     assert os.path.isfile(os.path.join(ROOT, general["icon"]))
+    assert general["license"] == "GPL-3.0-or-later"
+    assert "GPL-3.0-or-later" in general["about"]
 
 
 def test_core_imports_without_qgis():
@@ -100,6 +102,9 @@ def test_package_holds_the_plugin_without_tests(tmp_path):
     names = zipfile.ZipFile(archive).namelist()
     assert all(name.startswith("tin_edge_detection/") for name in names)
     assert "tin_edge_detection/metadata.txt" in names
+    licence = zipfile.ZipFile(archive).read("tin_edge_detection/LICENSE").decode("utf-8")
+    assert "GNU GENERAL PUBLIC LICENSE" in licence and "Version 3, 29 June 2007" in licence
+    assert "END OF TERMS AND CONDITIONS" in licence  # the full text, not a notice
     assert "tin_edge_detection/core/dihedral.py" in names
     assert "tin_edge_detection/core/synthetic.py" not in names  # test data lives in tests/synthetic.py
     assert "tin_edge_detection/i18n/tin_edge_detection_sk.qm" in names

@@ -1,0 +1,238 @@
+"""The plugin's pinned Python packages: which are missing, where they go, and the pip run that installs them.
+
+QGIS users have no terminal, so the plugin installs the pins of requirements.txt
+itself, with QGIS's own Python, into a folder of the QGIS profile outside the
+plugin folder (upgrading or reinstalling the plugin keeps it). The folder's name
+carries the Python version and a hash of the pins, so new pins or a new Python
+install beside the old ones. Nothing here imports the packages (pymeshlab must
+never be loaded where QGIS runs): versions come from their metadata.
+"""
+import hashlib
+import importlib
+import importlib.metadata
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+from dataclasses import dataclass
+
+from .errors import check_canceled
+
+PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+REQUIREMENTS = os.path.join(PLUGIN_DIR, "requirements.txt")
+EXT_LIBS = os.path.join(PLUGIN_DIR, "ext-libs")  # the developers' folder (make setup)
+FOLDER_PREFIX = "tinedges-packages-"
+WHEELHOUSE_VARIABLE = "TINEDGES_WHEELHOUSE"  # a folder of wheels, for installing offline
+# what pip needs beyond what core.decimate.clean_environment keeps: proxies, certificates, its own settings
+_PIP_VARIABLES = ("HTTP_PROXY", "HTTPS_PROXY", "NO_PROXY", "ALL_PROXY", "SSL_CERT_FILE", "SSL_CERT_DIR",
+                  "REQUESTS_CA_BUNDLE", "PIP_")
+_PIN = re.compile(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==([^\s;#]+)$")
+_ACTIVE = []  # the folders activate() put on sys.path, for the worker child's command line
+
+
+class InstallError(RuntimeError):
+    """pip failed; the message says how, and `log` holds pip's whole output."""
+
+    def __init__(self, message, log=""):
+        super().__init__(message)
+        self.log = log
+
+
+@dataclass(frozen=True)
+class Requirement:
+    name: str
+    version: str
+
+    def __str__(self):
+        return f"{self.name}=={self.version}"
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A pinned package that is missing (found is None) or at another version."""
+
+    requirement: Requirement
+    found: str = None
+
+
+def parse_requirements(text):
+    """The `name==version` pins of a requirements file (comments and blank lines skipped): [Requirement]."""
+    pins = []
+    for number, line in enumerate(text.splitlines(), 1):
+        line = line.split("#", 1)[0].strip()
+        if not line:
+            continue
+        match = _PIN.match(line)
+        if match is None:
+            raise ValueError(f"requirements line {number} is not an exact pin (name==version): {line}")
+        pins.append(Requirement(*match.groups()))
+    return pins
+
+
+def read_requirements(path=REQUIREMENTS):
+    with open(path, encoding="utf-8") as handle:
+        return parse_requirements(handle.read())
+
+
+def folder_name(requirements, python_version=tuple(sys.version_info[:2])):
+    """tinedges-packages-py311-<hash of the pins>: compiled wheels only fit the Python they were built for."""
+    pins = "\n".join(sorted(str(requirement).lower() for requirement in requirements))
+    digest = hashlib.sha256(pins.encode("utf-8")).hexdigest()[:12]
+    return f"{FOLDER_PREFIX}py{python_version[0]}{python_version[1]}-{digest}"
+
+
+def packages_folder(profile_folder, requirements, python_version=tuple(sys.version_info[:2])):
+    """The folder of a QGIS profile (QgsApplication.qgisSettingsDirPath()) that holds the packages."""
+    return os.path.join(profile_folder, "python", folder_name(requirements, python_version))
+
+
+def canonical_name(name):
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def installed_versions(paths):
+    """{canonical name: version} of the first distribution of each name along paths, as import finds them."""
+    versions = {}
+    for distribution in importlib.metadata.distributions(path=list(paths)):
+        name = distribution.metadata["Name"]
+        if name:
+            versions.setdefault(canonical_name(name), distribution.version)
+    return versions
+
+
+def check(requirements, paths=None):
+    """[Problem] for each pin not found at its version along paths (sys.path by default)."""
+    versions = installed_versions(sys.path if paths is None else paths)
+    found = [(requirement, versions.get(canonical_name(requirement.name))) for requirement in requirements]
+    return [Problem(requirement, version) for requirement, version in found if version != requirement.version]
+
+
+def describe(problems):
+    """'laspy 2.7.0, trimesh 5.2.4 (4.0.1 installed)': the problems in a line."""
+    return ", ".join(
+        f"{p.requirement.name} {p.requirement.version}" + ("" if p.found is None else f" ({p.found} installed)")
+        for p in problems
+    )
+
+
+def activate(folder):
+    """Put the packages folder first on sys.path, its pins winning over other versions this Python has.
+
+    Import caches are dropped, so packages installed into it a moment ago are found.
+    """
+    if folder not in sys.path:
+        sys.path.insert(0, folder)
+    if folder not in _ACTIVE:
+        _ACTIVE.append(folder)
+    sys.path_importer_cache.pop(folder, None)
+    importlib.invalidate_caches()
+
+
+def active_folders():
+    """The package folders of this process for a child Python: activated ones, then ext-libs if present."""
+    return _ACTIVE + ([EXT_LIBS] if os.path.isdir(EXT_LIBS) else [])
+
+
+def pip_command(python, target, requirements_path=REQUIREMENTS, wheelhouse=""):
+    """pip installing the exact pins into target, without their dependencies (numpy stays this Python's).
+
+    With a wheelhouse it never reaches the network: --no-index --find-links.
+    """
+    command = [python, "-m", "pip", "install", "--disable-pip-version-check", "--no-input", "--progress-bar", "off",
+               "--no-deps", "--target", target, "-r", requirements_path]
+    return command + (["--no-index", "--find-links", wheelhouse] if wheelhouse else [])
+
+
+def pip_environment(base, environ=None):
+    """The child's environment: `base` (a clean one) plus proxies, certificates and PIP_* settings."""
+    environ = os.environ if environ is None else environ
+    kept = {key: value for key, value in environ.items() if key.upper().startswith(_PIP_VARIABLES)}
+    return {**kept, **base}
+
+
+def install(python, folder, environment, requirements_path=REQUIREMENTS, wheelhouse="", progress=None,
+            is_canceled=None, on_line=None):
+    """Install the pins into folder with pip run by python as a child process; returns pip's log.
+
+    pip writes into a fresh sibling folder, which replaces folder only once pip
+    succeeded: a failed or canceled run leaves the previous state. Progress is
+    the share of packages collected. Raises InstallError (with pip's log) or Canceled.
+    """
+    count = len(read_requirements(requirements_path))
+    parent = os.path.dirname(os.path.abspath(folder))
+    os.makedirs(parent, exist_ok=True)
+    staging = tempfile.mkdtemp(prefix=os.path.basename(folder) + ".partial-", dir=parent)
+    try:
+        command = pip_command(python, staging, requirements_path, wheelhouse)
+        log = _run_pip(command, environment, count, progress or (lambda fraction: None), is_canceled, on_line)
+        _replace_folder(staging, folder)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+    return log
+
+
+def _run_pip(command, environment, count, report, is_canceled, on_line):
+    """Run pip until it exits, killing it as soon as is_canceled() is true; returns its output."""
+    lines = []
+    try:
+        process = subprocess.Popen(
+            command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=environment,
+            text=True, encoding="utf-8", errors="replace",
+            **({"creationflags": getattr(subprocess, "CREATE_NO_WINDOW", 0)} if os.name == "nt" else {}),
+        )
+    except OSError as exc:
+        raise InstallError(f"Cannot start {command[0]}: {exc}") from exc
+    with process:
+        reader = threading.Thread(target=_collect, args=(process.stdout, lines), daemon=True)
+        reader.start()
+        seen = collected = 0
+        try:
+            while True:
+                finished = _exited(process, 0.1)
+                for line in lines[seen:len(lines)]:
+                    seen += 1
+                    if on_line is not None:
+                        on_line(line.rstrip())
+                    if line.startswith(("Collecting ", "Processing ")):
+                        collected = min(collected + 1, count)
+                        report(collected / (count + 1))
+                    elif line.startswith("Installing collected packages"):
+                        report(count / (count + 1))
+                if finished:
+                    break
+                check_canceled(is_canceled)
+        finally:
+            if process.poll() is None:
+                process.kill()
+            process.wait()
+            reader.join()
+    log = "".join(lines)
+    if process.returncode != 0:
+        raise InstallError(f"pip failed (exit code {process.returncode}) running: {' '.join(command)}", log)
+    report(1.0)
+    return log
+
+
+def _collect(stream, lines):
+    for line in stream:
+        lines.append(line)
+
+
+def _exited(process, seconds):
+    try:
+        process.wait(timeout=seconds)
+        return True
+    except subprocess.TimeoutExpired:
+        return False
+
+
+def _replace_folder(staging, folder):
+    """Move the new folder into place; an old one is moved aside first and removed as far as possible."""
+    if os.path.isdir(folder):
+        old = tempfile.mkdtemp(prefix=os.path.basename(folder) + ".old-", dir=os.path.dirname(folder))
+        os.rename(folder, os.path.join(old, "packages"))
+        shutil.rmtree(old, ignore_errors=True)  # on Windows a loaded extension may stay until QGIS restarts
+    os.rename(staging, folder)

@@ -1,9 +1,11 @@
-"""The plugin object QGIS loads: it adds the Processing provider and the translation."""
+"""The plugin object QGIS loads: it adds the Processing provider and the translation, and in QGIS desktop
+offers to install missing Python packages."""
 import os
 
 from qgis.core import QgsApplication
 from qgis.PyQt.QtCore import QCoreApplication, QTranslator
 
+from .gui.install_dependencies import InstallOffer
 from .processing_provider.provider import TinEdgesProvider
 
 I18N_DIR = os.path.join(os.path.dirname(__file__), "i18n")
@@ -26,6 +28,7 @@ class TinEdgeDetectionPlugin:
     def __init__(self, iface):
         self.iface = iface  # None under qgis_process
         self.provider = None
+        self.install_offer = None
         self.translator = install_translator()
 
     def initProcessing(self):  # noqa: N802 (QGIS API name)
@@ -34,8 +37,13 @@ class TinEdgeDetectionPlugin:
 
     def initGui(self):  # noqa: N802
         self.initProcessing()
+        self.install_offer = InstallOffer(self.iface.messageBar())
+        self.install_offer.show()
 
     def unload(self):
+        if self.install_offer is not None:
+            self.install_offer.close()
+            self.install_offer = None
         if self.provider is not None:
             QgsApplication.processingRegistry().removeProvider(self.provider)
             self.provider = None

@@ -71,6 +71,13 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
     def icon(self):
         return QIcon(os.path.join(PLUGIN_DIR, "icons", "tin_edges.svg"))
 
+    def canExecute(self):  # noqa: N802 (QGIS API name)
+        """Not while a pinned Python package is missing: the message says which and how to install them."""
+        from .dependencies import missing_message  # it needs this module's tr()
+
+        message = missing_message()
+        return not message, message
+
     def checkParameterValues(self, parameters, context):  # noqa: N802
         """Clear messages first; the mesh and point cloud parameters let the files core reads through."""
         message = self.refusal(parameters, context)

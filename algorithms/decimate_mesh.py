@@ -178,6 +178,9 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         )
 
     def canExecute(self):  # noqa: N802 (QGIS API name)
+        ready = super().canExecute()
+        if not ready[0]:
+            return ready
         # pymeshlab is imported in the child interpreter, never in QGIS
         try:
             check_pymeshlab(find_interpreter(configured_interpreter()))

@@ -26,7 +26,7 @@ REQUIREMENTS = os.path.join(PLUGIN_DIR, "requirements.txt")
 EXT_LIBS = os.path.join(PLUGIN_DIR, "ext-libs")  # the developers' folder (make setup)
 FOLDER_PREFIX = "tinedges-packages-"
 WHEELHOUSE_VARIABLE = "TINEDGES_WHEELHOUSE"  # a folder of wheels, for installing offline
-# what pip needs beyond what core.decimate.clean_environment keeps: proxies, certificates, its own settings
+# what pip needs beyond what core.child.clean_environment keeps: proxies, certificates, its own settings
 _PIP_VARIABLES = ("HTTP_PROXY", "HTTPS_PROXY", "NO_PROXY", "ALL_PROXY", "SSL_CERT_FILE", "SSL_CERT_DIR",
                   "REQUESTS_CA_BUNDLE", "PIP_")
 _PIN = re.compile(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==([^\s;#]+)$")

@@ -7,9 +7,11 @@ from qgis.PyQt.QtGui import QIcon
 
 from ..algorithms.angle_histogram import AngleHistogramAlgorithm
 from ..algorithms.base import tr
+from ..algorithms import dependencies
 from ..algorithms.decimate_mesh import DecimateMeshAlgorithm
 from ..algorithms.detect_edges import DetectEdgesAlgorithm
 from ..algorithms.edge_hierarchy import EdgeHierarchyAlgorithm
+from ..algorithms.install_dependencies import InstallDependenciesAlgorithm
 from ..algorithms.tiled_workflow import TiledWorkflowAlgorithm
 from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
 from ..core.interpreter import INTERPRETER_SETTING_NAME
@@ -26,7 +28,9 @@ def plugin_version():
 
 class TinEdgesProvider(QgsProcessingProvider):
     def load(self):
-        """Adds the provider's setting to Processing's options (Settings > Options > Processing)."""
+        """Puts the profile's packages folder on sys.path; adds the provider's settings to Processing's options
+        (Settings > Options > Processing)."""
+        dependencies.activate()
         try:
             from processing.core.ProcessingConfig import ProcessingConfig, Setting
         except ImportError:  # QGIS without its Processing plugin: the setting is read from QgsSettings alone
@@ -37,6 +41,12 @@ class TinEdgesProvider(QgsProcessingProvider):
             tr("Python interpreter for the worker processes: decimation, second core of the triangulation (empty: the one beside QGIS's Python)"), "",
             valuetype=Setting.FILE,
         ))
+        ProcessingConfig.addSetting(Setting(
+            self.name(), dependencies.WHEELHOUSE_SETTING_NAME,
+            tr("Folder of wheels to install the Python dependencies from, offline (empty: the package index, "
+               "or the TINEDGES_WHEELHOUSE environment variable)"), "",
+            valuetype=Setting.FOLDER,
+        ))
         ProcessingConfig.readSettings()
         self.refreshAlgorithms()
         return True
@@ -46,12 +56,14 @@ class TinEdgesProvider(QgsProcessingProvider):
             from processing.core.ProcessingConfig import ProcessingConfig
         except ImportError:
             return
-        if INTERPRETER_SETTING_NAME in ProcessingConfig.settings:
-            ProcessingConfig.removeSetting(INTERPRETER_SETTING_NAME)
+        for name in (INTERPRETER_SETTING_NAME, dependencies.WHEELHOUSE_SETTING_NAME):
+            if name in ProcessingConfig.settings:
+                ProcessingConfig.removeSetting(name)
 
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
         for algorithm in (DetectEdgesAlgorithm(), DecimateMeshAlgorithm(), AngleHistogramAlgorithm(),
-                          TriangulateGroundAlgorithm(), EdgeHierarchyAlgorithm(), TiledWorkflowAlgorithm()):
+                          TriangulateGroundAlgorithm(), EdgeHierarchyAlgorithm(), TiledWorkflowAlgorithm(),
+                          InstallDependenciesAlgorithm()):
             self.addAlgorithm(algorithm)
         # the shipped graphical models, which users can open and adapt in the modeler
         for name in sorted(os.listdir(MODELS_DIR)):

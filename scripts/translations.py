@@ -15,7 +15,7 @@ import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONTEXT = "TinEdgeDetection"
-SOURCES = ("plugin.py", "processing_provider/*.py", "algorithms/*.py", "core/*.py")
+SOURCES = ("plugin.py", "processing_provider/*.py", "algorithms/*.py", "core/*.py", "gui/*.py")
 LANGUAGES = {"sk": "sk_SK"}
 
 

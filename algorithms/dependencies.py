@@ -1,0 +1,65 @@
+"""The plugin's Python packages inside QGIS: their folder in the QGIS profile, the check behind every
+algorithm's canExecute(), and the install that the Install button and tinedges:installdependencies share."""
+import os
+
+from qgis.core import QgsApplication, QgsSettings
+
+from ..core import packages
+from ..core.child import clean_environment
+from ..core.interpreter import find_interpreter
+from .base import configured_interpreter, tr
+
+# the provider's Processing setting for offline installs, as stored in QGIS's settings
+WHEELHOUSE_SETTING_NAME = packages.WHEELHOUSE_VARIABLE
+WHEELHOUSE_SETTING = "Processing/Configuration/" + WHEELHOUSE_SETTING_NAME
+_PROBLEMS = []  # [the last check's problems], empty until the first check
+
+
+def packages_folder():
+    """<profile>/python/tinedges-packages-py3XX-<hash>: outside the plugin folder, so plugin upgrades keep it."""
+    return packages.packages_folder(QgsApplication.qgisSettingsDirPath(), packages.read_requirements())
+
+
+def activate():
+    """Put the profile's packages folder on sys.path and check the pins again."""
+    packages.activate(packages_folder())
+    _PROBLEMS.clear()
+
+
+def problems():
+    """[core.packages.Problem] of the pinned packages, checked once until the next activate()."""
+    if not _PROBLEMS:
+        _PROBLEMS.append(packages.check(packages.read_requirements()))
+    return _PROBLEMS[0]
+
+
+def missing_message():
+    """One sentence naming the missing packages and how to install them, or '' when nothing is missing."""
+    found = problems()
+    if not found:
+        return ""
+    return tr(
+        "TIN Edge Detection needs the Python packages {} installed for QGIS: click Install in the message bar "
+        "QGIS shows when it starts, or run the algorithm Install Python dependencies "
+        "(tinedges:installdependencies, also from qgis_process)."
+    ).format(packages.describe(found))
+
+
+def configured_wheelhouse():
+    """The folder of wheels to install from offline: the provider setting, else TINEDGES_WHEELHOUSE, else ''."""
+    configured = str(QgsSettings().value(WHEELHOUSE_SETTING, "", type=str) or "").strip()
+    return configured or os.environ.get(packages.WHEELHOUSE_VARIABLE, "").strip()
+
+
+def install(progress=None, is_canceled=None, on_line=None, wheelhouse=None):
+    """Install the pins with the worker's Python (QGIS's own) into the profile's folder; returns pip's log.
+
+    wheelhouse: a folder of wheels to install from offline; None: the configured one (configured_wheelhouse()).
+    Raises core.packages.InstallError, core.child.WorkerError (no Python found) or Canceled.
+    """
+    python = find_interpreter(configured_interpreter())
+    wheels = configured_wheelhouse() if wheelhouse is None else wheelhouse
+    log = packages.install(python, packages_folder(), packages.pip_environment(clean_environment()),
+                           wheelhouse=wheels, progress=progress, is_canceled=is_canceled, on_line=on_line)
+    activate()
+    return log

@@ -1,0 +1,80 @@
+"""tinedges:installdependencies — installs the pinned Python packages, for qgis_process users and the toolbox."""
+from qgis.core import (
+    QgsProcessingException,
+    QgsProcessingOutputFolder,
+    QgsProcessingOutputString,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterFile,
+)
+
+from ..core import packages
+from ..core.child import WorkerError
+from ..core.errors import Canceled
+from . import dependencies
+from .base import TinEdgesAlgorithm, add_parameter
+
+LOG_TAIL = 3000  # characters of pip's log in the error message
+
+
+class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
+    NAME = "installdependencies"
+    WHEELHOUSE = "WHEELHOUSE"
+    REINSTALL = "REINSTALL"
+    FOLDER = "FOLDER"
+    INSTALLED = "INSTALLED"
+
+    def display_name(self):
+        return self.tr("Install Python dependencies")
+
+    def group(self):  # at the provider's top level: it belongs to no step of the workflow
+        return ""
+
+    def groupId(self):  # noqa: N802 (QGIS API name)
+        return ""
+
+    def short_help(self):
+        return self.tr(
+            "Installs the Python packages the plugin needs (trimesh, laspy, lazrs, startinpy and pymeshlab, at the "
+            "versions it was tested with) with QGIS's own Python and pip, into a folder of the QGIS profile that "
+            "upgrading the plugin keeps. numpy stays QGIS's. Needs a connection to the Python package index, or "
+            "a folder of wheels (offline)."
+        )
+
+    def canExecute(self):  # noqa: N802 (QGIS API name): it is what makes the others executable
+        return True, ""
+
+    def initAlgorithm(self, config=None):  # noqa: N802
+        add_parameter(self, QgsProcessingParameterFile(
+            self.WHEELHOUSE, self.tr("Wheelhouse folder (offline install)"),
+            behavior=QgsProcessingParameterFile.Behavior.Folder, optional=True,
+            defaultValue=dependencies.configured_wheelhouse() or None,
+        ), self.tr("A folder with the packages' wheel files (made with pip download --no-deps -r requirements.txt); "
+                   "pip then installs from it alone, without the network. Default: the provider setting, "
+                   "else the TINEDGES_WHEELHOUSE environment variable."))
+        add_parameter(self, QgsProcessingParameterBoolean(self.REINSTALL, self.tr("Reinstall"), False), self.tr(
+            "Install again even when every package is already there at its version."), advanced=True)
+        self.addOutput(QgsProcessingOutputFolder(self.FOLDER, self.tr("Packages folder")))
+        self.addOutput(QgsProcessingOutputString(self.INSTALLED, self.tr("Installed packages")))
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        folder = dependencies.packages_folder()
+        pins = ", ".join(str(pin) for pin in packages.read_requirements())
+        results = {self.FOLDER: folder, self.INSTALLED: pins}
+        if not dependencies.problems() and not self.parameterAsBoolean(parameters, self.REINSTALL, context):
+            feedback.pushInfo(self.tr("Every package is installed at its version ({}).").format(pins))
+            return results
+        wheels = self.parameterAsFile(parameters, self.WHEELHOUSE, context) or dependencies.configured_wheelhouse()
+        feedback.pushInfo(self.tr("Installing {} into {}").format(pins, folder))
+        try:
+            dependencies.install(lambda fraction: feedback.setProgress(100.0 * fraction), feedback.isCanceled,
+                                 feedback.pushConsoleInfo, wheelhouse=wheels)
+        except Canceled:
+            return {}
+        except packages.InstallError as exc:
+            raise QgsProcessingException(f"{exc}\n{exc.log[-LOG_TAIL:]}") from exc
+        except WorkerError as exc:
+            raise QgsProcessingException(str(exc)) from exc
+        left = dependencies.problems()
+        if left:  # installed, but another version comes first on sys.path
+            raise QgsProcessingException(dependencies.missing_message())
+        return results

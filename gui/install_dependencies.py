@@ -1,0 +1,118 @@
+"""The desktop's way to the Python dependencies: a message bar offering Install, and its progress dialog.
+
+Nothing is installed without the click. pip runs as a child process (in a
+thread, so QGIS stays responsive) through algorithms.dependencies.install, the
+code tinedges:installdependencies runs too.
+"""
+import threading
+
+from qgis.core import Qgis
+from qgis.PyQt import sip
+from qgis.PyQt.QtCore import QEventLoop, Qt, QTimer
+from qgis.PyQt.QtWidgets import QMessageBox, QProgressDialog, QPushButton
+
+from ..algorithms import dependencies
+from ..algorithms.base import tr
+from ..core.child import WorkerError
+from ..core.errors import Canceled
+from ..core.packages import InstallError
+
+POLL_MS = 100
+
+
+class InstallRun:
+    """One pip run in a thread; the GUI thread polls its fraction, last line and outcome."""
+
+    def __init__(self):
+        self.fraction = 0.0
+        self.line = ""
+        self.error = None  # the exception that ended the run
+        self.canceled = threading.Event()
+        self.finished = threading.Event()
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def start(self):
+        self._thread.start()
+
+    def _run(self):
+        try:
+            dependencies.install(self._progress, self.canceled.is_set, self._line)
+        except (InstallError, WorkerError, Canceled, OSError) as exc:
+            self.error = exc
+        finally:
+            self.finished.set()
+
+    def _progress(self, fraction):
+        self.fraction = fraction
+
+    def _line(self, line):
+        self.line = line
+
+
+def install_with_progress(parent=None):
+    """Run the install behind a progress dialog with Cancel; shows pip's log on failure. True once installed."""
+    dialog = QProgressDialog(tr("Installing the Python packages of TIN Edge Detection…"), tr("Cancel"), 0, 100, parent)
+    dialog.setWindowTitle(tr("TIN Edge Detection"))
+    dialog.setWindowModality(Qt.WindowModality.WindowModal)
+    dialog.setAutoClose(False)
+    dialog.setMinimumDuration(0)
+    run = InstallRun()
+    dialog.canceled.connect(run.canceled.set)
+    loop = QEventLoop()
+    timer = QTimer()
+
+    def poll():
+        dialog.setValue(int(99 * run.fraction))
+        if run.line:
+            dialog.setLabelText(run.line[:120])
+        if run.finished.is_set():
+            loop.quit()
+
+    timer.timeout.connect(poll)
+    run.start()
+    timer.start(POLL_MS)
+    loop.exec()
+    timer.stop()
+    dialog.close()
+    if run.error is not None and not isinstance(run.error, Canceled):
+        show_failure(parent, run.error)
+    return run.error is None
+
+
+def show_failure(parent, error):
+    box = QMessageBox(QMessageBox.Icon.Critical, tr("TIN Edge Detection"),
+                      tr("The Python packages could not be installed: {}").format(error), parent=parent)
+    box.setDetailedText(getattr(error, "log", "") or str(error))
+    box.exec()
+
+
+class InstallOffer:
+    """The message bar item naming the missing packages, with its Install button."""
+
+    def __init__(self, message_bar):
+        self.bar = message_bar
+        self.item = None
+
+    def show(self):
+        """Push the item when a package is missing; returns whether it did."""
+        message = dependencies.missing_message()
+        if not message:
+            return False
+        self.item = self.bar.createMessage(tr("TIN Edge Detection"), message)
+        button = QPushButton(tr("Install"), self.item)
+        button.clicked.connect(self.install)
+        self.item.layout().addWidget(button)
+        self.bar.pushWidget(self.item, Qgis.MessageLevel.Warning)
+        return True
+
+    def install(self):
+        if not install_with_progress(self.bar.window()):
+            return
+        self.close()
+        self.bar.pushMessage(tr("TIN Edge Detection"), tr("The Python packages are installed in {}.").format(
+            dependencies.packages_folder()), Qgis.MessageLevel.Success, 10)
+
+    def close(self):
+        if self.item is not None and not sip.isdeleted(self.item):  # the user may have closed it
+            self.bar.popWidget(self.item)
+        self.item = None

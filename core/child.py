@@ -10,9 +10,10 @@ import os
 import signal
 import subprocess
 import threading
-from typing import Callable, Dict, Mapping, Optional
+from typing import Callable, Dict, List, Mapping, Optional
 
 from .errors import CancelCheck, Progress, check_canceled
+from .packages import active_folders
 
 WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker.py")
 
@@ -65,6 +66,11 @@ def describe_failure(interpreter: str, returncode: int, stderr: str) -> str:
     return f"The worker process ({interpreter}) crashed or failed ({how}). Its error output:\n{tail}"
 
 
+def worker_command(interpreter: str, *args: str) -> List[str]:
+    """The worker's command line: it gets this process's package folders (core.packages.activate) too."""
+    return [interpreter, WORKER, *args] + [part for folder in active_folders() for part in ("--path", folder)]
+
+
 def _pump(stream, sink):
     for line in stream:
         sink(line)
@@ -98,7 +104,7 @@ class _Protocol:
 def _start(interpreter, job):
     try:
         return subprocess.Popen(
-            [interpreter, WORKER], stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+            worker_command(interpreter), stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
             env=clean_environment(), cwd=job["folder"], text=True, encoding="utf-8", errors="replace",
             **no_console(),
         )

@@ -18,7 +18,7 @@ from typing import Dict, Iterator, List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from .child import (
-    EXIT_NO_PYMESHLAB, WORKER, OnLevel, WorkerError, clean_environment, describe_failure, no_console, run_worker,
+    EXIT_NO_PYMESHLAB, OnLevel, WorkerError, clean_environment, describe_failure, no_console, run_worker, worker_command,
 )
 from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import local_frame
@@ -163,7 +163,7 @@ def check_pymeshlab(interpreter: str) -> None:
         return
     try:
         done = subprocess.run(
-            [interpreter, WORKER, "--check"],
+            worker_command(interpreter, "--check"),
             capture_output=True, text=True, encoding="utf-8", errors="replace", timeout=120,
             env=clean_environment(), **no_console(),
         )

@@ -23,7 +23,6 @@ from .errors import check_canceled
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REQUIREMENTS = os.path.join(PLUGIN_DIR, "requirements.txt")
-EXT_LIBS = os.path.join(PLUGIN_DIR, "ext-libs")  # the developers' folder (make setup)
 FOLDER_PREFIX = "tinedges-packages-"
 WHEELHOUSE_VARIABLE = "TINEDGES_WHEELHOUSE"  # a folder of wheels, for installing offline
 # what pip needs beyond what core.child.clean_environment keeps: proxies, certificates, its own settings
@@ -132,8 +131,8 @@ def activate(folder):
 
 
 def active_folders():
-    """The package folders of this process for a child Python: activated ones, then ext-libs if present."""
-    return _ACTIVE + ([EXT_LIBS] if os.path.isdir(EXT_LIBS) else [])
+    """The package folders activate() put on this process's path, for a child Python's."""
+    return list(_ACTIVE)
 
 
 def pip_command(python, target, requirements_path=REQUIREMENTS, wheelhouse=""):

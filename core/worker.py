@@ -10,7 +10,8 @@ The job is JSON (see core.decimate.decimate_in_worker and
 core.split_delaunay.triangulate_split), read from the first argument (the JSON
 text, or a file holding it) or else from stdin; its "task" names the core
 module whose run_job does it (the decimation when absent). `--check` only
-imports pymeshlab. On stdout it prints `PROGRESS <fraction>` and
+imports pymeshlab. `--path FOLDER` (repeatable) adds a folder of packages,
+such as the QGIS profile's (core.packages). On stdout it prints `PROGRESS <fraction>` and
 `LEVEL <number> <vertices> <faces>` lines; errors go to stderr and the exit
 code is non-zero.
 """
@@ -28,16 +29,20 @@ DECIMATE = "decimate"
 TASKS = (DECIMATE, "split_delaunay", "tile_job")  # core modules with a run_job(job, progress, on_level)
 
 
-def _import_core(task):
-    """The task's core module as part of the plugin's package, with ext-libs (pymeshlab, startinpy) on the path.
+def _add_paths(package_folders):
+    """The plugin's package, the package folders and ext-libs (pymeshlab, startinpy) on the path.
 
-    Both go after the interpreter's own paths, so that a pymeshlab installed
-    there wins over an ext-libs one built for another Python.
+    They go after the interpreter's own paths, so that a pymeshlab installed
+    there wins over one built for another Python.
     """
     sys.path[:] = [p for p in sys.path if os.path.realpath(p or os.curdir) != os.path.realpath(HERE)]
-    for folder in (os.path.dirname(PLUGIN_DIR), os.path.join(PLUGIN_DIR, "ext-libs")):
+    for folder in (os.path.dirname(PLUGIN_DIR), *package_folders, os.path.join(PLUGIN_DIR, "ext-libs")):
         if folder not in sys.path:
             sys.path.append(folder)
+
+
+def _import_core(task):
+    """The task's core module as part of the plugin's package."""
     return importlib.import_module(f"{os.path.basename(PLUGIN_DIR)}.core.{task}")
 
 
@@ -50,8 +55,20 @@ def _read_job(args):
         return json.load(handle)
 
 
+def _split_paths(args):
+    """(the --path folders, the other arguments)."""
+    folders, rest = [], list(args)
+    while "--path" in rest[:-1]:
+        at = rest.index("--path")
+        folders.append(rest.pop(at + 1))
+        del rest[at]
+    return folders, rest
+
+
 def main(args: List[str]) -> int:
     """Run the job the arguments or stdin give; the process's exit code."""
+    package_folders, args = _split_paths(args)
+    _add_paths(package_folders)
     job = None if args == ["--check"] else _read_job(args)
     task = DECIMATE if job is None else job.get("task", DECIMATE)
     if task not in TASKS:

@@ -1,5 +1,6 @@
 """core.packages: the pins, the profile folder, the version check and the pip run (real pip, a local wheelhouse)."""
 import os
+import subprocess
 import sys
 
 import pytest
@@ -121,3 +122,20 @@ def test_a_canceled_install_leaves_nothing(tmp_path, wheelhouse):
 def test_an_interpreter_that_does_not_start_says_so(tmp_path):
     with pytest.raises(InstallError, match="Cannot start"):
         install(str(tmp_path / "no-python"), str(tmp_path / "packages"), {}, REQUIREMENTS)
+
+
+def test_the_worker_child_takes_the_package_folders_of_its_parent(tmp_path, monkeypatch):
+    from tin_edge_detection.core import packages
+    from tin_edge_detection.core.child import clean_environment, worker_command
+
+    fake = tmp_path / "packages" / "pymeshlab"
+    fake.mkdir(parents=True)
+    (fake / "__init__.py").write_text("", encoding="utf-8")
+    monkeypatch.setattr(packages, "_ACTIVE", [])
+    monkeypatch.setattr(sys, "path", list(sys.path))
+    packages.activate(str(tmp_path / "packages"))
+    command = worker_command("/usr/bin/python3", "--check")  # QGIS's Python, without the venv's ext-libs
+    assert command[2:] == ["--check", "--path", str(tmp_path / "packages")]
+    done = subprocess.run(command, capture_output=True, text=True, env=clean_environment())
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith(f"pymeshlab from {fake} ")

@@ -2,7 +2,7 @@
 import configparser
 import os
 
-from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingProvider
+from qgis.core import QgsApplication, QgsProcessingProvider
 from qgis.PyQt.QtGui import QIcon
 
 from ..algorithms.angle_histogram import AngleHistogramAlgorithm
@@ -15,9 +15,9 @@ from ..algorithms.install_dependencies import InstallDependenciesAlgorithm
 from ..algorithms.tiled_workflow import TiledWorkflowAlgorithm
 from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
 from ..core.interpreter import INTERPRETER_SETTING_NAME
+from .models import ShippedModel, model_files
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
-MODELS_DIR = os.path.join(PLUGIN_DIR, "models")
 
 
 def plugin_version():
@@ -31,6 +31,7 @@ class TinEdgesProvider(QgsProcessingProvider):
         """Puts the profile's packages folder on sys.path; adds the provider's settings to Processing's options
         (Settings > Options > Processing)."""
         dependencies.activate()
+        QgsApplication.processingRegistry().providerAdded.connect(self._reload_models)
         try:
             from processing.core.ProcessingConfig import ProcessingConfig, Setting
         except ImportError:  # QGIS without its Processing plugin: the setting is read from QgsSettings alone
@@ -51,7 +52,14 @@ class TinEdgesProvider(QgsProcessingProvider):
         self.refreshAlgorithms()
         return True
 
+    def _reload_models(self, provider_id):
+        """A model's steps are this provider's algorithms, found only once it is registered (after load()):
+        without them the model has no outputs. So its algorithms load again then."""
+        if provider_id == self.id():
+            self.refreshAlgorithms()
+
     def unload(self):
+        QgsApplication.processingRegistry().providerAdded.disconnect(self._reload_models)
         try:
             from processing.core.ProcessingConfig import ProcessingConfig
         except ImportError:
@@ -66,12 +74,8 @@ class TinEdgesProvider(QgsProcessingProvider):
                           InstallDependenciesAlgorithm()):
             self.addAlgorithm(algorithm)
         # the shipped graphical models, which users can open and adapt in the modeler
-        for name in sorted(os.listdir(MODELS_DIR)):
-            model = QgsProcessingModelAlgorithm()
-            if name.endswith(".model3") and model.fromFile(os.path.join(MODELS_DIR, name)):
-                # a model input's help lives in the help content; show it in the dialog too
-                for definition in model.parameterDefinitions():
-                    definition.setHelp(definition.help() or model.helpContent().get(definition.name(), ""))
+        for model in map(ShippedModel, model_files()):
+            if model.loaded:
                 self.addAlgorithm(model)
 
     def id(self):

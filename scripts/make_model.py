@@ -2,6 +2,7 @@
 
 The model file is committed; this script is how it was made (run it with QGIS's
 python after changing an algorithm's parameters: .venv/bin/python scripts/make_model.py).
+Its id, tinedges:tinedgeworkflow, and its icon come from the file name (processing_provider/models.py).
 """
 import os
 import sys
@@ -39,18 +40,20 @@ def build():
     inputs = [
         # a file, not a point cloud layer: QGIS opens LAS/LAZ as layers only with its PDAL provider
         (QgsProcessingParameterFile("pointcloud", "Point cloud (LAS/LAZ)",
-                                    fileFilter="LAS/LAZ point clouds (*.las *.laz *.LAS *.LAZ)"), QPointF(120, 60)),
-        (QgsProcessingParameterString("levels", "Level sequence", "1000000, 0.2, 0.2, 0.2, 0.2"), QPointF(420, 60)),
+                                    fileFilter="LAS/LAZ point clouds (*.las *.laz *.LAS *.LAZ)"), QPointF(150, 60)),
+        (QgsProcessingParameterString("levels", "Level sequence", "1000000, 0.2, 0.2, 0.2, 0.2"), QPointF(450, 60)),
         (QgsProcessingParameterNumber("threshold", "Threshold angle (degrees)",
                                       QgsProcessingParameterNumber.Type.Double, 30.0, False, 0.0, 180.0),
-         QPointF(720, 60)),
+         QPointF(850, 60)),
     ]
     for definition, position in inputs:
         component = QgsProcessingModelParameter(definition.name())
         component.setPosition(position)
         model.addModelParameter(definition, component)
+    model.setParameterOrder([definition.name() for definition, _ in inputs])  # the workflow's order
 
     def child(alg_id, child_id, position, sources, outputs=()):
+        """A step at position (its box's centre); its outputs (name, label, offset from it) below it."""
         step = QgsProcessingModelChildAlgorithm(alg_id)
         step.setChildId(child_id)
         step.setDescription(child_id.replace("_", " "))
@@ -58,30 +61,43 @@ def build():
         for name, source in sources.items():
             step.addParameterSources(name, [source])
         step.setModelOutputs({
-            label: _model_output(QgsProcessingModelOutput, name, label, child_id) for name, label in outputs
+            key: _model_output(QgsProcessingModelOutput, child_id, name, key, label, position + offset)
+            for name, key, label, offset in outputs
         })
         model.addChildAlgorithm(step)
 
     param = QgsProcessingModelChildParameterSource.fromModelParameter
     output = QgsProcessingModelChildParameterSource.fromChildOutput
-    child("tinedges:triangulateground", "triangulate", QPointF(120, 200),
-          {"INPUT": param("pointcloud")}, [("OUTPUT", "Ground TIN")])
-    child("tinedges:decimatemesh", "decimate", QPointF(420, 320),
+    below, left, right = QPointF(0, 80), QPointF(-120, 80), QPointF(120, 80)
+    child("tinedges:triangulateground", "triangulate", QPointF(150, 180),
+          {"INPUT": param("pointcloud")}, [("OUTPUT", "ground_tin", "Ground TIN", below)])
+    child("tinedges:decimatemesh", "decimate", QPointF(450, 340),
           {"INPUT": output("triangulate", "OUTPUT"), "LEVELS": param("levels")},
-          [("OUTPUT_FOLDER", "Level meshes"), ("TABLE", "Level table")])
-    child("tinedges:detectedges", "detect_edges", QPointF(720, 440),
-          {"INPUT": output("decimate", "LAST_LEVEL"), "THRESHOLD": param("threshold")}, [("EDGES", "Edges")])
-    child("tinedges:anglehistogram", "histogram", QPointF(420, 560),
+          [("OUTPUT_FOLDER", "level_meshes", "Level meshes", left), ("TABLE", "level_table", "Level table", right)])
+    child("tinedges:detectedges", "detect_edges", QPointF(850, 500),
+          {"INPUT": output("decimate", "LAST_LEVEL"), "THRESHOLD": param("threshold")},
+          [("EDGES", "edges", "Edges", below)])
+    child("tinedges:anglehistogram", "histogram", QPointF(450, 580),
           {"INPUT": output("decimate", "LEVEL_FILES"), "THRESHOLD": param("threshold")},
-          [("OUTPUT_HTML", "Histogram report"), ("SUMMARY", "Histogram summary")])
+          [("OUTPUT_HTML", "histogram_report", "Histogram report", left),
+           ("SUMMARY", "histogram_summary", "Histogram summary", right)])
     model.updateDestinationParameters()
+    model.setOutputOrder([f"{child_id}:{name}" for child_id, name in OUTPUT_ORDER])
     return model
 
 
-def _model_output(kind, name, label, child_id):
-    out = kind(label)
+# the workflow's order of the outputs, as (step, the step's output)
+OUTPUT_ORDER = (("triangulate", "OUTPUT"), ("decimate", "OUTPUT_FOLDER"), ("decimate", "TABLE"),
+                ("detect_edges", "EDGES"), ("histogram", "OUTPUT_HTML"), ("histogram", "SUMMARY"))
+
+
+def _model_output(kind, child_id, name, key, label, position):
+    """A model output named key (the parameter is `child_id:key`), labelled, a temporary file by default."""
+    out = kind(key, label)
     out.setChildOutputName(name)
     out.setChildId(child_id)
+    out.setPosition(position)
+    out.setDefaultValue("TEMPORARY_OUTPUT")
     out.setMandatory(True)
     return out
 

@@ -1,17 +1,59 @@
 """The shipped graphical model: registered with the provider, and it runs headless end to end."""
 import os
+from itertools import combinations
 
-from tests.conftest import ROOT
+from tests.conftest import ROOT, run_qgis_process
 
 MODEL = os.path.join(ROOT, "models", "tin_edge_workflow.model3")
+MODEL_ID = "tinedges:tinedgeworkflow"
+OUTPUTS = {"ground_tin": "Ground TIN", "level_meshes": "Level meshes", "level_table": "Level table",
+           "edges": "Edges", "histogram_report": "Histogram report", "histogram_summary": "Histogram summary"}
 
 
 def test_model_is_registered_and_chains_the_four_steps(provider):
-    algorithm = provider.algorithm("TIN edge workflow (paper)")
-    assert algorithm is not None
+    algorithm = provider.algorithm("tinedgeworkflow")
+    assert algorithm is not None and algorithm.id() == MODEL_ID
+    assert algorithm.displayName() == "TIN edge workflow (paper)"
+    assert algorithm.svgIconPath().endswith("tin_edge_workflow.svg") and os.path.isfile(algorithm.svgIconPath())
     children = {child.algorithmId() for child in algorithm.childAlgorithms().values()}
     assert children == {"tinedges:triangulateground", "tinedges:decimatemesh", "tinedges:detectedges",
                         "tinedges:anglehistogram"}
+
+
+def test_the_registered_model_has_labelled_outputs_that_default_to_temporary_files(provider):
+    algorithm = provider.algorithm("tinedgeworkflow")
+    assert {o.name(): o.description() for o in algorithm.outputDefinitions()} == OUTPUTS
+    destinations = algorithm.destinationParameterDefinitions()
+    assert {d.name(): d.description() for d in destinations} == OUTPUTS
+    assert {d.defaultValue() for d in destinations} == {"TEMPORARY_OUTPUT"}
+    inputs = [d.name() for d in algorithm.parameterDefinitions() if not d.isDestination()]
+    assert inputs == ["pointcloud", "levels", "threshold"]
+    ordered = [output.name() for output in algorithm.orderedOutputs()]
+    assert ordered == list(OUTPUTS)
+
+
+def test_the_models_boxes_do_not_overlap(provider):
+    algorithm = provider.algorithm("tinedgeworkflow")
+    components = list(algorithm.parameterComponents().values()) + list(algorithm.childAlgorithms().values())
+    components += [output for child in algorithm.childAlgorithms().values() for output in child.modelOutputs().values()]
+    assert len(components) == 3 + 4 + 6
+    boxes = [(c.position().x(), c.position().y(), c.size().width(), c.size().height()) for c in components]
+    for (x1, y1, w1, h1), (x2, y2, w2, h2) in combinations(boxes, 2):  # positions are the boxes' centres
+        assert abs(x1 - x2) * 2 >= w1 + w2 or abs(y1 - y2) * 2 >= h1 + h2, ((x1, y1), (x2, y2))
+
+
+def test_qgis_process_runs_the_model_with_only_the_point_cloud_and_the_threshold(tmp_path):
+    from tests.synthetic import write_synthetic_las
+
+    cloud = str(tmp_path / "survey.laz")
+    write_synthetic_las(cloud, size=200.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
+    code, results, stderr = run_qgis_process(MODEL_ID, {"pointcloud": cloud, "threshold": 30})
+    assert code == 0, stderr
+    assert "Traceback" not in stderr
+    # files in Processing's temporary folder, which qgis_process removes when it exits
+    extensions = {name: os.path.splitext(results[name])[1] for name in OUTPUTS}
+    assert extensions == {"ground_tin": ".ply", "level_meshes": "", "level_table": ".gpkg", "edges": ".gpkg",
+                          "histogram_report": ".html", "histogram_summary": ".gpkg"}
 
 
 def test_model_file_runs_through_processing(provider, tmp_path):
@@ -25,18 +67,18 @@ def test_model_file_runs_through_processing(provider, tmp_path):
     model = QgsProcessingModelAlgorithm()
     assert model.fromFile(MODEL)
     outputs = {
-        "triangulate:Ground TIN": str(tmp_path / "tin.ply"),
-        "decimate:Level meshes": str(tmp_path / "levels"),
-        "decimate:Level table": str(tmp_path / "levels.csv"),
-        "detect_edges:Edges": str(tmp_path / "edges.gpkg"),
-        "histogram:Histogram report": str(tmp_path / "report.html"),
-        "histogram:Histogram summary": str(tmp_path / "summary.csv"),
+        "ground_tin": str(tmp_path / "tin.ply"),
+        "level_meshes": str(tmp_path / "levels"),
+        "level_table": str(tmp_path / "levels.csv"),
+        "edges": str(tmp_path / "edges.gpkg"),
+        "histogram_report": str(tmp_path / "report.html"),
+        "histogram_summary": str(tmp_path / "summary.csv"),
     }
     result = processing.run(model, {"pointcloud": cloud, "levels": "0.2, 0.2", "threshold": 30.0, **outputs})
-    edges = QgsVectorLayer(result["detect_edges:Edges"])
+    edges = QgsVectorLayer(result["edges"])
     assert edges.featureCount() > 0
     assert edges.crs().authid() == "EPSG:32632"
     assert len([n for n in os.listdir(tmp_path / "levels") if n.endswith(".ply")]) == 2
-    summary = open(result["histogram:Histogram summary"], encoding="utf-8").read().splitlines()
+    summary = open(result["histogram_summary"], encoding="utf-8").read().splitlines()
     assert len(summary) == 3  # a header and the two levels
-    assert "<svg" in open(result["histogram:Histogram report"], encoding="utf-8").read()
+    assert "<svg" in open(result["histogram_report"], encoding="utf-8").read()

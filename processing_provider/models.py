@@ -1,0 +1,54 @@
+"""The shipped graphical models (models/*.model3) as the provider registers them."""
+import os
+import re
+
+from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingUtils
+from qgis.PyQt.QtGui import QIcon
+
+PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+MODELS_DIR = os.path.join(PLUGIN_DIR, "models")
+ICONS_DIR = os.path.join(PLUGIN_DIR, "icons")
+
+
+def model_files():
+    return [os.path.join(MODELS_DIR, name) for name in sorted(os.listdir(MODELS_DIR)) if name.endswith(".model3")]
+
+
+class ShippedModel(QgsProcessingModelAlgorithm):
+    """A model file with a clean id (its file name's letters and digits: tinedges:tinedgeworkflow) and
+    its own icon (icons/<file name>.svg); the model's name stays its display name."""
+
+    def __init__(self, path):
+        super().__init__()
+        self.path = path
+        self.stem = os.path.splitext(os.path.basename(path))[0]
+        self.loaded = self.fromFile(path)
+        # the modeler keeps an input's help in the help content; show it in the dialog too
+        for definition in self.parameterDefinitions():
+            definition.setHelp(definition.help() or self.helpContent().get(definition.name(), ""))
+
+    def name(self):
+        return re.sub(r"[^a-z0-9]", "", self.stem.lower())
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        """Outputs not given go to temporary files: the model itself would leave them out, and its steps would
+        get no path (qgis_process and processing.run pass only what the user gave)."""
+        temporary = {output.name(): _temporary_file(output, context)
+                     for output in self.destinationParameterDefinitions() if output.name() not in parameters}
+        return super().processAlgorithm({**temporary, **parameters}, context, feedback)
+
+    def createInstance(self):  # noqa: N802 (QGIS API name)
+        return ShippedModel(self.path)
+
+    def svgIconPath(self):  # noqa: N802
+        return os.path.join(ICONS_DIR, self.stem + ".svg")
+
+    def icon(self):
+        return QIcon(self.svgIconPath())
+
+
+def _temporary_file(output, context):
+    """A file in Processing's temporary folder, with the output's default format (a layer would be a memory
+    layer, lost when qgis_process exits)."""
+    extension = output.defaultFileExtension()
+    return QgsProcessingUtils.generateTempFilename(output.name() + (f".{extension}" if extension else ""), context)

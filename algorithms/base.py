@@ -87,6 +87,9 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
 
     def refusal(self, parameters, context):
         """Why the parameters cannot run, in words; None when they can (as far as can be told before reading)."""
+        ready, message = self.canExecute()  # qgis_process and processing.run do not ask canExecute()
+        if not ready:
+            return message
         if not self.input_given(parameters):
             return self.tr("No input mesh was given.")
         for name in self.MESH_INPUTS:

@@ -5,6 +5,8 @@ import re
 from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingUtils
 from qgis.PyQt.QtGui import QIcon
 
+from ..algorithms.dependencies import missing_message
+
 PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODELS_DIR = os.path.join(PLUGIN_DIR, "models")
 ICONS_DIR = os.path.join(PLUGIN_DIR, "icons")
@@ -29,6 +31,15 @@ class ShippedModel(QgsProcessingModelAlgorithm):
 
     def name(self):
         return re.sub(r"[^a-z0-9]", "", self.stem.lower())
+
+    def canExecute(self):  # noqa: N802 (QGIS API name)
+        """Not while its steps cannot run for lack of a Python package (QGIS does not ask them)."""
+        message = missing_message()
+        return (False, message) if message else super().canExecute()
+
+    def checkParameterValues(self, parameters, context):  # noqa: N802
+        ready, message = self.canExecute()  # qgis_process and processing.run do not ask canExecute()
+        return (False, message) if not ready else super().checkParameterValues(parameters, context)
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         """Outputs not given go to temporary files: the model itself would leave them out, and its steps would

@@ -57,11 +57,12 @@ def install_with_progress(parent=None):
     dialog.setAutoClose(False)
     dialog.setMinimumDuration(0)
     run = InstallRun()
-    dialog.canceled.connect(run.canceled.set)
     loop = QEventLoop()
     timer = QTimer()
 
     def poll():
+        if dialog.wasCanceled():  # its button, Escape or closing it
+            run.canceled.set()
         dialog.setValue(int(99 * run.fraction))
         if run.line:
             dialog.setLabelText(run.line[:120])

@@ -76,6 +76,17 @@ install_runtime_packages() {
     cp "$here/requirements.txt" "$stamp"
 }
 
+# The wheels of requirements.txt in build/wheelhouse, for the test of a new
+# user's install (tests/test_install_path.py), which installs from them offline.
+download_wheelhouse() {
+    local wheels="$here/build/wheelhouse" stamp="$here/build/wheelhouse/.requirements"
+    if [ -f "$stamp" ] && cmp -s "$stamp" "$here/requirements.txt"; then return 0; fi
+    mkdir -p "$wheels"
+    /usr/bin/python3 -m pip download -q --disable-pip-version-check --no-deps -d "$wheels" \
+        -r "$here/requirements.txt"
+    cp "$here/requirements.txt" "$stamp"
+}
+
 # The test venv sees Debian's QGIS and numpy (--system-site-packages) and
 # ext-libs (through a .pth file), and adds the pinned test tools.
 install_test_venv() {
@@ -91,7 +102,8 @@ install_test_venv() {
 
 case "${1:-all}" in
     debian) install_debian_packages ;;
-    python) install_runtime_packages; install_test_venv ;;
-    all) install_debian_packages; install_runtime_packages; install_test_venv ;;
-    *) echo "usage: $0 [debian|python|all]" >&2; exit 2 ;;
+    python) install_runtime_packages; install_test_venv; download_wheelhouse ;;
+    wheelhouse) download_wheelhouse ;;
+    all) install_debian_packages; install_runtime_packages; install_test_venv; download_wheelhouse ;;
+    *) echo "usage: $0 [debian|python|wheelhouse|all]" >&2; exit 2 ;;
 esac

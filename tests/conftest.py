@@ -32,17 +32,10 @@ WHEELHOUSE = os.path.join(ROOT, "build", "wheelhouse")
 
 @pytest.fixture(scope="session")
 def wheelhouse():
-    """A folder with the wheels of requirements.txt (pip download, once; reused between runs)."""
+    """build/wheelhouse: the wheels of requirements.txt, downloaded once by make setup (here if it has not)."""
     import subprocess
 
-    stamp = os.path.join(WHEELHOUSE, ".requirements")
-    with open(os.path.join(ROOT, "requirements.txt"), encoding="utf-8") as handle:
-        pins = handle.read()
-    if not (os.path.isfile(stamp) and open(stamp, encoding="utf-8").read() == pins):
-        subprocess.run([sys.executable, "-m", "pip", "download", "-q", "--disable-pip-version-check", "--no-deps",
-                        "-d", WHEELHOUSE, "-r", os.path.join(ROOT, "requirements.txt")], check=True)
-        with open(stamp, "w", encoding="utf-8") as handle:
-            handle.write(pins)
+    subprocess.run(["bash", os.path.join(ROOT, "scripts", "setup-debian.sh"), "wheelhouse"], check=True)
     return WHEELHOUSE
 
 

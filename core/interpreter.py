@@ -7,7 +7,7 @@ import os
 import subprocess
 import sys
 from functools import lru_cache
-from typing import List, Optional
+from typing import List, Optional, Sequence, Tuple
 
 from .child import WorkerError, clean_environment, no_console
 
@@ -19,18 +19,56 @@ INTERPRETER_SETTING_LABEL = (
 )
 
 
-def interpreter_candidates() -> List[str]:
-    """The Python executables beside the Python QGIS runs (sys.executable is QGIS itself there)."""
-    version = f"{sys.version_info[0]}.{sys.version_info[1]}"
-    candidates = []
-    for prefix in dict.fromkeys((sys.prefix, sys.base_prefix, sys.exec_prefix)):
-        if os.name == "nt":
-            candidates += [os.path.join(prefix, "python3.exe"), os.path.join(prefix, "python.exe")]
-        else:
-            candidates += [os.path.join(prefix, "bin", f"python{version}"), os.path.join(prefix, "bin", "python3")]
-    if os.path.basename(sys.executable).lower().startswith("python"):
-        candidates.append(sys.executable)
+def interpreter_candidates(
+    prefixes: Optional[Sequence[str]] = None, executable: Optional[str] = None,
+    version: Optional[Tuple[int, int]] = None, platform: Optional[str] = None,
+) -> List[str]:
+    """The Python executables that may stand beside QGIS's, best first (sys.executable is QGIS itself there).
+
+    prefixes are QGIS's Python prefixes (sys.prefix & co.), executable the
+    running program, platform a sys.platform value; all default to this process's.
+    The layouts QGIS ships in:
+    - Windows, OSGeo4W and the standalone installer: python3.exe / python.exe in the
+      prefix (<root>/apps/Python312), else in <root>/apps/Python3* beside <root>/bin/qgis-bin.exe;
+    - macOS: QGIS.app/Contents/MacOS/bin/python3, or a Python.framework in Contents/Frameworks;
+    - Linux packages (/usr/bin/python3) and Flatpak (/app/bin/python3): beside the executable or in the prefix.
+    """
+    prefixes = list(dict.fromkeys((sys.prefix, sys.base_prefix, sys.exec_prefix))) if prefixes is None else prefixes
+    executable = sys.executable if executable is None else executable
+    major, minor = tuple(sys.version_info[:2]) if version is None else version
+    platform = sys.platform if platform is None else platform
+    here = os.path.dirname(executable)
+    if platform == "win32":
+        names = ["python3.exe", "python.exe"]
+        folders = [*prefixes, here, *_windows_pythons(os.path.dirname(here), f"python{major}{minor}")]
+    else:
+        names = [f"python{major}.{minor}", "python3"]
+        folders = [os.path.join(prefix, "bin") for prefix in prefixes] + [here, os.path.join(here, "bin")]
+        if platform == "darwin":
+            folders += _bundle_pythons(executable, f"{major}.{minor}")
+    candidates = [os.path.join(folder, name) for folder in folders for name in names]
+    if os.path.basename(executable).lower().startswith("python"):
+        candidates.append(executable)
     return list(dict.fromkeys(candidates))
+
+
+def _windows_pythons(root, wanted):
+    """<root>/apps/Python3* folders, the one of this Python's version (python312) first, then the newest."""
+    apps = os.path.join(root, "apps")
+    try:
+        found = [name for name in os.listdir(apps) if name.lower().startswith("python3")]
+    except OSError:
+        return []
+    found.sort(key=lambda name: (name.lower() != wanted, -int("".join(filter(str.isdigit, name)) or 0)))
+    return [os.path.join(apps, name) for name in found]
+
+
+def _bundle_pythons(executable, version):
+    """The bin folders of a macOS bundle's Python: QGIS.app/Contents/{MacOS/bin, Frameworks/Python.framework}."""
+    contents = os.path.dirname(os.path.dirname(executable))  # QGIS.app/Contents/MacOS/QGIS
+    framework = os.path.join(contents, "Frameworks", "Python.framework", "Versions")
+    return [os.path.join(contents, "MacOS", "bin"), os.path.join(framework, version, "bin"),
+            os.path.join(framework, "Current", "bin")]
 
 
 def running_version() -> str:

@@ -1,0 +1,90 @@
+"""core.interpreter: the Python beside QGIS in each layout QGIS ships in (fake trees), and the real one here."""
+import os
+import subprocess
+import sys
+
+import pytest
+
+from tin_edge_detection.core.child import WORKER, clean_environment
+from tin_edge_detection.core.interpreter import find_interpreter, interpreter_candidates, python_version
+
+
+def tree(root, *files):
+    """Empty files under root (a fake installation); returns root as text."""
+    for name in files:
+        path = root / name
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.touch()
+    return str(root)
+
+
+def first(prefixes, executable, version, platform):
+    existing = [c for c in interpreter_candidates(prefixes, executable, version, platform) if os.path.isfile(c)]
+    return existing[0] if existing else None
+
+
+def test_osgeo4w_takes_the_python_in_its_prefix(tmp_path):
+    root = tree(tmp_path / "OSGeo4W", "bin/qgis-bin.exe", "bin/python3.exe", "apps/Python312/python.exe",
+                "apps/Python312/python3.exe")
+    prefix = os.path.join(root, "apps", "Python312")
+    chosen = first([prefix], os.path.join(root, "bin", "qgis-bin.exe"), (3, 12), "win32")
+    assert chosen == os.path.join(prefix, "python3.exe")
+
+
+def test_the_windows_installer_finds_apps_python_of_its_version_when_the_prefix_has_none(tmp_path):
+    root = tree(tmp_path / "QGIS 3.40.5", "bin/qgis-ltr-bin.exe", "apps/Python39/python.exe",
+                "apps/Python312/python.exe", "apps/qgis-ltr/python/qgis/__init__.py")
+    prefix = os.path.join(root, "apps", "qgis-ltr")
+    chosen = first([prefix], os.path.join(root, "bin", "qgis-ltr-bin.exe"), (3, 12), "win32")
+    assert chosen == os.path.join(root, "apps", "Python312", "python.exe")
+    # without a folder of its version, the newest comes first (find_interpreter then checks its version)
+    older = first([prefix], os.path.join(root, "bin", "qgis-ltr-bin.exe"), (3, 13), "win32")
+    assert older == os.path.join(root, "apps", "Python312", "python.exe")
+
+
+def test_the_macos_bundle_takes_contents_macos_bin_python3(tmp_path):
+    app = tmp_path / "QGIS-LTR.app" / "Contents"
+    tree(app, "MacOS/QGIS", "MacOS/bin/python3", "Frameworks/libqgis_core.dylib")
+    chosen = first([str(app / "Frameworks")], str(app / "MacOS" / "QGIS"), (3, 11), "darwin")
+    assert chosen == str(app / "MacOS" / "bin" / "python3")
+
+
+def test_a_macos_bundle_with_a_python_framework(tmp_path):
+    app = tmp_path / "QGIS.app" / "Contents"
+    tree(app, "MacOS/QGIS", "Frameworks/Python.framework/Versions/3.12/bin/python3.12")
+    chosen = first([str(app / "Resources")], str(app / "MacOS" / "QGIS"), (3, 12), "darwin")
+    assert chosen == str(app / "Frameworks" / "Python.framework" / "Versions" / "3.12" / "bin" / "python3.12")
+
+
+def test_linux_packages_take_the_versioned_python_of_the_prefix(tmp_path):
+    usr = tree(tmp_path / "usr", "bin/qgis", "bin/python3", "bin/python3.11", "bin/python3.12")
+    assert first([usr], os.path.join(usr, "bin", "qgis"), (3, 11), "linux") == os.path.join(usr, "bin", "python3.11")
+
+
+def test_flatpak_takes_app_bin_python3_beside_qgis(tmp_path):
+    app = tree(tmp_path / "app", "bin/qgis", "bin/python3")
+    runtime = tree(tmp_path / "usr", "lib/python3.11/os.py")  # the runtime's prefix, without a python there
+    assert first([runtime], os.path.join(app, "bin", "qgis"), (3, 11), "linux") == os.path.join(app, "bin", "python3")
+
+
+def test_a_python_running_the_plugin_is_its_own_candidate_last(tmp_path):
+    venv = tree(tmp_path / "venv", "bin/python")
+    candidates = interpreter_candidates([str(tmp_path / "none")], os.path.join(venv, "bin", "python"), (3, 11),
+                                        "linux")
+    assert candidates[-1] == os.path.join(venv, "bin", "python")
+
+
+def test_the_setting_overrides_the_search_and_must_run(tmp_path):
+    assert find_interpreter(sys.executable) == sys.executable
+    with pytest.raises(Exception, match="does not run"):
+        find_interpreter(str(tmp_path / "python3"))
+
+
+def test_inside_qgis_here_the_python_beside_it_runs_the_real_worker():
+    """As in QGIS desktop on Debian: the executable is /usr/bin/qgis, the prefix /usr."""
+    chosen = first([sys.base_prefix], "/usr/bin/qgis", tuple(sys.version_info[:2]), sys.platform)
+    assert chosen == f"/usr/bin/python{sys.version_info[0]}.{sys.version_info[1]}"
+    assert python_version(chosen) == str(tuple(sys.version_info[:2]))
+    done = subprocess.run([chosen, WORKER, "--check"], capture_output=True, text=True, env=clean_environment())
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("pymeshlab from ") and f"at {chosen}" in done.stdout

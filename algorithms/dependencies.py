@@ -5,8 +5,8 @@ import os
 from qgis.core import QgsApplication, QgsSettings
 
 from ..core import packages
-from ..core.child import clean_environment
-from ..core.interpreter import find_interpreter
+from ..core.child import WorkerError, clean_environment
+from ..core.interpreter import find_interpreter, python_version, running_version
 from .base import configured_interpreter, tr
 
 # the provider's Processing setting for offline installs, as stored in QGIS's settings
@@ -51,13 +51,25 @@ def configured_wheelhouse():
     return configured or os.environ.get(packages.WHEELHOUSE_VARIABLE, "").strip()
 
 
+def installer_python():
+    """QGIS's own Python: the packages are for QGIS's process. The configured one only in its stead, and
+    only when it is of QGIS's version (compiled wheels fit one version)."""
+    try:
+        return find_interpreter()
+    except WorkerError:
+        configured = configured_interpreter()
+        if configured and python_version(configured) == running_version():
+            return configured
+        raise
+
+
 def install(progress=None, is_canceled=None, on_line=None, wheelhouse=None):
-    """Install the pins with the worker's Python (QGIS's own) into the profile's folder; returns pip's log.
+    """Install the pins with installer_python() into the profile's folder; returns pip's log.
 
     wheelhouse: a folder of wheels to install from offline; None: the configured one (configured_wheelhouse()).
     Raises core.packages.InstallError, core.child.WorkerError (no Python found) or Canceled.
     """
-    python = find_interpreter(configured_interpreter())
+    python = installer_python()
     wheels = configured_wheelhouse() if wheelhouse is None else wheelhouse
     log = packages.install(python, packages_folder(), packages.pip_environment(clean_environment()),
                            wheelhouse=wheels, progress=progress, is_canceled=is_canceled, on_line=on_line)

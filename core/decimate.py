@@ -24,6 +24,7 @@ from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import local_frame
 from .interpreter import INTERPRETER_SETTING_LABEL
 from .levels import Level, expected_faces
+from .packages import read_requirements
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXT_LIBS = os.path.join(PLUGIN_DIR, "ext-libs")
@@ -134,21 +135,19 @@ def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
 def _pymeshlab_requirement():
     """pymeshlab as pinned in the plugin's requirements.txt."""
     try:
-        with open(os.path.join(PLUGIN_DIR, "requirements.txt"), encoding="utf-8") as handle:
-            for line in handle:
-                if line.strip().lower().startswith("pymeshlab"):
-                    return line.split("#")[0].strip()
-    except OSError:
-        pass
-    return "pymeshlab"
+        pins = read_requirements()
+    except (OSError, ValueError):
+        pins = []
+    return next((str(pin) for pin in pins if pin.name == "pymeshlab"), "pymeshlab")
 
 
 def install_instructions(interpreter: str) -> str:
     """How to install pymeshlab for that interpreter, or to choose another, in the user's words."""
     return (
         f"pymeshlab is not installed for the Python that runs the decimation ({interpreter}). "
-        f"Install it into the plugin's ext-libs folder with:\n"
-        f'"{interpreter}" -m pip install --no-deps --target "{EXT_LIBS}" {_pymeshlab_requirement()}\n'
+        "For QGIS's own Python, click Install in QGIS's message bar or run the algorithm Install Python "
+        "dependencies (tinedges:installdependencies). For another Python, install it into the plugin's ext-libs "
+        f'folder with:\n"{interpreter}" -m pip install --no-deps --target "{EXT_LIBS}" {_pymeshlab_requirement()}\n'
         "(--no-deps keeps the numpy this Python already has) and run the algorithm again; QGIS need not "
         f"restart. To use another Python that has pymeshlab, set its path in {INTERPRETER_SETTING_LABEL}."
     )

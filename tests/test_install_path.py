@@ -32,6 +32,8 @@ def config(tmp_path_factory):
     plugins = root / "profiles" / "default" / "python" / "plugins"
     plugins.mkdir(parents=True)
     zipfile.ZipFile(archive).extractall(plugins)
+    subprocess.run(["qgis_process", "plugins", "enable", "tin_edge_detection"], check=True, capture_output=True,
+                   env=user_environment(root))
     return root
 
 
@@ -72,7 +74,6 @@ def test_qgis_process_refuses_to_run_with_the_sentence_and_no_traceback(config, 
 
     terrain = str(tmp_path / "terrain.ply")
     write_ply(terrain, *synthetic.terrace_quarry_terrain(size=40.0, spacing=2.0), "EPSG:32632")
-    assert qgis_process(config, "plugins", "enable", "tin_edge_detection").returncode == 0
     proc = qgis_process(config, "run", "tinedges:detectedges", "--", f"INPUT={terrain}", "THRESHOLD=30",
                         f"EDGES={tmp_path / 'edges.gpkg'}")
     assert proc.returncode != 0
@@ -107,7 +108,6 @@ def test_install_from_a_wheelhouse_then_the_model_runs_end_to_end(config, wheelh
 
 
 def test_qgis_process_users_install_with_one_command(config, wheelhouse):
-    assert qgis_process(config, "plugins", "enable", "tin_edge_detection").returncode in (0, 1)  # 1: enabled
     proc = qgis_process(config, "--json", "run", "tinedges:installdependencies", "--", f"WHEELHOUSE={wheelhouse}",
                         "REINSTALL=true")
     assert proc.returncode == 0, proc.stdout + proc.stderr

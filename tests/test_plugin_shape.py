@@ -102,6 +102,8 @@ def test_package_holds_the_plugin_without_tests(tmp_path):
     names = zipfile.ZipFile(archive).namelist()
     assert all(name.startswith("tin_edge_detection/") for name in names)
     assert "tin_edge_detection/metadata.txt" in names
+    # what installs the packages: the pins it reads and the message bar's module
+    assert {"tin_edge_detection/requirements.txt", "tin_edge_detection/gui/install_dependencies.py"} <= set(names)
     licence = zipfile.ZipFile(archive).read("tin_edge_detection/LICENSE").decode("utf-8")
     assert "GNU GENERAL PUBLIC LICENSE" in licence and "Version 3, 29 June 2007" in licence
     assert "END OF TERMS AND CONDITIONS" in licence  # the full text, not a notice

@@ -14,6 +14,7 @@ from qgis.PyQt.QtWidgets import QMessageBox, QProgressDialog, QPushButton
 from ..algorithms import dependencies
 from ..algorithms.base import tr
 from ..core.child import WorkerError
+from ..core import packages
 from ..core.errors import Canceled
 from ..core.packages import InstallError
 
@@ -96,11 +97,14 @@ class InstallOffer:
 
     def show(self):
         """Push the item when a package is missing; returns whether it did."""
-        message = dependencies.missing_message()
-        if not message:
+        missing = dependencies.problems()
+        if not missing:
             return False
-        self.item = self.bar.createMessage(tr("TIN Edge Detection"), message)
+        self.item = self.bar.createMessage(tr("TIN Edge Detection"), tr("needs the Python packages {}.").format(
+            packages.describe(missing)))
         button = QPushButton(tr("Install"), self.item)
+        button.setToolTip(tr("Installs them with QGIS's own Python (pip) into {}").format(
+            dependencies.packages_folder()))
         button.clicked.connect(self.install)
         self.item.layout().addWidget(button)
         self.bar.pushWidget(self.item, Qgis.MessageLevel.Warning)

@@ -4,7 +4,7 @@ import threading
 
 import pytest
 
-from tin_edge_detection.core.packages import InstallError
+from tin_edge_detection.core.packages import InstallError, Problem, Requirement
 
 
 @pytest.fixture
@@ -29,15 +29,17 @@ def test_nothing_is_offered_when_every_package_is_there(gui, bar):
 def test_the_offer_names_the_packages_and_installs_only_on_the_click(gui, bar, monkeypatch):
     from qgis.PyQt.QtWidgets import QPushButton
 
-    monkeypatch.setattr(gui.dependencies, "missing_message", lambda: "It needs laspy 2.7.0.")
+    monkeypatch.setattr(gui.dependencies, "problems", lambda: [Problem(Requirement("laspy", "2.7.0")),
+                                                              Problem(Requirement("trimesh", "5.2.4"), "4.0.1")])
     clicks = []
     monkeypatch.setattr(gui, "install_with_progress", lambda parent: clicks.append(parent) or True)
     offer = gui.InstallOffer(bar)
     assert offer.show()
-    assert bar.currentItem() is offer.item and offer.item.text() == "It needs laspy 2.7.0."
+    assert bar.currentItem() is offer.item
+    assert offer.item.text() == "needs the Python packages laspy 2.7.0, trimesh 5.2.4 (4.0.1 installed)."
     assert clicks == []
     (button,) = offer.item.findChildren(QPushButton)
-    assert button.text() == "Install"
+    assert button.text() == "Install" and button.toolTip().endswith(gui.dependencies.packages_folder())
     button.click()
     assert len(clicks) == 1 and offer.item is None
     assert "are installed in" in bar.currentItem().text()

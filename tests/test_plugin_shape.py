@@ -164,3 +164,19 @@ def test_the_interpreter_override_is_a_processing_setting(provider):
         assert QgsSettings().value(INTERPRETER_SETTING) == "/usr/bin/python3"
     finally:
         ProcessingConfig.setSettingValue(INTERPRETER_SETTING_NAME, "")
+
+
+def test_the_wheelhouse_setting_comes_before_the_environment_variable(provider, monkeypatch, tmp_path):
+    from processing.core.ProcessingConfig import ProcessingConfig
+
+    from tin_edge_detection.algorithms import dependencies
+
+    assert ProcessingConfig.settings[dependencies.WHEELHOUSE_SETTING_NAME].group == provider.name()
+    monkeypatch.setenv("TINEDGES_WHEELHOUSE", "/from/the/environment")
+    assert dependencies.configured_wheelhouse() == "/from/the/environment"
+    ProcessingConfig.setSettingValue(dependencies.WHEELHOUSE_SETTING_NAME, str(tmp_path))  # it must exist
+    try:
+        assert dependencies.configured_wheelhouse() == str(tmp_path)
+    finally:
+        ProcessingConfig.setSettingValue(dependencies.WHEELHOUSE_SETTING_NAME, "")
+    assert dependencies.configured_wheelhouse() == "/from/the/environment"

@@ -18,8 +18,9 @@ import sys
 import tempfile
 import threading
 from dataclasses import dataclass
+from typing import Callable, Dict, Iterable, List, Mapping, Optional, Tuple
 
-from .errors import check_canceled
+from .errors import CancelCheck, Progress, check_canceled
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REQUIREMENTS = os.path.join(PLUGIN_DIR, "requirements.txt")
@@ -54,10 +55,10 @@ class Problem:
     """A pinned package that is missing (found is None) or at another version."""
 
     requirement: Requirement
-    found: str = None
+    found: Optional[str] = None
 
 
-def parse_requirements(text):
+def parse_requirements(text: str) -> List[Requirement]:
     """The `name==version` pins of a requirements file (comments and blank lines skipped): [Requirement]."""
     pins = []
     for number, line in enumerate(text.splitlines(), 1):
@@ -71,28 +72,33 @@ def parse_requirements(text):
     return pins
 
 
-def read_requirements(path=REQUIREMENTS):
+def read_requirements(path: str = REQUIREMENTS) -> List[Requirement]:
     with open(path, encoding="utf-8") as handle:
         return parse_requirements(handle.read())
 
 
-def folder_name(requirements, python_version=tuple(sys.version_info[:2])):
+PYTHON_VERSION = tuple(sys.version_info[:2])
+
+
+def folder_name(requirements: Iterable[Requirement], python_version: Tuple[int, int] = PYTHON_VERSION) -> str:
     """tinedges-packages-py311-<hash of the pins>: compiled wheels only fit the Python they were built for."""
     pins = "\n".join(sorted(str(requirement).lower() for requirement in requirements))
     digest = hashlib.sha256(pins.encode("utf-8")).hexdigest()[:12]
     return f"{FOLDER_PREFIX}py{python_version[0]}{python_version[1]}-{digest}"
 
 
-def packages_folder(profile_folder, requirements, python_version=tuple(sys.version_info[:2])):
+def packages_folder(
+    profile_folder: str, requirements: Iterable[Requirement], python_version: Tuple[int, int] = PYTHON_VERSION,
+) -> str:
     """The folder of a QGIS profile (QgsApplication.qgisSettingsDirPath()) that holds the packages."""
     return os.path.join(profile_folder, "python", folder_name(requirements, python_version))
 
 
-def canonical_name(name):
+def canonical_name(name: str) -> str:
     return re.sub(r"[-_.]+", "-", name).lower()
 
 
-def installed_versions(paths):
+def installed_versions(paths: Iterable[str]) -> Dict[str, str]:
     """{canonical name: version} of the first distribution of each name along paths, as import finds them."""
     versions = {}
     for distribution in importlib.metadata.distributions(path=list(paths)):
@@ -102,14 +108,14 @@ def installed_versions(paths):
     return versions
 
 
-def check(requirements, paths=None):
+def check(requirements: Iterable[Requirement], paths: Optional[Iterable[str]] = None) -> List[Problem]:
     """[Problem] for each pin not found at its version along paths (sys.path by default)."""
     versions = installed_versions(sys.path if paths is None else paths)
     found = [(requirement, versions.get(canonical_name(requirement.name))) for requirement in requirements]
     return [Problem(requirement, version) for requirement, version in found if version != requirement.version]
 
 
-def describe(problems):
+def describe(problems: Iterable[Problem]) -> str:
     """'laspy 2.7.0, trimesh 5.2.4 (4.0.1 installed)': the problems in a line."""
     return ", ".join(
         f"{p.requirement.name} {p.requirement.version}" + ("" if p.found is None else f" ({p.found} installed)")
@@ -117,7 +123,7 @@ def describe(problems):
     )
 
 
-def activate(folder):
+def activate(folder: str) -> None:
     """Put the packages folder first on sys.path, its pins winning over other versions this Python has.
 
     Import caches are dropped, so packages installed into it a moment ago are found.
@@ -130,12 +136,12 @@ def activate(folder):
     importlib.invalidate_caches()
 
 
-def active_folders():
+def active_folders() -> List[str]:
     """The package folders activate() put on this process's path, for a child Python's."""
     return list(_ACTIVE)
 
 
-def pip_command(python, target, requirements_path=REQUIREMENTS, wheelhouse=""):
+def pip_command(python: str, target: str, requirements_path: str = REQUIREMENTS, wheelhouse: str = "") -> List[str]:
     """pip installing the exact pins into target, without their dependencies (numpy stays this Python's).
 
     With a wheelhouse it never reaches the network: --no-index --find-links.
@@ -145,15 +151,18 @@ def pip_command(python, target, requirements_path=REQUIREMENTS, wheelhouse=""):
     return command + (["--no-index", "--find-links", wheelhouse] if wheelhouse else [])
 
 
-def pip_environment(base, environ=None):
+def pip_environment(base: Mapping[str, str], environ: Optional[Mapping[str, str]] = None) -> Dict[str, str]:
     """The child's environment: `base` (a clean one) plus proxies, certificates and PIP_* settings."""
     environ = os.environ if environ is None else environ
     kept = {key: value for key, value in environ.items() if key.upper().startswith(_PIP_VARIABLES)}
     return {**kept, **base}
 
 
-def install(python, folder, environment, requirements_path=REQUIREMENTS, wheelhouse="", progress=None,
-            is_canceled=None, on_line=None):
+def install(
+    python: str, folder: str, environment: Mapping[str, str], requirements_path: str = REQUIREMENTS,
+    wheelhouse: str = "", progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+    on_line: Optional[Callable[[str], None]] = None,
+) -> str:
     """Install the pins into folder with pip run by python as a child process; returns pip's log.
 
     pip writes into a fresh sibling folder, which replaces folder only once pip

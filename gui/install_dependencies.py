@@ -52,7 +52,8 @@ class InstallRun:
 
 def install_with_progress(parent=None):
     """Run the install behind a progress dialog with Cancel; shows pip's log on failure. True once installed."""
-    dialog = QProgressDialog(tr("Installing the Python packages of TIN Edge Detection…"), tr("Cancel"), 0, 100, parent)
+    dialog = QProgressDialog(tr("Installing the Python packages of TIN Edge Detection…"), tr("Cancel"), 0, 100,
+                             parent)
     dialog.setWindowTitle(tr("TIN Edge Detection"))
     dialog.setWindowModality(Qt.WindowModality.WindowModal)
     dialog.setAutoClose(False)

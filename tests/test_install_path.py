@@ -114,7 +114,8 @@ def test_qgis_process_users_install_with_one_command(config, wheelhouse):
     results = json.loads(proc.stdout[proc.stdout.index("{"):])["results"]
     state = fresh_qgis(config, "check")
     assert results["FOLDER"] == state["folder"] and os.path.isdir(os.path.join(state["folder"], "pymeshlab"))
-    assert results["INSTALLED"] == "trimesh==5.2.4, laspy==2.7.0, lazrs==0.8.2, startinpy==0.12.3, pymeshlab==2025.7.post1"
+    assert results["INSTALLED"] == ", ".join(["trimesh==5.2.4", "laspy==2.7.0", "lazrs==0.8.2", "startinpy==0.12.3",
+                                              "pymeshlab==2025.7.post1"])
     assert all(ok for ok, _ in state["before"].values())
     # the old folder replaced, nothing half-made left beside it
     beside = [name for name in os.listdir(os.path.dirname(state["folder"])) if name.startswith("tinedges-")]

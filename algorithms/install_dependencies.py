@@ -74,7 +74,12 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
             raise QgsProcessingException(f"{exc}\n{exc.log[-LOG_TAIL:]}") from exc
         except WorkerError as exc:
             raise QgsProcessingException(str(exc)) from exc
+        except OSError as exc:  # the folder could not be replaced (on Windows, while QGIS has it loaded)
+            raise QgsProcessingException(self.tr("Cannot replace {}: {}; restart QGIS and run this again.").format(
+                folder, exc)) from exc
         left = dependencies.problems()
-        if left:  # installed, but another version comes first on sys.path
-            raise QgsProcessingException(dependencies.missing_message())
+        if left:  # installed, yet other versions come first on Python's path
+            raise QgsProcessingException(self.tr(
+                "The packages were installed into {}, but Python still finds {} first; restart QGIS."
+            ).format(folder, packages.describe(left)))
         return results

@@ -218,6 +218,9 @@ def _run_pip(command, environment, count, report, is_canceled, on_line):
             process.wait()
             reader.join()
     log = "".join(lines)
+    if process.returncode != 0 and "No module named pip" in log:
+        raise InstallError(f"{command[0]} has no pip: install pip for QGIS's Python (on Linux its python3-pip "
+                           "package), or install the packages from a terminal", log)
     if process.returncode != 0:
         raise InstallError(f"pip failed (exit code {process.returncode}) running: {' '.join(command)}", log)
     report(1.0)

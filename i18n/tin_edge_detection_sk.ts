@@ -1057,6 +1057,16 @@
       <translation type="unfinished" />
     </message>
     <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Cannot replace {}: {}; restart QGIS and run this again.</source>
+      <translation>Nedá sa nahradiť {}: {}; reštartujte QGIS a spustite to znova.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>The packages were installed into {}, but Python still finds {} first; restart QGIS.</source>
+      <translation>Balíky sa nainštalovali do {}, ale Python stále najprv nájde {}; reštartujte QGIS.</translation>
+    </message>
+    <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Triangulate ground points (2.5D Delaunay TIN)</source>
       <translation>Triangulácia bodov terénu (2.5D Delaunayova TIN)</translation>

@@ -139,3 +139,12 @@ def test_the_worker_child_takes_the_package_folders_of_its_parent(tmp_path, monk
     done = subprocess.run(command, capture_output=True, text=True, env=clean_environment())
     assert done.returncode == 0, done.stderr
     assert done.stdout.startswith(f"pymeshlab from {fake} ")
+
+
+def test_a_python_without_pip_says_so(tmp_path):
+    python = tmp_path / "python3"
+    python.write_text('#!/bin/sh\necho "$0: No module named pip" >&2\nexit 1\n', encoding="utf-8")
+    python.chmod(0o755)
+    with pytest.raises(InstallError, match="has no pip: install pip for QGIS's Python"):
+        install(str(python), str(tmp_path / "packages"), {}, REQUIREMENTS)
+    assert sorted(os.listdir(tmp_path)) == ["python3"]

@@ -1,5 +1,6 @@
 """tinedges:installdependencies — installs the pinned Python packages, for qgis_process users and the toolbox."""
 from qgis.core import (
+    Qgis,
     QgsProcessingException,
     QgsProcessingOutputFolder,
     QgsProcessingOutputString,
@@ -11,7 +12,7 @@ from ..core import packages
 from ..core.child import WorkerError
 from ..core.errors import Canceled
 from . import dependencies
-from .base import TinEdgesAlgorithm, add_parameter
+from .base import TinEdgesAlgorithm
 
 LOG_TAIL = 3000  # characters of pip's log in the error message
 
@@ -44,15 +45,20 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
         return True, ""
 
     def initAlgorithm(self, config=None):  # noqa: N802
-        add_parameter(self, QgsProcessingParameterFile(
+        wheelhouse = QgsProcessingParameterFile(
             self.WHEELHOUSE, self.tr("Wheelhouse folder (offline install)"),
             behavior=QgsProcessingParameterFile.Behavior.Folder, optional=True,
             defaultValue=dependencies.configured_wheelhouse() or None,
-        ), self.tr("A folder with the packages' wheel files (made with pip download --no-deps -r requirements.txt); "
-                   "pip then installs from it alone, without the network. Default: the provider setting, "
-                   "else the TINEDGES_WHEELHOUSE environment variable."))
-        add_parameter(self, QgsProcessingParameterBoolean(self.REINSTALL, self.tr("Reinstall"), False), self.tr(
-            "Install again even when every package is already there at its version."), advanced=True)
+        )
+        wheelhouse.setHelp(self.tr(
+            "A folder with the packages' wheel files (made with pip download --no-deps -r requirements.txt); "
+            "pip then installs from it alone, without the network. Default: the provider setting, "
+            "else the TINEDGES_WHEELHOUSE environment variable."))
+        reinstall = QgsProcessingParameterBoolean(self.REINSTALL, self.tr("Reinstall"), False)
+        reinstall.setHelp(self.tr("Install again even when every package is already there at its version."))
+        reinstall.setFlags(reinstall.flags() | Qgis.ProcessingParameterFlag.Advanced)
+        for parameter in (wheelhouse, reinstall):
+            self.addParameter(parameter)
         self.addOutput(QgsProcessingOutputFolder(self.FOLDER, self.tr("Packages folder")))
         self.addOutput(QgsProcessingOutputString(self.INSTALLED, self.tr("Installed packages")))
 

@@ -528,6 +528,11 @@
       <translation>{} úroveň {} ({:,} trojuholníkov)</translation>
     </message>
     <message>
+      <location filename="../algorithms/dependencies.py" />
+      <source>TIN Edge Detection needs the Python packages {} installed for QGIS: click Install in the message bar QGIS shows when it starts, or run the algorithm Install Python dependencies (tinedges:installdependencies, also from qgis_process).</source>
+      <translation>TIN Edge Detection potrebuje pre QGIS nainštalované balíky jazyka Python {}: kliknite na Inštalovať v lište správ, ktorú QGIS zobrazí pri spustení, alebo spustite algoritmus Inštalovať závislosti jazyka Python (tinedges:installdependencies, aj z qgis_process).</translation>
+    </message>
+    <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Detect edges (dihedral angle)</source>
       <translation>Detekcia hrán (uhol normál)</translation>
@@ -842,6 +847,66 @@
       <translation>{:g}° na každej úrovni</translation>
     </message>
     <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Install Python dependencies</source>
+      <translation>Inštalovať závislosti jazyka Python</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Installs the Python packages the plugin needs (trimesh, laspy, lazrs, startinpy and pymeshlab, at the versions it was tested with) with QGIS's own Python and pip, into a folder of the QGIS profile that upgrading the plugin keeps. numpy stays QGIS's. Needs a connection to the Python package index, or a folder of wheels (offline).</source>
+      <translation>Nainštaluje balíky jazyka Python, ktoré zásuvný modul potrebuje (trimesh, laspy, lazrs, startinpy a pymeshlab, vo verziách, s ktorými bol otestovaný), vlastným Pythonom QGIS a nástrojom pip do priečinka profilu QGIS, ktorý aktualizácia zásuvného modulu zachová. numpy zostáva z QGIS. Potrebuje pripojenie k indexu balíkov jazyka Python alebo priečinok s balíkmi wheel (offline).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Wheelhouse folder (offline install)</source>
+      <translation>Priečinok s balíkmi wheel (inštalácia offline)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>A folder with the packages' wheel files (made with pip download --no-deps -r requirements.txt); pip then installs from it alone, without the network. Default: the provider setting, else the TINEDGES_WHEELHOUSE environment variable.</source>
+      <translation>Priečinok so súbormi wheel balíkov (vytvorený príkazom pip download --no-deps -r requirements.txt); pip potom inštaluje iba z neho, bez siete. Predvolene: nastavenie poskytovateľa, inak premenná prostredia TINEDGES_WHEELHOUSE.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Reinstall</source>
+      <translation>Preinštalovať</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Install again even when every package is already there at its version.</source>
+      <translation>Inštalovať znova, aj keď sú všetky balíky už nainštalované vo svojej verzii.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Packages folder</source>
+      <translation>Priečinok balíkov</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Installed packages</source>
+      <translation>Nainštalované balíky</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Every package is installed at its version ({}).</source>
+      <translation>Všetky balíky sú nainštalované vo svojej verzii ({}).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Installing {} into {}</source>
+      <translation>Inštaluje sa {} do {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Cannot replace {}: {}; restart QGIS and run this again.</source>
+      <translation>Nedá sa nahradiť {}: {}; reštartujte QGIS a spustite to znova.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>The packages were installed into {}, but Python still finds {} first; restart QGIS.</source>
+      <translation>Balíky sa nainštalovali do {}, ale Python stále najprv nájde {}; reštartujte QGIS.</translation>
+    </message>
+    <message>
       <location filename="../algorithms/output.py" />
       <source>The results are in the mesh's CRS, {}: the project's is {}.</source>
       <translation>Výsledky sú v SRS siete, {}: SRS projektu je {}.</translation>
@@ -1055,16 +1120,6 @@
       <location filename="../algorithms/tiled_workflow.py" />
       <source> (done before)</source>
       <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/install_dependencies.py" />
-      <source>Cannot replace {}: {}; restart QGIS and run this again.</source>
-      <translation>Nedá sa nahradiť {}: {}; reštartujte QGIS a spustite to znova.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/install_dependencies.py" />
-      <source>The packages were installed into {}, but Python still finds {} first; restart QGIS.</source>
-      <translation>Balíky sa nainštalovali do {}, ale Python stále najprv nájde {}; reštartujte QGIS.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1332,9 +1387,54 @@
       <translation>Horných p %: uhol, ktorý prekračuje najstrmších p % hrán (predvolene 5 %, približne podiel, ktorý ponechali prahové hodnoty v článku: 3.85 % nad 30° v Rači, 6.4 % nad 35° v lome). Podiel hrán určuje vopred namiesto toho, aby lom terénu odčítal z dát.</translation>
     </message>
     <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>Installing the Python packages of TIN Edge Detection…</source>
+      <translation>Inštalujú sa balíky jazyka Python pre TIN Edge Detection…</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>Cancel</source>
+      <translation>Zrušiť</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>TIN Edge Detection</source>
+      <translation>TIN Edge Detection</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>The Python packages could not be installed: {}</source>
+      <translation>Balíky jazyka Python sa nepodarilo nainštalovať: {}</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>needs the Python packages {}.</source>
+      <translation>potrebuje balíky jazyka Python {}.</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>Install</source>
+      <translation>Inštalovať</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>Installs them with QGIS's own Python (pip) into {}</source>
+      <translation>Nainštaluje ich vlastným Pythonom QGIS (pip) do {}</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>The Python packages are installed in {}.</source>
+      <translation>Balíky jazyka Python sú nainštalované v {}.</translation>
+    </message>
+    <message>
       <location filename="../processing_provider/provider.py" />
       <source>Python interpreter for the worker processes: decimation, second core of the triangulation (empty: the one beside QGIS's Python)</source>
       <translation>Interpreter Pythonu pre pomocné procesy: decimácia, druhé jadro triangulácie (prázdne: ten vedľa Pythonu QGIS)</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/provider.py" />
+      <source>Folder of wheels to install the Python dependencies from, offline (empty: the package index, or the TINEDGES_WHEELHOUSE environment variable)</source>
+      <translation>Priečinok s balíkmi wheel na inštaláciu závislostí jazyka Python offline (prázdne: index balíkov alebo premenná prostredia TINEDGES_WHEELHOUSE)</translation>
     </message>
     <message>
       <location filename="../processing_provider/provider.py" />

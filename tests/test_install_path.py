@@ -61,7 +61,9 @@ def test_a_fresh_profile_says_which_packages_are_missing_and_how_to_get_them(con
     assert not os.path.exists(state["folder"])
     assert state["before"].pop("tinedges:installdependencies") == [True, ""]
     messages = {message for ok, message in state["before"].values() if not ok}
-    assert len(state["before"]) == 6 and all(not ok for ok, _ in state["before"].values())
+    assert {"tinedges:triangulateground", "tinedges:decimatemesh", "tinedges:detectedges", "tinedges:anglehistogram",
+            "tinedges:edgehierarchy", "tinedges:tinedgeworkflow"} <= set(state["before"])
+    assert all(not ok for ok, _ in state["before"].values())
     (message,) = messages  # every algorithm, the model too, says the same one sentence
     assert all(pin in message for pin in PINS)
     assert "Install" in message and "tinedges:installdependencies" in message

@@ -91,6 +91,12 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         """Numeric outputs from (name, description) pairs."""
         for name, description in outputs:
             self.addOutput(QgsProcessingOutputNumber(name, description))
+    def canExecute(self):  # noqa: N802 (QGIS API name)
+        """Not while a pinned Python package is missing: the message says which and how to install them."""
+        from .dependencies import missing_message  # it needs this module's tr()
+
+        message = missing_message()
+        return not message, message
 
     def checkParameterValues(self, parameters, context):  # noqa: N802
         """Clear messages first; the mesh and point cloud parameters let the files core reads through."""
@@ -101,6 +107,9 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
 
     def refusal(self, parameters, context):
         """Why the parameters cannot run, in words; None when they can (as far as can be told before reading)."""
+        ready, message = self.canExecute()  # qgis_process and processing.run do not ask canExecute()
+        if not ready:
+            return message
         if not self.input_given(parameters):
             return tr(self.NO_INPUT)
         for name in self.MESH_INPUTS:

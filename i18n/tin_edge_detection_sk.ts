@@ -5,11 +5,6 @@
     <name>TinEdgeDetection</name>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>No input meshes were given: add one or more mesh layers or PLY, OBJ, STL or OFF files.</source>
-      <translation>Neboli zadané žiadne vstupné siete: pridajte jednu alebo viac vrstiev sietí alebo súborov PLY, OBJ, STL či OFF.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
       <source>Angle histograms and threshold suggestion</source>
       <translation>Histogramy uhlov a návrh prahovej hodnoty</translation>
     </message>
@@ -25,13 +20,13 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for example the input TIN and the decimation algorithm's levels (its Level files output). Each becomes one level of the report.</source>
-      <translation type="unfinished" />
+      <source>Input TIN meshes (levels)</source>
+      <translation>Vstupné siete TIN (úrovne)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>Input TIN meshes (levels)</source>
-      <translation>Vstupné siete TIN (úrovne)</translation>
+      <source>One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for example the input TIN and the decimation algorithm's levels (its Level files output). Each becomes one level of the report.</source>
+      <translation>Jedna alebo viac sietí TIN ako vrstvy sietí alebo súbory PLY, OBJ, STL či OFF, v poradí úrovní od najjemnejšej: napríklad vstupná TIN a úrovne z algoritmu decimácie (jeho výstup Súbory úrovní). Každá sa stane jednou úrovňou správy.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -61,7 +56,7 @@
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>Which suggestion becomes the output Suggested threshold (and the threshold, when none is given). All of them are computed, tabulated and drawn.</source>
-      <translation type="unfinished" />
+      <translation>Ktorý návrh sa stane výstupom Navrhnutá prahová hodnota (a prahovou hodnotou, ak nie je zadaná). Všetky sa vypočítajú, uvedú v tabuľkách a vykreslia.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -156,6 +151,11 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
+      <source>No input meshes were given: add one or more mesh layers or PLY, OBJ, STL or OFF files.</source>
+      <translation>Neboli zadané žiadne vstupné siete: pridajte jednu alebo viac vrstiev sietí alebo súborov PLY, OBJ, STL či OFF.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/angle_histogram.py" />
       <source>No input meshes were given.</source>
       <translation>Neboli zadané žiadne vstupné siete.</translation>
     </message>
@@ -163,6 +163,16 @@
       <location filename="../algorithms/angle_histogram.py" />
       <source>The figure can be written as PNG or SVG: use a .png or .svg file, not {}</source>
       <translation>Obrázok možno zapísať ako PNG alebo SVG: použite súbor .png alebo .svg, nie {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/angle_histogram.py" />
+      <source>Level {}: reading {}</source>
+      <translation>Úroveň {}: načítava sa {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/angle_histogram.py" />
+      <source>Level {} ({}): {}</source>
+      <translation>Úroveň {} ({}): {}</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -209,11 +219,6 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>Level {} ({}): {}</source>
-      <translation>Úroveň {} ({}): {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
       <source>Level {}: {:,} faces, {:,} interior edges, {:,} above {:.4g}° ({:.2f} %); median {:.2f}°, p95 {:.2f}°; suggestions: {}</source>
       <translation>Úroveň {}: {:,} trojuholníkov, {:,} vnútorných hrán, {:,} nad {:.4g}° ({:.2f} %); medián {:.2f}°, p95 {:.2f}°; návrhy: {}</translation>
     </message>
@@ -231,27 +236,6 @@
       <location filename="../algorithms/base.py" />
       <source>No input mesh was given.</source>
       <translation>Nebola zadaná vstupná sieť.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Canceled: nothing this run wrote is kept, and what was there before is unchanged.</source>
-      <translation>Zrušené: nič z toho, čo tento beh zapísal, nezostalo a čo tu bolo predtým, je nezmenené.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Not enough memory for this mesh.</source>
-      <translation>Pre túto sieť nie je dostatok pamäte.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Cannot write or read {}: {}</source>
-      <translation>Nemožno zapísať ani čítať {}: {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <location filename="../algorithms/triangulate_ground.py" />
-      <source>Reading {}</source>
-      <translation>Načítava sa {}</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
@@ -286,17 +270,17 @@
     <message>
       <location filename="../algorithms/base.py" />
       <source>{} must be a finite number, not {}.</source>
-      <translation type="unfinished" />
+      <translation>{} musí byť konečné číslo, nie {}.</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>{}: '{}' is not a coordinate reference system QGIS knows. Give one such as EPSG:5514, or leave it empty.</source>
-      <translation type="unfinished" />
+      <translation>{}: '{}' nie je súradnicový referenčný systém, ktorý QGIS pozná. Zadajte napríklad EPSG:5514 alebo nechajte pole prázdne.</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>{} is a point cloud (LAS/LAZ), but '{}' takes a TIN mesh: a mesh layer or a PLY, OBJ, STL or OFF file. Triangulate the point cloud first with 'Triangulate ground points' (tinedges:triangulateground), or give it to 'Edge hierarchy across decimation levels' (tinedges:edgehierarchy), which triangulates it itself.</source>
-      <translation type="unfinished" />
+      <translation>{} je mračno bodov (LAS/LAZ), ale '{}' očakáva sieť TIN: vrstvu siete alebo súbor PLY, OBJ, STL či OFF. Mračno bodov najprv triangulujte algoritmom 'Triangulácia bodov terénu' (tinedges:triangulateground) alebo ho zadajte algoritmu 'Hierarchia hrán naprieč úrovňami decimácie' (tinedges:edgehierarchy), ktorý ho trianguluje sám.</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
@@ -329,6 +313,11 @@
       <translation>Bez druhého procesu: {}</translation>
     </message>
     <message>
+      <location filename="../algorithms/base.py" />
+      <source>Not enough memory for this mesh.</source>
+      <translation>Pre túto sieť nie je dostatok pamäte.</translation>
+    </message>
+    <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Decimate mesh into levels (QECD)</source>
       <translation>Decimácia siete na úrovne (QECD)</translation>
@@ -347,14 +336,14 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>The levels to make, separated by commas: a whole number of 1 or more is a target face count, a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'.</source>
-      <translation>Úrovne, ktoré sa majú vytvoriť, oddelené čiarkami: celé číslo 1 alebo väčšie je cieľový počet trojuholníkov, číslo menšie ako 1 (alebo percento, napr. 20 %) podiel trojuholníkov predchádzajúcej úrovne. Bežným prípadom je jedna úroveň; článok použil '1000000, 0.2, 0.2, 0.2, 0.2'.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Level sequence</source>
       <translation>Postupnosť úrovní</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>The levels to make, separated by commas: a whole number of 1 or more is a target face count, a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'.</source>
+      <translation>Úrovne, ktoré sa majú vytvoriť, oddelené čiarkami: celé číslo 1 alebo väčšie je cieľový počet trojuholníkov, číslo menšie ako 1 (alebo percento, napr. 20 %) podiel trojuholníkov predchádzajúcej úrovne. Bežným prípadom je jedna úroveň; článok použil '1000000, 0.2, 0.2, 0.2, 0.2'.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -394,7 +383,7 @@
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Level files</source>
-      <translation type="unfinished" />
+      <translation>Súbory úrovní</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -503,6 +492,13 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
+      <location filename="../algorithms/detect_edges.py" />
+      <location filename="../algorithms/triangulate_ground.py" />
+      <source>Reading {}</source>
+      <translation>Načítava sa {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
       <source>Target face counts: {}</source>
       <translation>Cieľové počty trojuholníkov: {}</translation>
     </message>
@@ -532,6 +528,11 @@
       <translation>{} úroveň {} ({:,} trojuholníkov)</translation>
     </message>
     <message>
+      <location filename="../algorithms/dependencies.py" />
+      <source>TIN Edge Detection needs the Python packages {} installed for QGIS: click Install in the message bar QGIS shows when it starts, or run the algorithm Install Python dependencies (tinedges:installdependencies, also from qgis_process).</source>
+      <translation>TIN Edge Detection potrebuje pre QGIS nainštalované balíky jazyka Python {}: kliknite na Inštalovať v lište správ, ktorú QGIS zobrazí pri spustení, alebo spustite algoritmus Inštalovať závislosti jazyka Python (tinedges:installdependencies, aj z qgis_process).</translation>
+    </message>
+    <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Detect edges (dihedral angle)</source>
       <translation>Detekcia hrán (uhol normál)</translation>
@@ -539,12 +540,7 @@
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Finds terrain edges (breaklines such as terrace rims, quarry walls, road cuts and embankments) in a TIN. For every interior edge shared by two triangles it measures the angle between their normals (0° = coplanar) and keeps the edges above the threshold, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show as false 180° edges. Boundary edges are never candidates; edges shared by more than two faces (non-manifold) are counted in the log.&lt;br&gt;&lt;br&gt;Convex edges are crests and rims, concave edges valleys and toes of slopes. Results are written in the project CRS, or in the mesh's where the project's is geographic (in degrees) or not set.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
-      <source>Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard terraces and 35° for a quarry; the angle histogram algorithm helps to choose.</source>
-      <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota. Článok použil 30° pre terasy viníc a 35° pre lom; pri výbere pomôže algoritmus „Histogramy uhlov a návrh prahovej hodnoty“.</translation>
+      <translation>Nájde terénne hrany (lomové čiary, napr. okraje terás, steny lomov, zárezy ciest a násypy) v TIN. Pre každú vnútornú hranu zdieľanú dvoma trojuholníkmi zmeria uhol medzi ich normálami (0° = koplanárne) a ponechá hrany nad prahovou hodnotou, ako v článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“.&lt;br&gt;&lt;br&gt;Sieť sa najprv vyčistí (duplicitné vrcholy sa zlúčia, duplicitné trojuholníky a trojuholníky s nulovou plochou sa vypustia) a každý trojuholník 2.5D terénu sa otočí lícom nahor, aby sa nesprávne orientované trojuholníky neprejavili ako falošné hrany s uhlom 180°. Hraničné hrany nikdy nie sú kandidátmi; hrany zdieľané viac ako dvoma trojuholníkmi (non-manifold) sa uvedú v protokole.&lt;br&gt;&lt;br&gt;Konvexné hrany sú hrebene a okraje, konkávne hrany údolia a päty svahov. Výsledky sa zapíšu v SRS projektu, alebo v SRS siete, ak je SRS projektu geografický (v stupňoch) alebo nenastavený.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -555,13 +551,18 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>Join connected selected edges of the same convexity into polylines, broken where three or more meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge.</source>
-      <translation>Spojí súvislé vybrané hrany rovnakej konvexnosti do línií, prerušených tam, kde sa stretávajú tri alebo viac hrán. Každá línia nesie svoju dĺžku a priemerný a najväčší uhol. Vypnuté: jedna línia na každú hranu trojuholníka.</translation>
+      <source>Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard terraces and 35° for a quarry; the angle histogram algorithm helps to choose.</source>
+      <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota. Článok použil 30° pre terasy viníc a 35° pre lom; pri výbere pomôže algoritmus „Histogramy uhlov a návrh prahovej hodnoty“.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Merge segments into breaklines</source>
       <translation>Spojiť úseky do lomových čiar</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
+      <source>Join connected selected edges of the same convexity into polylines, broken where three or more meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge.</source>
+      <translation>Spojí súvislé vybrané hrany rovnakej konvexnosti do línií, prerušených tam, kde sa stretávajú tri alebo viac hrán. Každá línia nesie svoju dĺžku a priemerný a najväčší uhol. Vypnuté: jedna línia na každú hranu trojuholníka.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -702,13 +703,13 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>A LAS/LAZ point cloud used instead of a mesh: its ground points (class 2) are triangulated with the defaults of 'Triangulate ground points'.</source>
-      <translation>Mračno bodov LAS/LAZ použité namiesto siete: jeho body terénu (trieda 2) sa striangulujú s predvolenými nastaveniami algoritmu „Triangulácia bodov terénu“.</translation>
+      <source>Or: point cloud to triangulate first</source>
+      <translation>Alebo: mračno bodov, ktoré sa najprv strianguluje</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Or: point cloud to triangulate first</source>
-      <translation>Alebo: mračno bodov, ktoré sa najprv strianguluje</translation>
+      <source>A LAS/LAZ point cloud used instead of a mesh: its ground points (class 2) are triangulated with the defaults of 'Triangulate ground points'.</source>
+      <translation>Mračno bodov LAS/LAZ použité namiesto siete: jeho body terénu (trieda 2) sa striangulujú s predvolenými nastaveniami algoritmu „Triangulácia bodov terénu“.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -807,19 +808,18 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°</source>
-      <translation>Úroveň {}: {:,} trojuholníkov, {:,} z {:,} vnútorných hrán nad {:.2f}°</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
       <source>Triangulating the ground points of the point cloud</source>
       <translation>Triangulácia bodov terénu z mračna bodov</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <location filename="../algorithms/triangulate_ground.py" />
-      <source>Ground TIN</source>
-      <translation>TIN terénu</translation>
+      <source>Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°</source>
+      <translation>Úroveň {}: {:,} trojuholníkov, {:,} z {:,} vnútorných hrán nad {:.2f}°</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <source>{:,} of {:,} finest-level edges persist to level {}</source>
+      <translation>{:,} z {:,} hrán najjemnejšej úrovne pretrvá po úroveň {}</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -828,13 +828,13 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Level {}</source>
-      <translation>Úroveň {}</translation>
+      <source>{} level 1 ({:,} faces)</source>
+      <translation>{} úroveň 1 ({:,} trojuholníkov)</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>{:,} of {:,} finest-level edges persist to level {}</source>
-      <translation>{:,} z {:,} hrán najjemnejšej úrovne pretrvá po úroveň {}</translation>
+      <source>Level {}</source>
+      <translation>Úroveň {}</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -847,74 +847,99 @@
       <translation>{:g}° na každej úrovni</translation>
     </message>
     <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Install Python dependencies</source>
+      <translation>Inštalovať závislosti jazyka Python</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Installs the Python packages the plugin needs (trimesh, laspy, lazrs, startinpy and pymeshlab, at the versions it was tested with) with QGIS's own Python and pip, into a folder of the QGIS profile that upgrading the plugin keeps. numpy stays QGIS's. Needs a connection to the Python package index, or a folder of wheels (offline).</source>
+      <translation>Nainštaluje balíky jazyka Python, ktoré zásuvný modul potrebuje (trimesh, laspy, lazrs, startinpy a pymeshlab, vo verziách, s ktorými bol otestovaný), vlastným Pythonom QGIS a nástrojom pip do priečinka profilu QGIS, ktorý aktualizácia zásuvného modulu zachová. numpy zostáva z QGIS. Potrebuje pripojenie k indexu balíkov jazyka Python alebo priečinok s balíkmi wheel (offline).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Wheelhouse folder (offline install)</source>
+      <translation>Priečinok s balíkmi wheel (inštalácia offline)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>A folder with the packages' wheel files (made with pip download --no-deps -r requirements.txt); pip then installs from it alone, without the network. Default: the provider setting, else the TINEDGES_WHEELHOUSE environment variable.</source>
+      <translation>Priečinok so súbormi wheel balíkov (vytvorený príkazom pip download --no-deps -r requirements.txt); pip potom inštaluje iba z neho, bez siete. Predvolene: nastavenie poskytovateľa, inak premenná prostredia TINEDGES_WHEELHOUSE.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Reinstall</source>
+      <translation>Preinštalovať</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Install again even when every package is already there at its version.</source>
+      <translation>Inštalovať znova, aj keď sú všetky balíky už nainštalované vo svojej verzii.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Packages folder</source>
+      <translation>Priečinok balíkov</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Installed packages</source>
+      <translation>Nainštalované balíky</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Every package is installed at its version ({}).</source>
+      <translation>Všetky balíky sú nainštalované vo svojej verzii ({}).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Installing {} into {}</source>
+      <translation>Inštaluje sa {} do {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>Cannot replace {}: {}; restart QGIS and run this again.</source>
+      <translation>Nedá sa nahradiť {}: {}; reštartujte QGIS a spustite to znova.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
+      <source>The packages were installed into {}, but Python still finds {} first; restart QGIS.</source>
+      <translation>Balíky sa nainštalovali do {}, ale Python stále najprv nájde {}; reštartujte QGIS.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/output.py" />
+      <source>The results are in the mesh's CRS, {}: the project's is {}.</source>
+      <translation>Výsledky sú v SRS siete, {}: SRS projektu je {}.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/output.py" />
+      <source>not set</source>
+      <translation>nenastavený</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/output.py" />
+      <source>geographic ({}), in degrees</source>
+      <translation>geografický ({}), v stupňoch</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/output.py" />
+      <source>Neither the mesh nor the project has a projected CRS; the outputs have none.</source>
+      <translation>Sieť ani projekt nemajú projektovaný SRS; výstupy nebudú mať žiadny.</translation>
+    </message>
+    <message>
       <location filename="../algorithms/parameters.py" />
       <source>TIN meshes (*.ply *.obj *.stl *.off)</source>
-      <translation type="unfinished" />
+      <translation>Siete TIN (*.ply *.obj *.stl *.off)</translation>
     </message>
     <message>
       <location filename="../algorithms/parameters.py" />
       <source>LAS, LAZ and COPC point clouds (*.las *.laz *.copc.laz)</source>
-      <translation type="unfinished" />
+      <translation>Mračná bodov LAS, LAZ a COPC (*.las *.laz *.copc.laz)</translation>
     </message>
     <message>
       <location filename="../algorithms/parameters.py" />
       <source>A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), such as the output of the triangulation or decimation algorithms.</source>
       <translation>TIN ako vrstva siete alebo súbor siete (PLY, OBJ, STL alebo OFF), napríklad výstup algoritmov triangulácie alebo decimácie.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/run_outputs.py" />
-      <source>{} is a file, not a folder: {}</source>
-      <translation>{} je súbor, nie priečinok: {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/run_outputs.py" />
-      <source>{}: the folder {} cannot be created, {} is a file.</source>
-      <translation>{}: priečinok {} nemožno vytvoriť, {} je súbor.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/run_outputs.py" />
-      <source>{}: the folder {} cannot be written.</source>
-      <translation>{}: do priečinka {} nemožno zapisovať.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/run_outputs.py" />
-      <source>{} would overwrite the input {}: choose another file.</source>
-      <translation>{} by prepísal vstup {}: zvoľte iný súbor.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/run_outputs.py" />
-      <source>{} and {} would both be written to {}: choose two different files.</source>
-      <translation>{} aj {} by sa zapísali do {}: zvoľte dva rôzne súbory.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/run_outputs.py" />
-      <source>An output would overwrite the input {}.</source>
-      <translation>Výstup by prepísal vstup {}.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/run_outputs.py" />
-      <source>Could not write the table: {}</source>
-      <translation>Tabuľku nemožno zapísať: {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/sinks.py" />
-      <source>The results are in the mesh's CRS, {}: the project's is {}.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/sinks.py" />
-      <source>not set</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/sinks.py" />
-      <source>geographic ({}), in degrees</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/sinks.py" />
-      <source>Neither the mesh nor the project has a projected CRS; the outputs have none.</source>
-      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
@@ -1108,13 +1133,13 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read in chunks, so files of tens of millions of points fit in memory.</source>
-      <translation>Vrstva mračna bodov založená na súbore LAS, LAZ alebo COPC, alebo cesta k súboru LAS/LAZ. Číta sa po častiach, takže do pamäte sa zmestia aj súbory s desiatkami miliónov bodov.</translation>
+      <source>Point cloud (LAS, LAZ or COPC)</source>
+      <translation>Mračno bodov (LAS, LAZ alebo COPC)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Point cloud (LAS, LAZ or COPC)</source>
-      <translation>Mračno bodov (LAS, LAZ alebo COPC)</translation>
+      <source>A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read in chunks, so files of tens of millions of points fit in memory.</source>
+      <translation>Vrstva mračna bodov založená na súbore LAS, LAZ alebo COPC, alebo cesta k súboru LAS/LAZ. Číta sa po častiach, takže do pamäte sa zmestia aj súbory s desiatkami miliónov bodov.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1274,7 +1299,12 @@
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Neither the input nor the project has a projected CRS; the TIN has none.</source>
-      <translation type="unfinished" />
+      <translation>Vstup ani projekt nemajú projektovaný SRS; TIN nebude mať žiadny.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/triangulate_ground.py" />
+      <source>Ground TIN</source>
+      <translation>TIN terénu</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1357,9 +1387,54 @@
       <translation>Horných p %: uhol, ktorý prekračuje najstrmších p % hrán (predvolene 5 %, približne podiel, ktorý ponechali prahové hodnoty v článku: 3.85 % nad 30° v Rači, 6.4 % nad 35° v lome). Podiel hrán určuje vopred namiesto toho, aby lom terénu odčítal z dát.</translation>
     </message>
     <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>Installing the Python packages of TIN Edge Detection…</source>
+      <translation>Inštalujú sa balíky jazyka Python pre TIN Edge Detection…</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>Cancel</source>
+      <translation>Zrušiť</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>TIN Edge Detection</source>
+      <translation>TIN Edge Detection</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>The Python packages could not be installed: {}</source>
+      <translation>Balíky jazyka Python sa nepodarilo nainštalovať: {}</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>needs the Python packages {}.</source>
+      <translation>potrebuje balíky jazyka Python {}.</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>Install</source>
+      <translation>Inštalovať</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>Installs them with QGIS's own Python (pip) into {}</source>
+      <translation>Nainštaluje ich vlastným Pythonom QGIS (pip) do {}</translation>
+    </message>
+    <message>
+      <location filename="../gui/install_dependencies.py" />
+      <source>The Python packages are installed in {}.</source>
+      <translation>Balíky jazyka Python sú nainštalované v {}.</translation>
+    </message>
+    <message>
       <location filename="../processing_provider/provider.py" />
       <source>Python interpreter for the worker processes: decimation, second core of the triangulation (empty: the one beside QGIS's Python)</source>
       <translation>Interpreter Pythonu pre pomocné procesy: decimácia, druhé jadro triangulácie (prázdne: ten vedľa Pythonu QGIS)</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/provider.py" />
+      <source>Folder of wheels to install the Python dependencies from, offline (empty: the package index, or the TINEDGES_WHEELHOUSE environment variable)</source>
+      <translation>Priečinok s balíkmi wheel na inštaláciu závislostí jazyka Python offline (prázdne: index balíkov alebo premenná prostredia TINEDGES_WHEELHOUSE)</translation>
     </message>
     <message>
       <location filename="../processing_provider/provider.py" />

@@ -2,20 +2,22 @@
 import configparser
 import os
 
-from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingProvider
+from qgis.core import QgsApplication, QgsProcessingProvider
 from qgis.PyQt.QtGui import QIcon
 
 from ..algorithms.angle_histogram import AngleHistogramAlgorithm
 from ..algorithms.base import tr
+from ..algorithms import dependencies
 from ..algorithms.decimate_mesh import DecimateMeshAlgorithm
 from ..algorithms.detect_edges import DetectEdgesAlgorithm
 from ..algorithms.edge_hierarchy import EdgeHierarchyAlgorithm
+from ..algorithms.install_dependencies import InstallDependenciesAlgorithm
 from ..algorithms.tiled_workflow import TiledWorkflowAlgorithm
 from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
 from ..core.interpreter import INTERPRETER_SETTING_NAME
+from .models import ShippedModel, model_files
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
-MODELS_DIR = os.path.join(PLUGIN_DIR, "models")
 
 
 def plugin_version():
@@ -26,7 +28,10 @@ def plugin_version():
 
 class TinEdgesProvider(QgsProcessingProvider):
     def load(self):
-        """Adds the provider's setting to Processing's options (Settings > Options > Processing)."""
+        """Puts the profile's packages folder on sys.path; adds the provider's settings to Processing's options
+        (Settings > Options > Processing)."""
+        dependencies.activate()
+        QgsApplication.processingRegistry().providerAdded.connect(self._reload_models)
         try:
             from processing.core.ProcessingConfig import ProcessingConfig, Setting
         except ImportError:  # QGIS without its Processing plugin: the setting is read from QgsSettings alone
@@ -37,29 +42,40 @@ class TinEdgesProvider(QgsProcessingProvider):
             tr("Python interpreter for the worker processes: decimation, second core of the triangulation (empty: the one beside QGIS's Python)"), "",
             valuetype=Setting.FILE,
         ))
+        ProcessingConfig.addSetting(Setting(
+            self.name(), dependencies.WHEELHOUSE_SETTING_NAME,
+            tr("Folder of wheels to install the Python dependencies from, offline (empty: the package index, "
+               "or the TINEDGES_WHEELHOUSE environment variable)"), "",
+            valuetype=Setting.FOLDER,
+        ))
         ProcessingConfig.readSettings()
         self.refreshAlgorithms()
         return True
 
+    def _reload_models(self, provider_id):
+        """A model's steps are this provider's algorithms, found only once it is registered (after load()):
+        without them the model has no outputs. So its algorithms load again then."""
+        if provider_id == self.id():
+            self.refreshAlgorithms()
+
     def unload(self):
+        QgsApplication.processingRegistry().providerAdded.disconnect(self._reload_models)
         try:
             from processing.core.ProcessingConfig import ProcessingConfig
         except ImportError:
             return
-        if INTERPRETER_SETTING_NAME in ProcessingConfig.settings:
-            ProcessingConfig.removeSetting(INTERPRETER_SETTING_NAME)
+        for name in (INTERPRETER_SETTING_NAME, dependencies.WHEELHOUSE_SETTING_NAME):
+            if name in ProcessingConfig.settings:
+                ProcessingConfig.removeSetting(name)
 
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
         for algorithm in (DetectEdgesAlgorithm(), DecimateMeshAlgorithm(), AngleHistogramAlgorithm(),
-                          TriangulateGroundAlgorithm(), EdgeHierarchyAlgorithm(), TiledWorkflowAlgorithm()):
+                          TriangulateGroundAlgorithm(), EdgeHierarchyAlgorithm(), TiledWorkflowAlgorithm(),
+                          InstallDependenciesAlgorithm()):
             self.addAlgorithm(algorithm)
         # the shipped graphical models, which users can open and adapt in the modeler
-        for name in sorted(os.listdir(MODELS_DIR)):
-            model = QgsProcessingModelAlgorithm()
-            if name.endswith(".model3") and model.fromFile(os.path.join(MODELS_DIR, name)):
-                # a model input's help lives in the help content; show it in the dialog too
-                for definition in model.parameterDefinitions():
-                    definition.setHelp(definition.help() or model.helpContent().get(definition.name(), ""))
+        for model in map(ShippedModel, model_files()):
+            if model.loaded:
                 self.addAlgorithm(model)
 
     def id(self):

@@ -27,6 +27,16 @@ def shared_sample(name):
 
 
 _KEEP_ALIVE = []
+WHEELHOUSE = os.path.join(ROOT, "build", "wheelhouse")
+
+
+@pytest.fixture(scope="session")
+def wheelhouse():
+    """build/wheelhouse: the wheels of requirements.txt, downloaded once by make setup (here if it has not)."""
+    import subprocess
+
+    subprocess.run(["bash", os.path.join(ROOT, "scripts", "setup-debian.sh"), "wheelhouse"], check=True)
+    return WHEELHOUSE
 
 
 @pytest.fixture(scope="session")

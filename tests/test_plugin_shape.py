@@ -19,6 +19,8 @@ def test_metadata_declares_the_supported_qgis_range():
     assert general["supportsQt6"] == "True"
     assert general["hasProcessingProvider"] == "yes"
     assert os.path.isfile(os.path.join(ROOT, general["icon"]))
+    assert general["license"] == "GPL-3.0-or-later"
+    assert "GPL-3.0-or-later" in general["about"]
 
 
 def test_core_imports_without_qgis():
@@ -100,6 +102,11 @@ def test_package_holds_the_plugin_without_tests(tmp_path):
     names = zipfile.ZipFile(archive).namelist()
     assert all(name.startswith("tin_edge_detection/") for name in names)
     assert "tin_edge_detection/metadata.txt" in names
+    # what installs the packages: the pins it reads and the message bar's module
+    assert {"tin_edge_detection/requirements.txt", "tin_edge_detection/gui/install_dependencies.py"} <= set(names)
+    licence = zipfile.ZipFile(archive).read("tin_edge_detection/LICENSE").decode("utf-8")
+    assert "GNU GENERAL PUBLIC LICENSE" in licence and "Version 3, 29 June 2007" in licence
+    assert "END OF TERMS AND CONDITIONS" in licence  # the full text, not a notice
     assert "tin_edge_detection/core/dihedral.py" in names
     assert "tin_edge_detection/core/synthetic.py" not in names  # test data lives in tests/synthetic.py
     assert "tin_edge_detection/i18n/tin_edge_detection_sk.qm" in names
@@ -157,3 +164,19 @@ def test_the_interpreter_override_is_a_processing_setting(provider):
         assert QgsSettings().value(INTERPRETER_SETTING) == "/usr/bin/python3"
     finally:
         ProcessingConfig.setSettingValue(INTERPRETER_SETTING_NAME, "")
+
+
+def test_the_wheelhouse_setting_comes_before_the_environment_variable(provider, monkeypatch, tmp_path):
+    from processing.core.ProcessingConfig import ProcessingConfig
+
+    from tin_edge_detection.algorithms import dependencies
+
+    assert ProcessingConfig.settings[dependencies.WHEELHOUSE_SETTING_NAME].group == provider.name()
+    monkeypatch.setenv("TINEDGES_WHEELHOUSE", "/from/the/environment")
+    assert dependencies.configured_wheelhouse() == "/from/the/environment"
+    ProcessingConfig.setSettingValue(dependencies.WHEELHOUSE_SETTING_NAME, str(tmp_path))  # it must exist
+    try:
+        assert dependencies.configured_wheelhouse() == str(tmp_path)
+    finally:
+        ProcessingConfig.setSettingValue(dependencies.WHEELHOUSE_SETTING_NAME, "")
+    assert dependencies.configured_wheelhouse() == "/from/the/environment"

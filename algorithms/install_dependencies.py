@@ -1,0 +1,91 @@
+"""tinedges:installdependencies — installs the pinned Python packages, for qgis_process users and the toolbox."""
+from qgis.core import (
+    Qgis,
+    QgsProcessingException,
+    QgsProcessingOutputFolder,
+    QgsProcessingOutputString,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterFile,
+)
+
+from ..core import packages
+from ..core.child import WorkerError
+from ..core.errors import Canceled
+from . import dependencies
+from .base import TinEdgesAlgorithm
+
+LOG_TAIL = 3000  # characters of pip's log in the error message
+
+
+class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
+    NAME = "installdependencies"
+    WHEELHOUSE = "WHEELHOUSE"
+    REINSTALL = "REINSTALL"
+    FOLDER = "FOLDER"
+    INSTALLED = "INSTALLED"
+
+    def display_name(self):
+        return self.tr("Install Python dependencies")
+
+    def group(self):  # at the provider's top level: it belongs to no step of the workflow
+        return ""
+
+    def groupId(self):  # noqa: N802 (QGIS API name)
+        return ""
+
+    def short_help(self):
+        return self.tr(
+            "Installs the Python packages the plugin needs (trimesh, laspy, lazrs, startinpy and pymeshlab, at the "
+            "versions it was tested with) with QGIS's own Python and pip, into a folder of the QGIS profile that "
+            "upgrading the plugin keeps. numpy stays QGIS's. Needs a connection to the Python package index, or "
+            "a folder of wheels (offline)."
+        )
+
+    def canExecute(self):  # noqa: N802 (QGIS API name): it is what makes the others executable
+        return True, ""
+
+    def initAlgorithm(self, config=None):  # noqa: N802
+        wheelhouse = QgsProcessingParameterFile(
+            self.WHEELHOUSE, self.tr("Wheelhouse folder (offline install)"),
+            behavior=QgsProcessingParameterFile.Behavior.Folder, optional=True,
+            defaultValue=dependencies.configured_wheelhouse() or None,
+        )
+        wheelhouse.setHelp(self.tr(
+            "A folder with the packages' wheel files (made with pip download --no-deps -r requirements.txt); "
+            "pip then installs from it alone, without the network. Default: the provider setting, "
+            "else the TINEDGES_WHEELHOUSE environment variable."))
+        reinstall = QgsProcessingParameterBoolean(self.REINSTALL, self.tr("Reinstall"), False)
+        reinstall.setHelp(self.tr("Install again even when every package is already there at its version."))
+        reinstall.setFlags(reinstall.flags() | Qgis.ProcessingParameterFlag.Advanced)
+        for parameter in (wheelhouse, reinstall):
+            self.addParameter(parameter)
+        self.addOutput(QgsProcessingOutputFolder(self.FOLDER, self.tr("Packages folder")))
+        self.addOutput(QgsProcessingOutputString(self.INSTALLED, self.tr("Installed packages")))
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        folder = dependencies.packages_folder()
+        pins = ", ".join(str(pin) for pin in packages.read_requirements())
+        results = {self.FOLDER: folder, self.INSTALLED: pins}
+        if not dependencies.problems() and not self.parameterAsBoolean(parameters, self.REINSTALL, context):
+            feedback.pushInfo(self.tr("Every package is installed at its version ({}).").format(pins))
+            return results
+        wheels = self.parameterAsFile(parameters, self.WHEELHOUSE, context) or dependencies.configured_wheelhouse()
+        feedback.pushInfo(self.tr("Installing {} into {}").format(pins, folder))
+        try:
+            dependencies.install(lambda fraction: feedback.setProgress(100.0 * fraction), feedback.isCanceled,
+                                 feedback.pushConsoleInfo, wheelhouse=wheels)
+        except Canceled:
+            return {}
+        except packages.InstallError as exc:
+            raise QgsProcessingException(f"{exc}\n{exc.log[-LOG_TAIL:]}") from exc
+        except WorkerError as exc:
+            raise QgsProcessingException(str(exc)) from exc
+        except OSError as exc:  # the folder could not be replaced (on Windows, while QGIS has it loaded)
+            raise QgsProcessingException(self.tr("Cannot replace {}: {}; restart QGIS and run this again.").format(
+                folder, exc)) from exc
+        left = dependencies.problems()
+        if left:  # installed, yet other versions come first on Python's path
+            raise QgsProcessingException(self.tr(
+                "The packages were installed into {}, but Python still finds {} first; restart QGIS."
+            ).format(folder, packages.describe(left)))
+        return results

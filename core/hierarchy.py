@@ -1,4 +1,6 @@
 """Edge hierarchy: how far up the decimation levels each detected edge survives."""
+from dataclasses import dataclass
+
 import numpy as np
 
 # The paper's colours (level 2 yellow, 3 orange, 4 red, 5 burgundy), with finer levels light:
@@ -27,6 +29,41 @@ def default_tolerance(finest_median_edge, finest_faces, level_faces):
     return 0.5 * float(finest_median_edge) * float(np.sqrt(finest_faces / max(level_faces, 1)))
 
 
+# The persistence rule (README, "Edge hierarchy"): a finest-level edge persists to level k
+# when at every level 2..k an edge of the same convexity, running within MATCH_ANGLE_DEG of
+# its direction, lies within the level's tolerance of at least MATCH_SHARE of its length,
+# measured at SAMPLES_PER_EDGE points along it.
+MATCH_ANGLE_DEG = 20.0
+MATCH_SHARE = 0.5
+SAMPLES_PER_EDGE = 5
+CHANCE_SEGMENTS = 20_000  # random segments of the chance baseline
+CHANCE_SEED = 0
+
+
+@dataclass(frozen=True)
+class Segments:
+    """Edges in plan: start (s, 2), end (s, 2), convexity (s,) int (dihedral.CONVEX / CONCAVE)."""
+
+    start: np.ndarray
+    end: np.ndarray
+    convexity: np.ndarray
+
+    def __len__(self):
+        return len(self.start)
+
+    def subset(self, index):
+        return Segments(self.start[index], self.end[index], self.convexity[index])
+
+    def lengths(self):
+        return np.linalg.norm(self.end - self.start, axis=1)
+
+    def directions(self):
+        """(s, 2) unit vectors in plan; NaN for a segment without length in plan."""
+        d = self.end - self.start
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return d / self.lengths()[:, None]
+
+
 def _point_segment_distance(points, start, end):
     """XY distance from points to segments (row by row)."""
     d = end - start
@@ -35,53 +72,90 @@ def _point_segment_distance(points, start, end):
     return np.linalg.norm(points - (start + t[:, None] * d), axis=1)
 
 
-def near_any_segment(points, start, end, tolerance):
-    """True where a point lies within `tolerance` (XY) of one of the segments start->end.
+def sample_along(segments, step=None, count=None):
+    """Points along each segment: `count` at the centres of equal parts, or every `step` from end to end
+    (both ends included). Returns (points (p, 2), owner (p,) the segment of each point)."""
+    if count is not None:
+        pieces = np.full(len(segments), count, dtype=np.int64)
+        t = np.tile((np.arange(count) + 0.5) / count, len(segments))
+    else:
+        pieces = np.maximum(np.ceil(segments.lengths() / step).astype(np.int64), 1) + 1
+        offset = np.arange(pieces.sum()) - np.repeat(np.cumsum(pieces) - pieces, pieces)
+        t = offset / np.repeat(pieces - 1, pieces)
+    owner = np.repeat(np.arange(len(segments)), pieces)
+    return segments.start[owner] + t[:, None] * (segments.end - segments.start)[owner], owner
 
-    The segments are sampled every tolerance/2; a k-d tree finds each point's
-    nearest samples, and the exact point-to-segment distance decides.
+
+def matched_share(fine, coarse, tolerance, max_angle_deg=MATCH_ANGLE_DEG, samples=SAMPLES_PER_EDGE):
+    """(s,) share of each fine segment's sample points that lie within `tolerance` (XY) of a coarse
+    segment of the same convexity whose direction differs by at most max_angle_deg.
+
+    Candidate pairs come from two k-d trees (fine samples against coarse samples every tolerance/2:
+    any segment within the tolerance has a sample within tolerance * 1.25); the exact point-to-segment
+    distance, the direction and the convexity then decide.
     """
     from scipy.spatial import cKDTree
 
-    if len(points) == 0 or len(start) == 0:
-        return np.zeros(len(points), dtype=bool)
-    step = tolerance / 2.0
-    lengths = np.linalg.norm(end - start, axis=1)
-    pieces = np.maximum(np.ceil(lengths / step).astype(np.int64), 1)
-    owner = np.repeat(np.arange(len(start)), pieces + 1)
-    offset = np.arange(len(owner)) - np.repeat(np.cumsum(pieces + 1) - (pieces + 1), pieces + 1)
-    t = offset / np.repeat(pieces, pieces + 1)
-    samples = start[owner] + t[:, None] * (end - start)[owner]
-    tree = cKDTree(samples)
-    # any segment within the tolerance has a sample within tolerance + step/2
-    k = min(8, len(samples))
-    distance, index = tree.query(points, k=k, distance_upper_bound=tolerance + step / 2.0)
-    distance, index = distance.reshape(len(points), k), index.reshape(len(points), k)
-    hit = np.zeros(len(points), dtype=bool)
-    for column in range(k):
-        candidate = np.isfinite(distance[:, column]) & ~hit
-        if not candidate.any():
-            break
-        seg = owner[index[candidate, column]]
-        exact = _point_segment_distance(points[candidate], start[seg], end[seg])
-        hit[np.flatnonzero(candidate)[exact <= tolerance]] = True
-    return hit
+    if len(fine) == 0 or len(coarse) == 0:
+        return np.zeros(len(fine))
+    points, owner = sample_along(fine, count=samples)
+    coarse_points, coarse_owner = sample_along(coarse, step=tolerance / 2.0)
+    pairs = cKDTree(points).sparse_distance_matrix(
+        cKDTree(coarse_points), 1.25 * tolerance, output_type="ndarray")
+    point = pairs["i"].astype(np.int64)
+    segment = np.unique(point * len(coarse) + coarse_owner[pairs["j"]])
+    point, segment = np.divmod(segment, len(coarse))
+    mine = owner[point]
+    cos_limit = np.cos(np.radians(max_angle_deg))
+    ok = fine.convexity[mine] == coarse.convexity[segment]
+    ok &= np.abs((fine.directions()[mine] * coarse.directions()[segment]).sum(axis=1)) >= cos_limit
+    ok &= _point_segment_distance(points[point], coarse.start[segment], coarse.end[segment]) <= tolerance
+    matched = np.zeros(len(points), dtype=bool)
+    matched[point[ok]] = True
+    return np.bincount(owner, weights=matched, minlength=len(fine)) / samples
 
 
-def persistence(finest, coarser, tolerances):
-    """The coarsest level at which each finest-level edge still has a match.
+def persistence(finest, coarser, tolerances, max_angle_deg=MATCH_ANGLE_DEG, min_share=MATCH_SHARE):
+    """The last level up to which each finest-level edge has a match at every level in turn.
 
-    finest: (midpoints (k, 2), convexity (k,)) of the finest level's selected edges.
-    coarser: per coarser level, (start (s, 2), end (s, 2), convexity (s,)) of its selected edges.
-    tolerances: per coarser level, the XY match distance.
-    Returns (k,) ints: 1 for edges found only at the finest level, up to len(coarser) + 1.
+    finest: Segments of the finest level's selected edges; coarser: Segments per coarser level;
+    tolerances: per coarser level, the XY match distance. Returns (s,) ints: 1 for edges without a
+    match at level 2, up to len(coarser) + 1 (see matched_share for what a match is).
     """
-    midpoints, convexity = finest
-    level = np.ones(len(midpoints), dtype=np.int64)
-    for number, ((start, end, kind), tolerance) in enumerate(zip(coarser, tolerances), start=2):
-        for sign in np.unique(convexity):
-            mine = convexity == sign
-            theirs = kind == sign
-            found = near_any_segment(midpoints[mine], start[theirs], end[theirs], tolerance)
-            level[np.flatnonzero(mine)[found]] = number
+    level = np.ones(len(finest), dtype=np.int64)
+    alive = np.arange(len(finest))
+    for number, (coarse, tolerance) in enumerate(zip(coarser, tolerances), start=2):
+        share = matched_share(finest.subset(alive), coarse, tolerance, max_angle_deg)
+        alive = alive[share >= min_share]
+        level[alive] = number
     return level
+
+
+def random_points_in(vertices, faces, count, rng):
+    """(count, 2) points uniform in the plan area of the triangles (a face drawn by its XY area)."""
+    a, b, c = (vertices[faces[:, i], :2] for i in range(3))
+    area = np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
+    face = rng.choice(len(faces), size=count, p=area / area.sum())
+    u, v = rng.random(count), rng.random(count)
+    flip = u + v > 1
+    u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
+    return a[face] + u[:, None] * (b[face] - a[face]) + v[:, None] * (c[face] - a[face])
+
+
+def chance_segments(finest, vertices, faces, count=CHANCE_SEGMENTS, seed=CHANCE_SEED):
+    """Random segments with the finest edges' lengths, directions and convexities (drawn with
+    replacement), centred at points uniform inside the TIN's footprint (vertices (n, 3), faces (m, 3))."""
+    rng = np.random.default_rng(seed)
+    if len(finest) == 0:
+        return finest
+    pick = rng.integers(0, len(finest), count)
+    half = 0.5 * (finest.end - finest.start)[pick]
+    centre = random_points_in(vertices, faces, count, rng)
+    return Segments(centre - half, centre + half, finest.convexity[pick])
+
+
+def persisting_share(levels, count):
+    """(count,) share of edges with a persistence of at least 1..count (levels (s,) from persistence)."""
+    if len(levels) == 0:
+        return np.zeros(count)
+    return np.array([(levels >= k).mean() for k in range(1, count + 1)])

@@ -1,7 +1,16 @@
 """core: persistence of edges across levels, and the level colours."""
 import numpy as np
 
-from tin_edge_detection.core.hierarchy import default_tolerance, level_colour, near_any_segment, persistence
+from tin_edge_detection.core.hierarchy import (
+    MATCH_ANGLE_DEG,
+    Segments,
+    chance_segments,
+    default_tolerance,
+    level_colour,
+    matched_share,
+    persistence,
+    persisting_share,
+)
 
 
 def test_paper_colours_for_five_levels():
@@ -14,32 +23,87 @@ def test_paper_colours_for_five_levels():
     assert level_colour(7, 7) == "#800026" and level_colour(1, 2) == light
 
 
-def test_point_to_segment_matching_is_exact_at_the_tolerance():
-    start = np.array([[0.0, 0.0]])
-    end = np.array([[10.0, 0.0]])
-    points = np.array([[5.0, 0.99], [5.0, 1.01], [10.9, 0.0], [11.1, 0.0], [-0.5, 0.5]])
-    assert near_any_segment(points, start, end, 1.0).tolist() == [True, False, True, False, True]
+def along_x(x0, x1, y, convexity=1):
+    return Segments(np.array([[x0, y]], float), np.array([[x1, y]], float), np.array([convexity]))
 
 
-def test_persistence_is_the_coarsest_matching_level():
-    y = np.arange(0.0, 100.0, 2.0) + 1.0
-    rim = np.column_stack([np.full_like(y, 50.0), y])  # a rim along x = 50
-    bump = np.array([[20.0, 20.0], [80.0, 70.0]])
-    midpoints = np.concatenate([rim, bump])
-    convexity = np.r_[np.ones(len(rim), int), np.ones(2, int)]
-    # coarser levels: the rim drawn with ever longer segments, slightly displaced; no bumps
+def join(*parts):
+    return Segments(*(np.concatenate([getattr(p, name) for p in parts]) for name in ("start", "end", "convexity")))
+
+
+def test_match_share_counts_samples_within_the_tolerance_of_a_parallel_edge():
+    fine = along_x(0.0, 10.0, 0.0)  # samples at x = 1, 3, 5, 7, 9
+    # 1 m beside it over x 0..4: the samples at 1 and 3 lie exactly 1 m off, the one at 5 sqrt(2) m
+    assert matched_share(fine, along_x(0.0, 4.0, 1.0), 1.0).tolist() == [0.4]
+    assert matched_share(fine, along_x(0.0, 4.0, 1.01), 1.0).tolist() == [0.0]
+    assert matched_share(fine, along_x(-5.0, 15.0, 0.5), 1.0).tolist() == [1.0]
+    assert matched_share(fine, along_x(-5.0, 15.0, 0.5, convexity=-1), 1.0).tolist() == [0.0]
+
+
+def test_match_needs_the_direction_within_the_stated_angle():
+    fine = along_x(0.0, 10.0, 0.0)
+    # every sample lies within 4 sin 21° = 1.43 m of a line through the middle at up to 21°
+    for degrees in (19.0, -19.0, 161.0, 21.0, -21.0, 90.0):
+        direction = np.array([np.cos(np.radians(degrees)), np.sin(np.radians(degrees))])
+        coarse = Segments((np.array([5.0, 0.0]) - 20 * direction)[None], (np.array([5.0, 0.0]) + 20 * direction)[None],
+                          np.array([1]))
+        expected = 1.0 if abs(np.cos(np.radians(degrees))) >= np.cos(np.radians(MATCH_ANGLE_DEG)) else 0.0
+        assert matched_share(fine, coarse, 2.0).tolist() == [expected]
+        assert expected == (1.0 if abs(degrees) in (19.0, 161.0) else 0.0)
+
+
+def test_persistence_needs_a_match_at_every_level_in_turn():
+    rim = along_x(0.0, 10.0, 0.0)
+    gap = along_x(0.0, 10.0, 0.0)  # matched at levels 3 and 4 but not at 2
+    short = along_x(20.0, 30.0, 0.0)  # matched over 40 % of its length only
+    fine = join(rim, along_x(0.0, 10.0, 50.0), short)
+    level2 = join(along_x(-5.0, 15.0, 0.3), along_x(20.0, 24.0, 0.3))
+    level3 = join(along_x(-5.0, 15.0, 0.6), along_x(-5.0, 15.0, 50.0), along_x(20.0, 24.0, 0.6))
+    level4 = join(along_x(-5.0, 15.0, 0.9), along_x(-5.0, 15.0, 50.0))
+    assert gap.start.tolist() == rim.start.tolist()
+    assert persistence(fine, [level2, level3, level4], [1.0, 1.0, 1.0]).tolist() == [4, 1, 1]
+    assert persistence(fine, [level2, level3, level4], [1.0, 1.0, 0.5]).tolist() == [3, 1, 1]
+
+
+def test_rims_persist_and_bumps_do_not_on_drawn_levels():
+    y = np.arange(0.0, 100.0, 2.0)
+    rim = Segments(np.column_stack([np.full_like(y, 50.0), y]), np.column_stack([np.full_like(y, 50.0), y + 2.0]),
+                   np.ones(len(y), int))
+    bump = Segments(np.array([[20.0, 20.0], [80.0, 70.0]]), np.array([[21.0, 21.0], [81.0, 69.0]]), np.ones(2, int))
     levels = []
     for shift, step in ((0.5, 10.0), (1.0, 25.0), (1.5, 50.0)):
         ys = np.arange(0.0, 100.0 + step / 2, step)
-        start = np.column_stack([np.full(len(ys) - 1, 50.0 + shift), ys[:-1]])
-        end = np.column_stack([np.full(len(ys) - 1, 50.0 + shift), ys[1:]])
-        levels.append((start, end, np.ones(len(start), int)))
-    result = persistence((midpoints, convexity), levels, [2.0, 2.0, 2.0])
-    assert (result[: len(rim)] == 4).all()
-    assert (result[len(rim):] == 1).all()
-    # a concave edge does not match a convex one at the same place
-    concave = persistence((rim[:3], -np.ones(3, int)), levels, [2.0, 2.0, 2.0])
-    assert (concave == 1).all()
+        levels.append(Segments(np.column_stack([np.full(len(ys) - 1, 50.0 + shift), ys[:-1]]),
+                               np.column_stack([np.full(len(ys) - 1, 50.0 + shift), ys[1:]]),
+                               np.ones(len(ys) - 1, int)))
+    result = persistence(join(rim, bump), levels, [2.0, 2.0, 2.0])
+    assert result.tolist() == [4] * len(y) + [1, 1]
+
+
+def test_chance_segments_keep_the_edges_and_fall_inside_the_footprint():
+    # an L-shaped footprint: the squares [0, 10]² and [10, 20] × [0, 10], not [10, 20] × [10, 20]
+    vertices = np.array([[0, 0, 0], [10, 0, 0], [10, 10, 0], [0, 10, 0], [20, 0, 0], [20, 10, 0]], float)
+    faces = np.array([[0, 1, 2], [0, 2, 3], [1, 4, 5], [1, 5, 2]])
+    fine = join(along_x(0.0, 2.0, 0.0, 1), along_x(0.0, 0.0, 0.0, -1))
+    fine = Segments(fine.start, np.array([[2.0, 0.0], [0.0, 3.0]]), fine.convexity)
+    drawn = chance_segments(fine, vertices, faces, count=5000, seed=4)
+    again = chance_segments(fine, vertices, faces, count=5000, seed=4)
+    assert np.array_equal(drawn.start, again.start) and np.array_equal(drawn.convexity, again.convexity)
+    vectors = {tuple(np.round(v, 9)) + (c,) for v, c in zip(drawn.end - drawn.start, drawn.convexity)}
+    assert vectors == {(2.0, 0.0, 1), (0.0, 3.0, -1)}
+    centre = 0.5 * (drawn.start + drawn.end)
+    assert ((centre >= 0) & (centre <= [20, 10])).all()
+    assert abs((centre[:, 0] > 10).mean() - 0.5) < 0.03  # both squares alike, by area
+
+
+def test_chance_baseline_of_one_long_line_is_its_buffer_share():
+    """Short segments along x, placed at random in a 100 m square: within 1 m of the line y = 50
+    over more than half their length in 2 % of cases (a band 2 m wide)."""
+    vertices = np.array([[0, 0, 0], [100, 0, 0], [100, 100, 0], [0, 100, 0]], float)
+    faces = np.array([[0, 1, 2], [0, 2, 3]])
+    drawn = chance_segments(along_x(0.0, 0.01, 0.0), vertices, faces, count=20000, seed=1)
+    share = persisting_share(persistence(drawn, [along_x(-10.0, 110.0, 50.0)], [1.0]), 2)
+    assert share[0] == 1.0 and abs(share[1] - 0.02) < 0.004
 
 
 def test_default_tolerance_follows_the_expected_edge_length():

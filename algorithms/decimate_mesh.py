@@ -26,6 +26,7 @@ from qgis.PyQt.QtCore import QMetaType
 
 from ..core.child import WorkerError
 from ..core.decimate import QecdOptions, check_pymeshlab, decimate_in_worker
+from ..core.dihedral import folded_faces
 from ..core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter
 from ..core.errors import Canceled, MeshError, check_canceled
 from ..core.levels import expected_faces, parse_levels
@@ -48,6 +49,8 @@ TABLE_FIELDS = (
     ("step", QMetaType.Type.QString),
     ("vertices", QMetaType.Type.LongLong),
     ("faces", QMetaType.Type.LongLong),
+    ("removed_faces", QMetaType.Type.LongLong),
+    ("folded_faces", QMetaType.Type.LongLong),
 )
 _DEFAULTS = QecdOptions()
 
@@ -130,8 +133,11 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             self.TABLE, self.tr("Level table"), QgsProcessing.SourceType.TypeVector
         )
         table.setHelp(self.tr(
-            "A table without geometry, one row for the input (level 0) and one per level: level, step as "
-            "given, vertices and faces."
+            "A table without geometry, one row for the original (level 0) and one per level (the paper's "
+            "Tab. 3): level, step as given, vertices and faces as written, the faces removed after MeshLab "
+            "(both sides of back-to-back flaps its collapses leave, and duplicates; on the original: the "
+            "cleaning on reading) and the folded faces (facing down against the rest: the surface folded "
+            "over itself)."
         ))
         self.addParameter(table)
 
@@ -225,11 +231,15 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         steps.setCurrentStep(1)
         feedback.pushInfo(self.tr("Decimating with pymeshlab in {}").format(interpreter))
         counts = [len(faces)]
+        cleaning = [(report.faces_in - report.faces_out, folded_faces(vertices, faces))]
 
-        def log_level(number, n_vertices, n_faces):
+        def log_level(number, n_vertices, n_faces, removed, folded):
             level = levels[number - 1]
-            feedback.pushInfo(self.tr("Level {} ({}): {:,} faces, {:,} vertices").format(
-                number, level.text, n_faces, n_vertices))
+            feedback.pushInfo(self.tr(
+                "Level {} ({}): {:,} faces, {:,} vertices; {:,} faces removed after MeshLab (back-to-back "
+                "flaps, duplicates), {:,} folded faces (facing down)"
+            ).format(number, level.text, n_faces, n_vertices, removed, folded))
+            cleaning.append((removed, folded))
             target = level.target(counts[-1])
             if target >= counts[-1]:
                 feedback.pushWarning(self.tr(
@@ -257,8 +267,10 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             paths = self._write_levels(folder, mesh, decimated, steps)
         except Canceled:
             return {}
-        rows = [[0, "input", len(vertices), len(faces)]]
-        rows += [[k, level.text, len(v), len(f)] for k, (level, (v, f)) in enumerate(zip(levels, decimated), 1)]
+        steps_given = ["original"] + [level.text for level in levels]
+        meshes = [(vertices, faces)] + decimated
+        rows = [[k, step, len(v), len(f), *counts] for k, (step, (v, f), counts) in
+                enumerate(zip(steps_given, meshes, cleaning))]
         table_id = write_table(self, parameters, self.TABLE, context, TABLE_FIELDS, rows)
 
         self._load_levels(context, mesh, paths, decimated)

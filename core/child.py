@@ -21,7 +21,7 @@ EXIT_MESH_ERROR = 2
 EXIT_NO_PYMESHLAB = 3
 PROGRESS = "PROGRESS"
 LEVEL = "LEVEL"
-OnLevel = Callable[[int, int, int], None]  # told a LEVEL line's number, vertex and face counts
+OnLevel = Callable[..., None]  # told a LEVEL line's number and counts (decimation: vertices, faces, faces removed, folded)
 
 
 class WorkerError(RuntimeError):

@@ -96,6 +96,24 @@ def first_occurrence(rows: np.ndarray, exact_key: Optional[np.ndarray] = None) -
     return rep
 
 
+def winding(faces: np.ndarray) -> np.ndarray:
+    """(m,) +1 or -1: the parity of the permutation that sorts each face's corners (m, 3): two faces on
+    the same corners wound oppositely differ."""
+    a, b, c = (faces[:, k].astype(np.int64) for k in range(3))
+    return np.sign((b - a) * (c - a) * (c - b))
+
+
+def drop_flaps(faces: np.ndarray) -> np.ndarray:
+    """faces (m, 3) without the back-to-back pairs that MeshLab's collapses leave: faces on the same three
+    corners wound both ways, a flap of no area hinged on the surface (it adds a non-manifold edge and
+    false 180° angles). Both sides go; a duplicate wound alike is clean_mesh's to merge."""
+    corners = _sorted_corners(faces)
+    group = first_occurrence(corners, exact_key=_packed_key(corners, int(faces.max()) + 1))
+    sides = np.zeros(len(faces), dtype=np.int8)
+    np.bitwise_or.at(sides, group, np.where(winding(faces) > 0, 1, 2).astype(np.int8))
+    return faces[sides[group] != 3]
+
+
 def clean_mesh(vertices: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.ndarray, CleanReport]:
     """Merge duplicate vertices, drop degenerate and duplicate faces and unused vertices.
 

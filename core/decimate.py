@@ -20,6 +20,8 @@ import numpy as np
 from .child import (
     EXIT_NO_PYMESHLAB, WORKER, OnLevel, WorkerError, clean_environment, describe_failure, no_console, run_worker,
 )
+from .cleaning import clean_mesh, drop_flaps
+from .dihedral import folded_faces
 from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import local_frame
 from .interpreter import INTERPRETER_SETTING_LABEL
@@ -64,15 +66,26 @@ class QecdOptions:
 # ---------------------------------------------------------------- the child's side
 
 
+def clean_level(local: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.ndarray, int]:
+    """A level as it is written: MeshLab's flaps dropped, then clean_mesh.
+    Returns (vertices (n, 3), faces (m, 3), the number of faces removed)."""
+    vertices, cleaned, report = clean_mesh(local, drop_flaps(faces))
+    return vertices, cleaned, len(faces) - report.faces_out
+
+
 def decimate_levels(
     vertices: np.ndarray, faces: np.ndarray, levels: Sequence[Level], options: QecdOptions = QecdOptions(),
     progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
-) -> Iterator[Tuple[np.ndarray, np.ndarray]]:
-    """Yield (vertices (n, 3) float64, faces (m, 3) int64) of each level, each decimated from the one before it.
+) -> Iterator[Tuple[np.ndarray, np.ndarray, int]]:
+    """Yield (vertices (n, 3) float64, faces (m, 3) int64, faces removed) of each level, each decimated
+    from the one before it.
 
     pymeshlab gets the mesh relative to its minimum corner and the results are
     moved back: the quadric error metric is badly conditioned at national-grid
     coordinates, so the result would otherwise depend on where the data sits.
+    Each level is cleaned (clean_level) and, where that removed faces, the next
+    one is decimated from the cleaned level, so every level is what its file holds.
+    A step that asks for no fewer faces than it starts from leaves the mesh as it is.
     Progress comes once the mesh is in MeshLab, then per level (the filter is
     one blocking call), weighted by the faces each level starts from.
     """
@@ -88,15 +101,21 @@ def decimate_levels(
     for number, (level, done) in enumerate(zip(levels, LOADED + (1 - LOADED) * work / work[-1]), 1):
         check_canceled(is_canceled)
         current = mesh_set.current_mesh().face_number()
-        try:
-            # a non-zero targetperc makes MeshLab itself take that share of the current faces
-            mesh_set.meshing_decimation_quadric_edge_collapse(
-                targetfacenum=max(level.target(current), 1), targetperc=level.share, **options.filter_arguments()
-            )
-        except pymeshlab.PyMeshLabException as exc:
-            raise MeshError(f"MeshLab's decimation failed at level {number}: {exc}") from exc
+        if level.target(current) < current:
+            try:
+                # a non-zero targetperc makes MeshLab itself take that share of the current faces
+                mesh_set.meshing_decimation_quadric_edge_collapse(
+                    targetfacenum=max(level.target(current), 1), targetperc=level.share,
+                    **options.filter_arguments()
+                )
+            except pymeshlab.PyMeshLabException as exc:
+                raise MeshError(f"MeshLab's decimation failed at level {number}: {exc}") from exc
         mesh = mesh_set.current_mesh()
-        yield mesh.vertex_matrix() + origin, mesh.face_matrix().astype(np.int64)
+        level_vertices, level_faces, removed = clean_level(mesh.vertex_matrix(), mesh.face_matrix().astype(np.int64))
+        if removed or len(level_vertices) != mesh.vertex_number():
+            mesh_set.clear()
+            mesh_set.add_mesh(pymeshlab.Mesh(vertex_matrix=level_vertices, face_matrix=level_faces.astype(np.int32)))
+        yield level_vertices + origin, level_faces.astype(np.int64), removed
         report(float(done))  # once the caller has taken the level
 
 
@@ -123,9 +142,10 @@ def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
     vertices, faces = load_arrays(job["input"])
     levels = [Level(**spec) for spec in job["levels"]]
     options = QecdOptions(**job["options"])
-    for number, (level_vertices, level_faces) in enumerate(decimate_levels(vertices, faces, levels, options, progress), 1):
+    decimated = decimate_levels(vertices, faces, levels, options, progress)
+    for number, (level_vertices, level_faces, removed) in enumerate(decimated, 1):
         save_arrays(level_path(job["folder"], number), level_vertices, level_faces)
-        on_level(number, len(level_vertices), len(level_faces))
+        on_level(number, len(level_vertices), len(level_faces), removed, folded_faces(level_vertices, level_faces))
 
 
 # ---------------------------------------------------------------- the parent's side
@@ -187,6 +207,9 @@ def decimate_in_worker(
     is_canceled: Optional[CancelCheck] = None, on_level: Optional[OnLevel] = None, temp_dir: Optional[str] = None,
 ) -> List[Tuple[np.ndarray, np.ndarray]]:
     """decimate_levels in a child process: a list of (vertices (n, 3), faces (m, 3) int64), one per level.
+
+    on_level(number, vertices, faces, faces removed by clean_level, folded faces) comes
+    as each level is done.
 
     The mesh travels in a temporary folder that is removed afterwards, also after
     a cancel or a crash, so nothing half-written is left behind.

@@ -29,6 +29,7 @@ class EdgeTable:
     flipped_faces: int
     is_25d: bool
     inconsistent_edges: int  # edges whose faces could not be oriented alike (non-orientable)
+    folded_faces: int = 0  # faces facing down once oriented with their neighbours (folds, overhangs)
 
     @property
     def interior_edges(self) -> int:
@@ -116,6 +117,13 @@ def _up_area(local, faces):
     return area
 
 
+def folded_faces(vertices, faces):
+    """Faces that face down in plan against the rest of a consistently wound mesh (vertices (n, 3),
+    faces (m, 3)): where decimation has folded a terrain over itself. 0 for a 2.5D terrain."""
+    area = _up_area(local_frame(vertices)[1], faces)
+    return int((area < 0).sum() if area.sum() >= 0 else (area > 0).sum())
+
+
 def _slot_vertices(faces, slot):
     """(start, end, opposite) vertex ids of directed-edge slots (slot 3f+j: corners j, j+1)."""
     flat = faces.reshape(-1)
@@ -185,12 +193,13 @@ def _orient_alike(faces, adj, local):
 
 
 def _edge_angles(local, faces, face_a, face_b, start, opposite_b, is_canceled):
-    """(angle in degrees, convexity) at each edge between face_a and face_b.
+    """(angle in degrees, convexity) at each edge between face_a and face_b, and the faces facing down.
 
     start is a vertex of the edge, opposite_b face_b's vertex off it.
     """
     # the normals only now, after the edge sort, so the two never hold memory at once
     normals = face_cross(local, faces)
+    folded = int((normals[:, 2] < 0).sum())
     normals /= np.linalg.norm(normals, axis=1, keepdims=True)
     angle = np.empty(len(face_a))
     convexity = np.empty(len(face_a), dtype=np.int8)
@@ -203,7 +212,7 @@ def _edge_angles(local, faces, face_a, face_b, start, opposite_b, is_canceled):
         side = ((local[opposite_b[lo:hi]] - local[start[lo:hi]]) * na).sum(axis=1)
         convexity[lo:hi] = np.where(angle[lo:hi] > 0, np.where(side < 0, CONVEX, CONCAVE), FLAT)
         check_canceled(is_canceled)
-    return angle, convexity
+    return angle, convexity, folded
 
 
 def dihedral_angles(
@@ -244,7 +253,7 @@ def dihedral_angles(
     face_a, face_b = (adj.first // 3).astype(face_index), (adj.second // 3).astype(face_index)
     counts = adj.boundary_edges, adj.non_manifold_edges, int((~consistent).sum())
     del adj, consistent  # the slots are the largest arrays left; the table needs only these
-    angle, convexity = _edge_angles(local, faces, face_a, face_b, start, opposite_b, is_canceled)
+    angle, convexity, folded = _edge_angles(local, faces, face_a, face_b, start, opposite_b, is_canceled)
     report(1.0)
     return EdgeTable(
         vertices=vertices,
@@ -259,4 +268,5 @@ def dihedral_angles(
         flipped_faces=int(flipped.sum()),
         is_25d=is_25d,
         inconsistent_edges=counts[2],
+        folded_faces=folded,
     )

@@ -11,7 +11,7 @@ core.split_delaunay.triangulate_split), read from the first argument (the JSON
 text, or a file holding it) or else from stdin; its "task" names the core
 module whose run_job does it (the decimation when absent). `--check` only
 imports pymeshlab. On stdout it prints `PROGRESS <fraction>` and
-`LEVEL <number> <vertices> <faces>` lines; errors go to stderr and the exit
+`LEVEL <number> <counts…>` lines; errors go to stderr and the exit
 code is non-zero.
 """
 import importlib
@@ -73,8 +73,8 @@ def main(args: List[str]) -> int:
     def progress(fraction):
         print(f"{child.PROGRESS} {fraction:.6f}", flush=True)
 
-    def on_level(number, vertices, faces):
-        print(f"{child.LEVEL} {number} {vertices} {faces}", flush=True)
+    def on_level(number, *counts):
+        print(child.LEVEL, number, *counts, flush=True)
 
     try:
         module.run_job(job, progress, on_level)

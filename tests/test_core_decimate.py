@@ -156,7 +156,7 @@ def test_worker_reads_a_job_from_argv_and_streams_lines(tmp_path):
     lines = done.stdout.split("\n")
     assert lines[0] == f"PROGRESS {decimate.LOADED:.6f}"
     levels = [line.split() for line in lines if line.startswith("LEVEL")]
-    assert [(int(n), int(f)) for _, n, _, f in levels] == [(1, 1000), (2, 500)]
+    assert [(int(n), int(f), int(removed)) for _, n, _, f, removed, _ in levels] == [(1, 1000, 0), (2, 500, 0)]
     assert lines[-2:] == ["PROGRESS 1.000000", ""]
     level_vertices, level_faces = decimate.load_arrays(decimate.level_path(str(tmp_path), 2))
     assert len(level_faces) == 500 and level_faces.max() < len(level_vertices)
@@ -257,3 +257,32 @@ def test_missing_pymeshlab_says_exactly_how_to_install_it(tmp_path):
     message = str(raised.value)
     assert f'"{hiding}" -m pip install --no-deps --target "{EXT_LIBS}" pymeshlab==' in message
     assert INTERPRETER_SETTING_LABEL in message
+
+
+def test_a_level_loses_both_sides_of_a_flap_and_one_of_a_duplicate():
+    from tests.synthetic import grid_mesh
+    from tin_edge_detection.core.cleaning import drop_flaps, winding
+    from tin_edge_detection.core.decimate import clean_level
+
+    assert winding(np.array([[0, 1, 2], [0, 2, 1], [1, 2, 0], [2, 1, 0]])).tolist() == [1, -1, 1, -1]
+    x = np.arange(5.0)
+    vertices, faces = grid_mesh(x, x, np.zeros((5, 5)))  # 32 faces, all wound alike
+    flap = np.array([[0, 1, 5], [1, 0, 5]])  # on three grid corners that are no face, wound both ways
+    assert drop_flaps(np.vstack([faces, flap])).tolist() == faces.tolist()
+    assert drop_flaps(np.vstack([faces, faces[[3]][:, [0, 2, 1]]])).tolist() == np.delete(faces, 3, 0).tolist()
+    cleaned_vertices, cleaned, removed = clean_level(vertices, np.vstack([faces, faces[[5]], flap]))
+    assert (removed, len(cleaned), len(cleaned_vertices)) == (3, 32, 25)
+
+
+def test_folded_faces_count_the_faces_against_the_rest():
+    from tests.synthetic import grid_mesh
+    from tin_edge_detection.core.dihedral import dihedral_angles, folded_faces
+
+    x = np.arange(5.0)
+    vertices, faces = grid_mesh(x, x, np.zeros((5, 5)))
+    assert folded_faces(vertices, faces) == 0 and folded_faces(vertices, faces[:, [0, 2, 1]]) == 0
+    # a fold: vertex 12 (the centre, at 2, 2) pushed past its neighbours to x = 3.5 turns faces over
+    vertices[12, 0] = 3.5
+    assert folded_faces(vertices, faces) == 2
+    table = dihedral_angles(vertices, faces)
+    assert not table.is_25d and table.folded_faces == 2

@@ -3,6 +3,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .errors import check_canceled
+
 # The paper's colours (level 2 yellow, 3 orange, 4 red, 5 burgundy), with finer levels light:
 # stops of a ramp over t = (level - 1) / (levels - 1), so any number of levels reads the same way.
 LEVEL_RAMP = ((0.0, "#fff2a8"), (0.25, "#ffd400"), (0.5, "#ff8c00"), (0.75, "#e31a1c"), (1.0, "#800026"))
@@ -159,3 +161,25 @@ def persisting_share(levels, count):
     if len(levels) == 0:
         return np.zeros(count)
     return np.array([(levels >= k).mean() for k in range(1, count + 1)])
+
+
+@dataclass(frozen=True)
+class Persistence:
+    """Persistence of the finest level's edges and the chance baseline, level by level (1 = finest)."""
+
+    levels: np.ndarray  # (s,) int, per finest-level edge
+    detected: np.ndarray  # (n,) share of the finest edges that persist to at least level 1..n
+    chance: np.ndarray  # (n,) the same share for random segments (chance_segments)
+
+    def lines(self):
+        return [f"level {k}: {100 * d:.1f} % of detected edges persist, {100 * c:.1f} % expected by chance"
+                for k, (d, c) in enumerate(zip(self.detected, self.chance), 1) if k > 1]
+
+
+def edge_persistence(levels, tolerances, vertices, faces, seed=CHANCE_SEED, is_canceled=None):
+    """Persistence of levels[0]'s edges through levels[1:] (Segments each, tolerances (n,) per level,
+    the first unused), with the chance baseline drawn inside the finest TIN (vertices, faces)."""
+    found = persistence(levels[0], levels[1:], tolerances[1:])
+    check_canceled(is_canceled)
+    random = persistence(chance_segments(levels[0], vertices, faces, seed=seed), levels[1:], tolerances[1:])
+    return Persistence(found, persisting_share(found, len(levels)), persisting_share(random, len(levels)))

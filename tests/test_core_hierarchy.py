@@ -6,6 +6,7 @@ from tin_edge_detection.core.hierarchy import (
     Segments,
     chance_segments,
     default_tolerance,
+    edge_persistence,
     level_colour,
     matched_share,
     persistence,
@@ -109,3 +110,16 @@ def test_chance_baseline_of_one_long_line_is_its_buffer_share():
 def test_default_tolerance_follows_the_expected_edge_length():
     assert default_tolerance(2.0, 1_000_000, 1_000_000) == 1.0
     assert default_tolerance(2.0, 1_000_000, 10_000) == 10.0  # 100 times fewer faces, 10 times longer edges
+
+
+def test_edge_persistence_reports_each_level_against_chance():
+    vertices = np.array([[0, 0, 0], [100, 0, 0], [100, 100, 0], [0, 100, 0]], float)
+    faces = np.array([[0, 1, 2], [0, 2, 3]])
+    fine = join(along_x(0.0, 10.0, 50.0), along_x(20.0, 30.0, 50.0), along_x(0.0, 10.0, 10.0))
+    level2 = join(along_x(-10.0, 110.0, 50.0), along_x(0.0, 10.0, 10.0))
+    level3 = along_x(-10.0, 110.0, 50.0)
+    result = edge_persistence([fine, level2, level3], [0.5, 1.0, 1.0], vertices, faces)
+    assert result.levels.tolist() == [3, 3, 2]
+    assert result.detected.tolist() == [1.0, 1.0, 2 / 3]
+    assert result.chance[0] == 1.0 and result.chance[1] > result.chance[2] > 0.015
+    assert result.lines()[1] == f"level 3: 66.7 % of detected edges persist, {100 * result.chance[2]:.1f} % expected by chance"

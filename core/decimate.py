@@ -34,12 +34,14 @@ LOADED = 0.02  # the share of the progress for handing the mesh to MeshLab (0.6 
 
 @dataclass(frozen=True)
 class QecdOptions:
-    """MeshLab's QECD parameters with MeshLab's defaults, except boundary preservation (on, as in the paper)."""
+    """MeshLab's QECD parameters with MeshLab's defaults, except boundary preservation (on, as in the paper)
+    and Preserve normal (on: over four levels of the quarry and IGN samples it leaves 9 and 8 folded faces
+    instead of 27 and 52, at a vertical RMS to the original within -9..+8 %; bench/bench_hierarchy.py)."""
 
     preserve_boundary: bool = True
     quality_threshold: float = 0.3
     boundary_weight: float = 1.0
-    preserve_normal: bool = False
+    preserve_normal: bool = True
     preserve_topology: bool = False
     optimal_placement: bool = True
     planar_quadric: bool = False

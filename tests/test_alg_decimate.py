@@ -80,7 +80,8 @@ def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, 
          "TABLE": str(tmp_path / "levels.csv")},
         context=context,
     )
-    direct = direct_pymeshlab(tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True)
+    direct = direct_pymeshlab(tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True,
+                              preservenormal=True)
     counts = [(len(v), len(f)) for v, f in direct]
 
     files = result["LEVEL_FILES"]

@@ -162,11 +162,24 @@ def test_worker_reads_a_job_from_argv_and_streams_lines(tmp_path):
     assert len(level_faces) == 500 and level_faces.max() < len(level_vertices)
 
 
+def without_back_to_back_pairs(vertices, faces):
+    """The faces whose three corners no other face has, and the vertices they use, in order."""
+    _, group, count = np.unique(np.sort(faces, axis=1), axis=0, return_inverse=True, return_counts=True)
+    kept = faces[count[group.ravel()] == 1]
+    used = np.unique(kept)
+    return vertices[used], np.searchsorted(used, kept)
+
+
 def test_levels_match_a_direct_pymeshlab_call(tmp_path):
     vertices, faces = hundred_k_mesh()
     progress = []
     levels = decimate_in_worker(find_interpreter(), vertices, faces, parse_levels("0.2, 0.2"), progress=progress.append)
-    direct = direct_pymeshlab(tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True)
+    direct = direct_pymeshlab(tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True,
+                              preservenormal=True)
+    # MeshLab leaves one back-to-back pair of faces at the second level; the worker drops both
+    assert [len(f) for _, f in direct] == [len(without_back_to_back_pairs(*d)[1]) + extra
+                                           for d, extra in zip(direct, (0, 2))]
+    direct = [without_back_to_back_pairs(*d) for d in direct]
     assert [len(f) for _, f in levels] == [len(f) for _, f in direct]
     for (v, f), (dv, df) in zip(levels, direct):
         np.testing.assert_array_equal(f, df)
@@ -209,7 +222,7 @@ def test_shifted_national_grid_coordinates_give_the_shifted_result(tmp_path):
 
     # the control: without the local origin, MeshLab's result depends on the position
     (near_direct, _), (far_direct, _) = (
-        direct_pymeshlab(tmp_path, v, faces, [{"targetperc": 0.2}], preserveboundary=True)[0]
+        direct_pymeshlab(tmp_path, v, faces, [{"targetperc": 0.2}], preserveboundary=True, preservenormal=True)[0]
         for v in (vertices, shifted)
     )
     distance, _ = cKDTree(near_direct).query(far_direct - NATIONAL_GRID_SHIFT)

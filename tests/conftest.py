@@ -10,7 +10,8 @@ import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PLUGIN_PATH = os.path.join(ROOT, "build", "qgis-plugins")
-SHARED_DATA = os.path.join(os.path.dirname(ROOT), "shared", "data")
+# the real samples: ../shared/data beside the repository, or where TINEDGES_SHARED_DATA says
+SHARED_DATA = os.environ.get("TINEDGES_SHARED_DATA") or os.path.join(os.path.dirname(ROOT), "shared", "data")
 
 if not os.path.isdir(os.path.join(PLUGIN_PATH, "tin_edge_detection")):
     os.makedirs(PLUGIN_PATH, exist_ok=True)

@@ -27,6 +27,31 @@ def step_profile(x, steps):
     return z
 
 
+TERRACE_RISERS = ((30.0, 32.0, 2.5), (60.0, 62.0, 2.5), (90.0, 92.0, 2.5))
+TERRACE_RIM_LINES = tuple(x for riser in TERRACE_RISERS for x in riser[:2])
+BUMP_HALF_WIDTH = 1.0
+
+
+def terraces_with_bumps(seed=3, bumps=30):
+    """Three 2.5 m terrace risers (rim and toe lines at x = TERRACE_RIM_LINES) on a 120 × 80 m grid of
+    1 m, `bumps` small pyramids (0.3 m high, 2 m wide) away from them, and 3 cm of noise.
+    Returns (vertices, faces, bump centres [(x, y)])."""
+    x, y = np.arange(0.0, 121.0), np.arange(0.0, 81.0)
+    xx, yy = np.meshgrid(x, y)
+    z = step_profile(xx, TERRACE_RISERS)
+    rng = np.random.default_rng(seed)
+    centres = []
+    while len(centres) < bumps:
+        bx, by = rng.integers(5, 116), rng.integers(5, 76)
+        if min(abs(bx - line) for line in TERRACE_RIM_LINES) > BUMP_HALF_WIDTH + 4:
+            centres.append((bx, by))
+    for bx, by in centres:
+        z += np.clip(0.3 - 0.3 * np.maximum(abs(xx - bx), abs(yy - by)) / BUMP_HALF_WIDTH, 0.0, None)
+    z += rng.normal(0.0, 0.03, z.shape)
+    vertices, faces = grid_mesh(x, y, z)
+    return vertices, faces, centres
+
+
 def terrace_quarry_terrain(size=400.0, spacing=2.0, noise=0.05, seed=7):
     """A vineyard-terrace slope beside a quarry with stepped benches.
 

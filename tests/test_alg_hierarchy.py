@@ -10,34 +10,14 @@ from tests import synthetic
 from tin_edge_detection.core.hierarchy import level_colour
 from tin_edge_detection.core.mesh_io import write_ply
 
-RISERS = [(30.0, 32.0, 2.5), (60.0, 62.0, 2.5), (90.0, 92.0, 2.5)]
-RIM_LINES = [x for riser in RISERS for x in riser[:2]]
-BUMP_HALF_WIDTH = 1.0
+RIM_LINES = synthetic.TERRACE_RIM_LINES
+BUMP_HALF_WIDTH = synthetic.BUMP_HALF_WIDTH
 LEVELS = "1000000, 0.05, 0.5"  # the input, then 5 %, then half of that
-
-
-def terraces_with_bumps(seed=3):
-    """Three 2.5 m terrace risers (rim and toe lines at RIM_LINES) on a 120 × 80 m grid of 1 m,
-    30 small pyramids (0.3 m high, 2 m wide) away from them, and 3 cm of noise."""
-    x, y = np.arange(0.0, 121.0), np.arange(0.0, 81.0)
-    xx, yy = np.meshgrid(x, y)
-    z = synthetic.step_profile(xx, RISERS)
-    rng = np.random.default_rng(seed)
-    bumps = []
-    while len(bumps) < 30:
-        bx, by = rng.integers(5, 116), rng.integers(5, 76)
-        if min(abs(bx - line) for line in RIM_LINES) > BUMP_HALF_WIDTH + 4:
-            bumps.append((bx, by))
-    for bx, by in bumps:
-        z += np.clip(0.3 - 0.3 * np.maximum(abs(xx - bx), abs(yy - by)) / BUMP_HALF_WIDTH, 0.0, None)
-    z += rng.normal(0.0, 0.03, z.shape)
-    vertices, faces = synthetic.grid_mesh(x, y, z)
-    return vertices, faces, bumps
 
 
 @pytest.fixture(scope="module")
 def terraces(tmp_path_factory):
-    vertices, faces, bumps = terraces_with_bumps()
+    vertices, faces, bumps = synthetic.terraces_with_bumps()
     path = str(tmp_path_factory.mktemp("terraces") / "terraces.ply")
     write_ply(path, vertices, faces, "EPSG:32632")
     return path, bumps

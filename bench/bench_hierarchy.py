@@ -133,7 +133,7 @@ def main():
         if not os.path.isfile(os.path.join(SHARED_DATA, name)):
             print(f"  {label}: {name} not in {SHARED_DATA}; skipped")
             continue
-        for options_label, options in (("MeshLab's defaults", QecdOptions()),
-                                       ("Preserve normal", QecdOptions(preserve_normal=True))):
+        for options_label, options in (("MeshLab's defaults", QecdOptions(preserve_normal=False)),
+                                       ("Preserve normal (the plugin's default)", QecdOptions())):
             sample(label, name, options_label, options)
     terraces()

@@ -4,6 +4,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import check_canceled
+from .segments import Segments, near_pairs, piece_centres
 
 # The paper's colours (level 2 yellow, 3 orange, 4 red, 5 burgundy), with finer levels light:
 # stops of a ramp over t = (level - 1) / (levels - 1), so any number of levels reads the same way.
@@ -42,76 +43,17 @@ CHANCE_SEGMENTS = 20_000  # random segments of the chance baseline
 CHANCE_SEED = 0
 
 
-@dataclass(frozen=True)
-class Segments:
-    """Edges in plan: start (s, 2), end (s, 2), convexity (s,) int (dihedral.CONVEX / CONCAVE)."""
-
-    start: np.ndarray
-    end: np.ndarray
-    convexity: np.ndarray
-
-    def __len__(self):
-        return len(self.start)
-
-    def subset(self, index):
-        return Segments(self.start[index], self.end[index], self.convexity[index])
-
-    def lengths(self):
-        return np.linalg.norm(self.end - self.start, axis=1)
-
-    def directions(self):
-        """(s, 2) unit vectors in plan; NaN for a segment without length in plan."""
-        d = self.end - self.start
-        with np.errstate(invalid="ignore", divide="ignore"):
-            return d / self.lengths()[:, None]
-
-
-def _point_segment_distance(points, start, end):
-    """XY distance from points to segments (row by row)."""
-    d = end - start
-    length2 = (d**2).sum(axis=1)
-    t = np.clip(((points - start) * d).sum(axis=1) / np.where(length2 > 0, length2, 1.0), 0.0, 1.0)
-    return np.linalg.norm(points - (start + t[:, None] * d), axis=1)
-
-
-def sample_along(segments, step=None, count=None):
-    """Points along each segment: `count` at the centres of equal parts, or every `step` from end to end
-    (both ends included). Returns (points (p, 2), owner (p,) the segment of each point)."""
-    if count is not None:
-        pieces = np.full(len(segments), count, dtype=np.int64)
-        t = np.tile((np.arange(count) + 0.5) / count, len(segments))
-    else:
-        pieces = np.maximum(np.ceil(segments.lengths() / step).astype(np.int64), 1) + 1
-        offset = np.arange(pieces.sum()) - np.repeat(np.cumsum(pieces) - pieces, pieces)
-        t = offset / np.repeat(pieces - 1, pieces)
-    owner = np.repeat(np.arange(len(segments)), pieces)
-    return segments.start[owner] + t[:, None] * (segments.end - segments.start)[owner], owner
-
-
 def matched_share(fine, coarse, tolerance, max_angle_deg=MATCH_ANGLE_DEG, samples=SAMPLES_PER_EDGE):
     """(s,) share of each fine segment's sample points that lie within `tolerance` (XY) of a coarse
-    segment of the same convexity whose direction differs by at most max_angle_deg.
-
-    Candidate pairs come from two k-d trees (fine samples against coarse samples every tolerance/2:
-    any segment within the tolerance has a sample within tolerance * 1.25); the exact point-to-segment
-    distance, the direction and the convexity then decide.
-    """
-    from scipy.spatial import cKDTree
-
+    segment of the same convexity whose direction differs by at most max_angle_deg."""
     if len(fine) == 0 or len(coarse) == 0:
         return np.zeros(len(fine))
-    points, owner = sample_along(fine, count=samples)
-    coarse_points, coarse_owner = sample_along(coarse, step=tolerance / 2.0)
-    pairs = cKDTree(points).sparse_distance_matrix(
-        cKDTree(coarse_points), 1.25 * tolerance, output_type="ndarray")
-    point = pairs["i"].astype(np.int64)
-    segment = np.unique(point * len(coarse) + coarse_owner[pairs["j"]])
-    point, segment = np.divmod(segment, len(coarse))
+    points, owner = piece_centres(fine, np.full(len(fine), samples))
+    point, segment, _ = near_pairs(points, coarse, tolerance)
     mine = owner[point]
-    cos_limit = np.cos(np.radians(max_angle_deg))
     ok = fine.convexity[mine] == coarse.convexity[segment]
+    cos_limit = np.cos(np.radians(max_angle_deg))
     ok &= np.abs((fine.directions()[mine] * coarse.directions()[segment]).sum(axis=1)) >= cos_limit
-    ok &= _point_segment_distance(points[point], coarse.start[segment], coarse.end[segment]) <= tolerance
     matched = np.zeros(len(points), dtype=bool)
     matched[point[ok]] = True
     return np.bincount(owner, weights=matched, minlength=len(fine)) / samples

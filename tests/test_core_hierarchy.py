@@ -3,7 +3,6 @@ import numpy as np
 
 from tin_edge_detection.core.hierarchy import (
     MATCH_ANGLE_DEG,
-    Segments,
     chance_segments,
     default_tolerance,
     edge_persistence,
@@ -12,6 +11,7 @@ from tin_edge_detection.core.hierarchy import (
     persistence,
     persisting_share,
 )
+from tin_edge_detection.core.segments import Segments
 
 
 def test_paper_colours_for_five_levels():

@@ -1,0 +1,71 @@
+"""Line segments in plan, sampled along their length, and which segments lie near which points."""
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Segments:
+    """Edges in plan: start (s, 2), end (s, 2), convexity (s,) int (dihedral.CONVEX / CONCAVE)."""
+
+    start: np.ndarray
+    end: np.ndarray
+    convexity: np.ndarray
+
+    def __len__(self):
+        return len(self.start)
+
+    def subset(self, index):
+        return Segments(self.start[index], self.end[index], self.convexity[index])
+
+    def lengths(self):
+        return np.linalg.norm(self.end - self.start, axis=1)
+
+    def directions(self):
+        """(s, 2) unit vectors in plan; NaN for a segment without length in plan."""
+        d = self.end - self.start
+        with np.errstate(invalid="ignore", divide="ignore"):
+            return d / self.lengths()[:, None]
+
+
+def point_segment_distance(points, start, end):
+    """XY distance from points to segments (row by row)."""
+    d = end - start
+    length2 = (d**2).sum(axis=1)
+    t = np.clip(((points - start) * d).sum(axis=1) / np.where(length2 > 0, length2, 1.0), 0.0, 1.0)
+    return np.linalg.norm(points - (start + t[:, None] * d), axis=1)
+
+
+def pieces_of(segments, step):
+    """(s,) int: how many equal pieces no longer than `step` each segment takes (at least one)."""
+    return np.maximum(np.ceil(segments.lengths() / step).astype(np.int64), 1)
+
+
+def piece_centres(segments, pieces):
+    """The centres of `pieces` (s,) int equal parts of each segment: (points (p, 2), owner (p,))."""
+    pieces = np.asarray(pieces, dtype=np.int64)
+    owner = np.repeat(np.arange(len(segments)), pieces)
+    offset = np.arange(len(owner)) - np.repeat(np.cumsum(pieces) - pieces, pieces)
+    t = (offset + 0.5) / pieces[owner]
+    return segments.start[owner] + t[:, None] * (segments.end - segments.start)[owner], owner
+
+
+def near_pairs(points, segments, distance):
+    """Every (point, segment) pair closer than `distance` in plan: (point (q,), segment (q,), distance (q,)).
+
+    Two k-d trees give the candidates: the points against centres of pieces of at most distance / 2
+    (a point within `distance` of a segment lies within 1.25 × distance of a centre); the exact
+    point-to-segment distance decides.
+    """
+    from scipy.spatial import cKDTree
+
+    if len(points) == 0 or len(segments) == 0:
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty, np.zeros(0)
+    centres, owner = piece_centres(segments, pieces_of(segments, distance / 2.0))
+    pairs = cKDTree(points).sparse_distance_matrix(cKDTree(centres), 1.25 * distance, output_type="ndarray")
+    key = np.unique(pairs["i"].astype(np.int64) * len(segments) + owner[pairs["j"]])
+    point, segment = np.divmod(key, len(segments))
+    gap = point_segment_distance(points[point], segments.start[segment], segments.end[segment])
+    near = gap <= distance
+    return point[near], segment[near], gap[near]

@@ -1,0 +1,49 @@
+"""Hysteresis thresholding on a TIN's edge graph, as Canny does on images.
+
+Edges above a high threshold are kept, and so are edges above a low one that
+connect to them through a chain of edges above the low threshold, of the same
+convexity, sharing vertices: a rim is followed through its weaker stretches,
+while weak edges on their own (noise) stay out.
+"""
+import numpy as np
+
+LOW_RATIO = 0.5  # the low threshold as a share of the high one, when only the high one is given (Canny: 1/2..1/3)
+
+
+def low_threshold(high, ratio=LOW_RATIO):
+    """The low threshold a suggestion proposes beside its high one."""
+    return ratio * float(high)
+
+
+def hysteresis_mask(edge_vertices, strong, weak, convexity):
+    """(k,) bool: the weak edges (a superset of the strong ones) in a connected group with a strong edge.
+
+    edge_vertices (k, 2) int; strong, weak (k,) bool; convexity (k,) int. Two edges are joined when
+    they share a vertex and have the same convexity: a graph of the weak edges and (vertex,
+    convexity) nodes, whose connected components scipy finds.
+    """
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    candidates = np.flatnonzero(weak | strong)
+    if len(candidates) == 0:
+        return np.zeros(len(weak), dtype=bool)
+    kind = convexity[candidates].astype(np.int64) + 1
+    ends = edge_vertices[candidates].astype(np.int64) * 3 + kind[:, None]
+    nodes, node = np.unique(ends.ravel(), return_inverse=True)
+    count = len(candidates)
+    size = count + len(nodes)
+    rows = np.repeat(np.arange(count), 2)
+    graph = coo_matrix((np.ones(len(rows)), (rows, count + node.ravel())), shape=(size, size))
+    _, label = connected_components(graph, directed=False)
+    seeded = np.zeros(label.max() + 1, dtype=bool)
+    seeded[label[:count][strong[candidates]]] = True
+    mask = np.zeros(len(weak), dtype=bool)
+    mask[candidates[seeded[label[:count]]]] = True
+    return mask
+
+
+def select_hysteresis(table, high, low, kind="all"):
+    """Mask of a dihedral.EdgeTable's edges by hysteresis between `low` and `high` (degrees)."""
+    return hysteresis_mask(table.edge_vertices, table.select(high, kind), table.select(min(low, high), kind),
+                           table.convexity)

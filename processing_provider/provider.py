@@ -10,6 +10,7 @@ from ..algorithms.base import tr
 from ..algorithms.decimate_mesh import DecimateMeshAlgorithm
 from ..algorithms.detect_edges import DetectEdgesAlgorithm
 from ..algorithms.edge_hierarchy import EdgeHierarchyAlgorithm
+from ..algorithms.evaluate_edges import EvaluateEdgesAlgorithm
 from ..algorithms.tiled_workflow import TiledWorkflowAlgorithm
 from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
 from ..core.interpreter import INTERPRETER_SETTING_NAME
@@ -51,7 +52,8 @@ class TinEdgesProvider(QgsProcessingProvider):
 
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
         for algorithm in (DetectEdgesAlgorithm(), DecimateMeshAlgorithm(), AngleHistogramAlgorithm(),
-                          TriangulateGroundAlgorithm(), EdgeHierarchyAlgorithm(), TiledWorkflowAlgorithm()):
+                          TriangulateGroundAlgorithm(), EdgeHierarchyAlgorithm(), TiledWorkflowAlgorithm(),
+                          EvaluateEdgesAlgorithm()):
             self.addAlgorithm(algorithm)
         # the shipped graphical models, which users can open and adapt in the modeler
         for name in sorted(os.listdir(MODELS_DIR)):

@@ -1,0 +1,151 @@
+"""tinedges:evaluateedges — detected lines against reference breaklines: completeness, correctness, quality."""
+import math
+
+import numpy as np
+from qgis.core import (
+    Qgis,
+    QgsCoordinateTransform,
+    QgsProcessing,
+    QgsProcessingException,
+    QgsProcessingOutputNumber,
+    QgsProcessingParameterDistance,
+    QgsProcessingParameterFeatureSink,
+    QgsProcessingParameterFeatureSource,
+    QgsProcessingParameterField,
+)
+from qgis.PyQt.QtCore import QMetaType
+
+from ..core.evaluate import match_lines
+from ..core.errors import MeshError
+from ..core.segments import Segments
+from .base import TinEdgesAlgorithm, add_parameter
+from .output import write_table
+
+TABLE_FIELDS = (
+    ("level", QMetaType.Type.QString),
+    ("detected_length", QMetaType.Type.Double),
+    ("reference_length", QMetaType.Type.Double),
+    ("completeness", QMetaType.Type.Double),
+    ("correctness", QMetaType.Type.Double),
+    ("quality", QMetaType.Type.Double),
+    ("rms_offset", QMetaType.Type.Double),
+)
+ALL_LINES = "all"
+
+
+class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
+    NAME = "evaluateedges"
+    GROUP = "edges"
+    DETECTED, REFERENCE, BUFFER, LEVEL_FIELD, TABLE = "DETECTED", "REFERENCE", "BUFFER", "LEVEL_FIELD", "TABLE"
+    NUMBERS = ("COMPLETENESS", "CORRECTNESS", "QUALITY", "RMS_OFFSET")
+
+    def display_name(self):
+        return self.tr("Evaluate edges against reference lines")
+
+    def short_help(self):
+        return self.tr(
+            "Measures detected edges against reference breaklines (surveyed, or drawn from an orthophoto), "
+            "as Heipke et al. (1997) measure road extraction. Both are compared in plan within a buffer: "
+            "<b>completeness</b> is the share of the reference length with a detected line within the buffer, "
+            "<b>correctness</b> the share of the detected length with the reference within the buffer, "
+            "<b>quality</b> the matched detected length over the detected length plus the unmatched "
+            "reference length, and the <b>RMS offset</b> the root mean square distance of the matched "
+            "detected length to the reference.<br><br>"
+            "With a level field (the edge hierarchy's 'level'), every level is measured on its own, one row "
+            "each in the table; the output numbers are those of the lowest level. A buffer of one point "
+            "spacing is the usual choice."
+        )
+
+    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+        line = [QgsProcessing.SourceType.TypeVectorLine]
+        add_parameter(self, QgsProcessingParameterFeatureSource(self.DETECTED, self.tr("Detected edges"), line),
+                      self.tr("A line layer of detected edges, such as the output of 'Detect edges' or of "
+                              "'Edge hierarchy across decimation levels'."))
+        add_parameter(self, QgsProcessingParameterFeatureSource(self.REFERENCE, self.tr("Reference lines"), line),
+                      self.tr("The true breaklines, any line layer; it is reprojected to the detected edges' CRS."))
+        add_parameter(self, QgsProcessingParameterDistance(self.BUFFER, self.tr("Buffer"), 1.0, self.DETECTED,
+                                                           False, 1e-9),
+                      self.tr("How far (in plan, in the detected layer's units) a detected line may lie from the "
+                              "reference and still count as found: one point spacing of the survey is usual."))
+        add_parameter(self, QgsProcessingParameterField(
+            self.LEVEL_FIELD, self.tr("Level field"), "level", self.DETECTED, optional=True),
+            self.tr("A field that groups the detected edges (the decimation level): each value is measured on "
+                    "its own. Empty, or absent from the layer: all edges together."))
+        add_parameter(self, QgsProcessingParameterFeatureSink(
+            self.TABLE, self.tr("Evaluation table"), QgsProcessing.SourceType.TypeVector),
+            self.tr("One row per level (or one for all edges): detected and reference length, completeness, "
+                    "correctness, quality and RMS offset."))
+        for name, label in zip(self.NUMBERS, (self.tr("Completeness"), self.tr("Correctness"),
+                                              self.tr("Quality"), self.tr("RMS offset"))):
+            self.addOutput(QgsProcessingOutputNumber(name, label))
+
+    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        detected = self.parameterAsSource(parameters, self.DETECTED, context)
+        reference = self.parameterAsSource(parameters, self.REFERENCE, context)
+        if detected is None or reference is None:
+            raise QgsProcessingException(self.tr("Both the detected edges and the reference lines are needed."))
+        buffer = self.parameterAsDouble(parameters, self.BUFFER, context)
+        field = self.parameterAsString(parameters, self.LEVEL_FIELD, context)
+        if field and detected.fields().indexOf(field) < 0:
+            feedback.pushInfo(self.tr("The detected edges have no field '{}': all of them are measured together")
+                              .format(field))
+            field = ""
+        to_detected = QgsCoordinateTransform(reference.sourceCrs(), detected.sourceCrs(), context.transformContext())
+        truth, _ = self._segments(reference, "", to_detected, feedback, (0.0, 20.0))
+        lines, groups = self._segments(detected, field, None, feedback, (20.0, 80.0))
+        if feedback.isCanceled():
+            return {}
+        if not len(truth):
+            raise QgsProcessingException(self.tr("The reference layer holds no line."))
+        rows, first = [], None
+        for number, value in enumerate(sorted(set(groups), key=_level_order), 1):
+            try:
+                match = match_lines(lines.subset(np.flatnonzero(groups == value)), truth, buffer)
+            except MeshError as exc:
+                raise QgsProcessingException(str(exc)) from exc
+            first = first or match
+            rows.append([str(value), match.detected_length, match.reference_length, _number(match.completeness),
+                         _number(match.correctness), _number(match.quality), _number(match.rms_offset)])
+            feedback.pushInfo(self.tr(
+                "{}: completeness {:.3f}, correctness {:.3f}, quality {:.3f}, RMS offset {:.3f}").format(
+                value, match.completeness, match.correctness, match.quality, match.rms_offset))
+            feedback.setProgress(80.0 + 20.0 * number / max(len(set(groups)), 1))
+        results = {self.TABLE: write_table(self, parameters, self.TABLE, context, TABLE_FIELDS, rows)}
+        if first is not None:
+            results.update(zip(self.NUMBERS, (first.completeness, first.correctness, first.quality, first.rms_offset)))
+        return results
+
+    def _segments(self, source, field, transform, feedback, band):
+        """Segments (convexity 0) of every line part, and the group value of each (ALL_LINES without a field)."""
+        starts, ends, groups = [], [], []
+        total = max(source.featureCount(), 1)
+        for count, feature in enumerate(source.getFeatures()):
+            if feedback.isCanceled():
+                break
+            geometry = feature.geometry()
+            if transform is not None and transform.isValid() and not transform.isShortCircuited():
+                geometry.transform(transform)
+            value = feature[field] if field else ALL_LINES
+            for part in geometry.constParts():
+                xy = np.array([(point.x(), point.y()) for point in part.vertices()], float).reshape(-1, 2)
+                if len(xy) > 1:
+                    starts.append(xy[:-1])
+                    ends.append(xy[1:])
+                    groups += [value] * (len(xy) - 1)
+            feedback.setProgress(band[0] + (band[1] - band[0]) * count / total)
+        empty = np.zeros((0, 2))
+        start = np.concatenate(starts) if starts else empty
+        end = np.concatenate(ends) if ends else empty
+        return Segments(start, end, np.zeros(len(start), dtype=np.int64)), np.array(groups, dtype=object)
+
+
+def _level_order(value):
+    """Levels in numeric order where they are numbers."""
+    try:
+        return (0, float(value), "")
+    except (TypeError, ValueError):
+        return (1, 0.0, str(value))
+
+
+def _number(value):
+    return None if value is None or math.isnan(value) else float(value)

@@ -19,12 +19,14 @@ from qgis.PyQt.QtCore import QMetaType
 
 from ..core.dihedral import EDGE_KINDS, convexity_names, dihedral_angles
 from ..core.errors import MeshError
-from ..core.hierarchy import default_tolerance, level_colour, persistence
+from ..core.hierarchy import MATCH_ANGLE_DEG, MATCH_SHARE, default_tolerance, edge_persistence, level_colour
 from ..core.histogram import analyse_angles
+from ..core.hysteresis import low_threshold, select_hysteresis
 from ..core.levels import parse_levels
 from ..core.cleaning import read_clean_mesh
 from ..core.mesh_io import declared_faces
 from ..core.report import write_html
+from ..core.segments import Segments
 from ..core.wkb import segments_wkb
 from .base import (
     TinEdgesAlgorithm,
@@ -35,7 +37,6 @@ from .base import (
 )
 from .output import (
     LevelStyle,
-    MeshLayerStyle,
     discard_output,
     make_fields,
     output_crs,
@@ -62,6 +63,9 @@ SUMMARY_FIELDS = (
     ("edges_above", QMetaType.Type.LongLong),
     ("percent_above", QMetaType.Type.Double),
     ("tolerance", QMetaType.Type.Double),
+    ("folded_faces", QMetaType.Type.LongLong),
+    ("persist_percent", QMetaType.Type.Double),
+    ("chance_percent", QMetaType.Type.Double),
 )
 
 
@@ -72,6 +76,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     INPUT, POINT_CLOUD, LEVELS, THRESHOLD_MODE, THRESHOLD, METHOD, EDGE_TYPE, TOLERANCE = (
         "INPUT", "POINT_CLOUD", "LEVELS", "THRESHOLD_MODE", "THRESHOLD", "METHOD", "EDGE_TYPE", "TOLERANCE",
     )
+    LOW_THRESHOLD = "LOW_THRESHOLD"
     LEVELS_FOLDER, EDGES, SUMMARY, REPORT = "LEVELS_FOLDER", "EDGES", "SUMMARY", "REPORT"
 
     def display_name(self):
@@ -82,15 +87,20 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             "The paper's central idea as one run: decimate a TIN into levels of detail (MeshLab's QECD), detect "
             "the edges at every level and find which of them survive. Terrace rims and quarry walls stay "
             "prominent up to the coarsest level, while minor breaks vanish after the first.<br><br>"
-            "Each edge of the finest level gets a persistence: the coarsest level at which an edge of the same "
-            "convexity was still detected within the tolerance (1 = found at the finest level only). All levels' "
-            "edges go into one layer with a level field, coloured as in the paper (level 2 yellow, 3 orange, "
-            "4 red, 5 burgundy, finer levels light), and drawn in the 3D view as lines slightly above the "
-            "surface. The summary table joins the paper's Tab. 3 and Tab. 5; the report shows the angle "
-            "histograms of every level.<br><br>"
+            "Levels are numbered as in the paper's Tab. 3: the original, then levels 1…n, one per step of the "
+            "sequence, in the file names, the tables, the layers and the log alike. Each edge of level 1 gets "
+            "a persistence: the last level k up to which it has a match at every level 2…k in turn, a "
+            "match being an edge of the same convexity, running within {:g}° of its direction, within the "
+            "tolerance of at least {:g} % of its length (1 = no match at level 2). The summary gives, per level, "
+            "the share of level-1 edges that persist that far and the share that random segments of the same "
+            "lengths and directions, placed uniformly inside the TIN, reach by the same rule: the persistence "
+            "expected by chance. All levels' edges go into one layer with a level field, coloured as in the "
+            "paper (level 2 yellow, 3 orange, 4 red, 5 burgundy, level 1 light), and drawn in the 3D view as "
+            "lines slightly above the surface. The summary table joins the paper's Tab. 3 and Tab. 5; the "
+            "report shows the angle histograms of every level.<br><br>"
             "Give a mesh, or a point cloud: its ground points are then triangulated first with the "
             "triangulation algorithm's defaults."
-        )
+        ).format(MATCH_ANGLE_DEG, 100 * MATCH_SHARE)
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"), optional=True)  # or the point cloud
@@ -104,8 +114,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         levels = QgsProcessingParameterString(self.LEVELS, self.tr("Level sequence"), "1000000, 0.2, 0.2, 0.2, 0.2")
         levels.setHelp(self.tr(
             "As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of "
-            "the previous level. A first target at or above the input's size is capped: the input itself is "
-            "level 1. The default is the paper's sequence."
+            "the previous level; each step makes one level. A first target at or above the input's size leaves "
+            "the input as it is: level 1 is then the input. The default is the paper's sequence."
         ))
         self.addParameter(levels)
 
@@ -130,6 +140,17 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         add_method_input(self, self.METHOD, self.tr("Suggestion method"), self.tr(
             "With suggested thresholds: the histogram method (see 'Angle histograms')."), advanced=True)
 
+        low = QgsProcessingParameterNumber(
+            self.LOW_THRESHOLD, self.tr("Low threshold for hysteresis (degrees, 0 = off)"),
+            Qgis.ProcessingNumberParameterType.Double, 0.0, False, 0.0, 180.0,
+        )
+        low.setHelp(self.tr(
+            "Above 0, edges above the threshold are kept together with the edges above this low threshold "
+            "that connect to them through edges of the same convexity (hysteresis, as Canny's on images). "
+            "With suggested thresholds, each level's low threshold is half its suggestion instead."
+        ))
+        self.addParameter(low)
+
         add_edge_type_input(self, self.EDGE_TYPE)
 
         tolerance = QgsProcessingParameterNumber(
@@ -152,16 +173,18 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         edges = QgsProcessingParameterFeatureSink(self.EDGES, self.tr("Edges of all levels"),
                                                   QgsProcessing.SourceType.TypeVectorLine)
         edges.setHelp(self.tr(
-            "3D lines of the detected edges of every level: level, angle, convexity, 3D length, and on the "
-            "finest level the persistence."
+            "3D lines of the detected edges of every level: level, angle, convexity, 3D length, and on "
+            "level 1 the persistence."
         ))
         self.addParameter(edges)
 
         summary = QgsProcessingParameterFeatureSink(self.SUMMARY, self.tr("Level summary"),
                                                     QgsProcessing.SourceType.TypeVector)
         summary.setHelp(self.tr(
-            "One row per level: faces, vertices, interior edges, threshold, edges above it and their percent, "
-            "and the match tolerance (the paper's Tab. 3 and 5)."
+            "One row per level (1…n): faces, vertices, interior edges, threshold, edges above it and their "
+            "percent, the match tolerance (the paper's Tab. 3 and 5), the folded faces (facing down: where "
+            "the decimation folded the surface over itself), the percent of level-1 edges that persist to "
+            "the level and the percent expected by chance."
         ))
         self.addParameter(summary)
 
@@ -173,8 +196,10 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
 
         for name, description in (
             ("LEVEL_COUNT", self.tr("Levels")),
-            ("FINEST_EDGES", self.tr("Edges detected at the finest level")),
-            ("PERSISTENT_EDGES", self.tr("Finest-level edges that persist to the coarsest level")),
+            ("FINEST_EDGES", self.tr("Edges detected at level 1")),
+            ("PERSISTENT_EDGES", self.tr("Level-1 edges that persist to the coarsest level")),
+            ("PERSISTENT_PERCENT", self.tr("Percent of level-1 edges that persist to the coarsest level")),
+            ("CHANCE_PERCENT", self.tr("Percent expected by chance at the coarsest level")),
         ):
             self.addOutput(QgsProcessingOutputNumber(name, description))
 
@@ -202,6 +227,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         method = chosen_method(self, parameters, self.METHOD, context)
         kind = EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
         tolerance = self.parameterAsDouble(parameters, self.TOLERANCE, context)
+        self._low = self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context)
         folder = self.parameterAsFileOutput(parameters, self.LEVELS_FOLDER, context)
         created = not os.path.isdir(folder)
         written = []  # the files this run put into the folder, removed again if it fails
@@ -243,7 +269,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         level_files = self._decimate(mesh, levels, folder, context, steps)
         if level_files is None:
             return {}
-        written += [path for path in level_files if path != mesh.path]
+        written += level_files
 
         measured = []
         for number, path in enumerate(level_files, 1):
@@ -261,13 +287,18 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         for level in measured:
             level["tolerance"] = tolerance or default_tolerance(
                 finest["median_length"], finest["analysis"].faces, level["analysis"].faces)
-        finest["persistence"] = persistence(
-            (0.5 * (finest["start"][:, :2] + finest["end"][:, :2]), finest["convexity"]),
-            [(m["start"][:, :2], m["end"][:, :2], m["convexity"]) for m in measured[1:]],
-            [m["tolerance"] for m in measured[1:]],
-        )
-        persistent = int((finest["persistence"] == len(measured)).sum())
-        feedback.pushInfo(self.tr("{:,} of {:,} finest-level edges persist to level {}").format(
+        found = run_core(self, steps, edge_persistence,
+                         [Segments(m["start"][:, :2], m["end"][:, :2], m["convexity"]) for m in measured],
+                         [m["tolerance"] for m in measured], *finest.pop("mesh"))
+        if found is None:
+            return {}
+        finest["persistence"] = found.levels
+        for level, detected, chance in zip(measured, found.detected, found.chance):
+            level["persist"], level["chance"] = 100.0 * detected, 100.0 * chance
+        for line in found.lines():
+            feedback.pushInfo(line)
+        persistent = int((found.levels == len(measured)).sum())
+        feedback.pushInfo(self.tr("{:,} of {:,} level-1 edges persist to level {}").format(
             persistent, len(finest["angle"]), len(measured)))
 
         steps.setCurrentStep(len(levels) + 3)
@@ -282,39 +313,26 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                        self._report_settings(threshold, method, kind), method_help())
             results[self.REPORT] = report_path
         LevelStyle.attach(context, edges_id, {n: level_colour(n, len(measured)) for n in range(1, len(measured) + 1)})
-        results.update(LEVEL_COUNT=len(measured), FINEST_EDGES=len(finest["angle"]), PERSISTENT_EDGES=persistent)
+        results.update(LEVEL_COUNT=len(measured), FINEST_EDGES=len(finest["angle"]), PERSISTENT_EDGES=persistent,
+                       PERSISTENT_PERCENT=measured[-1]["persist"], CHANCE_PERCENT=measured[-1]["chance"])
         return results
 
     def _decimate(self, mesh, levels, folder, context, feedback):
-        """The level files, finest first; a first target at or above the input's size keeps the input."""
+        """The level files 1…n, one per step; a first target at or above the input's size leaves it as it is."""
         import processing
 
-        input_faces = declared_faces(mesh.path)  # from the header: no need to read the whole mesh twice
-        if input_faces is None:
-            loaded = run_core(self, feedback, read_clean_mesh, mesh.path)
-            if loaded is None:
-                return None
-            input_faces = len(loaded[1])
-            del loaded
-        keep_input = bool(levels[0].faces) and levels[0].faces >= input_faces
-        if keep_input:
-            feedback.pushInfo(self.tr("The input ({:,} faces) is level 1: the first target of {:,} faces is capped")
-                              .format(input_faces, levels[0].faces))
-            name = self.tr("{} level 1 ({:,} faces)").format(os.path.splitext(os.path.basename(mesh.path))[0],
-                                                           input_faces)
-            MeshLayerStyle.load(context, mesh.path, name, mesh.crs, sort_key=len(levels))
-            levels = levels[1:]
-        files = [mesh.path] if keep_input else []
-        if levels:
-            result = processing.run("tinedges:decimatemesh", {
-                "INPUT": mesh.path, "LEVELS": ", ".join(level.text for level in levels),
-                "MESH_CRS": mesh.crs if mesh.crs.isValid() else None,
-                "OUTPUT_FOLDER": folder, "TABLE": "TEMPORARY_OUTPUT",
-            }, context=context, feedback=feedback, is_child_algorithm=True)
-            if feedback.isCanceled() or not result:
-                return None
-            files += result["LEVEL_FILES"]
-        return files
+        input_faces = declared_faces(mesh.path)  # from the header, when it has one: only for the log
+        if input_faces and levels[0].faces and levels[0].faces >= input_faces:
+            feedback.pushInfo(self.tr("Level 1 is the input ({:,} faces): the first target of {:,} faces is not "
+                                      "below it").format(input_faces, levels[0].faces))
+        result = processing.run("tinedges:decimatemesh", {
+            "INPUT": mesh.path, "LEVELS": ", ".join(level.text for level in levels),
+            "MESH_CRS": mesh.crs if mesh.crs.isValid() else None,
+            "OUTPUT_FOLDER": folder, "TABLE": "TEMPORARY_OUTPUT",
+        }, context=context, feedback=feedback, is_child_algorithm=True)
+        if feedback.isCanceled() or not result:
+            return None
+        return list(result["LEVEL_FILES"])
 
     def _measure(self, number, path, threshold, method, kind, feedback):
         """The selected edges of one level as plain arrays (the full edge table is dropped)."""
@@ -330,9 +348,15 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                                       threshold, method=method)
         except MeshError as exc:
             raise QgsProcessingException(str(exc)) from exc
-        selected = table.select(analysis.threshold, kind)
+        if self._low > 0:
+            low = self._low if threshold is not None else low_threshold(analysis.threshold)
+            selected = select_hysteresis(table, analysis.threshold, low, kind)
+        else:
+            selected = table.select(analysis.threshold, kind)
         ev = table.edge_vertices[selected]
         return {
+            "mesh": (vertices, faces) if number == 1 else None,
+            "folded": table.folded_faces,
             "analysis": analysis,
             "vertices": len(vertices),
             "start": vertices[ev[:, 0]],
@@ -369,7 +393,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     def _write_summary(self, parameters, context, measured):
         rows = [[n, m["analysis"].faces, m["vertices"], m["analysis"].interior_edges, round(m["analysis"].threshold, 6),
                  len(m["angle"]), 100.0 * len(m["angle"]) / max(m["analysis"].interior_edges, 1),
-                 round(m["tolerance"], 4)] for n, m in enumerate(measured, 1)]
+                 round(m["tolerance"], 4), m["folded"], round(m["persist"], 4), round(m["chance"], 4)]
+                for n, m in enumerate(measured, 1)]
         return write_table(self, parameters, self.SUMMARY, context, SUMMARY_FIELDS, rows)
 
     def _report_settings(self, threshold, method, kind):

@@ -3,7 +3,6 @@ import math
 
 import numpy as np
 from qgis.core import (
-    Qgis,
     QgsCoordinateTransform,
     QgsProcessing,
     QgsProcessingException,

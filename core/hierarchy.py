@@ -118,10 +118,12 @@ class Persistence:
                 for k, (d, c) in enumerate(zip(self.detected, self.chance), 1) if k > 1]
 
 
-def edge_persistence(levels, tolerances, vertices, faces, seed=CHANCE_SEED, is_canceled=None):
+def edge_persistence(levels, tolerances, vertices, faces, seed=CHANCE_SEED, progress=None, is_canceled=None):
     """Persistence of levels[0]'s edges through levels[1:] (Segments each, tolerances (n,) per level,
     the first unused), with the chance baseline drawn inside the finest TIN (vertices, faces)."""
     found = persistence(levels[0], levels[1:], tolerances[1:])
+    if progress is not None:
+        progress(0.5)
     check_canceled(is_canceled)
     random = persistence(chance_segments(levels[0], vertices, faces, seed=seed), levels[1:], tolerances[1:])
     return Persistence(found, persisting_share(found, len(levels)), persisting_share(random, len(levels)))

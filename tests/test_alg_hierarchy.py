@@ -1,8 +1,8 @@
 """tinedges:edgehierarchy: persistence on terrain with known rims, agreement with the single algorithms."""
 import collections
 import csv
+import os
 
-import numpy as np
 import pytest
 
 from tests.conftest import run_qgis_process, shared_sample
@@ -36,6 +36,11 @@ def hierarchy(provider, terraces, tmp_path_factory):
     return result, folder
 
 
+def level_files(folder):
+    """The level PLYs in a folder, by the level number in their names."""
+    return sorted((str(p) for p in folder.glob("*_level*faces.ply")), key=lambda p: int(p.split("_level")[1].split("_")[0]))
+
+
 def read_summary(path):
     with open(path, newline="", encoding="utf-8") as handle:
         return list(csv.DictReader(handle))
@@ -62,6 +67,23 @@ def test_rims_persist_to_the_coarsest_level_and_bumps_do_not(hierarchy, terraces
     assert kinds["bump", 1] > 100
     assert sum(n for (kind, p), n in kinds.items() if kind == "bump" and p != 1) == 0
     assert result["PERSISTENT_EDGES"] >= kinds["rim", levels]
+    # the baseline: random segments like the detected ones rarely persist
+    rows = read_summary(result["SUMMARY"])
+    assert [float(r["persist_percent"]) for r in rows][0] == float(rows[0]["chance_percent"]) == 100.0
+    assert result["CHANCE_PERCENT"] == pytest.approx(float(rows[-1]["chance_percent"]))
+    assert 0 < result["CHANCE_PERCENT"] < result["PERSISTENT_PERCENT"] / 5
+
+
+def test_one_level_numbering_in_files_tables_and_layers(hierarchy):
+    from qgis.core import QgsVectorLayer
+
+    result, folder = hierarchy
+    rows = read_summary(result["SUMMARY"])
+    names = [os.path.basename(p) for p in level_files(folder / "levels")]
+    assert names == [f"terraces_level{r['level']}_{r['faces']}faces.ply" for r in rows]
+    assert [int(r["level"]) for r in rows] == [1, 2, 3] and int(rows[0]["faces"]) == 19200  # level 1: the input
+    levels = {feature["level"] for feature in QgsVectorLayer(result["EDGES"]).getFeatures()}
+    assert levels == {1, 2, 3}
 
 
 def test_summary_matches_detect_edges_on_every_level(hierarchy, terraces):
@@ -69,9 +91,7 @@ def test_summary_matches_detect_edges_on_every_level(hierarchy, terraces):
 
     result, folder = hierarchy
     rows = read_summary(result["SUMMARY"])
-    files = [terraces[0]] + sorted(
-        (str(p) for p in (folder / "levels").glob("*_level*faces.ply")), key=lambda p: int(p.split("_level")[1][0])
-    )
+    files = level_files(folder / "levels")
     assert len(rows) == len(files) == 3
     for row, path in zip(rows, files):
         single = processing.run("tinedges:detectedges", {"INPUT": path, "THRESHOLD": 15.0, "EDGES": "TEMPORARY_OUTPUT"})
@@ -92,7 +112,8 @@ def test_suggested_thresholds_follow_each_level(provider, terraces, tmp_path):
         "EDGES": "TEMPORARY_OUTPUT", "SUMMARY": str(tmp_path / "summary.csv"),
     })
     rows = read_summary(result["SUMMARY"])
-    files = [terraces[0]] + [str(p) for p in sorted((tmp_path / "levels").glob("*.ply"))]
+    files = level_files(tmp_path / "levels")
+    assert len(files) == len(rows) == 3
     for row, path in zip(rows, files):
         single = processing.run("tinedges:anglehistogram", {"INPUT": [path], "OUTPUT_HTML": "TEMPORARY_OUTPUT"})
         assert float(row["threshold"]) == pytest.approx(single["SUGGESTED_THRESHOLD"], abs=1e-6)
@@ -165,8 +186,7 @@ def test_quarry_hierarchy_matches_the_single_algorithms(provider, tmp_path):
     })
     rows = read_summary(result["SUMMARY"])
     assert len(rows) == result["LEVEL_COUNT"] == 4
-    files = [path] + sorted((str(p) for p in (tmp_path / "levels").glob("*.ply")),
-                            key=lambda p: int(p.split("_level")[1].split("_")[0]))
+    files = level_files(tmp_path / "levels")
     above = []
     for row, level_path in zip(rows, files):
         single = processing.run("tinedges:detectedges", {"INPUT": level_path, "THRESHOLD": 35.0,

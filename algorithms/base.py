@@ -11,6 +11,7 @@ from qgis.core import (
     QgsProcessingException,
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
+    QgsProcessingParameterNumber,
     QgsProperty,
     QgsProviderRegistry,
     QgsSettings,
@@ -118,6 +119,19 @@ def add_edge_type_input(algorithm, name):
     options = [tr("All"), tr("Convex only (crests, rims)"), tr("Concave only (valleys, toes)")]
     add_parameter(algorithm, QgsProcessingParameterEnum(name, tr("Edges to keep"), options, defaultValue=0),
                   tr("Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall)."))
+
+
+def add_low_threshold_input(algorithm, name, more_help=""):
+    """The low threshold of hysteresis (core.hysteresis); 0 keeps one threshold."""
+    parameter = QgsProcessingParameterNumber(
+        name, tr("Low threshold for hysteresis (degrees, 0 = off)"), Qgis.ProcessingNumberParameterType.Double,
+        0.0, False, 0.0, 180.0,
+    )
+    add_parameter(algorithm, parameter, tr(
+        "Above 0, the edges above the threshold are kept together with the edges above this low threshold "
+        "that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a "
+        "rim is followed through its weaker stretches, weak edges on their own stay out."
+    ) + more_help)
 
 
 def add_mesh_crs_input(algorithm, name, help_text):

@@ -22,11 +22,13 @@ from ..core.cleaning import read_clean_mesh
 from ..core.files import publish, temporary_sibling
 from ..core.geometry import index_dtype
 from ..core.mesh_io import write_obj
+from ..core.hysteresis import select_hysteresis
 from ..core.polylines import merge_segments
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
 from .base import (
     TinEdgesAlgorithm,
     add_edge_type_input,
+    add_low_threshold_input,
     add_mesh_crs_input,
     check_mesh_input,
     resolve_mesh_input,
@@ -83,8 +85,8 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
     NAME = "detectedges"
     GROUP = "edges"
     MESH_INPUTS = ("INPUT",)
-    INPUT, THRESHOLD, EDGE_TYPE, MERGE, MIN_LENGTH, MESH_CRS = (
-        "INPUT", "THRESHOLD", "EDGE_TYPE", "MERGE_LINES", "MIN_LINE_LENGTH", "MESH_CRS",
+    INPUT, THRESHOLD, EDGE_TYPE, MERGE, MIN_LENGTH, MESH_CRS, LOW_THRESHOLD = (
+        "INPUT", "THRESHOLD", "EDGE_TYPE", "MERGE_LINES", "MIN_LINE_LENGTH", "MESH_CRS", "LOW_THRESHOLD",
     )
     EDGES, FACES, OUTPUT_OBJ, OUTPUT_DXF = "EDGES", "FACES", "OUTPUT_OBJ", "OUTPUT_DXF"
 
@@ -119,6 +121,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         ))
         self.addParameter(threshold)
 
+        add_low_threshold_input(self, self.LOW_THRESHOLD)
         add_edge_type_input(self, self.EDGE_TYPE)
 
         merge = QgsProcessingParameterBoolean(self.MERGE, self.tr("Merge segments into breaklines"), False)
@@ -186,6 +189,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         if not 0.0 <= threshold <= 180.0:
             raise QgsProcessingException(self.tr("The threshold angle must lie between 0 and 180 degrees."))
         kind = EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
+        low = self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context)
         merge = self.parameterAsBoolean(parameters, self.MERGE, context)
         min_length = self.parameterAsDouble(parameters, self.MIN_LENGTH, context)
         obj_path = self.parameterAsFileOutput(parameters, self.OUTPUT_OBJ, context)
@@ -208,11 +212,16 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         if table is None:
             return {}
         self._log_table(table, feedback)
-        selected = table.select(threshold, kind)
+        selected = select_hysteresis(table, threshold, low, kind) if low > 0 else table.select(threshold, kind)
         n_selected = int(selected.sum())
         percent = 100.0 * n_selected / max(table.interior_edges, 1)
-        feedback.pushInfo(self.tr("{:,} of {:,} interior edges are above {:g}° ({:.2f} %)").format(
-            n_selected, table.interior_edges, threshold, percent))
+        if low > 0:
+            feedback.pushInfo(self.tr(
+                "{:,} of {:,} interior edges are above {:g}° or above {:g}° joined to them ({:.2f} %)").format(
+                n_selected, table.interior_edges, threshold, low, percent))
+        else:
+            feedback.pushInfo(self.tr("{:,} of {:,} interior edges are above {:g}° ({:.2f} %)").format(
+                n_selected, table.interior_edges, threshold, percent))
 
         target_crs = output_crs(context, mesh.crs, feedback)
         want_faces = self.FACES in parameters and parameters[self.FACES] is not None
@@ -281,8 +290,10 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             feedback.pushInfo(self.tr("2.5D terrain: {:,} faces turned to face up").format(table.flipped_faces))
         else:
             feedback.pushInfo(self.tr(
-                "Not a 2.5D terrain (overhangs or vertical faces): orientation propagated across neighbours, "
-                "{:,} faces flipped").format(table.flipped_faces))
+                "Not single-valued in plan: oriented alike with their neighbours, {:,} faces face down (folds "
+                "such as decimation leaves, or overhangs) or the mesh has vertical faces; {:,} faces flipped"
+            ).format(
+                table.folded_faces, table.flipped_faces))
         if table.non_manifold_edges:
             feedback.pushWarning(self.tr(
                 "{:,} edges are shared by more than two faces (non-manifold); they are not measured."

@@ -31,6 +31,7 @@ from ..core.wkb import segments_wkb
 from .base import (
     TinEdgesAlgorithm,
     add_edge_type_input,
+    add_low_threshold_input,
     check_mesh_input,
     resolve_mesh_input,
     run_core,
@@ -140,17 +141,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         add_method_input(self, self.METHOD, self.tr("Suggestion method"), self.tr(
             "With suggested thresholds: the histogram method (see 'Angle histograms')."), advanced=True)
 
-        low = QgsProcessingParameterNumber(
-            self.LOW_THRESHOLD, self.tr("Low threshold for hysteresis (degrees, 0 = off)"),
-            Qgis.ProcessingNumberParameterType.Double, 0.0, False, 0.0, 180.0,
-        )
-        low.setHelp(self.tr(
-            "Above 0, edges above the threshold are kept together with the edges above this low threshold "
-            "that connect to them through edges of the same convexity (hysteresis, as Canny's on images). "
-            "With suggested thresholds, each level's low threshold is half its suggestion instead."
-        ))
-        self.addParameter(low)
-
+        add_low_threshold_input(self, self.LOW_THRESHOLD, self.tr(
+            " With suggested thresholds, each level's low threshold is half its suggestion instead."))
         add_edge_type_input(self, self.EDGE_TYPE)
 
         tolerance = QgsProcessingParameterNumber(

@@ -1,6 +1,6 @@
 """Thresholds against ground truth: synthetic terrains with known breaklines, sampled as LiDAR.
 
-Every scene of core.scenes (vineyard terraces, quarry benches, a road embankment, a
+Every scene of tests.scenes (vineyard terraces, quarry benches, a road embankment, a
 road cut, a stream cut) is sampled as in SURVEYS (ground points per m², height noise,
 gaps, at national-grid coordinates), triangulated, decimated with the paper's levels
 and measured at every level: the edges each threshold method selects, against the
@@ -64,8 +64,8 @@ def scene_scores(scene, density, noise, seed):
     """[method -> LineMatch] per level (1 = the TIN) for one scene and survey."""
     from tin_edge_detection.core.decimate import QecdOptions
     from tin_edge_detection.core.levels import parse_levels
-    from tin_edge_detection.core.mesh_io import clean_mesh
-    from tin_edge_detection.core.scenes import Survey, sample
+    from tin_edge_detection.core.cleaning import clean_mesh
+    from tests.scenes import Survey, sample
     from tin_edge_detection.core.triangulate import triangulate
 
     survey = Survey(density, noise, GAPS, seed)
@@ -102,7 +102,7 @@ def print_level_one(results, names):
 def quarry_suggestions():
     from tin_edge_detection.core.dihedral import dihedral_angles
     from tin_edge_detection.core.histogram import analyse_angles
-    from tin_edge_detection.core.mesh_io import clean_mesh
+    from tin_edge_detection.core.cleaning import clean_mesh
     from tin_edge_detection.core.pointcloud import read_class_points
     from tin_edge_detection.core.triangulate import triangulate
 
@@ -123,7 +123,7 @@ def quarry_suggestions():
 
 
 def main():
-    from tin_edge_detection.core.scenes import SCENES
+    from tests.scenes import SCENES
 
     names = methods()
     results = {}

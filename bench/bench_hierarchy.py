@@ -78,7 +78,7 @@ def hierarchy(meshes, threshold):
 
 def sample(label, name, options_label, options):
     from tin_edge_detection.core.levels import parse_levels
-    from tin_edge_detection.core.mesh_io import clean_mesh
+    from tin_edge_detection.core.cleaning import clean_mesh
     from tin_edge_detection.core.pointcloud import read_class_points
     from tin_edge_detection.core.triangulate import triangulate
 
@@ -106,7 +106,7 @@ def sample(label, name, options_label, options):
 
 
 def terraces():
-    from tin_edge_detection.core import synthetic
+    from tests import synthetic
     from tin_edge_detection.core.decimate import QecdOptions
     from tin_edge_detection.core.levels import parse_levels
 

@@ -3,7 +3,7 @@ import numpy as np
 
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.hysteresis import hysteresis_mask, low_threshold, select_hysteresis
-from tin_edge_detection.core.synthetic import grid_mesh, step_profile
+from tests.synthetic import grid_mesh, step_profile
 
 
 def test_weak_edges_follow_a_strong_one_of_the_same_convexity():

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .segments import Segments
+from tin_edge_detection.core.segments import Segments
 
 NATIONAL_GRID = (652_000.0, 6_862_000.0)  # where the scenes are placed (Lambert-93 easting, northing)
 CIRCLE_VERTICES = 720

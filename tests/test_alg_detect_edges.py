@@ -226,3 +226,20 @@ def test_a_mesh_file_path_is_not_loaded_as_a_layer(provider, terrain_ply):
 
     mesh = resolve_mesh_input(NoLayers(), {"INPUT": terrain_ply[0]}, "INPUT", QgsProcessingContext())
     assert mesh.path == terrain_ply[0]
+
+
+def test_hysteresis_follows_a_fading_rim_and_leaves_a_weak_bump(provider, tmp_path):
+    x, y = np.arange(0.0, 41.0), np.arange(0.0, 21.0)
+    xx, yy = np.meshgrid(x, y)
+    z = synthetic.step_profile(xx, [(20.0, 22.0, 1.0)]) * (0.2 + yy / 20.0)  # sharp in the north, faint south
+    z[10, 5] += 0.2  # a lone bump, its edges up to 16°
+    vertices, faces = synthetic.grid_mesh(x, y, z)
+    path = str(tmp_path / "rim.ply")
+    write_ply(path, vertices, faces, UTM32)
+    table = dihedral_angles(vertices, faces)
+    rim = np.isin(vertices[table.edge_vertices, 0], [20.0, 22.0]).all(axis=1)
+    single = run({"INPUT": path, "THRESHOLD": 20.0, "EDGES": "TEMPORARY_OUTPUT"})
+    both = run({"INPUT": path, "THRESHOLD": 20.0, "LOW_THRESHOLD": 10.0, "EDGES": "TEMPORARY_OUTPUT"})
+    assert single["SELECTED_EDGES"] == int((table.angle_deg > 20.0).sum())
+    assert both["SELECTED_EDGES"] == int((rim & (table.angle_deg > 10.0)).sum()) > single["SELECTED_EDGES"]
+    assert int((table.angle_deg > 10.0).sum()) > both["SELECTED_EDGES"]  # the bump's edges stay out

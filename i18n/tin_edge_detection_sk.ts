@@ -264,6 +264,16 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <source>Low threshold for hysteresis (degrees, 0 = off)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>Above 0, the edges above the threshold are kept together with the edges above this low threshold that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a rim is followed through its weaker stretches, weak edges on their own stay out.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
       <source>Mesh CRS (override)</source>
       <translation>SRS siete (vynútiť)</translation>
     </message>
@@ -377,8 +387,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>A table without geometry, one row for the input (level 0) and one per level: level, step as given, vertices and faces.</source>
-      <translation>Tabuľka bez geometrie, jeden riadok pre vstup (úroveň 0) a jeden pre každú úroveň: úroveň, krok v zadanom tvare, vrcholy a trojuholníky.</translation>
+      <source>A table without geometry, one row for the original (level 0) and one per level (the paper's Tab. 3): level, step as given, vertices and faces as written, the faces removed after MeshLab (both sides of back-to-back flaps its collapses leave, and duplicates; on the original: the cleaning on reading) and the folded faces (facing down against the rest: the surface folded over itself).</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -437,8 +447,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Avoid collapses that flip faces, keeping the surface's orientation. MeshLab's default: off.</source>
-      <translation>Zabráni kolapsom hrán, ktoré prevracajú trojuholníky, a zachová tak orientáciu povrchu. Predvolené v MeshLab: vypnuté.</translation>
+      <source>Avoid collapses that flip faces, keeping the surface's orientation. On here for terrain: over four levels of a quarry and an IGN tile it leaves 9 and 8 folded (downward) faces instead of 27 and 52, at about the same vertical distance to the input. MeshLab's default: off.</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -509,8 +519,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Level {} ({}): {:,} faces, {:,} vertices</source>
-      <translation>Úroveň {} ({}): {:,} trojuholníkov, {:,} vrcholov</translation>
+      <source>Level {} ({}): {:,} faces, {:,} vertices; {:,} faces removed after MeshLab (back-to-back flaps, duplicates), {:,} folded faces (facing down)</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -653,6 +663,11 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
+      <source>{:,} of {:,} interior edges are above {:g}° or above {:g}° joined to them ({:.2f} %)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
       <source>{:,} of {:,} interior edges are above {:g}° ({:.2f} %)</source>
       <translation>{:,} z {:,} vnútorných hrán je nad {:g}° ({:.2f} %)</translation>
     </message>
@@ -668,8 +683,8 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>Not a 2.5D terrain (overhangs or vertical faces): orientation propagated across neighbours, {:,} faces flipped</source>
-      <translation>Nejde o 2.5D terén (previsy alebo zvislé trojuholníky): orientácia sa šírila cez susedné trojuholníky, prevrátených trojuholníkov: {:,}</translation>
+      <source>Not single-valued in plan: oriented alike with their neighbours, {:,} faces face down (folds such as decimation leaves, or overhangs) or the mesh has vertical faces; {:,} faces flipped</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -693,8 +708,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>The paper's central idea as one run: decimate a TIN into levels of detail (MeshLab's QECD), detect the edges at every level and find which of them survive. Terrace rims and quarry walls stay prominent up to the coarsest level, while minor breaks vanish after the first.&lt;br&gt;&lt;br&gt;Each edge of the finest level gets a persistence: the coarsest level at which an edge of the same convexity was still detected within the tolerance (1 = found at the finest level only). All levels' edges go into one layer with a level field, coloured as in the paper (level 2 yellow, 3 orange, 4 red, 5 burgundy, finer levels light), and drawn in the 3D view as lines slightly above the surface. The summary table joins the paper's Tab. 3 and Tab. 5; the report shows the angle histograms of every level.&lt;br&gt;&lt;br&gt;Give a mesh, or a point cloud: its ground points are then triangulated first with the triangulation algorithm's defaults.</source>
-      <translation>Hlavná myšlienka článku v jednom behu: decimuje TIN na úrovne podrobnosti (QECD programu MeshLab), zistí hrany na každej úrovni a určí, ktoré z nich pretrvajú. Okraje terás a steny lomov zostávajú výrazné až po najhrubšiu úroveň, kým menšie lomy terénu po prvej úrovni zmiznú.&lt;br&gt;&lt;br&gt;Každá hrana najjemnejšej úrovne dostane perzistenciu: najhrubšiu úroveň, na ktorej sa v rámci tolerancie ešte zistila hrana rovnakej konvexnosti (1 = nájdená len na najjemnejšej úrovni). Hrany všetkých úrovní idú do jednej vrstvy s poľom úrovne, zafarbené ako v článku (úroveň 2 žltá, 3 oranžová, 4 červená, 5 bordová, jemnejšie úrovne svetlé), a v 3D zobrazení sa kreslia ako čiary mierne nad povrchom. Súhrnná tabuľka spája Tab. 3 a Tab. 5 z článku; správa zobrazuje histogramy uhlov každej úrovne.&lt;br&gt;&lt;br&gt;Zadajte sieť alebo mračno bodov: jeho body terénu sa potom najprv striangulujú s predvolenými nastaveniami algoritmu triangulácie.</translation>
+      <source>The paper's central idea as one run: decimate a TIN into levels of detail (MeshLab's QECD), detect the edges at every level and find which of them survive. Terrace rims and quarry walls stay prominent up to the coarsest level, while minor breaks vanish after the first.&lt;br&gt;&lt;br&gt;Levels are numbered as in the paper's Tab. 3: the original, then levels 1…n, one per step of the sequence, in the file names, the tables, the layers and the log alike. Each edge of level 1 gets a persistence: the last level k up to which it has a match at every level 2…k in turn, a match being an edge of the same convexity, running within {:g}° of its direction, within the tolerance of at least {:g} % of its length (1 = no match at level 2). The summary gives, per level, the share of level-1 edges that persist that far and the share that random segments of the same lengths and directions, placed uniformly inside the TIN, reach by the same rule: the persistence expected by chance. All levels' edges go into one layer with a level field, coloured as in the paper (level 2 yellow, 3 orange, 4 red, 5 burgundy, level 1 light), and drawn in the 3D view as lines slightly above the surface. The summary table joins the paper's Tab. 3 and Tab. 5; the report shows the angle histograms of every level.&lt;br&gt;&lt;br&gt;Give a mesh, or a point cloud: its ground points are then triangulated first with the triangulation algorithm's defaults.</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -708,8 +723,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of the previous level. A first target at or above the input's size is capped: the input itself is level 1. The default is the paper's sequence.</source>
-      <translation>Ako v algoritme decimácie: celé číslo je cieľový počet trojuholníkov, číslo menšie ako 1 podiel predchádzajúcej úrovne. Prvý cieľ rovný veľkosti vstupu alebo väčší sa obmedzí: úrovňou 1 je samotný vstup. Predvolená je postupnosť z článku.</translation>
+      <source>As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of the previous level; each step makes one level. A first target at or above the input's size leaves the input as it is: level 1 is then the input. The default is the paper's sequence.</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -743,6 +758,11 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
+      <source> With suggested thresholds, each level's low threshold is half its suggestion instead.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
       <source>Match tolerance (map units, 0 = automatic)</source>
       <translation>Tolerancia zhody (mapové jednotky, 0 = automaticky)</translation>
     </message>
@@ -768,8 +788,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>3D lines of the detected edges of every level: level, angle, convexity, 3D length, and on the finest level the persistence.</source>
-      <translation>3D línie zistených hrán každej úrovne: úroveň, uhol, konvexnosť, 3D dĺžka a na najjemnejšej úrovni perzistencia.</translation>
+      <source>3D lines of the detected edges of every level: level, angle, convexity, 3D length, and on level 1 the persistence.</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -778,8 +798,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>One row per level: faces, vertices, interior edges, threshold, edges above it and their percent, and the match tolerance (the paper's Tab. 3 and 5).</source>
-      <translation>Jeden riadok na úroveň: trojuholníky, vrcholy, vnútorné hrany, prahová hodnota, hrany nad ňou a ich percento a tolerancia zhody (Tab. 3 a 5 v článku).</translation>
+      <source>One row per level (1…n): faces, vertices, interior edges, threshold, edges above it and their percent, the match tolerance (the paper's Tab. 3 and 5), the folded faces (facing down: where the decimation folded the surface over itself), the percent of level-1 edges that persist to the level and the percent expected by chance.</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -793,13 +813,23 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Edges detected at the finest level</source>
-      <translation>Hrany zistené na najjemnejšej úrovni</translation>
+      <source>Edges detected at level 1</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Finest-level edges that persist to the coarsest level</source>
-      <translation>Hrany najjemnejšej úrovne, ktoré pretrvajú po najhrubšiu úroveň</translation>
+      <source>Level-1 edges that persist to the coarsest level</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <source>Percent of level-1 edges that persist to the coarsest level</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <source>Percent expected by chance at the coarsest level</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -813,18 +843,13 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>{:,} of {:,} finest-level edges persist to level {}</source>
-      <translation>{:,} z {:,} hrán najjemnejšej úrovne pretrvá po úroveň {}</translation>
+      <source>{:,} of {:,} level-1 edges persist to level {}</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>The input ({:,} faces) is level 1: the first target of {:,} faces is capped</source>
-      <translation>Vstup ({:,} trojuholníkov) je úrovňou 1: prvý cieľ {:,} trojuholníkov sa obmedzí</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>{} level 1 ({:,} faces)</source>
-      <translation>{} úroveň 1 ({:,} trojuholníkov)</translation>
+      <source>Level 1 is the input ({:,} faces): the first target of {:,} faces is not below it</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -840,6 +865,106 @@
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>{:g}° at every level</source>
       <translation>{:g}° na každej úrovni</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>Evaluate edges against reference lines</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>Measures detected edges against reference breaklines (surveyed, or drawn from an orthophoto), as Heipke et al. (1997) measure road extraction. Both are compared in plan within a buffer: &lt;b&gt;completeness&lt;/b&gt; is the share of the reference length with a detected line within the buffer, &lt;b&gt;correctness&lt;/b&gt; the share of the detected length with the reference within the buffer, &lt;b&gt;quality&lt;/b&gt; the matched detected length over the detected length plus the unmatched reference length, and the &lt;b&gt;RMS offset&lt;/b&gt; the root mean square distance of the matched detected length to the reference.&lt;br&gt;&lt;br&gt;With a level field (the edge hierarchy's 'level'), every level is measured on its own, one row each in the table; the output numbers are those of the lowest level. A buffer of one point spacing is the usual choice.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>Detected edges</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>A line layer of detected edges, such as the output of 'Detect edges' or of 'Edge hierarchy across decimation levels'.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>Reference lines</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>The true breaklines, any line layer; it is reprojected to the detected edges' CRS.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>Buffer</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>How far (in plan, in the detected layer's units) a detected line may lie from the reference and still count as found: one point spacing of the survey is usual.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>Level field</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>A field that groups the detected edges (the decimation level): each value is measured on its own. Empty, or absent from the layer: all edges together.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>Evaluation table</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>One row per level (or one for all edges): detected and reference length, completeness, correctness, quality and RMS offset.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>Completeness</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>Correctness</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>Quality</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>RMS offset</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>Both the detected edges and the reference lines are needed.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>The detected edges have no field '{}': all of them are measured together</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>The reference layer holds no line.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>{}: completeness {:.3f}, correctness {:.3f}, quality {:.3f}, RMS offset {:.3f}</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/output.py" />

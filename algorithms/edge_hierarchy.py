@@ -286,7 +286,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             return {}
         finest["persistence"] = found.levels
         for level, detected, chance in zip(measured, found.detected, found.chance):
-            level["persist"], level["chance"] = 100.0 * detected, 100.0 * chance
+            level["persist"], level["chance"] = 100.0 * float(detected), 100.0 * float(chance)
         for line in found.lines():
             feedback.pushInfo(line)
         persistent = int((found.levels == len(measured)).sum())

@@ -167,7 +167,9 @@ def test_qgis_process_runs_the_hierarchy(provider, terraces, tmp_path):
     })
     assert code == 0, stderr
     assert results["LEVEL_COUNT"] == 3
-    assert len(read_summary(tmp_path / "summary.csv")) == 3
+    rows = read_summary(tmp_path / "summary.csv")
+    assert len(rows) == 3
+    assert results["CHANCE_PERCENT"] == pytest.approx(float(rows[-1]["chance_percent"]), abs=1e-4)
 
 
 @pytest.mark.realdata

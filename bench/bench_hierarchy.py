@@ -31,8 +31,11 @@ def decimated_levels(vertices, faces, levels, options):
     from tin_edge_detection.core.dihedral import folded_faces
 
     counts = {}
-    meshes = decimate_in_worker(find_interpreter(), vertices, faces, levels, options,
-                                on_level=lambda number, _v, _f, removed, folded: counts.update({number: (removed, folded)}))
+
+    def on_level(number, _vertices, _faces, removed, folded):
+        counts[number] = (removed, folded)
+
+    meshes = decimate_in_worker(find_interpreter(), vertices, faces, levels, options, on_level=on_level)
     return [(vertices, faces, 0, folded_faces(vertices, faces))] + [
         (v, f, *counts[number]) for number, (v, f) in enumerate(meshes, 1)]
 

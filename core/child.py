@@ -21,7 +21,8 @@ EXIT_MESH_ERROR = 2
 EXIT_NO_PYMESHLAB = 3
 PROGRESS = "PROGRESS"
 LEVEL = "LEVEL"
-OnLevel = Callable[..., None]  # told a LEVEL line's number and counts (decimation: vertices, faces, faces removed, folded)
+# told a LEVEL line's number and counts (the decimation's: vertices, faces, faces removed, folded faces)
+OnLevel = Callable[..., None]
 
 
 class WorkerError(RuntimeError):

@@ -8,11 +8,12 @@ length that has the reference within the buffer, and quality the matched
 detected length over the detected length plus the unmatched reference length.
 """
 from dataclasses import dataclass
+from typing import Tuple
 
 import numpy as np
 
 from .errors import MeshError
-from .segments import near_pairs, piece_centres, pieces_of
+from .segments import Segments, near_pairs, piece_centres, pieces_of
 
 
 @dataclass(frozen=True)
@@ -25,20 +26,20 @@ class LineMatch:
     rms_offset: float  # RMS distance of the matched detected length to the reference; NaN without a match
 
     @property
-    def completeness(self):
+    def completeness(self) -> float:
         return self.matched_reference / self.reference_length if self.reference_length else float("nan")
 
     @property
-    def correctness(self):
+    def correctness(self) -> float:
         return self.matched_detected / self.detected_length if self.detected_length else float("nan")
 
     @property
-    def quality(self):
+    def quality(self) -> float:
         denominator = self.detected_length + self.reference_length - self.matched_reference
         return self.matched_detected / denominator if denominator else float("nan")
 
 
-def _within(lines, other, buffer):
+def _within(lines: Segments, other: Segments, buffer: float) -> Tuple[float, np.ndarray, np.ndarray]:
     """(matched length, distances (q,) and lengths (q,) of the matched pieces) of `lines` near `other`."""
     pieces = pieces_of(lines, buffer / 4.0)
     centres, owner = piece_centres(lines, pieces)
@@ -50,7 +51,7 @@ def _within(lines, other, buffer):
     return float(weight[matched].sum()), nearest[matched], weight[matched]
 
 
-def match_lines(detected, reference, buffer):
+def match_lines(detected: Segments, reference: Segments, buffer: float) -> LineMatch:
     """LineMatch of detected against reference Segments (convexity unused) within `buffer` (map units)."""
     if not buffer > 0:
         raise MeshError(f"The buffer must be positive, not {buffer}")

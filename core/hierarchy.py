@@ -1,9 +1,10 @@
 """Edge hierarchy: how far up the decimation levels each detected edge survives."""
 from dataclasses import dataclass
+from typing import List, Optional, Sequence
 
 import numpy as np
 
-from .errors import check_canceled
+from .errors import CancelCheck, Progress, check_canceled
 from .segments import Segments, near_pairs, piece_centres
 
 # The paper's colours (level 2 yellow, 3 orange, 4 red, 5 burgundy), with finer levels light:
@@ -43,7 +44,10 @@ CHANCE_SEGMENTS = 20_000  # random segments of the chance baseline
 CHANCE_SEED = 0
 
 
-def matched_share(fine, coarse, tolerance, max_angle_deg=MATCH_ANGLE_DEG, samples=SAMPLES_PER_EDGE):
+def matched_share(
+    fine: Segments, coarse: Segments, tolerance: float, max_angle_deg: float = MATCH_ANGLE_DEG,
+    samples: int = SAMPLES_PER_EDGE,
+) -> np.ndarray:
     """(s,) share of each fine segment's sample points that lie within `tolerance` (XY) of a coarse
     segment of the same convexity whose direction differs by at most max_angle_deg."""
     if len(fine) == 0 or len(coarse) == 0:
@@ -59,7 +63,10 @@ def matched_share(fine, coarse, tolerance, max_angle_deg=MATCH_ANGLE_DEG, sample
     return np.bincount(owner, weights=matched, minlength=len(fine)) / samples
 
 
-def persistence(finest, coarser, tolerances, max_angle_deg=MATCH_ANGLE_DEG, min_share=MATCH_SHARE):
+def persistence(
+    finest: Segments, coarser: Sequence[Segments], tolerances: Sequence[float],
+    max_angle_deg: float = MATCH_ANGLE_DEG, min_share: float = MATCH_SHARE,
+) -> np.ndarray:
     """The last level up to which each finest-level edge has a match at every level in turn.
 
     finest: Segments of the finest level's selected edges; coarser: Segments per coarser level;
@@ -75,7 +82,7 @@ def persistence(finest, coarser, tolerances, max_angle_deg=MATCH_ANGLE_DEG, min_
     return level
 
 
-def random_points_in(vertices, faces, count, rng):
+def random_points_in(vertices: np.ndarray, faces: np.ndarray, count: int, rng: np.random.Generator) -> np.ndarray:
     """(count, 2) points uniform in the plan area of the triangles (a face drawn by its XY area)."""
     a, b, c = (vertices[faces[:, i], :2] for i in range(3))
     area = np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
@@ -86,7 +93,9 @@ def random_points_in(vertices, faces, count, rng):
     return a[face] + u[:, None] * (b[face] - a[face]) + v[:, None] * (c[face] - a[face])
 
 
-def chance_segments(finest, vertices, faces, count=CHANCE_SEGMENTS, seed=CHANCE_SEED):
+def chance_segments(
+    finest: Segments, vertices: np.ndarray, faces: np.ndarray, count: int = CHANCE_SEGMENTS, seed: int = CHANCE_SEED,
+) -> Segments:
     """Random segments with the finest edges' lengths, directions and convexities (drawn with
     replacement), centred at points uniform inside the TIN's footprint (vertices (n, 3), faces (m, 3))."""
     rng = np.random.default_rng(seed)
@@ -98,7 +107,7 @@ def chance_segments(finest, vertices, faces, count=CHANCE_SEGMENTS, seed=CHANCE_
     return Segments(centre - half, centre + half, finest.convexity[pick])
 
 
-def persisting_share(levels, count):
+def persisting_share(levels: np.ndarray, count: int) -> np.ndarray:
     """(count,) share of edges with a persistence of at least 1..count (levels (s,) from persistence)."""
     if len(levels) == 0:
         return np.zeros(count)
@@ -113,12 +122,15 @@ class Persistence:
     detected: np.ndarray  # (n,) share of the finest edges that persist to at least level 1..n
     chance: np.ndarray  # (n,) the same share for random segments (chance_segments)
 
-    def lines(self):
+    def lines(self) -> List[str]:
         return [f"level {k}: {100 * d:.1f} % of detected edges persist, {100 * c:.1f} % expected by chance"
                 for k, (d, c) in enumerate(zip(self.detected, self.chance), 1) if k > 1]
 
 
-def edge_persistence(levels, tolerances, vertices, faces, seed=CHANCE_SEED, progress=None, is_canceled=None):
+def edge_persistence(
+    levels: Sequence[Segments], tolerances: Sequence[float], vertices: np.ndarray, faces: np.ndarray,
+    seed: int = CHANCE_SEED, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+) -> Persistence:
     """Persistence of levels[0]'s edges through levels[1:] (Segments each, tolerances (n,) per level,
     the first unused), with the chance baseline drawn inside the finest TIN (vertices, faces)."""
     found = persistence(levels[0], levels[1:], tolerances[1:])

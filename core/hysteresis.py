@@ -7,15 +7,19 @@ while weak edges on their own (noise) stay out.
 """
 import numpy as np
 
+from .dihedral import EdgeTable
+
 LOW_RATIO = 0.5  # the low threshold as a share of the high one, when only the high one is given (Canny: 1/2..1/3)
 
 
-def low_threshold(high, ratio=LOW_RATIO):
+def low_threshold(high: float, ratio: float = LOW_RATIO) -> float:
     """The low threshold a suggestion proposes beside its high one."""
     return ratio * float(high)
 
 
-def hysteresis_mask(edge_vertices, strong, weak, convexity):
+def hysteresis_mask(
+    edge_vertices: np.ndarray, strong: np.ndarray, weak: np.ndarray, convexity: np.ndarray,
+) -> np.ndarray:
     """(k,) bool: the weak edges (a superset of the strong ones) in a connected group with a strong edge.
 
     edge_vertices (k, 2) int; strong, weak (k,) bool; convexity (k,) int. Two edges are joined when
@@ -43,7 +47,7 @@ def hysteresis_mask(edge_vertices, strong, weak, convexity):
     return mask
 
 
-def select_hysteresis(table, high, low, kind="all"):
+def select_hysteresis(table: EdgeTable, high: float, low: float, kind: str = "all") -> np.ndarray:
     """Mask of a dihedral.EdgeTable's edges by hysteresis between `low` and `high` (degrees)."""
     return hysteresis_mask(table.edge_vertices, table.select(high, kind), table.select(min(low, high), kind),
                            table.convexity)

@@ -1,5 +1,6 @@
 """Line segments in plan, sampled along their length, and which segments lie near which points."""
 from dataclasses import dataclass
+from typing import Tuple
 
 import numpy as np
 
@@ -12,36 +13,36 @@ class Segments:
     end: np.ndarray
     convexity: np.ndarray
 
-    def __len__(self):
+    def __len__(self) -> int:
         return len(self.start)
 
-    def subset(self, index):
+    def subset(self, index: np.ndarray) -> "Segments":
         return Segments(self.start[index], self.end[index], self.convexity[index])
 
-    def lengths(self):
+    def lengths(self) -> np.ndarray:
         return np.linalg.norm(self.end - self.start, axis=1)
 
-    def directions(self):
+    def directions(self) -> np.ndarray:
         """(s, 2) unit vectors in plan; NaN for a segment without length in plan."""
         d = self.end - self.start
         with np.errstate(invalid="ignore", divide="ignore"):
             return d / self.lengths()[:, None]
 
 
-def point_segment_distance(points, start, end):
-    """XY distance from points to segments (row by row)."""
+def point_segment_distance(points: np.ndarray, start: np.ndarray, end: np.ndarray) -> np.ndarray:
+    """(k,) XY distance from points (k, 2) to segments start (k, 2) -> end (k, 2), row by row."""
     d = end - start
     length2 = (d**2).sum(axis=1)
     t = np.clip(((points - start) * d).sum(axis=1) / np.where(length2 > 0, length2, 1.0), 0.0, 1.0)
     return np.linalg.norm(points - (start + t[:, None] * d), axis=1)
 
 
-def pieces_of(segments, step):
+def pieces_of(segments: Segments, step: float) -> np.ndarray:
     """(s,) int: how many equal pieces no longer than `step` each segment takes (at least one)."""
     return np.maximum(np.ceil(segments.lengths() / step).astype(np.int64), 1)
 
 
-def piece_centres(segments, pieces):
+def piece_centres(segments: Segments, pieces: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
     """The centres of `pieces` (s,) int equal parts of each segment: (points (p, 2), owner (p,))."""
     pieces = np.asarray(pieces, dtype=np.int64)
     owner = np.repeat(np.arange(len(segments)), pieces)
@@ -50,7 +51,7 @@ def piece_centres(segments, pieces):
     return segments.start[owner] + t[:, None] * (segments.end - segments.start)[owner], owner
 
 
-def near_pairs(points, segments, distance):
+def near_pairs(points: np.ndarray, segments: Segments, distance: float) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Every (point, segment) pair closer than `distance` in plan: (point (q,), segment (q,), distance (q,)).
 
     Two k-d trees give the candidates: the points against centres of pieces of at most distance / 2

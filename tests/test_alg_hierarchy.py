@@ -38,7 +38,8 @@ def hierarchy(provider, terraces, tmp_path_factory):
 
 def level_files(folder):
     """The level PLYs in a folder, by the level number in their names."""
-    return sorted((str(p) for p in folder.glob("*_level*faces.ply")), key=lambda p: int(p.split("_level")[1].split("_")[0]))
+    paths = (str(p) for p in folder.glob("*_level*faces.ply"))
+    return sorted(paths, key=lambda p: int(p.split("_level")[1].split("_")[0]))
 
 
 def read_summary(path):

@@ -7,9 +7,11 @@ and measured at every level: the edges each threshold method selects, against th
 scene's breaklines within a buffer of one point spacing (core.evaluate.match_lines:
 completeness, correctness, quality after Heipke et al. 1997). Methods: the paper's
 35°, each suggestion of the level's own angle histogram, and each of those as the
-high threshold of hysteresis (core.hysteresis, low = half of it). Printed: the mean
-over scenes and surveys per method and level; per scene at level 1; and where each
-suggestion lands on the real quarry sample against the paper's 35°.
+high threshold of hysteresis (core.hysteresis, low = half of it). Measured: each
+level's selected edges, and the level-1 edges that persist to each level (core.hierarchy,
+the rule of tinedges:edgehierarchy). Printed: the means over scenes and surveys per
+method and level; per scene at level 1; and where each suggestion lands on the real
+quarry sample against the paper's 35°.
 """
 import os
 
@@ -41,31 +43,32 @@ def thresholds(analysis):
     return {**{name: (high, None) for name, high in single.items()}, **both}
 
 
-def level_scores(vertices, faces, reference, buffer):
-    """method -> LineMatch of one level's selected edges."""
+def level_selections(vertices, faces):
+    """(method -> Segments of the edges it selects, the median edge length) of one level."""
     from tin_edge_detection.core.dihedral import dihedral_angles
-    from tin_edge_detection.core.evaluate import match_lines
     from tin_edge_detection.core.histogram import analyse_angles
     from tin_edge_detection.core.hysteresis import select_hysteresis
     from tin_edge_detection.core.segments import Segments
 
     table = dihedral_angles(vertices, faces)
     analysis = analyse_angles("level", len(faces), table.angle_deg, 1.0)
-    scores = {}
+    selections = {}
     for name, (high, low) in thresholds(analysis).items():
         mask = table.select(high) if low is None else select_hysteresis(table, high, low)
         ev = table.edge_vertices[mask]
-        detected = Segments(vertices[ev[:, 0], :2], vertices[ev[:, 1], :2], table.convexity[mask])
-        scores[name] = match_lines(detected, reference, buffer)
-    return scores
+        selections[name] = Segments(vertices[ev[:, 0], :2], vertices[ev[:, 1], :2], table.convexity[mask])
+    return selections, float(np.median(table.edge_lengths()))
 
 
 def scene_scores(scene, density, noise, seed):
-    """[method -> LineMatch] per level (1 = the TIN) for one scene and survey."""
-    from tin_edge_detection.core.decimate import QecdOptions
-    from tin_edge_detection.core.levels import parse_levels
-    from tin_edge_detection.core.cleaning import clean_mesh
+    """{"level": [method -> LineMatch] per level (1 = the TIN), "persisting": [method -> LineMatch of the
+    level-1 edges that persist to level k] for k = 2..n} for one scene and survey."""
     from tests.scenes import Survey, sample
+    from tin_edge_detection.core.cleaning import clean_mesh
+    from tin_edge_detection.core.decimate import QecdOptions
+    from tin_edge_detection.core.evaluate import match_lines
+    from tin_edge_detection.core.hierarchy import default_tolerance, persistence
+    from tin_edge_detection.core.levels import parse_levels
     from tin_edge_detection.core.triangulate import triangulate
 
     survey = Survey(density, noise, GAPS, seed)
@@ -73,17 +76,25 @@ def scene_scores(scene, density, noise, seed):
     tin = triangulate(points)
     vertices, faces, _ = clean_mesh(tin.vertices, tin.faces)
     meshes = decimated_levels(vertices, faces, parse_levels(LEVELS), QecdOptions())[1:]
-    return [level_scores(v, f, reference, survey.spacing) for v, f, *_ in meshes]
+    measured = [level_selections(v, f) for v, f, *_ in meshes]
+    tolerances = [default_tolerance(measured[0][1], len(meshes[0][1]), len(f)) for _, f, *_ in meshes]
+    scores = {"level": [{name: match_lines(segments, reference, survey.spacing) for name, segments in m.items()}
+                        for m, _ in measured], "persisting": [{} for _ in meshes[1:]]}
+    for name, finest in measured[0][0].items():
+        found = persistence(finest, [m[name] for m, _ in measured[1:]], tolerances[1:])
+        for k, scored in enumerate(scores["persisting"], 2):
+            scored[name] = match_lines(finest.subset(np.flatnonzero(found >= k)), reference, survey.spacing)
+    return scores
 
 
-def print_means(results, names):
-    levels = len(next(iter(results.values())))
-    print("\n  mean over scenes and surveys: completeness / correctness / quality, per level")
-    row("method", *[f"level {k}" for k in range(1, levels + 1)])
+def print_means(results, names, part, title, first_level):
+    levels = len(next(iter(results.values()))[part])
+    print(f"\n  mean over scenes and surveys: completeness / correctness / quality, {title}")
+    row("method", *[f"level {k}" for k in range(first_level, first_level + levels)])
     for name in names:
         cells = []
         for k in range(levels):
-            scores = [runs[k][name] for runs in results.values()]
+            scores = [runs[part][k][name] for runs in results.values()]
             cells.append("/".join(f"{np.nanmean([getattr(s, m) for s in scores]):.2f}"
                                   for m in ("completeness", "correctness", "quality")))
         row(name, *cells)
@@ -96,7 +107,7 @@ def print_level_one(results, names):
         part = keys[start:start + 6]
         row("method" if start == 0 else "", *[f"{k[0][:10]} {k[1]:g}/m²" for k in part])
         for name in names:
-            row(name, *[f"{results[k][0][name].quality:.2f}" for k in part])
+            row(name, *[f"{results[k]['level'][0][name].quality:.2f}" for k in part])
 
 
 def quarry_suggestions():
@@ -130,9 +141,11 @@ def main():
     for seed, scene in enumerate(SCENES):
         for density, noise in SURVEYS:
             results[scene.name, density, noise] = scene_scores(scene, density, noise, seed)
-            best = max(names, key=lambda n: results[scene.name, density, noise][0][n].quality)
+            first = results[scene.name, density, noise]["level"][0]
+            best = max(names, key=lambda n: first[n].quality)
             print(f"  {scene.name}, {density:g} points/m², σ {100 * noise:g} cm: best at level 1 {best} "
-                  f"(quality {results[scene.name, density, noise][0][best].quality:.2f})", flush=True)
-    print_means(results, names)
+                  f"(quality {first[best].quality:.2f})", flush=True)
+    print_means(results, names, "level", "of each level's edges", 1)
+    print_means(results, names, "persisting", "of the level-1 edges that persist to the level", 2)
     print_level_one(results, names)
     quarry_suggestions()

@@ -56,6 +56,8 @@ def print_table(rows, threshold):
     lines = [
         ("faces", "faces", "{:,}"), ("vertices", "vertices", "{:,}"), ("total edges", "interior_edges", "{:,}"),
         (f"edges > {threshold}°", "edges_above", "{:,}"), ("% above", "percent_above", "{:.2f}"),
+        ("folded faces", "folded_faces", "{:,}"), ("% of level 1 persist", "persist_percent", "{:.1f}"),
+        ("% by chance", "chance_percent", "{:.1f}"),
     ]
     for label, key, form in lines:
         print(f"{label:<22}" + "".join(f"{form.format(float(row[key]) if '.' in form else int(row[key])):>12}"

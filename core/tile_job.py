@@ -120,7 +120,8 @@ def _levels(vertices, faces, params, is_canceled):
     from .levels import parse_levels
 
     try:
-        meshes += list(decimate_levels(vertices, faces, parse_levels(params.levels), is_canceled=is_canceled))
+        decimated = decimate_levels(vertices, faces, parse_levels(params.levels), is_canceled=is_canceled)
+        meshes += [(level_vertices, level_faces) for level_vertices, level_faces, _ in decimated]
     except ImportError as exc:
         raise MeshError(f"The decimation levels need pymeshlab in the Python that runs the tiles: {exc}") from exc
     return meshes
@@ -144,15 +145,17 @@ def _selected(vertices, faces, params, is_canceled):
 def _with_persistence(measured, params):
     """Each level's edges with their level number, and the finest level's persistence across the others."""
     from .hierarchy import default_tolerance, persistence
+    from .segments import Segments
 
     finest, finest_faces = measured[0]["edges"], measured[0]["faces"]
     tolerances = [params.tolerance or default_tolerance(measured[0]["median"], finest_faces, m["faces"])
                   for m in measured[1:]]
     levels = np.full(len(finest["angle_deg"]), NO_PERSISTENCE)
     if len(measured) > 1:
-        midpoints = 0.5 * (finest["start"][:, :2] + finest["end"][:, :2])
-        coarser = [(m["edges"]["start"][:, :2], m["edges"]["end"][:, :2], m["edges"]["convexity"]) for m in measured[1:]]
-        levels = persistence((midpoints, finest["convexity"]), coarser, tolerances)
+        def segments(edges):
+            return Segments(edges["start"][:, :2], edges["end"][:, :2], edges["convexity"])
+
+        levels = persistence(segments(finest), [segments(m["edges"]) for m in measured[1:]], tolerances)
     for number, m in enumerate(measured, 1):
         count = len(m["edges"]["angle_deg"])
         m["edges"]["level"] = np.full(count, number)

@@ -253,7 +253,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
     def _analyse(self, number, mesh, steps, settings):
         """The angle analysis of one level; settings: (bin width, threshold or None, k, p, method)."""
         steps.setCurrentStep(2 * number - 2)
-        vertices, faces = self.read_mesh(steps, mesh.path)
+        vertices, faces, _ = self.read_mesh(steps, mesh.path)
         steps.setCurrentStep(2 * number - 1)
         table = run_core(steps, dihedral_angles, vertices, faces)
         bin_width, threshold, mad_k, top_percent, method = settings

@@ -175,12 +175,13 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         raise NotImplementedError
 
     def read_mesh(self, feedback, path, **kwargs):
-        """A mesh read and cleaned as every algorithm measures meshes, its cleaning in the log: (vertices, faces)."""
+        """A mesh read and cleaned as every algorithm measures meshes, its cleaning in the log:
+        (vertices, faces, CleanReport)."""
         feedback.pushInfo(self.tr("Reading {}").format(path))
         vertices, faces, report = run_core(feedback, read_clean_mesh, path, **kwargs)
         for line in report.lines():
             feedback.pushInfo(line)
-        return vertices, faces
+        return vertices, faces, report
 
     def display_name(self):
         raise NotImplementedError
@@ -208,6 +209,15 @@ def add_edge_type_input(algorithm, name):
     options = [tr("All"), tr("Convex only (crests, rims)"), tr("Concave only (valleys, toes)")]
     algorithm.add(QgsProcessingParameterEnum(name, tr("Edges to keep"), options, defaultValue=0),
                   tr("Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall)."))
+
+
+def add_low_threshold_input(algorithm, name, more_help=""):
+    """The low threshold of hysteresis (core.hysteresis); 0 keeps one threshold."""
+    algorithm.add(number_parameter(name, tr("Low threshold for hysteresis (degrees, 0 = off)"), 0.0, 0.0, 180.0), tr(
+        "Above 0, the edges above the threshold are kept together with the edges above this low threshold "
+        "that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a "
+        "rim is followed through its weaker stretches, weak edges on their own stay out."
+    ) + more_help)
 
 
 def add_mesh_crs_input(algorithm, name, help_text):

@@ -22,6 +22,7 @@ from qgis.PyQt.QtCore import QMetaType
 
 from ..core.child import WorkerError
 from ..core.decimate import QecdOptions, check_pymeshlab, decimate_in_worker
+from ..core.dihedral import folded_faces
 from ..core.errors import check_canceled
 from ..core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter
 from ..core.levels import expected_faces
@@ -46,6 +47,8 @@ TABLE_FIELDS = (
     ("step", QMetaType.Type.QString),
     ("vertices", QMetaType.Type.LongLong),
     ("faces", QMetaType.Type.LongLong),
+    ("removed_faces", QMetaType.Type.LongLong),
+    ("folded_faces", QMetaType.Type.LongLong),
 )
 _DEFAULTS = QecdOptions()
 
@@ -104,9 +107,13 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         self.add(QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr("Output folder for the levels")),
                  self.tr("One binary PLY per level is written here, named <input>_level<n>_<faces>faces.ply."))
         self.add(QgsProcessingParameterFeatureSink(self.TABLE, self.tr("Level table"),
-                                                   Qgis.ProcessingSourceType.Vector),
-                 self.tr("A table without geometry, one row for the input (level 0) and one per level: level, step "
-                         "as given, vertices and faces."))
+                                                   Qgis.ProcessingSourceType.Vector), self.tr(
+            "A table without geometry, one row for the original (level 0) and one per level (the paper's "
+            "Tab. 3): level, step as given, vertices and faces as written, the faces removed after MeshLab "
+            "(both sides of back-to-back flaps its collapses leave, and duplicates; on the original: the "
+            "cleaning on reading) and the folded faces (facing down against the rest: the surface folded "
+            "over itself)."
+        ))
         # a list, not a ';'-joined string: a path may hold ';'
         self.addOutput(QgsProcessingOutputMultipleLayers(self.LEVEL_FILES, self.tr("Level files")))
         self.addOutput(QgsProcessingOutputFile(self.LAST_LEVEL, self.tr("Last level")))
@@ -132,7 +139,9 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
     def _boolean_options(self):
         return (
             ("PRESERVE_NORMAL", "preserve_normal", self.tr("Preserve normal"), self.tr(
-                "Avoid collapses that flip faces, keeping the surface's orientation. MeshLab's default: off.")),
+                "Avoid collapses that flip faces, keeping the surface's orientation. On here for terrain: over "
+                "four levels of a quarry and an IGN tile it leaves 9 and 8 folded (downward) faces instead of "
+                "27 and 52, at about the same vertical distance to the input. MeshLab's default: off.")),
             ("PRESERVE_TOPOLOGY", "preserve_topology", self.tr("Preserve topology"), self.tr(
                 "Avoid collapses that change the topology (closing holes, squeezing handles), so the genus "
                 "stays the same. MeshLab's default: off.")),
@@ -173,20 +182,23 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(3, feedback)
-        vertices, faces = self.read_mesh(steps, mesh.path, bytes_per_face=BYTES_PER_FACE_DECIMATE)
+        vertices, faces, report = self.read_mesh(steps, mesh.path, bytes_per_face=BYTES_PER_FACE_DECIMATE)
         aims = expected_faces(levels, len(faces))
         feedback.pushInfo(self.tr("Target face counts: {}").format(", ".join(f"{n:,}" for n in aims)))
 
         steps.setCurrentStep(1)
         feedback.pushInfo(self.tr("Decimating with pymeshlab in {}").format(interpreter))
+        cleaning = [(report.faces_in - report.faces_out, folded_faces(vertices, faces))]
         decimated = run_core(steps, decimate_in_worker, interpreter, vertices, faces, levels, options,
-                             on_level=self._level_logger(levels, len(faces), feedback),
+                             on_level=self._level_logger(levels, len(faces), cleaning, feedback),
                              temp_dir=QgsProcessingUtils.tempFolder())
 
         steps.setCurrentStep(2)
         paths = self._write_levels(outputs, folder, mesh, decimated, steps)
-        rows = [[0, "input", len(vertices), len(faces)]]
-        rows += [[k, level.text, len(v), len(f)] for k, (level, (v, f)) in enumerate(zip(levels, decimated), 1)]
+        steps_given = ["original"] + [level.text for level in levels]
+        meshes = [(vertices, faces)] + decimated
+        rows = [[k, step, len(v), len(f), *counts] for k, (step, (v, f), counts) in
+                enumerate(zip(steps_given, meshes, cleaning))]
         table_id = outputs.table(self.TABLE, TABLE_FIELDS, rows)
         load_levels(context, mesh, paths, [len(f) for _, f in decimated])
         last_vertices, last_faces = decimated[-1]
@@ -200,14 +212,18 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             self.LAST_FACES: len(last_faces),
         }
 
-    def _level_logger(self, levels, input_faces, feedback):
-        """The worker's on_level callback: each level in the log, with a warning where it missed its target."""
+    def _level_logger(self, levels, input_faces, cleaning, feedback):
+        """The worker's on_level callback: each level in the log, what was cleaned after MeshLab appended to
+        `cleaning`, and a warning where a level missed its target."""
         counts = [input_faces]
 
-        def log_level(number, n_vertices, n_faces):
+        def log_level(number, n_vertices, n_faces, removed, folded):
             level = levels[number - 1]
-            feedback.pushInfo(self.tr("Level {} ({}): {:,} faces, {:,} vertices").format(
-                number, level.text, n_faces, n_vertices))
+            feedback.pushInfo(self.tr(
+                "Level {} ({}): {:,} faces, {:,} vertices; {:,} faces removed after MeshLab (back-to-back "
+                "flaps, duplicates), {:,} folded faces (facing down)"
+            ).format(number, level.text, n_faces, n_vertices, removed, folded))
+            cleaning.append((removed, folded))
             target = level.target(counts[-1])
             if target >= counts[-1]:
                 feedback.pushWarning(self.tr(

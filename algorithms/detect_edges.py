@@ -15,11 +15,13 @@ from qgis.PyQt.QtCore import QMetaType
 from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, convexity_names, dihedral_angles
 from ..core.geometry import index_dtype
 from ..core.mesh_io import write_obj
+from ..core.hysteresis import select_hysteresis
 from ..core.polylines import merge_segments
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
 from .base import (
     TinEdgesAlgorithm,
     add_edge_type_input,
+    add_low_threshold_input,
     add_mesh_crs_input,
     check_mesh_input,
     number_parameter,
@@ -77,8 +79,8 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
     NAME = "detectedges"
     GROUP = "edges"
     MESH_INPUTS = ("INPUT",)
-    INPUT, THRESHOLD, EDGE_TYPE, MERGE, MIN_LENGTH, MESH_CRS = (
-        "INPUT", "THRESHOLD", "EDGE_TYPE", "MERGE_LINES", "MIN_LINE_LENGTH", "MESH_CRS",
+    INPUT, THRESHOLD, EDGE_TYPE, MERGE, MIN_LENGTH, MESH_CRS, LOW_THRESHOLD = (
+        "INPUT", "THRESHOLD", "EDGE_TYPE", "MERGE_LINES", "MIN_LINE_LENGTH", "MESH_CRS", "LOW_THRESHOLD",
     )
     EDGES, FACES, OUTPUT_OBJ, OUTPUT_DXF = "EDGES", "FACES", "OUTPUT_OBJ", "OUTPUT_DXF"
 
@@ -106,6 +108,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             "Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard "
             "terraces and 35° for a quarry; the angle histogram algorithm helps to choose."
         ))
+        add_low_threshold_input(self, self.LOW_THRESHOLD)
         add_edge_type_input(self, self.EDGE_TYPE)
         self.add(QgsProcessingParameterBoolean(self.MERGE, self.tr("Merge segments into breaklines"), False), self.tr(
             "Join connected selected edges of the same convexity into polylines, broken where three or more "
@@ -142,18 +145,25 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         if not 0.0 <= threshold <= 180.0:
             raise QgsProcessingException(self.tr("The threshold angle must lie between 0 and 180 degrees."))
         kind = EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
+        low = self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context)
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(5, feedback)
-        vertices, faces = self.read_mesh(steps, mesh.path)
+        vertices, faces, _ = self.read_mesh(steps, mesh.path)
         steps.setCurrentStep(1)
         table = run_core(steps, dihedral_angles, vertices, faces)
         del vertices, faces  # the table holds the vertices and its own oriented faces
         self._log_table(table, feedback)
-        selected = table.select(threshold, kind)
+        selected = select_hysteresis(table, threshold, low, kind) if low > 0 else table.select(threshold, kind)
         n_selected = int(selected.sum())
         percent = 100.0 * n_selected / max(table.interior_edges, 1)
-        feedback.pushInfo(self.tr("{:,} of {:,} interior edges are above {:g}° ({:.2f} %)").format(
-            n_selected, table.interior_edges, threshold, percent))
+        if low > 0:
+            feedback.pushInfo(self.tr(
+                "{:,} of {:,} interior edges are above {:g}° or above {:g}° joined to them ({:.2f} %)").format(
+                n_selected, table.interior_edges, threshold, low, percent))
+        else:
+            feedback.pushInfo(self.tr("{:,} of {:,} interior edges are above {:g}° ({:.2f} %)").format(
+                n_selected, table.interior_edges, threshold, percent))
+
         target_crs = output_crs(context, mesh.crs, feedback)
         results = self._write_outputs(parameters, context, steps, outputs, table, selected, threshold,
                                       (mesh.crs, target_crs))
@@ -207,8 +217,10 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             feedback.pushInfo(self.tr("2.5D terrain: {:,} faces turned to face up").format(table.flipped_faces))
         else:
             feedback.pushInfo(self.tr(
-                "Not a 2.5D terrain (overhangs or vertical faces): orientation propagated across neighbours, "
-                "{:,} faces flipped").format(table.flipped_faces))
+                "Not single-valued in plan: oriented alike with their neighbours, {:,} faces face down (folds "
+                "such as decimation leaves, or overhangs) or the mesh has vertical faces; {:,} faces flipped"
+            ).format(
+                table.folded_faces, table.flipped_faces))
         if table.non_manifold_edges:
             feedback.pushWarning(self.tr(
                 "{:,} edges are shared by more than two faces (non-manifold); they are not measured."

@@ -22,7 +22,8 @@ EXIT_MESH_ERROR = 2
 EXIT_NO_PYMESHLAB = 3
 PROGRESS = "PROGRESS"
 LEVEL = "LEVEL"
-OnLevel = Callable[[int, int, int], None]  # told a LEVEL line's number, vertex and face counts
+# told a LEVEL line's number and counts (the decimation's: vertices, faces, faces removed, folded faces)
+OnLevel = Callable[..., None]
 
 
 class WorkerError(RuntimeError):

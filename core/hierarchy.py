@@ -1,5 +1,11 @@
 """Edge hierarchy: how far up the decimation levels each detected edge survives."""
+from dataclasses import dataclass
+from typing import List, Optional, Sequence
+
 import numpy as np
+
+from .errors import CancelCheck, Progress, check_canceled
+from .segments import Segments, near_pairs, piece_centres
 
 # The paper's colours (level 2 yellow, 3 orange, 4 red, 5 burgundy), with finer levels light:
 # stops of a ramp over t = (level - 1) / (levels - 1), so any number of levels reads the same way.
@@ -27,61 +33,109 @@ def default_tolerance(finest_median_edge, finest_faces, level_faces):
     return 0.5 * float(finest_median_edge) * float(np.sqrt(finest_faces / max(level_faces, 1)))
 
 
-def _point_segment_distance(points, start, end):
-    """XY distance from points to segments (row by row)."""
-    d = end - start
-    length2 = (d**2).sum(axis=1)
-    t = np.clip(((points - start) * d).sum(axis=1) / np.where(length2 > 0, length2, 1.0), 0.0, 1.0)
-    return np.linalg.norm(points - (start + t[:, None] * d), axis=1)
+# The persistence rule (README, "Edge hierarchy"): a finest-level edge persists to level k
+# when at every level 2..k an edge of the same convexity, running within MATCH_ANGLE_DEG of
+# its direction, lies within the level's tolerance of at least MATCH_SHARE of its length,
+# measured at SAMPLES_PER_EDGE points along it.
+MATCH_ANGLE_DEG = 20.0
+MATCH_SHARE = 0.5
+SAMPLES_PER_EDGE = 5
+CHANCE_SEGMENTS = 20_000  # random segments of the chance baseline
+CHANCE_SEED = 0
 
 
-def near_any_segment(points, start, end, tolerance):
-    """True where a point lies within `tolerance` (XY) of one of the segments start->end.
+def matched_share(
+    fine: Segments, coarse: Segments, tolerance: float, max_angle_deg: float = MATCH_ANGLE_DEG,
+    samples: int = SAMPLES_PER_EDGE,
+) -> np.ndarray:
+    """(s,) share of each fine segment's sample points that lie within `tolerance` (XY) of a coarse
+    segment of the same convexity whose direction differs by at most max_angle_deg."""
+    if len(fine) == 0 or len(coarse) == 0:
+        return np.zeros(len(fine))
+    points, owner = piece_centres(fine, np.full(len(fine), samples))
+    point, segment, _ = near_pairs(points, coarse, tolerance)
+    mine = owner[point]
+    ok = fine.convexity[mine] == coarse.convexity[segment]
+    cos_limit = np.cos(np.radians(max_angle_deg))
+    ok &= np.abs((fine.directions()[mine] * coarse.directions()[segment]).sum(axis=1)) >= cos_limit
+    matched = np.zeros(len(points), dtype=bool)
+    matched[point[ok]] = True
+    return np.bincount(owner, weights=matched, minlength=len(fine)) / samples
 
-    The segments are sampled every tolerance/2; a k-d tree finds each point's
-    nearest samples, and the exact point-to-segment distance decides.
+
+def persistence(
+    finest: Segments, coarser: Sequence[Segments], tolerances: Sequence[float],
+    max_angle_deg: float = MATCH_ANGLE_DEG, min_share: float = MATCH_SHARE,
+) -> np.ndarray:
+    """The last level up to which each finest-level edge has a match at every level in turn.
+
+    finest: Segments of the finest level's selected edges; coarser: Segments per coarser level;
+    tolerances: per coarser level, the XY match distance. Returns (s,) ints: 1 for edges without a
+    match at level 2, up to len(coarser) + 1 (see matched_share for what a match is).
     """
-    from scipy.spatial import cKDTree
-
-    if len(points) == 0 or len(start) == 0:
-        return np.zeros(len(points), dtype=bool)
-    step = tolerance / 2.0
-    lengths = np.linalg.norm(end - start, axis=1)
-    pieces = np.maximum(np.ceil(lengths / step).astype(np.int64), 1)
-    owner = np.repeat(np.arange(len(start)), pieces + 1)
-    offset = np.arange(len(owner)) - np.repeat(np.cumsum(pieces + 1) - (pieces + 1), pieces + 1)
-    t = offset / np.repeat(pieces, pieces + 1)
-    samples = start[owner] + t[:, None] * (end - start)[owner]
-    tree = cKDTree(samples)
-    # any segment within the tolerance has a sample within tolerance + step/2
-    k = min(8, len(samples))
-    distance, index = tree.query(points, k=k, distance_upper_bound=tolerance + step / 2.0)
-    distance, index = distance.reshape(len(points), k), index.reshape(len(points), k)
-    hit = np.zeros(len(points), dtype=bool)
-    for column in range(k):
-        candidate = np.isfinite(distance[:, column]) & ~hit
-        if not candidate.any():
-            break
-        seg = owner[index[candidate, column]]
-        exact = _point_segment_distance(points[candidate], start[seg], end[seg])
-        hit[np.flatnonzero(candidate)[exact <= tolerance]] = True
-    return hit
-
-
-def persistence(finest, coarser, tolerances):
-    """The coarsest level at which each finest-level edge still has a match.
-
-    finest: (midpoints (k, 2), convexity (k,)) of the finest level's selected edges.
-    coarser: per coarser level, (start (s, 2), end (s, 2), convexity (s,)) of its selected edges.
-    tolerances: per coarser level, the XY match distance.
-    Returns (k,) ints: 1 for edges found only at the finest level, up to len(coarser) + 1.
-    """
-    midpoints, convexity = finest
-    level = np.ones(len(midpoints), dtype=np.int64)
-    for number, ((start, end, kind), tolerance) in enumerate(zip(coarser, tolerances), start=2):
-        for sign in np.unique(convexity):
-            mine = convexity == sign
-            theirs = kind == sign
-            found = near_any_segment(midpoints[mine], start[theirs], end[theirs], tolerance)
-            level[np.flatnonzero(mine)[found]] = number
+    level = np.ones(len(finest), dtype=np.int64)
+    alive = np.arange(len(finest))
+    for number, (coarse, tolerance) in enumerate(zip(coarser, tolerances), start=2):
+        share = matched_share(finest.subset(alive), coarse, tolerance, max_angle_deg)
+        alive = alive[share >= min_share]
+        level[alive] = number
     return level
+
+
+def random_points_in(vertices: np.ndarray, faces: np.ndarray, count: int, rng: np.random.Generator) -> np.ndarray:
+    """(count, 2) points uniform in the plan area of the triangles (a face drawn by its XY area)."""
+    a, b, c = (vertices[faces[:, i], :2] for i in range(3))
+    area = np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
+    face = rng.choice(len(faces), size=count, p=area / area.sum())
+    u, v = rng.random(count), rng.random(count)
+    flip = u + v > 1
+    u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
+    return a[face] + u[:, None] * (b[face] - a[face]) + v[:, None] * (c[face] - a[face])
+
+
+def chance_segments(
+    finest: Segments, vertices: np.ndarray, faces: np.ndarray, count: int = CHANCE_SEGMENTS, seed: int = CHANCE_SEED,
+) -> Segments:
+    """Random segments with the finest edges' lengths, directions and convexities (drawn with
+    replacement), centred at points uniform inside the TIN's footprint (vertices (n, 3), faces (m, 3))."""
+    rng = np.random.default_rng(seed)
+    if len(finest) == 0:
+        return finest
+    pick = rng.integers(0, len(finest), count)
+    half = 0.5 * (finest.end - finest.start)[pick]
+    centre = random_points_in(vertices, faces, count, rng)
+    return Segments(centre - half, centre + half, finest.convexity[pick])
+
+
+def persisting_share(levels: np.ndarray, count: int) -> np.ndarray:
+    """(count,) share of edges with a persistence of at least 1..count (levels (s,) from persistence)."""
+    if len(levels) == 0:
+        return np.zeros(count)
+    return np.array([(levels >= k).mean() for k in range(1, count + 1)])
+
+
+@dataclass(frozen=True)
+class Persistence:
+    """Persistence of the finest level's edges and the chance baseline, level by level (1 = finest)."""
+
+    levels: np.ndarray  # (s,) int, per finest-level edge
+    detected: np.ndarray  # (n,) share of the finest edges that persist to at least level 1..n
+    chance: np.ndarray  # (n,) the same share for random segments (chance_segments)
+
+    def lines(self) -> List[str]:
+        return [f"level {k}: {100 * d:.1f} % of detected edges persist, {100 * c:.1f} % expected by chance"
+                for k, (d, c) in enumerate(zip(self.detected, self.chance), 1) if k > 1]
+
+
+def edge_persistence(
+    levels: Sequence[Segments], tolerances: Sequence[float], vertices: np.ndarray, faces: np.ndarray,
+    seed: int = CHANCE_SEED, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+) -> Persistence:
+    """Persistence of levels[0]'s edges through levels[1:] (Segments each, tolerances (n,) per level,
+    the first unused), with the chance baseline drawn inside the finest TIN (vertices, faces)."""
+    found = persistence(levels[0], levels[1:], tolerances[1:])
+    if progress is not None:
+        progress(0.5)
+    check_canceled(is_canceled)
+    random = persistence(chance_segments(levels[0], vertices, faces, seed=seed), levels[1:], tolerances[1:])
+    return Persistence(found, persisting_share(found, len(levels)), persisting_share(random, len(levels)))

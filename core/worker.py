@@ -12,7 +12,7 @@ text, or a file holding it) or else from stdin; its "task" names the core
 module whose run_job does it (the decimation when absent). `--check` only
 imports pymeshlab. `--path FOLDER` (repeatable) adds a folder of packages,
 such as the QGIS profile's (core.packages). On stdout it prints `PROGRESS <fraction>` and
-`LEVEL <number> <vertices> <faces>` lines; errors go to stderr and the exit
+`LEVEL <number> <counts…>` lines; errors go to stderr and the exit
 code is non-zero.
 """
 import importlib
@@ -90,8 +90,8 @@ def main(args: List[str]) -> int:
     def progress(fraction):
         print(f"{child.PROGRESS} {fraction:.6f}", flush=True)
 
-    def on_level(number, vertices, faces):
-        print(f"{child.LEVEL} {number} {vertices} {faces}", flush=True)
+    def on_level(number, *counts):
+        print(child.LEVEL, number, *counts, flush=True)
 
     try:
         module.run_job(job, progress, on_level)

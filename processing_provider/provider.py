@@ -11,6 +11,7 @@ from ..algorithms import dependencies
 from ..algorithms.decimate_mesh import DecimateMeshAlgorithm
 from ..algorithms.detect_edges import DetectEdgesAlgorithm
 from ..algorithms.edge_hierarchy import EdgeHierarchyAlgorithm
+from ..algorithms.evaluate_edges import EvaluateEdgesAlgorithm
 from ..algorithms.install_dependencies import InstallDependenciesAlgorithm
 from ..algorithms.tiled_workflow import TiledWorkflowAlgorithm
 from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
@@ -71,7 +72,7 @@ class TinEdgesProvider(QgsProcessingProvider):
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
         for algorithm in (DetectEdgesAlgorithm(), DecimateMeshAlgorithm(), AngleHistogramAlgorithm(),
                           TriangulateGroundAlgorithm(), EdgeHierarchyAlgorithm(), TiledWorkflowAlgorithm(),
-                          InstallDependenciesAlgorithm()):
+                          EvaluateEdgesAlgorithm(), InstallDependenciesAlgorithm()):
             self.addAlgorithm(algorithm)
         # the shipped graphical models, which users can open and adapt in the modeler
         for model in map(ShippedModel, model_files()):

@@ -1,8 +1,8 @@
 """tinedges:edgehierarchy: persistence on terrain with known rims, agreement with the single algorithms."""
 import collections
 import csv
+import os
 
-import numpy as np
 import pytest
 
 from tests.conftest import run_qgis_process, shared_sample
@@ -10,34 +10,14 @@ from tests import synthetic
 from tin_edge_detection.core.hierarchy import level_colour
 from tin_edge_detection.core.mesh_io import write_ply
 
-RISERS = [(30.0, 32.0, 2.5), (60.0, 62.0, 2.5), (90.0, 92.0, 2.5)]
-RIM_LINES = [x for riser in RISERS for x in riser[:2]]
-BUMP_HALF_WIDTH = 1.0
+RIM_LINES = synthetic.TERRACE_RIM_LINES
+BUMP_HALF_WIDTH = synthetic.BUMP_HALF_WIDTH
 LEVELS = "1000000, 0.05, 0.5"  # the input, then 5 %, then half of that
-
-
-def terraces_with_bumps(seed=3):
-    """Three 2.5 m terrace risers (rim and toe lines at RIM_LINES) on a 120 × 80 m grid of 1 m,
-    30 small pyramids (0.3 m high, 2 m wide) away from them, and 3 cm of noise."""
-    x, y = np.arange(0.0, 121.0), np.arange(0.0, 81.0)
-    xx, yy = np.meshgrid(x, y)
-    z = synthetic.step_profile(xx, RISERS)
-    rng = np.random.default_rng(seed)
-    bumps = []
-    while len(bumps) < 30:
-        bx, by = rng.integers(5, 116), rng.integers(5, 76)
-        if min(abs(bx - line) for line in RIM_LINES) > BUMP_HALF_WIDTH + 4:
-            bumps.append((bx, by))
-    for bx, by in bumps:
-        z += np.clip(0.3 - 0.3 * np.maximum(abs(xx - bx), abs(yy - by)) / BUMP_HALF_WIDTH, 0.0, None)
-    z += rng.normal(0.0, 0.03, z.shape)
-    vertices, faces = synthetic.grid_mesh(x, y, z)
-    return vertices, faces, bumps
 
 
 @pytest.fixture(scope="module")
 def terraces(tmp_path_factory):
-    vertices, faces, bumps = terraces_with_bumps()
+    vertices, faces, bumps = synthetic.terraces_with_bumps()
     path = str(tmp_path_factory.mktemp("terraces") / "terraces.ply")
     write_ply(path, vertices, faces, "EPSG:32632")
     return path, bumps
@@ -54,6 +34,12 @@ def hierarchy(provider, terraces, tmp_path_factory):
         "REPORT": str(folder / "report.html"),
     })
     return result, folder
+
+
+def level_files(folder):
+    """The level PLYs in a folder, by the level number in their names."""
+    paths = (str(p) for p in folder.glob("*_level*faces.ply"))
+    return sorted(paths, key=lambda p: int(p.split("_level")[1].split("_")[0]))
 
 
 def read_summary(path):
@@ -82,6 +68,23 @@ def test_rims_persist_to_the_coarsest_level_and_bumps_do_not(hierarchy, terraces
     assert kinds["bump", 1] > 100
     assert sum(n for (kind, p), n in kinds.items() if kind == "bump" and p != 1) == 0
     assert result["PERSISTENT_EDGES"] >= kinds["rim", levels]
+    # the baseline: random segments like the detected ones rarely persist
+    rows = read_summary(result["SUMMARY"])
+    assert [float(r["persist_percent"]) for r in rows][0] == float(rows[0]["chance_percent"]) == 100.0
+    assert result["CHANCE_PERCENT"] == pytest.approx(float(rows[-1]["chance_percent"]))
+    assert 0 < result["CHANCE_PERCENT"] < result["PERSISTENT_PERCENT"] / 5
+
+
+def test_one_level_numbering_in_files_tables_and_layers(hierarchy):
+    from qgis.core import QgsVectorLayer
+
+    result, folder = hierarchy
+    rows = read_summary(result["SUMMARY"])
+    names = [os.path.basename(p) for p in level_files(folder / "levels")]
+    assert names == [f"terraces_level{r['level']}_{r['faces']}faces.ply" for r in rows]
+    assert [int(r["level"]) for r in rows] == [1, 2, 3] and int(rows[0]["faces"]) == 19200  # level 1: the input
+    levels = {feature["level"] for feature in QgsVectorLayer(result["EDGES"]).getFeatures()}
+    assert levels == {1, 2, 3}
 
 
 def test_summary_matches_detect_edges_on_every_level(hierarchy, terraces):
@@ -89,9 +92,7 @@ def test_summary_matches_detect_edges_on_every_level(hierarchy, terraces):
 
     result, folder = hierarchy
     rows = read_summary(result["SUMMARY"])
-    files = [terraces[0]] + sorted(
-        (str(p) for p in (folder / "levels").glob("*_level*faces.ply")), key=lambda p: int(p.split("_level")[1][0])
-    )
+    files = level_files(folder / "levels")
     assert len(rows) == len(files) == 3
     for row, path in zip(rows, files):
         single = processing.run("tinedges:detectedges", {"INPUT": path, "THRESHOLD": 15.0, "EDGES": "TEMPORARY_OUTPUT"})
@@ -112,7 +113,8 @@ def test_suggested_thresholds_follow_each_level(provider, terraces, tmp_path):
         "EDGES": "TEMPORARY_OUTPUT", "SUMMARY": str(tmp_path / "summary.csv"),
     })
     rows = read_summary(result["SUMMARY"])
-    files = [terraces[0]] + [str(p) for p in sorted((tmp_path / "levels").glob("*.ply"))]
+    files = level_files(tmp_path / "levels")
+    assert len(files) == len(rows) == 3
     for row, path in zip(rows, files):
         single = processing.run("tinedges:anglehistogram", {"INPUT": [path], "OUTPUT_HTML": "TEMPORARY_OUTPUT"})
         assert float(row["threshold"]) == pytest.approx(single["SUGGESTED_THRESHOLD"], abs=1e-6)
@@ -166,7 +168,9 @@ def test_qgis_process_runs_the_hierarchy(provider, terraces, tmp_path):
     })
     assert code == 0, stderr
     assert results["LEVEL_COUNT"] == 3
-    assert len(read_summary(tmp_path / "summary.csv")) == 3
+    rows = read_summary(tmp_path / "summary.csv")
+    assert len(rows) == 3
+    assert results["CHANCE_PERCENT"] == pytest.approx(float(rows[-1]["chance_percent"]), abs=1e-4)
 
 
 @pytest.mark.realdata
@@ -185,8 +189,7 @@ def test_quarry_hierarchy_matches_the_single_algorithms(provider, tmp_path):
     })
     rows = read_summary(result["SUMMARY"])
     assert len(rows) == result["LEVEL_COUNT"] == 4
-    files = [path] + sorted((str(p) for p in (tmp_path / "levels").glob("*.ply")),
-                            key=lambda p: int(p.split("_level")[1].split("_")[0]))
+    files = level_files(tmp_path / "levels")
     above = []
     for row, level_path in zip(rows, files):
         single = processing.run("tinedges:detectedges", {"INPUT": level_path, "THRESHOLD": 35.0,

@@ -245,7 +245,8 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         try:
             decimated = run_core(
                 self, steps, decimate_in_worker, interpreter, vertices, faces, levels, options,
-                on_level=log_level, temp_dir=QgsProcessingUtils.tempFolder(),
+                # beside this session's processing folder, where the next session finds what a killed one left
+                on_level=log_level, temp_dir=os.path.dirname(os.path.normpath(QgsProcessingUtils.tempFolder())),
             )
         except WorkerError as exc:
             raise QgsProcessingException(str(exc)) from exc

@@ -1,9 +1,11 @@
 """Running the plugin's child process (core/worker.py) and the words it speaks.
 
 A child gets a clean environment (no QGIS, Qt, GDAL or Python path variables),
-its job as JSON on stdin, and reports `PROGRESS <fraction>` and
+its job as one line of JSON on stdin, and reports `PROGRESS <fraction>` and
 `LEVEL <number> <vertices> <faces>` lines on stdout; it is killed, and waited
-for, as soon as the run is canceled, so it never outlives its parent.
+for, as soon as the run is canceled. It never outlives its parent: stdin stays
+open while the parent lives, and the child ends itself, removing its job's
+"scratch" folder, when that pipe closes (core/worker.py).
 """
 import json
 import os
@@ -29,14 +31,17 @@ class WorkerError(RuntimeError):
 
 
 _KEPT_VARIABLES = {
-    "PATH", "HOME", "LANG", "LANGUAGE", "TMPDIR", "TEMP", "TMP", "USER", "LOGNAME",
+    "PATH", "HOME", "LANG", "LANGUAGE", "TMPDIR", "TEMP", "TMP", "USER", "LOGNAME", "PYTHONDONTWRITEBYTECODE",
     # Windows cannot start Python without some of these
     "SYSTEMROOT", "SYSTEMDRIVE", "WINDIR", "COMSPEC", "PATHEXT", "USERPROFILE", "APPDATA", "LOCALAPPDATA",
 }
 
 
 def clean_environment(environ: Optional[Mapping[str, str]] = None) -> Dict[str, str]:
-    """Only what a plain Python needs: no QGIS, Qt, GDAL, PROJ, library or Python path variables."""
+    """Only what a plain Python needs: no QGIS, Qt, GDAL, PROJ, library or Python path variables.
+
+    PYTHONDONTWRITEBYTECODE stays: without it the child writes .pyc files into the plugin folder.
+    """
     environ = os.environ if environ is None else environ
     env = {k: v for k, v in environ.items() if k.upper() in _KEPT_VARIABLES or k.upper().startswith("LC_")}
     env["PYTHONIOENCODING"] = "utf-8"
@@ -107,11 +112,19 @@ def _start(interpreter, job):
 
 
 def _hand_over(process, job):
+    """The job as one line; the pipe stays open while this process lives (core/worker.py)."""
     try:
-        process.stdin.write(json.dumps(job))
-        process.stdin.close()
+        process.stdin.write(json.dumps(job) + "\n")
+        process.stdin.flush()
     except OSError:
         pass  # it died at once: its exit code and stderr say why
+
+
+def _close(process):
+    try:
+        process.stdin.close()
+    except OSError:
+        pass  # the job it never read: it died at once
 
 
 def _wait(process, protocol, is_canceled, poll_seconds):
@@ -134,7 +147,8 @@ def run_worker(
     """Run the worker on a job until it exits; kill it, and wait for it, as soon as is_canceled() is true.
 
     started() is called once the child runs and has its job; describe(interpreter,
-    returncode, stderr) words a failure for the user.
+    returncode, stderr) words a failure for the user. The child ends itself, and
+    removes job["scratch"] (a temporary folder, if the job has one), when this process dies.
 
     Raises Canceled after a cancel and WorkerError, with the child's stderr, when it fails.
     """
@@ -156,6 +170,7 @@ def run_worker(
             if process.poll() is None:
                 process.kill()
             process.wait()
+            _close(process)
             for reader in readers:
                 reader.join()
     protocol.dispatch()

@@ -11,7 +11,6 @@ the decimation:
 """
 import os
 import subprocess
-import tempfile
 from dataclasses import asdict, dataclass
 from typing import Dict, Iterator, List, Optional, Sequence, Tuple, Union
 
@@ -23,6 +22,7 @@ from .child import (
 from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import local_frame
 from .interpreter import INTERPRETER_SETTING_LABEL
+from .job_folder import job_folder
 from .levels import Level, expected_faces
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -189,12 +189,13 @@ def decimate_in_worker(
     """decimate_levels in a child process: a list of (vertices (n, 3), faces (m, 3) int64), one per level.
 
     The mesh travels in a temporary folder that is removed afterwards, also after
-    a cancel or a crash, so nothing half-written is left behind.
+    a cancel or a crash, so nothing half-written is left behind (core/job_folder.py).
     """
-    with tempfile.TemporaryDirectory(prefix="tinedges-decimate-", dir=temp_dir) as folder:
+    with job_folder("decimate", temp_dir) as folder:
         job = {
             "input": os.path.join(folder, "input.npz"),
             "folder": folder,
+            "scratch": folder,  # removed by the worker should this process die
             "levels": [asdict(level) for level in levels],
             "options": asdict(options),
         }

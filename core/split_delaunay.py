@@ -19,7 +19,6 @@ diagonals; none did in the tests, an exact grid included), the caller
 triangulates in one process instead.
 """
 import os
-import tempfile
 import threading
 from typing import Optional, Sequence, Tuple
 
@@ -28,6 +27,7 @@ import numpy as np
 from .child import OnLevel, WorkerError, run_worker
 from .errors import CancelCheck, Canceled, Progress, check_canceled
 from .geometry import BLOCK, index_dtype
+from .job_folder import job_folder
 from .startin import finite_faces, hull_vertices, insert_points, vertex_count
 
 TASK = "split_delaunay"  # this module, as the worker (core/worker.py) finds it
@@ -101,6 +101,7 @@ def triangulate_half(
 def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
     """The worker's task: the west half's TIN from job["input"] into job["output"] (.npz)."""
     points = np.load(job["input"])
+    os.remove(job["input"])  # read: should the kernel kill this process with its parent, less is left behind
     kept, border, band, merged = triangulate_half(points, job["seam"], True, job["margin"], progress)
     with open(job["output"], "wb") as handle:  # int32 where it fits: half the transfer file
         np.savez(handle, kept=kept.astype(index_dtype(len(points))), border=border, band=band, merged=merged)
@@ -239,8 +240,8 @@ def _halves(vertices, west_count, seam, margin, interpreter, report, is_canceled
     stop = threading.Event()
     launched = threading.Event()
     outcome = {}
-    with tempfile.TemporaryDirectory(prefix="tinedges-tin-", dir=temp_dir) as folder:
-        job = {"task": TASK, "folder": folder, "input": os.path.join(folder, "west.npy"),
+    with job_folder("tin", temp_dir) as folder:
+        job = {"task": TASK, "folder": folder, "scratch": folder, "input": os.path.join(folder, "west.npy"),
                "output": os.path.join(folder, "west.npz"), "seam": seam, "margin": margin}
         np.save(job["input"], vertices[:west_count])
 

@@ -8,24 +8,39 @@ environment, so it sets up sys.path itself.
 
 The job is JSON (see core.decimate.decimate_in_worker and
 core.split_delaunay.triangulate_split), read from the first argument (the JSON
-text, or a file holding it) or else from stdin; its "task" names the core
-module whose run_job does it (the decimation when absent). `--check` only
-imports pymeshlab. On stdout it prints `PROGRESS <fraction>` and
+text, or a file holding it) or else as the first line of stdin; its "task"
+names the core module whose run_job does it (the decimation when absent).
+`--check` only imports pymeshlab. On stdout it prints `PROGRESS <fraction>` and
 `LEVEL <number> <vertices> <faces>` lines; errors go to stderr and the exit
 code is non-zero.
+
+A child never outlives its parent: when the job comes on stdin, the parent
+keeps that pipe open until the child ends, and a thread here waits for its end
+of file: the parent is gone then (killed, crashed), so the thread removes the
+job's "scratch" folder, if it names one (a temporary folder of
+core/job_folder.py, never a user's), and ends the process at once. It runs
+while the main thread is in MeshLab (pymeshlab releases the GIL); startinpy
+holds the GIL for a whole batch, so on Linux the kernel also kills such a
+task's child when its parent dies (PR_SET_PDEATHSIG), leaving the scratch
+folder to the next run.
 """
 import importlib
 import json
 import os
+import shutil
 import sys
+import threading
 from typing import List
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PLUGIN_DIR = os.path.dirname(HERE)
 
 
+EXIT_ORPHANED = 4  # the parent died; nobody reads it, but it tells a log what happened
+PR_SET_PDEATHSIG, SIGKILL = 1, 9
 DECIMATE = "decimate"
-TASKS = (DECIMATE, "split_delaunay", "tile_job")  # core modules with a run_job(job, progress, on_level)
+# core modules with a run_job(job, progress, on_level), and whether they hold the GIL for long (startinpy)
+TASKS = {DECIMATE: False, "split_delaunay": True, "tile_job": True}
 
 
 def _import_core(task):
@@ -41,9 +56,36 @@ def _import_core(task):
     return importlib.import_module(f"{os.path.basename(PLUGIN_DIR)}.core.{task}")
 
 
+def _die_with_parent(scratch, holds_gil):
+    """Remove the scratch folder (if any) and exit as soon as stdin, the pipe from the parent, reaches its end.
+
+    A task that holds the GIL could keep the watch from running: on Linux the
+    kernel kills it with its parent instead.
+    """
+
+    def watch():
+        pipe = sys.stdin.fileno()  # the raw descriptor: a buffered read would hold a lock at shutdown
+        while os.read(pipe, 4096):  # blocks, without the GIL, until the parent closes the pipe or dies
+            pass
+        if scratch:
+            shutil.rmtree(scratch, ignore_errors=True)
+        os._exit(EXIT_ORPHANED)
+
+    threading.Thread(target=watch, name="tinedges-parent-watch", daemon=True).start()
+    if holds_gil and sys.platform.startswith("linux"):
+        import ctypes
+
+        try:
+            ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, SIGKILL, 0, 0, 0)
+        except (OSError, AttributeError):
+            pass  # the watch still works, between startinpy's batches
+
+
 def _read_job(args):
     if not args:
-        return json.load(sys.stdin)
+        job = json.loads(sys.stdin.readline())
+        _die_with_parent(job.get("scratch"), TASKS.get(job.get("task", DECIMATE), False))
+        return job
     if args[0].lstrip().startswith("{"):
         return json.loads(args[0])
     with open(args[0], encoding="utf-8") as handle:

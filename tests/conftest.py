@@ -46,12 +46,8 @@ def qgis_process_env():
     return {**os.environ, "QGIS_PLUGINPATH": PLUGIN_PATH, "QT_QPA_PLATFORM": "offscreen"}
 
 
-def run_qgis_process(algorithm, params, timeout=600):
-    """Run `qgis_process --json run ALGORITHM -- KEY=VALUE…` headless; returns (returncode, results, stderr).
-
-    The plugin is enabled first if it is not yet (enabling twice is an error).
-    """
-    import json
+def enable_plugin_in_qgis_process():
+    """Enable the plugin for qgis_process if it is not yet (enabling twice is an error)."""
     import subprocess
 
     env = qgis_process_env()
@@ -59,6 +55,15 @@ def run_qgis_process(algorithm, params, timeout=600):
     if "* tin_edge_detection" not in listing:
         subprocess.run(["qgis_process", "plugins", "enable", "tin_edge_detection"], env=env, check=True,
                        capture_output=True)
+
+
+def run_qgis_process(algorithm, params, timeout=600):
+    """Run `qgis_process --json run ALGORITHM -- KEY=VALUE…` headless; returns (returncode, results, stderr)."""
+    import json
+    import subprocess
+
+    env = qgis_process_env()
+    enable_plugin_in_qgis_process()
     args = [f"{key}={value}" for key, value in params.items()]
     proc = subprocess.run(["qgis_process", "--json", "run", algorithm, "--", *args],
                           env=env, capture_output=True, text=True, timeout=timeout)

@@ -103,10 +103,11 @@ def test_clean_environment_drops_qgis_qt_and_python_paths():
         "PATH": "/usr/bin", "HOME": "/home/u", "LANG": "sk_SK.UTF-8", "TMPDIR": "/tmp/x", "LC_NUMERIC": "C",
         "QGIS_PREFIX_PATH": "/usr", "QGIS_PLUGINPATH": "/p", "QT_QPA_PLATFORM": "offscreen",
         "QT_PLUGIN_PATH": "/q", "PYTHONPATH": "/x", "PYTHONHOME": "/y", "LD_LIBRARY_PATH": "/z",
-        "GDAL_DATA": "/g", "PROJ_LIB": "/proj", "PROJ_DATA": "/proj",
+        "GDAL_DATA": "/g", "PROJ_LIB": "/proj", "PROJ_DATA": "/proj", "PYTHONDONTWRITEBYTECODE": "1",
     }
     env = clean_environment(environ)
-    assert set(env) == {"PATH", "HOME", "LANG", "TMPDIR", "LC_NUMERIC", "PYTHONIOENCODING"}
+    # without PYTHONDONTWRITEBYTECODE the child would write .pyc files into the plugin folder
+    assert set(env) == {"PATH", "HOME", "LANG", "TMPDIR", "LC_NUMERIC", "PYTHONIOENCODING", "PYTHONDONTWRITEBYTECODE"}
     assert env["PATH"] == "/usr/bin" and env["LANG"] == "sk_SK.UTF-8"
 
 

@@ -1,0 +1,70 @@
+"""Temporary folders of a run's child process, named after the process that owns them.
+
+A folder is removed when its run ends, and by the child when its parent dies
+(core/worker.py). When both die at once (a kill of the whole process group,
+a power cut) the folder stays; the next run removes every such folder whose
+owner is no longer alive, so no run leaves data behind for long.
+"""
+import os
+import re
+import shutil
+import tempfile
+from contextlib import contextmanager
+
+PREFIX = "tinedges-"
+_OWNED = re.compile(rf"^{PREFIX}[a-z]+-(\d+)-")
+
+
+def process_alive(pid):
+    """Whether a process with this id runs (a reused id counts as alive: its folder is kept)."""
+    if pid <= 0:
+        return False
+    if os.name == "nt":
+        return _windows_process_alive(pid)
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True  # another user's process
+    return True
+
+
+def _windows_process_alive(pid):
+    import ctypes
+
+    synchronize, query_limited, wait_timeout = 0x00100000, 0x1000, 0x102
+    kernel = ctypes.windll.kernel32
+    handle = kernel.OpenProcess(synchronize | query_limited, False, pid)
+    if not handle:
+        return ctypes.GetLastError() == 5  # access denied: it exists
+    try:
+        return kernel.WaitForSingleObject(handle, 0) == wait_timeout
+    finally:
+        kernel.CloseHandle(handle)
+
+
+def remove_stale_folders(temp_dir=None):
+    """Remove the job folders in temp_dir whose owner process is gone; returns their names."""
+    temp_dir = temp_dir or tempfile.gettempdir()
+    try:
+        names = os.listdir(temp_dir)
+    except OSError:
+        return []
+    removed = []
+    for name in names:
+        match = _OWNED.match(name)
+        path = os.path.join(temp_dir, name)
+        if match and not process_alive(int(match.group(1))) and os.path.isdir(path) and not os.path.islink(path):
+            shutil.rmtree(path, ignore_errors=True)
+            removed.append(name)
+    return removed
+
+
+@contextmanager
+def job_folder(kind, temp_dir=None):
+    """A new folder tinedges-<kind>-<this pid>-<random> in temp_dir, removed on exit, after stale ones are."""
+    remove_stale_folders(temp_dir)
+    with tempfile.TemporaryDirectory(prefix=f"{PREFIX}{kind}-{os.getpid()}-", dir=temp_dir,
+                                     ignore_cleanup_errors=True) as folder:
+        yield folder

@@ -1,0 +1,71 @@
+"""The children's temporary folders: removed with their run, with a dead parent, or by the next run."""
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+import pytest
+
+from tests.conftest import PLUGIN_PATH, ROOT
+from tests.helpers import alive, worker_descendants
+from tin_edge_detection.core.job_folder import job_folder, process_alive, remove_stale_folders
+
+
+def dead_pid():
+    done = subprocess.Popen([sys.executable, "-c", "pass"])
+    done.wait()
+    return done.pid
+
+
+def test_the_next_run_removes_only_the_folders_of_dead_owners(tmp_path):
+    stale = tmp_path / f"tinedges-decimate-{dead_pid()}-abc"
+    (stale / "sub").mkdir(parents=True)
+    (stale / "sub" / "input.npz").write_bytes(b"x" * 100)
+    live = tmp_path / f"tinedges-tin-{os.getpid()}-def"
+    live.mkdir()
+    other = tmp_path / "tinedges-notes"
+    other.mkdir()
+    with job_folder("decimate", str(tmp_path)) as folder:
+        assert os.path.basename(folder).startswith(f"tinedges-decimate-{os.getpid()}-")
+        assert sorted(os.listdir(tmp_path)) == sorted([live.name, other.name, os.path.basename(folder)])
+    assert sorted(os.listdir(tmp_path)) == sorted([live.name, other.name])
+    assert remove_stale_folders(str(tmp_path)) == []
+
+
+def test_process_alive():
+    assert process_alive(os.getpid())
+    assert not process_alive(dead_pid())
+    assert not process_alive(0)
+
+
+PARENT = textwrap.dedent("""
+    import sys
+    sys.path[:0] = [{plugins!r}, {root!r}]
+    from tests.synthetic import terrace_quarry_terrain
+    from tin_edge_detection.core.decimate import decimate_in_worker
+    from tin_edge_detection.core.interpreter import find_interpreter
+    from tin_edge_detection.core.levels import Level
+    vertices, faces = terrace_quarry_terrain(size=400.0, spacing=1.0)
+    decimate_in_worker(find_interpreter(), vertices, faces, [Level(share=0.3)] * 4, temp_dir={temp!r})
+""")
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc"), reason="finds the worker in Linux's /proc")
+@pytest.mark.parametrize("signal_number", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
+def test_a_worker_dies_with_its_parent_and_removes_its_folder(tmp_path, signal_number):
+    parent = subprocess.Popen([sys.executable, "-c", PARENT.format(plugins=PLUGIN_PATH, root=ROOT, temp=str(tmp_path))])
+    deadline = time.monotonic() + 60
+    while not worker_descendants(parent.pid) and time.monotonic() < deadline:
+        time.sleep(0.02)
+    workers = worker_descendants(parent.pid)
+    assert workers and os.listdir(tmp_path), "the worker did not start"
+    time.sleep(0.5)  # inside MeshLab
+    parent.send_signal(signal_number)
+    parent.wait()
+    killed = time.monotonic()
+    while (any(map(alive, workers)) or os.listdir(tmp_path)) and time.monotonic() - killed < 1.0:
+        time.sleep(0.02)
+    assert not any(map(alive, workers))
+    assert os.listdir(tmp_path) == []

@@ -1,0 +1,131 @@
+"""SIGTERM and SIGKILL of `qgis_process run` at several points of a long run of each algorithm with a worker.
+
+After the kill: no worker process is left a second later, no file exists under
+the user's output names that was not there before, and no temporary folder of
+the run is left once the next run has started (Linux: /proc).
+"""
+import glob
+import os
+import re
+import signal
+import subprocess
+import threading
+import time
+
+import pytest
+
+from tests.conftest import enable_plugin_in_qgis_process, qgis_process_env
+from tests.corpus import small_terrain
+from tests.helpers import alive, hundred_k_mesh, worker_descendants
+from tests.synthetic import write_synthetic_las
+from tin_edge_detection.core.mesh_io import write_ply
+
+pytestmark = pytest.mark.skipif(not os.path.isdir("/proc"), reason="finds the processes in Linux's /proc")
+
+ORPHAN_GRACE = 1.0  # seconds a worker may outlive its killed parent
+START_TIMEOUT = 120.0
+
+
+class QgisProcessRun:
+    """`qgis_process run` in the background, with its progress (the 0...10...20 it prints) followed."""
+
+    def __init__(self, algorithm, params, temp_dir):
+        enable_plugin_in_qgis_process()
+        env = {**qgis_process_env(), "TMPDIR": str(temp_dir)}
+        args = [f"{key}={value}" for key, value in params.items()]
+        self.process = subprocess.Popen(["qgis_process", "run", algorithm, "--", *args], env=env,
+                                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True)
+        self.output = b""
+        self.reader = threading.Thread(target=self._read, daemon=True)
+        self.reader.start()
+
+    def _read(self):
+        while True:
+            chunk = os.read(self.process.stdout.fileno(), 256)
+            if not chunk:
+                return
+            self.output += chunk
+
+    def progress(self):
+        steps = re.findall(rb"(\d+)\.\.\.", self.output)
+        return int(steps[-1]) if steps else -1
+
+    def wait_for(self, percent, need_worker):
+        """The workers once the progress passes `percent` (and a worker runs, if asked)."""
+        deadline = time.monotonic() + START_TIMEOUT
+        while time.monotonic() < deadline and self.process.poll() is None:
+            workers = worker_descendants(self.process.pid)
+            if self.progress() >= percent and (workers or not need_worker):
+                return workers
+            time.sleep(0.02)
+        pytest.fail(f"the run ended or stalled before {percent} %: {self.output[-2000:].decode(errors='replace')}")
+
+    def kill(self, signal_number):
+        self.process.send_signal(signal_number)
+        self.process.wait(timeout=60)
+        self.reader.join()
+
+
+def files_below(folder):
+    return [os.path.join(root, name) for root, _, names in os.walk(folder) for name in names]
+
+
+def leftover_job_folders(temp_dir):
+    return glob.glob(os.path.join(str(temp_dir), "**", "tinedges-*"), recursive=True)
+
+
+@pytest.fixture(scope="module")
+def inputs(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("kill")
+    mesh = str(folder / "terrain.ply")
+    write_ply(mesh, *hundred_k_mesh(), "EPSG:32632")
+    cloud = str(folder / "survey.laz")  # 270k ground points: triangulated on two cores
+    write_synthetic_las(cloud, size=600.0, spacing=1.0, origin=(450000.0, 5400000.0), epsg=32632)
+    small = str(folder / "small.ply")
+    write_ply(small, *small_terrain(), "EPSG:32632")
+    return {"mesh": mesh, "cloud": cloud, "small": small}
+
+
+RUNS = {  # algorithm: (parameters, outputs named by the user)
+    "tinedges:decimatemesh": (lambda i, o: {"INPUT": i["mesh"], "LEVELS": "0.3, 0.3, 0.3",
+                                            "OUTPUT_FOLDER": o / "levels", "TABLE": o / "levels.csv"}),
+    "tinedges:edgehierarchy": (lambda i, o: {"INPUT": i["mesh"], "LEVELS": "0.3, 0.3", "THRESHOLD": 30.0,
+                                             "LEVELS_FOLDER": o / "levels", "EDGES": o / "edges.gpkg",
+                                             "SUMMARY": o / "summary.csv"}),
+    "tinedges:triangulateground": (lambda i, o: {"INPUT": i["cloud"], "OUTPUT": o / "tin.ply"}),
+}
+# (algorithm, percent of the progress, whether a worker must be running then)
+KILL_POINTS = [
+    ("tinedges:decimatemesh", 0, True),  # the worker has just started
+    ("tinedges:decimatemesh", 50, True),  # between MeshLab's levels
+    ("tinedges:edgehierarchy", 0, True),
+    pytest.param("tinedges:edgehierarchy", 40, False, marks=pytest.mark.xfail(  # measuring the levels
+        strict=True, reason="the level files already written stay: outputs under temporary names until the "
+                            "run ends are the output helper's part of issue 12")),
+    ("tinedges:triangulateground", 0, True),  # both halves of the split being triangulated
+]
+
+
+@pytest.mark.parametrize("signal_number", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
+@pytest.mark.parametrize("algorithm, percent, need_worker", KILL_POINTS)
+def test_a_killed_run_leaves_no_worker_no_file_and_no_temporary_data(
+    provider, inputs, tmp_path, algorithm, percent, need_worker, signal_number
+):
+    out, temp_dir = tmp_path / "out", tmp_path / "tmp"
+    out.mkdir()
+    temp_dir.mkdir()
+    run = QgisProcessRun(algorithm, RUNS[algorithm](inputs, out), temp_dir)
+    workers = run.wait_for(percent, need_worker)
+    run.kill(signal_number)
+    killed = time.monotonic()
+    while any(map(alive, workers)) and time.monotonic() - killed < ORPHAN_GRACE:
+        time.sleep(0.02)
+    assert not any(map(alive, workers)), f"workers {workers} outlived their parent"
+    assert not need_worker or workers
+    assert files_below(out) == [], "a killed run left files under the user's names"
+
+    # the next run removes what the killed one may have left (the kernel kills the split's worker at once)
+    subprocess.run(["qgis_process", "run", "tinedges:decimatemesh", "--", f"INPUT={inputs['small']}",
+                    "LEVELS=0.5", f"OUTPUT_FOLDER={tmp_path / 'next'}", f"TABLE={tmp_path / 'next.csv'}"],
+                   env={**qgis_process_env(), "TMPDIR": str(temp_dir)}, capture_output=True, check=True)
+    assert leftover_job_folders(temp_dir) == []

@@ -22,6 +22,7 @@ from ..core.child import WorkerError
 from ..core.interpreter import INTERPRETER_SETTING, find_interpreter
 from ..core.errors import Canceled, MeshError
 from ..core.i18n import tr_noop
+from ..core.mesh_header import check_mesh_header
 from ..core.mesh_io import MESH_EXTENSIONS, read_ply_crs
 from ..core.pointcloud import LAS_EXTENSIONS
 
@@ -86,7 +87,8 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
             clouds = [entry for entry in mesh_entries(parameters.get(name)) if is_las_path(entry)]
             if clouds:
                 return point_cloud_refusal(self, name, clouds[0])
-        return number_or_crs_refusal(self, parameters, context)
+        entries = [entry for name in self.MESH_INPUTS for entry in mesh_entries(parameters.get(name))]
+        return lying_mesh_header(entries) or number_or_crs_refusal(self, parameters, context)
 
     def input_given(self, parameters):
         return all(parameters.get(name) not in (None, "") for name in self.MESH_INPUTS)
@@ -131,6 +133,20 @@ def is_mesh_path(value):
 
 def is_las_path(value):
     return isinstance(value, str) and value.lower().endswith(LAS_EXTENSIONS)
+
+
+def lying_mesh_header(entries):
+    """The message for the first mesh file among entries whose header cannot fit the file, else None.
+
+    Before any reader sizes its arrays from the header (core/mesh_header.py).
+    """
+    try:
+        for entry in entries:
+            if is_mesh_path(entry):
+                check_mesh_header(entry)
+    except MeshError as exc:
+        return str(exc)
+    return None
 
 
 def is_file_path(value):

@@ -3,14 +3,14 @@
 Every change is counted in a CleanReport, which the algorithms log.
 """
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import List, Optional, Tuple
 
 import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import face_cross, index_dtype, local_frame
-from .mesh_io import declared_faces, read_mesh
+from .mesh_io import declared_faces, read_mesh_records
 from .resources import BYTES_PER_FACE_DETECT, check_memory
 
 
@@ -24,11 +24,15 @@ class CleanReport:
     unreferenced_vertices: int
     vertices_out: int
     faces_out: int
+    short_faces: int = 0  # faces of the file with fewer than three corners, dropped when it was read
 
     def lines(self) -> List[str]:
         """The report as log lines."""
+        short = (f"The file's {self.short_faces:,} faces with fewer than three corners were dropped"
+                 if self.short_faces else None)
         return [
             f"Mesh before cleaning: {self.vertices_in:,} vertices, {self.faces_in:,} faces",
+            *([short] if short else []),
             f"Merged {self.merged_vertices:,} duplicate vertices, dropped {self.degenerate_faces:,} "
             f"degenerate (zero-area) faces, {self.duplicate_faces:,} duplicate faces and "
             f"{self.unreferenced_vertices:,} unreferenced vertices",
@@ -151,16 +155,17 @@ def read_clean_mesh(
     """read_mesh then clean_mesh: (vertices, faces, CleanReport), as every algorithm measures meshes.
 
     The memory the following work needs (bytes_per_face) is checked first, from the
-    face count the file declares, or else right after reading.
+    face count the file declares (once that is known to fit the file), or else right after reading.
     """
     declared = declared_faces(path)
     what = f"{os.path.basename(path)} ({{:,}} faces)"
     if declared:
         check_memory(declared, bytes_per_face, what.format(declared))
-    vertices, faces = read_mesh(path)
+    vertices, faces, short_faces = read_mesh_records(path)
     if not declared:
         check_memory(len(faces), bytes_per_face, what.format(len(faces)))
     if progress is not None:
         progress(0.5)
     check_canceled(is_canceled)
-    return clean_mesh(vertices, faces)
+    vertices, faces, report = clean_mesh(vertices, faces)
+    return vertices, faces, replace(report, short_faces=short_faces)

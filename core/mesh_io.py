@@ -5,6 +5,7 @@ that every change to the mesh is made (and counted) in core/cleaning.py.
 """
 import os
 import re
+import warnings
 from typing import Optional, Tuple
 
 import numpy as np
@@ -12,6 +13,8 @@ import numpy as np
 from .errors import MeshError
 from .files import atomic_output
 from .geometry import index_dtype
+from .mesh_header import check_mesh_header
+from .mesh_records import check_obj, first_fault, ply_short_faces
 
 MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".off")
 _CRS_COMMENT = re.compile(rb"^comment crs (.+)$", re.MULTILINE)
@@ -19,6 +22,11 @@ _CRS_COMMENT = re.compile(rb"^comment crs (.+)$", re.MULTILINE)
 
 def read_mesh(path: str) -> Tuple[np.ndarray, np.ndarray]:
     """(vertices (n, 3) float64, faces (m, 3) int32 where it fits) of a PLY/OBJ/STL/OFF file."""
+    return read_mesh_records(path)[:2]
+
+
+def read_mesh_records(path: str) -> Tuple[np.ndarray, np.ndarray, int]:
+    """read_mesh, and the number of faces with fewer than three corners it dropped (see core/mesh_records.py)."""
     if os.path.isdir(path):
         raise MeshError(f"{path} is a folder, not a mesh file")
     if not os.path.isfile(path):
@@ -26,54 +34,83 @@ def read_mesh(path: str) -> Tuple[np.ndarray, np.ndarray]:
     ext = os.path.splitext(path)[1].lower()
     if ext not in MESH_EXTENSIONS:
         raise MeshError(f"Unsupported mesh format '{ext}': use one of {', '.join(MESH_EXTENSIONS)}")
+    header = check_mesh_header(path)
+    short_faces = check_obj(path) if ext == ".obj" else 0
+    name = os.path.basename(path)
+    vertices, faces, ply_short = _load(path)
+    short_faces += ply_short
+    if ext == ".off" and header is not None and len(faces) < header.faces:
+        fault = first_fault(path)  # trimesh skips an OFF face it cannot read
+        if fault:
+            raise MeshError(fault)
+        short_faces += header.faces - len(faces)
+    try:
+        validate_mesh(vertices, faces, name)
+    except MeshError as exc:  # the line at fault, where a text file shows one
+        raise MeshError(first_fault(path) or str(exc)) from None
+    return vertices, faces.astype(index_dtype(len(vertices))), short_faces
+
+
+def _load(path):
+    """(vertices, faces, PLY faces of fewer than three corners) as trimesh reads them.
+
+    A file it cannot read is described by its first bad record where one is found.
+    """
     import trimesh
 
     try:
-        # not force="mesh": that copies and re-hashes even a single mesh through a Scene (0.4 s per 1M faces)
-        loaded = trimesh.load(path, process=False, validate=False, maintain_order=True)
+        with warnings.catch_warnings():
+            # numpy's reader warns, and goes on, where a text line does not hold the numbers its record needs
+            warnings.filterwarnings("error", message="string or file could not be read to its end")
+            # not force="mesh": that copies and re-hashes even a single mesh through a Scene (0.4 s per 1M faces)
+            loaded = trimesh.load(path, process=False, validate=False, maintain_order=True)
         if isinstance(loaded, trimesh.Scene):
             loaded = loaded.to_mesh()
+        faces = np.asarray(getattr(loaded, "faces", np.empty((0, 3))), dtype=np.int64).reshape(-1, 3)
+        vertices = np.asarray(getattr(loaded, "vertices", np.empty((0, 3))), dtype=np.float64).reshape(-1, 3)
+        return vertices, faces, ply_short_faces(loaded, os.path.basename(path))
+    except MeshError:
+        raise
     except Exception as exc:  # trimesh raises many types on corrupt input
-        raise MeshError(f"Cannot read mesh {os.path.basename(path)}: {exc or type(exc).__name__}") from exc
-    faces = np.asarray(getattr(loaded, "faces", np.empty((0, 3))), dtype=np.int64).reshape(-1, 3)
-    vertices = np.asarray(getattr(loaded, "vertices", np.empty((0, 3))), dtype=np.float64).reshape(-1, 3)
-    del loaded
-    validate_mesh(vertices, faces, os.path.basename(path))
-    return vertices, faces.astype(index_dtype(len(vertices)))
+        fault = first_fault(path)
+        if fault:
+            raise MeshError(fault) from exc
+        raise MeshError(f"Cannot read mesh {os.path.basename(path)}: it does not follow its format, or it is "
+                        f"truncated ({type(exc).__name__}: {exc})") from exc
+
+
+# beyond this, the squares of products of coordinate differences (face areas squared) overflow double precision
+COORDINATE_LIMIT = 1e75
 
 
 def validate_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -> None:
-    """MeshError unless faces (m, 3) refer to vertices (n, 3) that exist, with finite coordinates."""
+    """MeshError unless faces (m, 3) refer to vertices (n, 3) that exist, with finite coordinates that can be
+    measured."""
     if len(faces) == 0:
         what = "a point cloud" if len(vertices) else "empty, or not a mesh"
         raise MeshError(f"{name} has no faces (it is {what}); a triangle mesh (TIN) is needed")
-    if faces.min() < 0 or faces.max() >= len(vertices):
-        raise MeshError(f"{name} is corrupt: faces refer to vertices past the {len(vertices):,} it holds")
+    if faces.min() < 0:
+        raise MeshError(f"{name} is corrupt: faces refer to vertex {int(faces.min()):,}; vertex numbers cannot "
+                        "be negative")
+    if faces.max() >= len(vertices):
+        raise MeshError(f"{name} is corrupt: faces refer to vertex {int(faces.max()):,} (counting from 0), past "
+                        f"the {len(vertices):,} it holds")
     referenced = np.zeros(len(vertices), dtype=bool)
     referenced[faces.ravel()] = True  # a mask, not np.unique: no sort of every corner
     used = vertices[referenced]
     if not np.isfinite(used).all():
         bad = int((~np.isfinite(used)).any(axis=1).sum())
         raise MeshError(f"{name} has {bad:,} vertices with NaN or infinite coordinates")
+    largest = float(np.abs(used).max())
+    if largest > COORDINATE_LIMIT:
+        raise MeshError(f"{name} has coordinates up to {largest:.3g}: beyond ±{COORDINATE_LIMIT:.0e} the face "
+                        "areas overflow double precision. Are the units right? Scale the mesh first.")
 
 
 def declared_faces(path: str) -> Optional[int]:
-    """The face count a PLY, OFF or binary STL declares before its data, or None."""
-    ext = os.path.splitext(path)[1].lower()
-    try:
-        with open(path, "rb") as handle:
-            head = handle.read(4096)
-        if ext == ".ply":
-            match = re.search(rb"^element face (\d+)", head, re.MULTILINE)
-            return int(match.group(1)) if match else None
-        if ext == ".off":
-            numbers = re.search(rb"\A\s*OFF\s+(\d+)\s+(\d+)", head)
-            return int(numbers.group(2)) if numbers else None
-        if ext == ".stl" and not head.lstrip().startswith(b"solid") and len(head) >= 84:
-            return int(np.frombuffer(head[80:84], "<u4")[0])
-    except OSError:
-        return None
-    return None
+    """The face count a PLY, OFF or binary STL declares before its data, once checked to fit; or None."""
+    header = check_mesh_header(path)
+    return header.faces if header else None
 
 
 def write_ply(path: str, vertices: np.ndarray, faces: np.ndarray, crs_wkt: Optional[str] = None) -> None:

@@ -57,16 +57,24 @@ def enable_plugin_in_qgis_process():
                        capture_output=True)
 
 
-def run_qgis_process(algorithm, params, timeout=600):
-    """Run `qgis_process --json run ALGORITHM -- KEY=VALUE…` headless; returns (returncode, results, stderr)."""
+def run_qgis_process(algorithm, params, timeout=600, memory_limit=None):
+    """Run `qgis_process --json run ALGORITHM -- KEY=VALUE…` headless; returns (returncode, results, stderr).
+
+    memory_limit (bytes of address space) keeps a run that would take the machine's memory from doing so.
+    """
     import json
+    import resource
     import subprocess
+
+    def limit_memory():
+        resource.setrlimit(resource.RLIMIT_AS, (memory_limit, memory_limit))
 
     env = qgis_process_env()
     enable_plugin_in_qgis_process()
     args = [f"{key}={value}" for key, value in params.items()]
     proc = subprocess.run(["qgis_process", "--json", "run", algorithm, "--", *args],
-                          env=env, capture_output=True, text=True, timeout=timeout)
+                          env=env, capture_output=True, text=True, timeout=timeout,
+                          preexec_fn=limit_memory if memory_limit else None)
     results = {}
     if proc.returncode == 0:
         results = json.loads(proc.stdout[proc.stdout.index("{"):])["results"]

@@ -179,7 +179,7 @@ def test_cancel_stops_the_measurement():
          b"end_header\n0 0 0\n1 1 1\n", "no faces"),
         (b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
          b"element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
-         "past the 3"),
+         "line 13: a face refers to vertex 7, but the file holds 3 vertices"),
         (b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
          b"element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n",
          "NaN or infinite"),
@@ -215,7 +215,7 @@ def test_a_mesh_too_large_for_the_memory_is_refused_up_front(tmp_path, monkeypat
     assert mesh_io.declared_faces(path) == len(faces)
     monkeypatch.setattr(resources, "available_memory", lambda: 1000)
     read = []
-    monkeypatch.setattr(cleaning, "read_mesh", lambda p: read.append(p))
+    monkeypatch.setattr(cleaning, "read_mesh_records", lambda p: read.append(p))
     with pytest.raises(MeshError, match=r"needs about .* GiB of memory, but only"):
         cleaning.read_clean_mesh(path)
     assert not read  # refused before reading

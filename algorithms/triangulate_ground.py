@@ -28,7 +28,7 @@ from qgis.core import (
 
 from ..core.errors import MeshError
 from ..core.mesh_io import write_ply
-from ..core.pointcloud import ASPRS_CLASSES, GROUND, LAS_EXTENSIONS, las_file_crs, read_class_points
+from ..core.pointcloud import ASPRS_CLASSES, GROUND, LAS_EXTENSIONS, inside_extent, las_file_crs, read_class_points
 from ..core.triangulate import DUPLICATE_RULES, SPLIT_MIN_POINTS, grid_points, triangulate
 from .base import (
     TinEdgesAlgorithm,
@@ -45,6 +45,27 @@ from .parameters import PointCloudInput
 
 RASTER_STRIP_CELLS = 4_000_000  # cells read per block from a DEM
 FEATURE_CHECK_EVERY = 10_000
+
+
+def _valid_cells(raw, no_data_ranges, no_data_value):
+    """(heights float64, valid mask) of a block of a band: finite, outside the no-data ranges and value."""
+    values = raw.astype(np.float64)
+    valid = np.isfinite(values) & ~_in_ranges(values, no_data_ranges)
+    if no_data_value is not None:
+        valid &= raw != raw.dtype.type(no_data_value)  # compared in the band's own type, as it was stored
+    return values, valid
+
+
+def rotated_geotransform(layer):
+    """(path, GDAL geotransform) of a raster layer whose grid is rotated, else None."""
+    if layer.providerType() != "gdal":
+        return None
+    from osgeo import gdal
+
+    path = QgsProviderRegistry.instance().decodeUri("gdal", layer.source()).get("path") or layer.source()
+    dataset = gdal.Open(path)
+    transform = dataset.GetGeoTransform() if dataset is not None else None
+    return (path, transform) if transform and (transform[2] or transform[4]) else None
 
 
 def _in_ranges(values, ranges):
@@ -207,6 +228,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
                 # a clone of the provider can be read from the algorithm's thread
                 provider = layer.dataProvider().clone()
                 self._raster = (provider, layer.extent(), layer.width(), layer.height(), layer.name())
+                self._rotated = rotated_geotransform(layer)
                 self._crs = layer.crs()
         else:
             self._read = self._read_vector
@@ -282,6 +304,8 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         cloud = run_core(self, feedback, read_class_points, path, classes, extent)
         if cloud is None:
             return None
+        for line in cloud.lines():
+            feedback.pushWarning(line)
         return cloud.xyz, cloud.points_read, crs
 
     def _read_vector(self, parameters, context, feedback):
@@ -335,9 +359,11 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         band = self.parameterAsInt(parameters, self.BAND, context) or 1
         if not 1 <= band <= provider.bandCount():
             raise QgsProcessingException(self.tr("The DEM has no band {}.").format(band))
+        extent = self._extent(parameters, context, self._crs)
+        if self._rotated is not None:
+            return self._read_rotated(band, extent, feedback)
         xres, yres = full.width() / width, full.height() / height
         cols, rows = np.arange(width), np.arange(height)
-        extent = self._extent(parameters, context, self._crs)
         x_centres = full.xMinimum() + (cols + 0.5) * xres
         y_centres = full.yMaximum() - (rows + 0.5) * yres
         if extent is not None:
@@ -360,19 +386,45 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             except ValueError as exc:
                 message = self.tr("Band {} of {} does not hold numbers.").format(band, name)
                 raise QgsProcessingException(message) from exc
-            values = raw.astype(np.float64)
-            valid = np.isfinite(values) & ~_in_ranges(values, no_data_ranges)
-            if block.hasNoDataValue():
-                # compared in the band's own type, as the no-data value was stored
-                valid &= raw != raw.dtype.type(block.noDataValue())
-            parts.append(grid_points(values, valid, x_centres[c0:c1], y_centres[r0:r1]))
+            values, valid = _valid_cells(raw, no_data_ranges, block.noDataValue() if block.hasNoDataValue() else None)
+            transform = (full.xMinimum(), xres, 0.0, full.yMaximum(), 0.0, -yres)
+            parts.append(grid_points(values, valid, transform, r0, c0))
             if feedback.isCanceled():
                 return None
             feedback.setProgress(100.0 * (r1 - rows[0]) / len(rows))
+        return self._raster_points(parts, len(rows) * (c1 - c0), band, extent)
+
+    def _raster_points(self, parts, cells, band, extent):
         xyz = np.concatenate(parts)
-        cells = len(rows) * (c1 - c0)
         if len(xyz) == 0:
             raise QgsProcessingException(self.tr(
                 "All {:,} cells of band {} of {} are no-data{}: there is nothing to triangulate."
-            ).format(cells, band, name, self.tr(" inside the extent") if extent is not None else ""))
+            ).format(cells, band, self._raster[4], self.tr(" inside the extent") if extent is not None else ""))
         return xyz, cells, self._crs
+
+    def _read_rotated(self, band, extent, feedback):
+        """The cells of a rotated DEM from GDAL, each at its own centre.
+
+        QGIS shows a rotated raster resampled onto its bounding box, whose corners
+        outside the raster hold 0 where there is no no-data value: they must not
+        become vertices.
+        """
+        from osgeo import gdal
+
+        path, transform = self._rotated
+        dataset = gdal.Open(path)  # held while its band is read: the band does not keep it alive
+        raster = dataset.GetRasterBand(band)
+        width, height = raster.XSize, raster.YSize
+        no_data_ranges = self._raster[0].userNoDataValues(band)
+        strip = max(1, RASTER_STRIP_CELLS // width)
+        parts, cells = [], 0
+        for r0 in range(0, height, strip):
+            raw = raster.ReadAsArray(0, r0, width, min(strip, height - r0))
+            values, valid = _valid_cells(raw, no_data_ranges, raster.GetNoDataValue())
+            points = grid_points(values, valid, transform, r0)
+            parts.append(points if extent is None else points[inside_extent(points, extent)])
+            cells += raw.size
+            if feedback.isCanceled():
+                return None
+            feedback.setProgress(100.0 * (r0 + len(raw)) / height)
+        return self._raster_points(parts, cells, band, extent)

@@ -6,7 +6,7 @@ read in bounded memory.
 """
 import os
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Iterable, Optional, Tuple
+from typing import TYPE_CHECKING, Iterable, List, Optional, Tuple
 
 import numpy as np
 
@@ -33,6 +33,14 @@ class ClassPoints:
     xyz: np.ndarray  # (n, 3) float64, the kept points in file order
     points_read: int  # every point of the file
     points_in_classes: int  # of the wanted classes, before the extent clip
+    header_points: int = 0  # the count the header announces, when it differs from the points the file holds
+
+    def lines(self) -> List[str]:
+        """A warning line when the header's point count was wrong."""
+        if not self.header_points or self.header_points == self.points_read:
+            return []
+        return [f"The file's header announces {self.header_points:,} points, but the file holds "
+                f"{self.points_read:,}: all {self.points_read:,} were read"]
 
 
 def class_label(code: int) -> str:
@@ -135,6 +143,34 @@ def _no_class_points(name, wanted_names, histogram):
     return MeshError(f"{name} has no point of class {wanted_names}. It holds {held}")
 
 
+def _records_held(reader, path):
+    """The points an uncompressed LAS holds by its size (between the point data and any EVLR), or None."""
+    header = reader.header
+    if header.are_points_compressed:
+        return None  # LAZ: known only once decompressed
+    end = header.start_of_first_evlr or os.path.getsize(path)
+    return max(end - header.offset_to_point_data, 0) // header.point_format.size
+
+
+def _check_point_count(reader, path):
+    """The header's point count, made what an uncompressed file holds; MeshError when it holds fewer.
+
+    Returns the count the header announced.
+    """
+    header = reader.header
+    announced = int(header.point_count)
+    held = _records_held(reader, path)
+    if held is not None and held < announced:
+        raise MeshError(
+            f"{os.path.basename(path)} is truncated or its header is wrong: the header announces {announced:,} "
+            f"points of {header.point_format.size} bytes, but the file holds {held:,} "
+            f"({os.path.getsize(path):,} bytes)"
+        )
+    if held is not None and held > announced:
+        header.point_count = held  # laspy reads as many points as the header's count
+    return announced
+
+
 def read_class_points(
     path: str, classes: Iterable[int] = (GROUND,), extent: Optional[Tuple[float, float, float, float]] = None,
     chunk_points: int = CHUNK_POINTS, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
@@ -159,6 +195,7 @@ def read_class_points(
     read = in_classes = 0
     with _open(path) as reader:
         header = reader.header
+        announced = _check_point_count(reader, path)
         total = int(header.point_count)
         check_memory(total, BYTES_PER_POINT_TRIANGULATE, f"Triangulating {name} ({total:,} points)")
         if extent is not None and not allow_empty:
@@ -184,4 +221,4 @@ def read_class_points(
         raise _no_class_points(name, wanted_names, histogram)
     if len(xyz) == 0:
         raise MeshError(f"None of the {in_classes:,} points of class {wanted_names} in {name} lies inside the extent")
-    return ClassPoints(xyz=xyz, points_read=read, points_in_classes=in_classes)
+    return ClassPoints(xyz=xyz, points_read=read, points_in_classes=in_classes, header_points=announced)

@@ -7,7 +7,7 @@ sort also brings equal XY positions together, which makes merging duplicates
 exact and cheap.
 """
 from dataclasses import dataclass
-from typing import List, Optional
+from typing import List, Optional, Sequence
 
 import numpy as np
 
@@ -204,7 +204,16 @@ def triangulate(
     )
 
 
-def grid_points(values: np.ndarray, valid: np.ndarray, x_centres: np.ndarray, y_centres: np.ndarray) -> np.ndarray:
-    """(k, 3) points of the valid cells of a height grid (rows, cols), at the given cell centres."""
+def grid_points(
+    values: np.ndarray, valid: np.ndarray, transform: Sequence[float], first_row: int = 0, first_col: int = 0,
+) -> np.ndarray:
+    """(k, 3) points of the valid cells of a height grid values (rows, cols), at their centres.
+
+    transform is GDAL's geotransform of the whole grid, (x0, x per column, x per row, y0, y per column,
+    y per row), so a rotated grid's cells land where they are; values starts at first_row, first_col of it.
+    """
     rows, cols = np.nonzero(valid)
-    return np.column_stack([x_centres[cols], y_centres[rows], values[rows, cols]])
+    row, col = rows + (first_row + 0.5), cols + (first_col + 0.5)
+    x = transform[0] + col * transform[1] + row * transform[2]
+    y = transform[3] + col * transform[4] + row * transform[5]
+    return np.column_stack([x, y, values[rows, cols]])

@@ -152,14 +152,26 @@ def test_extent_clips_the_points(tmp_path):
 def test_regular_grid_of_cell_centres(tmp_path):
     values = np.arange(12 * 9, dtype=float).reshape(9, 12)
     valid = np.ones_like(values, dtype=bool)
-    x, y = 100.5 + np.arange(12), 200.5 - np.arange(9)
-    tin = triangulate(grid_points(values, valid, x, y))
+    transform = (100.0, 1.0, 0.0, 201.0, 0.0, -1.0)
+    tin = triangulate(grid_points(values, valid, transform))
     assert len(tin.faces) == 2 * 11 * 8
     valid[:, -1] = False  # a no-data column
-    points = grid_points(values, valid, x, y)
+    points = grid_points(values, valid, transform)
     assert len(points) == 9 * 11 and points[:, 0].max() == 110.5
     assert points[0].tolist() == [100.5, 200.5, 0.0] and points[12].tolist() == [101.5, 199.5, 13.0]
     assert len(triangulate(points).faces) == 2 * 10 * 8
+    # a block of rows 3.. and columns 2.. of the grid
+    assert grid_points(values[3:, 2:], valid[3:, 2:], transform, 3, 2)[0].tolist() == [102.5, 197.5, 38.0]
+
+
+def test_a_rotated_grid_puts_each_cell_at_its_centre():
+    turn = np.radians(30.0)
+    cos, sin = np.cos(turn), np.sin(turn)
+    transform = (1000.0, 2 * cos, 2 * sin, 2000.0, 2 * sin, -2 * cos)  # 2 m cells turned 30°
+    values = np.arange(6.0).reshape(2, 3)
+    points = grid_points(values, np.ones((2, 3), bool), transform)
+    assert len(points) == 6
+    np.testing.assert_allclose(points[4], [1000 + 1.5 * 2 * cos + 1.5 * 2 * sin, 2000 + 1.5 * 2 * sin - 1.5 * 2 * cos, 4])
 
 
 @pytest.mark.parametrize(

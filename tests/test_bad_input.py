@@ -9,7 +9,9 @@ import numpy as np
 import pytest
 
 from tests.conftest import run_qgis_process
-from tests.corpus import MESH_CASES, build_mesh_cases, non_manifold_fan, small_terrain
+from tests.corpus import (
+    MESH_CASES, build_mesh_cases, las_claiming, non_manifold_fan, rotated_geotiff, short_faces, small_terrain,
+)
 from tin_edge_detection.core.mesh_io import write_ply
 
 
@@ -54,7 +56,8 @@ def test_qgis_process_refuses_every_case_cleanly(provider, tmp_path, cases, algo
     for case, (source, message) in sorted(cases.items()):
         out = tmp_path / case.replace(" ", "_")
         out.mkdir()
-        code, _, stderr = run_qgis_process(algorithm, mesh_run(algorithm, source, out))
+        # a header that lies must not make QGIS take the machine's memory (MDAL once grew to 24 GB)
+        code, _, stderr = run_qgis_process(algorithm, mesh_run(algorithm, source, out), memory_limit=4 * 2**30)
         assert code != 0, case
         assert re.search(message, stderr), f"{case}: {stderr[-500:]}"
         assert os.listdir(out) == [], case
@@ -102,6 +105,32 @@ def test_an_output_that_cannot_be_created_is_a_clear_error(provider, tmp_path):
     with pytest.raises(QgsProcessingException, match="(?i)could not create|cannot|unable"):
         processing.run("tinedges:detectedges", {"INPUT": source, "EDGES": str(blocker / "edges.gpkg")})
     assert blocker.read_text() == "a file where a folder is expected"
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+def test_faces_of_fewer_than_three_corners_are_dropped_and_counted(provider, tmp_path, algorithm):
+    from qgis.core import QgsProcessingFeedback
+
+    import processing
+
+    messages = []
+
+    class Recorder(QgsProcessingFeedback):
+        def pushInfo(self, text):  # noqa: N802 (QGIS API name)
+            messages.append(text)
+
+    source = short_faces(str(tmp_path / "short.ply"))
+    out = tmp_path / "out"
+    out.mkdir()
+    assert processing.run(algorithm, mesh_run(algorithm, source, out), feedback=Recorder())
+    assert "The file's 2 faces with fewer than three corners were dropped" in messages
+
+
+def test_qgis_process_counts_faces_of_fewer_than_three_corners(provider, tmp_path):
+    source = short_faces(str(tmp_path / "short.ply"))
+    code, results, stderr = run_qgis_process("tinedges:detectedges", {"INPUT": source, "EDGES": tmp_path / "e.gpkg"})
+    assert code == 0, stderr[-500:]
+    assert results["INTERIOR_EDGES"] == 341  # the 242 triangles of small_terrain, as without the short faces
 
 
 def test_a_non_manifold_fan_is_measured_and_counted(provider, tmp_path):
@@ -181,3 +210,63 @@ def test_a_las_header_that_promises_more_points_than_it_holds(provider, tmp_path
     with pytest.raises(QgsProcessingException, match="truncated|holds fewer|corrupt"):
         processing.run("tinedges:triangulateground", {"INPUT": str(cloud), "OUTPUT": str(tmp_path / "tin.ply")})
     assert not (tmp_path / "tin.ply").exists()
+
+
+def test_a_las_header_that_announces_fewer_points_than_the_file_holds(provider, tmp_path):
+    from qgis.core import QgsProcessingFeedback
+
+    import processing
+
+    warnings = []
+
+    class Recorder(QgsProcessingFeedback):
+        def pushWarning(self, text):  # noqa: N802 (QGIS API name)
+            warnings.append(text)
+
+    cloud = las_claiming(str(tmp_path / "claims-100.las"), 100)
+    result = processing.run("tinedges:triangulateground", {"INPUT": cloud, "OUTPUT": str(tmp_path / "tin.ply")},
+                            feedback=Recorder())
+    assert result["POINTS_READ"] == 2101
+    assert "The file's header announces 100 points, but the file holds 2,101: all 2,101 were read" in warnings
+
+
+@pytest.mark.parametrize("runner", ["processing.run", "qgis_process"])
+def test_a_las_header_that_announces_a_trillion_points_is_refused_up_front(provider, tmp_path, runner):
+    from qgis.core import QgsProcessingException
+
+    import processing
+
+    cloud = las_claiming(str(tmp_path / "claims-a-trillion.las"), 10**12)
+    params = {"INPUT": cloud, "OUTPUT": str(tmp_path / "tin.ply")}
+    message = (r"the header announces 1,000,000,000,000 points of 30 bytes, but the file holds 2,101 "
+               r"\(63,483 bytes\)")  # not the memory a trillion points would need
+    if runner == "qgis_process":
+        code, _, stderr = run_qgis_process("tinedges:triangulateground", params, memory_limit=4 * 2**30)
+        assert code != 0 and re.search(message, stderr), stderr[-500:]
+    else:
+        with pytest.raises(QgsProcessingException, match=message):
+            processing.run("tinedges:triangulateground", params)
+    assert not (tmp_path / "tin.ply").exists()
+
+
+@pytest.mark.parametrize("runner", ["processing.run", "qgis_process"])
+def test_a_rotated_dem_gives_its_cells_and_no_phantom_corners(provider, tmp_path, runner):
+    import processing
+    from tin_edge_detection.core.mesh_io import read_mesh
+
+    # QGIS shows it resampled on its bounding box: 36 × 32 cells, 552 of them outside the raster and 0
+    dem, transform, heights = rotated_geotiff(tmp_path / "turned.tif")
+    params = {"DEM": dem, "OUTPUT": str(tmp_path / "tin.ply")}
+    if runner == "qgis_process":
+        code, result, stderr = run_qgis_process("tinedges:triangulateground", params)
+        assert code == 0, stderr[-500:]
+    else:
+        result = processing.run("tinedges:triangulateground", params)
+    assert result["VERTICES"] == 20 * 30
+    vertices, _ = read_mesh(str(tmp_path / "tin.ply"))
+    rows, cols = np.mgrid[0:20, 0:30] + 0.5
+    x = transform[0] + cols * transform[1] + rows * transform[2]
+    y = transform[3] + cols * transform[4] + rows * transform[5]
+    expected = np.column_stack([x.ravel(), y.ravel(), heights.ravel()])
+    np.testing.assert_allclose(np.unique(vertices, axis=0), np.unique(expected, axis=0), rtol=0, atol=1e-4)
+    assert vertices[:, 2].min() >= 250.0

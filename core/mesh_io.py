@@ -14,7 +14,7 @@ from .errors import MeshError
 from .files import atomic_output
 from .geometry import index_dtype
 from .mesh_header import check_mesh_header
-from .mesh_records import check_obj, first_fault, ply_short_faces
+from .mesh_records import check_obj, first_fault, ply_short_faces, unreadable
 
 MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".off")
 _CRS_COMMENT = re.compile(rb"^comment crs (.+)$", re.MULTILINE)
@@ -72,11 +72,7 @@ def _load(path):
     except MeshError:
         raise
     except Exception as exc:  # trimesh raises many types on corrupt input
-        fault = first_fault(path)
-        if fault:
-            raise MeshError(fault) from exc
-        raise MeshError(f"Cannot read mesh {os.path.basename(path)}: it does not follow its format, or it is "
-                        f"truncated ({type(exc).__name__}: {exc})") from exc
+        raise MeshError(first_fault(path) or unreadable(path, f"{type(exc).__name__}: {exc}")) from exc
 
 
 # beyond this, the squares of products of coordinate differences (face areas squared) overflow double precision

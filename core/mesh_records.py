@@ -64,11 +64,18 @@ def first_fault(path):
             lines = handle.read().decode("utf-8", "replace").split("\n")
     except OSError:
         return None
-    if lines[0].strip() == "ply" and any(line.startswith("format binary") for line in lines[1:3]):
-        fault = "its binary data does not match the records its header announces"
-    else:
-        fault = _obj_fault(lines) if ext == ".obj" else _table_fault(lines, ext)
+    fault = _obj_fault(lines) if ext == ".obj" else _table_fault(lines, ext)
     return f"{os.path.basename(path)} is corrupt: {fault}" if fault else None
+
+
+def unreadable(path, error):
+    """The message for a mesh no reader could take and no line of which could be blamed."""
+    name = os.path.basename(path)
+    with open(path, "rb") as handle:
+        head = handle.read(512)
+    if head.startswith(b"ply") and b"format binary" in head:
+        return f"{name} is corrupt: its binary data does not match the records its header announces"
+    return f"Cannot read mesh {name}: it does not follow its format, or it is truncated ({error})"
 
 
 def _number(word, kind, number):

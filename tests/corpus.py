@@ -105,6 +105,13 @@ def _edited(path, old, new, ascii_ply=False):
     return _put(path, blob.replace(old.encode(), new.encode(), 1))
 
 
+def _binary_face_past_the_vertices(path):
+    vertices, faces = small_terrain()
+    faces[7, 1] = 150
+    write_ply(path, vertices, faces)
+    return path
+
+
 _LIE = "header announces {} vertices and {} faces, which take at least .* but the file holds"
 _FOUR_VERTICES = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 1\n"
 _TERA = "1000000000000"
@@ -137,6 +144,10 @@ MESH_CASES.update({
 
 # records that trimesh reads wrongly, or fails on in numpy's words: each named by its line
 MESH_CASES.update({
+    "binary PLY face past its vertices": ("past-binary.ply", _binary_face_past_the_vertices,
+                                          r"faces refer to vertex 150 \(counting from 0\), past the 144 it holds"),
+    "binary PLY data that does not match": ("mismatch.ply", lambda p: _edited(p, "uchar int", "uchar short"),
+                                            "its binary data does not match the records its header announces"),
     "PLY ending before its last faces": ("fewer.ply", lambda p: _edited(p, "face 242", "face 250", True),
                                          "it ends after 242 of the 250 faces its header announces"),
     "negative face index": ("negative.ply", lambda p: _edited(p, "\n3 15 ", "\n3 -3 ", True),

@@ -103,6 +103,7 @@ KILL_POINTS = [
         strict=True, reason="the level files already written stay: outputs under temporary names until the "
                             "run ends are the output helper's part of issue 12")),
     ("tinedges:triangulateground", 0, True),  # both halves of the split being triangulated
+    ("tinedges:triangulateground", 50, False),  # the halves merged, or the TIN being written
 ]
 
 

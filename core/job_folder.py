@@ -10,12 +10,13 @@ import re
 import shutil
 import tempfile
 from contextlib import contextmanager
+from typing import Iterator, List, Optional
 
 PREFIX = "tinedges-"
 _OWNED = re.compile(rf"^{PREFIX}[a-z]+-(\d+)-")
 
 
-def process_alive(pid):
+def process_alive(pid: int) -> bool:
     """Whether a process with this id runs (a reused id counts as alive: its folder is kept)."""
     if pid <= 0:
         return False
@@ -44,7 +45,7 @@ def _windows_process_alive(pid):
         kernel.CloseHandle(handle)
 
 
-def remove_stale_folders(temp_dir=None):
+def remove_stale_folders(temp_dir: Optional[str] = None) -> List[str]:
     """Remove the job folders in temp_dir whose owner process is gone; returns their names."""
     temp_dir = temp_dir or tempfile.gettempdir()
     try:
@@ -62,7 +63,7 @@ def remove_stale_folders(temp_dir=None):
 
 
 @contextmanager
-def job_folder(kind, temp_dir=None):
+def job_folder(kind: str, temp_dir: Optional[str] = None) -> Iterator[str]:
     """A new folder tinedges-<kind>-<this pid>-<random> in temp_dir, removed on exit, after stale ones are."""
     remove_stale_folders(temp_dir)
     with tempfile.TemporaryDirectory(prefix=f"{PREFIX}{kind}-{os.getpid()}-", dir=temp_dir,

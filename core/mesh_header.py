@@ -10,6 +10,7 @@ has no header; ASCII STL neither.
 import os
 import re
 from dataclasses import dataclass
+from typing import Optional
 
 from .errors import MeshError
 
@@ -95,7 +96,7 @@ def _stl_header(head, size, name):
 _READERS = {".ply": _ply_header, ".off": _off_header, ".stl": _stl_header}
 
 
-def read_mesh_header(path):
+def read_mesh_header(path: str) -> Optional[MeshHeader]:
     """The MeshHeader of a PLY, OFF or binary STL, or None (OBJ, ASCII STL, no header, unreadable file)."""
     reader = _READERS.get(os.path.splitext(path)[1].lower())
     if reader is None:
@@ -109,7 +110,7 @@ def read_mesh_header(path):
     return reader(head, size, os.path.basename(path))
 
 
-def check_mesh_header(path):
+def check_mesh_header(path: str) -> Optional[MeshHeader]:
     """The file's MeshHeader, or None; MeshError when the header announces more than the file can hold."""
     header = read_mesh_header(path)
     if header is not None and header.minimum_bytes > header.data_bytes:

@@ -9,6 +9,7 @@ failed.
 """
 import os
 import re
+from typing import Optional
 
 import numpy as np
 
@@ -24,7 +25,7 @@ def _line_number(data, offset):
     return data.count(b"\n", 0, offset) + 1
 
 
-def check_obj(path):
+def check_obj(path: str) -> int:
     """The number of OBJ faces with fewer than three corners; MeshError for a 0-based file."""
     with open(path, "rb") as handle:
         data = handle.read()
@@ -37,26 +38,34 @@ def check_obj(path):
     return len(_OBJ_SHORT.findall(data))
 
 
-def ply_short_faces(loaded, name):
-    """The number of PLY faces with fewer than three corners; MeshError when faces are missing."""
+def _corner_lists(data):
+    """The vertex index lists among a PLY face element's properties (a dict, or a record array)."""
+    names = list(data) if isinstance(data, dict) else list(data.dtype.names or [])
+    if not names:
+        return data
+    return data[next((name for name in ("vertex_indices", "vertex_index") if name in names), names[0])]
+
+
+def ply_short_faces(loaded, name: str) -> int:
+    """The number of PLY faces with fewer than three corners in trimesh's `loaded`; MeshError when faces are
+    missing."""
     raw = (getattr(loaded, "metadata", None) or {}).get("_ply_raw", {}).get("face")
     if raw is None or raw.get("data") is None:
         return 0
-    data = raw["data"]
-    if isinstance(data, np.ndarray):  # binary: records with a corner count
-        lists = data[data.dtype.names[0]] if data.dtype.names else data
-        corners = lists["f0"] if lists.dtype.names else np.full(len(lists), lists.shape[-1] if lists.ndim > 1 else 0)
+    lists = _corner_lists(raw["data"])
+    if lists.dtype.names:  # binary: records of a corner count (f0) and the corners
+        corners = lists["f0"]
+    elif lists.dtype == object:  # faces of several sizes
+        corners = np.fromiter(map(len, lists), dtype=np.int64, count=len(lists))
     else:
-        lists = next(iter(data.values()))
-        corners = (np.fromiter(map(len, lists), dtype=np.int64, count=len(lists)) if lists.dtype == object
-                   else np.full(len(lists), lists.shape[1] if lists.ndim > 1 else 1))
+        corners = np.full(len(lists), lists.shape[1] if lists.ndim > 1 else 1)
     if len(corners) < raw["length"]:
         raise MeshError(f"{name} is corrupt: it ends after {len(corners):,} of the {raw['length']:,} faces its "
                         "header announces")
     return int((np.asarray(corners) < 3).sum())
 
 
-def first_fault(path):
+def first_fault(path: str) -> Optional[str]:
     """What is wrong in a text mesh (OBJ, ASCII PLY, OFF) that failed to read: its first bad line, or None."""
     ext = os.path.splitext(path)[1].lower()
     try:
@@ -68,7 +77,7 @@ def first_fault(path):
     return f"{os.path.basename(path)} is corrupt: {fault}" if fault else None
 
 
-def unreadable(path, error):
+def unreadable(path: str, error: str) -> str:
     """The message for a mesh no reader could take and no line of which could be blamed."""
     name = os.path.basename(path)
     with open(path, "rb") as handle:

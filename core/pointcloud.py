@@ -143,6 +143,9 @@ def _no_class_points(name, wanted_names, histogram):
     return MeshError(f"{name} has no point of class {wanted_names}. It holds {held}")
 
 
+LAZ_VARIABLE_CHUNKS = 0xFFFFFFFF
+
+
 def _records_held(reader, path):
     """The points an uncompressed LAS holds by its size (between the point data and any EVLR), or None."""
     header = reader.header
@@ -150,6 +153,22 @@ def _records_held(reader, path):
         return None  # LAZ: known only once decompressed
     end = header.start_of_first_evlr or os.path.getsize(path)
     return max(end - header.offset_to_point_data, 0) // header.point_format.size
+
+
+def _laz_points_bound(reader, path):
+    """The most points a LAZ of this size can hold, or None when its chunks are of varying size.
+
+    Each chunk of the LASzip record's chunk size starts with one point stored whole.
+    """
+    import laspy
+
+    record = next((vlr for vlr in reader.header.vlrs if isinstance(vlr, laspy.vlrs.known.LasZipVlr)), None)
+    data = getattr(record, "record_data", b"")
+    chunk = int.from_bytes(data[12:16], "little") if len(data) >= 16 else LAZ_VARIABLE_CHUNKS
+    if chunk in (0, LAZ_VARIABLE_CHUNKS):
+        return None
+    data_bytes = max(os.path.getsize(path) - reader.header.offset_to_point_data, 0)
+    return (data_bytes // reader.header.point_format.size) * chunk
 
 
 def _check_point_count(reader, path):
@@ -160,12 +179,13 @@ def _check_point_count(reader, path):
     header = reader.header
     announced = int(header.point_count)
     held = _records_held(reader, path)
+    wrong = f"{os.path.basename(path)} is truncated or its header is wrong: the header announces {announced:,} points"
+    size = os.path.getsize(path)
     if held is not None and held < announced:
-        raise MeshError(
-            f"{os.path.basename(path)} is truncated or its header is wrong: the header announces {announced:,} "
-            f"points of {header.point_format.size} bytes, but the file holds {held:,} "
-            f"({os.path.getsize(path):,} bytes)"
-        )
+        raise MeshError(f"{wrong} of {header.point_format.size} bytes, but the file holds {held:,} ({size:,} bytes)")
+    bound = _laz_points_bound(reader, path) if held is None else None
+    if bound is not None and bound < announced:
+        raise MeshError(f"{wrong}, but a LAZ file of {size:,} bytes holds {bound:,} at the most")
     if held is not None and held > announced:
         header.point_count = held  # laspy reads as many points as the header's count
     return announced

@@ -206,7 +206,7 @@ def short_faces(path):
 
 
 def las_claiming(path, count):
-    """A synthetic LAS 1.4 (2,101 points) whose header announces `count` points instead."""
+    """A synthetic LAS 1.4 (2,101 points; LAZ by the extension) whose header announces `count` points instead."""
     synthetic.write_synthetic_las(path, size=40.0, spacing=1.0, origin=(450000.0, 5400000.0), epsg=32632)
     with open(path, "rb") as handle:
         data = bytearray(handle.read())

@@ -230,16 +230,25 @@ def test_a_las_header_that_announces_fewer_points_than_the_file_holds(provider, 
     assert "The file's header announces 100 points, but the file holds 2,101: all 2,101 were read" in warnings
 
 
-@pytest.mark.parametrize("runner", ["processing.run", "qgis_process"])
-def test_a_las_header_that_announces_a_trillion_points_is_refused_up_front(provider, tmp_path, runner):
+@pytest.mark.parametrize(
+    "runner, extension, message",
+    [
+        ("processing.run", "las", r"announces 1,000,000,000,000 points of 30 bytes, but the file holds 2,101 \(63,483 "),
+        ("qgis_process", "las", r"announces 1,000,000,000,000 points of 30 bytes, but the file holds 2,101 \(63,483 "),
+        # each chunk of 50,000 points starts with a whole point of 30 bytes
+        ("processing.run", "laz", r"announces 1,000,000,000,000 points, but a LAZ file of ([\d,]+) bytes holds "
+                                  r"[\d,]+ at the most"),
+    ],
+)
+def test_a_las_header_that_announces_a_trillion_points_is_refused_up_front(
+    provider, tmp_path, runner, extension, message
+):
     from qgis.core import QgsProcessingException
 
     import processing
 
-    cloud = las_claiming(str(tmp_path / "claims-a-trillion.las"), 10**12)
-    params = {"INPUT": cloud, "OUTPUT": str(tmp_path / "tin.ply")}
-    message = (r"the header announces 1,000,000,000,000 points of 30 bytes, but the file holds 2,101 "
-               r"\(63,483 bytes\)")  # not the memory a trillion points would need
+    cloud = las_claiming(str(tmp_path / f"claims-a-trillion.{extension}"), 10**12)
+    params = {"INPUT": cloud, "OUTPUT": str(tmp_path / "tin.ply")}  # not "needs 600 GiB of memory"
     if runner == "qgis_process":
         code, _, stderr = run_qgis_process("tinedges:triangulateground", params, memory_limit=4 * 2**30)
         assert code != 0 and re.search(message, stderr), stderr[-500:]

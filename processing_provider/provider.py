@@ -13,6 +13,7 @@ from ..algorithms.edge_hierarchy import EdgeHierarchyAlgorithm
 from ..algorithms.tiled_workflow import TiledWorkflowAlgorithm
 from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
 from ..core.interpreter import INTERPRETER_SETTING_NAME
+from ..core.job_folder import remove_stale_folders
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
 MODELS_DIR = os.path.join(PLUGIN_DIR, "models")
@@ -26,7 +27,11 @@ def plugin_version():
 
 class TinEdgesProvider(QgsProcessingProvider):
     def load(self):
-        """Adds the provider's setting to Processing's options (Settings > Options > Processing)."""
+        """Adds the provider's setting to Processing's options (Settings > Options > Processing).
+
+        Also removes the temporary folders that runs killed with their QGIS left behind.
+        """
+        remove_stale_folders()
         try:
             from processing.core.ProcessingConfig import ProcessingConfig, Setting
         except ImportError:  # QGIS without its Processing plugin: the setting is read from QgsSettings alone

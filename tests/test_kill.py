@@ -125,8 +125,24 @@ def test_a_killed_run_leaves_no_worker_no_file_and_no_temporary_data(
     assert not need_worker or workers
     assert files_below(out) == [], "a killed run left files under the user's names"
 
-    # the next run removes what the killed one may have left (the kernel kills the split's worker at once)
-    subprocess.run(["qgis_process", "run", "tinedges:decimatemesh", "--", f"INPUT={inputs['small']}",
-                    "LEVELS=0.5", f"OUTPUT_FOLDER={tmp_path / 'next'}", f"TABLE={tmp_path / 'next.csv'}"],
+    # the next run removes what the killed one may have left (the kernel kills the split's worker at once),
+    # also one that starts no worker
+    subprocess.run(["qgis_process", "run", "tinedges:detectedges", "--", f"INPUT={inputs['small']}",
+                    f"EDGES={tmp_path / 'next.gpkg'}"],
                    env={**qgis_process_env(), "TMPDIR": str(temp_dir)}, capture_output=True, check=True)
     assert leftover_job_folders(temp_dir) == []
+
+
+def test_any_run_removes_the_folders_of_dead_runs_and_keeps_the_others(provider, inputs, tmp_path):
+    temp_dir = tmp_path / "tmp"
+    dead = subprocess.Popen(["true"])
+    dead.wait()
+    stale = temp_dir / f"tinedges-decimate-{dead.pid}-abc"
+    (stale / "level-1.npz").parent.mkdir(parents=True)
+    (stale / "level-1.npz").write_bytes(b"left by a killed run")
+    live = temp_dir / f"tinedges-tin-{os.getpid()}-def"
+    live.mkdir()
+    subprocess.run(["qgis_process", "run", "tinedges:detectedges", "--", f"INPUT={inputs['small']}",
+                    f"EDGES={tmp_path / 'edges.gpkg'}"],
+                   env={**qgis_process_env(), "TMPDIR": str(temp_dir)}, capture_output=True, check=True)
+    assert not stale.exists() and live.exists()

@@ -191,7 +191,9 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         cleaning = [(report.faces_in - report.faces_out, folded_faces(vertices, faces))]
         decimated = run_core(steps, decimate_in_worker, interpreter, vertices, faces, levels, options,
                              on_level=self._level_logger(levels, len(faces), cleaning, feedback),
-                             temp_dir=QgsProcessingUtils.tempFolder())
+                             # beside this session's processing folder, where the next session finds what a
+                             # killed one left
+                             temp_dir=os.path.dirname(os.path.normpath(QgsProcessingUtils.tempFolder())))
 
         steps.setCurrentStep(2)
         paths = self._write_levels(outputs, folder, mesh, decimated, steps)

@@ -17,6 +17,7 @@ from ..algorithms.tiled_workflow import TiledWorkflowAlgorithm
 from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
 from ..core.interpreter import INTERPRETER_SETTING_NAME
 from .models import ShippedModel, model_files
+from ..core.job_folder import remove_stale_folders
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
 
@@ -30,8 +31,9 @@ def plugin_version():
 class TinEdgesProvider(QgsProcessingProvider):
     def load(self):
         """Puts the profile's packages folder on sys.path; adds the provider's settings to Processing's options
-        (Settings > Options > Processing)."""
+        (Settings > Options > Processing); removes the temporary folders that runs killed with their QGIS left."""
         dependencies.activate()
+        remove_stale_folders()
         QgsApplication.processingRegistry().providerAdded.connect(self._reload_models)
         try:
             from processing.core.ProcessingConfig import ProcessingConfig, Setting

@@ -69,18 +69,23 @@ def enable_plugin():
     return env
 
 
-def run_qgis_process(algorithm, params, timeout=600):
+def run_qgis_process(algorithm, params, timeout=600, memory_limit=None):
     """Run `qgis_process --json run ALGORITHM -- KEY=VALUE…` headless; returns (returncode, results, stderr).
 
-    The plugin is enabled first if it is not yet (enabling twice is an error).
+    memory_limit (bytes of address space) keeps a run that would take the machine's memory from doing so.
     """
     import json
+    import resource
     import subprocess
+
+    def limit_memory():
+        resource.setrlimit(resource.RLIMIT_AS, (memory_limit, memory_limit))
 
     env = enable_plugin()
     args = [f"{key}={value}" for key, value in params.items()]
     proc = subprocess.run(["qgis_process", "--json", "run", algorithm, "--", *args],
-                          env=env, capture_output=True, text=True, timeout=timeout)
+                          env=env, capture_output=True, text=True, timeout=timeout,
+                          preexec_fn=limit_memory if memory_limit else None)
     results = {}
     if proc.returncode == 0:
         results = json.loads(proc.stdout[proc.stdout.index("{"):])["results"]

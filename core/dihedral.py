@@ -75,7 +75,7 @@ class _Adjacency:
     non_manifold_edges: int
 
 
-def _adjacency(faces, n_vertices):
+def edge_adjacency(faces: np.ndarray, n_vertices: int) -> _Adjacency:
     """Pair the directed edges of the faces by their undirected vertex pair."""
     a = faces.ravel()
     b = np.roll(faces, -1, axis=1).ravel()  # slot 3f+j holds edge (corner j, corner j+1)
@@ -226,7 +226,7 @@ def dihedral_angles(
     report(0.2)
     check_canceled(is_canceled)
 
-    adj = _adjacency(faces, len(vertices))
+    adj = edge_adjacency(faces, len(vertices))
     report(0.6)
     check_canceled(is_canceled)
     consistent = _consistent(faces, adj)

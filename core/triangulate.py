@@ -7,13 +7,14 @@ sort also brings equal XY positions together, which makes merging duplicates
 exact and cheap.
 """
 from dataclasses import dataclass
-from typing import List, Optional
+from typing import List, Optional, Tuple
 
 import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .split_delaunay import SplitFailed, triangulate_split
 from .startin import finite_faces, insert_points, vertex_count, vertex_points
+from .hull import PEEL_ALPHA, peel_hull
 
 DUPLICATE_RULES = ("lowest", "highest", "first")
 # below this many points the second process's start-up (about 0.15 s) outweighs what the split saves
@@ -30,8 +31,10 @@ class Tin:
     points_in: int
     merged_duplicates: int  # points dropped because another had the same XY (or lay within SNAP_TOLERANCE)
     long_faces_removed: int  # faces with an XY edge longer than the maximum
-    orphaned_vertices: int  # vertices left without a face by that removal, dropped
+    orphaned_vertices: int  # vertices left without a face by the removals, dropped
     note: str = ""  # on how many cores it was triangulated, and why on one if a split failed
+    hull_faces_removed: int = 0  # slivers and long triangles peeled from the hull (core/hull.py)
+    peel_radius: float = 0.0  # the circumradius above which they were peeled; 0: no peel
 
     def lines(self) -> List[str]:
         """The TIN's counts as log lines."""
@@ -39,9 +42,13 @@ class Tin:
             f"{self.points_in:,} points; {self.merged_duplicates:,} duplicate XY points merged",
             f"TIN: {len(self.vertices):,} vertices, {len(self.faces):,} faces",
         ] + ([self.note] if self.note else [])
+        if self.peel_radius:
+            text.insert(1, f"Peeled {self.hull_faces_removed:,} slivers and long triangles from the hull "
+                           f"(plan circumradius over {self.peel_radius:.3g}, {PEEL_ALPHA:g} median edge lengths)")
         if self.long_faces_removed:
-            text.insert(1, f"Removed {self.long_faces_removed:,} faces with an edge over the maximum length, "
-                           f"and {self.orphaned_vertices:,} vertices left without a face")
+            text.insert(1, f"Removed {self.long_faces_removed:,} faces with an edge over the maximum length")
+        if self.orphaned_vertices:
+            text.insert(1, f"Dropped {self.orphaned_vertices:,} vertices left without a face")
         return text
 
 
@@ -149,8 +156,12 @@ def _long_faces(vertices, faces, max_edge_length):
 def triangulate(
     points: np.ndarray, duplicates: str = "lowest", max_edge_length: float = 0.0, progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None, interpreter: Optional[str] = None,
+    peel_hull_faces: bool = True,
 ) -> Tin:
     """2.5D Delaunay TIN of (n, 3) points; max_edge_length > 0 drops faces with a longer XY edge.
+
+    peel_hull_faces removes the hull's slivers and long triangles by the data's
+    own point spacing (core/hull.py), after the maximum edge length.
 
     The output vertices are the input rows themselves, so national-grid
     coordinates keep every digit; startinpy's exact predicates need no shift
@@ -177,31 +188,38 @@ def triangulate(
     if len(faces) == 0:
         raise MeshError(f"All {len(vertices):,} points lie on one line in XY: they form no triangle")
 
-    long_faces_removed = orphaned = 0
-    if max_edge_length > 0:
-        long_edge = _long_faces(vertices, faces, max_edge_length)
-        long_faces_removed = int(long_edge.sum())
-        if long_faces_removed == len(faces):
-            raise MeshError(
-                f"Every triangle has an edge longer than {max_edge_length:g}: raise the maximum edge length"
-            )
-        faces = faces[~long_edge]
-        used = np.zeros(len(vertices), dtype=bool)
-        used[faces.ravel()] = True
-        orphaned = int((~used).sum())
-        if orphaned:
-            vertices = vertices[used]
-            faces = (np.cumsum(used) - 1)[faces]
+    long_edge = _long_faces(vertices, faces, max_edge_length) if max_edge_length > 0 else np.zeros(len(faces), bool)
+    if long_edge.all():
+        raise MeshError(f"Every triangle has an edge longer than {max_edge_length:g}: raise the maximum edge length")
+    faces = faces[~long_edge]
+    peel = peel_hull(vertices, faces) if peel_hull_faces else None
+    if peel is not None:
+        faces = faces[peel.keep]
+    merged = len(points) - len(vertices)
+    vertices, faces, orphaned = drop_unused_vertices(vertices, faces)
     report(1.0)
     return Tin(
         vertices=vertices,
         faces=faces,
         points_in=len(points),
-        merged_duplicates=len(points) - len(vertices),
-        long_faces_removed=long_faces_removed,
+        merged_duplicates=merged,
+        long_faces_removed=int(long_edge.sum()),
         orphaned_vertices=orphaned,
         note=note,
+        hull_faces_removed=peel.removed if peel else 0,
+        peel_radius=peel.radius if peel else 0.0,
     )
+
+
+def drop_unused_vertices(vertices: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.ndarray, int]:
+    """(vertices, faces, dropped): the vertices no face uses removed, the faces renumbered."""
+    used = np.zeros(len(vertices), dtype=bool)
+    used[faces.ravel()] = True
+    dropped = int((~used).sum())
+    if dropped:
+        vertices = vertices[used]
+        faces = (np.cumsum(used) - 1)[faces]
+    return vertices, faces, dropped
 
 
 def grid_points(values: np.ndarray, valid: np.ndarray, x_centres: np.ndarray, y_centres: np.ndarray) -> np.ndarray:

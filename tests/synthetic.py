@@ -99,3 +99,24 @@ def write_las(path, xyz, classification, epsg=None, scale=0.01):
     las.classification = np.asarray(classification, dtype=np.uint8)
     las.write(path)
     return np.column_stack([las.x, las.y, las.z])
+
+
+def sliver_fan(n=21):
+    """(n² + 1, 3) points: an n x n grid of 1 m with Z = 0.1 x, and an apex 0.3 below the middle of its south edge.
+
+    The apex spans a fan of n - 1 triangles along the grid's edge; fan triangle i
+    joins (i, 0), (i + 1, 0) and the apex, and its plan circumradius is b c / 0.6
+    for its two long sides b and c.
+    """
+    xx, yy = np.meshgrid(np.arange(float(n)), np.arange(float(n)))
+    grid = np.column_stack([xx.ravel(), yy.ravel(), 0.1 * xx.ravel()])
+    return np.vstack([grid, [[(n - 1) / 2.0, -0.3, -1.0]]])
+
+
+def rounded_rim(bend_per_node=10.0):
+    """A 1 m grid mesh, 30 x 20 cells: flat to x = 10, turning down by bend_per_node at x = 10, 11 and 12."""
+    x, y = np.arange(31.0), np.arange(21.0)
+    slope = np.tan(np.radians(bend_per_node * np.clip(x - 10.0, 0.0, 3.0)))  # of the cell column from x - 1 to x
+    z = -np.concatenate([[0.0], np.cumsum(slope[1:])])
+    return grid_mesh(x, y, np.tile(z, (len(y), 1)))
+

@@ -62,8 +62,8 @@ TERRAINS = {  # each built when a test runs, not when the tests are collected
 @pytest.mark.parametrize("name", list(TERRAINS))
 def test_two_processes_give_the_one_process_tin(split_always, name):
     points = TERRAINS[name]()
-    one = triangulate(points)
-    two = triangulate(points, interpreter=split_always)
+    one = triangulate(points, peel_hull_faces=False)
+    two = triangulate(points, interpreter=split_always, peel_hull_faces=False)
     assert two.note == TWO_CORES
     assert len(two.faces) == len(one.faces) == len(scipy_faces(two.vertices))
     assert xy_face_set(two) == xy_face_set(one)

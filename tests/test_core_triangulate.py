@@ -18,7 +18,7 @@ def las_tin(tmp_path, xyz, classes=None, name="points.las", **kwargs):
 
 @pytest.mark.parametrize("nx, ny, seed", [(30, 20, 0), (57, 41, 1), (3, 3, 2)])
 def test_jittered_grid_gives_the_scipy_delaunay(tmp_path, nx, ny, seed):
-    tin = las_tin(tmp_path, jittered_grid(nx, ny, seed=seed, origin=SJTSK))
+    tin = las_tin(tmp_path, jittered_grid(nx, ny, seed=seed, origin=SJTSK), peel_hull_faces=False)
     reference = scipy_faces(tin.vertices)
     assert len(tin.faces) == len(reference)
     assert face_set(tin.faces) == face_set(reference)
@@ -62,7 +62,7 @@ def test_duplicates_are_merged_by_the_rule(tmp_path, rule, expected_z):
     extra = np.array([
         [*spots[0], 2.0], [*spots[1], 5.0], [*spots[0], 1.0], [*spots[1], 4.0], [*spots[0], 3.0], [*spots[1], 6.0],
     ])
-    tin = las_tin(tmp_path, np.vstack([base[:50], extra, base[50:]]), duplicates=rule)
+    tin = las_tin(tmp_path, np.vstack([base[:50], extra, base[50:]]), duplicates=rule, peel_hull_faces=False)
     assert tin.points_in == 106
     assert tin.merged_duplicates == 4
     assert len(tin.vertices) == 102
@@ -86,7 +86,7 @@ def test_distinct_points_in_one_morton_cell_are_kept():
 def test_points_within_the_snap_tolerance_merge_into_the_first():
     points = jittered_grid(12, 12, seed=6)
     near = points[40] + [4e-10, 0.0, 7.0]  # closer than startinpy's snap tolerance, yet not equal
-    tin = triangulate(np.vstack([points, near]))
+    tin = triangulate(np.vstack([points, near]), peel_hull_faces=False)
     assert tin.merged_duplicates == 1 and len(tin.vertices) == len(points)
     assert np.array_equal(np.unique(tin.vertices, axis=0), np.unique(points, axis=0))
     assert face_set(tin.faces) == face_set(scipy_faces(tin.vertices))
@@ -98,14 +98,14 @@ def test_max_edge_length_removes_exactly_the_long_triangles(tmp_path):
     gap = (local[:, 0] > 30) & (local[:, 0] < 44) & (local[:, 1] > 20) & (local[:, 1] < 32)
     # an outlying point far east: its triangles are long and thin
     points = np.vstack([points[~gap], [[SJTSK[0] + 120.0, SJTSK[1] + 29.0, 100.0]]])
-    full = las_tin(tmp_path, points)
+    full = las_tin(tmp_path, points, peel_hull_faces=False)
     reference = scipy_faces(full.vertices)
     corners = full.vertices[reference][:, :, :2]
     longest = np.max([np.linalg.norm(corners[:, i] - corners[:, (i + 1) % 3], axis=1) for i in range(3)], axis=0)
     limit = 5.0
     assert (longest > limit).sum() > 20
 
-    cut = las_tin(tmp_path, points, max_edge_length=limit)
+    cut = las_tin(tmp_path, points, max_edge_length=limit, peel_hull_faces=False)
     assert cut.long_faces_removed == (longest > limit).sum()
     assert len(cut.faces) == (longest <= limit).sum()
     kept = {tuple(sorted(map(tuple, np.round(full.vertices[f], 6).tolist()))) for f in reference[longest <= limit]}
@@ -268,7 +268,7 @@ def test_real_sample_matches_scipy_delaunay(name):
     import laspy
 
     path = shared_sample(name)
-    tin = triangulate(read_class_points(path).xyz)
+    tin = triangulate(read_class_points(path).xyz, peel_hull_faces=False)
     cloud = laspy.read(path)
     ground = np.column_stack([cloud.x, cloud.y, cloud.z])[np.asarray(cloud.classification) == 2]
     unique_xy = np.unique(ground[:, :2], axis=0)

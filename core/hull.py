@@ -1,0 +1,122 @@
+"""Peeling the slivers and long triangles a Delaunay TIN spans along its hull.
+
+A Delaunay triangulation covers the convex hull of the points. Along a straight
+tile edge (nearly collinear points) and across the bays of a concave data edge
+it spans slivers and long triangles, whose normals are arbitrary: with the
+default 30° threshold, 19 % of the quarry sample's selected length and 41 % of
+the IGN tile's lay within 5 m of the convex hull, and 55 % and 95 % of the
+length near the data's edge bordered a triangle with a plan angle under 5°
+(1.5 % and 13 % inside); bench/RESULTS.md has every sample.
+
+The rule is the alpha shape's, with alpha taken from the data's own point
+spacing: a triangle is bad when the circle through its corners in plan has a
+radius over PEEL_ALPHA median edge lengths. A long triangle's radius is at
+least half its longest edge; a sliver's (a tiny angle opposite a long edge)
+is large. A mesh made elsewhere may be a decimated level, whose boundary is
+kept dense while its inside grows coarse: its boundary is lined with large
+needles (a short edge on the boundary, the apex far inside), real surface.
+There only flat triangles count as bad, those with a plan angle over
+PEEL_FLAT_ANGLE, as a sliver along the hull has (its apex nearly on its long
+side). Measured on the quarry's 520-face level: the radius alone peeled 45 %
+of its area, flat triangles only 0.5 % (bench/RESULTS.md); a limit on the
+smallest angle instead (thin triangles) still took 8–15 %.
+
+Only bad triangles reached from the hull through bad triangles are removed,
+as if peeled one boundary layer after another: a gap inside the data stays
+spanned, and no hole is punched. Bad triangles are connected components
+of the face graph, so the peel takes one pass, with no loop over layers.
+"""
+from dataclasses import dataclass
+from typing import Optional
+
+import numpy as np
+
+from .dihedral import edge_adjacency
+
+# circumradius limit in median edge lengths: a regular grid's triangles have 0.7, a jittered one's
+# rarely 2. Measured at 30°: 2 and 3 left 1.4 % and 1.8 % of the IGN tile's selected length within 5 m
+# of its hull (41 % unpeeled), with the same interior edges; 2 peeled half as many faces again
+# (1,431 against 950 on the IGN tile), reaching further into the data
+PEEL_ALPHA = 3.0
+# degrees, for meshes made elsewhere: on Delaunay TINs of the quarry and the IGN tile 150° peels 436 and
+# 772 faces (the radius alone: 449 and 950), leaving 3.6 % and 2.1 % of the length near the hull (3.6 %,
+# 1.8 %); 120° peeled 5 % of the quarry's 520-face level, 170° left 5.1 % near the quarry's hull
+PEEL_FLAT_ANGLE = 150.0
+
+
+@dataclass(frozen=True)
+class Peel:
+    keep: np.ndarray  # (m,) bool: the faces that stay
+    spacing: float  # the median plan edge length (map units)
+    alpha: float
+
+    @property
+    def removed(self):
+        return int((~self.keep).sum())
+
+    @property
+    def radius(self):
+        """The circumradius above which a triangle reached from the hull is removed."""
+        return self.alpha * self.spacing
+
+
+def plan_edge_lengths(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(m, 3) plan (XY) lengths of each face's edges: column j joins corners j and j + 1."""
+    xy = vertices[:, :2]
+    return np.column_stack(
+        [np.linalg.norm(xy[faces[:, (j + 1) % 3]] - xy[faces[:, j]], axis=1) for j in range(3)]
+    )
+
+
+def plan_circumradius(vertices: np.ndarray, faces: np.ndarray, lengths: Optional[np.ndarray] = None) -> np.ndarray:
+    """(m,) radius of the circle through each face's corners in plan; inf for a face of zero plan area."""
+    lengths = plan_edge_lengths(vertices, faces) if lengths is None else lengths
+    xy = vertices[:, :2]
+    a, b, c = (xy[faces[:, j]] for j in range(3))
+    twice_area = np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        radius = lengths.prod(axis=1) / (2.0 * twice_area)
+    return np.where(twice_area > 0, radius, np.inf)
+
+
+def largest_plan_angle(lengths: np.ndarray) -> np.ndarray:
+    """(m,) degrees of each face's largest angle in plan, from its (m, 3) plan edge lengths."""
+    shortest, middle, longest = np.sort(lengths, axis=1).T
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cosine = (shortest**2 + middle**2 - longest**2) / (2.0 * shortest * middle)
+    return np.degrees(np.arccos(np.clip(np.nan_to_num(cosine, nan=-1.0), -1.0, 1.0)))
+
+
+def peel_hull(
+    vertices: np.ndarray, faces: np.ndarray, alpha: float = PEEL_ALPHA, flat_angle: Optional[float] = None
+) -> Peel:
+    """Which faces stay once the hull's bad triangles are peeled: plan circumradius over alpha median
+    edges and, with flat_angle (for a mesh made elsewhere), largest plan angle over it (degrees).
+
+    vertices: (n, 3) float; faces: (m, 3) int. An edge on one face only is on
+    the hull; an edge on more than two faces (non-manifold) counts as one too.
+    A vertical face (no plan area: a wall of a 3D mesh) is never peeled; a mesh
+    that would lose every face (a few points, all in bad triangles) keeps them all.
+    """
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    m = len(faces)
+    lengths = plan_edge_lengths(vertices, faces)
+    spacing = float(np.median(lengths))
+    radius = plan_circumradius(vertices, faces, lengths)
+    bad = np.isfinite(radius) & (radius > alpha * spacing)
+    if flat_angle is not None:
+        bad &= largest_plan_angle(lengths) > flat_angle
+    adjacency = edge_adjacency(faces, len(vertices))
+    paired = np.zeros(3 * m, dtype=bool)
+    paired[adjacency.first] = paired[adjacency.second] = True
+    on_hull = ~paired.reshape(m, 3).all(axis=1)
+    face_a, face_b = adjacency.first // 3, adjacency.second // 3
+    both_bad = bad[face_a] & bad[face_b]
+    graph = coo_matrix((np.ones(int(both_bad.sum())), (face_a[both_bad], face_b[both_bad])), shape=(m, m))
+    n_parts, part = connected_components(graph, directed=False)
+    reached = np.zeros(n_parts, dtype=bool)
+    reached[part[bad & on_hull]] = True
+    keep = ~(bad & reached[part])
+    return Peel(keep=keep if keep.any() else ~keep, spacing=spacing, alpha=alpha)

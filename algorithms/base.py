@@ -9,6 +9,7 @@ from qgis.core import (
     QgsMeshLayer,
     QgsProcessingAlgorithm,
     QgsProcessingException,
+    QgsProcessingParameterBoolean,
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
     QgsProperty,
@@ -21,6 +22,7 @@ from qgis.PyQt.QtGui import QIcon
 from ..core.child import WorkerError
 from ..core.interpreter import INTERPRETER_SETTING, find_interpreter
 from ..core.errors import Canceled, MeshError
+from ..core.hull import PEEL_ALPHA, PEEL_FLAT_ANGLE
 from ..core.i18n import tr_noop
 from ..core.mesh_io import MESH_EXTENSIONS, read_ply_crs
 from ..core.pointcloud import LAS_EXTENSIONS
@@ -123,6 +125,18 @@ def add_edge_type_input(algorithm, name):
 def add_mesh_crs_input(algorithm, name, help_text):
     add_parameter(algorithm, QgsProcessingParameterCrs(name, tr("Mesh CRS (override)"), optional=True),
                   help_text, advanced=True)
+
+
+def add_peel_hull_input(algorithm, name):
+    """On by default: the rule of core/hull.py, which the triangulation and the detection share."""
+    add_parameter(algorithm, QgsProcessingParameterBoolean(name, tr("Peel slivers off the data's edge"), True), tr(
+        "A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and "
+        "long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is "
+        "removed when the circle through its corners (in plan) has a radius over {:g} times the median edge "
+        "length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's "
+        "own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a "
+        "mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°)."
+    ).format(PEEL_ALPHA, PEEL_FLAT_ANGLE), advanced=True)
 
 
 def is_mesh_path(value):

@@ -19,15 +19,21 @@ from qgis.PyQt.QtCore import QMetaType
 
 from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, convexity_names, dihedral_angles
 from ..core.cleaning import read_clean_mesh
+from ..core.errors import MeshError
 from ..core.files import publish, temporary_sibling
+from ..core.generalise import GENERALISE_TOLERANCE, generalise
 from ..core.geometry import index_dtype
+from ..core.hull import PEEL_FLAT_ANGLE, peel_hull, plan_edge_lengths
 from ..core.mesh_io import write_obj
 from ..core.polylines import merge_segments
+from ..core.strip import STRIP_HALF_WIDTH, select_across_strip
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
 from .base import (
     TinEdgesAlgorithm,
     add_edge_type_input,
     add_mesh_crs_input,
+    add_parameter,
+    add_peel_hull_input,
     check_mesh_input,
     resolve_mesh_input,
     run_core,
@@ -87,6 +93,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         "INPUT", "THRESHOLD", "EDGE_TYPE", "MERGE_LINES", "MIN_LINE_LENGTH", "MESH_CRS",
     )
     EDGES, FACES, OUTPUT_OBJ, OUTPUT_DXF = "EDGES", "FACES", "OUTPUT_OBJ", "OUTPUT_DXF"
+    PEEL_HULL, GENERALISE, ACROSS_STRIP = "PEEL_HULL", "GENERALISE", "ACROSS_STRIP"
 
     def display_name(self):
         return self.tr("Detect edges (dihedral angle)")
@@ -99,8 +106,9 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             "triangular network decimation'.<br><br>"
             "The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), "
             "and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show "
-            "as false 180° edges. Boundary edges are never candidates; edges shared by more than two faces "
-            "(non-manifold) are counted in the log.<br><br>"
+            "as false 180° edges. The slivers and long triangles a Delaunay TIN spans along the data's edge "
+            "are peeled off first, as the triangulation does. Boundary edges are never candidates; edges "
+            "shared by more than two faces (non-manifold) are counted in the log.<br><br>"
             "Convex edges are crests and rims, concave edges valleys and toes of slopes. "
             "Results are written in the project CRS, or in the mesh's where the project's is geographic (in "
             "degrees) or not set."
@@ -121,6 +129,16 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
 
         add_edge_type_input(self, self.EDGE_TYPE)
 
+        add_parameter(self, QgsProcessingParameterBoolean(
+            self.ACROSS_STRIP, self.tr("Angle accumulated across a narrow strip"), False
+        ), self.tr(
+            "For rims rounded over two or three triangles, which no single edge angle shows: compare the "
+            "threshold with the angle between the faces {:g} median edge lengths to either side of each edge "
+            "(the sum of the turns along that short cross-profile), and keep an edge only where its own angle "
+            "is the largest of its two triangles, so that a rounded rim gives one line. 2.5D terrain only. "
+            "The outputs' angles stay each edge's own."
+        ).format(STRIP_HALF_WIDTH), advanced=True)
+
         merge = QgsProcessingParameterBoolean(self.MERGE, self.tr("Merge segments into breaklines"), False)
         merge.setHelp(self.tr(
             "Join connected selected edges of the same convexity into polylines, broken where three or more "
@@ -135,6 +153,17 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         min_length.setHelp(self.tr("With merging on, drop breaklines shorter than this (isolated noise)."))
         min_length.setFlags(min_length.flags() | Qgis.ProcessingParameterFlag.Advanced)
         self.addParameter(min_length)
+
+        add_parameter(self, QgsProcessingParameterBoolean(
+            self.GENERALISE, self.tr("Generalise the breaklines"), False
+        ), self.tr(
+            "With merging on, write each breakline simplified and smoothed instead of along every triangle "
+            "edge, which zigzags across steep walls: Douglas–Peucker in plan within {:g} median edge length "
+            "of the mesh, then one smoothing pass that moves a vertex at most half that. The kept vertices "
+            "are TIN vertices (Z on the surface). Off: the raw merged edges."
+        ).format(GENERALISE_TOLERANCE))
+
+        add_peel_hull_input(self, self.PEEL_HULL)
 
         add_mesh_crs_input(self, self.MESH_CRS, self.tr(
             "The CRS of the mesh coordinates. Empty: the mesh layer's CRS, else the CRS stored in a PLY "
@@ -187,6 +216,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             raise QgsProcessingException(self.tr("The threshold angle must lie between 0 and 180 degrees."))
         kind = EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
         merge = self.parameterAsBoolean(parameters, self.MERGE, context)
+        simplify = merge and self.parameterAsBoolean(parameters, self.GENERALISE, context)
         min_length = self.parameterAsDouble(parameters, self.MIN_LENGTH, context)
         obj_path = self.parameterAsFileOutput(parameters, self.OUTPUT_OBJ, context)
         dxf_path = self.parameterAsFileOutput(parameters, self.OUTPUT_DXF, context)
@@ -201,6 +231,12 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         del loaded
         for line in report.lines():
             feedback.pushInfo(line)
+        if self.parameterAsBoolean(parameters, self.PEEL_HULL, context):
+            peel = peel_hull(vertices, faces, flat_angle=PEEL_FLAT_ANGLE)  # flat only: it may be decimated
+            faces = faces[peel.keep]
+            feedback.pushInfo(self.tr(
+                "Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:.3g})"
+            ).format(peel.removed, peel.radius))
 
         steps.setCurrentStep(1)
         table = run_core(self, steps, dihedral_angles, vertices, faces)
@@ -208,7 +244,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         if table is None:
             return {}
         self._log_table(table, feedback)
-        selected = table.select(threshold, kind)
+        selected = self._select(table, threshold, kind, self.parameterAsBoolean(parameters, self.ACROSS_STRIP, context))
         n_selected = int(selected.sum())
         percent = 100.0 * n_selected / max(table.interior_edges, 1)
         feedback.pushInfo(self.tr("{:,} of {:,} interior edges are above {:g}° ({:.2f} %)").format(
@@ -225,7 +261,8 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
 
         steps.setCurrentStep(2)
         if merge:
-            fields, wkbs, attributes = self._breaklines(table, selected, xyz, min_length)
+            to_output = (lambda points: transform_xyz(points, mesh.crs, target_crs, context)) if simplify else None
+            fields, wkbs, attributes = self._breaklines(table, selected, xyz, min_length, to_output)
         else:
             fields, wkbs, attributes = self._segments(table, selected, xyz)
         sink, edges_id = self.parameterAsSink(
@@ -274,6 +311,14 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         )
         return results
 
+    def _select(self, table, threshold, kind, across_strip):
+        if not across_strip:
+            return table.select(threshold, kind)
+        try:
+            return select_across_strip(table, threshold, kind)
+        except MeshError as exc:
+            raise QgsProcessingException(str(exc)) from exc
+
     def _log_table(self, table, feedback):
         feedback.pushInfo(self.tr("{:,} interior edges, {:,} boundary edges, {:,} non-manifold edges").format(
             table.interior_edges, table.boundary_edges, table.non_manifold_edges))
@@ -304,9 +349,10 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         )
         return make_fields(SEGMENT_FIELDS), wkbs, [list(a) for a in attributes]
 
-    def _breaklines(self, table, selected, xyz, min_length):
+    def _breaklines(self, table, selected, xyz, min_length, to_output=None):
+        """Merged lines with their attributes; with to_output (mesh to output coordinates), generalised."""
         fields = make_fields(LINE_FIELDS)
-        wkbs, attributes = [], []
+        attributes, chains = [], []
         lengths = table.edge_lengths()
         for convexity in (CONVEX, CONCAVE):
             pick = np.flatnonzero(selected & (table.convexity == convexity))
@@ -320,12 +366,19 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             largest = np.zeros(lines.count)
             np.maximum.at(largest, lines.segments, angles)
             for line in np.flatnonzero(length >= min_length):
-                wkbs.append(linestring_wkb(xyz[lines.vertex_ids[line]]))
+                chains.append(lines.vertex_ids[line])
                 attributes.append([
                     len(attributes) + 1, str(convexity_names(convexity)), int(segments[line]),
                     round(float(length[line]), 4), round(float(mean[line]), 6), round(float(largest[line]), 6),
                 ])
-        return fields, wkbs, attributes
+        if to_output is None:
+            return fields, [linestring_wkb(xyz[ids]) for ids in chains], attributes
+        tolerance = GENERALISE_TOLERANCE * float(np.median(plan_edge_lengths(table.vertices, table.faces)))
+        simplified = generalise([table.vertices[ids] for ids in chains], tolerance)
+        if simplified:
+            counts = np.cumsum([len(points) for points in simplified])[:-1]
+            simplified = np.split(to_output(np.concatenate(simplified)), counts)
+        return fields, [linestring_wkb(points) for points in simplified], attributes
 
     def _write_dxf(self, path, fields, wkbs, crs, context, feedback):
         options = QgsVectorFileWriter.SaveVectorOptions()

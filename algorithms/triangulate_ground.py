@@ -32,6 +32,7 @@ from ..core.pointcloud import ASPRS_CLASSES, GROUND, LAS_EXTENSIONS, las_file_cr
 from ..core.triangulate import DUPLICATE_RULES, SPLIT_MIN_POINTS, grid_points, triangulate
 from .base import (
     TinEdgesAlgorithm,
+    add_peel_hull_input,
     crs_from_text,
     helper_interpreter,
     is_file_path,
@@ -66,6 +67,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
     GROUP = "tin"
     INPUT, POINTS, Z_FIELD, DEM, BAND = "INPUT", "POINTS", "Z_FIELD", "DEM", "BAND"
     CLASSES, EXTENT, DUPLICATES, MAX_EDGE, OUTPUT = "CLASSES", "EXTENT", "DUPLICATES", "MAX_EDGE_LENGTH", "OUTPUT"
+    PEEL_HULL = "PEEL_HULL"
 
     def display_name(self):
         return self.tr("Triangulate ground points (2.5D Delaunay TIN)")
@@ -78,8 +80,10 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             "geometry or a field) or a DEM raster band (one vertex per cell centre, no-data cells skipped) can "
             "be triangulated instead; give exactly one of the three inputs.<br><br>"
             "Points with the same X and Y are merged into one vertex (keeping the lowest, the highest or the "
-            "first). An optional maximum edge length removes the long, thin triangles on the outer boundary "
-            "and across data gaps. Coordinates stay in double precision.<br><br>"
+            "first). The slivers and long triangles that a Delaunay triangulation spans along the data's "
+            "outer edge are peeled off by a rule taken from the data's own point spacing; an optional maximum "
+            "edge length also removes long triangles across data gaps. Coordinates stay in double "
+            "precision.<br><br>"
             "The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the "
             "PLY header), ready for the decimation and edge detection algorithms. The triangulation uses "
             "startinpy. From 250,000 points on it runs on two cores: a second Python process (the one the "
@@ -160,6 +164,8 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         ))
         self.addParameter(max_edge)
 
+        add_peel_hull_input(self, self.PEEL_HULL)
+
         output = QgsProcessingParameterFileDestination(self.OUTPUT, self.tr("TIN mesh"), self.tr("PLY mesh (*.ply)"))
         output.setHelp(self.tr(
             "The TIN as a binary PLY file with double-precision vertices and the CRS in its header."
@@ -171,6 +177,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             ("POINTS_KEPT", self.tr("Points kept (classes and extent)")),
             ("DUPLICATES_MERGED", self.tr("Duplicate XY points merged")),
             ("LONG_FACES_REMOVED", self.tr("Faces removed by the maximum edge length")),
+            ("HULL_FACES_REMOVED", self.tr("Slivers and long triangles peeled from the hull")),
             ("VERTICES", self.tr("Vertices")),
             ("FACES", self.tr("Faces")),
         ):
@@ -216,6 +223,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         output = self.parameterAsFileOutput(parameters, self.OUTPUT, context)
         duplicates = DUPLICATE_RULES[self.parameterAsEnum(parameters, self.DUPLICATES, context)]
         max_edge = self.parameterAsDouble(parameters, self.MAX_EDGE, context)
+        peel = self.parameterAsBoolean(parameters, self.PEEL_HULL, context)
         steps = QgsProcessingMultiStepFeedback(3, feedback)
 
         loaded = self._read(parameters, context, steps)
@@ -235,7 +243,8 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         steps.setCurrentStep(1)
         # many points are triangulated on two cores, half of them in a second process
         interpreter = helper_interpreter(self, feedback) if len(xyz) >= SPLIT_MIN_POINTS else None
-        tin = run_core(self, steps, triangulate, xyz, duplicates, max_edge, interpreter=interpreter)
+        tin = run_core(self, steps, triangulate, xyz, duplicates, max_edge, interpreter=interpreter,
+                       peel_hull_faces=peel)
         if tin is None:
             return {}
         for line in tin.lines():
@@ -251,6 +260,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             "POINTS_KEPT": len(xyz),
             "DUPLICATES_MERGED": tin.merged_duplicates,
             "LONG_FACES_REMOVED": tin.long_faces_removed,
+            "HULL_FACES_REMOVED": tin.hull_faces_removed,
             "VERTICES": len(tin.vertices),
             "FACES": len(tin.faces),
         }

@@ -269,6 +269,16 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <source>Peel slivers off the data's edge</source>
+      <translation>Odstrániť úzke trojuholníky na okraji údajov</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is removed when the circle through its corners (in plan) has a radius over {:g} times the median edge length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°).</source>
+      <translation>Delaunayov TIN pokrýva konvexný obal svojich bodov, preto pozdĺž okraja údajov vytvára úzke a dlhé trojuholníky, ktorých strmé, náhodné uhly sa prejavia ako falošné lomové čiary. Zapnuté: trojuholník na okraji sa odstráni, keď kružnica cez jeho vrcholy (v pôdoryse) má polomer väčší ako {:g}-násobok mediánu dĺžky hrany, a tak ďalej dovnútra, kým sú trojuholníky za ním rovnako zlé (alfa tvar z vlastnej hustoty bodov). Medzery vnútri údajov zostanú pokryté; záznam uvedie, koľko sa ich odstránilo. V sieti vytvorenej inde, ktorá môže byť decimovaná, sa odstránia len ploché trojuholníky (uhol nad {:g}°).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
       <source>{} must be a finite number, not {}.</source>
       <translation>{} musí byť konečné číslo, nie {}.</translation>
     </message>
@@ -534,8 +544,8 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>Finds terrain edges (breaklines such as terrace rims, quarry walls, road cuts and embankments) in a TIN. For every interior edge shared by two triangles it measures the angle between their normals (0° = coplanar) and keeps the edges above the threshold, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show as false 180° edges. Boundary edges are never candidates; edges shared by more than two faces (non-manifold) are counted in the log.&lt;br&gt;&lt;br&gt;Convex edges are crests and rims, concave edges valleys and toes of slopes. Results are written in the project CRS, or in the mesh's where the project's is geographic (in degrees) or not set.</source>
-      <translation>Nájde terénne hrany (lomové čiary, napr. okraje terás, steny lomov, zárezy ciest a násypy) v TIN. Pre každú vnútornú hranu zdieľanú dvoma trojuholníkmi zmeria uhol medzi ich normálami (0° = koplanárne) a ponechá hrany nad prahovou hodnotou, ako v článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“.&lt;br&gt;&lt;br&gt;Sieť sa najprv vyčistí (duplicitné vrcholy sa zlúčia, duplicitné trojuholníky a trojuholníky s nulovou plochou sa vypustia) a každý trojuholník 2.5D terénu sa otočí lícom nahor, aby sa nesprávne orientované trojuholníky neprejavili ako falošné hrany s uhlom 180°. Hraničné hrany nikdy nie sú kandidátmi; hrany zdieľané viac ako dvoma trojuholníkmi (non-manifold) sa uvedú v protokole.&lt;br&gt;&lt;br&gt;Konvexné hrany sú hrebene a okraje, konkávne hrany údolia a päty svahov. Výsledky sa zapíšu v SRS projektu, alebo v SRS siete, ak je SRS projektu geografický (v stupňoch) alebo nenastavený.</translation>
+      <source>Finds terrain edges (breaklines such as terrace rims, quarry walls, road cuts and embankments) in a TIN. For every interior edge shared by two triangles it measures the angle between their normals (0° = coplanar) and keeps the edges above the threshold, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show as false 180° edges. The slivers and long triangles a Delaunay TIN spans along the data's edge are peeled off first, as the triangulation does. Boundary edges are never candidates; edges shared by more than two faces (non-manifold) are counted in the log.&lt;br&gt;&lt;br&gt;Convex edges are crests and rims, concave edges valleys and toes of slopes. Results are written in the project CRS, or in the mesh's where the project's is geographic (in degrees) or not set.</source>
+      <translation>Nájde terénne hrany (lomové čiary, napr. okraje terás, steny lomov, zárezy ciest a násypy) v TIN. Pre každú vnútornú hranu zdieľanú dvoma trojuholníkmi zmeria uhol medzi ich normálami (0° = koplanárne) a ponechá hrany nad prahovou hodnotou, ako v článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“.&lt;br&gt;&lt;br&gt;Sieť sa najprv vyčistí (duplicitné vrcholy sa zlúčia, duplicitné trojuholníky a trojuholníky s nulovou plochou sa vypustia) a každý trojuholník 2.5D terénu sa otočí lícom nahor, aby sa nesprávne orientované trojuholníky neprejavili ako falošné hrany s uhlom 180°. Úzke a dlhé trojuholníky, ktoré Delaunayova triangulácia vytvorí pozdĺž okraja údajov, sa najprv odstránia, ako to robí triangulácia. Hraničné hrany nikdy nie sú kandidátmi; hrany zdieľané viac ako dvoma trojuholníkmi (non-manifold) sa uvedú v protokole.&lt;br&gt;&lt;br&gt;Konvexné hrany sú hrebene a okraje, konkávne hrany údolia a päty svahov. Výsledky sa zapíšu v SRS projektu, alebo v SRS siete, ak je SRS projektu geografický (v stupňoch) alebo nenastavený.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -548,6 +558,16 @@
       <location filename="../algorithms/detect_edges.py" />
       <source>Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard terraces and 35° for a quarry; the angle histogram algorithm helps to choose.</source>
       <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota. Článok použil 30° pre terasy viníc a 35° pre lom; pri výbere pomôže algoritmus „Histogramy uhlov a návrh prahovej hodnoty“.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
+      <source>Angle accumulated across a narrow strip</source>
+      <translation>Uhol nahromadený cez úzky pás</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
+      <source>For rims rounded over two or three triangles, which no single edge angle shows: compare the threshold with the angle between the faces {:g} median edge lengths to either side of each edge (the sum of the turns along that short cross-profile), and keep an edge only where its own angle is the largest of its two triangles, so that a rounded rim gives one line. 2.5D terrain only. The outputs' angles stay each edge's own.</source>
+      <translation>Pre okraje zaoblené cez dva alebo tri trojuholníky, ktoré uhol žiadnej jednotlivej hrany neukáže: prahová hodnota sa porovná s uhlom medzi trojuholníkmi {:g} mediánu dĺžky hrany na oboch stranách každej hrany (súčet zlomov pozdĺž tohto krátkeho priečneho profilu) a hrana sa ponechá len tam, kde je jej vlastný uhol najväčší z hrán jej dvoch trojuholníkov, aby zaoblený okraj dal jednu čiaru. Len pre 2.5D terén. Uhly vo výstupoch zostávajú vlastnými uhlami hrán.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -568,6 +588,16 @@
       <location filename="../algorithms/detect_edges.py" />
       <source>With merging on, drop breaklines shorter than this (isolated noise).</source>
       <translation>Pri zapnutom spájaní vypustí lomové čiary kratšie ako táto hodnota (izolovaný šum).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
+      <source>Generalise the breaklines</source>
+      <translation>Generalizovať lomové čiary</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
+      <source>With merging on, write each breakline simplified and smoothed instead of along every triangle edge, which zigzags across steep walls: Douglas–Peucker in plan within {:g} median edge length of the mesh, then one smoothing pass that moves a vertex at most half that. The kept vertices are TIN vertices (Z on the surface). Off: the raw merged edges.</source>
+      <translation>Pri zapnutom spájaní zapíše každú lomovú čiaru zjednodušenú a vyhladenú namiesto pozdĺž každej hrany trojuholníka, čo sa na strmých stenách kľukatí: Douglas–Peucker v pôdoryse v tolerancii {:g} mediánu dĺžky hrany siete, potom jeden prechod vyhladenia, ktorý posunie vrchol najviac o polovicu z toho. Ponechané vrcholy sú vrcholy TIN (Z na povrchu). Vypnuté: pôvodné spojené hrany.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -650,6 +680,11 @@
       <location filename="../algorithms/detect_edges.py" />
       <source>The threshold angle must lie between 0 and 180 degrees.</source>
       <translation>Prahová hodnota uhla musí byť medzi 0 a 180 stupňami.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
+      <source>Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:.3g})</source>
+      <translation>Odstránených {:,} úzkych a dlhých trojuholníkov z okraja údajov (polomer opísanej kružnice v pôdoryse nad {:.3g})</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -1063,8 +1098,8 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Builds a 2.5D Delaunay triangulation (TIN) of terrain points, the first step of 'Edge detection using triangular network decimation': from a LiDAR point cloud (LAS, LAZ or COPC) only the points of the chosen classes are used, by default ASPRS class 2 (ground). A vector point layer (Z from the geometry or a field) or a DEM raster band (one vertex per cell centre, no-data cells skipped) can be triangulated instead; give exactly one of the three inputs.&lt;br&gt;&lt;br&gt;Points with the same X and Y are merged into one vertex (keeping the lowest, the highest or the first). An optional maximum edge length removes the long, thin triangles on the outer boundary and across data gaps. Coordinates stay in double precision.&lt;br&gt;&lt;br&gt;The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the PLY header), ready for the decimation and edge detection algorithms. The triangulation uses startinpy. From 250,000 points on it runs on two cores: a second Python process (the one the decimation uses) triangulates the western part while QGIS triangulates the rest, and the halves are merged along the seam and checked; should that fail, one process does it all and the log says why.</source>
-      <translation>Vytvorí 2.5D Delaunayovu trianguláciu (TIN) bodov terénu, prvý krok článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“: z mračna bodov LiDAR (LAS, LAZ alebo COPC) sa použijú len body zvolených tried, predvolene trieda ASPRS 2 (terén). Namiesto toho možno triangulovať vektorovú bodovú vrstvu (Z z geometrie alebo z poľa) alebo pásmo rastra DMR (jeden vrchol na stred bunky, bunky bez údajov sa preskočia); zadajte práve jeden z troch vstupov.&lt;br&gt;&lt;br&gt;Body s rovnakými X a Y sa zlúčia do jedného vrcholu (ponechá sa najnižší, najvyšší alebo prvý). Voliteľná maximálna dĺžka hrany odstráni dlhé úzke trojuholníky na vonkajšom okraji a cez medzery v údajoch. Súradnice zostávajú v dvojitej presnosti.&lt;br&gt;&lt;br&gt;Výsledkom je binárna sieť PLY, načítaná ako vrstva siete so SRS vstupu (zapísaným aj v hlavičke PLY), pripravená pre algoritmy decimácie a detekcie hrán. Trianguláciu vykonáva startinpy. Od 250 000 bodov pracuje na dvoch jadrách: druhý proces Pythonu (ten, ktorý používa decimácia) trianguluje západnú časť, kým QGIS trianguluje zvyšok, a obe polovice sa zlúčia pozdĺž švu a overia; ak to zlyhá, všetko spraví jeden proces a záznam uvedie prečo.</translation>
+      <source>Builds a 2.5D Delaunay triangulation (TIN) of terrain points, the first step of 'Edge detection using triangular network decimation': from a LiDAR point cloud (LAS, LAZ or COPC) only the points of the chosen classes are used, by default ASPRS class 2 (ground). A vector point layer (Z from the geometry or a field) or a DEM raster band (one vertex per cell centre, no-data cells skipped) can be triangulated instead; give exactly one of the three inputs.&lt;br&gt;&lt;br&gt;Points with the same X and Y are merged into one vertex (keeping the lowest, the highest or the first). The slivers and long triangles that a Delaunay triangulation spans along the data's outer edge are peeled off by a rule taken from the data's own point spacing; an optional maximum edge length also removes long triangles across data gaps. Coordinates stay in double precision.&lt;br&gt;&lt;br&gt;The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the PLY header), ready for the decimation and edge detection algorithms. The triangulation uses startinpy. From 250,000 points on it runs on two cores: a second Python process (the one the decimation uses) triangulates the western part while QGIS triangulates the rest, and the halves are merged along the seam and checked; should that fail, one process does it all and the log says why.</source>
+      <translation>Vytvorí 2.5D Delaunayovu trianguláciu (TIN) bodov terénu, prvý krok článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“: z mračna bodov LiDAR (LAS, LAZ alebo COPC) sa použijú len body zvolených tried, predvolene trieda ASPRS 2 (terén). Namiesto toho možno triangulovať vektorovú bodovú vrstvu (Z z geometrie alebo z poľa) alebo pásmo rastra DMR (jeden vrchol na stred bunky, bunky bez údajov sa preskočia); zadajte práve jeden z troch vstupov.&lt;br&gt;&lt;br&gt;Body s rovnakými X a Y sa zlúčia do jedného vrcholu (ponechá sa najnižší, najvyšší alebo prvý). Úzke a dlhé trojuholníky, ktoré Delaunayova triangulácia vytvorí pozdĺž vonkajšieho okraja údajov, sa odstránia podľa pravidla odvodeného z vlastnej hustoty bodov; voliteľná maximálna dĺžka hrany odstráni aj dlhé trojuholníky cez medzery v údajoch. Súradnice zostávajú v dvojitej presnosti.&lt;br&gt;&lt;br&gt;Výsledkom je binárna sieť PLY, načítaná ako vrstva siete so SRS vstupu (zapísaným aj v hlavičke PLY), pripravená pre algoritmy decimácie a detekcie hrán. Trianguláciu vykonáva startinpy. Od 250 000 bodov pracuje na dvoch jadrách: druhý proces Pythonu (ten, ktorý používa decimácia) trianguluje západnú časť, kým QGIS trianguluje zvyšok, a obe polovice sa zlúčia pozdĺž švu a overia; ak to zlyhá, všetko spraví jeden proces a záznam uvedie prečo.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1205,6 +1240,11 @@
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Faces removed by the maximum edge length</source>
       <translation>Trojuholníky odstránené maximálnou dĺžkou hrany</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/triangulate_ground.py" />
+      <source>Slivers and long triangles peeled from the hull</source>
+      <translation>Úzke a dlhé trojuholníky odstránené z obalu</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />

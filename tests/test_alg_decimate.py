@@ -219,6 +219,8 @@ def test_quarry_levels_chain_into_detect_edges_in_a_model(provider, tmp_path):
     detect.setChildId("detect")
     detect.addParameterSources("INPUT", [QgsProcessingModelChildParameterSource.fromChildOutput("decimate", "LAST_LEVEL")])
     detect.addParameterSources("THRESHOLD", [QgsProcessingModelChildParameterSource.fromStaticValue(35.0)])
+    # the level as it is, every interior edge counted below (the hull peel would take the scipy TIN's slivers)
+    detect.addParameterSources("PEEL_HULL", [QgsProcessingModelChildParameterSource.fromStaticValue(False)])
     edges = QgsProcessingModelOutput("edges")
     edges.setChildId("detect")
     edges.setChildOutputName("EDGES")

@@ -226,3 +226,46 @@ def test_a_mesh_file_path_is_not_loaded_as_a_layer(provider, terrain_ply):
 
     mesh = resolve_mesh_input(NoLayers(), {"INPUT": terrain_ply[0]}, "INPUT", QgsProcessingContext())
     assert mesh.path == terrain_ply[0]
+
+
+def test_generalised_breaklines_keep_each_line_and_its_ends(provider, terrain_ply, tmp_path):
+    from qgis.core import QgsVectorLayer
+
+    path, _, _ = terrain_ply
+    params = {"INPUT": path, "THRESHOLD": 30.0, "MERGE_LINES": True}
+    raw = QgsVectorLayer(run({**params, "EDGES": str(tmp_path / "raw.gpkg")})["EDGES"])
+    simple = QgsVectorLayer(run({**params, "GENERALISE": True, "EDGES": str(tmp_path / "g.gpkg")})["EDGES"])
+    assert simple.featureCount() == raw.featureCount() > 0
+    raw_lines = {f["line_id"]: list(f.geometry().vertices()) for f in raw.getFeatures()}
+    dropped = 0
+    for feature in simple.getFeatures():
+        points = list(feature.geometry().vertices())
+        before = raw_lines[feature["line_id"]]
+        assert [(p.x(), p.y(), p.z()) for p in (points[0], points[-1])] == \
+            [(p.x(), p.y(), p.z()) for p in (before[0], before[-1])]
+        dropped += len(before) - len(points)
+    assert dropped > 0
+
+
+def test_the_hull_peel_removes_a_sliver_fan_from_a_mesh_made_elsewhere(provider, tmp_path):
+    """tests.synthetic.sliver_fan in a PLY: the peel leaves 2 of its 20 slivers, and their edges."""
+    from tin_edge_detection.core.triangulate import triangulate
+
+    tin = triangulate(synthetic.sliver_fan(), peel_hull_faces=False)
+    path = str(tmp_path / "fan.ply")
+    write_ply(path, tin.vertices, tin.faces)
+    params = {"INPUT": path, "THRESHOLD": 1.0, "MESH_CRS": UTM32}
+    kept = run({**params, "PEEL_HULL": False, "EDGES": str(tmp_path / "raw.gpkg")})
+    peeled = run({**params, "EDGES": str(tmp_path / "peeled.gpkg")})
+    # of the 20 grid edges under the fan and its 19 inner edges, 2 and 1 stay interior
+    assert kept["INTERIOR_EDGES"] - peeled["INTERIOR_EDGES"] == 18 + 18
+    # the fan is one plane (its apex and the line z = 0.1 x along the grid's edge): only its hinge bends
+    assert (kept["SELECTED_EDGES"], peeled["SELECTED_EDGES"]) == (20, 2)
+
+
+def test_across_a_strip_finds_the_rounded_rim(provider, tmp_path):
+    path = str(tmp_path / "rim.ply")
+    write_ply(path, *synthetic.rounded_rim())
+    params = {"INPUT": path, "THRESHOLD": 25.0, "MESH_CRS": UTM32}
+    assert run({**params, "EDGES": str(tmp_path / "edge.gpkg")})["SELECTED_EDGES"] == 0
+    assert run({**params, "ACROSS_STRIP": True, "EDGES": str(tmp_path / "strip.gpkg")})["SELECTED_EDGES"] == 20

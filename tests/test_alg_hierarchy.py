@@ -190,7 +190,7 @@ def test_quarry_hierarchy_matches_the_single_algorithms(provider, tmp_path):
     above = []
     for row, level_path in zip(rows, files):
         single = processing.run("tinedges:detectedges", {"INPUT": level_path, "THRESHOLD": 35.0,
-                                                         "EDGES": "TEMPORARY_OUTPUT"})
+                                                         "PEEL_HULL": False, "EDGES": "TEMPORARY_OUTPUT"})
         assert int(row["edges_above"]) == single["SELECTED_EDGES"]
         assert int(row["interior_edges"]) == single["INTERIOR_EDGES"]
         above.append(single["SELECTED_EDGES"])

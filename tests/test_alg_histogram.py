@@ -48,9 +48,11 @@ def run(params, feedback=None):
 
 
 def detect(path, threshold):
+    """detectedges on the mesh as the histogram measures it: the hull peel off."""
     import processing
 
-    return processing.run("tinedges:detectedges", {"INPUT": path, "THRESHOLD": threshold, "EDGES": "TEMPORARY_OUTPUT"})
+    return processing.run("tinedges:detectedges", {"INPUT": path, "THRESHOLD": threshold, "PEEL_HULL": False,
+                                                   "EDGES": "TEMPORARY_OUTPUT"})
 
 
 def features(layer):

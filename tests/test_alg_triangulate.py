@@ -374,3 +374,16 @@ def test_real_dem_window_matches_scipy_delaunay(provider, tmp_path):
     vertices, faces = read_mesh(result["OUTPUT"])
     assert len(faces) == len(Delaunay(vertices[:, :2] - vertices[:, :2].min(axis=0)).simplices)
     assert crs_authid(read_ply_crs(result["OUTPUT"])) == "EPSG:32608"
+
+
+def test_the_hull_peel_is_on_by_default_and_can_be_turned_off(provider, tmp_path):
+    """tests.synthetic.sliver_fan: 18 of the fan's 20 slivers go (tests/test_core_hull.py), the grid stays."""
+    from tests.synthetic import sliver_fan
+
+    path = str(tmp_path / "fan.las")
+    points = sliver_fan() + [*SJTSK, 100.0]
+    write_las(path, points, np.full(len(points), 2), epsg=5514)
+    peeled = run({"INPUT": path, "OUTPUT": str(tmp_path / "peeled.ply")})
+    assert (peeled["HULL_FACES_REMOVED"], peeled["FACES"]) == (18, 2 * 20 * 20 + 2)
+    kept = run({"INPUT": path, "PEEL_HULL": False, "OUTPUT": str(tmp_path / "kept.ply")})
+    assert (kept["HULL_FACES_REMOVED"], kept["FACES"]) == (0, 2 * 20 * 20 + 20)

@@ -7,7 +7,8 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PLUGIN_PATH = os.path.join(ROOT, "build", "qgis-plugins")
-SHARED_DATA = os.path.join(os.path.dirname(ROOT), "shared", "data")
+# the real samples beside the repository, or where SHARED_DATA says (a worktree elsewhere)
+SHARED_DATA = os.environ.get("SHARED_DATA") or os.path.join(os.path.dirname(ROOT), "shared", "data")
 
 
 def timed(function, *args, **kwargs):

@@ -191,7 +191,9 @@ def run_tile(job: dict, progress: Optional[Progress] = None, is_canceled: Option
     params = TileParams.from_job(job["params"])
     points, (own, halo) = read_halo_points(job["sources"], params.classes, job["read_box"], is_canceled)
     report(0.2)
-    tin = triangulate(points, max_edge_length=params.max_edge_length, is_canceled=is_canceled)
+    # no hull peel: its radius comes from each TIN's median edge, which differs from tile to tile, and the
+    # tiles must give exactly the edges of one run on the whole (a region-wide radius would allow it)
+    tin = triangulate(points, max_edge_length=params.max_edge_length, is_canceled=is_canceled, peel_hull_faces=False)
     del points
     report(0.4)
     meshes = _levels(tin.vertices, tin.faces, params, is_canceled)

@@ -202,7 +202,8 @@ def single_run_edges(path, params):
     from tin_edge_detection.core.pointcloud import read_class_points
     from tin_edge_detection.core.triangulate import triangulate
 
-    tin = triangulate(read_class_points(path, params.classes).xyz, max_edge_length=params.max_edge_length)
+    tin = triangulate(read_class_points(path, params.classes).xyz, max_edge_length=params.max_edge_length,
+                      peel_hull_faces=False)  # as core.tile_job triangulates a tile
     table = dihedral_angles(tin.vertices, tin.faces)
     mask = table.select(params.threshold, params.edge_kind)
     ev = table.edge_vertices[mask]

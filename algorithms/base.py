@@ -11,6 +11,7 @@ from qgis.core import (
     QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingOutputNumber,
+    QgsProcessingParameterBoolean,
     QgsProcessingParameterCrs,
     QgsProcessingParameterEnum,
     QgsProcessingParameterNumber,
@@ -23,6 +24,7 @@ from qgis.PyQt.QtGui import QIcon
 from ..core.child import WorkerError
 from ..core.cleaning import read_clean_mesh
 from ..core.errors import Canceled, MeshError, check_canceled
+from ..core.hull import PEEL_ALPHA, PEEL_FLAT_ANGLE
 from ..core.i18n import tr_noop
 from ..core.interpreter import INTERPRETER_SETTING, find_interpreter
 from ..core.levels import parse_levels
@@ -225,6 +227,18 @@ def add_low_threshold_input(algorithm, name, more_help=""):
 def add_mesh_crs_input(algorithm, name, help_text):
     algorithm.add(QgsProcessingParameterCrs(name, tr("Mesh CRS (override)"), optional=True), help_text,
                   advanced=True)
+
+
+def add_peel_hull_input(algorithm, name):
+    """On by default: the rule of core/hull.py, which the triangulation and the detection share."""
+    algorithm.add(QgsProcessingParameterBoolean(name, tr("Peel slivers off the data's edge"), True), tr(
+        "A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and "
+        "long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is "
+        "removed when the circle through its corners (in plan) has a radius over {:g} times the median edge "
+        "length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's "
+        "own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a "
+        "mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°)."
+    ).format(PEEL_ALPHA, PEEL_FLAT_ANGLE), advanced=True)
 
 
 def is_mesh_path(value):

@@ -13,16 +13,20 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QMetaType
 
 from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, convexity_names, dihedral_angles
+from ..core.generalise import GENERALISE_TOLERANCE, generalise
 from ..core.geometry import index_dtype
+from ..core.hull import PEEL_FLAT_ANGLE, peel_hull, plan_edge_lengths
 from ..core.mesh_io import write_obj
 from ..core.hysteresis import select_hysteresis
 from ..core.polylines import merge_segments
+from ..core.strip import STRIP_HALF_WIDTH, select_across_strip
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
 from .base import (
     TinEdgesAlgorithm,
     add_edge_type_input,
     add_low_threshold_input,
     add_mesh_crs_input,
+    add_peel_hull_input,
     check_mesh_input,
     number_parameter,
     run_core,
@@ -83,6 +87,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         "INPUT", "THRESHOLD", "EDGE_TYPE", "MERGE_LINES", "MIN_LINE_LENGTH", "MESH_CRS", "LOW_THRESHOLD",
     )
     EDGES, FACES, OUTPUT_OBJ, OUTPUT_DXF = "EDGES", "FACES", "OUTPUT_OBJ", "OUTPUT_DXF"
+    PEEL_HULL, GENERALISE, ACROSS_STRIP = "PEEL_HULL", "GENERALISE", "ACROSS_STRIP"
 
     def display_name(self):
         return self.tr("Detect edges (dihedral angle)")
@@ -95,8 +100,9 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             "triangular network decimation'.<br><br>"
             "The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), "
             "and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show "
-            "as false 180° edges. Boundary edges are never candidates; edges shared by more than two faces "
-            "(non-manifold) are counted in the log.<br><br>"
+            "as false 180° edges. The slivers and long triangles a Delaunay TIN spans along the data's edge "
+            "are peeled off first, as the triangulation does. Boundary edges are never candidates; edges "
+            "shared by more than two faces (non-manifold) are counted in the log.<br><br>"
             "Convex edges are crests and rims, concave edges valleys and toes of slopes. "
             "Results are written in the project CRS, or in the mesh's where the project's is geographic (in "
             "degrees) or not set."
@@ -110,12 +116,28 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         ))
         add_low_threshold_input(self, self.LOW_THRESHOLD)
         add_edge_type_input(self, self.EDGE_TYPE)
+        self.add(QgsProcessingParameterBoolean(
+            self.ACROSS_STRIP, self.tr("Angle accumulated across a narrow strip"), False
+        ), self.tr(
+            "For rims rounded over two or three triangles, which no single edge angle shows: compare the "
+            "threshold with the angle between the faces {:g} median edge lengths to either side of each edge "
+            "(the sum of the turns along that short cross-profile), and keep an edge only where its own angle "
+            "is the largest of its two triangles, so that a rounded rim gives one line. 2.5D terrain only. "
+            "The outputs' angles stay each edge's own."
+        ).format(STRIP_HALF_WIDTH), advanced=True)
         self.add(QgsProcessingParameterBoolean(self.MERGE, self.tr("Merge segments into breaklines"), False), self.tr(
             "Join connected selected edges of the same convexity into polylines, broken where three or more "
             "meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge."
         ))
         self.add(number_parameter(self.MIN_LENGTH, self.tr("Minimum breakline length (map units)"), 0.0, 0.0),
                  self.tr("With merging on, drop breaklines shorter than this (isolated noise)."), advanced=True)
+        self.add(QgsProcessingParameterBoolean(self.GENERALISE, self.tr("Generalise the breaklines"), False), self.tr(
+            "With merging on, write each breakline simplified and smoothed instead of along every triangle "
+            "edge, which zigzags across steep walls: Douglas–Peucker in plan within {:g} median edge length "
+            "of the mesh, then one smoothing pass that moves a vertex at most half that. The kept vertices "
+            "are TIN vertices (Z on the surface). Off: the raw merged edges."
+        ).format(GENERALISE_TOLERANCE))
+        add_peel_hull_input(self, self.PEEL_HULL)
         add_mesh_crs_input(self, self.MESH_CRS, self.tr(
             "The CRS of the mesh coordinates. Empty: the mesh layer's CRS, else the CRS stored in a PLY "
             "written by this plugin, else the project CRS."
@@ -149,11 +171,18 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(5, feedback)
         vertices, faces, _ = self.read_mesh(steps, mesh.path)
+        if self.parameterAsBoolean(parameters, self.PEEL_HULL, context):
+            peel = peel_hull(vertices, faces, flat_angle=PEEL_FLAT_ANGLE)  # flat only: it may be decimated
+            faces = faces[peel.keep]
+            feedback.pushInfo(self.tr(
+                "Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:.3g})"
+            ).format(peel.removed, peel.radius))
         steps.setCurrentStep(1)
         table = run_core(steps, dihedral_angles, vertices, faces)
         del vertices, faces  # the table holds the vertices and its own oriented faces
         self._log_table(table, feedback)
-        selected = select_hysteresis(table, threshold, low, kind) if low > 0 else table.select(threshold, kind)
+        across = self.parameterAsBoolean(parameters, self.ACROSS_STRIP, context)
+        selected = select_hysteresis(table, threshold, low, kind) if low > 0 else self._select(table, threshold, kind, across)
         n_selected = int(selected.sum())
         percent = 100.0 * n_selected / max(table.interior_edges, 1)
         if low > 0:
@@ -183,7 +212,9 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         steps.setCurrentStep(2)
         if merge:
             min_length = self.parameterAsDouble(parameters, self.MIN_LENGTH, context)
-            fields, wkbs, attributes = self._breaklines(table, selected, xyz, min_length)
+            simplify = self.parameterAsBoolean(parameters, self.GENERALISE, context)
+            to_output = (lambda points: transform_xyz(points, crs_pair[0], target_crs, context)) if simplify else None
+            fields, wkbs, attributes = self._breaklines(table, selected, xyz, min_length, to_output)
         else:
             fields, wkbs, attributes = self._segments(table, selected, xyz)
         sink, edges_id = outputs.sink(self.EDGES, fields, Qgis.WkbType.LineStringZ, target_crs)
@@ -209,6 +240,9 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             self._write_dxf(outputs.file(dxf_path, suffix=".dxf"), wkbs, target_crs, context, steps)
             results[self.OUTPUT_DXF] = dxf_path
         return results
+
+    def _select(self, table, threshold, kind, across_strip):
+        return select_across_strip(table, threshold, kind) if across_strip else table.select(threshold, kind)
 
     def _log_table(self, table, feedback):
         feedback.pushInfo(self.tr("{:,} interior edges, {:,} boundary edges, {:,} non-manifold edges").format(
@@ -242,9 +276,10 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         )
         return make_fields(SEGMENT_FIELDS), wkbs, [list(a) for a in attributes]
 
-    def _breaklines(self, table, selected, xyz, min_length):
+    def _breaklines(self, table, selected, xyz, min_length, to_output=None):
+        """Merged lines with their attributes; with to_output (mesh to output coordinates), generalised."""
         fields = make_fields(LINE_FIELDS)
-        wkbs, attributes = [], []
+        attributes, chains = [], []
         lengths = table.edge_lengths()
         for convexity in (CONVEX, CONCAVE):
             pick = np.flatnonzero(selected & (table.convexity == convexity))
@@ -258,12 +293,19 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             largest = np.zeros(lines.count)
             np.maximum.at(largest, lines.segments, angles)
             for line in np.flatnonzero(length >= min_length):
-                wkbs.append(linestring_wkb(xyz[lines.vertex_ids[line]]))
+                chains.append(lines.vertex_ids[line])
                 attributes.append([
                     len(attributes) + 1, str(convexity_names(convexity)), int(segments[line]),
                     round(float(length[line]), 4), round(float(mean[line]), 6), round(float(largest[line]), 6),
                 ])
-        return fields, wkbs, attributes
+        if to_output is None:
+            return fields, [linestring_wkb(xyz[ids]) for ids in chains], attributes
+        tolerance = GENERALISE_TOLERANCE * float(np.median(plan_edge_lengths(table.vertices, table.faces)))
+        simplified = generalise([table.vertices[ids] for ids in chains], tolerance)
+        if simplified:
+            counts = np.cumsum([len(points) for points in simplified])[:-1]
+            simplified = np.split(to_output(np.concatenate(simplified)), counts)
+        return fields, [linestring_wkb(points) for points in simplified], attributes
 
     def _write_dxf(self, path, wkbs, crs, context, feedback):
         """The edges as DXF lines into `path`, a staged file ending in .dxf (the writer insists on it)."""

@@ -264,18 +264,18 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
-      <source>Low threshold for hysteresis (degrees, 0 = off)</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Above 0, the edges above the threshold are kept together with the edges above this low threshold that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a rim is followed through its weaker stretches, weak edges on their own stay out.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
       <source>Mesh CRS (override)</source>
       <translation>SRS siete (vynútiť)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>Peel slivers off the data's edge</source>
+      <translation>Odstrániť úzke trojuholníky na okraji údajov</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is removed when the circle through its corners (in plan) has a radius over {:g} times the median edge length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°).</source>
+      <translation>Delaunayov TIN pokrýva konvexný obal svojich bodov, preto pozdĺž okraja údajov vytvára úzke a dlhé trojuholníky, ktorých strmé, náhodné uhly sa prejavia ako falošné lomové čiary. Zapnuté: trojuholník na okraji sa odstráni, keď kružnica cez jeho vrcholy (v pôdoryse) má polomer väčší ako {:g}-násobok mediánu dĺžky hrany, a tak ďalej dovnútra, kým sú trojuholníky za ním rovnako zlé (alfa tvar z vlastnej hustoty bodov). Medzery vnútri údajov zostanú pokryté; záznam uvedie, koľko sa ich odstránilo. V sieti vytvorenej inde, ktorá môže byť decimovaná, sa odstránia len ploché trojuholníky (uhol nad {:g}°).</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
@@ -387,8 +387,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>A table without geometry, one row for the original (level 0) and one per level (the paper's Tab. 3): level, step as given, vertices and faces as written, the faces removed after MeshLab (both sides of back-to-back flaps its collapses leave, and duplicates; on the original: the cleaning on reading) and the folded faces (facing down against the rest: the surface folded over itself).</source>
-      <translation type="unfinished" />
+      <source>A table without geometry, one row for the input (level 0) and one per level: level, step as given, vertices and faces.</source>
+      <translation>Tabuľka bez geometrie, jeden riadok pre vstup (úroveň 0) a jeden pre každú úroveň: úroveň, krok v zadanom tvare, vrcholy a trojuholníky.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -447,8 +447,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Avoid collapses that flip faces, keeping the surface's orientation. On here for terrain: over four levels of a quarry and an IGN tile it leaves 9 and 8 folded (downward) faces instead of 27 and 52, at about the same vertical distance to the input. MeshLab's default: off.</source>
-      <translation type="unfinished" />
+      <source>Avoid collapses that flip faces, keeping the surface's orientation. MeshLab's default: off.</source>
+      <translation>Zabráni kolapsom hrán, ktoré prevracajú trojuholníky, a zachová tak orientáciu povrchu. Predvolené v MeshLab: vypnuté.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -519,8 +519,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Level {} ({}): {:,} faces, {:,} vertices; {:,} faces removed after MeshLab (back-to-back flaps, duplicates), {:,} folded faces (facing down)</source>
-      <translation type="unfinished" />
+      <source>Level {} ({}): {:,} faces, {:,} vertices</source>
+      <translation>Úroveň {} ({}): {:,} trojuholníkov, {:,} vrcholov</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -544,8 +544,8 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>Finds terrain edges (breaklines such as terrace rims, quarry walls, road cuts and embankments) in a TIN. For every interior edge shared by two triangles it measures the angle between their normals (0° = coplanar) and keeps the edges above the threshold, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show as false 180° edges. Boundary edges are never candidates; edges shared by more than two faces (non-manifold) are counted in the log.&lt;br&gt;&lt;br&gt;Convex edges are crests and rims, concave edges valleys and toes of slopes. Results are written in the project CRS, or in the mesh's where the project's is geographic (in degrees) or not set.</source>
-      <translation>Nájde terénne hrany (lomové čiary, napr. okraje terás, steny lomov, zárezy ciest a násypy) v TIN. Pre každú vnútornú hranu zdieľanú dvoma trojuholníkmi zmeria uhol medzi ich normálami (0° = koplanárne) a ponechá hrany nad prahovou hodnotou, ako v článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“.&lt;br&gt;&lt;br&gt;Sieť sa najprv vyčistí (duplicitné vrcholy sa zlúčia, duplicitné trojuholníky a trojuholníky s nulovou plochou sa vypustia) a každý trojuholník 2.5D terénu sa otočí lícom nahor, aby sa nesprávne orientované trojuholníky neprejavili ako falošné hrany s uhlom 180°. Hraničné hrany nikdy nie sú kandidátmi; hrany zdieľané viac ako dvoma trojuholníkmi (non-manifold) sa uvedú v protokole.&lt;br&gt;&lt;br&gt;Konvexné hrany sú hrebene a okraje, konkávne hrany údolia a päty svahov. Výsledky sa zapíšu v SRS projektu, alebo v SRS siete, ak je SRS projektu geografický (v stupňoch) alebo nenastavený.</translation>
+      <source>Finds terrain edges (breaklines such as terrace rims, quarry walls, road cuts and embankments) in a TIN. For every interior edge shared by two triangles it measures the angle between their normals (0° = coplanar) and keeps the edges above the threshold, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show as false 180° edges. The slivers and long triangles a Delaunay TIN spans along the data's edge are peeled off first, as the triangulation does. Boundary edges are never candidates; edges shared by more than two faces (non-manifold) are counted in the log.&lt;br&gt;&lt;br&gt;Convex edges are crests and rims, concave edges valleys and toes of slopes. Results are written in the project CRS, or in the mesh's where the project's is geographic (in degrees) or not set.</source>
+      <translation>Nájde terénne hrany (lomové čiary, napr. okraje terás, steny lomov, zárezy ciest a násypy) v TIN. Pre každú vnútornú hranu zdieľanú dvoma trojuholníkmi zmeria uhol medzi ich normálami (0° = koplanárne) a ponechá hrany nad prahovou hodnotou, ako v článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“.&lt;br&gt;&lt;br&gt;Sieť sa najprv vyčistí (duplicitné vrcholy sa zlúčia, duplicitné trojuholníky a trojuholníky s nulovou plochou sa vypustia) a každý trojuholník 2.5D terénu sa otočí lícom nahor, aby sa nesprávne orientované trojuholníky neprejavili ako falošné hrany s uhlom 180°. Úzke a dlhé trojuholníky, ktoré Delaunayova triangulácia vytvorí pozdĺž okraja údajov, sa najprv odstránia, ako to robí triangulácia. Hraničné hrany nikdy nie sú kandidátmi; hrany zdieľané viac ako dvoma trojuholníkmi (non-manifold) sa uvedú v protokole.&lt;br&gt;&lt;br&gt;Konvexné hrany sú hrebene a okraje, konkávne hrany údolia a päty svahov. Výsledky sa zapíšu v SRS projektu, alebo v SRS siete, ak je SRS projektu geografický (v stupňoch) alebo nenastavený.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -558,6 +558,16 @@
       <location filename="../algorithms/detect_edges.py" />
       <source>Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard terraces and 35° for a quarry; the angle histogram algorithm helps to choose.</source>
       <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota. Článok použil 30° pre terasy viníc a 35° pre lom; pri výbere pomôže algoritmus „Histogramy uhlov a návrh prahovej hodnoty“.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
+      <source>Angle accumulated across a narrow strip</source>
+      <translation>Uhol nahromadený cez úzky pás</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
+      <source>For rims rounded over two or three triangles, which no single edge angle shows: compare the threshold with the angle between the faces {:g} median edge lengths to either side of each edge (the sum of the turns along that short cross-profile), and keep an edge only where its own angle is the largest of its two triangles, so that a rounded rim gives one line. 2.5D terrain only. The outputs' angles stay each edge's own.</source>
+      <translation>Pre okraje zaoblené cez dva alebo tri trojuholníky, ktoré uhol žiadnej jednotlivej hrany neukáže: prahová hodnota sa porovná s uhlom medzi trojuholníkmi {:g} mediánu dĺžky hrany na oboch stranách každej hrany (súčet zlomov pozdĺž tohto krátkeho priečneho profilu) a hrana sa ponechá len tam, kde je jej vlastný uhol najväčší z hrán jej dvoch trojuholníkov, aby zaoblený okraj dal jednu čiaru. Len pre 2.5D terén. Uhly vo výstupoch zostávajú vlastnými uhlami hrán.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -578,6 +588,16 @@
       <location filename="../algorithms/detect_edges.py" />
       <source>With merging on, drop breaklines shorter than this (isolated noise).</source>
       <translation>Pri zapnutom spájaní vypustí lomové čiary kratšie ako táto hodnota (izolovaný šum).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
+      <source>Generalise the breaklines</source>
+      <translation>Generalizovať lomové čiary</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
+      <source>With merging on, write each breakline simplified and smoothed instead of along every triangle edge, which zigzags across steep walls: Douglas–Peucker in plan within {:g} median edge length of the mesh, then one smoothing pass that moves a vertex at most half that. The kept vertices are TIN vertices (Z on the surface). Off: the raw merged edges.</source>
+      <translation>Pri zapnutom spájaní zapíše každú lomovú čiaru zjednodušenú a vyhladenú namiesto pozdĺž každej hrany trojuholníka, čo sa na strmých stenách kľukatí: Douglas–Peucker v pôdoryse v tolerancii {:g} mediánu dĺžky hrany siete, potom jeden prechod vyhladenia, ktorý posunie vrchol najviac o polovicu z toho. Ponechané vrcholy sú vrcholy TIN (Z na povrchu). Vypnuté: pôvodné spojené hrany.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -663,8 +683,8 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>{:,} of {:,} interior edges are above {:g}° or above {:g}° joined to them ({:.2f} %)</source>
-      <translation type="unfinished" />
+      <source>Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:.3g})</source>
+      <translation>Odstránených {:,} úzkych a dlhých trojuholníkov z okraja údajov (polomer opísanej kružnice v pôdoryse nad {:.3g})</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -683,8 +703,8 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>Not single-valued in plan: oriented alike with their neighbours, {:,} faces face down (folds such as decimation leaves, or overhangs) or the mesh has vertical faces; {:,} faces flipped</source>
-      <translation type="unfinished" />
+      <source>Not a 2.5D terrain (overhangs or vertical faces): orientation propagated across neighbours, {:,} faces flipped</source>
+      <translation>Nejde o 2.5D terén (previsy alebo zvislé trojuholníky): orientácia sa šírila cez susedné trojuholníky, prevrátených trojuholníkov: {:,}</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -708,8 +728,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>The paper's central idea as one run: decimate a TIN into levels of detail (MeshLab's QECD), detect the edges at every level and find which of them survive. Terrace rims and quarry walls stay prominent up to the coarsest level, while minor breaks vanish after the first.&lt;br&gt;&lt;br&gt;Levels are numbered as in the paper's Tab. 3: the original, then levels 1…n, one per step of the sequence, in the file names, the tables, the layers and the log alike. Each edge of level 1 gets a persistence: the last level k up to which it has a match at every level 2…k in turn, a match being an edge of the same convexity, running within {:g}° of its direction, within the tolerance of at least {:g} % of its length (1 = no match at level 2). The summary gives, per level, the share of level-1 edges that persist that far and the share that random segments of the same lengths and directions, placed uniformly inside the TIN, reach by the same rule: the persistence expected by chance. All levels' edges go into one layer with a level field, coloured as in the paper (level 2 yellow, 3 orange, 4 red, 5 burgundy, level 1 light), and drawn in the 3D view as lines slightly above the surface. The summary table joins the paper's Tab. 3 and Tab. 5; the report shows the angle histograms of every level.&lt;br&gt;&lt;br&gt;Give a mesh, or a point cloud: its ground points are then triangulated first with the triangulation algorithm's defaults.</source>
-      <translation type="unfinished" />
+      <source>The paper's central idea as one run: decimate a TIN into levels of detail (MeshLab's QECD), detect the edges at every level and find which of them survive. Terrace rims and quarry walls stay prominent up to the coarsest level, while minor breaks vanish after the first.&lt;br&gt;&lt;br&gt;Each edge of the finest level gets a persistence: the coarsest level at which an edge of the same convexity was still detected within the tolerance (1 = found at the finest level only). All levels' edges go into one layer with a level field, coloured as in the paper (level 2 yellow, 3 orange, 4 red, 5 burgundy, finer levels light), and drawn in the 3D view as lines slightly above the surface. The summary table joins the paper's Tab. 3 and Tab. 5; the report shows the angle histograms of every level.&lt;br&gt;&lt;br&gt;Give a mesh, or a point cloud: its ground points are then triangulated first with the triangulation algorithm's defaults.</source>
+      <translation>Hlavná myšlienka článku v jednom behu: decimuje TIN na úrovne podrobnosti (QECD programu MeshLab), zistí hrany na každej úrovni a určí, ktoré z nich pretrvajú. Okraje terás a steny lomov zostávajú výrazné až po najhrubšiu úroveň, kým menšie lomy terénu po prvej úrovni zmiznú.&lt;br&gt;&lt;br&gt;Každá hrana najjemnejšej úrovne dostane perzistenciu: najhrubšiu úroveň, na ktorej sa v rámci tolerancie ešte zistila hrana rovnakej konvexnosti (1 = nájdená len na najjemnejšej úrovni). Hrany všetkých úrovní idú do jednej vrstvy s poľom úrovne, zafarbené ako v článku (úroveň 2 žltá, 3 oranžová, 4 červená, 5 bordová, jemnejšie úrovne svetlé), a v 3D zobrazení sa kreslia ako čiary mierne nad povrchom. Súhrnná tabuľka spája Tab. 3 a Tab. 5 z článku; správa zobrazuje histogramy uhlov každej úrovne.&lt;br&gt;&lt;br&gt;Zadajte sieť alebo mračno bodov: jeho body terénu sa potom najprv striangulujú s predvolenými nastaveniami algoritmu triangulácie.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -723,8 +743,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of the previous level; each step makes one level. A first target at or above the input's size leaves the input as it is: level 1 is then the input. The default is the paper's sequence.</source>
-      <translation type="unfinished" />
+      <source>As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of the previous level. A first target at or above the input's size is capped: the input itself is level 1. The default is the paper's sequence.</source>
+      <translation>Ako v algoritme decimácie: celé číslo je cieľový počet trojuholníkov, číslo menšie ako 1 podiel predchádzajúcej úrovne. Prvý cieľ rovný veľkosti vstupu alebo väčší sa obmedzí: úrovňou 1 je samotný vstup. Predvolená je postupnosť z článku.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -758,11 +778,6 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source> With suggested thresholds, each level's low threshold is half its suggestion instead.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
       <source>Match tolerance (map units, 0 = automatic)</source>
       <translation>Tolerancia zhody (mapové jednotky, 0 = automaticky)</translation>
     </message>
@@ -788,8 +803,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>3D lines of the detected edges of every level: level, angle, convexity, 3D length, and on level 1 the persistence.</source>
-      <translation type="unfinished" />
+      <source>3D lines of the detected edges of every level: level, angle, convexity, 3D length, and on the finest level the persistence.</source>
+      <translation>3D línie zistených hrán každej úrovne: úroveň, uhol, konvexnosť, 3D dĺžka a na najjemnejšej úrovni perzistencia.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -798,8 +813,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>One row per level (1…n): faces, vertices, interior edges, threshold, edges above it and their percent, the match tolerance (the paper's Tab. 3 and 5), the folded faces (facing down: where the decimation folded the surface over itself), the percent of level-1 edges that persist to the level and the percent expected by chance.</source>
-      <translation type="unfinished" />
+      <source>One row per level: faces, vertices, interior edges, threshold, edges above it and their percent, and the match tolerance (the paper's Tab. 3 and 5).</source>
+      <translation>Jeden riadok na úroveň: trojuholníky, vrcholy, vnútorné hrany, prahová hodnota, hrany nad ňou a ich percento a tolerancia zhody (Tab. 3 a 5 v článku).</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -813,23 +828,13 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Edges detected at level 1</source>
-      <translation type="unfinished" />
+      <source>Edges detected at the finest level</source>
+      <translation>Hrany zistené na najjemnejšej úrovni</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Level-1 edges that persist to the coarsest level</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Percent of level-1 edges that persist to the coarsest level</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Percent expected by chance at the coarsest level</source>
-      <translation type="unfinished" />
+      <source>Finest-level edges that persist to the coarsest level</source>
+      <translation>Hrany najjemnejšej úrovne, ktoré pretrvajú po najhrubšiu úroveň</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -843,13 +848,18 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>{:,} of {:,} level-1 edges persist to level {}</source>
-      <translation type="unfinished" />
+      <source>{:,} of {:,} finest-level edges persist to level {}</source>
+      <translation>{:,} z {:,} hrán najjemnejšej úrovne pretrvá po úroveň {}</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Level 1 is the input ({:,} faces): the first target of {:,} faces is not below it</source>
-      <translation type="unfinished" />
+      <source>The input ({:,} faces) is level 1: the first target of {:,} faces is capped</source>
+      <translation>Vstup ({:,} trojuholníkov) je úrovňou 1: prvý cieľ {:,} trojuholníkov sa obmedzí</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <source>{} level 1 ({:,} faces)</source>
+      <translation>{} úroveň 1 ({:,} trojuholníkov)</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -865,106 +875,6 @@
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>{:g}° at every level</source>
       <translation>{:g}° na každej úrovni</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>Evaluate edges against reference lines</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>Measures detected edges against reference breaklines (surveyed, or drawn from an orthophoto), as Heipke et al. (1997) measure road extraction. Both are compared in plan within a buffer: &lt;b&gt;completeness&lt;/b&gt; is the share of the reference length with a detected line within the buffer, &lt;b&gt;correctness&lt;/b&gt; the share of the detected length with the reference within the buffer, &lt;b&gt;quality&lt;/b&gt; the matched detected length over the detected length plus the unmatched reference length, and the &lt;b&gt;RMS offset&lt;/b&gt; the root mean square distance of the matched detected length to the reference.&lt;br&gt;&lt;br&gt;With a level field (the edge hierarchy's 'level'), every level is measured on its own, one row each in the table; the output numbers are those of the lowest level. A buffer of one point spacing is the usual choice.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>Detected edges</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>A line layer of detected edges, such as the output of 'Detect edges' or of 'Edge hierarchy across decimation levels'.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>Reference lines</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>The true breaklines, any line layer; it is reprojected to the detected edges' CRS.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>Buffer</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>How far (in plan, in the detected layer's units) a detected line may lie from the reference and still count as found: one point spacing of the survey is usual.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>Level field</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>A field that groups the detected edges (the decimation level): each value is measured on its own. Empty, or absent from the layer: all edges together.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>Evaluation table</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>One row per level (or one for all edges): detected and reference length, completeness, correctness, quality and RMS offset.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>Completeness</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>Correctness</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>Quality</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>RMS offset</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>Both the detected edges and the reference lines are needed.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>The detected edges have no field '{}': all of them are measured together</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>The reference layer holds no line.</source>
-      <translation type="unfinished" />
-    </message>
-    <message>
-      <location filename="../algorithms/evaluate_edges.py" />
-      <source>{}: completeness {:.3f}, correctness {:.3f}, quality {:.3f}, RMS offset {:.3f}</source>
-      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/output.py" />
@@ -1188,8 +1098,8 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Builds a 2.5D Delaunay triangulation (TIN) of terrain points, the first step of 'Edge detection using triangular network decimation': from a LiDAR point cloud (LAS, LAZ or COPC) only the points of the chosen classes are used, by default ASPRS class 2 (ground). A vector point layer (Z from the geometry or a field) or a DEM raster band (one vertex per cell centre, no-data cells skipped) can be triangulated instead; give exactly one of the three inputs.&lt;br&gt;&lt;br&gt;Points with the same X and Y are merged into one vertex (keeping the lowest, the highest or the first). An optional maximum edge length removes the long, thin triangles on the outer boundary and across data gaps. Coordinates stay in double precision.&lt;br&gt;&lt;br&gt;The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the PLY header), ready for the decimation and edge detection algorithms. The triangulation uses startinpy. From 250,000 points on it runs on two cores: a second Python process (the one the decimation uses) triangulates the western part while QGIS triangulates the rest, and the halves are merged along the seam and checked; should that fail, one process does it all and the log says why.</source>
-      <translation>Vytvorí 2.5D Delaunayovu trianguláciu (TIN) bodov terénu, prvý krok článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“: z mračna bodov LiDAR (LAS, LAZ alebo COPC) sa použijú len body zvolených tried, predvolene trieda ASPRS 2 (terén). Namiesto toho možno triangulovať vektorovú bodovú vrstvu (Z z geometrie alebo z poľa) alebo pásmo rastra DMR (jeden vrchol na stred bunky, bunky bez údajov sa preskočia); zadajte práve jeden z troch vstupov.&lt;br&gt;&lt;br&gt;Body s rovnakými X a Y sa zlúčia do jedného vrcholu (ponechá sa najnižší, najvyšší alebo prvý). Voliteľná maximálna dĺžka hrany odstráni dlhé úzke trojuholníky na vonkajšom okraji a cez medzery v údajoch. Súradnice zostávajú v dvojitej presnosti.&lt;br&gt;&lt;br&gt;Výsledkom je binárna sieť PLY, načítaná ako vrstva siete so SRS vstupu (zapísaným aj v hlavičke PLY), pripravená pre algoritmy decimácie a detekcie hrán. Trianguláciu vykonáva startinpy. Od 250 000 bodov pracuje na dvoch jadrách: druhý proces Pythonu (ten, ktorý používa decimácia) trianguluje západnú časť, kým QGIS trianguluje zvyšok, a obe polovice sa zlúčia pozdĺž švu a overia; ak to zlyhá, všetko spraví jeden proces a záznam uvedie prečo.</translation>
+      <source>Builds a 2.5D Delaunay triangulation (TIN) of terrain points, the first step of 'Edge detection using triangular network decimation': from a LiDAR point cloud (LAS, LAZ or COPC) only the points of the chosen classes are used, by default ASPRS class 2 (ground). A vector point layer (Z from the geometry or a field) or a DEM raster band (one vertex per cell centre, no-data cells skipped) can be triangulated instead; give exactly one of the three inputs.&lt;br&gt;&lt;br&gt;Points with the same X and Y are merged into one vertex (keeping the lowest, the highest or the first). The slivers and long triangles that a Delaunay triangulation spans along the data's outer edge are peeled off by a rule taken from the data's own point spacing; an optional maximum edge length also removes long triangles across data gaps. Coordinates stay in double precision.&lt;br&gt;&lt;br&gt;The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the PLY header), ready for the decimation and edge detection algorithms. The triangulation uses startinpy. From 250,000 points on it runs on two cores: a second Python process (the one the decimation uses) triangulates the western part while QGIS triangulates the rest, and the halves are merged along the seam and checked; should that fail, one process does it all and the log says why.</source>
+      <translation>Vytvorí 2.5D Delaunayovu trianguláciu (TIN) bodov terénu, prvý krok článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“: z mračna bodov LiDAR (LAS, LAZ alebo COPC) sa použijú len body zvolených tried, predvolene trieda ASPRS 2 (terén). Namiesto toho možno triangulovať vektorovú bodovú vrstvu (Z z geometrie alebo z poľa) alebo pásmo rastra DMR (jeden vrchol na stred bunky, bunky bez údajov sa preskočia); zadajte práve jeden z troch vstupov.&lt;br&gt;&lt;br&gt;Body s rovnakými X a Y sa zlúčia do jedného vrcholu (ponechá sa najnižší, najvyšší alebo prvý). Úzke a dlhé trojuholníky, ktoré Delaunayova triangulácia vytvorí pozdĺž vonkajšieho okraja údajov, sa odstránia podľa pravidla odvodeného z vlastnej hustoty bodov; voliteľná maximálna dĺžka hrany odstráni aj dlhé trojuholníky cez medzery v údajoch. Súradnice zostávajú v dvojitej presnosti.&lt;br&gt;&lt;br&gt;Výsledkom je binárna sieť PLY, načítaná ako vrstva siete so SRS vstupu (zapísaným aj v hlavičke PLY), pripravená pre algoritmy decimácie a detekcie hrán. Trianguláciu vykonáva startinpy. Od 250 000 bodov pracuje na dvoch jadrách: druhý proces Pythonu (ten, ktorý používa decimácia) trianguluje západnú časť, kým QGIS trianguluje zvyšok, a obe polovice sa zlúčia pozdĺž švu a overia; ak to zlyhá, všetko spraví jeden proces a záznam uvedie prečo.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1330,6 +1240,11 @@
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Faces removed by the maximum edge length</source>
       <translation>Trojuholníky odstránené maximálnou dĺžkou hrany</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/triangulate_ground.py" />
+      <source>Slivers and long triangles peeled from the hull</source>
+      <translation>Úzke a dlhé trojuholníky odstránené z obalu</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />

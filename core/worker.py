@@ -25,7 +25,8 @@ PLUGIN_DIR = os.path.dirname(HERE)
 
 
 DECIMATE = "decimate"
-TASKS = (DECIMATE, "split_delaunay", "tile_job")  # core modules with a run_job(job, progress, on_level)
+MESHLAB_TASKS = (DECIMATE, "tiled_decimate")  # the tasks that need pymeshlab
+TASKS = MESHLAB_TASKS + ("split_delaunay", "tile_job")  # core modules with a run_job(job, progress, on_level)
 
 
 def _import_core(task):
@@ -60,7 +61,7 @@ def main(args: List[str]) -> int:
     child = _import_core("child")  # the exit codes and the words of the protocol
     errors = _import_core("errors")
     module = _import_core(task)
-    if task == DECIMATE:
+    if task in MESHLAB_TASKS:
         try:
             import pymeshlab  # its absence is the one failure with its own exit code
         except ImportError as exc:

@@ -1,0 +1,154 @@
+"""core.tiled_decimate: QECD in tiles, joined exactly along the cuts, then one MeshLab pass to the target.
+
+pymeshlab runs only in the plugin's worker processes, as in test_core_decimate.
+"""
+import os
+
+import numpy as np
+import pytest
+
+from tests.helpers import CRASHING_JOB, fake_python, worker_children
+from tests.synthetic import grid_mesh, terrace_quarry_terrain
+from tin_edge_detection.core.child import WorkerError
+from tin_edge_detection.core.decimate import QecdOptions
+from tin_edge_detection.core.errors import Canceled, MeshError
+from tin_edge_detection.core.interpreter import find_interpreter
+from tin_edge_detection.core.levels import Level
+from tin_edge_detection.core.tiled_decimate import (
+    SINGLE, TILED, assign_tiles, choose_method, cut_vertices, decimate_tiled, decimate_tiles, matching_rows, tile_grid,
+)
+
+SHIFT = np.array([-6.0e5, -1.2e6, 0.0])  # national-grid coordinates
+TARGET = 2_500
+
+
+@pytest.fixture(scope="module")
+def mesh():
+    """A 25,088-face terrace-and-quarry TIN at national-grid coordinates."""
+    vertices, faces = terrace_quarry_terrain(size=112.0, spacing=1.0)
+    return vertices + SHIFT, faces
+
+
+@pytest.fixture(scope="module")
+def joined(mesh):
+    """The mesh in a 2 x 2 grid of tiles (a corner where four tiles meet), decimated and joined."""
+    return decimate_tiles(find_interpreter(), *mesh, TARGET, tiles=4)
+
+
+def edge_counts(faces):
+    """Each undirected edge (e, 2) sorted, with the number of faces that have it."""
+    edges = np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+    return np.unique(edges, axis=0, return_counts=True)
+
+
+def boundary_segments(vertices, faces):
+    """The boundary edges as a set of coordinate pairs, independent of vertex numbering."""
+    edges, counts = edge_counts(faces)
+    ends = vertices[edges[counts == 1]]
+    return {tuple(sorted((tuple(a), tuple(b)))) for a, b in ends.tolist()}
+
+
+def euler(vertices, faces):
+    return len(vertices) - len(edge_counts(faces)[0]) + len(faces)
+
+
+def test_tile_grid_is_as_square_as_the_count_allows():
+    assert [tile_grid(n) for n in (1, 2, 4, 6, 7, 8, 16)] == [(1, 1), (2, 1), (2, 2), (3, 2), (7, 1), (4, 2), (4, 4)]
+
+
+def test_the_cut_of_two_tiles_is_the_middle_column_of_a_grid():
+    vertices, faces = grid_mesh(np.arange(5.0), np.arange(4.0), np.zeros((4, 5)))
+    tile = assign_tiles(vertices, faces, (2, 1))
+    assert np.bincount(tile).tolist() == [12, 12]
+    cut = cut_vertices(faces, tile, len(vertices))
+    assert np.flatnonzero(cut).tolist() == np.flatnonzero(vertices[:, 0] == 2.0).tolist()
+
+
+def test_matching_rows_finds_bit_identical_rows_only():
+    rows = np.array([[0.0, 1.0, 2.0], [3.0, 4.0, 5.0], [6.0, 7.0, 8.0]])
+    wanted = np.array([[6.0, 7.0, 8.0], [0.0, 1.0, 2.0 + 1e-12], [3.0, 4.0, 5.0]])
+    assert matching_rows(rows, wanted).tolist() == [2, -1, 1]
+
+
+def test_the_join_has_no_duplicate_vertices_and_every_vertex_is_used(joined):
+    vertices, faces = joined
+    assert len(np.unique(vertices, axis=0)) == len(vertices)
+    assert np.array_equal(np.unique(faces), np.arange(len(vertices)))
+    assert (faces[:, 0] != faces[:, 1]).all() and (faces[:, 1] != faces[:, 2]).all() and (faces[:, 0] != faces[:, 2]).all()
+
+
+def test_the_join_has_no_cracks_or_holes_and_keeps_the_outer_boundary(mesh, joined):
+    vertices, faces = joined
+    _, counts = edge_counts(faces)
+    assert set(counts.tolist()) == {1, 2}  # every interior edge in exactly two faces
+    input_boundary = boundary_segments(*mesh)
+    assert int((counts == 1).sum()) == len(input_boundary) == 448
+    assert boundary_segments(vertices, faces) == input_boundary  # vertex for vertex, bit for bit
+    assert euler(vertices, faces) == euler(*mesh) == 1  # one disc: no hole opened along a cut
+    # consistently oriented: every interior edge is met once in each direction
+    directed = faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2)
+    assert len(np.unique(directed, axis=0)) == len(directed)
+
+
+def test_the_cut_vertices_are_the_inputs_own(mesh, joined):
+    vertices, faces = mesh
+    tile = assign_tiles(vertices, faces, tile_grid(4))
+    cut = cut_vertices(faces, tile, len(vertices))
+    assert cut.sum() == 2 * 113 - 1  # a column and a row of the 113 x 113 grid
+    assert (matching_rows(joined[0], vertices[cut]) >= 0).all()
+
+
+def test_the_tiles_stop_above_the_target_and_the_final_pass_reaches_it(mesh, joined):
+    assert 2 * TARGET * 0.99 <= len(joined[1]) <= 2 * TARGET
+    levels = decimate_tiled(find_interpreter(), *mesh, [Level(faces=TARGET), Level(share=0.5)], tiles=4)
+    counts = [len(faces) for _, faces in levels]
+    assert TARGET * 0.99 <= counts[0] <= TARGET
+    assert (TARGET // 2) * 0.99 <= counts[1] <= TARGET // 2
+    assert boundary_segments(*levels[0]) == boundary_segments(*mesh)
+
+
+def test_a_failed_tile_fails_the_run_and_names_it(tmp_path, mesh):
+    crashing = fake_python(str(tmp_path), "crashing-python", CRASHING_JOB)
+    work = tmp_path / "work"
+    work.mkdir()
+    with pytest.raises(WorkerError, match=r"(?s)Decimating tile \d of 4 failed: .*simulated crash inside pymeshlab"):
+        decimate_tiles(crashing, *mesh, TARGET, tiles=4, temp_dir=str(work))
+    assert os.listdir(work) == []
+    assert worker_children() == []
+
+
+def test_cancel_kills_every_worker_and_removes_the_tiles(tmp_path, mesh):
+    seen = set()
+
+    def progress(fraction):
+        seen.update(worker_children())
+
+    with pytest.raises(Canceled):
+        decimate_tiles(find_interpreter(), *mesh, TARGET, tiles=4, progress=progress,
+                       is_canceled=lambda: len(seen) >= 2, temp_dir=str(tmp_path))
+    assert len(seen) >= 2, "two workers never ran at once"
+    assert not any(os.path.exists(f"/proc/{pid}") for pid in seen)
+    assert worker_children() == []
+    assert os.listdir(tmp_path) == []
+
+
+def test_tiles_need_the_boundary_preserved(mesh):
+    with pytest.raises(MeshError, match="boundary preserved"):
+        decimate_tiles(find_interpreter(), *mesh, TARGET, QecdOptions(preserve_boundary=False), tiles=4)
+
+
+@pytest.mark.parametrize("requested, options, available, method, reason", [
+    ("single", QecdOptions(), 1, SINGLE, "asked for"),
+    ("tiled", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
+    ("tiled", QecdOptions(), None, TILED, "asked for"),
+    ("automatic", QecdOptions(), 10 * 2**30, SINGLE, "fits"),
+    ("automatic", QecdOptions(), 2**30, TILED, "would need about 4.7 GiB in MeshLab, but only 1.0 GiB"),
+])
+def test_the_method_and_why(requested, options, available, method, reason):
+    chosen, why = choose_method(10_000_000, [Level(faces=1_000_000)], options, requested, available)
+    assert chosen == method and reason in why
+
+
+def test_tiles_do_not_pay_when_the_first_level_keeps_most_faces():
+    chosen, why = choose_method(10_000_000, [Level(share=0.5)], QecdOptions(), "tiled", 2**30)
+    assert chosen == SINGLE and "50%" in why

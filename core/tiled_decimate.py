@@ -27,7 +27,9 @@ from .levels import Level, expected_faces
 from .resources import BYTES_PER_FACE_MESHLAB, available_memory
 
 TASK = "tiled_decimate"  # this module, as the worker (core/worker.py) finds it
-OVERSHOOT = 2.0  # tiles stop at this multiple of their share of the target; the final pass does the rest
+# tiles stop at this multiple of their share of the target; the final pass does the rest. At 1M -> 200k
+# faces (bench_tiled_decimate), 2 left 1.5x the single pass's edges above 10 degrees, 3 left 1.1x
+OVERSHOOT = 3.0
 MAX_TILE_FACES = 4_000_000  # small enough for progress across tiles, large enough for few cuts
 TILED_SHARE = 0.5  # tiling pays only when the tiles take away at least half of the faces
 TILE_SHARE = 0.9  # of the tiles' progress; the joined mesh's final pass has the rest
@@ -56,18 +58,23 @@ def tile_count(faces: int, available: Optional[int]) -> int:
     return cores * max(1, -(-faces // (cores * largest)))
 
 
-def assign_tiles(vertices: np.ndarray, faces: np.ndarray, grid: Tuple[int, int]) -> np.ndarray:
-    """The tile (m,) int32 of each face (m, 3) from its centroid in a grid (columns, rows) cut at the
-    quantiles of the vertices' x and y, so the tiles hold about the same number of faces."""
+def grid_cuts(vertices: np.ndarray, grid: Tuple[int, int]) -> Tuple[np.ndarray, np.ndarray]:
+    """The x (columns - 1,) and y (rows - 1,) of the cuts of a grid (columns, rows): quantiles of the vertices'
+    coordinates (from a sample of a million), so the tiles hold about the same number of faces."""
     columns, rows = grid
     sample = vertices[:: max(1, len(vertices) // 1_000_000)]
-    x_cuts = np.quantile(sample[:, 0], np.arange(1, columns) / columns)
-    y_cuts = np.quantile(sample[:, 1], np.arange(1, rows) / rows)
+    return (np.quantile(sample[:, 0], np.arange(1, columns) / columns),
+            np.quantile(sample[:, 1], np.arange(1, rows) / rows))
+
+
+def assign_tiles(vertices: np.ndarray, faces: np.ndarray, grid: Tuple[int, int]) -> np.ndarray:
+    """The tile (m,) int32 of each face (m, 3): the cell of the grid (columns, rows) its centroid lies in."""
+    x_cuts, y_cuts = grid_cuts(vertices, grid)
     tile = np.empty(len(faces), dtype=np.int32)
     for lo in range(0, len(faces), BLOCK):
         block = np.asarray(faces[lo : lo + BLOCK])
         centre = sum(np.asarray(vertices[block[:, k], :2]) for k in range(3)) / 3.0
-        tile[lo : lo + BLOCK] = np.searchsorted(x_cuts, centre[:, 0]) * rows + np.searchsorted(y_cuts, centre[:, 1])
+        tile[lo : lo + BLOCK] = np.searchsorted(x_cuts, centre[:, 0]) * grid[1] + np.searchsorted(y_cuts, centre[:, 1])
     return tile
 
 

@@ -15,7 +15,7 @@ from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.interpreter import find_interpreter
 from tin_edge_detection.core.levels import Level
 from tin_edge_detection.core.tiled_decimate import (
-    SINGLE, TILED, assign_tiles, choose_method, cut_vertices, decimate_tiled, decimate_tiles, matching_rows, tile_grid,
+    OVERSHOOT, SINGLE, TILED, assign_tiles, choose_method, cut_vertices, decimate_tiled, decimate_tiles, matching_rows, tile_grid,
 )
 
 SHIFT = np.array([-6.0e5, -1.2e6, 0.0])  # national-grid coordinates
@@ -99,7 +99,7 @@ def test_the_cut_vertices_are_the_inputs_own(mesh, joined):
 
 
 def test_the_tiles_stop_above_the_target_and_the_final_pass_reaches_it(mesh, joined):
-    assert 2 * TARGET * 0.99 <= len(joined[1]) <= 2 * TARGET
+    assert OVERSHOOT * TARGET * 0.99 <= len(joined[1]) <= OVERSHOOT * TARGET
     levels = decimate_tiled(find_interpreter(), *mesh, [Level(faces=TARGET), Level(share=0.5)], tiles=4)
     counts = [len(faces) for _, faces in levels]
     assert TARGET * 0.99 <= counts[0] <= TARGET

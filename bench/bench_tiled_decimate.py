@@ -1,0 +1,214 @@
+"""Decimation in tiles (core/tiled_decimate.py) against the single pass, on the same terrace-and-quarry TIN.
+
+Each run is a fresh plain Python (no QGIS) holding the mesh, as tinedges:decimatemesh does, with the
+decimation in worker processes. Measured against the single pass of the same run:
+- quality: the vertical distance from every input vertex to the result's surface (mean, RMS, max);
+  targets: tiled <= 1.1x the single pass's mean and RMS, <= 1.5x its max;
+- seams: the density of the result's edges within two median edge lengths of a cut against elsewhere,
+  and the same ratio for the edges detected (dihedral angle above DETECTED_DEG) against the single pass's
+  (the terrain's own edges crossing the cut are the same in both), both within +-20 %; and the input's cut vertices left undecimated in the result, with the result edges that join
+  two of them (a chain along a cut), against the single pass's count of the same vertices;
+- time and the peak RSS of the parent and of its largest worker (the tiles run CORES at once).
+Cases: 1M -> 200k faces; BENCH_LARGE=1 adds 8M -> 1M; BENCH_SCALE=1 adds 32M -> 1M (time, tiled only
+beside the single pass's recorded 539 s when SINGLE_AT_SCALE is not set).
+"""
+import os
+
+import numpy as np
+
+from .common import ROOT, row, run_measured
+
+BENCH_DIR = os.path.join(ROOT, "build", "bench")
+CASES = [(707, 200_000)]  # grid cells (2 * cells² faces), target faces
+LARGE_CASES = [(2000, 1_000_000)]
+SCALE_CASES = [(4000, 1_000_000)]
+DETECTED_DEG = 10.0
+MAX_MEAN_RATIO, MAX_MAX_RATIO, DENSITY_BAND = 1.1, 1.5, 0.2
+
+RUN_CODE = """
+import numpy as np
+from tin_edge_detection.core.decimate import decimate_in_worker
+from tin_edge_detection.core.interpreter import find_interpreter
+from tin_edge_detection.core.levels import Level
+from tin_edge_detection.core.tiled_decimate import decimate_tiled
+with np.load({path!r}) as data:
+    vertices, faces = data["vertices"], data["faces"]
+interpreter, logs = find_interpreter(), []
+start = time.perf_counter()
+if {method!r} == "single":
+    (out_vertices, out_faces), = decimate_in_worker(interpreter, vertices, faces, [Level(faces={target})])
+else:
+    (out_vertices, out_faces), = decimate_tiled(interpreter, vertices, faces, [Level(faces={target})],
+                                                log=logs.append)
+seconds = time.perf_counter() - start
+np.savez({output!r}, vertices=out_vertices, faces=out_faces)
+RESULT = {{"seconds": seconds, "faces": len(out_faces), "vertices": len(out_vertices), "log": logs,
+          "child_rss_mib": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024}}
+"""
+
+
+def synthetic_npz(cells):
+    """The terrace-and-quarry TIN of 2 * cells² faces on a 1 m grid, at national-grid coordinates, made once."""
+    path = os.path.join(BENCH_DIR, f"tiled_terrace_quarry_{cells}x{cells}.npz")
+    if not os.path.isfile(path):
+        from tests.synthetic import terrace_quarry_terrain
+
+        os.makedirs(BENCH_DIR, exist_ok=True)
+        vertices, faces = terrace_quarry_terrain(size=float(cells), spacing=1.0)
+        vertices += (-6.0e5, -1.2e6, 0.0)
+        np.savez(path, vertices=vertices, faces=faces.astype(np.int32))
+    return path
+
+
+def vertical_distances(points, vertices, faces, candidates=24, block=20_000):
+    """|z| from each point (p, 3) to the result's surface above or below it; NaN where no face of the
+    `candidates` with the nearest centroids holds the point."""
+    from scipy.spatial import cKDTree
+
+    local = vertices - vertices.min(axis=0)
+    points = points - vertices.min(axis=0)
+    tree = cKDTree(local[faces, :2].mean(axis=1))
+    out = np.full(len(points), np.nan)
+    for lo in range(0, len(points), block):
+        p = points[lo : lo + block]
+        _, near = tree.query(p[:, :2], k=candidates)
+        a, b, c = (local[faces[near, k]] for k in range(3))  # (b, k, 3)
+        e1, e2, d = b - a, c - a, p[:, None, :] - a
+        det = e1[..., 0] * e2[..., 1] - e1[..., 1] * e2[..., 0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u = (d[..., 0] * e2[..., 1] - d[..., 1] * e2[..., 0]) / det
+            v = (e1[..., 0] * d[..., 1] - e1[..., 1] * d[..., 0]) / det
+        inside = (u >= -1e-9) & (v >= -1e-9) & (u + v <= 1 + 1e-9)
+        first = inside.argmax(axis=1)
+        rows = np.arange(len(p))
+        z = (a[rows, first, 2] + u[rows, first] * e1[rows, first, 2] + v[rows, first] * e2[rows, first, 2])
+        found = inside.any(axis=1)
+        out[lo : lo + block][found] = np.abs(p[found, 2] - z[found])
+    return out
+
+
+def unique_edges(faces):
+    return np.unique(np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1), axis=0)
+
+
+def near_cut(xy, cuts, width):
+    """Whether (k,) each point (k, 2) lies within width of a cut line."""
+    x_cuts, y_cuts = cuts
+    near = np.zeros(len(xy), dtype=bool)
+    for x in x_cuts:
+        near |= np.abs(xy[:, 0] - x) <= width
+    for y in y_cuts:
+        near |= np.abs(xy[:, 1] - y) <= width
+    return near
+
+
+def band_area(bounds, cuts, width):
+    """The area of the bands of width on either side of the cuts, inside the bounds (x0, y0, x1, y1)."""
+    x0, y0, x1, y1 = bounds
+    nx, ny = len(cuts[0]), len(cuts[1])
+    return 2 * width * (nx * (y1 - y0) + ny * (x1 - x0)) - (2 * width) ** 2 * nx * ny
+
+
+def seam_figures(vertices, faces, cuts, width, bounds, cut_points, boundary_points):
+    """The density near the cuts / elsewhere of the edges and of the detected edges, and the cut vertices the
+    result kept (outer boundary excepted) with the edges between two of them."""
+    from tin_edge_detection.core.dihedral import dihedral_angles
+
+    edges = unique_edges(faces)
+    middle = 0.5 * (vertices[edges[:, 0], :2] + vertices[edges[:, 1], :2])
+    near = near_cut(middle, cuts, width)
+    area = (bounds[2] - bounds[0]) * (bounds[3] - bounds[1])
+    band = band_area(bounds, cuts, width)
+    table = dihedral_angles(vertices, faces)
+    sharp = table.edge_vertices[table.angle_deg > DETECTED_DEG]
+    sharp_near = near_cut(0.5 * (vertices[sharp[:, 0], :2] + vertices[sharp[:, 1], :2]), cuts, width)
+    density, detected = (
+        (mask.sum() / band) / ((~mask).sum() / (area - band)) for mask in (near, sharp_near)
+    )
+    kept = np.zeros(len(vertices), dtype=bool)
+    kept[_rows_in(vertices, cut_points)] = True
+    kept[_rows_in(vertices, boundary_points)] = False
+    return density, detected, int(kept.sum()), int(kept[edges].all(axis=1).sum()), len(sharp)
+
+
+def _rows_in(rows, wanted):
+    from tin_edge_detection.core.tiled_decimate import matching_rows
+
+    found = matching_rows(rows, wanted)
+    return found[found >= 0]
+
+
+def input_cuts(vertices, faces, tiles):
+    """The grid cuts of the tiled run and the input's cut and boundary vertices (coordinates)."""
+    from tin_edge_detection.core.tiled_decimate import assign_tiles, cut_vertices, grid_cuts, tile_grid
+
+    grid = tile_grid(tiles)
+    cut = cut_vertices(faces, assign_tiles(vertices, faces, grid), len(vertices))
+    edges, counts = np.unique(np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1), axis=0,
+                              return_counts=True)
+    return grid_cuts(vertices, grid), vertices[cut], vertices[np.unique(edges[counts == 1])]
+
+
+def run_case(cells, target, single=True):
+    path = synthetic_npz(cells)
+    results = {}
+    for method in (["single"] if single else []) + ["tiled"]:
+        output = os.path.join(BENCH_DIR, f"tiled_result_{cells}_{method}.npz")
+        seconds, rss, result = run_measured(RUN_CODE.format(path=path, method=method, target=target, output=output))
+        results[method] = (seconds, rss, result, output)
+    faces_in = 2 * cells * cells
+    print(f"\n{faces_in:,} faces -> {target:,}")
+    row("run", "seconds", "faces", "parent MiB", "largest child MiB")
+    for method, (seconds, rss, result, _) in results.items():
+        row(method, f"{seconds:.1f}", f"{result['faces']:,}", f"{rss:.0f}", f"{result['child_rss_mib']:.0f}")
+    for line in results["tiled"][2]["log"]:
+        print("  tiled: " + line)
+    if not single:
+        return
+    quality(path, results, target)
+
+
+def quality(path, results, target):
+    with np.load(path) as data:
+        vertices, faces = data["vertices"], data["faces"].astype(np.int64)
+    tiles = int(results["tiled"][2]["log"][0].split()[0])
+    cuts, cut_points, boundary_points = input_cuts(vertices, faces, tiles)
+    bounds = (*vertices[:, :2].min(axis=0), *vertices[:, :2].max(axis=0))
+    figures = {}
+    for method, (_, _, _, output) in results.items():
+        with np.load(output) as data:
+            rv, rf = data["vertices"], data["faces"].astype(np.int64)
+        distance = vertical_distances(vertices, rv, rf)
+        found = distance[np.isfinite(distance)]
+        edges = unique_edges(rf)
+        width = 2 * float(np.median(np.linalg.norm(rv[edges[:, 0]] - rv[edges[:, 1]], axis=1)))
+        seams = seam_figures(rv, rf, cuts, width, bounds, cut_points, boundary_points)
+        figures[method] = (found.mean(), np.sqrt((found**2).mean()), found.max(), len(found) / len(distance), *seams)
+    row("vertical distance, input to result (m)", "mean", "RMS", "max", "points found", "detected")
+    for method, f in figures.items():
+        row(method, f"{f[0]:.4f}", f"{f[1]:.4f}", f"{f[2]:.3f}", f"{f[3]:.4%}", f"{f[8]:,}")
+    row("seams: near cuts / elsewhere", "edges", "detected edges", "cut kept", "chain edges")
+    for method, f in figures.items():
+        row(method, f"{f[4]:.3f}", f"{f[5]:.3f}", f"{f[6]:,}", f"{f[7]:,}")
+    single, tiled = figures["single"], figures["tiled"]
+    checks = [
+        ("mean distance tiled / single", tiled[0] / single[0], MAX_MEAN_RATIO),
+        ("RMS distance tiled / single", tiled[1] / single[1], MAX_MEAN_RATIO),
+        ("max distance tiled / single", tiled[2] / single[2], MAX_MAX_RATIO),
+        ("edge density near cuts / elsewhere (tiled)", abs(tiled[4] - 1), DENSITY_BAND),
+        ("detected edges near cuts / elsewhere, tiled / single", abs(tiled[5] / single[5] - 1), DENSITY_BAND),
+    ]
+    row("target (|ratio - 1| for the densities)", "measured", "wanted", "")
+    for name, value, limit in checks:
+        row(name, f"{value:.3f}", f"<= {limit:.2f}", "PASS" if value <= limit else "FAIL")
+
+
+def main():
+    for cells, target in CASES:
+        run_case(cells, target)
+    if os.environ.get("BENCH_LARGE"):
+        for cells, target in LARGE_CASES:
+            run_case(cells, target)
+    if os.environ.get("BENCH_SCALE"):
+        for cells, target in SCALE_CASES:
+            run_case(cells, target, single=bool(os.environ.get("SINGLE_AT_SCALE")))

@@ -16,6 +16,7 @@ from qgis.core import (
     QgsProcessingOutputMultipleLayers,
     QgsProcessingOutputNumber,
     QgsProcessingParameterBoolean,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFolderDestination,
     QgsProcessingParameterNumber,
@@ -31,7 +32,10 @@ from ..core.errors import Canceled, MeshError, check_canceled
 from ..core.levels import expected_faces, parse_levels
 from ..core.cleaning import read_clean_mesh
 from ..core.mesh_io import write_ply
-from ..core.resources import BYTES_PER_FACE_DECIMATE
+from ..core.resources import (
+    BYTES_PER_FACE_DECIMATE, BYTES_PER_FACE_DECIMATE_TILED, BYTES_PER_FACE_MESHLAB, available_memory, check_memory,
+)
+from ..core.tiled_decimate import METHODS, SINGLE, TILED, choose_method, decimate_tiled
 from .base import (
     TinEdgesAlgorithm,
     add_mesh_crs_input,
@@ -52,11 +56,29 @@ TABLE_FIELDS = (
 _DEFAULTS = QecdOptions()
 
 
+def add_decimation_parameter(algorithm, name):
+    """The choice between the single pass and tiles (core/tiled_decimate.py), as METHODS orders them."""
+    tr = algorithm.tr
+    choice = QgsProcessingParameterEnum(
+        name, tr("Decimation"), [tr("Automatic"), tr("Single pass"), tr("In tiles")], defaultValue=0
+    )
+    choice.setHelp(tr(
+        "Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes "
+        "of memory a face. In tiles: the mesh is cut into tiles decimated side by side in several processes "
+        "(one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one "
+        "last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and "
+        "uses every core. Automatic: the single pass where the mesh fits in the free memory, else tiles. "
+        "The log says which was used and why."
+    ))
+    algorithm.addParameter(choice)
+
+
 class DecimateMeshAlgorithm(TinEdgesAlgorithm):
     NAME = "decimatemesh"
     GROUP = "tin"
     MESH_INPUTS = ("INPUT",)
     INPUT, LEVELS, PRESERVE_BOUNDARY, MESH_CRS = "INPUT", "LEVELS", "PRESERVE_BOUNDARY", "MESH_CRS"
+    DECIMATION = "DECIMATION"
     OUTPUT_FOLDER, TABLE = "OUTPUT_FOLDER", "TABLE"
     LEVEL_FILES, LAST_LEVEL, LEVEL_COUNT, LAST_VERTICES, LAST_FACES = (
         "LEVEL_FILES", "LAST_LEVEL", "LEVEL_COUNT", "LAST_VERTICES", "LAST_FACES",
@@ -100,6 +122,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             "not shrink (on in the paper)."
         ))
         self.addParameter(boundary)
+        add_decimation_parameter(self, self.DECIMATION)
 
         for name, field, label, help_text, minimum, maximum in self._number_options():
             number = QgsProcessingParameterNumber(
@@ -212,8 +235,10 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(3, feedback)
 
+        requested = METHODS[self.parameterAsEnum(parameters, self.DECIMATION, context)]
         feedback.pushInfo(self.tr("Reading {}").format(mesh.path))
-        loaded = run_core(self, steps, read_clean_mesh, mesh.path, bytes_per_face=BYTES_PER_FACE_DECIMATE)
+        loaded = run_core(self, steps, read_clean_mesh, mesh.path, bytes_per_face=(
+            BYTES_PER_FACE_DECIMATE if requested == SINGLE else BYTES_PER_FACE_DECIMATE_TILED))
         if loaded is None:
             return {}
         vertices, faces, report = loaded
@@ -221,6 +246,9 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             feedback.pushInfo(line)
         aims = expected_faces(levels, len(faces))
         feedback.pushInfo(self.tr("Target face counts: {}").format(", ".join(f"{n:,}" for n in aims)))
+        method, why = self._method(requested, len(faces), levels, options)
+        feedback.pushInfo((self.tr("Decimating in tiles: {}") if method == TILED
+                           else self.tr("Decimating in a single pass: {}")).format(why))
 
         steps.setCurrentStep(1)
         feedback.pushInfo(self.tr("Decimating with pymeshlab in {}").format(interpreter))
@@ -242,10 +270,11 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
                 ).format(number, n_faces, target))
             counts.append(n_faces)
 
+        tiled = dict(log=feedback.pushInfo) if method == TILED else {}
         try:
             decimated = run_core(
-                self, steps, decimate_in_worker, interpreter, vertices, faces, levels, options,
-                on_level=log_level, temp_dir=QgsProcessingUtils.tempFolder(),
+                self, steps, decimate_tiled if tiled else decimate_in_worker, interpreter, vertices, faces, levels,
+                options, on_level=log_level, temp_dir=QgsProcessingUtils.tempFolder(), **tiled,
             )
         except WorkerError as exc:
             raise QgsProcessingException(str(exc)) from exc
@@ -272,6 +301,17 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             self.LAST_VERTICES: len(last_vertices),
             self.LAST_FACES: len(last_faces),
         }
+
+    def _method(self, requested, face_count, levels, options):
+        """(SINGLE or TILED, why); a single pass that cannot fit in the memory is refused here."""
+        method, why = choose_method(face_count, levels, options, requested, available_memory())
+        if method == SINGLE:
+            try:
+                check_memory(face_count, BYTES_PER_FACE_MESHLAB, self.tr("MeshLab's single pass ({:,} faces)")
+                             .format(face_count))
+            except MeshError as exc:
+                raise QgsProcessingException(str(exc)) from exc
+        return method, why
 
     def _write_levels(self, folder, mesh, decimated, feedback):
         """One PLY per level, each written atomically; a cancel or an error leaves none of them behind."""

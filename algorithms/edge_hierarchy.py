@@ -33,6 +33,7 @@ from .base import (
     resolve_mesh_input,
     run_core,
 )
+from .decimate_mesh import add_decimation_parameter
 from .output import (
     LevelStyle,
     MeshLayerStyle,
@@ -69,6 +70,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     NAME = "edgehierarchy"
     GROUP = "edges"
     MESH_INPUTS = ("INPUT",)
+    DECIMATION = "DECIMATION"
     INPUT, POINT_CLOUD, LEVELS, THRESHOLD_MODE, THRESHOLD, METHOD, EDGE_TYPE, TOLERANCE = (
         "INPUT", "POINT_CLOUD", "LEVELS", "THRESHOLD_MODE", "THRESHOLD", "METHOD", "EDGE_TYPE", "TOLERANCE",
     )
@@ -108,6 +110,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             "level 1. The default is the paper's sequence."
         ))
         self.addParameter(levels)
+        add_decimation_parameter(self, self.DECIMATION)
 
         mode = QgsProcessingParameterEnum(
             self.THRESHOLD_MODE, self.tr("Threshold"),
@@ -240,7 +243,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             return {}
 
         steps.setCurrentStep(1)
-        level_files = self._decimate(mesh, levels, folder, context, steps)
+        decimation = self.parameterAsEnum(parameters, self.DECIMATION, context)
+        level_files = self._decimate(mesh, levels, decimation, folder, context, steps)
         if level_files is None:
             return {}
         written += [path for path in level_files if path != mesh.path]
@@ -285,8 +289,9 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         results.update(LEVEL_COUNT=len(measured), FINEST_EDGES=len(finest["angle"]), PERSISTENT_EDGES=persistent)
         return results
 
-    def _decimate(self, mesh, levels, folder, context, feedback):
-        """The level files, finest first; a first target at or above the input's size keeps the input."""
+    def _decimate(self, mesh, levels, decimation, folder, context, feedback):
+        """The level files, finest first; a first target at or above the input's size keeps the input.
+        decimation: the choice of decimatemesh's DECIMATION (single pass or tiles)."""
         import processing
 
         input_faces = declared_faces(mesh.path)  # from the header: no need to read the whole mesh twice
@@ -309,7 +314,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             result = processing.run("tinedges:decimatemesh", {
                 "INPUT": mesh.path, "LEVELS": ", ".join(level.text for level in levels),
                 "MESH_CRS": mesh.crs if mesh.crs.isValid() else None,
-                "OUTPUT_FOLDER": folder, "TABLE": "TEMPORARY_OUTPUT",
+                "OUTPUT_FOLDER": folder, "TABLE": "TEMPORARY_OUTPUT", "DECIMATION": decimation,
             }, context=context, feedback=feedback, is_child_algorithm=True)
             if feedback.isCanceled() or not result:
                 return None

@@ -1,0 +1,66 @@
+"""tinedges:decimatemesh and tinedges:edgehierarchy in tiles: the choice, its reason in the log, the levels."""
+import numpy as np
+import pytest
+
+from tests.synthetic import terrace_quarry_terrain
+from tin_edge_detection.core.mesh_io import read_mesh, write_ply
+
+TILES = 2  # the DECIMATION choice "In tiles"
+
+
+@pytest.fixture(scope="module")
+def terrain_ply(tmp_path_factory):
+    """A 25,088-face terrain at national-grid coordinates."""
+    vertices, faces = terrace_quarry_terrain(size=112.0, spacing=1.0)
+    path = str(tmp_path_factory.mktemp("mesh") / "terrain.ply")
+    write_ply(path, vertices + [-6.0e5, -1.2e6, 0.0], faces)
+    return path
+
+
+def logged_run(algorithm, params):
+    import processing
+    from qgis.core import QgsProcessingFeedback
+
+    class Log(QgsProcessingFeedback):
+        lines = []
+
+        def pushInfo(self, info):  # noqa: N802 (QGIS API name)
+            self.lines.append(info)
+
+    feedback = Log()
+    return processing.run(algorithm, params, feedback=feedback), feedback.lines
+
+
+def boundary_points(vertices, faces):
+    edges, counts = np.unique(np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1), axis=0,
+                              return_counts=True)
+    return {tuple(p) for p in vertices[np.unique(edges[counts == 1])].tolist()}
+
+
+def test_decimatemesh_in_tiles_says_so_and_reaches_the_targets(provider, terrain_ply, tmp_path):
+    result, log = logged_run("tinedges:decimatemesh", {
+        "INPUT": terrain_ply, "LEVELS": "2500, 0.5", "DECIMATION": TILES,
+        "OUTPUT_FOLDER": str(tmp_path / "levels"), "TABLE": "TEMPORARY_OUTPUT",
+    })
+    assert "Decimating in tiles: tiles were asked for" in log
+    assert any(line.endswith("at once") and "tiles (" in line for line in log)
+    levels = [read_mesh(path) for path in result["LEVEL_FILES"].split(";")]
+    assert [len(faces) for _, faces in levels] == [2500, 1250]
+    assert boundary_points(*levels[0]) == boundary_points(*read_mesh(terrain_ply))
+
+
+def test_decimatemesh_says_why_it_makes_a_single_pass(provider, terrain_ply, tmp_path):
+    _, log = logged_run("tinedges:decimatemesh", {
+        "INPUT": terrain_ply, "LEVELS": "0.8", "DECIMATION": TILES,
+        "OUTPUT_FOLDER": str(tmp_path / "levels"), "TABLE": "TEMPORARY_OUTPUT",
+    })
+    assert "Decimating in a single pass: the first level keeps 80% of the faces, too many for tiles to pay" in log
+
+
+def test_edgehierarchy_hands_the_choice_to_the_decimation(provider, terrain_ply, tmp_path):
+    result, log = logged_run("tinedges:edgehierarchy", {
+        "INPUT": terrain_ply, "LEVELS": "2500, 0.5", "DECIMATION": TILES,
+        "LEVELS_FOLDER": str(tmp_path / "levels"), "EDGES": "TEMPORARY_OUTPUT", "SUMMARY": "TEMPORARY_OUTPUT",
+    })
+    assert "Decimating in tiles: tiles were asked for" in log
+    assert result["LEVEL_COUNT"] == 2

@@ -217,7 +217,7 @@ def run_tiles(
                            stop.is_set, describe=describe_decimation_failure)
             except Canceled:
                 return
-            except WorkerError as exc:
+            except Exception as exc:  # noqa: BLE001 (any failure of a tile fails the run, with its words)
                 failures.append((number, exc))
                 stop.set()
                 return
@@ -232,7 +232,7 @@ def run_tiles(
                 progress(float(weights @ fractions))
             if is_canceled is not None and is_canceled():
                 stop.set()
-            threads[0].join(0.1)
+            time.sleep(0.1)
     finally:
         stop.set()
         for thread in threads:

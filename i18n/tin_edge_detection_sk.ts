@@ -319,6 +319,31 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
+      <source>Decimation</source>
+      <translation>Decimácia</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>Automatic</source>
+      <translation>Automaticky</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>Single pass</source>
+      <translation>Jedným prechodom</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>In tiles</source>
+      <translation>Po dlaždiciach</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes of memory a face. In tiles: the mesh is cut into tiles decimated side by side in several processes (one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and uses every core. Automatic: the single pass where the mesh fits in the free memory, else tiles. The log says which was used and why.</source>
+      <translation>Jedným prechodom: MeshLab decimuje celú sieť v jednom procese, ako v článku; potrebuje asi 500 bajtov pamäte na trojuholník. Po dlaždiciach: sieť sa rozreže na dlaždice, ktoré sa decimujú súbežne vo viacerých procesoch (jeden na jadro, ak to pamäť dovolí) so zachovanými rezmi, spoja sa presne pozdĺž rezov a posledný prechod MeshLabu nad spojenou sieťou dosiahne presný cieľ; potrebuje oveľa menej pamäte a využije všetky jadrá. Automaticky: jedným prechodom, ak sa sieť zmestí do voľnej pamäte, inak po dlaždiciach. Protokol uvádza, čo sa použilo a prečo.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
       <source>Decimate mesh into levels (QECD)</source>
       <translation>Decimácia siete na úrovne (QECD)</translation>
     </message>
@@ -504,6 +529,16 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
+      <source>Decimating in tiles: {}</source>
+      <translation>Decimácia po dlaždiciach: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>Decimating in a single pass: {}</source>
+      <translation>Decimácia jedným prechodom: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
       <source>Decimating with pymeshlab in {}</source>
       <translation>Decimácia pomocou pymeshlab v {}</translation>
     </message>
@@ -521,6 +556,11 @@
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may collapse (the preserved boundary or topology keeps the rest).</source>
       <translation>Úroveň {} sa zastavila na {:,} trojuholníkoch, nad svojím cieľom {:,}: nezostala žiadna hrana, ktorú by bolo možné zlúčiť (zvyšok drží zachovaný okraj alebo topológia).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>MeshLab's single pass ({:,} faces)</source>
+      <translation>Jeden prechod MeshLabu ({:,} trojuholníkov)</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />

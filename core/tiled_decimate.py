@@ -20,9 +20,9 @@ from typing import Callable, List, Optional, Sequence, Tuple
 import numpy as np
 
 from .child import OnLevel, WorkerError, run_worker
-from .decimate import QecdOptions, decimate_in_worker, describe_decimation_failure, load_arrays
+from .decimate import QecdOptions, decimate_in_worker, describe_decimation_failure
 from .errors import CancelCheck, Canceled, MeshError, Progress, check_canceled
-from .geometry import BLOCK, column_min, index_dtype
+from .geometry import BLOCK, column_min
 from .levels import Level, expected_faces
 from .resources import BYTES_PER_FACE_MESHLAB, available_memory
 

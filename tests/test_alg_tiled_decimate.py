@@ -44,7 +44,7 @@ def test_decimatemesh_in_tiles_says_so_and_reaches_the_targets(provider, terrain
     })
     assert "Decimating in tiles: tiles were asked for" in log
     assert any(line.endswith("at once") and "tiles (" in line for line in log)
-    levels = [read_mesh(path) for path in result["LEVEL_FILES"].split(";")]
+    levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
     assert [len(faces) for _, faces in levels] == [2500, 1250]
     assert boundary_points(*levels[0]) == boundary_points(*read_mesh(terrain_ply))
 

@@ -13,6 +13,7 @@ from qgis.core import (
     QgsProcessingOutputFile,
     QgsProcessingOutputMultipleLayers,
     QgsProcessingParameterBoolean,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFolderDestination,
     QgsProcessingParameterString,
@@ -27,7 +28,10 @@ from ..core.errors import check_canceled
 from ..core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter
 from ..core.levels import expected_faces
 from ..core.mesh_io import write_ply
-from ..core.resources import BYTES_PER_FACE_DECIMATE
+from ..core.resources import (
+    BYTES_PER_FACE_DECIMATE, BYTES_PER_FACE_DECIMATE_TILED, BYTES_PER_FACE_MESHLAB, available_memory, check_memory,
+)
+from ..core.tiled_decimate import METHODS, SINGLE, TILED, choose_method, decimate_tiled
 from .base import (
     TinEdgesAlgorithm,
     add_mesh_crs_input,
@@ -53,11 +57,27 @@ TABLE_FIELDS = (
 _DEFAULTS = QecdOptions()
 
 
+def add_decimation_parameter(algorithm, name):
+    """The choice between the single pass and tiles (core/tiled_decimate.py), as METHODS orders them."""
+    tr = algorithm.tr
+    algorithm.add(QgsProcessingParameterEnum(
+        name, tr("Decimation"), [tr("Automatic"), tr("Single pass"), tr("In tiles")], defaultValue=0
+    ), tr(
+        "Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes "
+        "of memory a face. In tiles: the mesh is cut into tiles decimated side by side in several processes "
+        "(one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one "
+        "last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and "
+        "uses every core. Automatic: the single pass where the mesh fits in the free memory, else tiles. "
+        "The log says which was used and why."
+    ))
+
+
 class DecimateMeshAlgorithm(TinEdgesAlgorithm):
     NAME = "decimatemesh"
     GROUP = "tin"
     MESH_INPUTS = ("INPUT",)
     INPUT, LEVELS, PRESERVE_BOUNDARY, MESH_CRS = "INPUT", "LEVELS", "PRESERVE_BOUNDARY", "MESH_CRS"
+    DECIMATION = "DECIMATION"
     OUTPUT_FOLDER, TABLE = "OUTPUT_FOLDER", "TABLE"
     LEVEL_FILES, LAST_LEVEL, LEVEL_COUNT, LAST_VERTICES, LAST_FACES = (
         "LEVEL_FILES", "LAST_LEVEL", "LEVEL_COUNT", "LAST_VERTICES", "LAST_FACES",
@@ -95,6 +115,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             "Keep the vertices on the mesh's outer and hole boundaries, so the footprint of the TIN does "
             "not shrink (on in the paper)."
         ))
+        add_decimation_parameter(self, self.DECIMATION)
         for name, field, label, help_text, minimum, maximum in self._number_options():
             self.add(number_parameter(name, label, getattr(_DEFAULTS, field), minimum, maximum), help_text,
                      advanced=True)
@@ -182,18 +203,24 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(3, feedback)
-        vertices, faces, report = self.read_mesh(steps, mesh.path, bytes_per_face=BYTES_PER_FACE_DECIMATE)
+        requested = METHODS[self.parameterAsEnum(parameters, self.DECIMATION, context)]
+        vertices, faces, report = self.read_mesh(steps, mesh.path, bytes_per_face=(
+            BYTES_PER_FACE_DECIMATE if requested == SINGLE else BYTES_PER_FACE_DECIMATE_TILED))
         aims = expected_faces(levels, len(faces))
         feedback.pushInfo(self.tr("Target face counts: {}").format(", ".join(f"{n:,}" for n in aims)))
+        method, why = self._method(requested, len(faces), levels, options)
+        feedback.pushInfo((self.tr("Decimating in tiles: {}") if method == TILED
+                           else self.tr("Decimating in a single pass: {}")).format(why))
 
         steps.setCurrentStep(1)
         feedback.pushInfo(self.tr("Decimating with pymeshlab in {}").format(interpreter))
         cleaning = [(report.faces_in - report.faces_out, folded_faces(vertices, faces))]
-        decimated = run_core(steps, decimate_in_worker, interpreter, vertices, faces, levels, options,
-                             on_level=self._level_logger(levels, len(faces), cleaning, feedback),
+        tiled = dict(log=feedback.pushInfo) if method == TILED else {}
+        decimated = run_core(steps, decimate_tiled if tiled else decimate_in_worker, interpreter, vertices, faces,
+                             levels, options, on_level=self._level_logger(levels, len(faces), cleaning, feedback),
                              # beside this session's processing folder, where the next session finds what a
                              # killed one left
-                             temp_dir=os.path.dirname(os.path.normpath(QgsProcessingUtils.tempFolder())))
+                             temp_dir=os.path.dirname(os.path.normpath(QgsProcessingUtils.tempFolder())), **tiled)
 
         steps.setCurrentStep(2)
         paths = self._write_levels(outputs, folder, mesh, decimated, steps)
@@ -239,6 +266,14 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             counts.append(n_faces)
 
         return log_level
+
+    def _method(self, requested, face_count, levels, options):
+        """(SINGLE or TILED, why); a single pass that cannot fit in the memory is refused here."""
+        method, why = choose_method(face_count, levels, options, requested, available_memory())
+        if method == SINGLE:
+            check_memory(face_count, BYTES_PER_FACE_MESHLAB, self.tr("MeshLab's single pass ({:,} faces)")
+                         .format(face_count))
+        return method, why
 
     def _write_levels(self, outputs, folder, mesh, decimated, feedback):
         """One PLY per level, staged in `outputs` (published when the run completes): their paths."""

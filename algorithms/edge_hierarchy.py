@@ -32,7 +32,7 @@ from .base import (
     resolve_mesh_input,
     run_core,
 )
-from .decimate_mesh import level_files_in, load_levels
+from .decimate_mesh import add_decimation_parameter, level_files_in, load_levels
 from .parameters import PointCloudInput, add_mesh_input
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle, MeshLayerStyle
@@ -65,6 +65,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     NAME = "edgehierarchy"
     GROUP = "edges"
     MESH_INPUTS = ("INPUT",)
+    DECIMATION = "DECIMATION"
     INPUT, POINT_CLOUD, LEVELS, THRESHOLD_MODE, THRESHOLD, METHOD, EDGE_TYPE, TOLERANCE = (
         "INPUT", "POINT_CLOUD", "LEVELS", "THRESHOLD_MODE", "THRESHOLD", "METHOD", "EDGE_TYPE", "TOLERANCE",
     )
@@ -106,6 +107,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             "the previous level; each step makes one level. A first target at or above the input's size leaves "
             "the input as it is: level 1 is then the input. The default is the paper's sequence."
         ))
+        add_decimation_parameter(self, self.DECIMATION)
         self.add(QgsProcessingParameterEnum(
             self.THRESHOLD_MODE, self.tr("Threshold"),
             [self.tr("One angle for every level"), self.tr("Suggested per level (angle histogram)")],
@@ -185,7 +187,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         check_canceled(steps.isCanceled)
 
         steps.setCurrentStep(1)
-        level_files = self._decimate(mesh, levels, (folder, staging), context, steps, outputs)
+        decimation = self.parameterAsEnum(parameters, self.DECIMATION, context)
+        level_files = self._decimate(mesh, levels, decimation, (folder, staging), context, steps, outputs)
         measured = []
         for number, path in enumerate(level_files, 1):
             steps.setCurrentStep(1 + number)
@@ -229,9 +232,10 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         MeshLayerStyle.load(context, path, self.tr("Ground TIN"), mesh.crs)
         return mesh
 
-    def _decimate(self, mesh, levels, folders, context, feedback, outputs):
+    def _decimate(self, mesh, levels, decimation, folders, context, feedback, outputs):
         """The level files 1…n (staged), one per step; a first target at or above the input's size leaves the
-        mesh as it is. They are loaded under the names they will have in the folder."""
+        mesh as it is. They are loaded under the names they will have in the folder. decimation: the choice of
+        decimatemesh's DECIMATION (single pass or tiles)."""
         import processing
 
         folder, staging = folders
@@ -242,7 +246,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         processing.run("tinedges:decimatemesh", {
             "INPUT": mesh.path, "LEVELS": ", ".join(level.text for level in levels),
             "MESH_CRS": mesh.crs if mesh.crs.isValid() else None,
-            "OUTPUT_FOLDER": staging, "TABLE": "TEMPORARY_OUTPUT",
+            "OUTPUT_FOLDER": staging, "TABLE": "TEMPORARY_OUTPUT", "DECIMATION": decimation,
         }, context=context, feedback=feedback, is_child_algorithm=True)
         check_canceled(feedback.isCanceled)
         staged, face_counts = zip(*level_files_in(staging, mesh))

@@ -40,8 +40,9 @@ PLUGIN_DIR = os.path.dirname(HERE)
 EXIT_ORPHANED = 4  # the parent died; nobody reads it, but it tells a log what happened
 PR_SET_PDEATHSIG, SIGKILL = 1, 9
 DECIMATE = "decimate"
+MESHLAB_TASKS = (DECIMATE, "tiled_decimate")  # the tasks that need pymeshlab
 # core modules with a run_job(job, progress, on_level), and whether they hold the GIL for long (startinpy)
-TASKS = {DECIMATE: False, "split_delaunay": True, "tile_job": True}
+TASKS = {DECIMATE: False, "tiled_decimate": False, "split_delaunay": True, "tile_job": True}
 
 
 def _add_paths(package_folders):
@@ -119,7 +120,7 @@ def main(args: List[str]) -> int:
     child = _import_core("child")  # the exit codes and the words of the protocol
     errors = _import_core("errors")
     module = _import_core(task)
-    if task == DECIMATE:
+    if task in MESHLAB_TASKS:
         try:
             import pymeshlab  # its absence is the one failure with its own exit code
         except ImportError as exc:

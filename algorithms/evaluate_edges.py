@@ -3,8 +3,8 @@ import math
 
 import numpy as np
 from qgis.core import (
+    Qgis,
     QgsCoordinateTransform,
-    QgsProcessing,
     QgsProcessingException,
     QgsProcessingOutputNumber,
     QgsProcessingParameterDistance,
@@ -15,10 +15,9 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QMetaType
 
 from ..core.evaluate import match_lines
-from ..core.errors import MeshError
+from ..core.errors import check_canceled
 from ..core.segments import Segments
-from .base import TinEdgesAlgorithm, add_parameter
-from .output import write_table
+from .base import TinEdgesAlgorithm
 
 TABLE_FIELDS = (
     ("level", QMetaType.Type.QString),
@@ -56,29 +55,29 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
         )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        line = [QgsProcessing.SourceType.TypeVectorLine]
-        add_parameter(self, QgsProcessingParameterFeatureSource(self.DETECTED, self.tr("Detected edges"), line),
+        line = [Qgis.ProcessingSourceType.VectorLine]
+        self.add(QgsProcessingParameterFeatureSource(self.DETECTED, self.tr("Detected edges"), line),
                       self.tr("A line layer of detected edges, such as the output of 'Detect edges' or of "
                               "'Edge hierarchy across decimation levels'."))
-        add_parameter(self, QgsProcessingParameterFeatureSource(self.REFERENCE, self.tr("Reference lines"), line),
+        self.add(QgsProcessingParameterFeatureSource(self.REFERENCE, self.tr("Reference lines"), line),
                       self.tr("The true breaklines, any line layer; it is reprojected to the detected edges' CRS."))
-        add_parameter(self, QgsProcessingParameterDistance(self.BUFFER, self.tr("Buffer"), 1.0, self.DETECTED,
+        self.add(QgsProcessingParameterDistance(self.BUFFER, self.tr("Buffer"), 1.0, self.DETECTED,
                                                            False, 1e-9),
                       self.tr("How far (in plan, in the detected layer's units) a detected line may lie from the "
                               "reference and still count as found: one point spacing of the survey is usual."))
-        add_parameter(self, QgsProcessingParameterField(
+        self.add(QgsProcessingParameterField(
             self.LEVEL_FIELD, self.tr("Level field"), "level", self.DETECTED, optional=True),
             self.tr("A field that groups the detected edges (the decimation level): each value is measured on "
                     "its own. Empty, or absent from the layer: all edges together."))
-        add_parameter(self, QgsProcessingParameterFeatureSink(
-            self.TABLE, self.tr("Evaluation table"), QgsProcessing.SourceType.TypeVector),
+        self.add(QgsProcessingParameterFeatureSink(
+            self.TABLE, self.tr("Evaluation table"), Qgis.ProcessingSourceType.Vector),
             self.tr("One row per level (or one for all edges): detected and reference length, completeness, "
                     "correctness, quality and RMS offset."))
         for name, label in zip(self.NUMBERS, (self.tr("Completeness"), self.tr("Correctness"),
                                               self.tr("Quality"), self.tr("RMS offset"))):
             self.addOutput(QgsProcessingOutputNumber(name, label))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def process(self, parameters, context, feedback, outputs):
         detected = self.parameterAsSource(parameters, self.DETECTED, context)
         reference = self.parameterAsSource(parameters, self.REFERENCE, context)
         if detected is None or reference is None:
@@ -92,16 +91,11 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
         to_detected = QgsCoordinateTransform(reference.sourceCrs(), detected.sourceCrs(), context.transformContext())
         truth, _ = self._segments(reference, "", to_detected, feedback, (0.0, 20.0))
         lines, groups = self._segments(detected, field, None, feedback, (20.0, 80.0))
-        if feedback.isCanceled():
-            return {}
         if not len(truth):
             raise QgsProcessingException(self.tr("The reference layer holds no line."))
         rows, first = [], None
         for number, value in enumerate(sorted(set(groups), key=_level_order), 1):
-            try:
-                match = match_lines(lines.subset(np.flatnonzero(groups == value)), truth, buffer)
-            except MeshError as exc:
-                raise QgsProcessingException(str(exc)) from exc
+            match = match_lines(lines.subset(np.flatnonzero(groups == value)), truth, buffer)
             first = first or match
             rows.append([str(value), match.detected_length, match.reference_length, _number(match.completeness),
                          _number(match.correctness), _number(match.quality), _number(match.rms_offset)])
@@ -109,7 +103,7 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
                 "{}: completeness {:.3f}, correctness {:.3f}, quality {:.3f}, RMS offset {:.3f}").format(
                 value, match.completeness, match.correctness, match.quality, match.rms_offset))
             feedback.setProgress(80.0 + 20.0 * number / max(len(set(groups)), 1))
-        results = {self.TABLE: write_table(self, parameters, self.TABLE, context, TABLE_FIELDS, rows)}
+        results = {self.TABLE: outputs.table(self.TABLE, TABLE_FIELDS, rows)}
         if first is not None:
             results.update(zip(self.NUMBERS, (first.completeness, first.correctness, first.quality, first.rms_offset)))
         return results
@@ -119,8 +113,7 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
         starts, ends, groups = [], [], []
         total = max(source.featureCount(), 1)
         for count, feature in enumerate(source.getFeatures()):
-            if feedback.isCanceled():
-                break
+            check_canceled(feedback.isCanceled)
             geometry = feature.geometry()
             if transform is not None and transform.isValid() and not transform.isShortCircuited():
                 geometry.transform(transform)

@@ -16,7 +16,6 @@ from qgis.core import (
     QgsRendererRange,
     QgsStyle,
     QgsSymbol,
-    QgsWkbTypes,
 )
 from qgis.PyQt.QtGui import QColor
 from qgis.PyQt.QtXml import QDomDocument
@@ -45,7 +44,7 @@ class GraduatedStyle(QgsProcessingLayerPostProcessorInterface):
         for k, (lo, hi) in enumerate(zip(self.breaks[:-1], self.breaks[1:])):
             symbol = QgsSymbol.defaultSymbol(layer.geometryType())
             symbol.setColor(ramp.color(0.25 + 0.75 * k / max(count - 1, 1)))
-            if layer.geometryType() == QgsWkbTypes.GeometryType.LineGeometry:
+            if layer.geometryType() == Qgis.GeometryType.Line:
                 symbol.setWidth(self.width)
             ranges.append(QgsRendererRange(lo, hi, symbol, f"{lo:g}–{hi:g}°"))
         layer.setRenderer(QgsGraduatedSymbolRenderer(self.field, ranges))
@@ -79,7 +78,7 @@ def _renderer_3d_registry():
 
 def set_line_3d_renderer(layer, rules):
     """3D lines at absolute altitude, lifted by LIFT; rules: (filter expression or None, colour)."""
-    if _renderer_3d_registry() is None or layer.geometryType() != QgsWkbTypes.GeometryType.LineGeometry:
+    if _renderer_3d_registry() is None or layer.geometryType() != Qgis.GeometryType.Line:
         return
     from qgis._3d import QgsLine3DSymbol, QgsRuleBased3DRenderer, QgsSimpleLineMaterialSettings
 

@@ -191,7 +191,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         return {self.EDGES: edges_id, self.SUMMARY: summary_id, self.OUTPUT_FOLDER: folder,
                 "TILES": len(outcomes), "EDGE_COUNT": count}
 
-    def _pool(self, parameters, context, feedback, tiles):
+    def _pool(self, parameters, context, feedback, tiles, levels):
         scheduler = self.parameterAsString(parameters, self.SCHEDULER, context).strip()
         if scheduler:
             from ..core.tile_dask import DaskPool
@@ -199,14 +199,14 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             pool = DaskPool(scheduler)
             feedback.pushInfo(self.tr("On the Dask cluster at {} ({} workers)").format(scheduler, pool.workers))
             return pool
-        workers = self.parameterAsInt(parameters, self.WORKERS, context) or local_workers(tiles)
+        workers = self.parameterAsInt(parameters, self.WORKERS, context) or local_workers(tiles, levels)
         feedback.pushInfo(self.tr("On {} local worker processes").format(workers))
         return LocalPool(find_interpreter(configured_interpreter()), workers)
 
     def _run(self, parameters, context, feedback, tiles, params, folder, crs):
         """The tiles' outcomes; a cancel (core's Canceled) ends the run in the base class."""
         meshes = os.path.join(folder, "meshes") if params.write_meshes else None
-        pool = self._pool(parameters, context, feedback, tiles)
+        pool = self._pool(parameters, context, feedback, tiles, bool(params.levels))
         return run_region(tiles, params, folder, pool, lambda f: feedback.setProgress(RUN_SHARE * f),
                           feedback.isCanceled, lambda outcome: self._log(feedback, outcome), meshes, crs)
 

@@ -19,7 +19,9 @@ from .tile_layout import Tile, halo_box, region_bounds, sources
 from .tile_manifest import Manifest, input_signature
 
 POLL_SECONDS = 0.2  # how often the schedule looks at cancel and progress: a cancel stops it within a second
-BYTES_PER_TILE_POINT = 700  # a tile's peak in its child, per point of the tile and halo (bench/RESULTS.md)
+# a tile's peak in its worker, per point of the tile and its halo: 993 MiB measured for 1M points and a 50 m halo
+# (1.21M points, no levels; bench/RESULTS.md); levels add MeshLab's share for the TIN's two faces a point
+BYTES_PER_TILE_POINT = 900
 
 
 class TilesFailed(MeshError):
@@ -35,13 +37,16 @@ class TileOutcome:
     error: str = ""  # why the tile failed; empty when it is done
 
 
-def local_workers(tiles: Sequence[Tile], halo_share: float = 0.25, available: Optional[int] = None) -> int:
+def local_workers(
+    tiles: Sequence[Tile], levels: bool = False, halo_share: float = 0.25, available: Optional[int] = None,
+) -> int:
     """Worker children to run at once: one per core, fewer when memory would not hold that many tiles."""
-    from .resources import available_memory
+    from .resources import BYTES_PER_FACE_DECIMATE, available_memory
 
     available = available_memory() if available is None else available
     cores = os.cpu_count() or 1
-    largest = max(t.points for t in tiles) * (1 + halo_share) * BYTES_PER_TILE_POINT
+    per_point = BYTES_PER_TILE_POINT + (2 * BYTES_PER_FACE_DECIMATE if levels else 0)
+    largest = max(t.points for t in tiles) * (1 + halo_share) * per_point
     if available is None or largest <= 0:
         return cores
     return max(1, min(cores, int(available // largest)))

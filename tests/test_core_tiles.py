@@ -16,7 +16,7 @@ from tin_edge_detection.core.pointcloud import read_class_points
 from tin_edge_detection.core.tile_job import TileParams, circumcircles, read_result, unverified_faces
 from tin_edge_detection.core.tile_layout import in_core, read_layout, region_crs
 from tin_edge_detection.core.tile_manifest import MANIFEST
-from tin_edge_detection.core.tile_run import LocalPool, TilesFailed, run_region
+from tin_edge_detection.core.tile_run import LocalPool, TilesFailed, local_workers, run_region
 
 def region_edges(outcomes):
     keys, angles = [], []
@@ -75,6 +75,18 @@ def test_a_vpc_lists_tiles_by_relative_href_and_proj_bbox(tmp_path):
     vpc.write_text(json.dumps({"type": "FeatureCollection", "features": features}))
     from_vpc, from_folder = read_layout(str(vpc)), read_layout(str(tmp_path))
     assert [(t.path, t.core) for t in from_vpc] == [(t.path, t.core) for t in from_folder]
+
+
+def test_local_workers_are_as_many_as_cores_unless_memory_holds_fewer(tmp_path):
+    from tin_edge_detection.core.tile_run import BYTES_PER_TILE_POINT
+
+    tiles = read_layout(square_tiles(str(tmp_path)))
+    per_tile = tiles[0].points * 1.25 * BYTES_PER_TILE_POINT
+    assert local_workers(tiles, available=10**15) == os.cpu_count()
+    assert local_workers(tiles, available=int(1.5 * per_tile)) == 1
+    assert local_workers(tiles, available=0) == 1
+    assert local_workers(tiles, available=int(2.5 * per_tile)) == min(os.cpu_count(), 2)
+    assert local_workers(tiles, levels=True, available=int(2.5 * per_tile)) == 1  # MeshLab's share on top
 
 
 def test_tiles_in_two_crss_are_refused_and_one_crs_is_the_regions(tmp_path):

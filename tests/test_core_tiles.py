@@ -217,6 +217,28 @@ def test_the_dask_path_gives_the_local_paths_edges(ign_tiles, tmp_path):
     assert sum(o.figures["edges"][1] for o in remote) > 0  # the level was decimated on the cluster
 
 
+def test_cancel_on_the_dask_path_returns_within_a_second_with_a_consistent_manifest(ign_tiles, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    from tin_edge_detection.core.tile_dask import DaskPool
+
+    _, paths, _ = ign_tiles
+    finished, stop, canceled_at = [], threading.Event(), []
+
+    def log(outcome):
+        finished.append(outcome.name)
+        canceled_at.append(time.monotonic())
+        stop.set()
+
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster:
+        with pytest.raises(Canceled):
+            run_region(read_layout(paths), TileParams(max_edge_length=50.0, levels="0.2, 0.2, 0.2"), str(tmp_path),
+                       DaskPool(cluster.scheduler_address), log=log, is_canceled=stop.is_set)
+        assert time.monotonic() - canceled_at[0] < 1.0
+    (run,) = json.loads((tmp_path / MANIFEST).read_text())["runs"].values()
+    assert list(run["tiles"]) == finished and len(finished) == 1
+
+
 def test_no_scheduler_at_the_address_is_a_clear_error():
     pytest.importorskip("distributed")
     from tin_edge_detection.core.tile_dask import DaskPool

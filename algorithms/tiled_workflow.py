@@ -19,7 +19,7 @@ from ..core.errors import MeshError
 from ..core.hierarchy import level_colour
 from ..core.interpreter import find_interpreter
 from ..core.levels import parse_levels
-from ..core.tile_job import DEFAULT_HALO, NO_PERSISTENCE, TileParams, read_result
+from ..core.tile_job import DEFAULT_HALO, DEFAULT_MAX_EDGE, NO_PERSISTENCE, TileParams, read_result
 from ..core.tile_layout import read_layout, region_crs
 from ..core.tile_run import LocalPool, local_workers, run_region
 from ..core.wkb import segments_wkb
@@ -95,7 +95,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             "points (the 2x2 test of a 1 km² sample gives the single run's edges exactly); raise it where "
             "gaps in the ground points (large buildings, water) are wider. The summary's unverified_faces "
             "counts the triangles over a core whose circumcircle reaches past the halo."))
-        self.add(self._number(self.MAX_EDGE, self.tr("Maximum edge length (m)"), 50.0), self.tr(
+        self.add(self._number(self.MAX_EDGE, self.tr("Maximum edge length (m)"), DEFAULT_MAX_EDGE), self.tr(
             "Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep "
             "all): long slivers along the region's outline and across gaps are not terrain."))
         self.add(QgsProcessingParameterString(self.LEVELS, self.tr("Decimation levels after the TIN"), "",

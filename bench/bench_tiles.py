@@ -136,10 +136,11 @@ def global_levels(folder, levels):
     from tin_edge_detection.core.interpreter import find_interpreter
     from tin_edge_detection.core.levels import parse_levels
     from tin_edge_detection.core.pointcloud import read_class_points
+    from tin_edge_detection.core.tile_job import DEFAULT_MAX_EDGE
     from tin_edge_detection.core.triangulate import triangulate
 
     points = np.concatenate([read_class_points(p).xyz for p in sorted(glob.glob(os.path.join(folder, "*.laz")))])
-    tin = triangulate(points, max_edge_length=50.0)
+    tin = triangulate(points, max_edge_length=DEFAULT_MAX_EDGE)
     meshes = [(tin.vertices, tin.faces)] + decimate_in_worker(find_interpreter(), tin.vertices, tin.faces,
                                                               parse_levels(levels))
     result = []

@@ -13,9 +13,12 @@ triangle over the core is such a one, the two TINs are the same over the core
 and so are the edges whose midpoint is in it, with the same angles. The tile
 counts the triangles over its core for which this is not shown
 (`unverified_faces`, a conservative count: it holds the slivers of the
-region's outer hull, whose huge circles reach past the halo). On IGN's 1 km²
-sample cut 2x2, a 50 m halo with a 50 m maximum edge length gives the region's
-edges exactly, with 0 to 1 such faces per tile.
+region's outer hull, whose huge circles reach past the halo). The count looks
+at the tile's own triangles only: along the region's outline the region's TIN
+holds long hull slivers that a tile's TIN, with another hull, lacks, so there
+exactness needs the maximum edge length that drops them (DEFAULT_MAX_EDGE). On
+IGN's 1 km² sample cut 2x2, the defaults give the region's edges exactly, with
+0 to 1 unverified faces per tile.
 """
 import json
 import os
@@ -28,7 +31,10 @@ import numpy as np
 from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .tile_layout import in_core
 
-DEFAULT_HALO = 50.0  # metres: wider than the circumcircles of the ground TIN over buildings of IGN's 1 km tiles
+# metres: exact detection on IGN's sample cut 2x2, and with levels the edge density near the cuts within 8 % of
+# a global decimation's (bench/RESULTS.md)
+DEFAULT_HALO = 50.0
+DEFAULT_MAX_EDGE = 50.0  # metres in plan: drops the region's hull slivers and triangles across wide gaps
 RESULT_ARRAYS = ("start", "end", "angle_deg", "convexity", "face_a", "face_b", "level", "persistence")
 NO_PERSISTENCE = -1  # coarser levels' edges have no persistence of their own
 TASK = "tile_job"
@@ -40,7 +46,7 @@ class TileParams:
 
     classes: tuple = (2,)
     halo: float = DEFAULT_HALO
-    max_edge_length: float = 0.0
+    max_edge_length: float = DEFAULT_MAX_EDGE
     threshold: float = 30.0
     edge_kind: str = "all"
     levels: str = ""  # decimation steps after the tile's TIN (core.levels.parse_levels); "" = none

@@ -168,8 +168,8 @@ NO_PYMESHLAB = (
 # ---------------------------------------------------------------- tiles (test_core_tiles, test_alg_tiled)
 
 IGN = "ignlidarhd_0292_6833_decimated_LA93.laz"
-# the seam test's triangulation: IGN's default halo, and long hull slivers dropped as in a single run
-SEAM_PARAMS = TileParams(max_edge_length=50.0)
+# the seam test's triangulation: the defaults (50 m halo; hull slivers over 50 m dropped, in the single run too)
+SEAM_PARAMS = TileParams()
 
 
 def split_las(source, folder, parts=2):

@@ -149,12 +149,12 @@ def test_ign_sample_in_2x2_tiles_gives_exactly_the_single_runs_edges(ign_tiles, 
 def test_a_rerun_with_the_same_parameters_skips_every_tile(ign_tiles, tmp_path):
     _, paths, _ = ign_tiles
     tiles = read_layout(paths)
-    params = TileParams(max_edge_length=50.0, threshold=40.0)
+    params = TileParams(threshold=40.0)
     first = run_region(tiles, params, str(tmp_path), LocalPool(find_interpreter(), 2))
     again = run_region(tiles, params, str(tmp_path), LocalPool(find_interpreter(), 2))
     assert [o.skipped for o in first] == [False] * 4 and [o.skipped for o in again] == [True] * 4
     assert [o.figures for o in again] == [o.figures for o in first]
-    other = run_region(tiles[:1], TileParams(max_edge_length=50.0, threshold=45.0), str(tmp_path),
+    other = run_region(tiles[:1], TileParams(threshold=45.0), str(tmp_path),
                        LocalPool(find_interpreter(), 1))
     assert not other[0].skipped and other[0].result != first[0].result
     runs = json.loads((tmp_path / MANIFEST).read_text())["runs"]
@@ -190,7 +190,7 @@ def test_cancel_stops_the_scheduled_tiles_within_a_second_and_the_manifest_lists
         stop.set()  # cancel as soon as one tile is done, while the next one runs
 
     with pytest.raises(Canceled):
-        run_region(tiles, TileParams(max_edge_length=50.0, levels="0.2, 0.2, 0.2"), str(tmp_path),
+        run_region(tiles, TileParams(levels="0.2, 0.2, 0.2"), str(tmp_path),
                    LocalPool(find_interpreter(), 1), log=log, is_canceled=stop.is_set)
     assert time.monotonic() - canceled_at[0] < 1.0
     (run,) = json.loads((tmp_path / MANIFEST).read_text())["runs"].values()
@@ -204,7 +204,7 @@ def test_the_dask_path_gives_the_local_paths_edges(ign_tiles, tmp_path):
 
     _, paths, _ = ign_tiles
     tiles = read_layout(paths)
-    params = TileParams(max_edge_length=50.0, levels="0.2")
+    params = TileParams(levels="0.2")
     local = run_region(tiles, params, str(tmp_path / "local"), LocalPool(find_interpreter(), 2))
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                                   dashboard_address=None) as cluster:
@@ -232,7 +232,7 @@ def test_cancel_on_the_dask_path_returns_within_a_second_with_a_consistent_manif
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
                                   dashboard_address=None) as cluster:
         with pytest.raises(Canceled):
-            run_region(read_layout(paths), TileParams(max_edge_length=50.0, levels="0.2, 0.2, 0.2"), str(tmp_path),
+            run_region(read_layout(paths), TileParams(levels="0.2, 0.2, 0.2"), str(tmp_path),
                        DaskPool(cluster.scheduler_address), log=log, is_canceled=stop.is_set)
         assert time.monotonic() - canceled_at[0] < 1.0
     (run,) = json.loads((tmp_path / MANIFEST).read_text())["runs"].values()

@@ -23,7 +23,9 @@ from ..core.tile_job import DEFAULT_HALO, DEFAULT_MAX_EDGE, NO_PERSISTENCE, Tile
 from ..core.tile_layout import read_layout, region_crs
 from ..core.tile_run import LocalPool, local_workers, run_region
 from ..core.wkb import segments_wkb
-from .base import TinEdgesAlgorithm, add_edge_type_input, configured_interpreter, crs_from_text, refuse_geographic
+from .base import (
+    TinEdgesAlgorithm, add_edge_type_input, configured_interpreter, crs_from_text, refuse_geographic, tr_noop,
+)
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle
 
@@ -57,6 +59,7 @@ RUN_SHARE = 80.0  # percent of the progress for the tiles; the merge takes the r
 class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
     NAME = "tiledworkflow"
     GROUP = "edges"
+    NO_INPUT = tr_noop("No tiles were given: a folder of LAS/LAZ tiles, a .vpc file, or files separated by ';'.")
     INPUT, CLASSES, HALO, MAX_EDGE, LEVELS, THRESHOLD, EDGE_TYPE, TOLERANCE = (
         "INPUT", "CLASSES", "HALO", "MAX_EDGE_LENGTH", "LEVELS", "THRESHOLD", "EDGE_TYPE", "TOLERANCE",
     )
@@ -141,6 +144,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
                                             False, 0.0, maximum if maximum is not None else 1e9)
 
     def check_settings(self, parameters, context):
+        """Levels, classes and the scheduler address, checked before any tile runs (MeshError says why)."""
         levels = self.parameterAsString(parameters, self.LEVELS, context).strip()
         scheduler = self.parameterAsString(parameters, self.SCHEDULER, context).strip()
         if levels:

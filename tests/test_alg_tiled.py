@@ -79,3 +79,18 @@ def test_a_failed_tile_ends_the_run_with_its_name_and_no_layer(provider, tmp_pat
         })
     assert not (tmp_path / "edges.gpkg").exists()
     assert (tmp_path / "results" / MANIFEST).exists()
+
+
+@pytest.mark.parametrize("settings, message", [
+    ({"INPUT": ""}, "No tiles were given"),
+    ({"LEVELS": "0.2, x"}, "Level 2 ('x') is not a number"),
+    ({"CLASSES": "2, ground"}, "Point classes must be whole numbers"),
+    ({"SCHEDULER": "host:8786"}, "must look like tcp://host:8786"),
+])
+def test_bad_settings_are_refused_in_words_before_any_tile_runs(provider, tmp_path, settings, message):
+    from qgis.core import QgsApplication, QgsProcessingContext
+
+    algorithm = QgsApplication.processingRegistry().createAlgorithmById("tinedges:tiledworkflow")
+    parameters = {"INPUT": str(tmp_path), "OUTPUT_FOLDER": str(tmp_path / "results"), **settings}
+    ok, text = algorithm.checkParameterValues(parameters, QgsProcessingContext())
+    assert not ok and message in text

@@ -918,6 +918,11 @@
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
+      <source>No tiles were given: a folder of LAS/LAZ tiles, a .vpc file, or files separated by ';'.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
       <source>Tiled workflow over a region</source>
       <translation type="unfinished" />
     </message>

@@ -19,11 +19,13 @@ from ..core.errors import MeshError
 from ..core.hierarchy import level_colour
 from ..core.interpreter import find_interpreter
 from ..core.levels import parse_levels
-from ..core.tile_job import DEFAULT_HALO, NO_PERSISTENCE, TileParams, read_result
+from ..core.tile_job import DEFAULT_HALO, DEFAULT_MAX_EDGE, NO_PERSISTENCE, TileParams, read_result
 from ..core.tile_layout import read_layout, region_crs
 from ..core.tile_run import LocalPool, local_workers, run_region
 from ..core.wkb import segments_wkb
-from .base import TinEdgesAlgorithm, add_edge_type_input, configured_interpreter, crs_from_text, refuse_geographic
+from .base import (
+    TinEdgesAlgorithm, add_edge_type_input, configured_interpreter, crs_from_text, refuse_geographic, tr_noop,
+)
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle
 
@@ -57,6 +59,7 @@ RUN_SHARE = 80.0  # percent of the progress for the tiles; the merge takes the r
 class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
     NAME = "tiledworkflow"
     GROUP = "edges"
+    NO_INPUT = tr_noop("No tiles were given: a folder of LAS/LAZ tiles, a .vpc file, or files separated by ';'.")
     INPUT, CLASSES, HALO, MAX_EDGE, LEVELS, THRESHOLD, EDGE_TYPE, TOLERANCE = (
         "INPUT", "CLASSES", "HALO", "MAX_EDGE_LENGTH", "LEVELS", "THRESHOLD", "EDGE_TYPE", "TOLERANCE",
     )
@@ -95,7 +98,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             "points (the 2x2 test of a 1 km² sample gives the single run's edges exactly); raise it where "
             "gaps in the ground points (large buildings, water) are wider. The summary's unverified_faces "
             "counts the triangles over a core whose circumcircle reaches past the halo."))
-        self.add(self._number(self.MAX_EDGE, self.tr("Maximum edge length (m)"), 50.0), self.tr(
+        self.add(self._number(self.MAX_EDGE, self.tr("Maximum edge length (m)"), DEFAULT_MAX_EDGE), self.tr(
             "Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep "
             "all): long slivers along the region's outline and across gaps are not terrain."))
         self.add(QgsProcessingParameterString(self.LEVELS, self.tr("Decimation levels after the TIN"), "",
@@ -141,6 +144,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
                                             False, 0.0, maximum if maximum is not None else 1e9)
 
     def check_settings(self, parameters, context):
+        """Levels, classes and the scheduler address, checked before any tile runs (MeshError says why)."""
         levels = self.parameterAsString(parameters, self.LEVELS, context).strip()
         scheduler = self.parameterAsString(parameters, self.SCHEDULER, context).strip()
         if levels:
@@ -191,7 +195,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         return {self.EDGES: edges_id, self.SUMMARY: summary_id, self.OUTPUT_FOLDER: folder,
                 "TILES": len(outcomes), "EDGE_COUNT": count}
 
-    def _pool(self, parameters, context, feedback, tiles):
+    def _pool(self, parameters, context, feedback, tiles, levels):
         scheduler = self.parameterAsString(parameters, self.SCHEDULER, context).strip()
         if scheduler:
             from ..core.tile_dask import DaskPool
@@ -199,14 +203,14 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             pool = DaskPool(scheduler)
             feedback.pushInfo(self.tr("On the Dask cluster at {} ({} workers)").format(scheduler, pool.workers))
             return pool
-        workers = self.parameterAsInt(parameters, self.WORKERS, context) or local_workers(tiles)
+        workers = self.parameterAsInt(parameters, self.WORKERS, context) or local_workers(tiles, levels)
         feedback.pushInfo(self.tr("On {} local worker processes").format(workers))
         return LocalPool(find_interpreter(configured_interpreter()), workers)
 
     def _run(self, parameters, context, feedback, tiles, params, folder, crs):
         """The tiles' outcomes; a cancel (core's Canceled) ends the run in the base class."""
         meshes = os.path.join(folder, "meshes") if params.write_meshes else None
-        pool = self._pool(parameters, context, feedback, tiles)
+        pool = self._pool(parameters, context, feedback, tiles, bool(params.levels))
         return run_region(tiles, params, folder, pool, lambda f: feedback.setProgress(RUN_SHARE * f),
                           feedback.isCanceled, lambda outcome: self._log(feedback, outcome), meshes, crs)
 

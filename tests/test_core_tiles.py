@@ -16,7 +16,7 @@ from tin_edge_detection.core.pointcloud import read_class_points
 from tin_edge_detection.core.tile_job import TileParams, circumcircles, read_result, unverified_faces
 from tin_edge_detection.core.tile_layout import in_core, read_layout, region_crs
 from tin_edge_detection.core.tile_manifest import MANIFEST
-from tin_edge_detection.core.tile_run import LocalPool, TilesFailed, run_region
+from tin_edge_detection.core.tile_run import LocalPool, TilesFailed, local_workers, run_region
 
 def region_edges(outcomes):
     keys, angles = [], []
@@ -75,6 +75,18 @@ def test_a_vpc_lists_tiles_by_relative_href_and_proj_bbox(tmp_path):
     vpc.write_text(json.dumps({"type": "FeatureCollection", "features": features}))
     from_vpc, from_folder = read_layout(str(vpc)), read_layout(str(tmp_path))
     assert [(t.path, t.core) for t in from_vpc] == [(t.path, t.core) for t in from_folder]
+
+
+def test_local_workers_are_as_many_as_cores_unless_memory_holds_fewer(tmp_path):
+    from tin_edge_detection.core.tile_run import BYTES_PER_TILE_POINT
+
+    tiles = read_layout(square_tiles(str(tmp_path)))
+    per_tile = tiles[0].points * 1.25 * BYTES_PER_TILE_POINT
+    assert local_workers(tiles, available=10**15) == os.cpu_count()
+    assert local_workers(tiles, available=int(1.5 * per_tile)) == 1
+    assert local_workers(tiles, available=0) == 1
+    assert local_workers(tiles, available=int(2.5 * per_tile)) == min(os.cpu_count(), 2)
+    assert local_workers(tiles, levels=True, available=int(2.5 * per_tile)) == 1  # MeshLab's share on top
 
 
 def test_tiles_in_two_crss_are_refused_and_one_crs_is_the_regions(tmp_path):
@@ -137,12 +149,12 @@ def test_ign_sample_in_2x2_tiles_gives_exactly_the_single_runs_edges(ign_tiles, 
 def test_a_rerun_with_the_same_parameters_skips_every_tile(ign_tiles, tmp_path):
     _, paths, _ = ign_tiles
     tiles = read_layout(paths)
-    params = TileParams(max_edge_length=50.0, threshold=40.0)
+    params = TileParams(threshold=40.0)
     first = run_region(tiles, params, str(tmp_path), LocalPool(find_interpreter(), 2))
     again = run_region(tiles, params, str(tmp_path), LocalPool(find_interpreter(), 2))
     assert [o.skipped for o in first] == [False] * 4 and [o.skipped for o in again] == [True] * 4
     assert [o.figures for o in again] == [o.figures for o in first]
-    other = run_region(tiles[:1], TileParams(max_edge_length=50.0, threshold=45.0), str(tmp_path),
+    other = run_region(tiles[:1], TileParams(threshold=45.0), str(tmp_path),
                        LocalPool(find_interpreter(), 1))
     assert not other[0].skipped and other[0].result != first[0].result
     runs = json.loads((tmp_path / MANIFEST).read_text())["runs"]
@@ -178,7 +190,7 @@ def test_cancel_stops_the_scheduled_tiles_within_a_second_and_the_manifest_lists
         stop.set()  # cancel as soon as one tile is done, while the next one runs
 
     with pytest.raises(Canceled):
-        run_region(tiles, TileParams(max_edge_length=50.0, levels="0.2, 0.2, 0.2"), str(tmp_path),
+        run_region(tiles, TileParams(levels="0.2, 0.2, 0.2"), str(tmp_path),
                    LocalPool(find_interpreter(), 1), log=log, is_canceled=stop.is_set)
     assert time.monotonic() - canceled_at[0] < 1.0
     (run,) = json.loads((tmp_path / MANIFEST).read_text())["runs"].values()
@@ -192,7 +204,7 @@ def test_the_dask_path_gives_the_local_paths_edges(ign_tiles, tmp_path):
 
     _, paths, _ = ign_tiles
     tiles = read_layout(paths)
-    params = TileParams(max_edge_length=50.0, levels="0.2")
+    params = TileParams(levels="0.2")
     local = run_region(tiles, params, str(tmp_path / "local"), LocalPool(find_interpreter(), 2))
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                                   dashboard_address=None) as cluster:
@@ -203,6 +215,28 @@ def test_the_dask_path_gives_the_local_paths_edges(ign_tiles, tmp_path):
         (_, ours), (_, theirs) = read_result(a.result), read_result(b.result)
         assert all(np.array_equal(ours[name], theirs[name]) for name in ours)
     assert sum(o.figures["edges"][1] for o in remote) > 0  # the level was decimated on the cluster
+
+
+def test_cancel_on_the_dask_path_returns_within_a_second_with_a_consistent_manifest(ign_tiles, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    from tin_edge_detection.core.tile_dask import DaskPool
+
+    _, paths, _ = ign_tiles
+    finished, stop, canceled_at = [], threading.Event(), []
+
+    def log(outcome):
+        finished.append(outcome.name)
+        canceled_at.append(time.monotonic())
+        stop.set()
+
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster:
+        with pytest.raises(Canceled):
+            run_region(read_layout(paths), TileParams(levels="0.2, 0.2, 0.2"), str(tmp_path),
+                       DaskPool(cluster.scheduler_address), log=log, is_canceled=stop.is_set)
+        assert time.monotonic() - canceled_at[0] < 1.0
+    (run,) = json.loads((tmp_path / MANIFEST).read_text())["runs"].values()
+    assert list(run["tiles"]) == finished and len(finished) == 1
 
 
 def test_no_scheduler_at_the_address_is_a_clear_error():

@@ -171,7 +171,7 @@ def test_a_corrupt_input_gives_a_clear_message(provider, tmp_path):
 
     broken = tmp_path / "broken.ply"
     broken.write_bytes(b"ply\nformat binary_little_endian 1.0\nelement vertex 10\n" + os.urandom(64))
-    with pytest.raises(QgsProcessingException, match="Cannot read mesh broken.ply"):
+    with pytest.raises(QgsProcessingException, match="broken.ply is corrupt: its header has no end_header"):
         run({"INPUT": str(broken), "LEVELS": "0.2", "OUTPUT_FOLDER": str(tmp_path / "levels"),
              "TABLE": "TEMPORARY_OUTPUT"})
     assert not (tmp_path / "levels").exists()

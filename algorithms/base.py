@@ -223,14 +223,14 @@ def is_file_path(value):
 def split_paths(text):
     """The paths of a ';'-separated list, where a path may itself hold ';'.
 
-    From each part on, the fewest parts that join into an existing file are one
-    path; a part that starts no existing file stays a path of its own.
+    From each part on, the fewest parts that join into an existing file or folder
+    are one path; a part that starts none stays a path of its own.
     """
     parts = text.split(";")
     paths, start = [], 0
     while start < len(parts):
         end = next((end for end in range(start + 1, len(parts) + 1)
-                    if os.path.isfile(";".join(parts[start:end]).strip())), start + 1)
+                    if os.path.exists(";".join(parts[start:end]).strip())), start + 1)
         paths.append(";".join(parts[start:end]).strip())
         start = end
     return [path for path in paths if path]

@@ -23,7 +23,14 @@ from ..core.tile_job import DEFAULT_HALO, NO_PERSISTENCE, TileParams, read_resul
 from ..core.tile_layout import read_layout, region_crs
 from ..core.tile_run import LocalPool, local_workers, run_region
 from ..core.wkb import segments_wkb
-from .base import TinEdgesAlgorithm, add_edge_type_input, configured_interpreter, crs_from_text, refuse_geographic
+from .base import (
+    TinEdgesAlgorithm,
+    add_edge_type_input,
+    configured_interpreter,
+    crs_from_text,
+    refuse_geographic,
+    split_paths,
+)
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle
 
@@ -176,7 +183,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         text = self.parameterAsString(parameters, self.INPUT, context)
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
         params = self._params(parameters, context)
-        tiles = read_layout([part.strip() for part in text.split(";") if part.strip()])
+        tiles = read_layout(split_paths(text))
         crs = region_crs(tiles)
         source_crs = crs_from_text(crs)
         refuse_geographic(self, source_crs)

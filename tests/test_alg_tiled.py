@@ -79,3 +79,21 @@ def test_a_failed_tile_ends_the_run_with_its_name_and_no_layer(provider, tmp_pat
         })
     assert not (tmp_path / "edges.gpkg").exists()
     assert (tmp_path / "results" / MANIFEST).exists()
+
+
+def test_tile_paths_holding_semicolons_are_read_whole(provider, tmp_path):
+    import processing
+
+    from tests.synthetic import write_synthetic_las
+
+    folder = tmp_path / "survey;2024"
+    folder.mkdir()
+    whole = str(tmp_path / "whole.laz")
+    write_synthetic_las(whole, size=60.0, spacing=1.0, origin=(450000.0, 5400000.0), epsg=32632)
+    paths = split_las(whole, str(folder))
+    for given in (";".join(paths), str(folder)):
+        out = tmp_path / f"out{len(given)}"
+        result = processing.run("tinedges:tiledworkflow", {
+            "INPUT": given, "WORKERS": 1, "OUTPUT_FOLDER": str(out / "results"),
+            "EDGES": str(out / "edges.gpkg"), "SUMMARY": str(out / "summary.csv")})
+        assert result["TILES"] == 4 and result["EDGE_COUNT"] > 0

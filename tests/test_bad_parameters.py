@@ -30,12 +30,14 @@ OUTPUTS = {
     "tinedges:decimatemesh": {"OUTPUT_FOLDER": "levels", "TABLE": "levels.csv"},
     "tinedges:edgehierarchy": {"LEVELS_FOLDER": "hierarchy", "EDGES": "all.gpkg", "SUMMARY": "all.csv"},
     "tinedges:triangulateground": {"OUTPUT": "tin.ply"},
+    "tinedges:tiledworkflow": {"OUTPUT_FOLDER": "results", "EDGES": "edges.gpkg", "SUMMARY": "summary.csv"},
 }
+CLOUD_ALGORITHMS = ("tinedges:triangulateground", "tinedges:tiledworkflow")
 
 
 def params(algorithm, inputs, folder, **changes):
     """A run that would succeed, with every output in `folder`, changed by `changes`."""
-    source = inputs["cloud"] if algorithm == "tinedges:triangulateground" else inputs["mesh"]
+    source = inputs["cloud"] if algorithm in CLOUD_ALGORITHMS else inputs["mesh"]
     if algorithm == "tinedges:anglehistogram":
         source = [source]
     levels = {"LEVELS": "0.5"} if algorithm in ("tinedges:decimatemesh", "tinedges:edgehierarchy") else {}
@@ -51,20 +53,21 @@ def number_parameters(algorithm):
 
 NUMBER_CASES = [
     (algorithm, name, value)
-    for algorithm in MESH_ALGORITHMS + ("tinedges:triangulateground",)
+    for algorithm in MESH_ALGORITHMS + CLOUD_ALGORITHMS
     for name in {
         "tinedges:detectedges": ("THRESHOLD", "MIN_LINE_LENGTH"),
         "tinedges:anglehistogram": ("BIN_WIDTH", "THRESHOLD", "MAD_K", "TOP_PERCENT"),
         "tinedges:decimatemesh": ("QUALITY_THRESHOLD", "BOUNDARY_WEIGHT", "PLANAR_WEIGHT"),
         "tinedges:edgehierarchy": ("THRESHOLD", "TOLERANCE"),
         "tinedges:triangulateground": ("MAX_EDGE_LENGTH",),
+        "tinedges:tiledworkflow": ("HALO", "MAX_EDGE_LENGTH", "THRESHOLD", "TOLERANCE", "WORKERS"),
     }[algorithm]
     for value in (float("nan"), float("inf"))
 ]
 
 
 def test_the_cases_cover_every_number_parameter(provider):
-    for algorithm in MESH_ALGORITHMS + ("tinedges:triangulateground",):
+    for algorithm in MESH_ALGORITHMS + CLOUD_ALGORITHMS:
         covered = {name for alg, name, _ in NUMBER_CASES if alg == algorithm}
         assert covered == set(number_parameters(algorithm)), algorithm
 

@@ -94,3 +94,21 @@ def test_bad_settings_are_refused_in_words_before_any_tile_runs(provider, tmp_pa
     parameters = {"INPUT": str(tmp_path), "OUTPUT_FOLDER": str(tmp_path / "results"), **settings}
     ok, text = algorithm.checkParameterValues(parameters, QgsProcessingContext())
     assert not ok and message in text
+
+
+def test_tile_paths_holding_semicolons_are_read_whole(provider, tmp_path):
+    import processing
+
+    from tests.synthetic import write_synthetic_las
+
+    folder = tmp_path / "survey;2024"
+    folder.mkdir()
+    whole = str(tmp_path / "whole.laz")
+    write_synthetic_las(whole, size=60.0, spacing=1.0, origin=(450000.0, 5400000.0), epsg=32632)
+    paths = split_las(whole, str(folder))
+    for given in (";".join(paths), str(folder)):
+        out = tmp_path / f"out{len(given)}"
+        result = processing.run("tinedges:tiledworkflow", {
+            "INPUT": given, "WORKERS": 1, "OUTPUT_FOLDER": str(out / "results"),
+            "EDGES": str(out / "edges.gpkg"), "SUMMARY": str(out / "summary.csv")})
+        assert result["TILES"] == 4 and result["EDGE_COUNT"] > 0

@@ -235,7 +235,7 @@
     <message>
       <location filename="../algorithms/base.py" />
       <source>Canceled: nothing this run wrote is kept, and what was there before is unchanged.</source>
-      <translation type="unfinished" />
+      <translation>Zrušené: nič, čo tento beh zapísal, sa neponechá a to, čo tu bolo predtým, zostáva nezmenené.</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
@@ -245,7 +245,7 @@
     <message>
       <location filename="../algorithms/base.py" />
       <source>Cannot write or read {}: {}</source>
-      <translation type="unfinished" />
+      <translation>Nemožno zapísať ani načítať {}: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
@@ -281,12 +281,12 @@
     <message>
       <location filename="../algorithms/base.py" />
       <source>Low threshold for hysteresis (degrees, 0 = off)</source>
-      <translation type="unfinished" />
+      <translation>Dolná prahová hodnota pre hysteréziu (stupne, 0 = vypnuté)</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
       <source>Above 0, the edges above the threshold are kept together with the edges above this low threshold that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a rim is followed through its weaker stretches, weak edges on their own stay out.</source>
-      <translation type="unfinished" />
+      <translation>Pri hodnote nad 0 sa hrany nad prahovou hodnotou ponechajú spolu s hranami nad touto dolnou prahovou hodnotou, ktoré sa na ne napájajú cez hrany rovnakej konvexnosti (hysterézia ako v Cannyho detektore na obrazoch): okraj sa sleduje aj cez slabšie úseky, osamotené slabé hrany zostanú mimo.</translation>
     </message>
     <message>
       <location filename="../algorithms/base.py" />
@@ -434,7 +434,7 @@
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>A table without geometry, one row for the original (level 0) and one per level (the paper's Tab. 3): level, step as given, vertices and faces as written, the faces removed after MeshLab (both sides of back-to-back flaps its collapses leave, and duplicates; on the original: the cleaning on reading) and the folded faces (facing down against the rest: the surface folded over itself).</source>
-      <translation type="unfinished" />
+      <translation>Tabuľka bez geometrie, jeden riadok pre pôvodnú sieť (úroveň 0) a jeden na každú úroveň (Tab. 3 v článku): úroveň, krok v zadanom tvare, vrcholy a trojuholníky v zapísanom stave, trojuholníky odstránené po spracovaní v MeshLab (obe strany dvojíc trojuholníkov priliehajúcich rubom k sebe, ktoré po sebe jeho kolapsy hrán zanechávajú, a duplicity; pri pôvodnej sieti: čistenie pri načítaní) a preložené trojuholníky (otočené lícom nadol oproti zvyšku: povrch preložený sám cez seba).</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -494,7 +494,7 @@
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Avoid collapses that flip faces, keeping the surface's orientation. On here for terrain: over four levels of a quarry and an IGN tile it leaves 9 and 8 folded (downward) faces instead of 27 and 52, at about the same vertical distance to the input. MeshLab's default: off.</source>
-      <translation type="unfinished" />
+      <translation>Zabráni kolapsom hrán, ktoré prevracajú trojuholníky, takže sa zachová orientácia povrchu. Pre terén je zapnuté: na štyroch úrovniach lomu a dlaždice IGN ponechá 9 a 8 preložených trojuholníkov (otočených nadol) namiesto 27 a 52, pri približne rovnakej vertikálnej vzdialenosti od vstupu. Predvolené v MeshLab: vypnuté.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -569,7 +569,7 @@
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Level {} ({}): {:,} faces, {:,} vertices; {:,} faces removed after MeshLab (back-to-back flaps, duplicates), {:,} folded faces (facing down)</source>
-      <translation type="unfinished" />
+      <translation>Úroveň {} ({}): {:,} trojuholníkov, {:,} vrcholov; {:,} trojuholníkov odstránených po spracovaní v MeshLab (dvojice priliehajúce rubom k sebe, duplicity), {:,} preložených trojuholníkov (otočených lícom nadol)</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -594,7 +594,7 @@
     <message>
       <location filename="../algorithms/dependencies.py" />
       <source>TIN Edge Detection needs the Python packages {} installed for QGIS: click Install in the message bar QGIS shows when it starts, or run the algorithm Install Python dependencies (tinedges:installdependencies, also from qgis_process).</source>
-      <translation type="unfinished" />
+      <translation>Detekcia hrán v TIN potrebuje, aby boli pre QGIS nainštalované balíky Pythonu {}: kliknite na Inštalovať v lište správ, ktorú QGIS zobrazí pri spustení, alebo spustite algoritmus Inštalácia závislostí Pythonu (tinedges:installdependencies, aj z qgis_process).</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -748,7 +748,7 @@
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>{:,} of {:,} interior edges are above {:g}° or above {:g}° joined to them ({:.2f} %)</source>
-      <translation type="unfinished" />
+      <translation>{:,} z {:,} vnútorných hrán je nad {:g}° alebo nad {:g}° s napojením na ne ({:.2f} %)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -768,7 +768,7 @@
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Not single-valued in plan: oriented alike with their neighbours, {:,} faces face down (folds such as decimation leaves, or overhangs) or the mesh has vertical faces; {:,} faces flipped</source>
-      <translation type="unfinished" />
+      <translation>Povrch nie je v pôdoryse jednoznačný: pri orientácii zhodnej so susedmi je {:,} trojuholníkov otočených lícom nadol (preloženia, aké zanecháva decimácia, alebo previsy) alebo sieť obsahuje zvislé trojuholníky; prevrátených trojuholníkov: {:,}</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -793,7 +793,7 @@
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>The paper's central idea as one run: decimate a TIN into levels of detail (MeshLab's QECD), detect the edges at every level and find which of them survive. Terrace rims and quarry walls stay prominent up to the coarsest level, while minor breaks vanish after the first.&lt;br&gt;&lt;br&gt;Levels are numbered as in the paper's Tab. 3: the original, then levels 1…n, one per step of the sequence, in the file names, the tables, the layers and the log alike. Each edge of level 1 gets a persistence: the last level k up to which it has a match at every level 2…k in turn, a match being an edge of the same convexity, running within {:g}° of its direction, within the tolerance of at least {:g} % of its length (1 = no match at level 2). The summary gives, per level, the share of level-1 edges that persist that far and the share that random segments of the same lengths and directions, placed uniformly inside the TIN, reach by the same rule: the persistence expected by chance. All levels' edges go into one layer with a level field, coloured as in the paper (level 2 yellow, 3 orange, 4 red, 5 burgundy, level 1 light), and drawn in the 3D view as lines slightly above the surface. The summary table joins the paper's Tab. 3 and Tab. 5; the report shows the angle histograms of every level.&lt;br&gt;&lt;br&gt;Give a mesh, or a point cloud: its ground points are then triangulated first with the triangulation algorithm's defaults.</source>
-      <translation type="unfinished" />
+      <translation>Ústredná myšlienka článku v jednom behu: decimovať TIN na úrovne podrobnosti (QECD v MeshLab), detegovať hrany na každej úrovni a zistiť, ktoré z nich pretrvajú. Okraje terás a steny lomu zostávajú výrazné až po najhrubšiu úroveň, kým menšie lomy terénu po prvej zmiznú.&lt;br&gt;&lt;br&gt;Úrovne sú číslované ako v Tab. 3 článku: pôvodná sieť, potom úrovne 1…n, jedna na každý krok postupnosti, rovnako v názvoch súborov, tabuľkách, vrstvách aj v protokole. Každá hrana úrovne 1 dostane perzistenciu: poslednú úroveň k, po ktorú má zhodu postupne na každej úrovni 2…k, pričom zhodou je hrana rovnakej konvexnosti so smerom odchýleným najviac o {:g}° a ležiaca v tolerancii aspoň na {:g} % svojej dĺžky (1 = žiadna zhoda na úrovni 2). Súhrn uvádza pre každú úroveň podiel hrán úrovne 1, ktoré pretrvajú až po ňu, a podiel, ktorý podľa rovnakého pravidla dosiahnu náhodné úsečky rovnakých dĺžok a smerov rovnomerne rozmiestnené vnútri TIN: perzistenciu očakávanú náhodou. Hrany všetkých úrovní idú do jednej vrstvy s poľom úrovne, zafarbené ako v článku (úroveň 2 žltá, 3 oranžová, 4 červená, 5 bordová, úroveň 1 svetlá), a v 3D zobrazení sa vykreslia ako línie mierne nad povrchom. Súhrnná tabuľka spája Tab. 3 a Tab. 5 článku; správa zobrazuje histogramy uhlov každej úrovne.&lt;br&gt;&lt;br&gt;Zadajte sieť alebo mračno bodov: jeho body terénu sa potom najprv striangulujú s predvolenými nastaveniami algoritmu triangulácie.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -808,7 +808,7 @@
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of the previous level; each step makes one level. A first target at or above the input's size leaves the input as it is: level 1 is then the input. The default is the paper's sequence.</source>
-      <translation type="unfinished" />
+      <translation>Ako v algoritme decimácie: celé číslo je cieľový počet trojuholníkov, číslo menšie ako 1 podiel predchádzajúcej úrovne; každý krok vytvorí jednu úroveň. Prvý cieľ rovný veľkosti vstupu alebo väčší ponechá vstup bez zmeny: úrovňou 1 je potom vstup. Predvolená je postupnosť z článku.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -843,7 +843,7 @@
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source> With suggested thresholds, each level's low threshold is half its suggestion instead.</source>
-      <translation type="unfinished" />
+      <translation> Pri navrhnutých prahových hodnotách je dolnou prahovou hodnotou každej úrovne namiesto toho polovica jej návrhu.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -873,7 +873,7 @@
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>3D lines of the detected edges of every level: level, angle, convexity, 3D length, and on level 1 the persistence.</source>
-      <translation type="unfinished" />
+      <translation>3D línie detegovaných hrán každej úrovne: úroveň, uhol, konvexnosť, 3D dĺžka a na úrovni 1 perzistencia.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -883,7 +883,7 @@
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>One row per level (1…n): faces, vertices, interior edges, threshold, edges above it and their percent, the match tolerance (the paper's Tab. 3 and 5), the folded faces (facing down: where the decimation folded the surface over itself), the percent of level-1 edges that persist to the level and the percent expected by chance.</source>
-      <translation type="unfinished" />
+      <translation>Jeden riadok na úroveň (1…n): trojuholníky, vrcholy, vnútorné hrany, prahová hodnota, hrany nad ňou a ich percento, tolerancia zhody (Tab. 3 a 5 v článku), preložené trojuholníky (otočené lícom nadol: kde decimácia preložila povrch sám cez seba), percento hrán úrovne 1, ktoré pretrvajú po danú úroveň, a percento očakávané náhodou.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -898,22 +898,22 @@
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Edges detected at level 1</source>
-      <translation type="unfinished" />
+      <translation>Hrany detegované na úrovni 1</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Level-1 edges that persist to the coarsest level</source>
-      <translation type="unfinished" />
+      <translation>Hrany úrovne 1, ktoré pretrvajú po najhrubšiu úroveň</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Percent of level-1 edges that persist to the coarsest level</source>
-      <translation type="unfinished" />
+      <translation>Percento hrán úrovne 1, ktoré pretrvajú po najhrubšiu úroveň</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Percent expected by chance at the coarsest level</source>
-      <translation type="unfinished" />
+      <translation>Percento očakávané náhodou na najhrubšej úrovni</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -934,7 +934,7 @@
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Level 1 is the input ({:,} faces): the first target of {:,} faces is not below it</source>
-      <translation type="unfinished" />
+      <translation>Úrovňou 1 je vstup ({:,} trojuholníkov): prvý cieľ {:,} trojuholníkov nie je menší</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -944,7 +944,7 @@
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>{:,} of {:,} level-1 edges persist to level {}</source>
-      <translation type="unfinished" />
+      <translation>{:,} z {:,} hrán úrovne 1 pretrvá po úroveň {}</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -959,162 +959,162 @@
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>Evaluate edges against reference lines</source>
-      <translation type="unfinished" />
+      <translation>Vyhodnotenie hrán voči referenčným líniám</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>Measures detected edges against reference breaklines (surveyed, or drawn from an orthophoto), as Heipke et al. (1997) measure road extraction. Both are compared in plan within a buffer: &lt;b&gt;completeness&lt;/b&gt; is the share of the reference length with a detected line within the buffer, &lt;b&gt;correctness&lt;/b&gt; the share of the detected length with the reference within the buffer, &lt;b&gt;quality&lt;/b&gt; the matched detected length over the detected length plus the unmatched reference length, and the &lt;b&gt;RMS offset&lt;/b&gt; the root mean square distance of the matched detected length to the reference.&lt;br&gt;&lt;br&gt;With a level field (the edge hierarchy's 'level'), every level is measured on its own, one row each in the table; the output numbers are those of the lowest level. A buffer of one point spacing is the usual choice.</source>
-      <translation type="unfinished" />
+      <translation>Porovná detegované hrany s referenčnými lomovými čiarami (zameranými alebo zakreslenými z ortofotomapy) tak, ako Heipke et al. (1997) hodnotia extrakciu ciest. Obe sa porovnávajú v pôdoryse v rámci obalovej zóny: &lt;b&gt;úplnosť&lt;/b&gt; je podiel dĺžky referencie, pri ktorej sa v obalovej zóne nachádza detegovaná línia, &lt;b&gt;správnosť&lt;/b&gt; podiel detegovanej dĺžky, pri ktorej sa v obalovej zóne nachádza referencia, &lt;b&gt;kvalita&lt;/b&gt; je priradená detegovaná dĺžka vydelená súčtom detegovanej dĺžky a nepriradenej dĺžky referencie a &lt;b&gt;RMS odchýlka&lt;/b&gt; je stredná kvadratická vzdialenosť priradenej detegovanej dĺžky od referencie.&lt;br&gt;&lt;br&gt;S poľom úrovne (pole 'level' hierarchie hrán) sa každá úroveň meria samostatne, každá v jednom riadku tabuľky; výstupné čísla sú čísla najnižšej úrovne. Obvyklou voľbou je obalová zóna so šírkou rovnou vzdialenosti bodov.</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>Detected edges</source>
-      <translation type="unfinished" />
+      <translation>Detegované hrany</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>A line layer of detected edges, such as the output of 'Detect edges' or of 'Edge hierarchy across decimation levels'.</source>
-      <translation type="unfinished" />
+      <translation>Líniová vrstva detegovaných hrán, napríklad výstup algoritmu „Detekcia hrán (uhol normál)“ alebo „Hierarchia hrán naprieč úrovňami decimácie“.</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>Reference lines</source>
-      <translation type="unfinished" />
+      <translation>Referenčné línie</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>The true breaklines, any line layer; it is reprojected to the detected edges' CRS.</source>
-      <translation type="unfinished" />
+      <translation>Skutočné lomové čiary, ľubovoľná líniová vrstva; transformuje sa do SRS detegovaných hrán.</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>Buffer</source>
-      <translation type="unfinished" />
+      <translation>Obalová zóna</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>How far (in plan, in the detected layer's units) a detected line may lie from the reference and still count as found: one point spacing of the survey is usual.</source>
-      <translation type="unfinished" />
+      <translation>Ako ďaleko (v pôdoryse, v jednotkách detegovanej vrstvy) môže detegovaná línia ležať od referencie, aby sa ešte považovala za nájdenú: obvyklá je hodnota rovná vzdialenosti bodov merania.</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>Level field</source>
-      <translation type="unfinished" />
+      <translation>Pole úrovne</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>A field that groups the detected edges (the decimation level): each value is measured on its own. Empty, or absent from the layer: all edges together.</source>
-      <translation type="unfinished" />
+      <translation>Pole, ktoré zoskupuje detegované hrany (úroveň decimácie): každá hodnota sa meria samostatne. Prázdne alebo vo vrstve chýba: všetky hrany spolu.</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>Evaluation table</source>
-      <translation type="unfinished" />
+      <translation>Tabuľka vyhodnotenia</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>One row per level (or one for all edges): detected and reference length, completeness, correctness, quality and RMS offset.</source>
-      <translation type="unfinished" />
+      <translation>Jeden riadok na úroveň (alebo jeden pre všetky hrany): detegovaná a referenčná dĺžka, úplnosť, správnosť, kvalita a RMS odchýlka.</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>Completeness</source>
-      <translation type="unfinished" />
+      <translation>Úplnosť</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>Correctness</source>
-      <translation type="unfinished" />
+      <translation>Správnosť</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>Quality</source>
-      <translation type="unfinished" />
+      <translation>Kvalita</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>RMS offset</source>
-      <translation type="unfinished" />
+      <translation>RMS odchýlka</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>Both the detected edges and the reference lines are needed.</source>
-      <translation type="unfinished" />
+      <translation>Potrebné sú detegované hrany aj referenčné línie.</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>The detected edges have no field '{}': all of them are measured together</source>
-      <translation type="unfinished" />
+      <translation>Detegované hrany nemajú pole '{}': všetky sa merajú spolu</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>The reference layer holds no line.</source>
-      <translation type="unfinished" />
+      <translation>Referenčná vrstva neobsahuje žiadnu líniu.</translation>
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
       <source>{}: completeness {:.3f}, correctness {:.3f}, quality {:.3f}, RMS offset {:.3f}</source>
-      <translation type="unfinished" />
+      <translation>{}: úplnosť {:.3f}, správnosť {:.3f}, kvalita {:.3f}, RMS odchýlka {:.3f}</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>Install Python dependencies</source>
-      <translation type="unfinished" />
+      <translation>Inštalácia závislostí Pythonu</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>Installs the Python packages the plugin needs (trimesh, laspy, lazrs, startinpy and pymeshlab, at the versions it was tested with) with QGIS's own Python and pip, into a folder of the QGIS profile that upgrading the plugin keeps. numpy stays QGIS's. Needs a connection to the Python package index, or a folder of wheels (offline).</source>
-      <translation type="unfinished" />
+      <translation>Nainštaluje balíky Pythonu, ktoré zásuvný modul potrebuje (trimesh, laspy, lazrs, startinpy a pymeshlab, vo verziách, s ktorými bol testovaný), pomocou vlastného Pythonu a pipu QGIS do priečinka profilu QGIS, ktorý sa pri aktualizácii zásuvného modulu zachová. numpy zostáva z QGIS. Potrebuje pripojenie k indexu balíkov Pythonu alebo priečinok so súbormi wheel (offline).</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>Wheelhouse folder (offline install)</source>
-      <translation type="unfinished" />
+      <translation>Priečinok so súbormi wheel (inštalácia offline)</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>A folder with the packages' wheel files (made with pip download --no-deps -r requirements.txt); pip then installs from it alone, without the network. Default: the provider setting, else the TINEDGES_WHEELHOUSE environment variable.</source>
-      <translation type="unfinished" />
+      <translation>Priečinok so súbormi wheel balíkov (vytvorenými príkazom pip download --no-deps -r requirements.txt); pip potom inštaluje len z neho, bez siete. Predvolené: nastavenie poskytovateľa, inak premenná prostredia TINEDGES_WHEELHOUSE.</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>Reinstall</source>
-      <translation type="unfinished" />
+      <translation>Preinštalovať</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>Install again even when every package is already there at its version.</source>
-      <translation type="unfinished" />
+      <translation>Nainštalovať znova, aj keď je každý balík už prítomný v požadovanej verzii.</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>Packages folder</source>
-      <translation type="unfinished" />
+      <translation>Priečinok balíkov</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>Installed packages</source>
-      <translation type="unfinished" />
+      <translation>Nainštalované balíky</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>Every package is installed at its version ({}).</source>
-      <translation type="unfinished" />
+      <translation>Všetky balíky sú nainštalované v požadovanej verzii ({}).</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>Installing {} into {}</source>
-      <translation type="unfinished" />
+      <translation>Inštaluje sa {} do {}</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>Cannot replace {}: {}; restart QGIS and run this again.</source>
-      <translation type="unfinished" />
+      <translation>Nemožno nahradiť {}: {}; reštartujte QGIS a spustite to znova.</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>The packages were installed into {}, but Python still finds {} first; restart QGIS.</source>
-      <translation type="unfinished" />
+      <translation>Balíky sa nainštalovali do {}, ale Python stále najprv nachádza {}; reštartujte QGIS.</translation>
     </message>
     <message>
       <location filename="../algorithms/parameters.py" />
@@ -1134,37 +1134,37 @@
     <message>
       <location filename="../algorithms/run_outputs.py" />
       <source>{} is a file, not a folder: {}</source>
-      <translation type="unfinished" />
+      <translation>{} je súbor, nie priečinok: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/run_outputs.py" />
       <source>{}: the folder {} cannot be created, {} is a file.</source>
-      <translation type="unfinished" />
+      <translation>{}: priečinok {} nemožno vytvoriť, {} je súbor.</translation>
     </message>
     <message>
       <location filename="../algorithms/run_outputs.py" />
       <source>{}: the folder {} cannot be written.</source>
-      <translation type="unfinished" />
+      <translation>{}: do priečinka {} nemožno zapisovať.</translation>
     </message>
     <message>
       <location filename="../algorithms/run_outputs.py" />
       <source>{} would overwrite the input {}: choose another file.</source>
-      <translation type="unfinished" />
+      <translation>Výstup {} by prepísal vstup {}: zvoľte iný súbor.</translation>
     </message>
     <message>
       <location filename="../algorithms/run_outputs.py" />
       <source>{} and {} would both be written to {}: choose two different files.</source>
-      <translation type="unfinished" />
+      <translation>Výstupy {} a {} by sa oba zapísali do {}: zvoľte dva rôzne súbory.</translation>
     </message>
     <message>
       <location filename="../algorithms/run_outputs.py" />
       <source>An output would overwrite the input {}.</source>
-      <translation type="unfinished" />
+      <translation>Výstup by prepísal vstup {}.</translation>
     </message>
     <message>
       <location filename="../algorithms/run_outputs.py" />
       <source>Could not write the table: {}</source>
-      <translation type="unfinished" />
+      <translation>Tabuľku nemožno zapísať: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/sinks.py" />
@@ -1189,187 +1189,187 @@
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>No tiles were given: a folder of LAS/LAZ tiles, a .vpc file, or files separated by ';'.</source>
-      <translation type="unfinished" />
+      <translation>Neboli zadané žiadne dlaždice: priečinok s dlaždicami LAS/LAZ, súbor .vpc alebo súbory oddelené znakom ';'.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Tiled workflow over a region</source>
-      <translation type="unfinished" />
+      <translation>Spracovanie oblasti po dlaždiciach</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Edge detection over many LAS/LAZ tiles (a national survey's 1 km² files) with one seamless result. Each tile is triangulated with a halo of its neighbours' points, optionally decimated into levels, its edges detected (and their persistence across the levels), and only the edges whose midpoint lies in the tile's own core are kept: an edge across a tile border is found, and kept exactly once.&lt;br&gt;&lt;br&gt;The tiles run in worker processes, as many at once as cores and memory allow, or on a Dask cluster given its scheduler address. Per-tile results and a manifest go into the output folder: run again with the same parameters and the tiles already done are skipped. A tile that fails is named with its error; the others go on, and the run then ends with an error listing the failed tiles, without merging.</source>
-      <translation type="unfinished" />
+      <translation>Detekcia hrán na mnohých dlaždiciach LAS/LAZ (súbory 1 km² z celoštátneho leteckého laserového skenovania) s jedným bezšvovým výsledkom. Každá dlaždica sa strianguluje s presahom bodov susedných dlaždíc, voliteľne sa decimuje na úrovne, detegujú sa jej hrany (a ich perzistencia naprieč úrovňami) a ponechajú sa len hrany, ktorých stred leží vo vlastnom jadre dlaždice: hrana cez hranicu dlaždíc sa nájde a ponechá práve raz.&lt;br&gt;&lt;br&gt;Dlaždice sa spracúvajú v pomocných procesoch, súčasne toľko, koľko dovolia jadrá a pamäť, alebo na klastri Dask zadanom adresou jeho plánovača. Výsledky jednotlivých dlaždíc a manifest sa ukladajú do výstupného priečinka: pri opätovnom spustení s rovnakými parametrami sa už hotové dlaždice preskočia. Dlaždica, ktorá zlyhá, sa uvedie s chybou; ostatné pokračujú a beh potom skončí chybou so zoznamom zlyhaných dlaždíc, bez zlúčenia.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>A folder of LAS/LAZ/COPC tiles, a virtual point cloud (.vpc, as QGIS makes), or tile files separated by ';'. The layout comes from the file headers (bounds), not from the names.</source>
-      <translation type="unfinished" />
+      <translation>Priečinok s dlaždicami LAS/LAZ/COPC, virtuálne mračno bodov (.vpc, aké vytvára QGIS) alebo súbory dlaždíc oddelené znakom ';'. Rozloženie sa určí z hlavičiek súborov (rozsahy), nie z názvov.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Tiles</source>
-      <translation type="unfinished" />
+      <translation>Dlaždice</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>ASPRS classes of the points to triangulate, separated by commas (2 = ground).</source>
-      <translation type="unfinished" />
+      <translation>Triedy ASPRS bodov, ktoré sa majú triangulovať, oddelené čiarkami (2 = terén).</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Point classes</source>
-      <translation type="unfinished" />
+      <translation>Triedy bodov</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Each tile is triangulated with its neighbours' points up to this distance beyond its bounds, so that its triangles along the cuts are the region's own. 50 m is enough for IGN LiDAR HD ground points (the 2x2 test of a 1 km² sample gives the single run's edges exactly); raise it where gaps in the ground points (large buildings, water) are wider. The summary's unverified_faces counts the triangles over a core whose circumcircle reaches past the halo.</source>
-      <translation type="unfinished" />
+      <translation>Každá dlaždica sa strianguluje s bodmi susedov do tejto vzdialenosti za jej hranicami, aby jej trojuholníky pozdĺž rezov boli tie isté ako v celej oblasti. Pre body terénu IGN LiDAR HD stačí 50 m (test 2x2 na vzorke 1 km² dáva presne hrany jedného behu); zväčšite ho tam, kde sú medzery v bodoch terénu (veľké budovy, voda) širšie. Hodnota unverified_faces v súhrne udáva počet trojuholníkov nad jadrom, ktorých opísaná kružnica siaha za presah.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Halo width (m)</source>
-      <translation type="unfinished" />
+      <translation>Šírka presahu (m)</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep all): long slivers along the region's outline and across gaps are not terrain.</source>
-      <translation type="unfinished" />
+      <translation>Trojuholníky s dlhšou hranou v pôdoryse sa vypustia ako v algoritme „Triangulácia bodov terénu“ (0 = ponechať všetky): dlhé úzke trojuholníky pozdĺž obrysu oblasti a cez medzery nie sú terén.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Maximum edge length (m)</source>
-      <translation type="unfinished" />
+      <translation>Maximálna dĺžka hrany (m)</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Decimation levels after the TIN</source>
-      <translation type="unfinished" />
+      <translation>Úrovne decimácie po TIN</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Empty: detection on each tile's TIN only. Otherwise QECD levels as in the decimation algorithm (for example '0.2, 0.2, 0.2, 0.2': each 20 % of the previous), and the finest level's edges get their persistence across them.</source>
-      <translation type="unfinished" />
+      <translation>Prázdne: detekcia len na TIN každej dlaždice. Inak úrovne QECD ako v algoritme decimácie (napríklad '0.2, 0.2, 0.2, 0.2': každá 20 % predchádzajúcej) a hrany najjemnejšej úrovne dostanú svoju perzistenciu naprieč nimi.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Edges whose dihedral angle is larger than this are selected, at every level.</source>
-      <translation type="unfinished" />
+      <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota, na každej úrovni.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>How near (in plan) a coarser level's edge must be to count as the same edge; 0 = half the expected edge length of each level, as in the edge hierarchy algorithm.</source>
-      <translation type="unfinished" />
+      <translation>Ako blízko (v pôdoryse) musí byť hrana hrubšej úrovne, aby sa považovala za tú istú hranu; 0 = polovica očakávanej dĺžky hrany každej úrovne, ako v algoritme hierarchie hrán.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Persistence tolerance (m)</source>
-      <translation type="unfinished" />
+      <translation>Tolerancia perzistencie (m)</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Local worker processes</source>
-      <translation type="unfinished" />
+      <translation>Lokálne pomocné procesy</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>How many tiles run at once on this machine; 0 = one per core, fewer when memory would not hold that many tiles.</source>
-      <translation type="unfinished" />
+      <translation>Koľko dlaždíc sa na tomto počítači spracúva súčasne; 0 = jedna na jadro, menej, ak by sa toľko dlaždíc nezmestilo do pamäte.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Dask scheduler address</source>
-      <translation type="unfinished" />
+      <translation>Adresa plánovača Dask</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Empty: local worker processes. Otherwise a dask.distributed scheduler such as tcp://host:8786; its workers need the plugin folder, the tiles and the output folder at the same paths as here (a shared file system), and the plugin's libraries (see the README).</source>
-      <translation type="unfinished" />
+      <translation>Prázdne: lokálne pomocné procesy. Inak plánovač dask.distributed, napríklad tcp://host:8786; jeho pracovné procesy potrebujú priečinok zásuvného modulu, dlaždice a výstupný priečinok na rovnakých cestách ako tu (zdieľaný súborový systém) a knižnice zásuvného modulu (pozri README).</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Folder for the per-tile results</source>
-      <translation type="unfinished" />
+      <translation>Priečinok pre výsledky jednotlivých dlaždíc</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>One .npz per tile and the manifest.json that lets a rerun skip the tiles already done.</source>
-      <translation type="unfinished" />
+      <translation>Jeden súbor .npz na dlaždicu a manifest.json, vďaka ktorému opätovný beh preskočí už hotové dlaždice.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Write per-tile level meshes</source>
-      <translation type="unfinished" />
+      <translation>Zapísať siete úrovní jednotlivých dlaždíc</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Also write each tile's TIN and levels (its core's faces) as PLY files into a 'meshes' folder inside the results folder.</source>
-      <translation type="unfinished" />
+      <translation>Zapíše aj TIN a úrovne každej dlaždice (trojuholníky jej jadra) ako súbory PLY do priečinka 'meshes' vo výstupnom priečinku výsledkov.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Edges of the region</source>
-      <translation type="unfinished" />
+      <translation>Hrany oblasti</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>3D lines: the fields of the edge detection and edge hierarchy algorithms plus the tile that holds each edge's midpoint. face_a and face_b number the faces of that tile's TIN or level.</source>
-      <translation type="unfinished" />
+      <translation>3D línie: polia algoritmov detekcie hrán a hierarchie hrán a navyše dlaždica, v ktorej leží stred každej hrany. face_a a face_b sú čísla trojuholníkov v TIN alebo úrovni tejto dlaždice.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Summary per tile</source>
-      <translation type="unfinished" />
+      <translation>Súhrn podľa dlaždíc</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>One row per tile: points, halo points, TIN size, edges, time.</source>
-      <translation type="unfinished" />
+      <translation>Jeden riadok na dlaždicu: body, body z presahu, veľkosť TIN, hrany, čas.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>The Dask scheduler address must look like tcp://host:8786, not '{}'.</source>
-      <translation type="unfinished" />
+      <translation>Adresa plánovača Dask musí mať tvar tcp://host:8786, nie '{}'.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Point classes must be whole numbers separated by commas, not '{}'</source>
-      <translation type="unfinished" />
+      <translation>Triedy bodov musia byť celé čísla oddelené čiarkami, nie '{}'</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Point classes must be codes from 0 to 255, not '{}'</source>
-      <translation type="unfinished" />
+      <translation>Triedy bodov musia byť kódy od 0 do 255, nie '{}'</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>{} tiles, {:,} points in their headers</source>
-      <translation type="unfinished" />
+      <translation>Počet dlaždíc: {}, bodov v ich hlavičkách: {:,}</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>On the Dask cluster at {} ({} workers)</source>
-      <translation type="unfinished" />
+      <translation>Na klastri Dask na adrese {} (pracovné procesy: {})</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>On {} local worker processes</source>
-      <translation type="unfinished" />
+      <translation>Počet lokálnych pomocných procesov: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Tile {} failed: {}</source>
-      <translation type="unfinished" />
+      <translation>Dlaždica {} zlyhala: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Tile {}{}: {:,} points + {:,} from the halo; TIN {:,} faces; edges per level {}; {} unverified faces over the core; {:.1f} s</source>
-      <translation type="unfinished" />
+      <translation>Dlaždica {}{}: {:,} bodov + {:,} z presahu; TIN {:,} trojuholníkov; hrany podľa úrovní {}; {} neoverených trojuholníkov nad jadrom; {:.1f} s</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source> (done before)</source>
-      <translation type="unfinished" />
+      <translation> (hotová už predtým)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1639,42 +1639,42 @@
     <message>
       <location filename="../gui/install_dependencies.py" />
       <source>Installing the Python packages of TIN Edge Detection…</source>
-      <translation type="unfinished" />
+      <translation>Inštalujú sa balíky Pythonu pre Detekciu hrán v TIN…</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
       <source>Cancel</source>
-      <translation type="unfinished" />
+      <translation>Zrušiť</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
       <source>TIN Edge Detection</source>
-      <translation type="unfinished" />
+      <translation>Detekcia hrán v TIN</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
       <source>The Python packages could not be installed: {}</source>
-      <translation type="unfinished" />
+      <translation>Balíky Pythonu sa nepodarilo nainštalovať: {}</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
       <source>needs the Python packages {}.</source>
-      <translation type="unfinished" />
+      <translation>potrebuje balíky Pythonu {}.</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
       <source>Install</source>
-      <translation type="unfinished" />
+      <translation>Inštalovať</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
       <source>Installs them with QGIS's own Python (pip) into {}</source>
-      <translation type="unfinished" />
+      <translation>Nainštaluje ich pomocou vlastného Pythonu QGIS (pip) do {}</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
       <source>The Python packages are installed in {}.</source>
-      <translation type="unfinished" />
+      <translation>Balíky Pythonu sú nainštalované v {}.</translation>
     </message>
     <message>
       <location filename="../processing_provider/provider.py" />
@@ -1684,7 +1684,7 @@
     <message>
       <location filename="../processing_provider/provider.py" />
       <source>Folder of wheels to install the Python dependencies from, offline (empty: the package index, or the TINEDGES_WHEELHOUSE environment variable)</source>
-      <translation type="unfinished" />
+      <translation>Priečinok so súbormi wheel, z ktorých sa závislosti Pythonu nainštalujú offline (prázdne: index balíkov alebo premenná prostredia TINEDGES_WHEELHOUSE)</translation>
     </message>
     <message>
       <location filename="../processing_provider/provider.py" />

@@ -13,7 +13,7 @@ VERSION := $(shell sed -n 's/^version=//p' metadata.txt)
 export QT_QPA_PLATFORM := offscreen
 export QGIS_PLUGINPATH := $(PLUGIN_PATH)
 
-.PHONY: setup test demo bench package deploy clean translations docs figures
+.PHONY: setup test lint demo bench package deploy clean translations docs figures
 
 QM := $(patsubst %.ts,%.qm,$(wildcard i18n/*.ts))
 
@@ -27,8 +27,13 @@ $(PLUGIN_PATH)/$(PLUGIN):
 	mkdir -p $(PLUGIN_PATH)
 	ln -sfn $(ROOT) $@
 
-test: setup $(PLUGIN_PATH)/$(PLUGIN) $(QM)
+test: setup $(PLUGIN_PATH)/$(PLUGIN) $(QM) lint
 	$(PY) -m pytest tests
+
+# ruff (ruff.toml): the code is formatted and lint-free, or the tests do not start
+lint: setup
+	$(VENV)/bin/ruff format --check .
+	$(VENV)/bin/ruff check .
 
 demo: setup $(PLUGIN_PATH)/$(PLUGIN) $(QM)
 	bash scripts/demo.sh

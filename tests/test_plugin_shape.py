@@ -1,4 +1,5 @@
 """The plugin as QGIS and users see it: metadata, lazy imports, provider, package, styles."""
+
 import configparser
 import os
 import subprocess
@@ -25,11 +26,11 @@ def test_metadata_declares_the_supported_qgis_range():
 
 def test_core_imports_without_qgis():
     code = (
-        "import sys; sys.path.insert(0, %r)\n"
+        f"import sys; sys.path.insert(0, {PLUGIN_PATH!r})\n"
         "import importlib, pkgutil, tin_edge_detection.core as core\n"
         "for module in pkgutil.iter_modules(core.__path__):\n"
         "    importlib.import_module('tin_edge_detection.core.' + module.name)\n"
-        "assert not [m for m in sys.modules if m.startswith(('qgis', 'PyQt'))], 'core pulled in QGIS'\n" % PLUGIN_PATH
+        "assert not [m for m in sys.modules if m.startswith(('qgis', 'PyQt'))], 'core pulled in QGIS'\n"
     )
     subprocess.run([sys.executable, "-c", code], check=True)
 
@@ -66,15 +67,16 @@ plugin.unload()
 assert registry.providerById("tinedges") is None
 print("ok")
 """
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})
+    proc = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, env={**os.environ, "QT_QPA_PLATFORM": "offscreen"}
+    )
     assert proc.stdout.strip().endswith("ok"), proc.stderr
 
 
 def test_loaded_edges_are_styled_by_angle(provider, tmp_path):
+    import processing
     from qgis.core import QgsGraduatedSymbolRenderer, QgsProject
 
-    import processing
     from tests import synthetic
     from tin_edge_detection.core.mesh_io import write_ply
 
@@ -84,7 +86,9 @@ def test_loaded_edges_are_styled_by_angle(provider, tmp_path):
     result = processing.runAndLoadResults(
         "tinedges:detectedges", {"INPUT": path, "THRESHOLD": 30.0, "EDGES": str(tmp_path / "edges.gpkg")}
     )
-    layers = [layer for layer in QgsProject.instance().mapLayers().values() if layer.source().startswith(result["EDGES"])]
+    layers = [
+        layer for layer in QgsProject.instance().mapLayers().values() if layer.source().startswith(result["EDGES"])
+    ]
     assert len(layers) == 1
     renderer = layers[0].renderer()
     assert isinstance(renderer, QgsGraduatedSymbolRenderer)
@@ -140,14 +144,11 @@ def test_slovak_locale_translates_the_algorithm_names(qgis_processing):
 
 
 def test_parameter_reference_is_generated_from_the_definitions():
-    subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "docs.py"), "--check"], check=True,
-                   env={**os.environ, "QT_QPA_PLATFORM": "offscreen"})
-
-
-def test_sources_have_no_unused_imports_or_undefined_names():
-    folders = ["algorithms", "core", "processing_provider", "plugin.py", "__init__.py", "scripts", "bench", "tests"]
-    proc = subprocess.run([sys.executable, "-m", "pyflakes", *folders], cwd=ROOT, capture_output=True, text=True)
-    assert proc.returncode == 0, proc.stdout + proc.stderr
+    subprocess.run(
+        [sys.executable, os.path.join(ROOT, "scripts", "docs.py"), "--check"],
+        check=True,
+        env={**os.environ, "QT_QPA_PLATFORM": "offscreen"},
+    )
 
 
 def test_the_interpreter_override_is_a_processing_setting(provider):

@@ -2,6 +2,7 @@
 
 Nothing heavy is imported here, so that ``core`` can be imported without QGIS.
 """
+
 import os
 import sys
 

@@ -1,5 +1,6 @@
 """The plugin object QGIS loads: it adds the Processing provider and the translation, and in QGIS desktop
 offers to install missing Python packages."""
+
 import os
 
 from qgis.core import QgsApplication

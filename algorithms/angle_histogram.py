@@ -1,4 +1,5 @@
 """tinedges:anglehistogram — histograms and CDFs of the dihedral angles per level, and threshold suggestions."""
+
 import os
 
 from qgis.core import (
@@ -25,7 +26,15 @@ from ..core.histogram import (
 )
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.report import IMAGE_FORMATS, write_html, write_image
-from .base import TinEdgesAlgorithm, check_mesh_input, mesh_entries, mesh_input_from, number_parameter, run_core, tr_noop
+from .base import (
+    TinEdgesAlgorithm,
+    check_mesh_input,
+    mesh_entries,
+    mesh_input_from,
+    number_parameter,
+    run_core,
+    tr_noop,
+)
 from .parameters import MeshListInput
 from .suggestions import METHODS, add_method_input, chosen_method, method_help, method_label
 
@@ -76,7 +85,12 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
     MESH_INPUTS = ("INPUT",)  # a list here, every entry read and checked by core
     NO_INPUT = tr_noop("No input meshes were given: add one or more mesh layers or PLY, OBJ, STL or OFF files.")
     INPUT, BIN_WIDTH, THRESHOLD, METHOD, MAD_K, TOP_PERCENT = (
-        "INPUT", "BIN_WIDTH", "THRESHOLD", "METHOD", "MAD_K", "TOP_PERCENT",
+        "INPUT",
+        "BIN_WIDTH",
+        "THRESHOLD",
+        "METHOD",
+        "MAD_K",
+        "TOP_PERCENT",
     )
     OUTPUT_HTML, OUTPUT_IMAGE, BINS, SUMMARY = "OUTPUT_HTML", "OUTPUT_IMAGE", "BINS", "SUMMARY"
 
@@ -115,55 +129,100 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         ).format(self.row_limit_note(), methods)
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.add(MeshListInput(self.INPUT, self.tr("Input TIN meshes (levels)")), self.tr(
-            "One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for "
-            "example the input TIN and the decimation algorithm's levels (its Level files output). "
-            "Each becomes one level of the report."
-        ))
-        self.add(number_parameter(self.BIN_WIDTH, self.tr("Bin width (degrees)"), 1.0, 0.001, 90.0),
-                 self.tr("Width of the histogram bins; the paper's figures use 1°."))
-        self.add(number_parameter(self.THRESHOLD, self.tr("Threshold angle to mark and count (degrees)"), None,
-                                  0.0, 180.0, optional=True), self.tr(
-            "Drawn as a black dashed line and counted on every level (edges above it, and their percentage). "
-            "Empty: the first level's suggested threshold (by the method below) is used for all levels."
-        ))
-        add_method_input(self, self.METHOD, self.tr("Suggestion to output"), self.tr(
-            "Which suggestion becomes the output Suggested threshold (and the threshold, when none is given). "
-            "All of them are computed, tabulated and drawn."
-        ))
-        self.add(number_parameter(self.MAD_K, self.tr("k of median + k·1.4826·MAD"), 3.0, 0.01),
-                 self.tr("How many robust standard deviations above the median angle (default 3)."), advanced=True)
-        self.add(number_parameter(self.TOP_PERCENT, self.tr("p of the top p % rule"), 5.0, 0.001, 99.999),
-                 self.tr("The share of the steepest edges that the top-p rule keeps, in percent (default 5)."),
-                 advanced=True)
-        self.add(QgsProcessingParameterFileDestination(
-            self.OUTPUT_HTML, self.tr("Report"), self.tr("HTML files (*.html)"),
-        ), self.tr("A stand-alone HTML page: the summary tables and the figures, embedded as SVG."))
-        self.add(QgsProcessingParameterFileDestination(
-            self.OUTPUT_IMAGE, self.tr("Figure as PNG or SVG"), self.tr("PNG image (*.png);;SVG image (*.svg)"),
-            optional=True, createByDefault=False,
-        ), self.tr("All levels' panels and the CDF overlay in one image, by the file's extension."))
-        self.add(QgsProcessingParameterFeatureSink(
-            self.BINS, self.tr("Histogram bins"), Qgis.ProcessingSourceType.Vector, optional=True,
-        ), self.tr(
-            "A table without geometry: level, bin_start, bin_end, count, relative_frequency and cumulative (the "
-            "share of the level's edges at or below bin_end)."
-        ))
-        self.add(QgsProcessingParameterFeatureSink(
-            self.SUMMARY, self.tr("Summary per level"), Qgis.ProcessingSourceType.Vector, optional=True,
-        ), self.tr(
-            "A table without geometry, one row a level: mesh, faces, interior edges, threshold, edges above it and "
-            "their percentage, mean, median, p90, p95, p99 and each suggested threshold (as the paper's Tab. 5)."
-        ))
-        self.add_number_outputs((
-            ("SUGGESTED_THRESHOLD", self.tr("Suggested threshold (first level, chosen method)")),
-            ("THRESHOLD_USED", self.tr("Threshold marked and counted")),
-            ("PERCENT_ABOVE", self.tr("Edges above the threshold, first level (%)")),
-            ("LEVELS", self.tr("Levels")),
-        ) + tuple(
-            (method.output, self.tr("Suggested threshold, first level: {}").format(method_label(name)))
-            for name, method in SUGGESTION_METHODS.items()
-        ))
+        self.add(
+            MeshListInput(self.INPUT, self.tr("Input TIN meshes (levels)")),
+            self.tr(
+                "One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for "
+                "example the input TIN and the decimation algorithm's levels (its Level files output). "
+                "Each becomes one level of the report."
+            ),
+        )
+        self.add(
+            number_parameter(self.BIN_WIDTH, self.tr("Bin width (degrees)"), 1.0, 0.001, 90.0),
+            self.tr("Width of the histogram bins; the paper's figures use 1°."),
+        )
+        self.add(
+            number_parameter(
+                self.THRESHOLD, self.tr("Threshold angle to mark and count (degrees)"), None, 0.0, 180.0, optional=True
+            ),
+            self.tr(
+                "Drawn as a black dashed line and counted on every level (edges above it, and their percentage). "
+                "Empty: the first level's suggested threshold (by the method below) is used for all levels."
+            ),
+        )
+        add_method_input(
+            self,
+            self.METHOD,
+            self.tr("Suggestion to output"),
+            self.tr(
+                "Which suggestion becomes the output Suggested threshold (and the threshold, when none is given). "
+                "All of them are computed, tabulated and drawn."
+            ),
+        )
+        self.add(
+            number_parameter(self.MAD_K, self.tr("k of median + k·1.4826·MAD"), 3.0, 0.01),
+            self.tr("How many robust standard deviations above the median angle (default 3)."),
+            advanced=True,
+        )
+        self.add(
+            number_parameter(self.TOP_PERCENT, self.tr("p of the top p % rule"), 5.0, 0.001, 99.999),
+            self.tr("The share of the steepest edges that the top-p rule keeps, in percent (default 5)."),
+            advanced=True,
+        )
+        self.add(
+            QgsProcessingParameterFileDestination(
+                self.OUTPUT_HTML,
+                self.tr("Report"),
+                self.tr("HTML files (*.html)"),
+            ),
+            self.tr("A stand-alone HTML page: the summary tables and the figures, embedded as SVG."),
+        )
+        self.add(
+            QgsProcessingParameterFileDestination(
+                self.OUTPUT_IMAGE,
+                self.tr("Figure as PNG or SVG"),
+                self.tr("PNG image (*.png);;SVG image (*.svg)"),
+                optional=True,
+                createByDefault=False,
+            ),
+            self.tr("All levels' panels and the CDF overlay in one image, by the file's extension."),
+        )
+        self.add(
+            QgsProcessingParameterFeatureSink(
+                self.BINS,
+                self.tr("Histogram bins"),
+                Qgis.ProcessingSourceType.Vector,
+                optional=True,
+            ),
+            self.tr(
+                "A table without geometry: level, bin_start, bin_end, count, relative_frequency and cumulative (the "
+                "share of the level's edges at or below bin_end)."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterFeatureSink(
+                self.SUMMARY,
+                self.tr("Summary per level"),
+                Qgis.ProcessingSourceType.Vector,
+                optional=True,
+            ),
+            self.tr(
+                "A table without geometry, one row a level: mesh, faces, interior edges, threshold, edges above it and "
+                "their percentage, mean, median, p90, p95, p99 and each suggested threshold (as the paper's Tab. 5)."
+            ),
+        )
+        self.add_number_outputs(
+            (
+                ("SUGGESTED_THRESHOLD", self.tr("Suggested threshold (first level, chosen method)")),
+                ("THRESHOLD_USED", self.tr("Threshold marked and counted")),
+                ("PERCENT_ABOVE", self.tr("Edges above the threshold, first level (%)")),
+                ("LEVELS", self.tr("Levels")),
+            )
+            + tuple(
+                (method.output, self.tr("Suggested threshold, first level: {}").format(method_label(name)))
+                for name, method in SUGGESTION_METHODS.items()
+            )
+        )
 
     def input_given(self, parameters):
         return bool(mesh_entries(parameters.get(self.INPUT)))
@@ -205,8 +264,11 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         html_path = self.parameterAsFileOutput(parameters, self.OUTPUT_HTML, context)
         image_path = self.parameterAsFileOutput(parameters, self.OUTPUT_IMAGE, context)
         if image_path and os.path.splitext(image_path)[1].lower() not in IMAGE_FORMATS:
-            raise QgsProcessingException(self.tr("The figure can be written as PNG or SVG: use a .png or .svg file, "
-                                                 "not {}").format(os.path.basename(image_path)))
+            raise QgsProcessingException(
+                self.tr("The figure can be written as PNG or SVG: use a .png or .svg file, not {}").format(
+                    os.path.basename(image_path)
+                )
+            )
         meshes = [check_mesh_input(self, mesh) for mesh in self._meshes]
         steps = QgsProcessingMultiStepFeedback(2 * len(meshes) + 1, feedback)
         levels = []
@@ -216,8 +278,12 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             levels.append(self._analyse(number, mesh, steps, (bin_width, level_threshold, mad_k, top_percent, method)))
             self._log_level(number, levels[-1], feedback)
         if threshold is None:
-            feedback.pushInfo(self.tr("No threshold given: the first level's {} suggestion, {:.4g}°, is marked and "
-                                      "counted on every level.").format(method_label(method), levels[0].threshold))
+            feedback.pushInfo(
+                self.tr(
+                    "No threshold given: the first level's {} suggestion, {:.4g}°, is marked and "
+                    "counted on every level."
+                ).format(method_label(method), levels[0].threshold)
+            )
 
         steps.setCurrentStep(2 * len(meshes))
         results = self._write_tables(outputs, parameters, levels)
@@ -225,9 +291,15 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         settings = [
             (self.tr("Levels"), ", ".join(level.name for level in levels)),
             (self.tr("Bin width"), f"{bin_width:g}°"),
-            (self.tr("Threshold"), f"{levels[0].threshold:.4g}°" + (
-                "" if threshold is not None else self.tr(" (the first level's {} suggestion)").format(
-                    method_label(method)))),
+            (
+                self.tr("Threshold"),
+                f"{levels[0].threshold:.4g}°"
+                + (
+                    ""
+                    if threshold is not None
+                    else self.tr(" (the first level's {} suggestion)").format(method_label(method))
+                ),
+            ),
             (self.tr("Suggestion parameters"), f"k = {mad_k:g}, p = {top_percent:g} %"),
             (self.tr("Made by"), f"tinedges:anglehistogram, TIN Edge Detection {version}".strip()),
         ]
@@ -258,11 +330,20 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         table = run_core(steps, dihedral_angles, vertices, faces)
         bin_width, threshold, mad_k, top_percent, method = settings
         try:
-            return analyse_angles(os.path.basename(mesh.path), len(faces), table.angle_deg, bin_width, threshold,
-                                  mad_k, top_percent, method)
+            return analyse_angles(
+                os.path.basename(mesh.path),
+                len(faces),
+                table.angle_deg,
+                bin_width,
+                threshold,
+                mad_k,
+                top_percent,
+                method,
+            )
         except MeshError as exc:
-            raise QgsProcessingException(self.tr("Level {} ({}): {}").format(
-                number, os.path.basename(mesh.path), exc)) from exc
+            raise QgsProcessingException(
+                self.tr("Level {} ({}): {}").format(number, os.path.basename(mesh.path), exc)
+            ) from exc
 
     def _write_tables(self, outputs, parameters, levels):
         """The bins and summary tables that were asked for: {name: destination}."""
@@ -277,11 +358,23 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         suggestions = ", ".join(
             f"{level.suggestion_label(name)} {value:.2f}°" for name, value in level.suggestions.items()
         )
-        feedback.pushInfo(self.tr(
-            "Level {}: {:,} faces, {:,} interior edges, {:,} above {:.4g}° ({:.2f} %); median {:.2f}°, p95 {:.2f}°; "
-            "suggestions: {}"
-        ).format(number, level.faces, level.interior_edges, level.edges_above, level.threshold,
-                 level.percent_above, level.statistics.median, level.statistics.p95, suggestions))
+        feedback.pushInfo(
+            self.tr(
+                "Level {}: {:,} faces, {:,} interior edges, {:,} above {:.4g}° ({:.2f} %); "
+                "median {:.2f}°, p95 {:.2f}°; "
+                "suggestions: {}"
+            ).format(
+                number,
+                level.faces,
+                level.interior_edges,
+                level.edges_above,
+                level.threshold,
+                level.percent_above,
+                level.statistics.median,
+                level.statistics.p95,
+                suggestions,
+            )
+        )
 
     @staticmethod
     def _bin_rows(levels):
@@ -291,7 +384,10 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             rows += [
                 [number, start, end, count, relative, cumulative]
                 for start, end, count, relative, cumulative in zip(
-                    hist.starts.tolist(), hist.ends.tolist(), hist.counts.tolist(), hist.relative.tolist(),
+                    hist.starts.tolist(),
+                    hist.ends.tolist(),
+                    hist.counts.tolist(),
+                    hist.relative.tolist(),
                     hist.cumulative.tolist(),
                 )
             ]
@@ -300,9 +396,20 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
     @staticmethod
     def _summary_rows(levels):
         return [
-            [number, level.name, level.faces, level.interior_edges, level.threshold, level.edges_above,
-             level.percent_above, level.statistics.mean, level.statistics.median, level.statistics.p90,
-             level.statistics.p95, level.statistics.p99]
+            [
+                number,
+                level.name,
+                level.faces,
+                level.interior_edges,
+                level.threshold,
+                level.edges_above,
+                level.percent_above,
+                level.statistics.mean,
+                level.statistics.median,
+                level.statistics.p90,
+                level.statistics.p95,
+                level.statistics.p99,
+            ]
             + [level.suggestions[name] for name in METHODS]
             for number, level in enumerate(levels, start=1)
         ]

@@ -1,5 +1,6 @@
 """What every TIN Edge Detection algorithm shares: tr(), groups, parameters with help, inputs, core calls,
 and the one place a run ends early."""
+
 import math
 import os
 from dataclasses import dataclass
@@ -83,8 +84,10 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
     def add(self, parameter, help_text, advanced=False, optional=False):
         """Add a parameter with its help text (every parameter has one), under Advanced or optional if asked."""
         parameter.setHelp(help_text)
-        for wanted, flag in ((advanced, Qgis.ProcessingParameterFlag.Advanced),
-                             (optional, Qgis.ProcessingParameterFlag.Optional)):
+        for wanted, flag in (
+            (advanced, Qgis.ProcessingParameterFlag.Advanced),
+            (optional, Qgis.ProcessingParameterFlag.Optional),
+        ):
             if wanted:
                 parameter.setFlags(parameter.flags() | flag)
         self.addParameter(parameter)
@@ -94,6 +97,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         """Numeric outputs from (name, description) pairs."""
         for name, description in outputs:
             self.addOutput(QgsProcessingOutputNumber(name, description))
+
     def canExecute(self):  # noqa: N802 (QGIS API name)
         """Not while a pinned Python package is missing: the message says which and how to install them."""
         from .dependencies import missing_message  # it needs this module's tr()
@@ -157,8 +161,9 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
             outputs.commit()
         except Canceled as exc:
             outputs.discard()
-            raise QgsProcessingException(self.tr(
-                "Canceled: nothing this run wrote is kept, and what was there before is unchanged.")) from exc
+            raise QgsProcessingException(
+                self.tr("Canceled: nothing this run wrote is kept, and what was there before is unchanged.")
+            ) from exc
         except (MeshError, WorkerError) as exc:
             outputs.discard()
             raise QgsProcessingException(str(exc)) from exc
@@ -167,8 +172,9 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
             raise QgsProcessingException(self.tr("Not enough memory for this mesh.")) from exc
         except OSError as exc:  # a full disk, a folder that cannot be written
             outputs.discard()
-            raise QgsProcessingException(self.tr("Cannot write or read {}: {}").format(
-                exc.filename or "", exc.strerror or exc)) from exc
+            raise QgsProcessingException(
+                self.tr("Cannot write or read {}: {}").format(exc.filename or "", exc.strerror or exc)
+            ) from exc
         except BaseException:
             outputs.discard()
             raise
@@ -197,8 +203,9 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
 def number_parameter(name, description, default, minimum=None, maximum=None, optional=False):
     """A real-number parameter, its bounds by name."""
     bounds = {key: value for key, value in (("minValue", minimum), ("maxValue", maximum)) if value is not None}
-    return QgsProcessingParameterNumber(name, description, Qgis.ProcessingNumberParameterType.Double, default,
-                                        optional, **bounds)
+    return QgsProcessingParameterNumber(
+        name, description, Qgis.ProcessingNumberParameterType.Double, default, optional, **bounds
+    )
 
 
 @dataclass(frozen=True)
@@ -211,34 +218,43 @@ class MeshInput:
 def add_edge_type_input(algorithm, name):
     """The all / convex / concave choice, in core.dihedral.EDGE_KINDS order."""
     options = [tr("All"), tr("Convex only (crests, rims)"), tr("Concave only (valleys, toes)")]
-    algorithm.add(QgsProcessingParameterEnum(name, tr("Edges to keep"), options, defaultValue=0),
-                  tr("Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall)."))
+    algorithm.add(
+        QgsProcessingParameterEnum(name, tr("Edges to keep"), options, defaultValue=0),
+        tr("Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall)."),
+    )
 
 
 def add_low_threshold_input(algorithm, name, more_help=""):
     """The low threshold of hysteresis (core.hysteresis); 0 keeps one threshold."""
-    algorithm.add(number_parameter(name, tr("Low threshold for hysteresis (degrees, 0 = off)"), 0.0, 0.0, 180.0), tr(
-        "Above 0, the edges above the threshold are kept together with the edges above this low threshold "
-        "that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a "
-        "rim is followed through its weaker stretches, weak edges on their own stay out."
-    ) + more_help)
+    algorithm.add(
+        number_parameter(name, tr("Low threshold for hysteresis (degrees, 0 = off)"), 0.0, 0.0, 180.0),
+        tr(
+            "Above 0, the edges above the threshold are kept together with the edges above this low threshold "
+            "that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a "
+            "rim is followed through its weaker stretches, weak edges on their own stay out."
+        )
+        + more_help,
+    )
 
 
 def add_mesh_crs_input(algorithm, name, help_text):
-    algorithm.add(QgsProcessingParameterCrs(name, tr("Mesh CRS (override)"), optional=True), help_text,
-                  advanced=True)
+    algorithm.add(QgsProcessingParameterCrs(name, tr("Mesh CRS (override)"), optional=True), help_text, advanced=True)
 
 
 def add_peel_hull_input(algorithm, name):
     """On by default: the rule of core/hull.py, which the triangulation and the detection share."""
-    algorithm.add(QgsProcessingParameterBoolean(name, tr("Peel slivers off the data's edge"), True), tr(
-        "A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and "
-        "long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is "
-        "removed when the circle through its corners (in plan) has a radius over {:g} times the median edge "
-        "length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's "
-        "own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a "
-        "mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°)."
-    ).format(PEEL_ALPHA, PEEL_FLAT_ANGLE), advanced=True)
+    algorithm.add(
+        QgsProcessingParameterBoolean(name, tr("Peel slivers off the data's edge"), True),
+        tr(
+            "A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and "
+            "long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is "
+            "removed when the circle through its corners (in plan) has a radius over {:g} times the median edge "
+            "length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's "
+            "own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a "
+            "mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°)."
+        ).format(PEEL_ALPHA, PEEL_FLAT_ANGLE),
+        advanced=True,
+    )
 
 
 def is_mesh_path(value):
@@ -278,8 +294,10 @@ def split_paths(text):
     parts = text.split(";")
     paths, start = [], 0
     while start < len(parts):
-        end = next((end for end in range(start + 1, len(parts) + 1)
-                    if os.path.exists(";".join(parts[start:end]).strip())), start + 1)
+        end = next(
+            (end for end in range(start + 1, len(parts) + 1) if os.path.exists(";".join(parts[start:end]).strip())),
+            start + 1,
+        )
         paths.append(";".join(parts[start:end]).strip())
         start = end
     return [path for path in paths if path]
@@ -307,12 +325,15 @@ def number_or_crs_refusal(algorithm, parameters, context):
         name, value = definition.name(), parameters.get(definition.name())
         if value is None or isinstance(value, (QgsProperty, QgsCoordinateReferenceSystem)) or value == "":
             continue
-        if definition.type() in NUMBER_TYPES and not math.isfinite(algorithm.parameterAsDouble(parameters, name,
-                                                                                                 context)):
+        if definition.type() in NUMBER_TYPES and not math.isfinite(
+            algorithm.parameterAsDouble(parameters, name, context)
+        ):
             return tr("{} must be a finite number, not {}.").format(definition.description(), value)
         if definition.type() == "crs" and not algorithm.parameterAsCrs(parameters, name, context).isValid():
-            return tr("{}: '{}' is not a coordinate reference system QGIS knows. Give one such as EPSG:5514, "
-                      "or leave it empty.").format(definition.description(), value)
+            return tr(
+                "{}: '{}' is not a coordinate reference system QGIS knows. Give one such as EPSG:5514, "
+                "or leave it empty."
+            ).format(definition.description(), value)
     return None
 
 
@@ -389,11 +410,13 @@ def refuse_geographic(algorithm, crs):
     """Data in degrees (a geographic CRS) is refused: with heights in metres, triangle normals and
     lengths would mean nothing."""
     if crs.isValid() and crs.isGeographic():
-        raise QgsProcessingException(algorithm.tr(
-            "The data is in a geographic CRS ({}), in degrees: with heights in metres, the angles between "
-            "triangles would be meaningless. Reproject it to a projected CRS (for example the national grid "
-            "or UTM, in metres) first."
-        ).format(crs.authid() or crs.description()))
+        raise QgsProcessingException(
+            algorithm.tr(
+                "The data is in a geographic CRS ({}), in degrees: with heights in metres, the angles between "
+                "triangles would be meaningless. Reproject it to a projected CRS (for example the national grid "
+                "or UTM, in metres) first."
+            ).format(crs.authid() or crs.description())
+        )
 
 
 def configured_interpreter():
@@ -413,8 +436,12 @@ def helper_interpreter(algorithm, feedback):
 def run_core(feedback, function, *args, **kwargs):
     """Call a core function with the feedback's progress and cancel check; its Canceled, MeshError and
     MemoryError reach TinEdgesAlgorithm.processAlgorithm."""
-    return function(*args, progress=lambda fraction: feedback.setProgress(100.0 * fraction),
-                    is_canceled=feedback.isCanceled, **kwargs)
+    return function(
+        *args,
+        progress=lambda fraction: feedback.setProgress(100.0 * fraction),
+        is_canceled=feedback.isCanceled,
+        **kwargs,
+    )
 
 
 def levels_of(algorithm, parameters, context):

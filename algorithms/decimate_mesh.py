@@ -4,6 +4,7 @@ pymeshlab cannot share a process with QGIS, so the decimation runs in a child
 Python (core/worker.py); this algorithm only reads the mesh, hands it
 over through core.decimate and writes the levels.
 """
+
 import os
 import re
 
@@ -29,7 +30,11 @@ from ..core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter
 from ..core.levels import expected_faces
 from ..core.mesh_io import write_ply
 from ..core.resources import (
-    BYTES_PER_FACE_DECIMATE, BYTES_PER_FACE_DECIMATE_TILED, BYTES_PER_FACE_MESHLAB, available_memory, check_memory,
+    BYTES_PER_FACE_DECIMATE,
+    BYTES_PER_FACE_DECIMATE_TILED,
+    BYTES_PER_FACE_MESHLAB,
+    available_memory,
+    check_memory,
 )
 from ..core.tiled_decimate import METHODS, SINGLE, TILED, choose_method, decimate_tiled
 from .base import (
@@ -60,16 +65,19 @@ _DEFAULTS = QecdOptions()
 def add_decimation_parameter(algorithm, name):
     """The choice between the single pass and tiles (core/tiled_decimate.py), as METHODS orders them."""
     tr = algorithm.tr
-    algorithm.add(QgsProcessingParameterEnum(
-        name, tr("Decimation"), [tr("Automatic"), tr("Single pass"), tr("In tiles")], defaultValue=0
-    ), tr(
-        "Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes "
-        "of memory a face. In tiles: the mesh is cut into tiles decimated side by side in several processes "
-        "(one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one "
-        "last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and "
-        "uses every core. Automatic: the single pass where the mesh fits in the free memory, else tiles. "
-        "The log says which was used and why."
-    ))
+    algorithm.add(
+        QgsProcessingParameterEnum(
+            name, tr("Decimation"), [tr("Automatic"), tr("Single pass"), tr("In tiles")], defaultValue=0
+        ),
+        tr(
+            "Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes "
+            "of memory a face. In tiles: the mesh is cut into tiles decimated side by side in several processes "
+            "(one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one "
+            "last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and "
+            "uses every core. Automatic: the single pass where the mesh fits in the free memory, else tiles. "
+            "The log says which was used and why."
+        ),
+    )
 
 
 class DecimateMeshAlgorithm(TinEdgesAlgorithm):
@@ -80,7 +88,11 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
     DECIMATION = "DECIMATION"
     OUTPUT_FOLDER, TABLE = "OUTPUT_FOLDER", "TABLE"
     LEVEL_FILES, LAST_LEVEL, LEVEL_COUNT, LAST_VERTICES, LAST_FACES = (
-        "LEVEL_FILES", "LAST_LEVEL", "LEVEL_COUNT", "LAST_VERTICES", "LAST_FACES",
+        "LEVEL_FILES",
+        "LAST_LEVEL",
+        "LEVEL_COUNT",
+        "LAST_VERTICES",
+        "LAST_FACES",
     )
 
     def display_name(self):
@@ -104,78 +116,151 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))
-        self.add(QgsProcessingParameterString(self.LEVELS, self.tr("Level sequence"), "0.2"), self.tr(
-            "The levels to make, separated by commas: a whole number of 1 or more is a target face count, "
-            "a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. "
-            "One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'."
-        ))
-        self.add(QgsProcessingParameterBoolean(
-            self.PRESERVE_BOUNDARY, self.tr("Preserve boundary"), _DEFAULTS.preserve_boundary
-        ), self.tr(
-            "Keep the vertices on the mesh's outer and hole boundaries, so the footprint of the TIN does "
-            "not shrink (on in the paper)."
-        ))
+        self.add(
+            QgsProcessingParameterString(self.LEVELS, self.tr("Level sequence"), "0.2"),
+            self.tr(
+                "The levels to make, separated by commas: a whole number of 1 or more is a target face count, "
+                "a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. "
+                "One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterBoolean(
+                self.PRESERVE_BOUNDARY, self.tr("Preserve boundary"), _DEFAULTS.preserve_boundary
+            ),
+            self.tr(
+                "Keep the vertices on the mesh's outer and hole boundaries, so the footprint of the TIN does "
+                "not shrink (on in the paper)."
+            ),
+        )
         add_decimation_parameter(self, self.DECIMATION)
         for name, field, label, help_text, minimum, maximum in self._number_options():
-            self.add(number_parameter(name, label, getattr(_DEFAULTS, field), minimum, maximum), help_text,
-                     advanced=True)
+            self.add(
+                number_parameter(name, label, getattr(_DEFAULTS, field), minimum, maximum), help_text, advanced=True
+            )
         for name, field, label, help_text in self._boolean_options():
             self.add(QgsProcessingParameterBoolean(name, label, getattr(_DEFAULTS, field)), help_text, advanced=True)
-        add_mesh_crs_input(self, self.MESH_CRS, self.tr(
-            "The CRS of the mesh coordinates, written into every level. Empty: the mesh layer's CRS, else the "
-            "CRS stored in a PLY written by this plugin, else the project CRS."
-        ))
-        self.add(QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr("Output folder for the levels")),
-                 self.tr("One binary PLY per level is written here, named <input>_level<n>_<faces>faces.ply."))
-        self.add(QgsProcessingParameterFeatureSink(self.TABLE, self.tr("Level table"),
-                                                   Qgis.ProcessingSourceType.Vector), self.tr(
-            "A table without geometry, one row for the original (level 0) and one per level (the paper's "
-            "Tab. 3): level, step as given, vertices and faces as written, the faces removed after MeshLab "
-            "(both sides of back-to-back flaps its collapses leave, and duplicates; on the original: the "
-            "cleaning on reading) and the folded faces (facing down against the rest: the surface folded "
-            "over itself)."
-        ))
+        add_mesh_crs_input(
+            self,
+            self.MESH_CRS,
+            self.tr(
+                "The CRS of the mesh coordinates, written into every level. Empty: the mesh layer's CRS, else the "
+                "CRS stored in a PLY written by this plugin, else the project CRS."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr("Output folder for the levels")),
+            self.tr("One binary PLY per level is written here, named <input>_level<n>_<faces>faces.ply."),
+        )
+        self.add(
+            QgsProcessingParameterFeatureSink(self.TABLE, self.tr("Level table"), Qgis.ProcessingSourceType.Vector),
+            self.tr(
+                "A table without geometry, one row for the original (level 0) and one per level (the paper's "
+                "Tab. 3): level, step as given, vertices and faces as written, the faces removed after MeshLab "
+                "(both sides of back-to-back flaps its collapses leave, and duplicates; on the original: the "
+                "cleaning on reading) and the folded faces (facing down against the rest: the surface folded "
+                "over itself)."
+            ),
+        )
         # a list, not a ';'-joined string: a path may hold ';'
         self.addOutput(QgsProcessingOutputMultipleLayers(self.LEVEL_FILES, self.tr("Level files")))
         self.addOutput(QgsProcessingOutputFile(self.LAST_LEVEL, self.tr("Last level")))
-        self.add_number_outputs((
-            (self.LEVEL_COUNT, self.tr("Levels")),
-            (self.LAST_VERTICES, self.tr("Vertices of the last level")),
-            (self.LAST_FACES, self.tr("Faces of the last level")),
-        ))
+        self.add_number_outputs(
+            (
+                (self.LEVEL_COUNT, self.tr("Levels")),
+                (self.LAST_VERTICES, self.tr("Vertices of the last level")),
+                (self.LAST_FACES, self.tr("Faces of the last level")),
+            )
+        )
 
     def _number_options(self):
         return (
-            ("QUALITY_THRESHOLD", "quality_threshold", self.tr("Quality threshold"), self.tr(
-                "Penalises badly shaped faces, from 0 (accept any face) to 1; a face of quality below the "
-                "threshold is penalised in proportion to its shape. MeshLab's default: 0.3."), 0.0, 1.0),
-            ("BOUNDARY_WEIGHT", "boundary_weight", self.tr("Boundary preserving weight"), self.tr(
-                "The importance of the boundary: 1 is the same as the rest of the mesh, more keeps more "
-                "boundary vertices. MeshLab's default: 1."), 0.0, 1e9),
-            ("PLANAR_WEIGHT", "planar_weight", self.tr("Planar simplification weight"), self.tr(
-                "With planar simplification on, how strongly triangles in flat regions are kept; lower "
-                "simplifies flat areas more. MeshLab's default: 0.001."), 0.0, 1e9),
+            (
+                "QUALITY_THRESHOLD",
+                "quality_threshold",
+                self.tr("Quality threshold"),
+                self.tr(
+                    "Penalises badly shaped faces, from 0 (accept any face) to 1; a face of quality below the "
+                    "threshold is penalised in proportion to its shape. MeshLab's default: 0.3."
+                ),
+                0.0,
+                1.0,
+            ),
+            (
+                "BOUNDARY_WEIGHT",
+                "boundary_weight",
+                self.tr("Boundary preserving weight"),
+                self.tr(
+                    "The importance of the boundary: 1 is the same as the rest of the mesh, more keeps more "
+                    "boundary vertices. MeshLab's default: 1."
+                ),
+                0.0,
+                1e9,
+            ),
+            (
+                "PLANAR_WEIGHT",
+                "planar_weight",
+                self.tr("Planar simplification weight"),
+                self.tr(
+                    "With planar simplification on, how strongly triangles in flat regions are kept; lower "
+                    "simplifies flat areas more. MeshLab's default: 0.001."
+                ),
+                0.0,
+                1e9,
+            ),
         )
 
     def _boolean_options(self):
         return (
-            ("PRESERVE_NORMAL", "preserve_normal", self.tr("Preserve normal"), self.tr(
-                "Avoid collapses that flip faces, keeping the surface's orientation. On here for terrain: over "
-                "four levels of a quarry and an IGN tile it leaves 9 and 8 folded (downward) faces instead of "
-                "27 and 52, at about the same vertical distance to the input. MeshLab's default: off.")),
-            ("PRESERVE_TOPOLOGY", "preserve_topology", self.tr("Preserve topology"), self.tr(
-                "Avoid collapses that change the topology (closing holes, squeezing handles), so the genus "
-                "stays the same. MeshLab's default: off.")),
-            ("OPTIMAL_PLACEMENT", "optimal_placement", self.tr("Optimal position of simplified vertices"), self.tr(
-                "Place each collapsed vertex where the quadric error is least; off: on one of the two original "
-                "vertices, so the levels keep a subset of the input's vertices. MeshLab's default: on.")),
-            ("PLANAR_QUADRIC", "planar_quadric", self.tr("Planar simplification"), self.tr(
-                "Add constraints that simplify flat parts better: more, better-shaped triangles stay in flat "
-                "areas. MeshLab's default: off.")),
-            ("QUALITY_WEIGHTING", "quality_weighting", self.tr("Weighted simplification"), self.tr(
-                "Use the per-vertex quality as an error amplification weight. MeshLab's default: off.")),
-            ("POST_CLEAN", "post_clean", self.tr("Post-simplification cleaning"), self.tr(
-                "Remove unreferenced vertices and bad faces after each level. MeshLab's default: on.")),
+            (
+                "PRESERVE_NORMAL",
+                "preserve_normal",
+                self.tr("Preserve normal"),
+                self.tr(
+                    "Avoid collapses that flip faces, keeping the surface's orientation. On here for terrain: over "
+                    "four levels of a quarry and an IGN tile it leaves 9 and 8 folded (downward) faces instead of "
+                    "27 and 52, at about the same vertical distance to the input. MeshLab's default: off."
+                ),
+            ),
+            (
+                "PRESERVE_TOPOLOGY",
+                "preserve_topology",
+                self.tr("Preserve topology"),
+                self.tr(
+                    "Avoid collapses that change the topology (closing holes, squeezing handles), so the genus "
+                    "stays the same. MeshLab's default: off."
+                ),
+            ),
+            (
+                "OPTIMAL_PLACEMENT",
+                "optimal_placement",
+                self.tr("Optimal position of simplified vertices"),
+                self.tr(
+                    "Place each collapsed vertex where the quadric error is least; off: on one of the two original "
+                    "vertices, so the levels keep a subset of the input's vertices. MeshLab's default: on."
+                ),
+            ),
+            (
+                "PLANAR_QUADRIC",
+                "planar_quadric",
+                self.tr("Planar simplification"),
+                self.tr(
+                    "Add constraints that simplify flat parts better: more, better-shaped triangles stay in flat "
+                    "areas. MeshLab's default: off."
+                ),
+            ),
+            (
+                "QUALITY_WEIGHTING",
+                "quality_weighting",
+                self.tr("Weighted simplification"),
+                self.tr("Use the per-vertex quality as an error amplification weight. MeshLab's default: off."),
+            ),
+            (
+                "POST_CLEAN",
+                "post_clean",
+                self.tr("Post-simplification cleaning"),
+                self.tr("Remove unreferenced vertices and bad faces after each level. MeshLab's default: on."),
+            ),
         )
 
     def canExecute(self):  # noqa: N802 (QGIS API name)
@@ -198,36 +283,55 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         options = QecdOptions(
             preserve_boundary=self.parameterAsBoolean(parameters, self.PRESERVE_BOUNDARY, context),
             **{field: self.parameterAsDouble(parameters, name, context) for name, field, *_ in self._number_options()},
-            **{field: self.parameterAsBoolean(parameters, name, context) for name, field, *_ in self._boolean_options()},
+            **{
+                field: self.parameterAsBoolean(parameters, name, context) for name, field, *_ in self._boolean_options()
+            },
         )
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(3, feedback)
         requested = METHODS[self.parameterAsEnum(parameters, self.DECIMATION, context)]
-        vertices, faces, report = self.read_mesh(steps, mesh.path, bytes_per_face=(
-            BYTES_PER_FACE_DECIMATE if requested == SINGLE else BYTES_PER_FACE_DECIMATE_TILED))
+        vertices, faces, report = self.read_mesh(
+            steps,
+            mesh.path,
+            bytes_per_face=(BYTES_PER_FACE_DECIMATE if requested == SINGLE else BYTES_PER_FACE_DECIMATE_TILED),
+        )
         aims = expected_faces(levels, len(faces))
         feedback.pushInfo(self.tr("Target face counts: {}").format(", ".join(f"{n:,}" for n in aims)))
         method, why = self._method(requested, len(faces), levels, options)
-        feedback.pushInfo((self.tr("Decimating in tiles: {}") if method == TILED
-                           else self.tr("Decimating in a single pass: {}")).format(why))
+        feedback.pushInfo(
+            (
+                self.tr("Decimating in tiles: {}") if method == TILED else self.tr("Decimating in a single pass: {}")
+            ).format(why)
+        )
 
         steps.setCurrentStep(1)
         feedback.pushInfo(self.tr("Decimating with pymeshlab in {}").format(interpreter))
         cleaning = [(report.faces_in - report.faces_out, folded_faces(vertices, faces))]
         tiled = dict(log=feedback.pushInfo) if method == TILED else {}
-        decimated = run_core(steps, decimate_tiled if tiled else decimate_in_worker, interpreter, vertices, faces,
-                             levels, options, on_level=self._level_logger(levels, len(faces), cleaning, feedback),
-                             # beside this session's processing folder, where the next session finds what a
-                             # killed one left
-                             temp_dir=os.path.dirname(os.path.normpath(QgsProcessingUtils.tempFolder())), **tiled)
+        decimated = run_core(
+            steps,
+            decimate_tiled if tiled else decimate_in_worker,
+            interpreter,
+            vertices,
+            faces,
+            levels,
+            options,
+            on_level=self._level_logger(levels, len(faces), cleaning, feedback),
+            # beside this session's processing folder, where the next session finds what a
+            # killed one left
+            temp_dir=os.path.dirname(os.path.normpath(QgsProcessingUtils.tempFolder())),
+            **tiled,
+        )
 
         steps.setCurrentStep(2)
         paths = self._write_levels(outputs, folder, mesh, decimated, steps)
         steps_given = ["original"] + [level.text for level in levels]
         meshes = [(vertices, faces)] + decimated
-        rows = [[k, step, len(v), len(f), *counts] for k, (step, (v, f), counts) in
-                enumerate(zip(steps_given, meshes, cleaning))]
+        rows = [
+            [k, step, len(v), len(f), *counts]
+            for k, (step, (v, f), counts) in enumerate(zip(steps_given, meshes, cleaning))
+        ]
         table_id = outputs.table(self.TABLE, TABLE_FIELDS, rows)
         load_levels(context, mesh, paths, [len(f) for _, f in decimated])
         last_vertices, last_faces = decimated[-1]
@@ -248,21 +352,27 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
 
         def log_level(number, n_vertices, n_faces, removed, folded):
             level = levels[number - 1]
-            feedback.pushInfo(self.tr(
-                "Level {} ({}): {:,} faces, {:,} vertices; {:,} faces removed after MeshLab (back-to-back "
-                "flaps, duplicates), {:,} folded faces (facing down)"
-            ).format(number, level.text, n_faces, n_vertices, removed, folded))
+            feedback.pushInfo(
+                self.tr(
+                    "Level {} ({}): {:,} faces, {:,} vertices; {:,} faces removed after MeshLab (back-to-back "
+                    "flaps, duplicates), {:,} folded faces (facing down)"
+                ).format(number, level.text, n_faces, n_vertices, removed, folded)
+            )
             cleaning.append((removed, folded))
             target = level.target(counts[-1])
             if target >= counts[-1]:
-                feedback.pushWarning(self.tr(
-                    "Level {} asks for {:,} faces, but the mesh it starts from has {:,}: it is left as it is."
-                ).format(number, target, counts[-1]))
+                feedback.pushWarning(
+                    self.tr(
+                        "Level {} asks for {:,} faces, but the mesh it starts from has {:,}: it is left as it is."
+                    ).format(number, target, counts[-1])
+                )
             elif n_faces > 1.01 * target:  # MeshLab otherwise stops at its target or just below it
-                feedback.pushWarning(self.tr(
-                    "Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may "
-                    "collapse (the preserved boundary or topology keeps the rest)."
-                ).format(number, n_faces, target))
+                feedback.pushWarning(
+                    self.tr(
+                        "Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may "
+                        "collapse (the preserved boundary or topology keeps the rest)."
+                    ).format(number, n_faces, target)
+                )
             counts.append(n_faces)
 
         return log_level
@@ -271,8 +381,9 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         """(SINGLE or TILED, why); a single pass that cannot fit in the memory is refused here."""
         method, why = choose_method(face_count, levels, options, requested, available_memory())
         if method == SINGLE:
-            check_memory(face_count, BYTES_PER_FACE_MESHLAB, self.tr("MeshLab's single pass ({:,} faces)")
-                         .format(face_count))
+            check_memory(
+                face_count, BYTES_PER_FACE_MESHLAB, self.tr("MeshLab's single pass ({:,} faces)").format(face_count)
+            )
         return method, why
 
     def _write_levels(self, outputs, folder, mesh, decimated, feedback):
@@ -296,8 +407,9 @@ def _stem(mesh):
 def level_files_in(folder, mesh):
     """The level files of `mesh` that this algorithm wrote into `folder`, finest first: [(path, faces)]."""
     pattern = re.compile(re.escape(_stem(mesh)) + r"_level(\d+)_(\d+)faces\.ply")
-    found = sorted((int(m.group(1)), int(m.group(2)), name) for name in os.listdir(folder)
-                   if (m := pattern.fullmatch(name)))
+    found = sorted(
+        (int(m.group(1)), int(m.group(2)), name) for name in os.listdir(folder) if (m := pattern.fullmatch(name))
+    )
     return [(os.path.join(folder, name), faces) for _, faces, name in found]
 
 

@@ -1,5 +1,6 @@
 """The plugin's Python packages inside QGIS: their folder in the QGIS profile, the check behind every
 algorithm's canExecute(), and the install that the Install button and tinedges:installdependencies share."""
+
 import os
 
 from qgis.core import QgsApplication, QgsSettings
@@ -71,7 +72,14 @@ def install(progress=None, is_canceled=None, on_line=None, wheelhouse=None):
     """
     python = installer_python()
     wheels = configured_wheelhouse() if wheelhouse is None else wheelhouse
-    log = packages.install(python, packages_folder(), packages.pip_environment(clean_environment()),
-                           wheelhouse=wheels, progress=progress, is_canceled=is_canceled, on_line=on_line)
+    log = packages.install(
+        python,
+        packages_folder(),
+        packages.pip_environment(clean_environment()),
+        wheelhouse=wheels,
+        progress=progress,
+        is_canceled=is_canceled,
+        on_line=on_line,
+    )
     activate()
     return log

@@ -1,4 +1,5 @@
 """tinedges:detectedges — edges where adjacent triangles meet at more than a threshold angle."""
+
 import numpy as np
 from qgis.core import (
     Qgis,
@@ -16,8 +17,8 @@ from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, convexity_names, dihedr
 from ..core.generalise import GENERALISE_TOLERANCE, generalise
 from ..core.geometry import index_dtype
 from ..core.hull import PEEL_FLAT_ANGLE, peel_hull, plan_edge_lengths
-from ..core.mesh_io import write_obj
 from ..core.hysteresis import select_hysteresis
+from ..core.mesh_io import write_obj
 from ..core.polylines import merge_segments
 from ..core.strip import STRIP_HALF_WIDTH, select_across_strip
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
@@ -34,7 +35,6 @@ from .base import (
 from .parameters import add_mesh_input
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import GraduatedStyle, angle_breaks
-
 
 SEGMENT_FIELDS = (
     ("angle_deg", QMetaType.Type.Double),
@@ -84,7 +84,13 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
     GROUP = "edges"
     MESH_INPUTS = ("INPUT",)
     INPUT, THRESHOLD, EDGE_TYPE, MERGE, MIN_LENGTH, MESH_CRS, LOW_THRESHOLD = (
-        "INPUT", "THRESHOLD", "EDGE_TYPE", "MERGE_LINES", "MIN_LINE_LENGTH", "MESH_CRS", "LOW_THRESHOLD",
+        "INPUT",
+        "THRESHOLD",
+        "EDGE_TYPE",
+        "MERGE_LINES",
+        "MIN_LINE_LENGTH",
+        "MESH_CRS",
+        "LOW_THRESHOLD",
     )
     EDGES, FACES, OUTPUT_OBJ, OUTPUT_DXF = "EDGES", "FACES", "OUTPUT_OBJ", "OUTPUT_DXF"
     PEEL_HULL, GENERALISE, ACROSS_STRIP = "PEEL_HULL", "GENERALISE", "ACROSS_STRIP"
@@ -110,57 +116,98 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))
-        self.add(number_parameter(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 0.0, 180.0), self.tr(
-            "Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard "
-            "terraces and 35° for a quarry; the angle histogram algorithm helps to choose."
-        ))
+        self.add(
+            number_parameter(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 0.0, 180.0),
+            self.tr(
+                "Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard "
+                "terraces and 35° for a quarry; the angle histogram algorithm helps to choose."
+            ),
+        )
         add_low_threshold_input(self, self.LOW_THRESHOLD)
         add_edge_type_input(self, self.EDGE_TYPE)
-        self.add(QgsProcessingParameterBoolean(
-            self.ACROSS_STRIP, self.tr("Angle accumulated across a narrow strip"), False
-        ), self.tr(
-            "For rims rounded over two or three triangles, which no single edge angle shows: compare the "
-            "threshold with the angle between the faces {:g} median edge lengths to either side of each edge "
-            "(the sum of the turns along that short cross-profile), and keep an edge only where its own angle "
-            "is the largest of its two triangles, so that a rounded rim gives one line. 2.5D terrain only. "
-            "The outputs' angles stay each edge's own."
-        ).format(STRIP_HALF_WIDTH), advanced=True)
-        self.add(QgsProcessingParameterBoolean(self.MERGE, self.tr("Merge segments into breaklines"), False), self.tr(
-            "Join connected selected edges of the same convexity into polylines, broken where three or more "
-            "meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge."
-        ))
-        self.add(number_parameter(self.MIN_LENGTH, self.tr("Minimum breakline length (map units)"), 0.0, 0.0),
-                 self.tr("With merging on, drop breaklines shorter than this (isolated noise)."), advanced=True)
-        self.add(QgsProcessingParameterBoolean(self.GENERALISE, self.tr("Generalise the breaklines"), False), self.tr(
-            "With merging on, write each breakline simplified and smoothed instead of along every triangle "
-            "edge, which zigzags across steep walls: Douglas–Peucker in plan within {:g} median edge length "
-            "of the mesh, then one smoothing pass that moves a vertex at most half that. The kept vertices "
-            "are TIN vertices (Z on the surface). Off: the raw merged edges."
-        ).format(GENERALISE_TOLERANCE))
+        self.add(
+            QgsProcessingParameterBoolean(self.ACROSS_STRIP, self.tr("Angle accumulated across a narrow strip"), False),
+            self.tr(
+                "For rims rounded over two or three triangles, which no single edge angle shows: compare the "
+                "threshold with the angle between the faces {:g} median edge lengths to either side of each edge "
+                "(the sum of the turns along that short cross-profile), and keep an edge only where its own angle "
+                "is the largest of its two triangles, so that a rounded rim gives one line. 2.5D terrain only. "
+                "The outputs' angles stay each edge's own."
+            ).format(STRIP_HALF_WIDTH),
+            advanced=True,
+        )
+        self.add(
+            QgsProcessingParameterBoolean(self.MERGE, self.tr("Merge segments into breaklines"), False),
+            self.tr(
+                "Join connected selected edges of the same convexity into polylines, broken where three or more "
+                "meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge."
+            ),
+        )
+        self.add(
+            number_parameter(self.MIN_LENGTH, self.tr("Minimum breakline length (map units)"), 0.0, 0.0),
+            self.tr("With merging on, drop breaklines shorter than this (isolated noise)."),
+            advanced=True,
+        )
+        self.add(
+            QgsProcessingParameterBoolean(self.GENERALISE, self.tr("Generalise the breaklines"), False),
+            self.tr(
+                "With merging on, write each breakline simplified and smoothed instead of along every triangle "
+                "edge, which zigzags across steep walls: Douglas–Peucker in plan within {:g} median edge length "
+                "of the mesh, then one smoothing pass that moves a vertex at most half that. The kept vertices "
+                "are TIN vertices (Z on the surface). Off: the raw merged edges."
+            ).format(GENERALISE_TOLERANCE),
+        )
         add_peel_hull_input(self, self.PEEL_HULL)
-        add_mesh_crs_input(self, self.MESH_CRS, self.tr(
-            "The CRS of the mesh coordinates. Empty: the mesh layer's CRS, else the CRS stored in a PLY "
-            "written by this plugin, else the project CRS."
-        ))
-        self.add(QgsProcessingParameterFeatureSink(self.EDGES, self.tr("Edges"), Qgis.ProcessingSourceType.VectorLine),
-                 self.tr("3D lines of the selected edges, with angle, convexity, faces and 3D length."))
-        self.add(QgsProcessingParameterFeatureSink(
-            self.FACES, self.tr("Faces at the edges"), Qgis.ProcessingSourceType.VectorPolygon, optional=True,
-            createByDefault=False,
-        ), self.tr("3D triangles that touch a selected edge, with the largest selected angle at each."))
-        self.add(QgsProcessingParameterFileDestination(
-            self.OUTPUT_OBJ, self.tr("Faces at the edges as OBJ"), self.tr("Wavefront OBJ (*.obj)"),
-            optional=True, createByDefault=False,
-        ), self.tr("The same triangles as a Wavefront OBJ mesh, as the paper's script exported."))
-        self.add(QgsProcessingParameterFileDestination(
-            self.OUTPUT_DXF, self.tr("Edges as DXF"), self.tr("DXF (*.dxf)"), optional=True, createByDefault=False,
-        ), self.tr("The selected edges as 3D DXF lines, for CAD."))
-        self.add_number_outputs((
-            ("INTERIOR_EDGES", self.tr("Interior edges")),
-            ("SELECTED_EDGES", self.tr("Selected edges")),
-            ("SELECTED_PERCENT", self.tr("Selected edges (%)")),
-            ("OUTPUT_FEATURES", self.tr("Features written")),
-        ))
+        add_mesh_crs_input(
+            self,
+            self.MESH_CRS,
+            self.tr(
+                "The CRS of the mesh coordinates. Empty: the mesh layer's CRS, else the CRS stored in a PLY "
+                "written by this plugin, else the project CRS."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterFeatureSink(self.EDGES, self.tr("Edges"), Qgis.ProcessingSourceType.VectorLine),
+            self.tr("3D lines of the selected edges, with angle, convexity, faces and 3D length."),
+        )
+        self.add(
+            QgsProcessingParameterFeatureSink(
+                self.FACES,
+                self.tr("Faces at the edges"),
+                Qgis.ProcessingSourceType.VectorPolygon,
+                optional=True,
+                createByDefault=False,
+            ),
+            self.tr("3D triangles that touch a selected edge, with the largest selected angle at each."),
+        )
+        self.add(
+            QgsProcessingParameterFileDestination(
+                self.OUTPUT_OBJ,
+                self.tr("Faces at the edges as OBJ"),
+                self.tr("Wavefront OBJ (*.obj)"),
+                optional=True,
+                createByDefault=False,
+            ),
+            self.tr("The same triangles as a Wavefront OBJ mesh, as the paper's script exported."),
+        )
+        self.add(
+            QgsProcessingParameterFileDestination(
+                self.OUTPUT_DXF,
+                self.tr("Edges as DXF"),
+                self.tr("DXF (*.dxf)"),
+                optional=True,
+                createByDefault=False,
+            ),
+            self.tr("The selected edges as 3D DXF lines, for CAD."),
+        )
+        self.add_number_outputs(
+            (
+                ("INTERIOR_EDGES", self.tr("Interior edges")),
+                ("SELECTED_EDGES", self.tr("Selected edges")),
+                ("SELECTED_PERCENT", self.tr("Selected edges (%)")),
+                ("OUTPUT_FEATURES", self.tr("Features written")),
+            )
+        )
 
     def process(self, parameters, context, feedback, outputs):
         threshold = self.parameterAsDouble(parameters, self.THRESHOLD, context)
@@ -174,28 +221,38 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         if self.parameterAsBoolean(parameters, self.PEEL_HULL, context):
             peel = peel_hull(vertices, faces, flat_angle=PEEL_FLAT_ANGLE)  # flat only: it may be decimated
             faces = faces[peel.keep]
-            feedback.pushInfo(self.tr(
-                "Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:.3g})"
-            ).format(peel.removed, peel.radius))
+            feedback.pushInfo(
+                self.tr(
+                    "Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:.3g})"
+                ).format(peel.removed, peel.radius)
+            )
         steps.setCurrentStep(1)
         table = run_core(steps, dihedral_angles, vertices, faces)
         del vertices, faces  # the table holds the vertices and its own oriented faces
         self._log_table(table, feedback)
         across = self.parameterAsBoolean(parameters, self.ACROSS_STRIP, context)
-        selected = select_hysteresis(table, threshold, low, kind) if low > 0 else self._select(table, threshold, kind, across)
+        selected = (
+            select_hysteresis(table, threshold, low, kind) if low > 0 else self._select(table, threshold, kind, across)
+        )
         n_selected = int(selected.sum())
         percent = 100.0 * n_selected / max(table.interior_edges, 1)
         if low > 0:
-            feedback.pushInfo(self.tr(
-                "{:,} of {:,} interior edges are above {:g}° or above {:g}° joined to them ({:.2f} %)").format(
-                n_selected, table.interior_edges, threshold, low, percent))
+            feedback.pushInfo(
+                self.tr("{:,} of {:,} interior edges are above {:g}° or above {:g}° joined to them ({:.2f} %)").format(
+                    n_selected, table.interior_edges, threshold, low, percent
+                )
+            )
         else:
-            feedback.pushInfo(self.tr("{:,} of {:,} interior edges are above {:g}° ({:.2f} %)").format(
-                n_selected, table.interior_edges, threshold, percent))
+            feedback.pushInfo(
+                self.tr("{:,} of {:,} interior edges are above {:g}° ({:.2f} %)").format(
+                    n_selected, table.interior_edges, threshold, percent
+                )
+            )
 
         target_crs = output_crs(context, mesh.crs, feedback)
-        results = self._write_outputs(parameters, context, steps, outputs, table, selected, threshold,
-                                      (mesh.crs, target_crs))
+        results = self._write_outputs(
+            parameters, context, steps, outputs, table, selected, threshold, (mesh.crs, target_crs)
+        )
         results.update(INTERIOR_EDGES=table.interior_edges, SELECTED_EDGES=n_selected, SELECTED_PERCENT=percent)
         return results
 
@@ -227,8 +284,9 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         face_sink, faces_id = outputs.sink(self.FACES, make_fields(FACE_FIELDS), Qgis.WkbType.PolygonZ, target_crs)
         if face_sink is not None:
             face_values = [list(v) for v in zip(face_ids.tolist(), np.round(face_angle, 6).tolist())]
-            write_features(face_sink, make_fields(FACE_FIELDS), triangles_wkb(xyz[table.faces[face_ids]]),
-                           face_values, steps)
+            write_features(
+                face_sink, make_fields(FACE_FIELDS), triangles_wkb(xyz[table.faces[face_ids]]), face_values, steps
+            )
             results[self.FACES] = faces_id
             GraduatedStyle.attach(context, faces_id, "max_angle", angle_breaks(threshold, face_angle.max(initial=0)))
 
@@ -245,24 +303,32 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         return select_across_strip(table, threshold, kind) if across_strip else table.select(threshold, kind)
 
     def _log_table(self, table, feedback):
-        feedback.pushInfo(self.tr("{:,} interior edges, {:,} boundary edges, {:,} non-manifold edges").format(
-            table.interior_edges, table.boundary_edges, table.non_manifold_edges))
+        feedback.pushInfo(
+            self.tr("{:,} interior edges, {:,} boundary edges, {:,} non-manifold edges").format(
+                table.interior_edges, table.boundary_edges, table.non_manifold_edges
+            )
+        )
         if table.is_25d:
             feedback.pushInfo(self.tr("2.5D terrain: {:,} faces turned to face up").format(table.flipped_faces))
         else:
-            feedback.pushInfo(self.tr(
-                "Not single-valued in plan: oriented alike with their neighbours, {:,} faces face down (folds "
-                "such as decimation leaves, or overhangs) or the mesh has vertical faces; {:,} faces flipped"
-            ).format(
-                table.folded_faces, table.flipped_faces))
+            feedback.pushInfo(
+                self.tr(
+                    "Not single-valued in plan: oriented alike with their neighbours, {:,} faces face down (folds "
+                    "such as decimation leaves, or overhangs) or the mesh has vertical faces; {:,} faces flipped"
+                ).format(table.folded_faces, table.flipped_faces)
+            )
         if table.non_manifold_edges:
-            feedback.pushWarning(self.tr(
-                "{:,} edges are shared by more than two faces (non-manifold); they are not measured."
-            ).format(table.non_manifold_edges))
+            feedback.pushWarning(
+                self.tr("{:,} edges are shared by more than two faces (non-manifold); they are not measured.").format(
+                    table.non_manifold_edges
+                )
+            )
         if table.inconsistent_edges:
-            feedback.pushWarning(self.tr(
-                "{:,} edges join faces that cannot be oriented alike (a non-orientable mesh)."
-            ).format(table.inconsistent_edges))
+            feedback.pushWarning(
+                self.tr("{:,} edges join faces that cannot be oriented alike (a non-orientable mesh).").format(
+                    table.inconsistent_edges
+                )
+            )
 
     def _segments(self, table, selected, xyz):
         ev = table.edge_vertices[selected]
@@ -294,10 +360,16 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             np.maximum.at(largest, lines.segments, angles)
             for line in np.flatnonzero(length >= min_length):
                 chains.append(lines.vertex_ids[line])
-                attributes.append([
-                    len(attributes) + 1, str(convexity_names(convexity)), int(segments[line]),
-                    round(float(length[line]), 4), round(float(mean[line]), 6), round(float(largest[line]), 6),
-                ])
+                attributes.append(
+                    [
+                        len(attributes) + 1,
+                        str(convexity_names(convexity)),
+                        int(segments[line]),
+                        round(float(length[line]), 4),
+                        round(float(mean[line]), 6),
+                        round(float(largest[line]), 6),
+                    ]
+                )
         if to_output is None:
             return fields, [linestring_wkb(xyz[ids]) for ids in chains], attributes
         tolerance = GENERALISE_TOLERANCE * float(np.median(plan_edge_lengths(table.vertices, table.faces)))
@@ -311,8 +383,9 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         """The edges as DXF lines into `path`, a staged file ending in .dxf (the writer insists on it)."""
         options = QgsVectorFileWriter.SaveVectorOptions()
         options.driverName = "DXF"
-        writer = QgsVectorFileWriter.create(path, QgsFields(), Qgis.WkbType.LineStringZ, crs,
-                                            context.transformContext(), options)
+        writer = QgsVectorFileWriter.create(
+            path, QgsFields(), Qgis.WkbType.LineStringZ, crs, context.transformContext(), options
+        )
         if writer.hasError() != QgsVectorFileWriter.WriterError.NoError:
             raise QgsProcessingException(self.tr("Cannot write DXF: {}").format(writer.errorMessage()))
         try:

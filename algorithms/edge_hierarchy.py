@@ -1,4 +1,5 @@
 """tinedges:edgehierarchy — edges at every decimation level, and how far up each one survives."""
+
 import os
 
 import numpy as np
@@ -67,7 +68,14 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     MESH_INPUTS = ("INPUT",)
     DECIMATION = "DECIMATION"
     INPUT, POINT_CLOUD, LEVELS, THRESHOLD_MODE, THRESHOLD, METHOD, EDGE_TYPE, TOLERANCE = (
-        "INPUT", "POINT_CLOUD", "LEVELS", "THRESHOLD_MODE", "THRESHOLD", "METHOD", "EDGE_TYPE", "TOLERANCE",
+        "INPUT",
+        "POINT_CLOUD",
+        "LEVELS",
+        "THRESHOLD_MODE",
+        "THRESHOLD",
+        "METHOD",
+        "EDGE_TYPE",
+        "TOLERANCE",
     )
     LOW_THRESHOLD = "LOW_THRESHOLD"
     LEVELS_FOLDER, EDGES, SUMMARY, REPORT = "LEVELS_FOLDER", "EDGES", "SUMMARY", "REPORT"
@@ -97,64 +105,99 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"), optional=True)  # or the point cloud
-        self.add(PointCloudInput(self.POINT_CLOUD, self.tr("Or: point cloud to triangulate first"), optional=True), self.tr(
-            "A LAS/LAZ point cloud used instead of a mesh: its ground points (class 2) are triangulated with "
-            "the defaults of 'Triangulate ground points'."
-        ))
-        self.add(QgsProcessingParameterString(self.LEVELS, self.tr("Level sequence"), "1000000, 0.2, 0.2, 0.2, 0.2"),
-                 self.tr(
-            "As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of "
-            "the previous level; each step makes one level. A first target at or above the input's size leaves "
-            "the input as it is: level 1 is then the input. The default is the paper's sequence."
-        ))
+        self.add(
+            PointCloudInput(self.POINT_CLOUD, self.tr("Or: point cloud to triangulate first"), optional=True),
+            self.tr(
+                "A LAS/LAZ point cloud used instead of a mesh: its ground points (class 2) are triangulated with "
+                "the defaults of 'Triangulate ground points'."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterString(self.LEVELS, self.tr("Level sequence"), "1000000, 0.2, 0.2, 0.2, 0.2"),
+            self.tr(
+                "As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of "
+                "the previous level; each step makes one level. A first target at or above the input's size leaves "
+                "the input as it is: level 1 is then the input. The default is the paper's sequence."
+            ),
+        )
         add_decimation_parameter(self, self.DECIMATION)
-        self.add(QgsProcessingParameterEnum(
-            self.THRESHOLD_MODE, self.tr("Threshold"),
-            [self.tr("One angle for every level"), self.tr("Suggested per level (angle histogram)")],
-            defaultValue=0,
-        ), self.tr(
-            "One angle for all levels, as in the paper, or each level's own suggestion from its angle histogram "
-            "(coarser levels have larger angles)."
-        ))
-        self.add(number_parameter(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 0.0, 180.0),
-                 self.tr("With one angle for every level: edges above it are detected (paper: 30–35°)."))
-        add_method_input(self, self.METHOD, self.tr("Suggestion method"), self.tr(
-            "With suggested thresholds: the histogram method (see 'Angle histograms')."), advanced=True)
+        self.add(
+            QgsProcessingParameterEnum(
+                self.THRESHOLD_MODE,
+                self.tr("Threshold"),
+                [self.tr("One angle for every level"), self.tr("Suggested per level (angle histogram)")],
+                defaultValue=0,
+            ),
+            self.tr(
+                "One angle for all levels, as in the paper, or each level's own suggestion from its angle histogram "
+                "(coarser levels have larger angles)."
+            ),
+        )
+        self.add(
+            number_parameter(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 0.0, 180.0),
+            self.tr("With one angle for every level: edges above it are detected (paper: 30–35°)."),
+        )
+        add_method_input(
+            self,
+            self.METHOD,
+            self.tr("Suggestion method"),
+            self.tr("With suggested thresholds: the histogram method (see 'Angle histograms')."),
+            advanced=True,
+        )
 
-        add_low_threshold_input(self, self.LOW_THRESHOLD, self.tr(
-            " With suggested thresholds, each level's low threshold is half its suggestion instead."))
+        add_low_threshold_input(
+            self,
+            self.LOW_THRESHOLD,
+            self.tr(" With suggested thresholds, each level's low threshold is half its suggestion instead."),
+        )
         add_edge_type_input(self, self.EDGE_TYPE)
-        self.add(number_parameter(self.TOLERANCE, self.tr("Match tolerance (map units, 0 = automatic)"), 0.0, 0.0),
-                 self.tr(
-            "How far (in plan) an edge of a coarser level may lie from a finest-level edge and still count as "
-            "the same edge. 0: half the edge length expected at that level (the finest level's median edge "
-            "length times the square root of the face ratio), since a coarse edge stands for a strip of fine "
-            "triangles about one coarse edge wide."
-        ), advanced=True)
-        self.add(QgsProcessingParameterFolderDestination(self.LEVELS_FOLDER, self.tr("Folder for the level meshes")),
-                 self.tr("The level PLYs (and the TIN of a point cloud) are written here and loaded."))
-        self.add(QgsProcessingParameterFeatureSink(self.EDGES, self.tr("Edges of all levels"),
-                                                   Qgis.ProcessingSourceType.VectorLine), self.tr(
-            "3D lines of the detected edges of every level: level, angle, convexity, 3D length, and on "
-            "level 1 the persistence."
-        ))
-        self.add(QgsProcessingParameterFeatureSink(self.SUMMARY, self.tr("Level summary"),
-                                                   Qgis.ProcessingSourceType.Vector), self.tr(
-            "One row per level (1…n): faces, vertices, interior edges, threshold, edges above it and their "
-            "percent, the match tolerance (the paper's Tab. 3 and 5), the folded faces (facing down: where "
-            "the decimation folded the surface over itself), the percent of level-1 edges that persist to "
-            "the level and the percent expected by chance."
-        ))
-        self.add(QgsProcessingParameterFileDestination(
-            self.REPORT, self.tr("Histogram report"), self.tr("HTML files (*.html)"), optional=True
-        ), self.tr("The angle histograms and CDFs of every level, with the thresholds (HTML)."))
-        self.add_number_outputs((
-            ("LEVEL_COUNT", self.tr("Levels")),
-            ("FINEST_EDGES", self.tr("Edges detected at level 1")),
-            ("PERSISTENT_EDGES", self.tr("Level-1 edges that persist to the coarsest level")),
-            ("PERSISTENT_PERCENT", self.tr("Percent of level-1 edges that persist to the coarsest level")),
-            ("CHANCE_PERCENT", self.tr("Percent expected by chance at the coarsest level")),
-        ))
+        self.add(
+            number_parameter(self.TOLERANCE, self.tr("Match tolerance (map units, 0 = automatic)"), 0.0, 0.0),
+            self.tr(
+                "How far (in plan) an edge of a coarser level may lie from a finest-level edge and still count as "
+                "the same edge. 0: half the edge length expected at that level (the finest level's median edge "
+                "length times the square root of the face ratio), since a coarse edge stands for a strip of fine "
+                "triangles about one coarse edge wide."
+            ),
+            advanced=True,
+        )
+        self.add(
+            QgsProcessingParameterFolderDestination(self.LEVELS_FOLDER, self.tr("Folder for the level meshes")),
+            self.tr("The level PLYs (and the TIN of a point cloud) are written here and loaded."),
+        )
+        self.add(
+            QgsProcessingParameterFeatureSink(
+                self.EDGES, self.tr("Edges of all levels"), Qgis.ProcessingSourceType.VectorLine
+            ),
+            self.tr(
+                "3D lines of the detected edges of every level: level, angle, convexity, 3D length, and on "
+                "level 1 the persistence."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterFeatureSink(self.SUMMARY, self.tr("Level summary"), Qgis.ProcessingSourceType.Vector),
+            self.tr(
+                "One row per level (1…n): faces, vertices, interior edges, threshold, edges above it and their "
+                "percent, the match tolerance (the paper's Tab. 3 and 5), the folded faces (facing down: where "
+                "the decimation folded the surface over itself), the percent of level-1 edges that persist to "
+                "the level and the percent expected by chance."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterFileDestination(
+                self.REPORT, self.tr("Histogram report"), self.tr("HTML files (*.html)"), optional=True
+            ),
+            self.tr("The angle histograms and CDFs of every level, with the thresholds (HTML)."),
+        )
+        self.add_number_outputs(
+            (
+                ("LEVEL_COUNT", self.tr("Levels")),
+                ("FINEST_EDGES", self.tr("Edges detected at level 1")),
+                ("PERSISTENT_EDGES", self.tr("Level-1 edges that persist to the coarsest level")),
+                ("PERSISTENT_PERCENT", self.tr("Percent of level-1 edges that persist to the coarsest level")),
+                ("CHANCE_PERCENT", self.tr("Percent expected by chance at the coarsest level")),
+            )
+        )
 
     def check_settings(self, parameters, context):
         levels_of(self, parameters, context)
@@ -194,24 +237,44 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             steps.setCurrentStep(1 + number)
             measured.append(self._measure(number, path, threshold, method, kind, steps))
             level = measured[-1]
-            feedback.pushInfo(self.tr("Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°").format(
-                number, level["analysis"].faces, len(level["angle"]), level["analysis"].interior_edges,
-                level["analysis"].threshold))
+            feedback.pushInfo(
+                self.tr("Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°").format(
+                    number,
+                    level["analysis"].faces,
+                    len(level["angle"]),
+                    level["analysis"].interior_edges,
+                    level["analysis"].threshold,
+                )
+            )
 
         steps.setCurrentStep(len(levels) + 2)
         persistent = self._persistence(measured, tolerance, steps, feedback)
         steps.setCurrentStep(len(levels) + 3)
-        edges_id = self._write_edges(outputs, context, measured, mesh.crs, output_crs(context, mesh.crs, feedback),
-                                     steps)
-        results = {self.LEVELS_FOLDER: folder, self.EDGES: edges_id,
-                   self.SUMMARY: outputs.table(self.SUMMARY, SUMMARY_FIELDS, self._summary_rows(measured))}
+        edges_id = self._write_edges(
+            outputs, context, measured, mesh.crs, output_crs(context, mesh.crs, feedback), steps
+        )
+        results = {
+            self.LEVELS_FOLDER: folder,
+            self.EDGES: edges_id,
+            self.SUMMARY: outputs.table(self.SUMMARY, SUMMARY_FIELDS, self._summary_rows(measured)),
+        }
         if report_path:
-            write_html(outputs.file(report_path), [m["analysis"] for m in measured], method,
-                       self._report_settings(threshold, method, kind), method_help())
+            write_html(
+                outputs.file(report_path),
+                [m["analysis"] for m in measured],
+                method,
+                self._report_settings(threshold, method, kind),
+                method_help(),
+            )
             results[self.REPORT] = report_path
         LevelStyle.attach(context, edges_id, {n: level_colour(n, len(measured)) for n in range(1, len(measured) + 1)})
-        results.update(LEVEL_COUNT=len(measured), FINEST_EDGES=len(measured[0]["angle"]), PERSISTENT_EDGES=persistent,
-                       PERSISTENT_PERCENT=measured[-1]["persist"], CHANCE_PERCENT=measured[-1]["chance"])
+        results.update(
+            LEVEL_COUNT=len(measured),
+            FINEST_EDGES=len(measured[0]["angle"]),
+            PERSISTENT_EDGES=persistent,
+            PERSISTENT_PERCENT=measured[-1]["persist"],
+            CHANCE_PERCENT=measured[-1]["chance"],
+        )
         return results
 
     def _input_mesh(self, parameters, context, feedback, outputs, folder, staging):
@@ -222,9 +285,11 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             return check_mesh_input(self, self._mesh)
         feedback.pushInfo(self.tr("Triangulating the ground points of the point cloud"))
         staged = processing.run(
-            "tinedges:triangulateground", {"INPUT": parameters[self.POINT_CLOUD],
-                                           "OUTPUT": os.path.join(staging, GROUND_TIN)},
-            context=context, feedback=feedback, is_child_algorithm=True,
+            "tinedges:triangulateground",
+            {"INPUT": parameters[self.POINT_CLOUD], "OUTPUT": os.path.join(staging, GROUND_TIN)},
+            context=context,
+            feedback=feedback,
+            is_child_algorithm=True,
         )["OUTPUT"]
         path = os.path.join(folder, GROUND_TIN)
         outputs.adopt(staged, path)
@@ -241,13 +306,25 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         folder, staging = folders
         input_faces = declared_faces(mesh.path)  # from the header, when it has one: only for the log
         if input_faces and levels[0].faces and levels[0].faces >= input_faces:
-            feedback.pushInfo(self.tr("Level 1 is the input ({:,} faces): the first target of {:,} faces is not "
-                                      "below it").format(input_faces, levels[0].faces))
-        processing.run("tinedges:decimatemesh", {
-            "INPUT": mesh.path, "LEVELS": ", ".join(level.text for level in levels),
-            "MESH_CRS": mesh.crs if mesh.crs.isValid() else None,
-            "OUTPUT_FOLDER": staging, "TABLE": "TEMPORARY_OUTPUT", "DECIMATION": decimation,
-        }, context=context, feedback=feedback, is_child_algorithm=True)
+            feedback.pushInfo(
+                self.tr("Level 1 is the input ({:,} faces): the first target of {:,} faces is not below it").format(
+                    input_faces, levels[0].faces
+                )
+            )
+        processing.run(
+            "tinedges:decimatemesh",
+            {
+                "INPUT": mesh.path,
+                "LEVELS": ", ".join(level.text for level in levels),
+                "MESH_CRS": mesh.crs if mesh.crs.isValid() else None,
+                "OUTPUT_FOLDER": staging,
+                "TABLE": "TEMPORARY_OUTPUT",
+                "DECIMATION": decimation,
+            },
+            context=context,
+            feedback=feedback,
+            is_child_algorithm=True,
+        )
         check_canceled(feedback.isCanceled)
         staged, face_counts = zip(*level_files_in(staging, mesh))
         finals = [os.path.join(folder, os.path.basename(path)) for path in staged]
@@ -260,8 +337,9 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         """The selected edges of one level as plain arrays (the full edge table is dropped)."""
         vertices, faces, _ = self.read_mesh(feedback, path)
         table = run_core(feedback, dihedral_angles, vertices, faces)
-        analysis = analyse_angles(self.tr("Level {}").format(number), len(faces), table.angle_deg, 1.0,
-                                  threshold, method=method)
+        analysis = analyse_angles(
+            self.tr("Level {}").format(number), len(faces), table.angle_deg, 1.0, threshold, method=method
+        )
         if self._low > 0:
             low = self._low if threshold is not None else low_threshold(analysis.threshold)
             selected = select_hysteresis(table, analysis.threshold, low, kind)
@@ -286,18 +364,26 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         finest = measured[0]
         for level in measured:
             level["tolerance"] = tolerance or default_tolerance(
-                finest["median_length"], finest["analysis"].faces, level["analysis"].faces)
-        found = run_core(steps, edge_persistence,
-                         [Segments(m["start"][:, :2], m["end"][:, :2], m["convexity"]) for m in measured],
-                         [m["tolerance"] for m in measured], *finest.pop("mesh"))
+                finest["median_length"], finest["analysis"].faces, level["analysis"].faces
+            )
+        found = run_core(
+            steps,
+            edge_persistence,
+            [Segments(m["start"][:, :2], m["end"][:, :2], m["convexity"]) for m in measured],
+            [m["tolerance"] for m in measured],
+            *finest.pop("mesh"),
+        )
         finest["persistence"] = found.levels
         for level, detected, chance in zip(measured, found.detected, found.chance):
             level["persist"], level["chance"] = 100.0 * float(detected), 100.0 * float(chance)
         for line in found.lines():
             feedback.pushInfo(line)
         persistent = int((found.levels == len(measured)).sum())
-        feedback.pushInfo(self.tr("{:,} of {:,} level-1 edges persist to level {}").format(
-            persistent, len(finest["angle"]), len(measured)))
+        feedback.pushInfo(
+            self.tr("{:,} of {:,} level-1 edges persist to level {}").format(
+                persistent, len(finest["angle"]), len(measured)
+            )
+        )
         return persistent
 
     def _write_edges(self, outputs, context, measured, mesh_crs, target_crs, feedback):
@@ -308,22 +394,41 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             end = transform_xyz(level["end"], mesh_crs, target_crs, context)
             lengths = np.round(np.linalg.norm(level["end"] - level["start"], axis=1), 4).tolist()
             persistence_values = level.get("persistence")
-            persistence_values = (persistence_values.tolist() if persistence_values is not None
-                                  else [None] * len(lengths))
-            attributes = [list(row) for row in zip(
-                [number] * len(lengths), np.round(level["angle"], 6).tolist(),
-                convexity_names(level["convexity"]).tolist(), lengths, persistence_values,
-            )]
+            persistence_values = (
+                persistence_values.tolist() if persistence_values is not None else [None] * len(lengths)
+            )
+            attributes = [
+                list(row)
+                for row in zip(
+                    [number] * len(lengths),
+                    np.round(level["angle"], 6).tolist(),
+                    convexity_names(level["convexity"]).tolist(),
+                    lengths,
+                    persistence_values,
+                )
+            ]
             band = (100.0 * (number - 1) / len(measured), 100.0 * number / len(measured))
             write_features(sink, fields, segments_wkb(start, end), attributes, feedback, band)
         return edges_id
 
     @staticmethod
     def _summary_rows(measured):
-        return [[n, m["analysis"].faces, m["vertices"], m["analysis"].interior_edges, round(m["analysis"].threshold, 6),
-                 len(m["angle"]), 100.0 * len(m["angle"]) / max(m["analysis"].interior_edges, 1),
-                 round(m["tolerance"], 4), m["folded"], round(m["persist"], 4), round(m["chance"], 4)]
-                for n, m in enumerate(measured, 1)]
+        return [
+            [
+                n,
+                m["analysis"].faces,
+                m["vertices"],
+                m["analysis"].interior_edges,
+                round(m["analysis"].threshold, 6),
+                len(m["angle"]),
+                100.0 * len(m["angle"]) / max(m["analysis"].interior_edges, 1),
+                round(m["tolerance"], 4),
+                m["folded"],
+                round(m["persist"], 4),
+                round(m["chance"], 4),
+            ]
+            for n, m in enumerate(measured, 1)
+        ]
 
     def _report_settings(self, threshold, method, kind):
         if threshold is None:

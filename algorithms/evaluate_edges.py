@@ -1,4 +1,5 @@
 """tinedges:evaluateedges — detected lines against reference breaklines: completeness, correctness, quality."""
+
 import math
 
 import numpy as np
@@ -14,8 +15,8 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.evaluate import match_lines
 from ..core.errors import check_canceled
+from ..core.evaluate import match_lines
 from ..core.segments import Segments
 from .base import TinEdgesAlgorithm
 
@@ -56,25 +57,45 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         line = [Qgis.ProcessingSourceType.VectorLine]
-        self.add(QgsProcessingParameterFeatureSource(self.DETECTED, self.tr("Detected edges"), line),
-                      self.tr("A line layer of detected edges, such as the output of 'Detect edges' or of "
-                              "'Edge hierarchy across decimation levels'."))
-        self.add(QgsProcessingParameterFeatureSource(self.REFERENCE, self.tr("Reference lines"), line),
-                      self.tr("The true breaklines, any line layer; it is reprojected to the detected edges' CRS."))
-        self.add(QgsProcessingParameterDistance(self.BUFFER, self.tr("Buffer"), 1.0, self.DETECTED,
-                                                           False, 1e-9),
-                      self.tr("How far (in plan, in the detected layer's units) a detected line may lie from the "
-                              "reference and still count as found: one point spacing of the survey is usual."))
-        self.add(QgsProcessingParameterField(
-            self.LEVEL_FIELD, self.tr("Level field"), "level", self.DETECTED, optional=True),
-            self.tr("A field that groups the detected edges (the decimation level): each value is measured on "
-                    "its own. Empty, or absent from the layer: all edges together."))
-        self.add(QgsProcessingParameterFeatureSink(
-            self.TABLE, self.tr("Evaluation table"), Qgis.ProcessingSourceType.Vector),
-            self.tr("One row per level (or one for all edges): detected and reference length, completeness, "
-                    "correctness, quality and RMS offset."))
-        for name, label in zip(self.NUMBERS, (self.tr("Completeness"), self.tr("Correctness"),
-                                              self.tr("Quality"), self.tr("RMS offset"))):
+        self.add(
+            QgsProcessingParameterFeatureSource(self.DETECTED, self.tr("Detected edges"), line),
+            self.tr(
+                "A line layer of detected edges, such as the output of 'Detect edges' or of "
+                "'Edge hierarchy across decimation levels'."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterFeatureSource(self.REFERENCE, self.tr("Reference lines"), line),
+            self.tr("The true breaklines, any line layer; it is reprojected to the detected edges' CRS."),
+        )
+        self.add(
+            QgsProcessingParameterDistance(self.BUFFER, self.tr("Buffer"), 1.0, self.DETECTED, False, 1e-9),
+            self.tr(
+                "How far (in plan, in the detected layer's units) a detected line may lie from the "
+                "reference and still count as found: one point spacing of the survey is usual."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterField(
+                self.LEVEL_FIELD, self.tr("Level field"), "level", self.DETECTED, optional=True
+            ),
+            self.tr(
+                "A field that groups the detected edges (the decimation level): each value is measured on "
+                "its own. Empty, or absent from the layer: all edges together."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterFeatureSink(
+                self.TABLE, self.tr("Evaluation table"), Qgis.ProcessingSourceType.Vector
+            ),
+            self.tr(
+                "One row per level (or one for all edges): detected and reference length, completeness, "
+                "correctness, quality and RMS offset."
+            ),
+        )
+        for name, label in zip(
+            self.NUMBERS, (self.tr("Completeness"), self.tr("Correctness"), self.tr("Quality"), self.tr("RMS offset"))
+        ):
             self.addOutput(QgsProcessingOutputNumber(name, label))
 
     def process(self, parameters, context, feedback, outputs):
@@ -85,8 +106,9 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
         buffer = self.parameterAsDouble(parameters, self.BUFFER, context)
         field = self.parameterAsString(parameters, self.LEVEL_FIELD, context)
         if field and detected.fields().indexOf(field) < 0:
-            feedback.pushInfo(self.tr("The detected edges have no field '{}': all of them are measured together")
-                              .format(field))
+            feedback.pushInfo(
+                self.tr("The detected edges have no field '{}': all of them are measured together").format(field)
+            )
             field = ""
         to_detected = QgsCoordinateTransform(reference.sourceCrs(), detected.sourceCrs(), context.transformContext())
         truth, _ = self._segments(reference, "", to_detected, feedback, (0.0, 20.0))
@@ -97,11 +119,22 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
         for number, value in enumerate(sorted(set(groups), key=_level_order), 1):
             match = match_lines(lines.subset(np.flatnonzero(groups == value)), truth, buffer)
             first = first or match
-            rows.append([str(value), match.detected_length, match.reference_length, _number(match.completeness),
-                         _number(match.correctness), _number(match.quality), _number(match.rms_offset)])
-            feedback.pushInfo(self.tr(
-                "{}: completeness {:.3f}, correctness {:.3f}, quality {:.3f}, RMS offset {:.3f}").format(
-                value, match.completeness, match.correctness, match.quality, match.rms_offset))
+            rows.append(
+                [
+                    str(value),
+                    match.detected_length,
+                    match.reference_length,
+                    _number(match.completeness),
+                    _number(match.correctness),
+                    _number(match.quality),
+                    _number(match.rms_offset),
+                ]
+            )
+            feedback.pushInfo(
+                self.tr("{}: completeness {:.3f}, correctness {:.3f}, quality {:.3f}, RMS offset {:.3f}").format(
+                    value, match.completeness, match.correctness, match.quality, match.rms_offset
+                )
+            )
             feedback.setProgress(80.0 + 20.0 * number / max(len(set(groups)), 1))
         results = {self.TABLE: outputs.table(self.TABLE, TABLE_FIELDS, rows)}
         if first is not None:

@@ -1,4 +1,5 @@
 """tinedges:installdependencies — installs the pinned Python packages, for qgis_process users and the toolbox."""
+
 from qgis.core import (
     Qgis,
     QgsProcessingException,
@@ -46,14 +47,19 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802
         wheelhouse = QgsProcessingParameterFile(
-            self.WHEELHOUSE, self.tr("Wheelhouse folder (offline install)"),
-            behavior=QgsProcessingParameterFile.Behavior.Folder, optional=True,
+            self.WHEELHOUSE,
+            self.tr("Wheelhouse folder (offline install)"),
+            behavior=QgsProcessingParameterFile.Behavior.Folder,
+            optional=True,
             defaultValue=dependencies.configured_wheelhouse() or None,
         )
-        wheelhouse.setHelp(self.tr(
-            "A folder with the packages' wheel files (made with pip download --no-deps -r requirements.txt); "
-            "pip then installs from it alone, without the network. Default: the provider setting, "
-            "else the TINEDGES_WHEELHOUSE environment variable."))
+        wheelhouse.setHelp(
+            self.tr(
+                "A folder with the packages' wheel files (made with pip download --no-deps -r requirements.txt); "
+                "pip then installs from it alone, without the network. Default: the provider setting, "
+                "else the TINEDGES_WHEELHOUSE environment variable."
+            )
+        )
         reinstall = QgsProcessingParameterBoolean(self.REINSTALL, self.tr("Reinstall"), False)
         reinstall.setHelp(self.tr("Install again even when every package is already there at its version."))
         reinstall.setFlags(reinstall.flags() | Qgis.ProcessingParameterFlag.Advanced)
@@ -72,8 +78,12 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
         wheels = self.parameterAsFile(parameters, self.WHEELHOUSE, context) or dependencies.configured_wheelhouse()
         feedback.pushInfo(self.tr("Installing {} into {}").format(pins, folder))
         try:
-            dependencies.install(lambda fraction: feedback.setProgress(100.0 * fraction), feedback.isCanceled,
-                                 feedback.pushConsoleInfo, wheelhouse=wheels)
+            dependencies.install(
+                lambda fraction: feedback.setProgress(100.0 * fraction),
+                feedback.isCanceled,
+                feedback.pushConsoleInfo,
+                wheelhouse=wheels,
+            )
         except Canceled:
             return {}
         except packages.InstallError as exc:
@@ -81,11 +91,14 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
         except WorkerError as exc:
             raise QgsProcessingException(str(exc)) from exc
         except OSError as exc:  # the folder could not be replaced (on Windows, while QGIS has it loaded)
-            raise QgsProcessingException(self.tr("Cannot replace {}: {}; restart QGIS and run this again.").format(
-                folder, exc)) from exc
+            raise QgsProcessingException(
+                self.tr("Cannot replace {}: {}; restart QGIS and run this again.").format(folder, exc)
+            ) from exc
         left = dependencies.problems()
         if left:  # installed, yet other versions come first on Python's path
-            raise QgsProcessingException(self.tr(
-                "The packages were installed into {}, but Python still finds {} first; restart QGIS."
-            ).format(folder, packages.describe(left)))
+            raise QgsProcessingException(
+                self.tr("The packages were installed into {}, but Python still finds {} first; restart QGIS.").format(
+                    folder, packages.describe(left)
+                )
+            )
         return results

@@ -6,6 +6,7 @@ mesh hands its header to MDAL unchecked. These parameters let such paths through
 to core, which reads and checks them, so that the inputs can be required (not
 "[optional]") and their file dialogs offer the files in every QGIS build.
 """
+
 from qgis.core import (
     Qgis,
     QgsProcessingParameterMeshLayer,
@@ -13,9 +14,9 @@ from qgis.core import (
     QgsProcessingParameterPointCloudLayer,
 )
 
+from ..core.i18n import tr_noop
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.pointcloud import LAS_EXTENSIONS
-from ..core.i18n import tr_noop
 from .base import is_file_path, is_las_path, mesh_entries, tr
 
 
@@ -76,14 +77,17 @@ class MeshListInput(_CoreReadsFiles, QgsProcessingParameterMultipleLayers):
             return bool(self.flags() & Qgis.ProcessingParameterFlag.Optional)
         layers = [entry for entry in entries if not isinstance(entry, str)]
         return not any(is_las_path(entry) for entry in entries) and (
-            not layers or QgsProcessingParameterMultipleLayers.checkValueIsAcceptable(self, layers, context))
+            not layers or QgsProcessingParameterMultipleLayers.checkValueIsAcceptable(self, layers, context)
+        )
 
 
 def add_mesh_input(algorithm, name, description, optional=False):
     """A required mesh input that also takes PLY, OBJ, STL and OFF paths."""
     parameter = MeshInput(name, description, optional=optional)
-    parameter.setHelp(tr(
-        "A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), "
-        "such as the output of the triangulation or decimation algorithms."
-    ))
+    parameter.setHelp(
+        tr(
+            "A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), "
+            "such as the output of the triangulation or decimation algorithms."
+        )
+    )
     algorithm.addParameter(parameter)

@@ -6,6 +6,7 @@ run leaves what was there before. A layer for an existing GeoPackage is written
 to a file of its own and copied in, in one transaction, only at the end.
 Outputs that would replace an input, or each other, are refused before any work.
 """
+
 import os
 import re
 from dataclasses import dataclass
@@ -107,12 +108,14 @@ class RunOutputs:
             self.claim(target, definition.description())
             is_folder = isinstance(definition, QgsProcessingParameterFolderDestination)
             if is_folder and os.path.exists(target.path) and not os.path.isdir(target.path):
-                raise MeshError(self.algorithm.tr("{} is a file, not a folder: {}").format(
-                    definition.description(), target.path))
+                raise MeshError(
+                    self.algorithm.tr("{} is a file, not a folder: {}").format(definition.description(), target.path)
+                )
             if not is_folder:
                 check_replaceable(target.path)
-            self._check_creatable(target.path if is_folder else os.path.dirname(real_target(target.path)),
-                                  definition.description())
+            self._check_creatable(
+                target.path if is_folder else os.path.dirname(real_target(target.path)), definition.description()
+            )
 
     def _check_creatable(self, folder, label):
         """The folder an output goes to exists or can be made there, and can be written."""
@@ -120,8 +123,9 @@ class RunOutputs:
         while not os.path.exists(existing):
             existing = os.path.dirname(existing)
         if not os.path.isdir(existing):
-            raise MeshError(self.algorithm.tr("{}: the folder {} cannot be created, {} is a file.").format(
-                label, folder, existing))
+            raise MeshError(
+                self.algorithm.tr("{}: the folder {} cannot be created, {} is a file.").format(label, folder, existing)
+            )
         if not os.access(existing, os.W_OK | os.X_OK):
             raise MeshError(self.algorithm.tr("{}: the folder {} cannot be written.").format(label, existing))
 
@@ -130,13 +134,18 @@ class RunOutputs:
         GeoPackage are two outputs)."""
         key = _identity(target.path)
         if key in self._inputs:
-            raise MeshError(self.algorithm.tr("{} would overwrite the input {}: choose another file.").format(
-                label, self._inputs[key]))
+            raise MeshError(
+                self.algorithm.tr("{} would overwrite the input {}: choose another file.").format(
+                    label, self._inputs[key]
+                )
+            )
         for layer, other in self._claims.get(key, []):
             if not (layer and target.layer and layer.lower() != target.layer.lower()):
-                raise MeshError(self.algorithm.tr(
-                    "{} and {} would both be written to {}: choose two different files.").format(
-                    other, label, target.path))
+                raise MeshError(
+                    self.algorithm.tr("{} and {} would both be written to {}: choose two different files.").format(
+                        other, label, target.path
+                    )
+                )
         self._claims.setdefault(key, []).append((target.layer, label))
 
     def _parameter_destination(self, definition):
@@ -207,8 +216,9 @@ class RunOutputs:
         text, layer_definition = self._sink_text(definition, self.parameters.get(name))
         target = parse_destination(text)
         if not target.path or (layer_definition is not None and layer_definition.useRemapping()):
-            sink, destination = self.algorithm.parameterAsSink(self.parameters, name, self.context, fields,
-                                                               wkb_type, crs)
+            sink, destination = self.algorithm.parameterAsSink(
+                self.parameters, name, self.context, fields, wkb_type, crs
+            )
         else:
             sink, destination = self._staged_sink(definition, target, layer_definition, fields, wkb_type, crs)
         if sink is None and text:
@@ -236,12 +246,16 @@ class RunOutputs:
         if sink is None:
             return None, None
         self._sinks.append(sink)
-        destination = target.path + staged_id[len(tmp):]  # with the layer name the writer gives, if any
+        destination = target.path + staged_id[len(tmp) :]  # with the layer name the writer gives, if any
         project = layer_definition.destinationProject if layer_definition is not None else None
         if project is not None:
             label = layer_definition.destinationName or definition.description()
-            self.context.addLayerToLoadOnCompletion(destination, QgsProcessingContext.LayerDetails(
-                label, project, definition.name(), QgsProcessingUtils.LayerHint.Vector))
+            self.context.addLayerToLoadOnCompletion(
+                destination,
+                QgsProcessingContext.LayerDetails(
+                    label, project, definition.name(), QgsProcessingUtils.LayerHint.Vector
+                ),
+            )
         return sink, destination
 
     # -- at the end -------------------------------------------------------------------------------------------
@@ -278,8 +292,11 @@ class RunOutputs:
         stem = os.path.splitext(name)[0]
         if not os.path.isdir(folder):
             return []
-        return [(os.path.join(folder, other), other[len(stem):]) for other in os.listdir(folder)
-                if other.startswith(stem) and other.startswith(TEMPORARY_PREFIX)]
+        return [
+            (os.path.join(folder, other), other[len(stem) :])
+            for other in os.listdir(folder)
+            if other.startswith(stem) and other.startswith(TEMPORARY_PREFIX)
+        ]
 
     def _remove_family(self, tmp):
         for path, _ in self._family(tmp) or [(tmp, "")]:
@@ -310,8 +327,9 @@ def copy_layer(source, layer, destination):
     so that its other layers never see a half layer, even if the process is killed."""
     from osgeo import gdal
 
-    copied = gdal.VectorTranslate(destination, source, options=[
-        "-update", "-overwrite", "-gt", "unlimited", "-nln", layer, layer])
+    copied = gdal.VectorTranslate(
+        destination, source, options=["-update", "-overwrite", "-gt", "unlimited", "-nln", layer, layer]
+    )
     if copied is None:
         raise MeshError(f"Could not add the layer {layer} to {destination}: {gdal.GetLastErrorMsg()}")
     copied = None

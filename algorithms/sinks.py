@@ -1,4 +1,5 @@
 """Writing features through QGIS: fields, the output CRS, coordinate transforms and batched, cancelable writes."""
+
 import numpy as np
 from qgis.core import (
     QgsCoordinateReferenceSystem,
@@ -40,9 +41,12 @@ def output_crs(context, mesh_crs, feedback):
     if target.isValid():
         return target
     if mesh_crs.isValid():
-        feedback.pushInfo(tr("The results are in the mesh's CRS, {}: the project's is {}.").format(
-            mesh_crs.authid() or mesh_crs.description(),
-            tr("geographic ({}), in degrees").format(project.authid()) if project.isValid() else tr("not set")))
+        feedback.pushInfo(
+            tr("The results are in the mesh's CRS, {}: the project's is {}.").format(
+                mesh_crs.authid() or mesh_crs.description(),
+                tr("geographic ({}), in degrees").format(project.authid()) if project.isValid() else tr("not set"),
+            )
+        )
     else:
         feedback.pushWarning(tr("Neither the mesh nor the project has a projected CRS; the outputs have none."))
     return mesh_crs

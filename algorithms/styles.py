@@ -1,4 +1,5 @@
 """How results look when loaded: graduated and per-level colours, mesh layers with CRS and 3D renderers."""
+
 import numpy as np
 from qgis.core import (
     Qgis,
@@ -36,9 +37,7 @@ class GraduatedStyle(QgsProcessingLayerPostProcessorInterface):
     def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
         if not layer or not layer.isValid():
             return
-        ramp = QgsStyle.defaultStyle().colorRamp("Reds") or QgsGradientColorRamp(
-            QColor("#fcbba1"), QColor("#67000d")
-        )
+        ramp = QgsStyle.defaultStyle().colorRamp("Reds") or QgsGradientColorRamp(QColor("#fcbba1"), QColor("#67000d"))
         ranges = []
         count = len(self.breaks) - 1
         for k, (lo, hi) in enumerate(zip(self.breaks[:-1], self.breaks[1:])):
@@ -172,4 +171,3 @@ def angle_breaks(threshold, largest):
     top = max(float(largest), threshold + 1.0)
     edges = np.unique(np.r_[threshold, [a for a in (30, 45, 60, 90, 120) if threshold < a < top], np.ceil(top)])
     return [float(b) for b in edges]
-

@@ -1,4 +1,5 @@
 """The threshold-suggestion methods of core.histogram.SUGGESTION_METHODS as the algorithms show them, translated."""
+
 from qgis.core import QgsProcessingParameterEnum
 
 from ..core.histogram import DEFAULT_METHOD, SUGGESTION_METHODS

@@ -1,4 +1,5 @@
 """tinedges:tiledworkflow — many LAS/LAZ tiles, one seamless edges layer, on local cores or a Dask cluster."""
+
 import os
 import re
 
@@ -67,10 +68,22 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
     GROUP = "edges"
     NO_INPUT = tr_noop("No tiles were given: a folder of LAS/LAZ tiles, a .vpc file, or files separated by ';'.")
     INPUT, CLASSES, HALO, MAX_EDGE, LEVELS, THRESHOLD, EDGE_TYPE, TOLERANCE = (
-        "INPUT", "CLASSES", "HALO", "MAX_EDGE_LENGTH", "LEVELS", "THRESHOLD", "EDGE_TYPE", "TOLERANCE",
+        "INPUT",
+        "CLASSES",
+        "HALO",
+        "MAX_EDGE_LENGTH",
+        "LEVELS",
+        "THRESHOLD",
+        "EDGE_TYPE",
+        "TOLERANCE",
     )
     WORKERS, SCHEDULER, OUTPUT_FOLDER, MESHES, EDGES, SUMMARY = (
-        "WORKERS", "SCHEDULER", "OUTPUT_FOLDER", "WRITE_MESHES", "EDGES", "SUMMARY",
+        "WORKERS",
+        "SCHEDULER",
+        "OUTPUT_FOLDER",
+        "WRITE_MESHES",
+        "EDGES",
+        "SUMMARY",
     )
 
     def display_name(self):
@@ -93,61 +106,112 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         return parameters.get(self.INPUT) not in (None, "")
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.add(QgsProcessingParameterString(self.INPUT, self.tr("Tiles")), self.tr(
-            "A folder of LAS/LAZ/COPC tiles, a virtual point cloud (.vpc, as QGIS makes), or tile files "
-            "separated by ';'. The layout comes from the file headers (bounds), not from the names."))
-        self.add(QgsProcessingParameterString(self.CLASSES, self.tr("Point classes"), "2"), self.tr(
-            "ASPRS classes of the points to triangulate, separated by commas (2 = ground)."))
-        self.add(self._number(self.HALO, self.tr("Halo width (m)"), DEFAULT_HALO), self.tr(
-            "Each tile is triangulated with its neighbours' points up to this distance beyond its bounds, so "
-            "that its triangles along the cuts are the region's own. 50 m is enough for IGN LiDAR HD ground "
-            "points (the 2x2 test of a 1 km² sample gives the single run's edges exactly); raise it where "
-            "gaps in the ground points (large buildings, water) are wider. The summary's unverified_faces "
-            "counts the triangles over a core whose circumcircle reaches past the halo."))
-        self.add(self._number(self.MAX_EDGE, self.tr("Maximum edge length (m)"), DEFAULT_MAX_EDGE), self.tr(
-            "Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep "
-            "all): long slivers along the region's outline and across gaps are not terrain."))
-        self.add(QgsProcessingParameterString(self.LEVELS, self.tr("Decimation levels after the TIN"), "",
-                                                         optional=True), self.tr(
-            "Empty: detection on each tile's TIN only. Otherwise QECD levels as in the decimation algorithm "
-            "(for example '0.2, 0.2, 0.2, 0.2': each 20 % of the previous), and the finest level's edges get "
-            "their persistence across them."))
-        self.add(self._number(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 180.0),
-                      self.tr("Edges whose dihedral angle is larger than this are selected, at every level."))
+        self.add(
+            QgsProcessingParameterString(self.INPUT, self.tr("Tiles")),
+            self.tr(
+                "A folder of LAS/LAZ/COPC tiles, a virtual point cloud (.vpc, as QGIS makes), or tile files "
+                "separated by ';'. The layout comes from the file headers (bounds), not from the names."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterString(self.CLASSES, self.tr("Point classes"), "2"),
+            self.tr("ASPRS classes of the points to triangulate, separated by commas (2 = ground)."),
+        )
+        self.add(
+            self._number(self.HALO, self.tr("Halo width (m)"), DEFAULT_HALO),
+            self.tr(
+                "Each tile is triangulated with its neighbours' points up to this distance beyond its bounds, so "
+                "that its triangles along the cuts are the region's own. 50 m is enough for IGN LiDAR HD ground "
+                "points (the 2x2 test of a 1 km² sample gives the single run's edges exactly); raise it where "
+                "gaps in the ground points (large buildings, water) are wider. The summary's unverified_faces "
+                "counts the triangles over a core whose circumcircle reaches past the halo."
+            ),
+        )
+        self.add(
+            self._number(self.MAX_EDGE, self.tr("Maximum edge length (m)"), DEFAULT_MAX_EDGE),
+            self.tr(
+                "Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep "
+                "all): long slivers along the region's outline and across gaps are not terrain."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterString(self.LEVELS, self.tr("Decimation levels after the TIN"), "", optional=True),
+            self.tr(
+                "Empty: detection on each tile's TIN only. Otherwise QECD levels as in the decimation algorithm "
+                "(for example '0.2, 0.2, 0.2, 0.2': each 20 % of the previous), and the finest level's edges get "
+                "their persistence across them."
+            ),
+        )
+        self.add(
+            self._number(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 180.0),
+            self.tr("Edges whose dihedral angle is larger than this are selected, at every level."),
+        )
         add_edge_type_input(self, self.EDGE_TYPE)
-        self.add(self._number(self.TOLERANCE, self.tr("Persistence tolerance (m)"), 0.0), self.tr(
-            "How near (in plan) a coarser level's edge must be to count as the same edge; 0 = half the "
-            "expected edge length of each level, as in the edge hierarchy algorithm."), advanced=True)
-        workers = QgsProcessingParameterNumber(self.WORKERS, self.tr("Local worker processes"),
-                                               Qgis.ProcessingNumberParameterType.Integer, 0, False, 0)
-        self.add(workers, self.tr(
-            "How many tiles run at once on this machine; 0 = one per core, fewer when memory would not hold "
-            "that many tiles."), advanced=True)
-        self.add(QgsProcessingParameterString(self.SCHEDULER, self.tr("Dask scheduler address"), "",
-                                                         optional=True), self.tr(
-            "Empty: local worker processes. Otherwise a dask.distributed scheduler such as tcp://host:8786; its "
-            "workers need the plugin folder, the tiles and the output folder at the same paths as here "
-            "(a shared file system), and the plugin's libraries (see the README)."))
-        self.add(QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr(
-            "Folder for the per-tile results")), self.tr(
-            "One .npz per tile and the manifest.json that lets a rerun skip the tiles already done."))
-        self.add(QgsProcessingParameterBoolean(self.MESHES, self.tr("Write per-tile level meshes"), False),
-                      self.tr("Also write each tile's TIN and levels (its core's faces) as PLY files into a 'meshes' "
-                              "folder inside the results folder."))
-        edges = QgsProcessingParameterFeatureSink(self.EDGES, self.tr("Edges of the region"),
-                                                  Qgis.ProcessingSourceType.VectorLine)
-        self.add(edges, self.tr(
-            "3D lines: the fields of the edge detection and edge hierarchy algorithms plus the tile that holds "
-            "each edge's midpoint. face_a and face_b number the faces of that tile's TIN or level."))
-        summary = QgsProcessingParameterFeatureSink(self.SUMMARY, self.tr("Summary per tile"),
-                                                    Qgis.ProcessingSourceType.Vector)
+        self.add(
+            self._number(self.TOLERANCE, self.tr("Persistence tolerance (m)"), 0.0),
+            self.tr(
+                "How near (in plan) a coarser level's edge must be to count as the same edge; 0 = half the "
+                "expected edge length of each level, as in the edge hierarchy algorithm."
+            ),
+            advanced=True,
+        )
+        workers = QgsProcessingParameterNumber(
+            self.WORKERS, self.tr("Local worker processes"), Qgis.ProcessingNumberParameterType.Integer, 0, False, 0
+        )
+        self.add(
+            workers,
+            self.tr(
+                "How many tiles run at once on this machine; 0 = one per core, fewer when memory would not hold "
+                "that many tiles."
+            ),
+            advanced=True,
+        )
+        self.add(
+            QgsProcessingParameterString(self.SCHEDULER, self.tr("Dask scheduler address"), "", optional=True),
+            self.tr(
+                "Empty: local worker processes. Otherwise a dask.distributed scheduler such as tcp://host:8786; its "
+                "workers need the plugin folder, the tiles and the output folder at the same paths as here "
+                "(a shared file system), and the plugin's libraries (see the README)."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr("Folder for the per-tile results")),
+            self.tr("One .npz per tile and the manifest.json that lets a rerun skip the tiles already done."),
+        )
+        self.add(
+            QgsProcessingParameterBoolean(self.MESHES, self.tr("Write per-tile level meshes"), False),
+            self.tr(
+                "Also write each tile's TIN and levels (its core's faces) as PLY files into a 'meshes' "
+                "folder inside the results folder."
+            ),
+        )
+        edges = QgsProcessingParameterFeatureSink(
+            self.EDGES, self.tr("Edges of the region"), Qgis.ProcessingSourceType.VectorLine
+        )
+        self.add(
+            edges,
+            self.tr(
+                "3D lines: the fields of the edge detection and edge hierarchy algorithms plus the tile that holds "
+                "each edge's midpoint. face_a and face_b number the faces of that tile's TIN or level."
+            ),
+        )
+        summary = QgsProcessingParameterFeatureSink(
+            self.SUMMARY, self.tr("Summary per tile"), Qgis.ProcessingSourceType.Vector
+        )
         self.add(summary, self.tr("One row per tile: points, halo points, TIN size, edges, time."))
         for name, description in (("TILES", self.tr("Tiles")), ("EDGE_COUNT", self.tr("Edges"))):
             self.addOutput(QgsProcessingOutputNumber(name, description))
 
     def _number(self, name, description, default, maximum=None):
-        return QgsProcessingParameterNumber(name, description, Qgis.ProcessingNumberParameterType.Double, default,
-                                            False, 0.0, maximum if maximum is not None else 1e9)
+        return QgsProcessingParameterNumber(
+            name,
+            description,
+            Qgis.ProcessingNumberParameterType.Double,
+            default,
+            False,
+            0.0,
+            maximum if maximum is not None else 1e9,
+        )
 
     def check_settings(self, parameters, context):
         """Levels, classes and the scheduler address, checked before any tile runs (MeshError says why)."""
@@ -157,15 +221,18 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             parse_levels(levels)
         self._classes(parameters, context)
         if scheduler and not SCHEDULER_PATTERN.match(scheduler):
-            raise MeshError(self.tr("The Dask scheduler address must look like tcp://host:8786, not '{}'.").format(
-                scheduler))
+            raise MeshError(
+                self.tr("The Dask scheduler address must look like tcp://host:8786, not '{}'.").format(scheduler)
+            )
 
     def _classes(self, parameters, context):
         text = self.parameterAsString(parameters, self.CLASSES, context)
         try:
             classes = tuple(sorted({int(c) for c in re.split(r"[,;\s]+", text.strip()) if c}))
         except ValueError:
-            raise MeshError(self.tr("Point classes must be whole numbers separated by commas, not '{}'").format(text))
+            raise MeshError(
+                self.tr("Point classes must be whole numbers separated by commas, not '{}'").format(text)
+            ) from None
         if not classes or classes[0] < 0 or classes[-1] > 255:
             raise MeshError(self.tr("Point classes must be codes from 0 to 255, not '{}'").format(text))
         return classes
@@ -190,16 +257,22 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         crs = region_crs(tiles)
         source_crs = crs_from_text(crs)
         refuse_geographic(self, source_crs)
-        feedback.pushInfo(self.tr("{} tiles, {:,} points in their headers").format(
-            len(tiles), sum(t.points for t in tiles)))
+        feedback.pushInfo(
+            self.tr("{} tiles, {:,} points in their headers").format(len(tiles), sum(t.points for t in tiles))
+        )
         outcomes = self._run(parameters, context, feedback, tiles, params, folder, crs)
         target_crs = output_crs(context, source_crs, feedback)
         edges_id, count = self._merge(outputs, context, feedback, outcomes, source_crs, target_crs)
         summary_id = outputs.table(self.SUMMARY, SUMMARY_FIELDS, [self._summary_row(o) for o in outcomes])
         levels = 1 + (len(parse_levels(params.levels)) if params.levels else 0)
         LevelStyle.attach(context, edges_id, {n: level_colour(n, levels) for n in range(1, levels + 1)})
-        return {self.EDGES: edges_id, self.SUMMARY: summary_id, self.OUTPUT_FOLDER: folder,
-                "TILES": len(outcomes), "EDGE_COUNT": count}
+        return {
+            self.EDGES: edges_id,
+            self.SUMMARY: summary_id,
+            self.OUTPUT_FOLDER: folder,
+            "TILES": len(outcomes),
+            "EDGE_COUNT": count,
+        }
 
     def _pool(self, parameters, context, feedback, tiles, levels):
         scheduler = self.parameterAsString(parameters, self.SCHEDULER, context).strip()
@@ -217,24 +290,54 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         """The tiles' outcomes; a cancel (core's Canceled) ends the run in the base class."""
         meshes = os.path.join(folder, "meshes") if params.write_meshes else None
         pool = self._pool(parameters, context, feedback, tiles, bool(params.levels))
-        return run_region(tiles, params, folder, pool, lambda f: feedback.setProgress(RUN_SHARE * f),
-                          feedback.isCanceled, lambda outcome: self._log(feedback, outcome), meshes, crs)
+        return run_region(
+            tiles,
+            params,
+            folder,
+            pool,
+            lambda f: feedback.setProgress(RUN_SHARE * f),
+            feedback.isCanceled,
+            lambda outcome: self._log(feedback, outcome),
+            meshes,
+            crs,
+        )
 
     def _log(self, feedback, outcome):
         if outcome.error:
             feedback.reportError(self.tr("Tile {} failed: {}").format(outcome.name, outcome.error))
             return
         f = outcome.figures
-        feedback.pushInfo(self.tr(
-            "Tile {}{}: {:,} points + {:,} from the halo; TIN {:,} faces; edges per level {}; "
-            "{} unverified faces over the core; {:.1f} s").format(
-            outcome.name, self.tr(" (done before)") if outcome.skipped else "", f["points"], f["halo_points"],
-            f["faces"][0], ", ".join(f"{n:,}" for n in f["edges"]), f["unverified_faces"], f["seconds"]))
+        feedback.pushInfo(
+            self.tr(
+                "Tile {}{}: {:,} points + {:,} from the halo; TIN {:,} faces; edges per level {}; "
+                "{} unverified faces over the core; {:.1f} s"
+            ).format(
+                outcome.name,
+                self.tr(" (done before)") if outcome.skipped else "",
+                f["points"],
+                f["halo_points"],
+                f["faces"][0],
+                ", ".join(f"{n:,}" for n in f["edges"]),
+                f["unverified_faces"],
+                f["seconds"],
+            )
+        )
 
     def _summary_row(self, outcome):
         f = outcome.figures
-        return [outcome.name, f["points"], f["halo_points"], f["vertices"], f["faces"][0], f["interior_edges"][0],
-                f["edges"][0], sum(f["edges"]), f["unverified_faces"], f["seconds"], outcome.skipped]
+        return [
+            outcome.name,
+            f["points"],
+            f["halo_points"],
+            f["vertices"],
+            f["faces"][0],
+            f["interior_edges"][0],
+            f["edges"][0],
+            sum(f["edges"]),
+            f["unverified_faces"],
+            f["seconds"],
+            outcome.skipped,
+        ]
 
     def _merge(self, outputs, context, feedback, outcomes, source_crs, target_crs):
         """The region's edges layer, written tile by tile (one tile's edges in memory at a time)."""
@@ -246,12 +349,23 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             start = transform_xyz(edges["start"], source_crs, target_crs, context)
             end = transform_xyz(edges["end"], source_crs, target_crs, context)
             persistence = [None if p == NO_PERSISTENCE else p for p in edges["persistence"].tolist()]
-            attributes = [list(row) for row in zip(
-                [outcome.name] * len(start), edges["level"].tolist(), np.round(edges["angle_deg"], 6).tolist(),
-                convexity_names(edges["convexity"]).tolist(), edges["face_a"].tolist(), edges["face_b"].tolist(),
-                np.round(np.linalg.norm(edges["end"] - edges["start"], axis=1), 4).tolist(), persistence)]
-            band = (RUN_SHARE + (100 - RUN_SHARE) * number / len(outcomes),
-                    RUN_SHARE + (100 - RUN_SHARE) * (number + 1) / len(outcomes))
+            attributes = [
+                list(row)
+                for row in zip(
+                    [outcome.name] * len(start),
+                    edges["level"].tolist(),
+                    np.round(edges["angle_deg"], 6).tolist(),
+                    convexity_names(edges["convexity"]).tolist(),
+                    edges["face_a"].tolist(),
+                    edges["face_b"].tolist(),
+                    np.round(np.linalg.norm(edges["end"] - edges["start"], axis=1), 4).tolist(),
+                    persistence,
+                )
+            ]
+            band = (
+                RUN_SHARE + (100 - RUN_SHARE) * number / len(outcomes),
+                RUN_SHARE + (100 - RUN_SHARE) * (number + 1) / len(outcomes),
+            )
             write_features(sink, fields, segments_wkb(start, end), attributes, feedback, band)
             count += len(start)
         return edges_id, count

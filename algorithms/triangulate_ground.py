@@ -1,4 +1,5 @@
 """tinedges:triangulateground — a 2.5D Delaunay TIN of LiDAR ground points, vector points or a DEM."""
+
 import math
 import os
 
@@ -96,7 +97,12 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
     CLASSES, EXTENT, DUPLICATES, MAX_EDGE, OUTPUT = "CLASSES", "EXTENT", "DUPLICATES", "MAX_EDGE_LENGTH", "OUTPUT"
     PEEL_HULL = "PEEL_HULL"
     POINTS_READ, POINTS_KEPT, DUPLICATES_MERGED, LONG_FACES_REMOVED, HULL_FACES_REMOVED, VERTICES, FACES = (
-        "POINTS_READ", "POINTS_KEPT", "DUPLICATES_MERGED", "LONG_FACES_REMOVED", "HULL_FACES_REMOVED", "VERTICES",
+        "POINTS_READ",
+        "POINTS_KEPT",
+        "DUPLICATES_MERGED",
+        "LONG_FACES_REMOVED",
+        "HULL_FACES_REMOVED",
+        "VERTICES",
         "FACES",
     )
 
@@ -124,68 +130,104 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        self.add(PointCloudInput(self.INPUT, self.tr("Point cloud (LAS, LAZ or COPC)"), optional=True), self.tr(
-            "A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read "
-            "in chunks, so files of tens of millions of points fit in memory."
-        ))
-        self.add(QgsProcessingParameterFeatureSource(
-            self.POINTS, self.tr("Vector points (instead of a point cloud)"),
-            [Qgis.ProcessingSourceType.VectorPoint], optional=True,
-        ), self.tr("A point layer; each point (or part of a multipoint) becomes a vertex."))
-        self.add(QgsProcessingParameterField(
-            self.Z_FIELD, self.tr("Height field of the vector points"), parentLayerParameterName=self.POINTS,
-            type=Qgis.ProcessingFieldParameterDataType.Numeric, optional=True,
-        ), self.tr(
-            "The field holding each point's height. Empty: the Z of the geometry. Points with no height are skipped."
-        ))
-        self.add(QgsProcessingParameterRasterLayer(self.DEM, self.tr("DEM raster (instead of a point cloud)"),
-                                                   optional=True),
-                 self.tr("A terrain raster such as a national DTM; every cell centre with a value becomes a vertex."))
-        self.add(QgsProcessingParameterBand(self.BAND, self.tr("DEM band"), 1, self.DEM, optional=True),
-                 self.tr("The band holding the heights."))
-        self.add(QgsProcessingParameterEnum(
-            self.CLASSES, self.tr("Point classes to keep"),
-            [f"{code} — {name}" for code, name in sorted(ASPRS_CLASSES.items())],
-            allowMultiple=True, defaultValue=[GROUND],
-        ), self.tr(
-            "ASPRS classification codes of the point cloud points to triangulate; 2 is ground. "
-            "Not used for vector or raster inputs."
-        ))
-        self.add(QgsProcessingParameterExtent(self.EXTENT, self.tr("Clip to extent"), optional=True),
-                 self.tr("Only points inside this rectangle are used (the paper cut 1 × 1 km study areas)."))
-        self.add(QgsProcessingParameterEnum(
-            self.DUPLICATES, self.tr("Points with the same X and Y"),
-            [self.tr("Keep the lowest"), self.tr("Keep the highest"), self.tr("Keep the first")], defaultValue=0,
-        ), self.tr(
-            "A TIN has one height per position: of the points sharing X and Y, keep the lowest, the highest or "
-            "the first in input order. The log reports how many were merged."
-        ))
-        self.add(number_parameter(self.MAX_EDGE, self.tr("Maximum triangle edge length (0 = off)"), 0.0, 0.0),
-                 self.tr(
-            "Remove triangles with an edge longer than this, measured in plan view (X, Y) so that steep walls "
-            "stay: the long, thin triangles along the outer boundary and across data gaps, as CloudCompare's "
-            "maximum edge length or LAStools' concavity do. In map units; 0 keeps every triangle."
-        ))
+        self.add(
+            PointCloudInput(self.INPUT, self.tr("Point cloud (LAS, LAZ or COPC)"), optional=True),
+            self.tr(
+                "A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read "
+                "in chunks, so files of tens of millions of points fit in memory."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterFeatureSource(
+                self.POINTS,
+                self.tr("Vector points (instead of a point cloud)"),
+                [Qgis.ProcessingSourceType.VectorPoint],
+                optional=True,
+            ),
+            self.tr("A point layer; each point (or part of a multipoint) becomes a vertex."),
+        )
+        self.add(
+            QgsProcessingParameterField(
+                self.Z_FIELD,
+                self.tr("Height field of the vector points"),
+                parentLayerParameterName=self.POINTS,
+                type=Qgis.ProcessingFieldParameterDataType.Numeric,
+                optional=True,
+            ),
+            self.tr(
+                "The field holding each point's height. Empty: the Z of the geometry. "
+                "Points with no height are skipped."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterRasterLayer(
+                self.DEM, self.tr("DEM raster (instead of a point cloud)"), optional=True
+            ),
+            self.tr("A terrain raster such as a national DTM; every cell centre with a value becomes a vertex."),
+        )
+        self.add(
+            QgsProcessingParameterBand(self.BAND, self.tr("DEM band"), 1, self.DEM, optional=True),
+            self.tr("The band holding the heights."),
+        )
+        self.add(
+            QgsProcessingParameterEnum(
+                self.CLASSES,
+                self.tr("Point classes to keep"),
+                [f"{code} — {name}" for code, name in sorted(ASPRS_CLASSES.items())],
+                allowMultiple=True,
+                defaultValue=[GROUND],
+            ),
+            self.tr(
+                "ASPRS classification codes of the point cloud points to triangulate; 2 is ground. "
+                "Not used for vector or raster inputs."
+            ),
+        )
+        self.add(
+            QgsProcessingParameterExtent(self.EXTENT, self.tr("Clip to extent"), optional=True),
+            self.tr("Only points inside this rectangle are used (the paper cut 1 × 1 km study areas)."),
+        )
+        self.add(
+            QgsProcessingParameterEnum(
+                self.DUPLICATES,
+                self.tr("Points with the same X and Y"),
+                [self.tr("Keep the lowest"), self.tr("Keep the highest"), self.tr("Keep the first")],
+                defaultValue=0,
+            ),
+            self.tr(
+                "A TIN has one height per position: of the points sharing X and Y, keep the lowest, the highest or "
+                "the first in input order. The log reports how many were merged."
+            ),
+        )
+        self.add(
+            number_parameter(self.MAX_EDGE, self.tr("Maximum triangle edge length (0 = off)"), 0.0, 0.0),
+            self.tr(
+                "Remove triangles with an edge longer than this, measured in plan view (X, Y) so that steep walls "
+                "stay: the long, thin triangles along the outer boundary and across data gaps, as CloudCompare's "
+                "maximum edge length or LAStools' concavity do. In map units; 0 keeps every triangle."
+            ),
+        )
         add_peel_hull_input(self, self.PEEL_HULL)
-        self.add(QgsProcessingParameterFileDestination(self.OUTPUT, self.tr("TIN mesh"), self.tr("PLY mesh (*.ply)")),
-                 self.tr("The TIN as a binary PLY file with double-precision vertices and the CRS in its header."))
-        self.add_number_outputs((
-            (self.POINTS_READ, self.tr("Points read")),
-            (self.POINTS_KEPT, self.tr("Points kept (classes and extent)")),
-            (self.DUPLICATES_MERGED, self.tr("Duplicate XY points merged")),
-            (self.LONG_FACES_REMOVED, self.tr("Faces removed by the maximum edge length")),
-            (self.HULL_FACES_REMOVED, self.tr("Slivers and long triangles peeled from the hull")),
-            (self.VERTICES, self.tr("Vertices")),
-            (self.FACES, self.tr("Faces")),
-        ))
+        self.add(
+            QgsProcessingParameterFileDestination(self.OUTPUT, self.tr("TIN mesh"), self.tr("PLY mesh (*.ply)")),
+            self.tr("The TIN as a binary PLY file with double-precision vertices and the CRS in its header."),
+        )
+        self.add_number_outputs(
+            (
+                (self.POINTS_READ, self.tr("Points read")),
+                (self.POINTS_KEPT, self.tr("Points kept (classes and extent)")),
+                (self.DUPLICATES_MERGED, self.tr("Duplicate XY points merged")),
+                (self.LONG_FACES_REMOVED, self.tr("Faces removed by the maximum edge length")),
+                (self.HULL_FACES_REMOVED, self.tr("Slivers and long triangles peeled from the hull")),
+                (self.VERTICES, self.tr("Vertices")),
+                (self.FACES, self.tr("Faces")),
+            )
+        )
 
     def checkParameterValues(self, parameters, context):  # noqa: N802
         """Exactly one of the three inputs."""
         given = [name for name in (self.INPUT, self.POINTS, self.DEM) if parameters.get(name) not in (None, "")]
         if len(given) != 1:
-            return False, self.tr(
-                "Give exactly one input: a point cloud, a vector point layer or a DEM raster."
-            )
+            return False, self.tr("Give exactly one input: a point cloud, a vector point layer or a DEM raster.")
         return super().checkParameterValues(parameters, context)
 
     def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
@@ -238,8 +280,9 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             if crs.isValid():
                 feedback.pushWarning(self.tr("The input has no CRS; the project CRS {} is used.").format(crs.authid()))
             else:
-                feedback.pushWarning(self.tr("Neither the input nor the project has a projected CRS; the TIN has "
-                                             "none."))
+                feedback.pushWarning(
+                    self.tr("Neither the input nor the project has a projected CRS; the TIN has none.")
+                )
 
         steps.setCurrentStep(1)
         # many points are triangulated on two cores, half of them in a second process
@@ -276,9 +319,9 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
     def _read_cloud(self, parameters, context, feedback):
         path = self._cloud_path
         if not os.path.isfile(path) or not path.lower().endswith(LAS_EXTENSIONS):
-            raise QgsProcessingException(self.tr(
-                "The point cloud must be a LAS, LAZ or COPC file; {} is not one."
-            ).format(path))
+            raise QgsProcessingException(
+                self.tr("The point cloud must be a LAS, LAZ or COPC file; {} is not one.").format(path)
+            )
         crs = self._crs
         if not crs.isValid():
             crs = crs_from_text(las_file_crs(path))
@@ -296,9 +339,9 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             raise QgsProcessingException(self.invalidSourceError(parameters, self.POINTS))
         z_field = self.parameterAsString(parameters, self.Z_FIELD, context)
         if not z_field and not QgsWkbTypes.hasZ(source.wkbType()):
-            raise QgsProcessingException(self.tr(
-                "The point layer has no Z values: choose the field that holds the heights."
-            ))
+            raise QgsProcessingException(
+                self.tr("The point layer has no Z values: choose the field that holds the heights.")
+            )
         crs = source.sourceCrs()
         extent = self._extent(parameters, context, crs)
         request = QgsFeatureRequest()
@@ -327,9 +370,11 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         if extent is not None:
             inside &= inside_extent(xyz, extent)
         if not inside.any():
-            raise QgsProcessingException(self.tr(
-                "No point with a height was found in the vector layer{}."
-            ).format(self.tr(" inside the extent") if extent is not None else ""))
+            raise QgsProcessingException(
+                self.tr("No point with a height was found in the vector layer{}.").format(
+                    self.tr(" inside the extent") if extent is not None else ""
+                )
+            )
         return xyz[inside], len(xyz), crs
 
     def _read_raster(self, parameters, context, feedback):
@@ -358,8 +403,12 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         parts = []
         for r0 in range(int(rows[0]), int(rows[-1]) + 1, strip):
             r1 = min(r0 + strip, int(rows[-1]) + 1)
-            box = QgsRectangle(full.xMinimum() + c0 * xres, full.yMaximum() - r1 * yres,
-                               full.xMinimum() + c1 * xres, full.yMaximum() - r0 * yres)
+            box = QgsRectangle(
+                full.xMinimum() + c0 * xres,
+                full.yMaximum() - r1 * yres,
+                full.xMinimum() + c1 * xres,
+                full.yMaximum() - r0 * yres,
+            )
             block = provider.block(band, box, c1 - c0, r1 - r0)
             try:
                 raw = block.as_numpy(use_masking=False)
@@ -376,9 +425,11 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
     def _raster_points(self, parts, cells, band, extent):
         xyz = np.concatenate(parts)
         if len(xyz) == 0:
-            raise QgsProcessingException(self.tr(
-                "All {:,} cells of band {} of {} are no-data{}: there is nothing to triangulate."
-            ).format(cells, band, self._raster[4], self.tr(" inside the extent") if extent is not None else ""))
+            raise QgsProcessingException(
+                self.tr("All {:,} cells of band {} of {} are no-data{}: there is nothing to triangulate.").format(
+                    cells, band, self._raster[4], self.tr(" inside the extent") if extent is not None else ""
+                )
+            )
         return xyz, cells, self._crs
 
     def _read_rotated(self, band, extent, feedback):

@@ -1,4 +1,5 @@
 """Run every bench/bench_*.py module's main(), or only those named: python -m bench detect."""
+
 import importlib
 import os
 import pkgutil
@@ -11,7 +12,7 @@ def main(names):
     here = os.path.dirname(__file__)
     modules = sorted(m.name for m in pkgutil.iter_modules([here]) if m.name.startswith("bench_"))
     if names:
-        modules = [m for m in modules if m[len("bench_"):] in names]
+        modules = [m for m in modules if m[len("bench_") :] in names]
     for name in modules:
         print(f"\n=== {name} ===", flush=True)
         importlib.import_module(f"bench.{name}").main()

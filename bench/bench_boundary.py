@@ -12,6 +12,7 @@ the area a peel would take from QECD levels of its TIN, by the radius alone and 
 that tinedges:detectedges adds for meshes made elsewhere; on every sample, that rule on the unpeeled
 TIN, as detection sees a Delaunay TIN made elsewhere.
 """
+
 import os
 
 import numpy as np
@@ -86,10 +87,15 @@ def measure(name, threshold, raw, peeled, ground, tree):
             interior[label] = edge_set(keys, ~near)
             share = near_area_share(tin, boundary)
             excess = length[near].sum() - length[~near].sum() * share / (1.0 - share)
-            figures["near"] = (length[near].sum(), length[near][borders_sliver[near]].sum(),
-                               length[near][flat].sum(), float(np.median(change)) if len(change) else 0.0,
-                               float(np.median(slope_change(ground, tree, segments[~near], 2.0 * spacing))),
-                               share, excess)
+            figures["near"] = (
+                length[near].sum(),
+                length[near][borders_sliver[near]].sum(),
+                length[near][flat].sum(),
+                float(np.median(change)) if len(change) else 0.0,
+                float(np.median(slope_change(ground, tree, segments[~near], 2.0 * spacing))),
+                share,
+                excess,
+            )
         else:
             inside_raw = distance_to_segments(middle, boundary) >= NEAR_BOUNDARY
             inside_raw &= inside_data(peeled, middle)
@@ -97,11 +103,20 @@ def measure(name, threshold, raw, peeled, ground, tree):
     total_raw, hull_raw = figures["raw"]
     total, hull_peeled = figures["peeled"]
     near, near_sliver, near_flat, near_change, inside_change, share, excess = figures["near"]
-    row(f"{name[:30]} {threshold:g}°", f"{total_raw:,.0f} m", f"{100 * hull_raw / total_raw:.1f} %",
-        f"{total:,.0f} m", f"{100 * hull_peeled / total:.1f} %", f"{100 * near / total:.1f} %",
-        f"{100 * share:.1f} %", f"{100 * excess / total:.1f} %",
-        f"{100 * near_sliver / total:.2f} %", f"{100 * near_flat / total:.2f} %",
-        f"{near_change:.0f}° / {inside_change:.0f}°", str(interior["raw"] == interior["peeled"]))
+    row(
+        f"{name[:30]} {threshold:g}°",
+        f"{total_raw:,.0f} m",
+        f"{100 * hull_raw / total_raw:.1f} %",
+        f"{total:,.0f} m",
+        f"{100 * hull_peeled / total:.1f} %",
+        f"{100 * near / total:.1f} %",
+        f"{100 * share:.1f} %",
+        f"{100 * excess / total:.1f} %",
+        f"{100 * near_sliver / total:.2f} %",
+        f"{100 * near_flat / total:.2f} %",
+        f"{near_change:.0f}° / {inside_change:.0f}°",
+        str(interior["raw"] == interior["peeled"]),
+    )
 
 
 def near_area_share(tin, boundary):
@@ -131,8 +146,10 @@ def made_elsewhere(raw, ground):
     segments = selected(SimpleNamespace(vertices=raw.vertices, faces=raw.faces[keep]), THRESHOLDS[0])[0]
     length = plan_lengths(segments)
     near = distance_to_segments(segments.mean(axis=1), convex_hull_segments(ground[:, :2])) < NEAR_BOUNDARY
-    print(f"    as a TIN made elsewhere (detection's rule): peeled {int((~keep).sum()):,} faces; at "
-          f"{THRESHOLDS[0]:g}° {100 * length[near].sum() / length.sum():.1f} % within 5 m of the hull")
+    print(
+        f"    as a TIN made elsewhere (detection's rule): peeled {int((~keep).sum()):,} faces; at "
+        f"{THRESHOLDS[0]:g}° {100 * length[near].sum() / length.sum():.1f} % within 5 m of the hull"
+    )
 
 
 def plan_areas(vertices, faces):
@@ -152,11 +169,14 @@ def decimated_levels(tin):
     from tin_edge_detection.core.levels import Level
 
     levels = [Level(faces=faces) for faces in DECIMATED_FACES]
-    for (vertices, faces), target in zip(decimate_in_worker(find_interpreter(), tin.vertices, tin.faces, levels,
-                                                            QecdOptions(preserve_boundary=True)), DECIMATED_FACES):
+    for vertices, faces in decimate_in_worker(
+        find_interpreter(), tin.vertices, tin.faces, levels, QecdOptions(preserve_boundary=True)
+    ):
         area = plan_areas(vertices, faces)
-        shares = [100 * area[~peel_hull(vertices, faces, flat_angle=angle).keep].sum() / area.sum()
-                  for angle in (None, PEEL_FLAT_ANGLE)]
+        shares = [
+            100 * area[~peel_hull(vertices, faces, flat_angle=angle).keep].sum() / area.sum()
+            for angle in (None, PEEL_FLAT_ANGLE)
+        ]
         row(f"  level of {len(faces):,} faces", f"{shares[0]:.2f} %", f"{shares[1]:.2f} %")
 
 
@@ -167,9 +187,20 @@ def main():
     from tin_edge_detection.core.triangulate import triangulate
 
     print("Selected edges (plan length) near the data's edge, without the hull peel (raw) and with it (default)")
-    row("sample, threshold", "raw total", "raw ≤5 m hull", "total", "≤5 m hull", "≤5 m bound.", "area ≤5 m",
-        "excess", "sliver", "flat",
-        "Δslope near/in", "interior same")
+    row(
+        "sample, threshold",
+        "raw total",
+        "raw ≤5 m hull",
+        "total",
+        "≤5 m hull",
+        "≤5 m bound.",
+        "area ≤5 m",
+        "excess",
+        "sliver",
+        "flat",
+        "Δslope near/in",
+        "interior same",
+    )
     for name in SAMPLES:
         path = os.path.join(SHARED_DATA, name)
         if not os.path.isfile(path):
@@ -179,8 +210,10 @@ def main():
         raw = triangulate(ground, peel_hull_faces=False)
         seconds, peeled = timed(triangulate, ground)
         tree = cKDTree(ground[:, :2])
-        print(f"  {name}: {len(ground):,} ground points; peeled {peeled.hull_faces_removed:,} of "
-              f"{len(raw.faces):,} faces (radius over {peeled.peel_radius:.2f} m); triangulation {seconds:.2f} s")
+        print(
+            f"  {name}: {len(ground):,} ground points; peeled {peeled.hull_faces_removed:,} of "
+            f"{len(raw.faces):,} faces (radius over {peeled.peel_radius:.2f} m); triangulation {seconds:.2f} s"
+        )
         for threshold in THRESHOLDS:
             measure(name, threshold, raw, peeled, ground, tree)
         made_elsewhere(raw, ground)

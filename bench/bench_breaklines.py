@@ -13,6 +13,7 @@ the rule of tinedges:edgehierarchy). Printed: the means over scenes and surveys 
 method and level; per scene at level 1; and where each suggestion lands on the real
 quarry sample against the paper's 35°.
 """
+
 import os
 
 import numpy as np
@@ -78,8 +79,13 @@ def scene_scores(scene, density, noise, seed):
     meshes = decimated_levels(vertices, faces, parse_levels(LEVELS), QecdOptions())[1:]
     measured = [level_selections(v, f) for v, f, *_ in meshes]
     tolerances = [default_tolerance(measured[0][1], len(meshes[0][1]), len(f)) for _, f, *_ in meshes]
-    scores = {"level": [{name: match_lines(segments, reference, survey.spacing) for name, segments in m.items()}
-                        for m, _ in measured], "persisting": [{} for _ in meshes[1:]]}
+    scores = {
+        "level": [
+            {name: match_lines(segments, reference, survey.spacing) for name, segments in m.items()}
+            for m, _ in measured
+        ],
+        "persisting": [{} for _ in meshes[1:]],
+    }
     for name, finest in measured[0][0].items():
         found = persistence(finest, [m[name] for m, _ in measured[1:]], tolerances[1:])
         for k, scored in enumerate(scores["persisting"], 2):
@@ -95,8 +101,12 @@ def print_means(results, names, part, title, first_level):
         cells = []
         for k in range(levels):
             scores = [runs[part][k][name] for runs in results.values()]
-            cells.append("/".join(f"{np.nanmean([getattr(s, m) for s in scores]):.2f}"
-                                  for m in ("completeness", "correctness", "quality")))
+            cells.append(
+                "/".join(
+                    f"{np.nanmean([getattr(s, m) for s in scores]):.2f}"
+                    for m in ("completeness", "correctness", "quality")
+                )
+            )
         row(name, *cells)
 
 
@@ -104,16 +114,16 @@ def print_level_one(results, names):
     print("\n  quality at level 1, per scene and survey")
     keys = list(results)
     for start in range(0, len(keys), 6):
-        part = keys[start:start + 6]
+        part = keys[start : start + 6]
         row("method" if start == 0 else "", *[f"{k[0][:10]} {k[1]:g}/m²" for k in part])
         for name in names:
             row(name, *[f"{results[k]['level'][0][name].quality:.2f}" for k in part])
 
 
 def quarry_suggestions():
+    from tin_edge_detection.core.cleaning import clean_mesh
     from tin_edge_detection.core.dihedral import dihedral_angles
     from tin_edge_detection.core.histogram import analyse_angles
-    from tin_edge_detection.core.cleaning import clean_mesh
     from tin_edge_detection.core.pointcloud import read_class_points
     from tin_edge_detection.core.triangulate import triangulate
 
@@ -128,8 +138,12 @@ def quarry_suggestions():
     print(f"\n  the quarry sample's TIN ({len(faces):,} faces): each suggestion against the paper's 35°")
     row("method", "threshold °", "− 35°", "edges above %")
     for name, value in analysis.suggestions.items():
-        row(name, f"{value:.1f}", f"{value - PAPER_THRESHOLD:+.1f}",
-            f"{analysis.percent_of(analysis.suggestions_above[name]):.1f}")
+        row(
+            name,
+            f"{value:.1f}",
+            f"{value - PAPER_THRESHOLD:+.1f}",
+            f"{analysis.percent_of(analysis.suggestions_above[name]):.1f}",
+        )
     row("35°", f"{PAPER_THRESHOLD:.1f}", "+0.0", f"{analysis.percent_above:.1f}")
 
 
@@ -143,8 +157,11 @@ def main():
             results[scene.name, density, noise] = scene_scores(scene, density, noise, seed)
             first = results[scene.name, density, noise]["level"][0]
             best = max(names, key=lambda n: first[n].quality)
-            print(f"  {scene.name}, {density:g} points/m², σ {100 * noise:g} cm: best at level 1 {best} "
-                  f"(quality {first[best].quality:.2f})", flush=True)
+            print(
+                f"  {scene.name}, {density:g} points/m², σ {100 * noise:g} cm: best at level 1 {best} "
+                f"(quality {first[best].quality:.2f})",
+                flush=True,
+            )
     print_means(results, names, "level", "of each level's edges", 1)
     print_means(results, names, "persisting", "of the level-1 edges that persist to the level", 2)
     print_level_one(results, names)

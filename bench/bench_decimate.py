@@ -10,6 +10,7 @@ boundary preservation on, in both runs, each in a fresh plain Python (no QGIS):
 Best of REPEATS, interleaved (noise on a shared machine only ever adds time).
 Target: worker / bare at most 1.10.
 """
+
 import os
 import subprocess
 
@@ -61,6 +62,7 @@ def synthetic_npz():
     path = os.path.join(BENCH_DIR, f"decimate_terrace_quarry_{CELLS}x{CELLS}.npz")
     if not os.path.isfile(path):
         import numpy as np
+
         from tests.synthetic import terrace_quarry_terrain
 
         os.makedirs(BENCH_DIR, exist_ok=True)
@@ -84,20 +86,22 @@ def transfer_seconds(path):
     import tempfile
 
     import numpy as np
+
     from tin_edge_detection.core.decimate import load_arrays, save_arrays
 
     with np.load(path) as data:
         vertices, faces = data["vertices"], data["faces"]
     with tempfile.TemporaryDirectory() as folder:
         transfer = os.path.join(folder, "input.npz")
-        return min(timed(save_arrays, transfer, vertices, faces)[0] + timed(load_arrays, transfer)[0]
-                   for _ in range(3))
+        return min(timed(save_arrays, transfer, vertices, faces)[0] + timed(load_arrays, transfer)[0] for _ in range(3))
 
 
 def main():
     path = synthetic_npz()
-    print(f"Terrace-and-quarry TIN, {2 * CELLS ** 2:,} faces, to {TARGET_FACES:,} faces, preserve boundary on; "
-          f"best of {REPEATS}, a fresh plain Python per run")
+    print(
+        f"Terrace-and-quarry TIN, {2 * CELLS**2:,} faces, to {TARGET_FACES:,} faces, preserve boundary on; "
+        f"best of {REPEATS}, a fresh plain Python per run"
+    )
     bare_runs, worker_runs = [], []
     for _ in range(REPEATS):
         bare_runs.append(run_measured(BARE_CODE.format(path=path, target=TARGET_FACES)))
@@ -108,12 +112,26 @@ def main():
     worker_rss = max(rss for _, rss, _ in worker_runs)
 
     row("run (best)", "seconds", "faces", "vertices", "peak RSS MiB")
-    row("bare pymeshlab, imported, arrays in memory", f"{bare['seconds']:.3f}", f"{bare['faces']:,}",
-        f"{bare['vertices']:,}", f"{bare_rss:.0f}")
-    row("decimate_in_worker (RSS: parent + child)", f"{worker['seconds']:.3f}", f"{worker['faces']:,}",
-        f"{worker['vertices']:,}", f"{worker_rss:.0f} + {worker['child_rss_mib']:.0f}")
-    print("  every run, s: bare " + ", ".join(f"{r['seconds']:.2f}" for _, _, r in bare_runs)
-          + "; worker " + ", ".join(f"{r['seconds']:.2f}" for _, _, r in worker_runs))
+    row(
+        "bare pymeshlab, imported, arrays in memory",
+        f"{bare['seconds']:.3f}",
+        f"{bare['faces']:,}",
+        f"{bare['vertices']:,}",
+        f"{bare_rss:.0f}",
+    )
+    row(
+        "decimate_in_worker (RSS: parent + child)",
+        f"{worker['seconds']:.3f}",
+        f"{worker['faces']:,}",
+        f"{worker['vertices']:,}",
+        f"{worker_rss:.0f} + {worker['child_rss_mib']:.0f}",
+    )
+    print(
+        "  every run, s: bare "
+        + ", ".join(f"{r['seconds']:.2f}" for _, _, r in bare_runs)
+        + "; worker "
+        + ", ".join(f"{r['seconds']:.2f}" for _, _, r in worker_runs)
+    )
     if (worker["faces"], worker["vertices"]) != (bare["faces"], bare["vertices"]):
         print("  WARNING: the worker's level differs in size from bare pymeshlab's")
 

@@ -10,6 +10,7 @@ fresh process, so each peak RSS is that run's alone:
 - the whole tinedges:detectedges algorithm, PLY to GPKG at 1M faces, timed around
   processing.run (QGIS start-up excluded).
 """
+
 import math
 import os
 import subprocess
@@ -57,7 +58,9 @@ from bench.reference_script import main
 RESULT = main({path!r}, {shp!r}, {threshold}, {crs!r})
 """
 
-END_TO_END_CODE = QGIS_PRELUDE + """
+END_TO_END_CODE = (
+    QGIS_PRELUDE
+    + """
 start = time.perf_counter()
 outputs = processing.run("tinedges:detectedges", {{"INPUT": {path!r}, "THRESHOLD": {threshold}, "EDGES": {gpkg!r}}})
 seconds = time.perf_counter() - start
@@ -65,6 +68,7 @@ written = QgsVectorLayer({gpkg!r}, "edges", "ogr").featureCount()
 RESULT = {{"seconds": seconds, "selected": int(outputs["SELECTED_EDGES"]), "written": written}}
 app.exitQgis()
 """
+)
 
 
 def synthetic_ply(target_faces, shuffled=False):
@@ -77,8 +81,9 @@ def synthetic_ply(target_faces, shuffled=False):
     path = os.path.join(BENCH_DIR, f"terrace_quarry_{cells}x{cells}{'_shuffled' if shuffled else ''}.ply")
     if not os.path.isfile(path):
         import numpy as np
-        from tin_edge_detection.core.mesh_io import write_ply
+
         from tests.synthetic import terrace_quarry_terrain
+        from tin_edge_detection.core.mesh_io import write_ply
 
         os.makedirs(BENCH_DIR, exist_ok=True)
         vertices, faces = terrace_quarry_terrain(size=cells * SPACING, spacing=SPACING)
@@ -97,9 +102,21 @@ def xxhash_path():
     if os.path.isdir(os.path.join(XXHASH_DIR, f"xxhash-{XXHASH_VERSION}.dist-info")):
         return XXHASH_DIR
     proc = subprocess.run(
-        ["/usr/bin/python3", "-m", "pip", "install", "-q", "--disable-pip-version-check", "--no-deps",
-         "--upgrade", "--target", XXHASH_DIR, f"xxhash=={XXHASH_VERSION}"],
-        capture_output=True, text=True,
+        [
+            "/usr/bin/python3",
+            "-m",
+            "pip",
+            "install",
+            "-q",
+            "--disable-pip-version-check",
+            "--no-deps",
+            "--upgrade",
+            "--target",
+            XXHASH_DIR,
+            f"xxhash=={XXHASH_VERSION}",
+        ],
+        capture_output=True,
+        text=True,
     )
     if proc.returncode != 0:
         print(f"  xxhash {XXHASH_VERSION} could not be installed: {proc.stderr.strip()[-400:]}")
@@ -169,45 +186,84 @@ def main():
         rss, result = run_reference(plys[REFERENCE_SIZE], folder)
         references[key] = result
         s = result["seconds"]
-        row(label, f"{result['faces']:,}", f"{s['load_clean']:.2f}", f"{s['adjacency']:.2f}", f"{s['loop']:.2f}",
-            f"{s['export']:.2f}", f"{sum(s.values()):.2f}", f"{rss:.0f}")
+        row(
+            label,
+            f"{result['faces']:,}",
+            f"{s['load_clean']:.2f}",
+            f"{s['adjacency']:.2f}",
+            f"{s['loop']:.2f}",
+            f"{s['export']:.2f}",
+            f"{sum(s.values()):.2f}",
+            f"{rss:.0f}",
+        )
     for key, label, _ in REFERENCE_RUNS:
         if key in references:
             r = references[key]
-            print(f"  {label}: trimesh hash {r['hash']}; {r['adjacent_pairs']:,} adjacent pairs, "
-                  f"{r['shared_edges']:,} above {THRESHOLD:g}°, each a re-hash of all faces")
+            print(
+                f"  {label}: trimesh hash {r['hash']}; {r['adjacent_pairs']:,} adjacent pairs, "
+                f"{r['shared_edges']:,} above {THRESHOLD:g}°, each a re-hash of all faces"
+            )
 
     print(f"\nPlugin core: read_mesh + clean_mesh + dihedral_angles + select, best of {CORE_REPEATS} up to 1M faces")
-    row("faces (edges selected of interior)", "read s", "clean s", "dihedral s", "total s", "µs per face",
-        "peak RSS MiB")
+    row(
+        "faces (edges selected of interior)",
+        "read s",
+        "clean s",
+        "dihedral s",
+        "total s",
+        "µs per face",
+        "peak RSS MiB",
+    )
     cores = {}
     for size in PLUGIN_SIZES:
         rss, result = run_core(plys[size], CORE_REPEATS if size <= END_TO_END_SIZE else 1)
         cores[size] = (rss, result)
         s = result["seconds"]
-        row(f"{result['faces']:,} ({result['selected']:,} of {result['interior_edges']:,})",
-            f"{s['read']:.3f}", f"{s['clean']:.3f}", f"{s['dihedral'] + s['select']:.3f}", f"{s['total']:.3f}",
-            micro(s["total"], result["faces"]), f"{rss:.0f}")
+        row(
+            f"{result['faces']:,} ({result['selected']:,} of {result['interior_edges']:,})",
+            f"{s['read']:.3f}",
+            f"{s['clean']:.3f}",
+            f"{s['dihedral'] + s['select']:.3f}",
+            f"{s['total']:.3f}",
+            micro(s["total"], result["faces"]),
+            f"{rss:.0f}",
+        )
     rss, result = run_core(synthetic_ply(END_TO_END_SIZE, shuffled=True), 1)
     s = result["seconds"]
-    row(f"{result['faces']:,}, shuffled order (info)", f"{s['read']:.3f}", f"{s['clean']:.3f}",
-        f"{s['dihedral'] + s['select']:.3f}", f"{s['total']:.3f}", micro(s["total"], result["faces"]), f"{rss:.0f}")
+    row(
+        f"{result['faces']:,}, shuffled order (info)",
+        f"{s['read']:.3f}",
+        f"{s['clean']:.3f}",
+        f"{s['dihedral'] + s['select']:.3f}",
+        f"{s['total']:.3f}",
+        micro(s["total"], result["faces"]),
+        f"{rss:.0f}",
+    )
     if result["selected"] != cores[END_TO_END_SIZE][1]["selected"]:
-        print(f"  WARNING: the shuffled mesh has {result['selected']:,} edges selected, the grid order "
-              f"{cores[END_TO_END_SIZE][1]['selected']:,}")
+        print(
+            f"  WARNING: the shuffled mesh has {result['selected']:,} edges selected, the grid order "
+            f"{cores[END_TO_END_SIZE][1]['selected']:,}"
+        )
 
     print("\nEnd to end: tinedges:detectedges, PLY to written GPKG, timed around processing.run")
     e2e_rss, e2e = run_end_to_end(plys[END_TO_END_SIZE])
     e2e_faces = cores[END_TO_END_SIZE][1]["faces"]
     row("faces", "algorithm s", "µs per face", "edges written", "peak RSS MiB")
-    row(f"{e2e_faces:,}", f"{e2e['seconds']:.3f}", micro(e2e["seconds"], e2e_faces), f"{e2e['written']:,}",
-        f"{e2e_rss:.0f}")
+    row(
+        f"{e2e_faces:,}",
+        f"{e2e['seconds']:.3f}",
+        micro(e2e["seconds"], e2e_faces),
+        f"{e2e['written']:,}",
+        f"{e2e_rss:.0f}",
+    )
 
     plugin_selected = cores[REFERENCE_SIZE][1]["selected"]
     for key, label, _ in REFERENCE_RUNS:
         if key in references and references[key]["shared_edges"] != plugin_selected:
-            print(f"\nWARNING: the reference {label} selected {references[key]['shared_edges']:,} edges, "
-                  f"the plugin {plugin_selected:,}")
+            print(
+                f"\nWARNING: the reference {label} selected {references[key]['shared_edges']:,} edges, "
+                f"the plugin {plugin_selected:,}"
+            )
 
     print("\nTargets: reference per face at 100k (load to end of loop) / plugin core per face")
     row("target", "measured", "wanted", "")
@@ -224,10 +280,22 @@ def main():
             row(f"vs {label}, at {core['faces']:,}", f"{ratio:.0f}x", f">= {minimum}x", verdict(ratio >= minimum))
         whole = sum(s.values()) / r["faces"] / (e2e["seconds"] / e2e_faces)
         row(f"  info: whole script / end to end at {e2e_faces:,}", f"{whole:.0f}x", "", "")
-    row(f"end to end at {e2e_faces:,} faces", f"{e2e['seconds']:.2f} s", f"<= {MAX_END_TO_END_SECONDS:g} s",
-        verdict(e2e["seconds"] <= MAX_END_TO_END_SECONDS))
-    row(f"peak RSS end to end at {e2e_faces:,} faces", f"{e2e_rss:.0f} MiB", f"< {MAX_RSS_MIB:.0f} MiB",
-        verdict(e2e_rss < MAX_RSS_MIB))
+    row(
+        f"end to end at {e2e_faces:,} faces",
+        f"{e2e['seconds']:.2f} s",
+        f"<= {MAX_END_TO_END_SECONDS:g} s",
+        verdict(e2e["seconds"] <= MAX_END_TO_END_SECONDS),
+    )
+    row(
+        f"peak RSS end to end at {e2e_faces:,} faces",
+        f"{e2e_rss:.0f} MiB",
+        f"< {MAX_RSS_MIB:.0f} MiB",
+        verdict(e2e_rss < MAX_RSS_MIB),
+    )
     core_rss = cores[END_TO_END_SIZE][0]
-    row(f"peak RSS core at {e2e_faces:,} faces", f"{core_rss:.0f} MiB", f"< {MAX_RSS_MIB:.0f} MiB",
-        verdict(core_rss < MAX_RSS_MIB))
+    row(
+        f"peak RSS core at {e2e_faces:,} faces",
+        f"{core_rss:.0f} MiB",
+        f"< {MAX_RSS_MIB:.0f} MiB",
+        verdict(core_rss < MAX_RSS_MIB),
+    )

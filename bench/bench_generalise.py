@@ -5,6 +5,7 @@ tinedges:detectedges merges them, then generalised within one median edge length
 vertices and plan length before and after, the turning (sum of absolute direction changes per
 100 m, the zigzag), and the largest plan distance of a generalised line from its raw line.
 """
+
 import os
 
 import numpy as np
@@ -67,8 +68,18 @@ def plan_length(lines):
 def main():
     from tin_edge_detection.core.generalise import GENERALISE_TOLERANCE, generalise
 
-    row("sample", "lines", "vertices raw", "vertices gen.", "length raw", "length gen.", "turn/100 m raw",
-        "turn gen.", "max departure", "seconds")
+    row(
+        "sample",
+        "lines",
+        "vertices raw",
+        "vertices gen.",
+        "length raw",
+        "length gen.",
+        "turn/100 m raw",
+        "turn gen.",
+        "max departure",
+        "seconds",
+    )
     for name in SAMPLES:
         path = os.path.join(SHARED_DATA, name)
         if not os.path.isfile(path):
@@ -77,8 +88,16 @@ def main():
         raw, spacing = merged_lines(path)
         tolerance = GENERALISE_TOLERANCE * spacing
         seconds, simplified = timed(generalise, raw, tolerance)
-        row(name[:30], f"{len(raw):,}", f"{sum(map(len, raw)):,}", f"{sum(map(len, simplified)):,}",
-            f"{plan_length(raw):,.0f} m", f"{plan_length(simplified):,.0f} m", f"{turning_per_100m(raw):,.0f}",
-            f"{turning_per_100m(simplified):,.0f}", f"{largest_departure(raw, simplified):.2f} m",
-            f"{seconds:.3f}")
+        row(
+            name[:30],
+            f"{len(raw):,}",
+            f"{sum(map(len, raw)):,}",
+            f"{sum(map(len, simplified)):,}",
+            f"{plan_length(raw):,.0f} m",
+            f"{plan_length(simplified):,.0f} m",
+            f"{turning_per_100m(raw):,.0f}",
+            f"{turning_per_100m(simplified):,.0f}",
+            f"{largest_departure(raw, simplified):.2f} m",
+            f"{seconds:.3f}",
+        )
         print(f"    tolerance {tolerance:.2f} m (one median edge length)")

@@ -10,6 +10,7 @@ persist to the coarsest level, no noise bump past the finest.
 Targets: detected / chance at the coarsest level ≥ 10; the fine length persisting to the
 coarsest level ≤ 1.5 × the coarsest level's edge length.
 """
+
 import os
 
 import numpy as np
@@ -27,8 +28,8 @@ MAX_LENGTH_RATIO = 1.5
 def decimated_levels(vertices, faces, levels, options):
     """[(vertices, faces, removed, folded)] of the original (level 0) and each level."""
     from tin_edge_detection.core.decimate import decimate_in_worker
-    from tin_edge_detection.core.interpreter import find_interpreter
     from tin_edge_detection.core.dihedral import folded_faces
+    from tin_edge_detection.core.interpreter import find_interpreter
 
     counts = {}
 
@@ -37,7 +38,8 @@ def decimated_levels(vertices, faces, levels, options):
 
     meshes = decimate_in_worker(find_interpreter(), vertices, faces, levels, options, on_level=on_level)
     return [(vertices, faces, 0, folded_faces(vertices, faces))] + [
-        (v, f, *counts[number]) for number, (v, f) in enumerate(meshes, 1)]
+        (v, f, *counts[number]) for number, (v, f) in enumerate(meshes, 1)
+    ]
 
 
 def selected_segments(vertices, faces, threshold):
@@ -81,8 +83,8 @@ def hierarchy(meshes, threshold):
 
 
 def sample(label, name, options_label, options):
-    from tin_edge_detection.core.levels import parse_levels
     from tin_edge_detection.core.cleaning import clean_mesh
+    from tin_edge_detection.core.levels import parse_levels
     from tin_edge_detection.core.pointcloud import read_class_points
     from tin_edge_detection.core.triangulate import triangulate
 
@@ -95,18 +97,37 @@ def sample(label, name, options_label, options):
     for k, (v, f, removed, folded) in enumerate(meshes):
         dz = vertical_offsets(vertices, v, f) if k > 1 else np.zeros(1)
         dz = dz[np.isfinite(dz)]
-        cells = ("", "", "", "", "", "") if k == 0 else (
-            f"{len(segments[k - 1]):,}", f"{tolerances[k - 1]:.2f}", f"{100 * result.detected[k - 1]:.1f}",
-            f"{100 * result.chance[k - 1]:.2f}", f"{np.sqrt((dz ** 2).mean()):.3f}", f"{np.percentile(dz, 99):.3f}")
+        cells = (
+            ("", "", "", "", "", "")
+            if k == 0
+            else (
+                f"{len(segments[k - 1]):,}",
+                f"{tolerances[k - 1]:.2f}",
+                f"{100 * result.detected[k - 1]:.1f}",
+                f"{100 * result.chance[k - 1]:.2f}",
+                f"{np.sqrt((dz**2).mean()):.3f}",
+                f"{np.percentile(dz, 99):.3f}",
+            )
+        )
         row(f"{k}: {len(f):,} / {removed:,} / {folded:,}", *cells)
     coarsest = len(meshes) - 1
     ratio = result.detected[-1] / max(result.chance[-1], 1e-12)
     fine_length = segments[0].lengths()[result.levels == coarsest].sum()
     length_ratio = fine_length / segments[-1].lengths().sum()
-    row(f"detected / chance at level {coarsest}", f"{ratio:.1f}", "", f"(≥ {MIN_CHANCE_RATIO:g})",
-        "met" if ratio >= MIN_CHANCE_RATIO else "NOT MET")
-    row(f"fine length to level {coarsest} / its edges", f"{length_ratio:.2f}", f"{fine_length:,.0f} m",
-        f"(≤ {MAX_LENGTH_RATIO:g})", "met" if length_ratio <= MAX_LENGTH_RATIO else "NOT MET")
+    row(
+        f"detected / chance at level {coarsest}",
+        f"{ratio:.1f}",
+        "",
+        f"(≥ {MIN_CHANCE_RATIO:g})",
+        "met" if ratio >= MIN_CHANCE_RATIO else "NOT MET",
+    )
+    row(
+        f"fine length to level {coarsest} / its edges",
+        f"{length_ratio:.2f}",
+        f"{fine_length:,.0f} m",
+        f"(≤ {MAX_LENGTH_RATIO:g})",
+        "met" if length_ratio <= MAX_LENGTH_RATIO else "NOT MET",
+    )
 
 
 def terraces():
@@ -122,12 +143,24 @@ def terraces():
     bump = np.min([np.max(np.abs(centre - b), axis=1) for b in bumps], axis=0) <= synthetic.BUMP_HALF_WIDTH
     coarsest = len(meshes) - 1
     print(f"\n  synthetic terraces: levels {TERRACE_LEVELS}, {TERRACE_THRESHOLD:g}°")
-    row("rim and toe edges persisting to the coarsest level", f"{(result.levels[rim] == coarsest).sum():,}",
-        f"of {rim.sum():,}", "met" if (result.levels[rim] == coarsest).all() else "NOT MET")
-    row("bump edges past the finest level", f"{(result.levels[bump] > 1).sum():,}", f"of {bump.sum():,}",
-        "met" if (result.levels[bump] == 1).all() else "NOT MET")
-    row("chance at the coarsest level %", f"{100 * result.chance[-1]:.2f}", "detected %",
-        f"{100 * result.detected[-1]:.1f}")
+    row(
+        "rim and toe edges persisting to the coarsest level",
+        f"{(result.levels[rim] == coarsest).sum():,}",
+        f"of {rim.sum():,}",
+        "met" if (result.levels[rim] == coarsest).all() else "NOT MET",
+    )
+    row(
+        "bump edges past the finest level",
+        f"{(result.levels[bump] > 1).sum():,}",
+        f"of {bump.sum():,}",
+        "met" if (result.levels[bump] == 1).all() else "NOT MET",
+    )
+    row(
+        "chance at the coarsest level %",
+        f"{100 * result.chance[-1]:.2f}",
+        "detected %",
+        f"{100 * result.detected[-1]:.1f}",
+    )
 
 
 def main():
@@ -137,7 +170,9 @@ def main():
         if not os.path.isfile(os.path.join(SHARED_DATA, name)):
             print(f"  {label}: {name} not in {SHARED_DATA}; skipped")
             continue
-        for options_label, options in (("MeshLab's defaults", QecdOptions(preserve_normal=False)),
-                                       ("Preserve normal (the plugin's default)", QecdOptions())):
+        for options_label, options in (
+            ("MeshLab's defaults", QecdOptions(preserve_normal=False)),
+            ("Preserve normal (the plugin's default)", QecdOptions()),
+        ):
             sample(label, name, options_label, options)
     terraces()

@@ -9,6 +9,7 @@ change across the lines (planes fitted to the ground points either side, core of
 where both tools agree, where only one has a line, and at random places. A picture of both on a
 hillshade goes to docs/peer_<sample>.png (`BENCH_FIGURES=1`).
 """
+
 import os
 import tempfile
 import time
@@ -74,8 +75,9 @@ def whitebox_in_child(ground, epsg, folder, threshold):
     """whitebox_lines in a fresh process, so its timing and memory are its own."""
     ground_path, segments_path = os.path.join(folder, "ground.npy"), os.path.join(folder, "segments.npy")
     np.save(ground_path, ground)
-    code = WHITEBOX_CODE.format(root=ROOT, ground=ground_path, epsg=epsg, folder=folder, segments=segments_path,
-                                threshold=threshold)
+    code = WHITEBOX_CODE.format(
+        root=ROOT, ground=ground_path, epsg=epsg, folder=folder, segments=segments_path, threshold=threshold
+    )
     result = run_measured(code)[2]
     return np.load(segments_path), result["dem"], result["tool"]
 
@@ -148,8 +150,11 @@ def figure(name, ours, theirs, dem, threshold):
     extent = (west, west + heights.shape[1] * CELL, north - heights.shape[0] * CELL, north)
     fig, ax = plt.subplots(figsize=(8, 8), dpi=100)
     ax.imshow(hillshade(heights), cmap="gray", extent=extent, vmin=0, vmax=1)
-    ax.add_collection(LineCollection(theirs, colors="#1f77b4", linewidths=0.7,
-                                     label=f"WhiteboxTools BreaklineMapping, threshold {threshold:g}"))
+    ax.add_collection(
+        LineCollection(
+            theirs, colors="#1f77b4", linewidths=0.7, label=f"WhiteboxTools BreaklineMapping, threshold {threshold:g}"
+        )
+    )
     ax.add_collection(LineCollection(ours, colors="#d62728", linewidths=0.7, label=f"this plugin, {THRESHOLD:g}°"))
     ax.set_xlim(extent[:2])
     ax.set_ylim(extent[2:])
@@ -171,8 +176,18 @@ def main():
         print("  whitebox-workflows is not installed (requirements-test.txt): skipped")
         return
     print(f"Plugin at {THRESHOLD:g}° against WhiteboxTools; near: within one point spacing; Δ: median slope change")
-    row("sample, Whitebox threshold", "plugin s", "DEM s", "Whitebox s", "ours near them", "theirs near us",
-        "Δ both", "Δ only ours", "Δ only theirs", "Δ random")
+    row(
+        "sample, Whitebox threshold",
+        "plugin s",
+        "DEM s",
+        "Whitebox s",
+        "ours near them",
+        "theirs near us",
+        "Δ both",
+        "Δ only ours",
+        "Δ only theirs",
+        "Δ random",
+    )
     for name in SAMPLES:
         path = os.path.join(SHARED_DATA, name)
         if not os.path.isfile(path):
@@ -191,10 +206,18 @@ def main():
 def compare(name, ground, tree, ours, theirs, spacing, seconds, threshold):
     both, only_ours = split_by_agreement(ours, theirs, spacing)
     _, only_theirs = split_by_agreement(theirs, ours, spacing)
-    change = [np.median(slope_change(ground, tree, s, 2.0 * spacing)) for s in
-              (both, only_ours, only_theirs, random_segments(ground, RANDOM_PLACES, spacing))]
-    row(f"{name[:24]}, Whitebox {threshold:g}", *(f"{s:.2f}" for s in seconds),
+    change = [
+        np.median(slope_change(ground, tree, s, 2.0 * spacing))
+        for s in (both, only_ours, only_theirs, random_segments(ground, RANDOM_PLACES, spacing))
+    ]
+    row(
+        f"{name[:24]}, Whitebox {threshold:g}",
+        *(f"{s:.2f}" for s in seconds),
         f"{100 * share_within(ours, theirs, spacing):.0f} %",
-        f"{100 * share_within(theirs, ours, spacing):.0f} %", *(f"{c:.0f}°" for c in change))
-    print(f"    spacing {spacing:.2f} m; plugin {plan_lengths(ours).sum():,.0f} m of lines, "
-          f"WhiteboxTools {plan_lengths(theirs).sum():,.0f} m")
+        f"{100 * share_within(theirs, ours, spacing):.0f} %",
+        *(f"{c:.0f}°" for c in change),
+    )
+    print(
+        f"    spacing {spacing:.2f} m; plugin {plan_lengths(ours).sum():,.0f} m of lines, "
+        f"WhiteboxTools {plan_lengths(theirs).sum():,.0f} m"
+    )

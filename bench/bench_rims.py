@@ -8,6 +8,7 @@ length within one point spacing of a plugin line (recovery), the share of the pl
 the box near a reference line, the plugin's length in the box, and the distance from the rim at
 RIM to the nearest plugin line.
 """
+
 import os
 import tempfile
 
@@ -47,13 +48,19 @@ def main():
     spacing = tin.peel_radius / PEEL_ALPHA
     with tempfile.TemporaryDirectory() as folder:
         reference = in_box(whitebox_in_child(ground, EPSG[SAMPLE], folder, REFERENCE_THRESHOLD)[0])
-    print(f"  reference: WhiteboxTools at {REFERENCE_THRESHOLD:g}, {plan_lengths(reference).sum():,.0f} m in the box; "
-          f"one spacing = {spacing:.2f} m")
+    print(
+        f"  reference: WhiteboxTools at {REFERENCE_THRESHOLD:g}, {plan_lengths(reference).sum():,.0f} m in the box; "
+        f"one spacing = {spacing:.2f} m"
+    )
     row("angle, threshold", "recovery", "near reference", "length in box", "rim to line")
     for label, select in (("edge", table.select), ("across strip", lambda t: select_across_strip(table, t))):
         for threshold in THRESHOLDS:
             ours = in_box(tin.vertices[table.edge_vertices[select(threshold)]][:, :, :2])
             rim = distance_to_segments(np.array([RIM]), ours)[0]
-            row(f"{label}, {threshold:g}°", f"{100 * share_within(reference, ours, spacing):.0f} %",
-                f"{100 * share_within(ours, reference, spacing):.0f} %", f"{plan_lengths(ours).sum():,.0f} m",
-                f"{rim:.1f} m")
+            row(
+                f"{label}, {threshold:g}°",
+                f"{100 * share_within(reference, ours, spacing):.0f} %",
+                f"{100 * share_within(ours, reference, spacing):.0f} %",
+                f"{plan_lengths(ours).sum():,.0f} m",
+                f"{rim:.1f} m",
+            )

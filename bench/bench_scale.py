@@ -6,6 +6,7 @@
 Each runs in a fresh process that starts QGIS, so each peak RSS is that run's own. The
 figures go into bench/RESULTS.md by hand, with the date and the machine.
 """
+
 import os
 
 from .common import QGIS_PRELUDE, ROOT, row, run_measured
@@ -37,7 +38,9 @@ ground, vegetation = write_synthetic_las({path!r}, size={size}, spacing={spacing
 RESULT = len(ground)
 """
 
-RUN = QGIS_PRELUDE + """
+RUN = (
+    QGIS_PRELUDE
+    + """
 import resource
 start = time.perf_counter()
 outputs = processing.run({algorithm!r}, {params!r})
@@ -46,6 +49,7 @@ RESULT = {{"seconds": time.perf_counter() - start,
           "outputs": {{k: v for k, v in outputs.items() if isinstance(v, (int, float))}}}}
 app.exitQgis()
 """
+)
 
 
 def made(path, code, **values):
@@ -70,22 +74,45 @@ def main():
     survey = made(os.path.join(BENCH_DIR, "scale_16m_ground.laz"), MAKE_SURVEY, size=SURVEY[0], spacing=SURVEY[1])
     row("run", "seconds", "peak RSS MiB", "child RSS MiB", "result")
     checks = []
-    rss, result = measure("tinedges:detectedges", {"INPUT": tin, "THRESHOLD": 30.0,
-                                                   "EDGES": os.path.join(BENCH_DIR, "scale_edges.gpkg")})
-    row("detectedges, 32M faces", f"{result['seconds']:.1f}", f"{rss:.0f}", "",
-        f"{result['outputs']['SELECTED_EDGES']:,} of {result['outputs']['INTERIOR_EDGES']:,} edges")
+    rss, result = measure(
+        "tinedges:detectedges", {"INPUT": tin, "THRESHOLD": 30.0, "EDGES": os.path.join(BENCH_DIR, "scale_edges.gpkg")}
+    )
+    row(
+        "detectedges, 32M faces",
+        f"{result['seconds']:.1f}",
+        f"{rss:.0f}",
+        "",
+        f"{result['outputs']['SELECTED_EDGES']:,} of {result['outputs']['INTERIOR_EDGES']:,} edges",
+    )
     checks.append(("detectedges 32M faces: peak RSS", rss))
-    rss, result = measure("tinedges:triangulateground", {"INPUT": survey,
-                                                         "OUTPUT": os.path.join(BENCH_DIR, "scale_tin.ply")})
-    row("triangulateground, 16M ground points", f"{result['seconds']:.1f}", f"{rss:.0f}",
-        f"{result['child_rss_mib']:.0f}", f"{result['outputs']['FACES']:,} faces")
+    rss, result = measure(
+        "tinedges:triangulateground", {"INPUT": survey, "OUTPUT": os.path.join(BENCH_DIR, "scale_tin.ply")}
+    )
+    row(
+        "triangulateground, 16M ground points",
+        f"{result['seconds']:.1f}",
+        f"{rss:.0f}",
+        f"{result['child_rss_mib']:.0f}",
+        f"{result['outputs']['FACES']:,} faces",
+    )
     # the second process (half of the points) runs beside this one: both count
     checks.append(("triangulateground 16M points: peak RSS, both processes", rss + result["child_rss_mib"]))
-    rss, result = measure("tinedges:decimatemesh", {"INPUT": tin, "LEVELS": "1000000",
-                                                    "OUTPUT_FOLDER": os.path.join(BENCH_DIR, "scale_levels"),
-                                                    "TABLE": "TEMPORARY_OUTPUT"})
-    row("decimatemesh, 32M -> 1M faces", f"{result['seconds']:.1f}", f"{rss:.0f}", f"{result['child_rss_mib']:.0f}",
-        f"{result['outputs']['LAST_FACES']:,} faces")
+    rss, result = measure(
+        "tinedges:decimatemesh",
+        {
+            "INPUT": tin,
+            "LEVELS": "1000000",
+            "OUTPUT_FOLDER": os.path.join(BENCH_DIR, "scale_levels"),
+            "TABLE": "TEMPORARY_OUTPUT",
+        },
+    )
+    row(
+        "decimatemesh, 32M -> 1M faces",
+        f"{result['seconds']:.1f}",
+        f"{rss:.0f}",
+        f"{result['child_rss_mib']:.0f}",
+        f"{result['outputs']['LAST_FACES']:,} faces",
+    )
     print("\nTargets")
     for label, value in checks:
         row(label, f"{value:.0f} MiB", f"<= {MAX_RSS_MIB:.0f} MiB", "PASS" if value <= MAX_RSS_MIB else "FAIL")

@@ -6,12 +6,14 @@ decimation in worker processes. Measured against the single pass of the same run
   targets: tiled <= 1.1x the single pass's mean and RMS, <= 1.5x its max;
 - seams: the density of the result's edges within two median edge lengths of a cut against elsewhere,
   and the same ratio for the edges detected (dihedral angle above DETECTED_DEG) against the single pass's
-  (the terrain's own edges crossing the cut are the same in both), both within +-20 %; and the input's cut vertices left undecimated in the result, with the result edges that join
-  two of them (a chain along a cut), against the single pass's count of the same vertices;
+  (the terrain's own edges crossing the cut are the same in both), both within +-20 %; and the input's cut
+  vertices left undecimated in the result, with the result edges that join two of them (a chain along a cut),
+  against the single pass's count of the same vertices;
 - time and the peak RSS of the parent and of its largest worker (the tiles run CORES at once).
 Cases: 1M -> 200k faces; BENCH_LARGE=1 adds 8M -> 1M; BENCH_SCALE=1 adds 32M -> 1M (time, tiled only
 beside the single pass's recorded 539 s when SINGLE_AT_SCALE is not set).
 """
+
 import os
 
 import numpy as np
@@ -81,7 +83,7 @@ def vertical_distances(points, vertices, faces, candidates=24, block=20_000):
         inside = (u >= -1e-9) & (v >= -1e-9) & (u + v <= 1 + 1e-9)
         first = inside.argmax(axis=1)
         rows = np.arange(len(p))
-        z = (a[rows, first, 2] + u[rows, first] * e1[rows, first, 2] + v[rows, first] * e2[rows, first, 2])
+        z = a[rows, first, 2] + u[rows, first] * e1[rows, first, 2] + v[rows, first] * e2[rows, first, 2]
         found = inside.any(axis=1)
         out[lo : lo + block][found] = np.abs(p[found, 2] - z[found])
     return out
@@ -122,9 +124,7 @@ def seam_figures(vertices, faces, cuts, width, bounds, cut_points, boundary_poin
     table = dihedral_angles(vertices, faces)
     sharp = table.edge_vertices[table.angle_deg > DETECTED_DEG]
     sharp_near = near_cut(0.5 * (vertices[sharp[:, 0], :2] + vertices[sharp[:, 1], :2]), cuts, width)
-    density, detected = (
-        (mask.sum() / band) / ((~mask).sum() / (area - band)) for mask in (near, sharp_near)
-    )
+    density, detected = ((mask.sum() / band) / ((~mask).sum() / (area - band)) for mask in (near, sharp_near))
     kept = np.zeros(len(vertices), dtype=bool)
     kept[_rows_in(vertices, cut_points)] = True
     kept[_rows_in(vertices, boundary_points)] = False
@@ -144,8 +144,7 @@ def input_cuts(vertices, faces, tiles):
 
     grid = tile_grid(tiles)
     cut = cut_vertices(faces, assign_tiles(vertices, faces, grid), len(vertices))
-    edges, counts = np.unique(np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1), axis=0,
-                              return_counts=True)
+    edges, counts = np.unique(np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1), axis=0, return_counts=True)
     return grid_cuts(vertices, grid), vertices[cut], vertices[np.unique(edges[counts == 1])]
 
 

@@ -19,6 +19,7 @@ against the density elsewhere (away from the region's outline too), for the tile
 size, for one global run on all the points (TIN, the same QECD levels in the worker, detection); the
 target is a tiled/global ratio of those two within 1 +- 0.2, for the default halo and a wider one.
 """
+
 import os
 import shutil
 import time
@@ -69,7 +70,9 @@ def write_survey(folder, spacing, seed=11):
     return folder
 
 
-RUN_CODE = QGIS_PRELUDE + """
+RUN_CODE = (
+    QGIS_PRELUDE
+    + """
 result = processing.run("tinedges:tiledworkflow", {{
     "INPUT": {tiles!r}, "WORKERS": {workers}, "SCHEDULER": {scheduler!r}, "OUTPUT_FOLDER": {out!r},
     "LEVELS": {levels!r}, "HALO": {halo},
@@ -78,12 +81,14 @@ result = processing.run("tinedges:tiledworkflow", {{
 RESULT = {{"tiles": result["TILES"], "edges": result["EDGE_COUNT"],
           "child_rss_mib": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024}}
 """
+)
 
 
 def run_once(tiles, out, levels, workers=0, scheduler="", halo=50.0):
     shutil.rmtree(out, ignore_errors=True)
-    return run_measured(RUN_CODE.format(tiles=tiles, out=out, workers=workers, scheduler=scheduler, levels=levels,
-                                        halo=halo))
+    return run_measured(
+        RUN_CODE.format(tiles=tiles, out=out, workers=workers, scheduler=scheduler, levels=levels, halo=halo)
+    )
 
 
 def _density(midpoints, lengths, near):
@@ -141,8 +146,9 @@ def global_levels(folder, levels):
 
     points = np.concatenate([read_class_points(p).xyz for p in sorted(glob.glob(os.path.join(folder, "*.laz")))])
     tin = triangulate(points, max_edge_length=DEFAULT_MAX_EDGE)
-    meshes = [(tin.vertices, tin.faces)] + decimate_in_worker(find_interpreter(), tin.vertices, tin.faces,
-                                                              parse_levels(levels))
+    meshes = [(tin.vertices, tin.faces)] + decimate_in_worker(
+        find_interpreter(), tin.vertices, tin.faces, parse_levels(levels)
+    )
     result = []
     for vertices, faces in meshes:
         table = dihedral_angles(vertices, faces)
@@ -185,8 +191,10 @@ def main():
     spacing = SPACING[large]
     per_tile = int(TILE / spacing) ** 2
     tiles = write_survey(os.path.join(BENCH_DIR, f"tiles-{per_tile}"), spacing)
-    print(f"  {TILES_PER_SIDE ** 2} tiles of {per_tile:,} ground points, {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
-          f"{os.cpu_count()} cores")
+    print(
+        f"  {TILES_PER_SIDE**2} tiles of {per_tile:,} ground points, "
+        f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {os.cpu_count()} cores"
+    )
     levels, out = LEVELS[large], os.path.join(BENCH_DIR, "tiles-out")
     print(f"  levels after each tile's TIN: {levels}")
     row("run", "seconds", "tiles/min", "QGIS RSS MiB", "worker MiB", "edges")
@@ -194,20 +202,35 @@ def main():
     for label, workers in (("local, 1 worker", 1), ("local, 2 workers", 2)):
         seconds, rss, result = run_once(tiles, out, levels, workers=workers)
         figures[label] = (seconds, rss, result)
-        row(label, f"{seconds:.1f}", f"{60 * result['tiles'] / seconds:.1f}", f"{rss:.0f}",
-            f"{result['child_rss_mib']:.0f}", f"{result['edges']:,}")
+        row(
+            label,
+            f"{seconds:.1f}",
+            f"{60 * result['tiles'] / seconds:.1f}",
+            f"{rss:.0f}",
+            f"{result['child_rss_mib']:.0f}",
+            f"{result['edges']:,}",
+        )
     seams = {HALOS[0]: (tiled_levels(out), coarse_lengths(out))}
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                      dashboard_address=None) as cluster:
+    with LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+    ) as cluster:
         seconds, rss, result = run_once(tiles, out, levels, scheduler=cluster.scheduler_address)
     figures["dask"] = (seconds, rss, result)
-    row("Dask LocalCluster, 2 workers", f"{seconds:.1f}", f"{60 * result['tiles'] / seconds:.1f}", f"{rss:.0f}",
-        "(cluster)", f"{result['edges']:,}")
+    row(
+        "Dask LocalCluster, 2 workers",
+        f"{seconds:.1f}",
+        f"{60 * result['tiles'] / seconds:.1f}",
+        f"{rss:.0f}",
+        "(cluster)",
+        f"{result['edges']:,}",
+    )
     ratio = figures["dask"][0] / figures["local, 2 workers"][0]
     peak = max(f[1] for f in figures.values())
     same = len({f[2]["edges"] for f in figures.values()}) == 1
-    print(f"  Dask / local (2 workers) time: {ratio:.2f} (target <= {MAX_DASK_RATIO}); QGIS process peak {peak:.0f} MiB "
-          f"(target <= {MAX_QGIS_RSS_MIB:.0f}); the three runs give the same edges: {same}")
+    print(
+        f"  Dask / local (2 workers) time: {ratio:.2f} (target <= {MAX_DASK_RATIO}); QGIS process peak {peak:.0f} MiB "
+        f"(target <= {MAX_QGIS_RSS_MIB:.0f}); the three runs give the same edges: {same}"
+    )
     for halo in HALOS[1:]:
         run_once(tiles, out, levels, workers=2, halo=halo)
         seams[halo] = (tiled_levels(out), coarse_lengths(out))

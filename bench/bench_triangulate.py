@@ -16,6 +16,7 @@ startinpy's runs taken in turns:
 - the whole tinedges:triangulateground algorithm at 1M points, timed around processing.run.
 BENCH_LARGE=1 adds 10M ground points (about 15 s to generate once, 1.5 minutes to run).
 """
+
 import os
 
 from .common import QGIS_PRELUDE, ROOT, SHARED_DATA, row, run_measured
@@ -93,13 +94,16 @@ faces = len(Delaunay(local).simplices)
 RESULT = {{"seconds": time.perf_counter() - start, "points": len(local), "faces": faces}}
 """
 
-END_TO_END_CODE = QGIS_PRELUDE + """
+END_TO_END_CODE = (
+    QGIS_PRELUDE
+    + """
 start = time.perf_counter()
 outputs = processing.run("tinedges:triangulateground", {{"INPUT": {path!r}, "OUTPUT": {ply!r}}})
 RESULT = {{"seconds": time.perf_counter() - start, "faces": int(outputs["FACES"]),
           "child_rss_mib": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024}}
 app.exitQgis()
 """
+)
 
 
 def synthetic_laz(ground_points):
@@ -130,8 +134,10 @@ def pipeline_and_bare(path, repeats):
     Returns (largest peak RSS MiB of the two-process pipeline, parent plus child, fastest result of each
     pipeline, fastest bare run of each order).
     """
-    codes = {split: PIPELINE_CODE.format(path=path, ply=os.path.join(BENCH_DIR, "tin.ply"), split=split)
-             for split in (True, False)}
+    codes = {
+        split: PIPELINE_CODE.format(path=path, ply=os.path.join(BENCH_DIR, "tin.ply"), split=split)
+        for split in (True, False)
+    }
     pipelines, bares = {True: [], False: []}, []
     for _ in range(repeats):
         for split, code in codes.items():
@@ -158,34 +164,83 @@ def report(label, path, repeats, targets, max_seconds=None, max_rss_mib=None):
         print(f"  WARNING: bare startinpy made {inserts['morton']['faces']:,} faces, the pipeline {result['faces']:,}")
     if result["note"]:
         print(f"  WARNING: {result['note']}")
-    row(label, f"{result['ground']:,}", f"{s['read']:.2f}", f"{s['triangulate']:.2f}", f"{s['write']:.2f}",
-        f"{s['total']:.2f}", f"{bare:.2f}", f"{ratio:.2f}x", f"{rss:.0f}")
+    row(
+        label,
+        f"{result['ground']:,}",
+        f"{s['read']:.2f}",
+        f"{s['triangulate']:.2f}",
+        f"{s['write']:.2f}",
+        f"{s['total']:.2f}",
+        f"{bare:.2f}",
+        f"{ratio:.2f}x",
+        f"{rss:.0f}",
+    )
     one = best[False]["seconds"]
-    row("  info: in one process (no second core)", "", f"{one['read']:.2f}", f"{one['triangulate']:.2f}",
-        f"{one['write']:.2f}", f"{one['total']:.2f}", f"{bare:.2f}", f"{one['total'] / bare:.2f}x")
+    row(
+        "  info: in one process (no second core)",
+        "",
+        f"{one['read']:.2f}",
+        f"{one['triangulate']:.2f}",
+        f"{one['write']:.2f}",
+        f"{one['total']:.2f}",
+        f"{bare:.2f}",
+        f"{one['total'] / bare:.2f}x",
+    )
     with_export = bare + inserts["morton"]["export_seconds"]
-    row("  info: bare insertion + DT.triangles export", "", "", "", "", "", f"{with_export:.2f}",
-        f"{s['total'] / with_export:.2f}x")
+    row(
+        "  info: bare insertion + DT.triangles export",
+        "",
+        "",
+        "",
+        "",
+        "",
+        f"{with_export:.2f}",
+        f"{s['total'] / with_export:.2f}x",
+    )
     file_order = inserts["file"]["seconds"]
-    row("  info: bare insertion in the file's order", "", "", "", "", "", f"{file_order:.2f}",
-        f"{s['total'] / file_order:.2f}x")
+    row(
+        "  info: bare insertion in the file's order",
+        "",
+        "",
+        "",
+        "",
+        "",
+        f"{file_order:.2f}",
+        f"{s['total'] / file_order:.2f}x",
+    )
     targets.append((f"{label}: total / bare insertion", f"{ratio:.2f}x", f"<= {MAX_RATIO:g}x", ratio <= MAX_RATIO))
     if max_seconds is not None:
-        targets.append((f"{label}: core total", f"{s['total']:.2f} s", f"<= {max_seconds:g} s",
-                        s["total"] <= max_seconds))
+        targets.append(
+            (f"{label}: core total", f"{s['total']:.2f} s", f"<= {max_seconds:g} s", s["total"] <= max_seconds)
+        )
     if max_rss_mib is not None:
-        targets.append((f"{label}: peak RSS (both processes)", f"{rss:.0f} MiB", f"< {max_rss_mib:.0f} MiB",
-                        rss < max_rss_mib))
+        targets.append(
+            (f"{label}: peak RSS (both processes)", f"{rss:.0f} MiB", f"< {max_rss_mib:.0f} MiB", rss < max_rss_mib)
+        )
 
 
 def main():
     large = os.environ.get("BENCH_LARGE") == "1"
-    print(f"LAZ (class 2 of EPSG:{EPSG}) to PLY: read_class_points + triangulate + write_ply, "
-          f"best of {REPEATS} fresh runs{' (10M: one run)' if large else ''}")
-    print("the plugin triangulates on two cores (the western 45 % of the points in a second process, core/split_delaunay.py)")
+    print(
+        f"LAZ (class 2 of EPSG:{EPSG}) to PLY: read_class_points + triangulate + write_ply, "
+        f"best of {REPEATS} fresh runs{' (10M: one run)' if large else ''}"
+    )
+    print(
+        "the plugin triangulates on two cores "
+        "(the western 45 % of the points in a second process, core/split_delaunay.py)"
+    )
     print("bare = startinpy DT.insert alone on the same deduplicated points in Morton order (sort not timed)")
-    row("survey", "ground points", "read s", "triangulate s", "write s", "total s", "bare s", "total/bare",
-        "peak RSS MiB")
+    row(
+        "survey",
+        "ground points",
+        "read s",
+        "triangulate s",
+        "write s",
+        "total s",
+        "bare s",
+        "total/bare",
+        "peak RSS MiB",
+    )
     targets = []
     one_million = synthetic_laz(1_000_000)
     report("synthetic 1M", one_million, REPEATS, targets, max_seconds=MAX_SECONDS[1_000_000])
@@ -195,8 +250,14 @@ def main():
     else:
         print(f"  (real sample {DENSE_SAMPLE} not available: {SHARED_DATA} is absent)")
     if large:
-        report("synthetic 10M", synthetic_laz(10_000_000), 1, targets,
-               max_seconds=MAX_SECONDS[10_000_000], max_rss_mib=MAX_RSS_MIB_LARGE)
+        report(
+            "synthetic 10M",
+            synthetic_laz(10_000_000),
+            1,
+            targets,
+            max_seconds=MAX_SECONDS[10_000_000],
+            max_rss_mib=MAX_RSS_MIB_LARGE,
+        )
     else:
         print("  (10M points: set BENCH_LARGE=1)")
 
@@ -213,8 +274,15 @@ def main():
     e2e_rss, e2e = run_measured(END_TO_END_CODE.format(path=one_million, ply=ply))[1:]
     row("survey", "faces", "algorithm s", "peak RSS MiB", "child's MiB")
     row("synthetic 1M", f"{e2e['faces']:,}", f"{e2e['seconds']:.2f}", f"{e2e_rss:.0f}", f"{e2e['child_rss_mib']:.0f}")
-    targets.insert(0, ("synthetic 1M: end to end (processing.run)", f"{e2e['seconds']:.2f} s",
-                       f"<= {MAX_SECONDS[1_000_000]:g} s", e2e["seconds"] <= MAX_SECONDS[1_000_000]))
+    targets.insert(
+        0,
+        (
+            "synthetic 1M: end to end (processing.run)",
+            f"{e2e['seconds']:.2f} s",
+            f"<= {MAX_SECONDS[1_000_000]:g} s",
+            e2e["seconds"] <= MAX_SECONDS[1_000_000],
+        ),
+    )
 
     print("\nTargets")
     row("target", "measured", "wanted", "")

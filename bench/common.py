@@ -1,4 +1,5 @@
 """Timing and memory helpers shared by the benchmarks."""
+
 import json
 import os
 import subprocess

@@ -3,6 +3,7 @@
 Lines are (s, 2, 2) plan segments; lengths are plan lengths. Every measure is whole-array numpy
 (scipy's cKDTree for nearest points).
 """
+
 import numpy as np
 
 SAMPLE_STEP = 0.25  # m between the points a segment is sampled at, for distances between lines

@@ -10,6 +10,7 @@ GeoDataFrame.to_file), which is not installed here; this writes the same 3D line
 GDAL's OGR bindings, one feature per edge. OBJ and DXF exports are left out, as in the
 issue's `.shp`-only timings.
 """
+
 import os
 import time
 

@@ -7,6 +7,7 @@ for, as soon as the run is canceled. It never outlives its parent: stdin stays
 open while the parent lives, and the child ends itself, removing its job's
 "scratch" folder, when that pipe closes (core/worker.py).
 """
+
 import json
 import os
 import signal
@@ -33,9 +34,25 @@ class WorkerError(RuntimeError):
 
 
 _KEPT_VARIABLES = {
-    "PATH", "HOME", "LANG", "LANGUAGE", "TMPDIR", "TEMP", "TMP", "USER", "LOGNAME", "PYTHONDONTWRITEBYTECODE",
+    "PATH",
+    "HOME",
+    "LANG",
+    "LANGUAGE",
+    "TMPDIR",
+    "TEMP",
+    "TMP",
+    "USER",
+    "LOGNAME",
+    "PYTHONDONTWRITEBYTECODE",
     # Windows cannot start Python without some of these
-    "SYSTEMROOT", "SYSTEMDRIVE", "WINDIR", "COMSPEC", "PATHEXT", "USERPROFILE", "APPDATA", "LOCALAPPDATA",
+    "SYSTEMROOT",
+    "SYSTEMDRIVE",
+    "WINDIR",
+    "COMSPEC",
+    "PATHEXT",
+    "USERPROFILE",
+    "APPDATA",
+    "LOCALAPPDATA",
 }
 
 
@@ -110,8 +127,15 @@ class _Protocol:
 def _start(interpreter, job):
     try:
         return subprocess.Popen(
-            worker_command(interpreter), stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-            env=clean_environment(), cwd=job["folder"], text=True, encoding="utf-8", errors="replace",
+            worker_command(interpreter),
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            env=clean_environment(),
+            cwd=job["folder"],
+            text=True,
+            encoding="utf-8",
+            errors="replace",
             **no_console(),
         )
     except OSError as exc:
@@ -147,9 +171,14 @@ def _wait(process, protocol, is_canceled, poll_seconds):
 
 
 def run_worker(
-    interpreter: str, job: dict, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
-    on_level: Optional[OnLevel] = None, poll_seconds: float = 0.1,
-    started: Optional[Callable[[], None]] = None, describe: Callable[[str, int, str], str] = describe_failure,
+    interpreter: str,
+    job: dict,
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+    on_level: Optional[OnLevel] = None,
+    poll_seconds: float = 0.1,
+    started: Optional[Callable[[], None]] = None,
+    describe: Callable[[str, int, str], str] = describe_failure,
 ) -> None:
     """Run the worker on a job until it exits; kill it, and wait for it, as soon as is_canceled() is true.
 

@@ -2,6 +2,7 @@
 
 Every change is counted in a CleanReport, which the algorithms log.
 """
+
 import os
 from dataclasses import dataclass, replace
 from typing import List, Optional, Tuple, Union
@@ -28,8 +29,11 @@ class CleanReport:
 
     def lines(self) -> List[str]:
         """The report as log lines."""
-        short = (f"The file's {self.short_faces:,} faces with fewer than three corners were dropped"
-                 if self.short_faces else None)
+        short = (
+            f"The file's {self.short_faces:,} faces with fewer than three corners were dropped"
+            if self.short_faces
+            else None
+        )
         return [
             f"Mesh before cleaning: {self.vertices_in:,} vertices, {self.faces_in:,} faces",
             *([short] if short else []),
@@ -76,7 +80,8 @@ def _packed_key(corners, n_vertices):
 
 
 def first_occurrence(
-    rows: np.ndarray, exact_key: Optional[Union[np.ndarray, Tuple[np.ndarray, ...]]] = None,
+    rows: np.ndarray,
+    exact_key: Optional[Union[np.ndarray, Tuple[np.ndarray, ...]]] = None,
 ) -> np.ndarray:
     """For each row, the index (k,) int64 of the first row equal to it (rows (k, c), any dtype).
 
@@ -175,7 +180,9 @@ def clean_mesh(vertices: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.
 
 
 def read_clean_mesh(
-    path: str, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+    path: str,
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
     bytes_per_face: int = BYTES_PER_FACE_DETECT,
 ) -> Tuple[np.ndarray, np.ndarray, CleanReport]:
     """read_mesh then clean_mesh: (vertices, faces, CleanReport), as every algorithm measures meshes.

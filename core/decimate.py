@@ -9,6 +9,7 @@ the decimation:
 - the parent's: checking for pymeshlab and `decimate_in_worker`, which passes
   the mesh as a temporary file and reads the levels back.
 """
+
 import os
 import subprocess
 from dataclasses import asdict, dataclass
@@ -17,7 +18,14 @@ from typing import Dict, Iterator, List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from .child import (
-    EXIT_NO_PYMESHLAB, OnLevel, WorkerError, clean_environment, describe_failure, no_console, run_worker, worker_command,
+    EXIT_NO_PYMESHLAB,
+    OnLevel,
+    WorkerError,
+    clean_environment,
+    describe_failure,
+    no_console,
+    run_worker,
+    worker_command,
 )
 from .cleaning import clean_mesh, drop_flaps
 from .dihedral import folded_faces
@@ -77,8 +85,12 @@ def clean_level(local: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.nd
 
 
 def decimate_levels(
-    vertices: np.ndarray, faces: np.ndarray, levels: Sequence[Level], options: QecdOptions = QecdOptions(),
-    progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    levels: Sequence[Level],
+    options: QecdOptions = QecdOptions(),
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
 ) -> Iterator[Tuple[np.ndarray, np.ndarray, int]]:
     """Yield (vertices (n, 3) float64, faces (m, 3) int64, faces removed) of each level, each decimated
     from the one before it.
@@ -108,8 +120,7 @@ def decimate_levels(
             try:
                 # a non-zero targetperc makes MeshLab itself take that share of the current faces
                 mesh_set.meshing_decimation_quadric_edge_collapse(
-                    targetfacenum=max(level.target(current), 1), targetperc=level.share,
-                    **options.filter_arguments()
+                    targetfacenum=max(level.target(current), 1), targetperc=level.share, **options.filter_arguments()
                 )
             except pymeshlab.PyMeshLabException as exc:
                 raise MeshError(f"MeshLab's decimation failed at level {number}: {exc}") from exc
@@ -185,8 +196,13 @@ def check_pymeshlab(interpreter: str) -> None:
     try:
         done = subprocess.run(
             worker_command(interpreter, "--check"),
-            capture_output=True, text=True, encoding="utf-8", errors="replace", timeout=120,
-            env=clean_environment(), **no_console(),
+            capture_output=True,
+            text=True,
+            encoding="utf-8",
+            errors="replace",
+            timeout=120,
+            env=clean_environment(),
+            **no_console(),
         )
     except (OSError, subprocess.SubprocessError) as exc:
         raise WorkerError(f"Cannot run {interpreter} to check for pymeshlab: {exc}") from exc
@@ -203,9 +219,15 @@ def describe_decimation_failure(interpreter: str, returncode: int, stderr: str) 
 
 
 def decimate_in_worker(
-    interpreter: str, vertices: np.ndarray, faces: np.ndarray, levels: Sequence[Level],
-    options: QecdOptions = QecdOptions(), progress: Optional[Progress] = None,
-    is_canceled: Optional[CancelCheck] = None, on_level: Optional[OnLevel] = None, temp_dir: Optional[str] = None,
+    interpreter: str,
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    levels: Sequence[Level],
+    options: QecdOptions = QecdOptions(),
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+    on_level: Optional[OnLevel] = None,
+    temp_dir: Optional[str] = None,
 ) -> List[Tuple[np.ndarray, np.ndarray]]:
     """decimate_levels in a child process: a list of (vertices (n, 3), faces (m, 3) int64), one per level.
 

@@ -1,4 +1,5 @@
 """Dihedral angles between adjacent faces of a TIN, vectorised over all edges."""
+
 from dataclasses import dataclass
 from typing import Optional, Tuple
 
@@ -216,7 +217,9 @@ def _edge_angles(local, faces, face_a, face_b, start, opposite_b, is_canceled):
 
 
 def dihedral_angles(
-    vertices: np.ndarray, faces: np.ndarray, progress: Optional[Progress] = None,
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
 ) -> EdgeTable:
     """Orient the faces (m, 3) int and measure the angle at every interior edge; vertices (n, 3) float64.

@@ -1,4 +1,5 @@
 """Exceptions that carry a message meant for the user, and the callbacks of long work."""
+
 from typing import Callable, Optional
 
 Progress = Callable[[float], None]  # told the fraction done, 0..1

@@ -7,6 +7,7 @@ has a detected line within the buffer, correctness the share of the detected
 length that has the reference within the buffer, and quality the matched
 detected length over the detected length plus the unmatched reference length.
 """
+
 from dataclasses import dataclass
 from typing import Tuple
 
@@ -58,5 +59,11 @@ def match_lines(detected: Segments, reference: Segments, buffer: float) -> LineM
     matched_reference, _, _ = _within(reference, detected, buffer)
     matched_detected, gap, weight = _within(detected, reference, buffer)
     rms = float(np.sqrt((weight * gap**2).sum() / weight.sum())) if len(weight) else float("nan")
-    return LineMatch(buffer, float(reference.lengths().sum()), float(detected.lengths().sum()),
-                     matched_reference, matched_detected, rms)
+    return LineMatch(
+        buffer,
+        float(reference.lengths().sum()),
+        float(detected.lengths().sum()),
+        matched_reference,
+        matched_detected,
+        rms,
+    )

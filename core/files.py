@@ -3,6 +3,7 @@
 A temporary name is `.tinedges-tmp-<pid>-<token>-<name>`: recognisable, and tied to the
 process that writes it, so that the next run removes what a killed run left behind.
 """
+
 import os
 import re
 import secrets

@@ -11,6 +11,7 @@ tolerances of the raw line.
 All lines are simplified together, one whole-array round per level of the
 Douglas–Peucker recursion.
 """
+
 from typing import List
 
 import numpy as np

@@ -1,4 +1,5 @@
 """Geometry shared by the mesh computations: a local frame, face cross products, index types and block size."""
+
 from typing import Tuple, Union
 
 import numpy as np

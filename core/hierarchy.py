@@ -1,4 +1,5 @@
 """Edge hierarchy: how far up the decimation levels each detected edge survives."""
+
 from dataclasses import dataclass
 from typing import List, Optional, Sequence
 
@@ -45,7 +46,10 @@ CHANCE_SEED = 0
 
 
 def matched_share(
-    fine: Segments, coarse: Segments, tolerance: float, max_angle_deg: float = MATCH_ANGLE_DEG,
+    fine: Segments,
+    coarse: Segments,
+    tolerance: float,
+    max_angle_deg: float = MATCH_ANGLE_DEG,
     samples: int = SAMPLES_PER_EDGE,
 ) -> np.ndarray:
     """(s,) share of each fine segment's sample points that lie within `tolerance` (XY) of a coarse
@@ -64,8 +68,11 @@ def matched_share(
 
 
 def persistence(
-    finest: Segments, coarser: Sequence[Segments], tolerances: Sequence[float],
-    max_angle_deg: float = MATCH_ANGLE_DEG, min_share: float = MATCH_SHARE,
+    finest: Segments,
+    coarser: Sequence[Segments],
+    tolerances: Sequence[float],
+    max_angle_deg: float = MATCH_ANGLE_DEG,
+    min_share: float = MATCH_SHARE,
 ) -> np.ndarray:
     """The last level up to which each finest-level edge has a match at every level in turn.
 
@@ -94,7 +101,11 @@ def random_points_in(vertices: np.ndarray, faces: np.ndarray, count: int, rng: n
 
 
 def chance_segments(
-    finest: Segments, vertices: np.ndarray, faces: np.ndarray, count: int = CHANCE_SEGMENTS, seed: int = CHANCE_SEED,
+    finest: Segments,
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    count: int = CHANCE_SEGMENTS,
+    seed: int = CHANCE_SEED,
 ) -> Segments:
     """Random segments with the finest edges' lengths, directions and convexities (drawn with
     replacement), centred at points uniform inside the TIN's footprint (vertices (n, 3), faces (m, 3))."""
@@ -123,13 +134,21 @@ class Persistence:
     chance: np.ndarray  # (n,) the same share for random segments (chance_segments)
 
     def lines(self) -> List[str]:
-        return [f"level {k}: {100 * d:.1f} % of detected edges persist, {100 * c:.1f} % expected by chance"
-                for k, (d, c) in enumerate(zip(self.detected, self.chance), 1) if k > 1]
+        return [
+            f"level {k}: {100 * d:.1f} % of detected edges persist, {100 * c:.1f} % expected by chance"
+            for k, (d, c) in enumerate(zip(self.detected, self.chance), 1)
+            if k > 1
+        ]
 
 
 def edge_persistence(
-    levels: Sequence[Segments], tolerances: Sequence[float], vertices: np.ndarray, faces: np.ndarray,
-    seed: int = CHANCE_SEED, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+    levels: Sequence[Segments],
+    tolerances: Sequence[float],
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    seed: int = CHANCE_SEED,
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
 ) -> Persistence:
     """Persistence of levels[0]'s edges through levels[1:] (Segments each, tolerances (n,) per level,
     the first unused), with the chance baseline drawn inside the finest TIN (vertices, faces)."""

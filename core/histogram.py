@@ -5,6 +5,7 @@ Bins are closed on the right: the first holds [0, w], the others (a, b]. So
 the cumulative share at a bin end b is the share of edges with angle <= b,
 and 1 minus it is exactly the share that `EdgeTable.select(b)` keeps.
 """
+
 import math
 from dataclasses import dataclass
 from typing import Callable
@@ -73,8 +74,9 @@ class AngleHistogram:
         if factor <= 1:
             return self
         starts = np.arange(0, len(self.counts), factor)
-        return AngleHistogram(edges=np.r_[self.edges[starts], self.edges[-1]],
-                              counts=np.add.reduceat(self.counts, starts))
+        return AngleHistogram(
+            edges=np.r_[self.edges[starts], self.edges[-1]], counts=np.add.reduceat(self.counts, starts)
+        )
 
 
 def bin_edges(bin_width):
@@ -219,38 +221,64 @@ class SuggestionMethod:
 
 
 # in the enum's order: a new method goes at the end, so that saved models keep their choices
-SUGGESTION_METHODS = {method.name: method for method in (
-    SuggestionMethod(
-        "rosin", tr_noop("Rosin (unimodal)"), "Rosin (unimodal)", tr_noop(
-            "Rosin's unimodal method (Rosin 2001): a straight line from the histogram's peak to its last "
-            "non-empty bin; the bin lying furthest below that line is the corner where the mass of "
-            "near-coplanar edges (smooth ground and noise) gives way to the tail of breaks. The threshold is "
-            "that bin's end. No parameter; the same for any scale of the axes."),
-        "suggest_rosin", ("#d62728", "v", (0, (1.5, 1.5))), lambda level: rosin_threshold(level.histogram),
-    ),
-    SuggestionMethod(
-        "otsu", tr_noop("Otsu"), "Otsu", tr_noop(
-            "Otsu's method (Otsu 1979): the bin end that splits the angles into the two classes with the "
-            "largest between-class variance. It assumes two populations; a terrain histogram usually has one "
-            "peak and a tail, so it may land anywhere in the tail."),
-        "suggest_otsu", ("#9467bd", "D", (0, (5, 2, 1, 2))), lambda level: otsu_threshold(level.histogram),
-    ),
-    SuggestionMethod(
-        "mad", tr_noop("Median + k·1.4826·MAD"), "median + {k}·1.4826·MAD", tr_noop(
-            "Median + k·1.4826·MAD: k robust standard deviations above the median angle (MAD = median "
-            "absolute deviation from the median; 1.4826·MAD estimates the standard deviation of normal noise). "
-            "It treats the near-flat edges as Gaussian noise and needs k (default 3)."),
-        "suggest_mad", ("#2ca02c", "s", (0, (3, 1.5))), lambda level: mad_threshold(level.statistics, level.mad_k),
-    ),
-    SuggestionMethod(
-        "top_percent", tr_noop("Top p %"), "top {p} %", tr_noop(
-            "Top p %: the angle that the steepest p % of the edges exceed (default 5 %, about the share the "
-            "paper's thresholds kept: 3.85 % above 30° in Rača, 6.4 % above 35° in the quarry). It fixes the "
-            "share of edges in advance instead of reading a break from the data."),
-        "suggest_top_p", ("#e6550d", "o", (0, (1, 3))),
-        lambda level: top_percent_threshold(level.angles, level.top_percent),
-    ),
-)}
+SUGGESTION_METHODS = {
+    method.name: method
+    for method in (
+        SuggestionMethod(
+            "rosin",
+            tr_noop("Rosin (unimodal)"),
+            "Rosin (unimodal)",
+            tr_noop(
+                "Rosin's unimodal method (Rosin 2001): a straight line from the histogram's peak to its last "
+                "non-empty bin; the bin lying furthest below that line is the corner where the mass of "
+                "near-coplanar edges (smooth ground and noise) gives way to the tail of breaks. The threshold is "
+                "that bin's end. No parameter; the same for any scale of the axes."
+            ),
+            "suggest_rosin",
+            ("#d62728", "v", (0, (1.5, 1.5))),
+            lambda level: rosin_threshold(level.histogram),
+        ),
+        SuggestionMethod(
+            "otsu",
+            tr_noop("Otsu"),
+            "Otsu",
+            tr_noop(
+                "Otsu's method (Otsu 1979): the bin end that splits the angles into the two classes with the "
+                "largest between-class variance. It assumes two populations; a terrain histogram usually has one "
+                "peak and a tail, so it may land anywhere in the tail."
+            ),
+            "suggest_otsu",
+            ("#9467bd", "D", (0, (5, 2, 1, 2))),
+            lambda level: otsu_threshold(level.histogram),
+        ),
+        SuggestionMethod(
+            "mad",
+            tr_noop("Median + k·1.4826·MAD"),
+            "median + {k}·1.4826·MAD",
+            tr_noop(
+                "Median + k·1.4826·MAD: k robust standard deviations above the median angle (MAD = median "
+                "absolute deviation from the median; 1.4826·MAD estimates the standard deviation of normal noise). "
+                "It treats the near-flat edges as Gaussian noise and needs k (default 3)."
+            ),
+            "suggest_mad",
+            ("#2ca02c", "s", (0, (3, 1.5))),
+            lambda level: mad_threshold(level.statistics, level.mad_k),
+        ),
+        SuggestionMethod(
+            "top_percent",
+            tr_noop("Top p %"),
+            "top {p} %",
+            tr_noop(
+                "Top p %: the angle that the steepest p % of the edges exceed (default 5 %, about the share the "
+                "paper's thresholds kept: 3.85 % above 30° in Rača, 6.4 % above 35° in the quarry). It fixes the "
+                "share of edges in advance instead of reading a break from the data."
+            ),
+            "suggest_top_p",
+            ("#e6550d", "o", (0, (1, 3))),
+            lambda level: top_percent_threshold(level.angles, level.top_percent),
+        ),
+    )
+}
 DEFAULT_METHOD = "rosin"
 
 
@@ -286,8 +314,7 @@ class LevelAnalysis:
         return 100.0 * edges / max(self.interior_edges, 1)
 
 
-def analyse_angles(name, faces, angles, bin_width, threshold=None, mad_k=3.0, top_percent=5.0,
-                   method=DEFAULT_METHOD):
+def analyse_angles(name, faces, angles, bin_width, threshold=None, mad_k=3.0, top_percent=5.0, method=DEFAULT_METHOD):
     """Bin, summarise and suggest thresholds for one level's angles.
 
     Without a threshold, the level's own suggestion by `method` is marked and counted.

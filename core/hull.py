@@ -26,6 +26,7 @@ as if peeled one boundary layer after another: a gap inside the data stays
 spanned, and no hole is punched. Bad triangles are connected components
 of the face graph, so the peel takes one pass, with no loop over layers.
 """
+
 from dataclasses import dataclass
 from typing import Optional
 
@@ -63,9 +64,7 @@ class Peel:
 def plan_edge_lengths(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """(m, 3) plan (XY) lengths of each face's edges: column j joins corners j and j + 1."""
     xy = vertices[:, :2]
-    return np.column_stack(
-        [np.linalg.norm(xy[faces[:, (j + 1) % 3]] - xy[faces[:, j]], axis=1) for j in range(3)]
-    )
+    return np.column_stack([np.linalg.norm(xy[faces[:, (j + 1) % 3]] - xy[faces[:, j]], axis=1) for j in range(3)])
 
 
 def plan_circumradius(vertices: np.ndarray, faces: np.ndarray, lengths: Optional[np.ndarray] = None) -> np.ndarray:

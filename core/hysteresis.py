@@ -5,6 +5,7 @@ connect to them through a chain of edges above the low threshold, of the same
 convexity, sharing vertices: a rim is followed through its weaker stretches,
 while weak edges on their own (noise) stay out.
 """
+
 import numpy as np
 
 from .dihedral import EdgeTable
@@ -18,7 +19,10 @@ def low_threshold(high: float, ratio: float = LOW_RATIO) -> float:
 
 
 def hysteresis_mask(
-    edge_vertices: np.ndarray, strong: np.ndarray, weak: np.ndarray, convexity: np.ndarray,
+    edge_vertices: np.ndarray,
+    strong: np.ndarray,
+    weak: np.ndarray,
+    convexity: np.ndarray,
 ) -> np.ndarray:
     """(k,) bool: the weak edges (a superset of the strong ones) in a connected group with a strong edge.
 
@@ -49,5 +53,6 @@ def hysteresis_mask(
 
 def select_hysteresis(table: EdgeTable, high: float, low: float, kind: str = "all") -> np.ndarray:
     """Mask of a dihedral.EdgeTable's edges by hysteresis between `low` and `high` (degrees)."""
-    return hysteresis_mask(table.edge_vertices, table.select(high, kind), table.select(min(low, high), kind),
-                           table.convexity)
+    return hysteresis_mask(
+        table.edge_vertices, table.select(high, kind), table.select(min(low, high), kind), table.convexity
+    )

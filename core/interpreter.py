@@ -3,10 +3,11 @@
 The provider's setting overrides the search; otherwise the first Python of
 QGIS's own version beside it is used.
 """
+
 import os
 import subprocess
 import sys
-from functools import lru_cache
+from functools import cache
 from typing import List, Optional, Sequence, Tuple
 
 from .child import WorkerError, clean_environment, no_console
@@ -20,8 +21,10 @@ INTERPRETER_SETTING_LABEL = (
 
 
 def interpreter_candidates(
-    prefixes: Optional[Sequence[str]] = None, executable: Optional[str] = None,
-    version: Optional[Tuple[int, int]] = None, platform: Optional[str] = None,
+    prefixes: Optional[Sequence[str]] = None,
+    executable: Optional[str] = None,
+    version: Optional[Tuple[int, int]] = None,
+    platform: Optional[str] = None,
 ) -> List[str]:
     """The Python executables that may stand beside QGIS's, best first (sys.executable is QGIS itself there).
 
@@ -67,8 +70,11 @@ def _bundle_pythons(executable, version):
     """The bin folders of a macOS bundle's Python: QGIS.app/Contents/{MacOS/bin, Frameworks/Python.framework}."""
     contents = os.path.dirname(os.path.dirname(executable))  # QGIS.app/Contents/MacOS/QGIS
     framework = os.path.join(contents, "Frameworks", "Python.framework", "Versions")
-    return [os.path.join(contents, "MacOS", "bin"), os.path.join(framework, version, "bin"),
-            os.path.join(framework, "Current", "bin")]
+    return [
+        os.path.join(contents, "MacOS", "bin"),
+        os.path.join(framework, version, "bin"),
+        os.path.join(framework, "Current", "bin"),
+    ]
 
 
 def running_version() -> str:
@@ -85,12 +91,16 @@ def python_version(interpreter: str) -> Optional[str]:
     return _python_version(interpreter, stamp)
 
 
-@lru_cache(maxsize=None)
+@cache
 def _python_version(interpreter, stamp):
     try:
         done = subprocess.run(
             [interpreter, "-c", "import sys; print(sys.version_info[:2])"],
-            capture_output=True, text=True, timeout=60, env=clean_environment(), **no_console(),
+            capture_output=True,
+            text=True,
+            timeout=60,
+            env=clean_environment(),
+            **no_console(),
         )
     except (OSError, subprocess.SubprocessError):
         return None
@@ -115,6 +125,7 @@ def find_interpreter(override: str = "") -> str:
             tried.append(f"{candidate} ({'does not run' if version is None else 'Python ' + version})")
     raise WorkerError(
         f"No Python {running_version()} interpreter was found beside QGIS's Python (prefix {sys.prefix}); tried: "
-        + (", ".join(tried) or "nothing") + f". Set the path of a Python with pymeshlab in "
+        + (", ".join(tried) or "nothing")
+        + f". Set the path of a Python with pymeshlab in "
         f"{INTERPRETER_SETTING_LABEL}."
     )

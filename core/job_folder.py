@@ -5,6 +5,7 @@ A folder is removed when its run ends, and by the child when its parent dies
 a power cut) the folder stays; the next run removes every such folder whose
 owner is no longer alive, so no run leaves data behind for long.
 """
+
 import os
 import re
 import shutil
@@ -66,6 +67,7 @@ def remove_stale_folders(temp_dir: Optional[str] = None) -> List[str]:
 def job_folder(kind: str, temp_dir: Optional[str] = None) -> Iterator[str]:
     """A new folder tinedges-<kind>-<this pid>-<random> in temp_dir, removed on exit, after stale ones are."""
     remove_stale_folders(temp_dir)
-    with tempfile.TemporaryDirectory(prefix=f"{PREFIX}{kind}-{os.getpid()}-", dir=temp_dir,
-                                     ignore_cleanup_errors=True) as folder:
+    with tempfile.TemporaryDirectory(
+        prefix=f"{PREFIX}{kind}-{os.getpid()}-", dir=temp_dir, ignore_cleanup_errors=True
+    ) as folder:
         yield folder

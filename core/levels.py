@@ -4,6 +4,7 @@ A whole number of 1 or more is a target face count; a number below 1 (or a
 percentage such as "20 %") is a share of the previous level's faces, which is
 how the paper simplified its TINs in MeshLab.
 """
+
 import math
 import re
 from dataclasses import dataclass
@@ -62,8 +63,10 @@ def _parse_level(token, position):
             "nor a share of the previous level (a number below 1)"
         )
     if value > MAX_FACES:
-        raise MeshError(f"Level {position} ('{token}') asks for more faces than MeshLab can count: "
-                        f"a face count is at most {MAX_FACES:,}")
+        raise MeshError(
+            f"Level {position} ('{token}') asks for more faces than MeshLab can count: "
+            f"a face count is at most {MAX_FACES:,}"
+        )
     return Level(faces=int(value))
 
 

@@ -7,6 +7,7 @@ digit and a separator per value), so a header whose counts cannot fit the
 file is a lie, refused with the counts it claims and the size it has. OBJ
 has no header; ASCII STL neither.
 """
+
 import os
 import re
 from dataclasses import dataclass
@@ -16,9 +17,24 @@ from .errors import MeshError
 
 HEADER_BYTES = 65536  # a PLY header longer than this is not one a reader here would take
 PLY_SIZES = {
-    "char": 1, "uchar": 1, "int8": 1, "uint8": 1, "short": 2, "ushort": 2, "int16": 2, "uint16": 2,
-    "int": 4, "uint": 4, "int32": 4, "uint32": 4, "float": 4, "float32": 4, "double": 8, "float64": 8,
-    "int64": 8, "uint64": 8,
+    "char": 1,
+    "uchar": 1,
+    "int8": 1,
+    "uint8": 1,
+    "short": 2,
+    "ushort": 2,
+    "int16": 2,
+    "uint16": 2,
+    "int": 4,
+    "uint": 4,
+    "int32": 4,
+    "uint32": 4,
+    "float": 4,
+    "float32": 4,
+    "double": 8,
+    "float64": 8,
+    "int64": 8,
+    "uint64": 8,
 }
 TEXT_VALUE_BYTES = 2  # "0 ": the least a number takes in a text format
 STL_HEADER, STL_TRIANGLE = 84, 50
@@ -38,8 +54,10 @@ def _size_text(count):
 
 def _count(text, what, name):
     if not re.fullmatch(rb"\d+", text):
-        raise MeshError(f"{name} is corrupt: its header gives {text.decode('ascii', 'replace')} as the number of "
-                        f"{what}, which is not a count")
+        raise MeshError(
+            f"{name} is corrupt: its header gives {text.decode('ascii', 'replace')} as the number of "
+            f"{what}, which is not a count"
+        )
     return int(text)
 
 
@@ -70,8 +88,10 @@ def _ply_header(head, size, name):
             # a list may be empty: its count is all it must hold
             minimum += counts[current] * (TEXT_VALUE_BYTES if text else PLY_SIZES[kinds[0]])
     if counts.get("vertex") and not {"x", "y", "z"} <= set(names.get("vertex", [])):
-        raise MeshError(f"{name} is corrupt: its vertices have no x, y and z (their properties: "
-                        f"{', '.join(names.get('vertex', [])) or 'none'})")
+        raise MeshError(
+            f"{name} is corrupt: its vertices have no x, y and z (their properties: "
+            f"{', '.join(names.get('vertex', [])) or 'none'})"
+        )
     return MeshHeader(counts.get("vertex", 0), counts.get("face", 0), size - end.end(), minimum)
 
 

@@ -3,6 +3,7 @@
 trimesh reads the formats, with all of its own processing switched off, so
 that every change to the mesh is made (and counted) in core/cleaning.py.
 """
+
 import os
 import re
 import warnings
@@ -93,11 +94,14 @@ def validate_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -
         what = "a point cloud" if len(vertices) else "empty, or not a mesh"
         raise MeshError(f"{name} has no faces (it is {what}); a triangle mesh (TIN) is needed")
     if faces.min() < 0:
-        raise MeshError(f"{name} is corrupt: faces refer to vertex {int(faces.min()):,}; vertex numbers cannot "
-                        "be negative")
+        raise MeshError(
+            f"{name} is corrupt: faces refer to vertex {int(faces.min()):,}; vertex numbers cannot be negative"
+        )
     if faces.max() >= len(vertices):
-        raise MeshError(f"{name} is corrupt: faces refer to vertex {int(faces.max()):,} (counting from 0), past "
-                        f"the {len(vertices):,} it holds")
+        raise MeshError(
+            f"{name} is corrupt: faces refer to vertex {int(faces.max()):,} (counting from 0), past "
+            f"the {len(vertices):,} it holds"
+        )
     referenced = np.zeros(len(vertices), dtype=bool)
     referenced[faces.ravel()] = True  # a mask, not np.unique: no sort of every corner
     used = vertices[referenced]
@@ -106,8 +110,10 @@ def validate_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -
         raise MeshError(f"{name} has {bad:,} vertices with NaN or infinite coordinates")
     largest = float(np.abs(used).max())
     if largest > COORDINATE_LIMIT:
-        raise MeshError(f"{name} has coordinates up to {largest:.3g}: beyond ±{COORDINATE_LIMIT:.0e} the face "
-                        "areas overflow double precision. Are the units right? Scale the mesh first.")
+        raise MeshError(
+            f"{name} has coordinates up to {largest:.3g}: beyond ±{COORDINATE_LIMIT:.0e} the face "
+            "areas overflow double precision. Are the units right? Scale the mesh first."
+        )
 
 
 def declared_faces(path: str) -> Optional[int]:
@@ -130,7 +136,7 @@ def write_ply(path: str, vertices: np.ndarray, faces: np.ndarray, crs_wkt: Optio
         f"element face {len(faces)}\n"
         "property list uchar int vertex_indices\n"
         "end_header\n"
-    ).encode("utf-8")
+    ).encode()
     face_records = np.empty(len(faces), dtype=[("n", "u1"), ("v", "<i4", (3,))])
     face_records["n"] = 3
     face_records["v"] = faces
@@ -152,8 +158,9 @@ def read_ply_crs(path: str) -> Optional[str]:
     return match.group(1).decode("utf-8", "replace").strip() if match else None
 
 
-def write_obj(path: str, vertices: np.ndarray, faces: np.ndarray, is_canceled: Optional[CancelCheck] = None,
-              rows: int = OBJ_ROWS) -> None:
+def write_obj(
+    path: str, vertices: np.ndarray, faces: np.ndarray, is_canceled: Optional[CancelCheck] = None, rows: int = OBJ_ROWS
+) -> None:
     """Wavefront OBJ of the given faces (m, 3), with only the vertices (n, 3) they use; canceled between
     blocks of rows."""
     used, inverse = np.unique(faces, return_inverse=True)

@@ -7,6 +7,7 @@ These checks say what is wrong in the file's terms: which line, which record.
 The first-fault search walks the text line by line, but only after a read has
 failed.
 """
+
 import os
 import re
 from typing import Optional
@@ -60,8 +61,9 @@ def ply_short_faces(loaded, name: str) -> int:
     else:
         corners = np.full(len(lists), lists.shape[1] if lists.ndim > 1 else 1)
     if len(corners) < raw["length"]:
-        raise MeshError(f"{name} is corrupt: it ends after {len(corners):,} of the {raw['length']:,} faces its "
-                        "header announces")
+        raise MeshError(
+            f"{name} is corrupt: it ends after {len(corners):,} of the {raw['length']:,} faces its header announces"
+        )
     return int((np.asarray(corners) < 3).sum())
 
 
@@ -101,8 +103,10 @@ class _Fault(Exception):
 def _corner(value, vertex_count, number, first=0):
     """A face corner's vertex number, counted from `first` (and back from -1 when negative), must exist."""
     if not -vertex_count <= (value - first if value > 0 else value) < vertex_count:
-        raise _Fault(f"line {number:,}: a face refers to vertex {value:,}, but the file holds {vertex_count:,} "
-                     f"vertices (numbered from {first})")
+        raise _Fault(
+            f"line {number:,}: a face refers to vertex {value:,}, but the file holds {vertex_count:,} "
+            f"vertices (numbered from {first})"
+        )
 
 
 def _obj_fault(lines):
@@ -112,8 +116,9 @@ def _obj_fault(lines):
             words = line.split("#")[0].split()
             if words[:1] == ["v"]:
                 if len(words) < 4:
-                    raise _Fault(f"line {number:,}: a vertex needs three coordinates (x y z), this one has "
-                                 f"{len(words) - 1}")
+                    raise _Fault(
+                        f"line {number:,}: a vertex needs three coordinates (x y z), this one has {len(words) - 1}"
+                    )
                 for word in words[1:4]:
                     _number(word, float, number)
             elif words[:1] == ["f"]:

@@ -7,6 +7,7 @@ carries the Python version and a hash of the pins, so new pins or a new Python
 install beside the old ones. Nothing here imports the packages (pymeshlab must
 never be loaded where QGIS runs): versions come from their metadata.
 """
+
 import hashlib
 import importlib
 import importlib.metadata
@@ -27,8 +28,16 @@ REQUIREMENTS = os.path.join(PLUGIN_DIR, "requirements.txt")
 FOLDER_PREFIX = "tinedges-packages-"
 WHEELHOUSE_VARIABLE = "TINEDGES_WHEELHOUSE"  # a folder of wheels, for installing offline
 # what pip needs beyond what core.child.clean_environment keeps: proxies, certificates, its own settings
-_PIP_VARIABLES = ("HTTP_PROXY", "HTTPS_PROXY", "NO_PROXY", "ALL_PROXY", "SSL_CERT_FILE", "SSL_CERT_DIR",
-                  "REQUESTS_CA_BUNDLE", "PIP_")
+_PIP_VARIABLES = (
+    "HTTP_PROXY",
+    "HTTPS_PROXY",
+    "NO_PROXY",
+    "ALL_PROXY",
+    "SSL_CERT_FILE",
+    "SSL_CERT_DIR",
+    "REQUESTS_CA_BUNDLE",
+    "PIP_",
+)
 _PIN = re.compile(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==([^\s;#]+)$")
 _ACTIVE = []  # the folders activate() put on sys.path, for the worker child's command line
 
@@ -88,7 +97,9 @@ def folder_name(requirements: Iterable[Requirement], python_version: Tuple[int, 
 
 
 def packages_folder(
-    profile_folder: str, requirements: Iterable[Requirement], python_version: Tuple[int, int] = PYTHON_VERSION,
+    profile_folder: str,
+    requirements: Iterable[Requirement],
+    python_version: Tuple[int, int] = PYTHON_VERSION,
 ) -> str:
     """The folder of a QGIS profile (QgsApplication.qgisSettingsDirPath()) that holds the packages."""
     return os.path.join(profile_folder, "python", folder_name(requirements, python_version))
@@ -146,8 +157,21 @@ def pip_command(python: str, target: str, requirements_path: str = REQUIREMENTS,
 
     With a wheelhouse it never reaches the network: --no-index --find-links.
     """
-    command = [python, "-m", "pip", "install", "--disable-pip-version-check", "--no-input", "--progress-bar", "off",
-               "--no-deps", "--target", target, "-r", requirements_path]
+    command = [
+        python,
+        "-m",
+        "pip",
+        "install",
+        "--disable-pip-version-check",
+        "--no-input",
+        "--progress-bar",
+        "off",
+        "--no-deps",
+        "--target",
+        target,
+        "-r",
+        requirements_path,
+    ]
     return command + (["--no-index", "--find-links", wheelhouse] if wheelhouse else [])
 
 
@@ -159,8 +183,13 @@ def pip_environment(base: Mapping[str, str], environ: Optional[Mapping[str, str]
 
 
 def install(
-    python: str, folder: str, environment: Mapping[str, str], requirements_path: str = REQUIREMENTS,
-    wheelhouse: str = "", progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+    python: str,
+    folder: str,
+    environment: Mapping[str, str],
+    requirements_path: str = REQUIREMENTS,
+    wheelhouse: str = "",
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
     on_line: Optional[Callable[[str], None]] = None,
 ) -> str:
     """Install the pins into folder with pip run by python as a child process; returns pip's log.
@@ -187,8 +216,14 @@ def _run_pip(command, environment, count, report, is_canceled, on_line):
     lines = []
     try:
         process = subprocess.Popen(
-            command, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, env=environment,
-            text=True, encoding="utf-8", errors="replace",
+            command,
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            env=environment,
+            text=True,
+            encoding="utf-8",
+            errors="replace",
             **({"creationflags": getattr(subprocess, "CREATE_NO_WINDOW", 0)} if os.name == "nt" else {}),
         )
     except OSError as exc:
@@ -200,7 +235,7 @@ def _run_pip(command, environment, count, report, is_canceled, on_line):
         try:
             while True:
                 finished = _exited(process, 0.1)
-                for line in lines[seen:len(lines)]:
+                for line in lines[seen : len(lines)]:
                     seen += 1
                     if on_line is not None:
                         on_line(line.rstrip())
@@ -219,8 +254,11 @@ def _run_pip(command, environment, count, report, is_canceled, on_line):
             reader.join()
     log = "".join(lines)
     if process.returncode != 0 and "No module named pip" in log:
-        raise InstallError(f"{command[0]} has no pip: install pip for QGIS's Python (on Linux its python3-pip "
-                           "package), or install the packages from a terminal", log)
+        raise InstallError(
+            f"{command[0]} has no pip: install pip for QGIS's Python (on Linux its python3-pip "
+            "package), or install the packages from a terminal",
+            log,
+        )
     if process.returncode != 0:
         raise InstallError(f"pip failed (exit code {process.returncode}) running: {' '.join(command)}", log)
     report(1.0)

@@ -5,6 +5,7 @@ np.memmap over those two blocks gives the arrays the tiles are cut from a block
 at a time, so a mesh larger than the memory can still be tiled; any other
 layout (other properties, ASCII, big-endian) is left to trimesh (None here).
 """
+
 import re
 from typing import Optional, Tuple
 

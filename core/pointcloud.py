@@ -4,6 +4,7 @@ Only the kept points' coordinates stay in memory (24 bytes each); the rest of
 every record is dropped with its chunk, so files of tens of millions of points
 read in bounded memory.
 """
+
 import os
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Iterable, List, Optional, Tuple
@@ -21,10 +22,25 @@ GROUND, HIGH_VEGETATION = 2, 5
 CHUNK_POINTS = 2_000_000
 GEOKEY_GEOGRAPHIC, GEOKEY_PROJECTED = 2048, 3072
 ASPRS_CLASSES = {
-    0: "never classified", 1: "unclassified", 2: "ground", 3: "low vegetation", 4: "medium vegetation",
-    5: "high vegetation", 6: "building", 7: "low point (noise)", 8: "model key / reserved", 9: "water",
-    10: "rail", 11: "road surface", 12: "overlap / reserved", 13: "wire guard", 14: "wire conductor",
-    15: "transmission tower", 16: "wire connector", 17: "bridge deck", 18: "high noise",
+    0: "never classified",
+    1: "unclassified",
+    2: "ground",
+    3: "low vegetation",
+    4: "medium vegetation",
+    5: "high vegetation",
+    6: "building",
+    7: "low point (noise)",
+    8: "model key / reserved",
+    9: "water",
+    10: "rail",
+    11: "road surface",
+    12: "overlap / reserved",
+    13: "wire guard",
+    14: "wire conductor",
+    15: "transmission tower",
+    16: "wire connector",
+    17: "bridge deck",
+    18: "high noise",
 }
 
 
@@ -39,8 +55,10 @@ class ClassPoints:
         """A warning line when the header's point count was wrong."""
         if not self.header_points or self.header_points == self.points_read:
             return []
-        return [f"The file's header announces {self.header_points:,} points, but the file holds "
-                f"{self.points_read:,}: all {self.points_read:,} were read"]
+        return [
+            f"The file's header announces {self.header_points:,} points, but the file holds "
+            f"{self.points_read:,}: all {self.points_read:,} were read"
+        ]
 
 
 def class_label(code: int) -> str:
@@ -85,8 +103,11 @@ def _open(path):
     # lazrs decompresses the chunks of a LAZ on every core: 0.27 s against 0.43 s per 1.25M points here
     backend = laspy.LazBackend.LazrsParallel if laspy.LazBackend.LazrsParallel.is_available() else None
     try:
-        return laspy.open(path, laz_backend=backend,
-                          decompression_selection=wanted.XY_RETURNS_CHANNEL | wanted.Z | wanted.CLASSIFICATION)
+        return laspy.open(
+            path,
+            laz_backend=backend,
+            decompression_selection=wanted.XY_RETURNS_CHANNEL | wanted.Z | wanted.CLASSIFICATION,
+        )
     except MemoryError:
         raise
     except Exception as exc:  # laspy raises several types on a bad header
@@ -192,8 +213,12 @@ def _check_point_count(reader, path):
 
 
 def read_class_points(
-    path: str, classes: Iterable[int] = (GROUND,), extent: Optional[Tuple[float, float, float, float]] = None,
-    chunk_points: int = CHUNK_POINTS, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None,
+    path: str,
+    classes: Iterable[int] = (GROUND,),
+    extent: Optional[Tuple[float, float, float, float]] = None,
+    chunk_points: int = CHUNK_POINTS,
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
     allow_empty: bool = False,
 ) -> ClassPoints:
     """Coordinates (n, 3) float64 of the points of the given classes, optionally inside extent (xmin, ymin, xmax, ymax).

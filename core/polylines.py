@@ -1,4 +1,5 @@
 """Merging connected edge segments into polylines (breaklines), vectorised."""
+
 from dataclasses import dataclass
 
 import numpy as np

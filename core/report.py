@@ -4,6 +4,7 @@ Figures are built with matplotlib's object API (matplotlib.figure.Figure),
 which renders through Agg/SVG canvases without pyplot: inside QGIS no GUI
 backend is touched and no other plugin's backend choice is changed.
 """
+
 import html
 import io
 import math
@@ -19,9 +20,9 @@ from matplotlib.text import Text
 from matplotlib.transforms import blended_transform_factory
 
 from .errors import MeshError
+from .files import atomic_output
 from .hierarchy import level_colour
 from .histogram import SUGGESTION_METHODS
-from .files import atomic_output
 
 IMAGE_FORMATS = (".png", ".svg")
 BAR_COLOUR = "#9ecae1"
@@ -58,8 +59,17 @@ def x_limit(levels):
 def draw_level(ax, number, level, method, x_max, fontsize=9):
     """Relative-frequency bars, the CDF on a twin axis, the threshold dashed black, every suggestion marked."""
     hist = level.histogram.coarsened(MAX_DRAWN_BINS)
-    bars = ax.bar(hist.starts, 100.0 * hist.relative, width=np.diff(hist.edges), align="edge",
-                  color=BAR_COLOUR, edgecolor=BAR_EDGE, linewidth=0.4, label="Relative frequency", zorder=2)
+    bars = ax.bar(
+        hist.starts,
+        100.0 * hist.relative,
+        width=np.diff(hist.edges),
+        align="edge",
+        color=BAR_COLOUR,
+        edgecolor=BAR_EDGE,
+        linewidth=0.4,
+        label="Relative frequency",
+        zorder=2,
+    )
     ax.set_xlim(0.0, x_max)
     ax.set_ylim(0.0, 100.0 * hist.relative.max() * 1.12)
     ax.set_xlabel("Dihedral angle (°)", fontsize=fontsize)
@@ -68,8 +78,15 @@ def draw_level(ax, number, level, method, x_max, fontsize=9):
     ax.set_axisbelow(True)
 
     cdf_ax = ax.twinx()
-    cdf_ax.plot(np.r_[0.0, hist.ends], 100.0 * np.r_[0.0, hist.cumulative], color=CDF_COLOUR, linewidth=1.8,
-                label="Cumulative (CDF)", zorder=3, gid="cdf")
+    cdf_ax.plot(
+        np.r_[0.0, hist.ends],
+        100.0 * np.r_[0.0, hist.cumulative],
+        color=CDF_COLOUR,
+        linewidth=1.8,
+        label="Cumulative (CDF)",
+        zorder=3,
+        gid="cdf",
+    )
     cdf_ax.set_ylim(0.0, 102.0)
     cdf_ax.set_ylabel("Cumulative share of edges (%)", fontsize=fontsize, color=CDF_COLOUR)
     cdf_ax.tick_params(axis="y", colors=CDF_COLOUR, labelsize=fontsize - 1)
@@ -79,23 +96,51 @@ def draw_level(ax, number, level, method, x_max, fontsize=9):
     handles = [
         bars,
         cdf_ax.lines[0],
-        Line2D([], [], color="black", linestyle="--", linewidth=1.5,
-               label=f"Threshold {level.threshold:.4g}° ({level.percent_above:.2f} % above)"),
+        Line2D(
+            [],
+            [],
+            color="black",
+            linestyle="--",
+            linewidth=1.5,
+            label=f"Threshold {level.threshold:.4g}° ({level.percent_above:.2f} % above)",
+        ),
     ]
     top = blended_transform_factory(ax.transData, ax.transAxes)
     for rank, (name, value) in enumerate(level.suggestions.items()):
         colour, marker, dashes = SUGGESTION_METHODS[name].style
         ax.axvline(value, color=colour, linestyle=dashes, linewidth=1.3, zorder=4, gid=f"suggestion-{name}")
         # staggered markers keep suggestions that coincide apart
-        ax.plot([value], [0.96 - 0.06 * rank], marker=marker, color=colour, markersize=6, transform=top,
-                clip_on=False, zorder=5, linestyle="none")
+        ax.plot(
+            [value],
+            [0.96 - 0.06 * rank],
+            marker=marker,
+            color=colour,
+            markersize=6,
+            transform=top,
+            clip_on=False,
+            zorder=5,
+            linestyle="none",
+        )
         share = level.percent_of(level.suggestions_above[name])
         default = " (default)" if name == method else ""
-        handles.append(Line2D([], [], color=colour, linestyle=dashes, marker=marker, markersize=5, linewidth=1.3,
-                              label=f"{level.suggestion_label(name)}{default}: {value:.1f}° ({share:.1f} % above)"))
+        handles.append(
+            Line2D(
+                [],
+                [],
+                color=colour,
+                linestyle=dashes,
+                marker=marker,
+                markersize=5,
+                linewidth=1.3,
+                label=f"{level.suggestion_label(name)}{default}: {value:.1f}° ({share:.1f} % above)",
+            )
+        )
     ax.legend(handles=handles, loc="center right", fontsize=fontsize - 1.5, framealpha=0.92, edgecolor="#cccccc")
-    ax.set_title(f"{level_label(number, level)}: {level.interior_edges:,} interior edges, {level.faces:,} faces",
-                 fontsize=fontsize + 0.5, loc="left")
+    ax.set_title(
+        f"{level_label(number, level)}: {level.interior_edges:,} interior edges, {level.faces:,} faces",
+        fontsize=fontsize + 0.5,
+        loc="left",
+    )
 
 
 def draw_overlay(ax, levels, x_max, fontsize=9):
@@ -106,14 +151,25 @@ def draw_overlay(ax, levels, x_max, fontsize=9):
         x, y = np.r_[0.0, hist.ends], 100.0 * np.r_[0.0, hist.cumulative]
         # a dark rim below keeps the light colours of fine levels visible on white
         (rim,) = ax.plot(x, y, color=RIM_COLOUR, linewidth=3.4, solid_capstyle="butt")
-        (line,) = ax.plot(x, y, color=level_colour(number, len(levels)), linewidth=2.0, solid_capstyle="butt",
-                          gid=f"cdf-level-{number}")
+        (line,) = ax.plot(
+            x,
+            y,
+            color=level_colour(number, len(levels)),
+            linewidth=2.0,
+            solid_capstyle="butt",
+            gid=f"cdf-level-{number}",
+        )
         handles.append((rim, line))
         labels.append(f"{level_label(number, level)} ({level.interior_edges:,} edges)")
     thresholds = sorted({level.threshold for level in levels})
     for rank, threshold in enumerate(thresholds):
-        ax.axvline(threshold, color="black", linestyle="--", linewidth=1.5,
-                   gid="threshold" if rank == 0 else f"threshold-{rank + 1}")
+        ax.axvline(
+            threshold,
+            color="black",
+            linestyle="--",
+            linewidth=1.5,
+            gid="threshold" if rank == 0 else f"threshold-{rank + 1}",
+        )
     handles.append(Line2D([], [], color="black", linestyle="--", linewidth=1.5))
     labels.append("Threshold " + ", ".join(f"{t:.4g}°" for t in thresholds))
     ax.set_xlim(0.0, x_max)
@@ -122,8 +178,15 @@ def draw_overlay(ax, levels, x_max, fontsize=9):
     ax.set_ylabel("Cumulative share of edges (%)", fontsize=fontsize)
     ax.tick_params(labelsize=fontsize - 1)
     ax.grid(color="#e6e6e6", linewidth=0.6)
-    ax.legend(handles, labels, handler_map={tuple: HandlerTuple(ndivide=None)}, loc="lower right",
-              fontsize=fontsize - 1.5, framealpha=0.92, edgecolor="#cccccc")
+    ax.legend(
+        handles,
+        labels,
+        handler_map={tuple: HandlerTuple(ndivide=None)},
+        loc="lower right",
+        fontsize=fontsize - 1.5,
+        framealpha=0.92,
+        edgecolor="#cccccc",
+    )
     ax.set_title("All levels: cumulative distribution of the angles", fontsize=fontsize + 0.5, loc="left")
 
 
@@ -162,7 +225,7 @@ def svg_markup(figure, prefix):
     with matplotlib.rc_context({"svg.fonttype": "none", "svg.hashsalt": prefix}):
         figure.savefig(buffer, format="svg", metadata={"Date": None})
     text = buffer.getvalue()
-    text = text[text.index("<svg"):]
+    text = text[text.index("<svg") :]
     # without a fixed size the viewBox lets the page scale the figure
     text = re.sub(r'^<svg([^>]*?) width="[^"]+" height="[^"]+"', r"<svg\1", text, count=1)
     text = re.sub(r'\bid="([^"]+)"', rf'id="{prefix}\1"', text)
@@ -212,7 +275,8 @@ def table_html(levels, columns, css_class):
     align = {"Mesh": ' class="text"'}
     rows = ["<tr>" + "".join(f"<th{align.get(label, '')}>{esc(label)}</th>" for label, _ in columns) + "</tr>"]
     rows += [
-        "<tr>" + "".join(f"<td{align.get(label, '')}>{esc(cell(number, level))}</td>" for label, cell in columns)
+        "<tr>"
+        + "".join(f"<td{align.get(label, '')}>{esc(cell(number, level))}</td>" for label, cell in columns)
         + "</tr>"
         for number, level in enumerate(levels, start=1)
     ]
@@ -220,10 +284,12 @@ def table_html(levels, columns, css_class):
 
 
 def level_caption(number, level):
-    text = (f"{level_label(number, level)}: relative frequency of the dihedral angles (bars) and their cumulative "
-            f"distribution (line). The black dashed line marks the threshold, {level.threshold:.4g}°, which "
-            f"{level.edges_above:,} of {level.interior_edges:,} interior edges exceed ({level.percent_above:.2f} %); "
-            "the coloured lines mark the suggested thresholds.")
+    text = (
+        f"{level_label(number, level)}: relative frequency of the dihedral angles (bars) and their cumulative "
+        f"distribution (line). The black dashed line marks the threshold, {level.threshold:.4g}°, which "
+        f"{level.edges_above:,} of {level.interior_edges:,} interior edges exceed ({level.percent_above:.2f} %); "
+        "the coloured lines mark the suggested thresholds."
+    )
     drawn = level.histogram.coarsened(MAX_DRAWN_BINS)
     if drawn is not level.histogram:
         width, drawn_width = level.histogram.edges[1], drawn.edges[1]
@@ -254,15 +320,22 @@ def report_html(levels, method, settings, method_help, notes=()):
     x_max = x_limit(levels)
     esc = html.escape
     parts = [
-        "<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',
-        "<title>Dihedral angle histograms</title>", f"<style>{STYLE}</style>", "</head>", "<body>",
+        "<!DOCTYPE html>",
+        '<html lang="en">',
+        "<head>",
+        '<meta charset="utf-8">',
+        "<title>Dihedral angle histograms</title>",
+        f"<style>{STYLE}</style>",
+        "</head>",
+        "<body>",
         "<h1>Dihedral angle histograms</h1>",
-        "<table class=\"settings\">",
+        '<table class="settings">',
     ]
     parts += [f'<tr><th class="text">{esc(k)}</th><td class="text">{esc(v)}</td></tr>' for k, v in settings]
     parts += [
         "</table>",
-        "<h2>Edges per level</h2>", table_html(levels, EDGE_COLUMNS, "edges"),
+        "<h2>Edges per level</h2>",
+        table_html(levels, EDGE_COLUMNS, "edges"),
         "<h2>Angle statistics and suggested thresholds</h2>",
         table_html(levels, STATISTIC_COLUMNS + suggestion_columns(levels), "statistics"),
     ]
@@ -270,12 +343,16 @@ def report_html(levels, method, settings, method_help, notes=()):
     parts.append("<h2>Histograms</h2>")
     for number, level in enumerate(levels, start=1):
         svg = svg_markup(level_figure(number, level, method, x_max), f"level-{number}-")
-        parts.append(f'<figure class="level" id="level-{number}">{svg}<figcaption>'
-                     f"{esc(level_caption(number, level))}</figcaption></figure>")
+        parts.append(
+            f'<figure class="level" id="level-{number}">{svg}<figcaption>'
+            f"{esc(level_caption(number, level))}</figcaption></figure>"
+        )
     if len(levels) > 1:
         svg = svg_markup(overlay_figure(levels, x_max), "overlay-")
-        parts.append(f'<figure class="overlay" id="cdf-overlay">{svg}<figcaption>The cumulative distributions of '
-                     "all levels, with the threshold dashed black.</figcaption></figure>")
+        parts.append(
+            f'<figure class="overlay" id="cdf-overlay">{svg}<figcaption>The cumulative distributions of '
+            "all levels, with the threshold dashed black.</figcaption></figure>"
+        )
 
     parts += ["<h2>Threshold suggestions</h2>", "<dl>"]
     for name, suggestion in SUGGESTION_METHODS.items():

@@ -1,5 +1,6 @@
 """Memory checks made before the work starts, so a mesh too large for the machine is refused
 with a message instead of ending in an out-of-memory kill halfway through."""
+
 import os
 from typing import Optional
 

@@ -1,4 +1,5 @@
 """Line segments in plan, sampled along their length, and which segments lie near which points."""
+
 from dataclasses import dataclass
 from typing import Tuple
 

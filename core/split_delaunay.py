@@ -18,6 +18,7 @@ fails (cocircular points could make the halves and the band choose different
 diagonals; none did in the tests, an exact grid included), the caller
 triangulates in one process instead.
 """
+
 import os
 import threading
 from typing import Optional, Sequence, Tuple
@@ -73,7 +74,11 @@ def clear_of_seam(
 
 
 def triangulate_half(
-    points: np.ndarray, seam: float, west: bool, margin: float, progress: Optional[Progress] = None,
+    points: np.ndarray,
+    seam: float,
+    west: bool,
+    margin: float,
+    progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
 ) -> Tuple[np.ndarray, np.ndarray, np.ndarray, int]:
     """startinpy's TIN of one half, split for the merge: (kept, border, band, merged), indices into points.
@@ -143,9 +148,11 @@ def _violates_empty_circle(vertices, a, b, c, d):
     """Whether d lies clearly inside the circle through a, b, c (counter-clockwise), per row."""
     ad, bd, cd = (vertices[v, :2] - vertices[d, :2] for v in (a, b, c))
     ad2, bd2, cd2 = ((w * w).sum(axis=1) for w in (ad, bd, cd))
-    det = (ad2 * (bd[:, 0] * cd[:, 1] - cd[:, 0] * bd[:, 1])
-           + bd2 * (cd[:, 0] * ad[:, 1] - ad[:, 0] * cd[:, 1])
-           + cd2 * (ad[:, 0] * bd[:, 1] - bd[:, 0] * ad[:, 1]))
+    det = (
+        ad2 * (bd[:, 0] * cd[:, 1] - cd[:, 0] * bd[:, 1])
+        + bd2 * (cd[:, 0] * ad[:, 1] - ad[:, 0] * cd[:, 1])
+        + cd2 * (ad[:, 0] * bd[:, 1] - bd[:, 0] * ad[:, 1])
+    )
     size = np.maximum(np.maximum(ad2, bd2), cd2)
     return det > INCIRCLE_TOLERANCE * size * size
 
@@ -182,7 +189,9 @@ def merge(vertices: np.ndarray, halves: Sequence[tuple], is_canceled: Optional[C
     if (near < 0).any():
         raise SplitFailed(f"{int((near < 0).sum()):,} open edges of the kept triangles are not in the band's TIN")
     joins = far >= 0  # the others lie on the hull
-    if _violates_empty_circle(vertices, edges[joins, 0], edges[joins, 1], opposite[joins], band_opposite[far[joins]]).any():
+    if _violates_empty_circle(
+        vertices, edges[joins, 0], edges[joins, 1], opposite[joins], band_opposite[far[joins]]
+    ).any():
         raise SplitFailed("a triangle across the seam fails the empty-circle test")
 
     neighbour = index.find(band_edges[:, ::-1])
@@ -205,8 +214,11 @@ def merge(vertices: np.ndarray, halves: Sequence[tuple], is_canceled: Optional[C
 
 
 def triangulate_split(
-    vertices: np.ndarray, interpreter: str, progress: Optional[Progress] = None,
-    is_canceled: Optional[CancelCheck] = None, temp_dir: Optional[str] = None,
+    vertices: np.ndarray,
+    interpreter: str,
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+    temp_dir: Optional[str] = None,
 ) -> Tuple[np.ndarray, np.ndarray]:
     """(order (n,), faces (m, 3) int64): the TIN of vertices (n, 3) [order], its west half made by a child process.
 
@@ -241,8 +253,15 @@ def _halves(vertices, west_count, seam, margin, interpreter, report, is_canceled
     launched = threading.Event()
     outcome = {}
     with job_folder("tin", temp_dir) as folder:
-        job = {"task": TASK, "folder": folder, "scratch": folder, "input": os.path.join(folder, "west.npy"),
-               "output": os.path.join(folder, "west.npz"), "seam": seam, "margin": margin}
+        job = {
+            "task": TASK,
+            "folder": folder,
+            "scratch": folder,
+            "input": os.path.join(folder, "west.npy"),
+            "output": os.path.join(folder, "west.npz"),
+            "seam": seam,
+            "margin": margin,
+        }
         np.save(job["input"], vertices[:west_count])
 
         def child():

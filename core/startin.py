@@ -4,6 +4,7 @@ startinpy numbers vertices from 1 in insertion order (its vertex 0 is the one
 at infinity), merges a point closer than the snap tolerance in XY to a vertex
 into it, and gives every finite triangle counter-clockwise.
 """
+
 from typing import TYPE_CHECKING, Optional
 
 import numpy as np

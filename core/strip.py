@@ -10,6 +10,7 @@ is selected when that angle is over the threshold and its own angle is the
 largest of its two faces' edges, so a rounded rim gives one line, not a band.
 Works on 2.5D terrain (one face above each plan position).
 """
+
 import numpy as np
 
 from .dihedral import EdgeTable

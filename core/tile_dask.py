@@ -6,6 +6,7 @@ only distributed, the plugin's core libraries (numpy, scipy, laspy with lazrs,
 startinpy, and pymeshlab for levels) and the plugin folder, the tiles and the
 output folder at the same paths as here (a shared file system).
 """
+
 import os
 import sys
 import time
@@ -29,8 +30,10 @@ def run_on_worker(plugin_dir: str, job: dict) -> dict:
     try:
         module = importlib.import_module(f"{package}.core.tile_job")
     except ImportError as exc:
-        raise RuntimeError(f"This Dask worker cannot import the plugin from {plugin_dir} ({exc}): "
-                           "it needs the plugin folder at the same path and the plugin's libraries") from exc
+        raise RuntimeError(
+            f"This Dask worker cannot import the plugin from {plugin_dir} ({exc}): "
+            "it needs the plugin folder at the same path and the plugin's libraries"
+        ) from exc
     return module.run_tile(job)
 
 
@@ -42,8 +45,10 @@ class DaskPool:
             import cloudpickle
             from distributed import Client
         except ImportError as exc:
-            raise MeshError(f"Running on a Dask cluster needs the Python package 'distributed' ({exc}); "
-                            "install it as the plugin's other libraries, or leave the scheduler empty") from exc
+            raise MeshError(
+                f"Running on a Dask cluster needs the Python package 'distributed' ({exc}); "
+                "install it as the plugin's other libraries, or leave the scheduler empty"
+            ) from exc
         cloudpickle.register_pickle_by_value(sys.modules[__name__])
         try:
             self.client = Client(address, timeout=connect_seconds, set_as_default=False)
@@ -53,8 +58,9 @@ class DaskPool:
         self._futures = []
 
     def submit(self, job, progress):
-        future = self.client.submit(run_on_worker, PLUGIN_DIR, job, key=f"tile-{job['name']}-{os.path.basename(job['output'])}",
-                                    pure=False)
+        future = self.client.submit(
+            run_on_worker, PLUGIN_DIR, job, key=f"tile-{job['name']}-{os.path.basename(job['output'])}", pure=False
+        )
         self._futures.append(future)
         return future
 

@@ -20,6 +20,7 @@ exactness needs the maximum edge length that drops them (DEFAULT_MAX_EDGE). On
 IGN's 1 km² sample cut 2x2, the defaults give the region's edges exactly, with
 0 to 1 unverified faces per tile.
 """
+
 import json
 import os
 import time
@@ -62,7 +63,10 @@ class TileParams:
 
 
 def read_halo_points(
-    sources: Sequence[str], classes: Sequence[int], box: Sequence[float], is_canceled: Optional[CancelCheck] = None,
+    sources: Sequence[str],
+    classes: Sequence[int],
+    box: Sequence[float],
+    is_canceled: Optional[CancelCheck] = None,
 ) -> Tuple[np.ndarray, Tuple[int, int]]:
     """(n, 3) points of the classes inside box from the tile (first) and its neighbours; (own, halo) counts."""
     from .pointcloud import read_class_points
@@ -91,7 +95,11 @@ def _box_distance(centre, box):
 
 
 def unverified_faces(
-    vertices: np.ndarray, faces: np.ndarray, core: Sequence[float], read_box: Sequence[float], region: Sequence[float],
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    core: Sequence[float],
+    read_box: Sequence[float],
+    region: Sequence[float],
 ) -> int:
     """How many faces over the core have a circumcircle reaching where the tile did not read the points.
 
@@ -141,8 +149,11 @@ def _selected(vertices, faces, params, is_canceled):
     mask = table.select(params.threshold, params.edge_kind)
     ev = table.edge_vertices[mask]
     edges = {
-        "start": vertices[ev[:, 0]], "end": vertices[ev[:, 1]], "angle_deg": table.angle_deg[mask],
-        "convexity": table.convexity[mask], "face_a": table.face_a[mask].astype(np.int64),
+        "start": vertices[ev[:, 0]],
+        "end": vertices[ev[:, 1]],
+        "angle_deg": table.angle_deg[mask],
+        "convexity": table.convexity[mask],
+        "face_a": table.face_a[mask].astype(np.int64),
         "face_b": table.face_b[mask].astype(np.int64),
     }
     return edges, float(np.median(table.edge_lengths())), table.interior_edges
@@ -154,10 +165,12 @@ def _with_persistence(measured, params):
     from .segments import Segments
 
     finest, finest_faces = measured[0]["edges"], measured[0]["faces"]
-    tolerances = [params.tolerance or default_tolerance(measured[0]["median"], finest_faces, m["faces"])
-                  for m in measured[1:]]
+    tolerances = [
+        params.tolerance or default_tolerance(measured[0]["median"], finest_faces, m["faces"]) for m in measured[1:]
+    ]
     levels = np.full(len(finest["angle_deg"]), NO_PERSISTENCE)
     if len(measured) > 1:
+
         def segments(edges):
             return Segments(edges["start"][:, :2], edges["end"][:, :2], edges["convexity"])
 
@@ -215,9 +228,14 @@ def run_tile(job: dict, progress: Optional[Progress] = None, is_canceled: Option
     tolerances = _with_persistence(measured, params)
     clipped = [_clip(m["edges"], job["core"]) for m in measured]
     figures = {
-        "tile": job["name"], "points": own, "halo_points": halo, "vertices": len(tin.vertices),
-        "faces": [m["faces"] for m in measured], "interior_edges": [m["interior"] for m in measured],
-        "edges": [len(c["angle_deg"]) for c in clipped], "tolerances": tolerances,
+        "tile": job["name"],
+        "points": own,
+        "halo_points": halo,
+        "vertices": len(tin.vertices),
+        "faces": [m["faces"] for m in measured],
+        "interior_edges": [m["interior"] for m in measured],
+        "edges": [len(c["angle_deg"]) for c in clipped],
+        "tolerances": tolerances,
         "unverified_faces": unverified_faces(tin.vertices, tin.faces, job["core"], job["read_box"], job["region"]),
         "meshes": _write_meshes(job, meshes) if params.write_meshes and job.get("meshes") else [],
     }

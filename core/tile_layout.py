@@ -11,6 +11,7 @@ kept exactly once). A cut lies midway between the facing header bounds of two
 neighbours (headers hold the points' extremes, so there is a small gap between
 them); the outer sides of the region are open to infinity.
 """
+
 import json
 import os
 from dataclasses import dataclass
@@ -75,7 +76,9 @@ def _vpc_tiles(path):
         with open(path, encoding="utf-8") as handle:
             features = json.load(handle)["features"]
     except (OSError, ValueError, KeyError, TypeError) as exc:
-        raise MeshError(f"{os.path.basename(path)} is not a virtual point cloud (a STAC JSON with features): {exc}")
+        raise MeshError(
+            f"{os.path.basename(path)} is not a virtual point cloud (a STAC JSON with features): {exc}"
+        ) from exc
     tiles = []
     for feature in features:
         assets = feature.get("assets", {})
@@ -137,8 +140,10 @@ def with_cores(tiles: Sequence[Tile]) -> List[Tile]:
     np.fill_diagonal(overlap, False)
     if overlap.any():
         a, b = np.argwhere(overlap)[0]
-        raise MeshError(f"Tiles {tiles[a].name} and {tiles[b].name} cover the same ground: a tiled run needs "
-                        "tiles that meet edge to edge (remove duplicates or buffered copies)")
+        raise MeshError(
+            f"Tiles {tiles[a].name} and {tiles[b].name} cover the same ground: a tiled run needs "
+            "tiles that meet edge to edge (remove duplicates or buffered copies)"
+        )
     return [Tile(t.name, t.path, t.bounds, t.points, tuple(float(v) for v in core)) for t, core in zip(tiles, cores)]
 
 
@@ -146,7 +151,7 @@ def _boxes_overlap(a, b, closed=True):
     """(len(a), len(b)) bool: boxes (x0, y0, x1, y1) that intersect (closed), or share area (open)."""
     a, b = np.asarray(a, float)[:, None, :], np.asarray(b, float)[None, :, :]
     if closed:
-        return ((a[..., 0] <= b[..., 2]) & (b[..., 0] <= a[..., 2]) & (a[..., 1] <= b[..., 3]) & (b[..., 1] <= a[..., 3]))
+        return (a[..., 0] <= b[..., 2]) & (b[..., 0] <= a[..., 2]) & (a[..., 1] <= b[..., 3]) & (b[..., 1] <= a[..., 3])
     return (a[..., 0] < b[..., 2]) & (b[..., 0] < a[..., 2]) & (a[..., 1] < b[..., 3]) & (b[..., 1] < a[..., 3])
 
 

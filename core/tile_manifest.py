@@ -7,6 +7,7 @@ parameters, so a rerun with the same parameters skips the tiles already done,
 and a run with other parameters neither uses nor loses them. A tile is done
 again when its file or a neighbour it read changed (size or modification time).
 """
+
 import hashlib
 import json
 import os
@@ -61,8 +62,11 @@ class Manifest:
         return self.run["tiles"][name]["figures"]
 
     def record(self, name: str, signature: List[list], figures: dict) -> None:
-        self.run["tiles"][name] = {"file": os.path.basename(self.result_path(name)), "inputs": signature,
-                                   "figures": figures}
+        self.run["tiles"][name] = {
+            "file": os.path.basename(self.result_path(name)),
+            "inputs": signature,
+            "figures": figures,
+        }
         self.save()
 
     def save(self) -> None:

@@ -7,6 +7,7 @@ here, after each finished tile, so a rerun skips them. A failed tile is
 reported and the others go on; the run then raises TilesFailed naming every
 failed tile, before anything is merged.
 """
+
 import concurrent.futures
 import os
 import threading
@@ -38,7 +39,10 @@ class TileOutcome:
 
 
 def local_workers(
-    tiles: Sequence[Tile], levels: bool = False, halo_share: float = 0.25, available: Optional[int] = None,
+    tiles: Sequence[Tile],
+    levels: bool = False,
+    halo_share: float = 0.25,
+    available: Optional[int] = None,
 ) -> int:
     """Worker children to run at once: one per core, fewer when memory would not hold that many tiles."""
     from .resources import BYTES_PER_FACE_DECIMATE, available_memory
@@ -76,15 +80,27 @@ class LocalPool:
 
 
 def tile_job(
-    tiles: Sequence[Tile], tile: Tile, params: TileParams, folder: str, result_path: str,
-    meshes_folder: Optional[str] = None, crs: str = "",
+    tiles: Sequence[Tile],
+    tile: Tile,
+    params: TileParams,
+    folder: str,
+    result_path: str,
+    meshes_folder: Optional[str] = None,
+    crs: str = "",
 ) -> dict:
     """The JSON job of one tile: what it reads, where its core and the region lie, where it writes."""
     return {
-        "task": TASK, "name": tile.name, "folder": folder, "output": result_path,
-        "sources": sources(tiles, tile, params.halo), "read_box": list(halo_box(tile, params.halo)),
-        "region": list(region_bounds(tiles)), "core": list(tile.core),
-        "params": params.as_job(), "meshes": meshes_folder, "crs": crs,
+        "task": TASK,
+        "name": tile.name,
+        "folder": folder,
+        "output": result_path,
+        "sources": sources(tiles, tile, params.halo),
+        "read_box": list(halo_box(tile, params.halo)),
+        "region": list(region_bounds(tiles)),
+        "core": list(tile.core),
+        "params": params.as_job(),
+        "meshes": meshes_folder,
+        "crs": crs,
     }
 
 
@@ -115,9 +131,15 @@ def _finish(future, name, todo, manifest, failures):
 
 
 def run_region(
-    tiles: Sequence[Tile], params: TileParams, folder: str, pool, progress: Optional[Progress] = None,
-    is_canceled: Optional[CancelCheck] = None, log: Optional[Callable[["TileOutcome"], None]] = None,
-    meshes_folder: Optional[str] = None, crs: str = "",
+    tiles: Sequence[Tile],
+    params: TileParams,
+    folder: str,
+    pool,
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+    log: Optional[Callable[["TileOutcome"], None]] = None,
+    meshes_folder: Optional[str] = None,
+    crs: str = "",
 ) -> List["TileOutcome"]:
     """Run every tile not done yet on the pool; the outcomes of all tiles in layout order.
 
@@ -151,7 +173,9 @@ def run_region(
         raise
     pool.close()
     if failures:
-        raise TilesFailed(f"{len(failures)} of {len(tiles)} tiles failed; nothing was merged. "
-                          + "; ".join(f"{name}: {error}" for name, error in sorted(failures.items())))
+        raise TilesFailed(
+            f"{len(failures)} of {len(tiles)} tiles failed; nothing was merged. "
+            + "; ".join(f"{name}: {error}" for name, error in sorted(failures.items()))
+        )
     order = {tile.name: number for number, tile in enumerate(tiles)}
     return sorted(outcomes, key=lambda outcome: order[outcome.name])

@@ -10,6 +10,7 @@ vertices shared along a cut are the input's own, once. A last MeshLab pass over
 the joined mesh, where the cuts are interior again, reaches the exact target
 and makes the rest of the levels: every collapse is MeshLab's.
 """
+
 import os
 import tempfile
 import threading
@@ -63,8 +64,10 @@ def grid_cuts(vertices: np.ndarray, grid: Tuple[int, int]) -> Tuple[np.ndarray, 
     coordinates (from a sample of a million), so the tiles hold about the same number of faces."""
     columns, rows = grid
     sample = vertices[:: max(1, len(vertices) // 1_000_000)]
-    return (np.quantile(sample[:, 0], np.arange(1, columns) / columns),
-            np.quantile(sample[:, 1], np.arange(1, rows) / rows))
+    return (
+        np.quantile(sample[:, 0], np.arange(1, columns) / columns),
+        np.quantile(sample[:, 1], np.arange(1, rows) / rows),
+    )
 
 
 def assign_tiles(vertices: np.ndarray, faces: np.ndarray, grid: Tuple[int, int]) -> np.ndarray:
@@ -105,8 +108,11 @@ def write_tile(path: str, vertices: np.ndarray, faces: np.ndarray, cut: np.ndarr
     ids, local_faces = np.unique(faces, return_inverse=True)
     with open(path, "wb") as handle:
         np.savez(
-            handle, vertices=np.asarray(vertices[ids], dtype="<f8") - origin,
-            faces=local_faces.reshape(-1, 3).astype("<i4"), ids=ids.astype(np.int64), cut=cut[ids],
+            handle,
+            vertices=np.asarray(vertices[ids], dtype="<f8") - origin,
+            faces=local_faces.reshape(-1, 3).astype("<i4"),
+            ids=ids.astype(np.int64),
+            cut=cut[ids],
         )
 
 
@@ -155,7 +161,10 @@ METHODS = (AUTOMATIC, SINGLE, TILED)  # the order of the algorithms' choice
 
 
 def choose_method(
-    faces: int, levels: Sequence[Level], options: QecdOptions, requested: str = AUTOMATIC,
+    faces: int,
+    levels: Sequence[Level],
+    options: QecdOptions,
+    requested: str = AUTOMATIC,
     available: Optional[int] = None,
 ) -> Tuple[str, str]:
     """(SINGLE or TILED, why, in the user's words): tiles on request or when one MeshLab would not fit."""
@@ -171,13 +180,21 @@ def choose_method(
     needed = faces * BYTES_PER_FACE_MESHLAB
     if available is None or needed <= available:
         return SINGLE, "the whole mesh fits in memory"
-    return TILED, (f"the whole mesh would need about {needed / 2**30:.1f} GiB in MeshLab, but only "
-                   f"{available / 2**30:.1f} GiB is available")
+    return TILED, (
+        f"the whole mesh would need about {needed / 2**30:.1f} GiB in MeshLab, but only "
+        f"{available / 2**30:.1f} GiB is available"
+    )
 
 
 def write_tiles(
-    folder: str, vertices: np.ndarray, faces: np.ndarray, tile: np.ndarray, cut: np.ndarray, target: int,
-    options: QecdOptions, is_canceled: Optional[CancelCheck] = None,
+    folder: str,
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    tile: np.ndarray,
+    cut: np.ndarray,
+    target: int,
+    options: QecdOptions,
+    is_canceled: Optional[CancelCheck] = None,
 ) -> List[dict]:
     """One worker job per non-empty tile, its transfer file written in folder."""
     origin = column_min(vertices)
@@ -190,13 +207,25 @@ def write_tiles(
         check_canceled(is_canceled)
         name = os.path.join(folder, f"tile-{number}")
         write_tile(name + ".npz", vertices, faces[order[bounds[number] : bounds[number + 1]]], cut, origin)
-        jobs.append(dict(task=TASK, folder=folder, input=name + ".npz", output=name + "-result.npz",
-                         target=int(targets[number]), options=asdict(options), origin=origin.tolist()))
+        jobs.append(
+            dict(
+                task=TASK,
+                folder=folder,
+                input=name + ".npz",
+                output=name + "-result.npz",
+                target=int(targets[number]),
+                options=asdict(options),
+                origin=origin.tolist(),
+            )
+        )
     return jobs
 
 
 def run_tiles(
-    interpreter: str, jobs: Sequence[dict], workers: int, progress: Optional[Progress] = None,
+    interpreter: str,
+    jobs: Sequence[dict],
+    workers: int,
+    progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
 ) -> None:
     """Run the tile jobs, `workers` processes at once; every worker is killed within a poll of a cancel
@@ -213,8 +242,13 @@ def run_tiles(
                     return
                 number = pending.pop(0)
             try:
-                run_worker(interpreter, jobs[number], lambda f, k=number: fractions.__setitem__(k, f),
-                           stop.is_set, describe=describe_decimation_failure)
+                run_worker(
+                    interpreter,
+                    jobs[number],
+                    lambda f, k=number: fractions.__setitem__(k, f),
+                    stop.is_set,
+                    describe=describe_decimation_failure,
+                )
             except Canceled:
                 return
             except Exception as exc:  # noqa: BLE001 (any failure of a tile fails the run, with its words)
@@ -268,9 +302,16 @@ def _scaled(progress: Optional[Progress], lo: float, hi: float) -> Optional[Prog
 
 
 def decimate_tiles(
-    interpreter: str, vertices: np.ndarray, faces: np.ndarray, target: int, options: QecdOptions = QecdOptions(),
-    progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None, temp_dir: Optional[str] = None,
-    tiles: Optional[int] = None, log: Optional[Callable[[str], None]] = None,
+    interpreter: str,
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    target: int,
+    options: QecdOptions = QecdOptions(),  # noqa: B008 (a frozen dataclass)
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+    temp_dir: Optional[str] = None,
+    tiles: Optional[int] = None,
+    log: Optional[Callable[[str], None]] = None,
 ) -> Tuple[np.ndarray, np.ndarray]:
     """The tiles (count: `tiles`, or from the memory) decimated towards OVERSHOOT * target and joined:
     (vertices (n, 3) float64, faces (m, 3) int64).
@@ -278,8 +319,9 @@ def decimate_tiles(
     vertices (n, 3) and faces (m, 3) may be memory maps: the tiles are read from them a block at a time.
     """
     if not options.preserve_boundary:
-        raise MeshError("Decimation in tiles keeps the cuts between tiles as preserved boundary: "
-                        "it needs the boundary preserved")
+        raise MeshError(
+            "Decimation in tiles keeps the cuts between tiles as preserved boundary: it needs the boundary preserved"
+        )
     available = available_memory()
     tile = assign_tiles(vertices, faces, tile_grid(tiles or tile_count(len(faces), available)))
     cut = cut_vertices(faces, tile, len(vertices))
@@ -298,17 +340,40 @@ def decimate_tiles(
 
 
 def decimate_tiled(
-    interpreter: str, vertices: np.ndarray, faces: np.ndarray, levels: Sequence[Level],
-    options: QecdOptions = QecdOptions(), progress: Optional[Progress] = None,
-    is_canceled: Optional[CancelCheck] = None, on_level: Optional[OnLevel] = None, temp_dir: Optional[str] = None,
-    tiles: Optional[int] = None, log: Optional[Callable[[str], None]] = None,
+    interpreter: str,
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    levels: Sequence[Level],
+    options: QecdOptions = QecdOptions(),  # noqa: B008 (a frozen dataclass)
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+    on_level: Optional[OnLevel] = None,
+    temp_dir: Optional[str] = None,
+    tiles: Optional[int] = None,
+    log: Optional[Callable[[str], None]] = None,
 ) -> List[Tuple[np.ndarray, np.ndarray]]:
     """decimate_in_worker's levels, the first reduction made in tiles, then one MeshLab pass over the joined
     mesh, its cuts free, to the first level's exact target and on through the other levels."""
     target = expected_faces(levels, len(faces))[0]
-    joined = decimate_tiles(interpreter, vertices, faces, target, options, _scaled(progress, 0.0, TILE_SHARE),
-                            is_canceled, temp_dir, tiles, log)
+    joined = decimate_tiles(
+        interpreter,
+        vertices,
+        faces,
+        target,
+        options,
+        _scaled(progress, 0.0, TILE_SHARE),
+        is_canceled,
+        temp_dir,
+        tiles,
+        log,
+    )
     return decimate_in_worker(
-        interpreter, *joined, (Level(faces=target),) + tuple(levels[1:]), options,
-        _scaled(progress, TILE_SHARE, 1.0), is_canceled, on_level, temp_dir,
+        interpreter,
+        *joined,
+        (Level(faces=target),) + tuple(levels[1:]),
+        options,
+        _scaled(progress, TILE_SHARE, 1.0),
+        is_canceled,
+        on_level,
+        temp_dir,
     )

@@ -6,15 +6,16 @@ order a million points take about 2 s, in random order minutes. The Morton
 sort also brings equal XY positions together, which makes merging duplicates
 exact and cheap.
 """
+
 from dataclasses import dataclass
 from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
+from .hull import PEEL_ALPHA, peel_hull
 from .split_delaunay import SplitFailed, triangulate_split
 from .startin import finite_faces, insert_points, vertex_count, vertex_points
-from .hull import PEEL_ALPHA, peel_hull
 
 DUPLICATE_RULES = ("lowest", "highest", "first")
 # below this many points the second process's start-up (about 0.15 s) outweighs what the split saves
@@ -43,8 +44,11 @@ class Tin:
             f"TIN: {len(self.vertices):,} vertices, {len(self.faces):,} faces",
         ] + ([self.note] if self.note else [])
         if self.peel_radius:
-            text.insert(1, f"Peeled {self.hull_faces_removed:,} slivers and long triangles from the hull "
-                           f"(plan circumradius over {self.peel_radius:.3g}, {PEEL_ALPHA:g} median edge lengths)")
+            text.insert(
+                1,
+                f"Peeled {self.hull_faces_removed:,} slivers and long triangles from the hull "
+                f"(plan circumradius over {self.peel_radius:.3g}, {PEEL_ALPHA:g} median edge lengths)",
+            )
         if self.long_faces_removed:
             text.insert(1, f"Removed {self.long_faces_removed:,} faces with an edge over the maximum length")
         if self.orphaned_vertices:
@@ -154,8 +158,12 @@ def _long_faces(vertices, faces, max_edge_length):
 
 
 def triangulate(
-    points: np.ndarray, duplicates: str = "lowest", max_edge_length: float = 0.0, progress: Optional[Progress] = None,
-    is_canceled: Optional[CancelCheck] = None, interpreter: Optional[str] = None,
+    points: np.ndarray,
+    duplicates: str = "lowest",
+    max_edge_length: float = 0.0,
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+    interpreter: Optional[str] = None,
     peel_hull_faces: bool = True,
 ) -> Tin:
     """2.5D Delaunay TIN of (n, 3) points; max_edge_length > 0 drops faces with a longer XY edge.
@@ -223,7 +231,11 @@ def drop_unused_vertices(vertices: np.ndarray, faces: np.ndarray) -> Tuple[np.nd
 
 
 def grid_points(
-    values: np.ndarray, valid: np.ndarray, transform: Sequence[float], first_row: int = 0, first_col: int = 0,
+    values: np.ndarray,
+    valid: np.ndarray,
+    transform: Sequence[float],
+    first_row: int = 0,
+    first_col: int = 0,
 ) -> np.ndarray:
     """(k, 3) points of the valid cells of a height grid values (rows, cols), at their centres.
 

@@ -2,6 +2,7 @@
 
 Building the bytes here keeps Python work per feature to one slice.
 """
+
 import struct
 from typing import List
 

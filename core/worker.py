@@ -25,6 +25,7 @@ holds the GIL for a whole batch, so on Linux the kernel also kills such a
 task's child when its parent dies (PR_SET_PDEATHSIG), leaving the scratch
 folder to the next run.
 """
+
 import importlib
 import json
 import os
@@ -127,7 +128,10 @@ def main(args: List[str]) -> int:
             print(f"Python {sys.version.split()[0]} at {sys.executable}: {exc}", file=sys.stderr)
             return child.EXIT_NO_PYMESHLAB
         if job is None:
-            print(f"pymeshlab from {os.path.dirname(pymeshlab.__file__)} on Python {sys.version.split()[0]} at {sys.executable}")
+            print(
+                f"pymeshlab from {os.path.dirname(pymeshlab.__file__)} "
+                f"on Python {sys.version.split()[0]} at {sys.executable}"
+            )
             return 0
 
     def progress(fraction):

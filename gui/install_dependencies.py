@@ -4,6 +4,7 @@ Nothing is installed without the click. pip runs as a child process (in a
 thread, so QGIS stays responsive) through algorithms.dependencies.install, the
 code tinedges:installdependencies runs too.
 """
+
 import threading
 
 from qgis.core import Qgis
@@ -13,8 +14,8 @@ from qgis.PyQt.QtWidgets import QMessageBox, QProgressDialog, QPushButton
 
 from ..algorithms import dependencies
 from ..algorithms.base import tr
-from ..core.child import WorkerError
 from ..core import packages
+from ..core.child import WorkerError
 from ..core.errors import Canceled
 from ..core.packages import InstallError
 
@@ -52,8 +53,7 @@ class InstallRun:
 
 def install_with_progress(parent=None):
     """Run the install behind a progress dialog with Cancel; shows pip's log on failure. True once installed."""
-    dialog = QProgressDialog(tr("Installing the Python packages of TIN Edge Detection…"), tr("Cancel"), 0, 100,
-                             parent)
+    dialog = QProgressDialog(tr("Installing the Python packages of TIN Edge Detection…"), tr("Cancel"), 0, 100, parent)
     dialog.setWindowTitle(tr("TIN Edge Detection"))
     dialog.setWindowModality(Qt.WindowModality.WindowModal)
     dialog.setAutoClose(False)
@@ -83,8 +83,12 @@ def install_with_progress(parent=None):
 
 
 def show_failure(parent, error):
-    box = QMessageBox(QMessageBox.Icon.Critical, tr("TIN Edge Detection"),
-                      tr("The Python packages could not be installed: {}").format(error), parent=parent)
+    box = QMessageBox(
+        QMessageBox.Icon.Critical,
+        tr("TIN Edge Detection"),
+        tr("The Python packages could not be installed: {}").format(error),
+        parent=parent,
+    )
     box.setDetailedText(getattr(error, "log", "") or str(error))
     box.exec()
 
@@ -101,11 +105,13 @@ class InstallOffer:
         missing = dependencies.problems()
         if not missing:
             return False
-        self.item = self.bar.createMessage(tr("TIN Edge Detection"), tr("needs the Python packages {}.").format(
-            packages.describe(missing)))
+        self.item = self.bar.createMessage(
+            tr("TIN Edge Detection"), tr("needs the Python packages {}.").format(packages.describe(missing))
+        )
         button = QPushButton(tr("Install"), self.item)
-        button.setToolTip(tr("Installs them with QGIS's own Python (pip) into {}").format(
-            dependencies.packages_folder()))
+        button.setToolTip(
+            tr("Installs them with QGIS's own Python (pip) into {}").format(dependencies.packages_folder())
+        )
         button.clicked.connect(self.install)
         self.item.layout().addWidget(button)
         self.bar.pushWidget(self.item, Qgis.MessageLevel.Warning)
@@ -115,8 +121,12 @@ class InstallOffer:
         if not install_with_progress(self.bar.window()):
             return
         self.close()
-        self.bar.pushMessage(tr("TIN Edge Detection"), tr("The Python packages are installed in {}.").format(
-            dependencies.packages_folder()), Qgis.MessageLevel.Success, 10)
+        self.bar.pushMessage(
+            tr("TIN Edge Detection"),
+            tr("The Python packages are installed in {}.").format(dependencies.packages_folder()),
+            Qgis.MessageLevel.Success,
+            10,
+        )
 
     def close(self):
         if self.item is not None and not sip.isdeleted(self.item):  # the user may have closed it

@@ -25,13 +25,13 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for example the input TIN and the decimation algorithm's levels (its Level files output). Each becomes one level of the report.</source>
-      <translation>Jedna alebo viac sietí TIN ako vrstvy sietí alebo súbory PLY, OBJ, STL či OFF, v poradí úrovní od najjemnejšej: napríklad vstupná TIN a úrovne z algoritmu decimácie (jeho výstup Súbory úrovní). Každá sa stane jednou úrovňou správy.</translation>
+      <source>Input TIN meshes (levels)</source>
+      <translation>Vstupné siete TIN (úrovne)</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>Input TIN meshes (levels)</source>
-      <translation>Vstupné siete TIN (úrovne)</translation>
+      <source>One or more TINs, as mesh layers or PLY, OBJ, STL or OFF files, in level order, finest first: for example the input TIN and the decimation algorithm's levels (its Level files output). Each becomes one level of the report.</source>
+      <translation>Jedna alebo viac sietí TIN ako vrstvy sietí alebo súbory PLY, OBJ, STL či OFF, v poradí úrovní od najjemnejšej: napríklad vstupná TIN a úrovne z algoritmu decimácie (jeho výstup Súbory úrovní). Každá sa stane jednou úrovňou správy.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -392,14 +392,14 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>The levels to make, separated by commas: a whole number of 1 or more is a target face count, a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'.</source>
-      <translation>Úrovne, ktoré sa majú vytvoriť, oddelené čiarkami: celé číslo 1 alebo väčšie je cieľový počet trojuholníkov, číslo menšie ako 1 (alebo percento, napr. 20 %) podiel trojuholníkov predchádzajúcej úrovne. Bežným prípadom je jedna úroveň; článok použil '1000000, 0.2, 0.2, 0.2, 0.2'.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Level sequence</source>
       <translation>Postupnosť úrovní</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>The levels to make, separated by commas: a whole number of 1 or more is a target face count, a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'.</source>
+      <translation>Úrovne, ktoré sa majú vytvoriť, oddelené čiarkami: celé číslo 1 alebo väčšie je cieľový počet trojuholníkov, číslo menšie ako 1 (alebo percento, napr. 20 %) podiel trojuholníkov predchádzajúcej úrovne. Bežným prípadom je jedna úroveň; článok použil '1000000, 0.2, 0.2, 0.2, 0.2'.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -608,15 +608,15 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard terraces and 35° for a quarry; the angle histogram algorithm helps to choose.</source>
-      <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota. Článok použil 30° pre terasy viníc a 35° pre lom; pri výbere pomôže algoritmus „Histogramy uhlov a návrh prahovej hodnoty“.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Threshold angle (degrees)</source>
       <translation>Prahová hodnota uhla (stupne)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/detect_edges.py" />
+      <source>Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard terraces and 35° for a quarry; the angle histogram algorithm helps to choose.</source>
+      <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota. Článok použil 30° pre terasy viníc a 35° pre lom; pri výbere pomôže algoritmus „Histogramy uhlov a návrh prahovej hodnoty“.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -630,13 +630,13 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>Join connected selected edges of the same convexity into polylines, broken where three or more meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge.</source>
-      <translation>Spojí súvislé vybrané hrany rovnakej konvexnosti do línií, prerušených tam, kde sa stretávajú tri alebo viac hrán. Každá línia nesie svoju dĺžku a priemerný a najväčší uhol. Vypnuté: jedna línia na každú hranu trojuholníka.</translation>
+      <source>Merge segments into breaklines</source>
+      <translation>Spojiť úseky do lomových čiar</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>Merge segments into breaklines</source>
-      <translation>Spojiť úseky do lomových čiar</translation>
+      <source>Join connected selected edges of the same convexity into polylines, broken where three or more meet. Each line carries its length and its mean and largest angle. Off: one line per triangle edge.</source>
+      <translation>Spojí súvislé vybrané hrany rovnakej konvexnosti do línií, prerušených tam, kde sa stretávajú tri alebo viac hrán. Každá línia nesie svoju dĺžku a priemerný a najväčší uhol. Vypnuté: jedna línia na každú hranu trojuholníka.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -797,13 +797,13 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>A LAS/LAZ point cloud used instead of a mesh: its ground points (class 2) are triangulated with the defaults of 'Triangulate ground points'.</source>
-      <translation>Mračno bodov LAS/LAZ použité namiesto siete: jeho body terénu (trieda 2) sa striangulujú s predvolenými nastaveniami algoritmu „Triangulácia bodov terénu“.</translation>
+      <source>Or: point cloud to triangulate first</source>
+      <translation>Alebo: mračno bodov, ktoré sa najprv strianguluje</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Or: point cloud to triangulate first</source>
-      <translation>Alebo: mračno bodov, ktoré sa najprv strianguluje</translation>
+      <source>A LAS/LAZ point cloud used instead of a mesh: its ground points (class 2) are triangulated with the defaults of 'Triangulate ground points'.</source>
+      <translation>Mračno bodov LAS/LAZ použité namiesto siete: jeho body terénu (trieda 2) sa striangulujú s predvolenými nastaveniami algoritmu „Triangulácia bodov terénu“.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -1203,18 +1203,13 @@
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
-      <source>A folder of LAS/LAZ/COPC tiles, a virtual point cloud (.vpc, as QGIS makes), or tile files separated by ';'. The layout comes from the file headers (bounds), not from the names.</source>
-      <translation>Priečinok s dlaždicami LAS/LAZ/COPC, virtuálne mračno bodov (.vpc, aké vytvára QGIS) alebo súbory dlaždíc oddelené znakom ';'. Rozloženie sa určí z hlavičiek súborov (rozsahy), nie z názvov.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/tiled_workflow.py" />
       <source>Tiles</source>
       <translation>Dlaždice</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
-      <source>ASPRS classes of the points to triangulate, separated by commas (2 = ground).</source>
-      <translation>Triedy ASPRS bodov, ktoré sa majú triangulovať, oddelené čiarkami (2 = terén).</translation>
+      <source>A folder of LAS/LAZ/COPC tiles, a virtual point cloud (.vpc, as QGIS makes), or tile files separated by ';'. The layout comes from the file headers (bounds), not from the names.</source>
+      <translation>Priečinok s dlaždicami LAS/LAZ/COPC, virtuálne mračno bodov (.vpc, aké vytvára QGIS) alebo súbory dlaždíc oddelené znakom ';'. Rozloženie sa určí z hlavičiek súborov (rozsahy), nie z názvov.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
@@ -1223,8 +1218,8 @@
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
-      <source>Each tile is triangulated with its neighbours' points up to this distance beyond its bounds, so that its triangles along the cuts are the region's own. 50 m is enough for IGN LiDAR HD ground points (the 2x2 test of a 1 km² sample gives the single run's edges exactly); raise it where gaps in the ground points (large buildings, water) are wider. The summary's unverified_faces counts the triangles over a core whose circumcircle reaches past the halo.</source>
-      <translation>Každá dlaždica sa strianguluje s bodmi susedov do tejto vzdialenosti za jej hranicami, aby jej trojuholníky pozdĺž rezov boli tie isté ako v celej oblasti. Pre body terénu IGN LiDAR HD stačí 50 m (test 2x2 na vzorke 1 km² dáva presne hrany jedného behu); zväčšite ho tam, kde sú medzery v bodoch terénu (veľké budovy, voda) širšie. Hodnota unverified_faces v súhrne udáva počet trojuholníkov nad jadrom, ktorých opísaná kružnica siaha za presah.</translation>
+      <source>ASPRS classes of the points to triangulate, separated by commas (2 = ground).</source>
+      <translation>Triedy ASPRS bodov, ktoré sa majú triangulovať, oddelené čiarkami (2 = terén).</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
@@ -1233,13 +1228,18 @@
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
-      <source>Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep all): long slivers along the region's outline and across gaps are not terrain.</source>
-      <translation>Trojuholníky s dlhšou hranou v pôdoryse sa vypustia ako v algoritme „Triangulácia bodov terénu“ (0 = ponechať všetky): dlhé úzke trojuholníky pozdĺž obrysu oblasti a cez medzery nie sú terén.</translation>
+      <source>Each tile is triangulated with its neighbours' points up to this distance beyond its bounds, so that its triangles along the cuts are the region's own. 50 m is enough for IGN LiDAR HD ground points (the 2x2 test of a 1 km² sample gives the single run's edges exactly); raise it where gaps in the ground points (large buildings, water) are wider. The summary's unverified_faces counts the triangles over a core whose circumcircle reaches past the halo.</source>
+      <translation>Každá dlaždica sa strianguluje s bodmi susedov do tejto vzdialenosti za jej hranicami, aby jej trojuholníky pozdĺž rezov boli tie isté ako v celej oblasti. Pre body terénu IGN LiDAR HD stačí 50 m (test 2x2 na vzorke 1 km² dáva presne hrany jedného behu); zväčšite ho tam, kde sú medzery v bodoch terénu (veľké budovy, voda) širšie. Hodnota unverified_faces v súhrne udáva počet trojuholníkov nad jadrom, ktorých opísaná kružnica siaha za presah.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Maximum edge length (m)</source>
       <translation>Maximálna dĺžka hrany (m)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep all): long slivers along the region's outline and across gaps are not terrain.</source>
+      <translation>Trojuholníky s dlhšou hranou v pôdoryse sa vypustia ako v algoritme „Triangulácia bodov terénu“ (0 = ponechať všetky): dlhé úzke trojuholníky pozdĺž obrysu oblasti a cez medzery nie sú terén.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
@@ -1258,13 +1258,13 @@
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
-      <source>How near (in plan) a coarser level's edge must be to count as the same edge; 0 = half the expected edge length of each level, as in the edge hierarchy algorithm.</source>
-      <translation>Ako blízko (v pôdoryse) musí byť hrana hrubšej úrovne, aby sa považovala za tú istú hranu; 0 = polovica očakávanej dĺžky hrany každej úrovne, ako v algoritme hierarchie hrán.</translation>
+      <source>Persistence tolerance (m)</source>
+      <translation>Tolerancia perzistencie (m)</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
-      <source>Persistence tolerance (m)</source>
-      <translation>Tolerancia perzistencie (m)</translation>
+      <source>How near (in plan) a coarser level's edge must be to count as the same edge; 0 = half the expected edge length of each level, as in the edge hierarchy algorithm.</source>
+      <translation>Ako blízko (v pôdoryse) musí byť hrana hrubšej úrovne, aby sa považovala za tú istú hranu; 0 = polovica očakávanej dĺžky hrany každej úrovne, ako v algoritme hierarchie hrán.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
@@ -1383,13 +1383,13 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read in chunks, so files of tens of millions of points fit in memory.</source>
-      <translation>Vrstva mračna bodov založená na súbore LAS, LAZ alebo COPC, alebo cesta k súboru LAS/LAZ. Číta sa po častiach, takže do pamäte sa zmestia aj súbory s desiatkami miliónov bodov.</translation>
+      <source>Point cloud (LAS, LAZ or COPC)</source>
+      <translation>Mračno bodov (LAS, LAZ alebo COPC)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Point cloud (LAS, LAZ or COPC)</source>
-      <translation>Mračno bodov (LAS, LAZ alebo COPC)</translation>
+      <source>A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read in chunks, so files of tens of millions of points fit in memory.</source>
+      <translation>Vrstva mračna bodov založená na súbore LAS, LAZ alebo COPC, alebo cesta k súboru LAS/LAZ. Číta sa po častiach, takže do pamäte sa zmestia aj súbory s desiatkami miliónov bodov.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />

@@ -1,4 +1,5 @@
 """The shipped graphical models (models/*.model3) as the provider registers them."""
+
 import os
 import re
 
@@ -44,8 +45,11 @@ class ShippedModel(QgsProcessingModelAlgorithm):
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         """Outputs not given go to temporary files: the model itself would leave them out, and its steps would
         get no path (qgis_process and processing.run pass only what the user gave)."""
-        temporary = {output.name(): _temporary_file(output, context)
-                     for output in self.destinationParameterDefinitions() if output.name() not in parameters}
+        temporary = {
+            output.name(): _temporary_file(output, context)
+            for output in self.destinationParameterDefinitions()
+            if output.name() not in parameters
+        }
         return super().processAlgorithm({**temporary, **parameters}, context, feedback)
 
     def createInstance(self):  # noqa: N802 (QGIS API name)

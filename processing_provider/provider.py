@@ -1,13 +1,14 @@
 """The 'tinedges' Processing provider, with an explicit list of its algorithms."""
+
 import configparser
 import os
 
 from qgis.core import QgsApplication, QgsProcessingProvider
 from qgis.PyQt.QtGui import QIcon
 
+from ..algorithms import dependencies
 from ..algorithms.angle_histogram import AngleHistogramAlgorithm
 from ..algorithms.base import tr
-from ..algorithms import dependencies
 from ..algorithms.decimate_mesh import DecimateMeshAlgorithm
 from ..algorithms.detect_edges import DetectEdgesAlgorithm
 from ..algorithms.edge_hierarchy import EdgeHierarchyAlgorithm
@@ -16,8 +17,8 @@ from ..algorithms.install_dependencies import InstallDependenciesAlgorithm
 from ..algorithms.tiled_workflow import TiledWorkflowAlgorithm
 from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
 from ..core.interpreter import INTERPRETER_SETTING_NAME
-from .models import ShippedModel, model_files
 from ..core.job_folder import remove_stale_folders
+from .models import ShippedModel, model_files
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
 
@@ -40,17 +41,30 @@ class TinEdgesProvider(QgsProcessingProvider):
         except ImportError:  # QGIS without its Processing plugin: the setting is read from QgsSettings alone
             return super().load()
         ProcessingConfig.settingIcons[self.name()] = self.icon()
-        ProcessingConfig.addSetting(Setting(
-            self.name(), INTERPRETER_SETTING_NAME,
-            tr("Python interpreter for the worker processes: decimation, second core of the triangulation (empty: the one beside QGIS's Python)"), "",
-            valuetype=Setting.FILE,
-        ))
-        ProcessingConfig.addSetting(Setting(
-            self.name(), dependencies.WHEELHOUSE_SETTING_NAME,
-            tr("Folder of wheels to install the Python dependencies from, offline (empty: the package index, "
-               "or the TINEDGES_WHEELHOUSE environment variable)"), "",
-            valuetype=Setting.FOLDER,
-        ))
+        ProcessingConfig.addSetting(
+            Setting(
+                self.name(),
+                INTERPRETER_SETTING_NAME,
+                tr(
+                    "Python interpreter for the worker processes: decimation, second core of the triangulation "
+                    "(empty: the one beside QGIS's Python)"
+                ),
+                "",
+                valuetype=Setting.FILE,
+            )
+        )
+        ProcessingConfig.addSetting(
+            Setting(
+                self.name(),
+                dependencies.WHEELHOUSE_SETTING_NAME,
+                tr(
+                    "Folder of wheels to install the Python dependencies from, offline (empty: the package index, "
+                    "or the TINEDGES_WHEELHOUSE environment variable)"
+                ),
+                "",
+                valuetype=Setting.FOLDER,
+            )
+        )
         ProcessingConfig.readSettings()
         self.refreshAlgorithms()
         return True
@@ -72,9 +86,16 @@ class TinEdgesProvider(QgsProcessingProvider):
                 ProcessingConfig.removeSetting(name)
 
     def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
-        for algorithm in (DetectEdgesAlgorithm(), DecimateMeshAlgorithm(), AngleHistogramAlgorithm(),
-                          TriangulateGroundAlgorithm(), EdgeHierarchyAlgorithm(), TiledWorkflowAlgorithm(),
-                          EvaluateEdgesAlgorithm(), InstallDependenciesAlgorithm()):
+        for algorithm in (
+            DetectEdgesAlgorithm(),
+            DecimateMeshAlgorithm(),
+            AngleHistogramAlgorithm(),
+            TriangulateGroundAlgorithm(),
+            EdgeHierarchyAlgorithm(),
+            TiledWorkflowAlgorithm(),
+            EvaluateEdgesAlgorithm(),
+            InstallDependenciesAlgorithm(),
+        ):
             self.addAlgorithm(algorithm)
         # the shipped graphical models, which users can open and adapt in the modeler
         for model in map(ShippedModel, model_files()):

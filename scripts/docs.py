@@ -2,6 +2,7 @@
 
 Usage: python scripts/docs.py [--check]   (run with QGIS's python, e.g. .venv/bin/python)
 """
+
 import os
 import sys
 

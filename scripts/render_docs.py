@@ -2,6 +2,7 @@
 
 Run `make demo` first; then: .venv/bin/python scripts/render_docs.py
 """
+
 import os
 import sys
 

@@ -4,6 +4,7 @@ The tiles are written to a temporary folder, tinedges:tiledworkflow runs on them
 by QGIS's renderer around the corner where the four tiles meet, with the cuts dashed.
 Run: .venv/bin/python scripts/render_tiles.py [path of ignlidarhd_0292_6833_decimated_LA93.laz]
 """
+
 import os
 import sys
 import tempfile
@@ -40,8 +41,9 @@ def _cuts_layer(x, y, crs):
         feature.setGeometry(QgsGeometry.fromPolylineXY([QgsPointXY(*p) for p in line]))
         features.append(feature)
     layer.dataProvider().addFeatures(features)
-    layer.setRenderer(QgsSingleSymbolRenderer(QgsLineSymbol.createSimple(
-        {"color": "#222222", "width": "0.4", "line_style": "dash"})))
+    layer.setRenderer(
+        QgsSingleSymbolRenderer(QgsLineSymbol.createSimple({"color": "#222222", "width": "0.4", "line_style": "dash"}))
+    )
     return layer
 
 
@@ -80,10 +82,16 @@ def main(sample):
     QgsApplication.processingRegistry().addProvider(provider)
     folder = tempfile.mkdtemp(prefix="tinedges-tiles-")
     paths = split_las(sample, folder)
-    result = processing.run("tinedges:tiledworkflow", {
-        "INPUT": ";".join(paths), "OUTPUT_FOLDER": os.path.join(folder, "results"),
-        "THRESHOLD": 20.0, "EDGES": os.path.join(folder, "edges.gpkg"), "SUMMARY": "TEMPORARY_OUTPUT",
-    })
+    result = processing.run(
+        "tinedges:tiledworkflow",
+        {
+            "INPUT": ";".join(paths),
+            "OUTPUT_FOLDER": os.path.join(folder, "results"),
+            "THRESHOLD": 20.0,
+            "EDGES": os.path.join(folder, "edges.gpkg"),
+            "SUMMARY": "TEMPORARY_OUTPUT",
+        },
+    )
     edges = QgsVectorLayer(result["EDGES"], "edges", "ogr")
     _edges_by_tile(edges, sorted({f["tile"] for f in edges.getFeatures()}))
     from tin_edge_detection.core.tile_layout import read_layout

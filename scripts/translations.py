@@ -7,6 +7,7 @@ strings with core.i18n.tr_noop, and the algorithms translate them where shown.
 Usage: python3 scripts/translations.py [--check]
 --check exits 1 when a .ts file is not up to date with the sources.
 """
+
 import ast
 import glob
 import os

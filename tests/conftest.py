@@ -3,6 +3,7 @@
 Core tests need no QGIS. Integration tests take the `provider` fixture, which
 registers the plugin's provider on pytest-qgis's `qgis_processing`.
 """
+
 import os
 import sys
 
@@ -64,8 +65,9 @@ def enable_plugin():
     env = qgis_process_env()
     listing = subprocess.run(["qgis_process", "plugins"], env=env, capture_output=True, text=True).stdout
     if "* tin_edge_detection" not in listing:
-        subprocess.run(["qgis_process", "plugins", "enable", "tin_edge_detection"], env=env, check=True,
-                       capture_output=True)
+        subprocess.run(
+            ["qgis_process", "plugins", "enable", "tin_edge_detection"], env=env, check=True, capture_output=True
+        )
     return env
 
 
@@ -83,10 +85,15 @@ def run_qgis_process(algorithm, params, timeout=600, memory_limit=None):
 
     env = enable_plugin()
     args = [f"{key}={value}" for key, value in params.items()]
-    proc = subprocess.run(["qgis_process", "--json", "run", algorithm, "--", *args],
-                          env=env, capture_output=True, text=True, timeout=timeout,
-                          preexec_fn=limit_memory if memory_limit else None)
+    proc = subprocess.run(
+        ["qgis_process", "--json", "run", algorithm, "--", *args],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        preexec_fn=limit_memory if memory_limit else None,
+    )
     results = {}
     if proc.returncode == 0:
-        results = json.loads(proc.stdout[proc.stdout.index("{"):])["results"]
+        results = json.loads(proc.stdout[proc.stdout.index("{") :])["results"]
     return proc.returncode, results, proc.stderr

@@ -4,6 +4,7 @@ that must be refused before any work (over an input, or two on one path).
 Shared by tests/test_bad_input.py and tests/test_output_safety.py; every case ends in a
 regular expression the user-facing error must match.
 """
+
 import os
 
 import numpy as np
@@ -86,11 +87,17 @@ MESH_CASES = {
     "a folder": ("a folder.ply", _folder, "is a folder"),
     "random bytes .ply": ("random.ply", lambda path: _put(path, _random_bytes(0)), "Cannot read mesh"),
     "random bytes .obj": ("random.obj", lambda path: _put(path, _random_bytes(1)), "no faces"),
-    "truncated .ply": ("truncated.ply", _truncated_ply,
-                       r"header announces 144 vertices and 242 faces, which take at least 3,698 bytes, but the "
-                       r"file holds 3,\d{3} bytes"),
-    "faces past the vertex list": ("past.ply", _past_the_vertex_list,
-                                   r"corrupt: line 2\d: a face refers to vertex 1\d, but the file holds 10 "),
+    "truncated .ply": (
+        "truncated.ply",
+        _truncated_ply,
+        r"header announces 144 vertices and 242 faces, which take at least 3,698 bytes, but the "
+        r"file holds 3,\d{3} bytes",
+    ),
+    "faces past the vertex list": (
+        "past.ply",
+        _past_the_vertex_list,
+        r"corrupt: line 2\d: a face refers to vertex 1\d, but the file holds 10 ",
+    ),
     "NaN coordinates": ("nan.ply", lambda path: _with_bad_coordinate(path, 3, 2, np.nan), "NaN or infinite"),
     "Inf coordinates": ("inf.ply", lambda path: _with_bad_coordinate(path, 5, 0, np.inf), "NaN or infinite"),
     "zero faces": ("points.ply", _no_faces, "no faces"),
@@ -119,64 +126,133 @@ _FOUR_VERTICES = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 1\n"
 _TERA = "1000000000000"
 
 # headers that announce more than their file can hold: a reader would allocate for them (MDAL grew to 24 GB)
-MESH_CASES.update({
-    "PLY claiming 10^12 faces": ("tera-faces.ply", lambda p: _edited(p, "face 242", "face " + _TERA),
-                                 _LIE.format(144, "1,000,000,000,000")),
-    "PLY claiming 2^31 faces": ("giga-faces.ply", lambda p: _edited(p, "face 242", f"face {2**31}"),
-                                _LIE.format(144, "2,147,483,648")),
-    "PLY claiming 10^12 vertices": ("tera-vertices.ply", lambda p: _edited(p, "vertex 144", "vertex " + _TERA),
-                                    _LIE.format("1,000,000,000,000", 242)),
-    "ASCII PLY claiming 10^12 faces": ("tera-ascii.ply", lambda p: _edited(p, "face 242", "face " + _TERA, True),
-                                       _LIE.format(144, "1,000,000,000,000")),
-    "OFF claiming 10^12 faces": ("tera.off", lambda p: _put(p, f"OFF\n4 {_TERA} 0\n0 0 0\n1 0 0\n0 1 0\n"
-                                                              "1 1 0\n3 0 1 2\n".encode()),
-                                 _LIE.format(4, "1,000,000,000,000")),
-    "binary STL claiming 2^32-1 triangles": ("giga.stl", lambda p: _put(p, bytes(80) + b"\xff" * 4 + bytes(500)),
-                                             _LIE.format(0, "4,294,967,295")),
-    "PLY with a negative count": ("negative-count.ply", lambda p: _edited(p, "face 242", "face -242"),
-                                  "gives -242 as the number of face records, which is not a count"),
-    "PLY without end_header": ("no-end.ply", lambda p: _edited(p, "end_header", "end_of_it"), "no end_header line"),
-    "PLY without a format line": ("no-format.ply", lambda p: _edited(p, "format binary_little_endian 1.0\n", ""),
-                                  "no format line"),
-    "PLY with an unknown property type": ("quad-type.ply", lambda p: _edited(p, "double x", "quad x"),
-                                          "'property quad x' is not a property PLY knows"),
-    "PLY vertices without x": ("no-x.ply", lambda p: _edited(p, "double x", "double w"),
-                               r"its vertices have no x, y and z \(their properties: w, y, z\)"),
-})
+MESH_CASES.update(
+    {
+        "PLY claiming 10^12 faces": (
+            "tera-faces.ply",
+            lambda p: _edited(p, "face 242", "face " + _TERA),
+            _LIE.format(144, "1,000,000,000,000"),
+        ),
+        "PLY claiming 2^31 faces": (
+            "giga-faces.ply",
+            lambda p: _edited(p, "face 242", f"face {2**31}"),
+            _LIE.format(144, "2,147,483,648"),
+        ),
+        "PLY claiming 10^12 vertices": (
+            "tera-vertices.ply",
+            lambda p: _edited(p, "vertex 144", "vertex " + _TERA),
+            _LIE.format("1,000,000,000,000", 242),
+        ),
+        "ASCII PLY claiming 10^12 faces": (
+            "tera-ascii.ply",
+            lambda p: _edited(p, "face 242", "face " + _TERA, True),
+            _LIE.format(144, "1,000,000,000,000"),
+        ),
+        "OFF claiming 10^12 faces": (
+            "tera.off",
+            lambda p: _put(p, f"OFF\n4 {_TERA} 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n".encode()),
+            _LIE.format(4, "1,000,000,000,000"),
+        ),
+        "binary STL claiming 2^32-1 triangles": (
+            "giga.stl",
+            lambda p: _put(p, bytes(80) + b"\xff" * 4 + bytes(500)),
+            _LIE.format(0, "4,294,967,295"),
+        ),
+        "PLY with a negative count": (
+            "negative-count.ply",
+            lambda p: _edited(p, "face 242", "face -242"),
+            "gives -242 as the number of face records, which is not a count",
+        ),
+        "PLY without end_header": ("no-end.ply", lambda p: _edited(p, "end_header", "end_of_it"), "no end_header line"),
+        "PLY without a format line": (
+            "no-format.ply",
+            lambda p: _edited(p, "format binary_little_endian 1.0\n", ""),
+            "no format line",
+        ),
+        "PLY with an unknown property type": (
+            "quad-type.ply",
+            lambda p: _edited(p, "double x", "quad x"),
+            "'property quad x' is not a property PLY knows",
+        ),
+        "PLY vertices without x": (
+            "no-x.ply",
+            lambda p: _edited(p, "double x", "double w"),
+            r"its vertices have no x, y and z \(their properties: w, y, z\)",
+        ),
+    }
+)
 
 # records that trimesh reads wrongly, or fails on in numpy's words: each named by its line
-MESH_CASES.update({
-    "binary PLY face past its vertices": ("past-binary.ply", _binary_face_past_the_vertices,
-                                          r"faces refer to vertex 150 \(counting from 0\), past the 144 it holds"),
-    "binary PLY data that does not match": ("mismatch.ply", lambda p: _edited(p, "uchar int", "uchar short"),
-                                            "its binary data does not match the records its header announces"),
-    "PLY ending before its last faces": ("fewer.ply", lambda p: _edited(p, "face 242", "face 250", True),
-                                         "it ends after 242 of the 250 faces its header announces"),
-    "negative face index": ("negative.ply", lambda p: _edited(p, "\n3 15 ", "\n3 -3 ", True),
-                            r"line \d+: a face refers to vertex -3; vertex numbers cannot be negative"),
-    "a word in a face": ("word.ply", lambda p: _edited(p, "\n3 0 ", "\n3 zero ", True),
-                         r"line \d+: 'zero' is not a vertex number"),
-    "a vertex line cut short": ("short-vertex.ply", lambda p: _edited(p, "\n1.0 0.0 ", "\n1.0 ", True),
-                                r"line 11: the record ends after 2 values"),
-    "coordinates near 1e301": ("huge.ply", lambda p: _edited(p, "\n11.0 11.0 ", "\n1.1e301 11.0 ", True),
-                               r"coordinates up to 1.1e\+301: beyond ±1e\+75 the face areas overflow"),
-    "OBJ counting from 0": ("zero-based.obj", lambda p: _put(p, (_FOUR_VERTICES + "f 0 1 2\nf 1 3 2\n").encode()),
-                            "line 5 has a face with vertex number 0, but OBJ numbers vertices from 1"),
-    "OBJ face past the vertices": ("past.obj", lambda p: _put(p, (_FOUR_VERTICES + "f 1 2 3\nf 2 5 3\n").encode()),
-                                   r"line 6: a face refers to vertex 5, but the file holds 4 vertices "
-                                   r"\(numbered from 1\)"),
-    "OBJ vertex of two coordinates": ("flat.obj", lambda p: _put(p, ("v 0 0\n" + _FOUR_VERTICES[8:] +
-                                                                     "f 1 2 3\n").encode()),
-                                      r"line 1: a vertex needs three coordinates \(x y z\), this one has 2"),
-    "OBJ face with a word": ("word.obj", lambda p: _put(p, (_FOUR_VERTICES + "f 1 2 c\n").encode()),
-                             "line 5: 'c' is not a vertex number"),
-    "OFF face list cut short": ("short.off", lambda p: _put(p, b"OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 1\n"
-                                                              b"3 0 1 2\n3 1 3\n"),
-                                "line 8: a list of 3 values holds 2"),
-    "OFF ending before its faces": ("fewer.off", lambda p: _put(p, b"OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n1 1 1\n"
-                                                                  b"3 0 1 2\n3 1 3 2\n"),
-                                    "it ends after 2 of the 5 face records"),
-})
+MESH_CASES.update(
+    {
+        "binary PLY face past its vertices": (
+            "past-binary.ply",
+            _binary_face_past_the_vertices,
+            r"faces refer to vertex 150 \(counting from 0\), past the 144 it holds",
+        ),
+        "binary PLY data that does not match": (
+            "mismatch.ply",
+            lambda p: _edited(p, "uchar int", "uchar short"),
+            "its binary data does not match the records its header announces",
+        ),
+        "PLY ending before its last faces": (
+            "fewer.ply",
+            lambda p: _edited(p, "face 242", "face 250", True),
+            "it ends after 242 of the 250 faces its header announces",
+        ),
+        "negative face index": (
+            "negative.ply",
+            lambda p: _edited(p, "\n3 15 ", "\n3 -3 ", True),
+            r"line \d+: a face refers to vertex -3; vertex numbers cannot be negative",
+        ),
+        "a word in a face": (
+            "word.ply",
+            lambda p: _edited(p, "\n3 0 ", "\n3 zero ", True),
+            r"line \d+: 'zero' is not a vertex number",
+        ),
+        "a vertex line cut short": (
+            "short-vertex.ply",
+            lambda p: _edited(p, "\n1.0 0.0 ", "\n1.0 ", True),
+            r"line 11: the record ends after 2 values",
+        ),
+        "coordinates near 1e301": (
+            "huge.ply",
+            lambda p: _edited(p, "\n11.0 11.0 ", "\n1.1e301 11.0 ", True),
+            r"coordinates up to 1.1e\+301: beyond ±1e\+75 the face areas overflow",
+        ),
+        "OBJ counting from 0": (
+            "zero-based.obj",
+            lambda p: _put(p, (_FOUR_VERTICES + "f 0 1 2\nf 1 3 2\n").encode()),
+            "line 5 has a face with vertex number 0, but OBJ numbers vertices from 1",
+        ),
+        "OBJ face past the vertices": (
+            "past.obj",
+            lambda p: _put(p, (_FOUR_VERTICES + "f 1 2 3\nf 2 5 3\n").encode()),
+            r"line 6: a face refers to vertex 5, but the file holds 4 vertices "
+            r"\(numbered from 1\)",
+        ),
+        "OBJ vertex of two coordinates": (
+            "flat.obj",
+            lambda p: _put(p, ("v 0 0\n" + _FOUR_VERTICES[8:] + "f 1 2 3\n").encode()),
+            r"line 1: a vertex needs three coordinates \(x y z\), this one has 2",
+        ),
+        "OBJ face with a word": (
+            "word.obj",
+            lambda p: _put(p, (_FOUR_VERTICES + "f 1 2 c\n").encode()),
+            "line 5: 'c' is not a vertex number",
+        ),
+        "OFF face list cut short": (
+            "short.off",
+            lambda p: _put(p, b"OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 1\n3 0 1 2\n3 1 3\n"),
+            "line 8: a list of 3 values holds 2",
+        ),
+        "OFF ending before its faces": (
+            "fewer.off",
+            lambda p: _put(p, b"OFF\n4 5 0\n0 0 0\n1 0 0\n0 1 0\n1 1 1\n3 0 1 2\n3 1 3 2\n"),
+            "it ends after 2 of the 5 face records",
+        ),
+    }
+)
 
 
 def build_mesh_cases(folder):
@@ -214,37 +290,88 @@ def _fifo(path):
 
 # outputs that must be refused before any work: {case: (algorithm, parameters from the files, message)}
 OUTPUT_CASES = {
-    "LAS over its own input": ("tinedges:triangulateground",
-                               lambda f: {"INPUT": f["las"], "OUTPUT": f["las"]}, SAME_AS_INPUT),
-    "OBJ over the input OBJ": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["obj"], "EDGES": _gpkg(f["out"]), "OUTPUT_OBJ": f["obj"]}, SAME_AS_INPUT),
-    "DXF over the input PLY": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_DXF": f["ply"]}, SAME_AS_INPUT),
-    "HTML over the input mesh": ("tinedges:anglehistogram", lambda f: {
-        "INPUT": f["ply"], "OUTPUT_HTML": f["ply"]}, SAME_AS_INPUT),
-    "REPORT over the input mesh": ("tinedges:edgehierarchy", lambda f: {
-        "INPUT": f["ply"], "LEVELS": "0.5", "LEVELS_FOLDER": str(f["out"] / "levels"), "EDGES": _gpkg(f["out"]),
-        "SUMMARY": str(f["out"] / "summary.csv"), "REPORT": f["ply"]}, SAME_AS_INPUT),
-    "EDGES = FACES": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "FACES": _gpkg(f["out"])}, TWO_OUTPUTS),
-    "DXF = the EDGES GeoPackage": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_DXF": _gpkg(f["out"])}, TWO_OUTPUTS),
-    "OBJ = the EDGES GeoPackage": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_OBJ": _gpkg(f["out"])}, TWO_OUTPUTS),
-    "HTML = SUMMARY": ("tinedges:anglehistogram", lambda f: {
-        "INPUT": f["ply"], "OUTPUT_HTML": str(f["out"] / "x.csv"), "SUMMARY": str(f["out"] / "x.csv")}, TWO_OUTPUTS),
-    "EDGES = SUMMARY of the hierarchy": ("tinedges:edgehierarchy", lambda f: {
-        "INPUT": f["ply"], "LEVELS": "0.5", "LEVELS_FOLDER": str(f["out"] / "levels"), "EDGES": _gpkg(f["out"]),
-        "SUMMARY": _gpkg(f["out"])}, TWO_OUTPUTS),
-    "a layer of the GeoPackage twice": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["ply"], "EDGES": f"ogr:dbname='{_gpkg(f['out'])}' table=\"a\" (geom)",
-        "FACES": f"ogr:dbname='{_gpkg(f['out'])}' table=\"a\" (geom)"}, TWO_OUTPUTS),
-    "a FIFO as the DXF": ("tinedges:detectedges", lambda f: {
-        "INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_DXF": _fifo(f["out"] / "pipe.dxf")},
-        "not a regular file"),
-    "the level folder is a file": ("tinedges:decimatemesh", lambda f: {
-        "INPUT": f["ply"], "LEVELS": "0.5", "OUTPUT_FOLDER": f["obj"], "TABLE": str(f["out"] / "t.csv")},
-        "is a file, not a folder"),
+    "LAS over its own input": (
+        "tinedges:triangulateground",
+        lambda f: {"INPUT": f["las"], "OUTPUT": f["las"]},
+        SAME_AS_INPUT,
+    ),
+    "OBJ over the input OBJ": (
+        "tinedges:detectedges",
+        lambda f: {"INPUT": f["obj"], "EDGES": _gpkg(f["out"]), "OUTPUT_OBJ": f["obj"]},
+        SAME_AS_INPUT,
+    ),
+    "DXF over the input PLY": (
+        "tinedges:detectedges",
+        lambda f: {"INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_DXF": f["ply"]},
+        SAME_AS_INPUT,
+    ),
+    "HTML over the input mesh": (
+        "tinedges:anglehistogram",
+        lambda f: {"INPUT": f["ply"], "OUTPUT_HTML": f["ply"]},
+        SAME_AS_INPUT,
+    ),
+    "REPORT over the input mesh": (
+        "tinedges:edgehierarchy",
+        lambda f: {
+            "INPUT": f["ply"],
+            "LEVELS": "0.5",
+            "LEVELS_FOLDER": str(f["out"] / "levels"),
+            "EDGES": _gpkg(f["out"]),
+            "SUMMARY": str(f["out"] / "summary.csv"),
+            "REPORT": f["ply"],
+        },
+        SAME_AS_INPUT,
+    ),
+    "EDGES = FACES": (
+        "tinedges:detectedges",
+        lambda f: {"INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "FACES": _gpkg(f["out"])},
+        TWO_OUTPUTS,
+    ),
+    "DXF = the EDGES GeoPackage": (
+        "tinedges:detectedges",
+        lambda f: {"INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_DXF": _gpkg(f["out"])},
+        TWO_OUTPUTS,
+    ),
+    "OBJ = the EDGES GeoPackage": (
+        "tinedges:detectedges",
+        lambda f: {"INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_OBJ": _gpkg(f["out"])},
+        TWO_OUTPUTS,
+    ),
+    "HTML = SUMMARY": (
+        "tinedges:anglehistogram",
+        lambda f: {"INPUT": f["ply"], "OUTPUT_HTML": str(f["out"] / "x.csv"), "SUMMARY": str(f["out"] / "x.csv")},
+        TWO_OUTPUTS,
+    ),
+    "EDGES = SUMMARY of the hierarchy": (
+        "tinedges:edgehierarchy",
+        lambda f: {
+            "INPUT": f["ply"],
+            "LEVELS": "0.5",
+            "LEVELS_FOLDER": str(f["out"] / "levels"),
+            "EDGES": _gpkg(f["out"]),
+            "SUMMARY": _gpkg(f["out"]),
+        },
+        TWO_OUTPUTS,
+    ),
+    "a layer of the GeoPackage twice": (
+        "tinedges:detectedges",
+        lambda f: {
+            "INPUT": f["ply"],
+            "EDGES": f"ogr:dbname='{_gpkg(f['out'])}' table=\"a\" (geom)",
+            "FACES": f"ogr:dbname='{_gpkg(f['out'])}' table=\"a\" (geom)",
+        },
+        TWO_OUTPUTS,
+    ),
+    "a FIFO as the DXF": (
+        "tinedges:detectedges",
+        lambda f: {"INPUT": f["ply"], "EDGES": _gpkg(f["out"]), "OUTPUT_DXF": _fifo(f["out"] / "pipe.dxf")},
+        "not a regular file",
+    ),
+    "the level folder is a file": (
+        "tinedges:decimatemesh",
+        lambda f: {"INPUT": f["ply"], "LEVELS": "0.5", "OUTPUT_FOLDER": f["obj"], "TABLE": str(f["out"] / "t.csv")},
+        "is a file, not a folder",
+    ),
 }
 
 
@@ -259,6 +386,8 @@ def output_case_files(folder):
     out = folder / "out"
     out.mkdir()
     return {"ply": str(ply), "obj": str(obj), "las": str(las), "out": out}
+
+
 def short_faces(path):
     """A usable ASCII PLY whose faces include one of two corners and one of none: both counted, both dropped."""
     vertices, faces = small_terrain()
@@ -282,8 +411,14 @@ def rotated_geotiff(path, rows=20, cols=30, cell=2.0, turn_degrees=30.0, origin=
     from osgeo import gdal, osr
 
     turn = np.radians(turn_degrees)
-    transform = (origin[0], cell * np.cos(turn), cell * np.sin(turn),
-                 origin[1], cell * np.sin(turn), -cell * np.cos(turn))
+    transform = (
+        origin[0],
+        cell * np.cos(turn),
+        cell * np.sin(turn),
+        origin[1],
+        cell * np.sin(turn),
+        -cell * np.cos(turn),
+    )
     heights = (250.0 + 0.01 * np.arange(rows * cols).reshape(rows, cols)).astype(np.float32)
     dataset = gdal.GetDriverByName("GTiff").Create(str(path), cols, rows, 1, gdal.GDT_Float32)
     dataset.SetGeoTransform(transform)
@@ -293,4 +428,3 @@ def rotated_geotiff(path, rows=20, cols=30, cell=2.0, turn_degrees=30.0, origin=
     dataset.GetRasterBand(1).WriteArray(heights)
     dataset = None
     return str(path), transform, heights
-

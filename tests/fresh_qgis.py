@@ -6,6 +6,7 @@ QGIS_CUSTOM_CONFIG_PATH naming the profiles' root:
     python3 tests/fresh_qgis.py install   then the Install button's code path, and canExecute() again
 Prints one JSON object on its last line.
 """
+
 import json
 import os
 import sys
@@ -52,8 +53,11 @@ def main(action):
     app = start_qgis()
     from tin_edge_detection.algorithms import dependencies
 
-    result = {"profile": QgsApplication.qgisSettingsDirPath(), "folder": dependencies.packages_folder(),
-              "before": can_execute()}
+    result = {
+        "profile": QgsApplication.qgisSettingsDirPath(),
+        "folder": dependencies.packages_folder(),
+        "before": can_execute(),
+    }
     if action == "install":
         result["installed"], result["failures"] = install()
         result["after"] = can_execute()

@@ -1,4 +1,5 @@
 """Builders and probes shared by several test modules (test modules do not import each other)."""
+
 import json
 import os
 import stat
@@ -77,8 +78,9 @@ def mesh_and_cloud(folder, mesh, cloud_size, cloud_spacing):
 
     paths = {"mesh": str(folder / "terrain.ply"), "cloud": str(folder / "survey.laz")}
     write_ply(paths["mesh"], *mesh, "EPSG:32632")
-    write_synthetic_las(paths["cloud"], size=cloud_size, spacing=cloud_spacing, origin=(450000.0, 5400000.0),
-                        epsg=32632)
+    write_synthetic_las(
+        paths["cloud"], size=cloud_size, spacing=cloud_spacing, origin=(450000.0, 5400000.0), epsg=32632
+    )
     return paths
 
 
@@ -111,7 +113,9 @@ def direct_pymeshlab(tmp_path, vertices, faces, steps, **common):
     )
     done = subprocess.run(
         [SYSTEM_PYTHON, "-c", script, str(source), str(result), json.dumps(steps), json.dumps(common)],
-        capture_output=True, text=True, env={"PATH": os.environ.get("PATH", ""), "PYTHONPATH": EXT_LIBS},
+        capture_output=True,
+        text=True,
+        env={"PATH": os.environ.get("PATH", ""), "PYTHONPATH": EXT_LIBS},
     )
     assert done.returncode == 0, done.stderr
     with np.load(result) as data:
@@ -144,10 +148,7 @@ def fake_python(folder, name, job_code, check_too=False):
     check = "" if check_too else f'case "$2" in --check) exec "{real}" "$@";; esac\n'
     with open(path, "w") as handle:
         handle.write(
-            "#!/bin/sh\n"
-            f'case "$1" in -c) exec "{real}" "$@";; esac\n'
-            f"{check}"
-            f"exec \"{real}\" -c '{job_code}' \"$@\"\n"
+            f'#!/bin/sh\ncase "$1" in -c) exec "{real}" "$@";; esac\n{check}exec "{real}" -c \'{job_code}\' "$@"\n'
         )
     os.chmod(path, os.stat(path).st_mode | stat.S_IEXEC)
     return path
@@ -237,8 +238,9 @@ def single_run_edges(path, params):
     from tin_edge_detection.core.pointcloud import read_class_points
     from tin_edge_detection.core.triangulate import triangulate
 
-    tin = triangulate(read_class_points(path, params.classes).xyz, max_edge_length=params.max_edge_length,
-                      peel_hull_faces=False)  # as core.tile_job triangulates a tile
+    tin = triangulate(
+        read_class_points(path, params.classes).xyz, max_edge_length=params.max_edge_length, peel_hull_faces=False
+    )  # as core.tile_job triangulates a tile
     table = dihedral_angles(tin.vertices, tin.faces)
     mask = table.select(params.threshold, params.edge_kind)
     ev = table.edge_vertices[mask]

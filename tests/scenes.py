@@ -8,6 +8,7 @@ cut; their ground points come at a chosen density on a jittered scan pattern,
 with height noise, gaps (no ground under vegetation) and at national-grid
 coordinates.
 """
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -47,8 +48,9 @@ class Feature:
         kinks = offsets[np.abs(np.diff(slopes)) > 1e-9]
         if self.radius_from_centre:
             angle = np.linspace(0.0, 2 * np.pi, CIRCLE_VERTICES + 1)
-            return [np.column_stack([self.centre[0] + r * np.cos(angle), self.centre[1] + r * np.sin(angle)])
-                    for r in kinks]
+            return [
+                np.column_stack([self.centre[0] + r * np.cos(angle), self.centre[1] + r * np.sin(angle)]) for r in kinks
+            ]
         u = np.asarray(self.direction, float) / np.hypot(*self.direction)
         normal = np.array([u[1], -u[0]])
         return [_clip(np.asarray(self.centre) + k * normal, u, size) for k in kinks]
@@ -104,12 +106,24 @@ def _benches():
 SCENES = (
     Scene("vineyard terraces", (150.0, 120.0), (0.0, 0.01), (_terraces(),)),
     Scene("quarry benches", (150.0, 150.0), (0.005, 0.0), (_benches(),)),
-    Scene("road embankment", (150.0, 120.0), (0.0, 0.03),
-          (Feature((0.0, 60.0), ((-9.0, 0.0), (-5.0, 2.5), (5.0, 2.5), (9.0, 0.0)), direction=(1.0, 0.1)),)),
-    Scene("road cut", (150.0, 120.0), (0.0, 0.15),
-          (Feature((0.0, 60.0), ((-8.0, 0.0), (-5.0, -3.0), (5.0, -3.0), (8.0, 0.0)), direction=(1.0, 0.0)),)),
-    Scene("stream cut", (150.0, 150.0), (0.02, 0.01),
-          (Feature((75.0, 75.0), ((-4.5, 0.0), (-2.0, -2.0), (2.0, -2.0), (4.5, 0.0)), direction=(1.0, 0.6)),)),
+    Scene(
+        "road embankment",
+        (150.0, 120.0),
+        (0.0, 0.03),
+        (Feature((0.0, 60.0), ((-9.0, 0.0), (-5.0, 2.5), (5.0, 2.5), (9.0, 0.0)), direction=(1.0, 0.1)),),
+    ),
+    Scene(
+        "road cut",
+        (150.0, 120.0),
+        (0.0, 0.15),
+        (Feature((0.0, 60.0), ((-8.0, 0.0), (-5.0, -3.0), (5.0, -3.0), (8.0, 0.0)), direction=(1.0, 0.0)),),
+    ),
+    Scene(
+        "stream cut",
+        (150.0, 150.0),
+        (0.02, 0.01),
+        (Feature((75.0, 75.0), ((-4.5, 0.0), (-2.0, -2.0), (2.0, -2.0), (4.5, 0.0)), direction=(1.0, 0.6)),),
+    ),
 )
 
 

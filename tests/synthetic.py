@@ -2,6 +2,7 @@
 
 It lives with the tests so that the plugin's package does not ship it.
 """
+
 import numpy as np
 
 from tin_edge_detection.core.pointcloud import GEOKEY_PROJECTED, GROUND, HIGH_VEGETATION
@@ -76,8 +77,15 @@ def terrace_quarry_terrain(size=400.0, spacing=2.0, noise=0.05, seed=7):
 
 
 def write_synthetic_las(
-    path, size=400.0, spacing=2.0, jitter=0.3, vegetation_fraction=0.25, noise=0.05,
-    origin=(0.0, 0.0), epsg=None, seed=7,
+    path,
+    size=400.0,
+    spacing=2.0,
+    jitter=0.3,
+    vegetation_fraction=0.25,
+    noise=0.05,
+    origin=(0.0, 0.0),
+    epsg=None,
+    seed=7,
 ):
     """A LAS/LAZ survey of terrace_quarry_terrain: ground (class 2) plus high vegetation (class 5).
 
@@ -90,12 +98,15 @@ def write_synthetic_las(
     ground, _ = terrace_quarry_terrain(size, spacing, noise, seed)
     ground[:, :2] += rng.uniform(-jitter, jitter, (len(ground), 2)) * spacing + np.asarray(origin, float)
     canopy = rng.choice(len(ground), int(round(vegetation_fraction * len(ground))), replace=False)
-    vegetation = ground[canopy] + np.column_stack([
-        rng.uniform(-0.4, 0.4, (len(canopy), 2)) * spacing, rng.uniform(2.0, 15.0, len(canopy)),
-    ])
+    vegetation = ground[canopy] + np.column_stack(
+        [
+            rng.uniform(-0.4, 0.4, (len(canopy), 2)) * spacing,
+            rng.uniform(2.0, 15.0, len(canopy)),
+        ]
+    )
     classes = np.r_[np.full(len(ground), GROUND), np.full(len(vegetation), HIGH_VEGETATION)]
     stored = write_las(path, np.vstack([ground, vegetation]), classes, epsg=epsg)
-    return stored[: len(ground)], stored[len(ground):]
+    return stored[: len(ground)], stored[len(ground) :]
 
 
 def write_las(path, xyz, classification, epsg=None, scale=0.01):
@@ -144,4 +155,3 @@ def rounded_rim(bend_per_node=10.0):
     slope = np.tan(np.radians(bend_per_node * np.clip(x - 10.0, 0.0, 3.0)))  # of the cell column from x - 1 to x
     z = -np.concatenate([[0.0], np.cumsum(slope[1:])])
     return grid_mesh(x, y, np.tile(z, (len(y), 1)))
-

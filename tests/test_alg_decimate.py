@@ -3,6 +3,7 @@
 QGIS is loaded in this process, so pymeshlab only ever runs in children: the
 algorithm's worker, or the independent direct call of test_core_decimate.
 """
+
 import os
 
 import numpy as np
@@ -18,10 +19,10 @@ from tests.helpers import (
     scipy_tin,
     worker_children,
 )
-from tin_edge_detection.core.interpreter import INTERPRETER_SETTING
-from tin_edge_detection.core.cleaning import read_clean_mesh
-from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs, write_ply
 from tests.synthetic import terrace_quarry_terrain
+from tin_edge_detection.core.cleaning import read_clean_mesh
+from tin_edge_detection.core.interpreter import INTERPRETER_SETTING
+from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs, write_ply
 
 KROVAK = "EPSG:5514"
 UTM32 = "EPSG:32632"
@@ -76,17 +77,23 @@ def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, 
     context = QgsProcessingContext()
     context.setProject(QgsProject.instance())
     result = run(
-        {"INPUT": path, "LEVELS": "0.2, 0.2", "OUTPUT_FOLDER": str(tmp_path / "levels"),
-         "TABLE": str(tmp_path / "levels.csv")},
+        {
+            "INPUT": path,
+            "LEVELS": "0.2, 0.2",
+            "OUTPUT_FOLDER": str(tmp_path / "levels"),
+            "TABLE": str(tmp_path / "levels.csv"),
+        },
         context=context,
     )
-    direct = direct_pymeshlab(tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True,
-                              preservenormal=True)
+    direct = direct_pymeshlab(
+        tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True, preservenormal=True
+    )
     counts = [(len(v), len(f)) for v, f in direct]
 
     files = result["LEVEL_FILES"]
-    assert [os.path.basename(f) for f in files] == [f"terrain_level{k}_{n}faces.ply" for k, (_, n) in
-                                                     enumerate(counts, 1)]
+    assert [os.path.basename(f) for f in files] == [
+        f"terrain_level{k}_{n}faces.ply" for k, (_, n) in enumerate(counts, 1)
+    ]
     assert result["LAST_LEVEL"] == files[-1]
     assert (result["LEVEL_COUNT"], result["LAST_VERTICES"], result["LAST_FACES"]) == (2, *counts[-1])
     assert sorted(os.listdir(tmp_path / "levels")) == sorted(os.path.basename(f) for f in files)
@@ -99,21 +106,21 @@ def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, 
         assert layer.isValid() and layer.dataProvider().faceCount() == n_faces
 
     table = QgsVectorLayer(result["TABLE"])
-    assert [f.name() for f in table.fields()] == [
-        "level", "step", "vertices", "faces", "removed_faces", "folded_faces"]
+    assert [f.name() for f in table.fields()] == ["level", "step", "vertices", "faces", "removed_faces", "folded_faces"]
     rows = [[int(a), b, *map(int, rest)] for a, b, *rest in table_rows(table)]
     # the krovak terrain's levels hold no flap, and nothing folds on the original
     assert [row[:4] for row in rows] == [
-        [0, "original", len(vertices), len(faces)], [1, "0.2", *counts[0]], [2, "0.2", *counts[1]]]
+        [0, "original", len(vertices), len(faces)],
+        [1, "0.2", *counts[0]],
+        [2, "0.2", *counts[1]],
+    ]
     assert rows[0][4:] == [0, 0]
     facing_down = [int((np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])[:, 2] < 0).sum()) for v, f in direct]
     assert [row[5] for row in rows[1:]] == facing_down
 
     loads = context.layersToLoadOnCompletion()
     assert list(sorted(loads, key=lambda p: -loads[p].layerSortKey)) == files
-    assert [loads[f].name for f in files] == [
-        f"terrain level {k} ({n:,} faces)" for k, (_, n) in enumerate(counts, 1)
-    ]
+    assert [loads[f].name for f in files] == [f"terrain level {k} ({n:,} faces)" for k, (_, n) in enumerate(counts, 1)]
     loaded = QgsMeshLayer(files[0], "level 1", "mdal")
     loads[files[0]].postProcessor().postProcessLayer(loaded, context, QgsProcessingFeedback())
     assert loaded.crs().authid() == KROVAK
@@ -136,8 +143,10 @@ def test_cancel_kills_the_child_and_leaves_no_output(provider, tmp_path):
     feedback.progressChanged.connect(cancel_once_the_worker_decimates)
     out = tmp_path / "out"
     with pytest.raises(QgsProcessingException, match="^Canceled"):
-        run({"INPUT": path, "LEVELS": "0.2", "OUTPUT_FOLDER": str(out / "levels"), "TABLE": str(out / "table.csv")},
-            feedback=feedback)
+        run(
+            {"INPUT": path, "LEVELS": "0.2", "OUTPUT_FOLDER": str(out / "levels"), "TABLE": str(out / "table.csv")},
+            feedback=feedback,
+        )
     assert killed, "the worker never started"
     assert not any(os.path.exists(f"/proc/{pid}") for pid in killed)
     assert worker_children() == []
@@ -149,8 +158,14 @@ def test_a_child_crash_becomes_a_clean_error(provider, krovak_ply, tmp_path, int
 
     interpreter_setting(fake_python(str(tmp_path), "crashing-python", CRASHING_JOB))
     with pytest.raises(QgsProcessingException, match=r"(?s)SIGABRT.*simulated crash inside pymeshlab"):
-        run({"INPUT": krovak_ply[0], "LEVELS": "0.2", "OUTPUT_FOLDER": str(tmp_path / "levels"),
-             "TABLE": "TEMPORARY_OUTPUT"})
+        run(
+            {
+                "INPUT": krovak_ply[0],
+                "LEVELS": "0.2",
+                "OUTPUT_FOLDER": str(tmp_path / "levels"),
+                "TABLE": "TEMPORARY_OUTPUT",
+            }
+        )
     assert not (tmp_path / "levels").exists()
 
 
@@ -172,8 +187,14 @@ def test_a_corrupt_input_gives_a_clear_message(provider, tmp_path):
     broken = tmp_path / "broken.ply"
     broken.write_bytes(b"ply\nformat binary_little_endian 1.0\nelement vertex 10\n" + os.urandom(64))
     with pytest.raises(QgsProcessingException, match="broken.ply is corrupt: its header has no end_header"):
-        run({"INPUT": str(broken), "LEVELS": "0.2", "OUTPUT_FOLDER": str(tmp_path / "levels"),
-             "TABLE": "TEMPORARY_OUTPUT"})
+        run(
+            {
+                "INPUT": str(broken),
+                "LEVELS": "0.2",
+                "OUTPUT_FOLDER": str(tmp_path / "levels"),
+                "TABLE": "TEMPORARY_OUTPUT",
+            }
+        )
     assert not (tmp_path / "levels").exists()
 
 
@@ -181,8 +202,14 @@ def test_a_bad_level_sequence_is_refused_before_running(provider, krovak_ply, tm
     from qgis.core import QgsProcessingException
 
     with pytest.raises(QgsProcessingException, match=r"Level 2 \('abc'\) is not a number"):
-        run({"INPUT": krovak_ply[0], "LEVELS": "0.2, abc", "OUTPUT_FOLDER": str(tmp_path / "levels"),
-             "TABLE": "TEMPORARY_OUTPUT"})
+        run(
+            {
+                "INPUT": krovak_ply[0],
+                "LEVELS": "0.2, abc",
+                "OUTPUT_FOLDER": str(tmp_path / "levels"),
+                "TABLE": "TEMPORARY_OUTPUT",
+            }
+        )
 
 
 def test_qgis_process_runs_headless(krovak_ply, tmp_path):
@@ -222,7 +249,9 @@ def test_quarry_levels_chain_into_detect_edges_in_a_model(provider, tmp_path):
     model.addChildAlgorithm(decimate)
     detect = QgsProcessingModelChildAlgorithm("tinedges:detectedges")
     detect.setChildId("detect")
-    detect.addParameterSources("INPUT", [QgsProcessingModelChildParameterSource.fromChildOutput("decimate", "LAST_LEVEL")])
+    detect.addParameterSources(
+        "INPUT", [QgsProcessingModelChildParameterSource.fromChildOutput("decimate", "LAST_LEVEL")]
+    )
     detect.addParameterSources("THRESHOLD", [QgsProcessingModelChildParameterSource.fromStaticValue(35.0)])
     # the level as it is, every interior edge counted below (the hull peel would take the scipy TIN's slivers)
     detect.addParameterSources("PEEL_HULL", [QgsProcessingModelChildParameterSource.fromStaticValue(False)])

@@ -1,13 +1,14 @@
 """tinedges:detectedges through processing.run and qgis_process."""
+
 import os
 
 import numpy as np
 import pytest
 
-from tests.conftest import run_qgis_process
 from tests import synthetic
-from tin_edge_detection.core.dihedral import dihedral_angles
+from tests.conftest import run_qgis_process
 from tin_edge_detection.core.cleaning import clean_mesh
+from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.mesh_io import write_ply
 
 UTM32 = "EPSG:32632"
@@ -60,10 +61,16 @@ def test_outputs_are_3d_and_match_the_mesh(provider, terrain_ply, tmp_path):
     from qgis.core import Qgis, QgsVectorLayer
 
     path, vertices, _ = terrain_ply
-    result = run({
-        "INPUT": path, "THRESHOLD": 40.0, "EDGES": str(tmp_path / "e.gpkg"), "FACES": str(tmp_path / "f.gpkg"),
-        "OUTPUT_OBJ": str(tmp_path / "faces.obj"), "OUTPUT_DXF": str(tmp_path / "edges.dxf"),
-    })
+    result = run(
+        {
+            "INPUT": path,
+            "THRESHOLD": 40.0,
+            "EDGES": str(tmp_path / "e.gpkg"),
+            "FACES": str(tmp_path / "f.gpkg"),
+            "OUTPUT_OBJ": str(tmp_path / "faces.obj"),
+            "OUTPUT_DXF": str(tmp_path / "edges.dxf"),
+        }
+    )
     edges = QgsVectorLayer(result["EDGES"])
     assert edges.wkbType() == Qgis.WkbType.LineStringZ
     feature = next(edges.getFeatures())
@@ -94,10 +101,15 @@ def test_breaklines_merge_segments(provider, terrain_ply, tmp_path):
     total_segments = sum(f["segments"] for f in layer.getFeatures())
     assert total_segments == segments["SELECTED_EDGES"]
     assert layer.featureCount() < total_segments / 2
-    long_only = run({
-        "INPUT": path, "THRESHOLD": 30.0, "MERGE_LINES": True, "MIN_LINE_LENGTH": 50.0,
-        "EDGES": str(tmp_path / "long.gpkg"),
-    })
+    long_only = run(
+        {
+            "INPUT": path,
+            "THRESHOLD": 30.0,
+            "MERGE_LINES": True,
+            "MIN_LINE_LENGTH": 50.0,
+            "EDGES": str(tmp_path / "long.gpkg"),
+        }
+    )
     kept = QgsVectorLayer(long_only["EDGES"])
     assert 0 < kept.featureCount() < layer.featureCount()
     assert min(f["length_3d"] for f in kept.getFeatures()) >= 50.0
@@ -129,8 +141,9 @@ def test_layer_input_and_crs_override(provider, terrain_ply, tmp_path):
     assert mesh.isValid()
     QgsProject.instance().addMapLayer(mesh)
     try:
-        result = run({"INPUT": mesh.id(), "THRESHOLD": 30.0, "MESH_CRS": "EPSG:25832",
-                      "EDGES": str(tmp_path / "o.gpkg")})
+        result = run(
+            {"INPUT": mesh.id(), "THRESHOLD": 30.0, "MESH_CRS": "EPSG:25832", "EDGES": str(tmp_path / "o.gpkg")}
+        )
     finally:
         QgsProject.instance().removeMapLayer(mesh.id())
     assert QgsVectorLayer(result["EDGES"]).crs().authid() == "EPSG:25832"
@@ -141,8 +154,14 @@ def test_layer_input_and_crs_override(provider, terrain_ply, tmp_path):
     [
         (lambda d: str(d / "missing.ply"), "not found"),
         (lambda d: _write(d / "garbage.ply", b"\x00\xffnot a mesh" * 100), "Cannot read mesh"),
-        (lambda d: _write(d / "points.ply", b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
-                          b"property float y\nproperty float z\nend_header\n0 0 0\n"), "no faces"),
+        (
+            lambda d: _write(
+                d / "points.ply",
+                b"ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                b"property float y\nproperty float z\nend_header\n0 0 0\n",
+            ),
+            "no faces",
+        ),
         (lambda d: _write(d / "mesh.txt", b"hello"), r"Unsupported mesh format: mesh\.txt\. Use PLY, OBJ"),
         (lambda d: "", "No input mesh"),
     ],
@@ -165,16 +184,16 @@ def test_threshold_outside_range_is_refused(provider, terrain_ply, tmp_path):
 
 
 def test_cancel_leaves_no_output(provider, terrain_ply, tmp_path):
-    from qgis.core import QgsProcessingException, QgsProcessingFeedback
-
     import processing
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 50 else None)
     output = tmp_path / "edges.gpkg"
     with pytest.raises(QgsProcessingException, match="^Canceled"):
-        processing.run("tinedges:detectedges", {"INPUT": terrain_ply[0], "THRESHOLD": 0.0, "EDGES": str(output)},
-                       feedback=feedback)
+        processing.run(
+            "tinedges:detectedges", {"INPUT": terrain_ply[0], "THRESHOLD": 0.0, "EDGES": str(output)}, feedback=feedback
+        )
     assert feedback.isCanceled()
     assert not output.exists()
 
@@ -189,9 +208,7 @@ def test_qgis_process_writes_a_gpkg_that_reopens(provider, terrain_ply, tmp_path
 
     path, vertices, faces = terrain_ply
     output = tmp_path / "edges Rača.gpkg"
-    code, results, stderr = run_qgis_process(
-        "tinedges:detectedges", {"INPUT": path, "THRESHOLD": 35, "EDGES": output}
-    )
+    code, results, stderr = run_qgis_process("tinedges:detectedges", {"INPUT": path, "THRESHOLD": 35, "EDGES": output})
     assert code == 0, stderr
     _, selected = core_counts(vertices, faces, 35.0)
     assert results["SELECTED_EDGES"] == selected
@@ -201,9 +218,8 @@ def test_qgis_process_writes_a_gpkg_that_reopens(provider, terrain_ply, tmp_path
 
 
 def test_every_algorithm_dialog_opens(provider, qgis_iface):
-    from qgis.gui import QgsBrowserGuiModel
-
     import processing
+    from qgis.gui import QgsBrowserGuiModel
 
     browser = QgsBrowserGuiModel()
     qgis_iface.browserModel = lambda: browser
@@ -242,6 +258,8 @@ def test_hysteresis_follows_a_fading_rim_and_leaves_a_weak_bump(provider, tmp_pa
     assert single["SELECTED_EDGES"] == int((table.angle_deg > 20.0).sum())
     assert both["SELECTED_EDGES"] == int((rim & (table.angle_deg > 10.0)).sum()) > single["SELECTED_EDGES"]
     assert int((table.angle_deg > 10.0).sum()) > both["SELECTED_EDGES"]  # the bump's edges stay out
+
+
 def test_generalised_breaklines_keep_each_line_and_its_ends(provider, terrain_ply, tmp_path):
     from qgis.core import QgsVectorLayer
 
@@ -255,8 +273,9 @@ def test_generalised_breaklines_keep_each_line_and_its_ends(provider, terrain_pl
     for feature in simple.getFeatures():
         points = list(feature.geometry().vertices())
         before = raw_lines[feature["line_id"]]
-        assert [(p.x(), p.y(), p.z()) for p in (points[0], points[-1])] == \
-            [(p.x(), p.y(), p.z()) for p in (before[0], before[-1])]
+        assert [(p.x(), p.y(), p.z()) for p in (points[0], points[-1])] == [
+            (p.x(), p.y(), p.z()) for p in (before[0], before[-1])
+        ]
         dropped += len(before) - len(points)
     assert dropped > 0
 

@@ -1,4 +1,5 @@
 """tinedges:evaluateedges: known lines give known completeness, correctness, quality, per level."""
+
 import pytest
 
 BUFFER = 0.5
@@ -26,10 +27,14 @@ def line_layer(name, rows, with_level=True):
 @pytest.fixture()
 def layers():
     reference = line_layer("reference", [(None, "LineString (0 0, 60 0, 100 0)")], with_level=False)
-    detected = line_layer("detected", [
-        (1, "LineString (0 0.3, 50 0.3)"), (1, "LineString (0 10, 50 10)"),  # half found, half false
-        (2, "MultiLineString ((0 -0.3, 40 -0.3), (40 -0.3, 100 -0.3))"),  # all found, 0.3 off
-    ])
+    detected = line_layer(
+        "detected",
+        [
+            (1, "LineString (0 0.3, 50 0.3)"),
+            (1, "LineString (0 10, 50 10)"),  # half found, half false
+            (2, "MultiLineString ((0 -0.3, 40 -0.3), (40 -0.3, 100 -0.3))"),  # all found, 0.3 off
+        ],
+    )
     return detected, reference
 
 
@@ -38,10 +43,16 @@ def test_each_level_is_measured_on_its_own(provider, layers, tmp_path):
     from qgis.core import QgsVectorLayer
 
     detected, reference = layers
-    result = processing.run("tinedges:evaluateedges", {
-        "DETECTED": detected, "REFERENCE": reference, "BUFFER": BUFFER, "LEVEL_FIELD": "level",
-        "TABLE": str(tmp_path / "evaluation.csv"),
-    })
+    result = processing.run(
+        "tinedges:evaluateedges",
+        {
+            "DETECTED": detected,
+            "REFERENCE": reference,
+            "BUFFER": BUFFER,
+            "LEVEL_FIELD": "level",
+            "TABLE": str(tmp_path / "evaluation.csv"),
+        },
+    )
     step = BUFFER / 4
     assert result["CORRECTNESS"] == 0.5  # level 1
     assert result["COMPLETENESS"] == pytest.approx(0.504, abs=step / 100)
@@ -50,8 +61,10 @@ def test_each_level_is_measured_on_its_own(provider, layers, tmp_path):
     rows = {f["level"]: f for f in QgsVectorLayer(result["TABLE"]).getFeatures()}
     assert sorted(rows) == ["1", "2"]
     second = rows["2"]
-    assert [float(second[name]) for name in ("detected_length", "reference_length", "completeness", "correctness",
-                                             "quality")] == [100.0, 100.0, 1.0, 1.0, 1.0]
+    assert [
+        float(second[name])
+        for name in ("detected_length", "reference_length", "completeness", "correctness", "quality")
+    ] == [100.0, 100.0, 1.0, 1.0, 1.0]
     assert float(second["rms_offset"]) == pytest.approx(0.3)
 
 
@@ -59,9 +72,15 @@ def test_without_a_level_field_all_lines_count_together(provider, layers):
     import processing
 
     detected, reference = layers
-    result = processing.run("tinedges:evaluateedges", {
-        "DETECTED": detected, "REFERENCE": reference, "BUFFER": BUFFER, "LEVEL_FIELD": "",
-        "TABLE": "TEMPORARY_OUTPUT",
-    })
+    result = processing.run(
+        "tinedges:evaluateedges",
+        {
+            "DETECTED": detected,
+            "REFERENCE": reference,
+            "BUFFER": BUFFER,
+            "LEVEL_FIELD": "",
+            "TABLE": "TEMPORARY_OUTPUT",
+        },
+    )
     assert result["CORRECTNESS"] == 150 / 200 and result["COMPLETENESS"] == 1.0
     assert [f["level"] for f in result["TABLE"].getFeatures()] == ["all"]

@@ -1,12 +1,13 @@
 """tinedges:edgehierarchy: persistence on terrain with known rims, agreement with the single algorithms."""
+
 import collections
 import csv
 import os
 
 import pytest
 
-from tests.conftest import run_qgis_process, shared_sample
 from tests import synthetic
+from tests.conftest import run_qgis_process, shared_sample
 from tin_edge_detection.core.hierarchy import level_colour
 from tin_edge_detection.core.mesh_io import write_ply
 
@@ -28,11 +29,18 @@ def hierarchy(provider, terraces, tmp_path_factory):
     import processing
 
     folder = tmp_path_factory.mktemp("hierarchy")
-    result = processing.run("tinedges:edgehierarchy", {
-        "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD": 15.0, "LEVELS_FOLDER": str(folder / "levels"),
-        "EDGES": str(folder / "edges.gpkg"), "SUMMARY": str(folder / "summary.csv"),
-        "REPORT": str(folder / "report.html"),
-    })
+    result = processing.run(
+        "tinedges:edgehierarchy",
+        {
+            "INPUT": terraces[0],
+            "LEVELS": LEVELS,
+            "THRESHOLD": 15.0,
+            "LEVELS_FOLDER": str(folder / "levels"),
+            "EDGES": str(folder / "edges.gpkg"),
+            "SUMMARY": str(folder / "summary.csv"),
+            "REPORT": str(folder / "report.html"),
+        },
+    )
     return result, folder
 
 
@@ -108,10 +116,17 @@ def test_summary_matches_detect_edges_on_every_level(hierarchy, terraces):
 def test_suggested_thresholds_follow_each_level(provider, terraces, tmp_path):
     import processing
 
-    result = processing.run("tinedges:edgehierarchy", {
-        "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD_MODE": 1, "LEVELS_FOLDER": str(tmp_path / "levels"),
-        "EDGES": "TEMPORARY_OUTPUT", "SUMMARY": str(tmp_path / "summary.csv"),
-    })
+    result = processing.run(
+        "tinedges:edgehierarchy",
+        {
+            "INPUT": terraces[0],
+            "LEVELS": LEVELS,
+            "THRESHOLD_MODE": 1,
+            "LEVELS_FOLDER": str(tmp_path / "levels"),
+            "EDGES": "TEMPORARY_OUTPUT",
+            "SUMMARY": str(tmp_path / "summary.csv"),
+        },
+    )
     rows = read_summary(result["SUMMARY"])
     files = level_files(tmp_path / "levels")
     assert len(files) == len(rows) == 3
@@ -121,14 +136,20 @@ def test_suggested_thresholds_follow_each_level(provider, terraces, tmp_path):
 
 
 def test_edges_are_styled_by_level_in_2d_and_3d(provider, terraces, tmp_path):
+    import processing
     from qgis.core import QgsCategorizedSymbolRenderer, QgsMeshLayer, QgsProject
 
-    import processing
-
-    result = processing.runAndLoadResults("tinedges:edgehierarchy", {
-        "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD": 15.0, "LEVELS_FOLDER": str(tmp_path / "levels"),
-        "EDGES": str(tmp_path / "edges.gpkg"), "SUMMARY": "TEMPORARY_OUTPUT",
-    })
+    result = processing.runAndLoadResults(
+        "tinedges:edgehierarchy",
+        {
+            "INPUT": terraces[0],
+            "LEVELS": LEVELS,
+            "THRESHOLD": 15.0,
+            "LEVELS_FOLDER": str(tmp_path / "levels"),
+            "EDGES": str(tmp_path / "edges.gpkg"),
+            "SUMMARY": "TEMPORARY_OUTPUT",
+        },
+    )
     project = QgsProject.instance()
     try:
         edges = [layer for layer in project.mapLayers().values() if layer.source().startswith(result["EDGES"])][0]
@@ -153,19 +174,34 @@ def test_cancel_stops_the_run_and_the_child(provider, terraces, tmp_path):
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 20 else None)
     with pytest.raises(QgsProcessingException, match="^Canceled"):
-        processing.run("tinedges:edgehierarchy", {
-            "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD": 15.0, "LEVELS_FOLDER": str(tmp_path / "levels"),
-            "EDGES": str(tmp_path / "edges.gpkg"), "SUMMARY": str(tmp_path / "summary.csv"),
-        }, feedback=feedback)
+        processing.run(
+            "tinedges:edgehierarchy",
+            {
+                "INPUT": terraces[0],
+                "LEVELS": LEVELS,
+                "THRESHOLD": 15.0,
+                "LEVELS_FOLDER": str(tmp_path / "levels"),
+                "EDGES": str(tmp_path / "edges.gpkg"),
+                "SUMMARY": str(tmp_path / "summary.csv"),
+            },
+            feedback=feedback,
+        )
     assert feedback.isCanceled()
     assert not (tmp_path / "edges.gpkg").exists() and not (tmp_path / "summary.csv").exists()
 
 
 def test_qgis_process_runs_the_hierarchy(provider, terraces, tmp_path):
-    code, results, stderr = run_qgis_process("tinedges:edgehierarchy", {
-        "INPUT": terraces[0], "LEVELS": LEVELS, "THRESHOLD": 15, "LEVELS_FOLDER": tmp_path / "levels",
-        "EDGES": tmp_path / "edges.gpkg", "SUMMARY": tmp_path / "summary.csv",
-    })
+    code, results, stderr = run_qgis_process(
+        "tinedges:edgehierarchy",
+        {
+            "INPUT": terraces[0],
+            "LEVELS": LEVELS,
+            "THRESHOLD": 15,
+            "LEVELS_FOLDER": tmp_path / "levels",
+            "EDGES": tmp_path / "edges.gpkg",
+            "SUMMARY": tmp_path / "summary.csv",
+        },
+    )
     assert code == 0, stderr
     assert results["LEVEL_COUNT"] == 3
     rows = read_summary(tmp_path / "summary.csv")
@@ -182,18 +218,26 @@ def test_quarry_hierarchy_matches_the_single_algorithms(provider, tmp_path):
     vertices, faces = scipy_tin(shared_sample("isprs_samp53_quarry_utm32.laz"))
     path = str(tmp_path / "quarry.ply")
     write_ply(path, vertices, faces, "EPSG:32632")
-    result = processing.run("tinedges:edgehierarchy", {
-        "INPUT": path, "LEVELS": "1000000, 0.2, 0.2, 0.2", "THRESHOLD": 35.0,
-        "LEVELS_FOLDER": str(tmp_path / "levels"), "EDGES": "TEMPORARY_OUTPUT",
-        "SUMMARY": str(tmp_path / "summary.csv"),
-    })
+    result = processing.run(
+        "tinedges:edgehierarchy",
+        {
+            "INPUT": path,
+            "LEVELS": "1000000, 0.2, 0.2, 0.2",
+            "THRESHOLD": 35.0,
+            "LEVELS_FOLDER": str(tmp_path / "levels"),
+            "EDGES": "TEMPORARY_OUTPUT",
+            "SUMMARY": str(tmp_path / "summary.csv"),
+        },
+    )
     rows = read_summary(result["SUMMARY"])
     assert len(rows) == result["LEVEL_COUNT"] == 4
     files = level_files(tmp_path / "levels")
     above = []
     for row, level_path in zip(rows, files):
-        single = processing.run("tinedges:detectedges", {"INPUT": level_path, "THRESHOLD": 35.0,
-                                                         "PEEL_HULL": False, "EDGES": "TEMPORARY_OUTPUT"})
+        single = processing.run(
+            "tinedges:detectedges",
+            {"INPUT": level_path, "THRESHOLD": 35.0, "PEEL_HULL": False, "EDGES": "TEMPORARY_OUTPUT"},
+        )
         assert int(row["edges_above"]) == single["SELECTED_EDGES"]
         assert int(row["interior_edges"]) == single["INTERIOR_EDGES"]
         above.append(single["SELECTED_EDGES"])

@@ -1,4 +1,5 @@
 """tinedges:anglehistogram through processing.run, a model and qgis_process."""
+
 import html.parser
 import json
 import subprocess
@@ -6,11 +7,11 @@ import subprocess
 import numpy as np
 import pytest
 
-from tests.conftest import qgis_process_env, run_qgis_process, shared_sample
 from tests import synthetic
+from tests.conftest import qgis_process_env, run_qgis_process, shared_sample
+from tin_edge_detection.core.cleaning import read_clean_mesh
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.histogram import analyse_angles
-from tin_edge_detection.core.cleaning import read_clean_mesh
 from tin_edge_detection.core.mesh_io import write_obj, write_ply
 
 LEVEL_NAMES = ("terrain.ply", "coarse.obj", "coarser.stl")
@@ -51,8 +52,9 @@ def detect(path, threshold):
     """detectedges on the mesh as the histogram measures it: the hull peel off."""
     import processing
 
-    return processing.run("tinedges:detectedges", {"INPUT": path, "THRESHOLD": threshold, "PEEL_HULL": False,
-                                                   "EDGES": "TEMPORARY_OUTPUT"})
+    return processing.run(
+        "tinedges:detectedges", {"INPUT": path, "THRESHOLD": threshold, "PEEL_HULL": False, "EDGES": "TEMPORARY_OUTPUT"}
+    )
 
 
 def features(layer):
@@ -77,10 +79,15 @@ class Figures(html.parser.HTMLParser):
 def test_levels_tables_and_counts_agree_with_detect_edges(provider, levels, tmp_path):
     from qgis.core import QgsVectorLayer
 
-    result = run({
-        "INPUT": levels, "THRESHOLD": 30.0, "OUTPUT_HTML": str(tmp_path / "report.html"),
-        "BINS": str(tmp_path / "bins.gpkg"), "SUMMARY": str(tmp_path / "summary.gpkg"),
-    })
+    result = run(
+        {
+            "INPUT": levels,
+            "THRESHOLD": 30.0,
+            "OUTPUT_HTML": str(tmp_path / "report.html"),
+            "BINS": str(tmp_path / "bins.gpkg"),
+            "SUMMARY": str(tmp_path / "summary.gpkg"),
+        }
+    )
     assert result["LEVELS"] == 3
     bins = features(QgsVectorLayer(result["BINS"]))
     summary = features(QgsVectorLayer(result["SUMMARY"]))
@@ -112,8 +119,9 @@ def test_levels_tables_and_counts_agree_with_detect_edges(provider, levels, tmp_
 
 
 def test_without_a_threshold_the_first_levels_suggestion_is_counted(provider, levels, tmp_path):
-    otsu = run({"INPUT": levels[:2], "METHOD": 1, "OUTPUT_HTML": str(tmp_path / "otsu.html"),
-                "SUMMARY": "TEMPORARY_OUTPUT"})
+    otsu = run(
+        {"INPUT": levels[:2], "METHOD": 1, "OUTPUT_HTML": str(tmp_path / "otsu.html"), "SUMMARY": "TEMPORARY_OUTPUT"}
+    )
     angles, _ = core_angles(levels[0])
     assert otsu["SUGGESTED_THRESHOLD"] == otsu["SUGGESTED_OTSU"] == otsu["THRESHOLD_USED"]
     assert otsu["PERCENT_ABOVE"] == 100.0 * (angles > otsu["THRESHOLD_USED"]).sum() / len(angles)
@@ -133,10 +141,15 @@ def test_mesh_layers_and_files_mix_and_the_figure_is_written(provider, levels, t
     assert layer.isValid()
     QgsProject.instance().addMapLayer(layer)
     try:
-        result = run({
-            "INPUT": [layer.id(), levels[2]], "THRESHOLD": 35.0, "OUTPUT_HTML": str(tmp_path / "r.html"),
-            "OUTPUT_IMAGE": str(tmp_path / "figure.svg"), "SUMMARY": "TEMPORARY_OUTPUT",
-        })
+        result = run(
+            {
+                "INPUT": [layer.id(), levels[2]],
+                "THRESHOLD": 35.0,
+                "OUTPUT_HTML": str(tmp_path / "r.html"),
+                "OUTPUT_IMAGE": str(tmp_path / "figure.svg"),
+                "SUMMARY": "TEMPORARY_OUTPUT",
+            }
+        )
     finally:
         QgsProject.instance().removeMapLayer(layer.id())
     assert [row["mesh"] for row in features(result["SUMMARY"])] == ["terrain.ply", "coarser.stl"]
@@ -144,6 +157,7 @@ def test_mesh_layers_and_files_mix_and_the_figure_is_written(provider, levels, t
 
 
 def test_a_model_feeds_the_suggestion_into_detect_edges(provider, levels, tmp_path):
+    import processing
     from qgis.core import (
         QgsProcessingModelAlgorithm,
         QgsProcessingModelChildAlgorithm,
@@ -151,8 +165,6 @@ def test_a_model_feeds_the_suggestion_into_detect_edges(provider, levels, tmp_pa
         QgsProcessingModelOutput,
         QgsVectorLayer,
     )
-
-    import processing
 
     static = QgsProcessingModelChildParameterSource.fromStaticValue
     model = QgsProcessingModelAlgorithm("histogram then edges", "tests")
@@ -164,9 +176,9 @@ def test_a_model_feeds_the_suggestion_into_detect_edges(provider, levels, tmp_pa
     edges = QgsProcessingModelChildAlgorithm("tinedges:detectedges")
     edges.setChildId("edges")
     edges.addParameterSources("INPUT", [static(levels[0])])
-    edges.addParameterSources("THRESHOLD", [
-        QgsProcessingModelChildParameterSource.fromChildOutput("histogram", "SUGGESTED_THRESHOLD")
-    ])
+    edges.addParameterSources(
+        "THRESHOLD", [QgsProcessingModelChildParameterSource.fromChildOutput("histogram", "SUGGESTED_THRESHOLD")]
+    )
     output = QgsProcessingModelOutput("edges", "Edges")
     output.setChildId("edges")
     output.setChildOutputName("EDGES")
@@ -198,9 +210,18 @@ def _single_triangle(path):
         (lambda d, p: {"INPUT": None}, "No input meshes"),
         (lambda d, p: {"INPUT": [p[0], str(d / "missing.ply")]}, "not found"),
         (lambda d, p: {"INPUT": [_write(d / "notes.txt", b"hello")]}, "Unsupported mesh format"),
-        (lambda d, p: {"INPUT": [_write(d / "points.ply", b"ply\nformat ascii 1.0\nelement vertex 1\n"
-                                        b"property float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n")]},
-         "no faces"),
+        (
+            lambda d, p: {
+                "INPUT": [
+                    _write(
+                        d / "points.ply",
+                        b"ply\nformat ascii 1.0\nelement vertex 1\n"
+                        b"property float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n",
+                    )
+                ]
+            },
+            "no faces",
+        ),
         (lambda d, p: {"INPUT": [_single_triangle(d / "one.ply")]}, "no interior edges"),
         (lambda d, p: {"BIN_WIDTH": 0.0}, "bin width must be a positive"),
         (lambda d, p: {"BIN_WIDTH": -2.0}, "bin width must be a positive"),
@@ -243,12 +264,19 @@ def test_qgis_process_runs_several_levels_headless(provider, levels, tmp_path):
     # INPUT repeated once per level, as qgis_process takes a list
     repeated = tmp_path / "repeated.html"
     args = [f"INPUT={path}" for path in levels] + [
-        "THRESHOLD=30", f"OUTPUT_HTML={repeated}", f"OUTPUT_IMAGE={tmp_path / 'figure.png'}",
+        "THRESHOLD=30",
+        f"OUTPUT_HTML={repeated}",
+        f"OUTPUT_IMAGE={tmp_path / 'figure.png'}",
     ]
-    proc = subprocess.run(["qgis_process", "--json", "run", "tinedges:anglehistogram", "--", *args],
-                          env=qgis_process_env(), capture_output=True, text=True, timeout=600)
+    proc = subprocess.run(
+        ["qgis_process", "--json", "run", "tinedges:anglehistogram", "--", *args],
+        env=qgis_process_env(),
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert proc.returncode == 0, proc.stderr
-    again = json.loads(proc.stdout[proc.stdout.index("{"):])["results"]
+    again = json.loads(proc.stdout[proc.stdout.index("{") :])["results"]
     assert again["LEVELS"] == 3
     assert again["PERCENT_ABOVE"] == results["PERCENT_ABOVE"] == detect(levels[0], 30.0)["SELECTED_PERCENT"]
     assert Figures(repeated.read_text(encoding="utf-8")).figures == ["level", "level", "level", "overlay"]
@@ -262,10 +290,15 @@ def test_quarry_sample_report_and_percent_match_detect_edges(provider, tmp_path)
     vertices, faces = scipy_tin(shared_sample("isprs_samp53_quarry_utm32.laz"))
     mesh = str(tmp_path / "quarry.ply")
     write_ply(mesh, vertices, faces, "EPSG:32632")
-    result = run({
-        "INPUT": [mesh], "THRESHOLD": 30.0, "OUTPUT_HTML": str(tmp_path / "quarry.html"),
-        "OUTPUT_IMAGE": str(tmp_path / "quarry.png"), "SUMMARY": "TEMPORARY_OUTPUT",
-    })
+    result = run(
+        {
+            "INPUT": [mesh],
+            "THRESHOLD": 30.0,
+            "OUTPUT_HTML": str(tmp_path / "quarry.html"),
+            "OUTPUT_IMAGE": str(tmp_path / "quarry.png"),
+            "SUMMARY": "TEMPORARY_OUTPUT",
+        }
+    )
     edges = detect(mesh, 30.0)
     assert result["PERCENT_ABOVE"] == edges["SELECTED_PERCENT"]
     row = features(result["SUMMARY"])[0]

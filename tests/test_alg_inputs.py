@@ -1,11 +1,15 @@
 """The input parameters as a desktop user meets them: required, preselected, pickable files, sane CRS."""
+
 import pytest
 
 from tests.corpus import small_terrain
 from tin_edge_detection.core.mesh_io import write_obj, write_ply
 
-REQUIRED_MESH_INPUTS = [("tinedges:detectedges", "INPUT"), ("tinedges:decimatemesh", "INPUT"),
-                        ("tinedges:anglehistogram", "INPUT")]
+REQUIRED_MESH_INPUTS = [
+    ("tinedges:detectedges", "INPUT"),
+    ("tinedges:decimatemesh", "INPUT"),
+    ("tinedges:anglehistogram", "INPUT"),
+]
 POINT_CLOUD_INPUTS = [("tinedges:triangulateground", "INPUT"), ("tinedges:edgehierarchy", "POINT_CLOUD")]
 
 
@@ -71,7 +75,8 @@ def test_a_mesh_layer_in_the_project_is_preselected(provider, tmp_path):
     QgsProject.instance().addMapLayer(layer)
     try:
         wrapper = QgsGui.processingGuiRegistry().createParameterWidgetWrapper(
-            definition("tinedges:detectedges", "INPUT"), QgsProcessingGui.WidgetType.Standard)
+            definition("tinedges:detectedges", "INPUT"), QgsProcessingGui.WidgetType.Standard
+        )
         widget = wrapper.createWrappedWidget(QgsProcessingContext())
         assert widget is not None
         assert wrapper.parameterValue() == layer.id()
@@ -90,9 +95,8 @@ def test_an_obj_file_runs_through_the_required_input(provider, tmp_path):
 
 @pytest.mark.parametrize("project_crs", ["EPSG:4326", None])
 def test_results_keep_the_mesh_crs_when_the_project_is_geographic_or_unset(provider, tmp_path, project_crs):
-    from qgis.core import QgsProcessingFeedback, QgsVectorLayer
-
     import processing
+    from qgis.core import QgsProcessingFeedback, QgsVectorLayer
 
     path = utm_terrain(str(tmp_path / "terrain.ply"))
     context = project_context(project_crs)
@@ -102,9 +106,13 @@ def test_results_keep_the_mesh_crs_when_the_project_is_geographic_or_unset(provi
         def pushInfo(self, text):  # noqa: N802 (QGIS API name)
             messages.append(text)
 
-    for algorithm, extra in (("tinedges:detectedges", {}),
-                             ("tinedges:edgehierarchy", {"LEVELS": "0.5", "LEVELS_FOLDER": str(tmp_path / "lv"),
-                                                         "SUMMARY": "TEMPORARY_OUTPUT"})):
+    for algorithm, extra in (
+        ("tinedges:detectedges", {}),
+        (
+            "tinedges:edgehierarchy",
+            {"LEVELS": "0.5", "LEVELS_FOLDER": str(tmp_path / "lv"), "SUMMARY": "TEMPORARY_OUTPUT"},
+        ),
+    ):
         edges = str(tmp_path / f"{algorithm.split(':')[1]}.gpkg")
         processing.run(algorithm, {"INPUT": path, "EDGES": edges, **extra}, context=context, feedback=Recorder())
         layer = QgsVectorLayer(edges)
@@ -115,24 +123,26 @@ def test_results_keep_the_mesh_crs_when_the_project_is_geographic_or_unset(provi
 
 
 def test_a_projected_project_crs_still_receives_the_results(provider, tmp_path):
+    import processing
     from qgis.core import QgsVectorLayer
 
-    import processing
-
     path = utm_terrain(str(tmp_path / "terrain.ply"))
-    result = processing.run("tinedges:detectedges", {"INPUT": path, "EDGES": str(tmp_path / "e.gpkg")},
-                            context=project_context("EPSG:25832"))
+    result = processing.run(
+        "tinedges:detectedges",
+        {"INPUT": path, "EDGES": str(tmp_path / "e.gpkg")},
+        context=project_context("EPSG:25832"),
+    )
     assert QgsVectorLayer(result["EDGES"]).crs().authid() == "EPSG:25832"
 
 
 def test_a_mesh_without_crs_is_not_labelled_with_a_geographic_project_crs(provider, tmp_path):
-    from qgis.core import QgsVectorLayer
-
     import processing
+    from qgis.core import QgsVectorLayer
 
     path = str(tmp_path / "terrain.obj")
     write_obj(path, *small_terrain())
-    result = processing.run("tinedges:detectedges", {"INPUT": path, "EDGES": str(tmp_path / "e.gpkg")},
-                            context=project_context("EPSG:4326"))
+    result = processing.run(
+        "tinedges:detectedges", {"INPUT": path, "EDGES": str(tmp_path / "e.gpkg")}, context=project_context("EPSG:4326")
+    )
     crs = QgsVectorLayer(result["EDGES"]).crs()  # a GeoPackage reads "no CRS" back as undefined, not EPSG:4326
     assert crs.authid() == "" and "Undefined" in crs.description()

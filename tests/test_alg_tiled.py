@@ -1,4 +1,5 @@
 """tinedges:tiledworkflow: one region layer from 2x2 tiles, equal to the core's per-tile results, and failures."""
+
 import csv
 import json
 import os
@@ -17,13 +18,34 @@ def tiled(provider, tmp_path_factory):
     folder = tmp_path_factory.mktemp("tiled")
     paths = split_las(shared_sample(IGN), str(folder))
     vpc = folder / "region.vpc"  # the tiles by a virtual point cloud whose features give no proj:bbox
-    vpc.write_text(json.dumps({"type": "FeatureCollection", "features": [
-        {"type": "Feature", "id": os.path.basename(p), "properties": {},
-         "assets": {"data": {"href": os.path.basename(p), "roles": ["data"]}}} for p in paths]}))
-    result = processing.run("tinedges:tiledworkflow", {
-        "INPUT": str(vpc), "LEVELS": "0.2", "WORKERS": 2, "OUTPUT_FOLDER": str(folder / "results"),
-        "WRITE_MESHES": True, "EDGES": str(folder / "edges.gpkg"), "SUMMARY": str(folder / "summary.csv"),
-    })
+    vpc.write_text(
+        json.dumps(
+            {
+                "type": "FeatureCollection",
+                "features": [
+                    {
+                        "type": "Feature",
+                        "id": os.path.basename(p),
+                        "properties": {},
+                        "assets": {"data": {"href": os.path.basename(p), "roles": ["data"]}},
+                    }
+                    for p in paths
+                ],
+            }
+        )
+    )
+    result = processing.run(
+        "tinedges:tiledworkflow",
+        {
+            "INPUT": str(vpc),
+            "LEVELS": "0.2",
+            "WORKERS": 2,
+            "OUTPUT_FOLDER": str(folder / "results"),
+            "WRITE_MESHES": True,
+            "EDGES": str(folder / "edges.gpkg"),
+            "SUMMARY": str(folder / "summary.csv"),
+        },
+    )
     return result, folder, paths
 
 
@@ -34,7 +56,15 @@ def test_the_region_layer_reopens_with_every_tiles_edges_and_fields(tiled):
     layer = QgsVectorLayer(result["EDGES"], "edges", "ogr")
     assert layer.isValid() and layer.crs().authid() == "EPSG:2154"
     assert [f.name() for f in layer.fields()][1:] == [
-        "tile", "level", "angle_deg", "convexity", "face_a", "face_b", "length_3d", "persistence"]
+        "tile",
+        "level",
+        "angle_deg",
+        "convexity",
+        "face_a",
+        "face_b",
+        "length_3d",
+        "persistence",
+    ]
     assert layer.featureCount() == result["EDGE_COUNT"]
     rows = list(csv.DictReader(open(folder / "summary.csv", newline="", encoding="utf-8")))
     assert [r["tile"] for r in rows] == ["tile_0_0", "tile_0_1", "tile_1_0", "tile_1_1"]
@@ -62,31 +92,40 @@ def test_level_one_of_the_region_is_the_single_runs_detection(tiled):
 
 
 def test_a_failed_tile_ends_the_run_with_its_name_and_no_layer(provider, tmp_path):
+    import laspy
     import processing
     from qgis.core import QgsProcessingException
-
-    import laspy
 
     paths = split_las(shared_sample(IGN), str(tmp_path))
     unclassified = laspy.read(paths[3])
     unclassified.classification[:] = 1  # no ground point left in this tile: it fails, its neighbours do not
     unclassified.write(paths[3])
-    with pytest.raises(QgsProcessingException,
-                       match=r"1 of 4 tiles failed; nothing was merged\. tile_1_1: tile_1_1.laz has no point of class 2"):
-        processing.run("tinedges:tiledworkflow", {
-            "INPUT": ";".join(paths), "OUTPUT_FOLDER": str(tmp_path / "results"),
-            "EDGES": str(tmp_path / "edges.gpkg"), "SUMMARY": str(tmp_path / "summary.csv"),
-        })
+    with pytest.raises(
+        QgsProcessingException,
+        match=r"1 of 4 tiles failed; nothing was merged\. tile_1_1: tile_1_1.laz has no point of class 2",
+    ):
+        processing.run(
+            "tinedges:tiledworkflow",
+            {
+                "INPUT": ";".join(paths),
+                "OUTPUT_FOLDER": str(tmp_path / "results"),
+                "EDGES": str(tmp_path / "edges.gpkg"),
+                "SUMMARY": str(tmp_path / "summary.csv"),
+            },
+        )
     assert not (tmp_path / "edges.gpkg").exists()
     assert (tmp_path / "results" / MANIFEST).exists()
 
 
-@pytest.mark.parametrize("settings, message", [
-    ({"INPUT": ""}, "No tiles were given"),
-    ({"LEVELS": "0.2, x"}, "Level 2 ('x') is not a number"),
-    ({"CLASSES": "2, ground"}, "Point classes must be whole numbers"),
-    ({"SCHEDULER": "host:8786"}, "must look like tcp://host:8786"),
-])
+@pytest.mark.parametrize(
+    "settings, message",
+    [
+        ({"INPUT": ""}, "No tiles were given"),
+        ({"LEVELS": "0.2, x"}, "Level 2 ('x') is not a number"),
+        ({"CLASSES": "2, ground"}, "Point classes must be whole numbers"),
+        ({"SCHEDULER": "host:8786"}, "must look like tcp://host:8786"),
+    ],
+)
 def test_bad_settings_are_refused_in_words_before_any_tile_runs(provider, tmp_path, settings, message):
     from qgis.core import QgsApplication, QgsProcessingContext
 
@@ -108,7 +147,14 @@ def test_tile_paths_holding_semicolons_are_read_whole(provider, tmp_path):
     paths = split_las(whole, str(folder))
     for given in (";".join(paths), str(folder)):
         out = tmp_path / f"out{len(given)}"
-        result = processing.run("tinedges:tiledworkflow", {
-            "INPUT": given, "WORKERS": 1, "OUTPUT_FOLDER": str(out / "results"),
-            "EDGES": str(out / "edges.gpkg"), "SUMMARY": str(out / "summary.csv")})
+        result = processing.run(
+            "tinedges:tiledworkflow",
+            {
+                "INPUT": given,
+                "WORKERS": 1,
+                "OUTPUT_FOLDER": str(out / "results"),
+                "EDGES": str(out / "edges.gpkg"),
+                "SUMMARY": str(out / "summary.csv"),
+            },
+        )
         assert result["TILES"] == 4 and result["EDGE_COUNT"] > 0

@@ -1,4 +1,5 @@
 """tinedges:decimatemesh and tinedges:edgehierarchy in tiles: the choice, its reason in the log, the levels."""
+
 import numpy as np
 import pytest
 
@@ -32,16 +33,21 @@ def logged_run(algorithm, params):
 
 
 def boundary_points(vertices, faces):
-    edges, counts = np.unique(np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1), axis=0,
-                              return_counts=True)
+    edges, counts = np.unique(np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1), axis=0, return_counts=True)
     return {tuple(p) for p in vertices[np.unique(edges[counts == 1])].tolist()}
 
 
 def test_decimatemesh_in_tiles_says_so_and_reaches_the_targets(provider, terrain_ply, tmp_path):
-    result, log = logged_run("tinedges:decimatemesh", {
-        "INPUT": terrain_ply, "LEVELS": "2500, 0.5", "DECIMATION": TILES,
-        "OUTPUT_FOLDER": str(tmp_path / "levels"), "TABLE": "TEMPORARY_OUTPUT",
-    })
+    result, log = logged_run(
+        "tinedges:decimatemesh",
+        {
+            "INPUT": terrain_ply,
+            "LEVELS": "2500, 0.5",
+            "DECIMATION": TILES,
+            "OUTPUT_FOLDER": str(tmp_path / "levels"),
+            "TABLE": "TEMPORARY_OUTPUT",
+        },
+    )
     assert "Decimating in tiles: tiles were asked for" in log
     assert any(line.endswith("at once") and "tiles (" in line for line in log)
     levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
@@ -50,17 +56,30 @@ def test_decimatemesh_in_tiles_says_so_and_reaches_the_targets(provider, terrain
 
 
 def test_decimatemesh_says_why_it_makes_a_single_pass(provider, terrain_ply, tmp_path):
-    _, log = logged_run("tinedges:decimatemesh", {
-        "INPUT": terrain_ply, "LEVELS": "0.8", "DECIMATION": TILES,
-        "OUTPUT_FOLDER": str(tmp_path / "levels"), "TABLE": "TEMPORARY_OUTPUT",
-    })
+    _, log = logged_run(
+        "tinedges:decimatemesh",
+        {
+            "INPUT": terrain_ply,
+            "LEVELS": "0.8",
+            "DECIMATION": TILES,
+            "OUTPUT_FOLDER": str(tmp_path / "levels"),
+            "TABLE": "TEMPORARY_OUTPUT",
+        },
+    )
     assert "Decimating in a single pass: the first level keeps 80% of the faces, too many for tiles to pay" in log
 
 
 def test_edgehierarchy_hands_the_choice_to_the_decimation(provider, terrain_ply, tmp_path):
-    result, log = logged_run("tinedges:edgehierarchy", {
-        "INPUT": terrain_ply, "LEVELS": "2500, 0.5", "DECIMATION": TILES,
-        "LEVELS_FOLDER": str(tmp_path / "levels"), "EDGES": "TEMPORARY_OUTPUT", "SUMMARY": "TEMPORARY_OUTPUT",
-    })
+    result, log = logged_run(
+        "tinedges:edgehierarchy",
+        {
+            "INPUT": terrain_ply,
+            "LEVELS": "2500, 0.5",
+            "DECIMATION": TILES,
+            "LEVELS_FOLDER": str(tmp_path / "levels"),
+            "EDGES": "TEMPORARY_OUTPUT",
+            "SUMMARY": "TEMPORARY_OUTPUT",
+        },
+    )
     assert "Decimating in tiles: tiles were asked for" in log
     assert result["LEVEL_COUNT"] == 2

@@ -1,4 +1,5 @@
 """tinedges:triangulateground through processing.run, the modeler and qgis_process."""
+
 import os
 
 import numpy as np
@@ -6,9 +7,9 @@ import pytest
 
 from tests.conftest import run_qgis_process, shared_sample
 from tests.helpers import SJTSK
+from tests.synthetic import write_las, write_synthetic_las
 from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs
 from tin_edge_detection.core.pointcloud import read_class_points
-from tests.synthetic import write_las, write_synthetic_las
 from tin_edge_detection.core.triangulate import triangulate
 
 
@@ -76,8 +77,9 @@ def test_many_points_are_triangulated_on_two_cores(provider, survey, tmp_path, m
     for threshold in (0, 10**9):  # split, then one process
         monkeypatch.setattr(triangulate_module, "SPLIT_MIN_POINTS", threshold)
         monkeypatch.setattr(triangulate_ground, "SPLIT_MIN_POINTS", threshold)
-        outputs[threshold] = read_mesh(run({"INPUT": path, "OUTPUT": str(tmp_path / f"tin{threshold}.ply")},
-                                           feedback=Recorder())["OUTPUT"])
+        outputs[threshold] = read_mesh(
+            run({"INPUT": path, "OUTPUT": str(tmp_path / f"tin{threshold}.ply")}, feedback=Recorder())["OUTPUT"]
+        )
         assert (triangulate_module.TWO_CORES in messages) == (threshold == 0)
         messages.clear()
     (split_vertices, split_faces), (one_vertices, one_faces) = outputs[0], outputs[10**9]
@@ -90,9 +92,8 @@ def test_many_points_are_triangulated_on_two_cores(provider, survey, tmp_path, m
 
 
 def test_crs_reaches_the_loaded_mesh_layer_and_the_ply(provider, survey, tmp_path):
-    from qgis.core import QgsMapLayerType, QgsProject
-
     import processing
+    from qgis.core import QgsMapLayerType, QgsProject
 
     output = str(tmp_path / "loaded.ply")
     result = processing.runAndLoadResults("tinedges:triangulateground", {"INPUT": survey[0], "OUTPUT": output})
@@ -118,8 +119,9 @@ def test_options_reach_the_core(provider, tmp_path):
     ground = xyz[classes == 2]
     for index, rule in enumerate(("lowest", "highest", "first")):
         tin = triangulate(ground, duplicates=rule, max_edge_length=3.0)
-        result = run({"INPUT": path, "DUPLICATES": index, "MAX_EDGE_LENGTH": 3.0,
-                      "OUTPUT": str(tmp_path / f"{rule}.ply")})
+        result = run(
+            {"INPUT": path, "DUPLICATES": index, "MAX_EDGE_LENGTH": 3.0, "OUTPUT": str(tmp_path / f"{rule}.ply")}
+        )
         assert result["POINTS_KEPT"] == len(ground)
         assert result["DUPLICATES_MERGED"] == tin.merged_duplicates > 0
         assert result["LONG_FACES_REMOVED"] == tin.long_faces_removed > 0
@@ -168,8 +170,9 @@ def test_vector_points_with_z_geometry_or_field(provider, survey, tmp_path):
 
     heights = ground.copy()
     heights[7, 2] = np.nan  # no height: skipped
-    by_field = run({"POINTS": _point_layer(heights, with_z=False), "Z_FIELD": "height",
-                    "OUTPUT": str(tmp_path / "f.ply")})
+    by_field = run(
+        {"POINTS": _point_layer(heights, with_z=False), "Z_FIELD": "height", "OUTPUT": str(tmp_path / "f.ply")}
+    )
     assert by_field["POINTS_READ"] == 400 and by_field["POINTS_KEPT"] == 399
     assert by_field["FACES"] == len(triangulate(np.delete(ground, 7, axis=0)).faces)
 
@@ -231,8 +234,10 @@ def test_dem_cells_become_vertices_and_nodata_is_skipped(provider, tmp_path):
         (lambda d, s: {"INPUT": _vegetation_only(d)}, r"no point of class 2 \(ground\)"),
         (lambda d, s: {"INPUT": s, "EXTENT": "0,10,0,10 [EPSG:5514]"}, "misses the data"),
         (lambda d, s: {"DEM": _geotiff(d / "empty.tif", np.full((6, 7), -9999.0, np.float32))}, "All 42 cells"),
-        (lambda d, s: {"DEM": _geotiff(d / "dem.tif", np.ones((6, 7), np.float32)), "EXTENT": "0,1,0,1 [EPSG:5514]"},
-         "misses the cells"),
+        (
+            lambda d, s: {"DEM": _geotiff(d / "dem.tif", np.ones((6, 7), np.float32)), "EXTENT": "0,1,0,1 [EPSG:5514]"},
+            "misses the cells",
+        ),
         (lambda d, s: {"POINTS": _point_layer(np.ones((3, 3)), with_z=False)}, "no Z values"),
         (lambda d, s: {"INPUT": str(d / "absent.laz")}, "is not one"),
         (lambda d, s: {}, "exactly one input"),
@@ -291,14 +296,13 @@ def test_tin_chains_into_edge_detection(provider, survey, tmp_path):
 
 
 def test_tin_chains_in_the_modeler(provider, survey, tmp_path):
+    import processing
     from qgis.core import (
         QgsProcessingModelAlgorithm,
         QgsProcessingModelChildAlgorithm,
         QgsProcessingModelChildParameterSource,
         QgsProcessingModelOutput,
     )
-
-    import processing
 
     model = QgsProcessingModelAlgorithm("ground to edges", "tests")
     triangulation = QgsProcessingModelChildAlgorithm("tinedges:triangulateground")
@@ -367,8 +371,9 @@ def test_real_dem_window_matches_scipy_delaunay(provider, tmp_path):
     x0, y0 = left + 300.0, top - 400.0
     window = dataset.GetRasterBand(1).ReadAsArray(300, 300, 150, 100)
     nodata = dataset.GetRasterBand(1).GetNoDataValue()
-    result = run({"DEM": path, "EXTENT": f"{x0},{x0 + 150 * cell},{y0},{y0 + 100 * cell}",
-                  "OUTPUT": str(tmp_path / "dem.ply")})
+    result = run(
+        {"DEM": path, "EXTENT": f"{x0},{x0 + 150 * cell},{y0},{y0 + 100 * cell}", "OUTPUT": str(tmp_path / "dem.ply")}
+    )
     assert result["POINTS_READ"] == 150 * 100
     assert result["VERTICES"] == int((window != np.float32(nodata)).sum())
     vertices, faces = read_mesh(result["OUTPUT"])

@@ -2,6 +2,7 @@
 
 Each case must give its clear message, leave no output behind and keep what was there.
 """
+
 import os
 import re
 
@@ -10,7 +11,13 @@ import pytest
 
 from tests.conftest import run_qgis_process
 from tests.corpus import (
-    MESH_CASES, build_mesh_cases, las_claiming, non_manifold_fan, rotated_geotiff, short_faces, small_terrain,
+    MESH_CASES,
+    build_mesh_cases,
+    las_claiming,
+    non_manifold_fan,
+    rotated_geotiff,
+    short_faces,
+    small_terrain,
 )
 from tin_edge_detection.core.mesh_io import write_ply
 
@@ -28,8 +35,12 @@ def mesh_run(algorithm, source, out):
         "tinedges:detectedges": {"EDGES": "edges.gpkg", "OUTPUT_DXF": "edges.dxf"},
         "tinedges:anglehistogram": {"OUTPUT_HTML": "report.html", "SUMMARY": "summary.csv"},
         "tinedges:decimatemesh": {"LEVELS": "0.5", "OUTPUT_FOLDER": "levels", "TABLE": "levels.csv"},
-        "tinedges:edgehierarchy": {"LEVELS": "0.5", "LEVELS_FOLDER": "hierarchy", "EDGES": "all.gpkg",
-                                   "SUMMARY": "all.csv"},
+        "tinedges:edgehierarchy": {
+            "LEVELS": "0.5",
+            "LEVELS_FOLDER": "hierarchy",
+            "EDGES": "all.gpkg",
+            "SUMMARY": "all.csv",
+        },
     }[algorithm]
     joined = {k: (v if k == "LEVELS" else os.path.join(out, v)) for k, v in params.items()}
     return {"INPUT": source, **joined}
@@ -41,9 +52,8 @@ ALGORITHMS = ["tinedges:detectedges", "tinedges:anglehistogram", "tinedges:decim
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
 @pytest.mark.parametrize("case", sorted(MESH_CASES))
 def test_processing_run_refuses_the_case_cleanly(provider, tmp_path, cases, algorithm, case):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     source, message = cases[case]
     with pytest.raises(QgsProcessingException, match=message):
@@ -65,9 +75,8 @@ def test_qgis_process_refuses_every_case_cleanly(provider, tmp_path, cases, algo
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
 def test_a_failed_run_keeps_the_existing_output(provider, tmp_path, cases, algorithm):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     params = mesh_run(algorithm, cases["truncated .ply"][0], tmp_path)
     existing = [v for k, v in params.items() if k not in ("INPUT", "LEVELS") and os.path.splitext(v)[1]]
@@ -94,9 +103,8 @@ def test_paths_with_spaces_and_slovak_letters_work(provider, tmp_path, algorithm
 
 
 def test_an_output_that_cannot_be_created_is_a_clear_error(provider, tmp_path):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     source = str(tmp_path / "terrain.ply")
     write_ply(source, *small_terrain())
@@ -109,9 +117,8 @@ def test_an_output_that_cannot_be_created_is_a_clear_error(provider, tmp_path):
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
 def test_faces_of_fewer_than_three_corners_are_dropped_and_counted(provider, tmp_path, algorithm):
-    from qgis.core import QgsProcessingFeedback
-
     import processing
+    from qgis.core import QgsProcessingFeedback
 
     messages = []
 
@@ -134,9 +141,8 @@ def test_qgis_process_counts_faces_of_fewer_than_three_corners(provider, tmp_pat
 
 
 def test_a_non_manifold_fan_is_measured_and_counted(provider, tmp_path):
-    from qgis.core import QgsProcessingFeedback
-
     import processing
+    from qgis.core import QgsProcessingFeedback
 
     messages = []
 
@@ -145,16 +151,19 @@ def test_a_non_manifold_fan_is_measured_and_counted(provider, tmp_path):
             messages.append(text)
 
     source = non_manifold_fan(str(tmp_path / "fan.ply"))
-    result = processing.run("tinedges:detectedges", {"INPUT": source, "THRESHOLD": 30.0,
-                                                     "EDGES": str(tmp_path / "e.gpkg")}, feedback=Recorder())
+    result = processing.run(
+        "tinedges:detectedges",
+        {"INPUT": source, "THRESHOLD": 30.0, "EDGES": str(tmp_path / "e.gpkg")},
+        feedback=Recorder(),
+    )
     assert result["SELECTED_EDGES"] > 0
     assert any("1 edges are shared by more than two faces" in m for m in messages)
 
 
 def test_a_point_cloud_in_degrees_is_refused(provider, tmp_path):
+    import processing
     from qgis.core import QgsProcessingException
 
-    import processing
     from tests.synthetic import write_synthetic_las
 
     cloud = str(tmp_path / "wgs84.laz")
@@ -166,9 +175,8 @@ def test_a_point_cloud_in_degrees_is_refused(provider, tmp_path):
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
 def test_a_mesh_in_degrees_is_refused(provider, tmp_path, algorithm):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     source = str(tmp_path / "wgs84.ply")
     vertices, faces = small_terrain()
@@ -198,9 +206,9 @@ def test_broken_point_clouds_are_refused_through_qgis_process(provider, tmp_path
 
 
 def test_a_las_header_that_promises_more_points_than_it_holds(provider, tmp_path):
+    import processing
     from qgis.core import QgsProcessingException
 
-    import processing
     from tests.synthetic import write_synthetic_las
 
     cloud = tmp_path / "short.las"
@@ -213,9 +221,8 @@ def test_a_las_header_that_promises_more_points_than_it_holds(provider, tmp_path
 
 
 def test_a_las_header_that_announces_fewer_points_than_the_file_holds(provider, tmp_path):
-    from qgis.core import QgsProcessingFeedback
-
     import processing
+    from qgis.core import QgsProcessingFeedback
 
     warnings = []
 
@@ -224,8 +231,9 @@ def test_a_las_header_that_announces_fewer_points_than_the_file_holds(provider, 
             warnings.append(text)
 
     cloud = las_claiming(str(tmp_path / "claims-100.las"), 100)
-    result = processing.run("tinedges:triangulateground", {"INPUT": cloud, "OUTPUT": str(tmp_path / "tin.ply")},
-                            feedback=Recorder())
+    result = processing.run(
+        "tinedges:triangulateground", {"INPUT": cloud, "OUTPUT": str(tmp_path / "tin.ply")}, feedback=Recorder()
+    )
     assert result["POINTS_READ"] == 2101
     assert "The file's header announces 100 points, but the file holds 2,101: all 2,101 were read" in warnings
 
@@ -233,19 +241,26 @@ def test_a_las_header_that_announces_fewer_points_than_the_file_holds(provider, 
 @pytest.mark.parametrize(
     "runner, extension, message",
     [
-        ("processing.run", "las", r"announces 1,000,000,000,000 points of 30 bytes, but the file holds 2,101 \(63,483 "),
+        (
+            "processing.run",
+            "las",
+            r"announces 1,000,000,000,000 points of 30 bytes, but the file holds 2,101 \(63,483 ",
+        ),
         ("qgis_process", "las", r"announces 1,000,000,000,000 points of 30 bytes, but the file holds 2,101 \(63,483 "),
         # each chunk of 50,000 points starts with a whole point of 30 bytes
-        ("processing.run", "laz", r"announces 1,000,000,000,000 points, but a LAZ file of ([\d,]+) bytes holds "
-                                  r"[\d,]+ at the most"),
+        (
+            "processing.run",
+            "laz",
+            r"announces 1,000,000,000,000 points, but a LAZ file of ([\d,]+) bytes holds "
+            r"[\d,]+ at the most",
+        ),
     ],
 )
 def test_a_las_header_that_announces_a_trillion_points_is_refused_up_front(
     provider, tmp_path, runner, extension, message
 ):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     cloud = las_claiming(str(tmp_path / f"claims-a-trillion.{extension}"), 10**12)
     params = {"INPUT": cloud, "OUTPUT": str(tmp_path / "tin.ply")}  # not "needs 600 GiB of memory"
@@ -261,6 +276,7 @@ def test_a_las_header_that_announces_a_trillion_points_is_refused_up_front(
 @pytest.mark.parametrize("runner", ["processing.run", "qgis_process"])
 def test_a_rotated_dem_gives_its_cells_and_no_phantom_corners(provider, tmp_path, runner):
     import processing
+
     from tin_edge_detection.core.mesh_io import read_mesh
 
     # QGIS shows it resampled on its bounding box: 36 × 32 cells, 552 of them outside the raster and 0

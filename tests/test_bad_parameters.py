@@ -3,6 +3,7 @@
 NaN and infinite numbers, face counts MeshLab cannot count, CRSs QGIS does not know, point clouds given
 to mesh algorithms; and names that used to break a run: ';' in paths, '$' in file names, very fine bins.
 """
+
 import os
 import re
 
@@ -14,8 +15,7 @@ from tests.corpus import small_terrain
 from tests.helpers import mesh_and_cloud
 from tin_edge_detection.core.mesh_io import write_obj, write_ply
 
-MESH_ALGORITHMS = ("tinedges:detectedges", "tinedges:anglehistogram", "tinedges:decimatemesh",
-                   "tinedges:edgehierarchy")
+MESH_ALGORITHMS = ("tinedges:detectedges", "tinedges:anglehistogram", "tinedges:decimatemesh", "tinedges:edgehierarchy")
 
 
 @pytest.fixture(scope="module")
@@ -41,7 +41,12 @@ def params(algorithm, inputs, folder, **changes):
     if algorithm == "tinedges:anglehistogram":
         source = [source]
     levels = {"LEVELS": "0.5"} if algorithm in ("tinedges:decimatemesh", "tinedges:edgehierarchy") else {}
-    return {"INPUT": source, **levels, **{k: os.path.join(str(folder), v) for k, v in OUTPUTS[algorithm].items()}, **changes}
+    return {
+        "INPUT": source,
+        **levels,
+        **{k: os.path.join(str(folder), v) for k, v in OUTPUTS[algorithm].items()},
+        **changes,
+    }
 
 
 def number_parameters(algorithm):
@@ -74,21 +79,23 @@ def test_the_cases_cover_every_number_parameter(provider):
 
 @pytest.mark.parametrize("algorithm, name, value", NUMBER_CASES)
 def test_non_finite_numbers_are_refused(provider, inputs, tmp_path, algorithm, name, value):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     with pytest.raises(QgsProcessingException, match=f"must be a finite number, not {value}"):
         processing.run(algorithm, params(algorithm, inputs, tmp_path, **{name: value}))
     assert os.listdir(tmp_path) == []
 
 
-@pytest.mark.parametrize("algorithm, name, text", [
-    ("tinedges:detectedges", "MIN_LINE_LENGTH", "nan"),
-    ("tinedges:edgehierarchy", "TOLERANCE", "nan"),
-    ("tinedges:triangulateground", "MAX_EDGE_LENGTH", "nan"),
-    ("tinedges:decimatemesh", "QUALITY_THRESHOLD", "inf"),
-])
+@pytest.mark.parametrize(
+    "algorithm, name, text",
+    [
+        ("tinedges:detectedges", "MIN_LINE_LENGTH", "nan"),
+        ("tinedges:edgehierarchy", "TOLERANCE", "nan"),
+        ("tinedges:triangulateground", "MAX_EDGE_LENGTH", "nan"),
+        ("tinedges:decimatemesh", "QUALITY_THRESHOLD", "inf"),
+    ],
+)
 def test_non_finite_numbers_are_refused_by_qgis_process(provider, inputs, tmp_path, algorithm, name, text):
     run = params(algorithm, inputs, tmp_path, **{name: text})
     code, _, stderr = run_qgis_process(algorithm, run)
@@ -98,9 +105,8 @@ def test_non_finite_numbers_are_refused_by_qgis_process(provider, inputs, tmp_pa
 
 @pytest.mark.parametrize("algorithm", ["tinedges:decimatemesh", "tinedges:edgehierarchy"])
 def test_face_counts_past_32_bits_are_refused(provider, inputs, tmp_path, algorithm):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     run = params(algorithm, inputs, tmp_path, LEVELS="3000000000")
     with pytest.raises(QgsProcessingException, match="at most 2,147,483,647"):
@@ -113,9 +119,8 @@ def test_face_counts_past_32_bits_are_refused(provider, inputs, tmp_path, algori
 @pytest.mark.parametrize("crs", ["EPSG:999999", "no such reference system"])
 @pytest.mark.parametrize("algorithm", ["tinedges:detectedges", "tinedges:decimatemesh"])
 def test_an_unknown_mesh_crs_is_refused(provider, inputs, tmp_path, algorithm, crs):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     run = params(algorithm, inputs, tmp_path, MESH_CRS=crs)
     with pytest.raises(QgsProcessingException, match=f"'{crs}' is not a coordinate reference system QGIS knows"):
@@ -126,20 +131,19 @@ def test_an_unknown_mesh_crs_is_refused(provider, inputs, tmp_path, algorithm, c
 
 
 def test_a_known_mesh_crs_still_overrides(provider, inputs, tmp_path):
+    import processing
     from qgis.core import QgsVectorLayer
 
-    import processing
-
-    result = processing.run("tinedges:detectedges", params("tinedges:detectedges", inputs, tmp_path,
-                                                           MESH_CRS="EPSG:5514"))
+    result = processing.run(
+        "tinedges:detectedges", params("tinedges:detectedges", inputs, tmp_path, MESH_CRS="EPSG:5514")
+    )
     assert QgsVectorLayer(result["EDGES"]).crs().authid() == "EPSG:5514"
 
 
 @pytest.mark.parametrize("algorithm", MESH_ALGORITHMS)
 def test_a_point_cloud_given_as_a_mesh_says_which_algorithm_takes_it(provider, inputs, tmp_path, algorithm):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     cloud = inputs["cloud"]
     run = params(algorithm, inputs, tmp_path, INPUT=[cloud] if algorithm == "tinedges:anglehistogram" else cloud)
@@ -153,9 +157,16 @@ def test_a_point_cloud_given_as_a_mesh_says_which_algorithm_takes_it(provider, i
 
 
 def test_a_point_cloud_run_logs_no_layer_loading_noise(provider, inputs, tmp_path):
-    code, _, stderr = run_qgis_process("tinedges:edgehierarchy", {
-        "POINT_CLOUD": inputs["cloud"], "LEVELS": "0.5", "LEVELS_FOLDER": tmp_path / "levels",
-        "EDGES": tmp_path / "edges.gpkg", "SUMMARY": tmp_path / "summary.csv"})
+    code, _, stderr = run_qgis_process(
+        "tinedges:edgehierarchy",
+        {
+            "POINT_CLOUD": inputs["cloud"],
+            "LEVELS": "0.5",
+            "LEVELS_FOLDER": tmp_path / "levels",
+            "EDGES": tmp_path / "edges.gpkg",
+            "SUMMARY": tmp_path / "summary.csv",
+        },
+    )
     assert code == 0, stderr[-500:]
     assert not re.search(r"\[OGR\]|Cannot open|Unable to load mesh", stderr), stderr[-500:]
 
@@ -163,19 +174,22 @@ def test_a_point_cloud_run_logs_no_layer_loading_noise(provider, inputs, tmp_pat
 def test_obj_levels_are_read_by_core_without_qgis_trying_them(provider, tmp_path):
     obj = str(tmp_path / "terrain.obj")
     write_obj(obj, *small_terrain())
-    for algorithm, run in (("tinedges:anglehistogram", {"INPUT": obj, "OUTPUT_HTML": tmp_path / "report.html"}),
-                           ("tinedges:detectedges", {"INPUT": obj, "EDGES": tmp_path / "edges.gpkg"})):
+    for algorithm, run in (
+        ("tinedges:anglehistogram", {"INPUT": obj, "OUTPUT_HTML": tmp_path / "report.html"}),
+        ("tinedges:detectedges", {"INPUT": obj, "EDGES": tmp_path / "edges.gpkg"}),
+    ):
         code, _, stderr = run_qgis_process(algorithm, run)
         assert code == 0 and "Unable to load mesh" not in stderr, stderr[-500:]
 
 
-
-@pytest.mark.parametrize("algorithm, name, message", [
-    ("tinedges:detectedges", "INPUT", r"Unsupported mesh format: notes.txt\. Use PLY, OBJ, STL or OFF"),
-    ("tinedges:triangulateground", "INPUT", r"must be a LAS, LAZ or COPC file; .*notes.txt is not one"),
-])
-def test_a_file_of_another_kind_is_refused_by_name_without_qgis_trying_it(provider, tmp_path, algorithm, name,
-                                                                          message):
+@pytest.mark.parametrize(
+    "algorithm, name, message",
+    [
+        ("tinedges:detectedges", "INPUT", r"Unsupported mesh format: notes.txt\. Use PLY, OBJ, STL or OFF"),
+        ("tinedges:triangulateground", "INPUT", r"must be a LAS, LAZ or COPC file; .*notes.txt is not one"),
+    ],
+)
+def test_a_file_of_another_kind_is_refused_by_name_without_qgis_trying_it(provider, tmp_path, algorithm, name, message):
     notes = tmp_path / "notes.txt"
     notes.write_text("not a mesh, not a point cloud")
     out = tmp_path / "out"
@@ -195,13 +209,22 @@ def test_paths_with_semicolons_go_through_the_hierarchy(provider, tmp_path):
     source = str(folder / "terrain;a.ply")
     write_ply(source, *small_terrain(), "EPSG:32632")
     levels = folder / "levels;1"
-    result = processing.run("tinedges:edgehierarchy", {
-        "INPUT": source, "LEVELS": "0.5, 0.5", "LEVELS_FOLDER": str(levels),
-        "EDGES": str(folder / "edges.gpkg"), "SUMMARY": str(folder / "summary.csv")})
+    result = processing.run(
+        "tinedges:edgehierarchy",
+        {
+            "INPUT": source,
+            "LEVELS": "0.5, 0.5",
+            "LEVELS_FOLDER": str(levels),
+            "EDGES": str(folder / "edges.gpkg"),
+            "SUMMARY": str(folder / "summary.csv"),
+        },
+    )
     assert result["LEVEL_COUNT"] == 2
     names = sorted(os.listdir(levels))
     assert [re.sub(r"\d+faces", "#faces", name) for name in names] == [
-        "terrain;a_level1_#faces.ply", "terrain;a_level2_#faces.ply"]
+        "terrain;a_level1_#faces.ply",
+        "terrain;a_level2_#faces.ply",
+    ]
 
 
 def test_level_files_with_semicolons_reach_the_histogram(provider, tmp_path):
@@ -211,19 +234,23 @@ def test_level_files_with_semicolons_reach_the_histogram(provider, tmp_path):
     folder.mkdir()
     source = str(folder / "terrain;1.ply")
     write_ply(source, *small_terrain(), "EPSG:32632")
-    decimated = processing.run("tinedges:decimatemesh", {
-        "INPUT": source, "LEVELS": "0.5, 0.5", "OUTPUT_FOLDER": str(folder / "levels;x"),
-        "TABLE": "TEMPORARY_OUTPUT"})
+    decimated = processing.run(
+        "tinedges:decimatemesh",
+        {"INPUT": source, "LEVELS": "0.5, 0.5", "OUTPUT_FOLDER": str(folder / "levels;x"), "TABLE": "TEMPORARY_OUTPUT"},
+    )
     files = decimated["LEVEL_FILES"]
     assert len(files) == 2 and all(os.path.isfile(path) for path in files)
-    as_list = processing.run("tinedges:anglehistogram", {"INPUT": [source, *files],
-                                                          "OUTPUT_HTML": str(tmp_path / "list.html")})
+    as_list = processing.run(
+        "tinedges:anglehistogram", {"INPUT": [source, *files], "OUTPUT_HTML": str(tmp_path / "list.html")}
+    )
     # the ';'-joined string of older models still reads as the three files
-    joined = processing.run("tinedges:anglehistogram", {"INPUT": ";".join([source, *files]),
-                                                         "OUTPUT_HTML": str(tmp_path / "joined.html")})
+    joined = processing.run(
+        "tinedges:anglehistogram", {"INPUT": ";".join([source, *files]), "OUTPUT_HTML": str(tmp_path / "joined.html")}
+    )
     assert as_list["LEVELS"] == joined["LEVELS"] == 3
-    code, results, stderr = run_qgis_process("tinedges:anglehistogram", {"INPUT": files[0],
-                                                                        "OUTPUT_HTML": tmp_path / "one.html"})
+    code, results, stderr = run_qgis_process(
+        "tinedges:anglehistogram", {"INPUT": files[0], "OUTPUT_HTML": tmp_path / "one.html"}
+    )
     assert code == 0 and results["LEVELS"] == 1, stderr[-500:]
 
 
@@ -232,21 +259,29 @@ def test_a_file_name_with_dollar_signs_is_drawn_as_written(provider, tmp_path):
 
     source = str(tmp_path / "dollar $\\foo$.ply")
     write_ply(source, *small_terrain(), "EPSG:32632")
-    result = processing.run("tinedges:anglehistogram", {
-        "INPUT": [source], "OUTPUT_HTML": str(tmp_path / "report.html"), "OUTPUT_IMAGE": str(tmp_path / "f.png")})
+    result = processing.run(
+        "tinedges:anglehistogram",
+        {"INPUT": [source], "OUTPUT_HTML": str(tmp_path / "report.html"), "OUTPUT_IMAGE": str(tmp_path / "f.png")},
+    )
     assert result["LEVELS"] == 1 and os.path.getsize(result["OUTPUT_IMAGE"]) > 0
     assert "dollar $\\foo$.ply" in open(result["OUTPUT_HTML"], encoding="utf-8").read()
 
 
 def test_the_finest_bins_are_counted_exactly_and_drawn_coarser(provider, inputs, tmp_path):
+    import processing
     from qgis.core import QgsVectorLayer
 
-    import processing
-
     def run(width, name):
-        return processing.run("tinedges:anglehistogram", {
-            "INPUT": [inputs["mesh"]], "BIN_WIDTH": width, "THRESHOLD": 30.0,
-            "OUTPUT_HTML": str(tmp_path / f"{name}.html"), "BINS": str(tmp_path / f"{name}.csv")})
+        return processing.run(
+            "tinedges:anglehistogram",
+            {
+                "INPUT": [inputs["mesh"]],
+                "BIN_WIDTH": width,
+                "THRESHOLD": 30.0,
+                "OUTPUT_HTML": str(tmp_path / f"{name}.html"),
+                "BINS": str(tmp_path / f"{name}.csv"),
+            },
+        )
 
     fine, coarse = run(0.001, "fine"), run(1.0, "coarse")
     bins = QgsVectorLayer(fine["BINS"])

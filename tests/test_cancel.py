@@ -1,5 +1,6 @@
 """Cancel through the feedback, mid-run, for every long algorithm: the run returns within a
 second, leaves no child process and no partial output, and the next run works."""
+
 import os
 import time
 
@@ -34,24 +35,46 @@ def inputs(tmp_path_factory):
 
 
 RUNS = {
-    "tinedges:detectedges": (lambda i, o: {"INPUT": i["mesh"], "THRESHOLD": 0.0, "EDGES": o / "edges.gpkg",
-                                           "FACES": o / "faces.gpkg"}, 30, False),
-    "tinedges:anglehistogram": (lambda i, o: {"INPUT": i["mesh"], "OUTPUT_HTML": o / "report.html",
-                                              "SUMMARY": o / "summary.csv"}, 20, False),
+    "tinedges:detectedges": (
+        lambda i, o: {"INPUT": i["mesh"], "THRESHOLD": 0.0, "EDGES": o / "edges.gpkg", "FACES": o / "faces.gpkg"},
+        30,
+        False,
+    ),
+    "tinedges:anglehistogram": (
+        lambda i, o: {"INPUT": i["mesh"], "OUTPUT_HTML": o / "report.html", "SUMMARY": o / "summary.csv"},
+        20,
+        False,
+    ),
     "tinedges:triangulateground": (lambda i, o: {"INPUT": i["cloud"], "OUTPUT": o / "tin.ply"}, 20, False),
-    "tinedges:decimatemesh": (lambda i, o: {"INPUT": i["mesh"], "LEVELS": "0.2, 0.2",
-                                            "OUTPUT_FOLDER": o / "levels", "TABLE": o / "levels.csv"}, 34, True),
-    "tinedges:edgehierarchy": (lambda i, o: {"INPUT": i["mesh"], "LEVELS": "0.2, 0.2", "THRESHOLD": 30.0,
-                                             "LEVELS_FOLDER": o / "levels", "EDGES": o / "edges.gpkg",
-                                             "SUMMARY": o / "summary.csv"}, 5, True),
+    "tinedges:decimatemesh": (
+        lambda i, o: {
+            "INPUT": i["mesh"],
+            "LEVELS": "0.2, 0.2",
+            "OUTPUT_FOLDER": o / "levels",
+            "TABLE": o / "levels.csv",
+        },
+        34,
+        True,
+    ),
+    "tinedges:edgehierarchy": (
+        lambda i, o: {
+            "INPUT": i["mesh"],
+            "LEVELS": "0.2, 0.2",
+            "THRESHOLD": 30.0,
+            "LEVELS_FOLDER": o / "levels",
+            "EDGES": o / "edges.gpkg",
+            "SUMMARY": o / "summary.csv",
+        },
+        5,
+        True,
+    ),
 }
 
 
 @pytest.mark.parametrize("algorithm", sorted(RUNS))
 def test_cancel_returns_promptly_and_cleanly(provider, inputs, tmp_path, algorithm):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     make_params, percent, need_worker = RUNS[algorithm]
     out = tmp_path / "out"

@@ -1,4 +1,5 @@
 """core.cleaning's duplicate-face keys: the lexsort keys used from 2**21 vertices find what the row hash finds."""
+
 import numpy as np
 
 from tin_edge_detection.core.cleaning import _packed_key, _sorted_corners, first_occurrence

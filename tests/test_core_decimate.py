@@ -4,6 +4,7 @@ pytest-qgis loads QGIS into this process and pymeshlab cannot share a process
 with it, so every pymeshlab call here happens in a child: the plugin's worker,
 or an independent pymeshlab script run with /usr/bin/python3.
 """
+
 import json
 import os
 import re
@@ -14,13 +15,18 @@ import pytest
 from scipy.spatial import Delaunay, cKDTree
 
 from tests.helpers import CRASHING_JOB, NO_PYMESHLAB, direct_pymeshlab, fake_python, hundred_k_mesh, worker_children
+from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core import decimate
 from tin_edge_detection.core.child import WORKER, WorkerError, clean_environment, run_worker
 from tin_edge_detection.core.decimate import EXT_LIBS, QecdOptions, check_pymeshlab, decimate_in_worker
-from tin_edge_detection.core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter, python_version, running_version
 from tin_edge_detection.core.errors import Canceled, MeshError
+from tin_edge_detection.core.interpreter import (
+    INTERPRETER_SETTING_LABEL,
+    find_interpreter,
+    python_version,
+    running_version,
+)
 from tin_edge_detection.core.levels import Level, expected_faces, parse_levels
-from tests.synthetic import terrace_quarry_terrain
 
 NATIONAL_GRID_SHIFT = np.array([-5.0e5, -1.2e6, 0.0])  # S-JTSK-like easting and northing
 
@@ -100,10 +106,22 @@ def test_expected_faces_follow_the_paper():
 
 def test_clean_environment_drops_qgis_qt_and_python_paths():
     environ = {
-        "PATH": "/usr/bin", "HOME": "/home/u", "LANG": "sk_SK.UTF-8", "TMPDIR": "/tmp/x", "LC_NUMERIC": "C",
-        "QGIS_PREFIX_PATH": "/usr", "QGIS_PLUGINPATH": "/p", "QT_QPA_PLATFORM": "offscreen",
-        "QT_PLUGIN_PATH": "/q", "PYTHONPATH": "/x", "PYTHONHOME": "/y", "LD_LIBRARY_PATH": "/z",
-        "GDAL_DATA": "/g", "PROJ_LIB": "/proj", "PROJ_DATA": "/proj", "PYTHONDONTWRITEBYTECODE": "1",
+        "PATH": "/usr/bin",
+        "HOME": "/home/u",
+        "LANG": "sk_SK.UTF-8",
+        "TMPDIR": "/tmp/x",
+        "LC_NUMERIC": "C",
+        "QGIS_PREFIX_PATH": "/usr",
+        "QGIS_PLUGINPATH": "/p",
+        "QT_QPA_PLATFORM": "offscreen",
+        "QT_PLUGIN_PATH": "/q",
+        "PYTHONPATH": "/x",
+        "PYTHONHOME": "/y",
+        "LD_LIBRARY_PATH": "/z",
+        "GDAL_DATA": "/g",
+        "PROJ_LIB": "/proj",
+        "PROJ_DATA": "/proj",
+        "PYTHONDONTWRITEBYTECODE": "1",
     }
     env = clean_environment(environ)
     # without PYTHONDONTWRITEBYTECODE the child would write .pyc files into the plugin folder
@@ -135,9 +153,7 @@ def test_worker_check_sees_pymeshlab_without_importing_qgis():
         "    assert exit.code == 0, exit.code\n"
         "print(sorted({m.split('.')[0] for m in sys.modules} & {'qgis', 'PyQt5', 'PyQt6', 'pymeshlab'}))\n"
     )
-    done = subprocess.run(
-        [find_interpreter(), "-c", probe], capture_output=True, text=True, env=clean_environment()
-    )
+    done = subprocess.run([find_interpreter(), "-c", probe], capture_output=True, text=True, env=clean_environment())
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip().splitlines()[-1] == "['pymeshlab']"
 
@@ -146,7 +162,8 @@ def test_worker_reads_a_job_from_argv_and_streams_lines(tmp_path):
     vertices, faces = terrace_quarry_terrain(size=40.0, spacing=1.0)
     decimate.save_arrays(tmp_path / "input.npz", vertices, faces)
     job = {
-        "input": str(tmp_path / "input.npz"), "folder": str(tmp_path),
+        "input": str(tmp_path / "input.npz"),
+        "folder": str(tmp_path),
         "levels": [{"faces": 1000, "share": 0.0}, {"faces": 0, "share": 0.5}],
         "options": {"preserve_boundary": True},
     }
@@ -175,11 +192,13 @@ def test_levels_match_a_direct_pymeshlab_call(tmp_path):
     vertices, faces = hundred_k_mesh()
     progress = []
     levels = decimate_in_worker(find_interpreter(), vertices, faces, parse_levels("0.2, 0.2"), progress=progress.append)
-    direct = direct_pymeshlab(tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True,
-                              preservenormal=True)
+    direct = direct_pymeshlab(
+        tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True, preservenormal=True
+    )
     # MeshLab leaves one back-to-back pair of faces at the second level; the worker drops both
-    assert [len(f) for _, f in direct] == [len(without_back_to_back_pairs(*d)[1]) + extra
-                                           for d, extra in zip(direct, (0, 2))]
+    assert [len(f) for _, f in direct] == [
+        len(without_back_to_back_pairs(*d)[1]) + extra for d, extra in zip(direct, (0, 2))
+    ]
     direct = [without_back_to_back_pairs(*d) for d in direct]
     assert [len(f) for _, f in levels] == [len(f) for _, f in direct]
     for (v, f), (dv, df) in zip(levels, direct):
@@ -200,7 +219,7 @@ def test_preserve_boundary_keeps_every_boundary_vertex_of_a_disc():
     interpreter = find_interpreter()
 
     def surviving(options):
-        (out_vertices, out_faces), = decimate_in_worker(interpreter, vertices, faces, [Level(share=0.1)], options)
+        ((out_vertices, out_faces),) = decimate_in_worker(interpreter, vertices, faces, [Level(share=0.1)], options)
         distance, _ = cKDTree(out_vertices).query(boundary)
         return int((distance < 1e-9).sum()), len(boundary_vertices(out_faces)), len(out_faces)
 
@@ -216,8 +235,8 @@ def test_shifted_national_grid_coordinates_give_the_shifted_result(tmp_path):
     vertices[:, :2] += 0.123456789  # coordinates that binary floating point cannot hold exactly
     shifted = vertices + NATIONAL_GRID_SHIFT
     interpreter = find_interpreter()
-    (near_vertices, near_faces), = decimate_in_worker(interpreter, vertices, faces, [Level(share=0.2)])
-    (far_vertices, far_faces), = decimate_in_worker(interpreter, shifted, faces, [Level(share=0.2)])
+    ((near_vertices, near_faces),) = decimate_in_worker(interpreter, vertices, faces, [Level(share=0.2)])
+    ((far_vertices, far_faces),) = decimate_in_worker(interpreter, shifted, faces, [Level(share=0.2)])
     np.testing.assert_array_equal(far_faces, near_faces)
     assert np.abs(far_vertices - NATIONAL_GRID_SHIFT - near_vertices).max() < 1e-3
 
@@ -239,8 +258,13 @@ def test_cancel_kills_the_worker_and_removes_the_transfer_files(tmp_path):
 
     with pytest.raises(Canceled):
         decimate_in_worker(
-            find_interpreter(), vertices, faces, [Level(share=0.2)], progress=progress,
-            is_canceled=lambda: bool(seen), temp_dir=str(tmp_path),
+            find_interpreter(),
+            vertices,
+            faces,
+            [Level(share=0.2)],
+            progress=progress,
+            is_canceled=lambda: bool(seen),
+            temp_dir=str(tmp_path),
         )
     assert seen, "the worker never reported progress"
     assert not any(os.path.exists(f"/proc/{pid}") for pid in seen)

@@ -1,11 +1,12 @@
 """core: cleaning, orientation and dihedral angles on meshes with exact answers."""
+
 import numpy as np
 import pytest
 
 from tests import synthetic
+from tin_edge_detection.core.cleaning import clean_mesh
 from tin_edge_detection.core.dihedral import CONCAVE, CONVEX, dihedral_angles
 from tin_edge_detection.core.errors import Canceled, MeshError
-from tin_edge_detection.core.cleaning import clean_mesh
 from tin_edge_detection.core.mesh_io import read_mesh, write_ply
 from tin_edge_detection.core.polylines import merge_segments
 
@@ -175,14 +176,21 @@ def test_cancel_stops_the_measurement():
     "content, message",
     [
         (b"\x00\x13garbage" * 50, "Cannot read mesh"),
-        (b"ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
-         b"end_header\n0 0 0\n1 1 1\n", "no faces"),
-        (b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-         b"element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
-         "line 13: a face refers to vertex 7, but the file holds 3 vertices"),
-        (b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-         b"element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n",
-         "NaN or infinite"),
+        (
+            b"ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\n"
+            b"end_header\n0 0 0\n1 1 1\n",
+            "no faces",
+        ),
+        (
+            b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+            b"element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
+            "line 13: a face refers to vertex 7, but the file holds 3 vertices",
+        ),
+        (
+            b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+            b"element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n",
+            "NaN or infinite",
+        ),
     ],
 )
 def test_bad_files_give_clear_errors(tmp_path, content, message):

@@ -1,4 +1,5 @@
 """core.evaluate: completeness, correctness, quality and RMS offset on lines with known answers."""
+
 import numpy as np
 import pytest
 

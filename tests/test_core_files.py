@@ -1,4 +1,5 @@
 """core.files: what publishing a finished output may and may not do to what was there."""
+
 import os
 import stat
 import subprocess
@@ -72,8 +73,9 @@ def test_temporary_names_carry_the_pid_and_the_name(tmp_path):
 
 
 def test_only_the_temporaries_of_dead_processes_are_removed(tmp_path):
-    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True,
-                          text=True, check=True).stdout.strip()
+    dead = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True, check=True
+    ).stdout.strip()
     stale_file = tmp_path / f"{TEMPORARY_PREFIX}{dead}-00ff00ff-edges.gpkg"
     stale_file.write_text("half")
     stale_folder = tmp_path / f"{TEMPORARY_PREFIX}{dead}-00ff00ff-staging"

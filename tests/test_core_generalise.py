@@ -1,4 +1,5 @@
 """core.generalise: Douglas–Peucker over many lines at once, then a bounded smoothing pass."""
+
 import numpy as np
 
 from tin_edge_detection.core.generalise import douglas_peucker, generalise
@@ -38,8 +39,10 @@ def test_a_bend_is_kept_and_rounded_by_at_most_half_the_tolerance():
 
 def test_many_lines_at_once_give_each_line_alone():
     rng = np.random.default_rng(3)
-    lines = [np.column_stack([np.arange(k, dtype=float), rng.normal(0, 1.0, k), rng.normal(0, 1.0, k)])
-             for k in (2, 5, 30, 3, 12)]
+    lines = [
+        np.column_stack([np.arange(k, dtype=float), rng.normal(0, 1.0, k), rng.normal(0, 1.0, k)])
+        for k in (2, 5, 30, 3, 12)
+    ]
     together = generalise(lines, tolerance=0.7)
     alone = [generalise([line], tolerance=0.7)[0] for line in lines]
     assert len(together) == len(lines)

@@ -1,4 +1,5 @@
 """core: persistence of edges across levels, and the level colours."""
+
 import numpy as np
 
 from tin_edge_detection.core.hierarchy import (
@@ -46,8 +47,9 @@ def test_match_needs_the_direction_within_the_stated_angle():
     # every sample lies within 4 sin 21° = 1.43 m of a line through the middle at up to 21°
     for degrees in (19.0, -19.0, 161.0, 21.0, -21.0, 90.0):
         direction = np.array([np.cos(np.radians(degrees)), np.sin(np.radians(degrees))])
-        coarse = Segments((np.array([5.0, 0.0]) - 20 * direction)[None], (np.array([5.0, 0.0]) + 20 * direction)[None],
-                          np.array([1]))
+        coarse = Segments(
+            (np.array([5.0, 0.0]) - 20 * direction)[None], (np.array([5.0, 0.0]) + 20 * direction)[None], np.array([1])
+        )
         expected = 1.0 if abs(np.cos(np.radians(degrees))) >= np.cos(np.radians(MATCH_ANGLE_DEG)) else 0.0
         assert matched_share(fine, coarse, 2.0).tolist() == [expected]
         assert expected == (1.0 if abs(degrees) in (19.0, 161.0) else 0.0)
@@ -68,15 +70,22 @@ def test_persistence_needs_a_match_at_every_level_in_turn():
 
 def test_rims_persist_and_bumps_do_not_on_drawn_levels():
     y = np.arange(0.0, 100.0, 2.0)
-    rim = Segments(np.column_stack([np.full_like(y, 50.0), y]), np.column_stack([np.full_like(y, 50.0), y + 2.0]),
-                   np.ones(len(y), int))
+    rim = Segments(
+        np.column_stack([np.full_like(y, 50.0), y]),
+        np.column_stack([np.full_like(y, 50.0), y + 2.0]),
+        np.ones(len(y), int),
+    )
     bump = Segments(np.array([[20.0, 20.0], [80.0, 70.0]]), np.array([[21.0, 21.0], [81.0, 69.0]]), np.ones(2, int))
     levels = []
     for shift, step in ((0.5, 10.0), (1.0, 25.0), (1.5, 50.0)):
         ys = np.arange(0.0, 100.0 + step / 2, step)
-        levels.append(Segments(np.column_stack([np.full(len(ys) - 1, 50.0 + shift), ys[:-1]]),
-                               np.column_stack([np.full(len(ys) - 1, 50.0 + shift), ys[1:]]),
-                               np.ones(len(ys) - 1, int)))
+        levels.append(
+            Segments(
+                np.column_stack([np.full(len(ys) - 1, 50.0 + shift), ys[:-1]]),
+                np.column_stack([np.full(len(ys) - 1, 50.0 + shift), ys[1:]]),
+                np.ones(len(ys) - 1, int),
+            )
+        )
     result = persistence(join(rim, bump), levels, [2.0, 2.0, 2.0])
     assert result.tolist() == [4] * len(y) + [1, 1]
 

@@ -1,4 +1,5 @@
 """core.histogram and core.report: exact bins, statistics, threshold suggestions, the report files."""
+
 import html
 import html.parser
 import os
@@ -10,11 +11,11 @@ import numpy as np
 import pytest
 
 from tests.conftest import PLUGIN_PATH
+from tests.synthetic import grid_mesh, step_profile
 from tin_edge_detection.core import histogram, report
+from tin_edge_detection.core.cleaning import clean_mesh
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.errors import MeshError
-from tin_edge_detection.core.cleaning import clean_mesh
-from tests.synthetic import grid_mesh, step_profile
 
 METHOD_HELP = {name: f"how {name} works" for name in histogram.SUGGESTION_METHODS}
 
@@ -109,9 +110,9 @@ def test_otsu_matches_a_brute_force_within_class_variance():
     x = hist.centres
     within = []
     for k in range(179):
-        lo, hi = counts[: k + 1], counts[k + 1:]
+        lo, hi = counts[: k + 1], counts[k + 1 :]
         variance = 0.0
-        for part, xs in ((lo, x[: k + 1]), (hi, x[k + 1:])):
+        for part, xs in ((lo, x[: k + 1]), (hi, x[k + 1 :])):
             if part.sum():
                 mean = (part * xs).sum() / part.sum()
                 variance += (part * (xs - mean) ** 2).sum()
@@ -258,8 +259,13 @@ def test_html_report_stands_alone_with_one_figure_per_level(tmp_path):
 
 def test_a_method_added_to_the_registry_is_computed_labelled_and_drawn(tmp_path, monkeypatch):
     median = histogram.SuggestionMethod(
-        "median", "The median", "the median", "Half of the edges are steeper.", "suggest_median",
-        ("#123456", "x", (0, (2, 2))), lambda level: level.statistics.median,
+        "median",
+        "The median",
+        "the median",
+        "Half of the edges are steeper.",
+        "suggest_median",
+        ("#123456", "x", (0, (2, 2))),
+        lambda level: level.statistics.median,
     )
     monkeypatch.setitem(histogram.SUGGESTION_METHODS, "median", median)
     table, faces = staircase(noise=0.01)

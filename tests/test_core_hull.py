@@ -1,4 +1,5 @@
 """core.hull: the hull's slivers and long triangles peeled from the outside in, never a hole punched."""
+
 import numpy as np
 
 from tests.synthetic import sliver_fan
@@ -42,7 +43,8 @@ def test_sliver_fan_along_the_hull_is_peeled_and_the_grid_kept():
     kept = tin.faces[peel.keep]
     fan = kept[(kept == apex).any(axis=1)]
     assert face_set(tin.vertices, fan) == {
-        ((9.0, 0.0), (10.0, -0.3), (10.0, 0.0)), ((10.0, -0.3), (10.0, 0.0), (11.0, 0.0))
+        ((9.0, 0.0), (10.0, -0.3), (10.0, 0.0)),
+        ((10.0, -0.3), (10.0, 0.0), (11.0, 0.0)),
     }
     grid_faces = tin.faces[~(tin.faces == apex).any(axis=1)]
     assert face_set(tin.vertices, kept) - face_set(tin.vertices, fan) == face_set(tin.vertices, grid_faces)

@@ -1,9 +1,10 @@
 """core.hysteresis: weak edges kept only when joined to a strong one along edges of the same convexity."""
+
 import numpy as np
 
+from tests.synthetic import grid_mesh, step_profile
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.hysteresis import hysteresis_mask, low_threshold, select_hysteresis
-from tests.synthetic import grid_mesh, step_profile
 
 
 def test_weak_edges_follow_a_strong_one_of_the_same_convexity():
@@ -15,7 +16,15 @@ def test_weak_edges_follow_a_strong_one_of_the_same_convexity():
     assert mask.tolist() == [True, True, True, False, False, False, False, False]
     convexity[6] = 1  # the branch turns convex: it joins at vertex 1, its concave neighbour still does not
     assert hysteresis_mask(edges, angle > 30, angle > 15, convexity).tolist() == [
-        True, True, True, False, False, False, True, False]
+        True,
+        True,
+        True,
+        False,
+        False,
+        False,
+        True,
+        False,
+    ]
 
 
 def test_a_rim_of_varying_sharpness_is_kept_whole_and_a_weak_bump_is_not():

@@ -1,4 +1,5 @@
 """core.interpreter: the Python beside QGIS in each layout QGIS ships in (fake trees), and the real one here."""
+
 import os
 import subprocess
 import sys
@@ -24,16 +25,26 @@ def first(prefixes, executable, version, platform):
 
 
 def test_osgeo4w_takes_the_python_in_its_prefix(tmp_path):
-    root = tree(tmp_path / "OSGeo4W", "bin/qgis-bin.exe", "bin/python3.exe", "apps/Python312/python.exe",
-                "apps/Python312/python3.exe")
+    root = tree(
+        tmp_path / "OSGeo4W",
+        "bin/qgis-bin.exe",
+        "bin/python3.exe",
+        "apps/Python312/python.exe",
+        "apps/Python312/python3.exe",
+    )
     prefix = os.path.join(root, "apps", "Python312")
     chosen = first([prefix], os.path.join(root, "bin", "qgis-bin.exe"), (3, 12), "win32")
     assert chosen == os.path.join(prefix, "python3.exe")
 
 
 def test_the_windows_installer_finds_apps_python_of_its_version_when_the_prefix_has_none(tmp_path):
-    root = tree(tmp_path / "QGIS 3.40.5", "bin/qgis-ltr-bin.exe", "apps/Python39/python.exe",
-                "apps/Python312/python.exe", "apps/qgis-ltr/python/qgis/__init__.py")
+    root = tree(
+        tmp_path / "QGIS 3.40.5",
+        "bin/qgis-ltr-bin.exe",
+        "apps/Python39/python.exe",
+        "apps/Python312/python.exe",
+        "apps/qgis-ltr/python/qgis/__init__.py",
+    )
     prefix = os.path.join(root, "apps", "qgis-ltr")
     chosen = first([prefix], os.path.join(root, "bin", "qgis-ltr-bin.exe"), (3, 12), "win32")
     assert chosen == os.path.join(root, "apps", "Python312", "python.exe")
@@ -69,8 +80,7 @@ def test_flatpak_takes_app_bin_python3_beside_qgis(tmp_path):
 
 def test_a_python_running_the_plugin_is_its_own_candidate_last(tmp_path):
     venv = tree(tmp_path / "venv", "bin/python")
-    candidates = interpreter_candidates([str(tmp_path / "none")], os.path.join(venv, "bin", "python"), (3, 11),
-                                        "linux")
+    candidates = interpreter_candidates([str(tmp_path / "none")], os.path.join(venv, "bin", "python"), (3, 11), "linux")
     assert candidates[-1] == os.path.join(venv, "bin", "python")
 
 

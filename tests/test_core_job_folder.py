@@ -1,4 +1,5 @@
 """The children's temporary folders: removed with their run, with a dead parent, or by the next run."""
+
 import os
 import signal
 import subprocess

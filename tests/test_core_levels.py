@@ -1,4 +1,5 @@
 """core.levels: face counts MeshLab cannot hold are refused before any work."""
+
 import pytest
 
 from tin_edge_detection.core.errors import MeshError

@@ -1,4 +1,5 @@
 """core.packages: the pins, the profile folder, the version check and the pip run (real pip, a local wheelhouse)."""
+
 import os
 import subprocess
 import sys
@@ -79,8 +80,9 @@ def test_the_pip_command_pins_without_dependencies_and_goes_offline_with_a_wheel
 
 
 def test_pip_keeps_the_proxy_and_its_own_settings_but_nothing_else():
-    env = pip_environment({"PATH": "/bin"}, {"HTTPS_PROXY": "p", "PIP_INDEX_URL": "i", "PYTHONPATH": "x",
-                                             "QGIS_PREFIX_PATH": "q"})
+    env = pip_environment(
+        {"PATH": "/bin"}, {"HTTPS_PROXY": "p", "PIP_INDEX_URL": "i", "PYTHONPATH": "x", "QGIS_PREFIX_PATH": "q"}
+    )
     assert env == {"PATH": "/bin", "HTTPS_PROXY": "p", "PIP_INDEX_URL": "i"}
 
 
@@ -93,8 +95,9 @@ def one_pin(tmp_path, line="laspy==2.7.0\n"):
 def test_install_from_a_wheelhouse_makes_the_check_pass(tmp_path, wheelhouse):
     folder = str(tmp_path / "profile" / "python" / "packages")
     fractions, lines = [], []
-    install(sys.executable, folder, dict(os.environ), one_pin(tmp_path), wheelhouse, fractions.append,
-            on_line=lines.append)
+    install(
+        sys.executable, folder, dict(os.environ), one_pin(tmp_path), wheelhouse, fractions.append, on_line=lines.append
+    )
     assert check([LASPY], [folder]) == []
     assert os.path.isfile(os.path.join(folder, "laspy", "__init__.py"))
     assert fractions == sorted(fractions) and fractions[-1] == 1.0 and len(fractions) >= 3
@@ -114,8 +117,14 @@ def test_a_failed_install_keeps_the_previous_folder_and_returns_pips_log(tmp_pat
 
 def test_a_canceled_install_leaves_nothing(tmp_path, wheelhouse):
     with pytest.raises(Canceled):
-        install(sys.executable, str(tmp_path / "packages"), dict(os.environ), REQUIREMENTS, wheelhouse,
-                is_canceled=lambda: True)
+        install(
+            sys.executable,
+            str(tmp_path / "packages"),
+            dict(os.environ),
+            REQUIREMENTS,
+            wheelhouse,
+            is_canceled=lambda: True,
+        )
     assert os.listdir(tmp_path) == []
 
 

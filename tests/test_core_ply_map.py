@@ -1,4 +1,5 @@
 """core.ply_map: the plugin's own binary PLY as memory maps, and tiles cut from them."""
+
 import numpy as np
 
 from tests.synthetic import terrace_quarry_terrain
@@ -28,9 +29,11 @@ def test_other_layouts_and_truncated_files_are_left_to_trimesh(tmp_path):
     path.write_bytes(data.replace(b"property double z", b"property float z"))
     assert map_ply(str(path)) is None
     ascii_ply = tmp_path / "ascii.ply"
-    ascii_ply.write_text("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                         "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
-                         "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+    ascii_ply.write_text(
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+        "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
+    )
     assert map_ply(str(ascii_ply)) is None
 
 

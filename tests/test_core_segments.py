@@ -1,4 +1,5 @@
 """core.segments: sampling segments and finding the segments near points, exactly at the distance."""
+
 import numpy as np
 
 from tin_edge_detection.core.segments import Segments, near_pairs, piece_centres, pieces_of

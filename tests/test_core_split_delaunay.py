@@ -1,4 +1,5 @@
 """core.split_delaunay: the TIN on two cores equals the one-process TIN and scipy's; failed checks fall back."""
+
 import subprocess
 import time
 
@@ -7,10 +8,11 @@ import pytest
 
 from tests.conftest import shared_sample
 from tests.helpers import REAL_SAMPLES, SJTSK, face_set, jittered_grid, scipy_faces, worker_children, xy_cross
-from tin_edge_detection.core import split_delaunay, triangulate as triangulate_module
+from tin_edge_detection.core import split_delaunay
+from tin_edge_detection.core import triangulate as triangulate_module
 from tin_edge_detection.core.child import WORKER, clean_environment
-from tin_edge_detection.core.interpreter import find_interpreter
 from tin_edge_detection.core.errors import Canceled
+from tin_edge_detection.core.interpreter import find_interpreter
 from tin_edge_detection.core.pointcloud import read_class_points
 from tin_edge_detection.core.triangulate import TWO_CORES, triangulate
 
@@ -45,10 +47,12 @@ def _gap_across_seam():
 
 def _circle_and_inside():
     t = np.linspace(0, 2 * np.pi, 300, endpoint=False)
-    return np.vstack([
-        np.column_stack([np.cos(t) * 50.0, np.sin(t) * 50.0, np.zeros(300)]),
-        jittered_grid(40, 40, spacing=2.0, seed=5, origin=(-40.0, -40.0)),
-    ])
+    return np.vstack(
+        [
+            np.column_stack([np.cos(t) * 50.0, np.sin(t) * 50.0, np.zeros(300)]),
+            jittered_grid(40, 40, spacing=2.0, seed=5, origin=(-40.0, -40.0)),
+        ]
+    )
 
 
 TERRAINS = {  # each built when a test runs, not when the tests are collected
@@ -133,8 +137,9 @@ def test_cancel_kills_the_second_process(split_always, monkeypatch):
 
 
 def test_worker_refuses_an_unknown_task():
-    done = subprocess.run([find_interpreter(), WORKER, '{"task": "os"}'], capture_output=True, text=True,
-                          env=clean_environment())
+    done = subprocess.run(
+        [find_interpreter(), WORKER, '{"task": "os"}'], capture_output=True, text=True, env=clean_environment()
+    )
     assert done.returncode == 1 and "Unknown task 'os'" in done.stderr
 
 

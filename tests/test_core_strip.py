@@ -1,4 +1,5 @@
 """core.strip: a rim rounded over three triangle widths, found across a strip and not edge by edge."""
+
 import numpy as np
 import pytest
 

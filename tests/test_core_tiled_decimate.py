@@ -2,6 +2,7 @@
 
 pymeshlab runs only in the plugin's worker processes, as in test_core_decimate.
 """
+
 import os
 
 import numpy as np
@@ -15,7 +16,16 @@ from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.interpreter import find_interpreter
 from tin_edge_detection.core.levels import Level
 from tin_edge_detection.core.tiled_decimate import (
-    OVERSHOOT, SINGLE, TILED, assign_tiles, choose_method, cut_vertices, decimate_tiled, decimate_tiles, matching_rows, tile_grid,
+    OVERSHOOT,
+    SINGLE,
+    TILED,
+    assign_tiles,
+    choose_method,
+    cut_vertices,
+    decimate_tiled,
+    decimate_tiles,
+    matching_rows,
+    tile_grid,
 )
 
 SHIFT = np.array([-6.0e5, -1.2e6, 0.0])  # national-grid coordinates
@@ -74,7 +84,9 @@ def test_the_join_has_no_duplicate_vertices_and_every_vertex_is_used(joined):
     vertices, faces = joined
     assert len(np.unique(vertices, axis=0)) == len(vertices)
     assert np.array_equal(np.unique(faces), np.arange(len(vertices)))
-    assert (faces[:, 0] != faces[:, 1]).all() and (faces[:, 1] != faces[:, 2]).all() and (faces[:, 0] != faces[:, 2]).all()
+    assert (
+        (faces[:, 0] != faces[:, 1]).all() and (faces[:, 1] != faces[:, 2]).all() and (faces[:, 0] != faces[:, 2]).all()
+    )
 
 
 def test_the_join_has_no_cracks_or_holes_and_keeps_the_outer_boundary(mesh, joined):
@@ -124,8 +136,15 @@ def test_cancel_kills_every_worker_and_removes_the_tiles(tmp_path, mesh):
         seen.update(worker_children())
 
     with pytest.raises(Canceled):
-        decimate_tiles(find_interpreter(), *mesh, TARGET, tiles=4, progress=progress,
-                       is_canceled=lambda: len(seen) >= 2, temp_dir=str(tmp_path))
+        decimate_tiles(
+            find_interpreter(),
+            *mesh,
+            TARGET,
+            tiles=4,
+            progress=progress,
+            is_canceled=lambda: len(seen) >= 2,
+            temp_dir=str(tmp_path),
+        )
     assert len(seen) >= 2, "two workers never ran at once"
     assert not any(os.path.exists(f"/proc/{pid}") for pid in seen)
     assert worker_children() == []
@@ -137,13 +156,16 @@ def test_tiles_need_the_boundary_preserved(mesh):
         decimate_tiles(find_interpreter(), *mesh, TARGET, QecdOptions(preserve_boundary=False), tiles=4)
 
 
-@pytest.mark.parametrize("requested, options, available, method, reason", [
-    ("single", QecdOptions(), 1, SINGLE, "asked for"),
-    ("tiled", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
-    ("tiled", QecdOptions(), None, TILED, "asked for"),
-    ("automatic", QecdOptions(), 10 * 2**30, SINGLE, "fits"),
-    ("automatic", QecdOptions(), 2**30, TILED, "would need about 4.7 GiB in MeshLab, but only 1.0 GiB"),
-])
+@pytest.mark.parametrize(
+    "requested, options, available, method, reason",
+    [
+        ("single", QecdOptions(), 1, SINGLE, "asked for"),
+        ("tiled", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
+        ("tiled", QecdOptions(), None, TILED, "asked for"),
+        ("automatic", QecdOptions(), 10 * 2**30, SINGLE, "fits"),
+        ("automatic", QecdOptions(), 2**30, TILED, "would need about 4.7 GiB in MeshLab, but only 1.0 GiB"),
+    ],
+)
 def test_the_method_and_why(requested, options, available, method, reason):
     chosen, why = choose_method(10_000_000, [Level(faces=1_000_000)], options, requested, available)
     assert chosen == method and reason in why

@@ -1,4 +1,5 @@
 """Tiled region runs (core/tile_*.py): layout, exact seams, resume, failures, cancel, and the Dask path."""
+
 import json
 import os
 import threading
@@ -17,6 +18,7 @@ from tin_edge_detection.core.tile_job import TileParams, circumcircles, read_res
 from tin_edge_detection.core.tile_layout import in_core, read_layout, region_crs
 from tin_edge_detection.core.tile_manifest import MANIFEST
 from tin_edge_detection.core.tile_run import LocalPool, TilesFailed, local_workers, run_region
+
 
 def region_edges(outcomes):
     keys, angles = [], []
@@ -64,13 +66,20 @@ def test_cores_share_their_cuts_midway_between_the_headers_and_open_outwards(tmp
 
 def test_a_vpc_lists_tiles_by_relative_href_and_proj_bbox(tmp_path):
     paths = square_tiles(str(tmp_path))
-    features = [{
-        "type": "Feature", "id": os.path.basename(p), "bbox": [0, 0, 1, 1],
-        "properties": {"proj:bbox": [*b, 0.0, *c, 10.0], "pc:count": 400},
-        "assets": {"data": {"href": "./" + os.path.basename(p), "roles": ["data"]}},
-    } for p, b, c in zip(paths, [(500002.5, 5000002.5), (500002.5, 5000102.5), (500102.5, 5000002.5),
-                                 (500102.5, 5000102.5)], [(500097.5, 5000097.5), (500097.5, 5000197.5),
-                                                          (500197.5, 5000097.5), (500197.5, 5000197.5)])]
+    features = [
+        {
+            "type": "Feature",
+            "id": os.path.basename(p),
+            "bbox": [0, 0, 1, 1],
+            "properties": {"proj:bbox": [*b, 0.0, *c, 10.0], "pc:count": 400},
+            "assets": {"data": {"href": "./" + os.path.basename(p), "roles": ["data"]}},
+        }
+        for p, b, c in zip(
+            paths,
+            [(500002.5, 5000002.5), (500002.5, 5000102.5), (500102.5, 5000002.5), (500102.5, 5000102.5)],
+            [(500097.5, 5000097.5), (500097.5, 5000197.5), (500197.5, 5000097.5), (500197.5, 5000197.5)],
+        )
+    ]
     vpc = tmp_path / "region.vpc"
     vpc.write_text(json.dumps({"type": "FeatureCollection", "features": features}))
     from_vpc, from_folder = read_layout(str(vpc)), read_layout(str(tmp_path))
@@ -122,7 +131,9 @@ def test_a_face_whose_circle_reaches_past_the_read_box_is_counted():
     faces = np.array([[0, 1, 2]])
     region = (-100.0, -100.0, 100.0, 100.0)
     core = (0.0, 0.0, 1.0, 1.0)
-    assert unverified_faces(vertices, faces, core, (-1.0, -1.1, 4.6, 4.1), region) == 0  # circle: x -0.5 .. 4.5, y -1 .. 4
+    assert (
+        unverified_faces(vertices, faces, core, (-1.0, -1.1, 4.6, 4.1), region) == 0
+    )  # circle: x -0.5 .. 4.5, y -1 .. 4
     assert unverified_faces(vertices, faces, core, (-1.0, -1.1, 4.4, 4.1), region) == 1
     # beyond the region's bounds there are no points: a circle reaching there is fine
     assert unverified_faces(vertices, faces, core, (-1.0, -1.1, 4.4, 4.1), (-100.0, -100.0, 4.4, 100.0)) == 0
@@ -141,7 +152,9 @@ def test_ign_sample_in_2x2_tiles_gives_exactly_the_single_runs_edges(ign_tiles, 
     assert set(keys) == set(single)  # none missing along the cuts, none extra
     assert np.allclose(angles, [single[k] for k in keys], atol=1e-9)
     cut_x, cut_y = tiles[0].core[2:]
-    crossing = [k for k in keys if (k[0][0] - cut_x) * (k[1][0] - cut_x) < 0 or (k[0][1] - cut_y) * (k[1][1] - cut_y) < 0]
+    crossing = [
+        k for k in keys if (k[0][0] - cut_x) * (k[1][0] - cut_x) < 0 or (k[0][1] - cut_y) * (k[1][1] - cut_y) < 0
+    ]
     assert len(crossing) == 20  # edges across the cuts, each kept once (the single run has these 20 too)
     assert all(o.figures["unverified_faces"] <= 2 for o in outcomes)
 
@@ -154,8 +167,7 @@ def test_a_rerun_with_the_same_parameters_skips_every_tile(ign_tiles, tmp_path):
     again = run_region(tiles, params, str(tmp_path), LocalPool(find_interpreter(), 2))
     assert [o.skipped for o in first] == [False] * 4 and [o.skipped for o in again] == [True] * 4
     assert [o.figures for o in again] == [o.figures for o in first]
-    other = run_region(tiles[:1], TileParams(threshold=45.0), str(tmp_path),
-                       LocalPool(find_interpreter(), 1))
+    other = run_region(tiles[:1], TileParams(threshold=45.0), str(tmp_path), LocalPool(find_interpreter(), 1))
     assert not other[0].skipped and other[0].result != first[0].result
     runs = json.loads((tmp_path / MANIFEST).read_text())["runs"]
     assert sorted(len(run["tiles"]) for run in runs.values()) == [1, 4]
@@ -179,7 +191,8 @@ def test_a_failed_tile_is_named_the_others_are_done_and_nothing_merges(ign_tiles
 
 
 def test_cancel_stops_the_scheduled_tiles_within_a_second_and_the_manifest_lists_only_finished_ones(
-        ign_tiles, tmp_path):
+    ign_tiles, tmp_path
+):
     _, paths, _ = ign_tiles
     tiles = read_layout(paths)
     finished, stop, canceled_at = [], threading.Event(), []
@@ -190,8 +203,14 @@ def test_cancel_stops_the_scheduled_tiles_within_a_second_and_the_manifest_lists
         stop.set()  # cancel as soon as one tile is done, while the next one runs
 
     with pytest.raises(Canceled):
-        run_region(tiles, TileParams(levels="0.2, 0.2, 0.2"), str(tmp_path),
-                   LocalPool(find_interpreter(), 1), log=log, is_canceled=stop.is_set)
+        run_region(
+            tiles,
+            TileParams(levels="0.2, 0.2, 0.2"),
+            str(tmp_path),
+            LocalPool(find_interpreter(), 1),
+            log=log,
+            is_canceled=stop.is_set,
+        )
     assert time.monotonic() - canceled_at[0] < 1.0
     (run,) = json.loads((tmp_path / MANIFEST).read_text())["runs"].values()
     assert list(run["tiles"]) == finished == [tiles[0].name]
@@ -206,8 +225,9 @@ def test_the_dask_path_gives_the_local_paths_edges(ign_tiles, tmp_path):
     tiles = read_layout(paths)
     params = TileParams(levels="0.2")
     local = run_region(tiles, params, str(tmp_path / "local"), LocalPool(find_interpreter(), 2))
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  dashboard_address=None) as cluster:
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+    ) as cluster:
         pool = DaskPool(cluster.scheduler_address)
         assert pool.workers == 2
         remote = run_region(tiles, params, str(tmp_path / "dask"), pool)
@@ -229,11 +249,18 @@ def test_cancel_on_the_dask_path_returns_within_a_second_with_a_consistent_manif
         canceled_at.append(time.monotonic())
         stop.set()
 
-    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  dashboard_address=None) as cluster:
+    with distributed.LocalCluster(
+        n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+    ) as cluster:
         with pytest.raises(Canceled):
-            run_region(read_layout(paths), TileParams(levels="0.2, 0.2, 0.2"), str(tmp_path),
-                       DaskPool(cluster.scheduler_address), log=log, is_canceled=stop.is_set)
+            run_region(
+                read_layout(paths),
+                TileParams(levels="0.2, 0.2, 0.2"),
+                str(tmp_path),
+                DaskPool(cluster.scheduler_address),
+                log=log,
+                is_canceled=stop.is_set,
+            )
         assert time.monotonic() - canceled_at[0] < 1.0
     (run,) = json.loads((tmp_path / MANIFEST).read_text())["runs"].values()
     assert list(run["tiles"]) == finished and len(finished) == 1

@@ -1,14 +1,16 @@
 """core.pointcloud and core.triangulate: LAS reading, duplicate merging, edge filter, agreement with scipy."""
+
 import numpy as np
 import pytest
 
 from tests.conftest import shared_sample
 from tests.helpers import REAL_SAMPLES, SJTSK, face_set, jittered_grid, scipy_faces, xy_cross
+from tests.synthetic import write_las, write_synthetic_las
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.mesh_io import read_mesh, write_ply
 from tin_edge_detection.core.pointcloud import las_file_crs, read_class_points
-from tests.synthetic import write_las, write_synthetic_las
 from tin_edge_detection.core.triangulate import grid_points, spatial_order_unique, triangulate
+
 
 def las_tin(tmp_path, xyz, classes=None, name="points.las", **kwargs):
     path = str(tmp_path / name)
@@ -59,9 +61,16 @@ def test_duplicates_are_merged_by_the_rule(tmp_path, rule, expected_z):
     spots = base[[33, 66], :2]
     # three points at each spot, in file order 2, 1, 3 and 5, 4, 6, plus the grid's own point moved away
     base[[33, 66], :2] += 0.25
-    extra = np.array([
-        [*spots[0], 2.0], [*spots[1], 5.0], [*spots[0], 1.0], [*spots[1], 4.0], [*spots[0], 3.0], [*spots[1], 6.0],
-    ])
+    extra = np.array(
+        [
+            [*spots[0], 2.0],
+            [*spots[1], 5.0],
+            [*spots[0], 1.0],
+            [*spots[1], 4.0],
+            [*spots[0], 3.0],
+            [*spots[1], 6.0],
+        ]
+    )
     tin = las_tin(tmp_path, np.vstack([base[:50], extra, base[50:]]), duplicates=rule, peel_hull_faces=False)
     assert tin.points_in == 106
     assert tin.merged_duplicates == 4
@@ -75,8 +84,16 @@ def test_duplicates_are_merged_by_the_rule(tmp_path, rule, expected_z):
 
 def test_distinct_points_in_one_morton_cell_are_kept():
     # 1e-7 apart on a 1e4 span: one 2^16 Morton cell, but different points
-    points = np.array([[0.0, 0.0, 1.0], [1e4, 0.0, 1.0], [0.0, 1e4, 1.0], [5000.0, 5000.0, 2.0],
-                       [5000.0 + 1e-7, 5000.0, 3.0], [5000.0, 5000.0, 4.0]])
+    points = np.array(
+        [
+            [0.0, 0.0, 1.0],
+            [1e4, 0.0, 1.0],
+            [0.0, 1e4, 1.0],
+            [5000.0, 5000.0, 2.0],
+            [5000.0 + 1e-7, 5000.0, 3.0],
+            [5000.0, 5000.0, 4.0],
+        ]
+    )
     keep = spatial_order_unique(points, "highest")
     assert sorted(keep.tolist()) == [0, 1, 2, 4, 5]
     tin = triangulate(points)
@@ -144,7 +161,7 @@ def test_extent_clips_the_points(tmp_path):
     ground, _ = write_synthetic_las(path, size=100.0, spacing=2.0, origin=SJTSK)
     box = (SJTSK[0] + 20.0, SJTSK[1] + 30.0, SJTSK[0] + 60.0, SJTSK[1] + 50.0)
     cloud = read_class_points(path, extent=box)
-    inside = ((ground[:, 0] >= box[0]) & (ground[:, 0] <= box[2]) & (ground[:, 1] >= box[1]) & (ground[:, 1] <= box[3]))
+    inside = (ground[:, 0] >= box[0]) & (ground[:, 0] <= box[2]) & (ground[:, 1] >= box[1]) & (ground[:, 1] <= box[3])
     assert len(cloud.xyz) == inside.sum() > 100
     assert cloud.points_in_classes == len(ground)
 
@@ -171,7 +188,9 @@ def test_a_rotated_grid_puts_each_cell_at_its_centre():
     values = np.arange(6.0).reshape(2, 3)
     points = grid_points(values, np.ones((2, 3), bool), transform)
     assert len(points) == 6
-    np.testing.assert_allclose(points[4], [1000 + 1.5 * 2 * cos + 1.5 * 2 * sin, 2000 + 1.5 * 2 * sin - 1.5 * 2 * cos, 4])
+    np.testing.assert_allclose(
+        points[4], [1000 + 1.5 * 2 * cos + 1.5 * 2 * sin, 2000 + 1.5 * 2 * sin - 1.5 * 2 * cos, 4]
+    )
 
 
 @pytest.mark.parametrize(

@@ -1,5 +1,6 @@
 """The desktop's Install offer: a message bar item only when a package is missing, nothing installed
 without the click, and the progress dialog's cancel and failure paths (pip replaced by test doubles)."""
+
 import threading
 
 import pytest
@@ -29,8 +30,11 @@ def test_nothing_is_offered_when_every_package_is_there(gui, bar):
 def test_the_offer_names_the_packages_and_installs_only_on_the_click(gui, bar, monkeypatch):
     from qgis.PyQt.QtWidgets import QPushButton
 
-    monkeypatch.setattr(gui.dependencies, "problems", lambda: [Problem(Requirement("laspy", "2.7.0")),
-                                                              Problem(Requirement("trimesh", "5.2.4"), "4.0.1")])
+    monkeypatch.setattr(
+        gui.dependencies,
+        "problems",
+        lambda: [Problem(Requirement("laspy", "2.7.0")), Problem(Requirement("trimesh", "5.2.4"), "4.0.1")],
+    )
     clicks = []
     monkeypatch.setattr(gui, "install_with_progress", lambda parent: clicks.append(parent) or True)
     offer = gui.InstallOffer(bar)
@@ -47,6 +51,7 @@ def test_the_offer_names_the_packages_and_installs_only_on_the_click(gui, bar, m
 
 def pending_install(release):
     """A stand-in for dependencies.install that reports progress and runs until canceled or released."""
+
     def install(progress, is_canceled, on_line):
         on_line("Processing ./laspy-2.7.0-py3-none-any.whl")
         progress(0.5)
@@ -54,7 +59,9 @@ def pending_install(release):
             if release.wait(0.05):
                 raise InstallError("pip failed (exit code 1)", log="ERROR: No matching distribution found")
         from tin_edge_detection.core.errors import Canceled
+
         raise Canceled("canceled")
+
     return install
 
 

@@ -3,6 +3,7 @@
 QGIS here is QGIS's own Python (/usr/bin/python3) with nothing beside the plugin: the test venv's ext-libs
 are not on its path. Packages come from a local wheelhouse (tests/conftest.py::wheelhouse), offline.
 """
+
 import configparser
 import json
 import os
@@ -17,8 +18,9 @@ QGIS_PYTHON = "/usr/bin/python3"
 SCRIPT = os.path.join(ROOT, "tests", "fresh_qgis.py")
 PINS = ("trimesh 5.2.4", "laspy 2.7.0", "lazrs 0.8.2", "startinpy 0.12.3", "pymeshlab 2025.7.post1")
 
-pytestmark = pytest.mark.skipif(not os.path.exists(os.path.join(ROOT, ".git")),
-                                reason="make package archives the git HEAD")
+pytestmark = pytest.mark.skipif(
+    not os.path.exists(os.path.join(ROOT, ".git")), reason="make package archives the git HEAD"
+)
 
 
 @pytest.fixture(scope="module")
@@ -32,8 +34,12 @@ def config(tmp_path_factory):
     plugins = root / "profiles" / "default" / "python" / "plugins"
     plugins.mkdir(parents=True)
     zipfile.ZipFile(archive).extractall(plugins)
-    subprocess.run(["qgis_process", "plugins", "enable", "tin_edge_detection"], check=True, capture_output=True,
-                   env=user_environment(root))
+    subprocess.run(
+        ["qgis_process", "plugins", "enable", "tin_edge_detection"],
+        check=True,
+        capture_output=True,
+        env=user_environment(root),
+    )
     return root
 
 
@@ -44,16 +50,22 @@ def user_environment(config, **extra):
 
 
 def fresh_qgis(config, action, **extra):
-    proc = subprocess.run([QGIS_PYTHON, SCRIPT, action], capture_output=True, text=True, timeout=900,
-                          env=user_environment(config, **extra))
+    proc = subprocess.run(
+        [QGIS_PYTHON, SCRIPT, action],
+        capture_output=True,
+        text=True,
+        timeout=900,
+        env=user_environment(config, **extra),
+    )
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert "Traceback" not in proc.stderr, proc.stderr
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
 def qgis_process(config, *args):
-    return subprocess.run(["qgis_process", *args], capture_output=True, text=True, timeout=900,
-                          env=user_environment(config))
+    return subprocess.run(
+        ["qgis_process", *args], capture_output=True, text=True, timeout=900, env=user_environment(config)
+    )
 
 
 def test_a_fresh_profile_says_which_packages_are_missing_and_how_to_get_them(config):
@@ -61,8 +73,14 @@ def test_a_fresh_profile_says_which_packages_are_missing_and_how_to_get_them(con
     assert not os.path.exists(state["folder"])
     assert state["before"].pop("tinedges:installdependencies") == [True, ""]
     messages = {message for ok, message in state["before"].values() if not ok}
-    assert {"tinedges:triangulateground", "tinedges:decimatemesh", "tinedges:detectedges", "tinedges:anglehistogram",
-            "tinedges:edgehierarchy", "tinedges:tinedgeworkflow"} <= set(state["before"])
+    assert {
+        "tinedges:triangulateground",
+        "tinedges:decimatemesh",
+        "tinedges:detectedges",
+        "tinedges:anglehistogram",
+        "tinedges:edgehierarchy",
+        "tinedges:tinedgeworkflow",
+    } <= set(state["before"])
     assert all(not ok for ok, _ in state["before"].values())
     (message,) = messages  # every algorithm, the model too, says the same one sentence
     assert all(pin in message for pin in PINS)
@@ -76,8 +94,15 @@ def test_qgis_process_refuses_to_run_with_the_sentence_and_no_traceback(config, 
 
     terrain = str(tmp_path / "terrain.ply")
     write_ply(terrain, *synthetic.terrace_quarry_terrain(size=40.0, spacing=2.0), "EPSG:32632")
-    proc = qgis_process(config, "run", "tinedges:detectedges", "--", f"INPUT={terrain}", "THRESHOLD=30",
-                        f"EDGES={tmp_path / 'edges.gpkg'}")
+    proc = qgis_process(
+        config,
+        "run",
+        "tinedges:detectedges",
+        "--",
+        f"INPUT={terrain}",
+        "THRESHOLD=30",
+        f"EDGES={tmp_path / 'edges.gpkg'}",
+    )
     assert proc.returncode != 0
     assert not (tmp_path / "edges.gpkg").exists()
     assert "laspy 2.7.0" in proc.stdout + proc.stderr
@@ -98,11 +123,20 @@ def test_install_from_a_wheelhouse_then_the_model_runs_end_to_end(config, wheelh
     cloud = str(tmp_path / "survey.laz")
     write_synthetic_las(cloud, size=200.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
     edges = tmp_path / "edges.gpkg"
-    proc = qgis_process(config, "--json", "run", "tinedges:tinedgeworkflow", "--", f"pointcloud={cloud}",
-                        "threshold=30", "levels=0.2,0.2", f"edges={edges}")
+    proc = qgis_process(
+        config,
+        "--json",
+        "run",
+        "tinedges:tinedgeworkflow",
+        "--",
+        f"pointcloud={cloud}",
+        "threshold=30",
+        "levels=0.2,0.2",
+        f"edges={edges}",
+    )
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert "Traceback" not in proc.stdout + proc.stderr
-    log = json.loads(proc.stdout[proc.stdout.index("{"):])["log"]
+    log = json.loads(proc.stdout[proc.stdout.index("{") :])["log"]
     assert "Decimating with pymeshlab in /usr/bin/python3" in str(log)
     from qgis.core import QgsVectorLayer
 
@@ -110,14 +144,16 @@ def test_install_from_a_wheelhouse_then_the_model_runs_end_to_end(config, wheelh
 
 
 def test_qgis_process_users_install_with_one_command(config, wheelhouse):
-    proc = qgis_process(config, "--json", "run", "tinedges:installdependencies", "--", f"WHEELHOUSE={wheelhouse}",
-                        "REINSTALL=true")
+    proc = qgis_process(
+        config, "--json", "run", "tinedges:installdependencies", "--", f"WHEELHOUSE={wheelhouse}", "REINSTALL=true"
+    )
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    results = json.loads(proc.stdout[proc.stdout.index("{"):])["results"]
+    results = json.loads(proc.stdout[proc.stdout.index("{") :])["results"]
     state = fresh_qgis(config, "check")
     assert results["FOLDER"] == state["folder"] and os.path.isdir(os.path.join(state["folder"], "pymeshlab"))
-    assert results["INSTALLED"] == ", ".join(["trimesh==5.2.4", "laspy==2.7.0", "lazrs==0.8.2", "startinpy==0.12.3",
-                                              "pymeshlab==2025.7.post1"])
+    assert results["INSTALLED"] == ", ".join(
+        ["trimesh==5.2.4", "laspy==2.7.0", "lazrs==0.8.2", "startinpy==0.12.3", "pymeshlab==2025.7.post1"]
+    )
     assert all(ok for ok, _ in state["before"].values())
     # the old folder replaced, nothing half-made left beside it
     beside = [name for name in os.listdir(os.path.dirname(state["folder"])) if name.startswith("tinedges-")]

@@ -4,6 +4,7 @@ After the kill: no worker process is left a second later, no file exists under
 the user's output names that was not there before, and no temporary folder of
 the run is left once the next run has started (Linux: /proc).
 """
+
 import glob
 import os
 import re
@@ -33,8 +34,13 @@ class QgisProcessRun:
         enable_plugin()
         env = {**qgis_process_env(), "TMPDIR": str(temp_dir)}
         args = [f"{key}={value}" for key, value in params.items()]
-        self.process = subprocess.Popen(["qgis_process", "run", algorithm, "--", *args], env=env,
-                                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, start_new_session=True)
+        self.process = subprocess.Popen(
+            ["qgis_process", "run", algorithm, "--", *args],
+            env=env,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
         self.output = b""
         self.reader = threading.Thread(target=self._read, daemon=True)
         self.reader.start()
@@ -87,11 +93,24 @@ def inputs(tmp_path_factory):
 
 
 RUNS = {  # algorithm: (parameters, outputs named by the user)
-    "tinedges:decimatemesh": (lambda i, o: {"INPUT": i["mesh"], "LEVELS": "0.3, 0.3, 0.3",
-                                            "OUTPUT_FOLDER": o / "levels", "TABLE": o / "levels.csv"}),
-    "tinedges:edgehierarchy": (lambda i, o: {"INPUT": i["mesh"], "LEVELS": "0.3, 0.3", "THRESHOLD": 30.0,
-                                             "LEVELS_FOLDER": o / "levels", "EDGES": o / "edges.gpkg",
-                                             "SUMMARY": o / "summary.csv"}),
+    "tinedges:decimatemesh": (
+        lambda i, o: {
+            "INPUT": i["mesh"],
+            "LEVELS": "0.3, 0.3, 0.3",
+            "OUTPUT_FOLDER": o / "levels",
+            "TABLE": o / "levels.csv",
+        }
+    ),
+    "tinedges:edgehierarchy": (
+        lambda i, o: {
+            "INPUT": i["mesh"],
+            "LEVELS": "0.3, 0.3",
+            "THRESHOLD": 30.0,
+            "LEVELS_FOLDER": o / "levels",
+            "EDGES": o / "edges.gpkg",
+            "SUMMARY": o / "summary.csv",
+        }
+    ),
     "tinedges:triangulateground": (lambda i, o: {"INPUT": i["cloud"], "OUTPUT": o / "tin.ply"}),
 }
 # (algorithm, percent of the progress, whether a worker must be running then)
@@ -125,9 +144,19 @@ def test_a_killed_run_leaves_no_worker_no_file_and_no_temporary_data(
 
     # the next run removes what the killed one may have left (the kernel kills the split's worker at once),
     # also one that starts no worker
-    subprocess.run(["qgis_process", "run", "tinedges:detectedges", "--", f"INPUT={inputs['small']}",
-                    f"EDGES={tmp_path / 'next.gpkg'}"],
-                   env={**qgis_process_env(), "TMPDIR": str(temp_dir)}, capture_output=True, check=True)
+    subprocess.run(
+        [
+            "qgis_process",
+            "run",
+            "tinedges:detectedges",
+            "--",
+            f"INPUT={inputs['small']}",
+            f"EDGES={tmp_path / 'next.gpkg'}",
+        ],
+        env={**qgis_process_env(), "TMPDIR": str(temp_dir)},
+        capture_output=True,
+        check=True,
+    )
     assert leftover_job_folders(temp_dir) == []
 
 
@@ -140,7 +169,17 @@ def test_any_run_removes_the_folders_of_dead_runs_and_keeps_the_others(provider,
     (stale / "level-1.npz").write_bytes(b"left by a killed run")
     live = temp_dir / f"tinedges-tin-{os.getpid()}-def"
     live.mkdir()
-    subprocess.run(["qgis_process", "run", "tinedges:detectedges", "--", f"INPUT={inputs['small']}",
-                    f"EDGES={tmp_path / 'edges.gpkg'}"],
-                   env={**qgis_process_env(), "TMPDIR": str(temp_dir)}, capture_output=True, check=True)
+    subprocess.run(
+        [
+            "qgis_process",
+            "run",
+            "tinedges:detectedges",
+            "--",
+            f"INPUT={inputs['small']}",
+            f"EDGES={tmp_path / 'edges.gpkg'}",
+        ],
+        env={**qgis_process_env(), "TMPDIR": str(temp_dir)},
+        capture_output=True,
+        check=True,
+    )
     assert not stale.exists() and live.exists()

@@ -1,4 +1,5 @@
 """The shipped graphical model: registered with the provider, and it runs headless end to end."""
+
 import os
 from itertools import combinations
 
@@ -6,8 +7,14 @@ from tests.conftest import ROOT, run_qgis_process
 
 MODEL = os.path.join(ROOT, "models", "tin_edge_workflow.model3")
 MODEL_ID = "tinedges:tinedgeworkflow"
-OUTPUTS = {"ground_tin": "Ground TIN", "level_meshes": "Level meshes", "level_table": "Level table",
-           "edges": "Edges", "histogram_report": "Histogram report", "histogram_summary": "Histogram summary"}
+OUTPUTS = {
+    "ground_tin": "Ground TIN",
+    "level_meshes": "Level meshes",
+    "level_table": "Level table",
+    "edges": "Edges",
+    "histogram_report": "Histogram report",
+    "histogram_summary": "Histogram summary",
+}
 
 
 def test_model_is_registered_and_chains_the_four_steps(provider):
@@ -16,8 +23,12 @@ def test_model_is_registered_and_chains_the_four_steps(provider):
     assert algorithm.displayName() == "TIN edge workflow (paper)"
     assert algorithm.svgIconPath().endswith("tin_edge_workflow.svg") and os.path.isfile(algorithm.svgIconPath())
     children = {child.algorithmId() for child in algorithm.childAlgorithms().values()}
-    assert children == {"tinedges:triangulateground", "tinedges:decimatemesh", "tinedges:detectedges",
-                        "tinedges:anglehistogram"}
+    assert children == {
+        "tinedges:triangulateground",
+        "tinedges:decimatemesh",
+        "tinedges:detectedges",
+        "tinedges:anglehistogram",
+    }
 
 
 def test_the_registered_model_has_labelled_outputs_that_default_to_temporary_files(provider):
@@ -52,14 +63,20 @@ def test_qgis_process_runs_the_model_with_only_the_point_cloud_and_the_threshold
     assert "Traceback" not in stderr
     # files in Processing's temporary folder, which qgis_process removes when it exits
     extensions = {name: os.path.splitext(results[name])[1] for name in OUTPUTS}
-    assert extensions == {"ground_tin": ".ply", "level_meshes": "", "level_table": ".gpkg", "edges": ".gpkg",
-                          "histogram_report": ".html", "histogram_summary": ".gpkg"}
+    assert extensions == {
+        "ground_tin": ".ply",
+        "level_meshes": "",
+        "level_table": ".gpkg",
+        "edges": ".gpkg",
+        "histogram_report": ".html",
+        "histogram_summary": ".gpkg",
+    }
 
 
 def test_model_file_runs_through_processing(provider, tmp_path):
+    import processing
     from qgis.core import QgsProcessingModelAlgorithm, QgsVectorLayer
 
-    import processing
     from tests.synthetic import write_synthetic_las
 
     cloud = str(tmp_path / "survey.laz")

@@ -3,6 +3,7 @@ removes only what it created, and a killed qgis_process leaves the old file or t
 
 Every case runs through processing.run and through qgis_process.
 """
+
 import hashlib
 import os
 import re
@@ -18,6 +19,7 @@ from tests.corpus import OUTPUT_CASES, output_case_files
 from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core.files import TEMPORARY_PREFIX
 from tin_edge_detection.core.mesh_io import write_ply
+
 
 @pytest.fixture
 def files(tmp_path):
@@ -36,9 +38,8 @@ def _fingerprint(files):
 
 @pytest.mark.parametrize("case", sorted(OUTPUT_CASES))
 def test_processing_run_refuses_before_any_work(provider, files, case):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     algorithm, params, message = OUTPUT_CASES[case]
     before = _fingerprint(files)
@@ -61,9 +62,15 @@ def test_two_layers_of_one_geopackage_are_two_outputs(provider, files):
     from qgis.core import QgsVectorLayer
 
     gpkg = _gpkg(files["out"])
-    result = processing.run("tinedges:detectedges", {
-        "INPUT": files["ply"], "THRESHOLD": 10.0, "EDGES": f"ogr:dbname='{gpkg}' table=\"edges\" (geom)",
-        "FACES": f"ogr:dbname='{gpkg}' table=\"faces\" (geom)"})
+    result = processing.run(
+        "tinedges:detectedges",
+        {
+            "INPUT": files["ply"],
+            "THRESHOLD": 10.0,
+            "EDGES": f"ogr:dbname='{gpkg}' table=\"edges\" (geom)",
+            "FACES": f"ogr:dbname='{gpkg}' table=\"faces\" (geom)",
+        },
+    )
     assert QgsVectorLayer(result["EDGES"]).featureCount() == result["SELECTED_EDGES"] > 0
     assert QgsVectorLayer(result["FACES"]).featureCount() > 0
     assert _layers(gpkg) == ["edges", "faces"]
@@ -93,9 +100,8 @@ def _user_geopackage(path):
 
 
 def test_a_cancel_keeps_the_other_layers_of_the_geopackage(provider, tmp_path):
-    from qgis.core import QgsProcessingException, QgsProcessingFeedback
-
     import processing
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     mesh = str(tmp_path / "terrain.ply")
     write_ply(mesh, *terrace_quarry_terrain(size=224.0, spacing=1.0), "EPSG:32632")
@@ -104,14 +110,18 @@ def test_a_cancel_keeps_the_other_layers_of_the_geopackage(provider, tmp_path):
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 50 else None)
     with pytest.raises(QgsProcessingException, match="^Canceled"):
-        processing.run("tinedges:detectedges", {"INPUT": mesh, "THRESHOLD": 0.0,
-                                                "EDGES": f"ogr:dbname='{gpkg}' table=\"edges\" (geom)"},
-                       feedback=feedback)
+        processing.run(
+            "tinedges:detectedges",
+            {"INPUT": mesh, "THRESHOLD": 0.0, "EDGES": f"ogr:dbname='{gpkg}' table=\"edges\" (geom)"},
+            feedback=feedback,
+        )
     assert open(gpkg, "rb").read() == before
     assert sorted(os.listdir(tmp_path)) == ["data.gpkg", "terrain.ply"]
     # the same run, not canceled, adds its layer beside the user's
-    processing.run("tinedges:detectedges", {"INPUT": mesh, "THRESHOLD": 30.0,
-                                            "EDGES": f"ogr:dbname='{gpkg}' table=\"edges\" (geom)"})
+    processing.run(
+        "tinedges:detectedges",
+        {"INPUT": mesh, "THRESHOLD": 30.0, "EDGES": f"ogr:dbname='{gpkg}' table=\"edges\" (geom)"},
+    )
     assert _layers(gpkg) == ["edges", "rivers", "roads"]
 
 
@@ -121,15 +131,21 @@ def _levels_state(files):
 
 
 def test_a_hierarchy_that_fails_late_keeps_the_level_files_of_the_run_before(provider, files, monkeypatch):
+    import processing
     from qgis.core import QgsProcessingException
 
-    import processing
     from tin_edge_detection.algorithms import edge_hierarchy
     from tin_edge_detection.core.errors import MeshError
 
-    params = {"INPUT": files["ply"], "LEVELS": "0.5", "THRESHOLD": 10.0, "LEVELS_FOLDER": str(files["out"] / "levels"),
-              "EDGES": _gpkg(files["out"]), "SUMMARY": str(files["out"] / "summary.csv"),
-              "REPORT": str(files["out"] / "report.html")}
+    params = {
+        "INPUT": files["ply"],
+        "LEVELS": "0.5",
+        "THRESHOLD": 10.0,
+        "LEVELS_FOLDER": str(files["out"] / "levels"),
+        "EDGES": _gpkg(files["out"]),
+        "SUMMARY": str(files["out"] / "summary.csv"),
+        "REPORT": str(files["out"] / "report.html"),
+    }
     processing.run("tinedges:edgehierarchy", params)
     before = _fingerprint(files)
     assert len(_levels_state(files)) == 1
@@ -145,18 +161,24 @@ def test_a_hierarchy_that_fails_late_keeps_the_level_files_of_the_run_before(pro
 
 
 def test_an_unwritable_report_is_refused_before_any_work(provider, files):
-    from qgis.core import QgsProcessingException
-
     import processing
+    from qgis.core import QgsProcessingException
 
     blocked = files["out"] / "blocked"
     blocked.write_text("a file where the report's folder should be")
     before = _fingerprint(files)
     with pytest.raises(QgsProcessingException, match="cannot be created, .*blocked is a file"):
-        processing.run("tinedges:edgehierarchy", {
-            "INPUT": files["ply"], "LEVELS": "0.5", "LEVELS_FOLDER": str(files["out"] / "levels"),
-            "EDGES": _gpkg(files["out"]), "SUMMARY": str(files["out"] / "summary.csv"),
-            "REPORT": str(blocked / "r.html")})
+        processing.run(
+            "tinedges:edgehierarchy",
+            {
+                "INPUT": files["ply"],
+                "LEVELS": "0.5",
+                "LEVELS_FOLDER": str(files["out"] / "levels"),
+                "EDGES": _gpkg(files["out"]),
+                "SUMMARY": str(files["out"] / "summary.csv"),
+                "REPORT": str(blocked / "r.html"),
+            },
+        )
     assert _fingerprint(files) == before
 
 
@@ -166,8 +188,10 @@ def test_a_dxf_path_without_dxf_gets_the_dxf(provider, files, name):
     from qgis.core import QgsVectorLayer
 
     dxf = files["out"] / name
-    result = processing.run("tinedges:detectedges", {"INPUT": files["ply"], "THRESHOLD": 10.0,
-                                                     "EDGES": _gpkg(files["out"]), "OUTPUT_DXF": str(dxf)})
+    result = processing.run(
+        "tinedges:detectedges",
+        {"INPUT": files["ply"], "THRESHOLD": 10.0, "EDGES": _gpkg(files["out"]), "OUTPUT_DXF": str(dxf)},
+    )
     written = result["OUTPUT_DXF"]
     assert os.path.getsize(written) > 1000
     assert QgsVectorLayer(written + "|layername=entities", "dxf", "ogr").featureCount() == result["SELECTED_EDGES"]
@@ -191,9 +215,12 @@ def test_a_killed_qgis_process_leaves_the_old_geopackage(provider, big_mesh, fil
     gpkg = _user_geopackage(str(out / "edges.gpkg"))
     before = open(gpkg, "rb").read()
     edges = gpkg if destination == "file" else f"ogr:dbname='{gpkg}' table=\"edges\" (geom)"
-    process = subprocess.Popen(["qgis_process", "run", "tinedges:detectedges", "--", f"INPUT={mesh}",
-                                "THRESHOLD=0", f"EDGES={edges}"], env=enable_plugin(),
-                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    process = subprocess.Popen(
+        ["qgis_process", "run", "tinedges:detectedges", "--", f"INPUT={mesh}", "THRESHOLD=0", f"EDGES={edges}"],
+        env=enable_plugin(),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     staged = _wait_for_writing(out, process)
     process.send_signal(sig)
     code = process.wait(timeout=60)
@@ -205,8 +232,9 @@ def test_a_killed_qgis_process_leaves_the_old_geopackage(provider, big_mesh, fil
     if sig == signal.SIGINT:  # a cancel: the run removed its own temporary file
         assert os.listdir(out) == ["edges.gpkg"]
     # the next run removes what the killed one left, and writes its own
-    code, _, stderr = run_qgis_process("tinedges:detectedges", {"INPUT": files["ply"], "THRESHOLD": 10.0,
-                                                                "EDGES": edges})
+    code, _, stderr = run_qgis_process(
+        "tinedges:detectedges", {"INPUT": files["ply"], "THRESHOLD": 10.0, "EDGES": edges}
+    )
     assert code == 0, stderr[-400:]
     assert not [n for n in os.listdir(out) if n.startswith(TEMPORARY_PREFIX)]
 
@@ -229,9 +257,15 @@ def test_qgis_process_adds_a_layer_and_writes_a_dxf_under_the_name_given(provide
 
     gpkg = _user_geopackage(_gpkg(files["out"]))
     dxf = files["out"] / "edges for CAD"
-    code, results, stderr = run_qgis_process("tinedges:detectedges", {
-        "INPUT": files["ply"], "THRESHOLD": 10.0, "EDGES": f"ogr:dbname='{gpkg}' table=\"edges\" (geom)",
-        "OUTPUT_DXF": dxf})
+    code, results, stderr = run_qgis_process(
+        "tinedges:detectedges",
+        {
+            "INPUT": files["ply"],
+            "THRESHOLD": 10.0,
+            "EDGES": f"ogr:dbname='{gpkg}' table=\"edges\" (geom)",
+            "OUTPUT_DXF": dxf,
+        },
+    )
     assert code == 0, stderr[-400:]
     assert _layers(gpkg) == ["edges", "rivers", "roads"]
     assert results["OUTPUT_DXF"] == str(dxf)
@@ -250,9 +284,19 @@ def test_a_replaced_file_keeps_its_mode_and_a_link_stays_a_link(provider, files,
     obj_target.write_text("an older OBJ")
     link = files["out"] / "faces.obj"
     link.symlink_to(obj_target)
-    runs = [("tinedges:triangulateground", {"INPUT": files["las"], "OUTPUT": str(tin)}),
-            ("tinedges:detectedges", {"INPUT": files["ply"], "THRESHOLD": 10.0, "EDGES": _gpkg(files["out"]),
-                                      "FACES": str(files["out"] / "faces.gpkg"), "OUTPUT_OBJ": str(link)})]
+    runs = [
+        ("tinedges:triangulateground", {"INPUT": files["las"], "OUTPUT": str(tin)}),
+        (
+            "tinedges:detectedges",
+            {
+                "INPUT": files["ply"],
+                "THRESHOLD": 10.0,
+                "EDGES": _gpkg(files["out"]),
+                "FACES": str(files["out"] / "faces.gpkg"),
+                "OUTPUT_OBJ": str(link),
+            },
+        ),
+    ]
     for algorithm, params in runs:
         if runner == "qgis_process":
             code, _, stderr = run_qgis_process(algorithm, params)

@@ -1,11 +1,12 @@
 """Real samples: edge selection agrees with trimesh's face_adjacency_angles."""
+
 import numpy as np
 import pytest
 
 from tests.conftest import shared_sample
 from tests.helpers import scipy_tin
-from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.cleaning import clean_mesh
+from tin_edge_detection.core.dihedral import dihedral_angles
 
 SAMPLES = [
     "isprs_samp53_quarry_utm32.laz",

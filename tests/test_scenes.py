@@ -1,4 +1,5 @@
 """tests/scenes.py, the benchmark's terrains: breaklines where the profiles bend, points as surveyed."""
+
 import numpy as np
 import pytest
 
@@ -9,11 +10,14 @@ def scene(name):
     return next(s for s in SCENES if s.name == name)
 
 
-@pytest.mark.parametrize("name, lines, length", [
-    ("vineyard terraces", 10, 10 * 120.0),  # 5 risers: a toe and a rim each, across the scene
-    ("quarry benches", 6 * 720, 2 * np.pi * (27 + 30 + 42 + 45 + 57 + 60) * np.sin(np.pi / 720) * 720 / np.pi),
-    ("road cut", 4, 4 * 150.0),
-])
+@pytest.mark.parametrize(
+    "name, lines, length",
+    [
+        ("vineyard terraces", 10, 10 * 120.0),  # 5 risers: a toe and a rim each, across the scene
+        ("quarry benches", 6 * 720, 2 * np.pi * (27 + 30 + 42 + 45 + 57 + 60) * np.sin(np.pi / 720) * 720 / np.pi),
+        ("road cut", 4, 4 * 150.0),
+    ],
+)
 def test_breaklines_are_the_bends_of_the_profiles(name, lines, length):
     reference = scene(name).breaklines()
     assert len(reference) == lines

@@ -12,6 +12,7 @@ import stat
 from contextlib import contextmanager
 
 from .errors import MeshError
+from .processes import process_alive
 
 TEMPORARY_PREFIX = ".tinedges-tmp-"
 _TEMPORARY = re.compile(re.escape(TEMPORARY_PREFIX) + r"(\d+)-")
@@ -71,16 +72,6 @@ def remove_quietly(path):
         os.remove(path)
 
 
-def _alive(pid):
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:  # another user's live process
-        return True
-    return True
-
-
 def remove_stale_temporaries(folder):
     """Remove the temporary files and folders that runs of processes no longer alive left in `folder`."""
     try:
@@ -90,7 +81,7 @@ def remove_stale_temporaries(folder):
     stale = []
     for name in names:
         match = _TEMPORARY.match(name)
-        if match and int(match.group(1)) != os.getpid() and not _alive(int(match.group(1))):
+        if match and int(match.group(1)) != os.getpid() and not process_alive(int(match.group(1))):
             remove_quietly(os.path.join(folder, name))
             stale.append(name)
     return stale

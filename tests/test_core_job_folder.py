@@ -11,7 +11,8 @@ import pytest
 
 from tests.conftest import PLUGIN_PATH, ROOT
 from tests.helpers import alive, worker_descendants
-from tin_edge_detection.core.job_folder import job_folder, process_alive, remove_stale_folders
+from tin_edge_detection.core.job_folder import job_folder, remove_stale_folders
+from tin_edge_detection.core.processes import process_alive
 
 
 def dead_pid():

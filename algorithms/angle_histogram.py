@@ -169,6 +169,10 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             self.tr("The share of the steepest edges that the top-p rule keeps, in percent (default 5)."),
             advanced=True,
         )
+        self._add_outputs()
+
+    def _add_outputs(self):
+        """The outputs: layers, files and the numbers a model can pass on."""
         self.add(
             QgsProcessingParameterFileDestination(
                 self.OUTPUT_HTML,
@@ -287,22 +291,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
 
         steps.setCurrentStep(2 * len(meshes))
         results = self._write_tables(outputs, parameters, levels)
-        version = self.provider().versionInfo() if self.provider() else ""
-        settings = [
-            (self.tr("Levels"), ", ".join(level.name for level in levels)),
-            (self.tr("Bin width"), f"{bin_width:g}°"),
-            (
-                self.tr("Threshold"),
-                f"{levels[0].threshold:.4g}°"
-                + (
-                    ""
-                    if threshold is not None
-                    else self.tr(" (the first level's {} suggestion)").format(method_label(method))
-                ),
-            ),
-            (self.tr("Suggestion parameters"), f"k = {mad_k:g}, p = {top_percent:g} %"),
-            (self.tr("Made by"), f"tinedges:anglehistogram, TIN Edge Detection {version}".strip()),
-        ]
+        settings = self._report_settings(levels, bin_width, threshold, method, mad_k, top_percent)
         try:
             write_html(outputs.file(html_path), levels, method, settings, method_help(), [self.row_limit_note()])
             if image_path:
@@ -321,6 +310,25 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             **{SUGGESTION_METHODS[name].output: value for name, value in first.suggestions.items()},
         )
         return results
+
+    def _report_settings(self, levels, bin_width, threshold, method, mad_k, top_percent):
+        """The (label, value) rows at the top of the report."""
+        version = self.provider().versionInfo() if self.provider() else ""
+        return [
+            (self.tr("Levels"), ", ".join(level.name for level in levels)),
+            (self.tr("Bin width"), f"{bin_width:g}°"),
+            (
+                self.tr("Threshold"),
+                f"{levels[0].threshold:.4g}°"
+                + (
+                    ""
+                    if threshold is not None
+                    else self.tr(" (the first level's {} suggestion)").format(method_label(method))
+                ),
+            ),
+            (self.tr("Suggestion parameters"), f"k = {mad_k:g}, p = {top_percent:g} %"),
+            (self.tr("Made by"), f"tinedges:anglehistogram, TIN Edge Detection {version}".strip()),
+        ]
 
     def _analyse(self, number, mesh, steps, settings):
         """The angle analysis of one level; settings: (bin width, threshold or None, k, p, method)."""

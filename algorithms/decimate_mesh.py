@@ -280,13 +280,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
     def process(self, parameters, context, feedback, outputs):
         levels = levels_of(self, parameters, context)
         interpreter = find_interpreter(configured_interpreter())
-        options = QecdOptions(
-            preserve_boundary=self.parameterAsBoolean(parameters, self.PRESERVE_BOUNDARY, context),
-            **{field: self.parameterAsDouble(parameters, name, context) for name, field, *_ in self._number_options()},
-            **{
-                field: self.parameterAsBoolean(parameters, name, context) for name, field, *_ in self._boolean_options()
-            },
-        )
+        options = self._qecd_options(parameters, context)
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(3, feedback)
@@ -344,6 +338,16 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             self.LAST_VERTICES: len(last_vertices),
             self.LAST_FACES: len(last_faces),
         }
+
+    def _qecd_options(self, parameters, context):
+        """MeshLab's QECD settings as the parameters give them."""
+        return QecdOptions(
+            preserve_boundary=self.parameterAsBoolean(parameters, self.PRESERVE_BOUNDARY, context),
+            **{field: self.parameterAsDouble(parameters, name, context) for name, field, *_ in self._number_options()},
+            **{
+                field: self.parameterAsBoolean(parameters, name, context) for name, field, *_ in self._boolean_options()
+            },
+        )
 
     def _level_logger(self, levels, input_faces, cleaning, feedback):
         """The worker's on_level callback: each level in the log, what was cleaned after MeshLab appended to

@@ -166,6 +166,10 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
                 "written by this plugin, else the project CRS."
             ),
         )
+        self._add_outputs()
+
+    def _add_outputs(self):
+        """The outputs: layers, files and the numbers a model can pass on."""
         self.add(
             QgsProcessingParameterFeatureSink(self.EDGES, self.tr("Edges"), Qgis.ProcessingSourceType.VectorLine),
             self.tr("3D lines of the selected edges, with angle, convexity, faces and 3D length."),

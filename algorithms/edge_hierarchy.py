@@ -161,6 +161,10 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             ),
             advanced=True,
         )
+        self._add_outputs()
+
+    def _add_outputs(self):
+        """The outputs: layers, files and the numbers a model can pass on."""
         self.add(
             QgsProcessingParameterFolderDestination(self.LEVELS_FOLDER, self.tr("Folder for the level meshes")),
             self.tr("The level PLYs (and the TIN of a point cloud) are written here and loaded."),
@@ -232,20 +236,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         steps.setCurrentStep(1)
         decimation = self.parameterAsEnum(parameters, self.DECIMATION, context)
         level_files = self._decimate(mesh, levels, decimation, (folder, staging), context, steps, outputs)
-        measured = []
-        for number, path in enumerate(level_files, 1):
-            steps.setCurrentStep(1 + number)
-            measured.append(self._measure(number, path, threshold, method, kind, steps))
-            level = measured[-1]
-            feedback.pushInfo(
-                self.tr("Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°").format(
-                    number,
-                    level["analysis"].faces,
-                    len(level["angle"]),
-                    level["analysis"].interior_edges,
-                    level["analysis"].threshold,
-                )
-            )
+        measured = self._measure_levels(level_files, threshold, method, kind, steps, feedback)
 
         steps.setCurrentStep(len(levels) + 2)
         persistent = self._persistence(measured, tolerance, steps, feedback)
@@ -276,6 +267,24 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             CHANCE_PERCENT=measured[-1]["chance"],
         )
         return results
+
+    def _measure_levels(self, level_files, threshold, method, kind, steps, feedback):
+        """Each level's selected edges (see _measure), in the log as they are measured."""
+        measured = []
+        for number, path in enumerate(level_files, 1):
+            steps.setCurrentStep(1 + number)
+            measured.append(self._measure(number, path, threshold, method, kind, steps))
+            level = measured[-1]
+            feedback.pushInfo(
+                self.tr("Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°").format(
+                    number,
+                    level["analysis"].faces,
+                    len(level["angle"]),
+                    level["analysis"].interior_edges,
+                    level["analysis"].threshold,
+                )
+            )
+        return measured
 
     def _input_mesh(self, parameters, context, feedback, outputs, folder, staging):
         """The mesh to decimate: the input, or the ground TIN of the point cloud, triangulated first."""

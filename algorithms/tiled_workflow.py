@@ -155,6 +155,11 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             ),
             advanced=True,
         )
+        self._add_execution_options()
+        self._add_outputs()
+
+    def _add_execution_options(self):
+        """Where the tiles run: local worker processes or a Dask cluster."""
         workers = QgsProcessingParameterNumber(
             self.WORKERS, self.tr("Local worker processes"), Qgis.ProcessingNumberParameterType.Integer, 0, False, 0
         )
@@ -174,6 +179,9 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
                 "(a shared file system), and the plugin's libraries (see the README)."
             ),
         )
+
+    def _add_outputs(self):
+        """The outputs: layers, files and the numbers a model can pass on."""
         self.add(
             QgsProcessingParameterFolderDestination(self.OUTPUT_FOLDER, self.tr("Folder for the per-tile results")),
             self.tr("One .npz per tile and the manifest.json that lets a rerun skip the tiles already done."),

@@ -169,6 +169,11 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             QgsProcessingParameterBand(self.BAND, self.tr("DEM band"), 1, self.DEM, optional=True),
             self.tr("The band holding the heights."),
         )
+        self._add_point_options()
+        self._add_outputs()
+
+    def _add_point_options(self):
+        """Which points become vertices, and which triangles stay."""
         self.add(
             QgsProcessingParameterEnum(
                 self.CLASSES,
@@ -207,6 +212,9 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             ),
         )
         add_peel_hull_input(self, self.PEEL_HULL)
+
+    def _add_outputs(self):
+        """The outputs: layers, files and the numbers a model can pass on."""
         self.add(
             QgsProcessingParameterFileDestination(self.OUTPUT, self.tr("TIN mesh"), self.tr("PLY mesh (*.ply)")),
             self.tr("The TIN as a binary PLY file with double-precision vertices and the CRS in its header."),

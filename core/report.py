@@ -58,6 +58,29 @@ def x_limit(levels):
 
 def draw_level(ax, number, level, method, x_max, fontsize=9):
     """Relative-frequency bars, the CDF on a twin axis, the threshold dashed black, every suggestion marked."""
+    handles = _draw_histogram(ax, level, x_max, fontsize)
+    ax.axvline(level.threshold, color="black", linestyle="--", linewidth=1.5, zorder=4, gid="threshold")
+    handles.append(
+        Line2D(
+            [],
+            [],
+            color="black",
+            linestyle="--",
+            linewidth=1.5,
+            label=f"Threshold {level.threshold:.4g}° ({level.percent_above:.2f} % above)",
+        )
+    )
+    handles += _draw_suggestions(ax, level, method)
+    ax.legend(handles=handles, loc="center right", fontsize=fontsize - 1.5, framealpha=0.92, edgecolor="#cccccc")
+    ax.set_title(
+        f"{level_label(number, level)}: {level.interior_edges:,} interior edges, {level.faces:,} faces",
+        fontsize=fontsize + 0.5,
+        loc="left",
+    )
+
+
+def _draw_histogram(ax, level, x_max, fontsize):
+    """The bars (drawn at most MAX_DRAWN_BINS wide) and the CDF on a twin axis: their legend handles."""
     hist = level.histogram.coarsened(MAX_DRAWN_BINS)
     bars = ax.bar(
         hist.starts,
@@ -76,9 +99,10 @@ def draw_level(ax, number, level, method, x_max, fontsize=9):
     ax.set_ylabel(f"Relative frequency (%), {hist.edges[1] - hist.edges[0]:g}° bins", fontsize=fontsize)
     ax.grid(axis="y", color="#e6e6e6", linewidth=0.6, zorder=0)
     ax.set_axisbelow(True)
+    ax.tick_params(labelsize=fontsize - 1)
 
     cdf_ax = ax.twinx()
-    cdf_ax.plot(
+    (cdf,) = cdf_ax.plot(
         np.r_[0.0, hist.ends],
         100.0 * np.r_[0.0, hist.cumulative],
         color=CDF_COLOUR,
@@ -90,21 +114,12 @@ def draw_level(ax, number, level, method, x_max, fontsize=9):
     cdf_ax.set_ylim(0.0, 102.0)
     cdf_ax.set_ylabel("Cumulative share of edges (%)", fontsize=fontsize, color=CDF_COLOUR)
     cdf_ax.tick_params(axis="y", colors=CDF_COLOUR, labelsize=fontsize - 1)
-    ax.tick_params(labelsize=fontsize - 1)
+    return [bars, cdf]
 
-    ax.axvline(level.threshold, color="black", linestyle="--", linewidth=1.5, zorder=4, gid="threshold")
-    handles = [
-        bars,
-        cdf_ax.lines[0],
-        Line2D(
-            [],
-            [],
-            color="black",
-            linestyle="--",
-            linewidth=1.5,
-            label=f"Threshold {level.threshold:.4g}° ({level.percent_above:.2f} % above)",
-        ),
-    ]
+
+def _draw_suggestions(ax, level, method):
+    """Every suggested threshold as a line in its registry style, with a staggered marker: legend handles."""
+    handles = []
     top = blended_transform_factory(ax.transData, ax.transAxes)
     for rank, (name, value) in enumerate(level.suggestions.items()):
         colour, marker, dashes = SUGGESTION_METHODS[name].style
@@ -135,12 +150,7 @@ def draw_level(ax, number, level, method, x_max, fontsize=9):
                 label=f"{level.suggestion_label(name)}{default}: {value:.1f}° ({share:.1f} % above)",
             )
         )
-    ax.legend(handles=handles, loc="center right", fontsize=fontsize - 1.5, framealpha=0.92, edgecolor="#cccccc")
-    ax.set_title(
-        f"{level_label(number, level)}: {level.interior_edges:,} interior edges, {level.faces:,} faces",
-        fontsize=fontsize + 0.5,
-        loc="left",
-    )
+    return handles
 
 
 def draw_overlay(ax, levels, x_max, fontsize=9):

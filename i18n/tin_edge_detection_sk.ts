@@ -171,6 +171,11 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
+      <source>Cannot write the report: {}</source>
+      <translation>Správu nemožno zapísať: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/angle_histogram.py" />
       <location filename="../algorithms/decimate_mesh.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Levels</source>
@@ -201,11 +206,6 @@
       <location filename="../algorithms/angle_histogram.py" />
       <source>Made by</source>
       <translation>Vytvorené</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/angle_histogram.py" />
-      <source>Cannot write the report: {}</source>
-      <translation>Správu nemožno zapísať: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />

@@ -103,7 +103,10 @@ def test_summary_matches_detect_edges_on_every_level(hierarchy, terraces):
     files = level_files(folder / "levels")
     assert len(rows) == len(files) == 3
     for row, path in zip(rows, files):
-        single = processing.run("tinedges:detectedges", {"INPUT": path, "THRESHOLD": 15.0, "EDGES": "TEMPORARY_OUTPUT"})
+        single = processing.run(
+            "tinedges:detectedges",
+            {"INPUT": path, "THRESHOLD": 15.0, "PEEL_HULL": False, "EDGES": "TEMPORARY_OUTPUT"},  # as the hierarchy
+        )
         assert int(row["interior_edges"]) == single["INTERIOR_EDGES"]
         assert int(row["edges_above"]) == single["SELECTED_EDGES"]
         assert float(row["percent_above"]) == pytest.approx(single["SELECTED_PERCENT"])

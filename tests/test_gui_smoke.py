@@ -1,0 +1,98 @@
+"""Desktop smoke test: each algorithm's Processing dialog and the shipped model in the modeler build with a
+widget for every parameter, and are saved as screenshots in docs/screenshots/ (QT_QPA_PLATFORM=offscreen
+renders widgets without a display)."""
+import os
+
+import pytest
+
+from tests.conftest import ROOT
+
+SCREENSHOTS = os.path.join(ROOT, "docs", "screenshots")
+MODEL_ID = "tinedges:tinedgeworkflow"
+
+
+@pytest.fixture(scope="module")
+def dialogs_ready(provider, qgis_iface):
+    """The Processing plugin's GUI with qgis.utils.iface set (its dialogs take the main window as parent)."""
+    pytest.importorskip("processing.gui.AlgorithmDialog", reason="the Processing plugin is not installed")
+    from qgis.PyQt.QtWidgets import QApplication
+
+    if QApplication.instance() is None or not hasattr(QApplication.instance(), "topLevelWidgets"):
+        pytest.skip("no GUI QApplication (QGIS started without its GUI)")
+    from qgis.gui import QgsBrowserGuiModel
+
+    os.makedirs(SCREENSHOTS, exist_ok=True)
+    from qgis.PyQt.QtCore import QSize
+
+    browser = QgsBrowserGuiModel()
+    # pytest-qgis's iface stub answers browserModel() with a MagicMock and iconSize() only with an argument
+    answers = {"browserModel": lambda: browser, "iconSize": lambda docked=False: QSize(24, 24)}
+    stubs = {name: getattr(qgis_iface, name) for name in answers}
+    for name, answer in answers.items():
+        setattr(qgis_iface, name, answer)
+    yield provider
+    for name, stub in stubs.items():
+        setattr(qgis_iface, name, stub)
+
+
+def visible_parameters(algorithm):
+    from qgis.core import QgsProcessingParameterDefinition
+
+    hidden = QgsProcessingParameterDefinition.Flag.FlagHidden
+    return [p.name() for p in algorithm.parameterDefinitions() if not p.flags() & hidden]
+
+
+def save(widget, name, size=(900, 680)):
+    from qgis.PyQt.QtWidgets import QApplication
+
+    from qgis.PyQt.QtCore import QSize
+
+    widget.show()  # showing restores a saved geometry: resize after it
+    widget.resize(widget.sizeHint().expandedTo(QSize(*size)))
+    QApplication.processEvents()
+    path = os.path.join(SCREENSHOTS, f"{name}.png")
+    assert widget.grab().save(path, "PNG")
+    return path
+
+
+def open_dialog(algorithm_id):
+    import processing
+    from qgis.utils import iface
+
+    from processing.gui.AlgorithmDialog import AlgorithmDialog
+
+    algorithm = processing.QgsApplication.processingRegistry().createAlgorithmById(algorithm_id)
+    assert algorithm is not None, algorithm_id
+    return algorithm, AlgorithmDialog(algorithm, parent=iface.mainWindow())
+
+
+def test_every_dialog_has_a_widget_for_each_parameter(dialogs_ready):
+    from qgis.gui import QgsAbstractProcessingParameterWidgetWrapper
+
+    ids = [a.id() for a in dialogs_ready.algorithms()]
+    assert MODEL_ID in ids and len(ids) >= 7
+    for algorithm_id in ids:
+        algorithm, dialog = open_dialog(algorithm_id)
+        wrappers = dialog.mainWidget().wrappers
+        assert sorted(wrappers) == sorted(visible_parameters(algorithm)), algorithm_id
+        assert all(isinstance(w, QgsAbstractProcessingParameterWidgetWrapper) and w.wrappedWidget() is not None
+                   for w in wrappers.values()), algorithm_id
+        assert os.path.getsize(save(dialog, algorithm_id.split(":")[1])) > 10_000
+        dialog.close()
+
+
+def test_the_model_opens_in_the_modeler_with_every_box(dialogs_ready):
+    from processing.modeler.ModelerDialog import ModelerDialog
+    from qgis.gui import QgsModelChildAlgorithmGraphicItem, QgsModelOutputGraphicItem, QgsModelParameterGraphicItem
+
+    model = dialogs_ready.algorithm("tinedgeworkflow").create()
+    dialog = ModelerDialog.create(model)
+    items = dialog.view().scene().items()
+    counts = [sum(isinstance(i, kind) for i in items)
+              for kind in (QgsModelParameterGraphicItem, QgsModelChildAlgorithmGraphicItem, QgsModelOutputGraphicItem)]
+    assert counts == [3, 4, 6]
+    dialog.resize(1400, 900)
+    dialog.show()
+    dialog.view().fitInView(dialog.view().scene().itemsBoundingRect().adjusted(-20, -20, 20, 20))
+    assert os.path.getsize(save(dialog, "modeler", (1400, 900))) > 10_000
+    dialog.close()

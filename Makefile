@@ -48,10 +48,12 @@ i18n/%.qm: i18n/%.ts
 docs: setup $(PLUGIN_PATH)/$(PLUGIN)
 	$(PY) scripts/docs.py
 
-# the README's pictures, from the demo's outputs through a QGIS print layout, and a 2x2 region run of IGN's sample
+# the README's pictures, from the demo's outputs through a QGIS print layout, and a 2x2 region run of IGN's sample;
+# the quarry's TIN and edges in a QGIS 3D view (the desktop under Xvfb with software OpenGL)
 figures: demo
 	$(PY) scripts/render_docs.py
 	$(PY) scripts/render_tiles.py
+	$(PY) scripts/render_3d.py
 
 translations:
 	/usr/bin/python3 scripts/translations.py

@@ -95,6 +95,13 @@ def set_line_3d_renderer(layer, rules):
     layer.setRenderer3D(QgsRuleBased3DRenderer(root))
 
 
+MESH_3D_SYMBOL = {  # QgsMesh3DSymbol's XML: a light grey surface at the vertices' own heights, smoothly shaded
+    "data": {"alt-clamping": "absolute", "height": "0", "add-back-faces": "1"},
+    "advanced-settings": {"renderer-3d-enabled": "1", "vertical-scale": "1", "smoothed-triangle": "1",
+                          "texture-type": "0", "texture-single-color": "205,200,190,255"},
+}
+
+
 def set_mesh_3d_renderer(layer):
     """MeshLab-like shaded 3D surface; the mesh renderer has no Python binding, so it is made from XML."""
     registry = _renderer_3d_registry()
@@ -104,7 +111,12 @@ def set_mesh_3d_renderer(layer):
     element = document.createElement("renderer-3d")
     element.setAttribute("type", "mesh")
     element.setAttribute("layer", layer.id())
-    element.appendChild(document.createElement("symbol"))
+    symbol = element.appendChild(document.createElement("symbol"))
+    # an empty <symbol> reads as disabled and flattened (vertical scale 0): the surface would not show
+    for tag, attributes in MESH_3D_SYMBOL.items():
+        child = symbol.appendChild(document.createElement(tag)).toElement()
+        for name, value in attributes.items():
+            child.setAttribute(name, value)
     renderer = registry.rendererMetadata("mesh").createRenderer(element, QgsReadWriteContext())
     renderer.resolveReferences(layer.project() or QgsProject.instance())
     layer.setRenderer3D(renderer)

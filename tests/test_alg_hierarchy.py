@@ -163,8 +163,23 @@ def test_edges_are_styled_by_level_in_2d_and_3d(provider, terraces, tmp_path):
         for mesh in meshes:
             assert mesh.crs().authid() == "EPSG:32632"
             assert mesh.renderer3D() is not None and mesh.renderer3D().type() == "mesh"
+            assert mesh_3d_settings(mesh) == ("1", "1", "absolute")  # drawn, at the vertices' own heights
     finally:
         project.removeAllMapLayers()
+
+
+def mesh_3d_settings(mesh):
+    """(renderer-3d-enabled, vertical-scale, alt-clamping) of a mesh layer's 3D symbol, as QGIS saves them."""
+    from qgis.core import QgsReadWriteContext
+    from qgis.PyQt.QtXml import QDomDocument
+
+    document = QDomDocument()
+    element = document.createElement("renderer-3d")
+    mesh.renderer3D().writeXml(element, QgsReadWriteContext())
+    symbol = element.firstChildElement("symbol")
+    advanced = symbol.firstChildElement("advanced-settings")
+    return (advanced.attribute("renderer-3d-enabled"), advanced.attribute("vertical-scale"),
+            symbol.firstChildElement("data").attribute("alt-clamping"))
 
 
 def test_cancel_stops_the_run_and_the_child(provider, terraces, tmp_path):

@@ -97,8 +97,13 @@ def set_line_3d_renderer(layer, rules):
 
 MESH_3D_SYMBOL = {  # QgsMesh3DSymbol's XML: a light grey surface at the vertices' own heights, smoothly shaded
     "data": {"alt-clamping": "absolute", "height": "0", "add-back-faces": "1"},
-    "advanced-settings": {"renderer-3d-enabled": "1", "vertical-scale": "1", "smoothed-triangle": "1",
-                          "texture-type": "0", "texture-single-color": "205,200,190,255"},
+    "advanced-settings": {
+        "renderer-3d-enabled": "1",
+        "vertical-scale": "1",
+        "smoothed-triangle": "1",
+        "texture-type": "0",
+        "texture-single-color": "205,200,190,255",
+    },
 }
 
 

@@ -5,6 +5,7 @@ styles.LIFT and drawn over the shaded mesh, seen from above and at 45°. QGIS's 
 engine, so the script starts the QGIS desktop under Xvfb with Mesa's software OpenGL and runs itself inside
 it (`qgis --code`), opening a real 3D map view: `.venv/bin/python scripts/render_3d.py` (run by make figures).
 """
+
 import os
 import subprocess
 import sys
@@ -26,11 +27,29 @@ def launch():
     if not os.path.isfile(QUARRY):
         sys.exit(f"the quarry sample is not available: {QUARRY}")
     with tempfile.TemporaryDirectory(prefix="tinedges-3d-") as work:
-        env = {**os.environ, "LIBGL_ALWAYS_SOFTWARE": "1", "QT_QPA_PLATFORM": "xcb", "QGIS_PLUGINPATH": PLUGIN_PATH,
-               "TINEDGES_3D_WORK": work, "TINEDGES_3D_ROOT": ROOT}
-        command = ["xvfb-run", "-a", "-s", "-screen 0 1600x1200x24", "qgis", "--nologo", "--noversioncheck",
-                   "--noplugins", "--skipbadlayers", "--profiles-path", work,
-                   "--code", os.path.join(ROOT, "scripts", "render_3d.py")]
+        env = {
+            **os.environ,
+            "LIBGL_ALWAYS_SOFTWARE": "1",
+            "QT_QPA_PLATFORM": "xcb",
+            "QGIS_PLUGINPATH": PLUGIN_PATH,
+            "TINEDGES_3D_WORK": work,
+            "TINEDGES_3D_ROOT": ROOT,
+        }
+        command = [
+            "xvfb-run",
+            "-a",
+            "-s",
+            "-screen 0 1600x1200x24",
+            "qgis",
+            "--nologo",
+            "--noversioncheck",
+            "--noplugins",
+            "--skipbadlayers",
+            "--profiles-path",
+            work,
+            "--code",
+            os.path.join(ROOT, "scripts", "render_3d.py"),
+        ]
         proc = subprocess.run(command, env=env, timeout=600)
         if proc.returncode != 0 or not os.path.isfile(os.path.join(work, "done")):
             sys.exit(f"the 3D view was not rendered (QGIS exited with {proc.returncode})")
@@ -40,20 +59,22 @@ def launch():
 def make_layers(work):
     """The demo's TIN and edges through processing.run, loaded and styled as the algorithms load them."""
     import processing
+    from processing.core.Processing import Processing
     from qgis.core import QgsApplication, QgsCoordinateReferenceSystem, QgsMeshLayer, QgsProject, QgsVectorLayer
     from qgis.PyQt.QtGui import QColor
 
-    from processing.core.Processing import Processing
     from tin_edge_detection.algorithms.styles import set_line_3d_renderer, set_mesh_3d_renderer
     from tin_edge_detection.processing_provider.provider import TinEdgesProvider
 
     Processing.initialize()
     provider = TinEdgesProvider()
     QgsApplication.processingRegistry().addProvider(provider)
-    tin = processing.run("tinedges:triangulateground",
-                         {"INPUT": QUARRY, "OUTPUT": os.path.join(work, "ground_tin.ply")})["OUTPUT"]
-    edges = processing.run("tinedges:detectedges", {"INPUT": tin, "THRESHOLD": THRESHOLD,
-                                                    "EDGES": os.path.join(work, "edges.gpkg")})["EDGES"]
+    tin = processing.run(
+        "tinedges:triangulateground", {"INPUT": QUARRY, "OUTPUT": os.path.join(work, "ground_tin.ply")}
+    )["OUTPUT"]
+    edges = processing.run(
+        "tinedges:detectedges", {"INPUT": tin, "THRESHOLD": THRESHOLD, "EDGES": os.path.join(work, "edges.gpkg")}
+    )["EDGES"]
     project = QgsProject.instance()
     crs = QgsCoordinateReferenceSystem("EPSG:32632")
     project.setCrs(crs)

@@ -178,8 +178,11 @@ def mesh_3d_settings(mesh):
     mesh.renderer3D().writeXml(element, QgsReadWriteContext())
     symbol = element.firstChildElement("symbol")
     advanced = symbol.firstChildElement("advanced-settings")
-    return (advanced.attribute("renderer-3d-enabled"), advanced.attribute("vertical-scale"),
-            symbol.firstChildElement("data").attribute("alt-clamping"))
+    return (
+        advanced.attribute("renderer-3d-enabled"),
+        advanced.attribute("vertical-scale"),
+        symbol.firstChildElement("data").attribute("alt-clamping"),
+    )
 
 
 def test_cancel_stops_the_run_and_the_child(provider, terraces, tmp_path):

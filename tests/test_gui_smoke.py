@@ -1,6 +1,7 @@
 """Desktop smoke test: each algorithm's Processing dialog and the shipped model in the modeler build with a
 widget for every parameter, and are saved as screenshots in docs/screenshots/ (QT_QPA_PLATFORM=offscreen
 renders widgets without a display)."""
+
 import os
 
 import pytest
@@ -15,15 +16,13 @@ MODEL_ID = "tinedges:tinedgeworkflow"
 def dialogs_ready(provider, qgis_iface):
     """The Processing plugin's GUI with qgis.utils.iface set (its dialogs take the main window as parent)."""
     pytest.importorskip("processing.gui.AlgorithmDialog", reason="the Processing plugin is not installed")
-    from qgis.PyQt.QtWidgets import QApplication
-
-    if QApplication.instance() is None or not hasattr(QApplication.instance(), "topLevelWidgets"):
-        pytest.skip("no GUI QApplication (QGIS started without its GUI)")
     from qgis.gui import QgsBrowserGuiModel
-
-    os.makedirs(SCREENSHOTS, exist_ok=True)
     from qgis.PyQt.QtCore import QSize
+    from qgis.PyQt.QtGui import QGuiApplication
 
+    if QGuiApplication.primaryScreen() is None:
+        pytest.skip("no screen to draw widgets on (set QT_QPA_PLATFORM=offscreen, or run under xvfb-run)")
+    os.makedirs(SCREENSHOTS, exist_ok=True)
     browser = QgsBrowserGuiModel()
     # pytest-qgis's iface stub answers browserModel() with a MagicMock and iconSize() only with an argument
     answers = {"browserModel": lambda: browser, "iconSize": lambda docked=False: QSize(24, 24)}
@@ -43,9 +42,8 @@ def visible_parameters(algorithm):
 
 
 def save(widget, name, size=(900, 680)):
-    from qgis.PyQt.QtWidgets import QApplication
-
     from qgis.PyQt.QtCore import QSize
+    from qgis.PyQt.QtWidgets import QApplication
 
     widget.show()  # showing restores a saved geometry: resize after it
     widget.resize(widget.sizeHint().expandedTo(QSize(*size)))
@@ -57,9 +55,8 @@ def save(widget, name, size=(900, 680)):
 
 def open_dialog(algorithm_id):
     import processing
-    from qgis.utils import iface
-
     from processing.gui.AlgorithmDialog import AlgorithmDialog
+    from qgis.utils import iface
 
     algorithm = processing.QgsApplication.processingRegistry().createAlgorithmById(algorithm_id)
     assert algorithm is not None, algorithm_id
@@ -75,8 +72,10 @@ def test_every_dialog_has_a_widget_for_each_parameter(dialogs_ready):
         algorithm, dialog = open_dialog(algorithm_id)
         wrappers = dialog.mainWidget().wrappers
         assert sorted(wrappers) == sorted(visible_parameters(algorithm)), algorithm_id
-        assert all(isinstance(w, QgsAbstractProcessingParameterWidgetWrapper) and w.wrappedWidget() is not None
-                   for w in wrappers.values()), algorithm_id
+        assert all(
+            isinstance(w, QgsAbstractProcessingParameterWidgetWrapper) and w.wrappedWidget() is not None
+            for w in wrappers.values()
+        ), algorithm_id
         assert os.path.getsize(save(dialog, algorithm_id.split(":")[1])) > 10_000
         dialog.close()
 
@@ -88,8 +87,10 @@ def test_the_model_opens_in_the_modeler_with_every_box(dialogs_ready):
     model = dialogs_ready.algorithm("tinedgeworkflow").create()
     dialog = ModelerDialog.create(model)
     items = dialog.view().scene().items()
-    counts = [sum(isinstance(i, kind) for i in items)
-              for kind in (QgsModelParameterGraphicItem, QgsModelChildAlgorithmGraphicItem, QgsModelOutputGraphicItem)]
+    counts = [
+        sum(isinstance(i, kind) for i in items)
+        for kind in (QgsModelParameterGraphicItem, QgsModelChildAlgorithmGraphicItem, QgsModelOutputGraphicItem)
+    ]
     assert counts == [3, 4, 6]
     dialog.resize(1400, 900)
     dialog.show()

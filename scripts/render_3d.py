@@ -110,7 +110,7 @@ def look_at(canvas, pitch):
     scene.viewZoomFull()
     heights = scene.elevationRange()
     centre = QgsVector3D(0.0, (heights.lower() + heights.upper()) / 2, 0.0)
-    controller.setLookingAtPoint(centre, controller.distance() * 0.75, pitch, 0.0)
+    controller.setLookingAtPoint(centre, controller.distance() * 0.68, pitch, 0.0)
 
 
 def when_ready(canvas, then, polls=0):

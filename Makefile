@@ -51,6 +51,7 @@ docs: setup $(PLUGIN_PATH)/$(PLUGIN)
 # the README's pictures, from the demo's outputs through a QGIS print layout, and a 2x2 region run of IGN's sample;
 # the quarry's TIN and edges in a QGIS 3D view (the desktop under Xvfb with software OpenGL)
 figures: demo
+	TINEDGES_SCREENSHOTS=$(ROOT)/docs/screenshots $(PY) -m pytest -q tests/test_gui_smoke.py
 	$(PY) scripts/render_docs.py
 	$(PY) scripts/render_tiles.py
 	$(PY) scripts/render_3d.py

@@ -1,15 +1,20 @@
 """Desktop smoke test: each algorithm's Processing dialog and the shipped model in the modeler build with a
-widget for every parameter, and are saved as screenshots in docs/screenshots/ (QT_QPA_PLATFORM=offscreen
-renders widgets without a display)."""
+widget for every parameter, and are saved as screenshots (QT_QPA_PLATFORM=offscreen renders widgets without a
+display): into a temporary folder, or where TINEDGES_SCREENSHOTS says (`make figures` renews docs/screenshots)."""
 
 import os
 
 import pytest
 
-from tests.conftest import ROOT
-
-SCREENSHOTS = os.path.join(ROOT, "docs", "screenshots")
 MODEL_ID = "tinedges:tinedgeworkflow"
+
+
+@pytest.fixture(scope="module")
+def screenshots(tmp_path_factory):
+    """The folder the screenshots go to: docs/screenshots only when asked, so a test run changes no tracked file."""
+    folder = os.environ.get("TINEDGES_SCREENSHOTS") or str(tmp_path_factory.mktemp("screenshots"))
+    os.makedirs(folder, exist_ok=True)
+    return folder
 
 
 @pytest.fixture(scope="module")
@@ -22,7 +27,6 @@ def dialogs_ready(provider, qgis_iface):
 
     if QGuiApplication.primaryScreen() is None:
         pytest.skip("no screen to draw widgets on (set QT_QPA_PLATFORM=offscreen, or run under xvfb-run)")
-    os.makedirs(SCREENSHOTS, exist_ok=True)
     browser = QgsBrowserGuiModel()
     # pytest-qgis's iface stub answers browserModel() with a MagicMock and iconSize() only with an argument
     answers = {"browserModel": lambda: browser, "iconSize": lambda docked=False: QSize(24, 24)}
@@ -35,20 +39,20 @@ def dialogs_ready(provider, qgis_iface):
 
 
 def visible_parameters(algorithm):
-    from qgis.core import QgsProcessingParameterDefinition
+    from qgis.core import Qgis
 
-    hidden = QgsProcessingParameterDefinition.Flag.FlagHidden
+    hidden = Qgis.ProcessingParameterFlag.Hidden
     return [p.name() for p in algorithm.parameterDefinitions() if not p.flags() & hidden]
 
 
-def save(widget, name, size=(900, 680)):
+def save(widget, folder, name, size=(900, 680)):
     from qgis.PyQt.QtCore import QSize
     from qgis.PyQt.QtWidgets import QApplication
 
     widget.show()  # showing restores a saved geometry: resize after it
     widget.resize(widget.sizeHint().expandedTo(QSize(*size)))
     QApplication.processEvents()
-    path = os.path.join(SCREENSHOTS, f"{name}.png")
+    path = os.path.join(folder, f"{name}.png")
     assert widget.grab().save(path, "PNG")
     return path
 
@@ -63,7 +67,7 @@ def open_dialog(algorithm_id):
     return algorithm, AlgorithmDialog(algorithm, parent=iface.mainWindow())
 
 
-def test_every_dialog_has_a_widget_for_each_parameter(dialogs_ready):
+def test_every_dialog_has_a_widget_for_each_parameter(dialogs_ready, screenshots):
     from qgis.gui import QgsAbstractProcessingParameterWidgetWrapper
 
     ids = [a.id() for a in dialogs_ready.algorithms()]
@@ -76,11 +80,11 @@ def test_every_dialog_has_a_widget_for_each_parameter(dialogs_ready):
             isinstance(w, QgsAbstractProcessingParameterWidgetWrapper) and w.wrappedWidget() is not None
             for w in wrappers.values()
         ), algorithm_id
-        assert os.path.getsize(save(dialog, algorithm_id.split(":")[1])) > 10_000
+        assert os.path.getsize(save(dialog, screenshots, algorithm_id.split(":")[1])) > 10_000
         dialog.close()
 
 
-def test_the_model_opens_in_the_modeler_with_every_box(dialogs_ready):
+def test_the_model_opens_in_the_modeler_with_every_box(dialogs_ready, screenshots):
     from processing.modeler.ModelerDialog import ModelerDialog
     from qgis.gui import QgsModelChildAlgorithmGraphicItem, QgsModelOutputGraphicItem, QgsModelParameterGraphicItem
 
@@ -95,5 +99,5 @@ def test_the_model_opens_in_the_modeler_with_every_box(dialogs_ready):
     dialog.resize(1400, 900)
     dialog.show()
     dialog.view().fitInView(dialog.view().scene().itemsBoundingRect().adjusted(-20, -20, 20, 20))
-    assert os.path.getsize(save(dialog, "modeler", (1400, 900))) > 10_000
+    assert os.path.getsize(save(dialog, screenshots, "modeler", (1400, 900))) > 10_000
     dialog.close()

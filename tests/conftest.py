@@ -4,6 +4,7 @@ Core tests need no QGIS. Integration tests take the `provider` fixture, which
 registers the plugin's provider on pytest-qgis's `qgis_processing`.
 """
 
+import functools
 import os
 import sys
 
@@ -59,7 +60,16 @@ def qgis_process_env():
 
 
 def enable_plugin():
-    """Enable the plugin for qgis_process if it is not yet (enabling twice is an error); its environment."""
+    """Enable the plugin for qgis_process if it is not yet (enabling twice is an error); its environment.
+
+    Asked once per test session: each `qgis_process plugins` call is a QGIS start-up.
+    """
+    _enable_plugin_once()
+    return qgis_process_env()
+
+
+@functools.cache
+def _enable_plugin_once():
     import subprocess
 
     env = qgis_process_env()
@@ -68,7 +78,6 @@ def enable_plugin():
         subprocess.run(
             ["qgis_process", "plugins", "enable", "tin_edge_detection"], env=env, check=True, capture_output=True
         )
-    return env
 
 
 def run_qgis_process(algorithm, params, timeout=600, memory_limit=None):

@@ -5,6 +5,7 @@ Each case must give its clear message, leave no output behind and keep what was 
 
 import os
 import re
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
@@ -63,14 +64,20 @@ def test_processing_run_refuses_the_case_cleanly(provider, tmp_path, cases, algo
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
 def test_qgis_process_refuses_every_case_cleanly(provider, tmp_path, cases, algorithm):
-    for case, (source, message) in sorted(cases.items()):
+    def refuse(case, source):
         out = tmp_path / case.replace(" ", "_")
         out.mkdir()
         # a header that lies must not make QGIS take the machine's memory (MDAL once grew to 24 GB)
         code, _, stderr = run_qgis_process(algorithm, mesh_run(algorithm, source, out), memory_limit=4 * 2**30)
+        return code, stderr, os.listdir(out)
+
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:  # one QGIS start-up a case: use every core
+        runs = {case: pool.submit(refuse, case, source) for case, (source, _) in cases.items()}
+    for case, (_, message) in sorted(cases.items()):
+        code, stderr, left = runs[case].result()
         assert code != 0, case
         assert re.search(message, stderr), f"{case}: {stderr[-500:]}"
-        assert os.listdir(out) == [], case
+        assert left == [], case
 
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)

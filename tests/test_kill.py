@@ -144,20 +144,18 @@ def test_a_killed_run_leaves_no_worker_no_file_and_no_temporary_data(
 
     # the next run removes what the killed one may have left (the kernel kills the split's worker at once),
     # also one that starts no worker
+    detect_edges_with_temp_dir(inputs["small"], tmp_path / "next.gpkg", temp_dir)
+    assert leftover_job_folders(temp_dir) == []
+
+
+def detect_edges_with_temp_dir(mesh, edges, temp_dir):
+    """A detectedges run through qgis_process, which starts no worker, with temp_dir as its temporary folder."""
     subprocess.run(
-        [
-            "qgis_process",
-            "run",
-            "tinedges:detectedges",
-            "--",
-            f"INPUT={inputs['small']}",
-            f"EDGES={tmp_path / 'next.gpkg'}",
-        ],
+        ["qgis_process", "run", "tinedges:detectedges", "--", f"INPUT={mesh}", f"EDGES={edges}"],
         env={**qgis_process_env(), "TMPDIR": str(temp_dir)},
         capture_output=True,
         check=True,
     )
-    assert leftover_job_folders(temp_dir) == []
 
 
 def test_any_run_removes_the_folders_of_dead_runs_and_keeps_the_others(provider, inputs, tmp_path):
@@ -169,17 +167,5 @@ def test_any_run_removes_the_folders_of_dead_runs_and_keeps_the_others(provider,
     (stale / "level-1.npz").write_bytes(b"left by a killed run")
     live = temp_dir / f"tinedges-tin-{os.getpid()}-def"
     live.mkdir()
-    subprocess.run(
-        [
-            "qgis_process",
-            "run",
-            "tinedges:detectedges",
-            "--",
-            f"INPUT={inputs['small']}",
-            f"EDGES={tmp_path / 'edges.gpkg'}",
-        ],
-        env={**qgis_process_env(), "TMPDIR": str(temp_dir)},
-        capture_output=True,
-        check=True,
-    )
+    detect_edges_with_temp_dir(inputs["small"], tmp_path / "edges.gpkg", temp_dir)
     assert not stale.exists() and live.exists()

@@ -60,10 +60,10 @@ NUMBER_CASES = [
     (algorithm, name, value)
     for algorithm in MESH_ALGORITHMS + CLOUD_ALGORITHMS
     for name in {
-        "tinedges:detectedges": ("THRESHOLD", "MIN_LINE_LENGTH"),
+        "tinedges:detectedges": ("THRESHOLD", "LOW_THRESHOLD", "MIN_LINE_LENGTH"),
         "tinedges:anglehistogram": ("BIN_WIDTH", "THRESHOLD", "MAD_K", "TOP_PERCENT"),
         "tinedges:decimatemesh": ("QUALITY_THRESHOLD", "BOUNDARY_WEIGHT", "PLANAR_WEIGHT"),
-        "tinedges:edgehierarchy": ("THRESHOLD", "TOLERANCE"),
+        "tinedges:edgehierarchy": ("THRESHOLD", "LOW_THRESHOLD", "TOLERANCE"),
         "tinedges:triangulateground": ("MAX_EDGE_LENGTH",),
         "tinedges:tiledworkflow": ("HALO", "MAX_EDGE_LENGTH", "THRESHOLD", "TOLERANCE", "WORKERS"),
     }[algorithm]

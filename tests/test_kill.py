@@ -23,6 +23,7 @@ from tin_edge_detection.core.mesh_io import write_ply
 
 pytestmark = pytest.mark.skipif(not os.path.isdir("/proc"), reason="finds the processes in Linux's /proc")
 
+TEMPORARY = ".tinedges-tmp-"  # the prefix of a run's staged outputs (algorithms/run_outputs.py)
 ORPHAN_GRACE = 1.0  # seconds a worker may outlive its killed parent
 START_TIMEOUT = 120.0
 
@@ -56,12 +57,12 @@ class QgisProcessRun:
         steps = re.findall(rb"(\d+)\.\.\.", self.output)
         return int(steps[-1]) if steps else -1
 
-    def wait_for(self, percent, need_worker):
-        """The workers once the progress passes `percent` (and a worker runs, if asked)."""
+    def wait_for(self, percent, need_worker, ready=lambda: True):
+        """The workers once the progress passes `percent` (and a worker runs, if asked, and ready() holds)."""
         deadline = time.monotonic() + START_TIMEOUT
         while time.monotonic() < deadline and self.process.poll() is None:
             workers = worker_descendants(self.process.pid)
-            if self.progress() >= percent and (workers or not need_worker):
+            if self.progress() >= percent and (workers or not need_worker) and ready():
                 return workers
             time.sleep(0.02)
         pytest.fail(f"the run ended or stalled before {percent} %: {self.output[-2000:].decode(errors='replace')}")
@@ -73,7 +74,19 @@ class QgisProcessRun:
 
 
 def files_below(folder):
-    return [os.path.join(root, name) for root, _, names in os.walk(folder) for name in names]
+    """The files under the user's names: not the run's temporary ones (.tinedges-tmp-…), which the next run
+    writing there removes."""
+    return [
+        os.path.join(root, name)
+        for root, _, names in os.walk(folder)
+        for name in names
+        if TEMPORARY not in os.path.relpath(os.path.join(root, name), folder)
+    ]
+
+
+def staged_levels(out):
+    """Whether the hierarchy's level files are staged: it measures them next, before anything is published."""
+    return lambda: bool(glob.glob(os.path.join(str(out), "levels", TEMPORARY + "*", "*.ply")))
 
 
 def leftover_job_folders(temp_dir):
@@ -113,27 +126,27 @@ RUNS = {  # algorithm: (parameters, outputs named by the user)
     ),
     "tinedges:triangulateground": (lambda i, o: {"INPUT": i["cloud"], "OUTPUT": o / "tin.ply"}),
 }
-# (algorithm, percent of the progress, whether a worker must be running then)
+# (algorithm, percent of the progress, whether a worker must be running then, whether the levels must be staged)
 KILL_POINTS = [
-    ("tinedges:decimatemesh", 0, True),  # the worker has just started
-    ("tinedges:decimatemesh", 50, True),  # between MeshLab's levels
-    ("tinedges:edgehierarchy", 0, True),
-    ("tinedges:edgehierarchy", 40, False),  # measuring the levels
-    ("tinedges:triangulateground", 0, True),  # both halves of the split being triangulated
-    ("tinedges:triangulateground", 50, False),  # the halves merged, or the TIN being written
+    ("tinedges:decimatemesh", 0, True, False),  # the worker has just started
+    ("tinedges:decimatemesh", 50, True, False),  # between MeshLab's levels
+    ("tinedges:edgehierarchy", 0, True, False),
+    ("tinedges:edgehierarchy", 0, False, True),  # measuring the levels
+    ("tinedges:triangulateground", 0, True, False),  # both halves of the split being triangulated
+    ("tinedges:triangulateground", 50, False, False),  # the halves merged, or the TIN being written
 ]
 
 
 @pytest.mark.parametrize("signal_number", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
-@pytest.mark.parametrize("algorithm, percent, need_worker", KILL_POINTS)
+@pytest.mark.parametrize("algorithm, percent, need_worker, after_staging", KILL_POINTS)
 def test_a_killed_run_leaves_no_worker_no_file_and_no_temporary_data(
-    provider, inputs, tmp_path, algorithm, percent, need_worker, signal_number
+    provider, inputs, tmp_path, algorithm, percent, need_worker, after_staging, signal_number
 ):
     out, temp_dir = tmp_path / "out", tmp_path / "tmp"
     out.mkdir()
     temp_dir.mkdir()
     run = QgisProcessRun(algorithm, RUNS[algorithm](inputs, out), temp_dir)
-    workers = run.wait_for(percent, need_worker)
+    workers = run.wait_for(percent, need_worker, staged_levels(out) if after_staging else lambda: True)
     run.kill(signal_number)
     killed = time.monotonic()
     while any(map(alive, workers)) and time.monotonic() - killed < ORPHAN_GRACE:

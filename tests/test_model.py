@@ -62,7 +62,8 @@ def test_qgis_process_runs_the_model_with_only_the_point_cloud_and_the_threshold
     assert code == 0, stderr
     assert "Traceback" not in stderr
     # files in Processing's temporary folder, which qgis_process removes when it exits
-    extensions = {name: os.path.splitext(results[name])[1] for name in OUTPUTS}
+    # a vector output is its file and layer, "….gpkg|layername=edges"
+    extensions = {name: os.path.splitext(results[name].split("|")[0])[1] for name in OUTPUTS}
     assert extensions == {
         "ground_tin": ".ply",
         "level_meshes": "",

@@ -172,6 +172,20 @@ REFERENCE_RUNS = (  # key, label, the speed-up wanted over it
 )
 
 
+def timing_row(label, result, rss):
+    """One table row of a core run: read, clean, dihedral and selection, total, µs a face, peak RSS."""
+    s = result["seconds"]
+    row(
+        label,
+        f"{s['read']:.3f}",
+        f"{s['clean']:.3f}",
+        f"{s['dihedral'] + s['select']:.3f}",
+        f"{s['total']:.3f}",
+        micro(s["total"], result["faces"]),
+        f"{rss:.0f}",
+    )
+
+
 def main():
     print(f"Synthetic terraces + quarry at {SPACING:g} m spacing, threshold {THRESHOLD:g}°, a fresh process per run")
     plys = {size: synthetic_ply(size) for size in sorted({*PLUGIN_SIZES, REFERENCE_SIZE, END_TO_END_SIZE})}
@@ -218,27 +232,9 @@ def main():
     for size in PLUGIN_SIZES:
         rss, result = run_core(plys[size], CORE_REPEATS if size <= END_TO_END_SIZE else 1)
         cores[size] = (rss, result)
-        s = result["seconds"]
-        row(
-            f"{result['faces']:,} ({result['selected']:,} of {result['interior_edges']:,})",
-            f"{s['read']:.3f}",
-            f"{s['clean']:.3f}",
-            f"{s['dihedral'] + s['select']:.3f}",
-            f"{s['total']:.3f}",
-            micro(s["total"], result["faces"]),
-            f"{rss:.0f}",
-        )
+        timing_row(f"{result['faces']:,} ({result['selected']:,} of {result['interior_edges']:,})", result, rss)
     rss, result = run_core(synthetic_ply(END_TO_END_SIZE, shuffled=True), 1)
-    s = result["seconds"]
-    row(
-        f"{result['faces']:,}, shuffled order (info)",
-        f"{s['read']:.3f}",
-        f"{s['clean']:.3f}",
-        f"{s['dihedral'] + s['select']:.3f}",
-        f"{s['total']:.3f}",
-        micro(s["total"], result["faces"]),
-        f"{rss:.0f}",
-    )
+    timing_row(f"{result['faces']:,}, shuffled order (info)", result, rss)
     if result["selected"] != cores[END_TO_END_SIZE][1]["selected"]:
         print(
             f"  WARNING: the shuffled mesh has {result['selected']:,} edges selected, the grid order "

@@ -4,7 +4,8 @@ The survey (generated here, in build/bench/tiles-<n>/) lies at Lambert-93 coordi
 as 25 LAZ tiles of 1 km², ground points (class 2) on a jittered grid: vineyard terraces whose
 risers run diagonally across the whole survey, and a quarry whose circular benches are centred
 on a tile corner, so both cross tile borders. By default a tile holds 40,000 ground points (5 m
-spacing); BENCH_LARGE=1 gives the issue's 1,000,000 (1 m).
+spacing); BENCH_LARGE=1 gives the issue's 1,000,000 (1 m). BENCH_LEVELS overrides the levels ("" for
+detection only); BENCH_DASK_RATIO=1 runs only the local/Dask pair, twice, alternated.
 
 Every run is `tinedges:tiledworkflow` through processing.run in a fresh QGIS process (its peak RSS
 is the QGIS side alone: the tiles run in worker children or on the cluster's processes; the largest
@@ -184,6 +185,35 @@ def seam_rows(label, tiled, reference, lengths):
     return worst
 
 
+def dask_ratio(tiles, out, levels, rounds=2):
+    """Local 2 workers and a 2-worker LocalCluster, alternated `rounds` times: the Dask / local time ratio.
+
+    BENCH_DASK_RATIO=1 runs only this (an idle machine's ratio without the other runs around it).
+    """
+    from distributed import LocalCluster
+
+    times = {"local": [], "dask": []}
+    row("round", "local 2 workers s", "Dask 2 workers s", "ratio", "edges")
+    for number in range(1, rounds + 1):
+        local = run_once(tiles, out, levels, workers=2)
+        with LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+        ) as cluster:
+            dask = run_once(tiles, out, levels, scheduler=cluster.scheduler_address)
+        times["local"].append(local[0])
+        times["dask"].append(dask[0])
+        same = local[2]["edges"] == dask[2]["edges"]
+        row(
+            str(number),
+            f"{local[0]:.1f}",
+            f"{dask[0]:.1f}",
+            f"{dask[0] / local[0]:.3f}",
+            f"{dask[2]['edges']:,} {same}",
+        )
+    ratio = min(times["dask"]) / min(times["local"])
+    print(f"  Dask / local, best of {rounds} each: {ratio:.3f} (target <= {MAX_DASK_RATIO})")
+
+
 def main():
     from distributed import LocalCluster
 
@@ -195,8 +225,10 @@ def main():
         f"  {TILES_PER_SIDE**2} tiles of {per_tile:,} ground points, "
         f"{time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {os.cpu_count()} cores"
     )
-    levels, out = LEVELS[large], os.path.join(BENCH_DIR, "tiles-out")
-    print(f"  levels after each tile's TIN: {levels}")
+    levels, out = os.environ.get("BENCH_LEVELS", LEVELS[large]), os.path.join(BENCH_DIR, "tiles-out")
+    print(f"  levels after each tile's TIN: {levels or '(none)'}")
+    if os.environ.get("BENCH_DASK_RATIO"):
+        return dask_ratio(tiles, out, levels)
     row("run", "seconds", "tiles/min", "QGIS RSS MiB", "worker MiB", "edges")
     figures = {}
     for label, workers in (("local, 1 worker", 1), ("local, 2 workers", 2)):

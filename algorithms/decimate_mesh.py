@@ -26,6 +26,7 @@ from ..core.child import WorkerError
 from ..core.decimate import QecdOptions, check_pymeshlab, decimate_in_worker
 from ..core.dihedral import folded_faces
 from ..core.errors import check_canceled
+from ..core.fast_simplify import ENGINE, engine_version
 from ..core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter
 from ..core.levels import expected_faces
 from ..core.mesh_io import write_ply
@@ -36,7 +37,7 @@ from ..core.resources import (
     available_memory,
     check_memory,
 )
-from ..core.tiled_decimate import METHODS, SINGLE, TILED, choose_method, decimate_tiled
+from ..core.tiled_decimate import METHODS, SINGLE, TILED, TILED_FAST, choose_method, decimate_tiled
 from .base import (
     TinEdgesAlgorithm,
     add_mesh_crs_input,
@@ -54,6 +55,7 @@ LEVEL_FILE = "{stem}_level{number}_{faces}faces.ply"
 TABLE_FIELDS = (
     ("level", QMetaType.Type.Int),
     ("step", QMetaType.Type.QString),
+    ("decimation", QMetaType.Type.QString),
     ("vertices", QMetaType.Type.LongLong),
     ("faces", QMetaType.Type.LongLong),
     ("removed_faces", QMetaType.Type.LongLong),
@@ -67,15 +69,21 @@ def add_decimation_parameter(algorithm, name):
     tr = algorithm.tr
     algorithm.add(
         QgsProcessingParameterEnum(
-            name, tr("Decimation"), [tr("Automatic"), tr("Single pass"), tr("In tiles")], defaultValue=0
+            name,
+            tr("Decimation"),
+            [tr("Automatic"), tr("Single pass"), tr("In tiles"), tr("In tiles, fast first reduction")],
+            defaultValue=0,
         ),
         tr(
             "Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes "
             "of memory a face. In tiles: the mesh is cut into tiles decimated side by side in several processes "
             "(one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one "
             "last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and "
-            "uses every core. Automatic: the single pass where the mesh fits in the free memory, else tiles. "
-            "The log says which was used and why."
+            "uses every core. In tiles, fast first reduction: each tile is first brought down by "
+            "fast-simplification's quadric decimation to a few times its share of the first target, about five "
+            "times faster than MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. Automatic: "
+            "the single pass for meshes of up to 8 million faces that fit in the free memory, else tiles with "
+            "the fast first reduction. The log and the level table say which was used and why."
         ),
     )
 
@@ -295,14 +303,14 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         method, why = self._method(requested, len(faces), levels, options)
         feedback.pushInfo(
             (
-                self.tr("Decimating in tiles: {}") if method == TILED else self.tr("Decimating in a single pass: {}")
+                self.tr("Decimating in tiles: {}") if method != SINGLE else self.tr("Decimating in a single pass: {}")
             ).format(why)
         )
 
         steps.setCurrentStep(1)
         feedback.pushInfo(self.tr("Decimating with pymeshlab in {}").format(interpreter))
         cleaning = [(report.faces_in - report.faces_out, folded_faces(vertices, faces))]
-        tiled = dict(log=feedback.pushInfo) if method == TILED else {}
+        tiled = dict(log=feedback.pushInfo, fast=method == TILED_FAST) if method in (TILED, TILED_FAST) else {}
         decimated = run_core(
             steps,
             decimate_tiled if tiled else decimate_in_worker,
@@ -322,9 +330,10 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         paths = self._write_levels(outputs, folder, mesh, decimated, steps)
         steps_given = ["original"] + [level.text for level in levels]
         meshes = [(vertices, faces)] + decimated
+        engines = ["", self._first_engine(method)] + [self.tr("MeshLab QECD")] * (len(levels) - 1)
         rows = [
-            [k, step, len(v), len(f), *counts]
-            for k, (step, (v, f), counts) in enumerate(zip(steps_given, meshes, cleaning))
+            [k, step, engine, len(v), len(f), *counts]
+            for k, (step, engine, (v, f), counts) in enumerate(zip(steps_given, engines, meshes, cleaning))
         ]
         table_id = outputs.table(self.TABLE, TABLE_FIELDS, rows)
         load_levels(context, mesh, paths, [len(f) for _, f in decimated])
@@ -380,6 +389,14 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             counts.append(n_faces)
 
         return log_level
+
+    def _first_engine(self, method):
+        """How the first level was made, for the level table."""
+        if method == TILED_FAST:
+            return self.tr("{} {} in tiles, then MeshLab QECD").format(ENGINE, engine_version())
+        return (
+            self.tr("MeshLab QECD in tiles, then over the joined mesh") if method == TILED else self.tr("MeshLab QECD")
+        )
 
     def _method(self, requested, face_count, levels, options):
         """(SINGLE or TILED, why); a single pass that cannot fit in the memory is refused here."""

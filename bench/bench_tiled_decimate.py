@@ -10,8 +10,11 @@ decimation in worker processes. Measured against the single pass of the same run
   vertices left undecimated in the result, with the result edges that join two of them (a chain along a cut),
   against the single pass's count of the same vertices;
 - time and the peak RSS of the parent and of its largest worker (the tiles run CORES at once).
+Two tiled runs: MeshLab alone in the tiles ("tiled"), and the tiles first reduced by fast-simplification
+("tiled_fast", what Automatic chooses for large meshes).
 Cases: 1M -> 200k faces; BENCH_LARGE=1 adds 8M -> 1M; BENCH_SCALE=1 adds 32M -> 1M (time, tiled only
-beside the single pass's recorded 539 s when SINGLE_AT_SCALE is not set).
+beside the single pass's recorded 539 s when SINGLE_AT_SCALE is not set). BENCH_TILED=tiled_fast runs only
+that tiled variant.
 """
 
 import os
@@ -26,6 +29,7 @@ LARGE_CASES = [(2000, 1_000_000)]
 SCALE_CASES = [(4000, 1_000_000)]
 DETECTED_DEG = 10.0
 MAX_MEAN_RATIO, MAX_MAX_RATIO, DENSITY_BAND = 1.1, 1.5, 0.2
+TILED_RUNS = ("tiled", "tiled_fast")
 
 RUN_CODE = """
 import numpy as np
@@ -41,7 +45,7 @@ if {method!r} == "single":
     (out_vertices, out_faces), = decimate_in_worker(interpreter, vertices, faces, [Level(faces={target})])
 else:
     (out_vertices, out_faces), = decimate_tiled(interpreter, vertices, faces, [Level(faces={target})],
-                                                log=logs.append)
+                                                log=logs.append, fast={method!r} == "tiled_fast")
 seconds = time.perf_counter() - start
 np.savez({output!r}, vertices=out_vertices, faces=out_faces)
 RESULT = {{"seconds": seconds, "faces": len(out_faces), "vertices": len(out_vertices), "log": logs,
@@ -148,10 +152,16 @@ def input_cuts(vertices, faces, tiles):
     return grid_cuts(vertices, grid), vertices[cut], vertices[np.unique(edges[counts == 1])]
 
 
+def tiled_runs():
+    """The tiled variants to run: both, or those BENCH_TILED names (comma-separated)."""
+    wanted = os.environ.get("BENCH_TILED")
+    return [m for m in TILED_RUNS if not wanted or m in wanted.split(",")]
+
+
 def run_case(cells, target, single=True):
     path = synthetic_npz(cells)
     results = {}
-    for method in (["single"] if single else []) + ["tiled"]:
+    for method in (["single"] if single else []) + tiled_runs():
         output = os.path.join(BENCH_DIR, f"tiled_result_{cells}_{method}.npz")
         seconds, rss, result = run_measured(RUN_CODE.format(path=path, method=method, target=target, output=output))
         results[method] = (seconds, rss, result, output)
@@ -160,17 +170,17 @@ def run_case(cells, target, single=True):
     row("run", "seconds", "faces", "parent MiB", "largest child MiB")
     for method, (seconds, rss, result, _) in results.items():
         row(method, f"{seconds:.1f}", f"{result['faces']:,}", f"{rss:.0f}", f"{result['child_rss_mib']:.0f}")
-    for line in results["tiled"][2]["log"]:
-        print("  tiled: " + line)
-    if not single:
-        return
-    quality(path, results, target)
+    for method in tiled_runs():
+        for line in results[method][2]["log"]:
+            print(f"  {method}: " + line)
+    if single:
+        quality(path, results)
 
 
-def quality(path, results, target):
+def quality(path, results):
     with np.load(path) as data:
         vertices, faces = data["vertices"], data["faces"].astype(np.int64)
-    tiles = int(results["tiled"][2]["log"][0].split()[0])
+    tiles = int(results[tiled_runs()[0]][2]["log"][0].split()[0])
     cuts, cut_points, boundary_points = input_cuts(vertices, faces, tiles)
     bounds = (*vertices[:, :2].min(axis=0), *vertices[:, :2].max(axis=0))
     figures = {}
@@ -189,17 +199,23 @@ def quality(path, results, target):
     row("seams: near cuts / elsewhere", "edges", "detected edges", "cut kept", "chain edges")
     for method, f in figures.items():
         row(method, f"{f[4]:.3f}", f"{f[5]:.3f}", f"{f[6]:,}", f"{f[7]:,}")
-    single, tiled = figures["single"], figures["tiled"]
-    checks = [
-        ("mean distance tiled / single", tiled[0] / single[0], MAX_MEAN_RATIO),
-        ("RMS distance tiled / single", tiled[1] / single[1], MAX_MEAN_RATIO),
-        ("max distance tiled / single", tiled[2] / single[2], MAX_MAX_RATIO),
-        ("edge density near cuts / elsewhere (tiled)", abs(tiled[4] - 1), DENSITY_BAND),
-        ("detected edges near cuts / elsewhere, tiled / single", abs(tiled[5] / single[5] - 1), DENSITY_BAND),
+    for method in tiled_runs():
+        checks(method, figures["single"], figures[method])
+
+
+def checks(method, single, tiled):
+    """The targets of one tiled run against the single pass, printed."""
+    rows = [
+        ("mean distance / single", tiled[0] / single[0], MAX_MEAN_RATIO),
+        ("RMS distance / single", tiled[1] / single[1], MAX_MEAN_RATIO),
+        ("max distance / single", tiled[2] / single[2], MAX_MAX_RATIO),
+        ("edge density near cuts / elsewhere", abs(tiled[4] - 1), DENSITY_BAND),
+        ("detected edges near cuts / elsewhere, / single", abs(tiled[5] / single[5] - 1), DENSITY_BAND),
     ]
-    row("target (|ratio - 1| for the densities)", "measured", "wanted", "")
-    for name, value, limit in checks:
+    row(f"{method} targets (|ratio - 1| for densities)", "measured", "wanted", "")
+    for name, value, limit in rows:
         row(name, f"{value:.3f}", f"<= {limit:.2f}", "PASS" if value <= limit else "FAIL")
+    print(f"  {method}: edges above {DETECTED_DEG:g} degrees / single: {tiled[8] / single[8]:.2f} (information)")
 
 
 def main():

@@ -8,7 +8,10 @@ boundary's). The tiles stop at OVERSHOOT times their share of the first
 level's target and are joined by the original ids of the cut vertices, so the
 vertices shared along a cut are the input's own, once. A last MeshLab pass over
 the joined mesh, where the cuts are interior again, reaches the exact target
-and makes the rest of the levels: every collapse is MeshLab's.
+and makes the rest of the levels. With the fast first reduction (TILED_FAST), each
+tile is first brought down to FAST_FACTOR times its MeshLab target by
+fast-simplification (core/fast_simplify.py), its boundary kept the same way; the
+levels the user analyses are still MeshLab's.
 """
 
 import os
@@ -23,6 +26,7 @@ import numpy as np
 from .child import OnLevel, WorkerError, run_worker
 from .decimate import QecdOptions, decimate_in_worker, describe_decimation_failure
 from .errors import CancelCheck, Canceled, MeshError, Progress, check_canceled
+from .fast_simplify import BYTES_PER_FACE_FAST, ENGINE, engine_version, fast_reduce
 from .geometry import BLOCK, column_min
 from .levels import Level, expected_faces
 from .resources import BYTES_PER_FACE_MESHLAB, available_memory
@@ -34,6 +38,11 @@ OVERSHOOT = 3.0
 MAX_TILE_FACES = 4_000_000  # small enough for progress across tiles, large enough for few cuts
 TILED_SHARE = 0.5  # tiling pays only when the tiles take away at least half of the faces
 TILE_SHARE = 0.9  # of the tiles' progress; the joined mesh's final pass has the rest
+# the fast first reduction stops a tile at this multiple of its MeshLab target (OVERSHOOT times its share)
+FAST_FACTOR = 2.0
+FAST_PROGRESS = 0.6  # of a tile's progress, once the fast reduction is done
+# from two full tiles on, tiles with the fast first reduction take a fraction of a single pass's time and memory
+AUTOMATIC_TILES_FACES = 2 * MAX_TILE_FACES
 
 
 def tile_grid(count: int) -> Tuple[int, int]:
@@ -42,20 +51,25 @@ def tile_grid(count: int) -> Tuple[int, int]:
     return count // rows, rows
 
 
-def worker_count(faces: int, tiles: int, available: Optional[int]) -> int:
-    """As many workers as cores, fewer when the memory cannot hold that many tiles in MeshLab at once."""
+def tile_bytes_per_face(fast: bool) -> int:
+    """A tile worker's peak bytes a face of its tile: the fast engine's first, else MeshLab's."""
+    return BYTES_PER_FACE_FAST if fast else BYTES_PER_FACE_MESHLAB
+
+
+def worker_count(faces: int, tiles: int, available: Optional[int], fast: bool = False) -> int:
+    """As many workers as cores, fewer when the memory cannot hold that many tiles at once."""
     cores = os.cpu_count() or 1
-    tile_bytes = BYTES_PER_FACE_MESHLAB * -(-faces // tiles)
+    tile_bytes = tile_bytes_per_face(fast) * -(-faces // tiles)
     fit = cores if available is None else max(1, available // max(tile_bytes, 1))
     return int(max(1, min(cores, tiles, fit)))
 
 
-def tile_count(faces: int, available: Optional[int]) -> int:
-    """Tiles of at most MAX_TILE_FACES, each small enough for MeshLab, a multiple of the cores."""
+def tile_count(faces: int, available: Optional[int], fast: bool = False) -> int:
+    """Tiles of at most MAX_TILE_FACES, each small enough for its worker, a multiple of the cores."""
     cores = os.cpu_count() or 1
     largest = MAX_TILE_FACES
     if available is not None:
-        largest = max(1, min(largest, available // (cores * BYTES_PER_FACE_MESHLAB)))
+        largest = max(1, min(largest, available // (cores * tile_bytes_per_face(fast))))
     return cores * max(1, -(-faces // (cores * largest)))
 
 
@@ -128,14 +142,19 @@ def matching_rows(rows: np.ndarray, wanted: np.ndarray) -> np.ndarray:
 
 
 def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
-    """The worker's task: decimate one tile with its cut vertices kept, and say which result vertex each is."""
+    """The worker's task: decimate one tile with its cut vertices kept (first by the fast engine when the job
+    has a fast_target), and say which result vertex each is."""
     import pymeshlab
 
     with np.load(job["input"]) as data:
         vertices, faces, ids, cut = data["vertices"], data["faces"], data["ids"], data["cut"]
+    start, loaded = (vertices, faces), 0.05
+    if job.get("fast_target", 0) and job["fast_target"] < len(faces):
+        start, loaded = fast_reduce(vertices, faces, job["fast_target"]), FAST_PROGRESS
     mesh_set = pymeshlab.MeshSet()
-    mesh_set.add_mesh(pymeshlab.Mesh(vertex_matrix=vertices, face_matrix=faces))
-    progress(0.05)
+    mesh_set.add_mesh(pymeshlab.Mesh(vertex_matrix=start[0], face_matrix=start[1]))
+    del start
+    progress(loaded)
     try:
         mesh_set.meshing_decimation_quadric_edge_collapse(
             targetfacenum=int(job["target"]), targetperc=0.0, **QecdOptions(**job["options"]).filter_arguments()
@@ -156,8 +175,8 @@ def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
 
 # ---------------------------------------------------------------- the parent's side
 
-SINGLE, TILED, AUTOMATIC = "single", "tiled", "automatic"
-METHODS = (AUTOMATIC, SINGLE, TILED)  # the order of the algorithms' choice
+SINGLE, TILED, TILED_FAST, AUTOMATIC = "single", "tiled", "tiled_fast", "automatic"
+METHODS = (AUTOMATIC, SINGLE, TILED, TILED_FAST)  # the order of the algorithms' choice
 
 
 def choose_method(
@@ -167,7 +186,8 @@ def choose_method(
     requested: str = AUTOMATIC,
     available: Optional[int] = None,
 ) -> Tuple[str, str]:
-    """(SINGLE or TILED, why, in the user's words): tiles on request or when one MeshLab would not fit."""
+    """(SINGLE, TILED or TILED_FAST, why, in the user's words): tiles on request, when one MeshLab would not
+    fit, or from AUTOMATIC_TILES_FACES on (with the fast first reduction, as the tiles pay most there)."""
     target = expected_faces(levels, faces)[0]
     if requested == SINGLE:
         return SINGLE, "the single pass was asked for"
@@ -175,15 +195,20 @@ def choose_method(
         return SINGLE, "tiles keep their cuts as preserved boundary, and the boundary is not preserved"
     if OVERSHOOT * target > TILED_SHARE * faces:
         return SINGLE, f"the first level keeps {target / faces:.0%} of the faces, too many for tiles to pay"
-    if requested == TILED:
-        return TILED, "tiles were asked for"
+    if requested in (TILED, TILED_FAST):
+        return requested, "tiles were asked for"
     needed = faces * BYTES_PER_FACE_MESHLAB
-    if available is None or needed <= available:
-        return SINGLE, "the whole mesh fits in memory"
-    return TILED, (
-        f"the whole mesh would need about {needed / 2**30:.1f} GiB in MeshLab, but only "
-        f"{available / 2**30:.1f} GiB is available"
-    )
+    if available is not None and needed > available:
+        return TILED_FAST, (
+            f"the whole mesh would need about {needed / 2**30:.1f} GiB in MeshLab, but only "
+            f"{available / 2**30:.1f} GiB is available"
+        )
+    if faces >= AUTOMATIC_TILES_FACES:
+        return TILED_FAST, (
+            f"from {AUTOMATIC_TILES_FACES:,} faces on, tiles with a fast first reduction take a fraction of a "
+            f"single pass's time and memory (a single pass would need about {needed / 2**30:.1f} GiB)"
+        )
+    return SINGLE, "the whole mesh fits in memory"
 
 
 def write_tiles(
@@ -195,8 +220,10 @@ def write_tiles(
     target: int,
     options: QecdOptions,
     is_canceled: Optional[CancelCheck] = None,
+    fast: bool = False,
 ) -> List[dict]:
-    """One worker job per non-empty tile, its transfer file written in folder."""
+    """One worker job per non-empty tile, its transfer file written in folder; with `fast`, each job's
+    fast_target is FAST_FACTOR times its MeshLab target (0: no fast reduction)."""
     origin = column_min(vertices)
     order = np.argsort(tile, kind="stable")
     counts = np.bincount(tile, minlength=int(tile.max()) + 1)
@@ -214,6 +241,7 @@ def write_tiles(
                 input=name + ".npz",
                 output=name + "-result.npz",
                 target=int(targets[number]),
+                fast_target=int(FAST_FACTOR * targets[number]) if fast else 0,
                 options=asdict(options),
                 origin=origin.tolist(),
             )
@@ -312,9 +340,10 @@ def decimate_tiles(
     temp_dir: Optional[str] = None,
     tiles: Optional[int] = None,
     log: Optional[Callable[[str], None]] = None,
+    fast: bool = False,
 ) -> Tuple[np.ndarray, np.ndarray]:
-    """The tiles (count: `tiles`, or from the memory) decimated towards OVERSHOOT * target and joined:
-    (vertices (n, 3) float64, faces (m, 3) int64).
+    """The tiles (count: `tiles`, or from the memory) decimated towards OVERSHOOT * target (with `fast`, first
+    by the fast engine) and joined: (vertices (n, 3) float64, faces (m, 3) int64).
 
     vertices (n, 3) and faces (m, 3) may be memory maps: the tiles are read from them a block at a time.
     """
@@ -323,14 +352,19 @@ def decimate_tiles(
             "Decimation in tiles keeps the cuts between tiles as preserved boundary: it needs the boundary preserved"
         )
     available = available_memory()
-    tile = assign_tiles(vertices, faces, tile_grid(tiles or tile_count(len(faces), available)))
+    tile = assign_tiles(vertices, faces, tile_grid(tiles or tile_count(len(faces), available, fast)))
     cut = cut_vertices(faces, tile, len(vertices))
     with tempfile.TemporaryDirectory(prefix="tinedges-tiles-", dir=temp_dir) as folder:
-        jobs = write_tiles(folder, vertices, faces, tile, cut, target, options, is_canceled)
+        jobs = write_tiles(folder, vertices, faces, tile, cut, target, options, is_canceled, fast)
         del tile
-        workers = worker_count(len(faces), len(jobs), available)
+        workers = worker_count(len(faces), len(jobs), available, fast)
         if log is not None:
             log(f"{len(jobs)} tiles ({int(cut.sum()):,} vertices on the cuts), {workers} at once")
+            if fast:
+                log(
+                    f"Each tile first reduced by {ENGINE} {engine_version()} to {FAST_FACTOR:g} times its "
+                    f"target, then by MeshLab's QECD to {OVERSHOOT:g} times its share of {target:,} faces"
+                )
         started = time.perf_counter()
         run_tiles(interpreter, jobs, workers, progress, is_canceled)
         joined = join_tiles(vertices, cut, jobs)
@@ -351,6 +385,7 @@ def decimate_tiled(
     temp_dir: Optional[str] = None,
     tiles: Optional[int] = None,
     log: Optional[Callable[[str], None]] = None,
+    fast: bool = False,
 ) -> List[Tuple[np.ndarray, np.ndarray]]:
     """decimate_in_worker's levels, the first reduction made in tiles, then one MeshLab pass over the joined
     mesh, its cuts free, to the first level's exact target and on through the other levels."""
@@ -366,6 +401,7 @@ def decimate_tiled(
         temp_dir,
         tiles,
         log,
+        fast,
     )
     return decimate_in_worker(
         interpreter,

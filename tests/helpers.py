@@ -245,3 +245,8 @@ def single_run_edges(path, params):
     mask = table.select(params.threshold, params.edge_kind)
     ev = table.edge_vertices[mask]
     return dict(zip(edge_keys(tin.vertices[ev[:, 0]], tin.vertices[ev[:, 1]]), table.angle_deg[mask]))
+
+
+def table_rows(layer):
+    """Every feature's attributes of a table layer, in order."""
+    return [feature.attributes() for feature in layer.getFeatures()]

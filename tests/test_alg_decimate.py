@@ -17,6 +17,7 @@ from tests.helpers import (
     fake_python,
     hundred_k_mesh,
     scipy_tin,
+    table_rows,
     worker_children,
 )
 from tests.synthetic import terrace_quarry_terrain
@@ -57,10 +58,6 @@ def run(params, **kwargs):
     import processing
 
     return processing.run("tinedges:decimatemesh", params, **kwargs)
-
-
-def table_rows(layer):
-    return [feature.attributes() for feature in layer.getFeatures()]
 
 
 def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, tmp_path):
@@ -106,17 +103,25 @@ def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, 
         assert layer.isValid() and layer.dataProvider().faceCount() == n_faces
 
     table = QgsVectorLayer(result["TABLE"])
-    assert [f.name() for f in table.fields()] == ["level", "step", "vertices", "faces", "removed_faces", "folded_faces"]
-    rows = [[int(a), b, *map(int, rest)] for a, b, *rest in table_rows(table)]
-    # the krovak terrain's levels hold no flap, and nothing folds on the original
-    assert [row[:4] for row in rows] == [
-        [0, "original", len(vertices), len(faces)],
-        [1, "0.2", *counts[0]],
-        [2, "0.2", *counts[1]],
+    assert [f.name() for f in table.fields()] == [
+        "level",
+        "step",
+        "decimation",
+        "vertices",
+        "faces",
+        "removed_faces",
+        "folded_faces",
     ]
-    assert rows[0][4:] == [0, 0]
+    rows = [[int(a), b, c or "", *map(int, rest)] for a, b, c, *rest in table_rows(table)]
+    # the krovak terrain's levels hold no flap, and nothing folds on the original
+    assert [row[:5] for row in rows] == [
+        [0, "original", "", len(vertices), len(faces)],
+        [1, "0.2", "MeshLab QECD", *counts[0]],
+        [2, "0.2", "MeshLab QECD", *counts[1]],
+    ]
+    assert rows[0][5:] == [0, 0]
     facing_down = [int((np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])[:, 2] < 0).sum()) for v, f in direct]
-    assert [row[5] for row in rows[1:]] == facing_down
+    assert [row[6] for row in rows[1:]] == facing_down
 
     loads = context.layersToLoadOnCompletion()
     assert list(sorted(loads, key=lambda p: -loads[p].layerSortKey)) == files
@@ -222,7 +227,10 @@ def test_qgis_process_runs_headless(krovak_ply, tmp_path):
     assert results["LEVEL_COUNT"] == 2 and 0.99 * 2000 <= results["LAST_FACES"] <= 2000
     assert [os.path.dirname(p) for p in results["LEVEL_FILES"]] == [str(folder)] * 2
     assert all(os.path.isfile(p) for p in results["LEVEL_FILES"])
-    assert table.read_text().splitlines()[0].replace('"', "") == "level,step,vertices,faces,removed_faces,folded_faces"
+    assert (
+        table.read_text().splitlines()[0].replace('"', "")
+        == "level,step,decimation,vertices,faces,removed_faces,folded_faces"
+    )
 
 
 @pytest.mark.realdata

@@ -3,10 +3,11 @@
 import numpy as np
 import pytest
 
+from tests.helpers import table_rows
 from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core.mesh_io import read_mesh, write_ply
 
-TILES = 2  # the DECIMATION choice "In tiles"
+TILES, TILES_FAST = 2, 3  # the DECIMATION choices "In tiles" and "In tiles, fast first reduction"
 
 
 @pytest.fixture(scope="module")
@@ -53,6 +54,25 @@ def test_decimatemesh_in_tiles_says_so_and_reaches_the_targets(provider, terrain
     levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
     assert [len(faces) for _, faces in levels] == [2500, 1250]
     assert boundary_points(*levels[0]) == boundary_points(*read_mesh(terrain_ply))
+
+
+def test_decimatemesh_in_tiles_with_the_fast_first_reduction_names_it(provider, terrain_ply, tmp_path):
+    result, log = logged_run(
+        "tinedges:decimatemesh",
+        {
+            "INPUT": terrain_ply,
+            "LEVELS": "2500, 0.5",
+            "DECIMATION": TILES_FAST,
+            "OUTPUT_FOLDER": str(tmp_path / "levels"),
+            "TABLE": "TEMPORARY_OUTPUT",
+        },
+    )
+    assert any(line.startswith("Each tile first reduced by fast-simplification 0.2.0") for line in log)
+    levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
+    assert [len(faces) for _, faces in levels] == [2500, 1250]
+    assert boundary_points(*levels[0]) == boundary_points(*read_mesh(terrain_ply))
+    engines = [row[2] for row in table_rows(result["TABLE"])]
+    assert engines[1:] == ["fast-simplification 0.2.0 in tiles, then MeshLab QECD", "MeshLab QECD"]
 
 
 def test_decimatemesh_says_why_it_makes_a_single_pass(provider, terrain_ply, tmp_path):

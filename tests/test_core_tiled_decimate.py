@@ -16,9 +16,11 @@ from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.interpreter import find_interpreter
 from tin_edge_detection.core.levels import Level
 from tin_edge_detection.core.tiled_decimate import (
+    AUTOMATIC_TILES_FACES,
     OVERSHOOT,
     SINGLE,
     TILED,
+    TILED_FAST,
     assign_tiles,
     choose_method,
     cut_vertices,
@@ -39,10 +41,11 @@ def mesh():
     return vertices + SHIFT, faces
 
 
-@pytest.fixture(scope="module")
-def joined(mesh):
-    """The mesh in a 2 x 2 grid of tiles (a corner where four tiles meet), decimated and joined."""
-    return decimate_tiles(find_interpreter(), *mesh, TARGET, tiles=4)
+@pytest.fixture(scope="module", params=[False, True], ids=["meshlab", "fast_first"])
+def joined(mesh, request):
+    """The mesh in a 2 x 2 grid of tiles (a corner where four tiles meet), decimated (MeshLab alone, or first
+    by the fast engine) and joined."""
+    return decimate_tiles(find_interpreter(), *mesh, TARGET, tiles=4, fast=request.param)
 
 
 def edge_counts(faces):
@@ -156,18 +159,24 @@ def test_tiles_need_the_boundary_preserved(mesh):
         decimate_tiles(find_interpreter(), *mesh, TARGET, QecdOptions(preserve_boundary=False), tiles=4)
 
 
+SMALL = AUTOMATIC_TILES_FACES - 1  # 7,999,999 faces, 3.7 GiB in MeshLab
+
+
 @pytest.mark.parametrize(
-    "requested, options, available, method, reason",
+    "faces, requested, options, available, method, reason",
     [
-        ("single", QecdOptions(), 1, SINGLE, "asked for"),
-        ("tiled", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
-        ("tiled", QecdOptions(), None, TILED, "asked for"),
-        ("automatic", QecdOptions(), 10 * 2**30, SINGLE, "fits"),
-        ("automatic", QecdOptions(), 2**30, TILED, "would need about 4.7 GiB in MeshLab, but only 1.0 GiB"),
+        (SMALL, "single", QecdOptions(), 1, SINGLE, "asked for"),
+        (SMALL, "tiled", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
+        (SMALL, "tiled", QecdOptions(), None, TILED, "asked for"),
+        (SMALL, "tiled_fast", QecdOptions(), None, TILED_FAST, "asked for"),
+        (SMALL, "automatic", QecdOptions(), 10 * 2**30, SINGLE, "fits"),
+        (SMALL, "automatic", QecdOptions(), 2**30, TILED_FAST, "would need about 3.7 GiB in MeshLab, but only 1.0 GiB"),
+        (AUTOMATIC_TILES_FACES, "automatic", QecdOptions(), 64 * 2**30, TILED_FAST, "from 8,000,000 faces on"),
+        (AUTOMATIC_TILES_FACES, "automatic", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
     ],
 )
-def test_the_method_and_why(requested, options, available, method, reason):
-    chosen, why = choose_method(10_000_000, [Level(faces=1_000_000)], options, requested, available)
+def test_the_method_and_why(faces, requested, options, available, method, reason):
+    chosen, why = choose_method(faces, [Level(faces=1_000_000)], options, requested, available)
     assert chosen == method and reason in why
 
 

@@ -16,7 +16,14 @@ from tests.conftest import ROOT
 
 QGIS_PYTHON = "/usr/bin/python3"
 SCRIPT = os.path.join(ROOT, "tests", "fresh_qgis.py")
-PINS = ("trimesh 5.2.4", "laspy 2.7.0", "lazrs 0.8.2", "startinpy 0.12.3", "pymeshlab 2025.7.post1")
+PINS = (
+    "trimesh 5.2.4",
+    "laspy 2.7.0",
+    "lazrs 0.8.2",
+    "startinpy 0.12.3",
+    "pymeshlab 2025.7.post1",
+    "fast-simplification 0.2.0",
+)
 
 pytestmark = pytest.mark.skipif(
     not os.path.exists(os.path.join(ROOT, ".git")), reason="make package archives the git HEAD"
@@ -152,7 +159,14 @@ def test_qgis_process_users_install_with_one_command(config, wheelhouse):
     state = fresh_qgis(config, "check")
     assert results["FOLDER"] == state["folder"] and os.path.isdir(os.path.join(state["folder"], "pymeshlab"))
     assert results["INSTALLED"] == ", ".join(
-        ["trimesh==5.2.4", "laspy==2.7.0", "lazrs==0.8.2", "startinpy==0.12.3", "pymeshlab==2025.7.post1"]
+        [
+            "trimesh==5.2.4",
+            "laspy==2.7.0",
+            "lazrs==0.8.2",
+            "startinpy==0.12.3",
+            "pymeshlab==2025.7.post1",
+            "fast-simplification==0.2.0",
+        ]
     )
     assert all(ok for ok, _ in state["before"].values())
     # the old folder replaced, nothing half-made left beside it

@@ -2,19 +2,35 @@
 
 - tinedges:detectedges on a 32M-face TIN, PLY to GPKG: target <= 10 GB peak RSS;
 - tinedges:triangulateground on 16M ground points (LAZ): target <= 10 GB for both of its processes;
-- tinedges:decimatemesh from 32M to 1M faces: completes, with progress (the child's peak RSS is shown).
-Each runs in a fresh process that starts QGIS, so each peak RSS is that run's own. The
+- tinedges:decimatemesh from 32M to 1M faces: completes, with progress (the child's peak RSS is shown);
+- the paper's own sizes and levels (Tab. 3: 997393, 0.2, 0.2, 0.2, 0.2) on terrace-and-quarry TINs at
+  national-grid coordinates: tinedges:decimatemesh on 49.5M faces, target <= 8 GB for all its processes
+  together; tinedges:edgehierarchy on 32M faces, targets <= 5 minutes and <= 8 GB (BENCH_PAPER=1 runs only these).
+Each runs in a fresh process that starts QGIS, so each peak RSS is that run's own (for the paper's sizes, the
+peak of the process and all its worker children together, sampled). The
 figures go into bench/RESULTS.md by hand, with the date and the machine.
 """
 
 import os
+import shutil
 
-from .common import QGIS_PRELUDE, ROOT, row, run_measured
+from .common import QGIS_PRELUDE, ROOT, row, run_measured, run_measured_tree
 
 BENCH_DIR = os.path.join(ROOT, "build", "bench")
 GRID = 4001  # 4001² vertices: 32,000,000 faces
 SURVEY = (2000.0, 0.5)  # 4001² = 16M ground points (plus 25 % vegetation) at 0.5 m
 MAX_RSS_MIB = 10e9 / 2**20
+PAPER_LEVELS = "997393, 0.2, 0.2, 0.2, 0.2"  # the paper's Tab. 3
+PAPER_SIZES = {"quarry": 4975, "raca": 4012}  # 1 m grids: 49,501,250 and 32,192,288 faces (the paper: 49.5M, 32.2M)
+MAX_TREE_MIB, MAX_HIERARCHY_SECONDS = 8e9 / 2**20, 300.0
+
+MAKE_TERRACES = """
+from tests.synthetic import terrace_quarry_terrain
+from tin_edge_detection.core.mesh_io import write_ply
+vertices, faces = terrace_quarry_terrain(size={size}.0, spacing=1.0)
+write_ply({path!r}, vertices + [-600000.0, -1200000.0, 0.0], faces, "EPSG:5514")
+RESULT = len(faces)
+"""
 
 MAKE_TIN = """
 import numpy as np
@@ -66,9 +82,41 @@ def measure(algorithm, params):
     return rss, result
 
 
+def paper_sizes():
+    """The paper's two cases at their own sizes: peak memory of all processes together, and time."""
+    tins = {
+        name: made(os.path.join(BENCH_DIR, f"paper_{name}_{size}.ply"), MAKE_TERRACES, size=size)
+        for name, size in PAPER_SIZES.items()
+    }
+    row("run (the paper's levels)", "seconds", "peak MiB, all", "result", "")
+    cases = [
+        ("decimatemesh, 49.5M faces", "tinedges:decimatemesh", tins["quarry"], "OUTPUT_FOLDER", "LAST_FACES"),
+        ("edgehierarchy, 32.2M faces", "tinedges:edgehierarchy", tins["raca"], "LEVELS_FOLDER", "LEVEL_COUNT"),
+    ]
+    checks = []
+    for label, algorithm, tin, folder, shown in cases:
+        params = {"INPUT": tin, "LEVELS": PAPER_LEVELS, folder: os.path.join(BENCH_DIR, "paper_levels")}
+        params.update(
+            {"TABLE": "TEMPORARY_OUTPUT"}
+            if folder == "OUTPUT_FOLDER"
+            else {"EDGES": os.path.join(BENCH_DIR, "paper_edges.gpkg"), "SUMMARY": "TEMPORARY_OUTPUT"}
+        )
+        shutil.rmtree(params[folder], ignore_errors=True)
+        _, peak, result = run_measured_tree(RUN.format(algorithm=algorithm, params=params))
+        row(label, f"{result['seconds']:.1f}", f"{peak:.0f}", f"{shown} {result['outputs'][shown]:,}", "")
+        checks.append((f"{label}: peak of all processes", peak, MAX_TREE_MIB, "MiB"))
+        if algorithm == "tinedges:edgehierarchy":
+            checks.append((f"{label}: seconds", result["seconds"], MAX_HIERARCHY_SECONDS, "s"))
+    print("\nTargets")
+    for label, value, limit, unit in checks:
+        row(label, f"{value:.0f} {unit}", f"<= {limit:.0f} {unit}", "PASS" if value <= limit else "FAIL")
+
+
 def main():
+    if os.environ.get("BENCH_PAPER") == "1":
+        return paper_sizes()
     if os.environ.get("BENCH_SCALE") != "1":
-        print("  (the paper's scale: set BENCH_SCALE=1; about 15 minutes, up to 10 GB of memory)")
+        print("  (the paper's scale: set BENCH_SCALE=1, about 15 minutes, up to 10 GB of memory; BENCH_PAPER=1)")
         return
     tin = made(os.path.join(BENCH_DIR, "scale_32m.ply"), MAKE_TIN, grid=GRID)
     survey = made(os.path.join(BENCH_DIR, "scale_16m_ground.laz"), MAKE_SURVEY, size=SURVEY[0], spacing=SURVEY[1])

@@ -4,6 +4,7 @@ import json
 import os
 import subprocess
 import sys
+import threading
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -18,12 +19,9 @@ def timed(function, *args, **kwargs):
     return time.perf_counter() - start, result
 
 
-def run_measured(code, env=None):
-    """Run Python code in a fresh interpreter; returns (seconds, peak RSS MiB, JSON it printed last).
-
-    A fresh process gives an honest peak RSS (ru_maxrss of the child alone).
-    """
-    wrapper = (
+def _wrapped(code):
+    """The code with the plugin on the path, printing its seconds, peak RSS and RESULT as JSON last."""
+    return (
         "import json, resource, sys, time\n"
         f"sys.path.insert(0, {PLUGIN_PATH!r})\n"
         f"sys.path.append({ROOT!r})\n"  # for tests.synthetic
@@ -32,13 +30,69 @@ def run_measured(code, env=None):
         "print(json.dumps({'seconds': time.perf_counter() - _t, "
         "'rss_mib': resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 'result': RESULT}))\n"
     )
+
+
+def _result(returncode, stdout, stderr):
+    if returncode != 0:
+        raise RuntimeError(stderr[-4000:])
+    return json.loads(stdout.strip().splitlines()[-1])
+
+
+def run_measured(code, env=None):
+    """Run Python code in a fresh interpreter; returns (seconds, peak RSS MiB, JSON it printed last).
+
+    A fresh process gives an honest peak RSS (ru_maxrss of the child alone).
+    """
     proc = subprocess.run(
-        [sys.executable, "-c", wrapper], capture_output=True, text=True, env={**os.environ, **(env or {})}
+        [sys.executable, "-c", _wrapped(code)], capture_output=True, text=True, env={**os.environ, **(env or {})}
     )
-    if proc.returncode != 0:
-        raise RuntimeError(proc.stderr[-4000:])
-    data = json.loads(proc.stdout.strip().splitlines()[-1])
+    data = _result(proc.returncode, proc.stdout, proc.stderr)
     return data["seconds"], data["rss_mib"], data["result"]
+
+
+def tree_rss(pid):
+    """Bytes resident in the process pid and all its descendants now (0 once it has gone)."""
+    import psutil
+
+    try:
+        root = psutil.Process(pid)
+        processes = [root, *root.children(recursive=True)]
+    except psutil.NoSuchProcess:
+        return 0
+    total = 0
+    for process in processes:
+        try:
+            total += process.memory_info().rss
+        except psutil.NoSuchProcess:
+            pass
+    return total
+
+
+def run_measured_tree(code, period=0.2):
+    """run_measured, but the peak is of the process and all its children together (sampled every `period`
+    seconds): (seconds, peak RSS MiB of the whole tree, JSON it printed last)."""
+    proc = subprocess.Popen([sys.executable, "-c", _wrapped(code)], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    peak, output = [0], {}
+
+    def sample():
+        while proc.poll() is None:
+            peak[0] = max(peak[0], tree_rss(proc.pid))
+            time.sleep(period)
+
+    def drain(name, stream):
+        output[name] = stream.read().decode("utf-8", "replace")
+
+    threads = [threading.Thread(target=sample)] + [
+        threading.Thread(target=drain, args=(name, stream))
+        for name, stream in (("out", proc.stdout), ("err", proc.stderr))
+    ]
+    for thread in threads:
+        thread.start()
+    proc.wait()
+    for thread in threads:
+        thread.join()
+    data = _result(proc.returncode, output["out"], output["err"])
+    return data["seconds"], max(peak[0] / 2**20, data["rss_mib"]), data["result"]
 
 
 # Python code that starts QGIS with Processing and the plugin's provider, for run_measured children

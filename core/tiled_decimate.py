@@ -149,7 +149,7 @@ def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
     with np.load(job["input"]) as data:
         vertices, faces, ids, cut = data["vertices"], data["faces"], data["ids"], data["cut"]
     start, loaded = (vertices, faces), 0.05
-    if job.get("fast_target", 0) and job["fast_target"] < len(faces):
+    if job.get("fast_target", 0):
         start, loaded = fast_reduce(vertices, faces, job["fast_target"]), FAST_PROGRESS
     mesh_set = pymeshlab.MeshSet()
     mesh_set.add_mesh(pymeshlab.Mesh(vertex_matrix=start[0], face_matrix=start[1]))
@@ -211,6 +211,13 @@ def choose_method(
     return SINGLE, "the whole mesh fits in memory"
 
 
+def _fast_target(faces: int, target: int) -> int:
+    """A tile's target for the fast engine: FAST_FACTOR times its MeshLab target; 0 (none) when that is not
+    below its faces. (Where tiles pay, OVERSHOOT * target <= TILED_SHARE * faces, it always is.)"""
+    fast_target = int(FAST_FACTOR * target)
+    return fast_target if fast_target < faces else 0
+
+
 def write_tiles(
     folder: str,
     vertices: np.ndarray,
@@ -241,7 +248,7 @@ def write_tiles(
                 input=name + ".npz",
                 output=name + "-result.npz",
                 target=int(targets[number]),
-                fast_target=int(FAST_FACTOR * targets[number]) if fast else 0,
+                fast_target=_fast_target(counts[number], targets[number]) if fast else 0,
                 options=asdict(options),
                 origin=origin.tolist(),
             )
@@ -360,7 +367,7 @@ def decimate_tiles(
         workers = worker_count(len(faces), len(jobs), available, fast)
         if log is not None:
             log(f"{len(jobs)} tiles ({int(cut.sum()):,} vertices on the cuts), {workers} at once")
-            if fast:
+            if any(job["fast_target"] for job in jobs):
                 log(
                     f"Each tile first reduced by {ENGINE} {engine_version()} to {FAST_FACTOR:g} times its "
                     f"target, then by MeshLab's QECD to {OVERSHOOT:g} times its share of {target:,} faces"

@@ -392,12 +392,6 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Level sequence</source>
-      <translation>Postupnosť úrovní</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
       <source>The levels to make, separated by commas: a whole number of 1 or more is a target face count, a number below 1 (or a percentage such as 20 %) a share of the previous level's faces. One level is the common case; the paper used '1000000, 0.2, 0.2, 0.2, 0.2'.</source>
       <translation>Úrovne, ktoré sa majú vytvoriť, oddelené čiarkami: celé číslo 1 alebo väčšie je cieľový počet trojuholníkov, číslo menšie ako 1 (alebo percento, napr. 20 %) podiel trojuholníkov predchádzajúcej úrovne. Bežným prípadom je jedna úroveň; článok použil '1000000, 0.2, 0.2, 0.2, 0.2'.</translation>
     </message>
@@ -425,11 +419,6 @@
       <location filename="../algorithms/decimate_mesh.py" />
       <source>One binary PLY per level is written here, named &lt;input&gt;_level&lt;n&gt;_&lt;faces&gt;faces.ply.</source>
       <translation>Pre každú úroveň sa sem zapíše jeden binárny PLY s názvom &lt;input&gt;_level&lt;n&gt;_&lt;faces&gt;faces.ply.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>Level table</source>
-      <translation>Tabuľka úrovní</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -608,13 +597,6 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <location filename="../algorithms/tiled_workflow.py" />
-      <source>Threshold angle (degrees)</source>
-      <translation>Prahová hodnota uhla (stupne)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
       <source>Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard terraces and 35° for a quarry; the angle histogram algorithm helps to choose.</source>
       <translation>Vyberú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota. Článok použil 30° pre terasy viníc a 35° pre lom; pri výbere pomôže algoritmus „Histogramy uhlov a návrh prahovej hodnoty“.</translation>
     </message>
@@ -662,13 +644,6 @@
       <location filename="../algorithms/detect_edges.py" />
       <source>The CRS of the mesh coordinates. Empty: the mesh layer's CRS, else the CRS stored in a PLY written by this plugin, else the project CRS.</source>
       <translation>SRS súradníc siete. Prázdne: SRS vrstvy siete, inak SRS uložený v súbore PLY zapísanom týmto zásuvným modulom, inak SRS projektu.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <location filename="../algorithms/tiled_workflow.py" />
-      <source>Edges</source>
-      <translation>Hrany</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -887,11 +862,6 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Histogram report</source>
-      <translation>Správa s histogramami</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
       <source>The angle histograms and CDFs of every level, with the thresholds (HTML).</source>
       <translation>Histogramy uhlov a CDF každej úrovne s prahovými hodnotami (HTML).</translation>
     </message>
@@ -924,12 +894,6 @@
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Triangulating the ground points of the point cloud</source>
       <translation>Triangulácia bodov terénu z mračna bodov</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <location filename="../algorithms/triangulate_ground.py" />
-      <source>Ground TIN</source>
-      <translation>TIN terénu</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -1677,6 +1641,119 @@
       <translation>Balíky Pythonu sú nainštalované v {}.</translation>
     </message>
     <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>TIN edge workflow (paper)</source>
+      <translation>Postup detekcie hrán v TIN (z článku)</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <location filename="../processing_provider/provider.py" />
+      <source>TIN edge detection</source>
+      <translation>Detekcia hrán v TIN</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>The paper's workflow in one model: triangulate the ground points of a point cloud, decimate the TIN into levels (QECD), detect the edges of the last level and draw the angle histograms of every level. Open it in the graphical modeler to adapt it.</source>
+      <translation>Postup z článku v jednom modeli: striangulovať body terénu z mračna bodov, decimovať TIN na úrovne (QECD), detegovať hrany poslednej úrovne a vykresliť histogramy uhlov každej úrovne. Ak ho chcete prispôsobiť, otvorte ho v grafickom modelári.</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>LAS/LAZ point clouds (*.las *.laz *.LAS *.LAZ)</source>
+      <translation>Mračná bodov LAS/LAZ (*.las *.laz *.LAS *.LAZ)</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>Point cloud (LAS/LAZ)</source>
+      <translation>Mračno bodov (LAS/LAZ)</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>A LAS, LAZ or COPC point cloud; its ground points (class 2) are triangulated.</source>
+      <translation>Mračno bodov LAS, LAZ alebo COPC; jeho body terénu (trieda 2) sa striangulujú.</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <location filename="../algorithms/decimate_mesh.py" />
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <source>Level sequence</source>
+      <translation>Postupnosť úrovní</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>Decimation levels: target face counts, or shares (below 1) of the previous level.</source>
+      <translation>Úrovne decimácie: cieľové počty trojuholníkov alebo podiely (menšie ako 1) predchádzajúcej úrovne.</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <location filename="../algorithms/detect_edges.py" />
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Threshold angle (degrees)</source>
+      <translation>Prahová hodnota uhla (stupne)</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>Edges whose dihedral angle is above this are detected, and it is marked in the histograms.</source>
+      <translation>Detegujú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota; v histogramoch je vyznačená.</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>Triangulate</source>
+      <translation>Triangulácia</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>Decimate</source>
+      <translation>Decimácia</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>Detect edges</source>
+      <translation>Detekcia hrán</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>Histograms</source>
+      <translation>Histogramy</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <location filename="../algorithms/triangulate_ground.py" />
+      <source>Ground TIN</source>
+      <translation>TIN terénu</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>Level meshes</source>
+      <translation>Siete úrovní</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>Level table</source>
+      <translation>Tabuľka úrovní</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <location filename="../algorithms/detect_edges.py" />
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <location filename="../algorithms/tiled_workflow.py" />
+      <source>Edges</source>
+      <translation>Hrany</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <source>Histogram report</source>
+      <translation>Správa s histogramami</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/model_texts.py" />
+      <source>Histogram summary</source>
+      <translation>Súhrn histogramov</translation>
+    </message>
+    <message>
       <location filename="../processing_provider/provider.py" />
       <source>Python interpreter for the worker processes: decimation, second core of the triangulation (empty: the one beside QGIS's Python)</source>
       <translation>Interpreter Pythonu pre pomocné procesy: decimácia, druhé jadro triangulácie (prázdne: ten vedľa Pythonu QGIS)</translation>
@@ -1685,11 +1762,6 @@
       <location filename="../processing_provider/provider.py" />
       <source>Folder of wheels to install the Python dependencies from, offline (empty: the package index, or the TINEDGES_WHEELHOUSE environment variable)</source>
       <translation>Priečinok so súbormi wheel, z ktorých sa závislosti Pythonu nainštalujú offline (prázdne: index balíkov alebo premenná prostredia TINEDGES_WHEELHOUSE)</translation>
-    </message>
-    <message>
-      <location filename="../processing_provider/provider.py" />
-      <source>TIN edge detection</source>
-      <translation>Detekcia hrán v TIN</translation>
     </message>
   </context>
 </TS>

@@ -3,10 +3,11 @@
 import os
 import re
 
-from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingUtils
+from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingParameterFile, QgsProcessingUtils
 from qgis.PyQt.QtGui import QIcon
 
 from ..algorithms.dependencies import missing_message
+from ..algorithms.i18n import tr
 
 PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODELS_DIR = os.path.join(PLUGIN_DIR, "models")
@@ -26,9 +27,35 @@ class ShippedModel(QgsProcessingModelAlgorithm):
         self.path = path
         self.stem = os.path.splitext(os.path.basename(path))[0]
         self.loaded = self.fromFile(path)
-        # the modeler keeps an input's help in the help content; show it in the dialog too
+        self._translate()
+
+    def _translate(self):
+        """The file's English texts (processing_provider/model_texts.py) in the user's language: in the dialog
+        (the parameters' and outputs' descriptions and help) and in the modeler (the steps' and outputs' boxes)."""
+        help_content = {key: tr(text) if isinstance(text, str) else text for key, text in self.helpContent().items()}
+        self.setHelpContent(help_content)
         for definition in self.parameterDefinitions():
-            definition.setHelp(definition.help() or self.helpContent().get(definition.name(), ""))
+            definition.setDescription(tr(definition.description()))
+            # the modeler keeps an input's help in the help content; show it in the dialog too
+            definition.setHelp(tr(definition.help()) or help_content.get(definition.name(), ""))
+            if isinstance(definition, QgsProcessingParameterFile):
+                definition.setFileFilter(tr(definition.fileFilter()))
+        for output in self.outputDefinitions():
+            output.setDescription(tr(output.description()))
+        for child_id in self.childAlgorithms():
+            step = self.childAlgorithm(child_id)  # the model's own step, not a copy
+            step.setDescription(tr(step.description()))
+            outputs = step.modelOutputs()
+            for output in outputs.values():
+                output.setDescription(tr(output.description()))
+            step.setModelOutputs(outputs)
+
+    def displayName(self):  # noqa: N802 (QGIS API name)
+        """Translated where shown: the model's name and group stay the file's (the group is also its id)."""
+        return tr(super().displayName())
+
+    def group(self):
+        return tr(super().group())
 
     def name(self):
         return re.sub(r"[^a-z0-9]", "", self.stem.lower())

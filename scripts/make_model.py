@@ -6,6 +6,7 @@ Its id, tinedges:tinedgeworkflow, and its icon come from the file name (processi
 """
 
 import os
+import re
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -24,65 +25,44 @@ def build():
         QgsProcessingParameterNumber,
         QgsProcessingParameterString,
     )
-    from qgis.PyQt.QtCore import QPointF
+    from qgis.PyQt.QtCore import QPointF, QSizeF
 
-    model = QgsProcessingModelAlgorithm("TIN edge workflow (paper)", "TIN edge detection", "tinedgeworkflow")
-    helps = {
-        "pointcloud": "A LAS, LAZ or COPC point cloud; its ground points (class 2) are triangulated.",
-        "levels": "Decimation levels: target face counts, or shares (below 1) of the previous level.",
-        "threshold": "Edges whose dihedral angle is above this are detected, and it is marked in the histograms.",
-    }
+    from tin_edge_detection.processing_provider import model_texts as texts
+
+    model = QgsProcessingModelAlgorithm(texts.NAME, texts.GROUP, "tinedgeworkflow")
     # the modeler keeps an input's help in the model's help content, under the input's name
-    model.setHelpContent(
-        {
-            "ALG_DESC": (
-                "The paper's workflow in one model: triangulate the ground points of a point cloud, decimate the TIN "
-                "into levels (QECD), detect the edges of the last level and draw the angle histograms of every level. "
-                "Open it in the graphical modeler to adapt it."
-            ),
-            **helps,
-        }
-    )
+    model.setHelpContent({"ALG_DESC": texts.DESCRIPTION, **{name: help for name, (_, help) in texts.INPUTS.items()}})
+    label = {name: description for name, (description, _) in texts.INPUTS.items()}
     inputs = [
         # a file, not a point cloud layer: QGIS opens LAS/LAZ as layers only with its PDAL provider
-        (
-            QgsProcessingParameterFile(
-                "pointcloud", "Point cloud (LAS/LAZ)", fileFilter="LAS/LAZ point clouds (*.las *.laz *.LAS *.LAZ)"
-            ),
-            QPointF(150, 60),
-        ),
-        (QgsProcessingParameterString("levels", "Level sequence", "1000000, 0.2, 0.2, 0.2, 0.2"), QPointF(450, 60)),
+        (QgsProcessingParameterFile("pointcloud", label["pointcloud"], fileFilter=texts.FILE_FILTER), QPointF(190, 60)),
+        (QgsProcessingParameterString("levels", label["levels"], "1000000, 0.2, 0.2, 0.2, 0.2"), QPointF(490, 60)),
         (
             QgsProcessingParameterNumber(
-                "threshold",
-                "Threshold angle (degrees)",
-                QgsProcessingParameterNumber.Type.Double,
-                30.0,
-                False,
-                0.0,
-                180.0,
+                "threshold", label["threshold"], QgsProcessingParameterNumber.Type.Double, 30.0, False, 0.0, 180.0
             ),
-            QPointF(850, 60),
+            QPointF(890, 60),
         ),
     ]
     for definition, position in inputs:
         component = QgsProcessingModelParameter(definition.name())
         component.setPosition(position)
+        component.setSize(QSizeF(*INPUT_SIZE))
         model.addModelParameter(definition, component)
     model.setParameterOrder([definition.name() for definition, _ in inputs])  # the workflow's order
 
     def child(alg_id, child_id, position, sources, outputs=()):
-        """A step at position (its box's centre); its outputs (name, label, offset from it) below it."""
+        """A step at position (its box's centre); its outputs (name, key, offset from it) below it."""
         step = QgsProcessingModelChildAlgorithm(alg_id)
         step.setChildId(child_id)
-        step.setDescription(child_id.replace("_", " "))
+        step.setDescription(texts.STEPS[child_id])
         step.setPosition(position)
         for name, source in sources.items():
             step.addParameterSources(name, [source])
         step.setModelOutputs(
             {
-                key: _model_output(QgsProcessingModelOutput, child_id, name, key, label, position + offset)
-                for name, key, label, offset in outputs
+                key: _model_output(QgsProcessingModelOutput, child_id, name, key, texts.OUTPUTS[key], position + offset)
+                for name, key, offset in outputs
             }
         )
         model.addChildAlgorithm(step)
@@ -95,21 +75,21 @@ def build():
         "triangulate",
         QPointF(150, 180),
         {"INPUT": param("pointcloud")},
-        [("OUTPUT", "ground_tin", "Ground TIN", below)],
+        [("OUTPUT", "ground_tin", below)],
     )
     child(
         "tinedges:decimatemesh",
         "decimate",
         QPointF(450, 340),
         {"INPUT": output("triangulate", "OUTPUT"), "LEVELS": param("levels")},
-        [("OUTPUT_FOLDER", "level_meshes", "Level meshes", left), ("TABLE", "level_table", "Level table", right)],
+        [("OUTPUT_FOLDER", "level_meshes", left), ("TABLE", "level_table", right)],
     )
     child(
         "tinedges:detectedges",
         "detect_edges",
         QPointF(850, 500),
         {"INPUT": output("decimate", "LAST_LEVEL"), "THRESHOLD": param("threshold")},
-        [("EDGES", "edges", "Edges", below)],
+        [("EDGES", "edges", below)],
     )
     child(
         "tinedges:anglehistogram",
@@ -117,14 +97,18 @@ def build():
         QPointF(450, 580),
         {"INPUT": output("decimate", "LEVEL_FILES"), "THRESHOLD": param("threshold")},
         [
-            ("OUTPUT_HTML", "histogram_report", "Histogram report", left),
-            ("SUMMARY", "histogram_summary", "Histogram summary", right),
+            ("OUTPUT_HTML", "histogram_report", left),
+            ("SUMMARY", "histogram_summary", right),
         ],
     )
     model.updateDestinationParameters()
     model.setOutputOrder([f"{child_id}:{name}" for child_id, name in OUTPUT_ORDER])
     return model
 
+
+# the inputs' boxes: wide enough for "Threshold angle (degrees)" and its Slovak on one line
+# (the modeler's default, 200 x 30, wraps it and clips the second line); each left-aligned with its step
+INPUT_SIZE = (280, 30)
 
 # the workflow's order of the outputs, as (step, the step's output)
 OUTPUT_ORDER = (
@@ -148,6 +132,17 @@ def _model_output(kind, child_id, name, key, label, position):
     return out
 
 
+def _sorted_attributes(xml):
+    """Qt writes an element's attributes in hash order, which changes from run to run: sorted, a regenerated
+    file differs only where the model does."""
+
+    def sort(match):
+        attributes = sorted(re.findall(r'(\w+)="([^"]*)"', match.group(2)))
+        return match.group(1) + "".join(f' {name}="{value}"' for name, value in attributes) + match.group(3)
+
+    return re.sub(r'(<\w+)((?:\s+\w+="[^"]*")+)(\s*/?>)', sort, xml)
+
+
 def main():
     from qgis.core import QgsApplication
 
@@ -160,6 +155,10 @@ def main():
     os.makedirs(os.path.dirname(TARGET), exist_ok=True)
     if not build().toFile(TARGET):
         sys.exit(f"could not write {TARGET}")
+    with open(TARGET, encoding="utf-8") as handle:
+        text = handle.read()
+    with open(TARGET, "w", encoding="utf-8") as handle:
+        handle.write(_sorted_attributes(text))
     print(f"wrote {os.path.relpath(TARGET, ROOT)}")
 
 

@@ -83,8 +83,8 @@ def main(check):
             if not check:
                 with open(path, "w", encoding="utf-8") as handle:
                     handle.write(text)
-        done = read_translations(path) if not check else {}
-        missing = sum(1 for source in strings if source not in done) if not check else 0
+        done = read_translations(path)  # the file as it now is: written, or checked
+        missing = sum(1 for source in strings if source not in done)
         print(f"{os.path.relpath(path, ROOT)}: {len(strings)} strings, {missing} untranslated")
     if check and stale:
         sys.exit(f"out of date (run make translations): {', '.join(stale)}")

@@ -55,6 +55,35 @@ def provider(qgis_processing):
     yield registry.providerById("tinedges")
 
 
+@pytest.fixture
+def slovak_locale(qgis_processing):
+    """QGIS's locale set to Slovak, as a user sets it (Settings > Options > General), and back after the test.
+
+    The plugin's translation (i18n/*.qm, made by make translations) is installed by what the test runs."""
+    from qgis.core import QgsSettings
+
+    settings = QgsSettings()
+    saved = settings.value("locale/userLocale", ""), settings.value("locale/overrideFlag", False)
+    settings.setValue("locale/overrideFlag", True)
+    settings.setValue("locale/userLocale", "sk_SK")
+    yield
+    settings.setValue("locale/userLocale", saved[0])
+    settings.setValue("locale/overrideFlag", saved[1])
+
+
+@pytest.fixture
+def slovak(slovak_locale):
+    """The Slovak locale with the plugin's translation installed, as the plugin installs it."""
+    from qgis.PyQt.QtCore import QCoreApplication
+
+    from tin_edge_detection.plugin import install_translator
+
+    translator = install_translator()
+    assert translator is not None, "no i18n/tin_edge_detection_sk.qm: make translations"
+    yield translator
+    QCoreApplication.removeTranslator(translator)
+
+
 def qgis_process_env():
     return {**os.environ, "QGIS_PLUGINPATH": PLUGIN_PATH, "QT_QPA_PLATFORM": "offscreen"}
 

@@ -57,6 +57,13 @@ def save(widget, folder, name, size=(900, 680)):
     return path
 
 
+def fits_on_one_line(item):
+    """A modeler box's title is not wrapped: QGIS draws it in the box less its icon, margins and buttons (47 px)."""
+    from qgis.PyQt.QtGui import QFontMetricsF
+
+    return QFontMetricsF(item.font()).horizontalAdvance(item.label()) <= item.itemRect().width() - 47
+
+
 def open_dialog(algorithm_id):
     import processing
     from processing.gui.AlgorithmDialog import AlgorithmDialog
@@ -91,13 +98,33 @@ def test_the_model_opens_in_the_modeler_with_every_box(dialogs_ready, screenshot
     model = dialogs_ready.algorithm("tinedgeworkflow").create()
     dialog = ModelerDialog.create(model)
     items = dialog.view().scene().items()
-    counts = [
-        sum(isinstance(i, kind) for i in items)
-        for kind in (QgsModelParameterGraphicItem, QgsModelChildAlgorithmGraphicItem, QgsModelOutputGraphicItem)
-    ]
-    assert counts == [3, 4, 6]
+    kinds = (QgsModelParameterGraphicItem, QgsModelChildAlgorithmGraphicItem, QgsModelOutputGraphicItem)
+    assert [sum(isinstance(i, kind) for i in items) for kind in kinds] == [3, 4, 6]
+    assert all(fits_on_one_line(i) for i in items if isinstance(i, kinds)), "a box's title wraps"
     dialog.resize(1400, 900)
     dialog.show()
     dialog.view().fitInView(dialog.view().scene().itemsBoundingRect().adjusted(-20, -20, 20, 20))
     assert os.path.getsize(save(dialog, screenshots, "modeler", (1400, 900))) > 10_000
+    dialog.close()
+
+
+def test_the_model_speaks_slovak_in_the_modeler(dialogs_ready, slovak, tmp_path):
+    """Every box's title in the user's language, and the inputs' titles on one line (a Slovak screenshot to see)."""
+    from processing.modeler.ModelerDialog import ModelerDialog
+    from qgis.gui import QgsModelComponentGraphicItem
+
+    from tests.test_model import SLOVAK_INPUTS, SLOVAK_OUTPUTS, SLOVAK_STEPS
+
+    dialog = ModelerDialog.create(dialogs_ready.algorithm("tinedgeworkflow"))  # the modeler opens a new instance
+    items = [i for i in dialog.view().scene().items() if isinstance(i, QgsModelComponentGraphicItem)]
+    inputs = [description for description, _ in SLOVAK_INPUTS.values()]
+    assert sorted(i.label() for i in items) == sorted(
+        inputs + list(SLOVAK_STEPS.values()) + list(SLOVAK_OUTPUTS.values())
+    )
+    assert dialog.model().displayName() == "Postup detekcie hrán v TIN (z článku)"
+    assert all(fits_on_one_line(i) for i in items), [i.label() for i in items if not fits_on_one_line(i)]
+    dialog.resize(1400, 900)
+    dialog.show()
+    dialog.view().fitInView(dialog.view().scene().itemsBoundingRect().adjusted(-20, -20, 20, 20))
+    assert os.path.getsize(save(dialog, str(tmp_path), "modeler_sk", (1400, 900))) > 10_000
     dialog.close()

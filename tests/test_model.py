@@ -53,6 +53,87 @@ def test_the_models_boxes_do_not_overlap(provider):
         assert abs(x1 - x2) * 2 >= w1 + w2 or abs(y1 - y2) * 2 >= h1 + h2, ((x1, y1), (x2, y2))
 
 
+SLOVAK_INPUTS = {
+    "pointcloud": (
+        "Mračno bodov (LAS/LAZ)",
+        "Mračno bodov LAS, LAZ alebo COPC; jeho body terénu (trieda 2) sa striangulujú.",
+    ),
+    "levels": (
+        "Postupnosť úrovní",
+        "Úrovne decimácie: cieľové počty trojuholníkov alebo podiely (menšie ako 1) predchádzajúcej úrovne.",
+    ),
+    "threshold": (
+        "Prahová hodnota uhla (stupne)",
+        "Detegujú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota; v histogramoch je vyznačená.",
+    ),
+}
+SLOVAK_OUTPUTS = {
+    "ground_tin": "TIN terénu",
+    "level_meshes": "Siete úrovní",
+    "level_table": "Tabuľka úrovní",
+    "edges": "Hrany",
+    "histogram_report": "Správa s histogramami",
+    "histogram_summary": "Súhrn histogramov",
+}
+SLOVAK_STEPS = {
+    "triangulate": "Triangulácia",
+    "decimate": "Decimácia",
+    "detect_edges": "Detekcia hrán",
+    "histogram": "Histogramy",
+}
+
+
+def model_file():
+    """The model as the file holds it, untranslated."""
+    from qgis.core import QgsProcessingModelAlgorithm
+
+    model = QgsProcessingModelAlgorithm()
+    assert model.fromFile(MODEL)
+    return model
+
+
+def test_every_text_of_the_model_file_is_in_the_translated_registry(qgis_processing):
+    """The model file shows only model_texts' strings, which the .ts holds (a text edited in the modeler and not
+    there would stay English in every language)."""
+    from tin_edge_detection.processing_provider import model_texts as texts
+
+    model = model_file()
+    inputs = model.parameterDefinitions()[:3]
+    assert {d.name(): (d.description(), model.helpContent()[d.name()]) for d in inputs} == texts.INPUTS
+    assert (model.displayName(), model.group(), model.helpContent()["ALG_DESC"]) == (
+        texts.NAME,
+        texts.GROUP,
+        texts.DESCRIPTION,
+    )
+    assert inputs[0].fileFilter() == texts.FILE_FILTER
+    assert {child_id: child.description() for child_id, child in model.childAlgorithms().items()} == texts.STEPS
+    assert {o.name(): o.description() for o in model.outputDefinitions()} == texts.OUTPUTS == OUTPUTS
+
+
+def test_the_model_speaks_slovak_in_the_dialog_and_the_modeler(provider, slovak):
+    from tin_edge_detection.processing_provider.models import ShippedModel
+
+    model = ShippedModel(MODEL)
+    assert (model.displayName(), model.group()) == ("Postup detekcie hrán v TIN (z článku)", "Detekcia hrán v TIN")
+    # the help beside the dialog: the model's description and its inputs' help
+    assert "<p>Postup z článku v jednom modeli" in model.shortHelpString()
+    assert all(help in model.shortHelpString() for _, help in SLOVAK_INPUTS.values())
+    # the Processing dialog: the inputs' labels and help, the outputs' labels, the file dialog's filter
+    inputs = [d for d in model.parameterDefinitions() if not d.isDestination()]
+    assert {d.name(): (d.description(), d.help()) for d in inputs} == SLOVAK_INPUTS
+    assert inputs[0].fileFilter() == "Mračná bodov LAS/LAZ (*.las *.laz *.LAS *.LAZ)"
+    assert {d.name(): d.description() for d in model.destinationParameterDefinitions()} == SLOVAK_OUTPUTS
+    assert {o.name(): o.description() for o in model.outputDefinitions()} == SLOVAK_OUTPUTS
+    # the outputs' help is their algorithms', which the model takes from them in the user's language
+    assert model.parameterDefinition("ground_tin").help().startswith("TIN ako binárny súbor PLY")
+    # the modeler: the steps' boxes and their outputs' boxes (the inputs' boxes show the definitions above)
+    children = model.childAlgorithms()
+    assert {child_id: child.description() for child_id, child in children.items()} == SLOVAK_STEPS
+    boxes = {name: out.description() for child in children.values() for name, out in child.modelOutputs().items()}
+    assert boxes == SLOVAK_OUTPUTS
+    assert model.create().displayName() == model.displayName()  # what the toolbox and the modeler open
+
+
 def test_qgis_process_runs_the_model_with_only_the_point_cloud_and_the_threshold(tmp_path):
     from tests.synthetic import write_synthetic_las
 

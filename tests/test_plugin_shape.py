@@ -122,24 +122,14 @@ def test_translations_are_up_to_date_with_the_sources():
     subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "translations.py"), "--check"], check=True)
 
 
-def test_slovak_locale_translates_the_algorithm_names(qgis_processing):
-    from qgis.core import QgsSettings
-
+def test_slovak_locale_translates_the_algorithm_names(slovak_locale):
     import tin_edge_detection
     from tin_edge_detection.algorithms.detect_edges import DetectEdgesAlgorithm
 
-    settings = QgsSettings()
-    saved = settings.value("locale/userLocale", ""), settings.value("locale/overrideFlag", False)
-    settings.setValue("locale/overrideFlag", True)
-    settings.setValue("locale/userLocale", "sk_SK")
-    try:
-        plugin = tin_edge_detection.classFactory(None)
-        assert plugin.translator is not None
-        assert DetectEdgesAlgorithm().displayName() == "Detekcia hrán (uhol normál)"
-        plugin.unload()
-    finally:
-        settings.setValue("locale/userLocale", saved[0])
-        settings.setValue("locale/overrideFlag", saved[1])
+    plugin = tin_edge_detection.classFactory(None)
+    assert plugin.translator is not None
+    assert DetectEdgesAlgorithm().displayName() == "Detekcia hrán (uhol normál)"
+    plugin.unload()
     assert DetectEdgesAlgorithm().displayName() == "Detect edges (dihedral angle)"
 
 

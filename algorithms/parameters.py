@@ -61,24 +61,47 @@ class PointCloudInput(_CoreReadsFiles, QgsProcessingParameterPointCloudLayer):
     FILE_FILTER = tr_noop("LAS, LAZ and COPC point clouds (*.las *.laz *.copc.laz)")
 
 
-class MeshListInput(_CoreReadsFiles, QgsProcessingParameterMultipleLayers):
-    """Mesh layers and mesh files; a string may join paths with ';' (a path may hold ';' too)."""
+class _EntryList(_CoreReadsFiles):
+    """Layers and files; a string may join paths with ';' (a path may hold ';' too). Paths are read and checked
+    by core, with clearer messages; layers are QGIS's to check."""
 
-    EXTENSIONS = MESH_EXTENSIONS
-    FILE_FILTER = MeshInput.FILE_FILTER
+    LAYER_TYPE = None
 
     def __init__(self, name, description):
-        super().__init__(name, description, Qgis.ProcessingSourceType.Mesh)
+        super().__init__(name, description, self.LAYER_TYPE)
+
+    def refuses(self, entry):
+        """An entry refused without being read."""
+        return False
 
     def checkValueIsAcceptable(self, value, context=None):  # noqa: N802
-        """Paths are read and checked by core, with clearer messages; layers are QGIS's to check."""
         entries = mesh_entries(value)
         if not entries:
             return bool(self.flags() & Qgis.ProcessingParameterFlag.Optional)
         layers = [entry for entry in entries if not isinstance(entry, str)]
-        return not any(is_las_path(entry) for entry in entries) and (
+        return not any(self.refuses(entry) for entry in entries) and (
             not layers or QgsProcessingParameterMultipleLayers.checkValueIsAcceptable(self, layers, context)
         )
+
+
+class MeshListInput(_EntryList, QgsProcessingParameterMultipleLayers):
+    """Mesh layers and mesh files; a point cloud path is refused without being opened."""
+
+    LAYER_TYPE = Qgis.ProcessingSourceType.Mesh
+    EXTENSIONS = MESH_EXTENSIONS
+    FILE_FILTER = MeshInput.FILE_FILTER
+
+    def refuses(self, entry):
+        return is_las_path(entry)
+
+
+class TileListInput(_EntryList, QgsProcessingParameterMultipleLayers):
+    """Point cloud tiles: layers, LAS/LAZ/COPC files, .vpc files and folders of tiles (a folder or a list of
+    files is no layer: QGIS alone would refuse it). The dialog's picker offers the project's point cloud
+    layers, files, and a folder's tile and .vpc files."""
+
+    LAYER_TYPE = Qgis.ProcessingSourceType.PointCloud
+    FILE_FILTER = tr_noop("LAS, LAZ and COPC tiles, virtual point clouds (*.las *.laz *.copc.laz *.vpc)")
 
 
 def add_mesh_input(algorithm, name, description, optional=False):

@@ -12,6 +12,8 @@ from qgis.core import (
     QgsProcessingParameterFolderDestination,
     QgsProcessingParameterNumber,
     QgsProcessingParameterString,
+    QgsProcessingUtils,
+    QgsProviderRegistry,
 )
 from qgis.PyQt.QtCore import QMetaType
 
@@ -29,10 +31,11 @@ from .base import (
     add_edge_type_input,
     configured_interpreter,
     crs_from_text,
+    mesh_entries,
     refuse_geographic,
-    split_paths,
     tr_noop,
 )
+from .parameters import TileListInput
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle
 
@@ -103,14 +106,21 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         )
 
     def input_given(self, parameters):
-        return parameters.get(self.INPUT) not in (None, "")
+        return bool(mesh_entries(parameters.get(self.INPUT)))
+
+    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
+        """The tiles' paths, looked up on the thread that owns the layers (each run has its own instance)."""
+        self._tile_inputs = [tile_input_path(entry, context) for entry in mesh_entries(parameters.get(self.INPUT))]
+        return super().prepareAlgorithm(parameters, context, feedback)
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         self.add(
-            QgsProcessingParameterString(self.INPUT, self.tr("Tiles")),
+            TileListInput(self.INPUT, self.tr("Tiles")),
             self.tr(
-                "A folder of LAS/LAZ/COPC tiles, a virtual point cloud (.vpc, as QGIS makes), or tile files "
-                "separated by ';'. The layout comes from the file headers (bounds), not from the names."
+                "The LAS/LAZ/COPC tiles: point cloud layers, tile files or virtual point clouds (.vpc, as QGIS "
+                "makes); the picker's Add Directory… adds a folder's tile and .vpc files (a tile given twice "
+                "counts once). From qgis_process or a script also a folder, or paths separated "
+                "by ';'. The layout comes from the file headers (bounds), not from the names."
             ),
         )
         self.add(
@@ -258,10 +268,9 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         )
 
     def process(self, parameters, context, feedback, outputs):
-        text = self.parameterAsString(parameters, self.INPUT, context)
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
         params = self._params(parameters, context)
-        tiles = read_layout(split_paths(text))
+        tiles = read_layout(self._tile_inputs)
         crs = region_crs(tiles)
         source_crs = crs_from_text(crs)
         refuse_geographic(self, source_crs)
@@ -377,3 +386,17 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             write_features(sink, fields, segments_wkb(start, end), attributes, feedback, band)
             count += len(start)
         return edges_id, count
+
+
+def tile_input_path(entry, context):
+    """A path as given (a folder, a .vpc, a tile, or what core will say it cannot read); a point cloud layer,
+    or a project layer's id, by its file, without loading anything."""
+    layer = entry
+    if isinstance(entry, str):
+        if os.path.exists(entry):
+            return entry
+        layer = QgsProcessingUtils.mapLayerFromString(entry, context, False)
+    if layer is None:
+        return entry
+    decoded = QgsProviderRegistry.instance().decodeUri(layer.providerType(), layer.source())
+    return decoded.get("path") or layer.source()

@@ -98,7 +98,7 @@ def _vpc_tiles(path):
 
 
 def read_layout(inputs: Union[str, Sequence[str]]) -> List[Tile]:
-    """The tiles of a folder, of a .vpc, or of a list of LAS/LAZ paths, with their cores; sorted by name."""
+    """The tiles of folders, .vpc files and LAS/LAZ paths, each file once, with their cores; sorted by name."""
     inputs = [inputs] if isinstance(inputs, str) else list(inputs)
     tiles = []
     for item in inputs:
@@ -110,6 +110,8 @@ def read_layout(inputs: Union[str, Sequence[str]]) -> List[Tile]:
             tiles.append(_header_tile(item))
     if not tiles:
         raise MeshError("No tile was given: a folder of LAS/LAZ tiles, a list of files or a .vpc")
+    # a file given twice, say by its folder's files and the folder's .vpc (a folder picked in the dialog), is one tile
+    tiles = list({os.path.realpath(t.path): t for t in reversed(tiles)}.values())
     names = [t.name for t in tiles]
     repeated = sorted({n for n in names if names.count(n) > 1})
     if repeated:

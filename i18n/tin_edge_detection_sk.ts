@@ -1092,6 +1092,11 @@
     </message>
     <message>
       <location filename="../algorithms/parameters.py" />
+      <source>LAS, LAZ and COPC tiles, virtual point clouds (*.las *.laz *.copc.laz *.vpc)</source>
+      <translation>Dlaždice LAS, LAZ a COPC, virtuálne mračná bodov (*.las *.laz *.copc.laz *.vpc)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
       <source>A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), such as the output of the triangulation or decimation algorithms.</source>
       <translation>TIN ako vrstva siete alebo súbor siete (PLY, OBJ, STL alebo OFF), napríklad výstup algoritmov triangulácie alebo decimácie.</translation>
     </message>
@@ -1172,8 +1177,8 @@
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
-      <source>A folder of LAS/LAZ/COPC tiles, a virtual point cloud (.vpc, as QGIS makes), or tile files separated by ';'. The layout comes from the file headers (bounds), not from the names.</source>
-      <translation>Priečinok s dlaždicami LAS/LAZ/COPC, virtuálne mračno bodov (.vpc, aké vytvára QGIS) alebo súbory dlaždíc oddelené znakom ';'. Rozloženie sa určí z hlavičiek súborov (rozsahy), nie z názvov.</translation>
+      <source>The LAS/LAZ/COPC tiles: point cloud layers, tile files or virtual point clouds (.vpc, as QGIS makes); the picker's Add Directory… adds a folder's tile and .vpc files (a tile given twice counts once). From qgis_process or a script also a folder, or paths separated by ';'. The layout comes from the file headers (bounds), not from the names.</source>
+      <translation>Dlaždice LAS/LAZ/COPC: vrstvy mračien bodov, súbory dlaždíc alebo virtuálne mračná bodov (.vpc, aké vytvára QGIS); pridanie adresára vo výbere vstupov pridá súbory dlaždíc a .vpc z priečinka (dlaždica zadaná dvakrát sa počíta raz). Z qgis_process alebo zo skriptu aj priečinok alebo cesty oddelené znakom ';'. Rozloženie sa určí z hlavičiek súborov (rozsahy), nie z názvov.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />

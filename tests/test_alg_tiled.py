@@ -158,3 +158,58 @@ def test_tile_paths_holding_semicolons_are_read_whole(provider, tmp_path):
             },
         )
         assert result["TILES"] == 4 and result["EDGE_COUNT"] > 0
+
+
+def stac_vpc(path, tiles, epsg):
+    """A virtual point cloud with the STAC fields QGIS's vpc provider needs to open it as a layer."""
+    import laspy
+
+    features = []
+    for tile in tiles:
+        header = laspy.open(tile).header
+        (x0, y0, z0), (x1, y1, z1) = header.mins, header.maxs
+        properties = {"datetime": "2024-01-01T00:00:00Z", "pc:count": int(header.point_count), "pc:type": "lidar"}
+        properties.update({"pc:encoding": "?", "pc:schemas": [], "proj:bbox": [x0, y0, z0, x1, y1, z1]})
+        features.append(
+            {
+                "type": "Feature",
+                "stac_version": "1.0.0",
+                "id": os.path.basename(tile),
+                "geometry": {"type": "Polygon", "coordinates": [[[9, 48], [9.1, 48], [9.1, 48.1], [9, 48.1], [9, 48]]]},
+                "bbox": [9, 48, z0, 9.1, 48.1, z1],
+                "properties": {**properties, "proj:epsg": epsg},
+                "links": [],
+                "assets": {"data": {"href": "./" + os.path.basename(tile), "roles": ["data"]}},
+            }
+        )
+    with open(path, "w", encoding="utf-8") as handle:
+        json.dump({"type": "FeatureCollection", "features": features}, handle)
+    return path
+
+
+def test_the_pickers_values_run_a_layer_by_its_file_and_a_folders_files_once(provider, tmp_path):
+    """The dialog's picker gives a project layer's id, or a folder's tile and .vpc files (Add Directory)."""
+    import processing
+    from qgis.core import QgsPointCloudLayer, QgsProject
+
+    from tests.synthetic import write_synthetic_las
+
+    whole = str(tmp_path / "whole.laz")
+    write_synthetic_las(whole, size=60.0, spacing=1.0, origin=(450000.0, 5400000.0), epsg=32632)
+    (tmp_path / "tiles").mkdir()
+    paths = split_las(whole, str(tmp_path / "tiles"))
+    vpc = stac_vpc(str(tmp_path / "tiles" / "region.vpc"), paths, 32632)
+    layer = QgsPointCloudLayer(vpc, "region", "vpc")
+    assert layer.isValid()
+    QgsProject.instance().addMapLayer(layer)
+    try:
+        for name, given in (("layer", [layer.id()]), ("folder", [*paths, vpc])):
+            out = tmp_path / name
+            parameters = {"INPUT": given, "WORKERS": 1, "OUTPUT_FOLDER": str(out / "results")}
+            result = processing.run(
+                "tinedges:tiledworkflow",
+                {**parameters, "EDGES": str(out / "edges.gpkg"), "SUMMARY": str(out / "summary.csv")},
+            )
+            assert result["TILES"] == 4 and result["EDGE_COUNT"] > 0, name
+    finally:
+        QgsProject.instance().removeMapLayer(layer.id())

@@ -84,6 +84,9 @@ def test_a_vpc_lists_tiles_by_relative_href_and_proj_bbox(tmp_path):
     vpc.write_text(json.dumps({"type": "FeatureCollection", "features": features}))
     from_vpc, from_folder = read_layout(str(vpc)), read_layout(str(tmp_path))
     assert [(t.path, t.core) for t in from_vpc] == [(t.path, t.core) for t in from_folder]
+    # the tiles and their .vpc together (a folder picked in the dialog gives both) are the tiles once
+    both = read_layout([str(vpc), *reversed(paths), str(tmp_path)])
+    assert [(t.path, t.bounds) for t in both] == [(t.path, t.bounds) for t in from_vpc]
 
 
 def test_local_workers_are_as_many_as_cores_unless_memory_holds_fewer(tmp_path):

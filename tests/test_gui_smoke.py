@@ -91,6 +91,19 @@ def test_every_dialog_has_a_widget_for_each_parameter(dialogs_ready, screenshots
         dialog.close()
 
 
+def test_the_tiles_have_a_picker_for_layers_files_and_folders(dialogs_ready):
+    from qgis.core import QgsFileUtils
+
+    _, dialog = open_dialog("tinedges:tiledworkflow")
+    wrapper = dialog.mainWidget().wrappers["INPUT"]
+    # the multiple-input panel: the project's point cloud layers, Add File(s)… and Add Directory…
+    assert wrapper.wrappedWidget().metaObject().className() == "QgsProcessingMultipleLayerPanelWidget"
+    # what both file buttons look for
+    extensions = set(QgsFileUtils.extensionsFromFilter(wrapper.parameterDefinition().createFileFilter()))
+    assert {"las", "laz", "copc.laz", "vpc"} <= extensions
+    dialog.close()
+
+
 def test_the_model_opens_in_the_modeler_with_every_box(dialogs_ready, screenshots):
     from processing.modeler.ModelerDialog import ModelerDialog
     from qgis.gui import QgsModelChildAlgorithmGraphicItem, QgsModelOutputGraphicItem, QgsModelParameterGraphicItem

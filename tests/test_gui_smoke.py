@@ -57,6 +57,14 @@ def save(widget, folder, name, size=(900, 680)):
     return path
 
 
+def save_modeler(dialog, folder, name):
+    """The modeler's screenshot with the whole model in view."""
+    dialog.resize(1400, 900)
+    dialog.show()
+    dialog.view().fitInView(dialog.view().scene().itemsBoundingRect().adjusted(-20, -20, 20, 20))
+    return save(dialog, folder, name, (1400, 900))
+
+
 def fits_on_one_line(item):
     """A modeler box's title is not wrapped: QGIS draws it in the box less its icon, margins and buttons (47 px)."""
     from qgis.PyQt.QtGui import QFontMetricsF
@@ -114,15 +122,12 @@ def test_the_model_opens_in_the_modeler_with_every_box(dialogs_ready, screenshot
     kinds = (QgsModelParameterGraphicItem, QgsModelChildAlgorithmGraphicItem, QgsModelOutputGraphicItem)
     assert [sum(isinstance(i, kind) for i in items) for kind in kinds] == [3, 4, 6]
     assert all(fits_on_one_line(i) for i in items if isinstance(i, kinds)), "a box's title wraps"
-    dialog.resize(1400, 900)
-    dialog.show()
-    dialog.view().fitInView(dialog.view().scene().itemsBoundingRect().adjusted(-20, -20, 20, 20))
-    assert os.path.getsize(save(dialog, screenshots, "modeler", (1400, 900))) > 10_000
+    assert os.path.getsize(save_modeler(dialog, screenshots, "modeler")) > 10_000
     dialog.close()
 
 
 def test_the_model_speaks_slovak_in_the_modeler(dialogs_ready, slovak, tmp_path):
-    """Every box's title in the user's language, and the inputs' titles on one line (a Slovak screenshot to see)."""
+    """Every box's title in the user's language, on one line (and a Slovak screenshot to look at)."""
     from processing.modeler.ModelerDialog import ModelerDialog
     from qgis.gui import QgsModelComponentGraphicItem
 
@@ -136,8 +141,18 @@ def test_the_model_speaks_slovak_in_the_modeler(dialogs_ready, slovak, tmp_path)
     )
     assert dialog.model().displayName() == "Postup detekcie hrán v TIN (z článku)"
     assert all(fits_on_one_line(i) for i in items), [i.label() for i in items if not fits_on_one_line(i)]
-    dialog.resize(1400, 900)
-    dialog.show()
-    dialog.view().fitInView(dialog.view().scene().itemsBoundingRect().adjusted(-20, -20, 20, 20))
-    assert os.path.getsize(save(dialog, str(tmp_path), "modeler_sk", (1400, 900))) > 10_000
+    assert os.path.getsize(save_modeler(dialog, str(tmp_path), "modeler_sk")) > 10_000
+    dialog.close()
+
+
+def test_the_models_dialog_speaks_slovak(dialogs_ready, slovak):
+    from qgis.PyQt.QtWidgets import QTextBrowser
+
+    from tests.test_model import SLOVAK_INPUTS, SLOVAK_OUTPUTS
+
+    _, dialog = open_dialog(MODEL_ID)  # a new instance, as the toolbox makes
+    labels = {name: wrapper.wrappedLabel().text() for name, wrapper in dialog.mainWidget().wrappers.items()}
+    assert labels == {**{name: label for name, (label, _) in SLOVAK_INPUTS.items()}, **SLOVAK_OUTPUTS}
+    helps = [browser.toPlainText() for browser in dialog.findChildren(QTextBrowser)]  # beside the parameters
+    assert any("Postup z článku v jednom modeli" in text for text in helps)
     dialog.close()

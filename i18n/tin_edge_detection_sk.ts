@@ -370,8 +370,13 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes of memory a face. In tiles: the mesh is cut into tiles decimated side by side in several processes (one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and uses every core. Automatic: the single pass where the mesh fits in the free memory, else tiles. The log says which was used and why.</source>
-      <translation>Jedným prechodom: MeshLab decimuje celú sieť v jednom procese, ako v článku; potrebuje asi 500 bajtov pamäte na trojuholník. Po dlaždiciach: sieť sa rozreže na dlaždice, ktoré sa decimujú súbežne vo viacerých procesoch (jeden na jadro, ak to pamäť dovolí) so zachovanými rezmi, spoja sa presne pozdĺž rezov a posledný prechod MeshLabu nad spojenou sieťou dosiahne presný cieľ; potrebuje oveľa menej pamäte a využije všetky jadrá. Automaticky: jedným prechodom, ak sa sieť zmestí do voľnej pamäte, inak po dlaždiciach. Protokol uvádza, čo sa použilo a prečo.</translation>
+      <source>In tiles, fast first reduction</source>
+      <translation>Po dlaždiciach, s rýchlym prvým zjednodušením</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes of memory a face. In tiles: the mesh is cut into tiles decimated side by side in several processes (one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and uses every core. In tiles, fast first reduction: each tile is first brought down by fast-simplification's quadric decimation to a few times its share of the first target, about five times faster than MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. Automatic: the single pass for meshes of up to 8 million faces that fit in the free memory, else tiles with the fast first reduction. The log and the level table say which was used and why.</source>
+      <translation>Jedným prechodom: MeshLab decimuje celú sieť v jednom procese, ako v článku; potrebuje asi 500 bajtov pamäte na trojuholník. Po dlaždiciach: sieť sa rozreže na dlaždice, ktoré sa decimujú súbežne vo viacerých procesoch (jeden na jadro, ak to pamäť dovolí) so zachovanými rezmi, spoja sa presne pozdĺž rezov a posledný prechod MeshLabu nad spojenou sieťou dosiahne presný cieľ; potrebuje oveľa menej pamäte a využije všetky jadrá. Po dlaždiciach, s rýchlym prvým zjednodušením: každú dlaždicu najprv zmenší kvadrická decimácia knižnice fast-simplification na niekoľkonásobok jej podielu prvého cieľa, asi päťkrát rýchlejšie ako MeshLab, a zvyšok urobí QECD MeshLabu; každá úroveň je z MeshLabu. Automaticky: jedným prechodom pri sieťach do 8 miliónov trojuholníkov, ktoré sa zmestia do voľnej pamäte, inak po dlaždiciach s rýchlym prvým zjednodušením. Protokol a tabuľka úrovní uvádzajú, čo sa použilo a prečo.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -569,6 +574,21 @@
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may collapse (the preserved boundary or topology keeps the rest).</source>
       <translation>Úroveň {} sa zastavila na {:,} trojuholníkoch, nad svojím cieľom {:,}: nezostala žiadna hrana, ktorú by bolo možné zlúčiť (zvyšok drží zachovaný okraj alebo topológia).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>{} {} in tiles, then MeshLab QECD</source>
+      <translation>{} {} po dlaždiciach, potom QECD MeshLabu</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>MeshLab QECD in tiles, then over the joined mesh</source>
+      <translation>QECD MeshLabu po dlaždiciach, potom nad spojenou sieťou</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>MeshLab QECD</source>
+      <translation>QECD MeshLabu</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />

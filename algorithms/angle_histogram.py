@@ -35,8 +35,9 @@ from .base import (
     run_core,
     tr_noop,
 )
+from .i18n import error_text, format_number, tr_format
 from .parameters import MeshListInput
-from .suggestions import METHODS, add_method_input, chosen_method, method_help, method_label
+from .suggestions import METHODS, add_method_input, chosen_method, method_help, method_label, parameter_label
 
 BIN_FIELDS = (
     ("level", QMetaType.Type.Int),
@@ -107,7 +108,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
 
     def short_help(self):
         methods = "".join(f"<li>{text}</li>" for text in method_help().values())
-        return self.tr(
+        return tr_format(
             "Histograms of the dihedral angles of one or more TINs — for example the levels of a decimation — to "
             "choose the threshold of <i>Detect edges</i>, as the paper's Fig. 7–9 and Tab. 5 do. For each level the "
             "HTML report shows the relative frequency of the angles (bars), their cumulative distribution (line, "
@@ -125,8 +126,10 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             "assumes two classes, the MAD rule Gaussian noise and a k, the top-p rule fixes the share in advance. "
             "Edges above Rosin's threshold are unlikely to be noise; raise the threshold to keep only the most "
             "prominent breaklines (the paper chose 30° and 35°, which kept 4–6 % of the edges). The output "
-            "<i>Suggested threshold</i> (first level, chosen method) can feed <i>Detect edges</i> in a model."
-        ).format(self.row_limit_note(), methods)
+            "<i>Suggested threshold</i> (first level, chosen method) can feed <i>Detect edges</i> in a model.",
+            self.row_limit_note(),
+            methods,
+        )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         self.add(
@@ -223,7 +226,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
                 ("LEVELS", self.tr("Levels")),
             )
             + tuple(
-                (method.output, self.tr("Suggested threshold, first level: {}").format(method_label(name)))
+                (method.output, tr_format("Suggested threshold, first level: {}", method_label(name)))
                 for name, method in SUGGESTION_METHODS.items()
             )
         )
@@ -269,8 +272,9 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         image_path = self.parameterAsFileOutput(parameters, self.OUTPUT_IMAGE, context)
         if image_path and os.path.splitext(image_path)[1].lower() not in IMAGE_FORMATS:
             raise QgsProcessingException(
-                self.tr("The figure can be written as PNG or SVG: use a .png or .svg file, not {}").format(
-                    os.path.basename(image_path)
+                tr_format(
+                    "The figure can be written as PNG or SVG: use a .png or .svg file, not {}",
+                    os.path.basename(image_path),
                 )
             )
         meshes = [check_mesh_input(self, mesh) for mesh in self._meshes]
@@ -283,10 +287,12 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             self._log_level(number, levels[-1], feedback)
         if threshold is None:
             feedback.pushInfo(
-                self.tr(
+                tr_format(
                     "No threshold given: the first level's {} suggestion, {:.4g}°, is marked and "
-                    "counted on every level."
-                ).format(method_label(method), levels[0].threshold)
+                    "counted on every level.",
+                    method_label(method),
+                    levels[0].threshold,
+                )
             )
 
         steps.setCurrentStep(2 * len(meshes))
@@ -297,7 +303,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             if image_path:
                 write_image(outputs.file(image_path), levels, method)
         except (OSError, MeshError) as exc:
-            raise QgsProcessingException(self.tr("Cannot write the report: {}").format(exc)) from exc
+            raise QgsProcessingException(tr_format("Cannot write the report: {}", exc)) from exc
         results[self.OUTPUT_HTML] = html_path
         if image_path:
             results[self.OUTPUT_IMAGE] = image_path
@@ -316,17 +322,18 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         version = self.provider().versionInfo() if self.provider() else ""
         return [
             (self.tr("Levels"), ", ".join(level.name for level in levels)),
-            (self.tr("Bin width"), f"{bin_width:g}°"),
+            (self.tr("Bin width"), format_number(bin_width, "g") + "°"),
             (
                 self.tr("Threshold"),
-                f"{levels[0].threshold:.4g}°"
+                format_number(levels[0].threshold, ".4g")
+                + "°"
                 + (
                     ""
                     if threshold is not None
-                    else self.tr(" (the first level's {} suggestion)").format(method_label(method))
+                    else tr_format(" (the first level's {} suggestion)", method_label(method))
                 ),
             ),
-            (self.tr("Suggestion parameters"), f"k = {mad_k:g}, p = {top_percent:g} %"),
+            (self.tr("Suggestion parameters"), tr_format("k = {:g}, p = {:g} %", mad_k, top_percent)),
             (self.tr("Made by"), f"tinedges:anglehistogram, TIN Edge Detection {version}".strip()),
         ]
 
@@ -350,7 +357,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             )
         except MeshError as exc:
             raise QgsProcessingException(
-                self.tr("Level {} ({}): {}").format(number, os.path.basename(mesh.path), exc)
+                tr_format("Level {} ({}): {}", number, os.path.basename(mesh.path), error_text(exc))
             ) from exc
 
     def _write_tables(self, outputs, parameters, levels):
@@ -364,14 +371,14 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
 
     def _log_level(self, number, level, feedback):
         suggestions = ", ".join(
-            f"{level.suggestion_label(name)} {value:.2f}°" for name, value in level.suggestions.items()
+            f"{parameter_label(level, name)} {format_number(value, '.2f')}°"
+            for name, value in level.suggestions.items()
         )
         feedback.pushInfo(
-            self.tr(
+            tr_format(
                 "Level {}: {:,} faces, {:,} interior edges, {:,} above {:.4g}° ({:.2f} %); "
                 "median {:.2f}°, p95 {:.2f}°; "
-                "suggestions: {}"
-            ).format(
+                "suggestions: {}",
                 number,
                 level.faces,
                 level.interior_edges,

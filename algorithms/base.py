@@ -32,7 +32,7 @@ from ..core.levels import parse_levels
 from ..core.mesh_header import check_mesh_header
 from ..core.mesh_io import MESH_EXTENSIONS, read_ply_crs
 from ..core.pointcloud import LAS_EXTENSIONS
-from .i18n import tr
+from .i18n import error_text, localise, tr, tr_format
 from .run_outputs import RunOutputs
 from .sinks import projected_project_crs
 
@@ -130,7 +130,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         try:
             self.check_settings(parameters, context)
         except MeshError as exc:
-            return str(exc)
+            return error_text(exc)
         return None
 
     def check_settings(self, parameters, context):
@@ -166,14 +166,14 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
             ) from exc
         except (MeshError, WorkerError) as exc:
             outputs.discard()
-            raise QgsProcessingException(str(exc)) from exc
+            raise QgsProcessingException(error_text(exc)) from exc
         except MemoryError as exc:
             outputs.discard()
             raise QgsProcessingException(self.tr("Not enough memory for this mesh.")) from exc
         except OSError as exc:  # a full disk, a folder that cannot be written
             outputs.discard()
             raise QgsProcessingException(
-                self.tr("Cannot write or read {}: {}").format(exc.filename or "", exc.strerror or exc)
+                tr_format("Cannot write or read {}: {}", exc.filename or "", exc.strerror or exc)
             ) from exc
         except BaseException:
             outputs.discard()
@@ -187,10 +187,10 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
     def read_mesh(self, feedback, path, **kwargs):
         """A mesh read and cleaned as every algorithm measures meshes, its cleaning in the log:
         (vertices, faces, CleanReport)."""
-        feedback.pushInfo(self.tr("Reading {}").format(path))
+        feedback.pushInfo(tr_format("Reading {}", path))
         vertices, faces, report = run_core(feedback, read_clean_mesh, path, **kwargs)
         for line in report.lines():
-            feedback.pushInfo(line)
+            feedback.pushInfo(localise(line))
         return vertices, faces, report
 
     def display_name(self):
@@ -245,14 +245,16 @@ def add_peel_hull_input(algorithm, name):
     """On by default: the rule of core/hull.py, which the triangulation and the detection share."""
     algorithm.add(
         QgsProcessingParameterBoolean(name, tr("Peel slivers off the data's edge"), True),
-        tr(
+        tr_format(
             "A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and "
             "long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is "
             "removed when the circle through its corners (in plan) has a radius over {:g} times the median edge "
             "length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's "
             "own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a "
-            "mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°)."
-        ).format(PEEL_ALPHA, PEEL_FLAT_ANGLE),
+            "mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°).",
+            PEEL_ALPHA,
+            PEEL_FLAT_ANGLE,
+        ),
         advanced=True,
     )
 
@@ -275,7 +277,7 @@ def lying_mesh_header(entries):
             if is_mesh_path(entry):
                 check_mesh_header(entry)
     except MeshError as exc:
-        return str(exc)
+        return error_text(exc)
     return None
 
 
@@ -328,21 +330,25 @@ def number_or_crs_refusal(algorithm, parameters, context):
         if definition.type() in NUMBER_TYPES and not math.isfinite(
             algorithm.parameterAsDouble(parameters, name, context)
         ):
-            return tr("{} must be a finite number, not {}.").format(definition.description(), value)
+            return tr_format("{} must be a finite number, not {}.", definition.description(), value)
         if definition.type() == "crs" and not algorithm.parameterAsCrs(parameters, name, context).isValid():
-            return tr(
+            return tr_format(
                 "{}: '{}' is not a coordinate reference system QGIS knows. Give one such as EPSG:5514, "
-                "or leave it empty."
-            ).format(definition.description(), value)
+                "or leave it empty.",
+                definition.description(),
+                value,
+            )
     return None
 
 
 def point_cloud_refusal(algorithm, name, path):
-    return tr(
+    return tr_format(
         "{} is a point cloud (LAS/LAZ), but '{}' takes a TIN mesh: a mesh layer or a PLY, OBJ, STL or OFF file. "
         "Triangulate the point cloud first with 'Triangulate ground points' (tinedges:triangulateground), or give "
-        "it to 'Edge hierarchy across decimation levels' (tinedges:edgehierarchy), which triangulates it itself."
-    ).format(os.path.basename(path), algorithm.parameterDefinition(name).description())
+        "it to 'Edge hierarchy across decimation levels' (tinedges:edgehierarchy), which triangulates it itself.",
+        os.path.basename(path),
+        algorithm.parameterDefinition(name).description(),
+    )
 
 
 def crs_from_text(text):
@@ -388,12 +394,12 @@ def check_mesh_input(algorithm, mesh):
     if not path:
         raise QgsProcessingException(algorithm.tr("No input mesh was given."))
     if os.path.isdir(path):
-        raise QgsProcessingException(algorithm.tr("{} is a folder, not a mesh file.").format(path))
+        raise QgsProcessingException(tr_format("{} is a folder, not a mesh file.", path))
     if not os.path.isfile(path):
-        raise QgsProcessingException(algorithm.tr("Mesh file not found: {}").format(path))
+        raise QgsProcessingException(tr_format("Mesh file not found: {}", path))
     if not path.lower().endswith(MESH_EXTENSIONS):
         raise QgsProcessingException(
-            algorithm.tr("Unsupported mesh format: {}. Use PLY, OBJ, STL or OFF.").format(os.path.basename(path))
+            tr_format("Unsupported mesh format: {}. Use PLY, OBJ, STL or OFF.", os.path.basename(path))
         )
     if mesh.crs.isValid():
         refuse_geographic(algorithm, mesh.crs)
@@ -401,7 +407,7 @@ def check_mesh_input(algorithm, mesh):
     try:
         crs = crs_from_text(read_ply_crs(path))
     except OSError as exc:
-        raise QgsProcessingException(algorithm.tr("Cannot read {}: {}").format(path, exc)) from exc
+        raise QgsProcessingException(tr_format("Cannot read {}: {}", path, exc)) from exc
     refuse_geographic(algorithm, crs)
     return MeshInput(path, crs if crs.isValid() else mesh.fallback_crs, mesh.fallback_crs)
 
@@ -411,11 +417,12 @@ def refuse_geographic(algorithm, crs):
     lengths would mean nothing."""
     if crs.isValid() and crs.isGeographic():
         raise QgsProcessingException(
-            algorithm.tr(
+            tr_format(
                 "The data is in a geographic CRS ({}), in degrees: with heights in metres, the angles between "
                 "triangles would be meaningless. Reproject it to a projected CRS (for example the national grid "
-                "or UTM, in metres) first."
-            ).format(crs.authid() or crs.description())
+                "or UTM, in metres) first.",
+                crs.authid() or crs.description(),
+            )
         )
 
 
@@ -429,7 +436,7 @@ def helper_interpreter(algorithm, feedback):
     try:
         return find_interpreter(configured_interpreter())
     except WorkerError as exc:
-        feedback.pushInfo(algorithm.tr("No second process: {}").format(exc))
+        feedback.pushInfo(tr_format("No second process: {}", exc))
         return None
 
 

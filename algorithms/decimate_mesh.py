@@ -27,6 +27,7 @@ from ..core.decimate import QecdOptions, check_pymeshlab, decimate_in_worker
 from ..core.dihedral import folded_faces
 from ..core.errors import check_canceled
 from ..core.fast_simplify import ENGINE, engine_version
+from ..core.i18n import tr_noop
 from ..core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter
 from ..core.levels import expected_faces
 from ..core.mesh_io import write_ply
@@ -46,8 +47,8 @@ from .base import (
     levels_of,
     number_parameter,
     run_core,
-    tr,
 )
+from .i18n import error_text, localise, number_list, tr_format
 from .parameters import add_mesh_input
 from .styles import MeshLayerStyle
 
@@ -107,7 +108,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         return self.tr("Decimate mesh into levels (QECD)")
 
     def short_help(self):
-        return self.tr(
+        return tr_format(
             "Simplifies a TIN into a sequence of levels of detail with MeshLab's Quadric Edge Collapse "
             "Decimation (Garland and Heckbert's quadric error metrics), run through pymeshlab, so that the "
             "results are MeshLab's own, as in 'Edge detection using triangular network decimation'.<br><br>"
@@ -119,8 +120,9 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             "each level (the paper's Tab. 3 and 4). The mesh is moved to a local origin for the decimation, "
             "so the result does not depend on where the data lies on the national grid.<br><br>"
             "pymeshlab runs in a separate Python process (it cannot be loaded beside QGIS). That Python is "
-            "found beside QGIS's own; {} can name another one."
-        ).format(INTERPRETER_SETTING_LABEL)
+            "found beside QGIS's own; {} can name another one.",
+            INTERPRETER_SETTING_LABEL,
+        )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))
@@ -279,7 +281,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         try:
             check_pymeshlab(find_interpreter(configured_interpreter()))
         except WorkerError as exc:
-            return False, str(exc)
+            return False, error_text(exc)
         return True, ""
 
     def check_settings(self, parameters, context):
@@ -299,18 +301,17 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             bytes_per_face=(BYTES_PER_FACE_DECIMATE if requested == SINGLE else BYTES_PER_FACE_DECIMATE_TILED),
         )
         aims = expected_faces(levels, len(faces))
-        feedback.pushInfo(self.tr("Target face counts: {}").format(", ".join(f"{n:,}" for n in aims)))
+        feedback.pushInfo(tr_format("Target face counts: {}", number_list(aims)))
         method, why = self._method(requested, len(faces), levels, options)
-        feedback.pushInfo(
-            (
-                self.tr("Decimating in tiles: {}") if method != SINGLE else self.tr("Decimating in a single pass: {}")
-            ).format(why)
-        )
+        how = tr_noop("Decimating in tiles: {}") if method != SINGLE else tr_noop("Decimating in a single pass: {}")
+        feedback.pushInfo(tr_format(how, why))
 
         steps.setCurrentStep(1)
-        feedback.pushInfo(self.tr("Decimating with pymeshlab in {}").format(interpreter))
+        feedback.pushInfo(tr_format("Decimating with pymeshlab in {}", interpreter))
         cleaning = [(report.faces_in - report.faces_out, folded_faces(vertices, faces))]
-        tiled = dict(log=feedback.pushInfo, fast=method == TILED_FAST) if method in (TILED, TILED_FAST) else {}
+        tiled = {}
+        if method in (TILED, TILED_FAST):
+            tiled = dict(log=lambda message: feedback.pushInfo(localise(message)), fast=method == TILED_FAST)
         decimated = run_core(
             steps,
             decimate_tiled if tiled else decimate_in_worker,
@@ -366,25 +367,37 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         def log_level(number, n_vertices, n_faces, removed, folded):
             level = levels[number - 1]
             feedback.pushInfo(
-                self.tr(
+                tr_format(
                     "Level {} ({}): {:,} faces, {:,} vertices; {:,} faces removed after MeshLab (back-to-back "
-                    "flaps, duplicates), {:,} folded faces (facing down)"
-                ).format(number, level.text, n_faces, n_vertices, removed, folded)
+                    "flaps, duplicates), {:,} folded faces (facing down)",
+                    number,
+                    level.text,
+                    n_faces,
+                    n_vertices,
+                    removed,
+                    folded,
+                )
             )
             cleaning.append((removed, folded))
             target = level.target(counts[-1])
             if target >= counts[-1]:
                 feedback.pushWarning(
-                    self.tr(
-                        "Level {} asks for {:,} faces, but the mesh it starts from has {:,}: it is left as it is."
-                    ).format(number, target, counts[-1])
+                    tr_format(
+                        "Level {} asks for {:,} faces, but the mesh it starts from has {:,}: it is left as it is.",
+                        number,
+                        target,
+                        counts[-1],
+                    )
                 )
             elif n_faces > 1.01 * target:  # MeshLab otherwise stops at its target or just below it
                 feedback.pushWarning(
-                    self.tr(
+                    tr_format(
                         "Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may "
-                        "collapse (the preserved boundary or topology keeps the rest)."
-                    ).format(number, n_faces, target)
+                        "collapse (the preserved boundary or topology keeps the rest).",
+                        number,
+                        n_faces,
+                        target,
+                    )
                 )
             counts.append(n_faces)
 
@@ -403,7 +416,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         method, why = choose_method(face_count, levels, options, requested, available_memory())
         if method == SINGLE:
             check_memory(
-                face_count, BYTES_PER_FACE_MESHLAB, self.tr("MeshLab's single pass ({:,} faces)").format(face_count)
+                face_count, BYTES_PER_FACE_MESHLAB, tr_format("MeshLab's single pass ({:,} faces)", face_count)
             )
         return method, why
 
@@ -439,5 +452,5 @@ def load_levels(context, mesh, paths, face_counts, first=1, last=None):
     the finest on top (last: the number of the coarsest level, when more follow)."""
     last = first + len(paths) - 1 if last is None else last
     for number, (path, faces) in enumerate(zip(paths, face_counts), first):
-        name = tr("{} level {} ({:,} faces)").format(_stem(mesh), number, faces)
+        name = tr_format("{} level {} ({:,} faces)", _stem(mesh), number, faces)
         MeshLayerStyle.load(context, path, name, mesh.crs, sort_key=last - number)

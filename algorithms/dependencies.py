@@ -8,7 +8,8 @@ from qgis.core import QgsApplication, QgsSettings
 from ..core import packages
 from ..core.child import WorkerError, clean_environment
 from ..core.interpreter import find_interpreter, python_version, running_version
-from .base import configured_interpreter, tr
+from .base import configured_interpreter
+from .i18n import tr_format
 
 # the provider's Processing setting for offline installs, as stored in QGIS's settings
 WHEELHOUSE_SETTING_NAME = packages.WHEELHOUSE_VARIABLE
@@ -39,11 +40,12 @@ def missing_message():
     found = problems()
     if not found:
         return ""
-    return tr(
+    return tr_format(
         "TIN Edge Detection needs the Python packages {} installed for QGIS: click Install in the message bar "
         "QGIS shows when it starts, or run the algorithm Install Python dependencies "
-        "(tinedges:installdependencies, also from qgis_process)."
-    ).format(packages.describe(found))
+        "(tinedges:installdependencies, also from qgis_process).",
+        packages.describe(found),
+    )
 
 
 def configured_wheelhouse():

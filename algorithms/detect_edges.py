@@ -32,6 +32,7 @@ from .base import (
     number_parameter,
     run_core,
 )
+from .i18n import tr_format
 from .parameters import add_mesh_input
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import GraduatedStyle, angle_breaks
@@ -127,13 +128,14 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         add_edge_type_input(self, self.EDGE_TYPE)
         self.add(
             QgsProcessingParameterBoolean(self.ACROSS_STRIP, self.tr("Angle accumulated across a narrow strip"), False),
-            self.tr(
+            tr_format(
                 "For rims rounded over two or three triangles, which no single edge angle shows: compare the "
                 "threshold with the angle between the faces {:g} median edge lengths to either side of each edge "
                 "(the sum of the turns along that short cross-profile), and keep an edge only where its own angle "
                 "is the largest of its two triangles, so that a rounded rim gives one line. 2.5D terrain only. "
-                "The outputs' angles stay each edge's own."
-            ).format(STRIP_HALF_WIDTH),
+                "The outputs' angles stay each edge's own.",
+                STRIP_HALF_WIDTH,
+            ),
             advanced=True,
         )
         self.add(
@@ -150,12 +152,13 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         )
         self.add(
             QgsProcessingParameterBoolean(self.GENERALISE, self.tr("Generalise the breaklines"), False),
-            self.tr(
+            tr_format(
                 "With merging on, write each breakline simplified and smoothed instead of along every triangle "
                 "edge, which zigzags across steep walls: Douglas–Peucker in plan within {:g} median edge length "
                 "of the mesh, then one smoothing pass that moves a vertex at most half that. The kept vertices "
-                "are TIN vertices (Z on the surface). Off: the raw merged edges."
-            ).format(GENERALISE_TOLERANCE),
+                "are TIN vertices (Z on the surface). Off: the raw merged edges.",
+                GENERALISE_TOLERANCE,
+            ),
         )
         add_peel_hull_input(self, self.PEEL_HULL)
         add_mesh_crs_input(
@@ -226,9 +229,11 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             peel = peel_hull(vertices, faces, flat_angle=PEEL_FLAT_ANGLE)  # flat only: it may be decimated
             faces = faces[peel.keep]
             feedback.pushInfo(
-                self.tr(
-                    "Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:.3g})"
-                ).format(peel.removed, peel.radius)
+                tr_format(
+                    "Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:.3g})",
+                    peel.removed,
+                    peel.radius,
+                )
             )
         steps.setCurrentStep(1)
         table = run_core(steps, dihedral_angles, vertices, faces)
@@ -242,14 +247,23 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         percent = 100.0 * n_selected / max(table.interior_edges, 1)
         if low > 0:
             feedback.pushInfo(
-                self.tr("{:,} of {:,} interior edges are above {:g}° or above {:g}° joined to them ({:.2f} %)").format(
-                    n_selected, table.interior_edges, threshold, low, percent
+                tr_format(
+                    "{:,} of {:,} interior edges are above {:g}° or above {:g}° joined to them ({:.2f} %)",
+                    n_selected,
+                    table.interior_edges,
+                    threshold,
+                    low,
+                    percent,
                 )
             )
         else:
             feedback.pushInfo(
-                self.tr("{:,} of {:,} interior edges are above {:g}° ({:.2f} %)").format(
-                    n_selected, table.interior_edges, threshold, percent
+                tr_format(
+                    "{:,} of {:,} interior edges are above {:g}° ({:.2f} %)",
+                    n_selected,
+                    table.interior_edges,
+                    threshold,
+                    percent,
                 )
             )
 
@@ -308,29 +322,36 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
 
     def _log_table(self, table, feedback):
         feedback.pushInfo(
-            self.tr("{:,} interior edges, {:,} boundary edges, {:,} non-manifold edges").format(
-                table.interior_edges, table.boundary_edges, table.non_manifold_edges
+            tr_format(
+                "{:,} interior edges, {:,} boundary edges, {:,} non-manifold edges",
+                table.interior_edges,
+                table.boundary_edges,
+                table.non_manifold_edges,
             )
         )
         if table.is_25d:
-            feedback.pushInfo(self.tr("2.5D terrain: {:,} faces turned to face up").format(table.flipped_faces))
+            feedback.pushInfo(tr_format("2.5D terrain: {:,} faces turned to face up", table.flipped_faces))
         else:
             feedback.pushInfo(
-                self.tr(
+                tr_format(
                     "Not single-valued in plan: oriented alike with their neighbours, {:,} faces face down (folds "
-                    "such as decimation leaves, or overhangs) or the mesh has vertical faces; {:,} faces flipped"
-                ).format(table.folded_faces, table.flipped_faces)
+                    "such as decimation leaves, or overhangs) or the mesh has vertical faces; {:,} faces flipped",
+                    table.folded_faces,
+                    table.flipped_faces,
+                )
             )
         if table.non_manifold_edges:
             feedback.pushWarning(
-                self.tr("{:,} edges are shared by more than two faces (non-manifold); they are not measured.").format(
-                    table.non_manifold_edges
+                tr_format(
+                    "{:,} edges are shared by more than two faces (non-manifold); they are not measured.",
+                    table.non_manifold_edges,
                 )
             )
         if table.inconsistent_edges:
             feedback.pushWarning(
-                self.tr("{:,} edges join faces that cannot be oriented alike (a non-orientable mesh).").format(
-                    table.inconsistent_edges
+                tr_format(
+                    "{:,} edges join faces that cannot be oriented alike (a non-orientable mesh).",
+                    table.inconsistent_edges,
                 )
             )
 
@@ -391,7 +412,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             path, QgsFields(), Qgis.WkbType.LineStringZ, crs, context.transformContext(), options
         )
         if writer.hasError() != QgsVectorFileWriter.WriterError.NoError:
-            raise QgsProcessingException(self.tr("Cannot write DXF: {}").format(writer.errorMessage()))
+            raise QgsProcessingException(tr_format("Cannot write DXF: {}", writer.errorMessage()))
         try:
             write_features(writer, QgsFields(), wkbs, [[]] * len(wkbs), feedback)
         finally:

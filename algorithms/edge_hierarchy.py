@@ -34,6 +34,7 @@ from .base import (
     run_core,
 )
 from .decimate_mesh import add_decimation_parameter, level_files_in, load_levels
+from .i18n import localise, tr_format
 from .parameters import PointCloudInput, add_mesh_input
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle, MeshLayerStyle
@@ -84,7 +85,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         return self.tr("Edge hierarchy across decimation levels")
 
     def short_help(self):
-        return self.tr(
+        return tr_format(
             "The paper's central idea as one run: decimate a TIN into levels of detail (MeshLab's QECD), detect "
             "the edges at every level and find which of them survive. Terrace rims and quarry walls stay "
             "prominent up to the coarsest level, while minor breaks vanish after the first.<br><br>"
@@ -100,8 +101,10 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             "lines slightly above the surface. The summary table joins the paper's Tab. 3 and Tab. 5; the "
             "report shows the angle histograms of every level.<br><br>"
             "Give a mesh, or a point cloud: its ground points are then triangulated first with the "
-            "triangulation algorithm's defaults."
-        ).format(MATCH_ANGLE_DEG, 100 * MATCH_SHARE)
+            "triangulation algorithm's defaults.",
+            MATCH_ANGLE_DEG,
+            100 * MATCH_SHARE,
+        )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"), optional=True)  # or the point cloud
@@ -276,7 +279,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             measured.append(self._measure(number, path, threshold, method, kind, steps))
             level = measured[-1]
             feedback.pushInfo(
-                self.tr("Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°").format(
+                tr_format(
+                    "Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°",
                     number,
                     level["analysis"].faces,
                     len(level["angle"]),
@@ -316,8 +320,10 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         input_faces = declared_faces(mesh.path)  # from the header, when it has one: only for the log
         if input_faces and levels[0].faces and levels[0].faces >= input_faces:
             feedback.pushInfo(
-                self.tr("Level 1 is the input ({:,} faces): the first target of {:,} faces is not below it").format(
-                    input_faces, levels[0].faces
+                tr_format(
+                    "Level 1 is the input ({:,} faces): the first target of {:,} faces is not below it",
+                    input_faces,
+                    levels[0].faces,
                 )
             )
         processing.run(
@@ -347,7 +353,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         vertices, faces, _ = self.read_mesh(feedback, path)
         table = run_core(feedback, dihedral_angles, vertices, faces)
         analysis = analyse_angles(
-            self.tr("Level {}").format(number), len(faces), table.angle_deg, 1.0, threshold, method=method
+            tr_format("Level {}", number), len(faces), table.angle_deg, 1.0, threshold, method=method
         )
         if self._low > 0:
             low = self._low if threshold is not None else low_threshold(analysis.threshold)
@@ -386,12 +392,10 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         for level, detected, chance in zip(measured, found.detected, found.chance):
             level["persist"], level["chance"] = 100.0 * float(detected), 100.0 * float(chance)
         for line in found.lines():
-            feedback.pushInfo(line)
+            feedback.pushInfo(localise(line))
         persistent = int((found.levels == len(measured)).sum())
         feedback.pushInfo(
-            self.tr("{:,} of {:,} level-1 edges persist to level {}").format(
-                persistent, len(finest["angle"]), len(measured)
-            )
+            tr_format("{:,} of {:,} level-1 edges persist to level {}", persistent, len(finest["angle"]), len(measured))
         )
         return persistent
 
@@ -441,7 +445,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
 
     def _report_settings(self, threshold, method, kind):
         if threshold is None:
-            chosen = self.tr("suggested per level ({})").format(method_label(method))
+            chosen = tr_format("suggested per level ({})", method_label(method))
         else:
-            chosen = self.tr("{:g}° at every level").format(threshold)
+            chosen = tr_format("{:g}° at every level", threshold)
         return [(self.tr("Threshold"), chosen), (self.tr("Edges"), kind)]

@@ -19,6 +19,7 @@ from ..core.errors import check_canceled
 from ..core.evaluate import match_lines
 from ..core.segments import Segments
 from .base import TinEdgesAlgorithm
+from .i18n import tr_format
 
 TABLE_FIELDS = (
     ("level", QMetaType.Type.QString),
@@ -107,7 +108,7 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
         field = self.parameterAsString(parameters, self.LEVEL_FIELD, context)
         if field and detected.fields().indexOf(field) < 0:
             feedback.pushInfo(
-                self.tr("The detected edges have no field '{}': all of them are measured together").format(field)
+                tr_format("The detected edges have no field '{}': all of them are measured together", field)
             )
             field = ""
         to_detected = QgsCoordinateTransform(reference.sourceCrs(), detected.sourceCrs(), context.transformContext())
@@ -131,8 +132,13 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
                 ]
             )
             feedback.pushInfo(
-                self.tr("{}: completeness {:.3f}, correctness {:.3f}, quality {:.3f}, RMS offset {:.3f}").format(
-                    value, match.completeness, match.correctness, match.quality, match.rms_offset
+                tr_format(
+                    "{}: completeness {:.3f}, correctness {:.3f}, quality {:.3f}, RMS offset {:.3f}",
+                    value,
+                    match.completeness,
+                    match.correctness,
+                    match.quality,
+                    match.rms_offset,
                 )
             )
             feedback.setProgress(80.0 + 20.0 * number / max(len(set(groups)), 1))

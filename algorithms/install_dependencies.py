@@ -14,6 +14,7 @@ from ..core.child import WorkerError
 from ..core.errors import Canceled
 from . import dependencies
 from .base import TinEdgesAlgorithm
+from .i18n import tr_format
 
 LOG_TAIL = 3000  # characters of pip's log in the error message
 
@@ -73,10 +74,10 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
         pins = ", ".join(str(pin) for pin in packages.read_requirements())
         results = {self.FOLDER: folder, self.INSTALLED: pins}
         if not dependencies.problems() and not self.parameterAsBoolean(parameters, self.REINSTALL, context):
-            feedback.pushInfo(self.tr("Every package is installed at its version ({}).").format(pins))
+            feedback.pushInfo(tr_format("Every package is installed at its version ({}).", pins))
             return results
         wheels = self.parameterAsFile(parameters, self.WHEELHOUSE, context) or dependencies.configured_wheelhouse()
-        feedback.pushInfo(self.tr("Installing {} into {}").format(pins, folder))
+        feedback.pushInfo(tr_format("Installing {} into {}", pins, folder))
         try:
             dependencies.install(
                 lambda fraction: feedback.setProgress(100.0 * fraction),
@@ -92,13 +93,15 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
             raise QgsProcessingException(str(exc)) from exc
         except OSError as exc:  # the folder could not be replaced (on Windows, while QGIS has it loaded)
             raise QgsProcessingException(
-                self.tr("Cannot replace {}: {}; restart QGIS and run this again.").format(folder, exc)
+                tr_format("Cannot replace {}: {}; restart QGIS and run this again.", folder, exc)
             ) from exc
         left = dependencies.problems()
         if left:  # installed, yet other versions come first on Python's path
             raise QgsProcessingException(
-                self.tr("The packages were installed into {}, but Python still finds {} first; restart QGIS.").format(
-                    folder, packages.describe(left)
+                tr_format(
+                    "The packages were installed into {}, but Python still finds {} first; restart QGIS.",
+                    folder,
+                    packages.describe(left),
                 )
             )
         return results

@@ -36,6 +36,7 @@ from ..core.files import (
     remove_stale_temporaries,
     temporary_name,
 )
+from .i18n import tr_format
 from .sinks import make_fields, table_features
 
 _PROVIDER = re.compile(r"^([A-Za-z_]{2,}):(.*)$", re.DOTALL)  # 'ogr:…', 'memory:…', 'postgres:…'; not 'C:\…'
@@ -108,9 +109,7 @@ class RunOutputs:
             self.claim(target, definition.description())
             is_folder = isinstance(definition, QgsProcessingParameterFolderDestination)
             if is_folder and os.path.exists(target.path) and not os.path.isdir(target.path):
-                raise MeshError(
-                    self.algorithm.tr("{} is a file, not a folder: {}").format(definition.description(), target.path)
-                )
+                raise MeshError(tr_format("{} is a file, not a folder: {}", definition.description(), target.path))
             if not is_folder:
                 check_replaceable(target.path)
             self._check_creatable(
@@ -123,11 +122,9 @@ class RunOutputs:
         while not os.path.exists(existing):
             existing = os.path.dirname(existing)
         if not os.path.isdir(existing):
-            raise MeshError(
-                self.algorithm.tr("{}: the folder {} cannot be created, {} is a file.").format(label, folder, existing)
-            )
+            raise MeshError(tr_format("{}: the folder {} cannot be created, {} is a file.", label, folder, existing))
         if not os.access(existing, os.W_OK | os.X_OK):
-            raise MeshError(self.algorithm.tr("{}: the folder {} cannot be written.").format(label, existing))
+            raise MeshError(tr_format("{}: the folder {} cannot be written.", label, existing))
 
     def claim(self, target, label):
         """Refuse a destination that is an input or that an earlier claim writes too (two layers of one
@@ -135,15 +132,13 @@ class RunOutputs:
         key = _identity(target.path)
         if key in self._inputs:
             raise MeshError(
-                self.algorithm.tr("{} would overwrite the input {}: choose another file.").format(
-                    label, self._inputs[key]
-                )
+                tr_format("{} would overwrite the input {}: choose another file.", label, self._inputs[key])
             )
         for layer, other in self._claims.get(key, []):
             if not (layer and target.layer and layer.lower() != target.layer.lower()):
                 raise MeshError(
-                    self.algorithm.tr("{} and {} would both be written to {}: choose two different files.").format(
-                        other, label, target.path
+                    tr_format(
+                        "{} and {} would both be written to {}: choose two different files.", other, label, target.path
                     )
                 )
         self._claims.setdefault(key, []).append((target.layer, label))
@@ -191,7 +186,7 @@ class RunOutputs:
     def _check_target(self, path):
         """Every file a run publishes, declared or not (a level file): never an input, never a FIFO."""
         if _identity(path) in self._inputs:
-            raise MeshError(self.algorithm.tr("An output would overwrite the input {}.").format(path))
+            raise MeshError(tr_format("An output would overwrite the input {}.", path))
         check_replaceable(path)
 
     def staging_folder(self, folder):
@@ -232,7 +227,7 @@ class RunOutputs:
         if sink is None:
             raise MeshError(self.algorithm.invalidSinkError(self.parameters, name))
         if not sink.addFeatures(table_features(fields, rows)):
-            raise MeshError(self.algorithm.tr("Could not write the table: {}").format(sink.lastError()))
+            raise MeshError(tr_format("Could not write the table: {}", sink.lastError()))
         return destination
 
     def _staged_sink(self, definition, target, layer_definition, fields, wkb_type, crs):

@@ -14,7 +14,7 @@ from qgis.core import (
 )
 
 from ..core.errors import check_canceled
-from .i18n import tr
+from .i18n import tr, tr_format
 
 BATCH = 20000  # features a sink gets at once, between two cancel checks
 
@@ -42,9 +42,10 @@ def output_crs(context, mesh_crs, feedback):
         return target
     if mesh_crs.isValid():
         feedback.pushInfo(
-            tr("The results are in the mesh's CRS, {}: the project's is {}.").format(
+            tr_format(
+                "The results are in the mesh's CRS, {}: the project's is {}.",
                 mesh_crs.authid() or mesh_crs.description(),
-                tr("geographic ({}), in degrees").format(project.authid()) if project.isValid() else tr("not set"),
+                tr_format("geographic ({}), in degrees", project.authid()) if project.isValid() else tr("not set"),
             )
         )
     else:

@@ -21,6 +21,8 @@ from qgis.core import (
 from qgis.PyQt.QtGui import QColor
 from qgis.PyQt.QtXml import QDomDocument
 
+from .i18n import format_number, tr_format
+
 LIFT = 0.3  # metres the 3D edge lines float above the surface, so that none hides beneath it
 
 
@@ -45,7 +47,7 @@ class GraduatedStyle(QgsProcessingLayerPostProcessorInterface):
             symbol.setColor(ramp.color(0.25 + 0.75 * k / max(count - 1, 1)))
             if layer.geometryType() == Qgis.GeometryType.Line:
                 symbol.setWidth(self.width)
-            ranges.append(QgsRendererRange(lo, hi, symbol, f"{lo:g}–{hi:g}°"))
+            ranges.append(QgsRendererRange(lo, hi, symbol, f"{format_number(lo, 'g')}–{format_number(hi, 'g')}°"))
         layer.setRenderer(QgsGraduatedSymbolRenderer(self.field, ranges))
         layer.triggerRepaint()
 
@@ -170,7 +172,7 @@ class LevelStyle(QgsProcessingLayerPostProcessorInterface):
             symbol.setColor(QColor(self.colours[level]))
             symbol.setWidth(self.width * (1.0 + 0.5 * rank))  # coarser levels drawn bolder
             symbol.symbolLayer(0).setRenderingPass(rank)  # and on top, so persistent edges read at a glance
-            categories.append(QgsRendererCategory(level, symbol, f"level {level}"))
+            categories.append(QgsRendererCategory(level, symbol, tr_format("level {}", level)))
         renderer = QgsCategorizedSymbolRenderer("level", categories)
         renderer.setUsingSymbolLevels(True)
         layer.setRenderer(renderer)

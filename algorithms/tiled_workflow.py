@@ -35,6 +35,7 @@ from .base import (
     refuse_geographic,
     tr_noop,
 )
+from .i18n import number_list, tr_format
 from .parameters import TileListInput
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle
@@ -240,7 +241,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         self._classes(parameters, context)
         if scheduler and not SCHEDULER_PATTERN.match(scheduler):
             raise MeshError(
-                self.tr("The Dask scheduler address must look like tcp://host:8786, not '{}'.").format(scheduler)
+                tr_format("The Dask scheduler address must look like tcp://host:8786, not '{}'.", scheduler)
             )
 
     def _classes(self, parameters, context):
@@ -249,10 +250,10 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             classes = tuple(sorted({int(c) for c in re.split(r"[,;\s]+", text.strip()) if c}))
         except ValueError:
             raise MeshError(
-                self.tr("Point classes must be whole numbers separated by commas, not '{}'").format(text)
+                tr_format("Point classes must be whole numbers separated by commas, not '{}'", text)
             ) from None
         if not classes or classes[0] < 0 or classes[-1] > 255:
-            raise MeshError(self.tr("Point classes must be codes from 0 to 255, not '{}'").format(text))
+            raise MeshError(tr_format("Point classes must be codes from 0 to 255, not '{}'", text))
         return classes
 
     def _params(self, parameters, context):
@@ -274,9 +275,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         crs = region_crs(tiles)
         source_crs = crs_from_text(crs)
         refuse_geographic(self, source_crs)
-        feedback.pushInfo(
-            self.tr("{} tiles, {:,} points in their headers").format(len(tiles), sum(t.points for t in tiles))
-        )
+        feedback.pushInfo(tr_format("{} tiles, {:,} points in their headers", len(tiles), sum(t.points for t in tiles)))
         outcomes = self._run(parameters, context, feedback, tiles, params, folder, crs)
         target_crs = output_crs(context, source_crs, feedback)
         edges_id, count = self._merge(outputs, context, feedback, outcomes, source_crs, target_crs)
@@ -297,10 +296,10 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             from ..core.tile_dask import DaskPool
 
             pool = DaskPool(scheduler)
-            feedback.pushInfo(self.tr("On the Dask cluster at {} ({} workers)").format(scheduler, pool.workers))
+            feedback.pushInfo(tr_format("On the Dask cluster at {} ({} workers)", scheduler, pool.workers))
             return pool
         workers = self.parameterAsInt(parameters, self.WORKERS, context) or local_workers(tiles, levels)
-        feedback.pushInfo(self.tr("On {} local worker processes").format(workers))
+        feedback.pushInfo(tr_format("On {} local worker processes", workers))
         return LocalPool(find_interpreter(configured_interpreter()), workers)
 
     def _run(self, parameters, context, feedback, tiles, params, folder, crs):
@@ -321,20 +320,19 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
 
     def _log(self, feedback, outcome):
         if outcome.error:
-            feedback.reportError(self.tr("Tile {} failed: {}").format(outcome.name, outcome.error))
+            feedback.reportError(tr_format("Tile {} failed: {}", outcome.name, outcome.error))
             return
         f = outcome.figures
         feedback.pushInfo(
-            self.tr(
+            tr_format(
                 "Tile {}{}: {:,} points + {:,} from the halo; TIN {:,} faces; edges per level {}; "
-                "{} unverified faces over the core; {:.1f} s"
-            ).format(
+                "{} unverified faces over the core; {:.1f} s",
                 outcome.name,
                 self.tr(" (done before)") if outcome.skipped else "",
                 f["points"],
                 f["halo_points"],
                 f["faces"][0],
-                ", ".join(f"{n:,}" for n in f["edges"]),
+                number_list(f["edges"]),
                 f["unverified_faces"],
                 f["seconds"],
             )

@@ -47,6 +47,7 @@ from .base import (
     refuse_geographic,
     run_core,
 )
+from .i18n import localise, tr_format
 from .parameters import PointCloudInput
 from .sinks import projected_project_crs
 from .styles import MeshLayerStyle
@@ -178,7 +179,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             QgsProcessingParameterEnum(
                 self.CLASSES,
                 self.tr("Point classes to keep"),
-                [f"{code} — {name}" for code, name in sorted(ASPRS_CLASSES.items())],
+                [f"{code} — {self.tr(name)}" for code, name in sorted(ASPRS_CLASSES.items())],
                 allowMultiple=True,
                 defaultValue=[GROUND],
             ),
@@ -282,11 +283,11 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
 
         xyz, points_read, crs = self._read(parameters, context, steps)
         refuse_geographic(self, crs)
-        feedback.pushInfo(self.tr("{:,} points read, {:,} kept").format(points_read, len(xyz)))
+        feedback.pushInfo(tr_format("{:,} points read, {:,} kept", points_read, len(xyz)))
         if not crs.isValid():
             crs = projected_project_crs(context)
             if crs.isValid():
-                feedback.pushWarning(self.tr("The input has no CRS; the project CRS {} is used.").format(crs.authid()))
+                feedback.pushWarning(tr_format("The input has no CRS; the project CRS {} is used.", crs.authid()))
             else:
                 feedback.pushWarning(
                     self.tr("Neither the input nor the project has a projected CRS; the TIN has none.")
@@ -297,7 +298,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         interpreter = helper_interpreter(self, feedback) if len(xyz) >= SPLIT_MIN_POINTS else None
         tin = run_core(steps, triangulate, xyz, duplicates, max_edge, interpreter=interpreter, peel_hull_faces=peel)
         for line in tin.lines():
-            feedback.pushInfo(line)
+            feedback.pushInfo(localise(line))
 
         steps.setCurrentStep(2)
         crs_wkt = crs.toWkt(Qgis.CrsWktVariant.Preferred) if crs.isValid() else None
@@ -328,17 +329,17 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         path = self._cloud_path
         if not os.path.isfile(path) or not path.lower().endswith(LAS_EXTENSIONS):
             raise QgsProcessingException(
-                self.tr("The point cloud must be a LAS, LAZ or COPC file; {} is not one.").format(path)
+                tr_format("The point cloud must be a LAS, LAZ or COPC file; {} is not one.", path)
             )
         crs = self._crs
         if not crs.isValid():
             crs = crs_from_text(las_file_crs(path))
         classes = self.parameterAsEnums(parameters, self.CLASSES, context) or [GROUND]
         extent = self._extent(parameters, context, crs)
-        feedback.pushInfo(self.tr("Reading {}").format(path))
+        feedback.pushInfo(tr_format("Reading {}", path))
         cloud = run_core(feedback, read_class_points, path, classes, extent)
         for line in cloud.lines():
-            feedback.pushWarning(line)
+            feedback.pushWarning(localise(line))
         return cloud.xyz, cloud.points_read, crs
 
     def _read_vector(self, parameters, context, feedback):
@@ -379,8 +380,9 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             inside &= inside_extent(xyz, extent)
         if not inside.any():
             raise QgsProcessingException(
-                self.tr("No point with a height was found in the vector layer{}.").format(
-                    self.tr(" inside the extent") if extent is not None else ""
+                tr_format(
+                    "No point with a height was found in the vector layer{}.",
+                    self.tr(" inside the extent") if extent is not None else "",
                 )
             )
         return xyz[inside], len(xyz), crs
@@ -391,7 +393,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         provider, full, width, height, name = self._raster
         band = self.parameterAsInt(parameters, self.BAND, context) or 1
         if not 1 <= band <= provider.bandCount():
-            raise QgsProcessingException(self.tr("The DEM has no band {}.").format(band))
+            raise QgsProcessingException(tr_format("The DEM has no band {}.", band))
         extent = self._extent(parameters, context, self._crs)
         if self._rotated is not None:
             return self._read_rotated(band, extent, feedback)
@@ -404,7 +406,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             cols = cols[(x_centres >= xmin) & (x_centres <= xmax)]
             rows = rows[(y_centres >= ymin) & (y_centres <= ymax)]
             if len(cols) == 0 or len(rows) == 0:
-                raise QgsProcessingException(self.tr("The extent misses the cells of the DEM {}.").format(name))
+                raise QgsProcessingException(tr_format("The extent misses the cells of the DEM {}.", name))
         c0, c1 = int(cols[0]), int(cols[-1]) + 1
         strip = max(1, RASTER_STRIP_CELLS // (c1 - c0))
         no_data_ranges = provider.userNoDataValues(band)
@@ -421,7 +423,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             try:
                 raw = block.as_numpy(use_masking=False)
             except ValueError as exc:
-                message = self.tr("Band {} of {} does not hold numbers.").format(band, name)
+                message = tr_format("Band {} of {} does not hold numbers.", band, name)
                 raise QgsProcessingException(message) from exc
             values, valid = _valid_cells(raw, no_data_ranges, block.noDataValue() if block.hasNoDataValue() else None)
             transform = (full.xMinimum(), xres, 0.0, full.yMaximum(), 0.0, -yres)
@@ -434,8 +436,12 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         xyz = np.concatenate(parts)
         if len(xyz) == 0:
             raise QgsProcessingException(
-                self.tr("All {:,} cells of band {} of {} are no-data{}: there is nothing to triangulate.").format(
-                    cells, band, self._raster[4], self.tr(" inside the extent") if extent is not None else ""
+                tr_format(
+                    "All {:,} cells of band {} of {} are no-data{}: there is nothing to triangulate.",
+                    cells,
+                    band,
+                    self._raster[4],
+                    self.tr(" inside the extent") if extent is not None else "",
                 )
             )
         return xyz, cells, self._crs

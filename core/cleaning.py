@@ -11,6 +11,7 @@ import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import face_cross, index_dtype, local_frame
+from .i18n import Message
 from .mesh_io import declared_faces, read_mesh_records
 from .resources import BYTES_PER_FACE_DETECT, check_memory
 
@@ -27,20 +28,21 @@ class CleanReport:
     faces_out: int
     short_faces: int = 0  # faces of the file with fewer than three corners, dropped when it was read
 
-    def lines(self) -> List[str]:
+    def lines(self) -> List[Message]:
         """The report as log lines."""
-        short = (
-            f"The file's {self.short_faces:,} faces with fewer than three corners were dropped"
-            if self.short_faces
-            else None
-        )
+        short = Message("The file's {:,} faces with fewer than three corners were dropped", self.short_faces)
         return [
-            f"Mesh before cleaning: {self.vertices_in:,} vertices, {self.faces_in:,} faces",
-            *([short] if short else []),
-            f"Merged {self.merged_vertices:,} duplicate vertices, dropped {self.degenerate_faces:,} "
-            f"degenerate (zero-area) faces, {self.duplicate_faces:,} duplicate faces and "
-            f"{self.unreferenced_vertices:,} unreferenced vertices",
-            f"Mesh after cleaning: {self.vertices_out:,} vertices, {self.faces_out:,} faces",
+            Message("Mesh before cleaning: {:,} vertices, {:,} faces", self.vertices_in, self.faces_in),
+            *([short] if self.short_faces else []),
+            Message(
+                "Merged {:,} duplicate vertices, dropped {:,} degenerate (zero-area) faces, {:,} duplicate faces "
+                "and {:,} unreferenced vertices",
+                self.merged_vertices,
+                self.degenerate_faces,
+                self.duplicate_faces,
+                self.unreferenced_vertices,
+            ),
+            Message("Mesh after cleaning: {:,} vertices, {:,} faces", self.vertices_out, self.faces_out),
         ]
 
 
@@ -153,7 +155,7 @@ def clean_mesh(vertices: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.
     del cross, longest2
     keep = ~degenerate
     if not keep.any():
-        raise MeshError(f"All {m_in:,} faces are degenerate (zero area); nothing is left to measure")
+        raise MeshError(Message("All {:,} faces are degenerate (zero area); nothing is left to measure", m_in))
     faces = faces[keep]
 
     corners = _sorted_corners(faces)

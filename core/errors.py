@@ -7,7 +7,8 @@ CancelCheck = Callable[[], bool]  # true once the user has canceled
 
 
 class MeshError(ValueError):
-    """The input cannot be used; the message says why, in the user's terms."""
+    """The input cannot be used; the message (a str, or a core.i18n.Message the algorithms translate) says why,
+    in the user's terms."""
 
 
 class Canceled(RuntimeError):

@@ -6,6 +6,7 @@ from typing import List, Optional, Sequence
 import numpy as np
 
 from .errors import CancelCheck, Progress, check_canceled
+from .i18n import Message
 from .segments import Segments, near_pairs, piece_centres
 
 # The paper's colours (level 2 yellow, 3 orange, 4 red, 5 burgundy), with finer levels light:
@@ -133,9 +134,9 @@ class Persistence:
     detected: np.ndarray  # (n,) share of the finest edges that persist to at least level 1..n
     chance: np.ndarray  # (n,) the same share for random segments (chance_segments)
 
-    def lines(self) -> List[str]:
+    def lines(self) -> List[Message]:
         return [
-            f"level {k}: {100 * d:.1f} % of detected edges persist, {100 * c:.1f} % expected by chance"
+            Message("level {}: {:.1f} % of detected edges persist, {:.1f} % expected by chance", k, 100 * d, 100 * c)
             for k, (d, c) in enumerate(zip(self.detected, self.chance), 1)
             if k > 1
         ]

@@ -205,7 +205,7 @@ class SuggestionMethod:
 
     name: str  # key of LevelAnalysis.suggestions
     label: str  # enum option, report heading
-    parameter_label: str  # the label with this run's parameters: {k} and {p} are filled in
+    parameter_label: str  # the label with this run's parameters: {k} and {p} are filled in (tr_noop where words)
     help: str
     field: str  # column of the summary tables
     style: tuple  # (colour, marker, dash pattern) of its lines in the figures, told apart in print too
@@ -254,7 +254,7 @@ SUGGESTION_METHODS = {
         SuggestionMethod(
             "mad",
             tr_noop("Median + k·1.4826·MAD"),
-            "median + {k}·1.4826·MAD",
+            tr_noop("median + {k}·1.4826·MAD"),
             tr_noop(
                 "Median + k·1.4826·MAD: k robust standard deviations above the median angle (MAD = median "
                 "absolute deviation from the median; 1.4826·MAD estimates the standard deviation of normal noise). "
@@ -267,7 +267,7 @@ SUGGESTION_METHODS = {
         SuggestionMethod(
             "top_percent",
             tr_noop("Top p %"),
-            "top {p} %",
+            tr_noop("top {p} %"),
             tr_noop(
                 "Top p %: the angle that the steepest p % of the edges exceed (default 5 %, about the share the "
                 "paper's thresholds kept: 3.85 % above 30° in Rača, 6.4 % above 35° in the quarry). It fixes the "

@@ -12,6 +12,7 @@ from typing import TYPE_CHECKING, Iterable, List, Optional, Tuple
 import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
+from .i18n import Message, tr_noop
 from .resources import BYTES_PER_POINT_TRIANGULATE, check_memory
 
 if TYPE_CHECKING:
@@ -21,26 +22,26 @@ LAS_EXTENSIONS = (".las", ".laz")
 GROUND, HIGH_VEGETATION = 2, 5
 CHUNK_POINTS = 2_000_000
 GEOKEY_GEOGRAPHIC, GEOKEY_PROJECTED = 2048, 3072
-ASPRS_CLASSES = {
-    0: "never classified",
-    1: "unclassified",
-    2: "ground",
-    3: "low vegetation",
-    4: "medium vegetation",
-    5: "high vegetation",
-    6: "building",
-    7: "low point (noise)",
-    8: "model key / reserved",
-    9: "water",
-    10: "rail",
-    11: "road surface",
-    12: "overlap / reserved",
-    13: "wire guard",
-    14: "wire conductor",
-    15: "transmission tower",
-    16: "wire connector",
-    17: "bridge deck",
-    18: "high noise",
+ASPRS_CLASSES = {  # names marked for the parameter's options, which the algorithms translate
+    0: tr_noop("never classified"),
+    1: tr_noop("unclassified"),
+    2: tr_noop("ground"),
+    3: tr_noop("low vegetation"),
+    4: tr_noop("medium vegetation"),
+    5: tr_noop("high vegetation"),
+    6: tr_noop("building"),
+    7: tr_noop("low point (noise)"),
+    8: tr_noop("model key / reserved"),
+    9: tr_noop("water"),
+    10: tr_noop("rail"),
+    11: tr_noop("road surface"),
+    12: tr_noop("overlap / reserved"),
+    13: tr_noop("wire guard"),
+    14: tr_noop("wire conductor"),
+    15: tr_noop("transmission tower"),
+    16: tr_noop("wire connector"),
+    17: tr_noop("bridge deck"),
+    18: tr_noop("high noise"),
 }
 
 
@@ -51,13 +52,16 @@ class ClassPoints:
     points_in_classes: int  # of the wanted classes, before the extent clip
     header_points: int = 0  # the count the header announces, when it differs from the points the file holds
 
-    def lines(self) -> List[str]:
+    def lines(self) -> List[Message]:
         """A warning line when the header's point count was wrong."""
         if not self.header_points or self.header_points == self.points_read:
             return []
         return [
-            f"The file's header announces {self.header_points:,} points, but the file holds "
-            f"{self.points_read:,}: all {self.points_read:,} were read"
+            Message(
+                "The file's header announces {0:,} points, but the file holds {1:,}: all {1:,} were read",
+                self.header_points,
+                self.points_read,
+            )
         ]
 
 

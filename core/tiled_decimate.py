@@ -28,6 +28,7 @@ from .decimate import QecdOptions, decimate_in_worker, describe_decimation_failu
 from .errors import CancelCheck, Canceled, MeshError, Progress, check_canceled
 from .fast_simplify import BYTES_PER_FACE_FAST, ENGINE, engine_version, fast_reduce
 from .geometry import BLOCK, column_min
+from .i18n import Message
 from .levels import Level, expected_faces
 from .resources import BYTES_PER_FACE_MESHLAB, available_memory
 
@@ -185,30 +186,33 @@ def choose_method(
     options: QecdOptions,
     requested: str = AUTOMATIC,
     available: Optional[int] = None,
-) -> Tuple[str, str]:
+) -> Tuple[str, Message]:
     """(SINGLE, TILED or TILED_FAST, why, in the user's words): tiles on request, when one MeshLab would not
     fit, or from AUTOMATIC_TILES_FACES on (with the fast first reduction, as the tiles pay most there)."""
     target = expected_faces(levels, faces)[0]
     if requested == SINGLE:
-        return SINGLE, "the single pass was asked for"
+        return SINGLE, Message("the single pass was asked for")
     if not options.preserve_boundary:
-        return SINGLE, "tiles keep their cuts as preserved boundary, and the boundary is not preserved"
+        return SINGLE, Message("tiles keep their cuts as preserved boundary, and the boundary is not preserved")
     if OVERSHOOT * target > TILED_SHARE * faces:
-        return SINGLE, f"the first level keeps {target / faces:.0%} of the faces, too many for tiles to pay"
+        return SINGLE, Message("the first level keeps {:.0%} of the faces, too many for tiles to pay", target / faces)
     if requested in (TILED, TILED_FAST):
-        return requested, "tiles were asked for"
+        return requested, Message("tiles were asked for")
     needed = faces * BYTES_PER_FACE_MESHLAB
     if available is not None and needed > available:
-        return TILED_FAST, (
-            f"the whole mesh would need about {needed / 2**30:.1f} GiB in MeshLab, but only "
-            f"{available / 2**30:.1f} GiB is available"
+        return TILED_FAST, Message(
+            "the whole mesh would need about {:.1f} GiB in MeshLab, but only {:.1f} GiB is available",
+            needed / 2**30,
+            available / 2**30,
         )
     if faces >= AUTOMATIC_TILES_FACES:
-        return TILED_FAST, (
-            f"from {AUTOMATIC_TILES_FACES:,} faces on, tiles with a fast first reduction take a fraction of a "
-            f"single pass's time and memory (a single pass would need about {needed / 2**30:.1f} GiB)"
+        return TILED_FAST, Message(
+            "from {:,} faces on, tiles with a fast first reduction take a fraction of a single pass's time and "
+            "memory (a single pass would need about {:.1f} GiB)",
+            AUTOMATIC_TILES_FACES,
+            needed / 2**30,
         )
-    return SINGLE, "the whole mesh fits in memory"
+    return SINGLE, Message("the whole mesh fits in memory")
 
 
 def _fast_target(faces: int, target: int) -> int:
@@ -346,7 +350,7 @@ def decimate_tiles(
     is_canceled: Optional[CancelCheck] = None,
     temp_dir: Optional[str] = None,
     tiles: Optional[int] = None,
-    log: Optional[Callable[[str], None]] = None,
+    log: Optional[Callable[[Message], None]] = None,
     fast: bool = False,
 ) -> Tuple[np.ndarray, np.ndarray]:
     """The tiles (count: `tiles`, or from the memory) decimated towards OVERSHOOT * target (with `fast`, first
@@ -366,17 +370,25 @@ def decimate_tiles(
         del tile
         workers = worker_count(len(faces), len(jobs), available, fast)
         if log is not None:
-            log(f"{len(jobs)} tiles ({int(cut.sum()):,} vertices on the cuts), {workers} at once")
+            log(Message("{} tiles ({:,} vertices on the cuts), {} at once", len(jobs), int(cut.sum()), workers))
             if any(job["fast_target"] for job in jobs):
                 log(
-                    f"Each tile first reduced by {ENGINE} {engine_version()} to {FAST_FACTOR:g} times its "
-                    f"target, then by MeshLab's QECD to {OVERSHOOT:g} times its share of {target:,} faces"
+                    Message(
+                        "Each tile first reduced by {} {} to {:g} times its target, then by MeshLab's QECD to {:g} "
+                        "times its share of {:,} faces",
+                        ENGINE,
+                        engine_version(),
+                        FAST_FACTOR,
+                        OVERSHOOT,
+                        target,
+                    )
                 )
         started = time.perf_counter()
         run_tiles(interpreter, jobs, workers, progress, is_canceled)
         joined = join_tiles(vertices, cut, jobs)
     if log is not None:
-        log(f"Tiles decimated and joined into {len(joined[1]):,} faces in {time.perf_counter() - started:.0f} s")
+        seconds = time.perf_counter() - started
+        log(Message("Tiles decimated and joined into {:,} faces in {:.0f} s", len(joined[1]), seconds))
     return joined
 
 
@@ -391,7 +403,7 @@ def decimate_tiled(
     on_level: Optional[OnLevel] = None,
     temp_dir: Optional[str] = None,
     tiles: Optional[int] = None,
-    log: Optional[Callable[[str], None]] = None,
+    log: Optional[Callable[[Message], None]] = None,
     fast: bool = False,
 ) -> List[Tuple[np.ndarray, np.ndarray]]:
     """decimate_in_worker's levels, the first reduction made in tiles, then one MeshLab pass over the joined

@@ -14,6 +14,7 @@ import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .hull import PEEL_ALPHA, peel_hull
+from .i18n import Message
 from .split_delaunay import SplitFailed, triangulate_split
 from .startin import finite_faces, insert_points, vertex_count, vertex_points
 
@@ -21,7 +22,7 @@ DUPLICATE_RULES = ("lowest", "highest", "first")
 # below this many points the second process's start-up (about 0.15 s) outweighs what the split saves
 # (measured: 150k points 0.39 s in one process, 0.45 s split; 490k points 1.54 s, 1.09 s)
 SPLIT_MIN_POINTS = 250_000
-TWO_CORES = "Triangulated on two cores (the western part of the points in a second Python process)"
+TWO_CORES = Message("Triangulated on two cores (the western part of the points in a second Python process)")
 MORTON_BITS = 16  # per axis: 65,536² cells, ample for an insertion order, and codes fit uint32
 
 
@@ -33,26 +34,31 @@ class Tin:
     merged_duplicates: int  # points dropped because another had the same XY (or lay within SNAP_TOLERANCE)
     long_faces_removed: int  # faces with an XY edge longer than the maximum
     orphaned_vertices: int  # vertices left without a face by the removals, dropped
-    note: str = ""  # on how many cores it was triangulated, and why on one if a split failed
+    note: Optional[Message] = None  # on how many cores it was triangulated, and why on one if a split failed
     hull_faces_removed: int = 0  # slivers and long triangles peeled from the hull (core/hull.py)
     peel_radius: float = 0.0  # the circumradius above which they were peeled; 0: no peel
 
-    def lines(self) -> List[str]:
+    def lines(self) -> List[Message]:
         """The TIN's counts as log lines."""
         text = [
-            f"{self.points_in:,} points; {self.merged_duplicates:,} duplicate XY points merged",
-            f"TIN: {len(self.vertices):,} vertices, {len(self.faces):,} faces",
+            Message("{:,} points; {:,} duplicate XY points merged", self.points_in, self.merged_duplicates),
+            Message("TIN: {:,} vertices, {:,} faces", len(self.vertices), len(self.faces)),
         ] + ([self.note] if self.note else [])
         if self.peel_radius:
             text.insert(
                 1,
-                f"Peeled {self.hull_faces_removed:,} slivers and long triangles from the hull "
-                f"(plan circumradius over {self.peel_radius:.3g}, {PEEL_ALPHA:g} median edge lengths)",
+                Message(
+                    "Peeled {:,} slivers and long triangles from the hull "
+                    "(plan circumradius over {:.3g}, {:g} median edge lengths)",
+                    self.hull_faces_removed,
+                    self.peel_radius,
+                    PEEL_ALPHA,
+                ),
             )
         if self.long_faces_removed:
-            text.insert(1, f"Removed {self.long_faces_removed:,} faces with an edge over the maximum length")
+            text.insert(1, Message("Removed {:,} faces with an edge over the maximum length", self.long_faces_removed))
         if self.orphaned_vertices:
-            text.insert(1, f"Dropped {self.orphaned_vertices:,} vertices left without a face")
+            text.insert(1, Message("Dropped {:,} vertices left without a face", self.orphaned_vertices))
         return text
 
 
@@ -141,7 +147,7 @@ def _delaunay(vertices, interpreter, progress, is_canceled):
             order, faces = triangulate_split(vertices, interpreter, progress, is_canceled)
             return vertices[order], faces, TWO_CORES
         except SplitFailed as exc:
-            note = f"Triangulated in one process: the split over two cores failed ({exc})"
+            note = Message("Triangulated in one process: the split over two cores failed ({})", str(exc))
         return (*_insert(vertices, progress, is_canceled), note)
     return (*_insert(vertices, progress, is_canceled), "")
 

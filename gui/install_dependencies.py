@@ -14,6 +14,7 @@ from qgis.PyQt.QtWidgets import QMessageBox, QProgressDialog, QPushButton
 
 from ..algorithms import dependencies
 from ..algorithms.base import tr
+from ..algorithms.i18n import tr_format
 from ..core import packages
 from ..core.child import WorkerError
 from ..core.errors import Canceled
@@ -86,7 +87,7 @@ def show_failure(parent, error):
     box = QMessageBox(
         QMessageBox.Icon.Critical,
         tr("TIN Edge Detection"),
-        tr("The Python packages could not be installed: {}").format(error),
+        tr_format("The Python packages could not be installed: {}", error),
         parent=parent,
     )
     box.setDetailedText(getattr(error, "log", "") or str(error))
@@ -106,11 +107,11 @@ class InstallOffer:
         if not missing:
             return False
         self.item = self.bar.createMessage(
-            tr("TIN Edge Detection"), tr("needs the Python packages {}.").format(packages.describe(missing))
+            tr("TIN Edge Detection"), tr_format("needs the Python packages {}.", packages.describe(missing))
         )
         button = QPushButton(tr("Install"), self.item)
         button.setToolTip(
-            tr("Installs them with QGIS's own Python (pip) into {}").format(dependencies.packages_folder())
+            tr_format("Installs them with QGIS's own Python (pip) into {}", dependencies.packages_folder())
         )
         button.clicked.connect(self.install)
         self.item.layout().addWidget(button)
@@ -123,7 +124,7 @@ class InstallOffer:
         self.close()
         self.bar.pushMessage(
             tr("TIN Edge Detection"),
-            tr("The Python packages are installed in {}.").format(dependencies.packages_folder()),
+            tr_format("The Python packages are installed in {}.", dependencies.packages_folder()),
             Qgis.MessageLevel.Success,
             10,
         )

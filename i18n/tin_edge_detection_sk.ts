@@ -204,6 +204,11 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
+      <source>k = {:g}, p = {:g} %</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../algorithms/angle_histogram.py" />
       <source>Made by</source>
       <translation>Vytvorené</translation>
     </message>
@@ -1162,18 +1167,23 @@
     </message>
     <message>
       <location filename="../algorithms/sinks.py" />
-      <source>not set</source>
-      <translation>nenastavený</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/sinks.py" />
       <source>geographic ({}), in degrees</source>
       <translation>geografický ({}), v stupňoch</translation>
     </message>
     <message>
       <location filename="../algorithms/sinks.py" />
+      <source>not set</source>
+      <translation>nenastavený</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/sinks.py" />
       <source>Neither the mesh nor the project has a projected CRS; the outputs have none.</source>
       <translation>Sieť ani projekt nemajú projektovaný SRS; výstupy nebudú mať žiadny.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/styles.py" />
+      <source>level {}</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
@@ -1586,6 +1596,36 @@
       <translation>Všetkých {:,} buniek pásma {} rastra {} je bez údajov{}: nie je čo triangulovať.</translation>
     </message>
     <message>
+      <location filename="../core/cleaning.py" />
+      <source>The file's {:,} faces with fewer than three corners were dropped</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/cleaning.py" />
+      <source>Mesh before cleaning: {:,} vertices, {:,} faces</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/cleaning.py" />
+      <source>Merged {:,} duplicate vertices, dropped {:,} degenerate (zero-area) faces, {:,} duplicate faces and {:,} unreferenced vertices</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/cleaning.py" />
+      <source>Mesh after cleaning: {:,} vertices, {:,} faces</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/cleaning.py" />
+      <source>All {:,} faces are degenerate (zero area); nothing is left to measure</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/hierarchy.py" />
+      <source>level {}: {:.1f} % of detected edges persist, {:.1f} % expected by chance</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <location filename="../core/histogram.py" />
       <source>Rosin (unimodal)</source>
       <translation>Rosin (unimodálny)</translation>
@@ -1612,6 +1652,11 @@
     </message>
     <message>
       <location filename="../core/histogram.py" />
+      <source>median + {k}·1.4826·MAD</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
       <source>Median + k·1.4826·MAD: k robust standard deviations above the median angle (MAD = median absolute deviation from the median; 1.4826·MAD estimates the standard deviation of normal noise). It treats the near-flat edges as Gaussian noise and needs k (default 3).</source>
       <translation>Medián + k·1.4826·MAD: k robustných smerodajných odchýlok nad mediánom uhlov (MAD = medián absolútnych odchýlok od mediánu; 1.4826·MAD odhaduje smerodajnú odchýlku normálneho šumu). Takmer rovinné hrany považuje za gaussovský šum a potrebuje k (predvolene 3).</translation>
     </message>
@@ -1622,8 +1667,188 @@
     </message>
     <message>
       <location filename="../core/histogram.py" />
+      <source>top {p} %</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
       <source>Top p %: the angle that the steepest p % of the edges exceed (default 5 %, about the share the paper's thresholds kept: 3.85 % above 30° in Rača, 6.4 % above 35° in the quarry). It fixes the share of edges in advance instead of reading a break from the data.</source>
       <translation>Horných p %: uhol, ktorý prekračuje najstrmších p % hrán (predvolene 5 %, približne podiel, ktorý ponechali prahové hodnoty v článku: 3.85 % nad 30° v Rači, 6.4 % nad 35° v lome). Podiel hrán určuje vopred namiesto toho, aby lom terénu odčítal z dát.</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>never classified</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>unclassified</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>ground</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>low vegetation</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>medium vegetation</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>high vegetation</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>building</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>low point (noise)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>model key / reserved</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>water</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>rail</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>road surface</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>overlap / reserved</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>wire guard</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>wire conductor</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>transmission tower</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>wire connector</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>bridge deck</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>high noise</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>The file's header announces {0:,} points, but the file holds {1:,}: all {1:,} were read</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/tiled_decimate.py" />
+      <source>the single pass was asked for</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/tiled_decimate.py" />
+      <source>tiles keep their cuts as preserved boundary, and the boundary is not preserved</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/tiled_decimate.py" />
+      <source>the first level keeps {:.0%} of the faces, too many for tiles to pay</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/tiled_decimate.py" />
+      <source>tiles were asked for</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/tiled_decimate.py" />
+      <source>the whole mesh fits in memory</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/tiled_decimate.py" />
+      <source>the whole mesh would need about {:.1f} GiB in MeshLab, but only {:.1f} GiB is available</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/tiled_decimate.py" />
+      <source>{} tiles ({:,} vertices on the cuts), {} at once</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/tiled_decimate.py" />
+      <source>Tiles decimated and joined into {:,} faces in {:.0f} s</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>Triangulated on two cores (the western part of the points in a second Python process)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>{:,} points; {:,} duplicate XY points merged</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>TIN: {:,} vertices, {:,} faces</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>Peeled {:,} slivers and long triangles from the hull (plan circumradius over {:.3g}, {:g} median edge lengths)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>Removed {:,} faces with an edge over the maximum length</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>Dropped {:,} vertices left without a face</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>Triangulated in one process: the split over two cores failed ({})</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />

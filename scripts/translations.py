@@ -1,9 +1,10 @@
 """Collect every translatable string into i18n/*.ts, keeping the translations already made.
 
-Strings are the literal first arguments of tr(...), self.tr(...), algorithm.tr(...)
-and tr_noop(...) calls; the plugin translates them all in one context (see
-algorithms/base.py). Core, which cannot import QGIS, marks its user-visible
-strings with core.i18n.tr_noop, and the algorithms translate them where shown.
+Strings are the literal first arguments of tr(...), self.tr(...), tr_format(...),
+tr_noop(...) and Message(...) calls; the plugin translates them all in one context
+(see algorithms/i18n.py). Core, which cannot import QGIS, marks its user-visible
+strings with core.i18n.tr_noop or returns them as a core.i18n.Message, and the
+algorithms translate them where shown.
 Usage: python3 scripts/translations.py [--check]
 --check exits 1 when a .ts file is not up to date with the sources.
 """
@@ -16,6 +17,7 @@ import xml.etree.ElementTree as ET
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONTEXT = "TinEdgeDetection"
+MARKERS = ("tr", "tr_format", "tr_noop", "Message")  # the calls whose first argument is a translatable literal
 SOURCES = ("plugin.py", "processing_provider/*.py", "algorithms/*.py", "core/*.py", "gui/*.py")
 LANGUAGES = {"sk": "sk_SK"}
 
@@ -31,7 +33,7 @@ def collect():
                     continue
                 func = node.func
                 name = func.attr if isinstance(func, ast.Attribute) else getattr(func, "id", None)
-                if name not in ("tr", "tr_noop"):
+                if name not in MARKERS:
                     continue
                 arg = node.args[0]
                 if isinstance(arg, ast.Constant) and isinstance(arg.value, str):

@@ -132,4 +132,4 @@ def test_edge_persistence_reports_each_level_against_chance():
     assert result.detected.tolist() == [1.0, 1.0, 2 / 3]
     assert result.chance[0] == 1.0 and result.chance[1] > result.chance[2] > 0.015
     chance = f"{100 * result.chance[2]:.1f}"
-    assert result.lines()[1] == f"level 3: 66.7 % of detected edges persist, {chance} % expected by chance"
+    assert str(result.lines()[1]) == f"level 3: 66.7 % of detected edges persist, {chance} % expected by chance"

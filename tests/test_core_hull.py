@@ -87,7 +87,7 @@ def test_triangulate_reports_the_peel():
     assert tin.hull_faces_removed == 18
     assert tin.peel_radius == 3.0
     assert len(tin.faces) == 2 * 20 * 20 + 2
-    assert any("Peeled 18 slivers" in line for line in tin.lines())
+    assert any("Peeled 18 slivers" in str(line) for line in tin.lines())
     assert triangulate(sliver_fan(), peel_hull_faces=False).hull_faces_removed == 0
 
 

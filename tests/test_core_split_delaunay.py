@@ -82,7 +82,7 @@ def test_cocircular_grid_is_triangulated_either_way(split_always):
     xx, yy = np.meshgrid(np.arange(120.0), np.arange(80.0))
     points = np.column_stack([xx.ravel(), yy.ravel(), np.sin(xx.ravel() / 9.0)])
     two = triangulate(points, interpreter=split_always)
-    assert two.note == TWO_CORES or two.note.startswith("Triangulated in one process")
+    assert two.note == TWO_CORES or str(two.note).startswith("Triangulated in one process")
     assert len(two.faces) == 2 * (120 - 1) * (80 - 1)
     assert np.allclose(xy_cross(two.vertices, two.faces), 1.0)  # every face half a cell, counter-clockwise
 
@@ -92,7 +92,7 @@ def test_a_wrong_half_fails_the_checks_and_falls_back(split_always, monkeypatch)
     monkeypatch.setattr(split_delaunay, "SEAM_MARGIN", -0.05)
     points = TERRAINS["jittered grid (S-JTSK)"]()
     two = triangulate(points, interpreter=split_always)
-    assert two.note.startswith("Triangulated in one process: the split over two cores failed")
+    assert str(two.note).startswith("Triangulated in one process: the split over two cores failed")
     assert xy_face_set(two) == xy_face_set(triangulate(points))
 
 
@@ -110,7 +110,7 @@ def test_a_second_process_that_fails_falls_back(split_always, tmp_path):
     failing.chmod(0o755)
     points = TERRAINS["tall and narrow"]()
     two = triangulate(points, interpreter=str(failing))
-    assert "the second process failed" in two.note and "no startinpy here" in two.note
+    assert "the second process failed" in str(two.note) and "no startinpy here" in str(two.note)
     assert xy_face_set(two) == xy_face_set(triangulate(points))
 
 

@@ -177,9 +177,9 @@ SMALL = AUTOMATIC_TILES_FACES - 1  # 7,999,999 faces, 3.7 GiB in MeshLab
 )
 def test_the_method_and_why(faces, requested, options, available, method, reason):
     chosen, why = choose_method(faces, [Level(faces=1_000_000)], options, requested, available)
-    assert chosen == method and reason in why
+    assert chosen == method and reason in str(why)
 
 
 def test_tiles_do_not_pay_when_the_first_level_keeps_most_faces():
     chosen, why = choose_method(10_000_000, [Level(share=0.5)], QecdOptions(), "tiled", 2**30)
-    assert chosen == SINGLE and "50%" in why
+    assert chosen == SINGLE and "50%" in str(why)

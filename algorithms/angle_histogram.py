@@ -303,7 +303,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             if image_path:
                 write_image(outputs.file(image_path), levels, method)
         except (OSError, MeshError) as exc:
-            raise QgsProcessingException(tr_format("Cannot write the report: {}", exc)) from exc
+            raise QgsProcessingException(tr_format("Cannot write the report: {}", error_text(exc))) from exc
         results[self.OUTPUT_HTML] = html_path
         if image_path:
             results[self.OUTPUT_IMAGE] = image_path

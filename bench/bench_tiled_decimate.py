@@ -45,7 +45,8 @@ if {method!r} == "single":
     (out_vertices, out_faces), = decimate_in_worker(interpreter, vertices, faces, [Level(faces={target})])
 else:
     (out_vertices, out_faces), = decimate_tiled(interpreter, vertices, faces, [Level(faces={target})],
-                                                log=logs.append, fast={method!r} == "tiled_fast")
+                                                log=lambda message: logs.append(str(message)),
+                                                fast={method!r} == "tiled_fast")
 seconds = time.perf_counter() - start
 np.savez({output!r}, vertices=out_vertices, faces=out_faces)
 RESULT = {{"seconds": seconds, "faces": len(out_faces), "vertices": len(out_vertices), "log": logs,

@@ -49,7 +49,7 @@ triangulated = time.perf_counter()
 write_ply({ply!r}, tin.vertices, tin.faces, las_file_crs({path!r}))
 done = time.perf_counter()
 RESULT = {{"points_read": cloud.points_read, "ground": len(cloud.xyz), "vertices": len(tin.vertices),
-          "faces": len(tin.faces), "merged": tin.merged_duplicates, "note": tin.note,
+          "faces": len(tin.faces), "merged": tin.merged_duplicates, "note": str(tin.note or ""),
           "seconds": {{"read": read - start, "triangulate": triangulated - read, "write": done - triangulated,
                       "total": done - start}},
           "child_rss_mib": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024}}

@@ -193,12 +193,15 @@ def read_clean_mesh(
     face count the file declares (once that is known to fit the file), or else right after reading.
     """
     declared = declared_faces(path)
-    what = f"{os.path.basename(path)} ({{:,}} faces)"
+
+    def what(faces):
+        return Message("{} ({:,} faces)", os.path.basename(path), faces)
+
     if declared:
-        check_memory(declared, bytes_per_face, what.format(declared))
+        check_memory(declared, bytes_per_face, what(declared))
     vertices, faces, short_faces = read_mesh_records(path)
     if not declared:
-        check_memory(len(faces), bytes_per_face, what.format(len(faces)))
+        check_memory(len(faces), bytes_per_face, what(len(faces)))
     if progress is not None:
         progress(0.5)
     check_canceled(is_canceled)

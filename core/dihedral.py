@@ -7,6 +7,7 @@ import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import cross_rows, face_cross, index_dtype, local_frame
+from .i18n import Message
 
 CONVEX, FLAT, CONCAVE = 1, 0, -1
 CONVEXITY_NAMES = ("concave", "flat", "convex")  # indexed by convexity + 1
@@ -40,14 +41,14 @@ class EdgeTable:
     def select(self, threshold_deg: float, kind: str = "all") -> np.ndarray:
         """Mask (k,) bool of the edges whose angle exceeds the threshold, of the given convexity."""
         if not 0 <= threshold_deg <= 180:
-            raise MeshError(f"The threshold angle must lie between 0 and 180 degrees, not {threshold_deg}")
+            raise MeshError(Message("The threshold angle must lie between 0 and 180 degrees, not {}", threshold_deg))
         mask = self.angle_deg > threshold_deg
         if kind == "convex":
             mask &= self.convexity == CONVEX
         elif kind == "concave":
             mask &= self.convexity == CONCAVE
         elif kind != "all":
-            raise MeshError(f"Unknown edge type '{kind}': use one of {', '.join(EDGE_KINDS)}")
+            raise MeshError(Message("Unknown edge type '{}': use one of {}", kind, ", ".join(EDGE_KINDS)))
         return mask
 
     def edge_lengths(self, mask: Optional[np.ndarray] = None) -> np.ndarray:

@@ -14,6 +14,7 @@ from typing import Tuple
 import numpy as np
 
 from .errors import MeshError
+from .i18n import Message
 from .segments import Segments, near_pairs, piece_centres, pieces_of
 
 
@@ -55,7 +56,7 @@ def _within(lines: Segments, other: Segments, buffer: float) -> Tuple[float, np.
 def match_lines(detected: Segments, reference: Segments, buffer: float) -> LineMatch:
     """LineMatch of detected against reference Segments (convexity unused) within `buffer` (map units)."""
     if not buffer > 0:
-        raise MeshError(f"The buffer must be positive, not {buffer}")
+        raise MeshError(Message("The buffer must be positive, not {}", buffer))
     matched_reference, _, _ = _within(reference, detected, buffer)
     matched_detected, gap, weight = _within(detected, reference, buffer)
     rms = float(np.sqrt((weight * gap**2).sum() / weight.sum())) if len(weight) else float("nan")

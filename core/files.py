@@ -12,6 +12,7 @@ import stat
 from contextlib import contextmanager
 
 from .errors import MeshError
+from .i18n import Message
 from .processes import process_alive
 
 TEMPORARY_PREFIX = ".tinedges-tmp-"
@@ -42,8 +43,10 @@ def check_replaceable(path):
     """Refuse a destination that a file must not replace: a folder, a FIFO, a device, a socket."""
     target = real_target(path)
     if os.path.exists(target) and not os.path.isfile(target):
-        what = "a folder" if os.path.isdir(target) else "not a regular file (a FIFO, device or socket)"
-        raise MeshError(f"{path} is {what}: an output file cannot replace it")
+        what = (
+            Message("a folder") if os.path.isdir(target) else Message("not a regular file (a FIFO, device or socket)")
+        )
+        raise MeshError(Message("{} is {}: an output file cannot replace it", path, what))
 
 
 def publish(tmp, path):

@@ -13,7 +13,7 @@ from typing import Callable
 import numpy as np
 
 from .errors import MeshError
-from .i18n import tr_noop
+from .i18n import Message, tr_noop
 
 MAX_ANGLE = 180.0
 MAD_SCALE = 1.4826  # makes the MAD estimate the standard deviation of a normal distribution
@@ -21,21 +21,21 @@ MAD_SCALE = 1.4826  # makes the MAD estimate the standard deviation of a normal 
 
 def check_bin_width(bin_width):
     if not np.isfinite(bin_width) or bin_width <= 0:
-        raise MeshError(f"The bin width must be a positive number of degrees, not {bin_width:g}")
+        raise MeshError(Message("The bin width must be a positive number of degrees, not {:g}", bin_width))
     if bin_width > 90:
-        raise MeshError(f"The bin width must be at most 90 degrees (two bins), not {bin_width:g}")
+        raise MeshError(Message("The bin width must be at most 90 degrees (two bins), not {:g}", bin_width))
 
 
 def check_threshold(threshold):
     if not np.isfinite(threshold) or not 0.0 <= threshold <= MAX_ANGLE:
-        raise MeshError(f"The threshold angle must lie between 0 and 180 degrees, not {threshold:g}")
+        raise MeshError(Message("The threshold angle must lie between 0 and 180 degrees, not {:g}", threshold))
 
 
 def check_suggestion_parameters(mad_k, top_percent):
     if not np.isfinite(mad_k) or mad_k <= 0:
-        raise MeshError(f"The MAD factor k must be positive, not {mad_k:g}")
+        raise MeshError(Message("The MAD factor k must be positive, not {:g}", mad_k))
     if not np.isfinite(top_percent) or not 0.0 < top_percent < 100.0:
-        raise MeshError(f"The top-p percentage must lie between 0 and 100 (exclusive), not {top_percent:g}")
+        raise MeshError(Message("The top-p percentage must lie between 0 and 100 (exclusive), not {:g}", top_percent))
 
 
 @dataclass(frozen=True)
@@ -102,9 +102,11 @@ def bin_angles(angles, bin_width):
 def _checked_angles(angles):
     angles = np.asarray(angles, dtype=np.float64).ravel()
     if len(angles) == 0:
-        raise MeshError("The mesh has no interior edges (no two faces share an edge); there are no angles to count")
+        raise MeshError(
+            Message("The mesh has no interior edges (no two faces share an edge); there are no angles to count")
+        )
     if not np.isfinite(angles).all() or angles.min() < 0 or angles.max() > MAX_ANGLE:
-        raise MeshError("Dihedral angles must be finite and lie between 0 and 180 degrees")
+        raise MeshError(Message("Dihedral angles must be finite and lie between 0 and 180 degrees"))
     return angles
 
 
@@ -322,7 +324,7 @@ def analyse_angles(name, faces, angles, bin_width, threshold=None, mad_k=3.0, to
     check_bin_width(bin_width)
     check_suggestion_parameters(mad_k, top_percent)
     if method not in SUGGESTION_METHODS:
-        raise MeshError(f"Unknown suggestion method '{method}': use one of {', '.join(SUGGESTION_METHODS)}")
+        raise MeshError(Message("Unknown suggestion method '{}': use one of {}", method, ", ".join(SUGGESTION_METHODS)))
     angles = _checked_angles(angles)
     histogram = bin_angles(angles, bin_width)
     statistics = angle_statistics(angles)

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from typing import List, Sequence, Tuple
 
 from .errors import MeshError
+from .i18n import Message
 
 MAX_FACES = 2**31 - 1  # MeshLab (and the worker's pybind11 calls) count faces in 32-bit integers
 
@@ -37,8 +38,10 @@ def parse_levels(text: str) -> Tuple[Level, ...]:
     tokens = [t for t in re.split(r"[,;\s]+", re.sub(r"\s+%", "%", (text or "").strip())) if t]
     if not tokens:
         raise MeshError(
-            "The level sequence is empty: give target face counts and/or shares of the previous level, "
-            "such as '1000000, 0.2, 0.2'"
+            Message(
+                "The level sequence is empty: give target face counts and/or shares of the previous level, "
+                "such as '1000000, 0.2, 0.2'"
+            )
         )
     return tuple(_parse_level(token, position) for position, token in enumerate(tokens, 1))
 
@@ -48,24 +51,34 @@ def _parse_level(token, position):
     try:
         value = float(token[:-1] if percent else token)
     except ValueError:
-        raise MeshError(f"Level {position} ('{token}') is not a number") from None
+        raise MeshError(Message("Level {} ('{}') is not a number", position, token)) from None
     if percent:
         if not 0 < value < 100:
-            raise MeshError(f"Level {position} ('{token}'): a percentage must lie between 0 and 100")
+            raise MeshError(Message("Level {} ('{}'): a percentage must lie between 0 and 100", position, token))
         return Level(share=value / 100.0)
     if not math.isfinite(value) or value <= 0:
-        raise MeshError(f"Level {position} ('{token}') must be a face count of 1 or more or a share between 0 and 1")
+        raise MeshError(
+            Message("Level {} ('{}') must be a face count of 1 or more or a share between 0 and 1", position, token)
+        )
     if value < 1:
         return Level(share=value)
     if not value.is_integer():
         raise MeshError(
-            f"Level {position} ('{token}') is neither a face count (a whole number of 1 or more) "
-            "nor a share of the previous level (a number below 1)"
+            Message(
+                "Level {} ('{}') is neither a face count (a whole number of 1 or more) nor a share of the "
+                "previous level (a number below 1)",
+                position,
+                token,
+            )
         )
     if value > MAX_FACES:
         raise MeshError(
-            f"Level {position} ('{token}') asks for more faces than MeshLab can count: "
-            f"a face count is at most {MAX_FACES:,}"
+            Message(
+                "Level {} ('{}') asks for more faces than MeshLab can count: a face count is at most {:,}",
+                position,
+                token,
+                MAX_FACES,
+            )
         )
     return Level(faces=int(value))
 

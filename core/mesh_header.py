@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from typing import Optional
 
 from .errors import MeshError
+from .i18n import Message
 
 HEADER_BYTES = 65536  # a PLY header longer than this is not one a reader here would take
 PLY_SIZES = {
@@ -49,14 +50,18 @@ class MeshHeader:
 
 
 def _size_text(count):
-    return f"{count:,} bytes" if count < 2**20 else f"{count:,} bytes ({count / 2**20:,.1f} MiB)"
+    return Message("{:,} bytes", count) if count < 2**20 else Message("{:,} bytes ({:,.1f} MiB)", count, count / 2**20)
 
 
 def _count(text, what, name):
     if not re.fullmatch(rb"\d+", text):
         raise MeshError(
-            f"{name} is corrupt: its header gives {text.decode('ascii', 'replace')} as the number of "
-            f"{what}, which is not a count"
+            Message(
+                "{} is corrupt: its header gives {} as the number of {}, which is not a count",
+                name,
+                text.decode("ascii", "replace"),
+                what,
+            )
         )
     return int(text)
 
@@ -66,31 +71,38 @@ def _ply_header(head, size, name):
         return None  # not a PLY: the reader says so
     end = re.search(rb"end_header\r?\n", head)
     if end is None:
-        raise MeshError(f"{name} is corrupt: its header has no end_header line in its first {HEADER_BYTES:,} bytes")
+        raise MeshError(
+            Message("{} is corrupt: its header has no end_header line in its first {:,} bytes", name, HEADER_BYTES)
+        )
     lines = head[: end.start()].decode("ascii", "replace").splitlines()
     formats = [line.split()[1:2] for line in lines if line.startswith("format")]
     if not formats:
-        raise MeshError(f"{name} is corrupt: its header has no format line (format ascii 1.0 or binary)")
+        raise MeshError(Message("{} is corrupt: its header has no format line (format ascii 1.0 or binary)", name))
     text = formats[0] == ["ascii"]
     counts, minimum, current, names = {}, 0, None, {}
     for line in lines:
         words = line.split()
         if words[:1] == ["element"]:
             if len(words) != 3:
-                raise MeshError(f"{name} is corrupt: its header line '{line}' is not 'element <name> <count>'")
+                raise MeshError(
+                    Message("{} is corrupt: its header line '{}' is not 'element <name> <count>'", name, line)
+                )
             current = words[1]
             counts[current] = _count(words[2].encode(), f"{current} records", name)
         elif words[:1] == ["property"] and current is not None:
             kinds = words[2:4] if words[1:2] == ["list"] else words[1:2]
             if len(words) != len(kinds) + 2 + (words[1:2] == ["list"]) or not all(k in PLY_SIZES for k in kinds):
-                raise MeshError(f"{name} is corrupt: its header line '{line}' is not a property PLY knows")
+                raise MeshError(Message("{} is corrupt: its header line '{}' is not a property PLY knows", name, line))
             names.setdefault(current, []).append(words[-1])
             # a list may be empty: its count is all it must hold
             minimum += counts[current] * (TEXT_VALUE_BYTES if text else PLY_SIZES[kinds[0]])
     if counts.get("vertex") and not {"x", "y", "z"} <= set(names.get("vertex", [])):
         raise MeshError(
-            f"{name} is corrupt: its vertices have no x, y and z (their properties: "
-            f"{', '.join(names.get('vertex', [])) or 'none'})"
+            Message(
+                "{} is corrupt: its vertices have no x, y and z (their properties: {})",
+                name,
+                ", ".join(names.get("vertex", [])) or "none",
+            )
         )
     return MeshHeader(counts.get("vertex", 0), counts.get("face", 0), size - end.end(), minimum)
 
@@ -135,8 +147,14 @@ def check_mesh_header(path: str) -> Optional[MeshHeader]:
     header = read_mesh_header(path)
     if header is not None and header.minimum_bytes > header.data_bytes:
         raise MeshError(
-            f"{os.path.basename(path)} is corrupt: its header announces {header.vertices:,} vertices and "
-            f"{header.faces:,} faces, which take at least {_size_text(header.minimum_bytes)}, but the file holds "
-            f"{_size_text(max(header.data_bytes, 0))} after its header"
+            Message(
+                "{} is corrupt: its header announces {:,} vertices and {:,} faces, which take at least {}, "
+                "but the file holds {} after its header",
+                os.path.basename(path),
+                header.vertices,
+                header.faces,
+                _size_text(header.minimum_bytes),
+                _size_text(max(header.data_bytes, 0)),
+            )
         )
     return header

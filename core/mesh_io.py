@@ -14,6 +14,7 @@ import numpy as np
 from .errors import CancelCheck, MeshError, check_canceled
 from .files import atomic_output
 from .geometry import index_dtype
+from .i18n import Message
 from .mesh_header import check_mesh_header
 from .mesh_records import check_obj, first_fault, ply_short_faces, unreadable
 from .ply_map import map_ply
@@ -31,12 +32,12 @@ def read_mesh(path: str) -> Tuple[np.ndarray, np.ndarray]:
 def read_mesh_records(path: str) -> Tuple[np.ndarray, np.ndarray, int]:
     """read_mesh, and the number of faces with fewer than three corners it dropped (see core/mesh_records.py)."""
     if os.path.isdir(path):
-        raise MeshError(f"{path} is a folder, not a mesh file")
+        raise MeshError(Message("{} is a folder, not a mesh file", path))
     if not os.path.isfile(path):
-        raise MeshError(f"Mesh file not found: {path}")
+        raise MeshError(Message("Mesh file not found: {}", path))
     ext = os.path.splitext(path)[1].lower()
     if ext not in MESH_EXTENSIONS:
-        raise MeshError(f"Unsupported mesh format '{ext}': use one of {', '.join(MESH_EXTENSIONS)}")
+        raise MeshError(Message("Unsupported mesh format '{}': use one of {}", ext, ", ".join(MESH_EXTENSIONS)))
     header = check_mesh_header(path)
     short_faces = check_obj(path) if ext == ".obj" else 0
     name = os.path.basename(path)
@@ -91,28 +92,39 @@ def validate_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -
     """MeshError unless faces (m, 3) refer to vertices (n, 3) that exist, with finite coordinates that can be
     measured."""
     if len(faces) == 0:
-        what = "a point cloud" if len(vertices) else "empty, or not a mesh"
-        raise MeshError(f"{name} has no faces (it is {what}); a triangle mesh (TIN) is needed")
+        what = Message("a point cloud") if len(vertices) else Message("empty, or not a mesh")
+        raise MeshError(Message("{} has no faces (it is {}); a triangle mesh (TIN) is needed", name, what))
     if faces.min() < 0:
         raise MeshError(
-            f"{name} is corrupt: faces refer to vertex {int(faces.min()):,}; vertex numbers cannot be negative"
+            Message(
+                "{} is corrupt: faces refer to vertex {:,}; vertex numbers cannot be negative", name, int(faces.min())
+            )
         )
     if faces.max() >= len(vertices):
         raise MeshError(
-            f"{name} is corrupt: faces refer to vertex {int(faces.max()):,} (counting from 0), past "
-            f"the {len(vertices):,} it holds"
+            Message(
+                "{} is corrupt: faces refer to vertex {:,} (counting from 0), past the {:,} it holds",
+                name,
+                int(faces.max()),
+                len(vertices),
+            )
         )
     referenced = np.zeros(len(vertices), dtype=bool)
     referenced[faces.ravel()] = True  # a mask, not np.unique: no sort of every corner
     used = vertices[referenced]
     if not np.isfinite(used).all():
         bad = int((~np.isfinite(used)).any(axis=1).sum())
-        raise MeshError(f"{name} has {bad:,} vertices with NaN or infinite coordinates")
+        raise MeshError(Message("{} has {:,} vertices with NaN or infinite coordinates", name, bad))
     largest = float(np.abs(used).max())
     if largest > COORDINATE_LIMIT:
         raise MeshError(
-            f"{name} has coordinates up to {largest:.3g}: beyond ±{COORDINATE_LIMIT:.0e} the face "
-            "areas overflow double precision. Are the units right? Scale the mesh first."
+            Message(
+                "{} has coordinates up to {:.3g}: beyond ±{:.0e} the face areas overflow double precision. "
+                "Are the units right? Scale the mesh first.",
+                name,
+                largest,
+                COORDINATE_LIMIT,
+            )
         )
 
 

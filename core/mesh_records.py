@@ -15,6 +15,7 @@ from typing import Optional
 import numpy as np
 
 from .errors import MeshError
+from .i18n import Message
 
 # an OBJ face corner (vertex, texture or normal number) that is 0: OBJ counts from 1
 _OBJ_ZERO = re.compile(rb"^f(?=[ \t])[^\n]*?[ \t/]0(?=[/ \t\r\n#]|$)", re.MULTILINE)
@@ -33,8 +34,12 @@ def check_obj(path: str) -> int:
     zero = _OBJ_ZERO.search(data)
     if zero:
         raise MeshError(
-            f"{os.path.basename(path)} is corrupt: line {_line_number(data, zero.start()):,} has a face with "
-            "vertex number 0, but OBJ numbers vertices from 1 (the file was probably written counting from 0)"
+            Message(
+                "{} is corrupt: line {:,} has a face with vertex number 0, but OBJ numbers vertices from 1 "
+                "(the file was probably written counting from 0)",
+                os.path.basename(path),
+                _line_number(data, zero.start()),
+            )
         )
     return len(_OBJ_SHORT.findall(data))
 
@@ -62,7 +67,12 @@ def ply_short_faces(loaded, name: str) -> int:
         corners = np.full(len(lists), lists.shape[1] if lists.ndim > 1 else 1)
     if len(corners) < raw["length"]:
         raise MeshError(
-            f"{name} is corrupt: it ends after {len(corners):,} of the {raw['length']:,} faces its header announces"
+            Message(
+                "{} is corrupt: it ends after {:,} of the {:,} faces its header announces",
+                name,
+                len(corners),
+                raw["length"],
+            )
         )
     return int((np.asarray(corners) < 3).sum())
 

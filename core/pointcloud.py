@@ -99,9 +99,9 @@ def _open(path):
     import laspy
 
     if not os.path.isfile(path):
-        raise MeshError(f"Point cloud file not found: {path}")
+        raise MeshError(Message("Point cloud file not found: {}", path))
     if not path.lower().endswith(LAS_EXTENSIONS):
-        raise MeshError(f"{os.path.basename(path)} is not a LAS or LAZ file (.las, .laz, .copc.laz)")
+        raise MeshError(Message("{} is not a LAS or LAZ file (.las, .laz, .copc.laz)", os.path.basename(path)))
     # LAZ 1.4 compresses fields in separate layers: decode only those read here
     wanted = laspy.DecompressionSelection
     # lazrs decompresses the chunks of a LAZ on every core: 0.27 s against 0.43 s per 1.25M points here
@@ -115,7 +115,9 @@ def _open(path):
     except MemoryError:
         raise
     except Exception as exc:  # laspy raises several types on a bad header
-        raise MeshError(f"Cannot read {os.path.basename(path)}: it is not a valid LAS/LAZ file ({exc})") from exc
+        raise MeshError(
+            Message("Cannot read {}: it is not a valid LAS/LAZ file ({})", os.path.basename(path), exc)
+        ) from exc
 
 
 def _check_extent_overlaps(header, extent, name):
@@ -123,8 +125,19 @@ def _check_extent_overlaps(header, extent, name):
     (x0, y0, _), (x1, y1, _) = header.mins, header.maxs
     if xmin > x1 or xmax < x0 or ymin > y1 or ymax < y0:
         raise MeshError(
-            f"The extent ({xmin:.2f}, {ymin:.2f}) – ({xmax:.2f}, {ymax:.2f}) misses the data of {name}, "
-            f"which covers ({x0:.2f}, {y0:.2f}) – ({x1:.2f}, {y1:.2f})"
+            Message(
+                "The extent ({:.2f}, {:.2f}) – ({:.2f}, {:.2f}) misses the data of {}, which covers "
+                "({:.2f}, {:.2f}) – ({:.2f}, {:.2f})",
+                xmin,
+                ymin,
+                xmax,
+                ymax,
+                name,
+                x0,
+                y0,
+                x1,
+                y1,
+            )
         )
 
 
@@ -146,7 +159,9 @@ def _chunks(reader, chunk_points, name, total):
             raise
         except Exception as exc:  # lazrs / laspy errors on corrupt or truncated data
             raise MeshError(
-                f"{name} is corrupt or truncated: reading failed after {read:,} of {total:,} points ({exc})"
+                Message(
+                    "{} is corrupt or truncated: reading failed after {:,} of {:,} points ({})", name, read, total, exc
+                )
             ) from exc
         if chunk is None or len(chunk) == 0:
             return
@@ -164,8 +179,8 @@ def _scaled(chunk, select, scale, offset):
 
 def _no_class_points(name, wanted_names, histogram):
     present = np.flatnonzero(histogram)
-    held = "; ".join(f"class {class_label(c)}: {histogram[c]:,}" for c in present) or "no points at all"
-    return MeshError(f"{name} has no point of class {wanted_names}. It holds {held}")
+    held = "; ".join(f"class {class_label(c)}: {histogram[c]:,}" for c in present) or Message("no points at all")
+    return MeshError(Message("{} has no point of class {}. It holds {}", name, wanted_names, held))
 
 
 LAZ_VARIABLE_CHUNKS = 0xFFFFFFFF
@@ -204,13 +219,17 @@ def _check_point_count(reader, path):
     header = reader.header
     announced = int(header.point_count)
     held = _records_held(reader, path)
-    wrong = f"{os.path.basename(path)} is truncated or its header is wrong: the header announces {announced:,} points"
+    wrong = Message(
+        "{} is truncated or its header is wrong: the header announces {:,} points", os.path.basename(path), announced
+    )
     size = os.path.getsize(path)
     if held is not None and held < announced:
-        raise MeshError(f"{wrong} of {header.point_format.size} bytes, but the file holds {held:,} ({size:,} bytes)")
+        raise MeshError(
+            Message("{} of {} bytes, but the file holds {:,} ({:,} bytes)", wrong, header.point_format.size, held, size)
+        )
     bound = _laz_points_bound(reader, path) if held is None else None
     if bound is not None and bound < announced:
-        raise MeshError(f"{wrong}, but a LAZ file of {size:,} bytes holds {bound:,} at the most")
+        raise MeshError(Message("{}, but a LAZ file of {:,} bytes holds {:,} at the most", wrong, size, bound))
     if held is not None and held > announced:
         header.point_count = held  # laspy reads as many points as the header's count
     return announced
@@ -236,7 +255,7 @@ def read_class_points(
     name = os.path.basename(path)
     codes = sorted({int(c) for c in classes})
     if not codes or codes[0] < 0 or codes[-1] > 255:
-        raise MeshError(f"Point classes must be codes from 0 to 255, not {list(classes)}")
+        raise MeshError(Message("Point classes must be codes from 0 to 255, not {}", list(classes)))
     wanted = np.zeros(256, dtype=bool)
     wanted[codes] = True
     histogram = np.zeros(256, dtype=np.int64)
@@ -246,7 +265,7 @@ def read_class_points(
         header = reader.header
         announced = _check_point_count(reader, path)
         total = int(header.point_count)
-        check_memory(total, BYTES_PER_POINT_TRIANGULATE, f"Triangulating {name} ({total:,} points)")
+        check_memory(total, BYTES_PER_POINT_TRIANGULATE, Message("Triangulating {} ({:,} points)", name, total))
         if extent is not None and not allow_empty:
             _check_extent_overlaps(header, extent, name)
         scale, offset = np.asarray(header.scales), np.asarray(header.offsets)
@@ -260,7 +279,9 @@ def read_class_points(
             report(read / max(total, 1))
             check_canceled(is_canceled)
         if read < total:
-            raise MeshError(f"{name} is truncated: it holds {read:,} of the {total:,} points its header announces")
+            raise MeshError(
+                Message("{} is truncated: it holds {:,} of the {:,} points its header announces", name, read, total)
+            )
 
     xyz = np.concatenate(kept) if kept else np.empty((0, 3))
     if allow_empty:
@@ -269,5 +290,7 @@ def read_class_points(
     if in_classes == 0:
         raise _no_class_points(name, wanted_names, histogram)
     if len(xyz) == 0:
-        raise MeshError(f"None of the {in_classes:,} points of class {wanted_names} in {name} lies inside the extent")
+        raise MeshError(
+            Message("None of the {:,} points of class {} in {} lies inside the extent", in_classes, wanted_names, name)
+        )
     return ClassPoints(xyz=xyz, points_read=read, points_in_classes=in_classes, header_points=announced)

@@ -23,6 +23,7 @@ from .errors import MeshError
 from .files import atomic_output
 from .hierarchy import level_colour
 from .histogram import SUGGESTION_METHODS
+from .i18n import Message
 
 IMAGE_FORMATS = (".png", ".svg")
 BAR_COLOUR = "#9ecae1"
@@ -247,7 +248,9 @@ def write_image(path, levels, method, dpi=150):
     """The combined figure as PNG or SVG, by the file's extension."""
     extension = os.path.splitext(path)[1].lower()
     if extension not in IMAGE_FORMATS:
-        raise MeshError(f"The figure can be written as PNG or SVG, not '{extension or os.path.basename(path)}'")
+        raise MeshError(
+            Message("The figure can be written as PNG or SVG, not '{}'", extension or os.path.basename(path))
+        )
     figure = combined_figure(levels, method)
     with atomic_output(path) as handle:
         figure.savefig(handle, format=extension[1:], dpi=dpi, metadata={"Date": None} if extension == ".svg" else {})

@@ -5,6 +5,7 @@ import os
 from typing import Optional
 
 from .errors import MeshError
+from .i18n import Message, Text
 
 # peak bytes of working memory per unit, measured with bench/bench_scale.py (see bench/RESULTS.md)
 BYTES_PER_FACE_DETECT = 300  # 7.4 GiB peak at 32M faces end to end in QGIS (bench/RESULTS.md), with a margin
@@ -31,12 +32,17 @@ def available_memory() -> Optional[int]:
         return None
 
 
-def check_memory(units: int, bytes_per_unit: int, what: str, available: Optional[int] = None) -> None:
+def check_memory(units: int, bytes_per_unit: int, what: Text, available: Optional[int] = None) -> None:
     """Raise MeshError when `units` of work need more memory than is available."""
     available = available_memory() if available is None else available
     needed = units * bytes_per_unit
     if available is not None and needed > available:
         raise MeshError(
-            f"{what} needs about {needed / 2**30:.1f} GiB of memory, but only {available / 2**30:.1f} GiB is "
-            "available. Decimate the mesh first, clip it to a smaller extent, or close other programs."
+            Message(
+                "{} needs about {:.1f} GiB of memory, but only {:.1f} GiB is available. Decimate the mesh "
+                "first, clip it to a smaller extent, or close other programs.",
+                what,
+                needed / 2**30,
+                available / 2**30,
+            )
         )

@@ -17,6 +17,7 @@ from .dihedral import EdgeTable
 from .errors import MeshError
 from .geometry import face_cross, local_frame
 from .hull import plan_edge_lengths
+from .i18n import Message
 
 # half the profile, in median edge lengths: 1.5 reaches from before a rim spread over three triangle
 # widths to after it when the profile crosses its middle edge
@@ -37,7 +38,7 @@ def _faces_under(table: EdgeTable, points: np.ndarray, fallback: np.ndarray) -> 
 def strip_angles(table: EdgeTable, half_width: float) -> np.ndarray:
     """(k,) degrees between the faces half_width to either side of each interior edge's middle, in plan."""
     if not table.is_25d:
-        raise MeshError("The angle across a strip needs a 2.5D terrain (one face above each position)")
+        raise MeshError(Message("The angle across a strip needs a 2.5D terrain (one face above each position)"))
     ends = table.vertices[table.edge_vertices][:, :, :2]
     middle = ends.mean(axis=1)
     along = ends[:, 1] - ends[:, 0]
@@ -64,5 +65,5 @@ def select_across_strip(table: EdgeTable, threshold_deg: float, kind: str = "all
     spacing = float(np.median(plan_edge_lengths(table.vertices, table.faces)))
     accumulated = strip_angles(table, STRIP_HALF_WIDTH * spacing)
     if not 0 <= threshold_deg <= 180:
-        raise MeshError(f"The threshold angle must lie between 0 and 180 degrees, not {threshold_deg}")
+        raise MeshError(Message("The threshold angle must lie between 0 and 180 degrees, not {}", threshold_deg))
     return (accumulated > threshold_deg) & sharpest_of_their_faces(table) & table.select(0.0, kind)

@@ -12,6 +12,7 @@ import sys
 import time
 
 from .errors import MeshError
+from .i18n import Message
 
 CORE_DIR = os.path.dirname(os.path.abspath(__file__))
 PLUGIN_DIR = os.path.dirname(CORE_DIR)
@@ -46,14 +47,17 @@ class DaskPool:
             from distributed import Client
         except ImportError as exc:
             raise MeshError(
-                f"Running on a Dask cluster needs the Python package 'distributed' ({exc}); "
-                "install it as the plugin's other libraries, or leave the scheduler empty"
+                Message(
+                    "Running on a Dask cluster needs the Python package 'distributed' ({}); install it as the "
+                    "plugin's other libraries, or leave the scheduler empty",
+                    exc,
+                )
             ) from exc
         cloudpickle.register_pickle_by_value(sys.modules[__name__])
         try:
             self.client = Client(address, timeout=connect_seconds, set_as_default=False)
         except (OSError, TimeoutError) as exc:
-            raise MeshError(f"No Dask scheduler answers at {address}: {exc}") from exc
+            raise MeshError(Message("No Dask scheduler answers at {}: {}", address, exc)) from exc
         self.workers = len(self.client.scheduler_info().get("workers", {}))
         self._futures = []
 

@@ -20,6 +20,7 @@ from typing import List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from .errors import MeshError
+from .i18n import Message
 from .pointcloud import LAS_EXTENSIONS
 
 VPC_EXTENSION = ".vpc"
@@ -39,7 +40,7 @@ class Tile:
 def _las_files(folder):
     names = sorted(n for n in os.listdir(folder) if n.lower().endswith(LAS_EXTENSIONS))
     if not names:
-        raise MeshError(f"The folder {folder} holds no LAS or LAZ file")
+        raise MeshError(Message("The folder {} holds no LAS or LAZ file", folder))
     return [os.path.join(folder, n) for n in names]
 
 
@@ -47,14 +48,14 @@ def _header_tile(path):
     import laspy
 
     if not os.path.isfile(path):
-        raise MeshError(f"Tile not found: {path}")
+        raise MeshError(Message("Tile not found: {}", path))
     try:
         with laspy.open(path) as reader:
             header = reader.header
             (x0, y0, _), (x1, y1, _) = header.mins, header.maxs
             count = int(header.point_count)
     except Exception as exc:  # laspy raises several types on a bad header
-        raise MeshError(f"Cannot read the header of {os.path.basename(path)}: {exc}") from exc
+        raise MeshError(Message("Cannot read the header of {}: {}", os.path.basename(path), exc)) from exc
     return Tile(_tile_name(path), path, (float(x0), float(y0), float(x1), float(y1)), count)
 
 
@@ -77,14 +78,14 @@ def _vpc_tiles(path):
             features = json.load(handle)["features"]
     except (OSError, ValueError, KeyError, TypeError) as exc:
         raise MeshError(
-            f"{os.path.basename(path)} is not a virtual point cloud (a STAC JSON with features): {exc}"
+            Message("{} is not a virtual point cloud (a STAC JSON with features): {}", os.path.basename(path), exc)
         ) from exc
     tiles = []
     for feature in features:
         assets = feature.get("assets", {})
         href = next((a["href"] for a in assets.values() if "href" in a and "data" in a.get("roles", ["data"])), None)
         if href is None:
-            raise MeshError(f"A feature of {os.path.basename(path)} has no data asset: {feature.get('id')}")
+            raise MeshError(Message("A feature of {} has no data asset: {}", os.path.basename(path), feature.get("id")))
         tile_path = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(path)), href))
         box = feature.get("properties", {}).get("proj:bbox")
         if box is None:
@@ -109,13 +110,13 @@ def read_layout(inputs: Union[str, Sequence[str]]) -> List[Tile]:
         else:
             tiles.append(_header_tile(item))
     if not tiles:
-        raise MeshError("No tile was given: a folder of LAS/LAZ tiles, a list of files or a .vpc")
+        raise MeshError(Message("No tile was given: a folder of LAS/LAZ tiles, a list of files or a .vpc"))
     # a file given twice, say by its folder's files and the folder's .vpc (a folder picked in the dialog), is one tile
     tiles = list({os.path.realpath(t.path): t for t in reversed(tiles)}.values())
     names = [t.name for t in tiles]
     repeated = sorted({n for n in names if names.count(n) > 1})
     if repeated:
-        raise MeshError(f"Tile names must be unique; these appear more than once: {', '.join(repeated)}")
+        raise MeshError(Message("Tile names must be unique; these appear more than once: {}", ", ".join(repeated)))
     return with_cores(sorted(tiles, key=lambda t: t.name))
 
 
@@ -143,8 +144,12 @@ def with_cores(tiles: Sequence[Tile]) -> List[Tile]:
     if overlap.any():
         a, b = np.argwhere(overlap)[0]
         raise MeshError(
-            f"Tiles {tiles[a].name} and {tiles[b].name} cover the same ground: a tiled run needs "
-            "tiles that meet edge to edge (remove duplicates or buffered copies)"
+            Message(
+                "Tiles {} and {} cover the same ground: a tiled run needs tiles that meet edge to edge "
+                "(remove duplicates or buffered copies)",
+                tiles[a].name,
+                tiles[b].name,
+            )
         )
     return [Tile(t.name, t.path, t.bounds, t.points, tuple(float(v) for v in core)) for t, core in zip(tiles, cores)]
 
@@ -166,7 +171,7 @@ def region_crs(tiles: Sequence[Tile]) -> str:
         found.setdefault(las_file_crs(tile.path), tile.name)
     if len(found) > 1:
         named = "; ".join(f"{name}: {crs[:60] or 'none'}" for crs, name in found.items())
-        raise MeshError(f"The tiles are not all in one CRS ({named}): reproject them to one first")
+        raise MeshError(Message("The tiles are not all in one CRS ({}): reproject them to one first", named))
     return next(iter(found))
 
 

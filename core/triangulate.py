@@ -98,7 +98,7 @@ def spatial_order_unique(xyz: np.ndarray, duplicates: str = "lowest") -> np.ndar
     sort; only those cells are sorted again by exact X, Y and the rule.
     """
     if duplicates not in DUPLICATE_RULES:
-        raise MeshError(f"Unknown duplicate rule '{duplicates}': use one of {', '.join(DUPLICATE_RULES)}")
+        raise MeshError(Message("Unknown duplicate rule '{}': use one of {}", duplicates, ", ".join(DUPLICATE_RULES)))
     codes = morton_codes(xyz)
     order = np.argsort(codes, kind="stable")  # measured faster than the default on uint32 codes
     codes = codes[order]
@@ -186,25 +186,27 @@ def triangulate(
     report = progress or (lambda fraction: None)
     points = np.asarray(points, dtype=np.float64)
     if points.ndim != 2 or points.shape[1] != 3:
-        raise MeshError(f"Points must be an (n, 3) array of X, Y, Z, not of shape {points.shape}")
+        raise MeshError(Message("Points must be an (n, 3) array of X, Y, Z, not of shape {}", points.shape))
     if not np.isfinite(points).all():
         bad = int((~np.isfinite(points).all(axis=1)).sum())
-        raise MeshError(f"{bad:,} points have NaN or infinite coordinates")
+        raise MeshError(Message("{:,} points have NaN or infinite coordinates", bad))
     if max_edge_length < 0:
-        raise MeshError(f"The maximum edge length must be 0 (off) or positive, not {max_edge_length}")
+        raise MeshError(Message("The maximum edge length must be 0 (off) or positive, not {}", max_edge_length))
     keep = spatial_order_unique(points, duplicates)
     report(0.1)
     check_canceled(is_canceled)
     if len(keep) < 3:
-        raise MeshError(f"A TIN needs at least 3 points at distinct XY positions; there are {len(keep)}")
+        raise MeshError(Message("A TIN needs at least 3 points at distinct XY positions; there are {}", len(keep)))
 
     vertices, faces, note = _delaunay(points[keep], interpreter, lambda f: report(0.1 + 0.8 * f), is_canceled)
     if len(faces) == 0:
-        raise MeshError(f"All {len(vertices):,} points lie on one line in XY: they form no triangle")
+        raise MeshError(Message("All {:,} points lie on one line in XY: they form no triangle", len(vertices)))
 
     long_edge = _long_faces(vertices, faces, max_edge_length) if max_edge_length > 0 else np.zeros(len(faces), bool)
     if long_edge.all():
-        raise MeshError(f"Every triangle has an edge longer than {max_edge_length:g}: raise the maximum edge length")
+        raise MeshError(
+            Message("Every triangle has an edge longer than {:g}: raise the maximum edge length", max_edge_length)
+        )
     faces = faces[~long_edge]
     peel = peel_hull(vertices, faces) if peel_hull_faces else None
     if peel is not None:

@@ -205,7 +205,7 @@
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>k = {:g}, p = {:g} %</source>
-      <translation type="unfinished" />
+      <translation>k = {:g}, p = {:g} %</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -330,6 +330,7 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <location filename="../core/mesh_io.py" />
       <source>Mesh file not found: {}</source>
       <translation>Súbor siete sa nenašiel: {}</translation>
     </message>
@@ -758,7 +759,7 @@
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>{:,} interior edges, {:,} boundary edges, {:,} non-manifold edges</source>
-      <translation>{:,} vnútorných hrán, {:,} hraničných hrán, {:,} hrán non-manifold</translation>
+      <translation>{:,} vnútorných hrán, {:,} hraničných hrán, {:,} nevarietných hrán (spoločných pre viac ako dva trojuholníky)</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -773,7 +774,7 @@
     <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>{:,} edges are shared by more than two faces (non-manifold); they are not measured.</source>
-      <translation>{:,} hrán zdieľa viac ako dva trojuholníky (non-manifold); tieto hrany sa nemerajú.</translation>
+      <translation>{:,} hrán zdieľa viac ako dva trojuholníky (sieť tam nie je varietou); tieto hrany sa nemerajú.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -1183,7 +1184,7 @@
     <message>
       <location filename="../algorithms/styles.py" />
       <source>level {}</source>
-      <translation type="unfinished" />
+      <translation>úroveň {}</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
@@ -1598,32 +1599,103 @@
     <message>
       <location filename="../core/cleaning.py" />
       <source>The file's {:,} faces with fewer than three corners were dropped</source>
-      <translation type="unfinished" />
+      <translation>Zo súboru sa vypustilo {:,} trojuholníkov s menej ako tromi vrcholmi</translation>
     </message>
     <message>
       <location filename="../core/cleaning.py" />
       <source>Mesh before cleaning: {:,} vertices, {:,} faces</source>
-      <translation type="unfinished" />
+      <translation>Sieť pred čistením: {:,} vrcholov, {:,} trojuholníkov</translation>
     </message>
     <message>
       <location filename="../core/cleaning.py" />
       <source>Merged {:,} duplicate vertices, dropped {:,} degenerate (zero-area) faces, {:,} duplicate faces and {:,} unreferenced vertices</source>
-      <translation type="unfinished" />
+      <translation>Zlúčených duplicitných vrcholov: {:,}; vypustených degenerovaných trojuholníkov (s nulovou plochou): {:,}, duplicitných trojuholníkov: {:,} a nepoužitých vrcholov: {:,}</translation>
     </message>
     <message>
       <location filename="../core/cleaning.py" />
       <source>Mesh after cleaning: {:,} vertices, {:,} faces</source>
-      <translation type="unfinished" />
+      <translation>Sieť po čistení: {:,} vrcholov, {:,} trojuholníkov</translation>
     </message>
     <message>
       <location filename="../core/cleaning.py" />
       <source>All {:,} faces are degenerate (zero area); nothing is left to measure</source>
-      <translation type="unfinished" />
+      <translation>Všetky trojuholníky ({:,}) sú degenerované (s nulovou plochou); nezostalo nič na meranie</translation>
+    </message>
+    <message>
+      <location filename="../core/cleaning.py" />
+      <source>{} ({:,} faces)</source>
+      <translation>{} ({:,} trojuholníkov)</translation>
+    </message>
+    <message>
+      <location filename="../core/dihedral.py" />
+      <location filename="../core/strip.py" />
+      <source>The threshold angle must lie between 0 and 180 degrees, not {}</source>
+      <translation>Prahová hodnota uhla musí byť medzi 0 a 180 stupňami, nie {}</translation>
+    </message>
+    <message>
+      <location filename="../core/dihedral.py" />
+      <source>Unknown edge type '{}': use one of {}</source>
+      <translation>Neznámy typ hrán '{}': použite jeden z typov {}</translation>
+    </message>
+    <message>
+      <location filename="../core/evaluate.py" />
+      <source>The buffer must be positive, not {}</source>
+      <translation>Obalová zóna musí byť kladná, nie {}</translation>
+    </message>
+    <message>
+      <location filename="../core/files.py" />
+      <source>a folder</source>
+      <translation>priečinok</translation>
+    </message>
+    <message>
+      <location filename="../core/files.py" />
+      <source>not a regular file (a FIFO, device or socket)</source>
+      <translation>nie je bežný súbor (je to FIFO, zariadenie alebo soket)</translation>
+    </message>
+    <message>
+      <location filename="../core/files.py" />
+      <source>{} is {}: an output file cannot replace it</source>
+      <translation>{} je {}: výstupný súbor ho nemôže nahradiť</translation>
     </message>
     <message>
       <location filename="../core/hierarchy.py" />
       <source>level {}: {:.1f} % of detected edges persist, {:.1f} % expected by chance</source>
-      <translation type="unfinished" />
+      <translation>úroveň {}: pretrvá {:.1f} % detegovaných hrán, náhodou by sa očakávalo {:.1f} %</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>The bin width must be a positive number of degrees, not {:g}</source>
+      <translation>Šírka triedy histogramu musí byť kladný počet stupňov, nie {:g}</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>The bin width must be at most 90 degrees (two bins), not {:g}</source>
+      <translation>Šírka triedy histogramu môže byť najviac 90 stupňov (dve triedy), nie {:g}</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>The threshold angle must lie between 0 and 180 degrees, not {:g}</source>
+      <translation>Prahová hodnota uhla musí byť medzi 0 a 180 stupňami, nie {:g}</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>The MAD factor k must be positive, not {:g}</source>
+      <translation>Násobok MAD k musí byť kladný, nie {:g}</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>The top-p percentage must lie between 0 and 100 (exclusive), not {:g}</source>
+      <translation>Percento p najstrmších hrán musí ležať medzi 0 a 100 (okrem nich), nie {:g}</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>The mesh has no interior edges (no two faces share an edge); there are no angles to count</source>
+      <translation>Sieť nemá žiadne vnútorné hrany (žiadne dva trojuholníky nezdieľajú hranu); nie sú žiadne uhly na spočítanie</translation>
+    </message>
+    <message>
+      <location filename="../core/histogram.py" />
+      <source>Dihedral angles must be finite and lie between 0 and 180 degrees</source>
+      <translation>Uhly normál musia byť konečné a ležať medzi 0 a 180 stupňami</translation>
     </message>
     <message>
       <location filename="../core/histogram.py" />
@@ -1653,7 +1725,7 @@
     <message>
       <location filename="../core/histogram.py" />
       <source>median + {k}·1.4826·MAD</source>
-      <translation type="unfinished" />
+      <translation>medián + {k}·1.4826·MAD</translation>
     </message>
     <message>
       <location filename="../core/histogram.py" />
@@ -1668,7 +1740,7 @@
     <message>
       <location filename="../core/histogram.py" />
       <source>top {p} %</source>
-      <translation type="unfinished" />
+      <translation>najstrmších {p} %</translation>
     </message>
     <message>
       <location filename="../core/histogram.py" />
@@ -1676,179 +1748,489 @@
       <translation>Horných p %: uhol, ktorý prekračuje najstrmších p % hrán (predvolene 5 %, približne podiel, ktorý ponechali prahové hodnoty v článku: 3.85 % nad 30° v Rači, 6.4 % nad 35° v lome). Podiel hrán určuje vopred namiesto toho, aby lom terénu odčítal z dát.</translation>
     </message>
     <message>
+      <location filename="../core/histogram.py" />
+      <source>Unknown suggestion method '{}': use one of {}</source>
+      <translation>Neznáma metóda návrhu '{}': použite jednu z metód {}</translation>
+    </message>
+    <message>
+      <location filename="../core/levels.py" />
+      <source>The level sequence is empty: give target face counts and/or shares of the previous level, such as '1000000, 0.2, 0.2'</source>
+      <translation>Postupnosť úrovní je prázdna: zadajte cieľové počty trojuholníkov a/alebo podiely predchádzajúcej úrovne, napríklad '1000000, 0.2, 0.2'</translation>
+    </message>
+    <message>
+      <location filename="../core/levels.py" />
+      <source>Level {} ('{}') is not a number</source>
+      <translation>Úroveň {} ('{}') nie je číslo</translation>
+    </message>
+    <message>
+      <location filename="../core/levels.py" />
+      <source>Level {} ('{}'): a percentage must lie between 0 and 100</source>
+      <translation>Úroveň {} ('{}'): percento musí byť medzi 0 a 100</translation>
+    </message>
+    <message>
+      <location filename="../core/levels.py" />
+      <source>Level {} ('{}') must be a face count of 1 or more or a share between 0 and 1</source>
+      <translation>Úroveň {} ('{}') musí byť počet trojuholníkov 1 alebo viac, alebo podiel medzi 0 a 1</translation>
+    </message>
+    <message>
+      <location filename="../core/levels.py" />
+      <source>Level {} ('{}') is neither a face count (a whole number of 1 or more) nor a share of the previous level (a number below 1)</source>
+      <translation>Úroveň {} ('{}') nie je ani počet trojuholníkov (celé číslo 1 alebo viac), ani podiel predchádzajúcej úrovne (číslo menšie ako 1)</translation>
+    </message>
+    <message>
+      <location filename="../core/levels.py" />
+      <source>Level {} ('{}') asks for more faces than MeshLab can count: a face count is at most {:,}</source>
+      <translation>Úroveň {} ('{}') požaduje viac trojuholníkov, než dokáže MeshLab spočítať: počet trojuholníkov môže byť najviac {:,}</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_header.py" />
+      <source>{:,} bytes</source>
+      <translation>{:,} bajtov</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_header.py" />
+      <source>{:,} bytes ({:,.1f} MiB)</source>
+      <translation>{:,} bajtov ({:,.1f} MiB)</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_header.py" />
+      <source>{} is corrupt: its header gives {} as the number of {}, which is not a count</source>
+      <translation>{0} je poškodený: jeho hlavička uvádza ako počet {2} hodnotu {1}, ktorá nie je počtom</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_header.py" />
+      <source>{} is corrupt: its header has no end_header line in its first {:,} bytes</source>
+      <translation>{} je poškodený: jeho hlavička nemá v prvých {:,} bajtoch riadok end_header</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_header.py" />
+      <source>{} is corrupt: its header has no format line (format ascii 1.0 or binary)</source>
+      <translation>{} je poškodený: jeho hlavička nemá riadok format (format ascii 1.0 alebo binary)</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_header.py" />
+      <source>{} is corrupt: its header line '{}' is not 'element &lt;name&gt; &lt;count&gt;'</source>
+      <translation>{} je poškodený: riadok hlavičky '{}' nie je v tvare 'element &lt;name&gt; &lt;count&gt;'</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_header.py" />
+      <source>{} is corrupt: its header line '{}' is not a property PLY knows</source>
+      <translation>{} je poškodený: riadok hlavičky '{}' nie je vlastnosť, ktorú PLY pozná</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_header.py" />
+      <source>{} is corrupt: its vertices have no x, y and z (their properties: {})</source>
+      <translation>{} je poškodený: jeho vrcholy nemajú x, y a z (ich vlastnosti: {})</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_header.py" />
+      <source>{} is corrupt: its header announces {:,} vertices and {:,} faces, which take at least {}, but the file holds {} after its header</source>
+      <translation>{} je poškodený: jeho hlavička ohlasuje {:,} vrcholov a {:,} trojuholníkov, ktoré zaberajú aspoň {}, ale súbor obsahuje za hlavičkou len {}</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_io.py" />
+      <source>{} is a folder, not a mesh file</source>
+      <translation>{} je priečinok, nie súbor siete</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_io.py" />
+      <source>Unsupported mesh format '{}': use one of {}</source>
+      <translation>Nepodporovaný formát siete '{}': použite jeden z formátov {}</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_io.py" />
+      <source>a point cloud</source>
+      <translation>mračno bodov</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_io.py" />
+      <source>empty, or not a mesh</source>
+      <translation>prázdny alebo nejde o sieť</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_io.py" />
+      <source>{} has no faces (it is {}); a triangle mesh (TIN) is needed</source>
+      <translation>{} nemá žiadne trojuholníky ({}); je potrebná trojuholníková sieť (TIN)</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_io.py" />
+      <source>{} is corrupt: faces refer to vertex {:,}; vertex numbers cannot be negative</source>
+      <translation>{} je poškodený: trojuholníky odkazujú na vrchol {:,}; čísla vrcholov nemôžu byť záporné</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_io.py" />
+      <source>{} is corrupt: faces refer to vertex {:,} (counting from 0), past the {:,} it holds</source>
+      <translation>{} je poškodený: trojuholníky odkazujú na vrchol {:,} (počítané od 0), za {:,} vrcholmi, ktoré obsahuje</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_io.py" />
+      <source>{} has {:,} vertices with NaN or infinite coordinates</source>
+      <translation>{} má {:,} vrcholov so súradnicami NaN alebo nekonečnými</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_io.py" />
+      <source>{} has coordinates up to {:.3g}: beyond ±{:.0e} the face areas overflow double precision. Are the units right? Scale the mesh first.</source>
+      <translation>{} má súradnice až do {:.3g}: za hranicou ±{:.0e} plochy trojuholníkov pretečú dvojitú presnosť. Sú jednotky správne? Najprv sieť preškálujte.</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_records.py" />
+      <source>{} is corrupt: line {:,} has a face with vertex number 0, but OBJ numbers vertices from 1 (the file was probably written counting from 0)</source>
+      <translation>{} je poškodený: riadok {:,} obsahuje trojuholník s vrcholom číslo 0, ale OBJ čísluje vrcholy od 1 (súbor bol pravdepodobne zapísaný s číslovaním od 0)</translation>
+    </message>
+    <message>
+      <location filename="../core/mesh_records.py" />
+      <source>{} is corrupt: it ends after {:,} of the {:,} faces its header announces</source>
+      <translation>{} je poškodený: končí po {:,} z {:,} trojuholníkov, ktoré ohlasuje jeho hlavička</translation>
+    </message>
+    <message>
       <location filename="../core/pointcloud.py" />
       <source>never classified</source>
-      <translation type="unfinished" />
+      <translation>nikdy neklasifikované</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>unclassified</source>
-      <translation type="unfinished" />
+      <translation>neklasifikované</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>ground</source>
-      <translation type="unfinished" />
+      <translation>terén</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>low vegetation</source>
-      <translation type="unfinished" />
+      <translation>nízka vegetácia</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>medium vegetation</source>
-      <translation type="unfinished" />
+      <translation>stredná vegetácia</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>high vegetation</source>
-      <translation type="unfinished" />
+      <translation>vysoká vegetácia</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>building</source>
-      <translation type="unfinished" />
+      <translation>budova</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>low point (noise)</source>
-      <translation type="unfinished" />
+      <translation>nízky bod (šum)</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>model key / reserved</source>
-      <translation type="unfinished" />
+      <translation>kľúčový bod modelu / rezervované</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>water</source>
-      <translation type="unfinished" />
+      <translation>voda</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>rail</source>
-      <translation type="unfinished" />
+      <translation>železnica</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>road surface</source>
-      <translation type="unfinished" />
+      <translation>povrch cesty</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>overlap / reserved</source>
-      <translation type="unfinished" />
+      <translation>prekryv / rezervované</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>wire guard</source>
-      <translation type="unfinished" />
+      <translation>ochranné lano</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>wire conductor</source>
-      <translation type="unfinished" />
+      <translation>vodič vedenia</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>transmission tower</source>
-      <translation type="unfinished" />
+      <translation>stožiar vedenia</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>wire connector</source>
-      <translation type="unfinished" />
+      <translation>spojka vedenia</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>bridge deck</source>
-      <translation type="unfinished" />
+      <translation>mostovka</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>high noise</source>
-      <translation type="unfinished" />
+      <translation>vysoký šum</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />
       <source>The file's header announces {0:,} points, but the file holds {1:,}: all {1:,} were read</source>
-      <translation type="unfinished" />
+      <translation>Hlavička súboru ohlasuje {0:,} bodov, ale súbor obsahuje {1:,}: načítali sa všetky ({1:,})</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>Point cloud file not found: {}</source>
+      <translation>Súbor mračna bodov sa nenašiel: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>{} is not a LAS or LAZ file (.las, .laz, .copc.laz)</source>
+      <translation>{} nie je súbor LAS ani LAZ (.las, .laz, .copc.laz)</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>Cannot read {}: it is not a valid LAS/LAZ file ({})</source>
+      <translation>{} sa nedá načítať: nie je to platný súbor LAS/LAZ ({})</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>The extent ({:.2f}, {:.2f}) – ({:.2f}, {:.2f}) misses the data of {}, which covers ({:.2f}, {:.2f}) – ({:.2f}, {:.2f})</source>
+      <translation>Rozsah ({:.2f}; {:.2f}) – ({:.2f}; {:.2f}) míňa údaje súboru {}, ktoré pokrývajú ({:.2f}; {:.2f}) – ({:.2f}; {:.2f})</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>{} is corrupt or truncated: reading failed after {:,} of {:,} points ({})</source>
+      <translation>{} je poškodený alebo neúplný: čítanie zlyhalo po {:,} z {:,} bodov ({})</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>no points at all</source>
+      <translation>žiadne body</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>{} has no point of class {}. It holds {}</source>
+      <translation>{} nemá žiadny bod triedy {}. Obsahuje: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>{} is truncated or its header is wrong: the header announces {:,} points</source>
+      <translation>{} je neúplný alebo má chybnú hlavičku: hlavička ohlasuje {:,} bodov</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>{} of {} bytes, but the file holds {:,} ({:,} bytes)</source>
+      <translation>{} po {} bajtoch, ale súbor ich obsahuje {:,} ({:,} bajtov)</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>{}, but a LAZ file of {:,} bytes holds {:,} at the most</source>
+      <translation>{}, ale súbor LAZ s veľkosťou {:,} bajtov ich obsahuje najviac {:,}</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>Point classes must be codes from 0 to 255, not {}</source>
+      <translation>Triedy bodov musia byť kódy od 0 do 255, nie {}</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>Triangulating {} ({:,} points)</source>
+      <translation>Triangulácia {} ({:,} bodov)</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>{} is truncated: it holds {:,} of the {:,} points its header announces</source>
+      <translation>{} je neúplný: obsahuje {:,} z {:,} bodov, ktoré ohlasuje jeho hlavička</translation>
+    </message>
+    <message>
+      <location filename="../core/pointcloud.py" />
+      <source>None of the {:,} points of class {} in {} lies inside the extent</source>
+      <translation>Žiadny z {:,} bodov triedy {} v {} neleží vnútri rozsahu</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>The figure can be written as PNG or SVG, not '{}'</source>
+      <translation>Obrázok sa dá zapísať ako PNG alebo SVG, nie '{}'</translation>
+    </message>
+    <message>
+      <location filename="../core/resources.py" />
+      <source>{} needs about {:.1f} GiB of memory, but only {:.1f} GiB is available. Decimate the mesh first, clip it to a smaller extent, or close other programs.</source>
+      <translation>{} potrebuje asi {:.1f} GiB pamäte, ale k dispozícii je len {:.1f} GiB. Najprv sieť decimujte, orežte ju na menší rozsah alebo zatvorte iné programy.</translation>
+    </message>
+    <message>
+      <location filename="../core/strip.py" />
+      <source>The angle across a strip needs a 2.5D terrain (one face above each position)</source>
+      <translation>Uhol cez pás vyžaduje 2.5D terén (nad každou polohou jeden trojuholník)</translation>
+    </message>
+    <message>
+      <location filename="../core/tile_dask.py" />
+      <source>Running on a Dask cluster needs the Python package 'distributed' ({}); install it as the plugin's other libraries, or leave the scheduler empty</source>
+      <translation>Beh na klastri Dask vyžaduje balík Pythonu 'distributed' ({}); nainštalujte ho rovnako ako ostatné knižnice zásuvného modulu, alebo nechajte plánovač prázdny</translation>
+    </message>
+    <message>
+      <location filename="../core/tile_dask.py" />
+      <source>No Dask scheduler answers at {}: {}</source>
+      <translation>Na adrese {} neodpovedá žiadny plánovač Dask: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/tile_layout.py" />
+      <source>The folder {} holds no LAS or LAZ file</source>
+      <translation>Priečinok {} neobsahuje žiadny súbor LAS ani LAZ</translation>
+    </message>
+    <message>
+      <location filename="../core/tile_layout.py" />
+      <source>Tile not found: {}</source>
+      <translation>Dlaždica sa nenašla: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/tile_layout.py" />
+      <source>Cannot read the header of {}: {}</source>
+      <translation>Hlavičku súboru {} nemožno načítať: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/tile_layout.py" />
+      <source>{} is not a virtual point cloud (a STAC JSON with features): {}</source>
+      <translation>{} nie je virtuálne mračno bodov (STAC JSON s prvkami): {}</translation>
+    </message>
+    <message>
+      <location filename="../core/tile_layout.py" />
+      <source>A feature of {} has no data asset: {}</source>
+      <translation>Prvok v {} nemá dátový súbor (asset data): {}</translation>
+    </message>
+    <message>
+      <location filename="../core/tile_layout.py" />
+      <source>No tile was given: a folder of LAS/LAZ tiles, a list of files or a .vpc</source>
+      <translation>Nebola zadaná žiadna dlaždica: priečinok s dlaždicami LAS/LAZ, zoznam súborov alebo .vpc</translation>
+    </message>
+    <message>
+      <location filename="../core/tile_layout.py" />
+      <source>Tile names must be unique; these appear more than once: {}</source>
+      <translation>Názvy dlaždíc musia byť jedinečné; tieto sa vyskytujú viackrát: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/tile_layout.py" />
+      <source>Tiles {} and {} cover the same ground: a tiled run needs tiles that meet edge to edge (remove duplicates or buffered copies)</source>
+      <translation>Dlaždice {} a {} pokrývajú to isté územie: spracovanie po dlaždiciach potrebuje dlaždice, ktoré na seba presne nadväzujú okrajmi (odstráňte duplikáty alebo kópie s presahom)</translation>
+    </message>
+    <message>
+      <location filename="../core/tile_layout.py" />
+      <source>The tiles are not all in one CRS ({}): reproject them to one first</source>
+      <translation>Dlaždice nie sú všetky v jednom SRS ({}): najprv ich transformujte do jedného</translation>
     </message>
     <message>
       <location filename="../core/tiled_decimate.py" />
       <source>the single pass was asked for</source>
-      <translation type="unfinished" />
+      <translation>bol požadovaný jeden prechod</translation>
     </message>
     <message>
       <location filename="../core/tiled_decimate.py" />
       <source>tiles keep their cuts as preserved boundary, and the boundary is not preserved</source>
-      <translation type="unfinished" />
+      <translation>dlaždice zachovávajú svoje rezy ako zachovaný okraj, a okraj sa nezachováva</translation>
     </message>
     <message>
       <location filename="../core/tiled_decimate.py" />
       <source>the first level keeps {:.0%} of the faces, too many for tiles to pay</source>
-      <translation type="unfinished" />
+      <translation>prvá úroveň ponecháva {:.0%} trojuholníkov, príliš veľa na to, aby sa dlaždice oplatili</translation>
     </message>
     <message>
       <location filename="../core/tiled_decimate.py" />
       <source>tiles were asked for</source>
-      <translation type="unfinished" />
+      <translation>boli požadované dlaždice</translation>
     </message>
     <message>
       <location filename="../core/tiled_decimate.py" />
       <source>the whole mesh fits in memory</source>
-      <translation type="unfinished" />
+      <translation>celá sieť sa zmestí do pamäte</translation>
     </message>
     <message>
       <location filename="../core/tiled_decimate.py" />
       <source>the whole mesh would need about {:.1f} GiB in MeshLab, but only {:.1f} GiB is available</source>
-      <translation type="unfinished" />
+      <translation>celá sieť by v MeshLabe potrebovala asi {:.1f} GiB, ale k dispozícii je len {:.1f} GiB</translation>
     </message>
     <message>
       <location filename="../core/tiled_decimate.py" />
       <source>{} tiles ({:,} vertices on the cuts), {} at once</source>
-      <translation type="unfinished" />
+      <translation>Počet dlaždíc: {} ({:,} vrcholov na rezoch), súčasne {}</translation>
     </message>
     <message>
       <location filename="../core/tiled_decimate.py" />
       <source>Tiles decimated and joined into {:,} faces in {:.0f} s</source>
-      <translation type="unfinished" />
+      <translation>Dlaždice sa zdecimovali a spojili do {:,} trojuholníkov za {:.0f} s</translation>
     </message>
     <message>
       <location filename="../core/triangulate.py" />
       <source>Triangulated on two cores (the western part of the points in a second Python process)</source>
-      <translation type="unfinished" />
+      <translation>Triangulované na dvoch jadrách (západná časť bodov v druhom procese Pythonu)</translation>
     </message>
     <message>
       <location filename="../core/triangulate.py" />
       <source>{:,} points; {:,} duplicate XY points merged</source>
-      <translation type="unfinished" />
+      <translation>{:,} bodov; zlúčených duplicitných bodov XY: {:,}</translation>
     </message>
     <message>
       <location filename="../core/triangulate.py" />
       <source>TIN: {:,} vertices, {:,} faces</source>
-      <translation type="unfinished" />
+      <translation>TIN: {:,} vrcholov, {:,} trojuholníkov</translation>
     </message>
     <message>
       <location filename="../core/triangulate.py" />
       <source>Peeled {:,} slivers and long triangles from the hull (plan circumradius over {:.3g}, {:g} median edge lengths)</source>
-      <translation type="unfinished" />
+      <translation>Z obalu sa odlúpilo {:,} úzkych a dlhých trojuholníkov (polomer opísanej kružnice v pôdoryse nad {:.3g}, {:g} mediánov dĺžky hrany)</translation>
     </message>
     <message>
       <location filename="../core/triangulate.py" />
       <source>Removed {:,} faces with an edge over the maximum length</source>
-      <translation type="unfinished" />
+      <translation>Odstránených trojuholníkov s hranou dlhšou ako maximálna dĺžka: {:,}</translation>
     </message>
     <message>
       <location filename="../core/triangulate.py" />
       <source>Dropped {:,} vertices left without a face</source>
-      <translation type="unfinished" />
+      <translation>Vypustených vrcholov, ktoré zostali bez trojuholníka: {:,}</translation>
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>Unknown duplicate rule '{}': use one of {}</source>
+      <translation>Neznáme pravidlo pre duplicity '{}': použite jedno z pravidiel {}</translation>
     </message>
     <message>
       <location filename="../core/triangulate.py" />
       <source>Triangulated in one process: the split over two cores failed ({})</source>
-      <translation type="unfinished" />
+      <translation>Triangulované v jednom procese: rozdelenie na dve jadrá zlyhalo ({})</translation>
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>Points must be an (n, 3) array of X, Y, Z, not of shape {}</source>
+      <translation>Body musia byť pole (n, 3) súradníc X, Y, Z, nie tvaru {}</translation>
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>{:,} points have NaN or infinite coordinates</source>
+      <translation>{:,} bodov má súradnice NaN alebo nekonečné</translation>
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>The maximum edge length must be 0 (off) or positive, not {}</source>
+      <translation>Maximálna dĺžka hrany musí byť 0 (vypnuté) alebo kladná, nie {}</translation>
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>A TIN needs at least 3 points at distinct XY positions; there are {}</source>
+      <translation>TIN potrebuje aspoň 3 body s rôznymi polohami XY; je ich {}</translation>
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>All {:,} points lie on one line in XY: they form no triangle</source>
+      <translation>Všetky body ({:,}) ležia v XY na jednej priamke: netvoria žiadny trojuholník</translation>
+    </message>
+    <message>
+      <location filename="../core/triangulate.py" />
+      <source>Every triangle has an edge longer than {:g}: raise the maximum edge length</source>
+      <translation>Každý trojuholník má hranu dlhšiu ako {:g}: zvýšte maximálnu dĺžku hrany</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />

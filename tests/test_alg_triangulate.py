@@ -80,7 +80,7 @@ def test_many_points_are_triangulated_on_two_cores(provider, survey, tmp_path, m
         outputs[threshold] = read_mesh(
             run({"INPUT": path, "OUTPUT": str(tmp_path / f"tin{threshold}.ply")}, feedback=Recorder())["OUTPUT"]
         )
-        assert (triangulate_module.TWO_CORES in messages) == (threshold == 0)
+        assert (str(triangulate_module.TWO_CORES) in messages) == (threshold == 0)
         messages.clear()
     (split_vertices, split_faces), (one_vertices, one_faces) = outputs[0], outputs[10**9]
     assert len(split_faces) == len(one_faces)

@@ -1,0 +1,105 @@
+"""What the user reads in another locale: tr_format's numbers in QLocale's separators, core's Messages translated,
+and a run's log in Slovak."""
+
+import pytest
+
+from tests import synthetic
+from tin_edge_detection.core.i18n import Message
+
+SLOVAK = ("Slovak", "Slovakia")
+ENGLISH = ("English", "UnitedStates")
+
+
+@pytest.fixture
+def default_locale(qgis_processing):
+    """Sets QLocale's default (language, country) for the test, as QGIS does from its locale setting."""
+    from qgis.PyQt.QtCore import QLocale
+
+    saved = QLocale()
+
+    def use(language, country):
+        QLocale.setDefault(QLocale(getattr(QLocale.Language, language), getattr(QLocale.Country, country)))
+        return QLocale()
+
+    yield use
+    QLocale.setDefault(saved)
+
+
+def test_slovak_numbers_take_qlocales_separators(default_locale):
+    from tin_edge_detection.algorithms.i18n import number_list, tr_format
+
+    locale = default_locale(*SLOVAK)
+    group = locale.groupSeparator()
+    assert group not in (",", ".") and locale.decimalPoint() == ","
+    assert tr_format("{:,} faces", 1234567) == f"1{group}234{group}567 faces"
+    assert tr_format("{:.2f}°", 0.25) == "0,25°"
+    assert (
+        tr_format("{:,.1f} m, {:.1%}, {:g}, {}", 12345.678, 0.256, 1e-7, 0.5) == f"12{group}345,7 m, 25,6%, 1e-07, 0,5"
+    )
+    assert tr_format("{} s, {:d}", 1234, 1234) == "1234 s, 1234"  # grouped only where the spec has ','
+    assert number_list([1000, 20]) == f"1{group}000, 20"
+
+
+def test_english_numbers_are_pythons(default_locale):
+    from tin_edge_detection.algorithms.i18n import tr_format
+
+    default_locale(*ENGLISH)
+    assert tr_format("{:,} faces", 1234567) == "1,234,567 faces"
+    assert tr_format("{:.2f}°", 0.25) == "0.25°"
+    values = (12345.678, 0.256, 1e-7, 0.5, 3.0, 12345, 255, "text", True)
+    template = "{:,.1f} m, {:.1%}, {:g}, {}, {:+.1f}, {:>8,}, {:#x}, {:>6}, {}"
+    assert tr_format(template, *values) == template.format(*values)
+
+
+def test_a_message_inside_a_message_is_localised_too(default_locale):
+    from tin_edge_detection.algorithms.i18n import localise
+
+    group = default_locale(*SLOVAK).groupSeparator()
+    inner = Message("{:,} bytes", 4096)
+    assert localise(Message("{} of {:.1f} GiB", inner, 1.5)) == f"4{group}096 bytes of 1,5 GiB"
+    assert str(Message("{} of {:.1f} GiB", inner, 1.5)) == "4,096 bytes of 1.5 GiB"
+
+
+def test_core_lines_are_translated_with_slovak_numbers(default_locale, slovak):
+    from tin_edge_detection.algorithms.i18n import localise
+    from tin_edge_detection.core.cleaning import CleanReport
+
+    report = CleanReport(12345, 24000, 5, 6, 7, 8, 12332, 23987)
+    group = default_locale(*SLOVAK).groupSeparator()
+    lines = [localise(line) for line in report.lines()]
+    assert lines[0] == f"Sieť pred čistením: 12{group}345 vrcholov, 24{group}000 trojuholníkov"
+    assert lines[-1] == f"Sieť po čistení: 12{group}332 vrcholov, 23{group}987 trojuholníkov"
+
+
+def test_core_lines_stay_english_without_the_translation(default_locale):
+    from tin_edge_detection.algorithms.i18n import localise
+    from tin_edge_detection.core.cleaning import CleanReport
+
+    default_locale(*ENGLISH)
+    report = CleanReport(12345, 24000, 5, 6, 7, 8, 12332, 23987)
+    assert localise(report.lines()[0]) == "Mesh before cleaning: 12,345 vertices, 24,000 faces"
+
+
+def test_a_slovak_run_logs_core_lines_in_slovak(provider, default_locale, slovak, tmp_path):
+    import processing
+    from qgis.core import QgsCoordinateReferenceSystem, QgsProcessingFeedback
+
+    from tin_edge_detection.core.mesh_io import write_ply
+
+    vertices, faces = synthetic.terrace_quarry_terrain(size=200.0, spacing=2.0)
+    path = str(tmp_path / "terrain.ply")
+    write_ply(path, vertices + [450000.0, 5400000.0, 0.0], faces, QgsCoordinateReferenceSystem("EPSG:32632").toWkt())
+    messages = []
+
+    class Recorder(QgsProcessingFeedback):
+        def pushInfo(self, text):  # noqa: N802 (QGIS API name)
+            messages.append(text)
+
+    group = default_locale(*SLOVAK).groupSeparator()
+    params = {"INPUT": path, "THRESHOLD": 30.0, "EDGES": str(tmp_path / "edges.gpkg")}
+    result = processing.run("tinedges:detectedges", params, feedback=Recorder())
+    n = f"{len(vertices):,}".replace(",", group)
+    m = f"{len(faces):,}".replace(",", group)
+    assert len(vertices) >= 1000 and f"Sieť pred čistením: {n} vrcholov, {m} trojuholníkov" in messages
+    percent = f"{result['SELECTED_PERCENT']:.2f}".replace(".", ",")
+    assert any(line.endswith(f"({percent} %)") for line in messages), messages

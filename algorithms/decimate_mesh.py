@@ -406,7 +406,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
     def _first_engine(self, method):
         """How the first level was made, for the level table."""
         if method == TILED_FAST:
-            return self.tr("{} {} in tiles, then MeshLab QECD").format(ENGINE, engine_version())
+            return tr_format("{} {} in tiles, then MeshLab QECD", ENGINE, engine_version())
         return (
             self.tr("MeshLab QECD in tiles, then over the joined mesh") if method == TILED else self.tr("MeshLab QECD")
         )

@@ -2144,18 +2144,28 @@
     </message>
     <message>
       <location filename="../core/tiled_decimate.py" />
-      <source>the whole mesh fits in memory</source>
-      <translation>celá sieť sa zmestí do pamäte</translation>
-    </message>
-    <message>
-      <location filename="../core/tiled_decimate.py" />
       <source>the whole mesh would need about {:.1f} GiB in MeshLab, but only {:.1f} GiB is available</source>
       <translation>celá sieť by v MeshLabe potrebovala asi {:.1f} GiB, ale k dispozícii je len {:.1f} GiB</translation>
     </message>
     <message>
       <location filename="../core/tiled_decimate.py" />
+      <source>from {:,} faces on, tiles with a fast first reduction take a fraction of a single pass's time and memory (a single pass would need about {:.1f} GiB)</source>
+      <translation>od {:,} trojuholníkov vyššie potrebujú dlaždice s rýchlou prvou redukciou len zlomok času a pamäte jedného prechodu (jeden prechod by potreboval asi {:.1f} GiB)</translation>
+    </message>
+    <message>
+      <location filename="../core/tiled_decimate.py" />
+      <source>the whole mesh fits in memory</source>
+      <translation>celá sieť sa zmestí do pamäte</translation>
+    </message>
+    <message>
+      <location filename="../core/tiled_decimate.py" />
       <source>{} tiles ({:,} vertices on the cuts), {} at once</source>
       <translation>Počet dlaždíc: {} ({:,} vrcholov na rezoch), súčasne {}</translation>
+    </message>
+    <message>
+      <location filename="../core/tiled_decimate.py" />
+      <source>Each tile first reduced by {} {} to {:g} times its target, then by MeshLab's QECD to {:g} times its share of {:,} faces</source>
+      <translation>Každá dlaždica sa najprv zmenší pomocou {} {} na {:g}-násobok svojho cieľa, potom pomocou QECD MeshLabu na {:g}-násobok svojho podielu z {:,} trojuholníkov</translation>
     </message>
     <message>
       <location filename="../core/tiled_decimate.py" />

@@ -20,7 +20,7 @@ NUMBER_SPEC = re.compile(
     r"(?P<align>(?:.?[<>^])?)(?P<sign>[+ -]?)(?P<width>[1-9]\d*)?(?P<group>,?)"
     r"(?:\.(?P<precision>\d+))?(?P<type>[dnfFeEgG%]?)\Z"
 )
-FLOAT_FORMATS = {"f": "f", "F": "f", "e": "e", "E": "e", "g": "g", "G": "g", "%": "f", "": "g"}
+FLOAT_FORMATS = {"f": "f", "F": "f", "e": "e", "E": "e", "g": "g", "G": "g", "n": "g", "%": "f", "": "g"}
 
 
 def tr(text):
@@ -36,8 +36,9 @@ class LocaleFormatter(string.Formatter):
             return format(localise(value), format_spec)
         spec = NUMBER_SPEC.match(format_spec)
         number = isinstance(value, numbers.Real) and not isinstance(value, bool)
-        if not number or spec is None or not math.isfinite(value):
-            return super().format_field(value, format_spec)
+        integral = isinstance(value, numbers.Integral)
+        if not number or spec is None or not math.isfinite(value) or (spec["type"] == "d" and not integral):
+            return super().format_field(value, format_spec)  # Python's text, or its error for 'd' on a float
         text = _locale_number(value, spec["type"], spec["precision"], bool(spec["group"]))
         if spec["sign"] in ("+", " ") and not text.startswith(QLocale().negativeSign()):
             text = (QLocale().positiveSign() if spec["sign"] == "+" else " ") + text

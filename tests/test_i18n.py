@@ -46,9 +46,11 @@ def test_english_numbers_are_pythons(default_locale):
     default_locale(*ENGLISH)
     assert tr_format("{:,} faces", 1234567) == "1,234,567 faces"
     assert tr_format("{:.2f}°", 0.25) == "0.25°"
-    values = (12345.678, 0.256, 1e-7, 0.5, 3.0, 12345, 255, "text", True)
-    template = "{:,.1f} m, {:.1%}, {:g}, {}, {:+.1f}, {:>8,}, {:#x}, {:>6}, {}"
+    values = (12345.678, 0.256, 1e-7, 0.5, 3.0, 12345, 255, "text", True, 2.5e-5, 7)
+    template = "{:,.1f} m, {:.1%}, {:g}, {}, {:+.1f}, {:>8,}, {:#x}, {:>6}, {}, {:.3E}, {:n}"
     assert tr_format(template, *values) == template.format(*values)
+    with pytest.raises(ValueError):
+        tr_format("{:d}", 1.5)  # as str.format
 
 
 def test_a_message_inside_a_message_is_localised_too(default_locale):

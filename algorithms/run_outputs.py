@@ -326,5 +326,5 @@ def copy_layer(source, layer, destination):
         destination, source, options=["-update", "-overwrite", "-gt", "unlimited", "-nln", layer, layer]
     )
     if copied is None:
-        raise MeshError(f"Could not add the layer {layer} to {destination}: {gdal.GetLastErrorMsg()}")
+        raise MeshError(tr_format("Could not add the layer {} to {}: {}", layer, destination, gdal.GetLastErrorMsg()))
     copied = None

@@ -64,15 +64,18 @@ def transform_xyz(xyz, source_crs, target_crs, context):
     coords = np.frombuffer(wkb, dtype="<f8", offset=9).reshape(-1, 3)
     if not np.isfinite(coords).all():
         raise QgsProcessingException(
-            f"The mesh cannot be transformed from {source_crs.authid()} to {target_crs.authid()}: "
-            "some coordinates fall outside the target CRS."
+            tr_format(
+                "The mesh cannot be transformed from {} to {}: some coordinates fall outside the target CRS.",
+                source_crs.authid(),
+                target_crs.authid(),
+            )
         )
     return coords.copy()
 
 
 def _add(sink, features):
     if not sink.addFeatures(features, QgsFeatureSink.Flag.FastInsert):
-        raise QgsProcessingException(f"Could not write features: {sink.lastError()}")
+        raise QgsProcessingException(tr_format("Could not write features: {}", sink.lastError()))
 
 
 def write_features(sink, fields, wkbs, attributes, feedback, progress_range=(0.0, 100.0)):

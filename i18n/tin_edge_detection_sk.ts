@@ -1162,6 +1162,11 @@
       <translation>Tabuľku nemožno zapísať: {}</translation>
     </message>
     <message>
+      <location filename="../algorithms/run_outputs.py" />
+      <source>Could not add the layer {} to {}: {}</source>
+      <translation>Vrstvu {} sa nepodarilo pridať do {}: {}</translation>
+    </message>
+    <message>
       <location filename="../algorithms/sinks.py" />
       <source>The results are in the mesh's CRS, {}: the project's is {}.</source>
       <translation>Výsledky sú v SRS siete, {}: SRS projektu je {}.</translation>
@@ -1180,6 +1185,16 @@
       <location filename="../algorithms/sinks.py" />
       <source>Neither the mesh nor the project has a projected CRS; the outputs have none.</source>
       <translation>Sieť ani projekt nemajú projektovaný SRS; výstupy nebudú mať žiadny.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/sinks.py" />
+      <source>The mesh cannot be transformed from {} to {}: some coordinates fall outside the target CRS.</source>
+      <translation>Sieť nemožno transformovať z {} do {}: niektoré súradnice ležia mimo cieľového SRS.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/sinks.py" />
+      <source>Could not write features: {}</source>
+      <translation>Prvky sa nepodarilo zapísať: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/styles.py" />

@@ -50,9 +50,9 @@ class LocaleFormatter(string.Formatter):
 def _locale_number(value, kind="", precision=None, group=False):
     """value in QLocale(): an int as digits, a float by kind ('f', 'e', 'g', '%' as in Python's format specs)
     to `precision` (Python's defaults when None), with group separators when `group`."""
-    locale = QLocale()
-    if not group:
-        locale.setNumberOptions(locale.numberOptions() | QLocale.NumberOption.OmitGroupSeparator)
+    locale, omit = QLocale(), QLocale.NumberOption.OmitGroupSeparator
+    # as the spec says, whatever the locale's own option (the C locale omits them)
+    locale.setNumberOptions(locale.numberOptions() & ~omit if group else locale.numberOptions() | omit)
     if isinstance(value, numbers.Integral) and kind in ("", "d", "n"):
         return locale.toString(int(value))
     digits = QLocale.FloatingPointPrecisionOption.FloatingPointShortest if kind == "" else 6

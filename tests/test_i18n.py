@@ -40,10 +40,11 @@ def test_slovak_numbers_take_qlocales_separators(default_locale):
     assert number_list([1000, 20]) == f"1{group}000, 20"
 
 
-def test_english_numbers_are_pythons(default_locale):
+@pytest.mark.parametrize("language, country", [ENGLISH, ("C", "AnyCountry")])
+def test_english_numbers_are_pythons(default_locale, language, country):
     from tin_edge_detection.algorithms.i18n import tr_format
 
-    default_locale(*ENGLISH)
+    default_locale(language, country)
     assert tr_format("{:,} faces", 1234567) == "1,234,567 faces"
     assert tr_format("{:.2f}°", 0.25) == "0.25°"
     values = (12345.678, 0.256, 1e-7, 0.5, 3.0, 12345, 255, "text", True, 2.5e-5, 7)

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from typing import Callable, List, Optional, Sequence
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
+from .i18n import Message
 from .tile_job import TASK, TileParams, read_figures
 from .tile_layout import Tile, halo_box, region_bounds, sources
 from .tile_manifest import Manifest, input_signature
@@ -173,9 +174,7 @@ def run_region(
         raise
     pool.close()
     if failures:
-        raise TilesFailed(
-            f"{len(failures)} of {len(tiles)} tiles failed; nothing was merged. "
-            + "; ".join(f"{name}: {error}" for name, error in sorted(failures.items()))
-        )
+        each = "; ".join(f"{name}: {error}" for name, error in sorted(failures.items()))
+        raise TilesFailed(Message("{} of {} tiles failed; nothing was merged. {}", len(failures), len(tiles), each))
     order = {tile.name: number for number, tile in enumerate(tiles)}
     return sorted(outcomes, key=lambda outcome: order[outcome.name])

@@ -2138,6 +2138,11 @@
       <translation>Dlaždice nie sú všetky v jednom SRS ({}): najprv ich transformujte do jedného</translation>
     </message>
     <message>
+      <location filename="../core/tile_run.py" />
+      <source>{} of {} tiles failed; nothing was merged. {}</source>
+      <translation>Zlyhalo {} z {} dlaždíc; nič sa nespojilo. {}</translation>
+    </message>
+    <message>
       <location filename="../core/tiled_decimate.py" />
       <source>the single pass was asked for</source>
       <translation>bol požadovaný jeden prechod</translation>

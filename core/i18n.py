@@ -40,8 +40,3 @@ class Message:
 
 
 Text = Union[str, Message]  # what core hands the algorithms to show: a tr_noop string or a Message
-
-
-def as_message(text: Text) -> Message:
-    """text as a Message: a plain string becomes one without arguments."""
-    return text if isinstance(text, Message) else Message(text)

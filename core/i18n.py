@@ -35,8 +35,5 @@ class Message:
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Message) and (self.template, self.args) == (other.template, other.args)
 
-    def __hash__(self) -> int:
-        return hash((self.template, self.args))
-
 
 Text = Union[str, Message]  # what core hands the algorithms to show: a tr_noop string or a Message

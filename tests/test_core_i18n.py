@@ -16,7 +16,7 @@ from tin_edge_detection.core.hierarchy import Persistence
 from tin_edge_detection.core.i18n import Message
 from tin_edge_detection.core.levels import Level, parse_levels
 from tin_edge_detection.core.pointcloud import ClassPoints
-from tin_edge_detection.core.tiled_decimate import choose_method
+from tin_edge_detection.core.tiled_decimate import AUTOMATIC_TILES_FACES, choose_method
 from tin_edge_detection.core.triangulate import TWO_CORES, Tin
 
 
@@ -32,13 +32,14 @@ def every_log_line():
     tin = Tin(np.zeros((3, 3)), np.zeros((1, 3), int), 9, 1, 2, 3, TWO_CORES, 4, 5.0)
     persistence = Persistence(np.array([1, 2]), np.array([1.0, 0.5, 0.25]), np.array([1.0, 0.1, 0.01]))
     reasons = [
-        choose_method(10**7, [Level(faces=10**6)], options, requested, available)[1]
-        for requested, options, available in (
-            ("single", QecdOptions(), None),
-            ("tiled", QecdOptions(preserve_boundary=False), None),
-            ("tiled", QecdOptions(), None),
-            ("automatic", QecdOptions(), 10 * 2**30),
-            ("automatic", QecdOptions(), 2**30),
+        choose_method(faces, [Level(faces=10**6)], options, requested, available)[1]
+        for faces, requested, options, available in (
+            (10**7, "single", QecdOptions(), None),
+            (10**7, "tiled", QecdOptions(preserve_boundary=False), None),
+            (10**7, "tiled", QecdOptions(), None),
+            (AUTOMATIC_TILES_FACES - 1, "automatic", QecdOptions(), 64 * 2**30),
+            (AUTOMATIC_TILES_FACES, "automatic", QecdOptions(), 64 * 2**30),
+            (10**7, "automatic", QecdOptions(), 2**30),
         )
     ] + [choose_method(10**7, [Level(share=0.5)], QecdOptions(), "tiled", None)[1]]
     return [
@@ -70,8 +71,9 @@ def test_every_log_line_is_marked_and_translated_into_slovak():
     marked = script.collect()
     slovak = script.read_translations(os.path.join(ROOT, "i18n", "tin_edge_detection_sk.ts"))
     lines = every_log_line()
-    assert len(lines) == 4 + 6 + 2 + 1 + 6
+    assert len(lines) == 4 + 6 + 2 + 1 + 7
     assert all(isinstance(line, Message) for line in lines)
+    assert len({line.template for line in lines[-7:]}) == 7  # each reason of choose_method
     templates = {line.template for line in lines}
     assert templates <= set(marked)
     assert templates <= set(slovak)

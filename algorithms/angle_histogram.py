@@ -35,7 +35,7 @@ from .base import (
     run_core,
     tr_noop,
 )
-from .i18n import error_text, format_number, tr_format
+from .i18n import error_text, format_number, language, localise, tr_format
 from .parameters import MeshListInput
 from .suggestions import METHODS, add_method_input, chosen_method, method_help, method_label, parameter_label
 
@@ -299,9 +299,10 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         results = self._write_tables(outputs, parameters, levels)
         settings = self._report_settings(levels, bin_width, threshold, method, mad_k, top_percent)
         try:
-            write_html(outputs.file(html_path), levels, method, settings, method_help(), [self.row_limit_note()])
+            notes = [self.row_limit_note()]
+            write_html(outputs.file(html_path), levels, method, settings, method_help(), notes, localise, language())
             if image_path:
-                write_image(outputs.file(image_path), levels, method)
+                write_image(outputs.file(image_path), levels, method, localise)
         except (OSError, MeshError) as exc:
             raise QgsProcessingException(tr_format("Cannot write the report: {}", error_text(exc))) from exc
         results[self.OUTPUT_HTML] = html_path

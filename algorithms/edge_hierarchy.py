@@ -34,7 +34,7 @@ from .base import (
     run_core,
 )
 from .decimate_mesh import add_decimation_parameter, level_files_in, load_levels
-from .i18n import localise, tr_format
+from .i18n import language, localise, tr_format
 from .parameters import PointCloudInput, add_mesh_input
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle, MeshLayerStyle
@@ -259,6 +259,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                 method,
                 self._report_settings(threshold, method, kind),
                 method_help(),
+                show=localise,
+                language=language(),
             )
             results[self.REPORT] = report_path
         LevelStyle.attach(context, edges_id, {n: level_colour(n, len(measured)) for n in range(1, len(measured) + 1)})

@@ -87,6 +87,11 @@ def error_text(exc):
     return localise(exc.args[0]) if len(exc.args) == 1 and isinstance(exc.args[0], (str, Message)) else str(exc)
 
 
+def language():
+    """The user's language as HTML's lang attribute names it (BCP 47, e.g. 'sk-SK'): QLocale(), as the numbers."""
+    return QLocale().bcp47Name()
+
+
 def localise(text: Text):
     """What core hands over to show (a tr_noop string or a Message), translated and formatted."""
     if isinstance(text, Message):

@@ -3,6 +3,10 @@
 Figures are built with matplotlib's object API (matplotlib.figure.Figure),
 which renders through Agg/SVG canvases without pyplot: inside QGIS no GUI
 backend is touched and no other plugin's backend choice is changed.
+
+Every text the reader sees, numbers too, is made with `show`: it turns a tr_noop string or a
+core.i18n.Message into the reader's text. The default, str, gives English; the algorithms pass
+algorithms.i18n.localise, which translates and writes the numbers in the user's locale.
 """
 
 import html
@@ -16,14 +20,15 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.legend_handler import HandlerTuple
 from matplotlib.lines import Line2D
-from matplotlib.text import Text
+from matplotlib.text import Text as FigureText
+from matplotlib.ticker import Formatter
 from matplotlib.transforms import blended_transform_factory
 
 from .errors import MeshError
 from .files import atomic_output
 from .hierarchy import level_colour
 from .histogram import SUGGESTION_METHODS
-from .i18n import Message
+from .i18n import Message, tr_noop
 
 IMAGE_FORMATS = (".png", ".svg")
 BAR_COLOUR = "#9ecae1"
@@ -37,13 +42,51 @@ PANEL_SIZE = (7.2, 4.0)  # inches
 
 def plain_text(figure):
     """Every text of the figure shown as written: a file name such as 'dollar $\\foo$.ply' is no mathtext."""
-    for text in figure.findobj(Text):
+    for text in figure.findobj(FigureText):
         text.set_parse_math(False)
     return figure
 
 
+def shown_number(show, value, spec):
+    """format(value, spec) as `show` writes numbers; a bare number is nothing to translate, so no literal template."""
+    template = "{:" + spec + "}"
+    return show(Message(template, value))
+
+
+def degrees(show, value, spec):
+    return shown_number(show, value, spec) + "°"
+
+
+class TickLabels(Formatter):
+    """Tick labels with as many decimals as the ticks need (0, 2.5, 5.0 → 0.0, 2.5, 5.0), written by `show`."""
+
+    def __init__(self, show):
+        self.show = show
+
+    def __call__(self, x, pos=None):
+        ticks = np.asarray(self.locs if len(self.locs) else [x], dtype=float)
+        decimals = next((d for d in range(6) if np.allclose(ticks, np.round(ticks, d), rtol=0, atol=1e-9)), 6)
+        return shown_number(self.show, x, f".{decimals}f")
+
+
+def show_ticks(show, *axes):
+    for ax in axes:
+        ax.xaxis.set_major_formatter(TickLabels(show))
+        ax.yaxis.set_major_formatter(TickLabels(show))
+
+
 def level_label(number, level):
-    return f"Level {number} — {level.name}"
+    return Message("Level {} — {}", number, level.name)
+
+
+def suggestion_label(show, level, name):
+    """The method's name with the level's parameters, e.g. 'median + 3·1.4826·MAD', written by `show`."""
+    template = show(SUGGESTION_METHODS[name].parameter_label)
+    return template.format(k=shown_number(show, level.mad_k, "g"), p=shown_number(show, level.top_percent, "g"))
+
+
+def default_mark(label, is_default):
+    return Message("{} (default)", label) if is_default else label
 
 
 def x_limit(levels):
@@ -57,9 +100,9 @@ def x_limit(levels):
     return float(min(180.0, step * math.ceil(reach * 1.08 / step)))
 
 
-def draw_level(ax, number, level, method, x_max, fontsize=9):
+def draw_level(ax, number, level, method, x_max, show=str, fontsize=9):
     """Relative-frequency bars, the CDF on a twin axis, the threshold dashed black, every suggestion marked."""
-    handles = _draw_histogram(ax, level, x_max, fontsize)
+    handles = _draw_histogram(ax, level, x_max, show, fontsize)
     ax.axvline(level.threshold, color="black", linestyle="--", linewidth=1.5, zorder=4, gid="threshold")
     handles.append(
         Line2D(
@@ -68,19 +111,22 @@ def draw_level(ax, number, level, method, x_max, fontsize=9):
             color="black",
             linestyle="--",
             linewidth=1.5,
-            label=f"Threshold {level.threshold:.4g}° ({level.percent_above:.2f} % above)",
+            label=show(Message("Threshold {:.4g}° ({:.2f} % above)", level.threshold, level.percent_above)),
         )
     )
-    handles += _draw_suggestions(ax, level, method)
+    handles += _draw_suggestions(ax, level, method, show)
     ax.legend(handles=handles, loc="center right", fontsize=fontsize - 1.5, framealpha=0.92, edgecolor="#cccccc")
+    title = Message(
+        "{}: {:,} interior edges, {:,} faces", level_label(number, level), level.interior_edges, level.faces
+    )
     ax.set_title(
-        f"{level_label(number, level)}: {level.interior_edges:,} interior edges, {level.faces:,} faces",
+        show(title),
         fontsize=fontsize + 0.5,
         loc="left",
     )
 
 
-def _draw_histogram(ax, level, x_max, fontsize):
+def _draw_histogram(ax, level, x_max, show, fontsize):
     """The bars (drawn at most MAX_DRAWN_BINS wide) and the CDF on a twin axis: their legend handles."""
     hist = level.histogram.coarsened(MAX_DRAWN_BINS)
     bars = ax.bar(
@@ -91,13 +137,13 @@ def _draw_histogram(ax, level, x_max, fontsize):
         color=BAR_COLOUR,
         edgecolor=BAR_EDGE,
         linewidth=0.4,
-        label="Relative frequency",
+        label=show(tr_noop("Relative frequency")),
         zorder=2,
     )
     ax.set_xlim(0.0, x_max)
     ax.set_ylim(0.0, 100.0 * hist.relative.max() * 1.12)
-    ax.set_xlabel("Dihedral angle (°)", fontsize=fontsize)
-    ax.set_ylabel(f"Relative frequency (%), {hist.edges[1] - hist.edges[0]:g}° bins", fontsize=fontsize)
+    ax.set_xlabel(show(tr_noop("Dihedral angle (°)")), fontsize=fontsize)
+    ax.set_ylabel(show(Message("Relative frequency (%), {:g}° bins", hist.edges[1] - hist.edges[0])), fontsize=fontsize)
     ax.grid(axis="y", color="#e6e6e6", linewidth=0.6, zorder=0)
     ax.set_axisbelow(True)
     ax.tick_params(labelsize=fontsize - 1)
@@ -108,17 +154,18 @@ def _draw_histogram(ax, level, x_max, fontsize):
         100.0 * np.r_[0.0, hist.cumulative],
         color=CDF_COLOUR,
         linewidth=1.8,
-        label="Cumulative (CDF)",
+        label=show(tr_noop("Cumulative (CDF)")),
         zorder=3,
         gid="cdf",
     )
     cdf_ax.set_ylim(0.0, 102.0)
-    cdf_ax.set_ylabel("Cumulative share of edges (%)", fontsize=fontsize, color=CDF_COLOUR)
+    cdf_ax.set_ylabel(show(tr_noop("Cumulative share of edges (%)")), fontsize=fontsize, color=CDF_COLOUR)
     cdf_ax.tick_params(axis="y", colors=CDF_COLOUR, labelsize=fontsize - 1)
+    show_ticks(show, ax, cdf_ax)
     return [bars, cdf]
 
 
-def _draw_suggestions(ax, level, method):
+def _draw_suggestions(ax, level, method, show):
     """Every suggested threshold as a line in its registry style, with a staggered marker: legend handles."""
     handles = []
     top = blended_transform_factory(ax.transData, ax.transAxes)
@@ -138,7 +185,7 @@ def _draw_suggestions(ax, level, method):
             linestyle="none",
         )
         share = level.percent_of(level.suggestions_above[name])
-        default = " (default)" if name == method else ""
+        label = default_mark(suggestion_label(show, level, name), name == method)
         handles.append(
             Line2D(
                 [],
@@ -148,13 +195,13 @@ def _draw_suggestions(ax, level, method):
                 marker=marker,
                 markersize=5,
                 linewidth=1.3,
-                label=f"{level.suggestion_label(name)}{default}: {value:.1f}° ({share:.1f} % above)",
+                label=show(Message("{}: {:.1f}° ({:.1f} % above)", label, value, share)),
             )
         )
     return handles
 
 
-def draw_overlay(ax, levels, x_max, fontsize=9):
+def draw_overlay(ax, levels, x_max, show=str, fontsize=9):
     """Every level's CDF on one axis in the paper's level colours, with the threshold dashed black."""
     handles, labels = [], []
     for number, level in enumerate(levels, start=1):
@@ -171,7 +218,7 @@ def draw_overlay(ax, levels, x_max, fontsize=9):
             gid=f"cdf-level-{number}",
         )
         handles.append((rim, line))
-        labels.append(f"{level_label(number, level)} ({level.interior_edges:,} edges)")
+        labels.append(show(Message("{} ({:,} edges)", level_label(number, level), level.interior_edges)))
     thresholds = sorted({level.threshold for level in levels})
     for rank, threshold in enumerate(thresholds):
         ax.axvline(
@@ -182,12 +229,13 @@ def draw_overlay(ax, levels, x_max, fontsize=9):
             gid="threshold" if rank == 0 else f"threshold-{rank + 1}",
         )
     handles.append(Line2D([], [], color="black", linestyle="--", linewidth=1.5))
-    labels.append("Threshold " + ", ".join(f"{t:.4g}°" for t in thresholds))
+    labels.append(show(Message("Threshold {}", ", ".join(degrees(show, t, ".4g") for t in thresholds))))
     ax.set_xlim(0.0, x_max)
     ax.set_ylim(0.0, 102.0)
-    ax.set_xlabel("Dihedral angle (°)", fontsize=fontsize)
-    ax.set_ylabel("Cumulative share of edges (%)", fontsize=fontsize)
+    ax.set_xlabel(show(tr_noop("Dihedral angle (°)")), fontsize=fontsize)
+    ax.set_ylabel(show(tr_noop("Cumulative share of edges (%)")), fontsize=fontsize)
     ax.tick_params(labelsize=fontsize - 1)
+    show_ticks(show, ax)
     ax.grid(color="#e6e6e6", linewidth=0.6)
     ax.legend(
         handles,
@@ -198,22 +246,23 @@ def draw_overlay(ax, levels, x_max, fontsize=9):
         framealpha=0.92,
         edgecolor="#cccccc",
     )
-    ax.set_title("All levels: cumulative distribution of the angles", fontsize=fontsize + 0.5, loc="left")
+    title = show(tr_noop("All levels: cumulative distribution of the angles"))
+    ax.set_title(title, fontsize=fontsize + 0.5, loc="left")
 
 
-def level_figure(number, level, method, x_max):
+def level_figure(number, level, method, x_max, show=str):
     figure = Figure(figsize=PANEL_SIZE, layout="constrained")
-    draw_level(figure.add_subplot(), number, level, method, x_max)
+    draw_level(figure.add_subplot(), number, level, method, x_max, show)
     return plain_text(figure)
 
 
-def overlay_figure(levels, x_max):
+def overlay_figure(levels, x_max, show=str):
     figure = Figure(figsize=PANEL_SIZE, layout="constrained")
-    draw_overlay(figure.add_subplot(), levels, x_max)
+    draw_overlay(figure.add_subplot(), levels, x_max, show)
     return plain_text(figure)
 
 
-def combined_figure(levels, method):
+def combined_figure(levels, method, show=str):
     """One panel per level and, with several levels, the CDF overlay: two panels a row."""
     x_max = x_limit(levels)
     panels = len(levels) + (1 if len(levels) > 1 else 0)
@@ -222,9 +271,9 @@ def combined_figure(levels, method):
     figure = Figure(figsize=(PANEL_SIZE[0] * columns, PANEL_SIZE[1] * rows), layout="constrained")
     axes = figure.subplots(rows, columns, squeeze=False).ravel()
     for number, (ax, level) in enumerate(zip(axes, levels), start=1):
-        draw_level(ax, number, level, method, x_max)
+        draw_level(ax, number, level, method, x_max, show)
     if len(levels) > 1:
-        draw_overlay(axes[len(levels)], levels, x_max)
+        draw_overlay(axes[len(levels)], levels, x_max, show)
     for ax in axes[panels:]:
         ax.set_visible(False)
     return plain_text(figure)
@@ -244,69 +293,89 @@ def svg_markup(figure, prefix):
     return re.sub(r"url\(#([^)]+)\)", rf"url(#{prefix}\1)", text)
 
 
-def write_image(path, levels, method, dpi=150):
+def write_image(path, levels, method, show=str, dpi=150):
     """The combined figure as PNG or SVG, by the file's extension."""
     extension = os.path.splitext(path)[1].lower()
     if extension not in IMAGE_FORMATS:
         raise MeshError(
             Message("The figure can be written as PNG or SVG, not '{}'", extension or os.path.basename(path))
         )
-    figure = combined_figure(levels, method)
+    figure = combined_figure(levels, method, show)
     with atomic_output(path) as handle:
         figure.savefig(handle, format=extension[1:], dpi=dpi, metadata={"Date": None} if extension == ".svg" else {})
 
 
-EDGE_COLUMNS = (  # the paper's Tab. 5
-    ("Level", lambda n, lv: str(n)),
-    ("Mesh", lambda n, lv: lv.name),
-    ("Faces", lambda n, lv: f"{lv.faces:,}"),
-    ("Interior edges", lambda n, lv: f"{lv.interior_edges:,}"),
-    ("Threshold", lambda n, lv: f"{lv.threshold:.4g}°"),
-    ("Edges above", lambda n, lv: f"{lv.edges_above:,}"),
-    ("% above", lambda n, lv: f"{lv.percent_above:.2f}"),
+EDGE_COLUMNS = (  # the paper's Tab. 5: (header, cell(number, level, show))
+    (tr_noop("Level"), lambda n, lv, show: shown_number(show, n, "d")),
+    (tr_noop("Mesh"), lambda n, lv, show: lv.name),
+    (tr_noop("Faces"), lambda n, lv, show: shown_number(show, lv.faces, ",")),
+    (tr_noop("Interior edges"), lambda n, lv, show: shown_number(show, lv.interior_edges, ",")),
+    (tr_noop("Threshold"), lambda n, lv, show: degrees(show, lv.threshold, ".4g")),
+    (tr_noop("Edges above"), lambda n, lv, show: shown_number(show, lv.edges_above, ",")),
+    (tr_noop("% above"), lambda n, lv, show: shown_number(show, lv.percent_above, ".2f")),
 )
 STATISTIC_COLUMNS = (
-    ("Level", lambda n, lv: str(n)),
-    ("Mean", lambda n, lv: f"{lv.statistics.mean:.2f}°"),
-    ("Median", lambda n, lv: f"{lv.statistics.median:.2f}°"),
-    ("P90", lambda n, lv: f"{lv.statistics.p90:.2f}°"),
-    ("P95", lambda n, lv: f"{lv.statistics.p95:.2f}°"),
-    ("P99", lambda n, lv: f"{lv.statistics.p99:.2f}°"),
+    (tr_noop("Level"), lambda n, lv, show: shown_number(show, n, "d")),
+    (tr_noop("Mean"), lambda n, lv, show: degrees(show, lv.statistics.mean, ".2f")),
+    (tr_noop("Median"), lambda n, lv, show: degrees(show, lv.statistics.median, ".2f")),
+    (tr_noop("P90"), lambda n, lv, show: degrees(show, lv.statistics.p90, ".2f")),
+    (tr_noop("P95"), lambda n, lv, show: degrees(show, lv.statistics.p95, ".2f")),
+    (tr_noop("P99"), lambda n, lv, show: degrees(show, lv.statistics.p99, ".2f")),
 )
+TEXT_COLUMNS = (tr_noop("Mesh"),)  # aligned left
 
 
-def suggestion_columns(levels):
-    """(header, cell(number, level)) per suggestion, labelled with its parameters."""
+def shown_columns(columns, show):
+    """The columns with their headers as the reader reads them."""
+    return tuple((show(label), cell) for label, cell in columns)
+
+
+def suggestion_columns(levels, show=str):
+    """(header, cell(number, level, show)) per suggestion, labelled with its parameters as the reader reads them."""
     return tuple(
-        (levels[0].suggestion_label(name), lambda n, lv, name=name: f"{lv.suggestions[name]:.2f}°")
+        (
+            suggestion_label(show, levels[0], name),
+            lambda n, lv, show, name=name: degrees(show, lv.suggestions[name], ".2f"),
+        )
         for name in SUGGESTION_METHODS
     )
 
 
-def table_html(levels, columns, css_class):
+def table_html(levels, columns, css_class, show=str):
+    """columns: (header as shown, cell(number, level, show))."""
     esc = html.escape
-    align = {"Mesh": ' class="text"'}
-    rows = ["<tr>" + "".join(f"<th{align.get(label, '')}>{esc(label)}</th>" for label, _ in columns) + "</tr>"]
+    left = {show(label) for label in TEXT_COLUMNS}
+    align = [' class="text"' if header in left else "" for header, _ in columns]
+    rows = ["<tr>" + "".join(f"<th{a}>{esc(header)}</th>" for a, (header, _) in zip(align, columns)) + "</tr>"]
     rows += [
         "<tr>"
-        + "".join(f"<td{align.get(label, '')}>{esc(cell(number, level))}</td>" for label, cell in columns)
+        + "".join(f"<td{a}>{esc(cell(number, level, show))}</td>" for a, (_, cell) in zip(align, columns))
         + "</tr>"
         for number, level in enumerate(levels, start=1)
     ]
     return f'<div class="scroll"><table class="{css_class}">' + "".join(rows) + "</table></div>"
 
 
-def level_caption(number, level):
-    text = (
-        f"{level_label(number, level)}: relative frequency of the dihedral angles (bars) and their cumulative "
-        f"distribution (line). The black dashed line marks the threshold, {level.threshold:.4g}°, which "
-        f"{level.edges_above:,} of {level.interior_edges:,} interior edges exceed ({level.percent_above:.2f} %); "
-        "the coloured lines mark the suggested thresholds."
+def level_caption(number, level, show=str):
+    text = show(
+        Message(
+            "{}: relative frequency of the dihedral angles (bars) and their cumulative distribution (line). The "
+            "black dashed line marks the threshold, {:.4g}°, which {:,} of {:,} interior edges exceed ({:.2f} %); "
+            "the coloured lines mark the suggested thresholds.",
+            level_label(number, level),
+            level.threshold,
+            level.edges_above,
+            level.interior_edges,
+            level.percent_above,
+        )
     )
     drawn = level.histogram.coarsened(MAX_DRAWN_BINS)
     if drawn is not level.histogram:
         width, drawn_width = level.histogram.edges[1], drawn.edges[1]
-        text += f" The bars merge the {width:g}° bins into {drawn_width:g}° ones; the tables count the {width:g}° bins."
+        merged = Message(
+            "The bars merge the {:g}° bins into {:g}° ones; the tables count the {:g}° bins.", width, drawn_width, width
+        )
+        text += " " + show(merged)
     return text
 
 
@@ -324,60 +393,65 @@ dt { font-weight: bold; margin-top: 0.5em; } .note { font-size: 0.9em; color: #4
 """
 
 
-def report_html(levels, method, settings, method_help, notes=()):
+def heading(text):
+    return f"<h2>{html.escape(text)}</h2>"
+
+
+def report_html(levels, method, settings, method_help, notes=(), show=str, language="en"):
     """The report page: settings, the summary tables, one figure per level, the CDF overlay, the methods.
 
     settings: (label, value) pairs shown at the top; method_help: method name -> explanation;
-    notes: paragraphs of plain text shown at the end.
+    notes: paragraphs of plain text shown at the end (all three as the reader reads them);
+    language: the page's language, a BCP 47 tag such as 'sk-SK'.
     """
     x_max = x_limit(levels)
     esc = html.escape
+    title = esc(show(tr_noop("Dihedral angle histograms")))
     parts = [
         "<!DOCTYPE html>",
-        '<html lang="en">',
+        f'<html lang="{esc(language)}">',
         "<head>",
         '<meta charset="utf-8">',
-        "<title>Dihedral angle histograms</title>",
+        f"<title>{title}</title>",
         f"<style>{STYLE}</style>",
         "</head>",
         "<body>",
-        "<h1>Dihedral angle histograms</h1>",
+        f"<h1>{title}</h1>",
         '<table class="settings">',
     ]
     parts += [f'<tr><th class="text">{esc(k)}</th><td class="text">{esc(v)}</td></tr>' for k, v in settings]
     parts += [
         "</table>",
-        "<h2>Edges per level</h2>",
-        table_html(levels, EDGE_COLUMNS, "edges"),
-        "<h2>Angle statistics and suggested thresholds</h2>",
-        table_html(levels, STATISTIC_COLUMNS + suggestion_columns(levels), "statistics"),
+        heading(show(tr_noop("Edges per level"))),
+        table_html(levels, shown_columns(EDGE_COLUMNS, show), "edges", show),
+        heading(show(tr_noop("Angle statistics and suggested thresholds"))),
+        table_html(
+            levels, shown_columns(STATISTIC_COLUMNS, show) + suggestion_columns(levels, show), "statistics", show
+        ),
+        heading(show(tr_noop("Histograms"))),
     ]
-
-    parts.append("<h2>Histograms</h2>")
     for number, level in enumerate(levels, start=1):
-        svg = svg_markup(level_figure(number, level, method, x_max), f"level-{number}-")
+        svg = svg_markup(level_figure(number, level, method, x_max, show), f"level-{number}-")
         parts.append(
             f'<figure class="level" id="level-{number}">{svg}<figcaption>'
-            f"{esc(level_caption(number, level))}</figcaption></figure>"
+            f"{esc(level_caption(number, level, show))}</figcaption></figure>"
         )
     if len(levels) > 1:
-        svg = svg_markup(overlay_figure(levels, x_max), "overlay-")
-        parts.append(
-            f'<figure class="overlay" id="cdf-overlay">{svg}<figcaption>The cumulative distributions of '
-            "all levels, with the threshold dashed black.</figcaption></figure>"
-        )
+        svg = svg_markup(overlay_figure(levels, x_max, show), "overlay-")
+        caption = show(tr_noop("The cumulative distributions of all levels, with the threshold dashed black."))
+        parts.append(f'<figure class="overlay" id="cdf-overlay">{svg}<figcaption>{esc(caption)}</figcaption></figure>')
 
-    parts += ["<h2>Threshold suggestions</h2>", "<dl>"]
+    parts += [heading(show(tr_noop("Threshold suggestions"))), "<dl>"]
     for name, suggestion in SUGGESTION_METHODS.items():
-        default = " (default)" if name == method else ""
-        parts.append(f"<dt>{esc(suggestion.label)}{default}</dt><dd>{esc(method_help[name])}</dd>")
+        label = show(default_mark(Message(suggestion.label), name == method))
+        parts.append(f"<dt>{esc(label)}</dt><dd>{esc(method_help[name])}</dd>")
     parts.append("</dl>")
     parts += [f'<p class="note">{esc(note)}</p>' for note in notes]
     parts += ["</body>", "</html>", ""]
     return "\n".join(parts)
 
 
-def write_html(path, levels, method, settings, method_help, notes=()):
-    text = report_html(levels, method, settings, method_help, notes)
+def write_html(path, levels, method, settings, method_help, notes=(), show=str, language="en"):
+    text = report_html(levels, method, settings, method_help, notes, show, language)
     with atomic_output(path) as handle:
         handle.write(text.encode("utf-8"))

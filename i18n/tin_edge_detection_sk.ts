@@ -189,6 +189,7 @@
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <location filename="../algorithms/edge_hierarchy.py" />
+      <location filename="../core/report.py" />
       <source>Threshold</source>
       <translation>Prahová hodnota</translation>
     </message>
@@ -718,6 +719,7 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
+      <location filename="../core/report.py" />
       <source>Interior edges</source>
       <translation>Vnútorné hrany</translation>
     </message>
@@ -1548,6 +1550,7 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
+      <location filename="../core/report.py" />
       <source>Faces</source>
       <translation>Trojuholníky</translation>
     </message>
@@ -2069,8 +2072,153 @@
     </message>
     <message>
       <location filename="../core/report.py" />
+      <source>Level {} — {}</source>
+      <translation>Úroveň {} — {}</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>{} (default)</source>
+      <translation>{} (predvolený)</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Threshold {:.4g}° ({:.2f} % above)</source>
+      <translation>Prahová hodnota {:.4g}° ({:.2f} % nad ňou)</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>{}: {:,} interior edges, {:,} faces</source>
+      <translation>{}: {:,} vnútorných hrán, {:,} trojuholníkov</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Relative frequency</source>
+      <translation>Relatívna početnosť</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Dihedral angle (°)</source>
+      <translation>Uhol medzi normálami (°)</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Relative frequency (%), {:g}° bins</source>
+      <translation>Relatívna početnosť (%), intervaly {:g}°</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Cumulative (CDF)</source>
+      <translation>Kumulatívna (CDF)</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Cumulative share of edges (%)</source>
+      <translation>Kumulatívny podiel hrán (%)</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>{}: {:.1f}° ({:.1f} % above)</source>
+      <translation>{}: {:.1f}° ({:.1f} % nad ňou)</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>{} ({:,} edges)</source>
+      <translation>{} ({:,} hrán)</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Threshold {}</source>
+      <translation>Prahová hodnota {}</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>All levels: cumulative distribution of the angles</source>
+      <translation>Všetky úrovne: kumulatívna distribučná funkcia uhlov</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
       <source>The figure can be written as PNG or SVG, not '{}'</source>
       <translation>Obrázok sa dá zapísať ako PNG alebo SVG, nie '{}'</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Level</source>
+      <translation>Úroveň</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Edges above</source>
+      <translation>Hrany nad prahovou hodnotou</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>% above</source>
+      <translation>% nad</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Mean</source>
+      <translation>Priemer</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Median</source>
+      <translation>Medián</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>P90</source>
+      <translation>P90</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>P95</source>
+      <translation>P95</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>P99</source>
+      <translation>P99</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Mesh</source>
+      <translation>Sieť</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>{}: relative frequency of the dihedral angles (bars) and their cumulative distribution (line). The black dashed line marks the threshold, {:.4g}°, which {:,} of {:,} interior edges exceed ({:.2f} %); the coloured lines mark the suggested thresholds.</source>
+      <translation>{}: relatívna početnosť uhlov medzi normálami (stĺpce) a ich kumulatívna distribučná funkcia (čiara). Čierna prerušovaná čiara vyznačuje prahovú hodnotu {:.4g}°, ktorú prekračuje {:,} z {:,} vnútorných hrán ({:.2f} %); farebné čiary vyznačujú navrhnuté prahové hodnoty.</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>The bars merge the {:g}° bins into {:g}° ones; the tables count the {:g}° bins.</source>
+      <translation>Stĺpce zlučujú intervaly {:g}° do intervalov {:g}°; tabuľky počítajú v intervaloch {:g}°.</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Dihedral angle histograms</source>
+      <translation>Histogramy uhlov medzi normálami</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Edges per level</source>
+      <translation>Hrany podľa úrovní</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Angle statistics and suggested thresholds</source>
+      <translation>Štatistiky uhlov a navrhnuté prahové hodnoty</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>The cumulative distributions of all levels, with the threshold dashed black.</source>
+      <translation>Kumulatívne distribučné funkcie všetkých úrovní s prahovou hodnotou ako čiernou prerušovanou čiarou.</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
+      <source>Threshold suggestions</source>
+      <translation>Návrhy prahovej hodnoty</translation>
     </message>
     <message>
       <location filename="../core/resources.py" />
@@ -2375,6 +2523,7 @@
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
+      <location filename="../core/report.py" />
       <source>Histograms</source>
       <translation>Histogramy</translation>
     </message>

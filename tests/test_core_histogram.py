@@ -3,6 +3,7 @@
 import html
 import html.parser
 import os
+import re
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -359,3 +360,82 @@ def test_file_names_that_look_like_mathtext_are_shown_as_written(tmp_path):
     page = html.unescape(report.report_html([level, level], "rosin", [], METHOD_HELP))
     assert page.count(f"Level 1 — {name}") >= 3  # the panel's title, the overlay's legend, the caption
     assert f"Level 1 — {name}" in (tmp_path / "figure.svg").read_text(encoding="utf-8")
+
+
+def shout(text):
+    """A stand-in for the algorithms' localise: its texts are upper case and its numbers have a decimal comma;
+    like a translation, it keeps a template's {fields}."""
+    return re.sub(
+        r"\{\w*\}|[^{]+", lambda part: part[0] if part[0][0] == "{" else part[0].upper().replace(".", ","), str(text)
+    )
+
+
+class _Visible(html.parser.HTMLParser):
+    """The texts a reader of the page sees: all but the <style> sheets and the figures' <metadata>."""
+
+    def __init__(self, text):
+        super().__init__()
+        self.hidden, self.texts = 0, []
+        self.feed(text)
+
+    def handle_starttag(self, tag, attrs):
+        self.hidden += tag in ("style", "metadata")
+
+    def handle_endtag(self, tag):
+        self.hidden -= tag in ("style", "metadata")
+
+    def handle_data(self, data):
+        if not self.hidden and data.strip():
+            self.texts.append(data.strip())
+
+
+def _shown_levels():
+    """Two levels, the second binned finer than the figures draw (its caption says so)."""
+    table, faces = staircase(noise=0.01)
+    return [
+        histogram.analyse_angles("steps.ply", faces, table.angle_deg, 1.0, threshold=30.0),
+        histogram.analyse_angles("terraces.obj", 4602, terraces(noise=0.02).angle_deg, 0.1, threshold=30.0),
+    ]
+
+
+def test_every_text_of_the_report_page_is_made_by_show():
+    levels = _shown_levels()
+    page = report.report_html(
+        levels,
+        "rosin",
+        [("BIN WIDTH", "1°")],
+        {name: name.upper() for name in histogram.SUGGESTION_METHODS},
+        ["A NOTE"],
+        show=shout,
+        language="sk",
+    )
+    assert '<html lang="sk">' in page
+    texts = _Visible(page).texts
+    names = [level.name for level in levels]
+    assert [text for text in texts if text != shout(text)] == names  # the Mesh column's file names, as written
+    for text in ("DIHEDRAL ANGLE HISTOGRAMS", "EDGES PER LEVEL", "MESH", "INTERIOR EDGES", "P95", "DIHEDRAL ANGLE (°)"):
+        assert text in texts
+    assert "ROSIN (UNIMODAL) (DEFAULT)" in texts and "MEDIAN + 3·1,4826·MAD" in texts  # a heading, a table header
+    assert shout(f"{levels[0].percent_above:.2f}") in texts and shout(f"{levels[1].statistics.p95:.2f}°") in texts
+    assert any(text.startswith("LEVEL 2 — TERRACES,OBJ: RELATIVE FREQUENCY") for text in texts)  # a caption
+    assert any("THE BARS MERGE THE 0,1° BINS" in text for text in texts)
+    assert shout(f"{levels[0].threshold:.4g}") + "°" in texts  # a table cell
+
+
+def test_every_text_of_the_figure_is_made_by_show():
+    figure = report.combined_figure(_shown_levels(), "otsu", shout)
+    figure.draw_without_rendering()  # lays out the tick labels
+    texts = [text.get_text() for text in figure.findobj(report.FigureText) if text.get_visible() and text.get_text()]
+    assert [text for text in texts if text != shout(text)] == []
+    assert {"DIHEDRAL ANGLE (°)", "CUMULATIVE SHARE OF EDGES (%)", "RELATIVE FREQUENCY (%), 0,3° BINS"} <= set(texts)
+    assert any(text.startswith("OTSU (DEFAULT): ") for text in texts)  # a legend entry
+    axes = figure.axes[0]
+    assert {"0", "20", "40"} <= {label.get_text() for label in axes.get_xticklabels()}
+
+
+def test_tick_labels_have_the_decimals_the_ticks_need_in_shows_numbers():
+    labels = report.TickLabels(shout)
+    labels.set_locs([0.0, 2.5, 5.0])
+    assert [labels(x) for x in (0.0, 2.5, 5.0)] == ["0,0", "2,5", "5,0"]
+    labels.set_locs([0.0, 20.0, 40.0])
+    assert labels(20.0) == "20" and report.TickLabels(str)(0.125) == "0.125"

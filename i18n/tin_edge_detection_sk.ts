@@ -66,7 +66,7 @@
     <message>
       <location filename="../algorithms/angle_histogram.py" />
       <source>k of median + k·1.4826·MAD</source>
-      <translation>k pre medián + k·1.4826·MAD</translation>
+      <translation>k pre medián + k·1,4826·MAD</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -1738,17 +1738,17 @@
     <message>
       <location filename="../core/histogram.py" />
       <source>Median + k·1.4826·MAD</source>
-      <translation>Medián + k·1.4826·MAD</translation>
+      <translation>Medián + k·1,4826·MAD</translation>
     </message>
     <message>
       <location filename="../core/histogram.py" />
       <source>median + {k}·1.4826·MAD</source>
-      <translation>medián + {k}·1.4826·MAD</translation>
+      <translation>medián + {k}·1,4826·MAD</translation>
     </message>
     <message>
       <location filename="../core/histogram.py" />
       <source>Median + k·1.4826·MAD: k robust standard deviations above the median angle (MAD = median absolute deviation from the median; 1.4826·MAD estimates the standard deviation of normal noise). It treats the near-flat edges as Gaussian noise and needs k (default 3).</source>
-      <translation>Medián + k·1.4826·MAD: k robustných smerodajných odchýlok nad mediánom uhlov (MAD = medián absolútnych odchýlok od mediánu; 1.4826·MAD odhaduje smerodajnú odchýlku normálneho šumu). Takmer rovinné hrany považuje za gaussovský šum a potrebuje k (predvolene 3).</translation>
+      <translation>Medián + k·1,4826·MAD: k robustných smerodajných odchýlok nad mediánom uhlov (MAD = medián absolútnych odchýlok od mediánu; 1,4826·MAD odhaduje smerodajnú odchýlku normálneho šumu). Takmer rovinné hrany považuje za gaussovský šum a potrebuje k (predvolene 3).</translation>
     </message>
     <message>
       <location filename="../core/histogram.py" />

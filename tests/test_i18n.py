@@ -106,3 +106,32 @@ def test_a_slovak_run_logs_core_lines_in_slovak(provider, default_locale, slovak
     assert len(vertices) >= 1000 and f"Sieť pred čistením: {n} vrcholov, {m} trojuholníkov" in messages
     percent = f"{result['SELECTED_PERCENT']:.2f}".replace(".", ",")
     assert any(line.endswith(f"({percent} %)") for line in messages), messages
+
+
+def test_a_slovak_report_reads_in_slovak_with_decimal_commas(provider, default_locale, slovak, tmp_path):
+    import processing
+
+    from tin_edge_detection.core.mesh_io import write_ply
+
+    vertices, faces = synthetic.terrace_quarry_terrain(size=200.0, spacing=2.0)
+    path = str(tmp_path / "terrain.ply")
+    write_ply(path, vertices, faces)
+    group = default_locale(*SLOVAK).groupSeparator()
+    params = {"INPUT": [path], "THRESHOLD": 30.0, "OUTPUT_HTML": str(tmp_path / "report.html")}
+    result = processing.run("tinedges:anglehistogram", {**params, "OUTPUT_IMAGE": str(tmp_path / "figure.svg")})
+    page = open(result["OUTPUT_HTML"], encoding="utf-8").read()
+    assert '<html lang="sk">' in page and "<h1>Histogramy uhlov medzi normálami</h1>" in page
+    assert "<th>Vnútorné hrany</th>" in page and "<dt>Rosin (unimodálny) (predvolený)</dt>" in page
+    assert "<th>medián + 3·1,4826·MAD</th>" in page
+    percent = f"{result['PERCENT_ABOVE']:.2f}".replace(".", ",")
+    assert f"<td>{percent}</td>" in page  # the table's % above
+    assert f"<td>{len(faces):,}</td>".replace(",", group) in page
+    caption = "Úroveň 1 — terrain.ply: relatívna početnosť uhlov medzi normálami (stĺpce)"
+    assert caption in page and "ktorú prekračuje" in page
+    figure = (tmp_path / "figure.svg").read_text(encoding="utf-8")
+    for text in (
+        "Uhol medzi normálami (°)",
+        "Kumulatívny podiel hrán (%)",
+        f"Prahová hodnota 30° ({percent} % nad ňou)",
+    ):
+        assert text in page and text in figure  # the inline figure and the figure file

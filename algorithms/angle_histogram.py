@@ -37,7 +37,7 @@ from .base import (
 )
 from .i18n import error_text, format_number, language, localise, tr_format
 from .parameters import MeshListInput
-from .suggestions import METHODS, add_method_input, chosen_method, method_help, method_label, parameter_label
+from .suggestions import METHODS, add_method_input, chosen_method, method_help, method_label
 
 BIN_FIELDS = (
     ("level", QMetaType.Type.Int),
@@ -372,7 +372,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
 
     def _log_level(self, number, level, feedback):
         suggestions = ", ".join(
-            f"{parameter_label(level, name)} {format_number(value, '.2f')}°"
+            f"{level.suggestion_label(name, localise)} {format_number(value, '.2f')}°"
             for name, value in level.suggestions.items()
         )
         feedback.pushInfo(

@@ -4,18 +4,12 @@ from qgis.core import QgsProcessingParameterEnum
 
 from ..core.histogram import DEFAULT_METHOD, SUGGESTION_METHODS
 from .base import tr
-from .i18n import tr_format
 
 METHODS = tuple(SUGGESTION_METHODS)  # the enum's order
 
 
 def method_label(name):
     return tr(SUGGESTION_METHODS[name].label)
-
-
-def parameter_label(level, name):
-    """The method's name with the level's parameters (core.histogram.LevelAnalysis), e.g. 'median + 3·1.4826·MAD'."""
-    return tr_format(SUGGESTION_METHODS[name].parameter_label, k=level.mad_k, p=level.top_percent)
 
 
 def method_help():

@@ -13,7 +13,7 @@ from typing import Callable
 import numpy as np
 
 from .errors import MeshError
-from .i18n import Message, tr_noop
+from .i18n import Message, shown_number, tr_noop
 
 MAX_ANGLE = 180.0
 MAD_SCALE = 1.4826  # makes the MAD estimate the standard deviation of a normal distribution
@@ -218,8 +218,11 @@ class SuggestionMethod:
         """The name of the algorithm output that holds the first level's suggestion."""
         return f"SUGGESTED_{self.name.upper()}"
 
-    def label_with(self, mad_k, top_percent):
-        return self.parameter_label.format(k=f"{mad_k:g}", p=f"{top_percent:g}")
+    def label_with(self, mad_k, top_percent, show=str):
+        """The label with these parameters, its text and numbers as `show` writes them (core.i18n)."""
+        return show(self.parameter_label).format(
+            k=shown_number(show, mad_k, "g"), p=shown_number(show, top_percent, "g")
+        )
 
 
 # in the enum's order: a new method goes at the end, so that saved models keep their choices
@@ -307,9 +310,9 @@ class LevelAnalysis:
     def percent_above(self):
         return self.percent_of(self.edges_above)
 
-    def suggestion_label(self, name):
-        """The method's name with this analysis's parameters, e.g. 'median + 3·1.4826·MAD'."""
-        return SUGGESTION_METHODS[name].label_with(self.mad_k, self.top_percent)
+    def suggestion_label(self, name, show=str):
+        """The method's name with this analysis's parameters, e.g. 'median + 3·1.4826·MAD', as `show` writes it."""
+        return SUGGESTION_METHODS[name].label_with(self.mad_k, self.top_percent, show)
 
     def percent_of(self, edges):
         # the same expression as tinedges:detectedges' SELECTED_PERCENT, so the two agree to the bit

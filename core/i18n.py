@@ -5,7 +5,7 @@ Core returns what the user reads as data: a plain English string marked with tr_
 user's locale (algorithms/i18n.py, localise). scripts/translations.py collects both kinds of literal.
 """
 
-from typing import Any, Tuple, Union
+from typing import Any, Callable, Tuple, Union
 
 
 def tr_noop(text: str) -> str:
@@ -37,3 +37,12 @@ class Message:
 
 
 Text = Union[str, Message]  # what core hands the algorithms to show: a tr_noop string or a Message
+
+
+def shown_number(show: Callable[[Text], str], value: Any, spec: str = "") -> str:
+    """format(value, spec) as `show` writes numbers: English by str, the user's locale by the algorithms' localise.
+
+    A bare number is nothing to translate: its template is built here, no literal for scripts/translations.py.
+    """
+    template = "{:" + spec + "}"
+    return show(Message(template, value))

@@ -28,7 +28,7 @@ from .errors import MeshError
 from .files import atomic_output
 from .hierarchy import level_colour
 from .histogram import SUGGESTION_METHODS
-from .i18n import Message, tr_noop
+from .i18n import Message, shown_number, tr_noop
 
 IMAGE_FORMATS = (".png", ".svg")
 BAR_COLOUR = "#9ecae1"
@@ -45,12 +45,6 @@ def plain_text(figure):
     for text in figure.findobj(FigureText):
         text.set_parse_math(False)
     return figure
-
-
-def shown_number(show, value, spec):
-    """format(value, spec) as `show` writes numbers; a bare number is nothing to translate, so no literal template."""
-    template = "{:" + spec + "}"
-    return show(Message(template, value))
 
 
 def degrees(show, value, spec):
@@ -77,12 +71,6 @@ def show_ticks(show, *axes):
 
 def level_label(number, level):
     return Message("Level {} — {}", number, level.name)
-
-
-def suggestion_label(show, level, name):
-    """The method's name with the level's parameters, e.g. 'median + 3·1.4826·MAD', written by `show`."""
-    template = show(SUGGESTION_METHODS[name].parameter_label)
-    return template.format(k=shown_number(show, level.mad_k, "g"), p=shown_number(show, level.top_percent, "g"))
 
 
 def default_mark(label, is_default):
@@ -185,7 +173,7 @@ def _draw_suggestions(ax, level, method, show):
             linestyle="none",
         )
         share = level.percent_of(level.suggestions_above[name])
-        label = default_mark(suggestion_label(show, level, name), name == method)
+        label = default_mark(level.suggestion_label(name, show), name == method)
         handles.append(
             Line2D(
                 [],
@@ -334,7 +322,7 @@ def suggestion_columns(levels, show=str):
     """(header, cell(number, level, show)) per suggestion, labelled with its parameters as the reader reads them."""
     return tuple(
         (
-            suggestion_label(show, levels[0], name),
+            levels[0].suggestion_label(name, show),
             lambda n, lv, show, name=name: degrees(show, lv.suggestions[name], ".2f"),
         )
         for name in SUGGESTION_METHODS

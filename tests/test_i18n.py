@@ -74,6 +74,16 @@ def test_core_lines_are_translated_with_slovak_numbers(default_locale, slovak):
     assert lines[-1] == f"Sieť po čistení: 12{group}332 vrcholov, 23{group}987 trojuholníkov"
 
 
+def test_suggestion_labels_take_the_translation_and_the_locales_numbers(default_locale, slovak):
+    from tin_edge_detection.algorithms.i18n import localise
+    from tin_edge_detection.core.histogram import SUGGESTION_METHODS
+
+    default_locale(*SLOVAK)
+    assert SUGGESTION_METHODS["mad"].label_with(2.5, 7.5, localise) == "medián + 2,5·1,4826·MAD"
+    assert SUGGESTION_METHODS["top_percent"].label_with(2.5, 7.5, localise) == "najstrmších 7,5 %"
+    assert SUGGESTION_METHODS["top_percent"].label_with(2.5, 7.5) == "top 7.5 %"
+
+
 def test_core_lines_stay_english_without_the_translation(default_locale):
     from tin_edge_detection.algorithms.i18n import localise
     from tin_edge_detection.core.cleaning import CleanReport

@@ -6,12 +6,11 @@ from typing import Optional, Tuple
 import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
-from .geometry import cross_rows, face_cross, index_dtype, local_frame
+from .geometry import BLOCK, blocks, corners, cross_rows, dot_rows, face_cross, index_dtype, local_frame, squared_norms
 from .i18n import Message
 
 CONVEX, FLAT, CONCAVE = 1, 0, -1
 CONVEXITY_NAMES = ("concave", "flat", "convex")  # indexed by convexity + 1
-BLOCK = 1 << 20  # edges per block of the angle computation
 EDGE_KINDS = ("all", "convex", "concave")
 
 
@@ -78,44 +77,54 @@ class _Adjacency:
     non_manifold_edges: int
 
 
+def edge_keys(faces: np.ndarray, n_vertices: int) -> np.ndarray:
+    """(3m,) int64 min·n + max of each directed-edge slot's two vertices (slot 3f+j: corners j, j+1)."""
+    keys = np.empty(3 * len(faces), dtype=np.int64)
+    for block in blocks(len(faces)):
+        a = faces[block].astype(np.int64)
+        b = a[:, [1, 2, 0]]
+        low = np.minimum(a, b)
+        low *= n_vertices
+        low += np.maximum(a, b)
+        keys[3 * block.start : 3 * block.stop] = low.ravel()
+    return keys
+
+
 def edge_adjacency(faces: np.ndarray, n_vertices: int) -> _Adjacency:
     """Pair the directed edges of the faces by their undirected vertex pair."""
-    a = faces.ravel()
-    b = np.roll(faces, -1, axis=1).ravel()  # slot 3f+j holds edge (corner j, corner j+1)
-    key = np.minimum(a, b).astype(np.int64)
-    key *= n_vertices
-    key += np.maximum(a, b)
-    del a, b
-    order = np.argsort(key, kind="stable")  # timsort: fast on the sorted runs of real meshes
-    # where a new key starts, compared block by block instead of through a sorted copy of the keys
-    new_key = np.ones(len(order), dtype=bool)
-    for lo in range(1, len(order), BLOCK):
-        hi = min(lo + BLOCK, len(order))
-        new_key[lo:hi] = key[order[lo:hi]] != key[order[lo - 1 : hi - 1]]
-    del key
-    starts = np.flatnonzero(new_key)
-    del new_key
-    counts = np.diff(np.r_[starts, len(order)])
-    pairs = starts[counts == 2]
-    first, second = order[pairs], order[pairs + 1]
+    keys = edge_keys(faces, n_vertices)
+    order = np.argsort(keys, kind="stable")  # timsort: fast on the sorted runs of real meshes
+    # where a new key starts (with one past the end), compared a block at a time, not through a sorted copy
+    new_key = np.ones(len(order) + 1, dtype=bool)
+    for block in blocks(len(order) - 1, BLOCK):
+        new_key[block.start + 1 : block.stop + 1] = keys[order[block.start + 1 : block.stop + 1]] != np.take(
+            keys, order[block]
+        )
+    del keys
+    # a key of exactly two slots starts where one starts, the next does not and the one after does
+    two = new_key[:-2] & ~new_key[1:-1] & new_key[2:]
+    pairs = np.flatnonzero(two)
+    slot = index_dtype(len(order))
+    first, second = order[pairs].astype(slot), order[pairs + 1].astype(slot)
+    del order, pairs
     swap = first > second  # the lower face first, whatever the sort did with ties
     first[swap], second[swap] = second[swap], first[swap]
+    keys_started = int(new_key[:-1].sum())
+    single = int((new_key[:-1] & new_key[1:]).sum())
     return _Adjacency(
         first=first,
         second=second,
-        boundary_edges=int((counts == 1).sum()),
-        non_manifold_edges=int((counts > 2).sum()),
+        boundary_edges=single,
+        non_manifold_edges=keys_started - single - len(first),
     )
 
 
 def _up_area(local, faces):
     """Twice each face's signed area in plan (XY): positive when counter-clockwise, facing up."""
     area = np.empty(len(faces))
-    xy = local[:, :2]
-    for lo in range(0, len(faces), BLOCK):
-        block = faces[lo : lo + BLOCK]
-        a, b, c = (xy[block[:, i]] for i in range(3))
-        area[lo : lo + BLOCK] = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
+    for block in blocks(len(faces)):
+        a, b, c = corners(local, faces[block]).transpose(1, 0, 2)
+        area[block] = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
     return area
 
 
@@ -126,19 +135,23 @@ def folded_faces(vertices, faces):
     return int((area < 0).sum() if area.sum() >= 0 else (area > 0).sum())
 
 
+# from slot 3f+j to the slots of corner j+1 and of corner j+2 (the edge's end, the vertex off it)
+_TO_END = np.array([1, 1, -2], dtype=np.int8)
+_TO_OPPOSITE = np.array([2, -1, -1], dtype=np.int8)
+
+
 def _slot_vertices(faces, slot):
     """(start, end, opposite) vertex ids of directed-edge slots (slot 3f+j: corners j, j+1)."""
     flat = faces.reshape(-1)
-    base = slot - slot % 3
-    j = slot - base
-    return flat[slot], flat[base + (j + 1) % 3], flat[base + (j + 2) % 3]
+    j = slot % 3
+    return flat[slot], flat[slot + _TO_END[j]], flat[slot + _TO_OPPOSITE[j]]
 
 
 def _consistent(faces, adj):
     """True where the two faces traverse their shared edge in opposite directions."""
-    start_a = _slot_vertices(faces, adj.first)[0]
-    end_b = _slot_vertices(faces, adj.second)[1]
-    return start_a == end_b
+    flat = faces.reshape(-1)
+    end_b = flat[adj.second + _TO_END[adj.second % 3]]
+    return flat[adj.first] == end_b
 
 
 def _propagate_orientation(faces, adj, local, cross):
@@ -202,17 +215,16 @@ def _edge_angles(local, faces, face_a, face_b, start, opposite_b, is_canceled):
     # the normals only now, after the edge sort, so the two never hold memory at once
     normals = face_cross(local, faces)
     folded = int((normals[:, 2] < 0).sum())
-    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    for block in blocks(len(normals)):
+        normals[block] /= np.sqrt(squared_norms(normals[block]))[:, None]
     angle = np.empty(len(face_a))
     convexity = np.empty(len(face_a), dtype=np.int8)
-    # in blocks, so the gathered normals never take more than a few tens of MB
-    for lo in range(0, len(face_a), BLOCK):
-        hi = lo + BLOCK
-        na, nb = normals[face_a[lo:hi]], normals[face_b[lo:hi]]
-        angle[lo:hi] = np.degrees(np.arctan2(np.linalg.norm(cross_rows(na, nb), axis=1), (na * nb).sum(axis=1)))
+    for block in blocks(len(face_a)):  # cache-sized: the gathered rows stay in the CPU cache
+        na, nb = np.take(normals, face_a[block], axis=0), np.take(normals, face_b[block], axis=0)
+        angle[block] = np.degrees(np.arctan2(np.sqrt(squared_norms(cross_rows(na, nb))), dot_rows(na, nb)))
         # B's far vertex below A's plane means the surface turns down: a crest (convex)
-        side = ((local[opposite_b[lo:hi]] - local[start[lo:hi]]) * na).sum(axis=1)
-        convexity[lo:hi] = np.where(angle[lo:hi] > 0, np.where(side < 0, CONVEX, CONCAVE), FLAT)
+        side = dot_rows(np.take(local, opposite_b[block], axis=0) - np.take(local, start[block], axis=0), na)
+        convexity[block] = np.where(angle[block] > 0, np.where(side < 0, CONVEX, CONCAVE), FLAT)
         check_canceled(is_canceled)
     return angle, convexity, folded
 

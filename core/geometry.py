@@ -1,15 +1,38 @@
-"""Geometry shared by the mesh computations: a local frame, face cross products, index types and block size."""
+"""Geometry shared by the mesh computations: a local frame, face cross products, index types and block sizes."""
 
-from typing import Tuple, Union
+from typing import Iterator, Tuple, Union
 
 import numpy as np
 
 BLOCK = 1 << 21  # faces per block where a computation would otherwise hold several (m, 3) temporaries
+# rows per block of a chain of per-face arithmetic: its temporaries stay in the CPU cache, which made
+# face_cross 2.5-3x faster than 2M-face blocks (bench/RESULTS.md)
+CACHE_BLOCK = 1 << 14
 
 
 def index_dtype(count: int) -> type:
     """int32 indices where they fit: half the memory and faster gathers than int64."""
     return np.int32 if count < 2**31 - 1 else np.int64
+
+
+def blocks(count: int, size: int = CACHE_BLOCK) -> Iterator[slice]:
+    """Consecutive slices of `size` rows covering `count` rows."""
+    return (slice(lo, min(lo + size, count)) for lo in range(0, count, size))
+
+
+def corners(points: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(k, 3, d) the points (n, d) at each corner of faces (k, 3): np.take, 2-4x faster than points[faces]."""
+    return np.take(points, faces, axis=0)
+
+
+def squared_norms(rows: np.ndarray) -> np.ndarray:
+    """(k,) x² + y² + z² of each row (k, 3), summed in that order as (rows**2).sum(axis=1) does, 2x faster."""
+    return rows[:, 0] * rows[:, 0] + rows[:, 1] * rows[:, 1] + rows[:, 2] * rows[:, 2]
+
+
+def dot_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(k,) row-wise dot products of a and b (k, 3), in the order (a * b).sum(axis=1) sums them."""
+    return a[:, 0] * b[:, 0] + a[:, 1] * b[:, 1] + a[:, 2] * b[:, 2]
 
 
 def local_frame(vertices: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
@@ -36,20 +59,17 @@ def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def face_cross(
     local_vertices: np.ndarray, faces: np.ndarray, longest: bool = False
 ) -> Union[np.ndarray, Tuple[np.ndarray, np.ndarray]]:
-    """Un-normalised face normals (m, 3), cross products in the local frame, in blocks to bound memory.
+    """Un-normalised face normals (m, 3), cross products in the local frame, in cache-sized blocks.
 
     local_vertices (n, 3) float64, faces (m, 3) int. With longest=True also the
     squared length (m,) of each face's longest edge.
     """
     cross = np.empty((len(faces), 3))
     longest2 = np.empty(len(faces)) if longest else None
-    for lo in range(0, len(faces), BLOCK):
-        block = faces[lo : lo + BLOCK]
-        v0, v1, v2 = (local_vertices[block[:, i]] for i in range(3))
+    for block in blocks(len(faces)):
+        v0, v1, v2 = corners(local_vertices, faces[block]).transpose(1, 0, 2)
         e01, e02 = v1 - v0, v2 - v0
-        cross[lo : lo + BLOCK] = cross_rows(e01, e02)
+        cross[block] = cross_rows(e01, e02)
         if longest:
-            longest2[lo : lo + BLOCK] = np.maximum(
-                np.maximum((e01**2).sum(axis=1), (e02**2).sum(axis=1)), ((v2 - v1) ** 2).sum(axis=1)
-            )
+            longest2[block] = np.maximum(np.maximum(squared_norms(e01), squared_norms(e02)), squared_norms(v2 - v1))
     return (cross, longest2) if longest else cross

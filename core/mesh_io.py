@@ -13,11 +13,11 @@ import numpy as np
 
 from .errors import CancelCheck, MeshError, check_canceled
 from .files import atomic_output
-from .geometry import index_dtype
+from .geometry import blocks, index_dtype
 from .i18n import Message
 from .mesh_header import check_mesh_header
 from .mesh_records import check_obj, first_fault, ply_short_faces, unreadable
-from .ply_map import map_ply
+from .ply_map import read_ply
 
 MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".off")
 OBJ_ROWS = 200_000  # rows written between two cancel checks
@@ -41,10 +41,9 @@ def read_mesh_records(path: str) -> Tuple[np.ndarray, np.ndarray, int]:
     header = check_mesh_header(path)
     short_faces = check_obj(path) if ext == ".obj" else 0
     name = os.path.basename(path)
-    mapped = map_ply(path) if ext == ".ply" else None
-    if mapped is not None:  # the plugin's own layout: one copy of each block, 7x faster than trimesh's parser
-        vertices, faces = (np.array(block) for block in mapped)
-        del mapped
+    own = read_ply(path) if ext == ".ply" else None
+    if own is not None:  # the plugin's own layout: read straight into the arrays, 7x faster than trimesh's parser
+        vertices, faces = own
     else:
         vertices, faces, ply_short = _load(path)
         short_faces += ply_short
@@ -111,11 +110,14 @@ def validate_mesh(vertices: np.ndarray, faces: np.ndarray, name: str = "mesh") -
         )
     referenced = np.zeros(len(vertices), dtype=bool)
     referenced[faces.ravel()] = True  # a mask, not np.unique: no sort of every corner
-    used = vertices[referenced]
-    if not np.isfinite(used).all():
-        bad = int((~np.isfinite(used)).any(axis=1).sum())
+    bad, largest = 0, 0.0
+    for block in blocks(len(vertices)):  # no copy of the used vertices, nor of their absolute values
+        used = vertices[block][referenced[block]]
+        finite = np.isfinite(used).all(axis=1)
+        bad += int(len(finite) - finite.sum())
+        largest = max(largest, float(np.abs(used[finite]).max(initial=0.0)))
+    if bad:
         raise MeshError(Message("{} has {:,} vertices with NaN or infinite coordinates", name, bad))
-    largest = float(np.abs(used).max())
     if largest > COORDINATE_LIMIT:
         raise MeshError(
             Message(

@@ -5,12 +5,12 @@ Every change is counted in a CleanReport, which the algorithms log.
 
 import os
 from dataclasses import dataclass, replace
-from typing import List, Optional, Tuple, Union
+from typing import List, Optional, Tuple
 
 import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
-from .geometry import face_cross, index_dtype, local_frame
+from .geometry import BLOCK, blocks, column_min, corners, cross_rows, index_dtype, squared_norms
 from .i18n import Message
 from .mesh_io import declared_faces, read_mesh_records
 from .resources import BYTES_PER_FACE_DETECT, check_memory
@@ -67,52 +67,108 @@ def _sorted_corners(faces):
     return np.column_stack([low, middle.astype(faces.dtype), high])
 
 
-def _packed_key(corners, n_vertices):
-    """An exact key of sorted corners (k, 3): one int64 while n_vertices**3 fits, else the keys
-    (high, low * n + mid) for np.lexsort. Both stay nearly sorted for a mesh in grid or Morton order, which a
-    stable sort runs through 8-16x faster than through a random row hash."""
-    key = corners[:, 0].astype(np.int64)
-    key *= n_vertices
-    key += corners[:, 1]
-    if n_vertices >= 2**21:
-        return corners[:, 2], key
-    key *= n_vertices
-    key += corners[:, 2]
-    return key
+# the weight of y in a vertex's sort key x + w·y: irrational, so that no two points of a grid whose rows are
+# under a few million cells long get the same key
+VERTEX_KEY_WEIGHT = 0.7548776662466927
 
 
-def first_occurrence(
-    rows: np.ndarray,
-    exact_key: Optional[Union[np.ndarray, Tuple[np.ndarray, ...]]] = None,
-) -> np.ndarray:
-    """For each row, the index (k,) int64 of the first row equal to it (rows (k, c), any dtype).
+def vertex_keys(vertices: np.ndarray) -> np.ndarray:
+    """(n,) float64 x + w·y of vertices (n, 3): equal for equal vertices (-0.0 and 0.0 alike), NaN or inf
+    for some non-finite ones, and nearly sorted where the vertices are in grid or scan order."""
+    keys = np.empty(len(vertices))
+    with np.errstate(invalid="ignore", over="ignore"):  # inf - inf is NaN
+        for block in blocks(len(vertices)):
+            keys[block] = vertices[block, 1] * VERTEX_KEY_WEIGHT
+            keys[block] += vertices[block, 0]
+    return keys
 
-    One stable sort: of an exact key when given (or of exact keys, last one primary, as np.lexsort takes
-    them), else of a row hash.
-    Rows are compared only where their hashes are equal, and a hash collision
+
+def face_keys(faces: np.ndarray, n_vertices: int) -> np.ndarray:
+    """(m,) int64, equal for faces (m, 3) on the same three vertices in any order, and nearly sorted where the
+    faces are in grid or Morton order: (low·n + mid) shifted left, with as many low bits of high as fit
+    beside it; exact (one key a face) while n³ < 2⁶³, about 2.1M vertices."""
+    shift = max(0, 63 - (n_vertices * n_vertices - 1).bit_length())
+    mask = (1 << shift) - 1
+    keys = np.empty(len(faces), dtype=np.int64)
+    for block in blocks(len(faces)):
+        a, b, c = (faces[block, k].astype(np.int64) for k in range(3))
+        low = np.minimum(np.minimum(a, b), c)
+        high = np.maximum(np.maximum(a, b), c)
+        key = low * n_vertices + (a + b + c - low - high)
+        key <<= shift
+        key |= high & mask
+        keys[block] = key
+    return keys
+
+
+def repeated_keys(keys: np.ndarray) -> np.ndarray:
+    """Indices (k,) int64 of the keys (m,) that occur more than once (NaN never does), ascending.
+
+    One stable sort of a copy (fast where the keys are nearly sorted, 8x faster than of a random
+    hash); most meshes have no repeated vertex or face, and the search ends there.
+    """
+    ordered = np.sort(keys, kind="stable")
+    same = ordered[1:] == ordered[:-1]
+    values = np.unique(ordered[1:][same]) if same.any() else ordered[:0]
+    del ordered, same
+    if len(values) == 0:
+        return np.empty(0, dtype=np.int64)
+    hit = np.empty(len(keys), dtype=bool)
+    for block in blocks(len(keys), BLOCK):
+        at = np.minimum(np.searchsorted(values, keys[block]), len(values) - 1)
+        hit[block] = values[at] == keys[block]
+    return np.flatnonzero(hit)
+
+
+def duplicate_groups(candidate_rows: np.ndarray, candidates: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """(members (k,), first (k,)) int64: the rows that equal an earlier row, and that row's index.
+
+    candidates (c,) ascending: the only rows that may equal another (their keys repeat), and
+    candidate_rows (c, d) those rows; first_occurrence compares them exactly.
+    """
+    if len(candidates) == 0:
+        return candidates, candidates
+    first = candidates[first_occurrence(candidate_rows)]
+    merged = first != candidates
+    return candidates[merged], first[merged]
+
+
+def first_occurrence(rows: np.ndarray) -> np.ndarray:
+    """For each row, the index (k,) int64 of the first row equal to it (rows (k, c), any dtype); NaN equals
+    nothing, -0.0 equals 0.0.
+
+    One stable sort of a row hash. Rows are compared only where their hashes are equal, and a hash collision
     (not seen in practice) falls back to a lexicographic sort.
     """
-    keys = (_row_hash(rows),) if exact_key is None else exact_key if isinstance(exact_key, tuple) else (exact_key,)
-    order = np.argsort(keys[0], kind="stable") if len(keys) == 1 else np.lexsort(keys)
-    starts = np.zeros(len(rows), dtype=bool)
-    starts[:1] = True
-    for key in keys:
-        sorted_key = key[order]
-        starts[1:] |= sorted_key[1:] != sorted_key[:-1]
-        del sorted_key
-    del keys
-    if exact_key is None:
-        equal = np.flatnonzero(~starts[1:])
-        if (rows[order[equal + 1]] != rows[order[equal]]).any():
-            order = np.lexsort(rows.T[::-1])
-            ordered = rows[order]
-            starts[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
+    hashes = _row_hash(rows)
+    order = np.argsort(hashes, kind="stable")
+    sorted_hash = hashes[order]
+    starts = np.r_[True, sorted_hash[1:] != sorted_hash[:-1]]
+    del hashes, sorted_hash
+    equal = np.flatnonzero(~starts[1:])
+    if (rows[order[equal + 1]] != rows[order[equal]]).any():
+        order = np.lexsort(rows.T[::-1])
+        ordered = rows[order]
+        starts[1:] = (ordered[1:] != ordered[:-1]).any(axis=1)
     group_starts = np.flatnonzero(starts)
     del starts
     first = np.minimum.reduceat(order, group_starts)
     rep = np.empty(len(rows), dtype=np.int64)
     rep[order] = np.repeat(first, np.diff(np.r_[group_starts, len(rows)]))
     return rep
+
+
+def duplicate_vertices(vertices: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """(members, first) of duplicate_groups: the vertices (n, 3) equal to an earlier one, and that one."""
+    keys = vertex_keys(vertices)
+    candidates = np.union1d(repeated_keys(keys), np.flatnonzero(~np.isfinite(keys)))
+    return duplicate_groups(vertices[candidates], candidates)
+
+
+def duplicate_faces(faces: np.ndarray, n_vertices: int) -> Tuple[np.ndarray, np.ndarray]:
+    """(members, first) of duplicate_groups: the faces (m, 3) on the same three vertices as an earlier one."""
+    candidates = repeated_keys(face_keys(faces, n_vertices))
+    return duplicate_groups(_sorted_corners(faces[candidates]), candidates)
 
 
 def winding(faces: np.ndarray) -> np.ndarray:
@@ -126,11 +182,30 @@ def drop_flaps(faces: np.ndarray) -> np.ndarray:
     """faces (m, 3) without the back-to-back pairs that MeshLab's collapses leave: faces on the same three
     corners wound both ways, a flap of no area hinged on the surface (it adds a non-manifold edge and
     false 180° angles). Both sides go; a duplicate wound alike is clean_mesh's to merge."""
-    corners = _sorted_corners(faces)
-    group = first_occurrence(corners, exact_key=_packed_key(corners, int(faces.max()) + 1))
+    candidates = repeated_keys(face_keys(faces, int(faces.max()) + 1))
+    if len(candidates) == 0:
+        return faces
+    group = candidates[first_occurrence(_sorted_corners(faces[candidates]))]
     sides = np.zeros(len(faces), dtype=np.int8)
-    np.bitwise_or.at(sides, group, np.where(winding(faces) > 0, 1, 2).astype(np.int8))
-    return faces[sides[group] != 3]
+    np.bitwise_or.at(sides, group, np.where(winding(faces[candidates]) > 0, 1, 2).astype(np.int8))
+    flap = np.zeros(len(faces), dtype=bool)
+    flap[candidates] = sides[group] == 3
+    return faces[~flap]
+
+
+def degenerate_faces(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(m,) bool: faces (m, 3) of no area, a repeated corner or a cross product below 1e-12 of the longest
+    edge squared (|cross| = |a||b| sin(angle)); in the local frame, a cache-sized block at a time."""
+    origin = column_min(vertices)
+    degenerate = np.empty(len(faces), dtype=bool)
+    for block in blocks(len(faces)):
+        f = faces[block]
+        v0, v1, v2 = (corners(vertices, f) - origin).transpose(1, 0, 2)
+        e01, e02 = v1 - v0, v2 - v0
+        longest2 = np.maximum(np.maximum(squared_norms(e01), squared_norms(e02)), squared_norms(v2 - v1))
+        flat = squared_norms(cross_rows(e01, e02)) <= (1e-12 * longest2) ** 2
+        degenerate[block] = flat | (f[:, 0] == f[:, 1]) | (f[:, 1] == f[:, 2]) | (f[:, 2] == f[:, 0])
+    return degenerate
 
 
 def clean_mesh(vertices: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.ndarray, CleanReport]:
@@ -138,47 +213,53 @@ def clean_mesh(vertices: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.
 
     vertices (n, 3) float64, faces (m, 3) int; returns (vertices (n', 3), faces
     (m', 3) int32 where it fits, CleanReport). The survivors keep their input
-    order, so face numbers stay comparable.
+    order, so face numbers stay comparable; where nothing is dropped the input arrays come back.
     """
     n_in, m_in = len(vertices), len(faces)
-    rep = first_occurrence(vertices)
-    merged = int((rep != np.arange(n_in)).sum())
-    if merged:
-        faces = rep[faces]
+    faces = faces.astype(index_dtype(n_in), copy=False)
+    members, first = duplicate_vertices(vertices)
+    if len(members):
+        rep = np.arange(n_in, dtype=faces.dtype)
+        rep[members] = first
+        faces = np.take(rep, faces)
+        del rep
 
-    _, local = local_frame(vertices)
-    cross, longest2 = face_cross(local, faces, longest=True)
-    del local
-    # |cross| = |a||b| sin(angle): below 1e-12 of the longest edge squared the face has no area
-    degenerate = (cross**2).sum(axis=1) <= (1e-12 * longest2) ** 2
-    degenerate |= (faces[:, 0] == faces[:, 1]) | (faces[:, 1] == faces[:, 2]) | (faces[:, 2] == faces[:, 0])
-    del cross, longest2
-    keep = ~degenerate
-    if not keep.any():
+    degenerate = degenerate_faces(vertices, faces)
+    n_degenerate = int(degenerate.sum())
+    if n_degenerate == m_in:
         raise MeshError(Message("All {:,} faces are degenerate (zero area); nothing is left to measure", m_in))
-    faces = faces[keep]
+    if n_degenerate:
+        faces = faces[~degenerate]
+    del degenerate
 
-    corners = _sorted_corners(faces)
-    face_rep = first_occurrence(corners, exact_key=_packed_key(corners, n_in))
-    del corners
-    unique_faces = face_rep == np.arange(len(faces))
-    faces = faces[unique_faces]
+    duplicates = duplicate_faces(faces, n_in)[0]
+    if len(duplicates):
+        faces = np.delete(faces, duplicates, axis=0)
 
-    used = np.zeros(n_in, dtype=bool)
-    used[faces.ravel()] = True
-    kept_vertices = int(used.sum())
-    new_index = np.cumsum(used) - 1
+    vertices, faces = _drop_unused(vertices, faces)
     report = CleanReport(
         vertices_in=n_in,
         faces_in=m_in,
-        merged_vertices=merged,
-        degenerate_faces=int(degenerate.sum()),
-        duplicate_faces=int((~unique_faces).sum()),
-        unreferenced_vertices=n_in - merged - kept_vertices,
-        vertices_out=kept_vertices,
+        merged_vertices=len(members),
+        degenerate_faces=n_degenerate,
+        duplicate_faces=len(duplicates),
+        unreferenced_vertices=n_in - len(members) - len(vertices),
+        vertices_out=len(vertices),
         faces_out=len(faces),
     )
-    return vertices[used], new_index.astype(index_dtype(kept_vertices))[faces], report
+    return vertices, faces, report
+
+
+def _drop_unused(vertices, faces):
+    """(vertices, faces) without the vertices no face uses, the faces renumbered (int32 where it fits)."""
+    used = np.zeros(len(vertices), dtype=bool)
+    used[faces.ravel()] = True
+    kept = int(used.sum())
+    if kept == len(vertices):
+        return vertices, faces
+    new_index = np.cumsum(used, dtype=index_dtype(kept))
+    new_index -= 1
+    return vertices[used], np.take(new_index, faces)
 
 
 def read_clean_mesh(

@@ -33,6 +33,7 @@ from typing import Optional
 import numpy as np
 
 from .dihedral import edge_adjacency
+from .geometry import blocks, corners
 
 # circumradius limit in median edge lengths: a regular grid's triangles have 0.7, a jittered one's
 # rarely 2. Measured at 30°: 2 and 3 left 1.4 % and 1.8 % of the IGN tile's selected length within 5 m
@@ -63,19 +64,61 @@ class Peel:
 
 def plan_edge_lengths(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """(m, 3) plan (XY) lengths of each face's edges: column j joins corners j and j + 1."""
-    xy = vertices[:, :2]
-    return np.column_stack([np.linalg.norm(xy[faces[:, (j + 1) % 3]] - xy[faces[:, j]], axis=1) for j in range(3)])
+    return _plan_measures(vertices, faces)[0]
 
 
-def plan_circumradius(vertices: np.ndarray, faces: np.ndarray, lengths: Optional[np.ndarray] = None) -> np.ndarray:
+def plan_circumradius(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """(m,) radius of the circle through each face's corners in plan; inf for a face of zero plan area."""
-    lengths = plan_edge_lengths(vertices, faces) if lengths is None else lengths
-    xy = vertices[:, :2]
-    a, b, c = (xy[faces[:, j]] for j in range(3))
-    twice_area = np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
+    return _plan_measures(vertices, faces)[1]
+
+
+def _plan_measures(vertices, faces):
+    """(plan edge lengths (m, 3), plan circumradius (m,)) in one pass of cache-sized blocks."""
+    lengths = np.empty((len(faces), 3))
+    radius = np.empty(len(faces))
     with np.errstate(divide="ignore", invalid="ignore"):
-        radius = lengths.prod(axis=1) / (2.0 * twice_area)
-    return np.where(twice_area > 0, radius, np.inf)
+        for block in blocks(len(faces)):
+            a, b, c = corners(vertices, faces[block]).transpose(1, 0, 2)
+            for j, (start, end) in enumerate(((a, b), (b, c), (c, a))):
+                dx, dy = end[:, 0] - start[:, 0], end[:, 1] - start[:, 1]
+                lengths[block, j] = np.sqrt(dx * dx + dy * dy)
+            twice_area = np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
+            side = lengths[block]
+            radius[block] = np.where(twice_area > 0, side[:, 0] * side[:, 1] * side[:, 2] / (2.0 * twice_area), np.inf)
+    return lengths, radius
+
+
+def _reached_from_hull(faces, bad, n_vertices):
+    """(m,) bool: the bad faces joined to a bad face on the hull through bad faces across manifold edges.
+
+    Only faces with two corners on bad faces can share an edge with one, so the edges are paired among
+    those alone, with the counts (hull, manifold, non-manifold) the whole mesh would give those edges.
+    """
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    reached = np.zeros(len(faces), dtype=bool)
+    if not bad.any():
+        return reached
+    on_bad = np.zeros(n_vertices, dtype=bool)
+    on_bad[faces[bad].ravel()] = True
+    hits = np.take(on_bad, faces)
+    near = np.flatnonzero((hits[:, 0] & hits[:, 1]) | (hits[:, 1] & hits[:, 2]) | (hits[:, 2] & hits[:, 0]))
+    del hits
+    near_faces, near_bad = faces[near], bad[near]
+    adjacency = edge_adjacency(near_faces, n_vertices)
+    paired = np.zeros(3 * len(near), dtype=bool)
+    paired[adjacency.first] = paired[adjacency.second] = True
+    on_hull = ~paired.reshape(-1, 3).all(axis=1)
+    face_a, face_b = adjacency.first // 3, adjacency.second // 3
+    both_bad = near_bad[face_a] & near_bad[face_b]
+    m = len(near)
+    graph = coo_matrix((np.ones(int(both_bad.sum())), (face_a[both_bad], face_b[both_bad])), shape=(m, m))
+    n_parts, part = connected_components(graph, directed=False)
+    reached_part = np.zeros(n_parts, dtype=bool)
+    reached_part[part[near_bad & on_hull]] = True
+    reached[near] = near_bad & reached_part[part]
+    return reached
 
 
 def largest_plan_angle(lengths: np.ndarray) -> np.ndarray:
@@ -97,25 +140,13 @@ def peel_hull(
     A vertical face (no plan area: a wall of a 3D mesh) is never peeled; a mesh
     that would lose every face (a few points, all in bad triangles) keeps them all.
     """
-    from scipy.sparse import coo_matrix
-    from scipy.sparse.csgraph import connected_components
-
-    m = len(faces)
-    lengths = plan_edge_lengths(vertices, faces)
+    lengths, radius = _plan_measures(vertices, faces)
     spacing = float(np.median(lengths))
-    radius = plan_circumradius(vertices, faces, lengths)
+    del lengths
     bad = np.isfinite(radius) & (radius > alpha * spacing)
+    del radius
     if flat_angle is not None:
-        bad &= largest_plan_angle(lengths) > flat_angle
-    adjacency = edge_adjacency(faces, len(vertices))
-    paired = np.zeros(3 * m, dtype=bool)
-    paired[adjacency.first] = paired[adjacency.second] = True
-    on_hull = ~paired.reshape(m, 3).all(axis=1)
-    face_a, face_b = adjacency.first // 3, adjacency.second // 3
-    both_bad = bad[face_a] & bad[face_b]
-    graph = coo_matrix((np.ones(int(both_bad.sum())), (face_a[both_bad], face_b[both_bad])), shape=(m, m))
-    n_parts, part = connected_components(graph, directed=False)
-    reached = np.zeros(n_parts, dtype=bool)
-    reached[part[bad & on_hull]] = True
-    keep = ~(bad & reached[part])
+        suspects = np.flatnonzero(bad)  # few: the angle only where the radius is bad already
+        bad[suspects] = largest_plan_angle(plan_edge_lengths(vertices, faces[suspects])) > flat_angle
+    keep = ~(bad & _reached_from_hull(faces, bad, len(vertices)))
     return Peel(keep=keep if keep.any() else ~keep, spacing=spacing, alpha=alpha)

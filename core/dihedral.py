@@ -79,15 +79,15 @@ class _Adjacency:
 
 def edge_keys(faces: np.ndarray, n_vertices: int) -> np.ndarray:
     """(3m,) int64 min·n + max of each directed-edge slot's two vertices (slot 3f+j: corners j, j+1)."""
-    keys = np.empty(3 * len(faces), dtype=np.int64)
+    keys = np.empty((len(faces), 3), dtype=np.int64)
     for block in blocks(len(faces)):
-        a = faces[block].astype(np.int64)
-        b = a[:, [1, 2, 0]]
-        low = np.minimum(a, b)
-        low *= n_vertices
-        low += np.maximum(a, b)
-        keys[3 * block.start : 3 * block.stop] = low.ravel()
-    return keys
+        corner = faces[block]
+        for j, k in ((0, 1), (1, 2), (2, 0)):
+            key = np.minimum(corner[:, j], corner[:, k]).astype(np.int64)
+            key *= n_vertices
+            key += np.maximum(corner[:, j], corner[:, k])
+            keys[block, j] = key
+    return keys.reshape(-1)
 
 
 def edge_adjacency(faces: np.ndarray, n_vertices: int) -> _Adjacency:
@@ -140,18 +140,15 @@ _TO_END = np.array([1, 1, -2], dtype=np.int8)
 _TO_OPPOSITE = np.array([2, -1, -1], dtype=np.int8)
 
 
-def _slot_vertices(faces, slot):
-    """(start, end, opposite) vertex ids of directed-edge slots (slot 3f+j: corners j, j+1)."""
-    flat = faces.reshape(-1)
-    j = slot % 3
-    return flat[slot], flat[slot + _TO_END[j]], flat[slot + _TO_OPPOSITE[j]]
+def _slot_end(flat, slot):
+    """The vertex (k,) at the end of each directed-edge slot (slot 3f+j: corner j+1) of the faces raveled."""
+    return flat[slot + _TO_END[slot % 3]]
 
 
 def _consistent(faces, adj):
     """True where the two faces traverse their shared edge in opposite directions."""
     flat = faces.reshape(-1)
-    end_b = flat[adj.second + _TO_END[adj.second % 3]]
-    return flat[adj.first] == end_b
+    return flat[adj.first] == _slot_end(flat, adj.second)
 
 
 def _propagate_orientation(faces, adj, local, cross):
@@ -244,9 +241,10 @@ def dihedral_angles(
     _, local = local_frame(vertices)
     up_area = _up_area(local, faces)
     down = up_area < 0
+    all_in_plan = bool((np.abs(up_area) > 0).all())  # once turned up, every face faces up (no NaN, none vertical)
+    del up_area
     faces = faces.copy()
     faces[down] = faces[down][:, [0, 2, 1]]
-    up_area[down] *= -1
     flipped = down
     report(0.2)
     check_canceled(is_canceled)
@@ -255,16 +253,16 @@ def dihedral_angles(
     report(0.6)
     check_canceled(is_canceled)
     consistent = _consistent(faces, adj)
-    is_25d = bool(consistent.all() and (up_area > 0).all())
-    del up_area
+    is_25d = bool(consistent.all()) and all_in_plan
     if not is_25d:
         flipped = flipped ^ _orient_alike(faces, adj, local)
         consistent = _consistent(faces, adj)
     check_canceled(is_canceled)
 
-    edge_vertices = np.column_stack(_slot_vertices(faces, adj.first)[:2])
+    flat = faces.reshape(-1)
+    edge_vertices = np.column_stack([flat[adj.first], _slot_end(flat, adj.first)])
     start = edge_vertices[:, 0]
-    opposite_b = _slot_vertices(faces, adj.second)[2]
+    opposite_b = flat[adj.second + _TO_OPPOSITE[adj.second % 3]]
     face_index = index_dtype(len(faces))
     face_a, face_b = (adj.first // 3).astype(face_index), (adj.second // 3).astype(face_index)
     counts = adj.boundary_edges, adj.non_manifold_edges, int((~consistent).sum())

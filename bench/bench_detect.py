@@ -5,8 +5,8 @@ as PLY files of about 100k, 1M and 4M faces in build/bench/. Every figure comes 
 fresh process, so each peak RSS is that run's alone:
 - the reference script (bench/reference_script.py) at 100k faces, once as published
   (no xxhash: trimesh re-hashes its faces with blake2b) and once with xxhash importable;
-- the plugin's core: read_mesh, clean_mesh, dihedral_angles and select(30°), best of
-  CORE_REPEATS runs where that is cheap (noise only ever adds time);
+- the plugin's core: read_mesh, clean_mesh, peel_hull (as detectedges runs it), dihedral_angles and
+  select(30°), best of CORE_REPEATS runs where that is cheap (noise only ever adds time), up to 8M faces;
 - the whole tinedges:detectedges algorithm, PLY to GPKG at 1M faces, timed around
   processing.run (QGIS start-up excluded).
 """
@@ -23,7 +23,7 @@ XXHASH_VERSION = "4.1.0"
 SPACING = 1.0
 THRESHOLD = 30.0
 CRS = "EPSG:5514"
-PLUGIN_SIZES = (100_000, 1_000_000, 4_000_000)
+PLUGIN_SIZES = (100_000, 1_000_000, 4_000_000, 8_000_000)
 REFERENCE_SIZE = 100_000
 END_TO_END_SIZE = 1_000_000
 CORE_REPEATS = 3
@@ -36,18 +36,22 @@ CORE_CODE = """
 import trimesh  # imported before the clock starts, as in the reference script
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.cleaning import clean_mesh
+from tin_edge_detection.core.hull import PEEL_FLAT_ANGLE, peel_hull
 from tin_edge_detection.core.mesh_io import read_mesh
 start = time.perf_counter()
 vertices, faces = read_mesh({path!r})
 read = time.perf_counter()
 vertices, faces, _ = clean_mesh(vertices, faces)
 cleaned = time.perf_counter()
+faces = faces[peel_hull(vertices, faces, flat_angle=PEEL_FLAT_ANGLE).keep]
+peeled = time.perf_counter()
 table = dihedral_angles(vertices, faces)
 measured = time.perf_counter()
 selected = int(table.select({threshold}).sum())
 done = time.perf_counter()
 RESULT = {{"faces": len(faces), "interior_edges": table.interior_edges, "selected": selected,
-          "seconds": {{"read": read - start, "clean": cleaned - read, "dihedral": measured - cleaned,
+          "seconds": {{"read": read - start, "clean": cleaned - read, "peel": peeled - cleaned,
+                      "dihedral": measured - peeled,
                       "select": done - measured, "total": done - start}}}}
 """
 
@@ -173,17 +177,12 @@ REFERENCE_RUNS = (  # key, label, the speed-up wanted over it
 
 
 def timing_row(label, result, rss):
-    """One table row of a core run: read, clean, dihedral and selection, total, µs a face, peak RSS."""
-    s = result["seconds"]
-    row(
-        label,
-        f"{s['read']:.3f}",
-        f"{s['clean']:.3f}",
-        f"{s['dihedral'] + s['select']:.3f}",
-        f"{s['total']:.3f}",
-        micro(s["total"], result["faces"]),
-        f"{rss:.0f}",
-    )
+    """One table row of a core run: read, clean, peel, dihedral and selection in ns a face, µs a face in all,
+    peak RSS and that in bytes a face."""
+    s, faces = result["seconds"], result["faces"]
+    steps = (s["read"], s["clean"], s["peel"], s["dihedral"] + s["select"])
+    row(label, *(f"{1e9 * step / faces:.0f}" for step in steps), micro(s["total"], faces), f"{rss:.0f}")
+    print(f"{'':>50}{rss * 2**20 / faces:.0f} bytes a face at the peak, total {s['total']:.2f} s")
 
 
 def main():
@@ -218,13 +217,13 @@ def main():
                 f"{r['shared_edges']:,} above {THRESHOLD:g}°, each a re-hash of all faces"
             )
 
-    print(f"\nPlugin core: read_mesh + clean_mesh + dihedral_angles + select, best of {CORE_REPEATS} up to 1M faces")
+    print(f"\nPlugin core: read_mesh, clean_mesh, peel_hull, dihedral_angles, select; best of {CORE_REPEATS} to 1M")
     row(
         "faces (edges selected of interior)",
-        "read s",
-        "clean s",
-        "dihedral s",
-        "total s",
+        "read ns/face",
+        "clean ns/face",
+        "peel ns/face",
+        "dihedral ns/face",
         "µs per face",
         "peak RSS MiB",
     )

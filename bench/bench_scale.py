@@ -1,6 +1,7 @@
 """The paper's scale: 32M-face TINs and 16M ground points (BENCH_SCALE=1; several minutes).
 
-- tinedges:detectedges on a 32M-face TIN, PLY to GPKG: target <= 10 GB peak RSS;
+- tinedges:detectedges on 4M- and 32M-face TINs, PLY to GPKG: targets <= 6 GB peak RSS at 32M, and linear in the
+  mesh size: the time a face at 32M at most 1.25 times that at 4M (BENCH_DETECT=1 runs only these);
 - tinedges:triangulateground on 16M ground points (LAZ): target <= 10 GB for both of its processes;
 - tinedges:decimatemesh from 32M to 1M faces: completes, with progress (the child's peak RSS is shown);
 - the paper's own sizes and levels (Tab. 3: 997393, 0.2, 0.2, 0.2, 0.2) on terrace-and-quarry TINs at
@@ -23,6 +24,8 @@ MAX_RSS_MIB = 10e9 / 2**20
 PAPER_LEVELS = "997393, 0.2, 0.2, 0.2, 0.2"  # the paper's Tab. 3
 PAPER_SIZES = {"quarry": 4975, "raca": 4012}  # 1 m grids: 49,501,250 and 32,192,288 faces (the paper: 49.5M, 32.2M)
 MAX_TREE_MIB, MAX_HIERARCHY_SECONDS = 8e9 / 2**20, 300.0
+DETECT_GRIDS = (1415, GRID)  # 4,000,000 and 32,000,000 faces
+MAX_DETECT_MIB, MAX_DETECT_GROWTH = 6e9 / 2**20, 1.25
 
 MAKE_TERRACES = """
 from tests.synthetic import terrace_quarry_terrain
@@ -82,6 +85,38 @@ def measure(algorithm, params):
     return rss, result
 
 
+def detection():
+    """tinedges:detectedges at 4M and 32M faces: rows, and the checks of its memory and of its growth."""
+    per_face = {}
+    for grid in DETECT_GRIDS:
+        tin = made(
+            os.path.join(BENCH_DIR, "scale_32m.ply" if grid == GRID else f"scale_{grid}.ply"), MAKE_TIN, grid=grid
+        )
+        edges = os.path.join(BENCH_DIR, "scale_edges.gpkg")
+        rss, result = measure("tinedges:detectedges", {"INPUT": tin, "THRESHOLD": 30.0, "EDGES": edges})
+        faces = 2 * (grid - 1) ** 2
+        per_face[grid] = result["seconds"] / faces
+        row(
+            f"detectedges, {faces / 1e6:.0f}M faces",
+            f"{result['seconds']:.1f}",
+            f"{rss:.0f}",
+            f"{1e6 * per_face[grid]:.2f} µs a face",
+            f"{result['outputs']['SELECTED_EDGES']:,} of {result['outputs']['INTERIOR_EDGES']:,} edges",
+        )
+    growth = per_face[GRID] / per_face[DETECT_GRIDS[0]]
+    return [
+        ("detectedges 32M faces: peak RSS", rss, MAX_DETECT_MIB, "MiB"),
+        ("detectedges: time a face, 32M over 4M", growth, MAX_DETECT_GROWTH, "x"),
+    ]
+
+
+def show_targets(checks):
+    print("\nTargets")
+    for label, value, limit, unit in checks:
+        shown = f"{value:.2f}" if unit == "x" else f"{value:.0f}"
+        row(label, f"{shown} {unit}", f"<= {limit:g} {unit}", "PASS" if value <= limit else "FAIL")
+
+
 def paper_sizes():
     """The paper's two cases at their own sizes: peak memory of all processes together, and time."""
     tins = {
@@ -107,32 +142,25 @@ def paper_sizes():
         checks.append((f"{label}: peak of all processes", peak, MAX_TREE_MIB, "MiB"))
         if algorithm == "tinedges:edgehierarchy":
             checks.append((f"{label}: seconds", result["seconds"], MAX_HIERARCHY_SECONDS, "s"))
-    print("\nTargets")
-    for label, value, limit, unit in checks:
-        row(label, f"{value:.0f} {unit}", f"<= {limit:.0f} {unit}", "PASS" if value <= limit else "FAIL")
+    show_targets(checks)
 
 
 def main():
     if os.environ.get("BENCH_PAPER") == "1":
         return paper_sizes()
+    if os.environ.get("BENCH_DETECT") == "1":
+        row("run", "seconds", "peak RSS MiB", "", "result")
+        return show_targets(detection())
     if os.environ.get("BENCH_SCALE") != "1":
-        print("  (the paper's scale: set BENCH_SCALE=1, about 15 minutes, up to 10 GB of memory; BENCH_PAPER=1)")
+        print(
+            "  (the paper's scale: set BENCH_SCALE=1, about 15 minutes, up to 10 GB of memory; BENCH_PAPER=1, "
+            "BENCH_DETECT=1)"
+        )
         return
-    tin = made(os.path.join(BENCH_DIR, "scale_32m.ply"), MAKE_TIN, grid=GRID)
     survey = made(os.path.join(BENCH_DIR, "scale_16m_ground.laz"), MAKE_SURVEY, size=SURVEY[0], spacing=SURVEY[1])
     row("run", "seconds", "peak RSS MiB", "child RSS MiB", "result")
-    checks = []
-    rss, result = measure(
-        "tinedges:detectedges", {"INPUT": tin, "THRESHOLD": 30.0, "EDGES": os.path.join(BENCH_DIR, "scale_edges.gpkg")}
-    )
-    row(
-        "detectedges, 32M faces",
-        f"{result['seconds']:.1f}",
-        f"{rss:.0f}",
-        "",
-        f"{result['outputs']['SELECTED_EDGES']:,} of {result['outputs']['INTERIOR_EDGES']:,} edges",
-    )
-    checks.append(("detectedges 32M faces: peak RSS", rss))
+    checks = detection()
+    tin = os.path.join(BENCH_DIR, "scale_32m.ply")
     rss, result = measure(
         "tinedges:triangulateground", {"INPUT": survey, "OUTPUT": os.path.join(BENCH_DIR, "scale_tin.ply")}
     )
@@ -144,7 +172,9 @@ def main():
         f"{result['outputs']['FACES']:,} faces",
     )
     # the second process (half of the points) runs beside this one: both count
-    checks.append(("triangulateground 16M points: peak RSS, both processes", rss + result["child_rss_mib"]))
+    checks.append(
+        ("triangulateground 16M points: peak RSS, both processes", rss + result["child_rss_mib"], MAX_RSS_MIB, "MiB")
+    )
     rss, result = measure(
         "tinedges:decimatemesh",
         {
@@ -161,6 +191,4 @@ def main():
         f"{result['child_rss_mib']:.0f}",
         f"{result['outputs']['LAST_FACES']:,} faces",
     )
-    print("\nTargets")
-    for label, value in checks:
-        row(label, f"{value:.0f} MiB", f"<= {MAX_RSS_MIB:.0f} MiB", "PASS" if value <= MAX_RSS_MIB else "FAIL")
+    show_targets(checks)

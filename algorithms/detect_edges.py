@@ -227,7 +227,8 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         vertices, faces, _ = self.read_mesh(steps, mesh.path)
         if self.parameterAsBoolean(parameters, self.PEEL_HULL, context):
             peel = peel_hull(vertices, faces, flat_angle=PEEL_FLAT_ANGLE)  # flat only: it may be decimated
-            faces = faces[peel.keep]
+            if peel.removed:  # no copy of the faces where none is peeled
+                faces = faces[peel.keep]
             feedback.pushInfo(
                 tr_format(
                     "Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:.3g})",

@@ -141,7 +141,7 @@ def peel_hull(
     that would lose every face (a few points, all in bad triangles) keeps them all.
     """
     lengths, radius = _plan_measures(vertices, faces)
-    spacing = float(np.median(lengths))
+    spacing = float(np.median(lengths, overwrite_input=True))  # partitioned in place: not needed after
     del lengths
     bad = np.isfinite(radius) & (radius > alpha * spacing)
     del radius

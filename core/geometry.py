@@ -1,6 +1,6 @@
 """Geometry shared by the mesh computations: a local frame, face cross products, index types and block sizes."""
 
-from typing import Iterator, Tuple, Union
+from typing import Iterator, Tuple
 
 import numpy as np
 
@@ -56,20 +56,13 @@ def cross_rows(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return out
 
 
-def face_cross(
-    local_vertices: np.ndarray, faces: np.ndarray, longest: bool = False
-) -> Union[np.ndarray, Tuple[np.ndarray, np.ndarray]]:
+def face_cross(local_vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     """Un-normalised face normals (m, 3), cross products in the local frame, in cache-sized blocks.
 
-    local_vertices (n, 3) float64, faces (m, 3) int. With longest=True also the
-    squared length (m,) of each face's longest edge.
+    local_vertices (n, 3) float64, faces (m, 3) int.
     """
     cross = np.empty((len(faces), 3))
-    longest2 = np.empty(len(faces)) if longest else None
     for block in blocks(len(faces)):
         v0, v1, v2 = corners(local_vertices, faces[block]).transpose(1, 0, 2)
-        e01, e02 = v1 - v0, v2 - v0
-        cross[block] = cross_rows(e01, e02)
-        if longest:
-            longest2[block] = np.maximum(np.maximum(squared_norms(e01), squared_norms(e02)), squared_norms(v2 - v1))
-    return (cross, longest2) if longest else cross
+        cross[block] = cross_rows(v1 - v0, v2 - v0)
+    return cross

@@ -264,7 +264,7 @@ def dihedral_angles(
     start = edge_vertices[:, 0]
     opposite_b = flat[adj.second + _TO_OPPOSITE[adj.second % 3]]
     face_index = index_dtype(len(faces))
-    face_a, face_b = (adj.first // 3).astype(face_index), (adj.second // 3).astype(face_index)
+    face_a, face_b = ((slots // 3).astype(face_index, copy=False) for slots in (adj.first, adj.second))
     counts = adj.boundary_edges, adj.non_manifold_edges, int((~consistent).sum())
     del adj, consistent  # the slots are the largest arrays left; the table needs only these
     angle, convexity, folded = _edge_angles(local, faces, face_a, face_b, start, opposite_b, is_canceled)

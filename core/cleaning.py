@@ -200,7 +200,9 @@ def degenerate_faces(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
     degenerate = np.empty(len(faces), dtype=bool)
     for block in blocks(len(faces)):
         f = faces[block]
-        v0, v1, v2 = (corners(vertices, f) - origin).transpose(1, 0, 2)
+        local = corners(vertices, f).astype(np.float64, copy=False)
+        local -= origin
+        v0, v1, v2 = local.transpose(1, 0, 2)
         e01, e02 = v1 - v0, v2 - v0
         longest2 = np.maximum(np.maximum(squared_norms(e01), squared_norms(e02)), squared_norms(v2 - v1))
         flat = squared_norms(cross_rows(e01, e02)) <= (1e-12 * longest2) ** 2

@@ -88,6 +88,7 @@ def measure(algorithm, params):
 def detection():
     """tinedges:detectedges at 4M and 32M faces: rows, and the checks of its memory and of its growth."""
     per_face = {}
+    row("run", "seconds", "peak RSS MiB", "µs a face", "result")
     for grid in DETECT_GRIDS:
         tin = made(
             os.path.join(BENCH_DIR, "scale_32m.ply" if grid == GRID else f"scale_{grid}.ply"), MAKE_TIN, grid=grid
@@ -100,7 +101,7 @@ def detection():
             f"detectedges, {faces / 1e6:.0f}M faces",
             f"{result['seconds']:.1f}",
             f"{rss:.0f}",
-            f"{1e6 * per_face[grid]:.2f} µs a face",
+            f"{1e6 * per_face[grid]:.2f}",
             f"{result['outputs']['SELECTED_EDGES']:,} of {result['outputs']['INTERIOR_EDGES']:,} edges",
         )
     growth = per_face[GRID] / per_face[DETECT_GRIDS[0]]
@@ -113,8 +114,8 @@ def detection():
 def show_targets(checks):
     print("\nTargets")
     for label, value, limit, unit in checks:
-        shown = f"{value:.2f}" if unit == "x" else f"{value:.0f}"
-        row(label, f"{shown} {unit}", f"<= {limit:g} {unit}", "PASS" if value <= limit else "FAIL")
+        digits = 2 if unit == "x" else 0
+        row(label, f"{value:.{digits}f} {unit}", f"<= {limit:.{digits}f} {unit}", "PASS" if value <= limit else "FAIL")
 
 
 def paper_sizes():
@@ -149,7 +150,6 @@ def main():
     if os.environ.get("BENCH_PAPER") == "1":
         return paper_sizes()
     if os.environ.get("BENCH_DETECT") == "1":
-        row("run", "seconds", "peak RSS MiB", "", "result")
         return show_targets(detection())
     if os.environ.get("BENCH_SCALE") != "1":
         print(
@@ -158,8 +158,8 @@ def main():
         )
         return
     survey = made(os.path.join(BENCH_DIR, "scale_16m_ground.laz"), MAKE_SURVEY, size=SURVEY[0], spacing=SURVEY[1])
-    row("run", "seconds", "peak RSS MiB", "child RSS MiB", "result")
     checks = detection()
+    row("run", "seconds", "peak RSS MiB", "child RSS MiB", "result")
     tin = os.path.join(BENCH_DIR, "scale_32m.ply")
     rss, result = measure(
         "tinedges:triangulateground", {"INPUT": survey, "OUTPUT": os.path.join(BENCH_DIR, "scale_tin.ply")}

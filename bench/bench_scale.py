@@ -102,7 +102,7 @@ def detection():
             f"{result['seconds']:.1f}",
             f"{rss:.0f}",
             f"{1e6 * per_face[grid]:.2f}",
-            f"{result['outputs']['SELECTED_EDGES']:,} of {result['outputs']['INTERIOR_EDGES']:,} edges",
+            f"  {result['outputs']['SELECTED_EDGES']:,} of {result['outputs']['INTERIOR_EDGES']:,} edges",
         )
     growth = per_face[GRID] / per_face[DETECT_GRIDS[0]]
     return [

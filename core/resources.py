@@ -8,7 +8,7 @@ from .errors import MeshError
 from .i18n import Message, Text
 
 # peak bytes of working memory per unit, measured with bench/bench_scale.py (see bench/RESULTS.md)
-BYTES_PER_FACE_DETECT = 300  # 7.4 GiB peak at 32M faces end to end in QGIS (bench/RESULTS.md), with a margin
+BYTES_PER_FACE_DETECT = 175  # 4.0 GiB (134 bytes a face) peak at 32M faces end to end in QGIS, with a margin
 BYTES_PER_FACE_MESHLAB = 500  # MeshLab in the child, measured at 32M faces
 BYTES_PER_FACE_DECIMATE = 660  # MeshLab in the child plus the parent holding the mesh
 # decimation in tiles (core/tiled_decimate.py): the parent holding the mesh (the 160 above) and the tiles'

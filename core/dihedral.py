@@ -71,7 +71,7 @@ def convexity_names(codes: np.ndarray) -> np.ndarray:
 
 @dataclass
 class _Adjacency:
-    first: np.ndarray  # (k,) directed-edge slot (3 * face + corner) of the first face
+    first: np.ndarray  # (k,) directed-edge slot (3 * face + corner) of the first face, int32 where it fits
     second: np.ndarray
     boundary_edges: int
     non_manifold_edges: int
@@ -97,9 +97,8 @@ def edge_adjacency(faces: np.ndarray, n_vertices: int) -> _Adjacency:
     # where a new key starts (with one past the end), compared a block at a time, not through a sorted copy
     new_key = np.ones(len(order) + 1, dtype=bool)
     for block in blocks(len(order) - 1, BLOCK):
-        new_key[block.start + 1 : block.stop + 1] = keys[order[block.start + 1 : block.stop + 1]] != np.take(
-            keys, order[block]
-        )
+        sorted_keys = np.take(keys, order[block.start : block.stop + 1])
+        new_key[block.start + 1 : block.stop + 1] = sorted_keys[1:] != sorted_keys[:-1]
     del keys
     # a key of exactly two slots starts where one starts, the next does not and the one after does
     two = new_key[:-2] & ~new_key[1:-1] & new_key[2:]

@@ -11,9 +11,10 @@ from .i18n import Message, Text
 BYTES_PER_FACE_DETECT = 175  # 4.0 GiB (134 bytes a face) peak at 32M faces end to end in QGIS, with a margin
 BYTES_PER_FACE_MESHLAB = 500  # MeshLab in the child, measured at 32M faces
 BYTES_PER_FACE_DECIMATE = 660  # MeshLab in the child plus the parent holding the mesh
-# decimation in tiles (core/tiled_decimate.py): the parent holding the mesh (the 160 above) and the tiles'
-# bookkeeping (tile and sort order per face, about 40); the tiles in MeshLab are sized to the memory left
-BYTES_PER_FACE_DECIMATE_TILED = 200
+# decimation in tiles (core/tiled_decimate.py): the parent reading, cleaning and holding the mesh and the tiles'
+# bookkeeping; the tiles' workers are sized to the memory left. Measured: 88 bytes a face for all processes
+# together at 49.5M faces with the paper's levels (bench/RESULTS.md), with a margin
+BYTES_PER_FACE_DECIMATE_TILED = 120
 BYTES_PER_POINT_TRIANGULATE = 400  # per point of the file: 7.0 GB for 20M points (16M ground), both processes
 
 

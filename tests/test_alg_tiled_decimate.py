@@ -33,22 +33,27 @@ def logged_run(algorithm, params):
     return processing.run(algorithm, params, feedback=feedback), feedback.lines
 
 
+def decimate(mesh, folder, levels, choice):
+    """tinedges:decimatemesh of mesh into folder/levels with the DECIMATION choice: (results, log lines)."""
+    return logged_run(
+        "tinedges:decimatemesh",
+        {
+            "INPUT": mesh,
+            "LEVELS": levels,
+            "DECIMATION": choice,
+            "OUTPUT_FOLDER": str(folder / "levels"),
+            "TABLE": "TEMPORARY_OUTPUT",
+        },
+    )
+
+
 def boundary_points(vertices, faces):
     edges, counts = np.unique(np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1), axis=0, return_counts=True)
     return {tuple(p) for p in vertices[np.unique(edges[counts == 1])].tolist()}
 
 
 def test_decimatemesh_in_tiles_says_so_and_reaches_the_targets(provider, terrain_ply, tmp_path):
-    result, log = logged_run(
-        "tinedges:decimatemesh",
-        {
-            "INPUT": terrain_ply,
-            "LEVELS": "2500, 0.5",
-            "DECIMATION": TILES,
-            "OUTPUT_FOLDER": str(tmp_path / "levels"),
-            "TABLE": "TEMPORARY_OUTPUT",
-        },
-    )
+    result, log = decimate(terrain_ply, tmp_path, "2500, 0.5", TILES)
     assert "Decimating in tiles: tiles were asked for" in log
     assert any(line.endswith("at once") and "tiles (" in line for line in log)
     levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
@@ -57,16 +62,7 @@ def test_decimatemesh_in_tiles_says_so_and_reaches_the_targets(provider, terrain
 
 
 def test_decimatemesh_in_tiles_with_the_fast_first_reduction_names_it(provider, terrain_ply, tmp_path):
-    result, log = logged_run(
-        "tinedges:decimatemesh",
-        {
-            "INPUT": terrain_ply,
-            "LEVELS": "2500, 0.5",
-            "DECIMATION": TILES_FAST,
-            "OUTPUT_FOLDER": str(tmp_path / "levels"),
-            "TABLE": "TEMPORARY_OUTPUT",
-        },
-    )
+    result, log = decimate(terrain_ply, tmp_path, "2500, 0.5", TILES_FAST)
     assert any(line.startswith("Each tile first reduced by fast-simplification 0.2.0") for line in log)
     levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
     assert [len(faces) for _, faces in levels] == [2500, 1250]
@@ -76,16 +72,7 @@ def test_decimatemesh_in_tiles_with_the_fast_first_reduction_names_it(provider, 
 
 
 def test_decimatemesh_says_why_it_makes_a_single_pass(provider, terrain_ply, tmp_path):
-    _, log = logged_run(
-        "tinedges:decimatemesh",
-        {
-            "INPUT": terrain_ply,
-            "LEVELS": "0.8",
-            "DECIMATION": TILES,
-            "OUTPUT_FOLDER": str(tmp_path / "levels"),
-            "TABLE": "TEMPORARY_OUTPUT",
-        },
-    )
+    _, log = decimate(terrain_ply, tmp_path, "0.8", TILES)
     assert "Decimating in a single pass: the first level keeps 80% of the faces, too many for tiles to pay" in log
 
 

@@ -33,9 +33,9 @@ def fake_distribution(site, name, version):
     (info / "METADATA").write_text(f"Metadata-Version: 2.1\nName: {name}\nVersion: {version}\n", encoding="utf-8")
 
 
-def test_the_shipped_requirements_are_five_exact_pins():
+def test_the_shipped_requirements_are_six_exact_pins():
     names = [requirement.name for requirement in read_requirements()]
-    assert names == ["trimesh", "laspy", "lazrs", "startinpy", "pymeshlab"]
+    assert names == ["trimesh", "laspy", "lazrs", "startinpy", "pymeshlab", "fast-simplification"]
 
 
 def test_a_line_that_is_not_an_exact_pin_is_refused():

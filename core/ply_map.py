@@ -1,10 +1,9 @@
-"""The plugin's own binary PLY layout (core/mesh_io.write_ply), mapped or read without a parser.
+"""The plugin's own binary PLY layout (core/mesh_io.write_ply), read without a parser.
 
 A vertex is three little-endian doubles; a face is a uchar 3 and three int32.
-np.memmap over those two blocks gives the arrays the tiles are cut from a block
-at a time, so a mesh larger than the memory can still be tiled; read_ply reads
-them straight into their arrays. Any other layout (other properties, ASCII,
-big-endian) is left to trimesh (None here).
+read_ply reads those two blocks straight into their arrays (no second copy, no
+mapped pages in the process's memory). Any other layout (other properties,
+ASCII, big-endian) is left to trimesh (None here).
 """
 
 import re
@@ -36,24 +35,10 @@ def _layout(path: str) -> Optional[Tuple[int, int, int]]:
     return n_vertices, n_faces, start
 
 
-def map_ply(path: str) -> Optional[Tuple[np.ndarray, np.ndarray]]:
-    """(vertices (n, 3) float64, faces (m, 3) int32) mapped read-only from a PLY of the plugin's layout,
-    or None when the file has another layout or the wrong size for its header."""
-    layout = _layout(path)
-    if layout is None:
-        return None
-    n_vertices, n_faces, start = layout
-    vertices = np.memmap(path, dtype="<f8", mode="r", offset=start, shape=(n_vertices, 3))
-    records = np.memmap(path, dtype=FACE_RECORD, mode="r", offset=start + 24 * n_vertices, shape=(n_faces,))
-    if (records["n"][:: max(1, n_faces // 4096)] != 3).any():
-        return None  # not triangles after all
-    return vertices, records["v"]
-
-
 def read_ply(path: str) -> Optional[Tuple[np.ndarray, np.ndarray]]:
-    """(vertices (n, 3) float64, faces (m, 3) int32) read from a PLY of the plugin's layout, or None as
-    map_ply, or when a face is not a triangle. Read into the arrays themselves, the faces a block of records
-    at a time: no second copy, and no mapped file pages counted in the process's memory."""
+    """(vertices (n, 3) float64, faces (m, 3) int32) read from a PLY of the plugin's layout, or None when the
+    file has another layout or the wrong size for its header, or when a face is not a triangle. The faces are
+    read a block of records at a time."""
     layout = _layout(path)
     if layout is None:
         return None

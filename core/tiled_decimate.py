@@ -356,7 +356,7 @@ def decimate_tiles(
     """The tiles (count: `tiles`, or from the memory) decimated towards OVERSHOOT * target (with `fast`, first
     by the fast engine) and joined: (vertices (n, 3) float64, faces (m, 3) int64).
 
-    vertices (n, 3) and faces (m, 3) may be memory maps: the tiles are read from them a block at a time.
+    The tiles are read from vertices (n, 3) and faces (m, 3) a block at a time, without a second whole copy.
     """
     if not options.preserve_boundary:
         raise MeshError(

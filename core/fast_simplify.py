@@ -11,8 +11,6 @@ from typing import Tuple
 import numpy as np
 
 ENGINE = "fast-simplification"
-# measured on a 2M-face terrace TIN (bench/RESULTS.md): 217 bytes a face above the input, with a margin
-BYTES_PER_FACE_FAST = 300
 
 
 def engine_version() -> str:

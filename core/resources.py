@@ -10,6 +10,7 @@ from .i18n import Message, Text
 # peak bytes of working memory per unit, measured with bench/bench_scale.py (see bench/RESULTS.md)
 BYTES_PER_FACE_DETECT = 175  # 4.0 GiB (134 bytes a face) peak at 32M faces end to end in QGIS, with a margin
 BYTES_PER_FACE_MESHLAB = 500  # MeshLab in the child, measured at 32M faces
+BYTES_PER_FACE_FAST = 300  # fast-simplification in a tile's worker: 217 above the input at 2M faces, with a margin
 BYTES_PER_FACE_DECIMATE = 660  # MeshLab in the child plus the parent holding the mesh
 # decimation in tiles (core/tiled_decimate.py): the parent reading, cleaning and holding the mesh and the tiles'
 # bookkeeping; the tiles' workers are sized to the memory left. Measured: 88 bytes a face for all processes

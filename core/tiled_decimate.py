@@ -26,11 +26,11 @@ import numpy as np
 from .child import OnLevel, WorkerError, run_worker
 from .decimate import QecdOptions, decimate_in_worker, describe_decimation_failure
 from .errors import CancelCheck, Canceled, MeshError, Progress, check_canceled
-from .fast_simplify import BYTES_PER_FACE_FAST, ENGINE, engine_version, fast_reduce
+from .fast_simplify import ENGINE, engine_version, fast_reduce
 from .geometry import BLOCK, column_min
 from .i18n import Message
 from .levels import Level, expected_faces
-from .resources import BYTES_PER_FACE_MESHLAB, available_memory
+from .resources import BYTES_PER_FACE_FAST, BYTES_PER_FACE_MESHLAB, available_memory
 
 TASK = "tiled_decimate"  # this module, as the worker (core/worker.py) finds it
 # tiles stop at this multiple of their share of the target; the final pass does the rest. At 1M -> 200k

@@ -125,24 +125,36 @@ def paper_sizes():
         for name, size in PAPER_SIZES.items()
     }
     row("run (the paper's levels)", "seconds", "peak MiB, all", "result", "")
+    levels = os.path.join(BENCH_DIR, "paper_levels")
+    edges = os.path.join(BENCH_DIR, "paper_edges.gpkg")
+    # (label, algorithm, input, its outputs, the result shown, the time limit or None)
     cases = [
-        ("decimatemesh, 49.5M faces", "tinedges:decimatemesh", tins["quarry"], "OUTPUT_FOLDER", "LAST_FACES"),
-        ("edgehierarchy, 32.2M faces", "tinedges:edgehierarchy", tins["raca"], "LEVELS_FOLDER", "LEVEL_COUNT"),
+        (
+            "decimatemesh, 49.5M faces",
+            "tinedges:decimatemesh",
+            tins["quarry"],
+            {"OUTPUT_FOLDER": levels, "TABLE": "TEMPORARY_OUTPUT"},
+            "LAST_FACES",
+            None,
+        ),
+        (
+            "edgehierarchy, 32.2M faces",
+            "tinedges:edgehierarchy",
+            tins["raca"],
+            {"LEVELS_FOLDER": levels, "EDGES": edges, "SUMMARY": "TEMPORARY_OUTPUT"},
+            "LEVEL_COUNT",
+            MAX_HIERARCHY_SECONDS,
+        ),
     ]
     checks = []
-    for label, algorithm, tin, folder, shown in cases:
-        params = {"INPUT": tin, "LEVELS": PAPER_LEVELS, folder: os.path.join(BENCH_DIR, "paper_levels")}
-        params.update(
-            {"TABLE": "TEMPORARY_OUTPUT"}
-            if folder == "OUTPUT_FOLDER"
-            else {"EDGES": os.path.join(BENCH_DIR, "paper_edges.gpkg"), "SUMMARY": "TEMPORARY_OUTPUT"}
-        )
-        shutil.rmtree(params[folder], ignore_errors=True)
+    for label, algorithm, tin, outputs, shown, max_seconds in cases:
+        shutil.rmtree(levels, ignore_errors=True)
+        params = {"INPUT": tin, "LEVELS": PAPER_LEVELS, **outputs}
         _, peak, result = run_measured_tree(RUN.format(algorithm=algorithm, params=params))
         row(label, f"{result['seconds']:.1f}", f"{peak:.0f}", f"{shown} {result['outputs'][shown]:,}", "")
         checks.append((f"{label}: peak of all processes", peak, MAX_TREE_MIB, "MiB"))
-        if algorithm == "tinedges:edgehierarchy":
-            checks.append((f"{label}: seconds", result["seconds"], MAX_HIERARCHY_SECONDS, "s"))
+        if max_seconds is not None:
+            checks.append((f"{label}: seconds", result["seconds"], max_seconds, "s"))
     show_targets(checks)
 
 

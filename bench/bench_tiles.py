@@ -185,21 +185,26 @@ def seam_rows(label, tiled, reference, lengths):
     return worst
 
 
+def run_on_cluster(tiles, out, levels):
+    """run_once through a 2-worker distributed.LocalCluster (processes, loopback) started for it."""
+    from distributed import LocalCluster
+
+    with LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+    ) as cluster:
+        return run_once(tiles, out, levels, scheduler=cluster.scheduler_address)
+
+
 def dask_ratio(tiles, out, levels, rounds=2):
     """Local 2 workers and a 2-worker LocalCluster, alternated `rounds` times: the Dask / local time ratio.
 
     BENCH_DASK_RATIO=1 runs only this (an idle machine's ratio without the other runs around it).
     """
-    from distributed import LocalCluster
-
     times = {"local": [], "dask": []}
     row("round", "local 2 workers s", "Dask 2 workers s", "ratio", "edges")
     for number in range(1, rounds + 1):
         local = run_once(tiles, out, levels, workers=2)
-        with LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
-        ) as cluster:
-            dask = run_once(tiles, out, levels, scheduler=cluster.scheduler_address)
+        dask = run_on_cluster(tiles, out, levels)
         times["local"].append(local[0])
         times["dask"].append(dask[0])
         same = local[2]["edges"] == dask[2]["edges"]
@@ -215,8 +220,6 @@ def dask_ratio(tiles, out, levels, rounds=2):
 
 
 def main():
-    from distributed import LocalCluster
-
     large = bool(os.environ.get("BENCH_LARGE"))
     spacing = SPACING[large]
     per_tile = int(TILE / spacing) ** 2
@@ -243,10 +246,7 @@ def main():
             f"{result['edges']:,}",
         )
     seams = {HALOS[0]: (tiled_levels(out), coarse_lengths(out))}
-    with LocalCluster(
-        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
-    ) as cluster:
-        seconds, rss, result = run_once(tiles, out, levels, scheduler=cluster.scheduler_address)
+    seconds, rss, result = run_on_cluster(tiles, out, levels)
     figures["dask"] = (seconds, rss, result)
     row(
         "Dask LocalCluster, 2 workers",

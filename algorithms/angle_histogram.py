@@ -26,18 +26,11 @@ from ..core.histogram import (
 )
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.report import IMAGE_FORMATS, write_html, write_image
-from .base import (
-    TinEdgesAlgorithm,
-    check_mesh_input,
-    mesh_entries,
-    mesh_input_from,
-    number_parameter,
-    run_core,
-    tr_noop,
-)
+from .base import TinEdgesAlgorithm, run_core, tr_noop
 from .i18n import error_text, format_number, language, localise, tr_format
-from .parameters import MeshListInput
-from .suggestions import METHODS, add_method_input, chosen_method, method_help, method_label
+from .inputs import check_mesh_input, mesh_entries, mesh_input_from
+from .parameters import MeshListInput, number_parameter
+from .suggestions import SUGGESTION_CHOICES, add_method_input, chosen_method, method_help, method_label
 
 BIN_FIELDS = (
     ("level", QMetaType.Type.Int),
@@ -426,6 +419,6 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
                 level.statistics.p95,
                 level.statistics.p99,
             ]
-            + [level.suggestions[name] for name in METHODS]
+            + [level.suggestions[name] for name in SUGGESTION_CHOICES]
             for number, level in enumerate(levels, start=1)
         ]

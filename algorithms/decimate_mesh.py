@@ -1,12 +1,11 @@
 """tinedges:decimatemesh — MeshLab's Quadric Edge Collapse Decimation into levels of detail.
 
 pymeshlab cannot share a process with QGIS, so the decimation runs in a child
-Python (core/worker.py); this algorithm only reads the mesh, hands it
+Python (core/workers/worker.py); this algorithm only reads the mesh, hands it
 over through core.decimate and writes the levels.
 """
 
 import os
-import re
 
 from qgis.core import (
     Qgis,
@@ -22,37 +21,30 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.child import WorkerError
 from ..core.decimate import QecdOptions, check_pymeshlab, decimate_in_worker
 from ..core.dihedral import folded_faces
 from ..core.errors import check_canceled
 from ..core.fast_simplify import ENGINE, engine_version
 from ..core.i18n import tr_noop
-from ..core.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter
 from ..core.levels import expected_faces
 from ..core.mesh_io import write_ply
+from ..core.patch_decimate import DECIMATION_METHODS, PATCHES, PATCHES_FAST, SINGLE, choose_method, decimate_in_patches
 from ..core.resources import (
     BYTES_PER_FACE_DECIMATE,
-    BYTES_PER_FACE_DECIMATE_TILED,
+    BYTES_PER_FACE_DECIMATE_PATCHES,
     BYTES_PER_FACE_MESHLAB,
     available_memory,
     check_memory,
 )
-from ..core.tiled_decimate import METHODS, SINGLE, TILED, TILED_FAST, choose_method, decimate_tiled
-from .base import (
-    TinEdgesAlgorithm,
-    add_mesh_crs_input,
-    check_mesh_input,
-    configured_interpreter,
-    levels_of,
-    number_parameter,
-    run_core,
-)
+from ..core.workers.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter
+from ..core.workers.launch import WorkerError
+from .base import TinEdgesAlgorithm, run_core
 from .i18n import error_text, localise, number_list, tr_format
-from .parameters import add_mesh_input
-from .styles import MeshLayerStyle
+from .inputs import check_mesh_input, levels_of
+from .level_files import level_file, load_levels
+from .parameters import add_mesh_crs_input, add_mesh_input, number_parameter
+from .settings import configured_interpreter
 
-LEVEL_FILE = "{stem}_level{number}_{faces}faces.ply"
 TABLE_FIELDS = (
     ("level", QMetaType.Type.Int),
     ("step", QMetaType.Type.QString),
@@ -66,24 +58,24 @@ _DEFAULTS = QecdOptions()
 
 
 def add_decimation_parameter(algorithm, name):
-    """The choice between the single pass and tiles (core/tiled_decimate.py), as METHODS orders them."""
+    """The choice between the single pass and patches (core/patch_decimate.py), as DECIMATION_METHODS orders them."""
     tr = algorithm.tr
     algorithm.add(
         QgsProcessingParameterEnum(
             name,
             tr("Decimation"),
-            [tr("Automatic"), tr("Single pass"), tr("In tiles"), tr("In tiles, fast first reduction")],
+            [tr("Automatic"), tr("Single pass"), tr("In patches"), tr("In patches, fast first reduction")],
             defaultValue=0,
         ),
         tr(
             "Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes "
-            "of memory a face. In tiles: the mesh is cut into tiles decimated side by side in several processes "
+            "of memory a face. In patches: the mesh is cut into patches decimated side by side in several processes "
             "(one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one "
             "last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and "
-            "uses every core. In tiles, fast first reduction: each tile is first brought down by "
+            "uses every core. In patches, fast first reduction: each patch is first brought down by "
             "fast-simplification's quadric decimation to a few times its share of the first target, about five "
             "times faster than MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. Automatic: "
-            "the single pass for meshes of up to 8 million faces that fit in the free memory, else tiles with "
+            "the single pass for meshes of up to 8 million faces that fit in the free memory, else patches with "
             "the fast first reduction. The log and the level table say which was used and why."
         ),
     )
@@ -294,27 +286,27 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(3, feedback)
-        requested = METHODS[self.parameterAsEnum(parameters, self.DECIMATION, context)]
+        requested = DECIMATION_METHODS[self.parameterAsEnum(parameters, self.DECIMATION, context)]
         vertices, faces, report = self.read_mesh(
             steps,
             mesh.path,
-            bytes_per_face=(BYTES_PER_FACE_DECIMATE if requested == SINGLE else BYTES_PER_FACE_DECIMATE_TILED),
+            bytes_per_face=(BYTES_PER_FACE_DECIMATE if requested == SINGLE else BYTES_PER_FACE_DECIMATE_PATCHES),
         )
         aims = expected_faces(levels, len(faces))
         feedback.pushInfo(tr_format("Target face counts: {}", number_list(aims)))
         method, why = self._method(requested, len(faces), levels, options)
-        how = tr_noop("Decimating in tiles: {}") if method != SINGLE else tr_noop("Decimating in a single pass: {}")
+        how = tr_noop("Decimating in patches: {}") if method != SINGLE else tr_noop("Decimating in a single pass: {}")
         feedback.pushInfo(tr_format(how, why))
 
         steps.setCurrentStep(1)
         feedback.pushInfo(tr_format("Decimating with pymeshlab in {}", interpreter))
         cleaning = [(report.faces_in - report.faces_out, folded_faces(vertices, faces))]
-        tiled = {}
-        if method in (TILED, TILED_FAST):
-            tiled = dict(log=lambda message: feedback.pushInfo(localise(message)), fast=method == TILED_FAST)
+        in_patches = {}
+        if method in (PATCHES, PATCHES_FAST):
+            in_patches = dict(log=lambda message: feedback.pushInfo(localise(message)), fast=method == PATCHES_FAST)
         decimated = run_core(
             steps,
-            decimate_tiled if tiled else decimate_in_worker,
+            decimate_in_patches if in_patches else decimate_in_worker,
             interpreter,
             vertices,
             faces,
@@ -324,7 +316,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             # beside this session's processing folder, where the next session finds what a
             # killed one left
             temp_dir=os.path.dirname(os.path.normpath(QgsProcessingUtils.tempFolder())),
-            **tiled,
+            **in_patches,
         )
 
         steps.setCurrentStep(2)
@@ -405,14 +397,16 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
 
     def _first_engine(self, method):
         """How the first level was made, for the level table."""
-        if method == TILED_FAST:
-            return tr_format("{} {} in tiles, then MeshLab QECD", ENGINE, engine_version())
+        if method == PATCHES_FAST:
+            return tr_format("{} {} in patches, then MeshLab QECD", ENGINE, engine_version())
         return (
-            self.tr("MeshLab QECD in tiles, then over the joined mesh") if method == TILED else self.tr("MeshLab QECD")
+            self.tr("MeshLab QECD in patches, then over the joined mesh")
+            if method == PATCHES
+            else self.tr("MeshLab QECD")
         )
 
     def _method(self, requested, face_count, levels, options):
-        """(SINGLE or TILED, why); a single pass that cannot fit in the memory is refused here."""
+        """(SINGLE or PATCHES, why); a single pass that cannot fit in the memory is refused here."""
         method, why = choose_method(face_count, levels, options, requested, available_memory())
         if method == SINGLE:
             check_memory(
@@ -422,35 +416,12 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
 
     def _write_levels(self, outputs, folder, mesh, decimated, feedback):
         """One PLY per level, staged in `outputs` (published when the run completes): their paths."""
-        stem = _stem(mesh)
         crs_wkt = mesh.crs.toWkt(Qgis.CrsWktVariant.Preferred) if mesh.crs.isValid() else None
         paths = []
         for number, (level_vertices, level_faces) in enumerate(decimated, 1):
             check_canceled(feedback.isCanceled)
-            path = os.path.join(folder, LEVEL_FILE.format(stem=stem, number=number, faces=len(level_faces)))
+            path = level_file(folder, mesh, number, len(level_faces))
             write_ply(outputs.file(path), level_vertices, level_faces, crs_wkt)
             paths.append(path)
             feedback.setProgress(100.0 * number / len(decimated))
         return paths
-
-
-def _stem(mesh):
-    return os.path.splitext(os.path.basename(mesh.path))[0]
-
-
-def level_files_in(folder, mesh):
-    """The level files of `mesh` that this algorithm wrote into `folder`, finest first: [(path, faces)]."""
-    pattern = re.compile(re.escape(_stem(mesh)) + r"_level(\d+)_(\d+)faces\.ply")
-    found = sorted(
-        (int(m.group(1)), int(m.group(2)), name) for name in os.listdir(folder) if (m := pattern.fullmatch(name))
-    )
-    return [(os.path.join(folder, name), faces) for _, faces, name in found]
-
-
-def load_levels(context, mesh, paths, face_counts, first=1, last=None):
-    """Load level files as mesh layers named '<input> level <n> (<faces> faces)', with the input's CRS,
-    the finest on top (last: the number of the coarsest level, when more follow)."""
-    last = first + len(paths) - 1 if last is None else last
-    for number, (path, faces) in enumerate(zip(paths, face_counts), first):
-        name = tr_format("{} level {} ({:,} faces)", _stem(mesh), number, faces)
-        MeshLayerStyle.load(context, path, name, mesh.crs, sort_key=last - number)

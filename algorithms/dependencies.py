@@ -3,17 +3,14 @@ algorithm's canExecute(), and the install that the Install button and tinedges:i
 
 import os
 
-from qgis.core import QgsApplication, QgsSettings
+from qgis.core import QgsApplication
 
-from ..core import packages
-from ..core.child import WorkerError, clean_environment
-from ..core.interpreter import find_interpreter, python_version, running_version
-from .base import configured_interpreter
+from ..core.workers import packages
+from ..core.workers.interpreter import find_interpreter, python_version, running_version
+from ..core.workers.launch import WorkerError, clean_environment
 from .i18n import tr_format
+from .settings import WHEELHOUSE_SETTING, configured_interpreter, setting_text
 
-# the provider's Processing setting for offline installs, as stored in QGIS's settings
-WHEELHOUSE_SETTING_NAME = packages.WHEELHOUSE_VARIABLE
-WHEELHOUSE_SETTING = "Processing/Configuration/" + WHEELHOUSE_SETTING_NAME
 _PROBLEMS = []  # [the last check's problems], empty until the first check
 
 
@@ -29,7 +26,7 @@ def activate():
 
 
 def problems():
-    """[core.packages.Problem] of the pinned packages, checked once until the next activate()."""
+    """[core.workers.packages.Problem] of the pinned packages, checked once until the next activate()."""
     if not _PROBLEMS:
         _PROBLEMS.append(packages.check(packages.read_requirements()))
     return _PROBLEMS[0]
@@ -50,7 +47,7 @@ def missing_message():
 
 def configured_wheelhouse():
     """The folder of wheels to install from offline: the provider setting, else TINEDGES_WHEELHOUSE, else ''."""
-    configured = str(QgsSettings().value(WHEELHOUSE_SETTING, "", type=str) or "").strip()
+    configured = setting_text(WHEELHOUSE_SETTING)
     return configured or os.environ.get(packages.WHEELHOUSE_VARIABLE, "").strip()
 
 
@@ -70,7 +67,7 @@ def install(progress=None, is_canceled=None, on_line=None, wheelhouse=None):
     """Install the pins with installer_python() into the profile's folder; returns pip's log.
 
     wheelhouse: a folder of wheels to install from offline; None: the configured one (configured_wheelhouse()).
-    Raises core.packages.InstallError, core.child.WorkerError (no Python found) or Canceled.
+    Raises core.workers.packages.InstallError, core.workers.launch.WorkerError (no Python found) or Canceled.
     """
     python = installer_python()
     wheels = configured_wheelhouse() if wheelhouse is None else wheelhouse

@@ -13,27 +13,26 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.dihedral import CONCAVE, CONVEX, EDGE_KINDS, convexity_names, dihedral_angles
+from ..core.dihedral import CONCAVE, CONVEX, CONVEXITIES, convexity_names, dihedral_angles
 from ..core.generalise import GENERALISE_TOLERANCE, generalise
-from ..core.geometry import index_dtype
-from ..core.hull import PEEL_FLAT_ANGLE, peel_hull, plan_edge_lengths
+from ..core.geometry import index_dtype, plan_edge_lengths
+from ..core.hull import PEEL_FLAT_ANGLE, peel_hull
 from ..core.hysteresis import select_hysteresis
 from ..core.mesh_io import write_obj
 from ..core.polylines import merge_segments
 from ..core.strip import STRIP_HALF_WIDTH, select_across_strip
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
-from .base import (
-    TinEdgesAlgorithm,
+from .base import TinEdgesAlgorithm, run_core
+from .i18n import tr_format
+from .inputs import check_mesh_input
+from .parameters import (
     add_edge_type_input,
     add_low_threshold_input,
     add_mesh_crs_input,
+    add_mesh_input,
     add_peel_hull_input,
-    check_mesh_input,
     number_parameter,
-    run_core,
 )
-from .i18n import tr_format
-from .parameters import add_mesh_input
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import GraduatedStyle, angle_breaks
 
@@ -220,7 +219,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         threshold = self.parameterAsDouble(parameters, self.THRESHOLD, context)
         if not 0.0 <= threshold <= 180.0:
             raise QgsProcessingException(self.tr("The threshold angle must lie between 0 and 180 degrees."))
-        kind = EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
+        convexity = CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
         low = self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context)
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(5, feedback)
@@ -242,7 +241,9 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         self._log_table(table, feedback)
         across = self.parameterAsBoolean(parameters, self.ACROSS_STRIP, context)
         selected = (
-            select_hysteresis(table, threshold, low, kind) if low > 0 else self._select(table, threshold, kind, across)
+            select_hysteresis(table, threshold, low, convexity)
+            if low > 0
+            else self._select(table, threshold, convexity, across)
         )
         n_selected = int(selected.sum())
         percent = 100.0 * n_selected / max(table.interior_edges, 1)
@@ -318,8 +319,8 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             results[self.OUTPUT_DXF] = dxf_path
         return results
 
-    def _select(self, table, threshold, kind, across_strip):
-        return select_across_strip(table, threshold, kind) if across_strip else table.select(threshold, kind)
+    def _select(self, table, threshold, convexity, across_strip):
+        return select_across_strip(table, threshold, convexity) if across_strip else table.select(threshold, convexity)
 
     def _log_table(self, table, feedback):
         feedback.pushInfo(

@@ -14,7 +14,7 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.dihedral import EDGE_KINDS, convexity_names, dihedral_angles
+from ..core.dihedral import CONVEXITIES, convexity_names, dihedral_angles
 from ..core.errors import check_canceled
 from ..core.hierarchy import MATCH_ANGLE_DEG, MATCH_SHARE, default_tolerance, edge_persistence, level_colour
 from ..core.histogram import analyse_angles
@@ -23,19 +23,12 @@ from ..core.mesh_io import declared_faces
 from ..core.report import write_html
 from ..core.segments import Segments
 from ..core.wkb import segments_wkb
-from .base import (
-    TinEdgesAlgorithm,
-    add_edge_type_input,
-    add_low_threshold_input,
-    check_mesh_input,
-    levels_of,
-    number_parameter,
-    resolve_mesh_input,
-    run_core,
-)
-from .decimate_mesh import add_decimation_parameter, level_files_in, load_levels
+from .base import TinEdgesAlgorithm, run_core
+from .decimate_mesh import add_decimation_parameter
 from .i18n import language, localise, tr_format
-from .parameters import PointCloudInput, add_mesh_input
+from .inputs import check_mesh_input, levels_of, resolve_mesh_input
+from .level_files import level_files_in, load_levels
+from .parameters import PointCloudInput, add_edge_type_input, add_low_threshold_input, add_mesh_input, number_parameter
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle, MeshLayerStyle
 from .suggestions import add_method_input, chosen_method, method_help, method_label
@@ -225,7 +218,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         suggested = self.parameterAsEnum(parameters, self.THRESHOLD_MODE, context) == 1
         threshold = None if suggested else self.parameterAsDouble(parameters, self.THRESHOLD, context)
         method = chosen_method(self, parameters, self.METHOD, context)
-        kind = EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
+        convexity = CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
         tolerance = self.parameterAsDouble(parameters, self.TOLERANCE, context)
         self._low = self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context)
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.LEVELS_FOLDER, context))
@@ -239,7 +232,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         steps.setCurrentStep(1)
         decimation = self.parameterAsEnum(parameters, self.DECIMATION, context)
         level_files = self._decimate(mesh, levels, decimation, (folder, staging), context, steps, outputs)
-        measured = self._measure_levels(level_files, threshold, method, kind, steps, feedback)
+        measured = self._measure_levels(level_files, threshold, method, convexity, steps, feedback)
 
         steps.setCurrentStep(len(levels) + 2)
         persistent = self._persistence(measured, tolerance, steps, feedback)
@@ -257,7 +250,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                 outputs.file(report_path),
                 [m["analysis"] for m in measured],
                 method,
-                self._report_settings(threshold, method, kind),
+                self._report_settings(threshold, method, convexity),
                 method_help(),
                 show=localise,
                 language=language(),
@@ -273,12 +266,12 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         )
         return results
 
-    def _measure_levels(self, level_files, threshold, method, kind, steps, feedback):
+    def _measure_levels(self, level_files, threshold, method, convexity, steps, feedback):
         """Each level's selected edges (see _measure), in the log as they are measured."""
         measured = []
         for number, path in enumerate(level_files, 1):
             steps.setCurrentStep(1 + number)
-            measured.append(self._measure(number, path, threshold, method, kind, steps))
+            measured.append(self._measure(number, path, threshold, method, convexity, steps))
             level = measured[-1]
             feedback.pushInfo(
                 tr_format(
@@ -350,7 +343,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         load_levels(context, mesh, finals, face_counts)
         return list(staged)
 
-    def _measure(self, number, path, threshold, method, kind, feedback):
+    def _measure(self, number, path, threshold, method, convexity, feedback):
         """The selected edges of one level as plain arrays (the full edge table is dropped)."""
         vertices, faces, _ = self.read_mesh(feedback, path)
         table = run_core(feedback, dihedral_angles, vertices, faces)
@@ -359,9 +352,9 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         )
         if self._low > 0:
             low = self._low if threshold is not None else low_threshold(analysis.threshold)
-            selected = select_hysteresis(table, analysis.threshold, low, kind)
+            selected = select_hysteresis(table, analysis.threshold, low, convexity)
         else:
-            selected = table.select(analysis.threshold, kind)
+            selected = table.select(analysis.threshold, convexity)
         ev = table.edge_vertices[selected]
         return {
             "mesh": (vertices, faces) if number == 1 else None,
@@ -445,9 +438,9 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             for n, m in enumerate(measured, 1)
         ]
 
-    def _report_settings(self, threshold, method, kind):
+    def _report_settings(self, threshold, method, convexity):
         if threshold is None:
             chosen = tr_format("suggested per level ({})", method_label(method))
         else:
             chosen = tr_format("{:g}° at every level", threshold)
-        return [(self.tr("Threshold"), chosen), (self.tr("Edges"), kind)]
+        return [(self.tr("Threshold"), chosen), (self.tr("Edges"), convexity)]

@@ -9,9 +9,9 @@ from qgis.core import (
     QgsProcessingParameterFile,
 )
 
-from ..core import packages
-from ..core.child import WorkerError
 from ..core.errors import Canceled
+from ..core.workers import packages
+from ..core.workers.launch import WorkerError
 from . import dependencies
 from .base import TinEdgesAlgorithm
 from .i18n import tr_format

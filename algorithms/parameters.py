@@ -9,15 +9,21 @@ to core, which reads and checks them, so that the inputs can be required (not
 
 from qgis.core import (
     Qgis,
+    QgsProcessingParameterBoolean,
+    QgsProcessingParameterCrs,
+    QgsProcessingParameterEnum,
     QgsProcessingParameterMeshLayer,
     QgsProcessingParameterMultipleLayers,
+    QgsProcessingParameterNumber,
     QgsProcessingParameterPointCloudLayer,
 )
 
+from ..core.hull import PEEL_ALPHA, PEEL_FLAT_ANGLE
 from ..core.i18n import tr_noop
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.pointcloud import LAS_EXTENSIONS
-from .base import is_file_path, is_las_path, mesh_entries, tr
+from .i18n import tr, tr_format
+from .inputs import is_file_path, is_las_path, mesh_entries
 
 
 class _CoreReadsFiles:
@@ -114,3 +120,55 @@ def add_mesh_input(algorithm, name, description, optional=False):
         )
     )
     algorithm.addParameter(parameter)
+
+
+def number_parameter(name, description, default, minimum=None, maximum=None, optional=False):
+    """A real-number parameter, its bounds by name."""
+    bounds = {key: value for key, value in (("minValue", minimum), ("maxValue", maximum)) if value is not None}
+    return QgsProcessingParameterNumber(
+        name, description, Qgis.ProcessingNumberParameterType.Double, default, optional, **bounds
+    )
+
+
+def add_edge_type_input(algorithm, name):
+    """The all / convex / concave choice, in core.dihedral.CONVEXITIES order."""
+    options = [tr("All"), tr("Convex only (crests, rims)"), tr("Concave only (valleys, toes)")]
+    algorithm.add(
+        QgsProcessingParameterEnum(name, tr("Edges to keep"), options, defaultValue=0),
+        tr("Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall)."),
+    )
+
+
+def add_low_threshold_input(algorithm, name, more_help=""):
+    """The low threshold of hysteresis (core.hysteresis); 0 keeps one threshold."""
+    algorithm.add(
+        number_parameter(name, tr("Low threshold for hysteresis (degrees, 0 = off)"), 0.0, 0.0, 180.0),
+        tr(
+            "Above 0, the edges above the threshold are kept together with the edges above this low threshold "
+            "that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a "
+            "rim is followed through its weaker stretches, weak edges on their own stay out."
+        )
+        + more_help,
+    )
+
+
+def add_mesh_crs_input(algorithm, name, help_text):
+    algorithm.add(QgsProcessingParameterCrs(name, tr("Mesh CRS (override)"), optional=True), help_text, advanced=True)
+
+
+def add_peel_hull_input(algorithm, name):
+    """On by default: the rule of core/hull.py, which the triangulation and the detection share."""
+    algorithm.add(
+        QgsProcessingParameterBoolean(name, tr("Peel slivers off the data's edge"), True),
+        tr_format(
+            "A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and "
+            "long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is "
+            "removed when the circle through its corners (in plan) has a radius over {:g} times the median edge "
+            "length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's "
+            "own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a "
+            "mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°).",
+            PEEL_ALPHA,
+            PEEL_FLAT_ANGLE,
+        ),
+        advanced=True,
+    )

@@ -5,7 +5,7 @@ from qgis.core import QgsProcessingParameterEnum
 from ..core.histogram import DEFAULT_METHOD, SUGGESTION_METHODS
 from .base import tr
 
-METHODS = tuple(SUGGESTION_METHODS)  # the enum's order
+SUGGESTION_CHOICES = tuple(SUGGESTION_METHODS)  # the enum's order
 
 
 def method_label(name):
@@ -19,11 +19,13 @@ def method_help():
 
 def add_method_input(algorithm, name, description, help_text, advanced=False):
     """The choice of a suggestion method, one option per registered method."""
-    options = [method_label(method) for method in METHODS]
-    parameter = QgsProcessingParameterEnum(name, description, options, defaultValue=METHODS.index(DEFAULT_METHOD))
+    options = [method_label(method) for method in SUGGESTION_CHOICES]
+    parameter = QgsProcessingParameterEnum(
+        name, description, options, defaultValue=SUGGESTION_CHOICES.index(DEFAULT_METHOD)
+    )
     algorithm.add(parameter, help_text, advanced)
 
 
 def chosen_method(algorithm, parameters, name, context):
     """The name of the method chosen in the enum parameter `name`."""
-    return METHODS[algorithm.parameterAsEnum(parameters, name, context)]
+    return SUGGESTION_CHOICES[algorithm.parameterAsEnum(parameters, name, context)]

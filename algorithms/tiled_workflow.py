@@ -17,26 +17,20 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.dihedral import EDGE_KINDS, convexity_names
+from ..core.dihedral import CONVEXITIES, convexity_names
 from ..core.errors import MeshError
 from ..core.hierarchy import level_colour
-from ..core.interpreter import find_interpreter
 from ..core.levels import parse_levels
-from ..core.tile_job import DEFAULT_HALO, DEFAULT_MAX_EDGE, NO_PERSISTENCE, TileParams, read_result
-from ..core.tile_layout import read_layout, region_crs
-from ..core.tile_run import LocalPool, local_workers, run_region
+from ..core.region.job import DEFAULT_HALO, DEFAULT_MAX_EDGE, NO_PERSISTENCE, TileParams, read_result
+from ..core.region.layout import read_layout, region_crs
+from ..core.region.run import LocalPool, local_workers, run_region
 from ..core.wkb import segments_wkb
-from .base import (
-    TinEdgesAlgorithm,
-    add_edge_type_input,
-    configured_interpreter,
-    crs_from_text,
-    mesh_entries,
-    refuse_geographic,
-    tr_noop,
-)
+from ..core.workers.interpreter import find_interpreter
+from .base import TinEdgesAlgorithm, tr_noop
 from .i18n import number_list, tr_format
-from .parameters import TileListInput
+from .inputs import crs_from_text, mesh_entries, refuse_geographic
+from .parameters import TileListInput, add_edge_type_input
+from .settings import configured_interpreter
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle
 
@@ -262,7 +256,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             halo=self.parameterAsDouble(parameters, self.HALO, context),
             max_edge_length=self.parameterAsDouble(parameters, self.MAX_EDGE, context),
             threshold=self.parameterAsDouble(parameters, self.THRESHOLD, context),
-            edge_kind=EDGE_KINDS[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)],
+            convexity=CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)],
             levels=self.parameterAsString(parameters, self.LEVELS, context).strip(),
             tolerance=self.parameterAsDouble(parameters, self.TOLERANCE, context),
             write_meshes=self.parameterAsBoolean(parameters, self.MESHES, context),
@@ -293,7 +287,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
     def _pool(self, parameters, context, feedback, tiles, levels):
         scheduler = self.parameterAsString(parameters, self.SCHEDULER, context).strip()
         if scheduler:
-            from ..core.tile_dask import DaskPool
+            from ..core.region.cluster import DaskPool
 
             pool = DaskPool(scheduler)
             feedback.pushInfo(tr_format("On the Dask cluster at {} ({} workers)", scheduler, pool.workers))

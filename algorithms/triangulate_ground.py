@@ -36,19 +36,10 @@ from ..core.pointcloud import (
     read_class_points,
 )
 from ..core.triangulate import DUPLICATE_RULES, SPLIT_MIN_POINTS, grid_points, triangulate
-from .base import (
-    TinEdgesAlgorithm,
-    add_peel_hull_input,
-    crs_from_text,
-    helper_interpreter,
-    is_file_path,
-    is_las_path,
-    number_parameter,
-    refuse_geographic,
-    run_core,
-)
+from .base import TinEdgesAlgorithm, helper_interpreter, run_core
 from .i18n import localise, tr_format
-from .parameters import PointCloudInput
+from .inputs import crs_from_text, is_file_path, is_las_path, refuse_geographic
+from .parameters import PointCloudInput, add_peel_hull_input, number_parameter
 from .sinks import projected_project_crs
 from .styles import MeshLayerStyle
 

@@ -38,7 +38,7 @@ RESULT = {{"seconds": time.perf_counter() - start, "vertices": len(out_vertices)
 WORKER_CODE = """
 import numpy as np
 from tin_edge_detection.core.decimate import QecdOptions, decimate_in_worker
-from tin_edge_detection.core.interpreter import find_interpreter
+from tin_edge_detection.core.workers.interpreter import find_interpreter
 from tin_edge_detection.core.levels import Level
 with np.load({path!r}) as data:
     vertices, faces = data["vertices"], data["faces"]
@@ -73,7 +73,7 @@ def synthetic_npz():
 
 def start_up_seconds(interpreter):
     """The worker's start: Python, its sys.path set-up and the numpy and pymeshlab imports (--check)."""
-    from tin_edge_detection.core.child import WORKER, clean_environment
+    from tin_edge_detection.core.workers.launch import WORKER, clean_environment
 
     def check():
         subprocess.run([interpreter, WORKER, "--check"], check=True, capture_output=True, env=clean_environment())

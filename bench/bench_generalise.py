@@ -20,7 +20,7 @@ THRESHOLD = 30.0
 def merged_lines(path):
     """(list of (k, 3) raw lines, median plan edge length)."""
     from tin_edge_detection.core.dihedral import CONCAVE, CONVEX, dihedral_angles
-    from tin_edge_detection.core.hull import plan_edge_lengths
+    from tin_edge_detection.core.geometry import plan_edge_lengths
     from tin_edge_detection.core.pointcloud import read_class_points
     from tin_edge_detection.core.polylines import merge_segments
     from tin_edge_detection.core.triangulate import triangulate

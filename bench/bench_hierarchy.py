@@ -29,7 +29,7 @@ def decimated_levels(vertices, faces, levels, options):
     """[(vertices, faces, removed, folded)] of the original (level 0) and each level."""
     from tin_edge_detection.core.decimate import decimate_in_worker
     from tin_edge_detection.core.dihedral import folded_faces
-    from tin_edge_detection.core.interpreter import find_interpreter
+    from tin_edge_detection.core.workers.interpreter import find_interpreter
 
     counts = {}
 

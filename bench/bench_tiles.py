@@ -122,7 +122,7 @@ def tiled_levels(out):
     """Per level: (midpoints (k, 2), lengths (k,)) of the region's edges, from a run's per-tile results."""
     import glob
 
-    from tin_edge_detection.core.tile_job import read_result
+    from tin_edge_detection.core.region.job import read_result
 
     arrays = [read_result(path)[1] for path in sorted(glob.glob(os.path.join(out, "*.npz")))]
     levels = []
@@ -139,11 +139,11 @@ def global_levels(folder, levels):
 
     from tin_edge_detection.core.decimate import decimate_in_worker
     from tin_edge_detection.core.dihedral import dihedral_angles
-    from tin_edge_detection.core.interpreter import find_interpreter
     from tin_edge_detection.core.levels import parse_levels
     from tin_edge_detection.core.pointcloud import read_class_points
-    from tin_edge_detection.core.tile_job import DEFAULT_MAX_EDGE
+    from tin_edge_detection.core.region.job import DEFAULT_MAX_EDGE
     from tin_edge_detection.core.triangulate import triangulate
+    from tin_edge_detection.core.workers.interpreter import find_interpreter
 
     points = np.concatenate([read_class_points(p).xyz for p in sorted(glob.glob(os.path.join(folder, "*.laz")))])
     tin = triangulate(points, max_edge_length=DEFAULT_MAX_EDGE)
@@ -163,7 +163,7 @@ def coarse_lengths(out):
     """Each level's expected edge length (twice the persistence tolerance), from the first tile's figures."""
     import glob
 
-    from tin_edge_detection.core.tile_job import read_figures
+    from tin_edge_detection.core.region.job import read_figures
 
     figures = read_figures(sorted(glob.glob(os.path.join(out, "*.npz")))[0])
     return [None] + [2 * t for t in figures["tolerances"]]

@@ -36,7 +36,7 @@ MAX_RATIO = 1.5
 MAX_RSS_MIB_LARGE = 6e9 / 2**20  # 6 GB
 
 PIPELINE_CODE = """
-from tin_edge_detection.core.interpreter import find_interpreter
+from tin_edge_detection.core.workers.interpreter import find_interpreter
 from tin_edge_detection.core.mesh_io import write_ply
 from tin_edge_detection.core.pointcloud import las_file_crs, read_class_points
 from tin_edge_detection.core.triangulate import triangulate

@@ -1,8 +1,8 @@
 """Quadric Edge Collapse Decimation into levels of detail, with MeshLab's own filter (pymeshlab).
 
 pymeshlab and QGIS cannot share a process (each breaks the other's Qt and curl
-symbols), so the plugin decimates in a child Python (core/child.py runs it,
-core/worker.py is it). This module never imports qgis and holds both sides of
+symbols), so the plugin decimates in a child Python (core/workers/launch.py runs it,
+core/workers/worker.py is it). This module never imports qgis and holds both sides of
 the decimation:
 
 - the child's: `decimate_levels` (usable in any plain Python) and `run_job`;
@@ -17,7 +17,15 @@ from typing import Dict, Iterator, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from .child import (
+from . import PLUGIN_DIR
+from .cleaning import clean_mesh, drop_flaps
+from .dihedral import folded_faces
+from .errors import CancelCheck, MeshError, Progress, check_canceled
+from .geometry import local_frame
+from .levels import Level, expected_faces
+from .workers.interpreter import INTERPRETER_SETTING_LABEL
+from .workers.job_folder import job_folder
+from .workers.launch import (
     EXIT_NO_PYMESHLAB,
     OnLevel,
     WorkerError,
@@ -27,16 +35,8 @@ from .child import (
     run_worker,
     worker_command,
 )
-from .cleaning import clean_mesh, drop_flaps
-from .dihedral import folded_faces
-from .errors import CancelCheck, MeshError, Progress, check_canceled
-from .geometry import local_frame
-from .interpreter import INTERPRETER_SETTING_LABEL
-from .job_folder import job_folder
-from .levels import Level, expected_faces
-from .packages import read_requirements
+from .workers.packages import read_requirements
 
-PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXT_LIBS = os.path.join(PLUGIN_DIR, "ext-libs")
 LOADED = 0.02  # the share of the progress for handing the mesh to MeshLab (0.6 s of 16 s at 1M faces)
 
@@ -235,7 +235,7 @@ def decimate_in_worker(
     as each level is done.
 
     The mesh travels in a temporary folder that is removed afterwards, also after
-    a cancel or a crash, so nothing half-written is left behind (core/job_folder.py).
+    a cancel or a crash, so nothing half-written is left behind (core/workers/job_folder.py).
     """
     with job_folder("decimate", temp_dir) as folder:
         job = {

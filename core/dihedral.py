@@ -11,7 +11,7 @@ from .i18n import Message
 
 CONVEX, FLAT, CONCAVE = 1, 0, -1
 CONVEXITY_NAMES = ("concave", "flat", "convex")  # indexed by convexity + 1
-EDGE_KINDS = ("all", "convex", "concave")
+CONVEXITIES = ("all", "convex", "concave")
 
 
 @dataclass
@@ -37,17 +37,17 @@ class EdgeTable:
         """The count of edges with two faces."""
         return len(self.angle_deg)
 
-    def select(self, threshold_deg: float, kind: str = "all") -> np.ndarray:
+    def select(self, threshold_deg: float, convexity: str = "all") -> np.ndarray:
         """Mask (k,) bool of the edges whose angle exceeds the threshold, of the given convexity."""
         if not 0 <= threshold_deg <= 180:
             raise MeshError(Message("The threshold angle must lie between 0 and 180 degrees, not {}", threshold_deg))
         mask = self.angle_deg > threshold_deg
-        if kind == "convex":
+        if convexity == "convex":
             mask &= self.convexity == CONVEX
-        elif kind == "concave":
+        elif convexity == "concave":
             mask &= self.convexity == CONCAVE
-        elif kind != "all":
-            raise MeshError(Message("Unknown edge type '{}': use one of {}", kind, ", ".join(EDGE_KINDS)))
+        elif convexity != "all":
+            raise MeshError(Message("Unknown edge type '{}': use one of {}", convexity, ", ".join(CONVEXITIES)))
         return mask
 
     def edge_lengths(self, mask: Optional[np.ndarray] = None) -> np.ndarray:

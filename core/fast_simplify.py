@@ -1,9 +1,9 @@
-"""The fast first reduction of a tile: fast-simplification's quadric decimation (Forstmann's), the only module
+"""The fast first reduction of a patch: fast-simplification's quadric decimation (Forstmann's), the only module
 that imports it.
 
 At 32M faces MeshLab's QECD takes about 17 µs a face and 500 bytes a face; this engine takes a fifth of the
-time and half the memory, so each tile is first brought down by it to a few times its share of the target,
-and MeshLab's QECD does the rest (core/tiled_decimate.py). The levels the user analyses are MeshLab's.
+time and half the memory, so each patch is first brought down by it to a few times its share of the target,
+and MeshLab's QECD does the rest (core/patch_decimate.py). The levels the user analyses are MeshLab's.
 """
 
 from typing import Tuple
@@ -26,7 +26,7 @@ def engine_version() -> str:
 def fast_reduce(vertices: np.ndarray, faces: np.ndarray, target: int) -> Tuple[np.ndarray, np.ndarray]:
     """(vertices (k, 3) float64, faces (t, 3) int32) reduced towards `target` faces from vertices (n, 3) and
     faces (m, 3), the open boundary kept: no edge touching a boundary vertex collapses, so the boundary
-    vertices (a tile's cuts among them) keep their coordinates bit for bit.
+    vertices (a patch's cuts among them) keep their coordinates bit for bit.
 
     vertices should be relative to a nearby origin: the quadrics are badly conditioned at national-grid
     coordinates (as MeshLab's are, core/decimate.py)."""

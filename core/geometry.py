@@ -66,3 +66,29 @@ def face_cross(local_vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
         v0, v1, v2 = corners(local_vertices, faces[block]).transpose(1, 0, 2)
         cross[block] = cross_rows(v1 - v0, v2 - v0)
     return cross
+
+
+def plan_edge_lengths(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(m, 3) plan (XY) lengths of each face's edges: column j joins corners j and j + 1."""
+    return plan_measures(vertices, faces)[0]
+
+
+def plan_circumradius(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(m,) radius of the circle through each face's corners in plan; inf for a face of zero plan area."""
+    return plan_measures(vertices, faces)[1]
+
+
+def plan_measures(vertices, faces):
+    """(plan edge lengths (m, 3), plan circumradius (m,)) in one pass of cache-sized blocks."""
+    lengths = np.empty((len(faces), 3))
+    radius = np.empty(len(faces))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for block in blocks(len(faces)):
+            a, b, c = corners(vertices, faces[block]).transpose(1, 0, 2)
+            for j, (start, end) in enumerate(((a, b), (b, c), (c, a))):
+                dx, dy = end[:, 0] - start[:, 0], end[:, 1] - start[:, 1]
+                lengths[block, j] = np.sqrt(dx * dx + dy * dy)
+            twice_area = np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
+            side = lengths[block]
+            radius[block] = np.where(twice_area > 0, side[:, 0] * side[:, 1] * side[:, 2] / (2.0 * twice_area), np.inf)
+    return lengths, radius

@@ -33,7 +33,7 @@ from typing import Optional
 import numpy as np
 
 from .dihedral import edge_adjacency
-from .geometry import blocks, corners
+from .geometry import plan_edge_lengths, plan_measures
 
 # circumradius limit in median edge lengths: a regular grid's triangles have 0.7, a jittered one's
 # rarely 2. Measured at 30°: 2 and 3 left 1.4 % and 1.8 % of the IGN tile's selected length within 5 m
@@ -60,32 +60,6 @@ class Peel:
     def radius(self):
         """The circumradius above which a triangle reached from the hull is removed."""
         return self.alpha * self.spacing
-
-
-def plan_edge_lengths(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """(m, 3) plan (XY) lengths of each face's edges: column j joins corners j and j + 1."""
-    return _plan_measures(vertices, faces)[0]
-
-
-def plan_circumradius(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """(m,) radius of the circle through each face's corners in plan; inf for a face of zero plan area."""
-    return _plan_measures(vertices, faces)[1]
-
-
-def _plan_measures(vertices, faces):
-    """(plan edge lengths (m, 3), plan circumradius (m,)) in one pass of cache-sized blocks."""
-    lengths = np.empty((len(faces), 3))
-    radius = np.empty(len(faces))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        for block in blocks(len(faces)):
-            a, b, c = corners(vertices, faces[block]).transpose(1, 0, 2)
-            for j, (start, end) in enumerate(((a, b), (b, c), (c, a))):
-                dx, dy = end[:, 0] - start[:, 0], end[:, 1] - start[:, 1]
-                lengths[block, j] = np.sqrt(dx * dx + dy * dy)
-            twice_area = np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
-            side = lengths[block]
-            radius[block] = np.where(twice_area > 0, side[:, 0] * side[:, 1] * side[:, 2] / (2.0 * twice_area), np.inf)
-    return lengths, radius
 
 
 def _reached_from_hull(faces, bad, n_vertices):
@@ -140,7 +114,7 @@ def peel_hull(
     A vertical face (no plan area: a wall of a 3D mesh) is never peeled; a mesh
     that would lose every face (a few points, all in bad triangles) keeps them all.
     """
-    lengths, radius = _plan_measures(vertices, faces)
+    lengths, radius = plan_measures(vertices, faces)
     spacing = float(np.median(lengths, overwrite_input=True))  # partitioned in place: not needed after
     del lengths
     bad = np.isfinite(radius) & (radius > alpha * spacing)

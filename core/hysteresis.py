@@ -51,8 +51,8 @@ def hysteresis_mask(
     return mask
 
 
-def select_hysteresis(table: EdgeTable, high: float, low: float, kind: str = "all") -> np.ndarray:
+def select_hysteresis(table: EdgeTable, high: float, low: float, convexity: str = "all") -> np.ndarray:
     """Mask of a dihedral.EdgeTable's edges by hysteresis between `low` and `high` (degrees)."""
     return hysteresis_mask(
-        table.edge_vertices, table.select(high, kind), table.select(min(low, high), kind), table.convexity
+        table.edge_vertices, table.select(high, convexity), table.select(min(low, high), convexity), table.convexity
     )

@@ -17,7 +17,7 @@ from .geometry import blocks, index_dtype
 from .i18n import Message
 from .mesh_header import check_mesh_header
 from .mesh_records import check_obj, first_fault, ply_short_faces, unreadable
-from .ply_map import read_ply
+from .ply_arrays import read_ply
 
 MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".off")
 OBJ_ROWS = 200_000  # rows written between two cancel checks

@@ -10,12 +10,12 @@ from .i18n import Message, Text
 # peak bytes of working memory per unit, measured with bench/bench_scale.py (see bench/RESULTS.md)
 BYTES_PER_FACE_DETECT = 175  # 4.0 GiB (134 bytes a face) peak at 32M faces end to end in QGIS, with a margin
 BYTES_PER_FACE_MESHLAB = 500  # MeshLab in the child, measured at 32M faces
-BYTES_PER_FACE_FAST = 300  # fast-simplification in a tile's worker: 217 above the input at 2M faces, with a margin
+BYTES_PER_FACE_FAST = 300  # fast-simplification in a patch's worker: 217 above the input at 2M faces, with a margin
 BYTES_PER_FACE_DECIMATE = 660  # MeshLab in the child plus the parent holding the mesh
-# decimation in tiles (core/tiled_decimate.py): the parent reading, cleaning and holding the mesh and the tiles'
-# bookkeeping; the tiles' workers are sized to the memory left. Measured: 88 bytes a face for all processes
+# decimation in patches (core/patch_decimate.py): the parent reading, cleaning and holding the mesh and the patches'
+# bookkeeping; the patches' workers are sized to the memory left. Measured: 88 bytes a face for all processes
 # together at 49.5M faces with the paper's levels (bench/RESULTS.md), with a margin
-BYTES_PER_FACE_DECIMATE_TILED = 120
+BYTES_PER_FACE_DECIMATE_PATCHES = 120
 BYTES_PER_POINT_TRIANGULATE = 400  # per point of the file: 7.0 GB for 20M points (16M ground), both processes
 
 

@@ -25,13 +25,13 @@ from typing import Optional, Sequence, Tuple
 
 import numpy as np
 
-from .child import OnLevel, WorkerError, run_worker
 from .errors import CancelCheck, Canceled, Progress, check_canceled
 from .geometry import BLOCK, index_dtype
-from .job_folder import job_folder
 from .startin import finite_faces, hull_vertices, insert_points, vertex_count
+from .workers.job_folder import job_folder
+from .workers.launch import OnLevel, WorkerError, run_worker
 
-TASK = "split_delaunay"  # this module, as the worker (core/worker.py) finds it
+TASK = "split_delaunay"  # this module, as the worker (core/workers/worker.py) finds it
 # a kept triangle's circumcircle stays this share of the data's span away from the seam, so that
 # rounding can only move a triangle into the band (costing time), never out of it
 SEAM_MARGIN = 1e-7

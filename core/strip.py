@@ -15,8 +15,7 @@ import numpy as np
 
 from .dihedral import EdgeTable
 from .errors import MeshError
-from .geometry import face_cross, local_frame
-from .hull import plan_edge_lengths
+from .geometry import face_cross, local_frame, plan_edge_lengths
 from .i18n import Message
 
 # half the profile, in median edge lengths: 1.5 reaches from before a rim spread over three triangle
@@ -60,10 +59,10 @@ def sharpest_of_their_faces(table: EdgeTable) -> np.ndarray:
     return (table.angle_deg >= best[table.face_a]) & (table.angle_deg >= best[table.face_b])
 
 
-def select_across_strip(table: EdgeTable, threshold_deg: float, kind: str = "all") -> np.ndarray:
+def select_across_strip(table: EdgeTable, threshold_deg: float, convexity: str = "all") -> np.ndarray:
     """(k,) bool: like EdgeTable.select, with the angle accumulated across a strip of STRIP_HALF_WIDTH."""
     spacing = float(np.median(plan_edge_lengths(table.vertices, table.faces)))
     accumulated = strip_angles(table, STRIP_HALF_WIDTH * spacing)
     if not 0 <= threshold_deg <= 180:
         raise MeshError(Message("The threshold angle must lie between 0 and 180 degrees, not {}", threshold_deg))
-    return (accumulated > threshold_deg) & sharpest_of_their_faces(table) & table.select(0.0, kind)
+    return (accumulated > threshold_deg) & sharpest_of_their_faces(table) & table.select(0.0, convexity)

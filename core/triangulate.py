@@ -180,7 +180,7 @@ def triangulate(
     The output vertices are the input rows themselves, so national-grid
     coordinates keep every digit; startinpy's exact predicates need no shift
     to a local origin (measured: the same triangles, no slower). With a Python
-    interpreter (core.interpreter.find_interpreter), many points are triangulated
+    interpreter (core.workers.interpreter.find_interpreter), many points are triangulated
     on two cores (core/split_delaunay.py).
     """
     report = progress or (lambda fraction: None)

@@ -15,10 +15,10 @@ from qgis.PyQt.QtWidgets import QMessageBox, QProgressDialog, QPushButton
 from ..algorithms import dependencies
 from ..algorithms.base import tr
 from ..algorithms.i18n import tr_format
-from ..core import packages
-from ..core.child import WorkerError
 from ..core.errors import Canceled
-from ..core.packages import InstallError
+from ..core.workers import packages
+from ..core.workers.launch import WorkerError
+from ..core.workers.packages import InstallError
 
 POLL_MS = 100
 

@@ -235,6 +235,7 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <location filename="../algorithms/inputs.py" />
       <source>No input mesh was given.</source>
       <translation>Nebola zadaná vstupná sieť.</translation>
     </message>
@@ -261,97 +262,6 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
-      <source>All</source>
-      <translation>Všetky</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Convex only (crests, rims)</source>
-      <translation>Len konvexné (hrebene, okraje)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Concave only (valleys, toes)</source>
-      <translation>Len konkávne (údolia, päty svahov)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Edges to keep</source>
-      <translation>Ponechať hrany</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall).</source>
-      <translation>Konvexné hrany sa lámu nadol (okraj terasy), konkávne hrany nahor (päta steny).</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Low threshold for hysteresis (degrees, 0 = off)</source>
-      <translation>Dolná prahová hodnota pre hysteréziu (stupne, 0 = vypnuté)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Above 0, the edges above the threshold are kept together with the edges above this low threshold that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a rim is followed through its weaker stretches, weak edges on their own stay out.</source>
-      <translation>Pri hodnote nad 0 sa hrany nad prahovou hodnotou ponechajú spolu s hranami nad touto dolnou prahovou hodnotou, ktoré sa na ne napájajú cez hrany rovnakej konvexnosti (hysterézia ako v Cannyho detektore na obrazoch): okraj sa sleduje aj cez slabšie úseky, osamotené slabé hrany zostanú mimo.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Mesh CRS (override)</source>
-      <translation>SRS siete (vynútiť)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Peel slivers off the data's edge</source>
-      <translation>Odstrániť úzke trojuholníky na okraji údajov</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is removed when the circle through its corners (in plan) has a radius over {:g} times the median edge length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°).</source>
-      <translation>Delaunayov TIN pokrýva konvexný obal svojich bodov, preto pozdĺž okraja údajov vytvára úzke a dlhé trojuholníky, ktorých strmé, náhodné uhly sa prejavia ako falošné lomové čiary. Zapnuté: trojuholník na okraji sa odstráni, keď kružnica cez jeho vrcholy (v pôdoryse) má polomer väčší ako {:g}-násobok mediánu dĺžky hrany, a tak ďalej dovnútra, kým sú trojuholníky za ním rovnako zlé (alfa tvar z vlastnej hustoty bodov). Medzery vnútri údajov zostanú pokryté; záznam uvedie, koľko sa ich odstránilo. V sieti vytvorenej inde, ktorá môže byť decimovaná, sa odstránia len ploché trojuholníky (uhol nad {:g}°).</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>{} must be a finite number, not {}.</source>
-      <translation>{} musí byť konečné číslo, nie {}.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>{}: '{}' is not a coordinate reference system QGIS knows. Give one such as EPSG:5514, or leave it empty.</source>
-      <translation>{}: '{}' nie je súradnicový referenčný systém, ktorý QGIS pozná. Zadajte napríklad EPSG:5514 alebo nechajte pole prázdne.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>{} is a point cloud (LAS/LAZ), but '{}' takes a TIN mesh: a mesh layer or a PLY, OBJ, STL or OFF file. Triangulate the point cloud first with 'Triangulate ground points' (tinedges:triangulateground), or give it to 'Edge hierarchy across decimation levels' (tinedges:edgehierarchy), which triangulates it itself.</source>
-      <translation>{} je mračno bodov (LAS/LAZ), ale '{}' očakáva sieť TIN: vrstvu siete alebo súbor PLY, OBJ, STL či OFF. Mračno bodov najprv triangulujte algoritmom 'Triangulácia bodov terénu' (tinedges:triangulateground) alebo ho zadajte algoritmu 'Hierarchia hrán naprieč úrovňami decimácie' (tinedges:edgehierarchy), ktorý ho trianguluje sám.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>{} is a folder, not a mesh file.</source>
-      <translation>{} je priečinok, nie súbor siete.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <location filename="../core/mesh_io.py" />
-      <source>Mesh file not found: {}</source>
-      <translation>Súbor siete sa nenašiel: {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Unsupported mesh format: {}. Use PLY, OBJ, STL or OFF.</source>
-      <translation>Nepodporovaný formát siete: {}. Použite PLY, OBJ, STL alebo OFF.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>Cannot read {}: {}</source>
-      <translation>Nemožno načítať {}: {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
-      <source>The data is in a geographic CRS ({}), in degrees: with heights in metres, the angles between triangles would be meaningless. Reproject it to a projected CRS (for example the national grid or UTM, in metres) first.</source>
-      <translation>Údaje sú v geografickom SRS ({}), v stupňoch: pri výškach v metroch by uhly medzi trojuholníkmi nemali zmysel. Najprv ich transformujte do projekčného SRS (napríklad národného súradnicového systému alebo UTM, v metroch).</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/base.py" />
       <source>No second process: {}</source>
       <translation>Bez druhého procesu: {}</translation>
     </message>
@@ -372,18 +282,18 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>In tiles</source>
-      <translation>Po dlaždiciach</translation>
+      <source>In patches</source>
+      <translation>Po častiach</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>In tiles, fast first reduction</source>
-      <translation>Po dlaždiciach, s rýchlym prvým zjednodušením</translation>
+      <source>In patches, fast first reduction</source>
+      <translation>Po častiach, s rýchlym prvým zjednodušením</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes of memory a face. In tiles: the mesh is cut into tiles decimated side by side in several processes (one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and uses every core. In tiles, fast first reduction: each tile is first brought down by fast-simplification's quadric decimation to a few times its share of the first target, about five times faster than MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. Automatic: the single pass for meshes of up to 8 million faces that fit in the free memory, else tiles with the fast first reduction. The log and the level table say which was used and why.</source>
-      <translation>Jedným prechodom: MeshLab decimuje celú sieť v jednom procese, ako v článku; potrebuje asi 500 bajtov pamäte na trojuholník. Po dlaždiciach: sieť sa rozreže na dlaždice, ktoré sa decimujú súbežne vo viacerých procesoch (jeden na jadro, ak to pamäť dovolí) so zachovanými rezmi, spoja sa presne pozdĺž rezov a posledný prechod MeshLabu nad spojenou sieťou dosiahne presný cieľ; potrebuje oveľa menej pamäte a využije všetky jadrá. Po dlaždiciach, s rýchlym prvým zjednodušením: každú dlaždicu najprv zmenší kvadrická decimácia knižnice fast-simplification na niekoľkonásobok jej podielu prvého cieľa, asi päťkrát rýchlejšie ako MeshLab, a zvyšok urobí QECD MeshLabu; každá úroveň je z MeshLabu. Automaticky: jedným prechodom pri sieťach do 8 miliónov trojuholníkov, ktoré sa zmestia do voľnej pamäte, inak po dlaždiciach s rýchlym prvým zjednodušením. Protokol a tabuľka úrovní uvádzajú, čo sa použilo a prečo.</translation>
+      <source>Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes of memory a face. In patches: the mesh is cut into patches decimated side by side in several processes (one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and uses every core. In patches, fast first reduction: each patch is first brought down by fast-simplification's quadric decimation to a few times its share of the first target, about five times faster than MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. Automatic: the single pass for meshes of up to 8 million faces that fit in the free memory, else patches with the fast first reduction. The log and the level table say which was used and why.</source>
+      <translation>Jedným prechodom: MeshLab decimuje celú sieť v jednom procese, ako v článku; potrebuje asi 500 bajtov pamäte na trojuholník. Po častiach: sieť sa rozreže na časti, ktoré sa decimujú súbežne vo viacerých procesoch (jeden na jadro, ak to pamäť dovolí) so zachovanými rezmi, spoja sa presne pozdĺž rezov a posledný prechod MeshLabu nad spojenou sieťou dosiahne presný cieľ; potrebuje oveľa menej pamäte a využije všetky jadrá. Po častiach, s rýchlym prvým zjednodušením: každú časť najprv zmenší kvadrická decimácia knižnice fast-simplification na niekoľkonásobok jej podielu prvého cieľa, asi päťkrát rýchlejšie ako MeshLab, a zvyšok urobí QECD MeshLabu; každá úroveň je z MeshLabu. Automaticky: jedným prechodom pri sieťach do 8 miliónov trojuholníkov, ktoré sa zmestia do voľnej pamäte, inak po častiach s rýchlym prvým zjednodušením. Protokol a tabuľka úrovní uvádzajú, čo sa použilo a prečo.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -554,8 +464,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Decimating in tiles: {}</source>
-      <translation>Decimácia po dlaždiciach: {}</translation>
+      <source>Decimating in patches: {}</source>
+      <translation>Decimácia po častiach: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -584,13 +494,13 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>{} {} in tiles, then MeshLab QECD</source>
-      <translation>{} {} po dlaždiciach, potom QECD MeshLabu</translation>
+      <source>{} {} in patches, then MeshLab QECD</source>
+      <translation>{} {} po častiach, potom QECD MeshLabu</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>MeshLab QECD in tiles, then over the joined mesh</source>
-      <translation>QECD MeshLabu po dlaždiciach, potom nad spojenou sieťou</translation>
+      <source>MeshLab QECD in patches, then over the joined mesh</source>
+      <translation>QECD MeshLabu po častiach, potom nad spojenou sieťou</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -601,11 +511,6 @@
       <location filename="../algorithms/decimate_mesh.py" />
       <source>MeshLab's single pass ({:,} faces)</source>
       <translation>Jeden prechod MeshLabu ({:,} trojuholníkov)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>{} level {} ({:,} faces)</source>
-      <translation>{} úroveň {} ({:,} trojuholníkov)</translation>
     </message>
     <message>
       <location filename="../algorithms/dependencies.py" />
@@ -1049,6 +954,47 @@
       <translation>{}: úplnosť {:.3f}, správnosť {:.3f}, kvalita {:.3f}, RMS odchýlka {:.3f}</translation>
     </message>
     <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>{} must be a finite number, not {}.</source>
+      <translation>{} musí byť konečné číslo, nie {}.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>{}: '{}' is not a coordinate reference system QGIS knows. Give one such as EPSG:5514, or leave it empty.</source>
+      <translation>{}: '{}' nie je súradnicový referenčný systém, ktorý QGIS pozná. Zadajte napríklad EPSG:5514 alebo nechajte pole prázdne.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>{} is a point cloud (LAS/LAZ), but '{}' takes a TIN mesh: a mesh layer or a PLY, OBJ, STL or OFF file. Triangulate the point cloud first with 'Triangulate ground points' (tinedges:triangulateground), or give it to 'Edge hierarchy across decimation levels' (tinedges:edgehierarchy), which triangulates it itself.</source>
+      <translation>{} je mračno bodov (LAS/LAZ), ale '{}' očakáva sieť TIN: vrstvu siete alebo súbor PLY, OBJ, STL či OFF. Mračno bodov najprv triangulujte algoritmom 'Triangulácia bodov terénu' (tinedges:triangulateground) alebo ho zadajte algoritmu 'Hierarchia hrán naprieč úrovňami decimácie' (tinedges:edgehierarchy), ktorý ho trianguluje sám.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>{} is a folder, not a mesh file.</source>
+      <translation>{} je priečinok, nie súbor siete.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <location filename="../core/mesh_io.py" />
+      <source>Mesh file not found: {}</source>
+      <translation>Súbor siete sa nenašiel: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>Unsupported mesh format: {}. Use PLY, OBJ, STL or OFF.</source>
+      <translation>Nepodporovaný formát siete: {}. Použite PLY, OBJ, STL alebo OFF.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>Cannot read {}: {}</source>
+      <translation>Nemožno načítať {}: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>The data is in a geographic CRS ({}), in degrees: with heights in metres, the angles between triangles would be meaningless. Reproject it to a projected CRS (for example the national grid or UTM, in metres) first.</source>
+      <translation>Údaje sú v geografickom SRS ({}), v stupňoch: pri výškach v metroch by uhly medzi trojuholníkmi nemali zmysel. Najprv ich transformujte do projekčného SRS (napríklad národného súradnicového systému alebo UTM, v metroch).</translation>
+    </message>
+    <message>
       <location filename="../algorithms/install_dependencies.py" />
       <source>Install Python dependencies</source>
       <translation>Inštalácia závislostí Pythonu</translation>
@@ -1109,6 +1055,11 @@
       <translation>Balíky sa nainštalovali do {}, ale Python stále najprv nachádza {}; reštartujte QGIS.</translation>
     </message>
     <message>
+      <location filename="../algorithms/level_files.py" />
+      <source>{} level {} ({:,} faces)</source>
+      <translation>{} úroveň {} ({:,} trojuholníkov)</translation>
+    </message>
+    <message>
       <location filename="../algorithms/parameters.py" />
       <source>TIN meshes (*.ply *.obj *.stl *.off)</source>
       <translation>Siete TIN (*.ply *.obj *.stl *.off)</translation>
@@ -1127,6 +1078,56 @@
       <location filename="../algorithms/parameters.py" />
       <source>A TIN as a mesh layer, or a mesh file (PLY, OBJ, STL or OFF), such as the output of the triangulation or decimation algorithms.</source>
       <translation>TIN ako vrstva siete alebo súbor siete (PLY, OBJ, STL alebo OFF), napríklad výstup algoritmov triangulácie alebo decimácie.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>All</source>
+      <translation>Všetky</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Convex only (crests, rims)</source>
+      <translation>Len konvexné (hrebene, okraje)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Concave only (valleys, toes)</source>
+      <translation>Len konkávne (údolia, päty svahov)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Edges to keep</source>
+      <translation>Ponechať hrany</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Convex edges bend down (a terrace rim), concave edges bend up (the foot of a wall).</source>
+      <translation>Konvexné hrany sa lámu nadol (okraj terasy), konkávne hrany nahor (päta steny).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Low threshold for hysteresis (degrees, 0 = off)</source>
+      <translation>Dolná prahová hodnota pre hysteréziu (stupne, 0 = vypnuté)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Above 0, the edges above the threshold are kept together with the edges above this low threshold that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a rim is followed through its weaker stretches, weak edges on their own stay out.</source>
+      <translation>Pri hodnote nad 0 sa hrany nad prahovou hodnotou ponechajú spolu s hranami nad touto dolnou prahovou hodnotou, ktoré sa na ne napájajú cez hrany rovnakej konvexnosti (hysterézia ako v Cannyho detektore na obrazoch): okraj sa sleduje aj cez slabšie úseky, osamotené slabé hrany zostanú mimo.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Mesh CRS (override)</source>
+      <translation>SRS siete (vynútiť)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Peel slivers off the data's edge</source>
+      <translation>Odstrániť úzke trojuholníky na okraji údajov</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is removed when the circle through its corners (in plan) has a radius over {:g} times the median edge length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°).</source>
+      <translation>Delaunayov TIN pokrýva konvexný obal svojich bodov, preto pozdĺž okraja údajov vytvára úzke a dlhé trojuholníky, ktorých strmé, náhodné uhly sa prejavia ako falošné lomové čiary. Zapnuté: trojuholník na okraji sa odstráni, keď kružnica cez jeho vrcholy (v pôdoryse) má polomer väčší ako {:g}-násobok mediánu dĺžky hrany, a tak ďalej dovnútra, kým sú trojuholníky za ním rovnako zlé (alfa tvar z vlastnej hustoty bodov). Medzery vnútri údajov zostanú pokryté; záznam uvedie, koľko sa ich odstránilo. V sieti vytvorenej inde, ktorá môže byť decimovaná, sa odstránia len ploché trojuholníky (uhol nad {:g}°).</translation>
     </message>
     <message>
       <location filename="../algorithms/run_outputs.py" />
@@ -1901,6 +1902,56 @@
       <translation>{} je poškodený: končí po {:,} z {:,} trojuholníkov, ktoré ohlasuje jeho hlavička</translation>
     </message>
     <message>
+      <location filename="../core/patch_decimate.py" />
+      <source>the single pass was asked for</source>
+      <translation>bol požadovaný jeden prechod</translation>
+    </message>
+    <message>
+      <location filename="../core/patch_decimate.py" />
+      <source>patches keep their cuts as preserved boundary, and the boundary is not preserved</source>
+      <translation>časti zachovávajú svoje rezy ako zachovaný okraj, a okraj sa nezachováva</translation>
+    </message>
+    <message>
+      <location filename="../core/patch_decimate.py" />
+      <source>the first level keeps {:.0%} of the faces, too many for patches to pay</source>
+      <translation>prvá úroveň ponecháva {:.0%} trojuholníkov, príliš veľa na to, aby sa časti oplatili</translation>
+    </message>
+    <message>
+      <location filename="../core/patch_decimate.py" />
+      <source>patches were asked for</source>
+      <translation>boli požadované časti</translation>
+    </message>
+    <message>
+      <location filename="../core/patch_decimate.py" />
+      <source>the whole mesh would need about {:.1f} GiB in MeshLab, but only {:.1f} GiB is available</source>
+      <translation>celá sieť by v MeshLabe potrebovala asi {:.1f} GiB, ale k dispozícii je len {:.1f} GiB</translation>
+    </message>
+    <message>
+      <location filename="../core/patch_decimate.py" />
+      <source>from {:,} faces on, patches with a fast first reduction take a fraction of a single pass's time and memory (a single pass would need about {:.1f} GiB)</source>
+      <translation>od {:,} trojuholníkov vyššie potrebujú časti s rýchlou prvou redukciou len zlomok času a pamäte jedného prechodu (jeden prechod by potreboval asi {:.1f} GiB)</translation>
+    </message>
+    <message>
+      <location filename="../core/patch_decimate.py" />
+      <source>the whole mesh fits in memory</source>
+      <translation>celá sieť sa zmestí do pamäte</translation>
+    </message>
+    <message>
+      <location filename="../core/patch_decimate.py" />
+      <source>{} patches ({:,} vertices on the cuts), {} at once</source>
+      <translation>Počet častí: {} ({:,} vrcholov na rezoch), súčasne {}</translation>
+    </message>
+    <message>
+      <location filename="../core/patch_decimate.py" />
+      <source>Each patch first reduced by {} {} to {:g} times its target, then by MeshLab's QECD to {:g} times its share of {:,} faces</source>
+      <translation>Každá časť sa najprv zmenší pomocou {} {} na {:g}-násobok svojho cieľa, potom pomocou QECD MeshLabu na {:g}-násobok svojho podielu z {:,} trojuholníkov</translation>
+    </message>
+    <message>
+      <location filename="../core/patch_decimate.py" />
+      <source>Patches decimated and joined into {:,} faces in {:.0f} s</source>
+      <translation>Časti sa zdecimovali a spojili do {:,} trojuholníkov za {:.0f} s</translation>
+    </message>
+    <message>
       <location filename="../core/pointcloud.py" />
       <source>never classified</source>
       <translation>nikdy neklasifikované</translation>
@@ -2071,6 +2122,66 @@
       <translation>Žiadny z {:,} bodov triedy {} v {} neleží vnútri rozsahu</translation>
     </message>
     <message>
+      <location filename="../core/region/cluster.py" />
+      <source>Running on a Dask cluster needs the Python package 'distributed' ({}); install it as the plugin's other libraries, or leave the scheduler empty</source>
+      <translation>Beh na klastri Dask vyžaduje balík Pythonu 'distributed' ({}); nainštalujte ho rovnako ako ostatné knižnice zásuvného modulu, alebo nechajte plánovač prázdny</translation>
+    </message>
+    <message>
+      <location filename="../core/region/cluster.py" />
+      <source>No Dask scheduler answers at {}: {}</source>
+      <translation>Na adrese {} neodpovedá žiadny plánovač Dask: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/region/layout.py" />
+      <source>The folder {} holds no LAS or LAZ file</source>
+      <translation>Priečinok {} neobsahuje žiadny súbor LAS ani LAZ</translation>
+    </message>
+    <message>
+      <location filename="../core/region/layout.py" />
+      <source>Tile not found: {}</source>
+      <translation>Dlaždica sa nenašla: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/region/layout.py" />
+      <source>Cannot read the header of {}: {}</source>
+      <translation>Hlavičku súboru {} nemožno načítať: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/region/layout.py" />
+      <source>{} is not a virtual point cloud (a STAC JSON with features): {}</source>
+      <translation>{} nie je virtuálne mračno bodov (STAC JSON s prvkami): {}</translation>
+    </message>
+    <message>
+      <location filename="../core/region/layout.py" />
+      <source>A feature of {} has no data asset: {}</source>
+      <translation>Prvok v {} nemá dátový súbor (asset data): {}</translation>
+    </message>
+    <message>
+      <location filename="../core/region/layout.py" />
+      <source>No tile was given: a folder of LAS/LAZ tiles, a list of files or a .vpc</source>
+      <translation>Nebola zadaná žiadna dlaždica: priečinok s dlaždicami LAS/LAZ, zoznam súborov alebo .vpc</translation>
+    </message>
+    <message>
+      <location filename="../core/region/layout.py" />
+      <source>Tile names must be unique; these appear more than once: {}</source>
+      <translation>Názvy dlaždíc musia byť jedinečné; tieto sa vyskytujú viackrát: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/region/layout.py" />
+      <source>Tiles {} and {} cover the same ground: a tiled run needs tiles that meet edge to edge (remove duplicates or buffered copies)</source>
+      <translation>Dlaždice {} a {} pokrývajú to isté územie: spracovanie po dlaždiciach potrebuje dlaždice, ktoré na seba presne nadväzujú okrajmi (odstráňte duplikáty alebo kópie s presahom)</translation>
+    </message>
+    <message>
+      <location filename="../core/region/layout.py" />
+      <source>The tiles are not all in one CRS ({}): reproject them to one first</source>
+      <translation>Dlaždice nie sú všetky v jednom SRS ({}): najprv ich transformujte do jedného</translation>
+    </message>
+    <message>
+      <location filename="../core/region/run.py" />
+      <source>{} of {} tiles failed; nothing was merged. {}</source>
+      <translation>Zlyhalo {} z {} dlaždíc; nič sa nespojilo. {}</translation>
+    </message>
+    <message>
       <location filename="../core/report.py" />
       <source>Level {} — {}</source>
       <translation>Úroveň {} — {}</translation>
@@ -2229,116 +2340,6 @@
       <location filename="../core/strip.py" />
       <source>The angle across a strip needs a 2.5D terrain (one face above each position)</source>
       <translation>Uhol cez pás vyžaduje 2.5D terén (nad každou polohou jeden trojuholník)</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_dask.py" />
-      <source>Running on a Dask cluster needs the Python package 'distributed' ({}); install it as the plugin's other libraries, or leave the scheduler empty</source>
-      <translation>Beh na klastri Dask vyžaduje balík Pythonu 'distributed' ({}); nainštalujte ho rovnako ako ostatné knižnice zásuvného modulu, alebo nechajte plánovač prázdny</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_dask.py" />
-      <source>No Dask scheduler answers at {}: {}</source>
-      <translation>Na adrese {} neodpovedá žiadny plánovač Dask: {}</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_layout.py" />
-      <source>The folder {} holds no LAS or LAZ file</source>
-      <translation>Priečinok {} neobsahuje žiadny súbor LAS ani LAZ</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_layout.py" />
-      <source>Tile not found: {}</source>
-      <translation>Dlaždica sa nenašla: {}</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_layout.py" />
-      <source>Cannot read the header of {}: {}</source>
-      <translation>Hlavičku súboru {} nemožno načítať: {}</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_layout.py" />
-      <source>{} is not a virtual point cloud (a STAC JSON with features): {}</source>
-      <translation>{} nie je virtuálne mračno bodov (STAC JSON s prvkami): {}</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_layout.py" />
-      <source>A feature of {} has no data asset: {}</source>
-      <translation>Prvok v {} nemá dátový súbor (asset data): {}</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_layout.py" />
-      <source>No tile was given: a folder of LAS/LAZ tiles, a list of files or a .vpc</source>
-      <translation>Nebola zadaná žiadna dlaždica: priečinok s dlaždicami LAS/LAZ, zoznam súborov alebo .vpc</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_layout.py" />
-      <source>Tile names must be unique; these appear more than once: {}</source>
-      <translation>Názvy dlaždíc musia byť jedinečné; tieto sa vyskytujú viackrát: {}</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_layout.py" />
-      <source>Tiles {} and {} cover the same ground: a tiled run needs tiles that meet edge to edge (remove duplicates or buffered copies)</source>
-      <translation>Dlaždice {} a {} pokrývajú to isté územie: spracovanie po dlaždiciach potrebuje dlaždice, ktoré na seba presne nadväzujú okrajmi (odstráňte duplikáty alebo kópie s presahom)</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_layout.py" />
-      <source>The tiles are not all in one CRS ({}): reproject them to one first</source>
-      <translation>Dlaždice nie sú všetky v jednom SRS ({}): najprv ich transformujte do jedného</translation>
-    </message>
-    <message>
-      <location filename="../core/tile_run.py" />
-      <source>{} of {} tiles failed; nothing was merged. {}</source>
-      <translation>Zlyhalo {} z {} dlaždíc; nič sa nespojilo. {}</translation>
-    </message>
-    <message>
-      <location filename="../core/tiled_decimate.py" />
-      <source>the single pass was asked for</source>
-      <translation>bol požadovaný jeden prechod</translation>
-    </message>
-    <message>
-      <location filename="../core/tiled_decimate.py" />
-      <source>tiles keep their cuts as preserved boundary, and the boundary is not preserved</source>
-      <translation>dlaždice zachovávajú svoje rezy ako zachovaný okraj, a okraj sa nezachováva</translation>
-    </message>
-    <message>
-      <location filename="../core/tiled_decimate.py" />
-      <source>the first level keeps {:.0%} of the faces, too many for tiles to pay</source>
-      <translation>prvá úroveň ponecháva {:.0%} trojuholníkov, príliš veľa na to, aby sa dlaždice oplatili</translation>
-    </message>
-    <message>
-      <location filename="../core/tiled_decimate.py" />
-      <source>tiles were asked for</source>
-      <translation>boli požadované dlaždice</translation>
-    </message>
-    <message>
-      <location filename="../core/tiled_decimate.py" />
-      <source>the whole mesh would need about {:.1f} GiB in MeshLab, but only {:.1f} GiB is available</source>
-      <translation>celá sieť by v MeshLabe potrebovala asi {:.1f} GiB, ale k dispozícii je len {:.1f} GiB</translation>
-    </message>
-    <message>
-      <location filename="../core/tiled_decimate.py" />
-      <source>from {:,} faces on, tiles with a fast first reduction take a fraction of a single pass's time and memory (a single pass would need about {:.1f} GiB)</source>
-      <translation>od {:,} trojuholníkov vyššie potrebujú dlaždice s rýchlou prvou redukciou len zlomok času a pamäte jedného prechodu (jeden prechod by potreboval asi {:.1f} GiB)</translation>
-    </message>
-    <message>
-      <location filename="../core/tiled_decimate.py" />
-      <source>the whole mesh fits in memory</source>
-      <translation>celá sieť sa zmestí do pamäte</translation>
-    </message>
-    <message>
-      <location filename="../core/tiled_decimate.py" />
-      <source>{} tiles ({:,} vertices on the cuts), {} at once</source>
-      <translation>Počet dlaždíc: {} ({:,} vrcholov na rezoch), súčasne {}</translation>
-    </message>
-    <message>
-      <location filename="../core/tiled_decimate.py" />
-      <source>Each tile first reduced by {} {} to {:g} times its target, then by MeshLab's QECD to {:g} times its share of {:,} faces</source>
-      <translation>Každá dlaždica sa najprv zmenší pomocou {} {} na {:g}-násobok svojho cieľa, potom pomocou QECD MeshLabu na {:g}-násobok svojho podielu z {:,} trojuholníkov</translation>
-    </message>
-    <message>
-      <location filename="../core/tiled_decimate.py" />
-      <source>Tiles decimated and joined into {:,} faces in {:.0f} s</source>
-      <translation>Dlaždice sa zdecimovali a spojili do {:,} trojuholníkov za {:.0f} s</translation>
     </message>
     <message>
       <location filename="../core/triangulate.py" />

@@ -8,8 +8,8 @@ from qgis.PyQt.QtGui import QIcon
 
 from ..algorithms.dependencies import missing_message
 from ..algorithms.i18n import tr
+from ..core import PLUGIN_DIR
 
-PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODELS_DIR = os.path.join(PLUGIN_DIR, "models")
 ICONS_DIR = os.path.join(PLUGIN_DIR, "icons")
 

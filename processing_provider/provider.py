@@ -6,7 +6,7 @@ import os
 from qgis.core import QgsApplication, QgsProcessingProvider
 from qgis.PyQt.QtGui import QIcon
 
-from ..algorithms import dependencies
+from ..algorithms import dependencies, settings
 from ..algorithms.angle_histogram import AngleHistogramAlgorithm
 from ..algorithms.base import tr
 from ..algorithms.decimate_mesh import DecimateMeshAlgorithm
@@ -16,11 +16,10 @@ from ..algorithms.evaluate_edges import EvaluateEdgesAlgorithm
 from ..algorithms.install_dependencies import InstallDependenciesAlgorithm
 from ..algorithms.tiled_workflow import TiledWorkflowAlgorithm
 from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
-from ..core.interpreter import INTERPRETER_SETTING_NAME
-from ..core.job_folder import remove_stale_folders
+from ..core import ICON, PLUGIN_DIR
+from ..core.workers.interpreter import INTERPRETER_SETTING_NAME
+from ..core.workers.job_folder import remove_stale_folders
 from .models import ShippedModel, model_files
-
-PLUGIN_DIR = os.path.dirname(os.path.dirname(__file__))
 
 
 def plugin_version():
@@ -56,7 +55,7 @@ class TinEdgesProvider(QgsProcessingProvider):
         ProcessingConfig.addSetting(
             Setting(
                 self.name(),
-                dependencies.WHEELHOUSE_SETTING_NAME,
+                settings.WHEELHOUSE_SETTING_NAME,
                 tr(
                     "Folder of wheels to install the Python dependencies from, offline (empty: the package index, "
                     "or the TINEDGES_WHEELHOUSE environment variable)"
@@ -81,7 +80,7 @@ class TinEdgesProvider(QgsProcessingProvider):
             from processing.core.ProcessingConfig import ProcessingConfig
         except ImportError:
             return
-        for name in (INTERPRETER_SETTING_NAME, dependencies.WHEELHOUSE_SETTING_NAME):
+        for name in (INTERPRETER_SETTING_NAME, settings.WHEELHOUSE_SETTING_NAME):
             if name in ProcessingConfig.settings:
                 ProcessingConfig.removeSetting(name)
 
@@ -112,10 +111,10 @@ class TinEdgesProvider(QgsProcessingProvider):
         return f"{self.name()} {self.versionInfo()}"
 
     def icon(self):
-        return QIcon(os.path.join(PLUGIN_DIR, "icons", "tin_edges.svg"))
+        return QIcon(ICON)
 
     def svgIconPath(self):  # noqa: N802
-        return os.path.join(PLUGIN_DIR, "icons", "tin_edges.svg")
+        return ICON
 
     def versionInfo(self):  # noqa: N802
         return plugin_version()

@@ -94,7 +94,7 @@ def main(sample):
     )
     edges = QgsVectorLayer(result["EDGES"], "edges", "ogr")
     _edges_by_tile(edges, sorted({f["tile"] for f in edges.getFeatures()}))
-    from tin_edge_detection.core.tile_layout import read_layout
+    from tin_edge_detection.core.region.layout import read_layout
 
     x, y = read_layout(paths)[0].core[2:]
     cuts = _cuts_layer(x, y, edges.crs())

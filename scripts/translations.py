@@ -18,7 +18,7 @@ import xml.etree.ElementTree as ET
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONTEXT = "TinEdgeDetection"
 MARKERS = ("tr", "tr_format", "tr_noop", "Message")  # the calls whose first argument is a translatable literal
-SOURCES = ("plugin.py", "processing_provider/*.py", "algorithms/*.py", "core/*.py", "gui/*.py")
+SOURCES = ("plugin.py", "processing_provider/*.py", "algorithms/*.py", "core/**/*.py", "gui/*.py")
 LANGUAGES = {"sk": "sk_SK"}
 
 
@@ -26,7 +26,7 @@ def collect():
     """{source text: [(relative path, line)]} in first-seen order."""
     found = {}
     for pattern in SOURCES:
-        for path in sorted(glob.glob(os.path.join(ROOT, pattern))):
+        for path in sorted(glob.glob(os.path.join(ROOT, pattern), recursive=True)):
             tree = ast.parse(open(path, encoding="utf-8").read(), path)
             for node in ast.walk(tree):
                 if not isinstance(node, ast.Call) or not node.args:

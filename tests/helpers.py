@@ -12,8 +12,8 @@ from scipy.spatial import Delaunay
 from tests.conftest import SHARED_DATA
 from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core.decimate import EXT_LIBS
-from tin_edge_detection.core.interpreter import find_interpreter
-from tin_edge_detection.core.tile_job import TileParams
+from tin_edge_detection.core.region.job import TileParams
+from tin_edge_detection.core.workers.interpreter import find_interpreter
 
 SYSTEM_PYTHON = "/usr/bin/python3"
 SJTSK = (-600000.0, -1200000.0)  # S-JTSK (EPSG:5514) coordinates, negative and large
@@ -177,7 +177,7 @@ def _stat(pid):
 
 
 def worker_descendants(root):
-    """PIDs of the processes below `root` that run core/worker.py."""
+    """PIDs of the processes below `root` that run core/workers/worker.py."""
     children = {}
     for entry in filter(str.isdigit, os.listdir("/proc")):
         stat = _stat(entry)
@@ -201,7 +201,7 @@ def alive(pid):
     return stat is not None and stat[1] != "Z"  # a zombie has ended; only its exit status waits
 
 
-# ---------------------------------------------------------------- tiles (test_core_tiles, test_alg_tiled)
+# ---------------------------------------------------------------- tiles (test_core_region, test_alg_tiled_workflow)
 
 IGN = "ignlidarhd_0292_6833_decimated_LA93.laz"
 # the seam test's triangulation: the defaults (50 m halo; hull slivers over 50 m dropped, in the single run too)
@@ -240,9 +240,9 @@ def single_run_edges(path, params):
 
     tin = triangulate(
         read_class_points(path, params.classes).xyz, max_edge_length=params.max_edge_length, peel_hull_faces=False
-    )  # as core.tile_job triangulates a tile
+    )  # as core.region.job triangulates a tile
     table = dihedral_angles(tin.vertices, tin.faces)
-    mask = table.select(params.threshold, params.edge_kind)
+    mask = table.select(params.threshold, params.convexity)
     ev = table.edge_vertices[mask]
     return dict(zip(edge_keys(tin.vertices[ev[:, 0]], tin.vertices[ev[:, 1]]), table.angle_deg[mask]))
 

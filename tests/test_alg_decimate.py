@@ -21,8 +21,8 @@ from tests.helpers import (
     worker_children,
 )
 from tests.synthetic import terrace_quarry_terrain
+from tin_edge_detection.algorithms.settings import INTERPRETER_SETTING
 from tin_edge_detection.core.cleaning import read_clean_mesh
-from tin_edge_detection.core.interpreter import INTERPRETER_SETTING
 from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs, write_ply
 
 KROVAK = "EPSG:5514"

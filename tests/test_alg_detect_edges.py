@@ -233,7 +233,7 @@ def test_a_mesh_file_path_is_not_loaded_as_a_layer(provider, terrain_ply):
     """QGIS would parse the whole mesh for a layer that is only asked for its path (2.3 GB at 32M faces)."""
     from qgis.core import QgsProcessingContext
 
-    from tin_edge_detection.algorithms.base import resolve_mesh_input
+    from tin_edge_detection.algorithms.inputs import resolve_mesh_input
 
     class NoLayers:
         def parameterAsMeshLayer(self, *args):  # noqa: N802 (QGIS API name)

@@ -17,16 +17,16 @@ from scipy.spatial import Delaunay, cKDTree
 from tests.helpers import CRASHING_JOB, NO_PYMESHLAB, direct_pymeshlab, fake_python, hundred_k_mesh, worker_children
 from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core import decimate
-from tin_edge_detection.core.child import WORKER, WorkerError, clean_environment, run_worker
 from tin_edge_detection.core.decimate import EXT_LIBS, QecdOptions, check_pymeshlab, decimate_in_worker
 from tin_edge_detection.core.errors import Canceled, MeshError
-from tin_edge_detection.core.interpreter import (
+from tin_edge_detection.core.levels import Level, expected_faces, parse_levels
+from tin_edge_detection.core.workers.interpreter import (
     INTERPRETER_SETTING_LABEL,
     find_interpreter,
     python_version,
     running_version,
 )
-from tin_edge_detection.core.levels import Level, expected_faces, parse_levels
+from tin_edge_detection.core.workers.launch import WORKER, WorkerError, clean_environment, run_worker
 
 NATIONAL_GRID_SHIFT = np.array([-5.0e5, -1.2e6, 0.0])  # S-JTSK-like easting and northing
 

@@ -15,8 +15,8 @@ from tin_edge_detection.core.errors import MeshError
 from tin_edge_detection.core.hierarchy import Persistence
 from tin_edge_detection.core.i18n import Message
 from tin_edge_detection.core.levels import Level, parse_levels
+from tin_edge_detection.core.patch_decimate import AUTOMATIC_PATCHES_FACES, choose_method
 from tin_edge_detection.core.pointcloud import ClassPoints
-from tin_edge_detection.core.tiled_decimate import AUTOMATIC_TILES_FACES, choose_method
 from tin_edge_detection.core.triangulate import TWO_CORES, Tin
 
 
@@ -35,13 +35,13 @@ def every_log_line():
         choose_method(faces, [Level(faces=10**6)], options, requested, available)[1]
         for faces, requested, options, available in (
             (10**7, "single", QecdOptions(), None),
-            (10**7, "tiled", QecdOptions(preserve_boundary=False), None),
-            (10**7, "tiled", QecdOptions(), None),
-            (AUTOMATIC_TILES_FACES - 1, "automatic", QecdOptions(), 64 * 2**30),
-            (AUTOMATIC_TILES_FACES, "automatic", QecdOptions(), 64 * 2**30),
+            (10**7, "patches", QecdOptions(preserve_boundary=False), None),
+            (10**7, "patches", QecdOptions(), None),
+            (AUTOMATIC_PATCHES_FACES - 1, "automatic", QecdOptions(), 64 * 2**30),
+            (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(), 64 * 2**30),
             (10**7, "automatic", QecdOptions(), 2**30),
         )
-    ] + [choose_method(10**7, [Level(share=0.5)], QecdOptions(), "tiled", None)[1]]
+    ] + [choose_method(10**7, [Level(share=0.5)], QecdOptions(), "patches", None)[1]]
     return [
         *CleanReport(10, 9, 1, 1, 1, 1, 8, 7, short_faces=2).lines(),
         *tin.lines(),

@@ -1,4 +1,4 @@
-"""core.interpreter: the Python beside QGIS in each layout QGIS ships in (fake trees), and the real one here."""
+"""core.workers.interpreter: the Python beside QGIS in each layout QGIS ships in (fake trees), and the real one here."""
 
 import os
 import subprocess
@@ -6,8 +6,8 @@ import sys
 
 import pytest
 
-from tin_edge_detection.core.child import WORKER, clean_environment
-from tin_edge_detection.core.interpreter import find_interpreter, interpreter_candidates, python_version
+from tin_edge_detection.core.workers.interpreter import find_interpreter, interpreter_candidates, python_version
+from tin_edge_detection.core.workers.launch import WORKER, clean_environment
 
 
 def tree(root, *files):

@@ -11,8 +11,8 @@ import pytest
 
 from tests.conftest import PLUGIN_PATH, ROOT
 from tests.helpers import alive, worker_descendants
-from tin_edge_detection.core.job_folder import job_folder, remove_stale_folders
 from tin_edge_detection.core.processes import process_alive
+from tin_edge_detection.core.workers.job_folder import job_folder, remove_stale_folders
 
 
 def dead_pid():
@@ -47,7 +47,7 @@ PARENT = textwrap.dedent("""
     sys.path[:0] = [{plugins!r}, {root!r}]
     from tests.synthetic import terrace_quarry_terrain
     from tin_edge_detection.core.decimate import decimate_in_worker
-    from tin_edge_detection.core.interpreter import find_interpreter
+    from tin_edge_detection.core.workers.interpreter import find_interpreter
     from tin_edge_detection.core.levels import Level
     vertices, faces = terrace_quarry_terrain(size=400.0, spacing=1.0)
     decimate_in_worker(find_interpreter(), vertices, faces, [Level(share=0.3)] * 4, temp_dir={temp!r})

@@ -1,4 +1,4 @@
-"""core.packages: the pins, the profile folder, the version check and the pip run (real pip, a local wheelhouse)."""
+"""core.workers.packages: the pins, the profile folder, the version check and the pip run (real pip, a wheelhouse)."""
 
 import os
 import subprocess
@@ -7,7 +7,7 @@ import sys
 import pytest
 
 from tin_edge_detection.core.errors import Canceled
-from tin_edge_detection.core.packages import (
+from tin_edge_detection.core.workers.packages import (
     REQUIREMENTS,
     InstallError,
     Problem,
@@ -134,8 +134,8 @@ def test_an_interpreter_that_does_not_start_says_so(tmp_path):
 
 
 def test_the_worker_child_takes_the_package_folders_of_its_parent(tmp_path, monkeypatch):
-    from tin_edge_detection.core import packages
-    from tin_edge_detection.core.child import clean_environment, worker_command
+    from tin_edge_detection.core.workers import packages
+    from tin_edge_detection.core.workers.launch import clean_environment, worker_command
 
     fake = tmp_path / "packages" / "pymeshlab"
     fake.mkdir(parents=True)

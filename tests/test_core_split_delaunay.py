@@ -10,11 +10,11 @@ from tests.conftest import shared_sample
 from tests.helpers import REAL_SAMPLES, SJTSK, face_set, jittered_grid, scipy_faces, worker_children, xy_cross
 from tin_edge_detection.core import split_delaunay
 from tin_edge_detection.core import triangulate as triangulate_module
-from tin_edge_detection.core.child import WORKER, clean_environment
 from tin_edge_detection.core.errors import Canceled
-from tin_edge_detection.core.interpreter import find_interpreter
 from tin_edge_detection.core.pointcloud import read_class_points
 from tin_edge_detection.core.triangulate import TWO_CORES, triangulate
+from tin_edge_detection.core.workers.interpreter import find_interpreter
+from tin_edge_detection.core.workers.launch import WORKER, clean_environment
 
 
 @pytest.fixture

@@ -5,7 +5,7 @@ import threading
 
 import pytest
 
-from tin_edge_detection.core.packages import InstallError, Problem, Requirement
+from tin_edge_detection.core.workers.packages import InstallError, Problem, Requirement
 
 
 @pytest.fixture

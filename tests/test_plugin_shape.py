@@ -1,6 +1,7 @@
 """The plugin as QGIS and users see it: metadata, lazy imports, provider, package, styles."""
 
 import configparser
+import glob
 import os
 import subprocess
 import sys
@@ -28,11 +29,20 @@ def test_core_imports_without_qgis():
     code = (
         f"import sys; sys.path.insert(0, {PLUGIN_PATH!r})\n"
         "import importlib, pkgutil, tin_edge_detection.core as core\n"
-        "for module in pkgutil.iter_modules(core.__path__):\n"
-        "    importlib.import_module('tin_edge_detection.core.' + module.name)\n"
+        "names = [m.name for m in pkgutil.walk_packages(core.__path__, 'tin_edge_detection.core.')]\n"
+        "for name in names:\n"
+        "    importlib.import_module(name)\n"
         "assert not [m for m in sys.modules if m.startswith(('qgis', 'PyQt'))], 'core pulled in QGIS'\n"
+        "print(len(names))\n"
     )
-    subprocess.run([sys.executable, "-c", code], check=True)
+    imported = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True).stdout
+    shipped = [
+        path
+        for path in glob.glob(os.path.join(ROOT, "core", "**", "*.py"), recursive=True)
+        if os.path.basename(path) != "__init__.py"
+    ]
+    sub_packages = glob.glob(os.path.join(ROOT, "core", "*", "__init__.py"))
+    assert int(imported) == len(shipped) + len(sub_packages)  # every module of every sub-package was imported
 
 
 def test_provider_lists_its_algorithms(provider):
@@ -145,7 +155,8 @@ def test_the_interpreter_override_is_a_processing_setting(provider):
     from processing.core.ProcessingConfig import ProcessingConfig
     from qgis.core import QgsSettings
 
-    from tin_edge_detection.core.interpreter import INTERPRETER_SETTING, INTERPRETER_SETTING_NAME
+    from tin_edge_detection.algorithms.settings import INTERPRETER_SETTING
+    from tin_edge_detection.core.workers.interpreter import INTERPRETER_SETTING_NAME
 
     setting = ProcessingConfig.settings[INTERPRETER_SETTING_NAME]
     assert setting.group == provider.name()
@@ -160,14 +171,14 @@ def test_the_interpreter_override_is_a_processing_setting(provider):
 def test_the_wheelhouse_setting_comes_before_the_environment_variable(provider, monkeypatch, tmp_path):
     from processing.core.ProcessingConfig import ProcessingConfig
 
-    from tin_edge_detection.algorithms import dependencies
+    from tin_edge_detection.algorithms import dependencies, settings
 
-    assert ProcessingConfig.settings[dependencies.WHEELHOUSE_SETTING_NAME].group == provider.name()
+    assert ProcessingConfig.settings[settings.WHEELHOUSE_SETTING_NAME].group == provider.name()
     monkeypatch.setenv("TINEDGES_WHEELHOUSE", "/from/the/environment")
     assert dependencies.configured_wheelhouse() == "/from/the/environment"
-    ProcessingConfig.setSettingValue(dependencies.WHEELHOUSE_SETTING_NAME, str(tmp_path))  # it must exist
+    ProcessingConfig.setSettingValue(settings.WHEELHOUSE_SETTING_NAME, str(tmp_path))  # it must exist
     try:
         assert dependencies.configured_wheelhouse() == str(tmp_path)
     finally:
-        ProcessingConfig.setSettingValue(dependencies.WHEELHOUSE_SETTING_NAME, "")
+        ProcessingConfig.setSettingValue(settings.WHEELHOUSE_SETTING_NAME, "")
     assert dependencies.configured_wheelhouse() == "/from/the/environment"

@@ -11,11 +11,10 @@ import os
 import sys
 import time
 
-from .errors import MeshError
-from .i18n import Message
+from .. import PLUGIN_DIR
+from ..errors import MeshError
+from ..i18n import Message
 
-CORE_DIR = os.path.dirname(os.path.abspath(__file__))
-PLUGIN_DIR = os.path.dirname(CORE_DIR)
 CONNECT_SECONDS = 10
 LOOK_SECONDS = 0.02
 
@@ -29,7 +28,7 @@ def run_on_worker(plugin_dir: str, job: dict) -> dict:
     if parent not in worker_sys.path:
         worker_sys.path.append(parent)
     try:
-        module = importlib.import_module(f"{package}.core.tile_job")
+        module = importlib.import_module(f"{package}.core.region.job")
     except ImportError as exc:
         raise RuntimeError(
             f"This Dask worker cannot import the plugin from {plugin_dir} ({exc}): "

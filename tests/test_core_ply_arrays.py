@@ -1,11 +1,11 @@
-"""core.ply_map: the plugin's own binary PLY read straight into arrays; other layouts left to trimesh."""
+"""core.ply_arrays: the plugin's own binary PLY read straight into arrays; other layouts left to trimesh."""
 
 import numpy as np
 
 from tests.synthetic import terrace_quarry_terrain
-from tin_edge_detection.core import ply_map
+from tin_edge_detection.core import ply_arrays
 from tin_edge_detection.core.mesh_io import write_ply
-from tin_edge_detection.core.ply_map import read_ply
+from tin_edge_detection.core.ply_arrays import read_ply
 
 
 def test_read_ply_gives_the_written_arrays_across_blocks_of_records(tmp_path, monkeypatch):
@@ -13,7 +13,7 @@ def test_read_ply_gives_the_written_arrays_across_blocks_of_records(tmp_path, mo
     vertices += [-6.0e5, -1.2e6, 0.0]
     path = str(tmp_path / "mesh.ply")
     write_ply(path, vertices, faces)
-    monkeypatch.setattr(ply_map, "RECORDS_READ", 77)  # 800 faces: ten full blocks and a short one
+    monkeypatch.setattr(ply_arrays, "RECORDS_READ", 77)  # 800 faces: ten full blocks and a short one
     read_vertices, read_faces = read_ply(path)
     assert read_faces.dtype == np.int32 and np.array_equal(read_faces, faces)
     assert read_vertices.dtype == np.float64 and np.array_equal(read_vertices, vertices)
@@ -24,7 +24,7 @@ def test_read_ply_leaves_a_face_of_four_corners_to_trimesh(tmp_path):
     path = tmp_path / "mesh.ply"
     write_ply(str(path), vertices, faces)
     data = bytearray(path.read_bytes())
-    last_record = len(data) - ply_map.FACE_RECORD.itemsize
+    last_record = len(data) - ply_arrays.FACE_RECORD.itemsize
     assert data[last_record] == 3
     data[last_record] = 4  # a size that still fits the header, but one face is not a triangle
     path.write_bytes(bytes(data))

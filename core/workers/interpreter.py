@@ -10,11 +10,10 @@ import sys
 from functools import cache
 from typing import List, Optional, Sequence, Tuple
 
-from .child import WorkerError, clean_environment, no_console
+from .launch import WorkerError, clean_environment, no_console
 
 # the provider's Processing setting (Settings > Options > Processing > Providers), as stored in QGIS's settings
 INTERPRETER_SETTING_NAME = "TINEDGES_PYTHON_INTERPRETER"
-INTERPRETER_SETTING = "Processing/Configuration/" + INTERPRETER_SETTING_NAME
 INTERPRETER_SETTING_LABEL = (
     "Settings ▸ Options ▸ Processing ▸ Providers ▸ TIN edge detection ▸ Python interpreter for the worker processes"
 )

@@ -1,6 +1,6 @@
 """One tile of a region run: its points with a halo, TIN, optional levels, edges, persistence, clipped to its core.
 
-It runs in a plain Python (the plugin's worker child, core/worker.py, or a
+It runs in a plain Python (the plugin's worker child, core/workers/worker.py, or a
 Dask worker), never in QGIS's process, since the levels need pymeshlab. The
 result is one .npz in the output folder, written atomically, holding the
 edges whose midpoint lies in the tile's core and the tile's figures.
@@ -29,8 +29,8 @@ from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .errors import CancelCheck, MeshError, Progress, check_canceled
-from .tile_layout import in_core
+from ..errors import CancelCheck, MeshError, Progress, check_canceled
+from .layout import in_core
 
 # metres: exact detection on IGN's sample cut 2x2, and with levels the edge density near the cuts within 8 % of
 # a global decimation's (bench/RESULTS.md)
@@ -38,7 +38,7 @@ DEFAULT_HALO = 50.0
 DEFAULT_MAX_EDGE = 50.0  # metres in plan: drops the region's hull slivers and triangles across wide gaps
 RESULT_ARRAYS = ("start", "end", "angle_deg", "convexity", "face_a", "face_b", "level", "persistence")
 NO_PERSISTENCE = -1  # coarser levels' edges have no persistence of their own
-TASK = "tile_job"
+TASK = "region.job"  # this module, as the worker (core/workers/worker.py) finds it
 
 
 @dataclass(frozen=True)
@@ -49,7 +49,7 @@ class TileParams:
     halo: float = DEFAULT_HALO
     max_edge_length: float = DEFAULT_MAX_EDGE
     threshold: float = 30.0
-    edge_kind: str = "all"
+    convexity: str = "all"
     levels: str = ""  # decimation steps after the tile's TIN (core.levels.parse_levels); "" = none
     tolerance: float = 0.0  # persistence match distance (XY); 0 = core.hierarchy.default_tolerance
     write_meshes: bool = False
@@ -69,7 +69,7 @@ def read_halo_points(
     is_canceled: Optional[CancelCheck] = None,
 ) -> Tuple[np.ndarray, Tuple[int, int]]:
     """(n, 3) points of the classes inside box from the tile (first) and its neighbours; (own, halo) counts."""
-    from .pointcloud import read_class_points
+    from ..pointcloud import read_class_points
 
     parts = []
     for number, path in enumerate(sources):
@@ -130,8 +130,8 @@ def _levels(vertices, faces, params, is_canceled):
     meshes = [(vertices, faces)]
     if not params.levels:
         return meshes
-    from .decimate import decimate_levels
-    from .levels import parse_levels
+    from ..decimate import decimate_levels
+    from ..levels import parse_levels
 
     try:
         decimated = decimate_levels(vertices, faces, parse_levels(params.levels), is_canceled=is_canceled)
@@ -143,10 +143,10 @@ def _levels(vertices, faces, params, is_canceled):
 
 def _selected(vertices, faces, params, is_canceled):
     """The selected edges of one mesh as arrays, and its median edge length and interior edge count."""
-    from .dihedral import dihedral_angles
+    from ..dihedral import dihedral_angles
 
     table = dihedral_angles(vertices, faces, is_canceled=is_canceled)
-    mask = table.select(params.threshold, params.edge_kind)
+    mask = table.select(params.threshold, params.convexity)
     ev = table.edge_vertices[mask]
     edges = {
         "start": vertices[ev[:, 0]],
@@ -161,8 +161,8 @@ def _selected(vertices, faces, params, is_canceled):
 
 def _with_persistence(measured, params):
     """Each level's edges with their level number, and the finest level's persistence across the others."""
-    from .hierarchy import default_tolerance, persistence
-    from .segments import Segments
+    from ..hierarchy import default_tolerance, persistence
+    from ..segments import Segments
 
     finest, finest_faces = measured[0]["edges"], measured[0]["faces"]
     tolerances = [
@@ -190,7 +190,7 @@ def _clip(edges, core):
 
 def _write_meshes(job, meshes):
     """Each level's faces whose centroid lies in the core, as PLY files named after the tile and level."""
-    from .mesh_io import write_ply
+    from ..mesh_io import write_ply
 
     names = []
     for number, (vertices, faces) in enumerate(meshes, 1):
@@ -204,9 +204,9 @@ def _write_meshes(job, meshes):
 
 
 def run_tile(job: dict, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None) -> dict:
-    """Process one tile job (see core.tile_run.tile_job) into its result file; returns the tile's figures."""
-    from .files import atomic_output
-    from .triangulate import triangulate
+    """Process one tile job (see core.region.run.tile_job) into its result file; returns the tile's figures."""
+    from ..files import atomic_output
+    from ..triangulate import triangulate
 
     report = progress or (lambda fraction: None)
     started = time.perf_counter()
@@ -259,7 +259,7 @@ def read_figures(path: str) -> dict:
 
 
 def run_job(job: dict, progress: Progress, on_level) -> None:
-    """The worker child's task (core/worker.py): one tile.
+    """The worker child's task (core/workers/worker.py): one tile.
 
     The child's clean environment has no PROJ data, which pyproj (imported by
     laspy, and not needed to read points) warns about on every import.

@@ -21,13 +21,13 @@ import threading
 from dataclasses import dataclass
 from typing import Callable, Dict, Iterable, List, Mapping, Optional, Tuple
 
-from .errors import CancelCheck, Progress, check_canceled
+from .. import PLUGIN_DIR
+from ..errors import CancelCheck, Progress, check_canceled
 
-PLUGIN_DIR = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 REQUIREMENTS = os.path.join(PLUGIN_DIR, "requirements.txt")
 FOLDER_PREFIX = "tinedges-packages-"
 WHEELHOUSE_VARIABLE = "TINEDGES_WHEELHOUSE"  # a folder of wheels, for installing offline
-# what pip needs beyond what core.child.clean_environment keeps: proxies, certificates, its own settings
+# what pip needs beyond what core.workers.launch.clean_environment keeps: proxies, certificates, its own settings
 _PIP_VARIABLES = (
     "HTTP_PROXY",
     "HTTPS_PROXY",

@@ -14,11 +14,11 @@ import threading
 from dataclasses import dataclass
 from typing import Callable, List, Optional, Sequence
 
-from .errors import CancelCheck, MeshError, Progress, check_canceled
-from .i18n import Message
-from .tile_job import TASK, TileParams, read_figures
-from .tile_layout import Tile, halo_box, region_bounds, sources
-from .tile_manifest import Manifest, input_signature
+from ..errors import CancelCheck, MeshError, Progress, check_canceled
+from ..i18n import Message
+from .job import TASK, TileParams, read_figures
+from .layout import Tile, halo_box, region_bounds, sources
+from .manifest import Manifest, input_signature
 
 POLL_SECONDS = 0.2  # how often the schedule looks at cancel and progress: a cancel stops it within a second
 # a tile's peak in its worker, per point of the tile and its halo: 993 MiB measured for 1M points and a 50 m halo
@@ -46,7 +46,7 @@ def local_workers(
     available: Optional[int] = None,
 ) -> int:
     """Worker children to run at once: one per core, fewer when memory would not hold that many tiles."""
-    from .resources import BYTES_PER_FACE_DECIMATE, available_memory
+    from ..resources import BYTES_PER_FACE_DECIMATE, available_memory
 
     available = available_memory() if available is None else available
     cores = os.cpu_count() or 1
@@ -58,7 +58,7 @@ def local_workers(
 
 
 class LocalPool:
-    """Each tile as a worker-child job (core/worker.py), up to `workers` at once; cancel kills the children."""
+    """Each tile as a worker-child job (core/workers/worker.py), up to `workers` at once; cancel kills the children."""
 
     def __init__(self, interpreter: str, workers: int):
         self.interpreter = interpreter
@@ -67,7 +67,7 @@ class LocalPool:
         self._stop = threading.Event()
 
     def submit(self, job, progress):
-        from .child import run_worker
+        from ..workers.launch import run_worker
 
         return self._executor.submit(run_worker, self.interpreter, job, progress, self._stop.is_set)
 

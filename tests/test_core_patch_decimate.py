@@ -1,4 +1,4 @@
-"""core.tiled_decimate: QECD in tiles, joined exactly along the cuts, then one MeshLab pass to the target.
+"""core.patch_decimate: QECD in patches, joined exactly along the cuts, then one MeshLab pass to the target.
 
 pymeshlab runs only in the plugin's worker processes, as in test_core_decimate.
 """
@@ -10,25 +10,25 @@ import pytest
 
 from tests.helpers import CRASHING_JOB, fake_python, worker_children
 from tests.synthetic import grid_mesh, terrace_quarry_terrain
-from tin_edge_detection.core.child import WorkerError
 from tin_edge_detection.core.decimate import QecdOptions
 from tin_edge_detection.core.errors import Canceled, MeshError
-from tin_edge_detection.core.interpreter import find_interpreter
 from tin_edge_detection.core.levels import Level
-from tin_edge_detection.core.tiled_decimate import (
-    AUTOMATIC_TILES_FACES,
+from tin_edge_detection.core.patch_decimate import (
+    AUTOMATIC_PATCHES_FACES,
     OVERSHOOT,
+    PATCHES,
+    PATCHES_FAST,
     SINGLE,
-    TILED,
-    TILED_FAST,
-    assign_tiles,
+    assign_patches,
     choose_method,
     cut_vertices,
-    decimate_tiled,
-    decimate_tiles,
+    decimate_in_patches,
+    decimate_patches,
     matching_rows,
-    tile_grid,
+    patch_grid,
 )
+from tin_edge_detection.core.workers.interpreter import find_interpreter
+from tin_edge_detection.core.workers.launch import WorkerError
 
 SHIFT = np.array([-6.0e5, -1.2e6, 0.0])  # national-grid coordinates
 TARGET = 2_500
@@ -43,9 +43,9 @@ def mesh():
 
 @pytest.fixture(scope="module", params=[False, True], ids=["meshlab", "fast_first"])
 def joined(mesh, request):
-    """The mesh in a 2 x 2 grid of tiles (a corner where four tiles meet), decimated (MeshLab alone, or first
+    """The mesh in a 2 x 2 grid of patches (a corner where four patches meet), decimated (MeshLab alone, or first
     by the fast engine) and joined."""
-    return decimate_tiles(find_interpreter(), *mesh, TARGET, tiles=4, fast=request.param)
+    return decimate_patches(find_interpreter(), *mesh, TARGET, patches=4, fast=request.param)
 
 
 def edge_counts(faces):
@@ -65,15 +65,15 @@ def euler(vertices, faces):
     return len(vertices) - len(edge_counts(faces)[0]) + len(faces)
 
 
-def test_tile_grid_is_as_square_as_the_count_allows():
-    assert [tile_grid(n) for n in (1, 2, 4, 6, 7, 8, 16)] == [(1, 1), (2, 1), (2, 2), (3, 2), (7, 1), (4, 2), (4, 4)]
+def test_patch_grid_is_as_square_as_the_count_allows():
+    assert [patch_grid(n) for n in (1, 2, 4, 6, 7, 8, 16)] == [(1, 1), (2, 1), (2, 2), (3, 2), (7, 1), (4, 2), (4, 4)]
 
 
-def test_the_cut_of_two_tiles_is_the_middle_column_of_a_grid():
+def test_the_cut_of_two_patches_is_the_middle_column_of_a_grid():
     vertices, faces = grid_mesh(np.arange(5.0), np.arange(4.0), np.zeros((4, 5)))
-    tile = assign_tiles(vertices, faces, (2, 1))
-    assert np.bincount(tile).tolist() == [12, 12]
-    cut = cut_vertices(faces, tile, len(vertices))
+    patch = assign_patches(vertices, faces, (2, 1))
+    assert np.bincount(patch).tolist() == [12, 12]
+    cut = cut_vertices(faces, patch, len(vertices))
     assert np.flatnonzero(cut).tolist() == np.flatnonzero(vertices[:, 0] == 2.0).tolist()
 
 
@@ -107,43 +107,43 @@ def test_the_join_has_no_cracks_or_holes_and_keeps_the_outer_boundary(mesh, join
 
 def test_the_cut_vertices_are_the_inputs_own(mesh, joined):
     vertices, faces = mesh
-    tile = assign_tiles(vertices, faces, tile_grid(4))
-    cut = cut_vertices(faces, tile, len(vertices))
+    patch = assign_patches(vertices, faces, patch_grid(4))
+    cut = cut_vertices(faces, patch, len(vertices))
     assert cut.sum() == 2 * 113 - 1  # a column and a row of the 113 x 113 grid
     assert (matching_rows(joined[0], vertices[cut]) >= 0).all()
 
 
-def test_the_tiles_stop_above_the_target_and_the_final_pass_reaches_it(mesh, joined):
+def test_the_patches_stop_above_the_target_and_the_final_pass_reaches_it(mesh, joined):
     assert OVERSHOOT * TARGET * 0.99 <= len(joined[1]) <= OVERSHOOT * TARGET
-    levels = decimate_tiled(find_interpreter(), *mesh, [Level(faces=TARGET), Level(share=0.5)], tiles=4)
+    levels = decimate_in_patches(find_interpreter(), *mesh, [Level(faces=TARGET), Level(share=0.5)], patches=4)
     counts = [len(faces) for _, faces in levels]
     assert TARGET * 0.99 <= counts[0] <= TARGET
     assert (TARGET // 2) * 0.99 <= counts[1] <= TARGET // 2
     assert boundary_segments(*levels[0]) == boundary_segments(*mesh)
 
 
-def test_a_failed_tile_fails_the_run_and_names_it(tmp_path, mesh):
+def test_a_failed_patch_fails_the_run_and_names_it(tmp_path, mesh):
     crashing = fake_python(str(tmp_path), "crashing-python", CRASHING_JOB)
     work = tmp_path / "work"
     work.mkdir()
-    with pytest.raises(WorkerError, match=r"(?s)Decimating tile \d of 4 failed: .*simulated crash inside pymeshlab"):
-        decimate_tiles(crashing, *mesh, TARGET, tiles=4, temp_dir=str(work))
+    with pytest.raises(WorkerError, match=r"(?s)Decimating patch \d of 4 failed: .*simulated crash inside pymeshlab"):
+        decimate_patches(crashing, *mesh, TARGET, patches=4, temp_dir=str(work))
     assert os.listdir(work) == []
     assert worker_children() == []
 
 
-def test_cancel_kills_every_worker_and_removes_the_tiles(tmp_path, mesh):
+def test_cancel_kills_every_worker_and_removes_the_patches(tmp_path, mesh):
     seen = set()
 
     def progress(fraction):
         seen.update(worker_children())
 
     with pytest.raises(Canceled):
-        decimate_tiles(
+        decimate_patches(
             find_interpreter(),
             *mesh,
             TARGET,
-            tiles=4,
+            patches=4,
             progress=progress,
             is_canceled=lambda: len(seen) >= 2,
             temp_dir=str(tmp_path),
@@ -154,25 +154,32 @@ def test_cancel_kills_every_worker_and_removes_the_tiles(tmp_path, mesh):
     assert os.listdir(tmp_path) == []
 
 
-def test_tiles_need_the_boundary_preserved(mesh):
+def test_patches_need_the_boundary_preserved(mesh):
     with pytest.raises(MeshError, match="boundary preserved"):
-        decimate_tiles(find_interpreter(), *mesh, TARGET, QecdOptions(preserve_boundary=False), tiles=4)
+        decimate_patches(find_interpreter(), *mesh, TARGET, QecdOptions(preserve_boundary=False), patches=4)
 
 
-SMALL = AUTOMATIC_TILES_FACES - 1  # 7,999,999 faces, 3.7 GiB in MeshLab
+SMALL = AUTOMATIC_PATCHES_FACES - 1  # 7,999,999 faces, 3.7 GiB in MeshLab
 
 
 @pytest.mark.parametrize(
     "faces, requested, options, available, method, reason",
     [
         (SMALL, "single", QecdOptions(), 1, SINGLE, "asked for"),
-        (SMALL, "tiled", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
-        (SMALL, "tiled", QecdOptions(), None, TILED, "asked for"),
-        (SMALL, "tiled_fast", QecdOptions(), None, TILED_FAST, "asked for"),
+        (SMALL, "patches", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
+        (SMALL, "patches", QecdOptions(), None, PATCHES, "asked for"),
+        (SMALL, "patches_fast", QecdOptions(), None, PATCHES_FAST, "asked for"),
         (SMALL, "automatic", QecdOptions(), 10 * 2**30, SINGLE, "fits"),
-        (SMALL, "automatic", QecdOptions(), 2**30, TILED_FAST, "would need about 3.7 GiB in MeshLab, but only 1.0 GiB"),
-        (AUTOMATIC_TILES_FACES, "automatic", QecdOptions(), 64 * 2**30, TILED_FAST, "from 8,000,000 faces on"),
-        (AUTOMATIC_TILES_FACES, "automatic", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
+        (
+            SMALL,
+            "automatic",
+            QecdOptions(),
+            2**30,
+            PATCHES_FAST,
+            "would need about 3.7 GiB in MeshLab, but only 1.0 GiB",
+        ),
+        (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(), 64 * 2**30, PATCHES_FAST, "from 8,000,000 faces on"),
+        (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
     ],
 )
 def test_the_method_and_why(faces, requested, options, available, method, reason):
@@ -180,6 +187,6 @@ def test_the_method_and_why(faces, requested, options, available, method, reason
     assert chosen == method and reason in str(why)
 
 
-def test_tiles_do_not_pay_when_the_first_level_keeps_most_faces():
-    chosen, why = choose_method(10_000_000, [Level(share=0.5)], QecdOptions(), "tiled", 2**30)
+def test_patches_do_not_pay_when_the_first_level_keeps_most_faces():
+    chosen, why = choose_method(10_000_000, [Level(share=0.5)], QecdOptions(), "patches", 2**30)
     assert chosen == SINGLE and "50%" in str(why)

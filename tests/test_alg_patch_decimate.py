@@ -1,4 +1,4 @@
-"""tinedges:decimatemesh and tinedges:edgehierarchy in tiles: the choice, its reason in the log, the levels."""
+"""tinedges:decimatemesh and tinedges:edgehierarchy in patches: the choice, its reason in the log, the levels."""
 
 import numpy as np
 import pytest
@@ -7,7 +7,7 @@ from tests.helpers import table_rows
 from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core.mesh_io import read_mesh, write_ply
 
-TILES, TILES_FAST = 2, 3  # the DECIMATION choices "In tiles" and "In tiles, fast first reduction"
+TILES, TILES_FAST = 2, 3  # the DECIMATION choices "In patches" and "In patches, fast first reduction"
 
 
 @pytest.fixture(scope="module")
@@ -52,28 +52,28 @@ def boundary_points(vertices, faces):
     return {tuple(p) for p in vertices[np.unique(edges[counts == 1])].tolist()}
 
 
-def test_decimatemesh_in_tiles_says_so_and_reaches_the_targets(provider, terrain_ply, tmp_path):
+def test_decimatemesh_in_patches_says_so_and_reaches_the_targets(provider, terrain_ply, tmp_path):
     result, log = decimate(terrain_ply, tmp_path, "2500, 0.5", TILES)
-    assert "Decimating in tiles: tiles were asked for" in log
-    assert any(line.endswith("at once") and "tiles (" in line for line in log)
+    assert "Decimating in patches: patches were asked for" in log
+    assert any(line.endswith("at once") and "patches (" in line for line in log)
     levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
     assert [len(faces) for _, faces in levels] == [2500, 1250]
     assert boundary_points(*levels[0]) == boundary_points(*read_mesh(terrain_ply))
 
 
-def test_decimatemesh_in_tiles_with_the_fast_first_reduction_names_it(provider, terrain_ply, tmp_path):
+def test_decimatemesh_in_patches_with_the_fast_first_reduction_names_it(provider, terrain_ply, tmp_path):
     result, log = decimate(terrain_ply, tmp_path, "2500, 0.5", TILES_FAST)
-    assert any(line.startswith("Each tile first reduced by fast-simplification 0.2.0") for line in log)
+    assert any(line.startswith("Each patch first reduced by fast-simplification 0.2.0") for line in log)
     levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
     assert [len(faces) for _, faces in levels] == [2500, 1250]
     assert boundary_points(*levels[0]) == boundary_points(*read_mesh(terrain_ply))
     engines = [row[2] for row in table_rows(result["TABLE"])]
-    assert engines[1:] == ["fast-simplification 0.2.0 in tiles, then MeshLab QECD", "MeshLab QECD"]
+    assert engines[1:] == ["fast-simplification 0.2.0 in patches, then MeshLab QECD", "MeshLab QECD"]
 
 
 def test_decimatemesh_says_why_it_makes_a_single_pass(provider, terrain_ply, tmp_path):
     _, log = decimate(terrain_ply, tmp_path, "0.8", TILES)
-    assert "Decimating in a single pass: the first level keeps 80% of the faces, too many for tiles to pay" in log
+    assert "Decimating in a single pass: the first level keeps 80% of the faces, too many for patches to pay" in log
 
 
 def test_edgehierarchy_hands_the_choice_to_the_decimation(provider, terrain_ply, tmp_path):
@@ -88,5 +88,5 @@ def test_edgehierarchy_hands_the_choice_to_the_decimation(provider, terrain_ply,
             "SUMMARY": "TEMPORARY_OUTPUT",
         },
     )
-    assert "Decimating in tiles: tiles were asked for" in log
+    assert "Decimating in patches: patches were asked for" in log
     assert result["LEVEL_COUNT"] == 2

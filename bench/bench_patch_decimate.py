@@ -1,20 +1,20 @@
-"""Decimation in tiles (core/tiled_decimate.py) against the single pass, on the same terrace-and-quarry TIN.
+"""Decimation in patches (core/patch_decimate.py) against the single pass, on the same terrace-and-quarry TIN.
 
 Each run is a fresh plain Python (no QGIS) holding the mesh, as tinedges:decimatemesh does, with the
 decimation in worker processes. Measured against the single pass of the same run:
 - quality: the vertical distance from every input vertex to the result's surface (mean, RMS, max);
-  targets: tiled <= 1.1x the single pass's mean and RMS, <= 1.5x its max;
+  targets: in patches <= 1.1x the single pass's mean and RMS, <= 1.5x its max;
 - seams: the density of the result's edges within two median edge lengths of a cut against elsewhere,
   and the same ratio for the edges detected (dihedral angle above DETECTED_DEG) against the single pass's
   (the terrain's own edges crossing the cut are the same in both), both within +-20 %; and the input's cut
   vertices left undecimated in the result, with the result edges that join two of them (a chain along a cut),
   against the single pass's count of the same vertices;
-- time and the peak RSS of the parent and of its largest worker (the tiles run CORES at once).
-Two tiled runs: MeshLab alone in the tiles ("tiled"), and the tiles first reduced by fast-simplification
-("tiled_fast", what Automatic chooses for large meshes).
-Cases: 1M -> 200k faces; BENCH_LARGE=1 adds 8M -> 1M; BENCH_SCALE=1 adds 32M -> 1M (time, tiled only
-beside the single pass's recorded 539 s when SINGLE_AT_SCALE is not set). BENCH_TILED=tiled_fast runs only
-that tiled variant.
+- time and the peak RSS of the parent and of its largest worker (the patches run CORES at once).
+Two in patches runs: MeshLab alone in the patches ("patches"), and the patches first reduced by fast-simplification
+("patches_fast", what Automatic chooses for large meshes).
+Cases: 1M -> 200k faces; BENCH_LARGE=1 adds 8M -> 1M; BENCH_SCALE=1 adds 32M -> 1M (time, in patches only
+beside the single pass's recorded 539 s when SINGLE_AT_SCALE is not set). BENCH_PATCHES=patches_fast runs only
+that in patches variant.
 """
 
 import os
@@ -29,14 +29,14 @@ LARGE_CASES = [(2000, 1_000_000)]
 SCALE_CASES = [(4000, 1_000_000)]
 DETECTED_DEG = 10.0
 MAX_MEAN_RATIO, MAX_MAX_RATIO, DENSITY_BAND = 1.1, 1.5, 0.2
-TILED_RUNS = ("tiled", "tiled_fast")
+PATCHES_RUNS = ("patches", "patches_fast")
 
 RUN_CODE = """
 import numpy as np
 from tin_edge_detection.core.decimate import decimate_in_worker
-from tin_edge_detection.core.interpreter import find_interpreter
+from tin_edge_detection.core.workers.interpreter import find_interpreter
 from tin_edge_detection.core.levels import Level
-from tin_edge_detection.core.tiled_decimate import decimate_tiled
+from tin_edge_detection.core.patch_decimate import decimate_in_patches
 with np.load({path!r}) as data:
     vertices, faces = data["vertices"], data["faces"]
 interpreter, logs = find_interpreter(), []
@@ -44,9 +44,9 @@ start = time.perf_counter()
 if {method!r} == "single":
     (out_vertices, out_faces), = decimate_in_worker(interpreter, vertices, faces, [Level(faces={target})])
 else:
-    (out_vertices, out_faces), = decimate_tiled(interpreter, vertices, faces, [Level(faces={target})],
+    (out_vertices, out_faces), = decimate_in_patches(interpreter, vertices, faces, [Level(faces={target})],
                                                 log=lambda message: logs.append(str(message)),
-                                                fast={method!r} == "tiled_fast")
+                                                fast={method!r} == "patches_fast")
 seconds = time.perf_counter() - start
 np.savez({output!r}, vertices=out_vertices, faces=out_faces)
 RESULT = {{"seconds": seconds, "faces": len(out_faces), "vertices": len(out_vertices), "log": logs,
@@ -56,7 +56,7 @@ RESULT = {{"seconds": seconds, "faces": len(out_faces), "vertices": len(out_vert
 
 def synthetic_npz(cells):
     """The terrace-and-quarry TIN of 2 * cells² faces on a 1 m grid, at national-grid coordinates, made once."""
-    path = os.path.join(BENCH_DIR, f"tiled_terrace_quarry_{cells}x{cells}.npz")
+    path = os.path.join(BENCH_DIR, f"patch_terrace_quarry_{cells}x{cells}.npz")
     if not os.path.isfile(path):
         from tests.synthetic import terrace_quarry_terrain
 
@@ -137,33 +137,33 @@ def seam_figures(vertices, faces, cuts, width, bounds, cut_points, boundary_poin
 
 
 def _rows_in(rows, wanted):
-    from tin_edge_detection.core.tiled_decimate import matching_rows
+    from tin_edge_detection.core.patch_decimate import matching_rows
 
     found = matching_rows(rows, wanted)
     return found[found >= 0]
 
 
-def input_cuts(vertices, faces, tiles):
-    """The grid cuts of the tiled run and the input's cut and boundary vertices (coordinates)."""
-    from tin_edge_detection.core.tiled_decimate import assign_tiles, cut_vertices, grid_cuts, tile_grid
+def input_cuts(vertices, faces, patches):
+    """The grid cuts of the in patches run and the input's cut and boundary vertices (coordinates)."""
+    from tin_edge_detection.core.patch_decimate import assign_patches, cut_vertices, grid_cuts, patch_grid
 
-    grid = tile_grid(tiles)
-    cut = cut_vertices(faces, assign_tiles(vertices, faces, grid), len(vertices))
+    grid = patch_grid(patches)
+    cut = cut_vertices(faces, assign_patches(vertices, faces, grid), len(vertices))
     edges, counts = np.unique(np.sort(faces[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1), axis=0, return_counts=True)
     return grid_cuts(vertices, grid), vertices[cut], vertices[np.unique(edges[counts == 1])]
 
 
-def tiled_runs():
-    """The tiled variants to run: both, or those BENCH_TILED names (comma-separated)."""
-    wanted = os.environ.get("BENCH_TILED")
-    return [m for m in TILED_RUNS if not wanted or m in wanted.split(",")]
+def patch_runs():
+    """The patch variants to run: both, or those BENCH_PATCHES names (comma-separated)."""
+    wanted = os.environ.get("BENCH_PATCHES")
+    return [m for m in PATCHES_RUNS if not wanted or m in wanted.split(",")]
 
 
 def run_case(cells, target, single=True):
     path = synthetic_npz(cells)
     results = {}
-    for method in (["single"] if single else []) + tiled_runs():
-        output = os.path.join(BENCH_DIR, f"tiled_result_{cells}_{method}.npz")
+    for method in (["single"] if single else []) + patch_runs():
+        output = os.path.join(BENCH_DIR, f"patch_result_{cells}_{method}.npz")
         seconds, rss, result = run_measured(RUN_CODE.format(path=path, method=method, target=target, output=output))
         results[method] = (seconds, rss, result, output)
     faces_in = 2 * cells * cells
@@ -171,7 +171,7 @@ def run_case(cells, target, single=True):
     row("run", "seconds", "faces", "parent MiB", "largest child MiB")
     for method, (seconds, rss, result, _) in results.items():
         row(method, f"{seconds:.1f}", f"{result['faces']:,}", f"{rss:.0f}", f"{result['child_rss_mib']:.0f}")
-    for method in tiled_runs():
+    for method in patch_runs():
         for line in results[method][2]["log"]:
             print(f"  {method}: " + line)
     if single:
@@ -181,8 +181,8 @@ def run_case(cells, target, single=True):
 def quality(path, results):
     with np.load(path) as data:
         vertices, faces = data["vertices"], data["faces"].astype(np.int64)
-    tiles = int(results[tiled_runs()[0]][2]["log"][0].split()[0])
-    cuts, cut_points, boundary_points = input_cuts(vertices, faces, tiles)
+    patches = int(results[patch_runs()[0]][2]["log"][0].split()[0])
+    cuts, cut_points, boundary_points = input_cuts(vertices, faces, patches)
     bounds = (*vertices[:, :2].min(axis=0), *vertices[:, :2].max(axis=0))
     figures = {}
     for method, (_, _, _, output) in results.items():
@@ -200,23 +200,23 @@ def quality(path, results):
     row("seams: near cuts / elsewhere", "edges", "detected edges", "cut kept", "chain edges")
     for method, f in figures.items():
         row(method, f"{f[4]:.3f}", f"{f[5]:.3f}", f"{f[6]:,}", f"{f[7]:,}")
-    for method in tiled_runs():
+    for method in patch_runs():
         checks(method, figures["single"], figures[method])
 
 
-def checks(method, single, tiled):
-    """The targets of one tiled run against the single pass, printed."""
+def checks(method, single, patched):
+    """The targets of one run in patches against the single pass, printed."""
     rows = [
-        ("mean distance / single", tiled[0] / single[0], MAX_MEAN_RATIO),
-        ("RMS distance / single", tiled[1] / single[1], MAX_MEAN_RATIO),
-        ("max distance / single", tiled[2] / single[2], MAX_MAX_RATIO),
-        ("edge density near cuts / elsewhere", abs(tiled[4] - 1), DENSITY_BAND),
-        ("detected edges near cuts / elsewhere, / single", abs(tiled[5] / single[5] - 1), DENSITY_BAND),
+        ("mean distance / single", patched[0] / single[0], MAX_MEAN_RATIO),
+        ("RMS distance / single", patched[1] / single[1], MAX_MEAN_RATIO),
+        ("max distance / single", patched[2] / single[2], MAX_MAX_RATIO),
+        ("edge density near cuts / elsewhere", abs(patched[4] - 1), DENSITY_BAND),
+        ("detected edges near cuts / elsewhere, / single", abs(patched[5] / single[5] - 1), DENSITY_BAND),
     ]
     row(f"{method} targets (|ratio - 1| for densities)", "measured", "wanted", "")
     for name, value, limit in rows:
         row(name, f"{value:.3f}", f"<= {limit:.2f}", "PASS" if value <= limit else "FAIL")
-    print(f"  {method}: edges above {DETECTED_DEG:g} degrees / single: {tiled[8] / single[8]:.2f} (information)")
+    print(f"  {method}: edges above {DETECTED_DEG:g} degrees / single: {patched[8] / single[8]:.2f} (information)")
 
 
 def main():

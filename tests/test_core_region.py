@@ -12,12 +12,12 @@ from tests.conftest import shared_sample
 from tests.helpers import IGN, SEAM_PARAMS, edge_keys, single_run_edges, split_las
 from tests.synthetic import write_las
 from tin_edge_detection.core.errors import Canceled, MeshError
-from tin_edge_detection.core.interpreter import find_interpreter
 from tin_edge_detection.core.pointcloud import read_class_points
-from tin_edge_detection.core.tile_job import TileParams, circumcircles, read_result, unverified_faces
-from tin_edge_detection.core.tile_layout import in_core, read_layout, region_crs
-from tin_edge_detection.core.tile_manifest import MANIFEST
-from tin_edge_detection.core.tile_run import LocalPool, TilesFailed, local_workers, run_region
+from tin_edge_detection.core.region.job import TileParams, circumcircles, read_result, unverified_faces
+from tin_edge_detection.core.region.layout import in_core, read_layout, region_crs
+from tin_edge_detection.core.region.manifest import MANIFEST
+from tin_edge_detection.core.region.run import LocalPool, TilesFailed, local_workers, run_region
+from tin_edge_detection.core.workers.interpreter import find_interpreter
 
 
 def region_edges(outcomes):
@@ -90,7 +90,7 @@ def test_a_vpc_lists_tiles_by_relative_href_and_proj_bbox(tmp_path):
 
 
 def test_local_workers_are_as_many_as_cores_unless_memory_holds_fewer(tmp_path):
-    from tin_edge_detection.core.tile_run import BYTES_PER_TILE_POINT
+    from tin_edge_detection.core.region.run import BYTES_PER_TILE_POINT
 
     tiles = read_layout(square_tiles(str(tmp_path)))
     per_tile = tiles[0].points * 1.25 * BYTES_PER_TILE_POINT
@@ -222,7 +222,7 @@ def test_cancel_stops_the_scheduled_tiles_within_a_second_and_the_manifest_lists
 
 def test_the_dask_path_gives_the_local_paths_edges(ign_tiles, tmp_path):
     distributed = pytest.importorskip("distributed")
-    from tin_edge_detection.core.tile_dask import DaskPool
+    from tin_edge_detection.core.region.cluster import DaskPool
 
     _, paths, _ = ign_tiles
     tiles = read_layout(paths)
@@ -242,7 +242,7 @@ def test_the_dask_path_gives_the_local_paths_edges(ign_tiles, tmp_path):
 
 def test_cancel_on_the_dask_path_returns_within_a_second_with_a_consistent_manifest(ign_tiles, tmp_path):
     distributed = pytest.importorskip("distributed")
-    from tin_edge_detection.core.tile_dask import DaskPool
+    from tin_edge_detection.core.region.cluster import DaskPool
 
     _, paths, _ = ign_tiles
     finished, stop, canceled_at = [], threading.Event(), []
@@ -271,7 +271,7 @@ def test_cancel_on_the_dask_path_returns_within_a_second_with_a_consistent_manif
 
 def test_no_scheduler_at_the_address_is_a_clear_error():
     pytest.importorskip("distributed")
-    from tin_edge_detection.core.tile_dask import DaskPool
+    from tin_edge_detection.core.region.cluster import DaskPool
 
     with pytest.raises(MeshError, match="No Dask scheduler answers at tcp://127.0.0.1:1"):
         DaskPool("tcp://127.0.0.1:1", connect_seconds=1)

@@ -19,9 +19,9 @@ from typing import List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
-from .errors import MeshError
-from .i18n import Message
-from .pointcloud import LAS_EXTENSIONS
+from ..errors import MeshError
+from ..i18n import Message
+from ..pointcloud import LAS_EXTENSIONS
 
 VPC_EXTENSION = ".vpc"
 # header bounds of two neighbours closer than this share of the smaller tile's size face one cut
@@ -164,7 +164,7 @@ def _boxes_overlap(a, b, closed=True):
 
 def region_crs(tiles: Sequence[Tile]) -> str:
     """The CRS the tiles' headers share (WKT or "EPSG:n", "" when none says); MeshError when they differ."""
-    from .pointcloud import las_file_crs
+    from ..pointcloud import las_file_crs
 
     found = {}
     for tile in tiles:

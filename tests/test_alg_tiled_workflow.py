@@ -8,7 +8,7 @@ import pytest
 
 from tests.conftest import shared_sample
 from tests.helpers import IGN, SEAM_PARAMS, edge_keys, single_run_edges, split_las
-from tin_edge_detection.core.tile_manifest import MANIFEST
+from tin_edge_detection.core.region.manifest import MANIFEST
 
 
 @pytest.fixture(scope="module")

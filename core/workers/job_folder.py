@@ -1,7 +1,7 @@
 """Temporary folders of a run's child process, named after the process that owns them.
 
 A folder is removed when its run ends, and by the child when its parent dies
-(core/worker.py). When both die at once (a kill of the whole process group,
+(core/workers/worker.py). When both die at once (a kill of the whole process group,
 a power cut) the folder stays; the next run removes every such folder whose
 owner is no longer alive, so no run leaves data behind for long.
 """
@@ -13,7 +13,7 @@ import tempfile
 from contextlib import contextmanager
 from typing import Iterator, List, Optional
 
-from .processes import process_alive
+from ..processes import process_alive
 
 PREFIX = "tinedges-"
 _OWNED = re.compile(rf"^{PREFIX}[a-z]+-(\d+)-")

@@ -1,4 +1,4 @@
-"""The plugin's child process: `python3 core/worker.py [JOB] < JOB`.
+"""The plugin's child process: `python3 core/workers/worker.py [JOB] < JOB`.
 
 pymeshlab cannot be imported where QGIS is loaded, so the decimation runs here,
 in a plain Python that imports only the plugin's core package and pymeshlab;
@@ -11,7 +11,7 @@ core.split_delaunay.triangulate_split), read from the first argument (the JSON
 text, or a file holding it) or else as the first line of stdin; its "task"
 names the core module whose run_job does it (the decimation when absent).
 `--check` only imports pymeshlab. `--path FOLDER` (repeatable) adds a folder of packages,
-such as the QGIS profile's (core.packages). On stdout it prints `PROGRESS <fraction>` and
+such as the QGIS profile's (core.workers.packages). On stdout it prints `PROGRESS <fraction>` and
 `LEVEL <number> <counts…>` lines; errors go to stderr and the exit
 code is non-zero.
 
@@ -19,7 +19,7 @@ A child never outlives its parent: when the job comes on stdin, the parent
 keeps that pipe open until the child ends, and a thread here waits for its end
 of file: the parent is gone then (killed, crashed), so the thread removes the
 job's "scratch" folder, if it names one (a temporary folder of
-core/job_folder.py, never a user's), and ends the process at once. It runs
+core/workers/job_folder.py, never a user's), and ends the process at once. It runs
 while the main thread is in MeshLab (pymeshlab releases the GIL); startinpy
 holds the GIL for a whole batch, so on Linux the kernel also kills such a
 task's child when its parent dies (PR_SET_PDEATHSIG), leaving the scratch
@@ -35,15 +35,15 @@ import threading
 from typing import List
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-PLUGIN_DIR = os.path.dirname(HERE)
+PLUGIN_DIR = os.path.dirname(os.path.dirname(HERE))  # a script: it cannot import core before its path is set
 
 
 EXIT_ORPHANED = 4  # the parent died; nobody reads it, but it tells a log what happened
 PR_SET_PDEATHSIG, SIGKILL = 1, 9
 DECIMATE = "decimate"
-MESHLAB_TASKS = (DECIMATE, "tiled_decimate")  # the tasks that need pymeshlab
+MESHLAB_TASKS = (DECIMATE, "patch_decimate")  # the tasks that need pymeshlab
 # core modules with a run_job(job, progress, on_level), and whether they hold the GIL for long (startinpy)
-TASKS = {DECIMATE: False, "tiled_decimate": False, "split_delaunay": True, "tile_job": True}
+TASKS = {DECIMATE: False, "patch_decimate": False, "split_delaunay": True, "region.job": True}
 
 
 def _add_paths(package_folders):
@@ -118,7 +118,7 @@ def main(args: List[str]) -> int:
     if task not in TASKS:
         print(f"Unknown task {task!r}: one of {', '.join(TASKS)}", file=sys.stderr)
         return 1
-    child = _import_core("child")  # the exit codes and the words of the protocol
+    child = _import_core("workers.launch")  # the exit codes and the words of the protocol
     errors = _import_core("errors")
     module = _import_core(task)
     if task in MESHLAB_TASKS:

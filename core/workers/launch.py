@@ -1,11 +1,11 @@
-"""Running the plugin's child process (core/worker.py) and the words it speaks.
+"""Running the plugin's child process (core/workers/worker.py) and the words it speaks.
 
 A child gets a clean environment (no QGIS, Qt, GDAL or Python path variables),
 its job as one line of JSON on stdin, and reports `PROGRESS <fraction>` and
 `LEVEL <number> <vertices> <faces>` lines on stdout; it is killed, and waited
 for, as soon as the run is canceled. It never outlives its parent: stdin stays
 open while the parent lives, and the child ends itself, removing its job's
-"scratch" folder, when that pipe closes (core/worker.py).
+"scratch" folder, when that pipe closes (core/workers/worker.py).
 """
 
 import json
@@ -15,7 +15,7 @@ import subprocess
 import threading
 from typing import Callable, Dict, List, Mapping, Optional
 
-from .errors import CancelCheck, Progress, check_canceled
+from ..errors import CancelCheck, Progress, check_canceled
 from .packages import active_folders
 
 WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker.py")
@@ -90,7 +90,7 @@ def describe_failure(interpreter: str, returncode: int, stderr: str) -> str:
 
 
 def worker_command(interpreter: str, *args: str) -> List[str]:
-    """The worker's command line: it gets this process's package folders (core.packages.activate) too."""
+    """The worker's command line: it gets this process's package folders (core.workers.packages.activate) too."""
     return [interpreter, WORKER, *args] + [part for folder in active_folders() for part in ("--path", folder)]
 
 
@@ -143,7 +143,7 @@ def _start(interpreter, job):
 
 
 def _hand_over(process, job):
-    """The job as one line; the pipe stays open while this process lives (core/worker.py)."""
+    """The job as one line; the pipe stays open while this process lives (core/workers/worker.py)."""
     try:
         process.stdin.write(json.dumps(job) + "\n")
         process.stdin.flush()

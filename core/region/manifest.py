@@ -70,7 +70,7 @@ class Manifest:
         self.save()
 
     def save(self) -> None:
-        from .files import atomic_output
+        from ..files import atomic_output
 
         with atomic_output(self.path, "w") as handle:
             json.dump(self.data, handle, indent=1)

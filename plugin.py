@@ -12,9 +12,17 @@ from .processing_provider.provider import TinEdgesProvider
 I18N_DIR = os.path.join(os.path.dirname(__file__), "i18n")
 
 
+def qgis_language():
+    """The language QGIS's own menus are in, e.g. 'sk': QGIS desktop sets its translation from --lang, else from
+    the override in its settings, else from the system; qgis_process and scripts set none, and then the
+    override or the system's locale (QgsApplication.locale()) is what QGIS would use."""
+    application = QgsApplication.instance()
+    return ((application.translation() if application else "") or QgsApplication.locale() or "en")[:2]
+
+
 def install_translator():
-    """Install the .qm for QGIS's locale (e.g. 'sk' for Slovak), if there is one."""
-    language = (QgsApplication.locale() or "en")[:2]
+    """Install the .qm for the language QGIS shows (qgis_language()), if there is one."""
+    language = qgis_language()
     path = os.path.join(I18N_DIR, f"tin_edge_detection_{language}.qm")
     if not os.path.isfile(path):
         return None

@@ -156,3 +156,58 @@ def test_the_models_dialog_speaks_slovak(dialogs_ready, slovak):
     helps = [browser.toPlainText() for browser in dialog.findChildren(QTextBrowser)]  # beside the parameters
     assert any("Postup z článku v jednom modeli" in text for text in helps)
     dialog.close()
+
+
+def desktop(action, tmp_path, arguments=(), settings="", environment=None):
+    """Start the QGIS desktop under Xvfb with a fresh profile that has the plugin enabled, run
+    tests/desktop_qgis.py's ACTION in it and return its answer (screenshots where TINEDGES_SCREENSHOTS says)."""
+    import json
+    import shutil
+    import subprocess
+
+    from tests.conftest import PLUGIN_PATH, ROOT
+
+    if shutil.which("xvfb-run") is None or shutil.which("qgis") is None:
+        pytest.skip("the QGIS desktop under Xvfb needs qgis and xvfb-run")
+    profile = tmp_path / "profiles" / "default" / "QGIS"
+    profile.mkdir(parents=True)
+    (profile / "QGIS3.ini").write_text("[PythonPlugins]\ntin_edge_detection=true\n" + settings, encoding="utf-8")
+    out = tmp_path / "answer.json"
+    env = {
+        **os.environ,
+        "QT_QPA_PLATFORM": "xcb",
+        "LIBGL_ALWAYS_SOFTWARE": "1",
+        "QGIS_PLUGINPATH": PLUGIN_PATH,
+        "TINEDGES_DESKTOP_ROOT": ROOT,
+        "TINEDGES_DESKTOP_ACTION": action,
+        "TINEDGES_DESKTOP_OUT": str(out),
+        **(environment or {}),
+    }
+    command = ["xvfb-run", "-a", "-s", "-screen 0 1600x1200x24", "qgis", "--nologo", "--noversioncheck"]
+    command += [*arguments, "--profiles-path", str(tmp_path), "--code", os.path.join(ROOT, "tests", "desktop_qgis.py")]
+    proc = subprocess.run(command, env=env, capture_output=True, text=True, timeout=300)
+    assert out.is_file(), f"QGIS exited with {proc.returncode}: {proc.stderr[-2000:]}"
+    answer = json.loads(out.read_text(encoding="utf-8"))
+    assert "error" not in answer, answer.get("error")
+    return answer
+
+
+@pytest.mark.parametrize(
+    "arguments, settings, environment",
+    [
+        (["--lang", "sk"], "", {"LANG": "C.UTF-8"}),  # qgis --lang sk
+        ([], "[locale]\noverrideFlag=true\nuserLocale=sk_SK\n", {"LANG": "C.UTF-8"}),  # Settings > Options
+        ([], "", {"LANG": "sk_SK.UTF-8", "LC_ALL": "sk_SK.UTF-8"}),  # the system's language
+    ],
+    ids=["command-line", "settings", "system"],
+)
+def test_the_plugin_speaks_the_language_qgis_shows(tmp_path, arguments, settings, environment):
+    answer = desktop("language", tmp_path, arguments, settings, environment)
+    assert answer["translation"].startswith("sk")
+    assert answer["provider"] == "Detekcia hrán v TIN"
+    assert answer["algorithm"] == "Detekcia hrán (uhol normál)"
+
+
+def test_english_stays_english_on_a_slovak_system(tmp_path):
+    answer = desktop("language", tmp_path, ["--lang", "en"], "", {"LANG": "sk_SK.UTF-8", "LC_ALL": "sk_SK.UTF-8"})
+    assert (answer["translation"], answer["algorithm"]) == ("en", "Detect edges (dihedral angle)")

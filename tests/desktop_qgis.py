@@ -1,0 +1,152 @@
+"""What a user sees in the QGIS desktop itself: run inside `qgis --code` under Xvfb by tests/test_gui_smoke.py
+(`desktop` there starts it with a fresh profile in which the plugin is enabled, as a user's would be).
+
+TINEDGES_DESKTOP_ACTION says what to look at; the answer is a JSON object in TINEDGES_DESKTOP_OUT, and
+screenshots go to TINEDGES_SCREENSHOTS when it is set:
+    language   the language QGIS shows and the plugin's, with the Processing toolbox on screen
+    results    the shipped model run on a small survey: the layer tree it leaves (names, order, which are on)
+    modeler    the toolbox's context menu of the shipped model, and its Edit Model… action
+QGIS runs the file with exec() in its __main__, so it has no __file__ and imports nothing at the top.
+"""
+
+
+def main():
+    import json
+    import os
+    import sys
+    import traceback
+
+    from qgis.core import QgsApplication
+
+    sys.path.insert(0, os.environ["TINEDGES_DESKTOP_ROOT"])  # for tests.synthetic
+    try:
+        answer = ACTIONS[os.environ["TINEDGES_DESKTOP_ACTION"]]()
+    except Exception:  # the test shows it: QGIS would only log it
+        answer = {"error": traceback.format_exc()}
+    with open(os.environ["TINEDGES_DESKTOP_OUT"], "w", encoding="utf-8") as handle:
+        json.dump(answer, handle)
+    QgsApplication.instance().exit(0)
+
+
+def screenshot(widget, name):
+    """The widget's picture in TINEDGES_SCREENSHOTS (when set) as NAME.png."""
+    import os
+
+    from qgis.PyQt.QtWidgets import QApplication
+
+    QApplication.processEvents()
+    folder = os.environ.get("TINEDGES_SCREENSHOTS")
+    if folder:
+        widget.grab().save(os.path.join(folder, f"{name}.png"), "PNG")
+
+
+def toolbox():
+    """The Processing toolbox, shown, with the plugin's provider unfolded."""
+    from qgis.PyQt.QtWidgets import QDockWidget
+    from qgis.utils import iface
+
+    dock = iface.mainWindow().findChild(QDockWidget, "ProcessingToolbox")
+    dock.show()
+    dock.raise_()
+    dock.searchBox.setText("TIN")  # shows the provider's groups and algorithms unfolded
+    return dock
+
+
+def language():
+    from qgis.core import QgsApplication
+    from qgis.utils import iface
+
+    from tin_edge_detection.algorithms.detect_edges import DetectEdgesAlgorithm
+
+    provider = QgsApplication.processingRegistry().providerById("tinedges")
+    toolbox()
+    iface.mainWindow().resize(1200, 800)
+    screenshot(iface.mainWindow(), f"language_{QgsApplication.instance().translation() or 'system'}")
+    return {
+        "translation": QgsApplication.instance().translation(),
+        "provider": provider.name() if provider else None,
+        "algorithm": DetectEdgesAlgorithm().displayName(),
+    }
+
+
+def results():
+    """The model from its dialog's defaults with a survey, its layers loaded as the dialog loads them."""
+    import os
+    import tempfile
+
+    import processing
+    from qgis.core import QgsApplication, QgsProject
+    from qgis.utils import iface
+
+    from tests.synthetic import write_synthetic_las
+
+    folder = tempfile.mkdtemp(prefix="tinedges-desktop-")
+    cloud = os.path.join(folder, "quarry_survey.laz")
+    write_synthetic_las(cloud, size=200.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
+    model = QgsApplication.processingRegistry().createAlgorithmById("tinedges:tinedgeworkflow")
+    parameters = {"pointcloud": cloud, "levels": "0.2, 0.2", "threshold": 30.0}
+    processing.runAndLoadResults(model, parameters)
+    root = QgsProject.instance().layerTreeRoot()
+    iface.mainWindow().resize(1400, 900)
+    iface.mapCanvas().setExtent(iface.mapCanvas().fullExtent())
+    iface.mapCanvas().refreshAllLayers()
+    iface.mapCanvas().waitWhileRendering()
+    screenshot(iface.mainWindow(), "results_layers")
+    return {
+        "layers": [
+            {"name": node.name(), "checked": node.isVisible(), "type": node.layer().type().name}
+            for node in root.findLayers()
+        ]
+    }
+
+
+def modeler():
+    """Right-click the shipped model in the toolbox and choose Edit Model…: the modeler that opens."""
+    from processing.modeler.ModelerDialog import ModelerDialog
+    from qgis.PyQt.QtCore import QTimer
+    from qgis.PyQt.QtWidgets import QApplication
+
+    dock = toolbox()
+    tree = dock.algorithmTree
+    QApplication.processEvents()
+    index = next(
+        index
+        for index in all_indexes(tree.model())
+        if (algorithm := tree.algorithmForIndex(index)) is not None and algorithm.id() == "tinedges:tinedgeworkflow"
+    )
+    tree.setCurrentIndex(index)
+    seen = {}
+
+    def choose():
+        menu = QApplication.activePopupWidget()
+        seen["menu"] = [action.text() for action in menu.actions() if action.text()]
+        screenshot(menu, "model_context_menu")
+        action = next(action for action in menu.actions() if action.text() == seen["menu"][-1])
+        menu.close()
+        action.trigger()
+
+    QTimer.singleShot(500, choose)
+    dock.showPopupMenu(tree.visualRect(index).center())
+    dialog = next(w for w in QApplication.topLevelWidgets() if isinstance(w, ModelerDialog) and w.isVisible())
+    dialog.resize(1400, 900)
+    dialog.view().fitInView(dialog.view().scene().itemsBoundingRect().adjusted(-20, -20, 20, 20))
+    screenshot(dialog, "model_edit")
+    return {"menu": seen["menu"], "title": dialog.windowTitle(), "source": dialog.model().sourceFilePath()}
+
+
+def all_indexes(model, parent=None):
+    from qgis.PyQt.QtCore import QModelIndex
+
+    parent = parent or QModelIndex()
+    for row in range(model.rowCount(parent)):
+        index = model.index(row, 0, parent)
+        yield index
+        yield from all_indexes(model, index)
+
+
+ACTIONS = {"language": language, "results": results, "modeler": modeler}
+
+if __name__ == "__main__":
+    from qgis.PyQt.QtCore import QTimer
+
+    QTimer.singleShot(0, main)  # once QGIS has started its plugins

@@ -3,6 +3,7 @@ and the one place a run ends early."""
 
 from qgis.core import (
     Qgis,
+    QgsApplication,
     QgsProcessingAlgorithm,
     QgsProcessingException,
     QgsProcessingOutputNumber,
@@ -27,6 +28,7 @@ from .inputs import (
 )
 from .run_outputs import RunOutputs
 from .settings import configured_interpreter
+from .styles import arrange_outputs
 
 GROUPS = {
     "tin": tr_noop("TIN creation and decimation"),
@@ -147,6 +149,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
             results = self.process(parameters, context, feedback, outputs)
             check_canceled(feedback.isCanceled)
             outputs.commit()
+            arrange_outputs(self, context, results)
         except Canceled as exc:
             outputs.discard()
             raise QgsProcessingException(
@@ -195,6 +198,17 @@ def helper_interpreter(algorithm, feedback):
     except WorkerError as exc:
         feedback.pushInfo(tr_format("No second process: {}", exc))
         return None
+
+
+def run_step(algorithm_id, parameters, context, feedback):
+    """Another algorithm of the provider as a step of this run, as processing.run(is_child_algorithm=True)
+    runs it, without its 'Results: {…}' dictionary in the log: its layers stay with the context."""
+    algorithm = QgsApplication.processingRegistry().createAlgorithmById(algorithm_id)
+    ready, message = algorithm.checkParameterValues(parameters, context)
+    if not ready:
+        raise QgsProcessingException(message)
+    results, _ = algorithm.run(parameters, context, feedback, {}, False)
+    return results
 
 
 def run_core(feedback, function, *args, **kwargs):

@@ -23,14 +23,14 @@ from ..core.mesh_io import declared_faces
 from ..core.report import write_html
 from ..core.segments import Segments
 from ..core.wkb import segments_wkb
-from .base import TinEdgesAlgorithm, run_core
+from .base import TinEdgesAlgorithm, run_core, run_step
 from .decimate_mesh import add_decimation_parameter
 from .i18n import language, localise, tr_format
 from .inputs import check_mesh_input, levels_of, resolve_mesh_input
 from .level_files import level_files_in, load_levels
 from .parameters import PointCloudInput, add_edge_type_input, add_low_threshold_input, add_mesh_input, number_parameter
 from .sinks import make_fields, output_crs, transform_xyz, write_features
-from .styles import LevelStyle, MeshLayerStyle
+from .styles import LevelStyle, MeshLayerStyle, tin_layer_name
 from .suggestions import add_method_input, chosen_method, method_help, method_label
 
 GROUND_TIN = "ground_tin.ply"
@@ -287,30 +287,25 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
 
     def _input_mesh(self, parameters, context, feedback, outputs, folder, staging):
         """The mesh to decimate: the input, or the ground TIN of the point cloud, triangulated first."""
-        import processing
-
         if not parameters.get(self.POINT_CLOUD) or self._mesh.path:
             return check_mesh_input(self, self._mesh)
         feedback.pushInfo(self.tr("Triangulating the ground points of the point cloud"))
-        staged = processing.run(
+        staged = run_step(
             "tinedges:triangulateground",
             {"INPUT": parameters[self.POINT_CLOUD], "OUTPUT": os.path.join(staging, GROUND_TIN)},
-            context=context,
-            feedback=feedback,
-            is_child_algorithm=True,
+            context,
+            feedback,
         )["OUTPUT"]
         path = os.path.join(folder, GROUND_TIN)
         outputs.adopt(staged, path)
         mesh = check_mesh_input(self, resolve_mesh_input(self, {self.INPUT: staged}, self.INPUT, context))
-        MeshLayerStyle.load(context, path, self.tr("Ground TIN"), mesh.crs)
+        MeshLayerStyle.load(context, path, tin_layer_name(parameters[self.POINT_CLOUD], context.project()), mesh.crs)
         return mesh
 
     def _decimate(self, mesh, levels, decimation, folders, context, feedback, outputs):
         """The level files 1…n (staged), one per step; a first target at or above the input's size leaves the
         mesh as it is. They are loaded under the names they will have in the folder. decimation: the choice of
         decimatemesh's DECIMATION (single pass or tiles)."""
-        import processing
-
         folder, staging = folders
         input_faces = declared_faces(mesh.path)  # from the header, when it has one: only for the log
         if input_faces and levels[0].faces and levels[0].faces >= input_faces:
@@ -321,7 +316,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                     levels[0].faces,
                 )
             )
-        processing.run(
+        run_step(
             "tinedges:decimatemesh",
             {
                 "INPUT": mesh.path,
@@ -331,9 +326,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                 "TABLE": "TEMPORARY_OUTPUT",
                 "DECIMATION": decimation,
             },
-            context=context,
-            feedback=feedback,
-            is_child_algorithm=True,
+            context,
+            feedback,
         )
         check_canceled(feedback.isCanceled)
         staged, face_counts = zip(*level_files_in(staging, mesh))

@@ -6,8 +6,7 @@ decimatemesh writes them; edgehierarchy finds and loads them again, so the name 
 import os
 import re
 
-from .i18n import tr_format
-from .styles import MeshLayerStyle
+from .styles import MAX_MESHES, MeshLayerStyle, level_layer_name
 
 LEVEL_FILE = "{stem}_level{number}_{faces}faces.ply"
 
@@ -31,10 +30,8 @@ def level_files_in(folder, mesh):
     return [(os.path.join(folder, name), faces) for _, faces, name in found]
 
 
-def load_levels(context, mesh, paths, face_counts, first=1, last=None):
-    """Load level files as mesh layers named '<input> level <n> (<faces> faces)', with the input's CRS,
-    the finest on top (last: the number of the coarsest level, when more follow)."""
-    last = first + len(paths) - 1 if last is None else last
+def load_levels(context, mesh, paths, face_counts, first=1):
+    """Load level files as mesh layers named 'Level <n> (<faces> faces)', with the input's CRS, the finest
+    on top and the only one switched on (styles.MeshLayerStyle)."""
     for number, (path, faces) in enumerate(zip(paths, face_counts), first):
-        name = tr_format("{} level {} ({:,} faces)", _stem(mesh), number, faces)
-        MeshLayerStyle.load(context, path, name, mesh.crs, sort_key=last - number)
+        MeshLayerStyle.load(context, path, level_layer_name(number, faces), mesh.crs, rank=MAX_MESHES - number)

@@ -1,4 +1,7 @@
-"""How results look when loaded: graduated and per-level colours, mesh layers with CRS and 3D renderers."""
+"""How results look when loaded: graduated and per-level colours, mesh layers with CRS and 3D renderers,
+their names, and their place in the layer tree (lines above faces above meshes above tables; one mesh shown)."""
+
+import os
 
 import numpy as np
 from qgis.core import (
@@ -8,8 +11,10 @@ from qgis.core import (
     QgsCoordinateReferenceSystem,
     QgsGradientColorRamp,
     QgsGraduatedSymbolRenderer,
+    QgsMapLayer,
     QgsProcessingContext,
     QgsProcessingLayerPostProcessorInterface,
+    QgsProcessingParameterFeatureSink,
     QgsProcessingUtils,
     QgsProject,
     QgsReadWriteContext,
@@ -21,12 +26,56 @@ from qgis.core import (
 from qgis.PyQt.QtGui import QColor
 from qgis.PyQt.QtXml import QDomDocument
 
-from .i18n import format_number, tr_format
+from .i18n import format_number, tr, tr_format
 
 LIFT = 0.3  # metres the 3D edge lines float above the surface, so that none hides beneath it
 
 
 _POST_PROCESSORS = []  # Processing keeps only a raw pointer, so Python holds them
+
+# Processing puts a layer with a greater sort key above one with a lesser key (0 is "unsorted": below all)
+SORT_BASE = {"table": 1000, "mesh": 2000, "polygon": 3000, "line": 4000}
+SINK_KINDS = {
+    Qgis.ProcessingSourceType.VectorLine: "line",
+    Qgis.ProcessingSourceType.VectorPolygon: "polygon",
+    Qgis.ProcessingSourceType.Vector: "table",
+}
+MAX_MESHES = 999  # a mesh's fineness rank stays below this, inside its kind's band
+
+
+def sort_key(kind, rank=0):
+    """The layer's place in the tree: its kind's band, and within it a greater rank higher."""
+    return SORT_BASE[kind] + min(int(rank), MAX_MESHES)
+
+
+def level_layer_name(number, faces):
+    """A decimation level's mesh layer, as the level table and the log name it."""
+    return tr_format("Level {} ({:,} faces)", number, faces)
+
+
+def tin_layer_name(source, project=None):
+    """A triangulation's mesh layer, after its input: a file's name without the extension, a project
+    layer's name (source: a path, a layer or a layer id); 'Ground TIN' when there is neither."""
+    layer = project.mapLayer(source) if project is not None and isinstance(source, str) else source
+    if isinstance(layer, QgsMapLayer):
+        return tr_format("{} (TIN)", layer.name())
+    stem = os.path.splitext(os.path.basename(source or ""))[0] if isinstance(source, str) else ""
+    return tr_format("{} (TIN)", stem) if stem else tr("Ground TIN")
+
+
+def arrange_outputs(algorithm, context, results):
+    """The layers of the algorithm's outputs in their places (sort_key): a mesh by its fineness, a vector
+    output by its geometry; also over the order a model gives its outputs."""
+    for definition in algorithm.destinationParameterDefinitions():
+        value = results.get(definition.name())
+        if not isinstance(value, str) or not context.willLoadLayerOnCompletion(value):
+            continue
+        details = context.layerToLoadOnCompletionDetails(value)
+        processor = details.postProcessor()
+        if isinstance(processor, MeshLayerStyle):
+            details.layerSortKey = sort_key("mesh", processor.rank)
+        elif isinstance(definition, QgsProcessingParameterFeatureSink) and definition.dataType() in SINK_KINDS:
+            details.layerSortKey = sort_key(SINK_KINDS[definition.dataType()])
 
 
 class GraduatedStyle(QgsProcessingLayerPostProcessorInterface):
@@ -130,11 +179,14 @@ def set_mesh_3d_renderer(layer):
 
 
 class MeshLayerStyle(QgsProcessingLayerPostProcessorInterface):
-    """Gives a loaded mesh layer its CRS (QGIS's PLY reader leaves it empty) and a 3D renderer."""
+    """Gives a loaded mesh layer its CRS (QGIS's PLY reader leaves it empty) and a 3D renderer; of the meshes
+    loaded together (one run, or every step of a model) only the finest stays switched on, so that the meshes
+    do not hide each other and the edges above them."""
 
-    def __init__(self, crs):
+    def __init__(self, crs, rank):
         super().__init__()
         self.crs = QgsCoordinateReferenceSystem(crs)
+        self.rank = rank
 
     def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
         if layer is None or not layer.isValid():
@@ -142,17 +194,27 @@ class MeshLayerStyle(QgsProcessingLayerPostProcessorInterface):
         if self.crs.isValid():
             layer.setCrs(self.crs)
         set_mesh_3d_renderer(layer)
+        node = (layer.project() or context.project() or QgsProject.instance()).layerTreeRoot().findLayer(layer)
+        if node is not None:
+            node.setItemVisibilityChecked(self.rank >= max(_mesh_ranks(context), default=self.rank))
 
     @staticmethod
-    def load(context, path, name, crs, sort_key=0, output_name=None):
-        """Load a mesh file as a layer when the algorithm completes."""
+    def load(context, path, name, crs, rank=MAX_MESHES, output_name=None):
+        """Load a mesh file as a layer when the algorithm completes; rank: its fineness among the meshes
+        loaded with it (greater: finer, drawn higher; the TIN of a point cloud is the finest)."""
         details = QgsProcessingContext.LayerDetails(
             name, context.project(), output_name or name, QgsProcessingUtils.LayerHint.Mesh
         )
         details.forceName = True
-        details.layerSortKey = sort_key
-        _attach(details, MeshLayerStyle(crs))
+        details.layerSortKey = sort_key("mesh", rank)
+        _attach(details, MeshLayerStyle(crs, rank))
         context.addLayerToLoadOnCompletion(path, details)
+
+
+def _mesh_ranks(context):
+    """The ranks of the meshes the context loads."""
+    processors = (details.postProcessor() for details in context.layersToLoadOnCompletion().values())
+    return [processor.rank for processor in processors if isinstance(processor, MeshLayerStyle)]
 
 
 class LevelStyle(QgsProcessingLayerPostProcessorInterface):

@@ -41,7 +41,7 @@ from .i18n import localise, tr_format
 from .inputs import crs_from_text, is_file_path, is_las_path, refuse_geographic
 from .parameters import PointCloudInput, add_peel_hull_input, number_parameter
 from .sinks import projected_project_crs
-from .styles import MeshLayerStyle
+from .styles import MeshLayerStyle, tin_layer_name
 
 RASTER_STRIP_CELLS = 4_000_000  # cells read per block from a DEM
 FEATURE_CHECK_EVERY = 10_000
@@ -294,7 +294,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         steps.setCurrentStep(2)
         crs_wkt = crs.toWkt(Qgis.CrsWktVariant.Preferred) if crs.isValid() else None
         write_ply(outputs.file(output), tin.vertices, tin.faces, crs_wkt)
-        MeshLayerStyle.load(context, output, self.tr("Ground TIN"), crs, output_name=self.OUTPUT)
+        MeshLayerStyle.load(context, output, tin_layer_name(self._input_path), crs, output_name=self.OUTPUT)
         steps.setProgress(100)
         return {
             self.OUTPUT: output,

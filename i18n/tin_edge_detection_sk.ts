@@ -1055,11 +1055,6 @@
       <translation>Balíky sa nainštalovali do {}, ale Python stále najprv nachádza {}; reštartujte QGIS.</translation>
     </message>
     <message>
-      <location filename="../algorithms/level_files.py" />
-      <source>{} level {} ({:,} faces)</source>
-      <translation>{} úroveň {} ({:,} trojuholníkov)</translation>
-    </message>
-    <message>
       <location filename="../algorithms/parameters.py" />
       <source>TIN meshes (*.ply *.obj *.stl *.off)</source>
       <translation>Siete TIN (*.ply *.obj *.stl *.off)</translation>
@@ -1198,6 +1193,16 @@
       <location filename="../algorithms/sinks.py" />
       <source>Could not write features: {}</source>
       <translation>Prvky sa nepodarilo zapísať: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/styles.py" />
+      <source>Level {} ({:,} faces)</source>
+      <translation>Úroveň {} ({:,} trojuholníkov)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/styles.py" />
+      <source>{} (TIN)</source>
+      <translation>{} (TIN)</translation>
     </message>
     <message>
       <location filename="../algorithms/styles.py" />
@@ -2530,8 +2535,7 @@
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <location filename="../algorithms/triangulate_ground.py" />
+      <location filename="../algorithms/styles.py" />
       <source>Ground TIN</source>
       <translation>TIN terénu</translation>
     </message>
@@ -2564,6 +2568,16 @@
       <location filename="../processing_provider/model_texts.py" />
       <source>Histogram summary</source>
       <translation>Súhrn histogramov</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/models.py" />
+      <source>To adapt it, right-click it in the Processing Toolbox and choose Edit Model…: a copy opens in the modeler and is saved among your own models.</source>
+      <translation>Ak ho chcete upraviť, kliknite naň pravým tlačidlom v Nástrojoch na spracovanie a zvoľte Upraviť model…: kópia sa otvorí v modelári a uloží sa medzi vaše vlastné modely.</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/models.py" />
+      <source>Edit Model…</source>
+      <translation>Upraviť model…</translation>
     </message>
     <message>
       <location filename="../processing_provider/provider.py" />

@@ -1,17 +1,25 @@
-"""The shipped graphical models (models/*.model3) as the provider registers them."""
+"""The shipped graphical models (models/*.model3) as the provider registers them, and the toolbox's
+*Edit Model…* on them, which opens a copy in the modeler (saved into the user's models, never over the
+plugin's file)."""
 
 import os
 import re
 
-from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingParameterFile, QgsProcessingUtils
+from qgis.core import QgsApplication, QgsProcessingModelAlgorithm, QgsProcessingParameterFile, QgsProcessingUtils
 from qgis.PyQt.QtGui import QIcon
 
 from ..algorithms.dependencies import missing_message
 from ..algorithms.i18n import tr
+from ..algorithms.styles import arrange_outputs
 from ..core import PLUGIN_DIR
+from ..core.i18n import tr_noop
 
 MODELS_DIR = os.path.join(PLUGIN_DIR, "models")
 ICONS_DIR = os.path.join(PLUGIN_DIR, "icons")
+EDIT_HINT = tr_noop(
+    "To adapt it, right-click it in the Processing Toolbox and choose Edit Model…: a copy opens in the "
+    "modeler and is saved among your own models."
+)
 
 
 def model_files():
@@ -33,6 +41,7 @@ class ShippedModel(QgsProcessingModelAlgorithm):
         """The file's English texts (processing_provider/model_texts.py) in the user's language: in the dialog
         (the parameters' and outputs' descriptions and help) and in the modeler (the steps' and outputs' boxes)."""
         help_content = {key: tr(text) if isinstance(text, str) else text for key, text in self.helpContent().items()}
+        help_content["ALG_DESC"] = " ".join(filter(None, (help_content.get("ALG_DESC"), tr(EDIT_HINT))))
         self.setHelpContent(help_content)
         for definition in self.parameterDefinitions():
             definition.setDescription(tr(definition.description()))
@@ -77,7 +86,21 @@ class ShippedModel(QgsProcessingModelAlgorithm):
             for output in self.destinationParameterDefinitions()
             if output.name() not in parameters
         }
-        return super().processAlgorithm({**temporary, **parameters}, context, feedback)
+        results = super().processAlgorithm({**temporary, **parameters}, context, feedback)
+        self._name_layers(results, context)
+        arrange_outputs(self, context, results)
+        return results
+
+    def _name_layers(self, results, context):
+        """The outputs' layers under the dialog's labels, in the user's language: the model would name them
+        after its output names or their files (level_table, edges). A layer its step named (a TIN after its
+        point cloud) keeps its name."""
+        for output in self.destinationParameterDefinitions():
+            value = results.get(output.name())
+            if isinstance(value, str) and context.willLoadLayerOnCompletion(value):
+                details = context.layerToLoadOnCompletionDetails(value)
+                if not details.forceName:
+                    details.name, details.forceName = output.description(), True
 
     def createInstance(self):  # noqa: N802 (QGIS API name)
         return ShippedModel(self.path)
@@ -87,6 +110,45 @@ class ShippedModel(QgsProcessingModelAlgorithm):
 
     def icon(self):
         return QIcon(self.svgIconPath())
+
+
+def editable_copy(model):
+    """The model as the modeler opens it to edit: without its file, so that saving asks for a name in the
+    user's models folder (and the copy appears under Models, where QGIS's own Edit Model… works)."""
+    copy = model.create()
+    copy.setSourceFilePath("")
+    return copy
+
+
+def edit_model_action():
+    """The toolbox's context menu action for the shipped models, or None without the Processing plugin."""
+    try:
+        from processing.gui.ContextAction import ContextAction
+        from processing.modeler.ModelerDialog import ModelerDialog
+    except ImportError:
+        return None
+
+    class EditShippedModel(ContextAction):
+        def __init__(self):
+            super().__init__()
+            self.name = tr("Edit Model…")
+
+        def isEnabled(self):  # noqa: N802 (Processing's API name)
+            return isinstance(self.itemData, ShippedModel)
+
+        def execute(self):
+            dialog = ModelerDialog.create(editable_copy(self.itemData))
+            dialog.update_model.connect(_refresh_user_models)
+            dialog.show()
+            dialog.activate()
+
+    return EditShippedModel()
+
+
+def _refresh_user_models():
+    provider = QgsApplication.processingRegistry().providerById("model")
+    if provider is not None:
+        provider.refreshAlgorithms()
 
 
 def _temporary_file(output, context):

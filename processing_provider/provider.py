@@ -19,7 +19,7 @@ from ..algorithms.triangulate_ground import TriangulateGroundAlgorithm
 from ..core import ICON, PLUGIN_DIR
 from ..core.workers.interpreter import INTERPRETER_SETTING_NAME
 from ..core.workers.job_folder import remove_stale_folders
-from .models import ShippedModel, model_files
+from .models import ShippedModel, edit_model_action, model_files
 
 
 def plugin_version():
@@ -37,8 +37,11 @@ class TinEdgesProvider(QgsProcessingProvider):
         QgsApplication.processingRegistry().providerAdded.connect(self._reload_models)
         try:
             from processing.core.ProcessingConfig import ProcessingConfig, Setting
+            from processing.gui.ProviderActions import ProviderContextMenuActions
         except ImportError:  # QGIS without its Processing plugin: the setting is read from QgsSettings alone
             return super().load()
+        self._menu_actions = [action for action in (edit_model_action(),) if action is not None]
+        ProviderContextMenuActions.registerProviderContextMenuActions(self._menu_actions)
         ProcessingConfig.settingIcons[self.name()] = self.icon()
         ProcessingConfig.addSetting(
             Setting(
@@ -78,8 +81,10 @@ class TinEdgesProvider(QgsProcessingProvider):
         QgsApplication.processingRegistry().providerAdded.disconnect(self._reload_models)
         try:
             from processing.core.ProcessingConfig import ProcessingConfig
+            from processing.gui.ProviderActions import ProviderContextMenuActions
         except ImportError:
             return
+        ProviderContextMenuActions.deregisterProviderContextMenuActions(getattr(self, "_menu_actions", []))
         for name in (INTERPRETER_SETTING_NAME, settings.WHEELHOUSE_SETTING_NAME):
             if name in ProcessingConfig.settings:
                 ProcessingConfig.removeSetting(name)

@@ -70,12 +70,15 @@ def language():
 
 
 def results():
-    """The model from its dialog's defaults with a survey, its layers loaded as the dialog loads them."""
+    """The model run from its dialog, as a user runs it: a survey, the dialog's defaults, Run."""
     import os
     import tempfile
+    import time
 
-    import processing
+    from processing.gui.AlgorithmDialog import AlgorithmDialog
     from qgis.core import QgsApplication, QgsProject
+    from qgis.PyQt.QtCore import QEventLoop, QTimer
+    from qgis.PyQt.QtWidgets import QTextEdit
     from qgis.utils import iface
 
     from tests.synthetic import write_synthetic_las
@@ -84,19 +87,35 @@ def results():
     cloud = os.path.join(folder, "quarry_survey.laz")
     write_synthetic_las(cloud, size=200.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
     model = QgsApplication.processingRegistry().createAlgorithmById("tinedges:tinedgeworkflow")
-    parameters = {"pointcloud": cloud, "levels": "0.2, 0.2", "threshold": 30.0}
-    processing.runAndLoadResults(model, parameters)
+    dialog = AlgorithmDialog(model, parent=iface.mainWindow())
+    dialog.show()
+    wrappers = dialog.mainWidget().wrappers
+    context = dialog.processingContext()
+    for name, value in {"pointcloud": cloud, "levels": "0.2, 0.2", "threshold": 30.0}.items():
+        wrappers[name].setParameterValue(value, context)
+    loop = QEventLoop()
+    dialog.algorithmFinished.connect(lambda *_: loop.quit())
+    QTimer.singleShot(240_000, loop.quit)
+    dialog.runAlgorithm()
+    loop.exec()
+    log = dialog.findChild(QTextEdit, "txtLog").toPlainText()
+    dialog.close()
     root = QgsProject.instance().layerTreeRoot()
     iface.mainWindow().resize(1400, 900)
-    iface.mapCanvas().setExtent(iface.mapCanvas().fullExtent())
-    iface.mapCanvas().refreshAllLayers()
-    iface.mapCanvas().waitWhileRendering()
+    canvas = iface.mapCanvas()
+    canvas.setDestinationCrs(QgsProject.instance().mapLayersByName(log and root.findLayers()[0].name())[0].crs())
+    canvas.zoomToFullExtent()
+    for _ in range(30):  # the map draws in threads: give it time before the picture
+        canvas.waitWhileRendering()
+        QgsApplication.processEvents()
+        time.sleep(0.1)
     screenshot(iface.mainWindow(), "results_layers")
     return {
         "layers": [
             {"name": node.name(), "checked": node.isVisible(), "type": node.layer().type().name}
             for node in root.findLayers()
-        ]
+        ],
+        "log": log,
     }
 
 

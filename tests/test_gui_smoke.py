@@ -211,3 +211,27 @@ def test_the_plugin_speaks_the_language_qgis_shows(tmp_path, arguments, settings
 def test_english_stays_english_on_a_slovak_system(tmp_path):
     answer = desktop("language", tmp_path, ["--lang", "en"], "", {"LANG": "sk_SK.UTF-8", "LC_ALL": "sk_SK.UTF-8"})
     assert (answer["translation"], answer["algorithm"]) == ("en", "Detect edges (dihedral angle)")
+
+
+def test_the_models_results_show_the_edges_above_one_mesh(tmp_path):
+    """Lines above meshes above tables; of the meshes only the finest (the TIN) is on; the dialog's labels
+    and 'Level N (… faces)' as names, the TIN after its point cloud (Slovak, as item 4 of issue #25 asks)."""
+    layers = desktop("results", tmp_path, ["--lang", "sk"])["layers"]
+    assert [(layer["type"], layer["checked"]) for layer in layers] == [
+        ("Vector", True),  # edges
+        ("Mesh", True),  # the TIN
+        ("Mesh", False),
+        ("Mesh", False),
+        ("Vector", True),  # the two tables
+        ("Vector", True),
+    ]
+    names = [layer["name"] for layer in layers]
+    assert names[0] == "Hrany" and names[1] == "quarry_survey (TIN)"
+    assert all(name.startswith(("Úroveň 1 (", "Úroveň 2 (")) for name in names[2:4]), names
+    assert sorted(names[4:]) == ["Súhrn histogramov", "Tabuľka úrovní"]
+
+
+def test_the_shipped_model_opens_in_the_modeler_from_its_context_menu(tmp_path):
+    answer = desktop("modeler", tmp_path)
+    assert answer["menu"][-1] == "Edit Model…"
+    assert answer["source"] == ""  # saving asks where, in the user's models folder: the plugin's file stays

@@ -103,7 +103,7 @@ def results():
     root = QgsProject.instance().layerTreeRoot()
     iface.mainWindow().resize(1400, 900)
     canvas = iface.mapCanvas()
-    canvas.setDestinationCrs(QgsProject.instance().mapLayersByName(log and root.findLayers()[0].name())[0].crs())
+    canvas.setDestinationCrs(root.findLayers()[0].layer().crs())
     canvas.zoomToFullExtent()
     for _ in range(30):  # the map draws in threads: give it time before the picture
         canvas.waitWhileRendering()

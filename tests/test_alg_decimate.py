@@ -125,7 +125,7 @@ def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, 
 
     loads = context.layersToLoadOnCompletion()
     assert list(sorted(loads, key=lambda p: -loads[p].layerSortKey)) == files
-    assert [loads[f].name for f in files] == [f"terrain level {k} ({n:,} faces)" for k, (_, n) in enumerate(counts, 1)]
+    assert [loads[f].name for f in files] == [f"Level {k} ({n:,} faces)" for k, (_, n) in enumerate(counts, 1)]
     loaded = QgsMeshLayer(files[0], "level 1", "mdal")
     loads[files[0]].postProcessor().postProcessLayer(loaded, context, QgsProcessingFeedback())
     assert loaded.crs().authid() == KROVAK

@@ -47,10 +47,17 @@ class TinEdgeDetectionPlugin:
     def initGui(self):  # noqa: N802
         self.initProcessing()
         self.install_offer = InstallOffer(self.iface.messageBar())
-        self.install_offer.show()
+        if self.iface.mainWindow().isVisible():  # enabled while QGIS runs
+            self.install_offer.show()
+        else:  # at start-up: after QGIS's own messages, which would push it out of sight
+            self.iface.initializationCompleted.connect(self.install_offer.show)
 
     def unload(self):
         if self.install_offer is not None:
+            try:
+                self.iface.initializationCompleted.disconnect(self.install_offer.show)
+            except TypeError:  # shown already
+                pass
             self.install_offer.close()
             self.install_offer = None
         if self.provider is not None:

@@ -45,6 +45,17 @@ def missing_message():
     )
 
 
+def failure_reason(error):
+    """Why an install failed, in one line: pip's last ERROR line ('No matching distribution found for
+    trimesh==5.2.4'), else the error's own message."""
+    lines = [line for line in getattr(error, "log", "").splitlines() if line.startswith("ERROR:")]
+    return lines[-1][len("ERROR:") :].strip() if lines else str(error)
+
+
+def failure_message(error):
+    return tr_format("The Python packages could not be installed: {}", failure_reason(error))
+
+
 def configured_wheelhouse():
     """The folder of wheels to install from offline: the provider setting, else TINEDGES_WHEELHOUSE, else ''."""
     configured = setting_text(WHEELHOUSE_SETTING)

@@ -36,11 +36,11 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
         return ""
 
     def short_help(self):
-        return self.tr(
-            "Installs the Python packages the plugin needs (trimesh, laspy, lazrs, startinpy and pymeshlab, at the "
-            "versions it was tested with) with QGIS's own Python and pip, into a folder of the QGIS profile that "
-            "upgrading the plugin keeps. numpy stays QGIS's. Needs a connection to the Python package index, or "
-            "a folder of wheels (offline)."
+        return tr_format(
+            "Installs the Python packages the plugin needs ({}, at the versions it was tested with) with QGIS's "
+            "own Python and pip, into a folder of the QGIS profile that upgrading the plugin keeps. numpy stays "
+            "QGIS's. Needs a connection to the Python package index, or a folder of wheels (offline).",
+            ", ".join(pin.name for pin in packages.read_requirements()),
         )
 
     def canExecute(self):  # noqa: N802 (QGIS API name): it is what makes the others executable
@@ -88,7 +88,7 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
         except Canceled:
             return {}
         except packages.InstallError as exc:
-            raise QgsProcessingException(f"{exc}\n{exc.log[-LOG_TAIL:]}") from exc
+            raise QgsProcessingException(f"{dependencies.failure_message(exc)}\n{exc}\n{exc.log[-LOG_TAIL:]}") from exc
         except WorkerError as exc:
             raise QgsProcessingException(str(exc)) from exc
         except OSError as exc:  # the folder could not be replaced (on Windows, while QGIS has it loaded)

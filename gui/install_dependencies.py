@@ -10,7 +10,7 @@ import threading
 from qgis.core import Qgis
 from qgis.PyQt import sip
 from qgis.PyQt.QtCore import QEventLoop, Qt, QTimer
-from qgis.PyQt.QtWidgets import QMessageBox, QProgressDialog, QPushButton
+from qgis.PyQt.QtWidgets import QLabel, QMessageBox, QProgressDialog, QPushButton
 
 from ..algorithms import dependencies
 from ..algorithms.base import tr
@@ -21,6 +21,7 @@ from ..core.workers.launch import WorkerError
 from ..core.workers.packages import InstallError
 
 POLL_MS = 100
+DIALOG_WIDTH = 560  # pixels: the progress dialog keeps it whatever pip's line says
 
 
 class InstallRun:
@@ -56,6 +57,9 @@ def install_with_progress(parent=None):
     """Run the install behind a progress dialog with Cancel; shows pip's log on failure. True once installed."""
     dialog = QProgressDialog(tr("Installing the Python packages of TIN Edge Detection…"), tr("Cancel"), 0, 100, parent)
     dialog.setWindowTitle(tr("TIN Edge Detection"))
+    label = QLabel(dialog.labelText(), dialog)
+    dialog.setLabel(label)
+    dialog.setFixedWidth(DIALOG_WIDTH)
     dialog.setWindowModality(Qt.WindowModality.WindowModal)
     dialog.setAutoClose(False)
     dialog.setMinimumDuration(0)
@@ -67,8 +71,9 @@ def install_with_progress(parent=None):
         if dialog.wasCanceled():  # its button, Escape or closing it
             run.canceled.set()
         dialog.setValue(int(99 * run.fraction))
-        if run.line:
-            dialog.setLabelText(run.line[:120])
+        if run.line:  # elided to the dialog's width: a long line would widen it
+            width = DIALOG_WIDTH - 40
+            dialog.setLabelText(label.fontMetrics().elidedText(run.line, Qt.TextElideMode.ElideMiddle, width))
         if run.finished.is_set():
             loop.quit()
 
@@ -84,13 +89,11 @@ def install_with_progress(parent=None):
 
 
 def show_failure(parent, error):
+    """pip's reason in one line; Show Details holds what failed and pip's whole log."""
     box = QMessageBox(
-        QMessageBox.Icon.Critical,
-        tr("TIN Edge Detection"),
-        tr_format("The Python packages could not be installed: {}", error),
-        parent=parent,
+        QMessageBox.Icon.Critical, tr("TIN Edge Detection"), dependencies.failure_message(error), parent=parent
     )
-    box.setDetailedText(getattr(error, "log", "") or str(error))
+    box.setDetailedText("\n\n".join(filter(None, (str(error), getattr(error, "log", "")))))
     box.exec()
 
 
@@ -106,12 +109,16 @@ class InstallOffer:
         missing = dependencies.problems()
         if not missing:
             return False
-        self.item = self.bar.createMessage(
-            tr("TIN Edge Detection"), tr_format("needs the Python packages {}.", packages.describe(missing))
-        )
+        # short, so that it fits on one line beside the docked panels: the packages are in the tooltips
+        self.item = self.bar.createMessage(tr("TIN Edge Detection"), tr("needs Python packages that are missing."))
+        self.item.setToolTip(packages.describe(missing))
         button = QPushButton(tr("Install"), self.item)
         button.setToolTip(
-            tr_format("Installs them with QGIS's own Python (pip) into {}", dependencies.packages_folder())
+            tr_format(
+                "Installs {} with QGIS's own Python (pip) into {}",
+                packages.describe(missing),
+                dependencies.packages_folder(),
+            )
         )
         button.clicked.connect(self.install)
         self.item.layout().addWidget(button)

@@ -518,6 +518,11 @@
       <translation>Detekcia hrán v TIN potrebuje, aby boli pre QGIS nainštalované balíky Pythonu {}: kliknite na Inštalovať v lište správ, ktorú QGIS zobrazí pri spustení, alebo spustite algoritmus Inštalácia závislostí Pythonu (tinedges:installdependencies, aj z qgis_process).</translation>
     </message>
     <message>
+      <location filename="../algorithms/dependencies.py" />
+      <source>The Python packages could not be installed: {}</source>
+      <translation>Balíky Pythonu sa nepodarilo nainštalovať: {}</translation>
+    </message>
+    <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Detect edges (dihedral angle)</source>
       <translation>Detekcia hrán (uhol normál)</translation>
@@ -1001,8 +1006,8 @@
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
-      <source>Installs the Python packages the plugin needs (trimesh, laspy, lazrs, startinpy and pymeshlab, at the versions it was tested with) with QGIS's own Python and pip, into a folder of the QGIS profile that upgrading the plugin keeps. numpy stays QGIS's. Needs a connection to the Python package index, or a folder of wheels (offline).</source>
-      <translation>Nainštaluje balíky Pythonu, ktoré zásuvný modul potrebuje (trimesh, laspy, lazrs, startinpy a pymeshlab, vo verziách, s ktorými bol testovaný), pomocou vlastného Pythonu a pipu QGIS do priečinka profilu QGIS, ktorý sa pri aktualizácii zásuvného modulu zachová. numpy zostáva z QGIS. Potrebuje pripojenie k indexu balíkov Pythonu alebo priečinok so súbormi wheel (offline).</translation>
+      <source>Installs the Python packages the plugin needs ({}, at the versions it was tested with) with QGIS's own Python and pip, into a folder of the QGIS profile that upgrading the plugin keeps. numpy stays QGIS's. Needs a connection to the Python package index, or a folder of wheels (offline).</source>
+      <translation>Nainštaluje balíky Pythonu, ktoré zásuvný modul potrebuje ({}, vo verziách, s ktorými bol testovaný), pomocou vlastného Pythonu a pipu QGIS do priečinka profilu QGIS, ktorý sa pri aktualizácii zásuvného modulu zachová. numpy zostáva z QGIS. Potrebuje pripojenie k indexu balíkov Pythonu alebo priečinok so súbormi wheel (offline).</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
@@ -2433,13 +2438,8 @@
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
-      <source>The Python packages could not be installed: {}</source>
-      <translation>Balíky Pythonu sa nepodarilo nainštalovať: {}</translation>
-    </message>
-    <message>
-      <location filename="../gui/install_dependencies.py" />
-      <source>needs the Python packages {}.</source>
-      <translation>potrebuje balíky Pythonu {}.</translation>
+      <source>needs Python packages that are missing.</source>
+      <translation>potrebuje chýbajúce balíky Pythonu.</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
@@ -2448,8 +2448,8 @@
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
-      <source>Installs them with QGIS's own Python (pip) into {}</source>
-      <translation>Nainštaluje ich pomocou vlastného Pythonu QGIS (pip) do {}</translation>
+      <source>Installs {} with QGIS's own Python (pip) into {}</source>
+      <translation>Nainštaluje {} pomocou vlastného Pythonu QGIS (pip) do {}</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />

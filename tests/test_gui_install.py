@@ -40,10 +40,15 @@ def test_the_offer_names_the_packages_and_installs_only_on_the_click(gui, bar, m
     offer = gui.InstallOffer(bar)
     assert offer.show()
     assert bar.currentItem() is offer.item
-    assert offer.item.text() == "needs the Python packages laspy 2.7.0, trimesh 5.2.4 (4.0.1 installed)."
+    assert offer.item.text() == "needs Python packages that are missing."  # one short line, whatever is missing
+    assert offer.item.toolTip() == "laspy 2.7.0, trimesh 5.2.4 (4.0.1 installed)"
     assert clicks == []
     (button,) = offer.item.findChildren(QPushButton)
-    assert button.text() == "Install" and button.toolTip().endswith(gui.dependencies.packages_folder())
+    assert button.text() == "Install"
+    assert button.toolTip() == (
+        "Installs laspy 2.7.0, trimesh 5.2.4 (4.0.1 installed) with QGIS's own Python (pip) into "
+        + gui.dependencies.packages_folder()
+    )
     button.click()
     assert len(clicks) == 1 and offer.item is None
     assert "are installed in" in bar.currentItem().text()
@@ -96,3 +101,100 @@ def test_a_failure_shows_pips_log(gui, monkeypatch):
     monkeypatch.setattr(gui, "show_failure", lambda parent, error: failures.append(error))
     assert gui.install_with_progress() is False
     assert [error.log for error in failures] == ["ERROR: No matching distribution found"]
+
+
+PIP_LOG = (
+    "Looking in links: /wheels\n"
+    "ERROR: Could not find a version that satisfies the requirement trimesh==5.2.4 (from versions: none)\n"
+    "ERROR: No matching distribution found for trimesh==5.2.4\n"
+)
+
+
+def test_a_failures_message_gives_pips_reason_in_one_line_and_keeps_the_log(gui, qgis_app):
+    from qgis.PyQt.QtCore import QTimer
+    from qgis.PyQt.QtWidgets import QApplication, QMessageBox
+
+    error = InstallError("pip failed (exit code 1) running: /usr/bin/python3 -m pip install …", log=PIP_LOG)
+    shown = []
+
+    def read_and_close():
+        box = next(w for w in QApplication.topLevelWidgets() if isinstance(w, QMessageBox) and w.isVisible())
+        shown.append((box.text(), box.detailedText()))
+        box.close()
+
+    QTimer.singleShot(300, read_and_close)
+    gui.show_failure(None, error)
+    ((text, details),) = shown
+    assert text == "The Python packages could not be installed: No matching distribution found for trimesh==5.2.4"
+    assert details == str(error) + "\n\n" + PIP_LOG
+
+
+def test_an_error_without_pips_log_says_its_own_message(gui):
+    error = InstallError("Cannot start /usr/bin/python3: [Errno 2] No such file or directory")
+    assert gui.dependencies.failure_reason(error) == str(error)
+
+
+def test_the_progress_dialog_keeps_its_width_with_a_long_line(gui, monkeypatch):
+    from qgis.PyQt.QtCore import QTimer
+
+    def install(progress, is_canceled, on_line):
+        on_line("Processing ./" + "a_very_long_wheel_name-" * 12 + "py3-none-any.whl")
+        while not is_canceled():
+            threading.Event().wait(0.05)
+        from tin_edge_detection.core.errors import Canceled
+
+        raise Canceled("canceled")
+
+    monkeypatch.setattr(gui.dependencies, "install", install)
+    seen = []
+
+    def measure_and_cancel():
+        dialog = progress_dialog()
+        seen.append((dialog.width(), dialog.labelText()))
+        dialog.cancel()
+
+    QTimer.singleShot(500, measure_and_cancel)
+    gui.install_with_progress()
+    ((width, label),) = seen
+    assert width == gui.DIALOG_WIDTH
+    assert label.startswith("Processing ./a_very") and label.endswith("py3-none-any.whl") and "…" in label
+
+
+def test_at_start_up_the_offer_comes_after_qgis_s_own_messages(gui, bar, monkeypatch):
+    """Pushed once QGIS has started (its own start-up warnings would cover it); at once when enabled later."""
+    from qgis.PyQt.QtCore import QObject, pyqtSignal
+    from qgis.PyQt.QtWidgets import QWidget
+
+    from tin_edge_detection.plugin import TinEdgeDetectionPlugin
+
+    class Iface(QObject):
+        initializationCompleted = pyqtSignal()  # noqa: N815 (QGIS API name)
+
+        def __init__(self):
+            super().__init__()
+            self.window = QWidget()
+
+        def mainWindow(self):  # noqa: N802 (QGIS API name)
+            return self.window
+
+        def messageBar(self):  # noqa: N802
+            return bar
+
+    monkeypatch.setattr(gui.dependencies, "problems", lambda: [Problem(Requirement("laspy", "2.7.0"))])
+    starting = Iface()
+    plugin = TinEdgeDetectionPlugin(starting)
+    plugin.initProcessing = lambda: None  # the session's provider stays the only one
+    plugin.initGui()
+    assert bar.currentItem() is None
+    starting.initializationCompleted.emit()
+    assert bar.currentItem() is plugin.install_offer.item is not None
+    plugin.unload()
+    assert bar.currentItem() is None
+
+    running = Iface()
+    running.window.show()
+    plugin = TinEdgeDetectionPlugin(running)
+    plugin.initProcessing = lambda: None
+    plugin.initGui()
+    assert bar.currentItem() is plugin.install_offer.item is not None
+    plugin.unload()

@@ -65,7 +65,7 @@ package: $(QM)
 	git archive --format=tar HEAD | tar -x -C build/package/$(PLUGIN)
 	cp $(QM) build/package/$(PLUGIN)/i18n/
 	cd build/package/$(PLUGIN) && rm -rf tests bench .ci scripts docs .gitignore Makefile \
-		requirements-test.txt pytest.ini
+		requirements-test.txt pytest.ini ruff.toml i18n/*.ts
 	rm -f dist/$(PLUGIN)-$(VERSION).zip  # zip would add to an old archive, keeping files removed since
 	cd build/package && zip -qr $(ROOT)/dist/$(PLUGIN)-$(VERSION).zip $(PLUGIN)
 	@echo "dist/$(PLUGIN)-$(VERSION).zip"

@@ -3,6 +3,7 @@
 import configparser
 import glob
 import os
+import re
 import subprocess
 import sys
 import zipfile
@@ -23,6 +24,29 @@ def test_metadata_declares_the_supported_qgis_range():
     assert os.path.isfile(os.path.join(ROOT, general["icon"]))
     assert general["license"] == "GPL-3.0-or-later"
     assert "GPL-3.0-or-later" in general["about"]
+
+
+def metadata():
+    parser = configparser.ConfigParser()
+    parser.read(os.path.join(ROOT, "metadata.txt"), encoding="utf-8")
+    return parser["general"]
+
+
+def test_the_description_and_the_install_help_name_every_pinned_package(provider):
+    from tin_edge_detection.core.workers.packages import read_requirements
+
+    pinned = [pin.name for pin in read_requirements()]
+    named = re.search(r"Needs the Python packages ([^:]+):", metadata()["about"])[1]
+    assert re.split(r", | and ", named) == pinned
+    help_text = provider.algorithm("installdependencies").shortHelpString()
+    assert f"({', '.join(pinned)}, at the versions" in help_text
+
+
+def test_the_changelog_of_the_metadata_is_changelog_mds_releases():
+    subprocess.run([sys.executable, os.path.join(ROOT, "scripts", "metadata_changelog.py"), "--check"], check=True)
+    changelog = metadata()["changelog"].strip().splitlines()
+    assert changelog[0] == f"{metadata()['version']} (2026-12-18)"  # the newest release is this version
+    assert "- The zip leaves out ruff.toml and the translation source (.ts)." in changelog
 
 
 def test_core_imports_without_qgis():
@@ -124,8 +148,10 @@ def test_package_holds_the_plugin_without_tests(tmp_path):
     assert "tin_edge_detection/core/dihedral.py" in names
     assert "tin_edge_detection/core/synthetic.py" not in names  # test data lives in tests/synthetic.py
     assert "tin_edge_detection/i18n/tin_edge_detection_sk.qm" in names
-    for excluded in ("tests/", "bench/", ".ci/", "scripts/", "Makefile", "pytest.ini", "requirements-test.txt"):
-        assert not any(name.startswith("tin_edge_detection/" + excluded) for name in names), excluded
+    excluded = ("tests/", "bench/", ".ci/", "scripts/", "Makefile", "pytest.ini", "requirements-test.txt", "ruff.toml")
+    for start in excluded:
+        assert not any(name.startswith("tin_edge_detection/" + start) for name in names), start
+    assert not [name for name in names if name.endswith(".ts")]  # the translation's source: the .qm is shipped
 
 
 def test_translations_are_up_to_date_with_the_sources():

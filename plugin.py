@@ -6,18 +6,11 @@ import os
 from qgis.core import QgsApplication
 from qgis.PyQt.QtCore import QCoreApplication, QTranslator
 
+from .algorithms.i18n import qgis_language
 from .gui.install_dependencies import InstallOffer
 from .processing_provider.provider import TinEdgesProvider
 
 I18N_DIR = os.path.join(os.path.dirname(__file__), "i18n")
-
-
-def qgis_language():
-    """The language QGIS's own menus are in, e.g. 'sk': QGIS desktop sets its translation from --lang, else from
-    the override in its settings, else from the system; qgis_process and scripts set none, and then the
-    override or the system's locale (QgsApplication.locale()) is what QGIS would use."""
-    application = QgsApplication.instance()
-    return ((application.translation() if application else "") or QgsApplication.locale() or "en")[:2]
 
 
 def install_translator():

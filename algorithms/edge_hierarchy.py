@@ -437,4 +437,5 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             chosen = tr_format("suggested per level ({})", method_label(method))
         else:
             chosen = tr_format("{:g}° at every level", threshold)
-        return [(self.tr("Threshold"), chosen), (self.tr("Edges"), convexity)]
+        edge_type = self.parameterDefinition(self.EDGE_TYPE).options()[CONVEXITIES.index(convexity)]
+        return [(self.tr("Threshold"), chosen), (self.tr("Edges"), edge_type)]  # the choice as the dialog says it

@@ -1,5 +1,5 @@
 """The plugin's one translation context, and its one way to show text with numbers: translated with tr(),
-the numbers in the user's locale (QLocale(), which QGIS sets from its locale setting).
+the numbers in the user's locale (number_locale(): QLocale(), which QGIS sets from its locale setting).
 
 scripts/translations.py collects every literal tr(), tr_format() and core Message() template into the context.
 """
@@ -9,6 +9,7 @@ import numbers
 import re
 import string
 
+from qgis.core import QgsApplication
 from qgis.PyQt.QtCore import QCoreApplication, QLocale
 
 from ..core.i18n import Message, Text
@@ -27,6 +28,25 @@ def tr(text):
     return QCoreApplication.translate(TRANSLATION_CONTEXT, text)
 
 
+def qgis_language():
+    """The language QGIS's own menus are in, e.g. 'sk': QGIS desktop sets its translation from --lang, else from
+    the override in its settings, else from the system; qgis_process and scripts set none, and then the
+    override or the system's locale (QgsApplication.locale()) is what QGIS would use."""
+    application = QgsApplication.instance()
+    return ((application.translation() if application else "") or QgsApplication.locale() or "en")[:2]
+
+
+def number_locale():
+    """How numbers are written: QLocale(), QGIS's 'Locale (numbers, date and currency formats)' or the
+    system's; where that is the C locale (no locale at all, as `qgis --lang sk` on a bare system leaves it),
+    the language QGIS shows, so that Slovak text does not carry English numbers."""
+    locale = QLocale()
+    if locale.language() != QLocale.Language.C:
+        return locale
+    shown = QLocale(qgis_language())
+    return locale if shown.language() == QLocale.Language.C else shown
+
+
 class LocaleFormatter(string.Formatter):
     """str.format with QLocale's digits, group separator and decimal point for ints and floats; anything else
     (strings, specs such as 'x' or '08') is formatted as Python does."""
@@ -40,17 +60,17 @@ class LocaleFormatter(string.Formatter):
         if not number or spec is None or not math.isfinite(value) or (spec["type"] == "d" and not integral):
             return super().format_field(value, format_spec)  # Python's text, or its error for 'd' on a float
         text = _locale_number(value, spec["type"], spec["precision"], bool(spec["group"]))
-        if spec["sign"] in ("+", " ") and not text.startswith(QLocale().negativeSign()):
-            text = (QLocale().positiveSign() if spec["sign"] == "+" else " ") + text
+        if spec["sign"] in ("+", " ") and not text.startswith(number_locale().negativeSign()):
+            text = (number_locale().positiveSign() if spec["sign"] == "+" else " ") + text
         if spec["width"]:
             text = format(text, (spec["align"] or ">") + spec["width"])
         return text
 
 
 def _locale_number(value, kind="", precision=None, group=False):
-    """value in QLocale(): an int as digits, a float by kind ('f', 'e', 'g', '%' as in Python's format specs)
+    """value in number_locale(): an int as digits, a float by kind ('f', 'e', 'g', '%' as in Python's format specs)
     to `precision` (Python's defaults when None), with group separators when `group`."""
-    locale, omit = QLocale(), QLocale.NumberOption.OmitGroupSeparator
+    locale, omit = number_locale(), QLocale.NumberOption.OmitGroupSeparator
     # as the spec says, whatever the locale's own option (the C locale omits them)
     locale.setNumberOptions(locale.numberOptions() & ~omit if group else locale.numberOptions() | omit)
     if isinstance(value, numbers.Integral) and kind in ("", "d", "n"):
@@ -88,8 +108,8 @@ def error_text(exc):
 
 
 def language():
-    """The user's language as HTML's lang attribute names it (BCP 47, e.g. 'sk-SK'): QLocale(), as the numbers."""
-    return QLocale().bcp47Name()
+    """The user's language as HTML's lang attribute names it (BCP 47, e.g. 'sk-SK'): as the numbers."""
+    return number_locale().bcp47Name()
 
 
 def localise(text: Text):

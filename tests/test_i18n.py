@@ -54,6 +54,28 @@ def test_english_numbers_are_pythons(default_locale, language, country):
         tr_format("{:d}", 1.5)  # as str.format
 
 
+@pytest.fixture
+def qgis_translation(qgis_processing):
+    """QGIS's translation set for the test, as `qgis --lang` sets it, and back after it."""
+    from qgis.core import QgsApplication
+
+    saved = QgsApplication.instance().translation()
+    yield QgsApplication.setTranslation
+    QgsApplication.setTranslation(saved)
+
+
+def test_without_a_locale_the_numbers_follow_the_language_qgis_shows(default_locale, qgis_translation):
+    """`qgis --lang sk` on a system without a locale (C): Slovak text, and Slovak numbers with it."""
+    from tin_edge_detection.algorithms.i18n import language, tr_format
+
+    default_locale("C", "AnyCountry")
+    qgis_translation("sk")
+    assert tr_format("{:,} faces, {:.2f}°, {:.1f} %", 34378, 7.96, 82.0) == "34\u00a0378 faces, 7,96°, 82,0 %"
+    assert language() == "sk"
+    default_locale(*ENGLISH)  # a locale of its own (QGIS's number setting, or the system's) is kept
+    assert tr_format("{:,} faces, {:.2f}°", 34378, 7.96) == "34,378 faces, 7.96°"
+
+
 def test_a_message_inside_a_message_is_localised_too(default_locale):
     from tin_edge_detection.algorithms.i18n import localise
 
@@ -145,3 +167,13 @@ def test_a_slovak_report_reads_in_slovak_with_decimal_commas(provider, default_l
         f"Prahová hodnota 30° ({percent} % nad ňou)",
     ):
         assert text in page and text in figure  # the inline figure and the figure file
+
+
+def test_the_hierarchy_reports_its_edge_type_as_the_dialog_names_it(provider, slovak):
+    from qgis.core import QgsApplication
+
+    algorithm = QgsApplication.processingRegistry().createAlgorithmById("tinedges:edgehierarchy")
+    assert algorithm._report_settings(30.0, "rosin", "all") == [
+        ("Prahová hodnota", "30° na každej úrovni"),
+        ("Hrany", "Všetky"),
+    ]

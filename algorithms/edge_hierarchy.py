@@ -19,6 +19,7 @@ from ..core.errors import check_canceled
 from ..core.hierarchy import MATCH_ANGLE_DEG, MATCH_SHARE, default_tolerance, edge_persistence, level_colour
 from ..core.histogram import analyse_angles
 from ..core.hysteresis import low_threshold, select_hysteresis
+from ..core.i18n import tr_noop
 from ..core.mesh_io import declared_faces
 from ..core.report import write_html
 from ..core.segments import Segments
@@ -60,6 +61,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     NAME = "edgehierarchy"
     GROUP = "edges"
     MESH_INPUTS = ("INPUT",)
+    NO_INPUT = tr_noop("No input was given: give a TIN mesh or a point cloud to triangulate.")
     DECIMATION = "DECIMATION"
     INPUT, POINT_CLOUD, LEVELS, THRESHOLD_MODE, THRESHOLD, METHOD, EDGE_TYPE, TOLERANCE = (
         "INPUT",
@@ -100,9 +102,9 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"), optional=True)  # or the point cloud
+        add_mesh_input(self, self.INPUT, self.tr("Input, one of two: TIN mesh"), optional=True)
         self.add(
-            PointCloudInput(self.POINT_CLOUD, self.tr("Or: point cloud to triangulate first"), optional=True),
+            PointCloudInput(self.POINT_CLOUD, self.tr("Input, one of two: point cloud to triangulate"), optional=True),
             self.tr(
                 "A LAS/LAZ point cloud used instead of a mesh: its ground points (class 2) are triangulated with "
                 "the defaults of 'Triangulate ground points'."

@@ -123,7 +123,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         self.add(
-            PointCloudInput(self.INPUT, self.tr("Point cloud (LAS, LAZ or COPC)"), optional=True),
+            PointCloudInput(self.INPUT, self.tr("Input, one of three: point cloud (LAS, LAZ or COPC)"), optional=True),
             self.tr(
                 "A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read "
                 "in chunks, so files of tens of millions of points fit in memory."
@@ -132,7 +132,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         self.add(
             QgsProcessingParameterFeatureSource(
                 self.POINTS,
-                self.tr("Vector points (instead of a point cloud)"),
+                self.tr("Input, one of three: vector points"),
                 [Qgis.ProcessingSourceType.VectorPoint],
                 optional=True,
             ),
@@ -152,9 +152,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             ),
         )
         self.add(
-            QgsProcessingParameterRasterLayer(
-                self.DEM, self.tr("DEM raster (instead of a point cloud)"), optional=True
-            ),
+            QgsProcessingParameterRasterLayer(self.DEM, self.tr("Input, one of three: DEM raster"), optional=True),
             self.tr("A terrain raster such as a national DTM; every cell centre with a value becomes a vertex."),
         )
         self.add(

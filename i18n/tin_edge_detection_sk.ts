@@ -308,7 +308,6 @@
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <location filename="../algorithms/detect_edges.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
       <source>Input TIN mesh</source>
       <translation>Vstupná sieť TIN</translation>
     </message>
@@ -700,6 +699,11 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
+      <source>No input was given: give a TIN mesh or a point cloud to triangulate.</source>
+      <translation>Nebol zadaný vstup: zadajte sieť TIN alebo mračno bodov na trianguláciu.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
       <source>Edge hierarchy across decimation levels</source>
       <translation>Hierarchia hrán naprieč úrovňami decimácie</translation>
     </message>
@@ -710,8 +714,13 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Or: point cloud to triangulate first</source>
-      <translation>Alebo: mračno bodov, ktoré sa najprv strianguluje</translation>
+      <source>Input, one of two: TIN mesh</source>
+      <translation>Vstup, jeden z dvoch: sieť TIN</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <source>Input, one of two: point cloud to triangulate</source>
+      <translation>Vstup, jeden z dvoch: mračno bodov na trianguláciu</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -1411,8 +1420,8 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Point cloud (LAS, LAZ or COPC)</source>
-      <translation>Mračno bodov (LAS, LAZ alebo COPC)</translation>
+      <source>Input, one of three: point cloud (LAS, LAZ or COPC)</source>
+      <translation>Vstup, jeden z troch: mračno bodov (LAS, LAZ alebo COPC)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1421,8 +1430,8 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Vector points (instead of a point cloud)</source>
-      <translation>Vektorové body (namiesto mračna bodov)</translation>
+      <source>Input, one of three: vector points</source>
+      <translation>Vstup, jeden z troch: vektorové body</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1441,8 +1450,8 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>DEM raster (instead of a point cloud)</source>
-      <translation>Raster DMR (namiesto mračna bodov)</translation>
+      <source>Input, one of three: DEM raster</source>
+      <translation>Vstup, jeden z troch: raster DMR</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />

@@ -235,3 +235,24 @@ def test_the_shipped_model_opens_in_the_modeler_from_its_context_menu(tmp_path):
     answer = desktop("modeler", tmp_path)
     assert answer["menu"][-1] == "Edit Model…"
     assert answer["source"] == ""  # saving asks where, in the user's models folder: the plugin's file stays
+
+
+@pytest.mark.parametrize(
+    "algorithm_id, alternatives, refusal",
+    [
+        ("tinedges:triangulateground", ["INPUT", "POINTS", "DEM"], "a point cloud, a vector point layer or a DEM"),
+        ("tinedges:edgehierarchy", ["INPUT", "POINT_CLOUD"], "give a TIN mesh or a point cloud to triangulate"),
+    ],
+)
+def test_alternative_inputs_say_they_are_a_choice(dialogs_ready, algorithm_id, alternatives, refusal):
+    """QGIS marks each alternative [optional]: their labels say that one of them is needed, and the message
+    for none names every one."""
+    from qgis.core import QgsProcessingContext
+
+    algorithm, dialog = open_dialog(algorithm_id)
+    count = {2: "two", 3: "three"}[len(alternatives)]
+    labels = [dialog.mainWidget().wrappers[name].wrappedLabel().text() for name in alternatives]
+    assert all(label.startswith(f"Input, one of {count}: ") for label in labels), labels
+    ready, message = algorithm.checkParameterValues({}, QgsProcessingContext())
+    assert not ready and refusal in message
+    dialog.close()

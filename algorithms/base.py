@@ -1,6 +1,9 @@
 """What every TIN Edge Detection algorithm shares: tr(), groups, parameters with help, inputs, core calls,
 and the one place a run ends early."""
 
+import os
+import threading
+
 from qgis.core import (
     Qgis,
     QgsApplication,
@@ -29,6 +32,8 @@ from .inputs import (
 from .run_outputs import RunOutputs
 from .settings import configured_interpreter
 from .styles import arrange_outputs
+
+_STEPS = threading.local()  # how many run_step calls are running in this thread
 
 GROUPS = {
     "tin": tr_noop("TIN creation and decimation"),
@@ -143,6 +148,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         outputs = RunOutputs(self, parameters, context)
+        loading = set(context.layersToLoadOnCompletion())
         try:
             outputs.protect(self.input_paths())
             outputs.claim_parameters()
@@ -150,11 +156,16 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
             check_canceled(feedback.isCanceled)
             outputs.commit()
             arrange_outputs(self, context, results)
+            self.report_files(results, feedback)
         except Canceled as exc:
             outputs.discard()
-            raise QgsProcessingException(
-                self.tr("Canceled: nothing this run wrote is kept, and what was there before is unchanged.")
-            ) from exc
+            message = self.tr("Canceled: nothing this run wrote is kept, and what was there before is unchanged.")
+            if not feedback.isCanceled():  # a step's cancel without the user's: no success either
+                raise QgsProcessingException(message) from exc
+            # as QGIS's own algorithms end a canceled run: no error, no results (QGIS knows it was canceled)
+            feedback.pushWarning(message)
+            forget_layers(context, loading)
+            return {}
         except (MeshError, WorkerError) as exc:
             outputs.discard()
             raise QgsProcessingException(error_text(exc)) from exc
@@ -170,6 +181,17 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
             outputs.discard()
             raise
         return results
+
+    def report_files(self, results, feedback):
+        """The files the run wrote, where they are now, under the dialog's labels (a layer only in memory,
+        or a number, is in QGIS's results below)."""
+        written = [
+            tr_format("{}: {}", definition.description(), value)
+            for definition in self.destinationParameterDefinitions()
+            if isinstance(value := results.get(definition.name()), str) and os.path.exists(value.split("|")[0])
+        ]
+        if written and not getattr(_STEPS, "running", 0):  # a step's files are its caller's to say
+            feedback.pushInfo(self.tr("Written:") + "".join(f"\n  {line}" for line in written))
 
     def process(self, parameters, context, feedback, outputs):
         """The algorithm's work: its results; every output goes through `outputs`."""
@@ -200,6 +222,12 @@ def helper_interpreter(algorithm, feedback):
         return None
 
 
+def forget_layers(context, kept):
+    """Load none of the layers the run added to the context (their files were removed): only `kept`."""
+    layers = context.layersToLoadOnCompletion()
+    context.setLayersToLoadOnCompletion({key: details for key, details in layers.items() if key in kept})
+
+
 def run_step(algorithm_id, parameters, context, feedback):
     """Another algorithm of the provider as a step of this run, as processing.run(is_child_algorithm=True)
     runs it, without its 'Results: {…}' dictionary in the log: its layers stay with the context."""
@@ -207,7 +235,12 @@ def run_step(algorithm_id, parameters, context, feedback):
     ready, message = algorithm.checkParameterValues(parameters, context)
     if not ready:
         raise QgsProcessingException(message)
-    results, _ = algorithm.run(parameters, context, feedback, {}, False)
+    _STEPS.running = getattr(_STEPS, "running", 0) + 1
+    try:
+        results, _ = algorithm.run(parameters, context, feedback, {}, False)
+    finally:
+        _STEPS.running -= 1
+    check_canceled(feedback.isCanceled)  # a canceled step ends with no results
     return results
 
 

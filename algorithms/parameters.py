@@ -33,12 +33,23 @@ class _CoreReadsFiles:
     FILE_FILTER = ""
 
     def checkValueIsAcceptable(self, value, context=None):  # noqa: N802 (QGIS API name)
-        if (isinstance(value, str) and value.lower().endswith(self.EXTENSIONS)) or is_file_path(value):
+        if self._reads(value) or is_file_path(value):
             return True
         return super().checkValueIsAcceptable(value, context)
 
     def createFileFilter(self):  # noqa: N802
         return ";;".join((tr(self.FILE_FILTER), super().createFileFilter()))
+
+    def _reads(self, value):
+        return isinstance(value, str) and value.lower().endswith(self.EXTENSIONS)
+
+    # the history and the qgis_process command of a run: a path core reads is written as it is (QGIS would open
+    # it to find its source: a LAS/LAZ file without PDAL as a mesh and with OGR, each printing an error)
+    def valueAsJsonObject(self, value, context):  # noqa: N802
+        return value if self._reads(value) else super().valueAsJsonObject(value, context)
+
+    def valueAsString(self, value, context):  # noqa: N802
+        return (value, True) if self._reads(value) else super().valueAsString(value, context)
 
     def clone(self):
         """The same parameter as this class (the dialog's widgets work on clones)."""

@@ -256,6 +256,16 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <source>{}: {}</source>
+      <translation>{}: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>Written:</source>
+      <translation>Zapísané:</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Reading {}</source>
       <translation>Načítava sa {}</translation>

@@ -119,6 +119,89 @@ def results():
     }
 
 
+def cancel():
+    """A decimation run from its dialog, canceled with its Cancel button: its log, the message bar and
+    QGIS's message log (what reads as failed there)."""
+    import os
+    import tempfile
+    import time
+
+    from processing.gui.AlgorithmDialog import AlgorithmDialog
+    from qgis.core import QgsApplication
+    from qgis.PyQt.QtCore import QEventLoop, QTimer
+    from qgis.PyQt.QtWidgets import QTextEdit
+    from qgis.utils import iface
+
+    from tests import synthetic
+    from tin_edge_detection.core.mesh_io import write_ply
+
+    folder = tempfile.mkdtemp(prefix="tinedges-desktop-")
+    mesh = os.path.join(folder, "terrain.ply")
+    write_ply(mesh, *synthetic.terrace_quarry_terrain(size=600.0, spacing=1.0), "EPSG:32632")
+    messages = []
+    QgsApplication.messageLog().messageReceived.connect(lambda text, tag, level: messages.append([tag, level.name]))
+    algorithm = QgsApplication.processingRegistry().createAlgorithmById("tinedges:decimatemesh")
+    dialog = AlgorithmDialog(algorithm, parent=iface.mainWindow())
+    dialog.show()
+    context = dialog.processingContext()
+    dialog.mainWidget().wrappers["INPUT"].setParameterValue(mesh, context)
+    dialog.mainWidget().wrappers["LEVELS"].setParameterValue("0.2, 0.2", context)
+    dialog.mainWidget().wrappers["OUTPUT_FOLDER"].setParameterValue(os.path.join(folder, "levels"), context)
+    log = dialog.findChild(QTextEdit, "txtLog")
+    QTimer.singleShot(6000, dialog.cancelButton().click)
+    dialog.runAlgorithm()
+    deadline = time.monotonic() + 60
+    while "Execution" not in log.toPlainText() and time.monotonic() < deadline:
+        QgsApplication.processEvents(QEventLoop.ProcessEventsFlag.AllEvents, 100)
+    for _ in range(20):  # the task manager's and the message bar's reactions
+        QgsApplication.processEvents()
+        time.sleep(0.05)
+    screenshot(dialog, "cancel_log")
+    bar = [item.text() for item in iface.messageBar().items()]
+    return {
+        "log": log.toHtml(),
+        "text": log.toPlainText(),
+        "bar": bar,
+        "messages": messages,
+        "files": os.listdir(folder),
+    }
+
+
+def laz_dialog():
+    """The triangulation run from its dialog with a .laz file: what QGIS's message log received meanwhile."""
+    import os
+    import sys
+    import tempfile
+
+    from processing.gui.AlgorithmDialog import AlgorithmDialog
+    from qgis.core import QgsApplication
+    from qgis.PyQt.QtCore import QEventLoop, QTimer
+    from qgis.utils import iface
+
+    from tests.synthetic import write_synthetic_las
+
+    folder = tempfile.mkdtemp(prefix="tinedges-desktop-")
+    cloud = os.path.join(folder, "survey.laz")
+    write_synthetic_las(cloud, size=100.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
+    messages = []
+    QgsApplication.messageLog().messageReceived.connect(lambda text, tag, level: messages.append(f"[{tag}] {text}"))
+    algorithm = QgsApplication.processingRegistry().createAlgorithmById("tinedges:triangulateground")
+    dialog = AlgorithmDialog(algorithm, parent=iface.mainWindow())
+    dialog.show()
+    context = dialog.processingContext()
+    dialog.mainWidget().wrappers["INPUT"].setParameterValue(cloud, context)
+    dialog.mainWidget().wrappers["OUTPUT"].setParameterValue(os.path.join(folder, "tin.ply"), context)
+    loop = QEventLoop()
+    dialog.algorithmFinished.connect(lambda *_: loop.quit())
+    QTimer.singleShot(120_000, loop.quit)
+    print("TINEDGES-RUN-STARTS", file=sys.stderr, flush=True)  # the test reads QGIS's stderr from here
+    dialog.runAlgorithm()
+    loop.exec()
+    QgsApplication.processEvents()
+    print("TINEDGES-RUN-ENDS", file=sys.stderr, flush=True)
+    return {"messages": messages, "files": sorted(os.listdir(folder))}
+
+
 def modeler():
     """Right-click the shipped model in the toolbox and choose Edit Model…: the modeler that opens."""
     from processing.modeler.ModelerDialog import ModelerDialog
@@ -163,7 +246,7 @@ def all_indexes(model, parent=None):
         yield from all_indexes(model, index)
 
 
-ACTIONS = {"language": language, "results": results, "modeler": modeler}
+ACTIONS = {"language": language, "results": results, "modeler": modeler, "cancel": cancel, "laz_dialog": laz_dialog}
 
 if __name__ == "__main__":
     from qgis.PyQt.QtCore import QTimer

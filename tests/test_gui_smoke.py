@@ -3,6 +3,7 @@ widget for every parameter, and are saved as screenshots (QT_QPA_PLATFORM=offscr
 display): into a temporary folder, or where TINEDGES_SCREENSHOTS says (`make figures` renews docs/screenshots)."""
 
 import os
+import re
 
 import pytest
 
@@ -189,7 +190,7 @@ def desktop(action, tmp_path, arguments=(), settings="", environment=None):
     assert out.is_file(), f"QGIS exited with {proc.returncode}: {proc.stderr[-2000:]}"
     answer = json.loads(out.read_text(encoding="utf-8"))
     assert "error" not in answer, answer.get("error")
-    return answer
+    return {**answer, "stderr": proc.stderr}
 
 
 @pytest.mark.parametrize(
@@ -256,3 +257,24 @@ def test_alternative_inputs_say_they_are_a_choice(dialogs_ready, algorithm_id, a
     ready, message = algorithm.checkParameterValues({}, QgsProcessingContext())
     assert not ready and refusal in message
     dialog.close()
+
+
+def test_a_cancel_in_the_dialog_reads_as_canceled(tmp_path):
+    """Cancel clicked mid-run: the plugin's sentence is a warning, not an error (QGIS itself still says
+    'Execution failed', as for its own algorithms), and the run left nothing."""
+    answer = desktop("cancel", tmp_path)
+    sentence = "Canceled: nothing this run wrote is kept, and what was there before is unchanged."
+    assert sentence in answer["text"] and "Traceback" not in answer["text"]
+    errors = re.findall(r'color:#ff0000;">([^<]*)', answer["log"])  # the log's red lines
+    assert errors and all(line.startswith("Execution failed") for line in errors), errors
+    assert answer["files"] == ["terrain.ply"]  # no level folder, no table
+
+
+def test_a_laz_input_runs_from_the_dialog_without_noise(tmp_path):
+    """On a QGIS without PDAL, QGIS itself would open the .laz to write the run's history (as a mesh and with
+    OGR): none of its errors reach the terminal or the message log."""
+    answer = desktop("laz_dialog", tmp_path)
+    run = answer["stderr"].split("TINEDGES-RUN-STARTS")[1].split("TINEDGES-RUN-ENDS")[0]
+    assert "Unable to load mesh" not in run and "ERROR" not in run, run
+    assert not [message for message in answer["messages"] if ".laz" in message], answer["messages"]
+    assert answer["files"] == ["survey.laz", "tin.ply"]

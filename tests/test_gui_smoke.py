@@ -197,8 +197,9 @@ def desktop(action, tmp_path, arguments=(), settings="", environment=None):
     "arguments, settings, environment",
     [
         (["--lang", "sk"], "", {"LANG": "C.UTF-8"}),  # qgis --lang sk
-        ([], "[locale]\noverrideFlag=true\nuserLocale=sk_SK\n", {"LANG": "C.UTF-8"}),  # Settings > Options
-        ([], "", {"LANG": "sk_SK.UTF-8", "LC_ALL": "sk_SK.UTF-8"}),  # the system's language
+        # Settings > Options; the screenshot is the command line's
+        ([], "[locale]\noverrideFlag=true\nuserLocale=sk_SK\n", {"LANG": "C.UTF-8", "TINEDGES_SCREENSHOTS": ""}),
+        ([], "", {"LANG": "sk_SK.UTF-8", "LC_ALL": "sk_SK.UTF-8", "TINEDGES_SCREENSHOTS": ""}),  # the system's
     ],
     ids=["command-line", "settings", "system"],
 )
@@ -210,14 +211,19 @@ def test_the_plugin_speaks_the_language_qgis_shows(tmp_path, arguments, settings
 
 
 def test_english_stays_english_on_a_slovak_system(tmp_path):
-    answer = desktop("language", tmp_path, ["--lang", "en"], "", {"LANG": "sk_SK.UTF-8", "LC_ALL": "sk_SK.UTF-8"})
+    system = {"LANG": "sk_SK.UTF-8", "LC_ALL": "sk_SK.UTF-8", "TINEDGES_SCREENSHOTS": ""}
+    answer = desktop("language", tmp_path, ["--lang", "en"], "", system)
     assert (answer["translation"], answer["algorithm"]) == ("en", "Detect edges (dihedral angle)")
 
 
 def test_the_models_results_show_the_edges_above_one_mesh(tmp_path):
     """Lines above meshes above tables; of the meshes only the finest (the TIN) is on; the dialog's labels
     and 'Level N (… faces)' as names, the TIN after its point cloud (Slovak, as item 4 of issue #25 asks)."""
-    layers = desktop("results", tmp_path, ["--lang", "sk"])["layers"]
+    answer = desktop("results", tmp_path, ["--lang", "sk"])
+    layers = answer["layers"]
+    # the log: sentences and final paths, no step's dictionary of results, no temporary name
+    assert "Results: {" not in answer["log"] and ".tinedges-tmp-" not in answer["log"]
+    assert "Zapísané:" in answer["log"]
     assert [(layer["type"], layer["checked"]) for layer in layers] == [
         ("Vector", True),  # edges
         ("Mesh", True),  # the TIN

@@ -160,9 +160,11 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         except Canceled as exc:
             outputs.discard()
             message = self.tr("Canceled: nothing this run wrote is kept, and what was there before is unchanged.")
-            if not feedback.isCanceled():  # a step's cancel without the user's: no success either
+            # in QGIS desktop as QGIS's own algorithms end a canceled run: no error, no results (its dialog says
+            # the run did not complete); elsewhere no success either: qgis_process exits with an error, a
+            # script gets an exception (and so does a step's cancel without the user's)
+            if not feedback.isCanceled() or QgsApplication.platform() != "desktop":
                 raise QgsProcessingException(message) from exc
-            # as QGIS's own algorithms end a canceled run: no error, no results (QGIS knows it was canceled)
             feedback.pushWarning(message)
             forget_layers(context, loading)
             return {}

@@ -1,6 +1,5 @@
 """Builders and probes shared by several test modules (test modules do not import each other)."""
 
-import contextlib
 import json
 import os
 import stat
@@ -251,12 +250,3 @@ def single_run_edges(path, params):
 def table_rows(layer):
     """Every feature's attributes of a table layer, in order."""
     return [feature.attributes() for feature in layer.getFeatures()]
-
-
-@contextlib.contextmanager
-def ends_canceled(feedback):
-    """The block runs an algorithm that is canceled through `feedback`: it ends as QGIS's own algorithms do,
-    without an error, and its log says that nothing it wrote is kept."""
-    yield
-    assert feedback.isCanceled()
-    assert "Canceled: nothing this run wrote is kept" in feedback.textLog()

@@ -14,7 +14,6 @@ from tests.helpers import (
     CRASHING_JOB,
     NO_PYMESHLAB,
     direct_pymeshlab,
-    ends_canceled,
     fake_python,
     hundred_k_mesh,
     scipy_tin,
@@ -133,7 +132,7 @@ def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, 
 
 
 def test_cancel_kills_the_child_and_leaves_no_output(provider, tmp_path):
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     vertices, faces = hundred_k_mesh()
     path = write_mesh(tmp_path / "big.ply", vertices, faces, UTM32)
@@ -148,7 +147,7 @@ def test_cancel_kills_the_child_and_leaves_no_output(provider, tmp_path):
 
     feedback.progressChanged.connect(cancel_once_the_worker_decimates)
     out = tmp_path / "out"
-    with ends_canceled(feedback):  # as QGIS's own algorithms end a canceled run
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
         run(
             {"INPUT": path, "LEVELS": "0.2", "OUTPUT_FOLDER": str(out / "levels"), "TABLE": str(out / "table.csv")},
             feedback=feedback,

@@ -7,7 +7,6 @@ import pytest
 
 from tests import synthetic
 from tests.conftest import run_qgis_process
-from tests.helpers import ends_canceled
 from tin_edge_detection.core.cleaning import clean_mesh
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.mesh_io import write_ply
@@ -186,12 +185,12 @@ def test_threshold_outside_range_is_refused(provider, terrain_ply, tmp_path):
 
 def test_cancel_leaves_no_output(provider, terrain_ply, tmp_path):
     import processing
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 50 else None)
     output = tmp_path / "edges.gpkg"
-    with ends_canceled(feedback):  # as QGIS's own algorithms end a canceled run
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
         processing.run(
             "tinedges:detectedges", {"INPUT": terrain_ply[0], "THRESHOLD": 0.0, "EDGES": str(output)}, feedback=feedback
         )

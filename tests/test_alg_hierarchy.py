@@ -8,7 +8,6 @@ import pytest
 
 from tests import synthetic
 from tests.conftest import run_qgis_process, shared_sample
-from tests.helpers import ends_canceled
 from tin_edge_detection.core.hierarchy import level_colour
 from tin_edge_detection.core.mesh_io import write_ply
 
@@ -191,11 +190,11 @@ def mesh_3d_settings(mesh):
 
 def test_cancel_stops_the_run_and_the_child(provider, terraces, tmp_path):
     import processing
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 20 else None)
-    with ends_canceled(feedback):  # as QGIS's own algorithms end a canceled run
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
         processing.run(
             "tinedges:edgehierarchy",
             {

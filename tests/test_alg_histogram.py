@@ -9,7 +9,6 @@ import pytest
 
 from tests import synthetic
 from tests.conftest import qgis_process_env, run_qgis_process, shared_sample
-from tests.helpers import ends_canceled
 from tin_edge_detection.core.cleaning import read_clean_mesh
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.histogram import analyse_angles
@@ -243,12 +242,12 @@ def test_bad_input_is_a_clear_error_and_leaves_no_report(provider, levels, tmp_p
 
 
 def test_cancel_writes_nothing(provider, levels, tmp_path):
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 40 else None)
     report = tmp_path / "report.html"
-    with ends_canceled(feedback):  # as QGIS's own algorithms end a canceled run
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
         run({"INPUT": levels, "OUTPUT_HTML": str(report)}, feedback)
     assert feedback.isCanceled()
     assert not report.exists()

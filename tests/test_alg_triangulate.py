@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from tests.conftest import run_qgis_process, shared_sample
-from tests.helpers import SJTSK, ends_canceled
+from tests.helpers import SJTSK
 from tests.synthetic import write_las, write_synthetic_las
 from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs
 from tin_edge_detection.core.pointcloud import read_class_points
@@ -275,12 +275,12 @@ def _vegetation_only(directory):
 
 
 def test_cancel_leaves_no_ply(provider, survey, tmp_path):
-    from qgis.core import QgsProcessingFeedback
+    from qgis.core import QgsProcessingException, QgsProcessingFeedback
 
     feedback = QgsProcessingFeedback()
     feedback.progressChanged.connect(lambda value: feedback.cancel() if value > 40 else None)
     output = tmp_path / "tin.ply"
-    with ends_canceled(feedback):  # as QGIS's own algorithms end a canceled run
+    with pytest.raises(QgsProcessingException, match="^Canceled"):
         run({"INPUT": survey[0], "OUTPUT": str(output)}, feedback=feedback)
     assert feedback.isCanceled()
     assert os.listdir(tmp_path) == []

@@ -6,7 +6,7 @@ import time
 
 import pytest
 
-from tests.helpers import ends_canceled, hundred_k_mesh, mesh_and_cloud, worker_children
+from tests.helpers import hundred_k_mesh, mesh_and_cloud, worker_children
 
 LATENCY = 1.0  # seconds from the cancel to the return
 
@@ -74,13 +74,14 @@ RUNS = {
 @pytest.mark.parametrize("algorithm", sorted(RUNS))
 def test_cancel_returns_promptly_and_cleanly(provider, inputs, tmp_path, algorithm):
     import processing
+    from qgis.core import QgsProcessingException
 
     make_params, percent, need_worker = RUNS[algorithm]
     out = tmp_path / "out"
     out.mkdir()
     params = {k: str(v) if isinstance(v, os.PathLike) else v for k, v in make_params(inputs, out).items()}
     cancel = CancelAt(percent, need_worker)
-    with ends_canceled(cancel.feedback):  # as QGIS's own algorithms end a canceled run
+    with pytest.raises(QgsProcessingException, match="^Canceled"):  # a canceled run is no success
         processing.run(algorithm, params, feedback=cancel.feedback)
     returned = time.monotonic()
     assert cancel.canceled_at is not None, "the run ended before the cancel point"

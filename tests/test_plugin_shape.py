@@ -208,3 +208,27 @@ def test_the_wheelhouse_setting_comes_before_the_environment_variable(provider, 
     finally:
         ProcessingConfig.setSettingValue(settings.WHEELHOUSE_SETTING_NAME, "")
     assert dependencies.configured_wheelhouse() == "/from/the/environment"
+
+
+def test_loaded_results_put_the_lines_on_top_and_switch_on_one_mesh(provider, tmp_path):
+    """Edges above the level meshes above the table; only the finest level on; 'Level N (… faces)'."""
+    import processing
+    from qgis.core import QgsProject
+
+    from tests import synthetic
+    from tin_edge_detection.core.mesh_io import write_ply
+
+    path = str(tmp_path / "terrain.ply")
+    write_ply(path, *synthetic.terrace_quarry_terrain(size=100.0, spacing=2.0), "EPSG:32632")
+    parameters = {"INPUT": path, "LEVELS": "0.3, 0.3", "THRESHOLD": 30.0, "LEVELS_FOLDER": str(tmp_path / "levels")}
+    parameters.update(EDGES="TEMPORARY_OUTPUT", SUMMARY="TEMPORARY_OUTPUT")
+    processing.runAndLoadResults("tinedges:edgehierarchy", parameters)
+    try:
+        nodes = QgsProject.instance().layerTreeRoot().findLayers()
+        seen = [(node.layer().type().name, node.isVisible(), node.name()) for node in nodes]
+        assert [kind for kind, _, _ in seen] == ["Vector", "Mesh", "Mesh", "Vector"], seen
+        assert [on for _, on, _ in seen] == [True, True, False, True], seen
+        assert re.fullmatch(r"Level 1 \([\d,]+ faces\)", seen[1][2]) and seen[2][2].startswith("Level 2 (")
+        assert [seen[0][2], seen[3][2]] == ["Edges of all levels", "Level summary"]
+    finally:
+        QgsProject.instance().removeAllMapLayers()

@@ -6,6 +6,7 @@ import os
 from qgis.core import QgsApplication
 from qgis.PyQt.QtCore import QCoreApplication, QTranslator
 
+from .algorithms.i18n import qgis_language
 from .gui.install_dependencies import InstallOffer
 from .processing_provider.provider import TinEdgesProvider
 
@@ -13,8 +14,8 @@ I18N_DIR = os.path.join(os.path.dirname(__file__), "i18n")
 
 
 def install_translator():
-    """Install the .qm for QGIS's locale (e.g. 'sk' for Slovak), if there is one."""
-    language = (QgsApplication.locale() or "en")[:2]
+    """Install the .qm for the language QGIS shows (qgis_language()), if there is one."""
+    language = qgis_language()
     path = os.path.join(I18N_DIR, f"tin_edge_detection_{language}.qm")
     if not os.path.isfile(path):
         return None
@@ -39,10 +40,17 @@ class TinEdgeDetectionPlugin:
     def initGui(self):  # noqa: N802
         self.initProcessing()
         self.install_offer = InstallOffer(self.iface.messageBar())
-        self.install_offer.show()
+        if self.iface.mainWindow().isVisible():  # enabled while QGIS runs
+            self.install_offer.show()
+        else:  # at start-up: after QGIS's own messages, which would push it out of sight
+            self.iface.initializationCompleted.connect(self.install_offer.show)
 
     def unload(self):
         if self.install_offer is not None:
+            try:
+                self.iface.initializationCompleted.disconnect(self.install_offer.show)
+            except TypeError:  # shown already
+                pass
             self.install_offer.close()
             self.install_offer = None
         if self.provider is not None:

@@ -19,18 +19,19 @@ from ..core.errors import check_canceled
 from ..core.hierarchy import MATCH_ANGLE_DEG, MATCH_SHARE, default_tolerance, edge_persistence, level_colour
 from ..core.histogram import analyse_angles
 from ..core.hysteresis import low_threshold, select_hysteresis
+from ..core.i18n import tr_noop
 from ..core.mesh_io import declared_faces
 from ..core.report import write_html
 from ..core.segments import Segments
 from ..core.wkb import segments_wkb
-from .base import TinEdgesAlgorithm, run_core
+from .base import TinEdgesAlgorithm, run_core, run_step
 from .decimate_mesh import add_decimation_parameter
 from .i18n import language, localise, tr_format
 from .inputs import check_mesh_input, levels_of, resolve_mesh_input
 from .level_files import level_files_in, load_levels
 from .parameters import PointCloudInput, add_edge_type_input, add_low_threshold_input, add_mesh_input, number_parameter
 from .sinks import make_fields, output_crs, transform_xyz, write_features
-from .styles import LevelStyle, MeshLayerStyle
+from .styles import LevelStyle, MeshLayerStyle, tin_layer_name
 from .suggestions import add_method_input, chosen_method, method_help, method_label
 
 GROUND_TIN = "ground_tin.ply"
@@ -60,6 +61,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     NAME = "edgehierarchy"
     GROUP = "edges"
     MESH_INPUTS = ("INPUT",)
+    NO_INPUT = tr_noop("No input was given: give a TIN mesh or a point cloud to triangulate.")
     DECIMATION = "DECIMATION"
     INPUT, POINT_CLOUD, LEVELS, THRESHOLD_MODE, THRESHOLD, METHOD, EDGE_TYPE, TOLERANCE = (
         "INPUT",
@@ -100,9 +102,9 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
-        add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"), optional=True)  # or the point cloud
+        add_mesh_input(self, self.INPUT, self.tr("Input, one of two: TIN mesh"), optional=True)
         self.add(
-            PointCloudInput(self.POINT_CLOUD, self.tr("Or: point cloud to triangulate first"), optional=True),
+            PointCloudInput(self.POINT_CLOUD, self.tr("Input, one of two: point cloud to triangulate"), optional=True),
             self.tr(
                 "A LAS/LAZ point cloud used instead of a mesh: its ground points (class 2) are triangulated with "
                 "the defaults of 'Triangulate ground points'."
@@ -287,30 +289,25 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
 
     def _input_mesh(self, parameters, context, feedback, outputs, folder, staging):
         """The mesh to decimate: the input, or the ground TIN of the point cloud, triangulated first."""
-        import processing
-
         if not parameters.get(self.POINT_CLOUD) or self._mesh.path:
             return check_mesh_input(self, self._mesh)
         feedback.pushInfo(self.tr("Triangulating the ground points of the point cloud"))
-        staged = processing.run(
+        staged = run_step(
             "tinedges:triangulateground",
             {"INPUT": parameters[self.POINT_CLOUD], "OUTPUT": os.path.join(staging, GROUND_TIN)},
-            context=context,
-            feedback=feedback,
-            is_child_algorithm=True,
+            context,
+            feedback,
         )["OUTPUT"]
         path = os.path.join(folder, GROUND_TIN)
         outputs.adopt(staged, path)
         mesh = check_mesh_input(self, resolve_mesh_input(self, {self.INPUT: staged}, self.INPUT, context))
-        MeshLayerStyle.load(context, path, self.tr("Ground TIN"), mesh.crs)
+        MeshLayerStyle.load(context, path, tin_layer_name(parameters[self.POINT_CLOUD], context.project()), mesh.crs)
         return mesh
 
     def _decimate(self, mesh, levels, decimation, folders, context, feedback, outputs):
         """The level files 1…n (staged), one per step; a first target at or above the input's size leaves the
         mesh as it is. They are loaded under the names they will have in the folder. decimation: the choice of
         decimatemesh's DECIMATION (single pass or tiles)."""
-        import processing
-
         folder, staging = folders
         input_faces = declared_faces(mesh.path)  # from the header, when it has one: only for the log
         if input_faces and levels[0].faces and levels[0].faces >= input_faces:
@@ -321,7 +318,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                     levels[0].faces,
                 )
             )
-        processing.run(
+        run_step(
             "tinedges:decimatemesh",
             {
                 "INPUT": mesh.path,
@@ -331,9 +328,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                 "TABLE": "TEMPORARY_OUTPUT",
                 "DECIMATION": decimation,
             },
-            context=context,
-            feedback=feedback,
-            is_child_algorithm=True,
+            context,
+            feedback,
         )
         check_canceled(feedback.isCanceled)
         staged, face_counts = zip(*level_files_in(staging, mesh))
@@ -443,4 +439,5 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             chosen = tr_format("suggested per level ({})", method_label(method))
         else:
             chosen = tr_format("{:g}° at every level", threshold)
-        return [(self.tr("Threshold"), chosen), (self.tr("Edges"), convexity)]
+        edge_type = self.parameterDefinition(self.EDGE_TYPE).options()[CONVEXITIES.index(convexity)]
+        return [(self.tr("Threshold"), chosen), (self.tr("Edges"), edge_type)]  # the choice as the dialog says it

@@ -41,7 +41,7 @@ from .i18n import localise, tr_format
 from .inputs import crs_from_text, is_file_path, is_las_path, refuse_geographic
 from .parameters import PointCloudInput, add_peel_hull_input, number_parameter
 from .sinks import projected_project_crs
-from .styles import MeshLayerStyle
+from .styles import MeshLayerStyle, tin_layer_name
 
 RASTER_STRIP_CELLS = 4_000_000  # cells read per block from a DEM
 FEATURE_CHECK_EVERY = 10_000
@@ -123,7 +123,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         self.add(
-            PointCloudInput(self.INPUT, self.tr("Point cloud (LAS, LAZ or COPC)"), optional=True),
+            PointCloudInput(self.INPUT, self.tr("Input, one of three: point cloud (LAS, LAZ or COPC)"), optional=True),
             self.tr(
                 "A point cloud layer backed by a LAS, LAZ or COPC file, or the path of a LAS/LAZ file. It is read "
                 "in chunks, so files of tens of millions of points fit in memory."
@@ -132,7 +132,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         self.add(
             QgsProcessingParameterFeatureSource(
                 self.POINTS,
-                self.tr("Vector points (instead of a point cloud)"),
+                self.tr("Input, one of three: vector points"),
                 [Qgis.ProcessingSourceType.VectorPoint],
                 optional=True,
             ),
@@ -152,9 +152,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             ),
         )
         self.add(
-            QgsProcessingParameterRasterLayer(
-                self.DEM, self.tr("DEM raster (instead of a point cloud)"), optional=True
-            ),
+            QgsProcessingParameterRasterLayer(self.DEM, self.tr("Input, one of three: DEM raster"), optional=True),
             self.tr("A terrain raster such as a national DTM; every cell centre with a value becomes a vertex."),
         )
         self.add(
@@ -294,7 +292,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
         steps.setCurrentStep(2)
         crs_wkt = crs.toWkt(Qgis.CrsWktVariant.Preferred) if crs.isValid() else None
         write_ply(outputs.file(output), tin.vertices, tin.faces, crs_wkt)
-        MeshLayerStyle.load(context, output, self.tr("Ground TIN"), crs, output_name=self.OUTPUT)
+        MeshLayerStyle.load(context, output, tin_layer_name(self._input_path), crs, output_name=self.OUTPUT)
         steps.setProgress(100)
         return {
             self.OUTPUT: output,

@@ -256,6 +256,16 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <source>{}: {}</source>
+      <translation>{}: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
+      <source>Written:</source>
+      <translation>Zapísané:</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Reading {}</source>
       <translation>Načítava sa {}</translation>
@@ -308,7 +318,6 @@
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
       <location filename="../algorithms/detect_edges.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
       <source>Input TIN mesh</source>
       <translation>Vstupná sieť TIN</translation>
     </message>
@@ -518,6 +527,11 @@
       <translation>Detekcia hrán v TIN potrebuje, aby boli pre QGIS nainštalované balíky Pythonu {}: kliknite na Inštalovať v lište správ, ktorú QGIS zobrazí pri spustení, alebo spustite algoritmus Inštalácia závislostí Pythonu (tinedges:installdependencies, aj z qgis_process).</translation>
     </message>
     <message>
+      <location filename="../algorithms/dependencies.py" />
+      <source>The Python packages could not be installed: {}</source>
+      <translation>Balíky Pythonu sa nepodarilo nainštalovať: {}</translation>
+    </message>
+    <message>
       <location filename="../algorithms/detect_edges.py" />
       <source>Detect edges (dihedral angle)</source>
       <translation>Detekcia hrán (uhol normál)</translation>
@@ -695,6 +709,11 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
+      <source>No input was given: give a TIN mesh or a point cloud to triangulate.</source>
+      <translation>Nebol zadaný vstup: zadajte sieť TIN alebo mračno bodov na trianguláciu.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
       <source>Edge hierarchy across decimation levels</source>
       <translation>Hierarchia hrán naprieč úrovňami decimácie</translation>
     </message>
@@ -705,8 +724,13 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Or: point cloud to triangulate first</source>
-      <translation>Alebo: mračno bodov, ktoré sa najprv strianguluje</translation>
+      <source>Input, one of two: TIN mesh</source>
+      <translation>Vstup, jeden z dvoch: sieť TIN</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <source>Input, one of two: point cloud to triangulate</source>
+      <translation>Vstup, jeden z dvoch: mračno bodov na trianguláciu</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -1001,8 +1025,8 @@
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
-      <source>Installs the Python packages the plugin needs (trimesh, laspy, lazrs, startinpy and pymeshlab, at the versions it was tested with) with QGIS's own Python and pip, into a folder of the QGIS profile that upgrading the plugin keeps. numpy stays QGIS's. Needs a connection to the Python package index, or a folder of wheels (offline).</source>
-      <translation>Nainštaluje balíky Pythonu, ktoré zásuvný modul potrebuje (trimesh, laspy, lazrs, startinpy a pymeshlab, vo verziách, s ktorými bol testovaný), pomocou vlastného Pythonu a pipu QGIS do priečinka profilu QGIS, ktorý sa pri aktualizácii zásuvného modulu zachová. numpy zostáva z QGIS. Potrebuje pripojenie k indexu balíkov Pythonu alebo priečinok so súbormi wheel (offline).</translation>
+      <source>Installs the Python packages the plugin needs ({}, at the versions it was tested with) with QGIS's own Python and pip, into a folder of the QGIS profile that upgrading the plugin keeps. numpy stays QGIS's. Needs a connection to the Python package index, or a folder of wheels (offline).</source>
+      <translation>Nainštaluje balíky Pythonu, ktoré zásuvný modul potrebuje ({}, vo verziách, s ktorými bol testovaný), pomocou vlastného Pythonu a pipu QGIS do priečinka profilu QGIS, ktorý sa pri aktualizácii zásuvného modulu zachová. numpy zostáva z QGIS. Potrebuje pripojenie k indexu balíkov Pythonu alebo priečinok so súbormi wheel (offline).</translation>
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
@@ -1053,11 +1077,6 @@
       <location filename="../algorithms/install_dependencies.py" />
       <source>The packages were installed into {}, but Python still finds {} first; restart QGIS.</source>
       <translation>Balíky sa nainštalovali do {}, ale Python stále najprv nachádza {}; reštartujte QGIS.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/level_files.py" />
-      <source>{} level {} ({:,} faces)</source>
-      <translation>{} úroveň {} ({:,} trojuholníkov)</translation>
     </message>
     <message>
       <location filename="../algorithms/parameters.py" />
@@ -1198,6 +1217,16 @@
       <location filename="../algorithms/sinks.py" />
       <source>Could not write features: {}</source>
       <translation>Prvky sa nepodarilo zapísať: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/styles.py" />
+      <source>Level {} ({:,} faces)</source>
+      <translation>Úroveň {} ({:,} trojuholníkov)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/styles.py" />
+      <source>{} (TIN)</source>
+      <translation>{} (TIN)</translation>
     </message>
     <message>
       <location filename="../algorithms/styles.py" />
@@ -1401,8 +1430,8 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Point cloud (LAS, LAZ or COPC)</source>
-      <translation>Mračno bodov (LAS, LAZ alebo COPC)</translation>
+      <source>Input, one of three: point cloud (LAS, LAZ or COPC)</source>
+      <translation>Vstup, jeden z troch: mračno bodov (LAS, LAZ alebo COPC)</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1411,8 +1440,8 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Vector points (instead of a point cloud)</source>
-      <translation>Vektorové body (namiesto mračna bodov)</translation>
+      <source>Input, one of three: vector points</source>
+      <translation>Vstup, jeden z troch: vektorové body</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1431,8 +1460,8 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>DEM raster (instead of a point cloud)</source>
-      <translation>Raster DMR (namiesto mračna bodov)</translation>
+      <source>Input, one of three: DEM raster</source>
+      <translation>Vstup, jeden z troch: raster DMR</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -2428,13 +2457,8 @@
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
-      <source>The Python packages could not be installed: {}</source>
-      <translation>Balíky Pythonu sa nepodarilo nainštalovať: {}</translation>
-    </message>
-    <message>
-      <location filename="../gui/install_dependencies.py" />
-      <source>needs the Python packages {}.</source>
-      <translation>potrebuje balíky Pythonu {}.</translation>
+      <source>needs Python packages that are missing.</source>
+      <translation>potrebuje chýbajúce balíky Pythonu.</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
@@ -2443,8 +2467,8 @@
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
-      <source>Installs them with QGIS's own Python (pip) into {}</source>
-      <translation>Nainštaluje ich pomocou vlastného Pythonu QGIS (pip) do {}</translation>
+      <source>Installs {} with QGIS's own Python (pip) into {}</source>
+      <translation>Nainštaluje {} pomocou vlastného Pythonu QGIS (pip) do {}</translation>
     </message>
     <message>
       <location filename="../gui/install_dependencies.py" />
@@ -2530,8 +2554,7 @@
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <location filename="../algorithms/triangulate_ground.py" />
+      <location filename="../algorithms/styles.py" />
       <source>Ground TIN</source>
       <translation>TIN terénu</translation>
     </message>
@@ -2564,6 +2587,16 @@
       <location filename="../processing_provider/model_texts.py" />
       <source>Histogram summary</source>
       <translation>Súhrn histogramov</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/models.py" />
+      <source>To adapt it, right-click it in the Processing Toolbox and choose Edit Model…: a copy opens in the modeler and is saved among your own models.</source>
+      <translation>Ak ho chcete upraviť, kliknite naň pravým tlačidlom v Nástrojoch na spracovanie a zvoľte Upraviť model…: kópia sa otvorí v modelári a uloží sa medzi vaše vlastné modely.</translation>
+    </message>
+    <message>
+      <location filename="../processing_provider/models.py" />
+      <source>Edit Model…</source>
+      <translation>Upraviť model…</translation>
     </message>
     <message>
       <location filename="../processing_provider/provider.py" />

@@ -165,10 +165,10 @@ def decimated_levels(tin):
     """
     from tin_edge_detection.core.decimate import QecdOptions, decimate_in_worker
     from tin_edge_detection.core.hull import PEEL_FLAT_ANGLE, peel_hull
-    from tin_edge_detection.core.levels import Level
+    from tin_edge_detection.core.levels import DecimationStep
     from tin_edge_detection.core.workers.interpreter import find_interpreter
 
-    levels = [Level(faces=faces) for faces in DECIMATED_FACES]
+    levels = [DecimationStep(faces=faces) for faces in DECIMATED_FACES]
     for vertices, faces in decimate_in_worker(
         find_interpreter(), tin.vertices, tin.faces, levels, QecdOptions(preserve_boundary=True)
     ):

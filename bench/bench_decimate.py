@@ -39,14 +39,14 @@ WORKER_CODE = """
 import numpy as np
 from tin_edge_detection.core.decimate import QecdOptions, decimate_in_worker
 from tin_edge_detection.core.workers.interpreter import find_interpreter
-from tin_edge_detection.core.levels import Level
+from tin_edge_detection.core.levels import DecimationStep
 with np.load({path!r}) as data:
     vertices, faces = data["vertices"], data["faces"]
 interpreter = find_interpreter()
 marks = {{}}
 start = time.perf_counter()
 (out_vertices, out_faces), = decimate_in_worker(
-    interpreter, vertices, faces, [Level(faces={target})], QecdOptions(preserve_boundary=True),
+    interpreter, vertices, faces, [DecimationStep(faces={target})], QecdOptions(preserve_boundary=True),
     progress=lambda fraction: marks.setdefault("in_meshlab", time.perf_counter() - start),
     on_level=lambda *counts: marks.setdefault("level", time.perf_counter() - start),
 )

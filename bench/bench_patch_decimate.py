@@ -35,16 +35,16 @@ RUN_CODE = """
 import numpy as np
 from tin_edge_detection.core.decimate import decimate_in_worker
 from tin_edge_detection.core.workers.interpreter import find_interpreter
-from tin_edge_detection.core.levels import Level
+from tin_edge_detection.core.levels import DecimationStep
 from tin_edge_detection.core.patch_decimate import decimate_in_patches
 with np.load({path!r}) as data:
     vertices, faces = data["vertices"], data["faces"]
 interpreter, logs = find_interpreter(), []
 start = time.perf_counter()
 if {method!r} == "single":
-    (out_vertices, out_faces), = decimate_in_worker(interpreter, vertices, faces, [Level(faces={target})])
+    (out_vertices, out_faces), = decimate_in_worker(interpreter, vertices, faces, [DecimationStep(faces={target})])
 else:
-    (out_vertices, out_faces), = decimate_in_patches(interpreter, vertices, faces, [Level(faces={target})],
+    (out_vertices, out_faces), = decimate_in_patches(interpreter, vertices, faces, [DecimationStep(faces={target})],
                                                 log=lambda message: logs.append(str(message)),
                                                 fast={method!r} == "patches_fast")
 seconds = time.perf_counter() - start

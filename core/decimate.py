@@ -22,7 +22,7 @@ from .cleaning import clean_mesh, drop_flaps
 from .dihedral import folded_faces
 from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import local_frame
-from .levels import Level, expected_faces
+from .levels import DecimationStep, expected_faces
 from .workers.interpreter import INTERPRETER_SETTING_LABEL
 from .workers.job_folder import job_folder
 from .workers.launch import (
@@ -87,7 +87,7 @@ def clean_level(local: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.nd
 def decimate_levels(
     vertices: np.ndarray,
     faces: np.ndarray,
-    levels: Sequence[Level],
+    levels: Sequence[DecimationStep],
     options: QecdOptions = QecdOptions(),
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
@@ -154,7 +154,7 @@ def level_path(folder: str, number: int) -> str:
 def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
     """The worker's task: decimate the job's input into one transfer file per level, in the job's folder."""
     vertices, faces = load_arrays(job["input"])
-    levels = [Level(**spec) for spec in job["levels"]]
+    levels = [DecimationStep(**spec) for spec in job["levels"]]
     options = QecdOptions(**job["options"])
     decimated = decimate_levels(vertices, faces, levels, options, progress)
     for number, (level_vertices, level_faces, removed) in enumerate(decimated, 1):
@@ -222,7 +222,7 @@ def decimate_in_worker(
     interpreter: str,
     vertices: np.ndarray,
     faces: np.ndarray,
-    levels: Sequence[Level],
+    levels: Sequence[DecimationStep],
     options: QecdOptions = QecdOptions(),
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,

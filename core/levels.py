@@ -17,8 +17,9 @@ MAX_FACES = 2**31 - 1  # MeshLab (and the worker's pybind11 calls) count faces i
 
 
 @dataclass(frozen=True)
-class Level:
-    """One decimation step: a target face count, or a share (0..1) of the previous level."""
+class DecimationStep:
+    """One decimation step, which makes level k from level k - 1 (the original is level 0): a target face
+    count, or a share (0..1) of the previous level."""
 
     faces: int = 0
     share: float = 0.0
@@ -33,7 +34,7 @@ class Level:
         return self.faces if self.faces else int(previous_faces * self.share)
 
 
-def parse_levels(text: str) -> Tuple[Level, ...]:
+def parse_levels(text: str) -> Tuple[DecimationStep, ...]:
     """Levels from a list separated by commas, semicolons or spaces; MeshError says what is wrong."""
     tokens = [t for t in re.split(r"[,;\s]+", re.sub(r"\s+%", "%", (text or "").strip())) if t]
     if not tokens:
@@ -55,13 +56,13 @@ def _parse_level(token, position):
     if percent:
         if not 0 < value < 100:
             raise MeshError(Message("Level {} ('{}'): a percentage must lie between 0 and 100", position, token))
-        return Level(share=value / 100.0)
+        return DecimationStep(share=value / 100.0)
     if not math.isfinite(value) or value <= 0:
         raise MeshError(
             Message("Level {} ('{}') must be a face count of 1 or more or a share between 0 and 1", position, token)
         )
     if value < 1:
-        return Level(share=value)
+        return DecimationStep(share=value)
     if not value.is_integer():
         raise MeshError(
             Message(
@@ -80,10 +81,10 @@ def _parse_level(token, position):
                 MAX_FACES,
             )
         )
-    return Level(faces=int(value))
+    return DecimationStep(faces=int(value))
 
 
-def expected_faces(levels: Sequence[Level], input_faces: int) -> List[int]:
+def expected_faces(levels: Sequence[DecimationStep], input_faces: int) -> List[int]:
     """The face count each level aims at, from the input's; decimation never adds faces."""
     counts = []
     previous = input_faces

@@ -28,7 +28,7 @@ from .errors import CancelCheck, Canceled, MeshError, Progress, check_canceled
 from .fast_simplify import ENGINE, engine_version, fast_reduce
 from .geometry import BLOCK, column_min
 from .i18n import Message
-from .levels import Level, expected_faces
+from .levels import DecimationStep, expected_faces
 from .resources import BYTES_PER_FACE_FAST, BYTES_PER_FACE_MESHLAB, available_memory
 from .workers.launch import OnLevel, WorkerError, run_worker
 
@@ -182,7 +182,7 @@ DECIMATION_METHODS = (AUTOMATIC, SINGLE, PATCHES, PATCHES_FAST)  # the order of 
 
 def choose_method(
     faces: int,
-    levels: Sequence[Level],
+    levels: Sequence[DecimationStep],
     options: QecdOptions,
     requested: str = AUTOMATIC,
     available: Optional[int] = None,
@@ -397,7 +397,7 @@ def decimate_in_patches(
     interpreter: str,
     vertices: np.ndarray,
     faces: np.ndarray,
-    levels: Sequence[Level],
+    levels: Sequence[DecimationStep],
     options: QecdOptions = QecdOptions(),  # noqa: B008 (a frozen dataclass)
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
@@ -426,7 +426,7 @@ def decimate_in_patches(
     return decimate_in_worker(
         interpreter,
         *joined,
-        (Level(faces=target),) + tuple(levels[1:]),
+        (DecimationStep(faces=target),) + tuple(levels[1:]),
         options,
         _scaled(progress, PATCH_PROGRESS, 1.0),
         is_canceled,

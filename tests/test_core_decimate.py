@@ -19,7 +19,7 @@ from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core import decimate
 from tin_edge_detection.core.decimate import EXT_LIBS, QecdOptions, check_pymeshlab, decimate_in_worker
 from tin_edge_detection.core.errors import Canceled, MeshError
-from tin_edge_detection.core.levels import Level, expected_faces, parse_levels
+from tin_edge_detection.core.levels import DecimationStep, expected_faces, parse_levels
 from tin_edge_detection.core.workers.interpreter import (
     INTERPRETER_SETTING_LABEL,
     find_interpreter,
@@ -58,18 +58,18 @@ def boundary_vertices(faces):
 
 def test_paper_sequence_parses_into_a_count_then_shares():
     levels = parse_levels("1000000, 0.2, 0.2, 0.2, 0.2")
-    assert levels == (Level(faces=1000000),) + (Level(share=0.2),) * 4
+    assert levels == (DecimationStep(faces=1000000),) + (DecimationStep(share=0.2),) * 4
     assert [level.text for level in levels] == ["1000000", "0.2", "0.2", "0.2", "0.2"]
 
 
 @pytest.mark.parametrize(
     "text, expected",
     [
-        ("0.1; 0.1 0.1", (Level(share=0.1),) * 3),
-        ("20 %, 5%", (Level(share=0.2), Level(share=0.05))),
-        ("1e6", (Level(faces=1000000),)),
-        ("1", (Level(faces=1),)),
-        ("  500,  ", (Level(faces=500),)),
+        ("0.1; 0.1 0.1", (DecimationStep(share=0.1),) * 3),
+        ("20 %, 5%", (DecimationStep(share=0.2), DecimationStep(share=0.05))),
+        ("1e6", (DecimationStep(faces=1000000),)),
+        ("1", (DecimationStep(faces=1),)),
+        ("  500,  ", (DecimationStep(faces=500),)),
     ],
 )
 def test_level_forms(text, expected):
@@ -219,7 +219,9 @@ def test_preserve_boundary_keeps_every_boundary_vertex_of_a_disc():
     interpreter = find_interpreter()
 
     def surviving(options):
-        ((out_vertices, out_faces),) = decimate_in_worker(interpreter, vertices, faces, [Level(share=0.1)], options)
+        ((out_vertices, out_faces),) = decimate_in_worker(
+            interpreter, vertices, faces, [DecimationStep(share=0.1)], options
+        )
         distance, _ = cKDTree(out_vertices).query(boundary)
         return int((distance < 1e-9).sum()), len(boundary_vertices(out_faces)), len(out_faces)
 
@@ -235,8 +237,8 @@ def test_shifted_national_grid_coordinates_give_the_shifted_result(tmp_path):
     vertices[:, :2] += 0.123456789  # coordinates that binary floating point cannot hold exactly
     shifted = vertices + NATIONAL_GRID_SHIFT
     interpreter = find_interpreter()
-    ((near_vertices, near_faces),) = decimate_in_worker(interpreter, vertices, faces, [Level(share=0.2)])
-    ((far_vertices, far_faces),) = decimate_in_worker(interpreter, shifted, faces, [Level(share=0.2)])
+    ((near_vertices, near_faces),) = decimate_in_worker(interpreter, vertices, faces, [DecimationStep(share=0.2)])
+    ((far_vertices, far_faces),) = decimate_in_worker(interpreter, shifted, faces, [DecimationStep(share=0.2)])
     np.testing.assert_array_equal(far_faces, near_faces)
     assert np.abs(far_vertices - NATIONAL_GRID_SHIFT - near_vertices).max() < 1e-3
 
@@ -261,7 +263,7 @@ def test_cancel_kills_the_worker_and_removes_the_transfer_files(tmp_path):
             find_interpreter(),
             vertices,
             faces,
-            [Level(share=0.2)],
+            [DecimationStep(share=0.2)],
             progress=progress,
             is_canceled=lambda: bool(seen),
             temp_dir=str(tmp_path),
@@ -278,7 +280,7 @@ def test_a_crashing_worker_raises_with_its_stderr(tmp_path):
     work = tmp_path / "work"
     work.mkdir()
     with pytest.raises(WorkerError, match=r"(?s)SIGABRT.*simulated crash inside pymeshlab"):
-        decimate_in_worker(crashing, vertices, faces, [Level(share=0.5)], temp_dir=str(work))
+        decimate_in_worker(crashing, vertices, faces, [DecimationStep(share=0.5)], temp_dir=str(work))
     assert os.listdir(work) == []
 
 

@@ -14,7 +14,7 @@ from tin_edge_detection.core.decimate import QecdOptions
 from tin_edge_detection.core.errors import MeshError
 from tin_edge_detection.core.hierarchy import Persistence
 from tin_edge_detection.core.i18n import Message
-from tin_edge_detection.core.levels import Level, parse_levels
+from tin_edge_detection.core.levels import DecimationStep, parse_levels
 from tin_edge_detection.core.patch_decimate import AUTOMATIC_PATCHES_FACES, choose_method
 from tin_edge_detection.core.pointcloud import ClassPoints
 from tin_edge_detection.core.triangulate import TWO_CORES, Tin
@@ -32,7 +32,7 @@ def every_log_line():
     tin = Tin(np.zeros((3, 3)), np.zeros((1, 3), int), 9, 1, 2, 3, TWO_CORES, 4, 5.0)
     persistence = Persistence(np.array([1, 2]), np.array([1.0, 0.5, 0.25]), np.array([1.0, 0.1, 0.01]))
     reasons = [
-        choose_method(faces, [Level(faces=10**6)], options, requested, available)[1]
+        choose_method(faces, [DecimationStep(faces=10**6)], options, requested, available)[1]
         for faces, requested, options, available in (
             (10**7, "single", QecdOptions(), None),
             (10**7, "patches", QecdOptions(preserve_boundary=False), None),
@@ -41,7 +41,7 @@ def every_log_line():
             (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(), 64 * 2**30),
             (10**7, "automatic", QecdOptions(), 2**30),
         )
-    ] + [choose_method(10**7, [Level(share=0.5)], QecdOptions(), "patches", None)[1]]
+    ] + [choose_method(10**7, [DecimationStep(share=0.5)], QecdOptions(), "patches", None)[1]]
     return [
         *CleanReport(10, 9, 1, 1, 1, 1, 8, 7, short_faces=2).lines(),
         *tin.lines(),

@@ -48,9 +48,9 @@ PARENT = textwrap.dedent("""
     from tests.synthetic import terrace_quarry_terrain
     from tin_edge_detection.core.decimate import decimate_in_worker
     from tin_edge_detection.core.workers.interpreter import find_interpreter
-    from tin_edge_detection.core.levels import Level
+    from tin_edge_detection.core.levels import DecimationStep
     vertices, faces = terrace_quarry_terrain(size=400.0, spacing=1.0)
-    decimate_in_worker(find_interpreter(), vertices, faces, [Level(share=0.3)] * 4, temp_dir={temp!r})
+    decimate_in_worker(find_interpreter(), vertices, faces, [DecimationStep(share=0.3)] * 4, temp_dir={temp!r})
 """)
 
 

@@ -3,12 +3,12 @@
 import pytest
 
 from tin_edge_detection.core.errors import MeshError
-from tin_edge_detection.core.levels import MAX_FACES, Level, parse_levels
+from tin_edge_detection.core.levels import MAX_FACES, DecimationStep, parse_levels
 
 
 def test_the_largest_face_count_a_32_bit_integer_holds_is_accepted():
     assert MAX_FACES == 2_147_483_647
-    assert parse_levels("2147483647, 0.5") == (Level(faces=MAX_FACES), Level(share=0.5))
+    assert parse_levels("2147483647, 0.5") == (DecimationStep(faces=MAX_FACES), DecimationStep(share=0.5))
 
 
 @pytest.mark.parametrize("text", ["2147483648", "1e12", "0.2, 1e300"])

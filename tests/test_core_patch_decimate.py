@@ -12,7 +12,7 @@ from tests.helpers import CRASHING_JOB, fake_python, worker_children
 from tests.synthetic import grid_mesh, terrace_quarry_terrain
 from tin_edge_detection.core.decimate import QecdOptions
 from tin_edge_detection.core.errors import Canceled, MeshError
-from tin_edge_detection.core.levels import Level
+from tin_edge_detection.core.levels import DecimationStep
 from tin_edge_detection.core.patch_decimate import (
     AUTOMATIC_PATCHES_FACES,
     OVERSHOOT,
@@ -115,7 +115,9 @@ def test_the_cut_vertices_are_the_inputs_own(mesh, joined):
 
 def test_the_patches_stop_above_the_target_and_the_final_pass_reaches_it(mesh, joined):
     assert OVERSHOOT * TARGET * 0.99 <= len(joined[1]) <= OVERSHOOT * TARGET
-    levels = decimate_in_patches(find_interpreter(), *mesh, [Level(faces=TARGET), Level(share=0.5)], patches=4)
+    levels = decimate_in_patches(
+        find_interpreter(), *mesh, [DecimationStep(faces=TARGET), DecimationStep(share=0.5)], patches=4
+    )
     counts = [len(faces) for _, faces in levels]
     assert TARGET * 0.99 <= counts[0] <= TARGET
     assert (TARGET // 2) * 0.99 <= counts[1] <= TARGET // 2
@@ -183,10 +185,10 @@ SMALL = AUTOMATIC_PATCHES_FACES - 1  # 7,999,999 faces, 3.7 GiB in MeshLab
     ],
 )
 def test_the_method_and_why(faces, requested, options, available, method, reason):
-    chosen, why = choose_method(faces, [Level(faces=1_000_000)], options, requested, available)
+    chosen, why = choose_method(faces, [DecimationStep(faces=1_000_000)], options, requested, available)
     assert chosen == method and reason in str(why)
 
 
 def test_patches_do_not_pay_when_the_first_level_keeps_most_faces():
-    chosen, why = choose_method(10_000_000, [Level(share=0.5)], QecdOptions(), "patches", 2**30)
+    chosen, why = choose_method(10_000_000, [DecimationStep(share=0.5)], QecdOptions(), "patches", 2**30)
     assert chosen == SINGLE and "50%" in str(why)

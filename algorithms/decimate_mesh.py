@@ -28,6 +28,7 @@ from ..core.fast_simplify import ENGINE, engine_version
 from ..core.i18n import tr_noop
 from ..core.levels import expected_faces
 from ..core.mesh_io import write_ply
+from ..core.outline import outline_figures
 from ..core.patch_decimate import DECIMATION_METHODS, PATCHES, PATCHES_FAST, SINGLE, choose_method, decimate_in_patches
 from ..core.resources import (
     BYTES_PER_FACE_DECIMATE,
@@ -53,6 +54,8 @@ TABLE_FIELDS = (
     ("faces", QMetaType.Type.LongLong),
     ("removed_faces", QMetaType.Type.LongLong),
     ("folded_faces", QMetaType.Type.LongLong),
+    ("boundary_edges", QMetaType.Type.LongLong),
+    ("outline_deviation", QMetaType.Type.Double),
 )
 _DEFAULTS = QecdOptions()
 
@@ -131,8 +134,13 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
                 self.PRESERVE_BOUNDARY, self.tr("Preserve boundary"), _DEFAULTS.preserve_boundary
             ),
             self.tr(
-                "Keep the vertices on the mesh's outer and hole boundaries, so the footprint of the TIN does "
-                "not shrink (on in the paper)."
+                "Lock the vertices on the mesh's outer and hole boundaries, so the outline stays exactly the "
+                "TIN's. Its cost at coarse levels: a level cannot have fewer faces than the outline has "
+                "vertices, so on a TIN of a few hundred thousand faces or less the last levels of the paper's "
+                "sequence stop far above their targets, in fans of long triangles from the outline whose "
+                "steep-looking edges run across flat ground. Off (the default), the outline simplifies under "
+                "the boundary preserving weight, as the outline of the paper's Tab. 3 did, and the level "
+                "table gives how far it strays from the TIN's (outline_deviation)."
             ),
         )
         add_decimation_parameter(self, self.DECIMATION)
@@ -160,8 +168,9 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
                 "A table without geometry, one row for the original (level 0) and one per level (the paper's "
                 "Tab. 3): level, step as given, vertices and faces as written, the faces removed after MeshLab "
                 "(both sides of back-to-back flaps its collapses leave, and duplicates; on the original: the "
-                "cleaning on reading) and the folded faces (facing down against the rest: the surface folded "
-                "over itself)."
+                "cleaning on reading), the folded faces (facing down against the rest: the surface folded "
+                "over itself), the boundary edges and the outline deviation: the largest distance in plan "
+                "between the level's outline and the original's (Hausdorff, in map units)."
             ),
         )
         # a list, not a ';'-joined string: a path may hold ';'
@@ -193,8 +202,10 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
                 "boundary_weight",
                 self.tr("Boundary preserving weight"),
                 self.tr(
-                    "The importance of the boundary: 1 is the same as the rest of the mesh, more keeps more "
-                    "boundary vertices. MeshLab's default: 1."
+                    "With Preserve boundary off, the importance of the outline: 1 is the same as the rest of the "
+                    "mesh, more keeps the outline nearer the TIN's. 100 here: on the quarry sample level 5 of the "
+                    "paper's sequence keeps its outline within 12 m of the TIN's, against 222 m at 1. "
+                    "MeshLab's default: 1."
                 ),
                 0.0,
                 1e9,
@@ -324,9 +335,12 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         steps_given = ["original"] + [level.text for level in levels]
         meshes = [(vertices, faces)] + decimated
         engines = ["", self._first_engine(method)] + [self.tr("MeshLab QECD")] * (len(levels) - 1)
+        outlines = run_core(steps, outline_figures, meshes)
         rows = [
-            [k, step, engine, len(v), len(f), *counts]
-            for k, (step, engine, (v, f), counts) in enumerate(zip(steps_given, engines, meshes, cleaning))
+            [k, step, engine, len(v), len(f), *counts, *figures]
+            for k, (step, engine, (v, f), counts, figures) in enumerate(
+                zip(steps_given, engines, meshes, cleaning, outlines)
+            )
         ]
         table_id = outputs.table(self.TABLE, TABLE_FIELDS, rows)
         load_levels(context, mesh, paths, [len(f) for _, f in decimated])
@@ -385,7 +399,8 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
                 feedback.pushWarning(
                     tr_format(
                         "Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may "
-                        "collapse (the preserved boundary or topology keeps the rest).",
+                        "collapse (the preserved boundary or topology keeps the rest; with Preserve boundary "
+                        "on, a level keeps at least the outline's vertices).",
                         number,
                         n_faces,
                         target,

@@ -14,14 +14,12 @@ from qgis.core import (
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.dihedral import CONVEXITIES, convexity_names, dihedral_angles
+from ..core.dihedral import CONVEXITIES, convexity_names
 from ..core.errors import check_canceled
-from ..core.hierarchy import MATCH_ANGLE_DEG, MATCH_SHARE, default_tolerance, edge_persistence, level_colour
-from ..core.histogram import analyse_angles
-from ..core.hysteresis import low_threshold, select_hysteresis
+from ..core.hierarchy import BASELINES, MATCH_ANGLE_DEG, MATCH_SHARE, MAX_TOLERANCE_SPACINGS, level_colour
+from ..core.hierarchy_run import HierarchySettings, edge_hierarchy
 from ..core.mesh_io import declared_faces
 from ..core.report import write_html
-from ..core.segments import Segments
 from ..core.wkb import segments_wkb
 from .base import TinEdgesAlgorithm, run_core
 from .decimate_mesh import add_decimation_parameter
@@ -53,6 +51,7 @@ SUMMARY_FIELDS = (
     ("folded_faces", QMetaType.Type.LongLong),
     ("persist_percent", QMetaType.Type.Double),
     ("chance_percent", QMetaType.Type.Double),
+    *((f"ratio_{name}", QMetaType.Type.Double) for name, _ in BASELINES),
 )
 
 
@@ -82,14 +81,16 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             "The paper's central idea as one run: decimate a TIN into levels of detail (MeshLab's QECD), detect "
             "the edges at every level and find which of them survive. Terrace rims and quarry walls stay "
             "prominent up to the coarsest level, while minor breaks vanish after the first.<br><br>"
-            "Levels are numbered as in the paper's Tab. 3: the original, then levels 1…n, one per step of the "
-            "sequence, in the file names, the tables, the layers and the log alike. Each edge of level 1 gets "
-            "a persistence: the last level k up to which it has a match at every level 2…k in turn, a "
-            "match being an edge of the same convexity, running within {:g}° of its direction, within the "
-            "tolerance of at least {:g} % of its length (1 = no match at level 2). The summary gives, per level, "
-            "the share of level-1 edges that persist that far and the share that random segments of the same "
-            "lengths and directions, placed uniformly inside the TIN, reach by the same rule: the persistence "
-            "expected by chance. All levels' edges go into one layer with a level field, coloured as in the "
+            "Levels are numbered as in the paper's Tab. 3: the TIN is level 0, each step of the sequence "
+            "makes the next level 1…n, in the file names, the tables, the layers and the log alike. Each edge "
+            "of level 1 gets a persistence: the last level k up to which it has a match at every level 2…k in "
+            "turn, a match being an edge of the same convexity, running within {:g}° of its direction, within "
+            "the level's tolerance of at least {:g} % of its length (1 = no match at level 2). The summary "
+            "gives, per level, the share of level-1 edges that persist that far, and that share divided by "
+            "the share of three baselines that reach the level by the same rule: random segments of the "
+            "same lengths and directions placed uniformly inside the TIN (chance), random edges of level 1's "
+            "TIN, and level 1's edges bent between half the threshold and the threshold. All levels' edges "
+            "go into one layer with a level field, coloured as in the "
             "paper (level 2 yellow, 3 orange, 4 red, 5 burgundy, level 1 light), and drawn in the 3D view as "
             "lines slightly above the surface. The summary table joins the paper's Tab. 3 and Tab. 5; the "
             "report shows the angle histograms of every level.<br><br>"
@@ -112,8 +113,11 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             QgsProcessingParameterString(self.LEVELS, self.tr("Level sequence"), "1000000, 0.2, 0.2, 0.2, 0.2"),
             self.tr(
                 "As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of "
-                "the previous level; each step makes one level. A first target at or above the input's size leaves "
-                "the input as it is: level 1 is then the input. The default is the paper's sequence."
+                "the previous level; each step makes one level, level 1 from the TIN (level 0). A first target at "
+                "or above the input's size leaves the input as it is: level 1 is then the input. The default is "
+                "the paper's sequence, made for TINs of millions of faces; on a smaller TIN give a sequence whose "
+                "last level keeps a few hundred faces or more, since levels of a hundred faces hold only a few "
+                "edges."
             ),
         )
         add_decimation_parameter(self, self.DECIMATION)
@@ -149,11 +153,14 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         add_edge_type_input(self, self.EDGE_TYPE)
         self.add(
             number_parameter(self.TOLERANCE, self.tr("Match tolerance (map units, 0 = automatic)"), 0.0, 0.0),
-            self.tr(
-                "How far (in plan) an edge of a coarser level may lie from a finest-level edge and still count as "
-                "the same edge. 0: half the edge length expected at that level (the finest level's median edge "
+            tr_format(
+                "How far (in plan) an edge of a coarser level may lie from a level-1 edge and still count as "
+                "the same edge. 0: half the edge length expected at that level (level 1's median edge "
                 "length times the square root of the face ratio), since a coarse edge stands for a strip of fine "
-                "triangles about one coarse edge wide."
+                "triangles about one coarse edge wide, but at most {:g} times level 1's median edge length: "
+                "a coarse edge on real structure runs within a few fine spacings of it, and a wider tolerance "
+                "lets random segments match. The summary gives each level's tolerance.",
+                MAX_TOLERANCE_SPACINGS,
             ),
             advanced=True,
         )
@@ -180,7 +187,10 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                 "One row per level (1…n): faces, vertices, interior edges, threshold, edges above it and their "
                 "percent, the match tolerance (the paper's Tab. 3 and 5), the folded faces (facing down: where "
                 "the decimation folded the surface over itself), the percent of level-1 edges that persist to "
-                "the level and the percent expected by chance."
+                "the level, the percent expected by chance, and detected ÷ each baseline: ratio_chance "
+                "(uniform chance), ratio_tin_edges (random level-1 TIN edges), ratio_bent (level-1 edges bent "
+                "between half the threshold and the threshold). A baseline of which none persists counts as "
+                "one persisting, so its ratio is a lower bound."
             ),
         )
         self.add(
@@ -216,74 +226,77 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     def process(self, parameters, context, feedback, outputs):
         levels = levels_of(self, parameters, context)
         suggested = self.parameterAsEnum(parameters, self.THRESHOLD_MODE, context) == 1
-        threshold = None if suggested else self.parameterAsDouble(parameters, self.THRESHOLD, context)
         method = chosen_method(self, parameters, self.METHOD, context)
-        convexity = CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
-        tolerance = self.parameterAsDouble(parameters, self.TOLERANCE, context)
-        self._low = self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context)
+        settings = HierarchySettings(
+            threshold=None if suggested else self.parameterAsDouble(parameters, self.THRESHOLD, context),
+            method=method,
+            convexity=CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)],
+            low=self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context),
+            tolerance=self.parameterAsDouble(parameters, self.TOLERANCE, context),
+        )
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.LEVELS_FOLDER, context))
         # the children write into a folder of this run's own; their files replace earlier ones only at the end
         staging = outputs.staging_folder(folder)
         report_path = self.parameterAsFileOutput(parameters, self.REPORT, context)
-        steps = QgsProcessingMultiStepFeedback(len(levels) + 4, feedback)
+        steps = QgsProcessingMultiStepFeedback(4, feedback)
         mesh = self._input_mesh(parameters, context, steps, outputs, folder, staging)
         check_canceled(steps.isCanceled)
 
         steps.setCurrentStep(1)
         decimation = self.parameterAsEnum(parameters, self.DECIMATION, context)
         level_files = self._decimate(mesh, levels, decimation, (folder, staging), context, steps, outputs)
-        measured = self._measure_levels(level_files, threshold, method, convexity, steps, feedback)
-
-        steps.setCurrentStep(len(levels) + 2)
-        persistent = self._persistence(measured, tolerance, steps, feedback)
-        steps.setCurrentStep(len(levels) + 3)
-        edges_id = self._write_edges(
-            outputs, context, measured, mesh.crs, output_crs(context, mesh.crs, feedback), steps
+        steps.setCurrentStep(2)
+        found = run_core(
+            steps,
+            edge_hierarchy,
+            (self.read_mesh(steps, path)[:2] for path in level_files),
+            len(level_files),
+            settings,
+            on_level=lambda level: feedback.pushInfo(self._level_line(level)),
+            label=lambda number: tr_format("Level {}", number),
         )
+        for line in found.lines():
+            feedback.pushInfo(localise(line))
+        steps.setCurrentStep(3)
+        edges_id = self._write_edges(outputs, context, found, mesh.crs, output_crs(context, mesh.crs, feedback), steps)
         results = {
             self.LEVELS_FOLDER: folder,
             self.EDGES: edges_id,
-            self.SUMMARY: outputs.table(self.SUMMARY, SUMMARY_FIELDS, self._summary_rows(measured)),
+            self.SUMMARY: outputs.table(self.SUMMARY, SUMMARY_FIELDS, self._summary_rows(found)),
         }
         if report_path:
             write_html(
                 outputs.file(report_path),
-                [m["analysis"] for m in measured],
+                [level.analysis for level in found.levels],
                 method,
-                self._report_settings(threshold, method, convexity),
+                self._report_settings(settings.threshold, method, settings.convexity),
                 method_help(),
                 show=localise,
                 language=language(),
             )
             results[self.REPORT] = report_path
-        LevelStyle.attach(context, edges_id, {n: level_colour(n, len(measured)) for n in range(1, len(measured) + 1)})
+        count = len(found.levels)
+        LevelStyle.attach(context, edges_id, {n: level_colour(n, count) for n in range(1, count + 1)})
         results.update(
-            LEVEL_COUNT=len(measured),
-            FINEST_EDGES=len(measured[0]["angle"]),
-            PERSISTENT_EDGES=persistent,
-            PERSISTENT_PERCENT=measured[-1]["persist"],
-            CHANCE_PERCENT=measured[-1]["chance"],
+            LEVEL_COUNT=count,
+            FINEST_EDGES=len(found.levels[0].angle),
+            PERSISTENT_EDGES=found.persistent(),
+            PERSISTENT_PERCENT=100.0 * float(found.persistence.detected[-1]),
+            CHANCE_PERCENT=100.0 * float(found.persistence.chance[-1]),
         )
         return results
 
-    def _measure_levels(self, level_files, threshold, method, convexity, steps, feedback):
-        """Each level's selected edges (see _measure), in the log as they are measured."""
-        measured = []
-        for number, path in enumerate(level_files, 1):
-            steps.setCurrentStep(1 + number)
-            measured.append(self._measure(number, path, threshold, method, convexity, steps))
-            level = measured[-1]
-            feedback.pushInfo(
-                tr_format(
-                    "Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°",
-                    number,
-                    level["analysis"].faces,
-                    len(level["angle"]),
-                    level["analysis"].interior_edges,
-                    level["analysis"].threshold,
-                )
-            )
-        return measured
+    @staticmethod
+    def _level_line(level):
+        """A level in the log, as it is measured."""
+        return tr_format(
+            "Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°",
+            level.number,
+            level.faces,
+            len(level.angle),
+            level.analysis.interior_edges,
+            level.analysis.threshold,
+        )
 
     def _input_mesh(self, parameters, context, feedback, outputs, folder, staging):
         """The mesh to decimate: the input, or the ground TIN of the point cloud, triangulated first."""
@@ -343,99 +356,49 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         load_levels(context, mesh, finals, face_counts)
         return list(staged)
 
-    def _measure(self, number, path, threshold, method, convexity, feedback):
-        """The selected edges of one level as plain arrays (the full edge table is dropped)."""
-        vertices, faces, _ = self.read_mesh(feedback, path)
-        table = run_core(feedback, dihedral_angles, vertices, faces)
-        analysis = analyse_angles(
-            tr_format("Level {}", number), len(faces), table.angle_deg, 1.0, threshold, method=method
-        )
-        if self._low > 0:
-            low = self._low if threshold is not None else low_threshold(analysis.threshold)
-            selected = select_hysteresis(table, analysis.threshold, low, convexity)
-        else:
-            selected = table.select(analysis.threshold, convexity)
-        ev = table.edge_vertices[selected]
-        return {
-            "mesh": (vertices, faces) if number == 1 else None,
-            "folded": table.folded_faces,
-            "analysis": analysis,
-            "vertices": len(vertices),
-            "start": vertices[ev[:, 0]],
-            "end": vertices[ev[:, 1]],
-            "angle": table.angle_deg[selected],
-            "convexity": table.convexity[selected],
-            "median_length": float(np.median(table.edge_lengths())),
-        }
-
-    def _persistence(self, measured, tolerance, steps, feedback):
-        """Each level's match tolerance, the level-1 edges' persistence and its chance baseline (core.hierarchy):
-        how many level-1 edges persist to the coarsest level."""
-        finest = measured[0]
-        for level in measured:
-            level["tolerance"] = tolerance or default_tolerance(
-                finest["median_length"], finest["analysis"].faces, level["analysis"].faces
-            )
-        found = run_core(
-            steps,
-            edge_persistence,
-            [Segments(m["start"][:, :2], m["end"][:, :2], m["convexity"]) for m in measured],
-            [m["tolerance"] for m in measured],
-            *finest.pop("mesh"),
-        )
-        finest["persistence"] = found.levels
-        for level, detected, chance in zip(measured, found.detected, found.chance):
-            level["persist"], level["chance"] = 100.0 * float(detected), 100.0 * float(chance)
-        for line in found.lines():
-            feedback.pushInfo(localise(line))
-        persistent = int((found.levels == len(measured)).sum())
-        feedback.pushInfo(
-            tr_format("{:,} of {:,} level-1 edges persist to level {}", persistent, len(finest["angle"]), len(measured))
-        )
-        return persistent
-
-    def _write_edges(self, outputs, context, measured, mesh_crs, target_crs, feedback):
+    def _write_edges(self, outputs, context, found, mesh_crs, target_crs, feedback):
         fields = make_fields(EDGE_FIELDS)
         sink, edges_id = outputs.sink(self.EDGES, fields, Qgis.WkbType.LineStringZ, target_crs)
-        for number, level in enumerate(measured, 1):
-            start = transform_xyz(level["start"], mesh_crs, target_crs, context)
-            end = transform_xyz(level["end"], mesh_crs, target_crs, context)
-            lengths = np.round(np.linalg.norm(level["end"] - level["start"], axis=1), 4).tolist()
-            persistence_values = level.get("persistence")
-            persistence_values = (
-                persistence_values.tolist() if persistence_values is not None else [None] * len(lengths)
-            )
+        count = len(found.levels)
+        for level in found.levels:
+            start = transform_xyz(level.start, mesh_crs, target_crs, context)
+            end = transform_xyz(level.end, mesh_crs, target_crs, context)
+            lengths = np.round(np.linalg.norm(level.end - level.start, axis=1), 4).tolist()
+            persistence = found.persistence.levels.tolist() if level.number == 1 else [None] * len(lengths)
             attributes = [
                 list(row)
                 for row in zip(
-                    [number] * len(lengths),
-                    np.round(level["angle"], 6).tolist(),
-                    convexity_names(level["convexity"]).tolist(),
+                    [level.number] * len(lengths),
+                    np.round(level.angle, 6).tolist(),
+                    convexity_names(level.convexity).tolist(),
                     lengths,
-                    persistence_values,
+                    persistence,
                 )
             ]
-            band = (100.0 * (number - 1) / len(measured), 100.0 * number / len(measured))
+            band = (100.0 * (level.number - 1) / count, 100.0 * level.number / count)
             write_features(sink, fields, segments_wkb(start, end), attributes, feedback, band)
         return edges_id
 
     @staticmethod
-    def _summary_rows(measured):
+    def _summary_rows(found):
+        shares = found.persistence
+        ratios = [shares.ratio(name) for name, _ in BASELINES]
         return [
             [
-                n,
-                m["analysis"].faces,
-                m["vertices"],
-                m["analysis"].interior_edges,
-                round(m["analysis"].threshold, 6),
-                len(m["angle"]),
-                100.0 * len(m["angle"]) / max(m["analysis"].interior_edges, 1),
-                round(m["tolerance"], 4),
-                m["folded"],
-                round(m["persist"], 4),
-                round(m["chance"], 4),
+                level.number,
+                level.faces,
+                level.vertices,
+                level.analysis.interior_edges,
+                round(level.analysis.threshold, 6),
+                len(level.angle),
+                100.0 * len(level.angle) / max(level.analysis.interior_edges, 1),
+                round(level.tolerance, 4),
+                level.folded,
+                round(100.0 * float(shares.detected[k]), 4),
+                round(100.0 * float(shares.chance[k]), 4),
+                *(round(float(r[k]), 4) if k else None for r in ratios),
             ]
-            for n, m in enumerate(measured, 1)
+            for k, level in enumerate(found.levels)
         ]
 
     def _report_settings(self, threshold, method, convexity):

@@ -38,18 +38,32 @@ from .workers.launch import (
 from .workers.packages import read_requirements
 
 EXT_LIBS = os.path.join(PLUGIN_DIR, "ext-libs")
+BOUNDARY_WEIGHT = 100.0  # MeshLab's boundary preserving weight for the outline (QecdOptions)
 LOADED = 0.02  # the share of the progress for handing the mesh to MeshLab (0.6 s of 16 s at 1M faces)
 
 
 @dataclass(frozen=True)
 class QecdOptions:
-    """MeshLab's QECD parameters with MeshLab's defaults, except boundary preservation (on, as in the paper)
-    and Preserve normal (on: over four levels of the quarry and IGN samples it leaves 9 and 8 folded faces
-    instead of 27 and 52, at a vertical RMS to the original within -9..+8 %; bench/bench_hierarchy.py)."""
+    """MeshLab's QECD parameters with MeshLab's defaults, except two.
 
-    preserve_boundary: bool = True
+    The outline: not locked (MeshLab's Preserve boundary off) but weighted BOUNDARY_WEIGHT times the
+    interior. Locked, a level cannot go below the outline's vertex count: a peeled TIN has a long
+    outline (480 boundary edges on the quarry sample, 978 on the IGN tile), so the quarry's levels 4-5
+    stopped at 522 and 480 faces (targets 523 and 104) in fans of long triangles whose "edges" run
+    across flat ground. Weighted, every level reaches its target and the outline simplifies as in the
+    paper's Tab. 3 (quarry: 480, 327, 205, 87, 24 boundary edges), within 3.1 m of the TIN's outline
+    at level 4 and 12 m at level 5, inside those levels' match tolerances (bench/bench_levels.py).
+    A weight of 1 lets it stray 88 m and 222 m there; 1000 keeps fans again (53 % of level 5's edges
+    on structure, against 73 %).
+
+    Preserve normal: on (over four levels of the quarry and IGN samples it leaves 9 and 8 folded
+    faces instead of 27 and 52, at a vertical RMS to the original within -9..+8 %;
+    bench/bench_hierarchy.py).
+    """
+
+    preserve_boundary: bool = False
     quality_threshold: float = 0.3
-    boundary_weight: float = 1.0
+    boundary_weight: float = BOUNDARY_WEIGHT
     preserve_normal: bool = True
     preserve_topology: bool = False
     optimal_placement: bool = True

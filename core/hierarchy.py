@@ -1,13 +1,13 @@
 """Edge hierarchy: how far up the decimation levels each detected edge survives."""
 
 from dataclasses import dataclass
-from typing import List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
 from .errors import CancelCheck, Progress, check_canceled
-from .i18n import Message
-from .segments import Segments, near_pairs, piece_centres
+from .i18n import Message, tr_noop
+from .segments import Segments, near_pairs, piece_centres, pieces_of
 
 # The paper's colours (level 2 yellow, 3 orange, 4 red, 5 burgundy), with finer levels light:
 # stops of a ramp over t = (level - 1) / (levels - 1), so any number of levels reads the same way.
@@ -23,16 +23,24 @@ def level_colour(level, levels):
     return "#" + "".join(f"{int(round(v)):02x}" for v in channel)
 
 
-def default_tolerance(finest_median_edge, finest_faces, level_faces):
-    """Half the edge length expected at a level: a coarse edge stands for a strip of fine
-    triangles about one coarse edge wide, so it lies up to half that from the fine edge.
+MAX_TOLERANCE_SPACINGS = 5.0  # the automatic tolerance's bound, in finest median edges
 
-    The expected length is the finest level's median edge length times the square root
-    of the face ratio (a mesh of 1/k the faces has edges about sqrt(k) times longer); the
-    level's own median would be misled by the long fan triangles that a preserved
-    boundary leaves on small coarse levels.
+
+def default_tolerance(finest_median_edge, finest_faces, level_faces):
+    """The match tolerance of a level: half the edge length expected there, at most
+    MAX_TOLERANCE_SPACINGS finest median edges.
+
+    A coarse edge stands for a strip of fine triangles about one coarse edge wide, so it lies up
+    to half that from the fine edge. The expected length is the finest level's median edge length
+    times the square root of the face ratio (a mesh of 1/k the faces has edges about sqrt(k) times
+    longer); the level's own median would be misled by long triangles along the outline. The bound:
+    a coarse edge on real structure runs within a few fine spacings of the fine edge (on the
+    quarry and IGN samples 80-90 % of the coarse length at 35° lies within 3 m, about one spacing,
+    of a level-1 edge; bench/bench_levels.py), while half the expected length reaches 36 m at level 5
+    of the quarry's 65,000 faces, where random segments find a match over a fifth of the footprint.
     """
-    return 0.5 * float(finest_median_edge) * float(np.sqrt(finest_faces / max(level_faces, 1)))
+    expected = 0.5 * float(finest_median_edge) * float(np.sqrt(finest_faces / max(level_faces, 1)))
+    return min(expected, MAX_TOLERANCE_SPACINGS * float(finest_median_edge))
 
 
 # The persistence rule (README, "Edge hierarchy"): a finest-level edge persists to level k
@@ -42,7 +50,7 @@ def default_tolerance(finest_median_edge, finest_faces, level_faces):
 MATCH_ANGLE_DEG = 20.0
 MATCH_SHARE = 0.5
 SAMPLES_PER_EDGE = 5
-CHANCE_SEGMENTS = 20_000  # random segments of the chance baseline
+CHANCE_SEGMENTS = 20_000  # random segments of each baseline
 CHANCE_SEED = 0
 
 
@@ -90,11 +98,27 @@ def persistence(
     return level
 
 
+def length_near(segments: Segments, reference: Segments, distance: float) -> float:
+    """The share of the segments' plan length that lies within `distance` of a reference segment (any
+    direction and convexity), measured at the centres of pieces at most distance / 4 long; 1 without length.
+    It tells whether a coarse level's edges lie on a fine level's structure, and how stable a level is."""
+    lengths = segments.lengths()
+    if lengths.sum() == 0:
+        return 1.0
+    pieces = pieces_of(segments, distance / 4.0)
+    points, owner = piece_centres(segments, pieces)
+    near = np.zeros(len(points), dtype=bool)
+    near[near_pairs(points, reference, distance)[0]] = True
+    return float((lengths[owner] / pieces[owner])[near].sum() / lengths.sum())
+
+
 def random_points_in(vertices: np.ndarray, faces: np.ndarray, count: int, rng: np.random.Generator) -> np.ndarray:
-    """(count, 2) points uniform in the plan area of the triangles (a face drawn by its XY area)."""
+    """(count, 2) points uniform in the plan area of the triangles (a face drawn by its XY area);
+    a TIN without plan area (only vertical faces) draws its faces alike, onto their plan lines."""
     a, b, c = (vertices[faces[:, i], :2] for i in range(3))
     area = np.abs((b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0]))
-    face = rng.choice(len(faces), size=count, p=area / area.sum())
+    total = area.sum()
+    face = rng.choice(len(faces), size=count, p=area / total if total > 0 else None)
     u, v = rng.random(count), rng.random(count)
     flip = u + v > 1
     u[flip], v[flip] = 1 - u[flip], 1 - v[flip]
@@ -119,6 +143,26 @@ def chance_segments(
     return Segments(centre - half, centre + half, finest.convexity[pick])
 
 
+def tin_edge_segments(
+    finest: Segments, candidates: Segments, count: int = CHANCE_SEGMENTS, seed: int = CHANCE_SEED
+) -> Segments:
+    """Edges of the finest level's TIN drawn at random (with replacement), each with the convexity of a
+    detected edge drawn at random: edges that lie where the TIN's edges lie, on structure or not.
+    candidates: the finest level's interior edges."""
+    rng = np.random.default_rng(seed)
+    if len(finest) == 0 or len(candidates) == 0:
+        return finest.subset(np.zeros(0, dtype=np.int64))
+    pick = rng.integers(0, len(candidates), count)
+    return Segments(candidates.start[pick], candidates.end[pick], finest.convexity[rng.integers(0, len(finest), count)])
+
+
+def sampled(segments: Segments, count: int = CHANCE_SEGMENTS, seed: int = CHANCE_SEED) -> Segments:
+    """At most `count` of the segments, drawn without replacement (all of them when they are fewer)."""
+    if len(segments) <= count:
+        return segments
+    return segments.subset(np.sort(np.random.default_rng(seed).choice(len(segments), count, replace=False)))
+
+
 def persisting_share(levels: np.ndarray, count: int) -> np.ndarray:
     """(count,) share of edges with a persistence of at least 1..count (levels (s,) from persistence)."""
     if len(levels) == 0:
@@ -126,36 +170,71 @@ def persisting_share(levels: np.ndarray, count: int) -> np.ndarray:
     return np.array([(levels >= k).mean() for k in range(1, count + 1)])
 
 
+# The baselines persistence is measured against, weakest first: what the same rule gives to
+# segments that are not detected edges (name, what it is in the log and the summary's field).
+BASELINES = (
+    ("chance", tr_noop("uniform chance")),
+    ("tin_edges", tr_noop("random level-1 TIN edges")),
+    ("bent", tr_noop("level-1 edges bent between half the threshold and the threshold")),
+)
+
+
 @dataclass(frozen=True)
 class Persistence:
-    """Persistence of the finest level's edges and the chance baseline, level by level (1 = finest)."""
+    """Persistence of the finest level's edges and of each baseline, level by level (1 = finest)."""
 
     levels: np.ndarray  # (s,) int, per finest-level edge
     detected: np.ndarray  # (n,) share of the finest edges that persist to at least level 1..n
-    chance: np.ndarray  # (n,) the same share for random segments (chance_segments)
+    baselines: Dict[str, np.ndarray]  # BASELINES' name: (n,) the same share for that baseline's segments
+    drawn: Dict[str, int]  # BASELINES' name: how many segments it has
+
+    @property
+    def chance(self) -> np.ndarray:
+        return self.baselines["chance"]
+
+    def ratio(self, name: str) -> np.ndarray:
+        """(n,) detected ÷ the baseline's share; a baseline of which none persists counts as one
+        segment persisting, so the ratio is a lower bound there (0 for a baseline without segments)."""
+        drawn = self.drawn[name]
+        if drawn == 0:
+            return np.zeros(len(self.detected))
+        return self.detected / np.maximum(self.baselines[name], 1.0 / drawn)
 
     def lines(self) -> List[Message]:
+        ratios = [self.ratio(name) for name, _ in BASELINES]
         return [
-            Message("level {}: {:.1f} % of detected edges persist, {:.1f} % expected by chance", k, 100 * d, 100 * c)
-            for k, (d, c) in enumerate(zip(self.detected, self.chance), 1)
-            if k > 1
+            Message(
+                "level {}: {:.1f} % of detected edges persist, {:.2f} % expected by chance; detected ÷ uniform "
+                "chance {:.1f}, ÷ random level-1 TIN edges {:.1f}, ÷ level-1 edges bent between half the "
+                "threshold and the threshold {:.1f}",
+                k,
+                100 * self.detected[k - 1],
+                100 * self.chance[k - 1],
+                *(r[k - 1] for r in ratios),
+            )
+            for k in range(2, len(self.detected) + 1)
         ]
 
 
 def edge_persistence(
     levels: Sequence[Segments],
     tolerances: Sequence[float],
-    vertices: np.ndarray,
-    faces: np.ndarray,
-    seed: int = CHANCE_SEED,
+    baselines: Dict[str, Segments],
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
 ) -> Persistence:
     """Persistence of levels[0]'s edges through levels[1:] (Segments each, tolerances (n,) per level,
-    the first unused), with the chance baseline drawn inside the finest TIN (vertices, faces)."""
+    the first unused), and of each baseline's segments (BASELINES' names: Segments) by the same rule."""
+    report = progress or (lambda fraction: None)
     found = persistence(levels[0], levels[1:], tolerances[1:])
-    if progress is not None:
-        progress(0.5)
-    check_canceled(is_canceled)
-    random = persistence(chance_segments(levels[0], vertices, faces, seed=seed), levels[1:], tolerances[1:])
-    return Persistence(found, persisting_share(found, len(levels)), persisting_share(random, len(levels)))
+    shares = {}
+    for done, (name, _) in enumerate(BASELINES, 1):
+        report(done / (len(BASELINES) + 1))
+        check_canceled(is_canceled)
+        shares[name] = persisting_share(persistence(baselines[name], levels[1:], tolerances[1:]), len(levels))
+    return Persistence(
+        found,
+        persisting_share(found, len(levels)),
+        shares,
+        {name: len(baselines[name]) for name, _ in BASELINES},
+    )

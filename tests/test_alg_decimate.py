@@ -23,6 +23,7 @@ from tests.helpers import (
 from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.algorithms.settings import INTERPRETER_SETTING
 from tin_edge_detection.core.cleaning import read_clean_mesh
+from tin_edge_detection.core.decimate import BOUNDARY_WEIGHT
 from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs, write_ply
 
 KROVAK = "EPSG:5514"
@@ -83,7 +84,13 @@ def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, 
         context=context,
     )
     direct = direct_pymeshlab(
-        tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True, preservenormal=True
+        tmp_path,
+        vertices,
+        faces,
+        [{"targetperc": 0.2}] * 2,
+        preserveboundary=False,
+        boundaryweight=BOUNDARY_WEIGHT,
+        preservenormal=True,
     )
     counts = [(len(v), len(f)) for v, f in direct]
 

@@ -17,9 +17,16 @@ from scipy.spatial import Delaunay, cKDTree
 from tests.helpers import CRASHING_JOB, NO_PYMESHLAB, direct_pymeshlab, fake_python, hundred_k_mesh, worker_children
 from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core import decimate
-from tin_edge_detection.core.decimate import EXT_LIBS, QecdOptions, check_pymeshlab, decimate_in_worker
+from tin_edge_detection.core.decimate import (
+    BOUNDARY_WEIGHT,
+    EXT_LIBS,
+    QecdOptions,
+    check_pymeshlab,
+    decimate_in_worker,
+)
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.levels import DecimationStep, expected_faces, parse_levels
+from tin_edge_detection.core.outline import outline, outline_deviation, outline_figures
 from tin_edge_detection.core.workers.interpreter import (
     INTERPRETER_SETTING_LABEL,
     find_interpreter,
@@ -193,13 +200,17 @@ def test_levels_match_a_direct_pymeshlab_call(tmp_path):
     progress = []
     levels = decimate_in_worker(find_interpreter(), vertices, faces, parse_levels("0.2, 0.2"), progress=progress.append)
     direct = direct_pymeshlab(
-        tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True, preservenormal=True
+        tmp_path,
+        vertices,
+        faces,
+        [{"targetperc": 0.2}] * 2,
+        preserveboundary=False,
+        boundaryweight=BOUNDARY_WEIGHT,
+        preservenormal=True,
     )
-    # MeshLab leaves one back-to-back pair of faces at the second level; the worker drops both
-    assert [len(f) for _, f in direct] == [
-        len(without_back_to_back_pairs(*d)[1]) + extra for d, extra in zip(direct, (0, 2))
-    ]
-    direct = [without_back_to_back_pairs(*d) for d in direct]
+    # with the outline weighted MeshLab leaves no back-to-back pair of faces here (with it locked it left
+    # one at the second level: test_a_level_loses_both_sides_of_a_flap_and_one_of_a_duplicate)
+    assert [len(f) for _, f in direct] == [len(without_back_to_back_pairs(*d)[1]) for d in direct]
     assert [len(f) for _, f in levels] == [len(f) for _, f in direct]
     for (v, f), (dv, df) in zip(levels, direct):
         np.testing.assert_array_equal(f, df)
@@ -228,8 +239,41 @@ def test_preserve_boundary_keeps_every_boundary_vertex_of_a_disc():
     kept, out_boundary, out_faces = surviving(QecdOptions(preserve_boundary=True))
     assert (kept, out_boundary) == (len(boundary), len(boundary))
     assert out_faces <= 0.1 * len(faces)
-    kept_without, _, _ = surviving(QecdOptions(preserve_boundary=False))
+    kept_without, _, _ = surviving(QecdOptions(preserve_boundary=False, boundary_weight=1.0))
     assert kept_without < 0.5 * len(boundary)
+
+
+def test_a_coarse_level_reaches_its_target_with_the_outline_weighted_not_locked():
+    """Locked, the disc's 314 outline vertices keep a level of 1 % at 314 faces, a fan from one vertex
+    (F = 2V - B - 2); weighted (the default), it reaches its target and its outline stays a polygon close
+    to the circle."""
+    vertices, faces = disc_mesh()
+    target = int(0.01 * len(faces))
+    interpreter = find_interpreter()
+    ((_, locked),) = decimate_in_worker(
+        interpreter, vertices, faces, [DecimationStep(share=0.01)], QecdOptions(preserve_boundary=True)
+    )
+    assert (len(locked), target) == (314, 157)
+    ((level_vertices, level_faces),) = decimate_in_worker(interpreter, vertices, faces, [DecimationStep(share=0.01)])
+    assert target - 2 <= len(level_faces) <= target
+    figures = outline_figures([(vertices, faces), (level_vertices, level_faces)])
+    assert figures[0] == (314, 0.0) and figures[1][0] < 314
+    # a regular polygon of k vertices in a circle of 50 m strays 50 (1 - cos(pi / k)) from it
+    assert 0 < figures[1][1] < 50 * (1 - np.cos(np.pi / 12))
+
+
+def test_outline_is_the_edges_on_one_face_and_its_deviation_a_plan_hausdorff_distance():
+    vertices = np.array([[0, 0, 0], [10, 0, 0], [10, 10, 0], [0, 10, 0], [5, 5, 9]], float)
+    fan = np.array([[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]])
+    square = outline(vertices, fan)
+    assert sorted(map(sorted, zip(map(tuple, square.start), map(tuple, square.end)))) == sorted(
+        map(sorted, [((0, 0), (10, 0)), ((10, 0), (10, 10)), ((10, 10), (0, 10)), ((0, 10), (0, 0))])
+    )
+    # the corner (10, 10) cut off along the diagonal of the other three: it lies 5 sqrt(2) from that line
+    cut = outline(vertices, np.array([[0, 1, 3]]))
+    assert len(cut) == 3
+    assert outline_deviation(square, cut) == pytest.approx(5 * np.sqrt(2), abs=10 / 4 / 8 + 1e-9)
+    assert outline_deviation(square, square) == 0.0
 
 
 def test_shifted_national_grid_coordinates_give_the_shifted_result(tmp_path):
@@ -244,7 +288,15 @@ def test_shifted_national_grid_coordinates_give_the_shifted_result(tmp_path):
 
     # the control: without the local origin, MeshLab's result depends on the position
     (near_direct, _), (far_direct, _) = (
-        direct_pymeshlab(tmp_path, v, faces, [{"targetperc": 0.2}], preserveboundary=True, preservenormal=True)[0]
+        direct_pymeshlab(
+            tmp_path,
+            v,
+            faces,
+            [{"targetperc": 0.2}],
+            preserveboundary=False,
+            boundaryweight=BOUNDARY_WEIGHT,
+            preservenormal=True,
+        )[0]
         for v in (vertices, shifted)
     )
     distance, _ = cKDTree(near_direct).query(far_direct - NATIONAL_GRID_SHIFT)

@@ -4,13 +4,17 @@ import numpy as np
 
 from tin_edge_detection.core.hierarchy import (
     MATCH_ANGLE_DEG,
+    MAX_TOLERANCE_SPACINGS,
     chance_segments,
     default_tolerance,
     edge_persistence,
+    length_near,
     level_colour,
     matched_share,
     persistence,
     persisting_share,
+    sampled,
+    tin_edge_segments,
 )
 from tin_edge_detection.core.segments import Segments
 
@@ -116,20 +120,87 @@ def test_chance_baseline_of_one_long_line_is_its_buffer_share():
     assert share[0] == 1.0 and abs(share[1] - 0.02) < 0.004
 
 
-def test_default_tolerance_follows_the_expected_edge_length():
+def test_default_tolerance_follows_the_expected_edge_length_up_to_its_bound():
     assert default_tolerance(2.0, 1_000_000, 1_000_000) == 1.0
-    assert default_tolerance(2.0, 1_000_000, 10_000) == 10.0  # 100 times fewer faces, 10 times longer edges
+    assert default_tolerance(2.0, 1_000_000, 40_000) == 5.0  # 25 times fewer faces, 5 times longer edges
+    # 10,000 times fewer faces would give 100 m: bounded at MAX_TOLERANCE_SPACINGS median edges
+    assert default_tolerance(2.0, 1_000_000, 100) == 2.0 * MAX_TOLERANCE_SPACINGS == 10.0
 
 
-def test_edge_persistence_reports_each_level_against_chance():
-    vertices = np.array([[0, 0, 0], [100, 0, 0], [100, 100, 0], [0, 100, 0]], float)
-    faces = np.array([[0, 1, 2], [0, 2, 3]])
+SQUARE = (np.array([[0, 0, 0], [100, 0, 0], [100, 100, 0], [0, 100, 0]], float), np.array([[0, 1, 2], [0, 2, 3]]))
+
+
+def baselines_of(segments):
+    return {"chance": segments, "tin_edges": segments, "bent": segments}
+
+
+def test_edge_persistence_reports_each_level_against_its_baselines():
     fine = join(along_x(0.0, 10.0, 50.0), along_x(20.0, 30.0, 50.0), along_x(0.0, 10.0, 10.0))
     level2 = join(along_x(-10.0, 110.0, 50.0), along_x(0.0, 10.0, 10.0))
     level3 = along_x(-10.0, 110.0, 50.0)
-    result = edge_persistence([fine, level2, level3], [0.5, 1.0, 1.0], vertices, faces)
+    off = join(along_x(0.0, 10.0, 80.0), along_x(0.0, 10.0, 50.0), *[along_x(0.0, 10.0, 90.0)] * 2)  # 1 in 4 on
+    baselines = {"chance": chance_segments(fine, *SQUARE), "tin_edges": off, "bent": along_x(0.0, 10.0, 70.0)}
+    result = edge_persistence([fine, level2, level3], [0.5, 1.0, 1.0], baselines)
     assert result.levels.tolist() == [3, 3, 2]
     assert result.detected.tolist() == [1.0, 1.0, 2 / 3]
     assert result.chance[0] == 1.0 and result.chance[1] > result.chance[2] > 0.015
-    chance = f"{100 * result.chance[2]:.1f}"
-    assert str(result.lines()[1]) == f"level 3: 66.7 % of detected edges persist, {chance} % expected by chance"
+    assert result.baselines["tin_edges"].tolist() == [1.0, 0.25, 0.25]
+    assert result.ratio("tin_edges").tolist() == [1.0, 4.0, 8 / 3]
+    # the bent baseline never persists: it counts as its one segment persisting, a lower bound
+    assert result.baselines["bent"].tolist() == [1.0, 0.0, 0.0] and result.ratio("bent").tolist() == [1.0, 1.0, 2 / 3]
+    chance = f"{100 * result.chance[2]:.2f}"
+    ratio = f"{result.ratio('chance')[2]:.1f}"
+    assert str(result.lines()[1]) == (
+        f"level 3: 66.7 % of detected edges persist, {chance} % expected by chance; detected ÷ uniform chance "
+        f"{ratio}, ÷ random level-1 TIN edges 2.7, ÷ level-1 edges bent between half the threshold and the "
+        "threshold 0.7"
+    )
+
+
+def test_a_baseline_without_segments_gives_a_ratio_of_zero():
+    fine = along_x(0.0, 10.0, 50.0)
+    none = fine.subset(np.zeros(0, dtype=np.int64))
+    result = edge_persistence([fine, fine], [1.0, 1.0], {"chance": fine, "tin_edges": none, "bent": none})
+    assert result.ratio("bent").tolist() == [0.0, 0.0] and result.ratio("chance").tolist() == [1.0, 1.0]
+
+
+def test_chance_baseline_of_a_mesh_of_only_vertical_faces_has_no_nan():
+    """Issue #24 item 12: a TIN without plan area made rng.choice fail on NaN probabilities."""
+    walls = np.array([[0, 0, 0], [10, 0, 0], [10, 0, 5], [0, 0, 5], [0, 10, 0], [0, 10, 5]], float)
+    faces = np.array([[0, 1, 2], [0, 2, 3], [0, 4, 5], [0, 5, 3]])
+    drawn = chance_segments(along_x(0.0, 1.0, 0.0), walls, faces, count=1000, seed=2)
+    centre = 0.5 * (drawn.start + drawn.end)
+    assert np.isfinite(centre).all()
+    on_walls = np.isclose(centre[:, 1], 0.0) & (centre[:, 0] >= 0) & (centre[:, 0] <= 10)
+    on_walls |= np.isclose(centre[:, 0], 0.0) & (centre[:, 1] >= 0) & (centre[:, 1] <= 10)
+    assert on_walls.all() and 0.3 < np.isclose(centre[:, 1], 0.0).mean() < 0.7  # the walls' plan lines, alike
+
+
+def test_tin_edge_baseline_draws_the_tins_edges_with_detected_convexities():
+    candidates = join(along_x(0.0, 1.0, 0.0, 0), along_x(5.0, 7.0, 3.0, 0))
+    fine = join(along_x(0.0, 1.0, 9.0, 1), along_x(0.0, 1.0, 9.0, -1))
+    drawn = tin_edge_segments(fine, candidates, count=400, seed=5)
+    assert len(drawn) == 400
+    pairs = {tuple(np.concatenate([a, b])) for a, b in zip(drawn.start, drawn.end)}
+    assert pairs == {(0.0, 0.0, 1.0, 0.0), (5.0, 3.0, 7.0, 3.0)}
+    assert set(drawn.convexity.tolist()) == {1, -1}
+    assert len(tin_edge_segments(fine, candidates.subset(np.zeros(0, dtype=np.int64)))) == 0
+
+
+def test_sampled_keeps_all_of_few_and_a_subset_of_many():
+    many = join(*[along_x(float(x), x + 1.0, 0.0) for x in range(10)])
+    assert sampled(many, count=20) is many
+    few = sampled(many, count=4, seed=1)
+    assert len(few) == 4 and set(few.start[:, 0].tolist()) <= set(range(10))
+    assert len(set(few.start[:, 0].tolist())) == 4  # without replacement
+
+
+def test_length_near_measures_the_share_of_length_within_the_distance():
+    segment = along_x(0.0, 10.0, 0.0)
+    # pieces of 0.25 m: the 16 over x 0..4 lie exactly 1 m from the reference, the rest farther
+    assert length_near(segment, along_x(0.0, 4.0, 1.0), 1.0) == 0.4
+    assert length_near(segment, along_x(0.0, 4.0, 1.01), 1.0) == 0.0
+    # any direction and convexity counts, and the lengths weigh
+    across = Segments(np.array([[5.0, -3.0]]), np.array([[5.0, 3.0]]), np.array([-1]))
+    assert length_near(join(segment, along_x(0.0, 30.0, 50.0)), across, 1.0) == 0.05  # 2 m of 10 + 30 m
+    assert length_near(segment.subset(np.zeros(0, dtype=np.int64)), segment, 1.0) == 1.0

@@ -143,8 +143,9 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             QgsProcessingParameterString(self.LEVELS, self.tr("Decimation levels after the TIN"), "", optional=True),
             self.tr(
                 "Empty: detection on each tile's TIN only. Otherwise QECD levels as in the decimation algorithm "
-                "(for example '0.2, 0.2, 0.2, 0.2': each 20 % of the previous), and the finest level's edges get "
-                "their persistence across them."
+                "(for example '0.2, 0.2, 0.2, 0.2': each 20 % of the previous). Levels are numbered as in the "
+                "paper's Tab. 3: the TIN is level 0 and each step makes the next level 1…n; the TIN's edges get "
+                "their persistence across them (0 = no match at level 1)."
             ),
         )
         self.add(
@@ -274,8 +275,8 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         target_crs = output_crs(context, source_crs, feedback)
         edges_id, count = self._merge(outputs, context, feedback, outcomes, source_crs, target_crs)
         summary_id = outputs.table(self.SUMMARY, SUMMARY_FIELDS, [self._summary_row(o) for o in outcomes])
-        levels = 1 + (len(parse_levels(params.levels)) if params.levels else 0)
-        LevelStyle.attach(context, edges_id, {n: level_colour(n, levels) for n in range(1, levels + 1)})
+        levels = 1 + (len(parse_levels(params.levels)) if params.levels else 0)  # the TIN is level 0
+        LevelStyle.attach(context, edges_id, {n: level_colour(n + 1, levels) for n in range(levels)})
         return {
             self.EDGES: edges_id,
             self.SUMMARY: summary_id,

@@ -126,7 +126,7 @@ def tiled_levels(out):
 
     arrays = [read_result(path)[1] for path in sorted(glob.glob(os.path.join(out, "*.npz")))]
     levels = []
-    for number in range(1, max(int(a["level"].max()) for a in arrays) + 1):
+    for number in range(max(int(a["level"].max()) for a in arrays) + 1):  # the TIN is level 0
         pick = [(a["start"][a["level"] == number], a["end"][a["level"] == number]) for a in arrays]
         start, end = np.concatenate([p[0] for p in pick]), np.concatenate([p[1] for p in pick])
         levels.append((0.5 * (start[:, :2] + end[:, :2]), np.linalg.norm(end - start, axis=1)))

@@ -82,16 +82,19 @@ def persistence(
     tolerances: Sequence[float],
     max_angle_deg: float = MATCH_ANGLE_DEG,
     min_share: float = MATCH_SHARE,
+    first: int = 1,
 ) -> np.ndarray:
     """The last level up to which each finest-level edge has a match at every level in turn.
 
-    finest: Segments of the finest level's selected edges; coarser: Segments per coarser level;
-    tolerances: per coarser level, the XY match distance. Returns (s,) ints: 1 for edges without a
-    match at level 2, up to len(coarser) + 1 (see matched_share for what a match is).
+    finest: Segments of the finest level's selected edges, the level numbered `first` (edgehierarchy
+    measures from level 1, the first decimation level; tiledworkflow from the TIN, level 0);
+    coarser: Segments per coarser level; tolerances: per coarser level, the XY match distance.
+    Returns (s,) ints: `first` for edges without a match at the next level, up to first + len(coarser)
+    (see matched_share for what a match is).
     """
-    level = np.ones(len(finest), dtype=np.int64)
+    level = np.full(len(finest), first, dtype=np.int64)
     alive = np.arange(len(finest))
-    for number, (coarse, tolerance) in enumerate(zip(coarser, tolerances), start=2):
+    for number, (coarse, tolerance) in enumerate(zip(coarser, tolerances), start=first + 1):
         share = matched_share(finest.subset(alive), coarse, tolerance, max_angle_deg)
         alive = alive[share >= min_share]
         level[alive] = number

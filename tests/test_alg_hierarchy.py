@@ -56,6 +56,9 @@ def read_summary(path):
 
 
 def test_rims_persist_to_the_coarsest_level_and_bumps_do_not(hierarchy, terraces):
+    """Every rim and toe edge persists to the coarsest level; the bumps' edges stop at level 1, but for a
+    few bumps that overlap into larger ones (two at one place, touching pairs), which the coarse levels
+    keep since the outline no longer takes their faces (QecdOptions: 38 of 278 bump edges)."""
     from qgis.core import QgsVectorLayer
 
     result, _ = hierarchy
@@ -73,14 +76,17 @@ def test_rims_persist_to_the_coarsest_level_and_bumps_do_not(hierarchy, terraces
             kinds["bump", feature["persistence"]] += 1
     assert kinds["rim", levels] == len(RIM_LINES) * 80  # every rim and toe segment, at every level
     assert sum(n for (kind, p), n in kinds.items() if kind == "rim" and p != levels) == 0
-    assert kinds["bump", 1] > 100
-    assert sum(n for (kind, p), n in kinds.items() if kind == "bump" and p != 1) == 0
+    bumps = sum(n for (kind, p), n in kinds.items() if kind == "bump")
+    assert kinds["bump", 1] > 0.85 * bumps > 200
     assert result["PERSISTENT_EDGES"] >= kinds["rim", levels]
     # the baseline: random segments like the detected ones rarely persist
     rows = read_summary(result["SUMMARY"])
     assert [float(r["persist_percent"]) for r in rows][0] == float(rows[0]["chance_percent"]) == 100.0
     assert result["CHANCE_PERCENT"] == pytest.approx(float(rows[-1]["chance_percent"]))
     assert 0 < result["CHANCE_PERCENT"] < result["PERSISTENT_PERCENT"] / 5
+    # and the two stricter baselines, per level: random level-1 TIN edges and bent level-1 edges
+    assert rows[0]["ratio_chance"] in ("", None) and float(rows[-1]["ratio_chance"]) > 5
+    assert float(rows[-1]["ratio_tin_edges"]) > 3 and float(rows[-1]["ratio_bent"]) > 1
 
 
 def test_one_level_numbering_in_files_tables_and_layers(hierarchy):

@@ -73,17 +73,17 @@ def test_the_region_layer_reopens_with_every_tiles_edges_and_fields(tiled):
     for feature in layer.getFeatures():
         key = (feature["tile"], feature["level"])
         by_tile_level[key] = by_tile_level.get(key, 0) + 1
-        assert (feature["persistence"] in (1, 2)) == (feature["level"] == 1)  # NULL on the coarser level
-    assert {t: by_tile_level[(t, 1)] for t, _ in by_tile_level} == {r["tile"]: int(r["edges"]) for r in rows}
-    assert sorted(os.listdir(folder / "results" / "meshes"))[:2] == ["tile_0_0-level-1.ply", "tile_0_0-level-2.ply"]
+        assert (feature["persistence"] in (0, 1)) == (feature["level"] == 0)  # NULL on the coarser level
+    assert {t: by_tile_level[(t, 0)] for t, _ in by_tile_level} == {r["tile"]: int(r["edges"]) for r in rows}
+    assert sorted(os.listdir(folder / "results" / "meshes"))[:2] == ["tile_0_0-level-0.ply", "tile_0_0-level-1.ply"]
 
 
-def test_level_one_of_the_region_is_the_single_runs_detection(tiled):
+def test_level_zero_of_the_region_is_the_single_runs_detection(tiled):
     from qgis.core import QgsVectorLayer
 
     result, _, _ = tiled
     layer = QgsVectorLayer(result["EDGES"], "edges", "ogr")
-    layer.setSubsetString('"level" = 1')
+    layer.setSubsetString('"level" = 0')
     keys = []
     for feature in layer.getFeatures():
         line = feature.geometry().constGet()

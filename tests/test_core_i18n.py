@@ -12,7 +12,7 @@ from tests.conftest import ROOT
 from tin_edge_detection.core.cleaning import CleanReport
 from tin_edge_detection.core.decimate import QecdOptions
 from tin_edge_detection.core.errors import MeshError
-from tin_edge_detection.core.hierarchy import Persistence
+from tin_edge_detection.core.hierarchy import BASELINES, Persistence
 from tin_edge_detection.core.i18n import Message
 from tin_edge_detection.core.levels import DecimationStep, parse_levels
 from tin_edge_detection.core.patch_decimate import AUTOMATIC_PATCHES_FACES, choose_method
@@ -30,7 +30,8 @@ def load_translations_script():
 def every_log_line():
     """One of each line the core reports' lines() give, and each reason of choose_method."""
     tin = Tin(np.zeros((3, 3)), np.zeros((1, 3), int), 9, 1, 2, 3, TWO_CORES, 4, 5.0)
-    persistence = Persistence(np.array([1, 2]), np.array([1.0, 0.5, 0.25]), np.array([1.0, 0.1, 0.01]))
+    shares = {name: np.array([1.0, 0.1, 0.01]) for name, _ in BASELINES}
+    persistence = Persistence(np.array([1, 2]), np.array([1.0, 0.5, 0.25]), shares, dict.fromkeys(shares, 100))
     reasons = [
         choose_method(faces, [DecimationStep(faces=10**6)], options, requested, available)[1]
         for faces, requested, options, available in (

@@ -174,11 +174,11 @@ def _with_persistence(measured, params):
         def segments(edges):
             return Segments(edges["start"][:, :2], edges["end"][:, :2], edges["convexity"])
 
-        levels = persistence(segments(finest), [segments(m["edges"]) for m in measured[1:]], tolerances)
-    for number, m in enumerate(measured, 1):
+        levels = persistence(segments(finest), [segments(m["edges"]) for m in measured[1:]], tolerances, first=0)
+    for number, m in enumerate(measured):  # the TIN is level 0, as in the paper's Tab. 3
         count = len(m["edges"]["angle_deg"])
         m["edges"]["level"] = np.full(count, number)
-        m["edges"]["persistence"] = levels if number == 1 else np.full(count, NO_PERSISTENCE)
+        m["edges"]["persistence"] = levels if number == 0 else np.full(count, NO_PERSISTENCE)
     return tolerances
 
 
@@ -193,7 +193,7 @@ def _write_meshes(job, meshes):
     from ..mesh_io import write_ply
 
     names = []
-    for number, (vertices, faces) in enumerate(meshes, 1):
+    for number, (vertices, faces) in enumerate(meshes):
         centroid = vertices[faces].mean(axis=1)
         kept = faces[in_core(centroid[:, :2], job["core"])]
         used, kept = np.unique(kept, return_inverse=True)

@@ -1,8 +1,12 @@
 """core: persistence of edges across levels, and the level colours."""
 
 import numpy as np
+import pytest
 
+from tests import synthetic
+from tests.conftest import shared_sample
 from tin_edge_detection.core.hierarchy import (
+    BASELINES,
     MATCH_ANGLE_DEG,
     MAX_TOLERANCE_SPACINGS,
     chance_segments,
@@ -16,7 +20,10 @@ from tin_edge_detection.core.hierarchy import (
     sampled,
     tin_edge_segments,
 )
+from tin_edge_detection.core.hierarchy_run import HierarchySettings, edge_hierarchy
 from tin_edge_detection.core.segments import Segments
+
+BASELINE_NAMES = [name for name, _ in BASELINES]
 
 
 def test_paper_colours_for_five_levels():
@@ -204,3 +211,63 @@ def test_length_near_measures_the_share_of_length_within_the_distance():
     across = Segments(np.array([[5.0, -3.0]]), np.array([[5.0, 3.0]]), np.array([-1]))
     assert length_near(join(segment, along_x(0.0, 30.0, 50.0)), across, 1.0) == 0.05  # 2 m of 10 + 30 m
     assert length_near(segment.subset(np.zeros(0, dtype=np.int64)), segment, 1.0) == 1.0
+
+
+def test_edge_hierarchy_measures_levels_and_baselines_on_a_known_terrace():
+    """Three risers of 2.5 m over 2 m on a 1 m grid: their rims and toes are the only edges above 15°
+    (51.3°: 6 lines of 80 edges), none lies between 7.5° and 15°, so the bent baseline is empty."""
+    x, y = np.arange(0.0, 121.0), np.arange(0.0, 81.0)
+    xx, _ = np.meshgrid(x, y)
+    mesh = synthetic.grid_mesh(x, y, synthetic.step_profile(xx, synthetic.TERRACE_RISERS))
+    seen = []
+    found = edge_hierarchy([mesh, mesh], 2, HierarchySettings(threshold=15.0), on_level=seen.append)
+    assert [level.number for level in seen] == [1, 2] and [len(level.angle) for level in found.levels] == [480, 480]
+    assert found.persistence.levels.tolist() == [2] * 480 and found.persistent() == 480
+    assert found.persistence.detected.tolist() == [1.0, 1.0]
+    assert found.persistence.drawn == {"chance": 20_000, "tin_edges": 20_000, "bent": 0}
+    assert found.persistence.ratio("bent").tolist() == [0.0, 0.0]
+    level = found.levels[0]
+    assert level.tolerance == found.levels[1].tolerance == 0.5 * level.median_length
+    assert np.allclose(np.degrees(np.arctan(1.25)), level.angle)
+    # random edges of the grid lie on a rim far more often than random segments anywhere
+    assert found.persistence.baselines["tin_edges"][1] > 0 and found.persistence.chance[1] > 0
+    assert str(found.lines()[-1]) == "480 of 480 level-1 edges persist to level 2"
+
+
+def paper_route(xyz):
+    """Levels 1…5 of the default route (ground TIN, hull peeled; the paper's levels; 35°) of points (n, 3)."""
+    from tin_edge_detection.core.cleaning import clean_mesh
+    from tin_edge_detection.core.decimate import decimate_in_worker
+    from tin_edge_detection.core.levels import parse_levels
+    from tin_edge_detection.core.triangulate import triangulate
+    from tin_edge_detection.core.workers.interpreter import find_interpreter
+
+    tin = triangulate(xyz)
+    vertices, faces, _ = clean_mesh(tin.vertices, tin.faces)
+    levels = parse_levels("1000000, 0.2, 0.2, 0.2, 0.2")
+    meshes = decimate_in_worker(find_interpreter(), vertices, faces, levels)
+    return len(faces), meshes, edge_hierarchy(meshes, len(meshes), HierarchySettings(threshold=35.0))
+
+
+@pytest.mark.realdata
+def test_quarry_levels_reach_their_targets_on_structure_stably_and_beat_every_baseline():
+    """Issue #21 on the quarry sample, the default route: every level within 1 % (or 2 faces) of its
+    target, at least 75 % of the selected length within 3 m of a level-1 edge at every level of 500 faces
+    or more, at least 80 % of each level's length within its tolerance of the run without ±1 cm of z
+    jitter, and at level 5 detected ÷ uniform chance, random TIN edges, bent edges ≥ 10, 5, 3."""
+    from tin_edge_detection.core.levels import expected_faces, parse_levels
+    from tin_edge_detection.core.pointcloud import read_class_points
+
+    xyz = read_class_points(shared_sample("isprs_samp53_quarry_utm32.laz")).xyz
+    input_faces, meshes, found = paper_route(xyz)
+    targets = expected_faces(parse_levels("1000000, 0.2, 0.2, 0.2, 0.2"), input_faces)
+    assert all(abs(len(f) - t) <= max(0.01 * t, 2) for (_, f), t in zip(meshes, targets))
+    finest = found.levels[0].segments()
+    for level in found.levels:
+        if level.faces >= 500:
+            assert length_near(level.segments(), finest, 3.0) >= 0.75, level.number
+    assert [found.persistence.ratio(name)[-1] >= goal for name, goal in zip(BASELINE_NAMES, (10, 5, 3))] == [True] * 3
+    shaken = xyz + np.column_stack([np.zeros((len(xyz), 2)), np.random.default_rng(0).uniform(-0.01, 0.01, len(xyz))])
+    _, _, jittered = paper_route(shaken)
+    for level, moved in zip(found.levels, jittered.levels):
+        assert length_near(moved.segments(), level.segments(), level.tolerance) >= 0.8, level.number

@@ -10,9 +10,10 @@ import numpy as np
 
 from .dihedral import edge_keys
 from .errors import CancelCheck, Progress, check_canceled
-from .segments import Segments, piece_centres, pieces_of
+from .geometry import CACHE_BLOCK, blocks
+from .segments import Segments, piece_centres, pieces_of, point_segment_distance
 
-SAMPLES_PER_SPACING = 4  # outline sample points per median boundary edge of the finer outline
+SAMPLES_PER_SPACING = 16  # outline sample points per median boundary edge of the original's outline
 
 
 def outline(vertices: np.ndarray, faces: np.ndarray) -> Segments:
@@ -29,22 +30,38 @@ def outline(vertices: np.ndarray, faces: np.ndarray) -> Segments:
 
 
 def _samples(segments: Segments, step: float) -> np.ndarray:
-    """(p, 2) the segments' end points and the centres of pieces at most `step` long."""
+    """(p, 2) the segments' end points and the centres of pieces at most `step` long: no point of a segment
+    lies farther than step / 4 from one of them."""
     centres, _ = piece_centres(segments, pieces_of(segments, step))
     return np.concatenate([segments.start, segments.end, centres])
 
 
-def outline_deviation(original: Segments, level: Segments) -> float:
-    """The plan Hausdorff distance between two outlines (Segments), sampled at a quarter of the
-    original's median boundary edge: exact to within an eighth of it. 0 when either has no outline
-    (a closed mesh)."""
+def _farthest(points: np.ndarray, segments: Segments, step: float) -> float:
+    """The largest distance from the points (p, 2) to the nearest segment, exact: the distance to the
+    segments' samples (at most step / 4 too long) picks the few points that may be the farthest, and
+    their distance to every segment decides."""
     from scipy.spatial import cKDTree
 
+    rough = cKDTree(_samples(segments, step)).query(points)[0]
+    suspects = points[rough >= rough.max() - step / 4]
+    best = np.full(len(suspects), np.inf)
+    for block in blocks(len(segments), max(1, CACHE_BLOCK // max(len(suspects), 1))):
+        start, end = segments.start[block], segments.end[block]
+        pairs = np.repeat(suspects, len(start), axis=0)
+        gap = point_segment_distance(pairs, np.tile(start, (len(suspects), 1)), np.tile(end, (len(suspects), 1)))
+        best = np.minimum(best, gap.reshape(len(suspects), -1).min(axis=1))
+    return float(best.max())
+
+
+def outline_deviation(original: Segments, level: Segments) -> float:
+    """The plan Hausdorff distance between two outlines (Segments): each outline sampled at a sixteenth
+    of the original's median boundary edge, its farthest sample's distance to the other outline exact;
+    so it is short of the true distance by at most a 64th of that edge. 0 when either has no outline
+    (a closed mesh)."""
     if len(original) == 0 or len(level) == 0:
         return 0.0
     step = float(np.median(original.lengths())) / SAMPLES_PER_SPACING
-    a, b = _samples(original, step), _samples(level, step)
-    return float(max(cKDTree(b).query(a)[0].max(), cKDTree(a).query(b)[0].max()))
+    return max(_farthest(_samples(original, step), level, step), _farthest(_samples(level, step), original, step))
 
 
 def outline_figures(

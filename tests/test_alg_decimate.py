@@ -61,6 +61,17 @@ def run(params, **kwargs):
     return processing.run("tinedges:decimatemesh", params, **kwargs)
 
 
+def geos_outline(vertices, faces):
+    """(boundary edges (b, 2), their plan QgsGeometry as one multi-line), found without the plugin's code."""
+    from qgis.core import QgsGeometry, QgsPointXY
+
+    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    unique, counts = np.unique(edges, axis=0, return_counts=True)
+    boundary = unique[counts == 1]
+    lines = [[QgsPointXY(*vertices[a, :2]), QgsPointXY(*vertices[b, :2])] for a, b in boundary]
+    return boundary, QgsGeometry.fromMultiPolylineXY(lines)
+
+
 def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, tmp_path):
     from qgis.core import (
         QgsCoordinateReferenceSystem,
@@ -118,15 +129,23 @@ def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, 
         "faces",
         "removed_faces",
         "folded_faces",
+        "boundary_edges",
+        "outline_deviation",
     ]
-    rows = [[int(a), b, c or "", *map(int, rest)] for a, b, c, *rest in table_rows(table)]
+    rows = [[int(a), b, c or "", *map(int, rest[:-1]), float(rest[-1])] for a, b, c, *rest in table_rows(table)]
+    # the outline columns against GEOS's densified Hausdorff distance of the boundary edges
+    outlines = [geos_outline(v, f) for v, f in [(vertices, faces)] + direct]
+    assert [row[7] for row in rows] == [len(edges) for edges, _ in outlines]
+    assert rows[0][8] == 0.0
+    for row, (_, geometry) in zip(rows[1:], outlines[1:]):
+        assert row[8] == pytest.approx(outlines[0][1].hausdorffDistanceDensify(geometry, 0.02), abs=0.05)
     # the krovak terrain's levels hold no flap, and nothing folds on the original
     assert [row[:5] for row in rows] == [
         [0, "original", "", len(vertices), len(faces)],
         [1, "0.2", "MeshLab QECD", *counts[0]],
         [2, "0.2", "MeshLab QECD", *counts[1]],
     ]
-    assert rows[0][5:] == [0, 0]
+    assert rows[0][5:7] == [0, 0]
     facing_down = [int((np.cross(v[f[:, 1]] - v[f[:, 0]], v[f[:, 2]] - v[f[:, 0]])[:, 2] < 0).sum()) for v, f in direct]
     assert [row[6] for row in rows[1:]] == facing_down
 
@@ -236,7 +255,7 @@ def test_qgis_process_runs_headless(krovak_ply, tmp_path):
     assert all(os.path.isfile(p) for p in results["LEVEL_FILES"])
     assert (
         table.read_text().splitlines()[0].replace('"', "")
-        == "level,step,decimation,vertices,faces,removed_faces,folded_faces"
+        == "level,step,decimation,vertices,faces,removed_faces,folded_faces,boundary_edges,outline_deviation"
     )
 
 

@@ -272,7 +272,7 @@ def test_outline_is_the_edges_on_one_face_and_its_deviation_a_plan_hausdorff_dis
     # the corner (10, 10) cut off along the diagonal of the other three: it lies 5 sqrt(2) from that line
     cut = outline(vertices, np.array([[0, 1, 3]]))
     assert len(cut) == 3
-    assert outline_deviation(square, cut) == pytest.approx(5 * np.sqrt(2), abs=10 / 4 / 8 + 1e-9)
+    assert outline_deviation(square, cut) == pytest.approx(5 * np.sqrt(2), abs=1e-12)  # the corner is a sample
     assert outline_deviation(square, square) == 0.0
 
 

@@ -51,7 +51,7 @@ SUMMARY_FIELDS = (
     ("folded_faces", QMetaType.Type.LongLong),
     ("persist_percent", QMetaType.Type.Double),
     ("chance_percent", QMetaType.Type.Double),
-    *((f"ratio_{name}", QMetaType.Type.Double) for name, _ in BASELINES),
+    *((f"ratio_{name}", QMetaType.Type.Double) for name in BASELINES),
 )
 
 
@@ -382,7 +382,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     @staticmethod
     def _summary_rows(found):
         shares = found.persistence
-        ratios = [shares.ratio(name) for name, _ in BASELINES]
+        ratios = [shares.ratio(name) for name in BASELINES]
         return [
             [
                 level.number,

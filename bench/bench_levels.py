@@ -123,13 +123,13 @@ def sample(name):
         "on outline %",
         "jitter-stable %",
         "persist %",
-        *(f"÷ {key}" for key, _ in BASELINES),
+        *(f"÷ {key}" for key in BASELINES),
     )
     failures = []
     for k, ((v, f), level, target, steady) in enumerate(zip(meshes, result.levels, targets(len(faces)), stable), 1):
         deviation = outline_deviation(original, outline(v, f))
         near = length_near(level.segments(), finest, STRUCTURE_DISTANCE)
-        ratios = [result.persistence.ratio(key)[k - 1] for key, _ in BASELINES]
+        ratios = [result.persistence.ratio(key)[k - 1] for key in BASELINES]
         row(
             f"{k}: {len(f):,} / {target:,}",
             f"{len(outline(v, f)):,}",

@@ -6,7 +6,7 @@ from typing import Dict, List, Optional, Sequence
 import numpy as np
 
 from .errors import CancelCheck, Progress, check_canceled
-from .i18n import Message, tr_noop
+from .i18n import Message
 from .segments import Segments, near_pairs, piece_centres, pieces_of
 
 # The paper's colours (level 2 yellow, 3 orange, 4 red, 5 burgundy), with finer levels light:
@@ -173,13 +173,10 @@ def persisting_share(levels: np.ndarray, count: int) -> np.ndarray:
     return np.array([(levels >= k).mean() for k in range(1, count + 1)])
 
 
-# The baselines persistence is measured against, weakest first: what the same rule gives to
-# segments that are not detected edges (name, what it is in the log and the summary's field).
-BASELINES = (
-    ("chance", tr_noop("uniform chance")),
-    ("tin_edges", tr_noop("random level-1 TIN edges")),
-    ("bent", tr_noop("level-1 edges bent between half the threshold and the threshold")),
-)
+# The baselines persistence is measured against, weakest first: what the same rule gives to segments
+# that are not detected edges. uniform chance (chance_segments), random level-1 TIN edges
+# (tin_edge_segments), level-1 edges bent between half the threshold and the threshold.
+BASELINES = ("chance", "tin_edges", "bent")
 
 
 @dataclass(frozen=True)
@@ -204,7 +201,7 @@ class Persistence:
         return self.detected / np.maximum(self.baselines[name], 1.0 / drawn)
 
     def lines(self) -> List[Message]:
-        ratios = [self.ratio(name) for name, _ in BASELINES]
+        ratios = [self.ratio(name) for name in BASELINES]
         return [
             Message(
                 "level {}: {:.1f} % of detected edges persist, {:.2f} % expected by chance; detected ÷ uniform "
@@ -231,7 +228,7 @@ def edge_persistence(
     report = progress or (lambda fraction: None)
     found = persistence(levels[0], levels[1:], tolerances[1:])
     shares = {}
-    for done, (name, _) in enumerate(BASELINES, 1):
+    for done, name in enumerate(BASELINES, 1):
         report(done / (len(BASELINES) + 1))
         check_canceled(is_canceled)
         shares[name] = persisting_share(persistence(baselines[name], levels[1:], tolerances[1:]), len(levels))
@@ -239,5 +236,5 @@ def edge_persistence(
         found,
         persisting_share(found, len(levels)),
         shares,
-        {name: len(baselines[name]) for name, _ in BASELINES},
+        {name: len(baselines[name]) for name in BASELINES},
     )

@@ -324,8 +324,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Keep the vertices on the mesh's outer and hole boundaries, so the footprint of the TIN does not shrink (on in the paper).</source>
-      <translation>Ponechá vrcholy na vonkajšom okraji siete a na okrajoch otvorov, aby sa pôdorys TIN nezmenšil (v článku zapnuté).</translation>
+      <source>Lock the vertices on the mesh's outer and hole boundaries, so the outline stays exactly the TIN's. Its cost at coarse levels: a level cannot have fewer faces than the outline has vertices, so on a TIN of a few hundred thousand faces or less the last levels of the paper's sequence stop far above their targets, in fans of long triangles from the outline whose steep-looking edges run across flat ground. Off (the default), the outline simplifies under the boundary preserving weight, as the outline of the paper's Tab. 3 did, and the level table gives how far it strays from the TIN's (outline_deviation).</source>
+      <translation>Uzamkne vrcholy na vonkajšom okraji siete a na okrajoch otvorov, takže obrys zostane presne obrysom TIN. Cena na hrubých úrovniach: úroveň nemôže mať menej trojuholníkov, než má obrys vrcholov, takže na TIN s niekoľkými stovkami tisíc trojuholníkov alebo menej sa posledné úrovne postupnosti z článku zastavia vysoko nad svojimi cieľmi, vo vejároch dlhých trojuholníkov z obrysu, ktorých strmo vyzerajúce hrany vedú cez rovný terén. Vypnuté (predvolené): obrys sa zjednodušuje podľa váhy zachovania okraja, ako obrys v Tab. 3 článku, a tabuľka úrovní uvádza, ako ďaleko sa odchýli od obrysu TIN (outline_deviation).</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -344,8 +344,13 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>A table without geometry, one row for the original (level 0) and one per level (the paper's Tab. 3): level, step as given, vertices and faces as written, the faces removed after MeshLab (both sides of back-to-back flaps its collapses leave, and duplicates; on the original: the cleaning on reading) and the folded faces (facing down against the rest: the surface folded over itself).</source>
-      <translation>Tabuľka bez geometrie, jeden riadok pre pôvodnú sieť (úroveň 0) a jeden na každú úroveň (Tab. 3 v článku): úroveň, krok v zadanom tvare, vrcholy a trojuholníky v zapísanom stave, trojuholníky odstránené po spracovaní v MeshLab (obe strany dvojíc trojuholníkov priliehajúcich rubom k sebe, ktoré po sebe jeho kolapsy hrán zanechávajú, a duplicity; pri pôvodnej sieti: čistenie pri načítaní) a preložené trojuholníky (otočené lícom nadol oproti zvyšku: povrch preložený sám cez seba).</translation>
+      <source>Level table</source>
+      <translation>Tabuľka úrovní</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>A table without geometry, one row for the original (level 0) and one per level (the paper's Tab. 3): level, step as given, vertices and faces as written, the faces removed after MeshLab (both sides of back-to-back flaps its collapses leave, and duplicates; on the original: the cleaning on reading), the folded faces (facing down against the rest: the surface folded over itself), the boundary edges and the outline deviation: the largest distance in plan between the level's outline and the original's (Hausdorff, in map units).</source>
+      <translation>Tabuľka bez geometrie, jeden riadok pre pôvodnú sieť (úroveň 0) a jeden na každú úroveň (Tab. 3 v článku): úroveň, krok v zadanom tvare, vrcholy a trojuholníky v zapísanom stave, trojuholníky odstránené po spracovaní v MeshLab (obe strany dvojíc trojuholníkov priliehajúcich rubom k sebe, ktoré po sebe jeho kolapsy hrán zanechávajú, a duplicity; pri pôvodnej sieti: čistenie pri načítaní), preložené trojuholníky (otočené lícom nadol oproti zvyšku: povrch preložený sám cez seba), okrajové hrany a odchýlka obrysu: najväčšia vzdialenosť v pôdoryse medzi obrysom úrovne a obrysom pôvodnej siete (Hausdorffova, v mapových jednotkách).</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -384,8 +389,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>The importance of the boundary: 1 is the same as the rest of the mesh, more keeps more boundary vertices. MeshLab's default: 1.</source>
-      <translation>Dôležitosť okraja: 1 znamená rovnakú ako zvyšok siete, vyššia hodnota zachová viac okrajových vrcholov. Predvolené v MeshLab: 1.</translation>
+      <source>With Preserve boundary off, the importance of the outline: 1 is the same as the rest of the mesh, more keeps the outline nearer the TIN's. 100 here: on the quarry sample level 5 of the paper's sequence keeps its outline within 12 m of the TIN's, against 222 m at 1. MeshLab's default: 1.</source>
+      <translation>Pri vypnutom zachovaní okraja dôležitosť obrysu: 1 znamená rovnakú ako zvyšok siete, vyššia hodnota drží obrys bližšie k obrysu TIN. Tu 100: na vzorke lomu drží úroveň 5 postupnosti z článku svoj obrys do 12 m od obrysu TIN, oproti 222 m pri hodnote 1. Predvolené v MeshLab: 1.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -489,8 +494,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may collapse (the preserved boundary or topology keeps the rest).</source>
-      <translation>Úroveň {} sa zastavila na {:,} trojuholníkoch, nad svojím cieľom {:,}: nezostala žiadna hrana, ktorú by bolo možné zlúčiť (zvyšok drží zachovaný okraj alebo topológia).</translation>
+      <source>Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may collapse (the preserved boundary or topology keeps the rest; with Preserve boundary on, a level keeps at least the outline's vertices).</source>
+      <translation>Úroveň {} sa zastavila na {:,} trojuholníkoch, nad svojím cieľom {:,}: nezostala žiadna hrana, ktorú by bolo možné zlúčiť (zvyšok drží zachovaný okraj alebo topológia; pri zapnutom zachovaní okraja si úroveň ponechá aspoň vrcholy obrysu).</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -700,8 +705,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>The paper's central idea as one run: decimate a TIN into levels of detail (MeshLab's QECD), detect the edges at every level and find which of them survive. Terrace rims and quarry walls stay prominent up to the coarsest level, while minor breaks vanish after the first.&lt;br&gt;&lt;br&gt;Levels are numbered as in the paper's Tab. 3: the original, then levels 1…n, one per step of the sequence, in the file names, the tables, the layers and the log alike. Each edge of level 1 gets a persistence: the last level k up to which it has a match at every level 2…k in turn, a match being an edge of the same convexity, running within {:g}° of its direction, within the tolerance of at least {:g} % of its length (1 = no match at level 2). The summary gives, per level, the share of level-1 edges that persist that far and the share that random segments of the same lengths and directions, placed uniformly inside the TIN, reach by the same rule: the persistence expected by chance. All levels' edges go into one layer with a level field, coloured as in the paper (level 2 yellow, 3 orange, 4 red, 5 burgundy, level 1 light), and drawn in the 3D view as lines slightly above the surface. The summary table joins the paper's Tab. 3 and Tab. 5; the report shows the angle histograms of every level.&lt;br&gt;&lt;br&gt;Give a mesh, or a point cloud: its ground points are then triangulated first with the triangulation algorithm's defaults.</source>
-      <translation>Ústredná myšlienka článku v jednom behu: decimovať TIN na úrovne podrobnosti (QECD v MeshLab), detegovať hrany na každej úrovni a zistiť, ktoré z nich pretrvajú. Okraje terás a steny lomu zostávajú výrazné až po najhrubšiu úroveň, kým menšie lomy terénu po prvej zmiznú.&lt;br&gt;&lt;br&gt;Úrovne sú číslované ako v Tab. 3 článku: pôvodná sieť, potom úrovne 1…n, jedna na každý krok postupnosti, rovnako v názvoch súborov, tabuľkách, vrstvách aj v protokole. Každá hrana úrovne 1 dostane perzistenciu: poslednú úroveň k, po ktorú má zhodu postupne na každej úrovni 2…k, pričom zhodou je hrana rovnakej konvexnosti so smerom odchýleným najviac o {:g}° a ležiaca v tolerancii aspoň na {:g} % svojej dĺžky (1 = žiadna zhoda na úrovni 2). Súhrn uvádza pre každú úroveň podiel hrán úrovne 1, ktoré pretrvajú až po ňu, a podiel, ktorý podľa rovnakého pravidla dosiahnu náhodné úsečky rovnakých dĺžok a smerov rovnomerne rozmiestnené vnútri TIN: perzistenciu očakávanú náhodou. Hrany všetkých úrovní idú do jednej vrstvy s poľom úrovne, zafarbené ako v článku (úroveň 2 žltá, 3 oranžová, 4 červená, 5 bordová, úroveň 1 svetlá), a v 3D zobrazení sa vykreslia ako línie mierne nad povrchom. Súhrnná tabuľka spája Tab. 3 a Tab. 5 článku; správa zobrazuje histogramy uhlov každej úrovne.&lt;br&gt;&lt;br&gt;Zadajte sieť alebo mračno bodov: jeho body terénu sa potom najprv striangulujú s predvolenými nastaveniami algoritmu triangulácie.</translation>
+      <source>The paper's central idea as one run: decimate a TIN into levels of detail (MeshLab's QECD), detect the edges at every level and find which of them survive. Terrace rims and quarry walls stay prominent up to the coarsest level, while minor breaks vanish after the first.&lt;br&gt;&lt;br&gt;Levels are numbered as in the paper's Tab. 3: the TIN is level 0, each step of the sequence makes the next level 1…n, in the file names, the tables, the layers and the log alike. Each edge of level 1 gets a persistence: the last level k up to which it has a match at every level 2…k in turn, a match being an edge of the same convexity, running within {:g}° of its direction, within the level's tolerance of at least {:g} % of its length (1 = no match at level 2). The summary gives, per level, the share of level-1 edges that persist that far, and that share divided by the share of three baselines that reach the level by the same rule: random segments of the same lengths and directions placed uniformly inside the TIN (chance), random edges of level 1's TIN, and level 1's edges bent between half the threshold and the threshold. All levels' edges go into one layer with a level field, coloured as in the paper (level 2 yellow, 3 orange, 4 red, 5 burgundy, level 1 light), and drawn in the 3D view as lines slightly above the surface. The summary table joins the paper's Tab. 3 and Tab. 5; the report shows the angle histograms of every level.&lt;br&gt;&lt;br&gt;Give a mesh, or a point cloud: its ground points are then triangulated first with the triangulation algorithm's defaults.</source>
+      <translation>Ústredná myšlienka článku v jednom behu: decimovať TIN na úrovne podrobnosti (QECD v MeshLab), detegovať hrany na každej úrovni a zistiť, ktoré z nich pretrvajú. Okraje terás a steny lomu zostávajú výrazné až po najhrubšiu úroveň, kým menšie lomy terénu po prvej zmiznú.&lt;br&gt;&lt;br&gt;Úrovne sú číslované ako v Tab. 3 článku: TIN je úroveň 0, každý krok postupnosti vytvorí ďalšiu úroveň 1…n, rovnako v názvoch súborov, tabuľkách, vrstvách aj v protokole. Každá hrana úrovne 1 dostane perzistenciu: poslednú úroveň k, po ktorú má zhodu postupne na každej úrovni 2…k, pričom zhodou je hrana rovnakej konvexnosti so smerom odchýleným najviac o {:g}° a ležiaca v tolerancii úrovne aspoň na {:g} % svojej dĺžky (1 = žiadna zhoda na úrovni 2). Súhrn uvádza pre každú úroveň podiel hrán úrovne 1, ktoré pretrvajú až po ňu, a tento podiel vydelený podielom troch porovnávacích základov, ktoré úroveň dosiahnu podľa rovnakého pravidla: náhodných úsečiek rovnakých dĺžok a smerov rovnomerne rozmiestnených vnútri TIN (náhoda), náhodných hrán TIN úrovne 1 a hrán úrovne 1 zalomených medzi polovicou prahovej hodnoty a prahovou hodnotou. Hrany všetkých úrovní idú do jednej vrstvy s poľom úrovne, zafarbené ako v článku (úroveň 2 žltá, 3 oranžová, 4 červená, 5 bordová, úroveň 1 svetlá), a v 3D zobrazení sa vykreslia ako línie mierne nad povrchom. Súhrnná tabuľka spája Tab. 3 a Tab. 5 článku; správa zobrazuje histogramy uhlov každej úrovne.&lt;br&gt;&lt;br&gt;Zadajte sieť alebo mračno bodov: jeho body terénu sa potom najprv striangulujú s predvolenými nastaveniami algoritmu triangulácie.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -715,8 +720,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of the previous level; each step makes one level. A first target at or above the input's size leaves the input as it is: level 1 is then the input. The default is the paper's sequence.</source>
-      <translation>Ako v algoritme decimácie: celé číslo je cieľový počet trojuholníkov, číslo menšie ako 1 podiel predchádzajúcej úrovne; každý krok vytvorí jednu úroveň. Prvý cieľ rovný veľkosti vstupu alebo väčší ponechá vstup bez zmeny: úrovňou 1 je potom vstup. Predvolená je postupnosť z článku.</translation>
+      <source>As in the decimation algorithm: a whole number is a target face count, a number below 1 a share of the previous level; each step makes one level, level 1 from the TIN (level 0). A first target at or above the input's size leaves the input as it is: level 1 is then the input. The default is the paper's sequence, made for TINs of millions of faces; on a smaller TIN give a sequence whose last level keeps a few hundred faces or more, since levels of a hundred faces hold only a few edges.</source>
+      <translation>Ako v algoritme decimácie: celé číslo je cieľový počet trojuholníkov, číslo menšie ako 1 podiel predchádzajúcej úrovne; každý krok vytvorí jednu úroveň, úroveň 1 z TIN (úroveň 0). Prvý cieľ rovný veľkosti vstupu alebo väčší ponechá vstup bez zmeny: úrovňou 1 je potom vstup. Predvolená je postupnosť z článku, určená pre TIN s miliónmi trojuholníkov; pre menší TIN zadajte postupnosť, ktorej posledná úroveň ponechá aspoň niekoľko stoviek trojuholníkov, lebo úrovne so stovkou trojuholníkov majú len zopár hrán.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -760,8 +765,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>How far (in plan) an edge of a coarser level may lie from a finest-level edge and still count as the same edge. 0: half the edge length expected at that level (the finest level's median edge length times the square root of the face ratio), since a coarse edge stands for a strip of fine triangles about one coarse edge wide.</source>
-      <translation>Ako ďaleko (v pôdoryse) môže hrana hrubšej úrovne ležať od hrany najjemnejšej úrovne, aby sa ešte považovala za tú istú hranu. 0: polovica očakávanej dĺžky hrany na danej úrovni (medián dĺžky hrán najjemnejšej úrovne krát odmocnina z pomeru počtov trojuholníkov), keďže hrubá hrana zastupuje pás jemných trojuholníkov široký asi jednu hrubú hranu.</translation>
+      <source>How far (in plan) an edge of a coarser level may lie from a level-1 edge and still count as the same edge. 0: half the edge length expected at that level (level 1's median edge length times the square root of the face ratio), since a coarse edge stands for a strip of fine triangles about one coarse edge wide, but at most {:g} times level 1's median edge length: a coarse edge on real structure runs within a few fine spacings of it, and a wider tolerance lets random segments match. The summary gives each level's tolerance.</source>
+      <translation>Ako ďaleko (v pôdoryse) môže hrana hrubšej úrovne ležať od hrany úrovne 1, aby sa ešte považovala za tú istú hranu. 0: polovica očakávanej dĺžky hrany na danej úrovni (medián dĺžky hrán úrovne 1 krát odmocnina z pomeru počtov trojuholníkov), keďže hrubá hrana zastupuje pás jemných trojuholníkov široký asi jednu hrubú hranu, najviac však {:g}-násobok mediánu dĺžky hrán úrovne 1: hrubá hrana na skutočnej štruktúre vedie v rámci niekoľkých jemných rozostupov od nej a širšia tolerancia by dovolila zhodu náhodným úsečkám. Súhrn uvádza toleranciu každej úrovne.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -785,13 +790,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Level summary</source>
-      <translation>Súhrn úrovní</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>One row per level (1…n): faces, vertices, interior edges, threshold, edges above it and their percent, the match tolerance (the paper's Tab. 3 and 5), the folded faces (facing down: where the decimation folded the surface over itself), the percent of level-1 edges that persist to the level and the percent expected by chance.</source>
-      <translation>Jeden riadok na úroveň (1…n): trojuholníky, vrcholy, vnútorné hrany, prahová hodnota, hrany nad ňou a ich percento, tolerancia zhody (Tab. 3 a 5 v článku), preložené trojuholníky (otočené lícom nadol: kde decimácia preložila povrch sám cez seba), percento hrán úrovne 1, ktoré pretrvajú po danú úroveň, a percento očakávané náhodou.</translation>
+      <source>One row per level (1…n): faces, vertices, interior edges, threshold, edges above it and their percent, the match tolerance (the paper's Tab. 3 and 5), the folded faces (facing down: where the decimation folded the surface over itself), the percent of level-1 edges that persist to the level, the percent expected by chance, and detected ÷ each baseline: ratio_chance (uniform chance), ratio_tin_edges (random level-1 TIN edges), ratio_bent (level-1 edges bent between half the threshold and the threshold). A baseline of which none persists counts as one persisting, so its ratio is a lower bound.</source>
+      <translation>Jeden riadok na úroveň (1…n): trojuholníky, vrcholy, vnútorné hrany, prahová hodnota, hrany nad ňou a ich percento, tolerancia zhody (Tab. 3 a 5 v článku), preložené trojuholníky (otočené lícom nadol: kde decimácia preložila povrch sám cez seba), percento hrán úrovne 1, ktoré pretrvajú po danú úroveň, percento očakávané náhodou a pomer detegovaných k jednotlivým porovnávacím základom: ratio_chance (rovnomerná náhoda), ratio_tin_edges (náhodné hrany TIN úrovne 1), ratio_bent (hrany úrovne 1 zalomené medzi polovicou prahovej hodnoty a prahovou hodnotou). Základ, z ktorého nepretrvá nič, sa počíta ako jeden pretrvávajúci, takže jeho pomer je dolnou hranicou.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -820,6 +820,12 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
+      <location filename="../core/hierarchy_run.py" />
+      <source>Level {}</source>
+      <translation>Úroveň {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
       <source>Level {}: {:,} faces, {:,} of {:,} interior edges above {:.2f}°</source>
       <translation>Úroveň {}: {:,} trojuholníkov, {:,} z {:,} vnútorných hrán nad {:.2f}°</translation>
     </message>
@@ -832,16 +838,6 @@
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Level 1 is the input ({:,} faces): the first target of {:,} faces is not below it</source>
       <translation>Úrovňou 1 je vstup ({:,} trojuholníkov): prvý cieľ {:,} trojuholníkov nie je menší</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Level {}</source>
-      <translation>Úroveň {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>{:,} of {:,} level-1 edges persist to level {}</source>
-      <translation>{:,} z {:,} hrán úrovne 1 pretrvá po úroveň {}</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -1266,8 +1262,8 @@
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
-      <source>Empty: detection on each tile's TIN only. Otherwise QECD levels as in the decimation algorithm (for example '0.2, 0.2, 0.2, 0.2': each 20 % of the previous), and the finest level's edges get their persistence across them.</source>
-      <translation>Prázdne: detekcia len na TIN každej dlaždice. Inak úrovne QECD ako v algoritme decimácie (napríklad '0.2, 0.2, 0.2, 0.2': každá 20 % predchádzajúcej) a hrany najjemnejšej úrovne dostanú svoju perzistenciu naprieč nimi.</translation>
+      <source>Empty: detection on each tile's TIN only. Otherwise QECD levels as in the decimation algorithm (for example '0.2, 0.2, 0.2, 0.2': each 20 % of the previous). Levels are numbered as in the paper's Tab. 3: the TIN is level 0 and each step makes the next level 1…n; the TIN's edges get their persistence across them (0 = no match at level 1).</source>
+      <translation>Prázdne: detekcia len na TIN každej dlaždice. Inak úrovne QECD ako v algoritme decimácie (napríklad '0.2, 0.2, 0.2, 0.2': každá 20 % predchádzajúcej). Úrovne sú číslované ako v Tab. 3 článku: TIN je úroveň 0 a každý krok vytvorí ďalšiu úroveň 1…n; hrany TIN dostanú svoju perzistenciu naprieč nimi (0 = žiadna zhoda na úrovni 1).</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
@@ -1678,8 +1674,18 @@
     </message>
     <message>
       <location filename="../core/hierarchy.py" />
-      <source>level {}: {:.1f} % of detected edges persist, {:.1f} % expected by chance</source>
-      <translation>úroveň {}: pretrvá {:.1f} % detegovaných hrán, náhodou by sa očakávalo {:.1f} %</translation>
+      <source>level {}: {:.1f} % of detected edges persist, {:.2f} % expected by chance; detected ÷ uniform chance {:.1f}, ÷ random level-1 TIN edges {:.1f}, ÷ level-1 edges bent between half the threshold and the threshold {:.1f}</source>
+      <translation>úroveň {}: pretrvá {:.1f} % detegovaných hrán, náhodou by sa očakávalo {:.2f} %; detegované ÷ rovnomerná náhoda {:.1f}, ÷ náhodné hrany TIN úrovne 1 {:.1f}, ÷ hrany úrovne 1 zalomené medzi polovicou prahovej hodnoty a prahovou hodnotou {:.1f}</translation>
+    </message>
+    <message>
+      <location filename="../core/hierarchy_run.py" />
+      <source>level {}: match tolerance {:.2f} (map units)</source>
+      <translation>úroveň {}: tolerancia zhody {:.2f} (mapové jednotky)</translation>
+    </message>
+    <message>
+      <location filename="../core/hierarchy_run.py" />
+      <source>{:,} of {:,} level-1 edges persist to level {}</source>
+      <translation>{:,} z {:,} hrán úrovne 1 pretrvá po úroveň {}</translation>
     </message>
     <message>
       <location filename="../core/histogram.py" />
@@ -2323,6 +2329,11 @@
     </message>
     <message>
       <location filename="../core/report.py" />
+      <source>Histograms</source>
+      <translation>Histogramy</translation>
+    </message>
+    <message>
+      <location filename="../core/report.py" />
       <source>The cumulative distributions of all levels, with the threshold dashed black.</source>
       <translation>Kumulatívne distribučné funkcie všetkých úrovní s prahovou hodnotou ako čiernou prerušovanou čiarou.</translation>
     </message>
@@ -2464,8 +2475,8 @@
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
-      <source>The paper's workflow in one model: triangulate the ground points of a point cloud, decimate the TIN into levels (QECD), detect the edges of the last level and draw the angle histograms of every level. Open it in the graphical modeler to adapt it.</source>
-      <translation>Postup z článku v jednom modeli: striangulovať body terénu z mračna bodov, decimovať TIN na úrovne (QECD), detegovať hrany poslednej úrovne a vykresliť histogramy uhlov každej úrovne. Ak ho chcete prispôsobiť, otvorte ho v grafickom modelári.</translation>
+      <source>The paper's workflow in one model: triangulate the ground points of a point cloud, then the edge hierarchy: decimate the TIN into levels (QECD), detect the edges of every level, give each level-1 edge its persistence across the levels and draw the angle histograms of every level. The Edges output holds the edges of all levels with a level field (the TIN is level 0, each step makes the next level) and, on level 1, the persistence. The paper's sequence '1000000, 0.2, 0.2, 0.2, 0.2' fits a TIN of millions of faces; a sample of a few hundred thousand points gives levels 4 and 5 of a few hundred and about a hundred faces, which hold only a few edges: shorten the sequence (for example '1000000, 0.2, 0.2, 0.2') so that the last level keeps several hundred faces. Open it in the graphical modeler to adapt it.</source>
+      <translation>Postup z článku v jednom modeli: striangulovať body terénu z mračna bodov, potom hierarchia hrán: decimovať TIN na úrovne (QECD), detegovať hrany každej úrovne, dať každej hrane úrovne 1 jej perzistenciu naprieč úrovňami a vykresliť histogramy uhlov každej úrovne. Výstup Hrany obsahuje hrany všetkých úrovní s poľom úrovne (TIN je úroveň 0, každý krok vytvorí ďalšiu úroveň) a na úrovni 1 perzistenciu. Postupnosť z článku '1000000, 0.2, 0.2, 0.2, 0.2' zodpovedá TIN s miliónmi trojuholníkov; vzorka s niekoľkými stovkami tisíc bodov dá úrovne 4 a 5 s niekoľkými stovkami a asi stovkou trojuholníkov, ktoré majú len zopár hrán: skráťte postupnosť (napríklad '1000000, 0.2, 0.2, 0.2'), aby posledná úroveň ponechala niekoľko stoviek trojuholníkov. Ak ho chcete prispôsobiť, otvorte ho v grafickom modelári.</translation>
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
@@ -2491,8 +2502,8 @@
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
-      <source>Decimation levels: target face counts, or shares (below 1) of the previous level.</source>
-      <translation>Úrovne decimácie: cieľové počty trojuholníkov alebo podiely (menšie ako 1) predchádzajúcej úrovne.</translation>
+      <source>Decimation levels: target face counts, or shares (below 1) of the previous level. Fit it to the input's size: the last level should keep several hundred faces (each 0.2 step keeps a fifth).</source>
+      <translation>Úrovne decimácie: cieľové počty trojuholníkov alebo podiely (menšie ako 1) predchádzajúcej úrovne. Prispôsobte ju veľkosti vstupu: posledná úroveň by mala mať niekoľko stoviek trojuholníkov (každý krok 0,2 ponechá pätinu).</translation>
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
@@ -2504,8 +2515,8 @@
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
-      <source>Edges whose dihedral angle is above this are detected, and it is marked in the histograms.</source>
-      <translation>Detegujú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota; v histogramoch je vyznačená.</translation>
+      <source>Edges whose dihedral angle is above this are detected at every level, and it is marked in the histograms.</source>
+      <translation>Na každej úrovni sa detegujú hrany, ktorých uhol medzi normálami je väčší ako táto hodnota; v histogramoch je vyznačená.</translation>
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
@@ -2514,19 +2525,8 @@
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
-      <source>Decimate</source>
-      <translation>Decimácia</translation>
-    </message>
-    <message>
-      <location filename="../processing_provider/model_texts.py" />
-      <source>Detect edges</source>
-      <translation>Detekcia hrán</translation>
-    </message>
-    <message>
-      <location filename="../processing_provider/model_texts.py" />
-      <location filename="../core/report.py" />
-      <source>Histograms</source>
-      <translation>Histogramy</translation>
+      <source>Edge hierarchy</source>
+      <translation>Hierarchia hrán</translation>
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
@@ -2542,9 +2542,9 @@
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>Level table</source>
-      <translation>Tabuľka úrovní</translation>
+      <location filename="../algorithms/edge_hierarchy.py" />
+      <source>Level summary</source>
+      <translation>Súhrn úrovní</translation>
     </message>
     <message>
       <location filename="../processing_provider/model_texts.py" />
@@ -2559,11 +2559,6 @@
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Histogram report</source>
       <translation>Správa s histogramami</translation>
-    </message>
-    <message>
-      <location filename="../processing_provider/model_texts.py" />
-      <source>Histogram summary</source>
-      <translation>Súhrn histogramov</translation>
     </message>
     <message>
       <location filename="../processing_provider/provider.py" />

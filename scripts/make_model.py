@@ -1,4 +1,4 @@
-"""Build models/tin_edge_workflow.model3: triangulate -> decimate -> detect edges -> histogram.
+"""Build models/tin_edge_workflow.model3: triangulate -> edge hierarchy (levels, edges of all levels, histograms).
 
 The model file is committed; this script is how it was made (run it with QGIS's
 python after changing an algorithm's parameters: .venv/bin/python scripts/make_model.py).
@@ -78,27 +78,15 @@ def build():
         [("OUTPUT", "ground_tin", below)],
     )
     child(
-        "tinedges:decimatemesh",
-        "decimate",
+        "tinedges:edgehierarchy",
+        "hierarchy",
         QPointF(450, 340),
-        {"INPUT": output("triangulate", "OUTPUT"), "LEVELS": param("levels")},
-        [("OUTPUT_FOLDER", "level_meshes", left), ("TABLE", "level_table", right)],
-    )
-    child(
-        "tinedges:detectedges",
-        "detect_edges",
-        QPointF(850, 500),
-        {"INPUT": output("decimate", "LAST_LEVEL"), "THRESHOLD": param("threshold")},
-        [("EDGES", "edges", below)],
-    )
-    child(
-        "tinedges:anglehistogram",
-        "histogram",
-        QPointF(450, 580),
-        {"INPUT": output("decimate", "LEVEL_FILES"), "THRESHOLD": param("threshold")},
+        {"INPUT": output("triangulate", "OUTPUT"), "LEVELS": param("levels"), "THRESHOLD": param("threshold")},
         [
-            ("OUTPUT_HTML", "histogram_report", left),
-            ("SUMMARY", "histogram_summary", right),
+            ("LEVELS_FOLDER", "level_meshes", left),
+            ("SUMMARY", "level_summary", right),
+            ("EDGES", "edges", left + below),
+            ("REPORT", "histogram_report", right + below),
         ],
     )
     model.updateDestinationParameters()
@@ -113,11 +101,10 @@ INPUT_SIZE = (280, 30)
 # the workflow's order of the outputs, as (step, the step's output)
 OUTPUT_ORDER = (
     ("triangulate", "OUTPUT"),
-    ("decimate", "OUTPUT_FOLDER"),
-    ("decimate", "TABLE"),
-    ("detect_edges", "EDGES"),
-    ("histogram", "OUTPUT_HTML"),
-    ("histogram", "SUMMARY"),
+    ("hierarchy", "LEVELS_FOLDER"),
+    ("hierarchy", "SUMMARY"),
+    ("hierarchy", "EDGES"),
+    ("hierarchy", "REPORT"),
 )
 
 

@@ -23,7 +23,7 @@ from tin_edge_detection.core.hierarchy import (
 from tin_edge_detection.core.hierarchy_run import HierarchySettings, edge_hierarchy
 from tin_edge_detection.core.segments import Segments
 
-BASELINE_NAMES = [name for name, _ in BASELINES]
+BASELINE_NAMES = list(BASELINES)
 
 
 def test_paper_colours_for_five_levels():

@@ -30,19 +30,21 @@ def load_translations_script():
 def every_log_line():
     """One of each line the core reports' lines() give, and each reason of choose_method."""
     tin = Tin(np.zeros((3, 3)), np.zeros((1, 3), int), 9, 1, 2, 3, TWO_CORES, 4, 5.0)
-    shares = {name: np.array([1.0, 0.1, 0.01]) for name, _ in BASELINES}
+    shares = {name: np.array([1.0, 0.1, 0.01]) for name in BASELINES}
     persistence = Persistence(np.array([1, 2]), np.array([1.0, 0.5, 0.25]), shares, dict.fromkeys(shares, 100))
+    # patches need the boundary locked (QecdOptions locks it no more by default)
+    locked, free = QecdOptions(preserve_boundary=True), QecdOptions()
     reasons = [
         choose_method(faces, [DecimationStep(faces=10**6)], options, requested, available)[1]
         for faces, requested, options, available in (
-            (10**7, "single", QecdOptions(), None),
-            (10**7, "patches", QecdOptions(preserve_boundary=False), None),
-            (10**7, "patches", QecdOptions(), None),
-            (AUTOMATIC_PATCHES_FACES - 1, "automatic", QecdOptions(), 64 * 2**30),
-            (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(), 64 * 2**30),
-            (10**7, "automatic", QecdOptions(), 2**30),
+            (10**7, "single", locked, None),
+            (10**7, "patches", free, None),
+            (10**7, "patches", locked, None),
+            (AUTOMATIC_PATCHES_FACES - 1, "automatic", locked, 64 * 2**30),
+            (AUTOMATIC_PATCHES_FACES, "automatic", locked, 64 * 2**30),
+            (10**7, "automatic", locked, 2**30),
         )
-    ] + [choose_method(10**7, [DecimationStep(share=0.5)], QecdOptions(), "patches", None)[1]]
+    ] + [choose_method(10**7, [DecimationStep(share=0.5)], locked, "patches", None)[1]]
     return [
         *CleanReport(10, 9, 1, 1, 1, 1, 8, 7, short_faces=2).lines(),
         *tin.lines(),

@@ -10,25 +10,19 @@ MODEL_ID = "tinedges:tinedgeworkflow"
 OUTPUTS = {
     "ground_tin": "Ground TIN",
     "level_meshes": "Level meshes",
-    "level_table": "Level table",
+    "level_summary": "Level summary",
     "edges": "Edges",
     "histogram_report": "Histogram report",
-    "histogram_summary": "Histogram summary",
 }
 
 
-def test_model_is_registered_and_chains_the_four_steps(provider):
+def test_model_is_registered_and_chains_the_triangulation_and_the_hierarchy(provider):
     algorithm = provider.algorithm("tinedgeworkflow")
     assert algorithm is not None and algorithm.id() == MODEL_ID
     assert algorithm.displayName() == "TIN edge workflow (paper)"
     assert algorithm.svgIconPath().endswith("tin_edge_workflow.svg") and os.path.isfile(algorithm.svgIconPath())
     children = {child.algorithmId() for child in algorithm.childAlgorithms().values()}
-    assert children == {
-        "tinedges:triangulateground",
-        "tinedges:decimatemesh",
-        "tinedges:detectedges",
-        "tinedges:anglehistogram",
-    }
+    assert children == {"tinedges:triangulateground", "tinedges:edgehierarchy"}
 
 
 def test_the_registered_model_has_labelled_outputs_that_default_to_temporary_files(provider):
@@ -47,7 +41,7 @@ def test_the_models_boxes_do_not_overlap(provider):
     algorithm = provider.algorithm("tinedgeworkflow")
     components = list(algorithm.parameterComponents().values()) + list(algorithm.childAlgorithms().values())
     components += [output for child in algorithm.childAlgorithms().values() for output in child.modelOutputs().values()]
-    assert len(components) == 3 + 4 + 6
+    assert len(components) == 3 + 2 + 5
     boxes = [(c.position().x(), c.position().y(), c.size().width(), c.size().height()) for c in components]
     for (x1, y1, w1, h1), (x2, y2, w2, h2) in combinations(boxes, 2):  # positions are the boxes' centres
         assert abs(x1 - x2) * 2 >= w1 + w2 or abs(y1 - y2) * 2 >= h1 + h2, ((x1, y1), (x2, y2))
@@ -60,26 +54,26 @@ SLOVAK_INPUTS = {
     ),
     "levels": (
         "Postupnosť úrovní",
-        "Úrovne decimácie: cieľové počty trojuholníkov alebo podiely (menšie ako 1) predchádzajúcej úrovne.",
+        "Úrovne decimácie: cieľové počty trojuholníkov alebo podiely (menšie ako 1) predchádzajúcej úrovne. "
+        "Prispôsobte ju veľkosti vstupu: posledná úroveň by mala mať niekoľko stoviek trojuholníkov (každý krok "
+        "0,2 ponechá pätinu).",
     ),
     "threshold": (
         "Prahová hodnota uhla (stupne)",
-        "Detegujú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota; v histogramoch je vyznačená.",
+        "Na každej úrovni sa detegujú hrany, ktorých uhol medzi normálami je väčší ako táto hodnota; "
+        "v histogramoch je vyznačená.",
     ),
 }
 SLOVAK_OUTPUTS = {
     "ground_tin": "TIN terénu",
     "level_meshes": "Siete úrovní",
-    "level_table": "Tabuľka úrovní",
+    "level_summary": "Súhrn úrovní",
     "edges": "Hrany",
     "histogram_report": "Správa s histogramami",
-    "histogram_summary": "Súhrn histogramov",
 }
 SLOVAK_STEPS = {
     "triangulate": "Triangulácia",
-    "decimate": "Decimácia",
-    "detect_edges": "Detekcia hrán",
-    "histogram": "Histogramy",
+    "hierarchy": "Hierarchia hrán",
 }
 
 
@@ -148,10 +142,9 @@ def test_qgis_process_runs_the_model_with_only_the_point_cloud_and_the_threshold
     assert extensions == {
         "ground_tin": ".ply",
         "level_meshes": "",
-        "level_table": ".gpkg",
+        "level_summary": ".gpkg",
         "edges": ".gpkg",
         "histogram_report": ".html",
-        "histogram_summary": ".gpkg",
     }
 
 
@@ -168,16 +161,20 @@ def test_model_file_runs_through_processing(provider, tmp_path):
     outputs = {
         "ground_tin": str(tmp_path / "tin.ply"),
         "level_meshes": str(tmp_path / "levels"),
-        "level_table": str(tmp_path / "levels.csv"),
+        "level_summary": str(tmp_path / "summary.csv"),
         "edges": str(tmp_path / "edges.gpkg"),
         "histogram_report": str(tmp_path / "report.html"),
-        "histogram_summary": str(tmp_path / "summary.csv"),
     }
     result = processing.run(model, {"pointcloud": cloud, "levels": "0.2, 0.2", "threshold": 30.0, **outputs})
     edges = QgsVectorLayer(result["edges"])
-    assert edges.featureCount() > 0
     assert edges.crs().authid() == "EPSG:32632"
+    # the edges of both levels, with the persistence on level 1's
+    levels = {}
+    for feature in edges.getFeatures():
+        levels.setdefault(feature["level"], []).append(feature["persistence"])
+    assert sorted(levels) == [1, 2] and all(p in (1, 2) for p in levels[1])
+    assert all(p is None or str(p) == "NULL" for p in levels[2])
     assert len([n for n in os.listdir(tmp_path / "levels") if n.endswith(".ply")]) == 2
-    summary = open(result["histogram_summary"], encoding="utf-8").read().splitlines()
+    summary = open(result["level_summary"], encoding="utf-8").read().splitlines()
     assert len(summary) == 3  # a header and the two levels
     assert "<svg" in open(result["histogram_report"], encoding="utf-8").read()

@@ -3,8 +3,8 @@
 The pipeline of tinedges:edgehierarchy, in core calls: ground points triangulated,
 decimated with the paper's levels (MeshLab's QECD in the worker, each level cleaned),
 edges above 35° at every level, persistence (core.hierarchy.edge_persistence) with its
-chance baseline. Once with MeshLab's defaults (boundary preserved, as in the paper) and
-once with Preserve normal, each level's folded faces and its vertical distance to the
+baselines. Once with Preserve normal off (MeshLab's default) and once on (the plugin's), with the
+plugin's outline rule (QecdOptions), each level's folded faces and its vertical distance to the
 original's points. Then the synthetic terraces of the tests: every rim and toe should
 persist to the coarsest level, no noise bump past the finest.
 Targets: detected / chance at the coarsest level ≥ 10; the fine length persisting to the
@@ -42,17 +42,6 @@ def decimated_levels(vertices, faces, levels, options):
     ]
 
 
-def selected_segments(vertices, faces, threshold):
-    """(Segments above the threshold, the median edge length) of one level."""
-    from tin_edge_detection.core.dihedral import dihedral_angles
-    from tin_edge_detection.core.hierarchy import Segments
-
-    table = dihedral_angles(vertices, faces)
-    ev = table.edge_vertices[table.select(threshold)]
-    segments = Segments(vertices[ev[:, 0], :2], vertices[ev[:, 1], :2], table.convexity[table.select(threshold)])
-    return segments, float(np.median(table.edge_lengths()))
-
-
 def vertical_offsets(points, vertices, faces, neighbours=24):
     """(n,) largest |dz| from each point to the faces whose plan holds it (folds: several); NaN outside."""
     from scipy.spatial import cKDTree
@@ -72,14 +61,13 @@ def vertical_offsets(points, vertices, faces, neighbours=24):
 
 
 def hierarchy(meshes, threshold):
-    """(Persistence, Segments per level, tolerances) of levels 1.. of decimated_levels' meshes."""
-    from tin_edge_detection.core.hierarchy import default_tolerance, edge_persistence
+    """(Persistence, Segments per level, tolerances) of levels 1.. of decimated_levels' meshes
+    (core.hierarchy_run.edge_hierarchy, as tinedges:edgehierarchy)."""
+    from tin_edge_detection.core.hierarchy_run import HierarchySettings, edge_hierarchy
 
-    measured = [selected_segments(v, f, threshold) for v, f, *_ in meshes[1:]]
-    faces = [len(f) for _, f, *_ in meshes[1:]]
-    tolerances = [default_tolerance(measured[0][1], faces[0], n) for n in faces]
-    segments = [s for s, _ in measured]
-    return edge_persistence(segments, tolerances, *meshes[1][:2]), segments, tolerances
+    levels = [(v, f) for v, f, *_ in meshes[1:]]
+    found = edge_hierarchy(levels, len(levels), HierarchySettings(threshold=threshold))
+    return found.persistence, [level.segments() for level in found.levels], [level.tolerance for level in found.levels]
 
 
 def sample(label, name, options_label, options):
@@ -171,7 +159,7 @@ def main():
             print(f"  {label}: {name} not in {SHARED_DATA}; skipped")
             continue
         for options_label, options in (
-            ("MeshLab's defaults", QecdOptions(preserve_normal=False)),
+            ("Preserve normal off (MeshLab's default)", QecdOptions(preserve_normal=False)),
             ("Preserve normal (the plugin's default)", QecdOptions()),
         ):
             sample(label, name, options_label, options)

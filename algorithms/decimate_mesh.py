@@ -203,9 +203,9 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
                 self.tr("Boundary preserving weight"),
                 self.tr(
                     "With Preserve boundary off, the importance of the outline: 1 is the same as the rest of the "
-                    "mesh, more keeps the outline nearer the TIN's. 100 here: on the quarry sample level 5 of the "
-                    "paper's sequence keeps its outline within 12 m of the TIN's, against 222 m at 1. "
-                    "MeshLab's default: 1."
+                    "mesh, more keeps the outline nearer the TIN's but leaves fans of long triangles from it at "
+                    "coarse levels. 10 here, raised by the outline rule where a level needs more. MeshLab's "
+                    "default: 1."
                 ),
                 0.0,
                 1e9,
@@ -233,6 +233,19 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
                     "Avoid collapses that flip faces, keeping the surface's orientation. On here for terrain: over "
                     "four levels of a quarry and an IGN tile it leaves 9 and 8 folded (downward) faces instead of "
                     "27 and 52, at about the same vertical distance to the input. MeshLab's default: off."
+                ),
+            ),
+            (
+                "OUTLINE_RULE",
+                "outline_rule",
+                self.tr("Keep the outline within the match tolerance"),
+                self.tr(
+                    "With Preserve boundary off: a level whose outline strays farther from the TIN's than the "
+                    "level's automatic match tolerance (as the edge hierarchy computes it) is decimated again "
+                    "from the same mesh with a ten times heavier outline, at most twice. The lightest weight "
+                    "that keeps the outline near the data leaves the fewest fans: on a dense IGN field, 97 % of "
+                    "level 5's selected edge length lies within 3 m of a level-1 edge, against 34 % at a fixed "
+                    "weight of 100."
                 ),
             ),
             (

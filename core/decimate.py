@@ -22,7 +22,9 @@ from .cleaning import clean_mesh, drop_flaps
 from .dihedral import folded_faces
 from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .geometry import local_frame
+from .hierarchy import default_tolerance
 from .levels import DecimationStep, expected_faces
+from .outline import outline, outline_deviation
 from .workers.interpreter import INTERPRETER_SETTING_LABEL
 from .workers.job_folder import job_folder
 from .workers.launch import (
@@ -38,23 +40,28 @@ from .workers.launch import (
 from .workers.packages import read_requirements
 
 EXT_LIBS = os.path.join(PLUGIN_DIR, "ext-libs")
-BOUNDARY_WEIGHT = 100.0  # MeshLab's boundary preserving weight for the outline (QecdOptions)
+BOUNDARY_WEIGHT = 10.0  # MeshLab's boundary preserving weight for the outline, the outline rule's first (QecdOptions)
+OUTLINE_RAISES = 2  # the outline rule raises the weight tenfold at most this often (to 100 times BOUNDARY_WEIGHT)
+MEDIAN_SAMPLE_FACES = 1_000_000  # the outline rule's median edge length comes from at most this many faces
 LOADED = 0.02  # the share of the progress for handing the mesh to MeshLab (0.6 s of 16 s at 1M faces)
 
 
 @dataclass(frozen=True)
 class QecdOptions:
-    """MeshLab's QECD parameters with MeshLab's defaults, except two.
+    """MeshLab's QECD parameters with MeshLab's defaults, except the outline's and Preserve normal.
 
-    The outline: not locked (MeshLab's Preserve boundary off) but weighted BOUNDARY_WEIGHT times the
-    interior. Locked, a level cannot go below the outline's vertex count: a peeled TIN has a long
-    outline (480 boundary edges on the quarry sample, 978 on the IGN tile), so the quarry's levels 4-5
-    stopped at 522 and 480 faces (targets 523 and 104) in fans of long triangles whose "edges" run
-    across flat ground. Weighted, every level reaches its target and the outline simplifies as in the
-    paper's Tab. 3 (quarry: 480, 327, 205, 87, 24 boundary edges), within 3.1 m of the TIN's outline
-    at level 4 and 12 m at level 5, inside those levels' match tolerances (bench/bench_levels.py).
-    A weight of 1 lets it stray 88 m and 222 m there; 1000 keeps fans again (53 % of level 5's edges
-    on structure, against 73 %).
+    The outline is not locked (MeshLab's Preserve boundary off) but weighted, by the plugin's outline
+    rule (outline_rule): each level is decimated with the boundary weight, and again from the same mesh
+    with ten times the weight (at most OUTLINE_RAISES times) while its outline strays farther from the
+    input's than the level's match tolerance (core.hierarchy.default_tolerance from the input's median
+    edge length: allowed_deviations). Locked, a level cannot go below the outline's vertex count: a
+    peeled TIN has a long outline (480 boundary edges on the quarry sample, 978 on the IGN tile), so the
+    quarry's levels 4-5 stopped at 522 and 480 faces (targets 523 and 104), in fans of long triangles
+    whose "edges" run across flat ground. A weight fixed at 1 lets the quarry's outline stray 88 m and
+    222 m at levels 4-5; fixed at 100 it stays within 3 and 12 m there, but on the dense IGN field it keeps
+    811 outline edges at level 5 (1,597 faces) and fans again: 85 % of the selected length on edges from
+    the outline, 34 % within 3 m of a level-1 edge. With the rule from 10: 11 % and 97 %, the outline within
+    0.4 m; on the quarry within 3.0 and 13.2 m at levels 4-5 (bench/bench_levels.py, bench/RESULTS.md).
 
     Preserve normal: on (over four levels of the quarry and IGN samples it leaves 9 and 8 folded
     faces instead of 27 and 52, at a vertical RMS to the original within -9..+8 %;
@@ -71,13 +78,15 @@ class QecdOptions:
     planar_weight: float = 0.001
     quality_weighting: bool = False
     post_clean: bool = True
+    outline_rule: bool = True  # with the outline free: raise the weight while the outline strays (see above)
 
-    def filter_arguments(self) -> Dict[str, Union[bool, float]]:
-        """The arguments of pymeshlab's meshing_decimation_quadric_edge_collapse."""
+    def filter_arguments(self, raises: int = 0) -> Dict[str, Union[bool, float]]:
+        """The arguments of pymeshlab's meshing_decimation_quadric_edge_collapse, the boundary weight
+        raised tenfold `raises` times."""
         return dict(
             qualitythr=float(self.quality_threshold),
             preserveboundary=bool(self.preserve_boundary),
-            boundaryweight=float(self.boundary_weight),
+            boundaryweight=float(self.boundary_weight) * 10.0**raises,
             preservenormal=bool(self.preserve_normal),
             preservetopology=bool(self.preserve_topology),
             optimalplacement=bool(self.optimal_placement),
@@ -89,6 +98,41 @@ class QecdOptions:
 
 
 # ---------------------------------------------------------------- the child's side
+
+
+def allowed_deviations(vertices: np.ndarray, faces: np.ndarray, levels: Sequence[DecimationStep]) -> List[float]:
+    """Per level, how far its outline may stray from the input's: the level's automatic match tolerance,
+    with level 1's median edge length estimated from the input's (the same square-root rule)."""
+    sample = faces[:: max(1, len(faces) // MEDIAN_SAMPLE_FACES)]
+    corners = vertices[sample]
+    median = float(np.median(np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2)))
+    counts = expected_faces(levels, len(faces))
+    first = median * float(np.sqrt(len(faces) / max(counts[0], 1)))
+    return [default_tolerance(first, counts[0], count) for count in counts]
+
+
+def decimate_step(mesh_set, target: int, share: float, options: QecdOptions, original, allowed: float) -> None:
+    """One level by MeshLab's QECD on mesh_set's current mesh, in place; with the outline free and the
+    outline rule on, again from the same mesh with a ten times heavier outline while the level's outline
+    lies farther than `allowed` from `original` (the input's outline, Segments)."""
+    import pymeshlab
+
+    retry = not options.preserve_boundary and options.outline_rule
+    if retry:
+        start = mesh_set.current_mesh()
+        vertices, faces = start.vertex_matrix(), start.face_matrix()
+    for raises in range(OUTLINE_RAISES + 1):
+        # a non-zero targetperc makes MeshLab itself take that share of the current faces
+        mesh_set.meshing_decimation_quadric_edge_collapse(
+            targetfacenum=target, targetperc=share, **options.filter_arguments(raises)
+        )
+        if not retry or raises == OUTLINE_RAISES:
+            return
+        level = mesh_set.current_mesh()
+        if outline_deviation(original, outline(level.vertex_matrix(), level.face_matrix())) <= allowed:
+            return
+        mesh_set.clear()
+        mesh_set.add_mesh(pymeshlab.Mesh(vertex_matrix=vertices, face_matrix=faces))
 
 
 def clean_level(local: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.ndarray, int]:
@@ -124,18 +168,18 @@ def decimate_levels(
     origin, local = local_frame(np.asarray(vertices, dtype=np.float64))
     mesh_set = pymeshlab.MeshSet()
     mesh_set.add_mesh(pymeshlab.Mesh(vertex_matrix=local, face_matrix=np.asarray(faces, dtype=np.int32)))
+    rule = not options.preserve_boundary and options.outline_rule
+    original = outline(local, faces) if rule else None
+    allowed = allowed_deviations(local, np.asarray(faces), levels) if rule else [0.0] * len(levels)
     del local
     work = np.cumsum([len(faces)] + expected_faces(levels, len(faces))[:-1], dtype=np.float64)
     report(LOADED)
-    for number, (level, done) in enumerate(zip(levels, LOADED + (1 - LOADED) * work / work[-1]), 1):
+    for number, (level, done, limit) in enumerate(zip(levels, LOADED + (1 - LOADED) * work / work[-1], allowed), 1):
         check_canceled(is_canceled)
         current = mesh_set.current_mesh().face_number()
         if level.target(current) < current:
             try:
-                # a non-zero targetperc makes MeshLab itself take that share of the current faces
-                mesh_set.meshing_decimation_quadric_edge_collapse(
-                    targetfacenum=max(level.target(current), 1), targetperc=level.share, **options.filter_arguments()
-                )
+                decimate_step(mesh_set, max(level.target(current), 1), level.share, options, original, limit)
             except pymeshlab.PyMeshLabException as exc:
                 raise MeshError(f"MeshLab's decimation failed at level {number}: {exc}") from exc
         mesh = mesh_set.current_mesh()

@@ -389,8 +389,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>With Preserve boundary off, the importance of the outline: 1 is the same as the rest of the mesh, more keeps the outline nearer the TIN's. 100 here: on the quarry sample level 5 of the paper's sequence keeps its outline within 12 m of the TIN's, against 222 m at 1. MeshLab's default: 1.</source>
-      <translation>Pri vypnutom zachovaní okraja dôležitosť obrysu: 1 znamená rovnakú ako zvyšok siete, vyššia hodnota drží obrys bližšie k obrysu TIN. Tu 100: na vzorke lomu drží úroveň 5 postupnosti z článku svoj obrys do 12 m od obrysu TIN, oproti 222 m pri hodnote 1. Predvolené v MeshLab: 1.</translation>
+      <source>With Preserve boundary off, the importance of the outline: 1 is the same as the rest of the mesh, more keeps the outline nearer the TIN's but leaves fans of long triangles from it at coarse levels. 10 here, raised by the outline rule where a level needs more. MeshLab's default: 1.</source>
+      <translation>Pri vypnutom zachovaní okraja dôležitosť obrysu: 1 znamená rovnakú ako zvyšok siete, vyššia hodnota drží obrys bližšie k obrysu TIN, no na hrubých úrovniach z neho nechá vejáre dlhých trojuholníkov. Tu 10, pravidlo obrysu ju zvýši tam, kde to úroveň potrebuje. Predvolené v MeshLab: 1.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -411,6 +411,16 @@
       <location filename="../algorithms/decimate_mesh.py" />
       <source>Avoid collapses that flip faces, keeping the surface's orientation. On here for terrain: over four levels of a quarry and an IGN tile it leaves 9 and 8 folded (downward) faces instead of 27 and 52, at about the same vertical distance to the input. MeshLab's default: off.</source>
       <translation>Zabráni kolapsom hrán, ktoré prevracajú trojuholníky, takže sa zachová orientácia povrchu. Pre terén je zapnuté: na štyroch úrovniach lomu a dlaždice IGN ponechá 9 a 8 preložených trojuholníkov (otočených nadol) namiesto 27 a 52, pri približne rovnakej vertikálnej vzdialenosti od vstupu. Predvolené v MeshLab: vypnuté.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>Keep the outline within the match tolerance</source>
+      <translation>Držať obrys v tolerancii zhody</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimate_mesh.py" />
+      <source>With Preserve boundary off: a level whose outline strays farther from the TIN's than the level's automatic match tolerance (as the edge hierarchy computes it) is decimated again from the same mesh with a ten times heavier outline, at most twice. The lightest weight that keeps the outline near the data leaves the fewest fans: on a dense IGN field, 97 % of level 5's selected edge length lies within 3 m of a level-1 edge, against 34 % at a fixed weight of 100.</source>
+      <translation>Pri vypnutom zachovaní okraja: úroveň, ktorej obrys sa od obrysu TIN odchýli viac než automatická tolerancia zhody úrovne (ako ju počíta hierarchia hrán), sa decimuje znova z tej istej siete s desaťnásobnou váhou obrysu, najviac dvakrát. Najľahšia váha, ktorá drží obrys pri dátach, nechá najmenej vejárov: na hustom poli IGN leží 97 % vybranej dĺžky hrán úrovne 5 do 3 m od hrany úrovne 1, oproti 34 % pri pevnej váhe 100.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />

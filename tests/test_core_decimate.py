@@ -15,7 +15,7 @@ import pytest
 from scipy.spatial import Delaunay, cKDTree
 
 from tests.helpers import CRASHING_JOB, NO_PYMESHLAB, direct_pymeshlab, fake_python, hundred_k_mesh, worker_children
-from tests.synthetic import terrace_quarry_terrain
+from tests.synthetic import grid_mesh, terrace_quarry_terrain
 from tin_edge_detection.core import decimate
 from tin_edge_detection.core.decimate import (
     BOUNDARY_WEIGHT,
@@ -260,6 +260,35 @@ def test_a_coarse_level_reaches_its_target_with_the_outline_weighted_not_locked(
     assert figures[0] == (314, 0.0) and figures[1][0] < 314
     # a regular polygon of k vertices in a circle of 50 m strays 50 (1 - cos(pi / k)) from it
     assert 0 < figures[1][1] < 50 * (1 - np.cos(np.pi / 12))
+
+
+def test_the_outline_may_stray_as_far_as_each_levels_match_tolerance():
+    """A grid of 1 m squares (median edge 1 m): level 1 of a quarter of the faces has edges of about 2 m, so
+    it may stray 1 m (half of it), level 2 of another quarter 2 m, and level 3 of 1/64 is bounded at five
+    of level 1's median edges (10 m, not 16 m)."""
+    x = np.arange(0.0, 81.0)
+    vertices, faces = grid_mesh(x, x, np.zeros((81, 81)))
+    levels = [DecimationStep(faces=len(faces) // 4), DecimationStep(share=0.25), DecimationStep(share=1 / 64)]
+    assert len(faces) == 12800
+    assert decimate.allowed_deviations(vertices, faces, levels) == [1.0, 2.0, 10.0]
+
+
+def test_the_outline_rule_raises_the_weight_until_the_outline_stays_within_its_tolerance():
+    vertices, faces = disc_mesh()
+    interpreter = find_interpreter()
+    steps = [DecimationStep(share=0.01)]
+    allowed = decimate.allowed_deviations(vertices, faces, steps)[0]
+    original = outline(vertices, faces)
+
+    def deviation(options):
+        ((level_vertices, level_faces),) = decimate_in_worker(interpreter, vertices, faces, steps, options)
+        return outline_deviation(original, outline(level_vertices, level_faces)), len(level_faces)
+
+    # at a tenth of the interior's weight the outline cuts 13 m into the disc, past the level's 5.9 m; the
+    # rule's tenfold weight keeps it within
+    light, _ = deviation(QecdOptions(boundary_weight=0.1, outline_rule=False))
+    ruled, ruled_faces = deviation(QecdOptions(boundary_weight=0.1))
+    assert light > allowed >= ruled and ruled_faces >= 155  # the target, 157, within 2 faces
 
 
 def test_outline_is_the_edges_on_one_face_and_its_deviation_a_plan_hausdorff_distance():

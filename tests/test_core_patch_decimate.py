@@ -33,6 +33,8 @@ from tin_edge_detection.core.workers.launch import WorkerError
 SHIFT = np.array([-6.0e5, -1.2e6, 0.0])  # national-grid coordinates
 TARGET = 2_500
 
+LOCKED = QecdOptions(preserve_boundary=True)  # patches keep their cuts as preserved boundary
+
 
 @pytest.fixture(scope="module")
 def mesh():
@@ -45,7 +47,7 @@ def mesh():
 def joined(mesh, request):
     """The mesh in a 2 x 2 grid of patches (a corner where four patches meet), decimated (MeshLab alone, or first
     by the fast engine) and joined."""
-    return decimate_patches(find_interpreter(), *mesh, TARGET, patches=4, fast=request.param)
+    return decimate_patches(find_interpreter(), *mesh, TARGET, LOCKED, patches=4, fast=request.param)
 
 
 def edge_counts(faces):
@@ -116,7 +118,7 @@ def test_the_cut_vertices_are_the_inputs_own(mesh, joined):
 def test_the_patches_stop_above_the_target_and_the_final_pass_reaches_it(mesh, joined):
     assert OVERSHOOT * TARGET * 0.99 <= len(joined[1]) <= OVERSHOOT * TARGET
     levels = decimate_in_patches(
-        find_interpreter(), *mesh, [DecimationStep(faces=TARGET), DecimationStep(share=0.5)], patches=4
+        find_interpreter(), *mesh, [DecimationStep(faces=TARGET), DecimationStep(share=0.5)], LOCKED, patches=4
     )
     counts = [len(faces) for _, faces in levels]
     assert TARGET * 0.99 <= counts[0] <= TARGET
@@ -129,7 +131,7 @@ def test_a_failed_patch_fails_the_run_and_names_it(tmp_path, mesh):
     work = tmp_path / "work"
     work.mkdir()
     with pytest.raises(WorkerError, match=r"(?s)Decimating patch \d of 4 failed: .*simulated crash inside pymeshlab"):
-        decimate_patches(crashing, *mesh, TARGET, patches=4, temp_dir=str(work))
+        decimate_patches(crashing, *mesh, TARGET, LOCKED, patches=4, temp_dir=str(work))
     assert os.listdir(work) == []
     assert worker_children() == []
 
@@ -145,6 +147,7 @@ def test_cancel_kills_every_worker_and_removes_the_patches(tmp_path, mesh):
             find_interpreter(),
             *mesh,
             TARGET,
+            LOCKED,
             patches=4,
             progress=progress,
             is_canceled=lambda: len(seen) >= 2,
@@ -167,20 +170,20 @@ SMALL = AUTOMATIC_PATCHES_FACES - 1  # 7,999,999 faces, 3.7 GiB in MeshLab
 @pytest.mark.parametrize(
     "faces, requested, options, available, method, reason",
     [
-        (SMALL, "single", QecdOptions(), 1, SINGLE, "asked for"),
+        (SMALL, "single", LOCKED, 1, SINGLE, "asked for"),
         (SMALL, "patches", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
-        (SMALL, "patches", QecdOptions(), None, PATCHES, "asked for"),
-        (SMALL, "patches_fast", QecdOptions(), None, PATCHES_FAST, "asked for"),
-        (SMALL, "automatic", QecdOptions(), 10 * 2**30, SINGLE, "fits"),
+        (SMALL, "patches", LOCKED, None, PATCHES, "asked for"),
+        (SMALL, "patches_fast", LOCKED, None, PATCHES_FAST, "asked for"),
+        (SMALL, "automatic", LOCKED, 10 * 2**30, SINGLE, "fits"),
         (
             SMALL,
             "automatic",
-            QecdOptions(),
+            LOCKED,
             2**30,
             PATCHES_FAST,
             "would need about 3.7 GiB in MeshLab, but only 1.0 GiB",
         ),
-        (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(), 64 * 2**30, PATCHES_FAST, "from 8,000,000 faces on"),
+        (AUTOMATIC_PATCHES_FACES, "automatic", LOCKED, 64 * 2**30, PATCHES_FAST, "from 8,000,000 faces on"),
         (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
     ],
 )
@@ -190,5 +193,5 @@ def test_the_method_and_why(faces, requested, options, available, method, reason
 
 
 def test_patches_do_not_pay_when_the_first_level_keeps_most_faces():
-    chosen, why = choose_method(10_000_000, [DecimationStep(share=0.5)], QecdOptions(), "patches", 2**30)
+    chosen, why = choose_method(10_000_000, [DecimationStep(share=0.5)], LOCKED, "patches", 2**30)
     assert chosen == SINGLE and "50%" in str(why)

@@ -7,7 +7,7 @@ core/hull.py) and decimated into levels 1…n (core/decimate.py, core/patch_deci
 numbered as in the paper's Tab. 3: the TIN is level 0, each decimation step makes the next level.
 """
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable, Dict, Iterable, List, Optional, Tuple
 
 import numpy as np
@@ -70,7 +70,6 @@ class Hierarchy:
 
     levels: List[LevelEdges]
     persistence: Persistence
-    baselines: Dict[str, Segments] = field(repr=False, default_factory=dict)
 
     def persistent(self) -> int:
         """How many level-1 edges persist to the coarsest level."""
@@ -188,4 +187,4 @@ def edge_hierarchy(
         lambda fraction: report(0.8 + 0.2 * fraction),
         is_canceled,
     )
-    return Hierarchy(levels, found, baselines)
+    return Hierarchy(levels, found)

@@ -58,7 +58,7 @@ def read_summary(path):
 def test_rims_persist_to_the_coarsest_level_and_bumps_do_not(hierarchy, terraces):
     """Every rim and toe edge persists to the coarsest level; the bumps' edges stop at level 1, but for a
     few bumps that overlap into larger ones (two at one place, touching pairs), which the coarse levels
-    keep since the outline no longer takes their faces (QecdOptions: 38 of 278 bump edges)."""
+    keep since the outline no longer takes their faces (QecdOptions: 30 of 278 bump edges)."""
     from qgis.core import QgsVectorLayer
 
     result, _ = hierarchy

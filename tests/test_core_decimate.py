@@ -15,11 +15,18 @@ import pytest
 from scipy.spatial import Delaunay, cKDTree
 
 from tests.helpers import CRASHING_JOB, NO_PYMESHLAB, direct_pymeshlab, fake_python, hundred_k_mesh, worker_children
-from tests.synthetic import terrace_quarry_terrain
+from tests.synthetic import grid_mesh, terrace_quarry_terrain
 from tin_edge_detection.core import decimate
-from tin_edge_detection.core.decimate import EXT_LIBS, QecdOptions, check_pymeshlab, decimate_in_worker
+from tin_edge_detection.core.decimate import (
+    BOUNDARY_WEIGHT,
+    EXT_LIBS,
+    QecdOptions,
+    check_pymeshlab,
+    decimate_in_worker,
+)
 from tin_edge_detection.core.errors import Canceled, MeshError
-from tin_edge_detection.core.levels import Level, expected_faces, parse_levels
+from tin_edge_detection.core.levels import DecimationStep, expected_faces, parse_levels
+from tin_edge_detection.core.outline import outline, outline_deviation, outline_figures
 from tin_edge_detection.core.workers.interpreter import (
     INTERPRETER_SETTING_LABEL,
     find_interpreter,
@@ -58,18 +65,18 @@ def boundary_vertices(faces):
 
 def test_paper_sequence_parses_into_a_count_then_shares():
     levels = parse_levels("1000000, 0.2, 0.2, 0.2, 0.2")
-    assert levels == (Level(faces=1000000),) + (Level(share=0.2),) * 4
+    assert levels == (DecimationStep(faces=1000000),) + (DecimationStep(share=0.2),) * 4
     assert [level.text for level in levels] == ["1000000", "0.2", "0.2", "0.2", "0.2"]
 
 
 @pytest.mark.parametrize(
     "text, expected",
     [
-        ("0.1; 0.1 0.1", (Level(share=0.1),) * 3),
-        ("20 %, 5%", (Level(share=0.2), Level(share=0.05))),
-        ("1e6", (Level(faces=1000000),)),
-        ("1", (Level(faces=1),)),
-        ("  500,  ", (Level(faces=500),)),
+        ("0.1; 0.1 0.1", (DecimationStep(share=0.1),) * 3),
+        ("20 %, 5%", (DecimationStep(share=0.2), DecimationStep(share=0.05))),
+        ("1e6", (DecimationStep(faces=1000000),)),
+        ("1", (DecimationStep(faces=1),)),
+        ("  500,  ", (DecimationStep(faces=500),)),
     ],
 )
 def test_level_forms(text, expected):
@@ -193,13 +200,17 @@ def test_levels_match_a_direct_pymeshlab_call(tmp_path):
     progress = []
     levels = decimate_in_worker(find_interpreter(), vertices, faces, parse_levels("0.2, 0.2"), progress=progress.append)
     direct = direct_pymeshlab(
-        tmp_path, vertices, faces, [{"targetperc": 0.2}] * 2, preserveboundary=True, preservenormal=True
+        tmp_path,
+        vertices,
+        faces,
+        [{"targetperc": 0.2}] * 2,
+        preserveboundary=False,
+        boundaryweight=BOUNDARY_WEIGHT,
+        preservenormal=True,
     )
-    # MeshLab leaves one back-to-back pair of faces at the second level; the worker drops both
-    assert [len(f) for _, f in direct] == [
-        len(without_back_to_back_pairs(*d)[1]) + extra for d, extra in zip(direct, (0, 2))
-    ]
-    direct = [without_back_to_back_pairs(*d) for d in direct]
+    # with the outline weighted MeshLab leaves no back-to-back pair of faces here (with it locked it left
+    # one at the second level: test_a_level_loses_both_sides_of_a_flap_and_one_of_a_duplicate)
+    assert [len(f) for _, f in direct] == [len(without_back_to_back_pairs(*d)[1]) for d in direct]
     assert [len(f) for _, f in levels] == [len(f) for _, f in direct]
     for (v, f), (dv, df) in zip(levels, direct):
         np.testing.assert_array_equal(f, df)
@@ -219,15 +230,79 @@ def test_preserve_boundary_keeps_every_boundary_vertex_of_a_disc():
     interpreter = find_interpreter()
 
     def surviving(options):
-        ((out_vertices, out_faces),) = decimate_in_worker(interpreter, vertices, faces, [Level(share=0.1)], options)
+        ((out_vertices, out_faces),) = decimate_in_worker(
+            interpreter, vertices, faces, [DecimationStep(share=0.1)], options
+        )
         distance, _ = cKDTree(out_vertices).query(boundary)
         return int((distance < 1e-9).sum()), len(boundary_vertices(out_faces)), len(out_faces)
 
     kept, out_boundary, out_faces = surviving(QecdOptions(preserve_boundary=True))
     assert (kept, out_boundary) == (len(boundary), len(boundary))
     assert out_faces <= 0.1 * len(faces)
-    kept_without, _, _ = surviving(QecdOptions(preserve_boundary=False))
+    kept_without, _, _ = surviving(QecdOptions(preserve_boundary=False, boundary_weight=1.0))
     assert kept_without < 0.5 * len(boundary)
+
+
+def test_a_coarse_level_reaches_its_target_with_the_outline_weighted_not_locked():
+    """Locked, the disc's 314 outline vertices keep a level of 1 % at 314 faces, a fan from one vertex
+    (F = 2V - B - 2); weighted (the default), it reaches its target and its outline stays a polygon close
+    to the circle."""
+    vertices, faces = disc_mesh()
+    target = int(0.01 * len(faces))
+    interpreter = find_interpreter()
+    ((_, locked),) = decimate_in_worker(
+        interpreter, vertices, faces, [DecimationStep(share=0.01)], QecdOptions(preserve_boundary=True)
+    )
+    assert (len(locked), target) == (314, 157)
+    ((level_vertices, level_faces),) = decimate_in_worker(interpreter, vertices, faces, [DecimationStep(share=0.01)])
+    assert target - 2 <= len(level_faces) <= target
+    figures = outline_figures([(vertices, faces), (level_vertices, level_faces)])
+    assert figures[0] == (314, 0.0) and figures[1][0] < 314
+    # a regular polygon of k vertices in a circle of 50 m strays 50 (1 - cos(pi / k)) from it
+    assert 0 < figures[1][1] < 50 * (1 - np.cos(np.pi / 12))
+
+
+def test_the_outline_may_stray_as_far_as_each_levels_match_tolerance():
+    """A grid of 1 m squares (median edge 1 m): level 1 of a quarter of the faces has edges of about 2 m, so
+    it may stray 1 m (half of it), level 2 of another quarter 2 m, and level 3 of 1/64 is bounded at five
+    of level 1's median edges (10 m, not 16 m)."""
+    x = np.arange(0.0, 81.0)
+    vertices, faces = grid_mesh(x, x, np.zeros((81, 81)))
+    levels = [DecimationStep(faces=len(faces) // 4), DecimationStep(share=0.25), DecimationStep(share=1 / 64)]
+    assert len(faces) == 12800
+    assert decimate.allowed_deviations(vertices, faces, levels) == [1.0, 2.0, 10.0]
+
+
+def test_the_outline_rule_raises_the_weight_until_the_outline_stays_within_its_tolerance():
+    vertices, faces = disc_mesh()
+    interpreter = find_interpreter()
+    steps = [DecimationStep(share=0.01)]
+    allowed = decimate.allowed_deviations(vertices, faces, steps)[0]
+    original = outline(vertices, faces)
+
+    def deviation(options):
+        ((level_vertices, level_faces),) = decimate_in_worker(interpreter, vertices, faces, steps, options)
+        return outline_deviation(original, outline(level_vertices, level_faces)), len(level_faces)
+
+    # at a tenth of the interior's weight the outline cuts 13 m into the disc, past the level's 5.9 m; the
+    # rule's tenfold weight keeps it within
+    light, _ = deviation(QecdOptions(boundary_weight=0.1, outline_rule=False))
+    ruled, ruled_faces = deviation(QecdOptions(boundary_weight=0.1))
+    assert light > allowed >= ruled and ruled_faces >= 155  # the target, 157, within 2 faces
+
+
+def test_outline_is_the_edges_on_one_face_and_its_deviation_a_plan_hausdorff_distance():
+    vertices = np.array([[0, 0, 0], [10, 0, 0], [10, 10, 0], [0, 10, 0], [5, 5, 9]], float)
+    fan = np.array([[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]])
+    square = outline(vertices, fan)
+    assert sorted(map(sorted, zip(map(tuple, square.start), map(tuple, square.end)))) == sorted(
+        map(sorted, [((0, 0), (10, 0)), ((10, 0), (10, 10)), ((10, 10), (0, 10)), ((0, 10), (0, 0))])
+    )
+    # the corner (10, 10) cut off along the diagonal of the other three: it lies 5 sqrt(2) from that line
+    cut = outline(vertices, np.array([[0, 1, 3]]))
+    assert len(cut) == 3
+    assert outline_deviation(square, cut) == pytest.approx(5 * np.sqrt(2), abs=1e-12)  # the corner is a sample
+    assert outline_deviation(square, square) == 0.0
 
 
 def test_shifted_national_grid_coordinates_give_the_shifted_result(tmp_path):
@@ -235,14 +310,22 @@ def test_shifted_national_grid_coordinates_give_the_shifted_result(tmp_path):
     vertices[:, :2] += 0.123456789  # coordinates that binary floating point cannot hold exactly
     shifted = vertices + NATIONAL_GRID_SHIFT
     interpreter = find_interpreter()
-    ((near_vertices, near_faces),) = decimate_in_worker(interpreter, vertices, faces, [Level(share=0.2)])
-    ((far_vertices, far_faces),) = decimate_in_worker(interpreter, shifted, faces, [Level(share=0.2)])
+    ((near_vertices, near_faces),) = decimate_in_worker(interpreter, vertices, faces, [DecimationStep(share=0.2)])
+    ((far_vertices, far_faces),) = decimate_in_worker(interpreter, shifted, faces, [DecimationStep(share=0.2)])
     np.testing.assert_array_equal(far_faces, near_faces)
     assert np.abs(far_vertices - NATIONAL_GRID_SHIFT - near_vertices).max() < 1e-3
 
     # the control: without the local origin, MeshLab's result depends on the position
     (near_direct, _), (far_direct, _) = (
-        direct_pymeshlab(tmp_path, v, faces, [{"targetperc": 0.2}], preserveboundary=True, preservenormal=True)[0]
+        direct_pymeshlab(
+            tmp_path,
+            v,
+            faces,
+            [{"targetperc": 0.2}],
+            preserveboundary=False,
+            boundaryweight=BOUNDARY_WEIGHT,
+            preservenormal=True,
+        )[0]
         for v in (vertices, shifted)
     )
     distance, _ = cKDTree(near_direct).query(far_direct - NATIONAL_GRID_SHIFT)
@@ -261,7 +344,7 @@ def test_cancel_kills_the_worker_and_removes_the_transfer_files(tmp_path):
             find_interpreter(),
             vertices,
             faces,
-            [Level(share=0.2)],
+            [DecimationStep(share=0.2)],
             progress=progress,
             is_canceled=lambda: bool(seen),
             temp_dir=str(tmp_path),
@@ -278,7 +361,7 @@ def test_a_crashing_worker_raises_with_its_stderr(tmp_path):
     work = tmp_path / "work"
     work.mkdir()
     with pytest.raises(WorkerError, match=r"(?s)SIGABRT.*simulated crash inside pymeshlab"):
-        decimate_in_worker(crashing, vertices, faces, [Level(share=0.5)], temp_dir=str(work))
+        decimate_in_worker(crashing, vertices, faces, [DecimationStep(share=0.5)], temp_dir=str(work))
     assert os.listdir(work) == []
 
 

@@ -1,6 +1,6 @@
 """Thresholds against ground truth: synthetic terrains with known breaklines, sampled as LiDAR.
 
-Every scene of tests.scenes (vineyard terraces, quarry benches, a road embankment, a
+Every scene of synthetic.scenes (vineyard terraces, quarry benches, a road embankment, a
 road cut, a stream cut) is sampled as in SURVEYS (ground points per m², height noise,
 gaps, at national-grid coordinates), triangulated, decimated with the paper's levels
 and measured at every level: the edges each threshold method selects, against the
@@ -64,7 +64,7 @@ def level_selections(vertices, faces):
 def scene_scores(scene, density, noise, seed):
     """{"level": [method -> LineMatch] per level (1 = the TIN), "persisting": [method -> LineMatch of the
     level-1 edges that persist to level k] for k = 2..n} for one scene and survey."""
-    from tests.scenes import Survey, sample
+    from synthetic.scenes import Survey, sample
     from tin_edge_detection.core.cleaning import clean_mesh
     from tin_edge_detection.core.decimate import QecdOptions
     from tin_edge_detection.core.evaluate import match_lines
@@ -148,7 +148,7 @@ def quarry_suggestions():
 
 
 def main():
-    from tests.scenes import SCENES
+    from synthetic.scenes import SCENES
 
     names = methods()
     results = {}

@@ -63,7 +63,7 @@ def synthetic_npz():
     if not os.path.isfile(path):
         import numpy as np
 
-        from tests.synthetic import terrace_quarry_terrain
+        from synthetic import terrace_quarry_terrain
 
         os.makedirs(BENCH_DIR, exist_ok=True)
         vertices, faces = terrace_quarry_terrain(size=float(CELLS), spacing=1.0)

@@ -1,6 +1,6 @@
 """Dihedral-angle edge detection against the paper's reference script, measured in the same run.
 
-Synthetic terraces and a quarry (tests.synthetic.terrace_quarry_terrain) at 1 m spacing,
+Synthetic terraces and a quarry (synthetic.terrace_quarry_terrain) at 1 m spacing,
 as PLY files of about 100k, 1M and 4M faces in build/bench/. Every figure comes from a
 fresh process, so each peak RSS is that run's alone:
 - the reference script (bench/reference_script.py) at 100k faces, once as published
@@ -86,7 +86,7 @@ def synthetic_ply(target_faces, shuffled=False):
     if not os.path.isfile(path):
         import numpy as np
 
-        from tests.synthetic import terrace_quarry_terrain
+        from synthetic import terrace_quarry_terrain
         from tin_edge_detection.core.mesh_io import write_ply
 
         os.makedirs(BENCH_DIR, exist_ok=True)

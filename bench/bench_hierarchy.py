@@ -131,7 +131,7 @@ def sample(label, name, options_label, options):
 
 
 def terraces():
-    from tests import synthetic
+    import synthetic
     from tin_edge_detection.core.decimate import QecdOptions
     from tin_edge_detection.core.levels import parse_levels
 

@@ -58,7 +58,7 @@ def synthetic_npz(cells):
     """The terrace-and-quarry TIN of 2 * cells² faces on a 1 m grid, at national-grid coordinates, made once."""
     path = os.path.join(BENCH_DIR, f"patch_terrace_quarry_{cells}x{cells}.npz")
     if not os.path.isfile(path):
-        from tests.synthetic import terrace_quarry_terrain
+        from synthetic import terrace_quarry_terrain
 
         os.makedirs(BENCH_DIR, exist_ok=True)
         vertices, faces = terrace_quarry_terrain(size=float(cells), spacing=1.0)

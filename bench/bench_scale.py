@@ -28,7 +28,7 @@ DETECT_GRIDS = (1415, GRID)  # 4,000,000 and 32,000,000 faces
 MAX_DETECT_MIB, MAX_DETECT_GROWTH = 6e9 / 2**20, 1.25
 
 MAKE_TERRACES = """
-from tests.synthetic import terrace_quarry_terrain
+from synthetic import terrace_quarry_terrain
 from tin_edge_detection.core.mesh_io import write_ply
 vertices, faces = terrace_quarry_terrain(size={size}.0, spacing=1.0)
 write_ply({path!r}, vertices + [-600000.0, -1200000.0, 0.0], faces, "EPSG:5514")
@@ -37,7 +37,7 @@ RESULT = len(faces)
 
 MAKE_TIN = """
 import numpy as np
-from tests import synthetic
+import synthetic
 from tin_edge_detection.core.mesh_io import write_ply
 x = np.arange({grid}, dtype=float)
 rng = np.random.default_rng(0)
@@ -51,7 +51,7 @@ RESULT = len(faces)
 """
 
 MAKE_SURVEY = """
-from tests.synthetic import write_synthetic_las
+from synthetic import write_synthetic_las
 ground, vegetation = write_synthetic_las({path!r}, size={size}, spacing={spacing}, origin=(-600000.0, -1200000.0),
                                          epsg=5514)
 RESULT = len(ground)

@@ -53,7 +53,7 @@ def survey_height(x, y):
 
 def write_survey(folder, spacing, seed=11):
     """The 25 tiles as LAZ files (skipped when already written); their folder."""
-    from tests.synthetic import write_las
+    from synthetic import write_las
 
     os.makedirs(folder, exist_ok=True)
     rng = np.random.default_rng(seed)

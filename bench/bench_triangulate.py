@@ -1,6 +1,6 @@
 """Ground-point triangulation, LAZ to PLY, against startinpy's bare insertion on the same points.
 
-Synthetic terrace-and-quarry surveys (tests.synthetic.write_synthetic_las: jittered ground
+Synthetic terrace-and-quarry surveys (synthetic.write_synthetic_las: jittered ground
 points of class 2 plus 25 % vegetation of class 5, S-JTSK coordinates) as LAZ files in
 build/bench/, and the dense IGN field sample from ../shared/data when present. Every figure
 comes from a fresh process, so each peak RSS is that run's alone (parent plus child for the
@@ -111,7 +111,7 @@ def synthetic_laz(ground_points):
     size, spacing = SURVEYS[ground_points]
     path = os.path.join(BENCH_DIR, f"survey_{ground_points // 1000}k_ground.laz")
     if not os.path.isfile(path):
-        from tests.synthetic import write_synthetic_las
+        from synthetic import write_synthetic_las
 
         os.makedirs(BENCH_DIR, exist_ok=True)
         tmp = path + ".part.laz"

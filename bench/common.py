@@ -24,7 +24,7 @@ def _wrapped(code):
     return (
         "import json, resource, sys, time\n"
         f"sys.path.insert(0, {PLUGIN_PATH!r})\n"
-        f"sys.path.append({ROOT!r})\n"  # for tests.synthetic
+        f"sys.path.append({ROOT!r})\n"  # for synthetic
         "_t = time.perf_counter()\n"
         f"{code}\n"
         "print(json.dumps({'seconds': time.perf_counter() - _t, "

@@ -3,7 +3,7 @@
 Points -> ground TIN -> QECD levels -> edges per level with their persistence
 -> angle histograms, plus the breaklines, faces, DXF and OBJ of the finest level.
 The sample is ../shared/data/isprs_samp53_quarry_utm32.laz when present, else a
-synthetic terrace-and-quarry survey made here (tests/synthetic.py).
+synthetic terrace-and-quarry survey made here (synthetic/).
 """
 
 import csv
@@ -18,7 +18,7 @@ OUT = os.path.join(ROOT, "demo-output")
 QUARRY = os.path.join(os.path.dirname(ROOT), "shared", "data", "isprs_samp53_quarry_utm32.laz")
 LEVELS = "1000000, 0.2, 0.2, 0.2, 0.2"  # the paper's sequence; the first target is capped at the TIN's size
 sys.path.insert(0, PLUGIN_PATH)
-sys.path.append(ROOT)  # for tests.synthetic, the synthetic sample
+sys.path.append(ROOT)  # for synthetic, the built-in sample
 
 ENV = {**os.environ, "QGIS_PLUGINPATH": PLUGIN_PATH, "QT_QPA_PLATFORM": "offscreen"}
 
@@ -46,11 +46,11 @@ def sample():
     """(point cloud path, description, threshold): the quarry as the paper used 35° for its quarry."""
     if os.path.isfile(QUARRY):
         return QUARRY, "ISPRS sample 53, a quarry with benches (../shared/data)", 35
-    from tests.synthetic import write_synthetic_las
+    from synthetic import write_synthetic_las
 
     path = os.path.join(OUT, "synthetic_terrace_quarry.laz")
     write_synthetic_las(path, origin=(450000.0, 5400000.0), epsg=32632)
-    return path, "built-in synthetic terraces and quarry (tests/synthetic.py)", 30
+    return path, "built-in synthetic terraces and quarry (synthetic/)", 30
 
 
 def print_table(rows, threshold):

@@ -67,7 +67,7 @@ def _render(layers, extent, crs):
 def main(sample):
     from qgis.core import QgsApplication, QgsRectangle, QgsVectorLayer
 
-    from tests.helpers import split_las
+    from synthetic import split_las
 
     app = QgsApplication([], False)
     app.initQgis()

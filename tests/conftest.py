@@ -1,43 +1,22 @@
-"""Test set-up: the plugin is imported as the package `tin_edge_detection`.
+"""Test set-up: the fixtures. Shared helpers are in tests/helpers.py (this module exports nothing).
 
 Core tests need no QGIS. Integration tests take the `provider` fixture, which
 registers the plugin's provider on pytest-qgis's `qgis_processing`.
 """
 
-import functools
 import os
-import sys
+import subprocess
 
 import pytest
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-PLUGIN_PATH = os.path.join(ROOT, "build", "qgis-plugins")
-# the real samples: ../shared/data beside the repository, or where TINEDGES_SHARED_DATA says
-SHARED_DATA = os.environ.get("TINEDGES_SHARED_DATA") or os.path.join(os.path.dirname(ROOT), "shared", "data")
-
-if not os.path.isdir(os.path.join(PLUGIN_PATH, "tin_edge_detection")):
-    os.makedirs(PLUGIN_PATH, exist_ok=True)
-    os.symlink(ROOT, os.path.join(PLUGIN_PATH, "tin_edge_detection"))
-sys.path.insert(0, PLUGIN_PATH)
-
-
-def shared_sample(name):
-    """Path of a real sample in ../shared/data, or skip the test with the reason."""
-    path = os.path.join(SHARED_DATA, name)
-    if not os.path.isfile(path):
-        pytest.skip(f"real sample {name} not available ({SHARED_DATA} is absent)")
-    return path
-
+from tests.helpers import ROOT, WHEELHOUSE
 
 _KEEP_ALIVE = []
-WHEELHOUSE = os.path.join(ROOT, "build", "wheelhouse")
 
 
 @pytest.fixture(scope="session")
 def wheelhouse():
     """build/wheelhouse: the wheels of requirements.txt, downloaded once by make setup (here if it has not)."""
-    import subprocess
-
     subprocess.run(["bash", os.path.join(ROOT, "scripts", "setup-debian.sh"), "wheelhouse"], check=True)
     return WHEELHOUSE
 
@@ -82,56 +61,3 @@ def slovak(slovak_locale):
     assert translator is not None, "no i18n/tin_edge_detection_sk.qm: make translations"
     yield translator
     QCoreApplication.removeTranslator(translator)
-
-
-def qgis_process_env():
-    return {**os.environ, "QGIS_PLUGINPATH": PLUGIN_PATH, "QT_QPA_PLATFORM": "offscreen"}
-
-
-def enable_plugin():
-    """Enable the plugin for qgis_process if it is not yet (enabling twice is an error); its environment.
-
-    Asked once per test session: each `qgis_process plugins` call is a QGIS start-up.
-    """
-    _enable_plugin_once()
-    return qgis_process_env()
-
-
-@functools.cache
-def _enable_plugin_once():
-    import subprocess
-
-    env = qgis_process_env()
-    listing = subprocess.run(["qgis_process", "plugins"], env=env, capture_output=True, text=True).stdout
-    if "* tin_edge_detection" not in listing:
-        subprocess.run(
-            ["qgis_process", "plugins", "enable", "tin_edge_detection"], env=env, check=True, capture_output=True
-        )
-
-
-def run_qgis_process(algorithm, params, timeout=600, memory_limit=None):
-    """Run `qgis_process --json run ALGORITHM -- KEY=VALUE…` headless; returns (returncode, results, stderr).
-
-    memory_limit (bytes of address space) keeps a run that would take the machine's memory from doing so.
-    """
-    import json
-    import resource
-    import subprocess
-
-    def limit_memory():
-        resource.setrlimit(resource.RLIMIT_AS, (memory_limit, memory_limit))
-
-    env = enable_plugin()
-    args = [f"{key}={value}" for key, value in params.items()]
-    proc = subprocess.run(
-        ["qgis_process", "--json", "run", algorithm, "--", *args],
-        env=env,
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-        preexec_fn=limit_memory if memory_limit else None,
-    )
-    results = {}
-    if proc.returncode == 0:
-        results = json.loads(proc.stdout[proc.stdout.index("{") :])["results"]
-    return proc.returncode, results, proc.stderr

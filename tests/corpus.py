@@ -9,8 +9,8 @@ import os
 
 import numpy as np
 
-from tests import synthetic
-from tests.synthetic import write_synthetic_las
+import synthetic
+from synthetic import write_synthetic_las
 from tin_edge_detection.core.mesh_io import write_obj, write_ply
 
 ASCII_PLY = (

@@ -1,5 +1,6 @@
 """Builders and probes shared by several test modules (test modules do not import each other)."""
 
+import functools
 import json
 import os
 import stat
@@ -9,12 +10,15 @@ import numpy as np
 import pytest
 from scipy.spatial import Delaunay
 
-from tests.conftest import SHARED_DATA
-from tests.synthetic import terrace_quarry_terrain
+from synthetic import terrace_quarry_terrain
+from tests import PLUGIN_PATH, ROOT
 from tin_edge_detection.core.decimate import EXT_LIBS
 from tin_edge_detection.core.region.job import TileParams
 from tin_edge_detection.core.workers.interpreter import find_interpreter
 
+# the real samples: ../shared/data beside the repository, or where TINEDGES_SHARED_DATA says
+SHARED_DATA = os.environ.get("TINEDGES_SHARED_DATA") or os.path.join(os.path.dirname(ROOT), "shared", "data")
+WHEELHOUSE = os.path.join(ROOT, "build", "wheelhouse")
 SYSTEM_PYTHON = "/usr/bin/python3"
 SJTSK = (-600000.0, -1200000.0)  # S-JTSK (EPSG:5514) coordinates, negative and large
 REAL_SAMPLES = sorted(
@@ -73,7 +77,7 @@ def scipy_tin(path):
 
 def mesh_and_cloud(folder, mesh, cloud_size, cloud_spacing):
     """A mesh (vertices, faces) as a PLY in EPSG:32632 and a synthetic LAZ there: {"mesh": path, "cloud": path}."""
-    from tests.synthetic import write_synthetic_las
+    from synthetic import write_synthetic_las
     from tin_edge_detection.core.mesh_io import write_ply
 
     paths = {"mesh": str(folder / "terrain.ply"), "cloud": str(folder / "survey.laz")}
@@ -208,25 +212,6 @@ IGN = "ignlidarhd_0292_6833_decimated_LA93.laz"
 SEAM_PARAMS = TileParams()
 
 
-def split_las(source, folder, parts=2):
-    """Write the file's points as parts x parts LAZ tiles cut at round coordinates; their paths."""
-    import laspy
-
-    las = laspy.read(source)
-    (x0, y0), (x1, y1) = las.header.mins[:2], las.header.maxs[:2]
-    xs = np.floor(np.linspace(x0, x1, parts + 1)[1:-1])
-    ys = np.floor(np.linspace(y0, y1, parts + 1)[1:-1])
-    column, row = np.searchsorted(xs, las.x, side="right"), np.searchsorted(ys, las.y, side="right")
-    paths = []
-    for i in range(parts):
-        for j in range(parts):
-            tile = laspy.LasData(las.header)
-            tile.points = las.points[(column == i) & (row == j)]
-            paths.append(os.path.join(folder, f"tile_{i}_{j}.laz"))
-            tile.write(paths[-1])
-    return paths
-
-
 def edge_keys(start, end):
     """Each edge as its two XY(Z) end points in sorted order, for set comparison."""
     return [tuple(sorted((tuple(a), tuple(b)))) for a, b in zip(np.asarray(start).tolist(), np.asarray(end).tolist())]
@@ -250,3 +235,100 @@ def single_run_edges(path, params):
 def table_rows(layer):
     """Every feature's attributes of a table layer, in order."""
     return [feature.attributes() for feature in layer.getFeatures()]
+
+
+# ---------------------------------------------------------------- real samples and qgis_process
+
+
+def shared_sample(name):
+    """Path of a real sample in ../shared/data, or skip the test with the reason."""
+    path = os.path.join(SHARED_DATA, name)
+    if not os.path.isfile(path):
+        pytest.skip(f"real sample {name} not available ({SHARED_DATA} is absent)")
+    return path
+
+
+def qgis_process_env():
+    return {**os.environ, "QGIS_PLUGINPATH": PLUGIN_PATH, "QT_QPA_PLATFORM": "offscreen"}
+
+
+def enable_plugin():
+    """Enable the plugin for qgis_process if it is not yet (enabling twice is an error); its environment.
+
+    Asked once per test session: each `qgis_process plugins` call is a QGIS start-up.
+    """
+    _enable_plugin_once()
+    return qgis_process_env()
+
+
+@functools.cache
+def _enable_plugin_once():
+    import subprocess
+
+    env = qgis_process_env()
+    listing = subprocess.run(["qgis_process", "plugins"], env=env, capture_output=True, text=True).stdout
+    if "* tin_edge_detection" not in listing:
+        subprocess.run(
+            ["qgis_process", "plugins", "enable", "tin_edge_detection"], env=env, check=True, capture_output=True
+        )
+
+
+def run_qgis_process(algorithm, params, timeout=600, memory_limit=None):
+    """Run `qgis_process --json run ALGORITHM -- KEY=VALUE…` headless; returns (returncode, results, stderr).
+
+    memory_limit (bytes of address space) keeps a run that would take the machine's memory from doing so.
+    """
+    import json
+    import resource
+    import subprocess
+
+    def limit_memory():
+        resource.setrlimit(resource.RLIMIT_AS, (memory_limit, memory_limit))
+
+    env = enable_plugin()
+    args = [f"{key}={value}" for key, value in params.items()]
+    proc = subprocess.run(
+        ["qgis_process", "--json", "run", algorithm, "--", *args],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        preexec_fn=limit_memory if memory_limit else None,
+    )
+    results = {}
+    if proc.returncode == 0:
+        results = json.loads(proc.stdout[proc.stdout.index("{") :])["results"]
+    return proc.returncode, results, proc.stderr
+
+
+# ---------------------------------------------------------------- the shipped model
+
+# its texts in Slovak, as the model's dialog and the modeler show them
+SLOVAK_INPUTS = {
+    "pointcloud": (
+        "Mračno bodov (LAS/LAZ)",
+        "Mračno bodov LAS, LAZ alebo COPC; jeho body terénu (trieda 2) sa striangulujú.",
+    ),
+    "levels": (
+        "Postupnosť úrovní",
+        "Úrovne decimácie: cieľové počty trojuholníkov alebo podiely (menšie ako 1) predchádzajúcej úrovne.",
+    ),
+    "threshold": (
+        "Prahová hodnota uhla (stupne)",
+        "Detegujú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota; v histogramoch je vyznačená.",
+    ),
+}
+SLOVAK_OUTPUTS = {
+    "ground_tin": "TIN terénu",
+    "level_meshes": "Siete úrovní",
+    "level_table": "Tabuľka úrovní",
+    "edges": "Hrany",
+    "histogram_report": "Správa s histogramami",
+    "histogram_summary": "Súhrn histogramov",
+}
+SLOVAK_STEPS = {
+    "triangulate": "Triangulácia",
+    "decimate": "Decimácia",
+    "detect_edges": "Detekcia hrán",
+    "histogram": "Histogramy",
+}

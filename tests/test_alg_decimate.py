@@ -9,18 +9,19 @@ import os
 import numpy as np
 import pytest
 
-from tests.conftest import run_qgis_process, shared_sample
+from synthetic import terrace_quarry_terrain
 from tests.helpers import (
     CRASHING_JOB,
     NO_PYMESHLAB,
     direct_pymeshlab,
     fake_python,
     hundred_k_mesh,
+    run_qgis_process,
     scipy_tin,
+    shared_sample,
     table_rows,
     worker_children,
 )
-from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.algorithms.settings import INTERPRETER_SETTING
 from tin_edge_detection.core.cleaning import read_clean_mesh
 from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs, write_ply

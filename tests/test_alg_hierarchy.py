@@ -6,8 +6,8 @@ import os
 
 import pytest
 
-from tests import synthetic
-from tests.conftest import run_qgis_process, shared_sample
+import synthetic
+from tests.helpers import run_qgis_process, shared_sample
 from tin_edge_detection.core.hierarchy import level_colour
 from tin_edge_detection.core.mesh_io import write_ply
 

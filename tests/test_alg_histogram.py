@@ -7,8 +7,8 @@ import subprocess
 import numpy as np
 import pytest
 
-from tests import synthetic
-from tests.conftest import qgis_process_env, run_qgis_process, shared_sample
+import synthetic
+from tests.helpers import qgis_process_env, run_qgis_process, shared_sample
 from tin_edge_detection.core.cleaning import read_clean_mesh
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.histogram import analyse_angles

@@ -5,9 +5,8 @@ import os
 import numpy as np
 import pytest
 
-from tests.conftest import run_qgis_process, shared_sample
-from tests.helpers import SJTSK
-from tests.synthetic import write_las, write_synthetic_las
+from synthetic import write_las, write_synthetic_las
+from tests.helpers import SJTSK, run_qgis_process, shared_sample
 from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs
 from tin_edge_detection.core.pointcloud import read_class_points
 from tin_edge_detection.core.triangulate import triangulate
@@ -382,8 +381,8 @@ def test_real_dem_window_matches_scipy_delaunay(provider, tmp_path):
 
 
 def test_the_hull_peel_is_on_by_default_and_can_be_turned_off(provider, tmp_path):
-    """tests.synthetic.sliver_fan: 18 of the fan's 20 slivers go (tests/test_core_hull.py), the grid stays."""
-    from tests.synthetic import sliver_fan
+    """synthetic.sliver_fan: 18 of the fan's 20 slivers go (tests/test_core_hull.py), the grid stays."""
+    from synthetic import sliver_fan
 
     path = str(tmp_path / "fan.las")
     points = sliver_fan() + [*SJTSK, 100.0]

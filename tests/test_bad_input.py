@@ -10,7 +10,6 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 
-from tests.conftest import run_qgis_process
 from tests.corpus import (
     MESH_CASES,
     build_mesh_cases,
@@ -20,6 +19,7 @@ from tests.corpus import (
     short_faces,
     small_terrain,
 )
+from tests.helpers import run_qgis_process
 from tin_edge_detection.core.mesh_io import write_ply
 
 
@@ -171,7 +171,7 @@ def test_a_point_cloud_in_degrees_is_refused(provider, tmp_path):
     import processing
     from qgis.core import QgsProcessingException
 
-    from tests.synthetic import write_synthetic_las
+    from synthetic import write_synthetic_las
 
     cloud = str(tmp_path / "wgs84.laz")
     write_synthetic_las(cloud, size=0.01, spacing=0.0005, origin=(17.15, 48.21), epsg=4326)
@@ -216,7 +216,7 @@ def test_a_las_header_that_promises_more_points_than_it_holds(provider, tmp_path
     import processing
     from qgis.core import QgsProcessingException
 
-    from tests.synthetic import write_synthetic_las
+    from synthetic import write_synthetic_las
 
     cloud = tmp_path / "short.las"
     write_synthetic_las(str(cloud), size=40.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)

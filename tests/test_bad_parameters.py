@@ -10,9 +10,8 @@ import re
 import numpy as np
 import pytest
 
-from tests.conftest import run_qgis_process
 from tests.corpus import small_terrain
-from tests.helpers import mesh_and_cloud
+from tests.helpers import mesh_and_cloud, run_qgis_process
 from tin_edge_detection.core.mesh_io import write_obj, write_ply
 
 MESH_ALGORITHMS = ("tinedges:detectedges", "tinedges:anglehistogram", "tinedges:decimatemesh", "tinedges:edgehierarchy")

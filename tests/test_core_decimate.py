@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 from scipy.spatial import Delaunay, cKDTree
 
+from synthetic import terrace_quarry_terrain
 from tests.helpers import CRASHING_JOB, NO_PYMESHLAB, direct_pymeshlab, fake_python, hundred_k_mesh, worker_children
-from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core import decimate
 from tin_edge_detection.core.decimate import EXT_LIBS, QecdOptions, check_pymeshlab, decimate_in_worker
 from tin_edge_detection.core.errors import Canceled, MeshError
@@ -298,7 +298,7 @@ def test_missing_pymeshlab_says_exactly_how_to_install_it(tmp_path):
 
 
 def test_a_level_loses_both_sides_of_a_flap_and_one_of_a_duplicate():
-    from tests.synthetic import grid_mesh
+    from synthetic import grid_mesh
     from tin_edge_detection.core.cleaning import drop_flaps, winding
     from tin_edge_detection.core.decimate import clean_level
 
@@ -313,7 +313,7 @@ def test_a_level_loses_both_sides_of_a_flap_and_one_of_a_duplicate():
 
 
 def test_folded_faces_count_the_faces_against_the_rest():
-    from tests.synthetic import grid_mesh
+    from synthetic import grid_mesh
     from tin_edge_detection.core.dihedral import dihedral_angles, folded_faces
 
     x = np.arange(5.0)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from tests import synthetic
+import synthetic
 from tin_edge_detection.core.cleaning import clean_mesh
 from tin_edge_detection.core.dihedral import CONCAVE, CONVEX, dihedral_angles
 from tin_edge_detection.core.errors import Canceled, MeshError

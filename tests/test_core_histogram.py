@@ -11,8 +11,8 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from tests.conftest import PLUGIN_PATH
-from tests.synthetic import grid_mesh, step_profile
+from synthetic import grid_mesh, step_profile
+from tests.helpers import PLUGIN_PATH
 from tin_edge_detection.core import histogram, report
 from tin_edge_detection.core.cleaning import clean_mesh
 from tin_edge_detection.core.dihedral import dihedral_angles

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from tests.synthetic import sliver_fan
+from synthetic import sliver_fan
 from tin_edge_detection.core.geometry import plan_circumradius, plan_edge_lengths
 from tin_edge_detection.core.hull import largest_plan_angle, peel_hull
 from tin_edge_detection.core.triangulate import triangulate

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from tests.synthetic import grid_mesh, step_profile
+from synthetic import grid_mesh, step_profile
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.hysteresis import hysteresis_mask, low_threshold, select_hysteresis
 

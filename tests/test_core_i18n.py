@@ -8,7 +8,7 @@ import pickle
 import numpy as np
 import pytest
 
-from tests.conftest import ROOT
+from tests.helpers import ROOT
 from tin_edge_detection.core.cleaning import CleanReport
 from tin_edge_detection.core.decimate import QecdOptions
 from tin_edge_detection.core.errors import MeshError

@@ -9,8 +9,7 @@ import time
 
 import pytest
 
-from tests.conftest import PLUGIN_PATH, ROOT
-from tests.helpers import alive, worker_descendants
+from tests.helpers import PLUGIN_PATH, ROOT, alive, worker_descendants
 from tin_edge_detection.core.processes import process_alive
 from tin_edge_detection.core.workers.job_folder import job_folder, remove_stale_folders
 
@@ -45,7 +44,7 @@ def test_process_alive():
 PARENT = textwrap.dedent("""
     import sys
     sys.path[:0] = [{plugins!r}, {root!r}]
-    from tests.synthetic import terrace_quarry_terrain
+    from synthetic import terrace_quarry_terrain
     from tin_edge_detection.core.decimate import decimate_in_worker
     from tin_edge_detection.core.workers.interpreter import find_interpreter
     from tin_edge_detection.core.levels import Level

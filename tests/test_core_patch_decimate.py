@@ -8,8 +8,8 @@ import os
 import numpy as np
 import pytest
 
+from synthetic import grid_mesh, terrace_quarry_terrain
 from tests.helpers import CRASHING_JOB, fake_python, worker_children
-from tests.synthetic import grid_mesh, terrace_quarry_terrain
 from tin_edge_detection.core.decimate import QecdOptions
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.levels import Level

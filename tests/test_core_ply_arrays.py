@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from tests.synthetic import terrace_quarry_terrain
+from synthetic import terrace_quarry_terrain
 from tin_edge_detection.core import ply_arrays
 from tin_edge_detection.core.mesh_io import write_ply
 from tin_edge_detection.core.ply_arrays import read_ply

@@ -8,9 +8,8 @@ import time
 import numpy as np
 import pytest
 
-from tests.conftest import shared_sample
-from tests.helpers import IGN, SEAM_PARAMS, edge_keys, single_run_edges, split_las
-from tests.synthetic import write_las
+from synthetic import split_las, write_las
+from tests.helpers import IGN, SEAM_PARAMS, edge_keys, shared_sample, single_run_edges
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.pointcloud import read_class_points
 from tin_edge_detection.core.region.job import TileParams, circumcircles, read_result, unverified_faces

@@ -6,8 +6,16 @@ import time
 import numpy as np
 import pytest
 
-from tests.conftest import shared_sample
-from tests.helpers import REAL_SAMPLES, SJTSK, face_set, jittered_grid, scipy_faces, worker_children, xy_cross
+from tests.helpers import (
+    REAL_SAMPLES,
+    SJTSK,
+    face_set,
+    jittered_grid,
+    scipy_faces,
+    shared_sample,
+    worker_children,
+    xy_cross,
+)
 from tin_edge_detection.core import split_delaunay
 from tin_edge_detection.core import triangulate as triangulate_module
 from tin_edge_detection.core.errors import Canceled

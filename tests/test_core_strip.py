@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from tests.synthetic import grid_mesh, rounded_rim
+from synthetic import grid_mesh, rounded_rim
 from tin_edge_detection.core.dihedral import CONVEX, dihedral_angles
 from tin_edge_detection.core.strip import select_across_strip, strip_angles
 

@@ -3,9 +3,8 @@
 import numpy as np
 import pytest
 
-from tests.conftest import shared_sample
-from tests.helpers import REAL_SAMPLES, SJTSK, face_set, jittered_grid, scipy_faces, xy_cross
-from tests.synthetic import write_las, write_synthetic_las
+from synthetic import write_las, write_synthetic_las
+from tests.helpers import REAL_SAMPLES, SJTSK, face_set, jittered_grid, scipy_faces, shared_sample, xy_cross
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.mesh_io import read_mesh, write_ply
 from tin_edge_detection.core.pointcloud import las_file_crs, read_class_points

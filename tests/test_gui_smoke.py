@@ -6,6 +6,8 @@ import os
 
 import pytest
 
+from tests.helpers import SLOVAK_INPUTS, SLOVAK_OUTPUTS, SLOVAK_STEPS
+
 MODEL_ID = "tinedges:tinedgeworkflow"
 
 
@@ -131,8 +133,6 @@ def test_the_model_speaks_slovak_in_the_modeler(dialogs_ready, slovak, tmp_path)
     from processing.modeler.ModelerDialog import ModelerDialog
     from qgis.gui import QgsModelComponentGraphicItem
 
-    from tests.test_model import SLOVAK_INPUTS, SLOVAK_OUTPUTS, SLOVAK_STEPS
-
     dialog = ModelerDialog.create(dialogs_ready.algorithm("tinedgeworkflow"))  # the modeler opens a new instance
     items = [i for i in dialog.view().scene().items() if isinstance(i, QgsModelComponentGraphicItem)]
     inputs = [description for description, _ in SLOVAK_INPUTS.values()]
@@ -147,8 +147,6 @@ def test_the_model_speaks_slovak_in_the_modeler(dialogs_ready, slovak, tmp_path)
 
 def test_the_models_dialog_speaks_slovak(dialogs_ready, slovak):
     from qgis.PyQt.QtWidgets import QTextBrowser
-
-    from tests.test_model import SLOVAK_INPUTS, SLOVAK_OUTPUTS
 
     _, dialog = open_dialog(MODEL_ID)  # a new instance, as the toolbox makes
     labels = {name: wrapper.wrappedLabel().text() for name, wrapper in dialog.mainWidget().wrappers.items()}

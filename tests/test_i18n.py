@@ -3,7 +3,7 @@ and a run's log in Slovak."""
 
 import pytest
 
-from tests import synthetic
+import synthetic
 from tin_edge_detection.core.i18n import Message
 
 SLOVAK = ("Slovak", "Slovakia")

@@ -1,7 +1,7 @@
 """A new user's path: the zip unzipped into a fresh QGIS profile, the Install button, then the model.
 
 QGIS here is QGIS's own Python (/usr/bin/python3) with nothing beside the plugin: the test venv's ext-libs
-are not on its path. Packages come from a local wheelhouse (tests/conftest.py::wheelhouse), offline.
+are not on its path. Packages come from a local wheelhouse (the wheelhouse fixture of tests/conftest.py), offline.
 """
 
 import configparser
@@ -12,7 +12,7 @@ import zipfile
 
 import pytest
 
-from tests.conftest import ROOT
+from tests.helpers import ROOT
 
 QGIS_PYTHON = "/usr/bin/python3"
 SCRIPT = os.path.join(ROOT, "tests", "fresh_qgis.py")
@@ -96,7 +96,7 @@ def test_a_fresh_profile_says_which_packages_are_missing_and_how_to_get_them(con
 
 
 def test_qgis_process_refuses_to_run_with_the_sentence_and_no_traceback(config, tmp_path):
-    from tests import synthetic
+    import synthetic
     from tin_edge_detection.core.mesh_io import write_ply
 
     terrain = str(tmp_path / "terrain.ply")
@@ -125,7 +125,7 @@ def test_install_from_a_wheelhouse_then_the_model_runs_end_to_end(config, wheelh
     assert state["laspy"].startswith(folder)
     assert fresh_qgis(config, "check")["before"] == state["after"]  # found again at the next start
 
-    from tests.synthetic import write_synthetic_las
+    from synthetic import write_synthetic_las
 
     cloud = str(tmp_path / "survey.laz")
     write_synthetic_las(cloud, size=200.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)

@@ -15,10 +15,9 @@ import time
 
 import pytest
 
-from tests.conftest import enable_plugin, qgis_process_env
+from synthetic import write_synthetic_las
 from tests.corpus import small_terrain
-from tests.helpers import alive, hundred_k_mesh, worker_descendants
-from tests.synthetic import write_synthetic_las
+from tests.helpers import alive, enable_plugin, hundred_k_mesh, qgis_process_env, worker_descendants
 from tin_edge_detection.core.mesh_io import write_ply
 
 pytestmark = pytest.mark.skipif(not os.path.isdir("/proc"), reason="finds the processes in Linux's /proc")

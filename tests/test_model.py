@@ -3,7 +3,7 @@
 import os
 from itertools import combinations
 
-from tests.conftest import ROOT, run_qgis_process
+from tests.helpers import ROOT, SLOVAK_INPUTS, SLOVAK_OUTPUTS, SLOVAK_STEPS, run_qgis_process
 
 MODEL = os.path.join(ROOT, "models", "tin_edge_workflow.model3")
 MODEL_ID = "tinedges:tinedgeworkflow"
@@ -51,36 +51,6 @@ def test_the_models_boxes_do_not_overlap(provider):
     boxes = [(c.position().x(), c.position().y(), c.size().width(), c.size().height()) for c in components]
     for (x1, y1, w1, h1), (x2, y2, w2, h2) in combinations(boxes, 2):  # positions are the boxes' centres
         assert abs(x1 - x2) * 2 >= w1 + w2 or abs(y1 - y2) * 2 >= h1 + h2, ((x1, y1), (x2, y2))
-
-
-SLOVAK_INPUTS = {
-    "pointcloud": (
-        "Mračno bodov (LAS/LAZ)",
-        "Mračno bodov LAS, LAZ alebo COPC; jeho body terénu (trieda 2) sa striangulujú.",
-    ),
-    "levels": (
-        "Postupnosť úrovní",
-        "Úrovne decimácie: cieľové počty trojuholníkov alebo podiely (menšie ako 1) predchádzajúcej úrovne.",
-    ),
-    "threshold": (
-        "Prahová hodnota uhla (stupne)",
-        "Detegujú sa hrany, ktorých uhol medzi normálami je väčší ako táto hodnota; v histogramoch je vyznačená.",
-    ),
-}
-SLOVAK_OUTPUTS = {
-    "ground_tin": "TIN terénu",
-    "level_meshes": "Siete úrovní",
-    "level_table": "Tabuľka úrovní",
-    "edges": "Hrany",
-    "histogram_report": "Správa s histogramami",
-    "histogram_summary": "Súhrn histogramov",
-}
-SLOVAK_STEPS = {
-    "triangulate": "Triangulácia",
-    "decimate": "Decimácia",
-    "detect_edges": "Detekcia hrán",
-    "histogram": "Histogramy",
-}
 
 
 def model_file():
@@ -135,7 +105,7 @@ def test_the_model_speaks_slovak_in_the_dialog_and_the_modeler(provider, slovak)
 
 
 def test_qgis_process_runs_the_model_with_only_the_point_cloud_and_the_threshold(tmp_path):
-    from tests.synthetic import write_synthetic_las
+    from synthetic import write_synthetic_las
 
     cloud = str(tmp_path / "survey.laz")
     write_synthetic_las(cloud, size=200.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
@@ -159,7 +129,7 @@ def test_model_file_runs_through_processing(provider, tmp_path):
     import processing
     from qgis.core import QgsProcessingModelAlgorithm, QgsVectorLayer
 
-    from tests.synthetic import write_synthetic_las
+    from synthetic import write_synthetic_las
 
     cloud = str(tmp_path / "survey.laz")
     write_synthetic_las(cloud, size=200.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)

@@ -14,9 +14,9 @@ import time
 
 import pytest
 
-from tests.conftest import enable_plugin, run_qgis_process
+from synthetic import terrace_quarry_terrain
 from tests.corpus import OUTPUT_CASES, output_case_files
-from tests.synthetic import terrace_quarry_terrain
+from tests.helpers import enable_plugin, run_qgis_process
 from tin_edge_detection.core.files import TEMPORARY_PREFIX
 from tin_edge_detection.core.mesh_io import write_ply
 

@@ -9,7 +9,7 @@ import zipfile
 
 import pytest
 
-from tests.conftest import PLUGIN_PATH, ROOT
+from tests.helpers import PLUGIN_PATH, ROOT
 
 
 def test_metadata_declares_the_supported_qgis_range():
@@ -87,7 +87,7 @@ def test_loaded_edges_are_styled_by_angle(provider, tmp_path):
     import processing
     from qgis.core import QgsGraduatedSymbolRenderer, QgsProject
 
-    from tests import synthetic
+    import synthetic
     from tin_edge_detection.core.mesh_io import write_ply
 
     vertices, faces = synthetic.terrace_quarry_terrain(size=100.0, spacing=2.0)
@@ -122,9 +122,19 @@ def test_package_holds_the_plugin_without_tests(tmp_path):
     assert "GNU GENERAL PUBLIC LICENSE" in licence and "Version 3, 29 June 2007" in licence
     assert "END OF TERMS AND CONDITIONS" in licence  # the full text, not a notice
     assert "tin_edge_detection/core/dihedral.py" in names
-    assert "tin_edge_detection/core/synthetic.py" not in names  # test data lives in tests/synthetic.py
     assert "tin_edge_detection/i18n/tin_edge_detection_sk.qm" in names
-    for excluded in ("tests/", "bench/", ".ci/", "scripts/", "Makefile", "pytest.ini", "requirements-test.txt"):
+    for excluded in (
+        "tests/",
+        "bench/",
+        "synthetic/",
+        "docs/",
+        ".ci/",
+        ".pre-commit-config.yaml",
+        "scripts/",
+        "Makefile",
+        "pytest.ini",
+        "requirements-test.txt",
+    ):
         assert not any(name.startswith("tin_edge_detection/" + excluded) for name in names), excluded
 
 

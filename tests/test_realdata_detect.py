@@ -3,8 +3,7 @@
 import numpy as np
 import pytest
 
-from tests.conftest import shared_sample
-from tests.helpers import scipy_tin
+from tests.helpers import scipy_tin, shared_sample
 from tin_edge_detection.core.cleaning import clean_mesh
 from tin_edge_detection.core.dihedral import dihedral_angles
 

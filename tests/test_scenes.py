@@ -1,9 +1,9 @@
-"""tests/scenes.py, the benchmark's terrains: breaklines where the profiles bend, points as surveyed."""
+"""synthetic/scenes.py, the benchmark's terrains: breaklines where the profiles bend, points as surveyed."""
 
 import numpy as np
 import pytest
 
-from tests.scenes import NATIONAL_GRID, SCENES, Survey, sample
+from synthetic.scenes import NATIONAL_GRID, SCENES, Survey, sample
 
 
 def scene(name):

@@ -1,7 +1,10 @@
 """Synthetic terrain with known edges, and LAS files of it, for the tests, the benchmarks and the demo.
 
-It lives with the tests so that the plugin's package does not ship it.
+A package of its own beside the plugin's, so that tests/ and bench/ both use it without importing each other,
+and `make package` leaves it out of the zip.
 """
+
+import os
 
 import numpy as np
 
@@ -155,3 +158,22 @@ def rounded_rim(bend_per_node=10.0):
     slope = np.tan(np.radians(bend_per_node * np.clip(x - 10.0, 0.0, 3.0)))  # of the cell column from x - 1 to x
     z = -np.concatenate([[0.0], np.cumsum(slope[1:])])
     return grid_mesh(x, y, np.tile(z, (len(y), 1)))
+
+
+def split_las(source, folder, parts=2):
+    """Write the file's points as parts x parts LAZ tiles cut at round coordinates; their paths."""
+    import laspy
+
+    las = laspy.read(source)
+    (x0, y0), (x1, y1) = las.header.mins[:2], las.header.maxs[:2]
+    xs = np.floor(np.linspace(x0, x1, parts + 1)[1:-1])
+    ys = np.floor(np.linspace(y0, y1, parts + 1)[1:-1])
+    column, row = np.searchsorted(xs, las.x, side="right"), np.searchsorted(ys, las.y, side="right")
+    paths = []
+    for i in range(parts):
+        for j in range(parts):
+            tile = laspy.LasData(las.header)
+            tile.points = las.points[(column == i) & (row == j)]
+            paths.append(os.path.join(folder, f"tile_{i}_{j}.laz"))
+            tile.write(paths[-1])
+    return paths

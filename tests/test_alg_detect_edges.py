@@ -5,8 +5,8 @@ import os
 import numpy as np
 import pytest
 
-from tests import synthetic
-from tests.conftest import run_qgis_process
+import synthetic
+from tests.helpers import run_qgis_process
 from tin_edge_detection.core.cleaning import clean_mesh
 from tin_edge_detection.core.dihedral import dihedral_angles
 from tin_edge_detection.core.mesh_io import write_ply
@@ -218,14 +218,21 @@ def test_qgis_process_writes_a_gpkg_that_reopens(provider, terrain_ply, tmp_path
 
 
 def test_every_algorithm_dialog_opens(provider, qgis_iface):
+    """The toolbox's way in: each algorithm's own dialog, titled with its name, its help beside the parameters."""
     import processing
     from qgis.gui import QgsBrowserGuiModel
+    from qgis.PyQt.QtGui import QTextDocumentFragment
+    from qgis.PyQt.QtWidgets import QTextBrowser
 
     browser = QgsBrowserGuiModel()
     qgis_iface.browserModel = lambda: browser
     for algorithm in provider.algorithms():
         dialog = processing.createAlgorithmDialog(algorithm.id())
-        assert dialog is not None, algorithm.id()
+        assert dialog.algorithm().id() == algorithm.id()
+        assert dialog.windowTitle().endswith(algorithm.displayName()), algorithm.id()  # "group - name"
+        help_start = QTextDocumentFragment.fromHtml(algorithm.shortHelpString()).toPlainText()[:60]
+        assert len(help_start) == 60, algorithm.id()
+        assert any(help_start in b.toPlainText() for b in dialog.findChildren(QTextBrowser)), algorithm.id()
         dialog.close()
 
 
@@ -281,7 +288,7 @@ def test_generalised_breaklines_keep_each_line_and_its_ends(provider, terrain_pl
 
 
 def test_the_hull_peel_removes_a_sliver_fan_from_a_mesh_made_elsewhere(provider, tmp_path):
-    """tests.synthetic.sliver_fan in a PLY: the peel leaves 2 of its 20 slivers, and their edges."""
+    """synthetic.sliver_fan in a PLY: the peel leaves 2 of its 20 slivers, and their edges."""
     from tin_edge_detection.core.triangulate import triangulate
 
     tin = triangulate(synthetic.sliver_fan(), peel_hull_faces=False)

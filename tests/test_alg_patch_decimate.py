@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
+from synthetic import terrace_quarry_terrain
 from tests.helpers import table_rows
-from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core.mesh_io import read_mesh, write_ply
 
-TILES, TILES_FAST = 2, 3  # the DECIMATION choices "In patches" and "In patches, fast first reduction"
+PATCHES, PATCHES_FAST = 2, 3  # the DECIMATION choices "In patches" and "In patches, fast first reduction"
 
 
 @pytest.fixture(scope="module")
@@ -53,7 +53,7 @@ def boundary_points(vertices, faces):
 
 
 def test_decimatemesh_in_patches_says_so_and_reaches_the_targets(provider, terrain_ply, tmp_path):
-    result, log = decimate(terrain_ply, tmp_path, "2500, 0.5", TILES)
+    result, log = decimate(terrain_ply, tmp_path, "2500, 0.5", PATCHES)
     assert "Decimating in patches: patches were asked for" in log
     assert any(line.endswith("at once") and "patches (" in line for line in log)
     levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
@@ -62,7 +62,7 @@ def test_decimatemesh_in_patches_says_so_and_reaches_the_targets(provider, terra
 
 
 def test_decimatemesh_in_patches_with_the_fast_first_reduction_names_it(provider, terrain_ply, tmp_path):
-    result, log = decimate(terrain_ply, tmp_path, "2500, 0.5", TILES_FAST)
+    result, log = decimate(terrain_ply, tmp_path, "2500, 0.5", PATCHES_FAST)
     assert any(line.startswith("Each patch first reduced by fast-simplification 0.2.0") for line in log)
     levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
     assert [len(faces) for _, faces in levels] == [2500, 1250]
@@ -72,7 +72,7 @@ def test_decimatemesh_in_patches_with_the_fast_first_reduction_names_it(provider
 
 
 def test_decimatemesh_says_why_it_makes_a_single_pass(provider, terrain_ply, tmp_path):
-    _, log = decimate(terrain_ply, tmp_path, "0.8", TILES)
+    _, log = decimate(terrain_ply, tmp_path, "0.8", PATCHES)
     assert "Decimating in a single pass: the first level keeps 80% of the faces, too many for patches to pay" in log
 
 
@@ -82,7 +82,7 @@ def test_edgehierarchy_hands_the_choice_to_the_decimation(provider, terrain_ply,
         {
             "INPUT": terrain_ply,
             "LEVELS": "2500, 0.5",
-            "DECIMATION": TILES,
+            "DECIMATION": PATCHES,
             "LEVELS_FOLDER": str(tmp_path / "levels"),
             "EDGES": "TEMPORARY_OUTPUT",
             "SUMMARY": "TEMPORARY_OUTPUT",

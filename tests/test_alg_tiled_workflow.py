@@ -6,8 +6,8 @@ import os
 
 import pytest
 
-from tests.conftest import shared_sample
-from tests.helpers import IGN, SEAM_PARAMS, edge_keys, single_run_edges, split_las
+from synthetic import split_las
+from tests.helpers import IGN, SEAM_PARAMS, edge_keys, shared_sample, single_run_edges
 from tin_edge_detection.core.region.manifest import MANIFEST
 
 
@@ -78,17 +78,23 @@ def test_the_region_layer_reopens_with_every_tiles_edges_and_fields(tiled):
     assert sorted(os.listdir(folder / "results" / "meshes"))[:2] == ["tile_0_0-level-1.ply", "tile_0_0-level-2.ply"]
 
 
-def test_level_one_of_the_region_is_the_single_runs_detection(tiled):
+def level_one_keys(edges):
+    """The level-1 lines of a region's edges layer as edge_keys, to compare with a single run's."""
     from qgis.core import QgsVectorLayer
 
-    result, _, _ = tiled
-    layer = QgsVectorLayer(result["EDGES"], "edges", "ogr")
+    layer = QgsVectorLayer(str(edges), "edges", "ogr")
+    assert layer.isValid(), edges
     layer.setSubsetString('"level" = 1')
     keys = []
     for feature in layer.getFeatures():
         line = feature.geometry().constGet()
         keys += edge_keys([[line.xAt(0), line.yAt(0), line.zAt(0)]], [[line.xAt(1), line.yAt(1), line.zAt(1)]])
-    assert sorted(keys) == sorted(single_run_edges(shared_sample(IGN), SEAM_PARAMS))
+    return sorted(keys)
+
+
+def test_level_one_of_the_region_is_the_single_runs_detection(tiled):
+    result, _, _ = tiled
+    assert level_one_keys(result["EDGES"]) == sorted(single_run_edges(shared_sample(IGN), SEAM_PARAMS))
 
 
 def test_a_failed_tile_ends_the_run_with_its_name_and_no_layer(provider, tmp_path):
@@ -138,13 +144,14 @@ def test_bad_settings_are_refused_in_words_before_any_tile_runs(provider, tmp_pa
 def test_tile_paths_holding_semicolons_are_read_whole(provider, tmp_path):
     import processing
 
-    from tests.synthetic import write_synthetic_las
+    from synthetic import write_synthetic_las
 
     folder = tmp_path / "survey;2024"
     folder.mkdir()
     whole = str(tmp_path / "whole.laz")
     write_synthetic_las(whole, size=60.0, spacing=1.0, origin=(450000.0, 5400000.0), epsg=32632)
     paths = split_las(whole, str(folder))
+    single = sorted(single_run_edges(whole, SEAM_PARAMS))
     for given in (";".join(paths), str(folder)):
         out = tmp_path / f"out{len(given)}"
         result = processing.run(
@@ -157,7 +164,8 @@ def test_tile_paths_holding_semicolons_are_read_whole(provider, tmp_path):
                 "SUMMARY": str(out / "summary.csv"),
             },
         )
-        assert result["TILES"] == 4 and result["EDGE_COUNT"] > 0
+        assert result["TILES"] == 4 and len(single) > 100
+        assert level_one_keys(result["EDGES"]) == single, given  # every tile read whole, each edge once
 
 
 def stac_vpc(path, tiles, epsg):
@@ -192,7 +200,7 @@ def test_the_pickers_values_run_a_layer_by_its_file_and_a_folders_files_once(pro
     import processing
     from qgis.core import QgsPointCloudLayer, QgsProject
 
-    from tests.synthetic import write_synthetic_las
+    from synthetic import write_synthetic_las
 
     whole = str(tmp_path / "whole.laz")
     write_synthetic_las(whole, size=60.0, spacing=1.0, origin=(450000.0, 5400000.0), epsg=32632)

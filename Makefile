@@ -10,10 +10,12 @@ PLUGIN_PATH := $(ROOT)/build/qgis-plugins
 QGIS_PROFILE ?= default
 QGIS_PROFILES_DIR ?= $(HOME)/.local/share/QGIS/QGIS3/profiles
 VERSION := $(shell sed -n 's/^version=//p' metadata.txt)
+# the venv's ruff (requirements-test.txt pins it), or one on PATH before make setup has made the venv
+RUFF := $(if $(wildcard $(VENV)/bin/ruff),$(VENV)/bin/ruff,ruff)
 export QT_QPA_PLATFORM := offscreen
 export QGIS_PLUGINPATH := $(PLUGIN_PATH)
 
-.PHONY: setup test lint demo bench package deploy clean translations docs figures
+.PHONY: setup test test-fast lint demo bench package deploy clean translations docs figures
 
 QM := $(patsubst %.ts,%.qm,$(wildcard i18n/*.ts))
 
@@ -27,13 +29,17 @@ $(PLUGIN_PATH)/$(PLUGIN):
 	mkdir -p $(PLUGIN_PATH)
 	ln -sfn $(ROOT) $@
 
-test: setup $(PLUGIN_PATH)/$(PLUGIN) $(QM) lint
+test: lint setup $(PLUGIN_PATH)/$(PLUGIN) $(QM)
 	$(PY) -m pytest tests
 
-# ruff (ruff.toml): the code is formatted and lint-free, or the tests do not start
-lint: setup
-	$(VENV)/bin/ruff format --check .
-	$(VENV)/bin/ruff check .
+# the core unit tests, without those marked slow (workers, large meshes, real samples): under a minute
+test-fast: setup $(PLUGIN_PATH)/$(PLUGIN)
+	$(PY) -m pytest -q -m "not slow" tests/test_core_*.py
+
+# ruff (ruff.toml): the code is formatted and lint-free, or the tests do not start; what .pre-commit-config.yaml runs
+lint:
+	$(RUFF) format --check .
+	$(RUFF) check .
 
 demo: setup $(PLUGIN_PATH)/$(PLUGIN) $(QM)
 	bash scripts/demo.sh
@@ -64,7 +70,7 @@ package: $(QM)
 	rm -rf build/package && mkdir -p build/package/$(PLUGIN) dist
 	git archive --format=tar HEAD | tar -x -C build/package/$(PLUGIN)
 	cp $(QM) build/package/$(PLUGIN)/i18n/
-	cd build/package/$(PLUGIN) && rm -rf tests bench .ci scripts docs .gitignore Makefile \
+	cd build/package/$(PLUGIN) && rm -rf tests bench synthetic .ci scripts docs .gitignore .pre-commit-config.yaml Makefile \
 		requirements-test.txt pytest.ini
 	rm -f dist/$(PLUGIN)-$(VERSION).zip  # zip would add to an old archive, keeping files removed since
 	cd build/package && zip -qr $(ROOT)/dist/$(PLUGIN)-$(VERSION).zip $(PLUGIN)

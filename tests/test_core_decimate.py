@@ -188,6 +188,7 @@ def without_back_to_back_pairs(vertices, faces):
     return vertices[used], np.searchsorted(used, kept)
 
 
+@pytest.mark.slow
 def test_levels_match_a_direct_pymeshlab_call(tmp_path):
     vertices, faces = hundred_k_mesh()
     progress = []
@@ -212,6 +213,7 @@ def test_levels_match_a_direct_pymeshlab_call(tmp_path):
     assert progress == [decimate.LOADED, pytest.approx(decimate.LOADED + (1 - decimate.LOADED) * n / (n + n // 5)), 1.0]
 
 
+@pytest.mark.slow
 def test_preserve_boundary_keeps_every_boundary_vertex_of_a_disc():
     vertices, faces = disc_mesh()
     boundary = vertices[boundary_vertices(faces)]
@@ -230,6 +232,7 @@ def test_preserve_boundary_keeps_every_boundary_vertex_of_a_disc():
     assert kept_without < 0.5 * len(boundary)
 
 
+@pytest.mark.slow
 def test_shifted_national_grid_coordinates_give_the_shifted_result(tmp_path):
     vertices, faces = terrace_quarry_terrain(size=120.0, spacing=0.8)
     vertices[:, :2] += 0.123456789  # coordinates that binary floating point cannot hold exactly

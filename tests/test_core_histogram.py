@@ -233,6 +233,7 @@ def _levels():
     ]
 
 
+@pytest.mark.slow
 def test_html_report_stands_alone_with_one_figure_per_level(tmp_path):
     levels = _levels()
     path = tmp_path / "report.html"
@@ -258,6 +259,7 @@ def test_html_report_stands_alone_with_one_figure_per_level(tmp_path):
     assert not [n for n in os.listdir(tmp_path) if n.startswith(".")]
 
 
+@pytest.mark.slow
 def test_a_method_added_to_the_registry_is_computed_labelled_and_drawn(tmp_path, monkeypatch):
     median = histogram.SuggestionMethod(
         "median",
@@ -294,6 +296,7 @@ def _attributes(text):
     return found
 
 
+@pytest.mark.slow
 def test_one_level_has_no_overlay(tmp_path):
     path = tmp_path / "one.html"
     report.write_html(str(path), _levels()[:1], "otsu", [], METHOD_HELP)
@@ -302,6 +305,7 @@ def test_one_level_has_no_overlay(tmp_path):
     assert page.figures == [("level", "level-1")]
 
 
+@pytest.mark.slow
 def test_figure_files(tmp_path):
     levels = _levels()
     png = tmp_path / "figure.png"
@@ -334,6 +338,7 @@ def test_histogram_and_report_import_without_qgis():
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
+@pytest.mark.slow
 def test_fine_bins_are_drawn_merged_and_the_counts_stay_exact():
     table, faces = staircase(noise=0.01)
     fine = histogram.analyse_angles("fine.ply", faces, table.angle_deg, 0.001, threshold=30.0)
@@ -351,6 +356,7 @@ def test_fine_bins_are_drawn_merged_and_the_counts_stay_exact():
     assert "The bars merge" not in coarse_page
 
 
+@pytest.mark.slow
 def test_file_names_that_look_like_mathtext_are_shown_as_written(tmp_path):
     table, faces = staircase()
     name = "dollar $\\foo$.ply"
@@ -398,6 +404,7 @@ def _shown_levels():
     ]
 
 
+@pytest.mark.slow
 def test_every_text_of_the_report_page_is_made_by_show():
     levels = _shown_levels()
     page = report.report_html(
@@ -422,6 +429,7 @@ def test_every_text_of_the_report_page_is_made_by_show():
     assert shout(f"{levels[0].threshold:.4g}") + "°" in texts  # a table cell
 
 
+@pytest.mark.slow
 def test_every_text_of_the_figure_is_made_by_show():
     figure = report.combined_figure(_shown_levels(), "otsu", shout)
     figure.draw_without_rendering()  # lays out the tick labels

@@ -92,6 +92,7 @@ def one_pin(tmp_path, line="laspy==2.7.0\n"):
     return str(path)
 
 
+@pytest.mark.slow
 def test_install_from_a_wheelhouse_makes_the_check_pass(tmp_path, wheelhouse):
     folder = str(tmp_path / "profile" / "python" / "packages")
     fractions, lines = [], []
@@ -105,6 +106,7 @@ def test_install_from_a_wheelhouse_makes_the_check_pass(tmp_path, wheelhouse):
     assert os.listdir(os.path.dirname(folder)) == ["packages"]  # no staging folder left
 
 
+@pytest.mark.slow
 def test_a_failed_install_keeps_the_previous_folder_and_returns_pips_log(tmp_path, wheelhouse):
     folder = tmp_path / "packages"
     fake_distribution(folder, "laspy", "2.6.0")

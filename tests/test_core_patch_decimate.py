@@ -83,6 +83,7 @@ def test_matching_rows_finds_bit_identical_rows_only():
     assert matching_rows(rows, wanted).tolist() == [2, -1, 1]
 
 
+@pytest.mark.slow
 def test_the_join_has_no_duplicate_vertices_and_every_vertex_is_used(joined):
     vertices, faces = joined
     assert len(np.unique(vertices, axis=0)) == len(vertices)
@@ -113,6 +114,7 @@ def test_the_cut_vertices_are_the_inputs_own(mesh, joined):
     assert (matching_rows(joined[0], vertices[cut]) >= 0).all()
 
 
+@pytest.mark.slow
 def test_the_patches_stop_above_the_target_and_the_final_pass_reaches_it(mesh, joined):
     assert OVERSHOOT * TARGET * 0.99 <= len(joined[1]) <= OVERSHOOT * TARGET
     levels = decimate_in_patches(find_interpreter(), *mesh, [Level(faces=TARGET), Level(share=0.5)], patches=4)

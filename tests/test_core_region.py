@@ -144,6 +144,7 @@ def test_a_face_whose_circle_reaches_past_the_read_box_is_counted():
 # ---------------------------------------------------------------- region runs
 
 
+@pytest.mark.slow
 def test_ign_sample_in_2x2_tiles_gives_exactly_the_single_runs_edges(ign_tiles, tmp_path):
     source, paths, _ = ign_tiles
     tiles = read_layout(paths)
@@ -161,6 +162,7 @@ def test_ign_sample_in_2x2_tiles_gives_exactly_the_single_runs_edges(ign_tiles, 
     assert all(o.figures["unverified_faces"] <= 2 for o in outcomes)
 
 
+@pytest.mark.slow
 def test_a_rerun_with_the_same_parameters_skips_every_tile(ign_tiles, tmp_path):
     _, paths, _ = ign_tiles
     tiles = read_layout(paths)
@@ -175,6 +177,7 @@ def test_a_rerun_with_the_same_parameters_skips_every_tile(ign_tiles, tmp_path):
     assert sorted(len(run["tiles"]) for run in runs.values()) == [1, 4]
 
 
+@pytest.mark.slow
 def test_a_failed_tile_is_named_the_others_are_done_and_nothing_merges(ign_tiles, tmp_path):
     _, paths, _ = ign_tiles
     broken = tmp_path / "tile_9_9.las"  # far from the others, so that no neighbour reads it for its halo
@@ -192,6 +195,7 @@ def test_a_failed_tile_is_named_the_others_are_done_and_nothing_merges(ign_tiles
     assert sorted(run["tiles"]) == ["tile_0_1", "tile_1_0", "tile_1_1"]
 
 
+@pytest.mark.slow
 def test_cancel_stops_the_scheduled_tiles_within_a_second_and_the_manifest_lists_only_finished_ones(
     ign_tiles, tmp_path
 ):
@@ -219,6 +223,7 @@ def test_cancel_stops_the_scheduled_tiles_within_a_second_and_the_manifest_lists
     assert sorted(f for f in os.listdir(tmp_path) if f.endswith(".npz")) == [run["tiles"][finished[0]]["file"]]
 
 
+@pytest.mark.slow
 def test_the_dask_path_gives_the_local_paths_edges(ign_tiles, tmp_path):
     distributed = pytest.importorskip("distributed")
     from tin_edge_detection.core.region.cluster import DaskPool
@@ -239,6 +244,7 @@ def test_the_dask_path_gives_the_local_paths_edges(ign_tiles, tmp_path):
     assert sum(o.figures["edges"][1] for o in remote) > 0  # the level was decimated on the cluster
 
 
+@pytest.mark.slow
 def test_cancel_on_the_dask_path_returns_within_a_second_with_a_consistent_manifest(ign_tiles, tmp_path):
     distributed = pytest.importorskip("distributed")
     from tin_edge_detection.core.region.cluster import DaskPool
@@ -268,6 +274,7 @@ def test_cancel_on_the_dask_path_returns_within_a_second_with_a_consistent_manif
     assert list(run["tiles"]) == finished and len(finished) == 1
 
 
+@pytest.mark.slow
 def test_no_scheduler_at_the_address_is_a_clear_error():
     pytest.importorskip("distributed")
     from tin_edge_detection.core.region.cluster import DaskPool

@@ -71,6 +71,7 @@ TERRAINS = {  # each built when a test runs, not when the tests are collected
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", list(TERRAINS))
 def test_two_processes_give_the_one_process_tin(split_always, name):
     points = TERRAINS[name]()
@@ -84,6 +85,7 @@ def test_two_processes_give_the_one_process_tin(split_always, name):
     assert np.array_equal(np.unique(two.vertices, axis=0), np.unique(one.vertices, axis=0))
 
 
+@pytest.mark.slow
 def test_cocircular_grid_is_triangulated_either_way(split_always):
     # exact cell centres: every quad is cocircular, so either diagonal is Delaunay and the
     # halves may choose differently; the merge's checks pass or the fallback runs
@@ -95,6 +97,7 @@ def test_cocircular_grid_is_triangulated_either_way(split_always):
     assert np.allclose(xy_cross(two.vertices, two.faces), 1.0)  # every face half a cell, counter-clockwise
 
 
+@pytest.mark.slow
 def test_a_wrong_half_fails_the_checks_and_falls_back(split_always, monkeypatch):
     # a negative margin keeps triangles whose circles cross the seam: the merge must notice
     monkeypatch.setattr(split_delaunay, "SEAM_MARGIN", -0.05)
@@ -129,6 +132,7 @@ def test_an_unwritable_temporary_folder_is_a_failed_split(split_always, tmp_path
         split_delaunay.triangulate_split(jittered_grid(30, 30), split_always, temp_dir=str(not_a_folder))
 
 
+@pytest.mark.slow
 def test_cancel_kills_the_second_process(split_always, monkeypatch):
     monkeypatch.setattr(split_delaunay, "WEST_SHARE", 0.9)  # the child outlasts this process's half
     points = jittered_grid(400, 400, seed=9)
@@ -151,6 +155,7 @@ def test_worker_refuses_an_unknown_task():
     assert done.returncode == 1 and "Unknown task 'os'" in done.stderr
 
 
+@pytest.mark.slow
 @pytest.mark.realdata
 @pytest.mark.parametrize("name", REAL_SAMPLES)
 def test_real_samples_split_as_in_one_process(split_always, name):

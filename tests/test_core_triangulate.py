@@ -292,6 +292,7 @@ def _vegetation_only(directory):
     return path
 
 
+@pytest.mark.slow
 @pytest.mark.realdata
 @pytest.mark.parametrize("name", REAL_SAMPLES)
 def test_real_sample_matches_scipy_delaunay(name):

@@ -16,8 +16,9 @@ from qgis.core import QgsApplication
 PLUGIN = "tin_edge_detection"
 
 
-def start_qgis():
-    """QGIS with its Processing and the profile's plugin started, as QGIS desktop does at start-up."""
+def start_qgis(plugins=None):
+    """QGIS with its Processing and the plugin started, as QGIS desktop does at start-up: from the plugins folder
+    given (as QGIS_PLUGINPATH gives it to qgis_process), else from the profile's."""
     app = QgsApplication([], True)
     app.initQgis()
     sys.path.append(os.path.join(QgsApplication.pkgDataPath(), "python", "plugins"))  # QGIS's own: Processing
@@ -26,7 +27,7 @@ def start_qgis():
     Processing.initialize()
     import qgis.utils
 
-    plugins = os.path.join(QgsApplication.qgisSettingsDirPath(), "python", "plugins")
+    plugins = plugins or os.path.join(QgsApplication.qgisSettingsDirPath(), "python", "plugins")
     sys.path.insert(0, plugins)
     qgis.utils.plugin_paths[:] = [plugins]
     qgis.utils.updateAvailablePlugins()

@@ -332,3 +332,29 @@ SLOVAK_STEPS = {
     "detect_edges": "Detekcia hrán",
     "histogram": "Histogramy",
 }
+
+
+def run_in_one_qgis(runs, memory_limit=None, timeout=600):
+    """Refused runs [(algorithm, params)] in one QGIS process, each as qgis_process makes it (string values, the
+    plugin loaded from its folder); [(succeeded, results, log and error)] in order (tests/one_qgis.py)."""
+    import resource
+    import tempfile
+
+    def limit_memory():
+        resource.setrlimit(resource.RLIMIT_AS, (memory_limit, memory_limit))
+
+    with tempfile.NamedTemporaryFile("w", suffix=".json", encoding="utf-8", delete=False) as handle:
+        json.dump([[algorithm, {k: str(v) for k, v in params.items()}] for algorithm, params in runs], handle)
+    try:
+        proc = subprocess.run(
+            [SYSTEM_PYTHON, os.path.join(ROOT, "tests", "one_qgis.py"), PLUGIN_PATH, handle.name],
+            env=qgis_process_env(),
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+            preexec_fn=limit_memory if memory_limit else None,
+        )
+    finally:
+        os.unlink(handle.name)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return [tuple(outcome) for outcome in json.loads(proc.stdout.strip().splitlines()[-1])]

@@ -19,7 +19,7 @@ from tests.corpus import (
     short_faces,
     small_terrain,
 )
-from tests.helpers import run_qgis_process
+from tests.helpers import run_in_one_qgis, run_qgis_process
 from tin_edge_detection.core.mesh_io import write_ply
 
 
@@ -62,22 +62,41 @@ def test_processing_run_refuses_the_case_cleanly(provider, tmp_path, cases, algo
     assert os.listdir(tmp_path) == []
 
 
-@pytest.mark.parametrize("algorithm", ALGORITHMS)
-def test_qgis_process_refuses_every_case_cleanly(provider, tmp_path, cases, algorithm):
-    def refuse(case, source):
-        out = tmp_path / case.replace(" ", "_")
+QGIS_PROCESS_CASE = "PLY claiming 10^12 vertices"  # a header that lies: the case where QGIS itself could go wrong
+
+
+def test_qgis_process_refuses_a_lying_header_cleanly(provider, tmp_path, cases):
+    """qgis_process itself, one case per algorithm: a non-zero exit, the message on stderr, nothing left."""
+    source, message = cases[QGIS_PROCESS_CASE]
+
+    def refuse(algorithm):
+        out = tmp_path / algorithm.split(":")[1]
         out.mkdir()
         # a header that lies must not make QGIS take the machine's memory (MDAL once grew to 24 GB)
         code, _, stderr = run_qgis_process(algorithm, mesh_run(algorithm, source, out), memory_limit=4 * 2**30)
         return code, stderr, os.listdir(out)
 
-    with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:  # one QGIS start-up a case: use every core
-        runs = {case: pool.submit(refuse, case, source) for case, (source, _) in cases.items()}
-    for case, (_, message) in sorted(cases.items()):
-        code, stderr, left = runs[case].result()
-        assert code != 0, case
-        assert re.search(message, stderr), f"{case}: {stderr[-500:]}"
-        assert left == [], case
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:  # one QGIS start-up a run: use every core
+        runs = dict(zip(ALGORITHMS, pool.map(refuse, ALGORITHMS)))
+    for algorithm, (code, stderr, left) in runs.items():
+        assert code != 0 and re.search(message, stderr), f"{algorithm}: {stderr[-500:]}"
+        assert left == [], algorithm
+
+
+def test_every_case_is_refused_cleanly_as_qgis_process_runs_it(provider, tmp_path, cases):
+    """The whole corpus for every algorithm, with string values from a plugin loaded from its folder as qgis_process
+    does, in one QGIS process: the refusal is what is tested here, not the start-up."""
+    runs = {}
+    for algorithm in ALGORITHMS:
+        for case, (source, _) in cases.items():
+            out = tmp_path / algorithm.split(":")[1] / case.replace(" ", "_")
+            out.mkdir(parents=True)
+            runs[(algorithm, case)] = (out, mesh_run(algorithm, source, out))
+    outcomes = run_in_one_qgis([(a, params) for (a, _), (_, params) in runs.items()], memory_limit=4 * 2**30)
+    assert len(outcomes) == len(ALGORITHMS) * len(cases) > 40
+    for ((algorithm, case), (out, _)), (succeeded, _, log) in zip(runs.items(), outcomes):
+        assert not succeeded and re.search(cases[case][1], log), f"{algorithm}, {case}: {log[-500:]}"
+        assert os.listdir(out) == [], (algorithm, case)
 
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)

@@ -16,7 +16,7 @@ import pytest
 
 from synthetic import terrace_quarry_terrain
 from tests.corpus import OUTPUT_CASES, output_case_files
-from tests.helpers import enable_plugin, run_qgis_process
+from tests.helpers import enable_plugin, run_in_one_qgis, run_qgis_process
 from tin_edge_detection.core.files import TEMPORARY_PREFIX
 from tin_edge_detection.core.mesh_io import write_ply
 
@@ -48,13 +48,25 @@ def test_processing_run_refuses_before_any_work(provider, files, case):
     assert _fingerprint(files) == before
 
 
-def test_qgis_process_refuses_every_case(provider, tmp_path):
-    for case, (algorithm, params, message) in sorted(OUTPUT_CASES.items()):
-        case_files = output_case_files(tmp_path / case.replace(" ", "_"))
-        before = _fingerprint(case_files)
-        code, _, stderr = run_qgis_process(algorithm, params(case_files))
-        assert code != 0 and re.search(message, stderr), f"{case}: {stderr[-400:]}"
-        assert _fingerprint(case_files) == before, case
+def test_qgis_process_refuses_an_output_over_its_input(provider, files):
+    """qgis_process itself: a non-zero exit, the message on stderr, every file as it was."""
+    algorithm, params, message = OUTPUT_CASES["LAS over its own input"]
+    before = _fingerprint(files)
+    code, _, stderr = run_qgis_process(algorithm, params(files))
+    assert code != 0 and re.search(message, stderr), stderr[-400:]
+    assert _fingerprint(files) == before
+
+
+def test_every_case_is_refused_as_qgis_process_runs_it(provider, tmp_path):
+    """Every case with string values from a plugin loaded from its folder as qgis_process does, in one QGIS
+    process: the refusal is what is tested here, not the start-up."""
+    cases = {case: output_case_files(tmp_path / case.replace(" ", "_")) for case in sorted(OUTPUT_CASES)}
+    before = {case: _fingerprint(case_files) for case, case_files in cases.items()}
+    outcomes = run_in_one_qgis([(OUTPUT_CASES[case][0], OUTPUT_CASES[case][1](f)) for case, f in cases.items()])
+    assert len(outcomes) == len(OUTPUT_CASES)
+    for (case, case_files), (succeeded, _, log) in zip(cases.items(), outcomes):
+        assert not succeeded and re.search(OUTPUT_CASES[case][2], log), f"{case}: {log[-400:]}"
+        assert _fingerprint(case_files) == before[case], case
 
 
 def test_two_layers_of_one_geopackage_are_two_outputs(provider, files):

@@ -81,7 +81,7 @@ def results():
     from qgis.PyQt.QtWidgets import QTextEdit
     from qgis.utils import iface
 
-    from tests.synthetic import write_synthetic_las
+    from synthetic import write_synthetic_las
 
     folder = tempfile.mkdtemp(prefix="tinedges-desktop-")
     cloud = os.path.join(folder, "quarry_survey.laz")
@@ -132,7 +132,7 @@ def cancel():
     from qgis.PyQt.QtWidgets import QTextEdit
     from qgis.utils import iface
 
-    from tests import synthetic
+    import synthetic
     from tin_edge_detection.core.mesh_io import write_ply
 
     folder = tempfile.mkdtemp(prefix="tinedges-desktop-")
@@ -178,7 +178,7 @@ def laz_dialog():
     from qgis.PyQt.QtCore import QEventLoop, QTimer
     from qgis.utils import iface
 
-    from tests.synthetic import write_synthetic_las
+    from synthetic import write_synthetic_las
 
     folder = tempfile.mkdtemp(prefix="tinedges-desktop-")
     cloud = os.path.join(folder, "survey.laz")

@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 from scipy.spatial import Delaunay, cKDTree
 
+from synthetic import grid_mesh, terrace_quarry_terrain
 from tests.helpers import CRASHING_JOB, NO_PYMESHLAB, direct_pymeshlab, fake_python, hundred_k_mesh, worker_children
-from tests.synthetic import grid_mesh, terrace_quarry_terrain
 from tin_edge_detection.core import decimate
 from tin_edge_detection.core.decimate import (
     BOUNDARY_WEIGHT,
@@ -195,6 +195,7 @@ def without_back_to_back_pairs(vertices, faces):
     return vertices[used], np.searchsorted(used, kept)
 
 
+@pytest.mark.slow
 def test_levels_match_a_direct_pymeshlab_call(tmp_path):
     vertices, faces = hundred_k_mesh()
     progress = []
@@ -223,6 +224,7 @@ def test_levels_match_a_direct_pymeshlab_call(tmp_path):
     assert progress == [decimate.LOADED, pytest.approx(decimate.LOADED + (1 - decimate.LOADED) * n / (n + n // 5)), 1.0]
 
 
+@pytest.mark.slow
 def test_preserve_boundary_keeps_every_boundary_vertex_of_a_disc():
     vertices, faces = disc_mesh()
     boundary = vertices[boundary_vertices(faces)]
@@ -305,6 +307,7 @@ def test_outline_is_the_edges_on_one_face_and_its_deviation_a_plan_hausdorff_dis
     assert outline_deviation(square, square) == 0.0
 
 
+@pytest.mark.slow
 def test_shifted_national_grid_coordinates_give_the_shifted_result(tmp_path):
     vertices, faces = terrace_quarry_terrain(size=120.0, spacing=0.8)
     vertices[:, :2] += 0.123456789  # coordinates that binary floating point cannot hold exactly
@@ -381,7 +384,7 @@ def test_missing_pymeshlab_says_exactly_how_to_install_it(tmp_path):
 
 
 def test_a_level_loses_both_sides_of_a_flap_and_one_of_a_duplicate():
-    from tests.synthetic import grid_mesh
+    from synthetic import grid_mesh
     from tin_edge_detection.core.cleaning import drop_flaps, winding
     from tin_edge_detection.core.decimate import clean_level
 
@@ -396,7 +399,7 @@ def test_a_level_loses_both_sides_of_a_flap_and_one_of_a_duplicate():
 
 
 def test_folded_faces_count_the_faces_against_the_rest():
-    from tests.synthetic import grid_mesh
+    from synthetic import grid_mesh
     from tin_edge_detection.core.dihedral import dihedral_angles, folded_faces
 
     x = np.arange(5.0)

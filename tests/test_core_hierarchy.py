@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from tests import synthetic
-from tests.conftest import shared_sample
+import synthetic
+from tests.helpers import shared_sample
 from tin_edge_detection.core.hierarchy import (
     BASELINES,
     MATCH_ANGLE_DEG,

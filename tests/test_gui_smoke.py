@@ -7,6 +7,8 @@ import re
 
 import pytest
 
+from tests.helpers import SLOVAK_INPUTS, SLOVAK_OUTPUTS, SLOVAK_STEPS
+
 MODEL_ID = "tinedges:tinedgeworkflow"
 
 
@@ -132,8 +134,6 @@ def test_the_model_speaks_slovak_in_the_modeler(dialogs_ready, slovak, tmp_path)
     from processing.modeler.ModelerDialog import ModelerDialog
     from qgis.gui import QgsModelComponentGraphicItem
 
-    from tests.test_model import SLOVAK_INPUTS, SLOVAK_OUTPUTS, SLOVAK_STEPS
-
     dialog = ModelerDialog.create(dialogs_ready.algorithm("tinedgeworkflow"))  # the modeler opens a new instance
     items = [i for i in dialog.view().scene().items() if isinstance(i, QgsModelComponentGraphicItem)]
     inputs = [description for description, _ in SLOVAK_INPUTS.values()]
@@ -148,8 +148,6 @@ def test_the_model_speaks_slovak_in_the_modeler(dialogs_ready, slovak, tmp_path)
 
 def test_the_models_dialog_speaks_slovak(dialogs_ready, slovak):
     from qgis.PyQt.QtWidgets import QTextBrowser
-
-    from tests.test_model import SLOVAK_INPUTS, SLOVAK_OUTPUTS
 
     _, dialog = open_dialog(MODEL_ID)  # a new instance, as the toolbox makes
     labels = {name: wrapper.wrappedLabel().text() for name, wrapper in dialog.mainWidget().wrappers.items()}
@@ -166,7 +164,7 @@ def desktop(action, tmp_path, arguments=(), settings="", environment=None):
     import shutil
     import subprocess
 
-    from tests.conftest import PLUGIN_PATH, ROOT
+    from tests.helpers import PLUGIN_PATH, ROOT
 
     if shutil.which("xvfb-run") is None or shutil.which("qgis") is None:
         pytest.skip("the QGIS desktop under Xvfb needs qgis and xvfb-run")

@@ -69,14 +69,16 @@ def add_decimation_parameter(algorithm, name):
         ),
         tr(
             "Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes "
-            "of memory a face. In patches: the mesh is cut into patches decimated side by side in several processes "
-            "(one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one "
-            "last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and "
-            "uses every core. In patches, fast first reduction: each patch is first brought down by "
-            "fast-simplification's quadric decimation to a few times its share of the first target, about five "
-            "times faster than MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. Automatic: "
-            "the single pass for meshes of up to 8 million faces that fit in the free memory, else patches with "
-            "the fast first reduction. The log and the level table say which was used and why."
+            "of memory a face. In patches: the mesh is cut into patches decimated side by side by MeshLab in "
+            "several processes (one per core, as the memory allows), each to its share of the first target with its "
+            "cut vertices kept, joined exactly along the cuts, and one last MeshLab pass along the cuts reaches the "
+            "exact target; it needs far less memory and uses every core, and its edges are the single pass's. In "
+            "patches, fast first reduction: fast-simplification's quadric decimation first halves each patch, "
+            "about five times faster than MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. It "
+            "needs a first level of at most an eighth of the faces. Automatic: the single pass for meshes of up to "
+            "8 million faces that fit in the free memory, else patches, with the fast first reduction where the "
+            "first level keeps at most an eighth of the faces. An explicit choice is obeyed, or the run stops and "
+            "says why. The log and the level table say which was used and why."
         ),
     )
 
@@ -399,14 +401,11 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         """How the first level was made, for the level table."""
         if method == PATCHES_FAST:
             return tr_format("{} {} in patches, then MeshLab QECD", ENGINE, engine_version())
-        return (
-            self.tr("MeshLab QECD in patches, then over the joined mesh")
-            if method == PATCHES
-            else self.tr("MeshLab QECD")
-        )
+        return self.tr("MeshLab QECD in patches, then along the cuts") if method == PATCHES else self.tr("MeshLab QECD")
 
     def _method(self, requested, face_count, levels, options):
-        """(SINGLE or PATCHES, why); a single pass that cannot fit in the memory is refused here."""
+        """(SINGLE, PATCHES or PATCHES_FAST, why); a choice that cannot be made is refused with the reason (a single
+        pass that cannot fit in the memory, a fast first reduction without room)."""
         method, why = choose_method(face_count, levels, options, requested, available_memory())
         if method == SINGLE:
             check_memory(

@@ -1,17 +1,25 @@
-"""QECD in spatial patches, for meshes larger than one MeshLab process can hold.
+"""QECD in spatial patches, for meshes larger than one MeshLab process can hold, on every core.
 
-The faces are split by their centroids into a grid of patches. Each patch is
-decimated by MeshLab's QECD in a worker process of its own, several at once,
-with the boundary preserved: the vertices on a cut between patches lie on the
-patch's boundary, so MeshLab neither moves nor removes them (nor the outer
-boundary's). The patches stop at OVERSHOOT times their share of the first
-level's target and are joined by the original ids of the cut vertices, so the
-vertices shared along a cut are the input's own, once. A last MeshLab pass over
-the joined mesh, where the cuts are interior again, reaches the exact target
-and makes the rest of the levels. With the fast first reduction (PATCHES_FAST), each
-patch is first brought down to FAST_FACTOR times its MeshLab target by
-fast-simplification (core/fast_simplify.py), its boundary kept the same way; the
-levels the user analyses are still MeshLab's.
+The faces are split by their centroids into a grid of patches, each decimated
+by MeshLab's QECD in a worker process of its own, several at once. A patch
+travels with a ring of ghost faces (its neighbours' faces on its cut vertices)
+and MeshLab decimates only its own faces (QECD on the selected faces): a vertex
+with a ghost face, which is every cut vertex, neither moves nor goes, bit for
+bit, its quadric sees the faces on both sides of the cut, and the outer
+outline follows the user's options as in the single pass. Each patch goes all
+the way to its share of the first level's target plus the faces on its cut
+vertices, which it cannot remove. The patches are joined by the original ids
+of the cut vertices, and a last MeshLab pass over a band of rings around the
+cuts only removes that surplus there, so the rest of the level is the
+patches' work from the input's own quadrics. (A pass over the whole joined
+mesh from three times the target re-derived every quadric from a coarser mesh
+and left 1.4x the single pass's edges above 10 degrees: bench/RESULTS.md.)
+The other levels are made from that level as in the single pass.
+
+With the fast first reduction (PATCHES_FAST), fast-simplification
+(core/fast_simplify.py) first halves each patch, never below FAST_MIN_FACTOR
+times its MeshLab target, its cuts kept the same way; every level the user
+analyses is still MeshLab's.
 """
 
 import os
@@ -23,7 +31,7 @@ from typing import Callable, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .decimate import QecdOptions, decimate_in_worker, describe_decimation_failure
+from .decimate import QecdOptions, decimate_in_worker, describe_decimation_failure, save_arrays
 from .errors import CancelCheck, Canceled, MeshError, Progress, check_canceled
 from .fast_simplify import ENGINE, engine_version, fast_reduce
 from .geometry import BLOCK, column_min
@@ -33,16 +41,17 @@ from .resources import BYTES_PER_FACE_FAST, BYTES_PER_FACE_MESHLAB, available_me
 from .workers.launch import OnLevel, WorkerError, run_worker
 
 TASK = "patch_decimate"  # this module, as the worker (core/workers/worker.py) finds it
-# patches stop at this multiple of their share of the target; the final pass does the rest. At 1M -> 200k
-# faces (bench_patch_decimate), 2 left 1.5x the single pass's edges above 10 degrees, 3 left 1.1x
-OVERSHOOT = 3.0
 MAX_PATCH_FACES = 4_000_000  # small enough for progress across patches, large enough for few cuts
-PATCHES_PAY_SHARE = 0.5  # cutting into patches pays only when the patches take away at least half of the faces
-PATCH_PROGRESS = 0.9  # of the patches' progress; the joined mesh's final pass has the rest
-# the fast first reduction stops a patch at this multiple of its MeshLab target (OVERSHOOT times its share)
-FAST_FACTOR = 2.0
-FAST_PROGRESS = 0.6  # of a patch's progress, once the fast reduction is done
-# from two full patches on, patches with the fast first reduction take a fraction of a single pass's time and memory
+PATCH_PROGRESS, BAND_PROGRESS = 0.85, 0.9  # of the whole: the patches, then the band along the cuts; then the levels
+# the band along the cuts: at least this many rings of faces around the cut vertices, and at least this multiple
+# of the surplus it removes (at 320k -> 11k faces, 2 rings could not take it, 4 left the single pass's edges)
+BAND_RINGS, BAND_SURPLUS = 4, 2.0
+# the fast first reduction halves a patch, but stops at FAST_MIN_FACTOR times its MeshLab target: the nearer to the
+# target MeshLab starts from a coarser mesh, the rougher its result (320k -> 11k faces, edges above 10 degrees
+# against the single pass: from 15x the target 1.01, from 8x 1.09, from 4x 1.32, from 2x 1.26)
+FAST_SHARE, FAST_MIN_FACTOR = 0.5, 8.0
+FAST_PROGRESS = 0.4  # of a patch's progress, once the fast reduction is done
+# from two full patches on, patches take a fraction of a single pass's time and memory
 AUTOMATIC_PATCHES_FACES = 2 * MAX_PATCH_FACES
 
 
@@ -111,22 +120,40 @@ def cut_vertices(faces: np.ndarray, patch: np.ndarray, count: int) -> np.ndarray
     return cut
 
 
-def patch_targets(face_counts: np.ndarray, target: int) -> np.ndarray:
-    """Each patch's target (t,): OVERSHOOT times its share of the first level's target, never above its faces."""
+def patch_targets(face_counts: np.ndarray, fan_counts: np.ndarray, target: int) -> np.ndarray:
+    """Each patch's target (t,): its share of the first level's target, plus its faces on the cut vertices (which it
+    cannot remove; the band pass does), never above its faces."""
     total = max(int(face_counts.sum()), 1)
-    return np.minimum(face_counts, np.ceil(face_counts * (OVERSHOOT * target / total))).astype(np.int64)
+    return np.minimum(face_counts, np.ceil(face_counts * (target / total)) + fan_counts).astype(np.int64)
 
 
-def write_patch(path: str, vertices: np.ndarray, faces: np.ndarray, cut: np.ndarray, origin: np.ndarray) -> None:
-    """A patch's transfer file: its vertices relative to the mesh's origin, faces into them, the global id of
-    each vertex and whether it lies on a cut."""
-    ids, local_faces = np.unique(faces, return_inverse=True)
+def ghost_faces(faces: np.ndarray, patch: np.ndarray, cut: np.ndarray) -> Tuple[np.ndarray, np.ndarray]:
+    """(face numbers (g,), their patches (g,)) of the faces on a cut vertex: the candidates for other patches' ghost
+    rings. Read a block at a time."""
+    numbers = [
+        lo + np.flatnonzero(cut[np.asarray(faces[lo : lo + BLOCK])].any(axis=1)) for lo in range(0, len(faces), BLOCK)
+    ]
+    numbers = np.concatenate(numbers) if numbers else np.zeros(0, dtype=np.int64)
+    return numbers, patch[numbers]
+
+
+def write_patch(
+    path: str, vertices: np.ndarray, own: np.ndarray, ghosts: np.ndarray, cut: np.ndarray, origin: np.ndarray
+) -> None:
+    """A patch's transfer file: its vertices relative to the mesh's origin (those of its own faces (o, 3) first,
+    then those only its ghost faces (g, 3) have), the faces into them (own first), the count of its own faces and
+    vertices, the global id of each vertex and whether each of its own vertices lies on a cut."""
+    ids = np.unique(own)
+    extra = np.setdiff1d(np.unique(ghosts), ids)
+    local = np.concatenate([ids, extra])
+    order = np.argsort(local, kind="stable")
     with open(path, "wb") as handle:
         np.savez(
             handle,
-            vertices=np.asarray(vertices[ids], dtype="<f8") - origin,
-            faces=local_faces.reshape(-1, 3).astype("<i4"),
-            ids=ids.astype(np.int64),
+            vertices=np.asarray(vertices[local], dtype="<f8") - origin,
+            faces=order[np.searchsorted(local[order], np.concatenate([own, ghosts]))].astype("<i4"),
+            own=np.array([len(own), len(ids)]),
+            ids=local.astype(np.int64),
             cut=cut[ids],
         )
 
@@ -142,42 +169,86 @@ def matching_rows(rows: np.ndarray, wanted: np.ndarray) -> np.ndarray:
     return found
 
 
-def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
-    """The worker's task: decimate one patch with its cut vertices kept (first by the fast engine when the job
-    has a fast_target), and say which result vertex each is."""
+def decimate_selected(
+    vertices: np.ndarray, faces: np.ndarray, selected: np.ndarray, target: int, options: QecdOptions
+) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """MeshLab's QECD of the selected faces only (faces (m,) bool), towards `target` selected faces: a vertex with
+    an unselected face keeps its place. (vertices (k, 3), faces (t, 3) int64, whether each is selected (t,))."""
     import pymeshlab
 
-    with np.load(job["input"]) as data:
-        vertices, faces, ids, cut = data["vertices"], data["faces"], data["ids"], data["cut"]
-    start, loaded = (vertices, faces), 0.05
-    if job.get("fast_target", 0):
-        start, loaded = fast_reduce(vertices, faces, job["fast_target"]), FAST_PROGRESS
     mesh_set = pymeshlab.MeshSet()
-    mesh_set.add_mesh(pymeshlab.Mesh(vertex_matrix=start[0], face_matrix=start[1]))
-    del start
-    progress(loaded)
-    try:
+    mesh_set.add_mesh(
+        pymeshlab.Mesh(vertex_matrix=vertices, face_matrix=faces.astype(np.int32), f_scalar_array=selected * 1.0)
+    )
+    mesh_set.compute_selection_by_condition_per_face(condselect="fq > 0.5")
+    try:  # with `selected`, MeshLab's target counts the selected faces
         mesh_set.meshing_decimation_quadric_edge_collapse(
-            targetfacenum=int(job["target"]), targetperc=0.0, **QecdOptions(**job["options"]).filter_arguments()
+            targetfacenum=max(int(target), 1), targetperc=0.0, selected=True, **options.filter_arguments()
         )
     except pymeshlab.PyMeshLabException as exc:
         raise MeshError(f"MeshLab's decimation failed: {exc}") from exc
     mesh = mesh_set.current_mesh()
-    result = mesh.vertex_matrix()
-    global_ids = np.full(len(result), -1, dtype=np.int64)
-    found = matching_rows(result, vertices[cut])
+    return mesh.vertex_matrix(), mesh.face_matrix().astype(np.int64), mesh.face_scalar_array() > 0.5
+
+
+def _fast_first(vertices, faces, own, own_vertices, locked, target):
+    """The patch's own faces first reduced by the fast engine to `target`, the ghost faces moved onto its result."""
+    reduced_vertices, reduced_faces = fast_reduce(vertices[:own_vertices], faces[:own], target)
+    found = matching_rows(reduced_vertices, vertices[:own_vertices][locked])
+    if (found < 0).any():
+        raise MeshError(f"{int((found < 0).sum()):,} vertices on the patch's cuts were moved by {ENGINE}")
+    moved = np.full(len(vertices), -1, dtype=np.int64)
+    moved[np.flatnonzero(locked)] = found
+    moved[own_vertices:] = len(reduced_vertices) + np.arange(len(vertices) - own_vertices)
+    ghosts = moved[faces[own:]]
+    return np.concatenate([reduced_vertices, vertices[own_vertices:]]), np.concatenate([reduced_faces, ghosts])
+
+
+def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
+    """The worker's task: a patch decimated with its cut vertices kept (first by the fast engine when the job has
+    a fast_target), its ghost faces dropped and each cut vertex's global id given; or (job "band") the joined
+    mesh decimated on its selected faces."""
+    with np.load(job["input"]) as data:
+        arrays = {name: data[name] for name in data.files}
+    if job.get("band"):
+        vertices, faces, _ = decimate_selected(
+            arrays["vertices"], arrays["faces"], arrays["selected"], job["target"], QecdOptions(**job["options"])
+        )
+        save_arrays(job["output"], vertices, faces)
+        on_level(1, len(vertices), len(faces))
+        return
+    vertices, faces, locked = arrays["vertices"], arrays["faces"].astype(np.int64), arrays["cut"]
+    own, own_vertices = (int(n) for n in arrays["own"])
+    locked_points = vertices[:own_vertices][locked]
+    if job.get("fast_target", 0):
+        vertices, faces = _fast_first(vertices, faces, own, own_vertices, locked, job["fast_target"])
+        own = len(faces) - (len(arrays["faces"]) - int(arrays["own"][0]))
+    progress(FAST_PROGRESS if job.get("fast_target", 0) else 0.05)
+    selected = np.arange(len(faces)) < own
+    result, result_faces, kept = decimate_selected(
+        vertices, faces, selected, job["target"], QecdOptions(**job["options"])
+    )
+    used, result_faces = np.unique(result_faces[kept], return_inverse=True)
+    result = result[used]
+    found = matching_rows(result, locked_points)
     if (found < 0).any():
         raise MeshError(f"{int((found < 0).sum()):,} vertices on the patch's cuts were moved or removed by MeshLab")
-    global_ids[found] = ids[cut]
+    global_ids = np.full(len(result), -1, dtype=np.int64)
+    global_ids[found] = arrays["ids"][:own_vertices][locked]
     with open(job["output"], "wb") as handle:
-        np.savez(handle, vertices=result, faces=mesh.face_matrix().astype("<i4"), ids=global_ids)
-    on_level(1, len(result), mesh.face_number())
+        np.savez(handle, vertices=result, faces=result_faces.reshape(-1, 3).astype("<i4"), ids=global_ids)
+    on_level(1, len(result), len(result_faces) // 3)
 
 
 # ---------------------------------------------------------------- the parent's side
 
 SINGLE, PATCHES, PATCHES_FAST, AUTOMATIC = "single", "patches", "patches_fast", "automatic"
 DECIMATION_METHODS = (AUTOMATIC, SINGLE, PATCHES, PATCHES_FAST)  # the order of the algorithms' choice
+
+
+def fast_pays(faces: int, target: int) -> bool:
+    """Whether the fast first reduction has room: FAST_MIN_FACTOR times the target is below the faces."""
+    return FAST_MIN_FACTOR * target < faces
 
 
 def choose_method(
@@ -187,28 +258,35 @@ def choose_method(
     requested: str = AUTOMATIC,
     available: Optional[int] = None,
 ) -> Tuple[str, Message]:
-    """(SINGLE, PATCHES or PATCHES_FAST, why, in the user's words): patches on request, when one MeshLab would not
-    fit, or from AUTOMATIC_PATCHES_FACES on (with the fast first reduction, as the patches pay most there)."""
+    """(SINGLE, PATCHES or PATCHES_FAST, why, in the user's words). An explicit choice is obeyed, or MeshError
+    says why it cannot be; Automatic takes patches when one MeshLab would not fit or from AUTOMATIC_PATCHES_FACES
+    on, with the fast first reduction where it has room."""
     target = expected_faces(levels, faces)[0]
     if requested == SINGLE:
         return SINGLE, Message("the single pass was asked for")
-    if not options.preserve_boundary:
-        return SINGLE, Message("patches keep their cuts as preserved boundary, and the boundary is not preserved")
-    if OVERSHOOT * target > PATCHES_PAY_SHARE * faces:
-        return SINGLE, Message("the first level keeps {:.0%} of the faces, too many for patches to pay", target / faces)
+    if requested == PATCHES_FAST and not fast_pays(faces, target):
+        raise MeshError(
+            Message(
+                "The fast first reduction stops at {:g} times the first level's target, but that level keeps {:.0%} "
+                "of the faces: choose In patches, Single pass or Automatic, or a smaller first level.",
+                FAST_MIN_FACTOR,
+                target / faces,
+            )
+        )
     if requested in (PATCHES, PATCHES_FAST):
         return requested, Message("patches were asked for")
+    method = PATCHES_FAST if fast_pays(faces, target) else PATCHES
     needed = faces * BYTES_PER_FACE_MESHLAB
     if available is not None and needed > available:
-        return PATCHES_FAST, Message(
+        return method, Message(
             "the whole mesh would need about {:.1f} GiB in MeshLab, but only {:.1f} GiB is available",
             needed / 2**30,
             available / 2**30,
         )
     if faces >= AUTOMATIC_PATCHES_FACES:
-        return PATCHES_FAST, Message(
-            "from {:,} faces on, patches with a fast first reduction take a fraction of a single pass's time and "
-            "memory (a single pass would need about {:.1f} GiB)",
+        return method, Message(
+            "from {:,} faces on, patches take a fraction of a single pass's time and memory (a single pass would "
+            "need about {:.1f} GiB)",
             AUTOMATIC_PATCHES_FACES,
             needed / 2**30,
         )
@@ -216,9 +294,9 @@ def choose_method(
 
 
 def _fast_target(faces: int, target: int) -> int:
-    """A patch's target for the fast engine: FAST_FACTOR times its MeshLab target; 0 (none) when that is not
-    below its faces. (Where patches pay, OVERSHOOT * target <= PATCHES_PAY_SHARE * faces, it always is.)"""
-    fast_target = int(FAST_FACTOR * target)
+    """A patch's target for the fast engine: FAST_SHARE of its faces, not below FAST_MIN_FACTOR times its MeshLab
+    target; 0 (none) when that is not below its faces."""
+    fast_target = int(max(FAST_SHARE * faces, FAST_MIN_FACTOR * target))
     return fast_target if fast_target < faces else 0
 
 
@@ -233,18 +311,25 @@ def write_patches(
     is_canceled: Optional[CancelCheck] = None,
     fast: bool = False,
 ) -> List[dict]:
-    """One worker job per non-empty patch, its transfer file written in folder; with `fast`, each job's
-    fast_target is FAST_FACTOR times its MeshLab target (0: no fast reduction)."""
+    """One worker job per non-empty patch, its transfer file (its faces and its ghost ring) written in folder;
+    with `fast`, each job's fast_target (0: no fast reduction)."""
     origin = column_min(vertices)
     order = np.argsort(patch, kind="stable")
     counts = np.bincount(patch, minlength=int(patch.max()) + 1)
     bounds = np.concatenate([[0], np.cumsum(counts)])
-    targets = patch_targets(counts, target)
+    on_cut, on_cut_patch = ghost_faces(faces, patch, cut)
+    on_cut_faces = np.asarray(faces[on_cut])
+    targets = patch_targets(counts, np.bincount(on_cut_patch, minlength=len(counts)), target)
     jobs = []
     for number in np.flatnonzero(counts):
         check_canceled(is_canceled)
         name = os.path.join(folder, f"patch-{number}")
-        write_patch(name + ".npz", vertices, faces[order[bounds[number] : bounds[number + 1]]], cut, origin)
+        own = np.asarray(faces[order[bounds[number] : bounds[number + 1]]])
+        mine = np.zeros(len(vertices), dtype=bool)  # a cut vertex of this patch
+        mine[own[cut[own].any(axis=1)]] = True
+        mine &= cut
+        ghosts = on_cut_faces[(on_cut_patch != number) & mine[on_cut_faces].any(axis=1)]
+        write_patch(name + ".npz", vertices, own, ghosts, cut, origin)
         jobs.append(
             dict(
                 task=TASK,
@@ -340,6 +425,53 @@ def _scaled(progress: Optional[Progress], lo: float, hi: float) -> Optional[Prog
     return None if progress is None else (lambda fraction: progress(lo + (hi - lo) * fraction))
 
 
+def cut_band(faces: np.ndarray, marked: np.ndarray, surplus: int) -> np.ndarray:
+    """Whether (m,) each face (m, 3) lies within the band around the marked vertices (n,) bool: BAND_RINGS rings
+    of faces, and more until the band holds BAND_SURPLUS times the surplus it is to lose (or the whole mesh)."""
+    marked = marked.copy()
+    band = marked[faces].any(axis=1)
+    rings = 1
+    while rings < BAND_RINGS or (band.sum() < BAND_SURPLUS * surplus and not band.all()):
+        marked[faces[band]] = True
+        band = marked[faces].any(axis=1)
+        rings += 1
+    return band
+
+
+def decimate_band(
+    interpreter: str,
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    cut: np.ndarray,
+    target: int,
+    options: QecdOptions,
+    folder: str,
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+) -> Tuple[np.ndarray, np.ndarray]:
+    """The joined mesh (vertices (n, 3), faces (m, 3), its cut vertices (n,) bool) brought to `target` faces by
+    MeshLab in the band around the cuts only, in a worker."""
+    surplus = len(faces) - int(target)
+    if surplus <= 0:
+        return vertices, faces
+    selected = cut_band(faces, cut, surplus)
+    job = dict(
+        task=TASK,
+        band=True,
+        folder=folder,
+        input=os.path.join(folder, "band.npz"),
+        output=os.path.join(folder, "band-result.npz"),
+        target=int(selected.sum()) - surplus,
+        options=asdict(options),
+    )
+    origin = column_min(vertices)
+    with open(job["input"], "wb") as handle:
+        np.savez(handle, vertices=vertices - origin, faces=faces.astype("<i4"), selected=selected)
+    run_worker(interpreter, job, progress, is_canceled, describe=describe_decimation_failure)
+    with np.load(job["output"]) as data:
+        return data["vertices"] + origin, data["faces"].astype(np.int64)
+
+
 def decimate_patches(
     interpreter: str,
     vertices: np.ndarray,
@@ -352,17 +484,14 @@ def decimate_patches(
     patches: Optional[int] = None,
     log: Optional[Callable[[Message], None]] = None,
     fast: bool = False,
+    band: bool = True,
 ) -> Tuple[np.ndarray, np.ndarray]:
-    """The patches (count: `patches`, or from the memory) decimated towards OVERSHOOT * target (with `fast`, first
-    by the fast engine) and joined: (vertices (n, 3) float64, faces (m, 3) int64).
+    """The patches (count: `patches`, or from the memory) decimated (with `fast`, first by the fast engine),
+    joined and brought to `target` faces along the cuts (not with `band` False: the patches as joined, their cut
+    vertices the input's own, first): (vertices (n, 3) float64, faces (m, 3) int64).
 
     The patches are read from vertices (n, 3) and faces (m, 3) a block at a time, without a second whole copy.
     """
-    if not options.preserve_boundary:
-        raise MeshError(
-            "Decimation in patches keeps the cuts between patches as preserved boundary: "
-            "it needs the boundary preserved"
-        )
     available = available_memory()
     patch = assign_patches(vertices, faces, patch_grid(patches or patch_count(len(faces), available, fast)))
     cut = cut_vertices(faces, patch, len(vertices))
@@ -375,22 +504,43 @@ def decimate_patches(
             if any(job["fast_target"] for job in jobs):
                 log(
                     Message(
-                        "Each patch first reduced by {} {} to {:g} times its target, then by MeshLab's QECD to {:g} "
-                        "times its share of {:,} faces",
+                        "Each patch first reduced by {} {} to half its faces (at least {:g} times its target), then "
+                        "by MeshLab's QECD to its share of {:,} faces",
                         ENGINE,
                         engine_version(),
-                        FAST_FACTOR,
-                        OVERSHOOT,
+                        FAST_MIN_FACTOR,
                         target,
                     )
                 )
         started = time.perf_counter()
-        run_patches(interpreter, jobs, workers, progress, is_canceled)
-        joined = join_patches(vertices, cut, jobs)
+        run_patches(interpreter, jobs, workers, _scaled(progress, 0.0, PATCH_PROGRESS / BAND_PROGRESS), is_canceled)
+        joined_vertices, joined_faces = join_patches(vertices, cut, jobs)
+        joined_cut = np.arange(len(joined_vertices)) < int(cut.sum())  # join_patches puts the cut vertices first
+        patched = len(joined_faces)
+        if not band:
+            return joined_vertices, joined_faces
+        result = decimate_band(
+            interpreter,
+            joined_vertices,
+            joined_faces,
+            joined_cut,
+            target,
+            options,
+            folder,
+            _scaled(progress, PATCH_PROGRESS / BAND_PROGRESS, 1.0),
+            is_canceled,
+        )
     if log is not None:
         seconds = time.perf_counter() - started
-        log(Message("Patches decimated and joined into {:,} faces in {:.0f} s", len(joined[1]), seconds))
-    return joined
+        log(
+            Message(
+                "Patches decimated and joined into {:,} faces, then {:,} along the cuts, in {:.0f} s",
+                patched,
+                len(result[1]),
+                seconds,
+            )
+        )
+    return result
 
 
 def decimate_in_patches(
@@ -407,16 +557,17 @@ def decimate_in_patches(
     log: Optional[Callable[[Message], None]] = None,
     fast: bool = False,
 ) -> List[Tuple[np.ndarray, np.ndarray]]:
-    """decimate_in_worker's levels, the first reduction made in patches, then one MeshLab pass over the joined
-    mesh, its cuts free, to the first level's exact target and on through the other levels."""
+    """decimate_in_worker's levels, the first made in patches (decimate_patches); the worker then cleans it (and
+    finishes it over the whole mesh should the band along the cuts not have reached the target) and makes the
+    other levels from it."""
     target = expected_faces(levels, len(faces))[0]
-    joined = decimate_patches(
+    first = decimate_patches(
         interpreter,
         vertices,
         faces,
         target,
         options,
-        _scaled(progress, 0.0, PATCH_PROGRESS),
+        _scaled(progress, 0.0, BAND_PROGRESS),
         is_canceled,
         temp_dir,
         patches,
@@ -425,10 +576,10 @@ def decimate_in_patches(
     )
     return decimate_in_worker(
         interpreter,
-        *joined,
+        *first,
         (Level(faces=target),) + tuple(levels[1:]),
         options,
-        _scaled(progress, PATCH_PROGRESS, 1.0),
+        _scaled(progress, BAND_PROGRESS, 1.0),
         is_canceled,
         on_level,
         temp_dir,

@@ -292,8 +292,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes of memory a face. In patches: the mesh is cut into patches decimated side by side in several processes (one per core, as the memory allows) with their cuts kept, joined exactly along the cuts, and one last MeshLab pass over the joined mesh reaches the exact target; it needs far less memory and uses every core. In patches, fast first reduction: each patch is first brought down by fast-simplification's quadric decimation to a few times its share of the first target, about five times faster than MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. Automatic: the single pass for meshes of up to 8 million faces that fit in the free memory, else patches with the fast first reduction. The log and the level table say which was used and why.</source>
-      <translation>Jedným prechodom: MeshLab decimuje celú sieť v jednom procese, ako v článku; potrebuje asi 500 bajtov pamäte na trojuholník. Po častiach: sieť sa rozreže na časti, ktoré sa decimujú súbežne vo viacerých procesoch (jeden na jadro, ak to pamäť dovolí) so zachovanými rezmi, spoja sa presne pozdĺž rezov a posledný prechod MeshLabu nad spojenou sieťou dosiahne presný cieľ; potrebuje oveľa menej pamäte a využije všetky jadrá. Po častiach, s rýchlym prvým zjednodušením: každú časť najprv zmenší kvadrická decimácia knižnice fast-simplification na niekoľkonásobok jej podielu prvého cieľa, asi päťkrát rýchlejšie ako MeshLab, a zvyšok urobí QECD MeshLabu; každá úroveň je z MeshLabu. Automaticky: jedným prechodom pri sieťach do 8 miliónov trojuholníkov, ktoré sa zmestia do voľnej pamäte, inak po častiach s rýchlym prvým zjednodušením. Protokol a tabuľka úrovní uvádzajú, čo sa použilo a prečo.</translation>
+      <source>Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes of memory a face. In patches: the mesh is cut into patches decimated side by side by MeshLab in several processes (one per core, as the memory allows), each to its share of the first target with its cut vertices kept, joined exactly along the cuts, and one last MeshLab pass along the cuts reaches the exact target; it needs far less memory and uses every core, and its edges are the single pass's. In patches, fast first reduction: fast-simplification's quadric decimation first halves each patch, about five times faster than MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. It needs a first level of at most an eighth of the faces. Automatic: the single pass for meshes of up to 8 million faces that fit in the free memory, else patches, with the fast first reduction where the first level keeps at most an eighth of the faces. An explicit choice is obeyed, or the run stops and says why. The log and the level table say which was used and why.</source>
+      <translation>Jedným prechodom: MeshLab decimuje celú sieť v jednom procese, ako v článku; potrebuje asi 500 bajtov pamäte na trojuholník. Po častiach: sieť sa rozreže na časti, ktoré MeshLab decimuje súbežne vo viacerých procesoch (jeden na jadro, ak to pamäť dovolí), každú na jej podiel prvého cieľa so zachovanými vrcholmi rezov, spoja sa presne pozdĺž rezov a posledný prechod MeshLabu pozdĺž rezov dosiahne presný cieľ; potrebuje oveľa menej pamäte, využije všetky jadrá a jej hrany sú hranami jedného prechodu. Po častiach, s rýchlym prvým zjednodušením: kvadrická decimácia knižnice fast-simplification najprv zmenší každú časť na polovicu, asi päťkrát rýchlejšie ako MeshLab, a zvyšok urobí QECD MeshLabu; každá úroveň je z MeshLabu. Potrebuje prvú úroveň s najviac osminou trojuholníkov. Automaticky: jedným prechodom pri sieťach do 8 miliónov trojuholníkov, ktoré sa zmestia do voľnej pamäte, inak po častiach, s rýchlym prvým zjednodušením, ak prvá úroveň ponecháva najviac osminu trojuholníkov. Výslovná voľba sa dodrží, alebo sa výpočet zastaví a povie prečo. Protokol a tabuľka úrovní uvádzajú, čo sa použilo a prečo.</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -499,8 +499,8 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>MeshLab QECD in patches, then over the joined mesh</source>
-      <translation>QECD MeshLabu po častiach, potom nad spojenou sieťou</translation>
+      <source>MeshLab QECD in patches, then along the cuts</source>
+      <translation>QECD MeshLabu po častiach, potom pozdĺž rezov</translation>
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
@@ -1908,13 +1908,8 @@
     </message>
     <message>
       <location filename="../core/patch_decimate.py" />
-      <source>patches keep their cuts as preserved boundary, and the boundary is not preserved</source>
-      <translation>časti zachovávajú svoje rezy ako zachovaný okraj, a okraj sa nezachováva</translation>
-    </message>
-    <message>
-      <location filename="../core/patch_decimate.py" />
-      <source>the first level keeps {:.0%} of the faces, too many for patches to pay</source>
-      <translation>prvá úroveň ponecháva {:.0%} trojuholníkov, príliš veľa na to, aby sa časti oplatili</translation>
+      <source>The fast first reduction stops at {:g} times the first level's target, but that level keeps {:.0%} of the faces: choose In patches, Single pass or Automatic, or a smaller first level.</source>
+      <translation>Rýchle prvé zjednodušenie sa zastaví na {:g}-násobku cieľa prvej úrovne, ale táto úroveň ponecháva {:.0%} trojuholníkov: zvoľte Po častiach, Jedným prechodom alebo Automaticky, alebo menšiu prvú úroveň.</translation>
     </message>
     <message>
       <location filename="../core/patch_decimate.py" />
@@ -1928,8 +1923,8 @@
     </message>
     <message>
       <location filename="../core/patch_decimate.py" />
-      <source>from {:,} faces on, patches with a fast first reduction take a fraction of a single pass's time and memory (a single pass would need about {:.1f} GiB)</source>
-      <translation>od {:,} trojuholníkov vyššie potrebujú časti s rýchlou prvou redukciou len zlomok času a pamäte jedného prechodu (jeden prechod by potreboval asi {:.1f} GiB)</translation>
+      <source>from {:,} faces on, patches take a fraction of a single pass's time and memory (a single pass would need about {:.1f} GiB)</source>
+      <translation>od {:,} trojuholníkov vyššie potrebujú časti len zlomok času a pamäte jedného prechodu (jeden prechod by potreboval asi {:.1f} GiB)</translation>
     </message>
     <message>
       <location filename="../core/patch_decimate.py" />
@@ -1943,13 +1938,13 @@
     </message>
     <message>
       <location filename="../core/patch_decimate.py" />
-      <source>Each patch first reduced by {} {} to {:g} times its target, then by MeshLab's QECD to {:g} times its share of {:,} faces</source>
-      <translation>Každá časť sa najprv zmenší pomocou {} {} na {:g}-násobok svojho cieľa, potom pomocou QECD MeshLabu na {:g}-násobok svojho podielu z {:,} trojuholníkov</translation>
+      <source>Each patch first reduced by {} {} to half its faces (at least {:g} times its target), then by MeshLab's QECD to its share of {:,} faces</source>
+      <translation>Každá časť sa najprv zmenší pomocou {} {} na polovicu svojich trojuholníkov (najmenej na {:g}-násobok svojho cieľa), potom pomocou QECD MeshLabu na svoj podiel z {:,} trojuholníkov</translation>
     </message>
     <message>
       <location filename="../core/patch_decimate.py" />
-      <source>Patches decimated and joined into {:,} faces in {:.0f} s</source>
-      <translation>Časti sa zdecimovali a spojili do {:,} trojuholníkov za {:.0f} s</translation>
+      <source>Patches decimated and joined into {:,} faces, then {:,} along the cuts, in {:.0f} s</source>
+      <translation>Časti sa zdecimovali a spojili do {:,} trojuholníkov, potom pozdĺž rezov na {:,}, za {:.0f} s</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />

@@ -71,9 +71,18 @@ def test_decimatemesh_in_patches_with_the_fast_first_reduction_names_it(provider
     assert engines[1:] == ["fast-simplification 0.2.0 in patches, then MeshLab QECD", "MeshLab QECD"]
 
 
-def test_decimatemesh_says_why_it_makes_a_single_pass(provider, terrain_ply, tmp_path):
-    _, log = decimate(terrain_ply, tmp_path, "0.8", TILES)
-    assert "Decimating in a single pass: the first level keeps 80% of the faces, too many for patches to pay" in log
+def test_an_explicit_choice_of_patches_is_obeyed_when_the_first_level_keeps_most_faces(provider, terrain_ply, tmp_path):
+    result, log = decimate(terrain_ply, tmp_path, "0.8", TILES)
+    assert "Decimating in patches: patches were asked for" in log
+    assert [len(read_mesh(path)[1]) for path in result["LEVEL_FILES"]] == [20070]  # 0.8 of 25,088, rounded down
+
+
+def test_the_fast_first_reduction_without_room_stops_the_run_with_the_reason(provider, terrain_ply, tmp_path):
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(QgsProcessingException, match="but that level keeps 80% of the faces: choose In patches"):
+        decimate(terrain_ply, tmp_path, "0.8", TILES_FAST)
+    assert not (tmp_path / "levels").exists()
 
 
 def test_edgehierarchy_hands_the_choice_to_the_decimation(provider, terrain_ply, tmp_path):

@@ -32,16 +32,18 @@ def every_log_line():
     tin = Tin(np.zeros((3, 3)), np.zeros((1, 3), int), 9, 1, 2, 3, TWO_CORES, 4, 5.0)
     persistence = Persistence(np.array([1, 2]), np.array([1.0, 0.5, 0.25]), np.array([1.0, 0.1, 0.01]))
     reasons = [
-        choose_method(faces, [Level(faces=10**6)], options, requested, available)[1]
-        for faces, requested, options, available in (
-            (10**7, "single", QecdOptions(), None),
-            (10**7, "patches", QecdOptions(preserve_boundary=False), None),
-            (10**7, "patches", QecdOptions(), None),
-            (AUTOMATIC_PATCHES_FACES - 1, "automatic", QecdOptions(), 64 * 2**30),
-            (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(), 64 * 2**30),
-            (10**7, "automatic", QecdOptions(), 2**30),
+        choose_method(faces, [Level(faces=10**6)], QecdOptions(), requested, available)[1]
+        for faces, requested, available in (
+            (10**7, "single", None),
+            (10**7, "patches", None),
+            (AUTOMATIC_PATCHES_FACES - 1, "automatic", 64 * 2**30),
+            (AUTOMATIC_PATCHES_FACES, "automatic", 64 * 2**30),
+            (10**7, "automatic", 2**30),
         )
-    ] + [choose_method(10**7, [Level(share=0.5)], QecdOptions(), "patches", None)[1]]
+    ]
+    with pytest.raises(MeshError) as refused:
+        choose_method(10**7, [Level(share=0.5)], QecdOptions(), "patches_fast", None)
+    reasons.append(refused.value.args[0])
     return [
         *CleanReport(10, 9, 1, 1, 1, 1, 8, 7, short_faces=2).lines(),
         *tin.lines(),
@@ -71,9 +73,9 @@ def test_every_log_line_is_marked_and_translated_into_slovak():
     marked = script.collect()
     slovak = script.read_translations(os.path.join(ROOT, "i18n", "tin_edge_detection_sk.ts"))
     lines = every_log_line()
-    assert len(lines) == 4 + 6 + 2 + 1 + 7
+    assert len(lines) == 4 + 6 + 2 + 1 + 6
     assert all(isinstance(line, Message) for line in lines)
-    assert len({line.template for line in lines[-7:]}) == 7  # each reason of choose_method
+    assert len({line.template for line in lines[-6:]}) == 6  # each reason of choose_method, and its refusal
     templates = {line.template for line in lines}
     assert templates <= set(marked)
     assert templates <= set(slovak)

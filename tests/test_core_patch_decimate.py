@@ -1,4 +1,5 @@
-"""core.patch_decimate: QECD in patches, joined exactly along the cuts, then one MeshLab pass to the target.
+"""core.patch_decimate: QECD in patches with their cuts kept, joined exactly along the cuts, then MeshLab along the cuts
+to the target.
 
 pymeshlab runs only in the plugin's worker processes, as in test_core_decimate.
 """
@@ -10,12 +11,11 @@ import pytest
 
 from tests.helpers import CRASHING_JOB, fake_python, worker_children
 from tests.synthetic import grid_mesh, terrace_quarry_terrain
-from tin_edge_detection.core.decimate import QecdOptions
+from tin_edge_detection.core.decimate import QecdOptions, decimate_in_worker
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.levels import Level
 from tin_edge_detection.core.patch_decimate import (
     AUTOMATIC_PATCHES_FACES,
-    OVERSHOOT,
     PATCHES,
     PATCHES_FAST,
     SINGLE,
@@ -31,7 +31,7 @@ from tin_edge_detection.core.workers.interpreter import find_interpreter
 from tin_edge_detection.core.workers.launch import WorkerError
 
 SHIFT = np.array([-6.0e5, -1.2e6, 0.0])  # national-grid coordinates
-TARGET = 2_500
+TARGET = 1_000  # 25x: room for the fast first reduction (FAST_MIN_FACTOR)
 
 
 @pytest.fixture(scope="module")
@@ -105,16 +105,22 @@ def test_the_join_has_no_cracks_or_holes_and_keeps_the_outer_boundary(mesh, join
     assert len(np.unique(directed, axis=0)) == len(directed)
 
 
-def test_the_cut_vertices_are_the_inputs_own(mesh, joined):
+@pytest.mark.parametrize("fast", [False, True], ids=["meshlab", "fast_first"])
+def test_the_patches_keep_their_cut_vertices_and_stop_at_their_share_plus_the_faces_on_the_cuts(mesh, fast):
     vertices, faces = mesh
     patch = assign_patches(vertices, faces, patch_grid(4))
     cut = cut_vertices(faces, patch, len(vertices))
     assert cut.sum() == 2 * 113 - 1  # a column and a row of the 113 x 113 grid
-    assert (matching_rows(joined[0], vertices[cut]) >= 0).all()
+    on_cut = int(cut[faces].any(axis=1).sum())
+    assert on_cut == 2 * 4 * 112 - 8  # the two faces of each cell on either side of each cut, the crossing's once
+    patched = decimate_patches(find_interpreter(), *mesh, TARGET, patches=4, fast=fast, band=False)
+    assert np.array_equal(patched[0][: cut.sum()], vertices[cut])  # the input's own, first, bit for bit
+    assert (matching_rows(patched[0][cut.sum() :], vertices[cut]) < 0).all()  # once
+    assert TARGET < len(patched[1]) <= TARGET + on_cut + 4  # each patch: its share (rounded up) and its cut faces
 
 
-def test_the_patches_stop_above_the_target_and_the_final_pass_reaches_it(mesh, joined):
-    assert OVERSHOOT * TARGET * 0.99 <= len(joined[1]) <= OVERSHOOT * TARGET
+def test_the_band_along_the_cuts_reaches_the_target_and_the_levels_follow(mesh, joined):
+    assert TARGET * 0.99 <= len(joined[1]) <= TARGET
     levels = decimate_in_patches(find_interpreter(), *mesh, [Level(faces=TARGET), Level(share=0.5)], patches=4)
     counts = [len(faces) for _, faces in levels]
     assert TARGET * 0.99 <= counts[0] <= TARGET
@@ -154,9 +160,17 @@ def test_cancel_kills_every_worker_and_removes_the_patches(tmp_path, mesh):
     assert os.listdir(tmp_path) == []
 
 
-def test_patches_need_the_boundary_preserved(mesh):
-    with pytest.raises(MeshError, match="boundary preserved"):
-        decimate_patches(find_interpreter(), *mesh, TARGET, QecdOptions(preserve_boundary=False), patches=4)
+def test_without_preserve_boundary_the_outline_is_decimated_as_in_a_single_pass_but_the_cuts_are_kept(mesh):
+    options = QecdOptions(preserve_boundary=False)
+    vertices, faces = decimate_patches(find_interpreter(), *mesh, TARGET, options, patches=4, fast=True, band=False)
+    _, counts = edge_counts(faces)
+    assert set(counts.tolist()) == {1, 2} and euler(vertices, faces) == 1  # no crack along a cut
+    (single,) = decimate_in_worker(find_interpreter(), *mesh, [Level(faces=TARGET)], options)
+    single_outline = int((edge_counts(single[1])[1] == 1).sum())
+    assert single_outline < 448 / 2  # the single pass decimates the outline: 448 edges in the input
+    assert 0.5 * single_outline <= int((counts == 1).sum()) <= 2 * single_outline
+    cut = cut_vertices(mesh[1], assign_patches(*mesh, patch_grid(4)), len(mesh[0]))
+    assert (matching_rows(vertices, mesh[0][cut]) >= 0).all()  # the cut vertices (the outline's ends too), bit for bit
 
 
 SMALL = AUTOMATIC_PATCHES_FACES - 1  # 7,999,999 faces, 3.7 GiB in MeshLab
@@ -166,7 +180,7 @@ SMALL = AUTOMATIC_PATCHES_FACES - 1  # 7,999,999 faces, 3.7 GiB in MeshLab
     "faces, requested, options, available, method, reason",
     [
         (SMALL, "single", QecdOptions(), 1, SINGLE, "asked for"),
-        (SMALL, "patches", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
+        (SMALL, "patches", QecdOptions(preserve_boundary=False), None, PATCHES, "asked for"),
         (SMALL, "patches", QecdOptions(), None, PATCHES, "asked for"),
         (SMALL, "patches_fast", QecdOptions(), None, PATCHES_FAST, "asked for"),
         (SMALL, "automatic", QecdOptions(), 10 * 2**30, SINGLE, "fits"),
@@ -179,14 +193,28 @@ SMALL = AUTOMATIC_PATCHES_FACES - 1  # 7,999,999 faces, 3.7 GiB in MeshLab
             "would need about 3.7 GiB in MeshLab, but only 1.0 GiB",
         ),
         (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(), 64 * 2**30, PATCHES_FAST, "from 8,000,000 faces on"),
-        (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(preserve_boundary=False), None, SINGLE, "not preserved"),
+        (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(preserve_boundary=False), None, PATCHES_FAST, "8,000,000"),
+        (
+            AUTOMATIC_PATCHES_FACES // 4,
+            "automatic",
+            QecdOptions(),
+            2**29,
+            PATCHES,
+            "only 0.5 GiB",
+        ),  # 1/4: no room to be fast
     ],
 )
 def test_the_method_and_why(faces, requested, options, available, method, reason):
-    chosen, why = choose_method(faces, [Level(faces=1_000_000)], options, requested, available)
+    chosen, why = choose_method(faces, [Level(faces=500_000)], options, requested, available)
     assert chosen == method and reason in str(why)
 
 
-def test_patches_do_not_pay_when_the_first_level_keeps_most_faces():
-    chosen, why = choose_method(10_000_000, [Level(share=0.5)], QecdOptions(), "patches", 2**30)
-    assert chosen == SINGLE and "50%" in str(why)
+@pytest.mark.parametrize("requested", ["patches", "single"])
+def test_an_explicit_choice_is_obeyed_when_the_first_level_keeps_most_faces(requested):
+    assert choose_method(10_000_000, [Level(share=0.5)], QecdOptions(), requested, 2**30)[0] == requested
+
+
+def test_the_fast_first_reduction_is_refused_with_the_reason_when_it_has_no_room():
+    with pytest.raises(MeshError, match=r"stops at 8 times the first level's target, but that level keeps 20% of"):
+        choose_method(10_000_000, [Level(share=0.2)], QecdOptions(), PATCHES_FAST)
+    assert choose_method(10_000_000, [Level(share=0.12)], QecdOptions(), PATCHES_FAST)[0] == PATCHES_FAST

@@ -17,8 +17,8 @@ and left 1.4x the single pass's edges above 10 degrees: bench/RESULTS.md.)
 The other levels are made from that level as in the single pass.
 
 With the fast first reduction (PATCHES_FAST), fast-simplification
-(core/fast_simplify.py) first halves each patch, never below FAST_MIN_FACTOR
-times its MeshLab target, its cuts kept the same way; every level the user
+(core/fast_simplify.py) first takes each patch to a quarter of its faces, never
+below FAST_MIN_FACTOR times its MeshLab target, its cuts kept the same way; every level the user
 analyses is still MeshLab's.
 """
 
@@ -46,10 +46,11 @@ PATCH_PROGRESS, BAND_PROGRESS = 0.85, 0.9  # of the whole: the patches, then the
 # the band along the cuts: at least this many rings of faces around the cut vertices, and at least this multiple
 # of the surplus it removes (at 320k -> 11k faces, 2 rings could not take it, 4 left the single pass's edges)
 BAND_RINGS, BAND_SURPLUS = 4, 2.0
-# the fast first reduction halves a patch, but stops at FAST_MIN_FACTOR times its MeshLab target: the nearer to the
-# target MeshLab starts from a coarser mesh, the rougher its result (320k -> 11k faces, edges above 10 degrees
-# against the single pass: from 15x the target 1.01, from 8x 1.09, from 4x 1.32, from 2x 1.26)
-FAST_SHARE, FAST_MIN_FACTOR = 0.5, 8.0
+# the fast first reduction takes a patch to FAST_SHARE of its faces, but stops at FAST_MIN_FACTOR times its MeshLab
+# target: the nearer to the target MeshLab starts, from a coarser mesh, the rougher its result (edges above 10
+# degrees against the single pass, 320k -> 11k faces: from 15x the target 1.01, 8x 1.09, 4x 1.32, 2x 1.26; 2.88M ->
+# 100k, bench_patch_edges: from half the faces 1.06 in 0.40x the single pass's time, from 8x the target 1.11 in 0.32x)
+FAST_SHARE, FAST_MIN_FACTOR = 0.25, 8.0
 FAST_PROGRESS = 0.4  # of a patch's progress, once the fast reduction is done
 # from two full patches on, patches take a fraction of a single pass's time and memory
 AUTOMATIC_PATCHES_FACES = 2 * MAX_PATCH_FACES
@@ -504,10 +505,11 @@ def decimate_patches(
             if any(job["fast_target"] for job in jobs):
                 log(
                     Message(
-                        "Each patch first reduced by {} {} to half its faces (at least {:g} times its target), then "
-                        "by MeshLab's QECD to its share of {:,} faces",
+                        "Each patch first reduced by {} {} to {:.0%} of its faces (at least {:g} times its target), "
+                        "then by MeshLab's QECD to its share of {:,} faces",
                         ENGINE,
                         engine_version(),
+                        FAST_SHARE,
                         FAST_MIN_FACTOR,
                         target,
                     )

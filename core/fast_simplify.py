@@ -2,8 +2,9 @@
 that imports it.
 
 At 32M faces MeshLab's QECD takes about 17 µs a face and 500 bytes a face; this engine takes a fifth of the
-time and half the memory, so each patch is first brought down by it to a few times its share of the target,
-and MeshLab's QECD does the rest (core/patch_decimate.py). The levels the user analyses are MeshLab's.
+time and half the memory, so each patch is first brought down by it to a quarter of its faces (never below
+eight times its MeshLab target, where MeshLab's result would grow rough), and MeshLab's QECD does the rest
+(core/patch_decimate.py). The levels the user analyses are MeshLab's.
 """
 
 from typing import Tuple

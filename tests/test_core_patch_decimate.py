@@ -21,6 +21,7 @@ from tin_edge_detection.core.patch_decimate import (
     SINGLE,
     assign_patches,
     choose_method,
+    cut_band,
     cut_vertices,
     decimate_in_patches,
     decimate_patches,
@@ -126,6 +127,22 @@ def test_the_band_along_the_cuts_reaches_the_target_and_the_levels_follow(mesh, 
     assert TARGET * 0.99 <= counts[0] <= TARGET
     assert (TARGET // 2) * 0.99 <= counts[1] <= TARGET // 2
     assert boundary_segments(*levels[0]) == boundary_segments(*mesh)
+
+
+def test_the_band_pass_changes_nothing_away_from_the_cuts(mesh):
+    target = 2 * TARGET  # two patches, one cut: a band of under half the faces
+    patched = decimate_patches(find_interpreter(), *mesh, target, patches=2, band=False)
+    final = decimate_patches(find_interpreter(), *mesh, target, patches=2)
+    cut = np.arange(len(patched[0])) < 113  # the cut vertices come first
+    band = cut_band(patched[1], cut, len(patched[1]) - target)
+    assert 0 < band.sum() < len(patched[1]) / 2
+
+    def corners(vertices, faces):
+        return {tuple(sorted(map(tuple, vertices[face].tolist()))) for face in faces}
+
+    outside = corners(patched[0], patched[1][~band])
+    assert outside <= corners(*final)  # every face outside the band, bit for bit
+    assert len(final[1]) - len(outside) < band.sum()  # the band lost faces
 
 
 def test_a_failed_patch_fails_the_run_and_names_it(tmp_path, mesh):

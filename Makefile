@@ -17,7 +17,7 @@ export QGIS_PLUGINPATH := $(PLUGIN_PATH)
 
 QM := $(patsubst %.ts,%.qm,$(wildcard i18n/*.ts))
 
-setup: $(VENV)/.ready
+setup: $(VENV)/.ready $(PLUGIN_PATH)/$(PLUGIN)
 
 $(VENV)/.ready: scripts/setup-debian.sh requirements.txt requirements-test.txt
 	bash scripts/setup-debian.sh all

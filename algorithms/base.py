@@ -160,9 +160,8 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
             raise QgsProcessingException(self.tr("Not enough memory for this mesh.")) from exc
         except OSError as exc:  # a full disk, a folder that cannot be written
             outputs.discard()
-            raise QgsProcessingException(
-                tr_format("Cannot write or read {}: {}", exc.filename or "", exc.strerror or exc)
-            ) from exc
+            shown = outputs.user_path(exc.filename) if exc.filename else ", ".join(outputs.staged_paths())
+            raise QgsProcessingException(tr_format("Cannot write or read {}: {}", shown, exc.strerror or exc)) from exc
         except BaseException:
             outputs.discard()
             raise

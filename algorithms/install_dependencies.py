@@ -1,5 +1,7 @@
 """tinedges:installdependencies — installs the pinned Python packages, for qgis_process users and the toolbox."""
 
+import os
+
 from qgis.core import (
     Qgis,
     QgsProcessingException,
@@ -9,7 +11,7 @@ from qgis.core import (
     QgsProcessingParameterFile,
 )
 
-from ..core.errors import Canceled
+from ..core.errors import Canceled, MeshError
 from ..core.workers import packages
 from ..core.workers.launch import WorkerError
 from . import dependencies
@@ -69,6 +71,12 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
         self.addOutput(QgsProcessingOutputFolder(self.FOLDER, self.tr("Packages folder")))
         self.addOutput(QgsProcessingOutputString(self.INSTALLED, self.tr("Installed packages")))
 
+    def check_settings(self, parameters, context):
+        """A wheelhouse that is not a folder, said before pip runs (pip would only log that it found nothing)."""
+        wheels = self.parameterAsFile(parameters, self.WHEELHOUSE, context)
+        if wheels and not os.path.isdir(wheels):
+            raise MeshError(tr_format("The wheelhouse folder {} does not exist.", wheels))
+
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         folder = dependencies.packages_folder()
         pins = ", ".join(str(pin) for pin in packages.read_requirements())
@@ -91,9 +99,13 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
             raise QgsProcessingException(f"{exc}\n{exc.log[-LOG_TAIL:]}") from exc
         except WorkerError as exc:
             raise QgsProcessingException(str(exc)) from exc
-        except OSError as exc:  # the folder could not be replaced (on Windows, while QGIS has it loaded)
+        except OSError as exc:  # a profile that cannot be written; on Windows, a folder QGIS has loaded
+            if os.name == "nt":
+                raise QgsProcessingException(
+                    tr_format("Cannot replace {}: {}; restart QGIS and run this again.", folder, exc)
+                ) from exc
             raise QgsProcessingException(
-                tr_format("Cannot replace {}: {}; restart QGIS and run this again.", folder, exc)
+                tr_format("Cannot write {}: {}.", exc.filename or folder, exc.strerror or exc)
             ) from exc
         left = dependencies.problems()
         if left:  # installed, yet other versions come first on Python's path

@@ -2,8 +2,12 @@
 
 Every file output is written under a temporary name beside its destination
 (core.files) and published when the run completes; a failed, canceled or killed
-run leaves what was there before. A layer for an existing GeoPackage is written
-to a file of its own and copied in, in one transaction, only at the end.
+run leaves what was there before. Publishing has two steps: every staged output
+is checked (its features all there) and every layer for an existing GeoPackage
+is added to a complete copy of it (algorithms/layer_copy.py); only then is
+anything renamed, so a run publishes all its outputs or none. A file is
+published, and reported, under the name its writer gave it (a GeoJSON's
+.geojson, a shapefile's sidecars, a table's .dbf).
 Outputs that would replace an input, or each other, are refused before any work.
 """
 
@@ -15,13 +19,16 @@ from qgis.core import (
     Qgis,
     QgsCoordinateReferenceSystem,
     QgsDataSourceUri,
+    QgsMapLayer,
     QgsProcessing,
     QgsProcessingContext,
+    QgsProcessingFeatureSourceDefinition,
     QgsProcessingOutputLayerDefinition,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFolderDestination,
     QgsProcessingUtils,
     QgsProperty,
+    QgsProviderRegistry,
     QgsVectorFileWriter,
 )
 from qgis.PyQt import sip
@@ -36,12 +43,16 @@ from ..core.files import (
     remove_stale_temporaries,
     temporary_name,
 )
-from .i18n import tr_format
+from ..core.i18n import Message
+from .i18n import error_text, tr_format
+from .layer_copy import add_layer, check_layer, openable_geopackage, with_layer, write_lock
 from .sinks import make_fields, table_features
 
 _PROVIDER = re.compile(r"^([A-Za-z_]{2,}):(.*)$", re.DOTALL)  # 'ogr:…', 'memory:…', 'postgres:…'; not 'C:\…'
 _JOURNALS = ("-journal", "-wal", "-shm")
 MULTI_LAYER_EXTENSIONS = (".gpkg", ".sqlite")  # formats whose layers have names of their own
+# the parameter types (QgsProcessingParameterDefinition.type()) whose values are files a run reads
+_INPUT_TYPES = ("source", "vector", "layer", "raster", "mesh", "pointcloud", "file", "multilayer")
 
 
 @dataclass(frozen=True)
@@ -66,11 +77,57 @@ def parse_destination(text):
         text = match.group(2)
     path, _, rest = text.partition("|")
     layer = re.search(r"layername=([^|]+)", rest)
-    if layer:
-        return Destination(path, layer.group(1))
-    if not QgsVectorFileWriter.driverForExtension(os.path.splitext(path)[1].lstrip(".")):
+    if not _driver(path):
         path += ".gpkg"  # as QGIS does for a path without a vector format's extension
-    return Destination(path)
+    return Destination(path, layer.group(1) if layer else "")
+
+
+def _driver(path):
+    return QgsVectorFileWriter.driverForExtension(os.path.splitext(path)[1].lstrip("."))
+
+
+def input_files(algorithm, parameters, context):
+    """(path, layer) of every file the parameters give a run to read ("" for the whole file)."""
+    found = []
+    for definition in algorithm.parameterDefinitions():
+        if definition.isDestination() or definition.type() not in _INPUT_TYPES:
+            continue
+        value = parameters.get(definition.name())
+        for item in value if isinstance(value, (list, tuple)) else [value]:
+            found += _files_of(item, context)
+    return found
+
+
+def _files_of(value, context):
+    """[(path, layer)] of one input value: a path, 'path|layername=x', a layer, its id, a source definition."""
+    if isinstance(value, QgsProcessingFeatureSourceDefinition):
+        value = value.source
+    if isinstance(value, QgsProperty):
+        value = value.staticValue()
+    layer = value if isinstance(value, QgsMapLayer) else None
+    if layer is None and isinstance(value, str) and value:
+        layer = QgsProcessingUtils.mapLayerFromString(value, context, False)
+    if layer is None and not isinstance(value, str):
+        return []
+    provider, uri = (layer.providerType(), layer.source()) if layer is not None else ("ogr", value)
+    parts = QgsProviderRegistry.instance().decodeUri(provider, uri)
+    path = parts.get("path") or ""
+    return [(path, parts.get("layerName") or "")] if path and os.path.isfile(path) else []
+
+
+def _same_layer(one, other):
+    """Whether two layers of one file are the same: a whole file ("") is every layer of it."""
+    return not (one and other and one.lower() != other.lower())
+
+
+def outputs_refusal(algorithm, parameters, context):
+    """Why the outputs cannot be written (over an input, two on one file, a folder that cannot be made),
+    in words; None when they can. For a model, whose steps each check only their own."""
+    try:
+        RunOutputs(algorithm, parameters, context).claim_parameters()
+    except MeshError as exc:
+        return error_text(exc)
+    return None
 
 
 def _identity(path):
@@ -87,21 +144,27 @@ class RunOutputs:
 
     def __init__(self, algorithm, parameters, context):
         self.algorithm, self.parameters, self.context = algorithm, parameters, context
-        self._inputs = {}  # identity: path
+        self._inputs = {}  # identity: [(layer, path)]
         self._claims = {}  # identity: [(layer, label)]
-        self._staged = []  # (temporary path, function that publishes it)
-        self._sinks = []  # staged sinks, closed before publishing
+        self._staged = []  # (temporary path, prepare(planned): its checks, then [(temporary, path)] to rename)
+        self._sinks = []  # staged sinks (_CountedSink), closed before publishing
+        self._made = []  # temporaries made while publishing (a GeoPackage's copy), removed if it fails
+        self._locks = []  # write locks of GeoPackages held until their copies are renamed
+        self._shown = {}  # temporary path: the user's path, for messages
         self._created_folders = []
 
     # -- before any work --------------------------------------------------------------------------------------
-    def protect(self, paths):
-        """Inputs: no output may be written over them."""
-        for path in paths:
+    def protect(self, entries):
+        """Inputs, as paths or (path, layer): no output may be written over them."""
+        for entry in entries:
+            path, layer = entry if isinstance(entry, tuple) else (entry, "")
             if path:
-                self._inputs[_identity(path)] = path
+                self._inputs.setdefault(_identity(path), []).append((layer, path))
 
     def claim_parameters(self):
-        """Refuse, before any work, an output that is an input or that another output also writes."""
+        """Refuse, before any work, an output that is an input or that another output also writes, and a
+        layer for an existing file that is no GeoPackage."""
+        self.protect(input_files(self.algorithm, self.parameters, self.context))
         for definition in self.algorithm.destinationParameterDefinitions():
             target = self._parameter_destination(definition)
             if not target.path:
@@ -112,6 +175,10 @@ class RunOutputs:
                 raise MeshError(tr_format("{} is a file, not a folder: {}", definition.description(), target.path))
             if not is_folder:
                 check_replaceable(target.path)
+            if target.layer and os.path.isfile(real_target(target.path)):
+                refusal = openable_geopackage(target.path)
+                if refusal is not None:
+                    raise MeshError(refusal)
             self._check_creatable(
                 target.path if is_folder else os.path.dirname(real_target(target.path)), definition.description()
             )
@@ -130,12 +197,11 @@ class RunOutputs:
         """Refuse a destination that is an input or that an earlier claim writes too (two layers of one
         GeoPackage are two outputs)."""
         key = _identity(target.path)
-        if key in self._inputs:
-            raise MeshError(
-                tr_format("{} would overwrite the input {}: choose another file.", label, self._inputs[key])
-            )
+        for layer, path in self._inputs.get(key, []):
+            if _same_layer(layer, target.layer):
+                raise MeshError(tr_format("{} would overwrite the input {}: choose another file.", label, path))
         for layer, other in self._claims.get(key, []):
-            if not (layer and target.layer and layer.lower() != target.layer.lower()):
+            if _same_layer(layer, target.layer):
                 raise MeshError(
                     tr_format(
                         "{} and {} would both be written to {}: choose two different files.", other, label, target.path
@@ -180,7 +246,8 @@ class RunOutputs:
         self._check_target(path)
         self.folder(os.path.dirname(real_target(path)))
         tmp = temporary_name(path, suffix)
-        self._staged.append((tmp, lambda: self._publish_family(tmp, path)))
+        self._staged.append((tmp, lambda planned: self._family_renames(tmp, path)))
+        self._shown[tmp] = path
         return tmp
 
     def _check_target(self, path):
@@ -193,17 +260,29 @@ class RunOutputs:
         """A temporary folder inside `folder` for a child algorithm's files, adopted one by one."""
         tmp = temporary_name(os.path.join(self.folder(folder), "staging"))
         os.mkdir(tmp)
-        self._staged.append((tmp, lambda: remove_quietly(tmp)))
+        self._staged.append((tmp, lambda planned: []))  # nothing to rename: removed once its files are published
         return tmp
 
     def adopt(self, staged, path):
         """A file a child algorithm wrote into a staging folder: it becomes `path` when the run completes."""
         self._check_target(path)
-        self._staged.insert(0, (staged, lambda: publish(staged, path)))  # before its folder goes
+        self._staged.insert(0, (staged, lambda planned: [(staged, path)]))
+        self._shown[staged] = path
         layers = self.context.layersToLoadOnCompletion()
         if staged in layers:  # the caller loads it under its own path
             del layers[staged]
             self.context.setLayersToLoadOnCompletion(layers)
+
+    def user_path(self, path):
+        """The user's name for a file of this run (a temporary one, or a side file of one) in a message."""
+        for tmp, shown in self._shown.items():
+            if path and path.startswith(tmp):
+                return shown + path[len(tmp) :]
+        return path
+
+    def staged_paths(self):
+        """The user's paths of what this run writes, for a message that cannot tell which one failed."""
+        return sorted(set(self._shown.values()))
 
     def sink(self, name, fields, wkb_type, crs):
         """parameterAsSink, with a file destination staged: (sink or None when optional and not asked, id)."""
@@ -231,17 +310,28 @@ class RunOutputs:
         return destination
 
     def _staged_sink(self, definition, target, layer_definition, fields, wkb_type, crs):
+        """A sink writing to a temporary file; the destination it reports is the file its writer makes under
+        the user's name (the writer may add an extension: e.json becomes e.json.geojson)."""
+        table_as_dbf = wkb_type == Qgis.WkbType.NoGeometry and _driver(target.path) == "ESRI Shapefile"
+        if table_as_dbf:  # a shapefile without geometry is its .dbf alone
+            target = Destination(os.path.splitext(target.path)[0] + ".dbf", target.layer)
         layer = target.layer or os.path.splitext(os.path.basename(target.path))[0]
         options = dict(layer_definition.createOptions) if layer_definition is not None else {}
         if target.layer or target.path.lower().endswith(MULTI_LAYER_EXTENSIONS):
             options["layerName"] = layer  # else the writer would name it after the temporary file
         tmp = self.file(target.path)
-        self._staged[-1] = (tmp, lambda: self._publish_layer(tmp, target, layer))
-        sink, staged_id = QgsProcessingUtils.createFeatureSink(tmp, self.context, fields, wkb_type, crs, options)
+        sink_path = os.path.splitext(tmp)[0] + ".shp" if table_as_dbf else tmp
+        sink, staged_id = QgsProcessingUtils.createFeatureSink(sink_path, self.context, fields, wkb_type, crs, options)
         if sink is None:
             return None, None
-        self._sinks.append(sink)
-        destination = target.path + staged_id[len(tmp) :]  # with the layer name the writer gives, if any
+        written_id = staged_id.split("|")[0]
+        written = tmp if table_as_dbf or not written_id.startswith(tmp) else written_id
+        published = Destination(target.path + written[len(tmp) :], target.layer)
+        counted = _CountedSink(sink, published.path)
+        self._sinks.append(counted)
+        self._staged[-1] = (written, lambda planned: self._layer_renames(written, counted, published, options, planned))
+        self._shown[written] = published.path
+        destination = published.path + staged_id[len(written_id) :]  # with the layer name the writer gives
         project = layer_definition.destinationProject if layer_definition is not None else None
         if project is not None:
             label = layer_definition.destinationName or definition.description()
@@ -251,34 +341,45 @@ class RunOutputs:
                     label, project, definition.name(), QgsProcessingUtils.LayerHint.Vector
                 ),
             )
-        return sink, destination
+        return counted, destination
 
     # -- at the end -------------------------------------------------------------------------------------------
     def _close_sinks(self):
-        for sink in self._sinks:
-            if not sip.isdeleted(sink):
-                sip.delete(sink)  # flushes and closes the file before it is renamed or removed
+        for counted in self._sinks:
+            if not sip.isdeleted(counted.sink):
+                sip.delete(counted.sink)  # flushes and closes the file before it is renamed or removed
         self._sinks = []
 
     def commit(self):
-        """Publish every staged output; a staged file that is not there (never written) is skipped."""
+        """Check every staged output and prepare every copy, then rename them all into place; a staged file
+        that is not there (never written) is skipped."""
         self._close_sinks()
-        for tmp, publish_it in self._staged:
+        planned = {}  # the real path of each file to publish: the temporary renamed over it
+        for tmp, prepare in self._staged:
             if os.path.lexists(tmp):
-                publish_it()
-        self._staged = []
+                for staged, path in prepare(planned):
+                    planned[real_target(path)] = staged
+        for path, staged in planned.items():
+            publish(staged, path)
+        self._clean_up()
 
     def discard(self):
         """Remove what this run staged and the folders it created (if empty): the earlier state stays."""
         self._close_sinks()
-        for tmp, _ in self._staged:
-            self._remove_family(tmp)
-        self._staged = []
+        self._clean_up()
         for folder in self._created_folders:
             try:
                 os.rmdir(folder)
             except OSError:
                 pass  # not empty: something else was put there meanwhile
+
+    def _clean_up(self):
+        """Remove the run's temporaries that are still there, and release its locks."""
+        for tmp in [tmp for tmp, _ in self._staged] + self._made:
+            self._remove_family(tmp)
+        for lock in self._locks:
+            lock.close()
+        self._staged, self._made, self._locks = [], [], []
 
     @staticmethod
     def _family(tmp):
@@ -297,34 +398,49 @@ class RunOutputs:
         for path, _ in self._family(tmp) or [(tmp, "")]:
             remove_quietly(path)
 
-    def _publish_family(self, tmp, path):
+    def _family_renames(self, tmp, path):
+        """[(temporary, path)]: a staged file and its side files under the user's name (journals stay, to go)."""
         stem = os.path.splitext(real_target(path))[0]
         extension = os.path.splitext(tmp)[1]
+        renames = []
         for staged, suffix in self._family(tmp):
-            if suffix.endswith(_JOURNALS):
-                remove_quietly(staged)
-            elif staged == tmp:
-                publish(staged, path)
-            elif suffix != extension:
-                publish(staged, stem + suffix)
+            if staged == tmp:
+                renames.append((staged, path))
+            elif suffix != extension and not suffix.endswith(_JOURNALS):
+                renames.append((staged, stem + suffix))
+        return renames
 
-    def _publish_layer(self, tmp, target, layer):
-        """A staged layer: the file itself when the output is a whole file or a new one, else copied into it."""
-        if target.layer and os.path.isfile(real_target(target.path)):
-            copy_layer(tmp, layer, real_target(target.path))
-            self._remove_family(tmp)
-        else:
-            self._publish_family(tmp, target.path)
+    def _layer_renames(self, written, counted, target, options, planned):
+        """A staged layer, checked: the file itself when the output is a whole file or a new one; added to
+        the file another output of this run makes; else a copy of the existing GeoPackage with it added."""
+        check_layer(written, options.get("layerName", ""), counted.count, target.path)
+        destination = real_target(target.path)
+        if target.layer and destination in planned:
+            add_layer(written, options["layerName"], planned[destination], target.path)
+            return []
+        if not (target.layer and os.path.isfile(destination)):
+            return self._family_renames(written, target.path)
+        self._locks.append(write_lock(destination))
+        self._made.append(with_layer(written, options["layerName"], destination))
+        return [(self._made[-1], target.path)]
 
 
-def copy_layer(source, layer, destination):
-    """Copy one layer into an existing GeoPackage (replacing a layer of that name) in one transaction,
-    so that its other layers never see a half layer, even if the process is killed."""
-    from osgeo import gdal
+class _CountedSink:
+    """A staged sink that counts what it was given (checked against the file before publishing) and names
+    the user's file, not the temporary one, when a write fails (a full disk)."""
 
-    copied = gdal.VectorTranslate(
-        destination, source, options=["-update", "-overwrite", "-gt", "unlimited", "-nln", layer, layer]
-    )
-    if copied is None:
-        raise MeshError(tr_format("Could not add the layer {} to {}: {}", layer, destination, gdal.GetLastErrorMsg()))
-    copied = None
+    def __init__(self, sink, shown):
+        self.sink, self.shown, self.count = sink, shown, 0
+
+    def addFeatures(self, features, *flags):  # noqa: N802 (QGIS API name)
+        features = list(features)
+        if not self.sink.addFeatures(features, *flags):
+            raise MeshError(Message("Could not write {}: {}", self.shown, self.sink.lastError()))
+        self.count += len(features)
+        return True
+
+    def addFeature(self, feature, *flags):  # noqa: N802
+        return self.addFeatures([feature], *flags)
+
+    def lastError(self):  # noqa: N802
+        return self.sink.lastError()

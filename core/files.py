@@ -75,19 +75,33 @@ def remove_quietly(path):
         os.remove(path)
 
 
-def remove_stale_temporaries(folder):
-    """Remove the temporary files and folders that runs of processes no longer alive left in `folder`."""
+def remove_stale(folder, pattern=_TEMPORARY, folders_only=False):
+    """Remove what runs of processes no longer alive left in `folder`: the entries whose name `pattern`
+    matches from its start, with the owner's process id as its first group. Returns their names.
+
+    The one remover of a run's leftovers: staged outputs (.tinedges-tmp-<pid>-…), a worker's job folders
+    (core/workers/job_folder.py) and a package install's folders (core/workers/packages.py).
+    """
     try:
         names = os.listdir(folder)
     except OSError:
         return []
     stale = []
     for name in names:
-        match = _TEMPORARY.match(name)
-        if match and int(match.group(1)) != os.getpid() and not process_alive(int(match.group(1))):
-            remove_quietly(os.path.join(folder, name))
-            stale.append(name)
+        match = pattern.match(name)
+        path = os.path.join(folder, name)
+        if not match or int(match.group(1)) == os.getpid() or process_alive(int(match.group(1))):
+            continue
+        if folders_only and (os.path.islink(path) or not os.path.isdir(path)):
+            continue
+        remove_quietly(path)
+        stale.append(name)
     return stale
+
+
+def remove_stale_temporaries(folder):
+    """Remove the temporary files and folders that runs of processes no longer alive left in `folder`."""
+    return remove_stale(folder)
 
 
 @contextmanager

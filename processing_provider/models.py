@@ -3,12 +3,15 @@
 import os
 import re
 
-from qgis.core import QgsProcessingModelAlgorithm, QgsProcessingParameterFile, QgsProcessingUtils
+from qgis.core import Qgis, QgsProcessingModelAlgorithm, QgsProcessingParameterFile, QgsProcessingUtils
 from qgis.PyQt.QtGui import QIcon
 
 from ..algorithms.dependencies import missing_message
-from ..algorithms.i18n import tr
+from ..algorithms.i18n import error_text, tr
+from ..algorithms.inputs import number_or_crs_refusal
+from ..algorithms.run_outputs import outputs_refusal
 from ..core import PLUGIN_DIR
+from ..core.errors import MeshError
 
 MODELS_DIR = os.path.join(PLUGIN_DIR, "models")
 ICONS_DIR = os.path.join(PLUGIN_DIR, "icons")
@@ -66,8 +69,34 @@ class ShippedModel(QgsProcessingModelAlgorithm):
         return (False, message) if message else super().canExecute()
 
     def checkParameterValues(self, parameters, context):  # noqa: N802
+        """Every step's settings and every output, before the first step runs: a step that refuses its
+        settings after the others have written files would leave them behind."""
         ready, message = self.canExecute()  # qgis_process and processing.run do not ask canExecute()
-        return (False, message) if not ready else super().checkParameterValues(parameters, context)
+        message = (
+            message
+            if not ready
+            else number_or_crs_refusal(self, parameters, context)
+            or self._step_refusal(parameters, context)
+            or outputs_refusal(self, parameters, context)
+        )
+        return (False, message) if message else super().checkParameterValues(parameters, context)
+
+    def _step_refusal(self, parameters, context):
+        """What a step would refuse in the settings it takes from the model's inputs and its own values."""
+        for child_id in self.childAlgorithms():
+            step = self.childAlgorithm(child_id)
+            algorithm = step.algorithm()
+            if algorithm is None or not hasattr(algorithm, "check_settings"):
+                continue
+            known = _known_values(step, parameters)
+            message = number_or_crs_refusal(algorithm, known, context)
+            if message:
+                return f"{tr(step.description())}: {message}"
+            try:
+                algorithm.check_settings(known, context)
+            except MeshError as exc:
+                return f"{tr(step.description())}: {error_text(exc)}"
+        return None
 
     def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
         """Outputs not given go to temporary files: the model itself would leave them out, and its steps would
@@ -87,6 +116,21 @@ class ShippedModel(QgsProcessingModelAlgorithm):
 
     def icon(self):
         return QIcon(self.svgIconPath())
+
+
+def _known_values(step, parameters):
+    """A step's parameters that are known before the model runs: the model's inputs and fixed values."""
+    known = {}
+    for name, sources in step.parameterSources().items():
+        if len(sources) != 1:
+            continue
+        source = sources[0]
+        if source.source() == Qgis.ProcessingModelChildParameterSource.ModelParameter:
+            if source.parameterName() in parameters:
+                known[name] = parameters[source.parameterName()]
+        elif source.source() == Qgis.ProcessingModelChildParameterSource.StaticValue:
+            known[name] = source.staticValue()
+    return known
 
 
 def _temporary_file(output, context):

@@ -288,8 +288,60 @@ def _fifo(path):
     return str(path)
 
 
+NOT_A_GEOPACKAGE = "is not a GeoPackage, so no layer can be added to it"
+
+
+def _evaluation(detected, reference, table):
+    return {"DETECTED": detected, "REFERENCE": reference, "BUFFER": 1.0, "TABLE": table}
+
+
 # outputs that must be refused before any work: {case: (algorithm, parameters from the files, message)}
 OUTPUT_CASES = {
+    "the evaluation table over the DETECTED file": (
+        "tinedges:evaluateedges",
+        lambda f: _evaluation(f["lines"], f["lines"] + "|layername=ref", f["lines"]),
+        SAME_AS_INPUT,
+    ),
+    "the evaluation table over the reference layer": (
+        "tinedges:evaluateedges",
+        lambda f: _evaluation(
+            f["lines"] + "|layername=det", f["lines"] + "|layername=ref", f["lines"] + "|layername=ref"
+        ),
+        SAME_AS_INPUT,
+    ),
+    "the evaluation table over the detected layer, named in another case": (
+        "tinedges:evaluateedges",
+        lambda f: _evaluation(
+            f["lines"] + "|layername=det", f["lines"] + "|layername=ref", f["lines"] + "|layername=DET"
+        ),
+        SAME_AS_INPUT,
+    ),
+    "the evaluation table as a database URI of the reference": (
+        "tinedges:evaluateedges",
+        lambda f: _evaluation(
+            f["lines"] + "|layername=det", f["lines"] + "|layername=ref", f"ogr:dbname='{f['lines']}' table=\"ref\""
+        ),
+        SAME_AS_INPUT,
+    ),
+    "the model's TIN over its point cloud": (
+        "tinedges:tinedgeworkflow",
+        lambda f: {"pointcloud": f["las"], "threshold": 30.0, "ground_tin": f["las"]},
+        SAME_AS_INPUT,
+    ),
+    "the model's report over its point cloud": (
+        "tinedges:tinedgeworkflow",
+        lambda f: {"pointcloud": f["las"], "threshold": 30.0, "histogram_report": f["las"]},
+        SAME_AS_INPUT,
+    ),
+    "a layer for a text file named .gpkg": (
+        "tinedges:detectedges",
+        lambda f: {
+            "INPUT": f["ply"],
+            "EDGES": _gpkg(f["out"]),
+            "FACES": f"{f['text']}|layername=f",
+        },
+        NOT_A_GEOPACKAGE,
+    ),
     "LAS over its own input": (
         "tinedges:triangulateground",
         lambda f: {"INPUT": f["las"], "OUTPUT": f["las"]},
@@ -375,17 +427,40 @@ OUTPUT_CASES = {
 }
 
 
+def line_geopackage(path, layers):
+    """A GeoPackage (EPSG:32632) of line layers: {name: [WKT]}."""
+    from osgeo import ogr, osr
+
+    data = ogr.GetDriverByName("GPKG").CreateDataSource(str(path))
+    srs = osr.SpatialReference()
+    srs.ImportFromEPSG(32632)
+    for name, lines in layers.items():
+        layer = data.CreateLayer(name, srs, ogr.wkbLineString)
+        for wkt in lines:
+            feature = ogr.Feature(layer.GetLayerDefn())
+            feature.SetGeometry(ogr.CreateGeometryFromWkt(wkt))
+            layer.CreateFeature(feature)
+    data = None
+    return str(path)
+
+
 def output_case_files(folder):
-    """A small terrain as PLY and OBJ, a LAS survey, and a folder for the outputs."""
+    """A small terrain as PLY and OBJ, a LAS survey, a GeoPackage of detected and reference lines, a text
+    file named .gpkg, and a folder for the outputs."""
     folder.mkdir(parents=True)
     vertices, faces = small_terrain()
     ply, obj, las = folder / "terrain.ply", folder / "terrain.obj", folder / "survey.las"
     write_ply(str(ply), vertices, faces, "EPSG:32632")
     write_obj(str(obj), vertices, faces)
     write_synthetic_las(str(las), size=30.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
+    lines = line_geopackage(
+        folder / "lines.gpkg", {"det": ["LINESTRING (0 0, 10 0)"], "ref": ["LINESTRING (0 1, 10 1)"]}
+    )
+    text = folder / "notes.gpkg"
+    text.write_text("not a GeoPackage, the user's notes")
     out = folder / "out"
     out.mkdir()
-    return {"ply": str(ply), "obj": str(obj), "las": str(las), "out": out}
+    return {"ply": str(ply), "obj": str(obj), "las": str(las), "lines": lines, "text": str(text), "out": out}
 
 
 def short_faces(path):

@@ -288,3 +288,11 @@ def test_the_finest_bins_are_counted_exactly_and_drawn_coarser(provider, inputs,
     counts = np.array([int(feature["count"]) for feature in bins.getFeatures()])
     assert len(counts) == 180_000 and counts.sum() == 341  # every interior edge, in 0.001° bins
     assert os.path.getsize(fine["OUTPUT_HTML"]) < 3 * os.path.getsize(coarse["OUTPUT_HTML"])
+
+
+def test_a_wheelhouse_that_does_not_exist_is_refused_before_pip_runs(provider, tmp_path):
+    import processing
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(QgsProcessingException, match=r"The wheelhouse folder .*nowhere does not exist\.$"):
+        processing.run("tinedges:installdependencies", {"WHEELHOUSE": str(tmp_path / "nowhere"), "REINSTALL": True})

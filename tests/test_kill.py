@@ -182,3 +182,250 @@ def test_any_run_removes_the_folders_of_dead_runs_and_keeps_the_others(provider,
     live.mkdir()
     detect_edges_with_temp_dir(inputs["small"], tmp_path / "edges.gpkg", temp_dir)
     assert not stale.exists() and live.exists()
+
+
+# ---------------------------------------------------------------- a layer copied into the user's GeoPackage
+
+COPY_CHILD = """
+import sys
+sys.path.insert(0, sys.argv[1])
+from tin_edge_detection.algorithms.layer_copy import with_layer, write_lock
+from tin_edge_detection.core.files import publish
+source, layer, destination = sys.argv[2:5]
+lock = write_lock(destination)
+publish(with_layer(source, layer, destination), destination)
+lock.close()
+"""
+
+
+def copy_into(source, layer, destination):
+    """A plain child Python (QGIS's, for GDAL) adding the layer `layer` of `source` to the GeoPackage
+    `destination` as a run publishes it (algorithms/layer_copy.py); its output is read only at its end."""
+    from tests.conftest import PLUGIN_PATH
+
+    return subprocess.Popen(
+        ["/usr/bin/python3", "-c", COPY_CHILD, PLUGIN_PATH, source, layer, destination],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+    )
+
+
+BIG_LAYER = {"edges": 100_000, "more": 20_000}  # lines in each layer of big_layer
+
+
+@pytest.fixture(scope="module")
+def big_layer(tmp_path_factory):
+    """A GeoPackage of two line layers, the first of 100,000 lines: copying it in takes seconds."""
+    from osgeo import ogr
+
+    path = str(tmp_path_factory.mktemp("big-layer") / "edges.gpkg")
+    data = ogr.GetDriverByName("GPKG").CreateDataSource(path)
+    for name, count in BIG_LAYER.items():
+        layer = data.CreateLayer(name, None, ogr.wkbLineString)
+        layer.StartTransaction()
+        for i in range(count):
+            feature = ogr.Feature(layer.GetLayerDefn())
+            feature.SetGeometry(ogr.CreateGeometryFromWkt(f"LINESTRING ({i} 0, {i} 1, {i + 1} 2)"))
+            layer.CreateFeature(feature)
+        layer.CommitTransaction()
+    data = None
+    return path
+
+
+def user_geopackage(path):
+    from tests.corpus import line_geopackage
+
+    return line_geopackage(path, {"roads": ["LINESTRING (0 0, 1 1)"], "rivers": ["LINESTRING (0 1, 1 0)"]})
+
+
+def geopackage_layers(path):
+    from osgeo import ogr
+
+    data = ogr.Open(path)
+    assert data is not None, f"{path} does not open"
+    return {data.GetLayer(i).GetName(): data.GetLayer(i).GetFeatureCount() for i in range(data.GetLayerCount())}
+
+
+def _copy_started(folder):
+    return lambda: any(n.startswith(TEMPORARY) for n in os.listdir(folder))
+
+
+def _copy_grown(folder, size):
+    def grown():
+        copies = [folder / n for n in os.listdir(folder) if n.startswith(TEMPORARY) and n.endswith(".gpkg")]
+        try:
+            return any(copy.stat().st_size > size for copy in copies)
+        except FileNotFoundError:
+            return False
+
+    return grown
+
+
+def _journal_there(folder):
+    return lambda: any(n.endswith("-journal") for n in os.listdir(folder))
+
+
+# the moments of the copy a kill comes at: the copy just made, inside the layer's transaction, late in it
+COPY_KILL_POINTS = {
+    "the backup begun": lambda folder, source: _copy_started(folder),
+    "in the transaction": lambda folder, source: _journal_there(folder),
+    "the layer half copied": lambda folder, source: _copy_grown(folder, os.path.getsize(source) // 2),
+}
+
+
+@pytest.mark.parametrize("moment", sorted(COPY_KILL_POINTS))
+def test_a_kill_while_a_layer_is_copied_in_leaves_the_users_geopackage_byte_identical(big_layer, tmp_path, moment):
+    from tin_edge_detection.core.files import remove_stale_temporaries
+
+    folder = tmp_path / "data"
+    folder.mkdir()
+    gpkg = user_geopackage(folder / "data.gpkg")
+    before = open(gpkg, "rb").read()
+    child = copy_into(big_layer, "edges", gpkg)
+    reached = COPY_KILL_POINTS[moment](folder, big_layer)
+    deadline = time.monotonic() + START_TIMEOUT
+    while not reached() and child.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.002)
+    assert child.poll() is None, f"the copy ended before {moment}: {child.stdout.read()[-800:]}"
+    child.kill()
+    child.wait()
+    assert open(gpkg, "rb").read() == before
+    assert geopackage_layers(gpkg) == {"roads": 1, "rivers": 1}
+    assert not os.path.exists(gpkg + "-journal")
+    remove_stale_temporaries(str(folder))  # what the next run writing there does
+    assert os.listdir(folder) == ["data.gpkg"]
+    # and a copy that is not killed adds the layer beside the user's
+    assert copy_into(big_layer, "edges", gpkg).wait() == 0
+    assert geopackage_layers(gpkg) == {"roads": 1, "rivers": 1, "edges": BIG_LAYER["edges"]}
+    assert os.listdir(folder) == ["data.gpkg"]
+
+
+def test_two_runs_adding_layers_to_one_geopackage_at_once_keep_both(big_layer, tmp_path):
+    """The second waits for the first's write lock, then copies the file that holds the first's layer."""
+    folder = tmp_path / "data"
+    folder.mkdir()
+    gpkg = user_geopackage(folder / "data.gpkg")
+    first, second = copy_into(big_layer, "edges", gpkg), copy_into(big_layer, "more", gpkg)
+    assert (first.wait(), second.wait()) == (0, 0), (first.stdout.read(), second.stdout.read())
+    assert geopackage_layers(gpkg) == {"roads": 1, "rivers": 1, **BIG_LAYER}
+    assert os.listdir(folder) == ["data.gpkg"]
+
+
+# ---------------------------------------------------------------- installdependencies REINSTALL=true
+
+INSTALL_CHILD = """
+import sys
+sys.path.insert(0, sys.argv[1])
+from tin_edge_detection.core.workers.packages import install
+install(sys.argv[2], sys.argv[3], {"PATH": "/bin:/usr/bin"}, sys.argv[4])
+"""
+# stand-ins for `python -m pip install … --target FOLDER`: one writes into the folder and stays, one finishes
+SLOW_PIP = '#!/bin/sh\nwhile [ "$1" != --target ]; do shift; done\ntouch "$2/half-installed"\nexec sleep 60\n'
+QUICK_PIP = '#!/bin/sh\nwhile [ "$1" != --target ]; do shift; done\necho new > "$2/new-install"\n'
+
+
+def fake_python(folder, name, script):
+    path = folder / name
+    path.write_text(script)
+    path.chmod(0o755)
+    return str(path)
+
+
+def start_install(python, folder, requirements):
+    from tests.conftest import PLUGIN_PATH
+
+    return subprocess.Popen(
+        ["/usr/bin/python3", "-c", INSTALL_CHILD, PLUGIN_PATH, python, str(folder), requirements],
+        start_new_session=True,
+    )
+
+
+@pytest.mark.parametrize("signal_number", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
+def test_a_reinstall_killed_during_pip_keeps_the_old_install_and_the_next_run_removes_its_folder(
+    tmp_path, signal_number
+):
+    from tin_edge_detection.core.workers.packages import REQUIREMENTS
+
+    tools, profile = tmp_path / "tools", tmp_path / "profile"
+    tools.mkdir()
+    profile.mkdir()
+    folder = profile / "tinedges-packages-py311-abc"
+    folder.mkdir()
+    (folder / "old-install").write_text("old")
+    run = start_install(fake_python(tools, "slow", SLOW_PIP), folder, REQUIREMENTS)
+    deadline = time.monotonic() + START_TIMEOUT
+    while not glob.glob(str(profile / "*.partial-*" / "half-installed")) and time.monotonic() < deadline:
+        assert run.poll() is None, "the install ended before pip ran"
+        time.sleep(0.02)
+    os.killpg(run.pid, signal_number)  # qgis_process and its pip, as a terminal's Ctrl+\ or a kill of the group
+    run.wait(timeout=60)
+    assert sorted(os.listdir(folder)) == ["old-install"]  # the old install, usable
+    assert [n for n in os.listdir(profile) if ".partial-" in n], "the killed run's pip folder"
+    # the next run removes it, and puts its own install in place of the old one
+    assert start_install(fake_python(tools, "quick", QUICK_PIP), folder, REQUIREMENTS).wait(timeout=60) == 0
+    assert os.listdir(profile) == [folder.name]
+    assert os.listdir(folder) == ["new-install"]
+
+
+def test_an_install_killed_between_its_two_renames_gets_its_old_folder_back(tmp_path):
+    from tin_edge_detection.core.workers.packages import remove_stale_installs
+
+    dead = subprocess.Popen(["true"])
+    dead.wait()
+    folder = tmp_path / "tinedges-packages-py311-abc"
+    aside = tmp_path / f"{folder.name}.old-{dead.pid}-x1" / "packages"
+    aside.mkdir(parents=True)
+    (aside / "old-install").write_text("old")
+    (tmp_path / f"{folder.name}.partial-{dead.pid}-x2").mkdir()
+    (tmp_path / f"{folder.name}.partial-{os.getpid()}-x3").mkdir()  # a live install's: kept
+    remove_stale_installs(str(folder))
+    assert os.listdir(folder) == ["old-install"]
+    assert sorted(os.listdir(tmp_path)) == sorted([folder.name, f"{folder.name}.partial-{os.getpid()}-x3"])
+
+
+def test_a_reinstall_killed_while_the_old_install_is_removed_has_the_new_one_in_place(tmp_path):
+    """The old folder goes only once the new one is in place: a kill while it is being removed (it can take
+    seconds) leaves the new install, and the next run removes the rest of the old."""
+    from tin_edge_detection.core.workers.packages import REQUIREMENTS, remove_stale_installs
+
+    tools, profile = tmp_path / "tools", tmp_path / "profile"
+    tools.mkdir()
+    folder = profile / "tinedges-packages-py311-abc"
+    for part in range(40):  # 20,000 files: seconds to remove
+        (folder / f"part{part}").mkdir(parents=True)
+        for number in range(500):
+            (folder / f"part{part}" / f"{number}.py").write_text("")
+    run = start_install(fake_python(tools, "quick", QUICK_PIP), folder, REQUIREMENTS)
+    deadline = time.monotonic() + START_TIMEOUT
+    while not glob.glob(str(profile / "*.old-*")) and time.monotonic() < deadline:
+        assert run.poll() is None, "the install ended before the old folder was moved aside"
+        time.sleep(0.001)
+    os.killpg(run.pid, signal.SIGKILL)
+    run.wait(timeout=60)
+    remove_stale_installs(str(folder))  # what the next install does first
+    assert os.listdir(folder) == ["new-install"]
+    assert os.listdir(profile) == [folder.name]
+
+
+# ---------------------------------------------------------------- Ctrl+C
+
+
+def test_ctrl_c_during_a_meshlab_pass_cancels_with_the_cancel_message(provider, inputs, tmp_path):
+    """A terminal's Ctrl+C reaches the whole foreground process group: qgis_process cancels, and its worker,
+    in a session of its own, is killed by it rather than interrupted with a traceback. (How soon: the
+    worker may still finish its MeshLab pass first, which is left to do.)"""
+    out, temp_dir = tmp_path / "out", tmp_path / "tmp"
+    out.mkdir()
+    temp_dir.mkdir()
+    params = {"INPUT": inputs["mesh"], "LEVELS": "0.02", "OUTPUT_FOLDER": out / "levels", "TABLE": out / "t.csv"}
+    run = QgisProcessRun("tinedges:decimatemesh", params, temp_dir)
+    workers = run.wait_for(0, need_worker=True)
+    time.sleep(1.0)  # inside the pass
+    os.killpg(run.process.pid, signal.SIGINT)
+    run.process.wait(timeout=60)
+    run.reader.join()
+    text = run.output.decode(errors="replace")
+    assert "Canceled: nothing this run wrote is kept" in text, text[-1500:]
+    assert "Traceback" not in text and "SIGINT" not in text, text[-1500:]
+    assert not any(map(alive, workers))
+    assert files_below(out) == []

@@ -15,7 +15,7 @@ import time
 import pytest
 
 from tests.conftest import enable_plugin, run_qgis_process
-from tests.corpus import OUTPUT_CASES, output_case_files
+from tests.corpus import OUTPUT_CASES, SAME_AS_INPUT, output_case_files
 from tests.synthetic import terrace_quarry_terrain
 from tin_edge_detection.core.files import TEMPORARY_PREFIX
 from tin_edge_detection.core.mesh_io import write_ply
@@ -31,8 +31,8 @@ def _gpkg(out):
 
 
 def _fingerprint(files):
-    """The name, size and digest of every file of the case, to show nothing changed."""
-    paths = [files["ply"], files["obj"], files["las"]] + [str(p) for p in files["out"].rglob("*")]
+    """The name, size and digest of every file of the case, inputs and outputs, to show nothing changed."""
+    paths = [str(p) for p in files["out"].parent.rglob("*")]
     return {p: hashlib.sha256(open(p, "rb").read()).hexdigest() for p in paths if os.path.isfile(p)}
 
 
@@ -55,6 +55,43 @@ def test_qgis_process_refuses_every_case(provider, tmp_path):
         code, _, stderr = run_qgis_process(algorithm, params(case_files))
         assert code != 0 and re.search(message, stderr), f"{case}: {stderr[-400:]}"
         assert _fingerprint(case_files) == before, case
+
+
+def test_every_output_of_every_algorithm_refuses_every_input_it_is_given(provider, files):
+    """Every pair of a file input and an output of every algorithm of the provider, the model and any
+    algorithm added later included: the output named as the input (a path, a layer of a GeoPackage, a
+    project layer's id) is refused before any work."""
+    from qgis.core import QgsProcessingContext, QgsProject, QgsVectorLayer
+
+    from tin_edge_detection.algorithms.run_outputs import _INPUT_TYPES, outputs_refusal
+
+    project_layer = QgsVectorLayer(files["lines"] + "|layername=ref", "reference", "ogr")
+    QgsProject.instance().addMapLayer(project_layer)
+    context = QgsProcessingContext()
+    context.setProject(QgsProject.instance())
+    walked = set()
+    try:
+        for algorithm in provider.algorithms():
+            inputs = [d.name() for d in algorithm.parameterDefinitions() if d.type() in _INPUT_TYPES]
+            for output in algorithm.destinationParameterDefinitions():
+                if output.type() in ("sink", "vectorDestination"):  # a path without a vector format gets .gpkg
+                    det, ref = files["lines"] + "|layername=det", files["lines"] + "|layername=ref"
+                    cases = [(files["lines"], files["lines"]), (det, det), (project_layer.id(), ref)]
+                else:
+                    cases = [(files["ply"], files["ply"]), (files["obj"], files["obj"])]
+                for name in inputs:
+                    for given, written in cases:
+                        message = outputs_refusal(algorithm, {name: given, output.name(): written}, context)
+                        assert message and SAME_AS_INPUT in message, (algorithm.id(), name, output.name(), given)
+                        walked.add(algorithm.id())
+    finally:
+        QgsProject.instance().removeMapLayer(project_layer.id())
+    with_both = {
+        a.id()
+        for a in provider.algorithms()
+        if a.destinationParameterDefinitions() and any(d.type() in _INPUT_TYPES for d in a.parameterDefinitions())
+    }
+    assert walked == with_both and "tinedges:tinedgeworkflow" in walked and "tinedges:evaluateedges" in walked
 
 
 def test_two_layers_of_one_geopackage_are_two_outputs(provider, files):

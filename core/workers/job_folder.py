@@ -8,12 +8,11 @@ owner is no longer alive, so no run leaves data behind for long.
 
 import os
 import re
-import shutil
 import tempfile
 from contextlib import contextmanager
 from typing import Iterator, List, Optional
 
-from ..processes import process_alive
+from ..files import remove_stale
 
 PREFIX = "tinedges-"
 _OWNED = re.compile(rf"^{PREFIX}[a-z]+-(\d+)-")
@@ -21,19 +20,7 @@ _OWNED = re.compile(rf"^{PREFIX}[a-z]+-(\d+)-")
 
 def remove_stale_folders(temp_dir: Optional[str] = None) -> List[str]:
     """Remove the job folders in temp_dir whose owner process is gone; returns their names."""
-    temp_dir = temp_dir or tempfile.gettempdir()
-    try:
-        names = os.listdir(temp_dir)
-    except OSError:
-        return []
-    removed = []
-    for name in names:
-        match = _OWNED.match(name)
-        path = os.path.join(temp_dir, name)
-        if match and not process_alive(int(match.group(1))) and os.path.isdir(path) and not os.path.islink(path):
-            shutil.rmtree(path, ignore_errors=True)
-            removed.append(name)
-    return removed
+    return remove_stale(temp_dir or tempfile.gettempdir(), _OWNED, folders_only=True)
 
 
 @contextmanager

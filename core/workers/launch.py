@@ -5,7 +5,9 @@ its job as one line of JSON on stdin, and reports `PROGRESS <fraction>` and
 `LEVEL <number> <vertices> <faces>` lines on stdout; it is killed, and waited
 for, as soon as the run is canceled. It never outlives its parent: stdin stays
 open while the parent lives, and the child ends itself, removing its job's
-"scratch" folder, when that pipe closes (core/workers/worker.py).
+"scratch" folder, when that pipe closes (core/workers/worker.py). It runs in a
+session of its own, so that a Ctrl+C in the terminal reaches only the parent,
+which cancels: the child is killed, not interrupted halfway with a traceback.
 """
 
 import json
@@ -15,7 +17,7 @@ import subprocess
 import threading
 from typing import Callable, Dict, List, Mapping, Optional
 
-from ..errors import CancelCheck, Progress, check_canceled
+from ..errors import CancelCheck, Canceled, Progress, check_canceled
 from .packages import active_folders
 
 WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker.py")
@@ -136,6 +138,7 @@ def _start(interpreter, job):
             text=True,
             encoding="utf-8",
             errors="replace",
+            start_new_session=os.name != "nt",
             **no_console(),
         )
     except OSError as exc:
@@ -159,15 +162,19 @@ def _close(process):
 
 
 def _wait(process, protocol, is_canceled, poll_seconds):
-    """Dispatch the child's lines until it exits; Canceled as soon as is_canceled() is true."""
-    while True:
-        protocol.dispatch()
-        check_canceled(is_canceled)
-        try:
-            process.wait(timeout=poll_seconds)
-            return
-        except subprocess.TimeoutExpired:
-            continue
+    """Dispatch the child's lines until it exits; Canceled as soon as is_canceled() is true, or at a Ctrl+C
+    (Python's KeyboardInterrupt, where QGIS does not turn it into a cancel itself)."""
+    try:
+        while True:
+            protocol.dispatch()
+            check_canceled(is_canceled)
+            try:
+                process.wait(timeout=poll_seconds)
+                return
+            except subprocess.TimeoutExpired:
+                continue
+    except KeyboardInterrupt as exc:
+        raise Canceled() from exc
 
 
 def run_worker(

@@ -23,6 +23,7 @@ from typing import Callable, Dict, Iterable, List, Mapping, Optional, Tuple
 
 from .. import PLUGIN_DIR
 from ..errors import CancelCheck, Progress, check_canceled
+from ..files import remove_stale
 
 REQUIREMENTS = os.path.join(PLUGIN_DIR, "requirements.txt")
 FOLDER_PREFIX = "tinedges-packages-"
@@ -201,7 +202,8 @@ def install(
     count = len(read_requirements(requirements_path))
     parent = os.path.dirname(os.path.abspath(folder))
     os.makedirs(parent, exist_ok=True)
-    staging = tempfile.mkdtemp(prefix=os.path.basename(folder) + ".partial-", dir=parent)
+    remove_stale_installs(folder)
+    staging = tempfile.mkdtemp(prefix=_aside(folder, "partial"), dir=parent)
     try:
         command = pip_command(python, staging, requirements_path, wheelhouse)
         log = _run_pip(command, environment, count, progress or (lambda fraction: None), is_canceled, on_line)
@@ -278,10 +280,33 @@ def _exited(process, seconds):
         return False
 
 
+def _aside(folder, kind):
+    """The name prefix of a folder beside `folder` that this process owns: <name>.partial-<pid>- (pip's
+    target) or <name>.old-<pid>- (the install it replaces, until the new one is in place)."""
+    return f"{os.path.basename(folder)}.{kind}-{os.getpid()}-"
+
+
+def remove_stale_installs(folder):
+    """What a killed install left beside `folder`: an old install moved aside while its replacement was
+    not yet in place goes back; then every .partial-<pid>- and .old-<pid>- folder of a dead process goes."""
+    parent = os.path.dirname(os.path.abspath(folder))
+    pattern = re.compile(re.escape(os.path.basename(folder)) + r"\.(?:partial|old)-(\d+)-")
+    if not os.path.isdir(folder):
+        for name in sorted(os.listdir(parent)) if os.path.isdir(parent) else []:
+            old = os.path.join(parent, name, "packages")
+            if ".old-" in name and pattern.match(name) and os.path.isdir(old):
+                os.rename(old, folder)
+                break
+    return remove_stale(parent, pattern, folders_only=True)
+
+
 def _replace_folder(staging, folder):
-    """Move the new folder into place; an old one is moved aside first and removed as far as possible."""
+    """Move the new folder into place: the old one is moved aside first, and removed (as far as it can
+    be: on Windows a loaded extension may stay until QGIS restarts) only once the new one is in place."""
+    old = None
     if os.path.isdir(folder):
-        old = tempfile.mkdtemp(prefix=os.path.basename(folder) + ".old-", dir=os.path.dirname(folder))
+        old = tempfile.mkdtemp(prefix=_aside(folder, "old"), dir=os.path.dirname(os.path.abspath(folder)))
         os.rename(folder, os.path.join(old, "packages"))
-        shutil.rmtree(old, ignore_errors=True)  # on Windows a loaded extension may stay until QGIS restarts
     os.rename(staging, folder)
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)

@@ -275,3 +275,112 @@ def test_no_scheduler_at_the_address_is_a_clear_error():
 
     with pytest.raises(MeshError, match="No Dask scheduler answers at tcp://127.0.0.1:1"):
         DaskPool("tcp://127.0.0.1:1", connect_seconds=1)
+
+
+def test_a_scheduler_address_with_a_port_that_is_no_number_is_a_clear_error():
+    pytest.importorskip("distributed")
+    from tin_edge_detection.core.region.cluster import DaskPool
+
+    with pytest.raises(MeshError, match=r"^tcp://127\.0\.0\.1:abc is not a Dask scheduler address such as"):
+        DaskPool("tcp://127.0.0.1:abc", connect_seconds=1)
+
+
+# ---------------------------------------------------------------- a manifest edited or broken by hand
+
+
+def _done_tile(folder):
+    """A manifest listing one finished tile 'a' whose result file holds its figures: (signature, manifest)."""
+    from tin_edge_detection.core.region.manifest import Manifest
+
+    (folder / "a.las").write_bytes(b"tile")
+    signature = [[str(folder / "a.las"), 4, os.stat(folder / "a.las").st_mtime_ns]]
+    manifest = Manifest(str(folder), {"threshold": 30.0})
+    figures = {"tile": "a", "points": 12}
+    np.savez(manifest.result_path("a"), figures=np.array(json.dumps(figures)))
+    manifest.record("a", signature, figures)
+    return signature, manifest
+
+
+def _edit_manifest(change):
+    def edit(folder, manifest):
+        data = json.loads((folder / MANIFEST).read_text())
+        change(data, manifest.key)
+        (folder / MANIFEST).write_text(json.dumps(data))
+
+    return edit
+
+
+def _put(content):
+    return lambda folder, manifest: (folder / MANIFEST).write_text(content)
+
+
+def _cut_result(size):
+    def cut(folder, manifest):
+        with open(manifest.result_path("a"), "r+b") as handle:
+            handle.truncate(size if size >= 0 else os.path.getsize(manifest.result_path("a")) // 2)
+
+    return cut
+
+
+BROKEN_MANIFESTS = {
+    "no tiles, as a list": _edit_manifest(lambda data, key: data["runs"][key].update(tiles=[])),
+    "a run that is a number": _edit_manifest(lambda data, key: data["runs"].update({key: 5})),
+    "empty figures": _edit_manifest(lambda data, key: data["runs"][key]["tiles"]["a"].update(figures={})),
+    "figures unlike the result's": _edit_manifest(
+        lambda data, key: data["runs"][key]["tiles"]["a"]["figures"].update(points=13)
+    ),
+    "a tile entry that is a string": _edit_manifest(lambda data, key: data["runs"][key]["tiles"].update(a="done")),
+    "the file a JSON list": _put("[1, 2]"),
+    "the file not JSON": _put("{runs"),
+    "the result truncated": _cut_result(-1),
+    "the result emptied": _cut_result(0),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BROKEN_MANIFESTS))
+def test_a_broken_manifest_or_result_means_the_tile_is_done_again(tmp_path, case):
+    from tin_edge_detection.core.region.manifest import Manifest
+
+    signature, manifest = _done_tile(tmp_path)
+    assert Manifest(str(tmp_path), {"threshold": 30.0}).done("a", signature)
+    BROKEN_MANIFESTS[case](tmp_path, manifest)
+    again = Manifest(str(tmp_path), {"threshold": 30.0})
+    assert not again.done("a", signature)
+    again.record("a", signature, {"tile": "a", "points": 12})  # and it can be written again
+    assert json.loads((tmp_path / MANIFEST).read_text())["runs"][again.key]["tiles"]["a"]["inputs"] == signature
+
+
+def _vpc_feature(**changes):
+    feature = {
+        "type": "Feature",
+        "id": "sq_00",
+        "properties": {"proj:bbox": [500002.5, 5000002.5, 500097.5, 5000097.5]},
+        "assets": {"data": {"href": "./sq_00.las", "roles": ["data"]}},
+    }
+    for key, value in changes.items():
+        where = feature["properties"] if key == "proj:bbox" else feature["assets"]["data"] if key == "href" else feature
+        where[key] = value
+    return feature
+
+
+BROKEN_VPCS = {
+    "a bbox of two numbers": {"features": [_vpc_feature(**{"proj:bbox": [1, 2]})]},
+    "a bbox that is a word": {"features": [_vpc_feature(**{"proj:bbox": "abc"})]},
+    "a bbox of NaN": {"features": [_vpc_feature(**{"proj:bbox": [float("nan")] * 4})]},
+    "a bbox turned inside out": {"features": [_vpc_feature(**{"proj:bbox": [3, 3, 1, 1]})]},
+    "an href that is a number": {"features": [_vpc_feature(href=5)]},
+    "features that are an object": {"features": {"a": _vpc_feature()}},
+    "a feature that is a number": {"features": [7]},
+    "assets that are a list": {"features": [_vpc_feature(assets=[1])]},
+    "no features": {"type": "FeatureCollection"},
+    "a JSON list": [1, 2],
+}
+
+
+@pytest.mark.parametrize("case", sorted(BROKEN_VPCS))
+def test_a_malformed_vpc_is_not_a_virtual_point_cloud(tmp_path, case):
+    square_tiles(str(tmp_path), n=1)
+    vpc = tmp_path / "region.vpc"
+    vpc.write_text(json.dumps(BROKEN_VPCS[case]))
+    with pytest.raises(MeshError, match=r"^region\.vpc is not a virtual point cloud \(a STAC JSON with features\): "):
+        read_layout(str(vpc))

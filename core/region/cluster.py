@@ -55,6 +55,10 @@ class DaskPool:
         cloudpickle.register_pickle_by_value(sys.modules[__name__])
         try:
             self.client = Client(address, timeout=connect_seconds, set_as_default=False)
+        except ValueError as exc:  # tcp://host:abc: distributed cannot parse it
+            raise MeshError(
+                Message("{} is not a Dask scheduler address such as tcp://192.168.1.10:8786: {}", address, exc)
+            ) from exc
         except (OSError, TimeoutError) as exc:
             raise MeshError(Message("No Dask scheduler answers at {}: {}", address, exc)) from exc
         self.workers = len(self.client.scheduler_info().get("workers", {}))
@@ -77,6 +81,7 @@ class DaskPool:
             time.sleep(LOOK_SECONDS)
 
     def close(self, cancel=False):
-        if cancel:
-            self.client.cancel(self._futures, force=True)
+        """Cancel every task of the run, however it ends (a worker still running one after a failure would
+        write its tile later), and disconnect."""
+        self.client.cancel(self._futures, force=True)
         self.client.close()

@@ -76,26 +76,37 @@ def _vpc_tiles(path):
     try:
         with open(path, encoding="utf-8") as handle:
             features = json.load(handle)["features"]
-    except (OSError, ValueError, KeyError, TypeError) as exc:
+        if not isinstance(features, list):
+            raise TypeError(f"its features are a {type(features).__name__}, not a list")
+        return [_vpc_tile(path, feature) for feature in features]
+    except MeshError:
+        raise
+    except (OSError, ValueError, KeyError, TypeError, AttributeError, IndexError) as exc:
         raise MeshError(
             Message("{} is not a virtual point cloud (a STAC JSON with features): {}", os.path.basename(path), exc)
         ) from exc
-    tiles = []
-    for feature in features:
-        assets = feature.get("assets", {})
-        href = next((a["href"] for a in assets.values() if "href" in a and "data" in a.get("roles", ["data"])), None)
-        if href is None:
-            raise MeshError(Message("A feature of {} has no data asset: {}", os.path.basename(path), feature.get("id")))
-        tile_path = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(path)), href))
-        box = feature.get("properties", {}).get("proj:bbox")
-        if box is None:
-            tiles.append(_header_tile(tile_path))
-            continue
-        half = len(box) // 2  # 2D (4 numbers) or 3D (6 numbers)
-        bounds = (float(box[0]), float(box[1]), float(box[half]), float(box[half + 1]))
-        count = int(feature.get("properties", {}).get("pc:count", 0))
-        tiles.append(Tile(_tile_name(tile_path), tile_path, bounds, count))
-    return tiles
+
+
+def _vpc_tile(path, feature):
+    """The tile of one feature of a .vpc; the TypeError, ValueError … of a malformed one say what is wrong."""
+    assets = feature.get("assets", {})
+    href = next((a["href"] for a in assets.values() if "href" in a and "data" in a.get("roles", ["data"])), None)
+    if href is None:
+        raise MeshError(Message("A feature of {} has no data asset: {}", os.path.basename(path), feature.get("id")))
+    if not isinstance(href, str):
+        raise TypeError(f"the asset href {href!r} is not a path")
+    tile_path = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(path)), href))
+    box = feature.get("properties", {}).get("proj:bbox")
+    if box is None:
+        return _header_tile(tile_path)
+    if not isinstance(box, list) or len(box) not in (4, 6):
+        raise ValueError(f"proj:bbox {box!r} is not 4 or 6 numbers")
+    half = len(box) // 2  # 2D (4 numbers) or 3D (6 numbers)
+    bounds = (float(box[0]), float(box[1]), float(box[half]), float(box[half + 1]))
+    if not all(np.isfinite(bounds)) or bounds[0] > bounds[2] or bounds[1] > bounds[3]:
+        raise ValueError(f"proj:bbox {box!r} is not a box")
+    count = int(feature.get("properties", {}).get("pc:count", 0))
+    return Tile(_tile_name(tile_path), tile_path, bounds, count)
 
 
 def read_layout(inputs: Union[str, Sequence[str]]) -> List[Tile]:

@@ -39,24 +39,34 @@ class Manifest:
         self.run = self.data["runs"].setdefault(self.key, {"parameters": parameters, "tiles": {}})
 
     def _load(self):
+        """The manifest as saved; what is unreadable or not as this code writes it (an edited file, a
+        foreign one) is left out, so that its tiles are done again."""
+        fresh = {"format": FORMAT, "runs": {}}
         if not os.path.isfile(self.path):
-            return {"format": FORMAT, "runs": {}}
+            return fresh
         try:
             with open(self.path, encoding="utf-8") as handle:
                 data = json.load(handle)
         except (OSError, ValueError):
-            data = {}
-        if data.get("format") != FORMAT or not isinstance(data.get("runs"), dict):
-            return {"format": FORMAT, "runs": {}}  # unreadable or foreign: start again, the results are redone
-        return data
+            return fresh
+        if not isinstance(data, dict) or data.get("format") != FORMAT or not isinstance(data.get("runs"), dict):
+            return fresh
+        runs = {key: run for key, run in data["runs"].items() if isinstance(run, dict)}
+        for run in runs.values():
+            tiles = run.get("tiles") if isinstance(run.get("tiles"), dict) else {}
+            run["tiles"] = {name: entry for name, entry in tiles.items() if _well_formed(entry)}
+        return {**data, "runs": runs}
 
     def result_path(self, name: str) -> str:
         return os.path.join(os.path.dirname(self.path), f"{name}-{self.key}.npz")
 
     def done(self, name: str, signature: List[list]) -> bool:
-        """True when the tile has a complete result for these parameters and unchanged inputs."""
+        """True when the tile has a complete result for these parameters and unchanged inputs: its result
+        file opens and holds the figures the manifest lists."""
         entry = self.run["tiles"].get(name)
-        return bool(entry) and entry["inputs"] == signature and os.path.isfile(self.result_path(name))
+        return (
+            bool(entry) and entry["inputs"] == signature and _result_figures(self.result_path(name)) == entry["figures"]
+        )
 
     def figures(self, name: str) -> dict:
         return self.run["tiles"][name]["figures"]
@@ -74,3 +84,23 @@ class Manifest:
 
         with atomic_output(self.path, "w") as handle:
             json.dump(self.data, handle, indent=1)
+
+
+def _well_formed(entry) -> bool:
+    """A tile's entry as record() writes it: its inputs' signature and its figures."""
+    return (
+        isinstance(entry, dict)
+        and isinstance(entry.get("inputs"), list)
+        and isinstance(entry.get("figures"), dict)
+        and bool(entry["figures"])
+    )
+
+
+def _result_figures(path: str):
+    """The figures in a tile's result file; None when it does not open (missing, truncated, emptied)."""
+    from .job import read_figures
+
+    try:
+        return read_figures(path)
+    except Exception:  # numpy and zipfile raise many kinds on a broken file: the tile is done again
+        return None

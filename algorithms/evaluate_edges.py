@@ -5,13 +5,16 @@ import math
 import numpy as np
 from qgis.core import (
     Qgis,
+    QgsAbstractGeometry,
     QgsCoordinateTransform,
+    QgsCsException,
     QgsProcessingException,
     QgsProcessingOutputNumber,
     QgsProcessingParameterDistance,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFeatureSource,
     QgsProcessingParameterField,
+    QgsWkbTypes,
 )
 from qgis.PyQt.QtCore import QMetaType
 
@@ -19,7 +22,7 @@ from ..core.errors import check_canceled
 from ..core.evaluate import match_lines
 from ..core.segments import Segments
 from .base import TinEdgesAlgorithm
-from .i18n import tr_format
+from .i18n import tr, tr_format
 
 TABLE_FIELDS = (
     ("level", QMetaType.Type.QString),
@@ -112,12 +115,15 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
             )
             field = ""
         to_detected = QgsCoordinateTransform(reference.sourceCrs(), detected.sourceCrs(), context.transformContext())
-        truth, _ = self._segments(reference, "", to_detected, feedback, (0.0, 20.0))
-        lines, groups = self._segments(detected, field, None, feedback, (20.0, 80.0))
+        truth, _ = self._segments(reference, "", to_detected, buffer, feedback, (0.0, 20.0))
+        lines, groups = self._segments(detected, field, None, buffer, feedback, (20.0, 80.0))
         if not len(truth):
             raise QgsProcessingException(self.tr("The reference layer holds no line."))
+        if not len(lines):  # nothing detected: nothing found, measured as such
+            feedback.pushWarning(self.tr("The detected edges hold no line: completeness and quality are 0."))
+        levels = sorted(set(groups), key=_level_order) or [ALL_LINES]
         rows, first = [], None
-        for number, value in enumerate(sorted(set(groups), key=_level_order), 1):
+        for number, value in enumerate(levels, 1):
             match = match_lines(lines.subset(np.flatnonzero(groups == value)), truth, buffer)
             first = first or match
             rows.append(
@@ -141,21 +147,28 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
                     match.rms_offset,
                 )
             )
-            feedback.setProgress(80.0 + 20.0 * number / max(len(set(groups)), 1))
+            feedback.setProgress(80.0 + 20.0 * number / len(levels))
         results = {self.TABLE: outputs.table(self.TABLE, TABLE_FIELDS, rows)}
         if first is not None:
             results.update(zip(self.NUMBERS, (first.completeness, first.correctness, first.quality, first.rms_offset)))
         return results
 
-    def _segments(self, source, field, transform, feedback, band):
-        """Segments (convexity 0) of every line part, and the group value of each (ALL_LINES without a field)."""
+    def _segments(self, source, field, transform, buffer, feedback, band):
+        """Segments (convexity 0) of every line part, curves followed within a hundredth of the buffer, and the
+        group value of each (ALL_LINES without a field)."""
         starts, ends, groups = [], [], []
         total = max(source.featureCount(), 1)
         for count, feature in enumerate(source.getFeatures()):
             check_canceled(feedback.isCanceled)
             geometry = feature.geometry()
+            if QgsWkbTypes.isCurvedType(geometry.wkbType()):  # an arc's vertices are its control points
+                tolerance = QgsAbstractGeometry.SegmentationToleranceType.MaximumDifference
+                geometry.convertToStraightSegment(buffer / 100.0, tolerance)
             if transform is not None and transform.isValid() and not transform.isShortCircuited():
-                geometry.transform(transform)
+                try:
+                    geometry.transform(transform)
+                except QgsCsException as exc:
+                    raise QgsProcessingException(self._crs_error(source, transform)) from exc
             value = feature[field] if field else ALL_LINES
             for part in geometry.constParts():
                 xy = np.array([(point.x(), point.y()) for point in part.vertices()], float).reshape(-1, 2)
@@ -167,7 +180,22 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
         empty = np.zeros((0, 2))
         start = np.concatenate(starts) if starts else empty
         end = np.concatenate(ends) if ends else empty
+        if not (np.isfinite(start).all() and np.isfinite(end).all()):
+            raise QgsProcessingException(self._crs_error(source, transform))
         return Segments(start, end, np.zeros(len(start), dtype=np.int64)), np.array(groups, dtype=object)
+
+    def _crs_error(self, source, transform):
+        """A layer whose coordinates are not numbers once in the detected edges' CRS (or before)."""
+        if transform is None:
+            return tr_format(
+                "The layer {} has coordinates that are not numbers (NaN or infinite).", source.sourceName()
+            )
+        return tr_format(
+            "The reference lines cannot be brought from their CRS ({}) to the detected edges' ({}): give the "
+            "reference layer its true CRS (Layer Properties > Source).",
+            transform.sourceCrs().authid() or transform.sourceCrs().description() or tr("none"),
+            transform.destinationCrs().authid() or transform.destinationCrs().description() or tr("none"),
+        )
 
 
 def _level_order(value):

@@ -6,6 +6,11 @@ carries its length. Completeness is the share of the reference length that
 has a detected line within the buffer, correctness the share of the detected
 length that has the reference within the buffer, and quality the matched
 detected length over the detected length plus the unmatched reference length.
+
+Memory stays bounded: the pieces are measured a chunk at a time, each chunk no
+larger than what its candidate pairs allow (a wide buffer puts every piece near
+every other), and a buffer so fine that the pieces would take too long and too much memory is
+refused, with the finest buffer that can be measured.
 """
 
 from dataclasses import dataclass
@@ -16,6 +21,10 @@ import numpy as np
 from .errors import MeshError
 from .i18n import Message
 from .segments import Segments, near_pairs, piece_centres, pieces_of
+
+PIECES_LIMIT = 4_000_000  # pieces of both sets together: about a minute and 0.5 GB to measure
+CHUNK_PIECES = 1 << 20  # pieces measured at once
+CHUNK_PAIRS = 1 << 22  # candidate (piece, piece of the other set) pairs of one chunk, at the most
 
 
 @dataclass(frozen=True)
@@ -29,34 +38,74 @@ class LineMatch:
 
     @property
     def completeness(self) -> float:
-        return self.matched_reference / self.reference_length if self.reference_length else float("nan")
+        return _share(self.matched_reference, self.reference_length)
 
     @property
     def correctness(self) -> float:
-        return self.matched_detected / self.detected_length if self.detected_length else float("nan")
+        return _share(self.matched_detected, self.detected_length)
 
     @property
     def quality(self) -> float:
-        denominator = self.detected_length + self.reference_length - self.matched_reference
-        return self.matched_detected / denominator if denominator else float("nan")
+        return _share(self.matched_detected, self.detected_length + self.reference_length - self.matched_reference)
+
+
+def _share(part: float, whole: float) -> float:
+    """part / whole, never above 1 (a sum of piece lengths can pass its whole by a rounding); NaN for no whole."""
+    return min(part / whole, 1.0) if whole > 0 else float("nan")
 
 
 def _within(lines: Segments, other: Segments, buffer: float) -> Tuple[float, np.ndarray, np.ndarray]:
     """(matched length, distances (q,) and lengths (q,) of the matched pieces) of `lines` near `other`."""
     pieces = pieces_of(lines, buffer / 4.0)
-    centres, owner = piece_centres(lines, pieces)
-    weight = lines.lengths()[owner] / pieces[owner]
-    point, _, gap = near_pairs(centres, other, buffer)
-    nearest = np.full(len(centres), np.inf)
-    np.minimum.at(nearest, point, gap)
-    matched = np.isfinite(nearest)
-    return float(weight[matched].sum()), nearest[matched], weight[matched]
+    candidates = int(pieces_of(other, buffer / 2.0).sum()) if len(other) else 0  # near_pairs' centres of `other`
+    budget = max(1, min(CHUNK_PIECES, CHUNK_PAIRS // max(candidates, 1)))
+    lengths, matched, gaps, weights = lines.lengths(), 0.0, [], []
+    for chunk in _chunks(pieces, budget):
+        centres, owner = piece_centres(lines.subset(chunk), pieces[chunk])
+        weight = lengths[chunk][owner] / pieces[chunk][owner]
+        point, _, gap = near_pairs(centres, other, buffer)
+        nearest = np.full(len(centres), np.inf)
+        np.minimum.at(nearest, point, gap)
+        near = np.isfinite(nearest)
+        matched += float(weight[near].sum())
+        gaps.append(nearest[near])
+        weights.append(weight[near])
+    return matched, np.concatenate(gaps or [np.zeros(0)]), np.concatenate(weights or [np.zeros(0)])
+
+
+def _chunks(pieces: np.ndarray, budget: int):
+    """Index arrays of consecutive segments whose pieces (s,) add up to about `budget` (one segment at least)."""
+    ends = np.cumsum(pieces)
+    first = 0
+    while first < len(pieces):
+        last = max(int(np.searchsorted(ends, ends[first] - pieces[first] + budget, side="right")), first + 1)
+        yield np.arange(first, last)
+        first = last
+
+
+def _check_pieces(detected: Segments, reference: Segments, buffer: float) -> None:
+    """Refuse a buffer that would cut the lines into more pieces than fit in memory, naming the finest that fits."""
+    count = int(pieces_of(detected, buffer / 4.0).sum() + pieces_of(reference, buffer / 4.0).sum())
+    if count > PIECES_LIMIT:
+        length = float(detected.lengths().sum() + reference.lengths().sum())
+        raise MeshError(
+            Message(
+                "A buffer of {:g} cuts the {:,.0f} map units of lines into {:,} pieces, more than the {:,} it can "
+                "measure: give a buffer of at least {:.3g}",
+                buffer,
+                length,
+                count,
+                PIECES_LIMIT,
+                4.0 * length / PIECES_LIMIT,
+            )
+        )
 
 
 def match_lines(detected: Segments, reference: Segments, buffer: float) -> LineMatch:
     """LineMatch of detected against reference Segments (convexity unused) within `buffer` (map units)."""
     if not buffer > 0:
         raise MeshError(Message("The buffer must be positive, not {}", buffer))
+    _check_pieces(detected, reference, buffer)
     matched_reference, _, _ = _within(reference, detected, buffer)
     matched_detected, gap, weight = _within(detected, reference, buffer)
     rms = float(np.sqrt((weight * gap**2).sum() / weight.sum())) if len(weight) else float("nan")

@@ -84,3 +84,62 @@ def test_without_a_level_field_all_lines_count_together(provider, layers):
     )
     assert result["CORRECTNESS"] == 150 / 200 and result["COMPLETENESS"] == 1.0
     assert [f["level"] for f in result["TABLE"].getFeatures()] == ["all"]
+
+
+def _evaluate(detected, reference, **changes):
+    import processing
+
+    return processing.run(
+        "tinedges:evaluateedges",
+        {"DETECTED": detected, "REFERENCE": reference, "BUFFER": BUFFER, "TABLE": "TEMPORARY_OUTPUT", **changes},
+    )
+
+
+def test_no_detected_line_finds_nothing_and_says_so(provider, layers):
+    from qgis.core import QgsProcessingFeedback
+
+    class Warnings(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.warnings = []
+
+        def pushWarning(self, text):  # noqa: N802 (QGIS API name)
+            self.warnings.append(text)
+
+    _, reference = layers
+    feedback = Warnings()
+    import processing
+
+    result = processing.run(
+        "tinedges:evaluateedges",
+        {"DETECTED": line_layer("none", []), "REFERENCE": reference, "BUFFER": BUFFER, "TABLE": "TEMPORARY_OUTPUT"},
+        feedback=feedback,
+    )
+    assert (result["COMPLETENESS"], result["QUALITY"]) == (0.0, 0.0)
+    (row,) = result["TABLE"].getFeatures()
+    assert (row["level"], row["detected_length"], row["reference_length"]) == ("all", 0.0, 100.0)
+    assert feedback.warnings == ["The detected edges hold no line: completeness and quality are 0."]
+
+
+def test_a_circular_reference_is_measured_along_its_arc(provider):
+    reference = line_layer("arc", [(None, "CircularString (0 0, 100 100, 200 0)")], with_level=False)
+    result = _evaluate(reference, reference)
+    (row,) = result["TABLE"].getFeatures()
+    assert row["reference_length"] == pytest.approx(100 * 3.14159265, abs=BUFFER / 10)  # not the chords' 282.8
+    figures = (result["COMPLETENESS"], result["CORRECTNESS"], result["QUALITY"])
+    assert figures == pytest.approx((1.0, 1.0, 1.0), abs=1e-12) and max(figures) <= 1.0
+
+
+def test_a_reference_in_an_undefined_geographic_crs_is_a_clear_error(provider, layers):
+    from qgis.core import QgsCoordinateReferenceSystem, QgsProcessingException
+
+    detected, _ = layers
+    reference = line_layer("undefined", [(None, "LineString (450000 5400000, 450100 5400000)")], with_level=False)
+    reference.setCrs(
+        QgsCoordinateReferenceSystem.fromWkt(
+            'GEOGCS["Undefined geographic SRS",DATUM["unknown",SPHEROID["unknown",6378137,298.257223563]],'
+            'PRIMEM["Greenwich",0],UNIT["degree",0.0174532925199433]]'
+        )
+    )
+    with pytest.raises(QgsProcessingException, match=r"^The reference lines cannot be brought from their CRS"):
+        _evaluate(detected, reference)

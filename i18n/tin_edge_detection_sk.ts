@@ -950,8 +950,28 @@
     </message>
     <message>
       <location filename="../algorithms/evaluate_edges.py" />
+      <source>The detected edges hold no line: completeness and quality are 0.</source>
+      <translation>Detegované hrany neobsahujú žiadnu líniu: úplnosť a kvalita sú 0.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
       <source>{}: completeness {:.3f}, correctness {:.3f}, quality {:.3f}, RMS offset {:.3f}</source>
       <translation>{}: úplnosť {:.3f}, správnosť {:.3f}, kvalita {:.3f}, RMS odchýlka {:.3f}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>The layer {} has coordinates that are not numbers (NaN or infinite).</source>
+      <translation>Vrstva {} má súradnice, ktoré nie sú čísla (NaN alebo nekonečno).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>The reference lines cannot be brought from their CRS ({}) to the detected edges' ({}): give the reference layer its true CRS (Layer Properties &gt; Source).</source>
+      <translation>Referenčné línie nemožno previesť z ich CRS ({}) do CRS detegovaných hrán ({}): zadajte referenčnej vrstve jej skutočný CRS (Vlastnosti vrstvy &gt; Zdroj).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/evaluate_edges.py" />
+      <source>none</source>
+      <translation>žiadny</translation>
     </message>
     <message>
       <location filename="../algorithms/inputs.py" />
@@ -1036,6 +1056,11 @@
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
+      <source>The wheelhouse folder {} does not exist.</source>
+      <translation>Priečinok s wheel balíkmi {} neexistuje.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
       <source>Every package is installed at its version ({}).</source>
       <translation>Všetky balíky sú nainštalované v požadovanej verzii ({}).</translation>
     </message>
@@ -1051,8 +1076,38 @@
     </message>
     <message>
       <location filename="../algorithms/install_dependencies.py" />
+      <source>Cannot write {}: {}.</source>
+      <translation>Nemožno zapísať {}: {}.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/install_dependencies.py" />
       <source>The packages were installed into {}, but Python still finds {} first; restart QGIS.</source>
       <translation>Balíky sa nainštalovali do {}, ale Python stále najprv nachádza {}; reštartujte QGIS.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/layer_copy.py" />
+      <source>{} is not a GeoPackage, so no layer can be added to it: choose another file</source>
+      <translation>{} nie je GeoPackage, preto doň nemožno pridať vrstvu: zvoľte iný súbor</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/layer_copy.py" />
+      <source>{} is being written by another program; run this again once it has finished</source>
+      <translation>Do {} práve zapisuje iný program; spustite to znova, keď skončí</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/layer_copy.py" />
+      <source>{} cannot be read: {}</source>
+      <translation>{} nemožno prečítať: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/layer_copy.py" />
+      <source>Could not add the layer {} to {}: {}</source>
+      <translation>Vrstvu {} sa nepodarilo pridať do {}: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/layer_copy.py" />
+      <source>{} could not be written completely ({} of {} features): {}</source>
+      <translation>{} sa nepodarilo zapísať celý ({} z {} prvkov): {}</translation>
     </message>
     <message>
       <location filename="../algorithms/level_files.py" />
@@ -1166,8 +1221,8 @@
     </message>
     <message>
       <location filename="../algorithms/run_outputs.py" />
-      <source>Could not add the layer {} to {}: {}</source>
-      <translation>Vrstvu {} sa nepodarilo pridať do {}: {}</translation>
+      <source>Could not write {}: {}</source>
+      <translation>Nepodarilo sa zapísať {}: {}</translation>
     </message>
     <message>
       <location filename="../algorithms/sinks.py" />
@@ -1658,6 +1713,11 @@
     </message>
     <message>
       <location filename="../core/evaluate.py" />
+      <source>A buffer of {:g} cuts the {:,.0f} map units of lines into {:,} pieces, more than the {:,} it can measure: give a buffer of at least {:.3g}</source>
+      <translation>Buffer {:g} rozdelí {:,.0f} mapových jednotiek línií na {:,} kúskov, viac ako {:,}, ktoré dokáže zmerať: zadajte buffer aspoň {:.3g}</translation>
+    </message>
+    <message>
+      <location filename="../core/evaluate.py" />
       <source>The buffer must be positive, not {}</source>
       <translation>Obalová zóna musí byť kladná, nie {}</translation>
     </message>
@@ -2125,6 +2185,11 @@
       <location filename="../core/region/cluster.py" />
       <source>Running on a Dask cluster needs the Python package 'distributed' ({}); install it as the plugin's other libraries, or leave the scheduler empty</source>
       <translation>Beh na klastri Dask vyžaduje balík Pythonu 'distributed' ({}); nainštalujte ho rovnako ako ostatné knižnice zásuvného modulu, alebo nechajte plánovač prázdny</translation>
+    </message>
+    <message>
+      <location filename="../core/region/cluster.py" />
+      <source>{} is not a Dask scheduler address such as tcp://192.168.1.10:8786: {}</source>
+      <translation>{} nie je adresa plánovača Dask, napríklad tcp://192.168.1.10:8786: {}</translation>
     </message>
     <message>
       <location filename="../core/region/cluster.py" />

@@ -98,8 +98,8 @@ def check_layer(path, layer, expected, shown):
     """Refuse a written file that lacks the layer or some of its features (a full disk); `shown` is the
     path the user gave."""
     found = feature_count(path, layer)
-    if found != expected:
-        reason = os.strerror(errno.ENOSPC) if _nearly_full(path) else last_error()
+    if found < expected:
+        reason = failure_reason(path, last_error())
         raise MeshError(
             Message(
                 "{} could not be written completely ({} of {} features): {}", shown, max(found, 0), expected, reason
@@ -107,13 +107,14 @@ def check_layer(path, layer, expected, shown):
         )
 
 
-def _nearly_full(path, margin=1 << 20):
-    """Whether the file system of `path` has less than `margin` bytes left: the likely reason for a short file."""
+def failure_reason(path, detail, margin=1 << 20):
+    """Why writing `path` failed: "No space left on device" where its file system has less than `margin`
+    bytes left (the drivers word it in many ways), else the writer's `detail`."""
     try:
         info = os.statvfs(os.path.dirname(os.path.abspath(path)))
     except OSError:
-        return False
-    return info.f_bavail * info.f_frsize < margin
+        return detail
+    return os.strerror(errno.ENOSPC) if info.f_bavail * info.f_frsize < margin else detail
 
 
 def last_error():

@@ -45,7 +45,7 @@ from ..core.files import (
 )
 from ..core.i18n import Message
 from .i18n import error_text, tr_format
-from .layer_copy import add_layer, check_layer, openable_geopackage, with_layer, write_lock
+from .layer_copy import add_layer, check_layer, failure_reason, openable_geopackage, with_layer, write_lock
 from .sinks import make_fields, table_features
 
 _PROVIDER = re.compile(r"^([A-Za-z_]{2,}):(.*)$", re.DOTALL)  # 'ogr:…', 'memory:…', 'postgres:…'; not 'C:\…'
@@ -435,7 +435,7 @@ class _CountedSink:
     def addFeatures(self, features, *flags):  # noqa: N802 (QGIS API name)
         features = list(features)
         if not self.sink.addFeatures(features, *flags):
-            raise MeshError(Message("Could not write {}: {}", self.shown, self.sink.lastError()))
+            raise MeshError(Message("Could not write {}: {}", self.shown, failure_reason(self.shown, self.lastError())))
         self.count += len(features)
         return True
 

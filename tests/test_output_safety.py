@@ -343,3 +343,34 @@ def test_a_replaced_file_keeps_its_mode_and_a_link_stays_a_link(provider, files,
     assert tin.read_bytes().startswith(b"ply") and stat.S_IMODE(tin.stat().st_mode) == 0o600
     assert link.is_symlink() and obj_target.read_text().startswith("# written by TIN Edge Detection")
     assert not [p for p in files["out"].rglob(".*")]
+
+
+@pytest.fixture
+def small_disk(tmp_path):
+    """A 2 MB file system of its own (tmpfs), made and removed here; skips without root or mount."""
+    folder = tmp_path / "full"
+    folder.mkdir()
+    made = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", str(folder)], capture_output=True)
+    if made.returncode != 0:
+        pytest.skip(f"cannot mount a small file system: {made.stderr.decode(errors='replace').strip()}")
+    try:
+        yield folder
+    finally:
+        subprocess.run(["umount", str(folder)], check=True)
+
+
+@pytest.mark.parametrize("output", ["FACES", "EDGES"])
+def test_a_full_disk_fails_with_the_path_and_publishes_nothing(provider, tmp_path, small_disk, output):
+    """45,000 faces or their edges do not fit in 2 MB: the run fails in words and leaves the file system as it was."""
+    import processing
+    from qgis.core import QgsProcessingException
+
+    mesh = str(tmp_path / "terrain.ply")
+    write_ply(mesh, *terrace_quarry_terrain(size=150.0, spacing=1.0), "EPSG:32632")
+    kept = small_disk / "kept.txt"
+    kept.write_text("the user's")
+    target = small_disk / "big.gpkg"
+    params = {"INPUT": mesh, "THRESHOLD": 0.0, "EDGES": str(tmp_path / "edges.gpkg"), output: str(target)}
+    with pytest.raises(QgsProcessingException, match=rf"{re.escape(str(target))}.*No space left on device"):
+        processing.run("tinedges:detectedges", params)
+    assert os.listdir(small_disk) == ["kept.txt"]

@@ -384,3 +384,81 @@ def test_a_malformed_vpc_is_not_a_virtual_point_cloud(tmp_path, case):
     vpc.write_text(json.dumps(BROKEN_VPCS[case]))
     with pytest.raises(MeshError, match=r"^region\.vpc is not a virtual point cloud \(a STAC JSON with features\): "):
         read_layout(str(vpc))
+
+
+# ---------------------------------------------------------------- Dask as the README starts it
+
+
+def _free_port():
+    import socket
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+@pytest.fixture
+def dask_commands(tmp_path):
+    """`dask scheduler` and `dask worker` as the README gives them, on 127.0.0.1, started in / with no
+    PYTHONPATH: neither has the plugin on its path. Their address; both are stopped afterwards."""
+    import subprocess
+    import sys
+
+    pytest.importorskip("distributed")
+    dask = os.path.join(os.path.dirname(sys.executable), "dask")
+    address = f"tcp://127.0.0.1:{_free_port()}"
+    env = {key: value for key, value in os.environ.items() if key != "PYTHONPATH"}
+    log = open(tmp_path / "dask.log", "wb")
+    scheduler = subprocess.Popen(
+        [dask, "scheduler", "--host", "127.0.0.1", "--port", address.rsplit(":", 1)[1], "--no-dashboard"],
+        cwd="/",
+        env=env,
+        stdout=log,
+        stderr=log,
+    )
+    worker = subprocess.Popen(
+        [dask, "worker", address, "--nworkers", "1", "--nthreads", "1", "--no-dashboard", "--host", "127.0.0.1"],
+        cwd="/",
+        env=env,
+        stdout=log,
+        stderr=log,
+    )
+    try:
+        yield address
+    finally:
+        for process in (worker, scheduler):
+            process.terminate()
+            process.wait(timeout=30)
+        log.close()
+
+
+def _wait_for_a_worker(pool):
+    deadline = time.monotonic() + 60
+    while not pool.client.scheduler_info().get("workers") and time.monotonic() < deadline:
+        time.sleep(0.2)
+
+
+def test_tiles_run_on_dask_started_as_the_readme_says(tmp_path, dask_commands):
+    from tin_edge_detection.core.region.cluster import DaskPool
+
+    square_tiles(str(tmp_path), n=2)
+    pool = DaskPool(dask_commands, connect_seconds=30)
+    _wait_for_a_worker(pool)
+    outcomes = run_region(read_layout(str(tmp_path)), TileParams(), str(tmp_path / "out"), pool)
+    assert [o.name for o in outcomes] == ["sq_00", "sq_01", "sq_10", "sq_11"]
+    assert all(not o.error and o.figures["points"] == 400 for o in outcomes)
+
+
+def test_a_dask_worker_without_the_plugin_ends_the_run_in_seconds_saying_what_to_install(
+    tmp_path, dask_commands, monkeypatch
+):
+    from tin_edge_detection.core.region import cluster
+
+    square_tiles(str(tmp_path), n=1)
+    monkeypatch.setattr(cluster, "PLUGIN_DIR", str(tmp_path / "elsewhere" / "tin_edge_detection"))
+    pool = cluster.DaskPool(dask_commands, connect_seconds=30)
+    _wait_for_a_worker(pool)
+    started = time.monotonic()
+    with pytest.raises(TilesFailed, match=r"give every worker machine the plugin folder at .*elsewhere"):
+        run_region(read_layout(str(tmp_path)), TileParams(), str(tmp_path / "out"), pool)
+    assert time.monotonic() - started < 30

@@ -31,8 +31,10 @@ def run_on_worker(plugin_dir: str, job: dict) -> dict:
         module = importlib.import_module(f"{package}.core.region.job")
     except ImportError as exc:
         raise RuntimeError(
-            f"This Dask worker cannot import the plugin from {plugin_dir} ({exc}): "
-            "it needs the plugin folder at the same path and the plugin's libraries"
+            f"This Dask worker cannot import the plugin from {plugin_dir} ({exc}): give every worker machine "
+            f"the plugin folder at {plugin_dir} (a shared file system) and, in the Python that runs "
+            "'dask worker', the plugin's libraries: pip install distributed numpy scipy laspy lazrs startinpy "
+            "pymeshlab fast-simplification"
         ) from exc
     return module.run_tile(job)
 
@@ -65,8 +67,14 @@ class DaskPool:
         self._futures = []
 
     def submit(self, job, progress):
+        # a lambda, which pickle cannot send by name: the task goes by value (cloudpickle), so that neither
+        # the scheduler nor a worker needs the plugin importable to read it (the scheduler reads task graphs)
         future = self.client.submit(
-            run_on_worker, PLUGIN_DIR, job, key=f"tile-{job['name']}-{os.path.basename(job['output'])}", pure=False
+            lambda plugin_dir, tile_job: run_on_worker(plugin_dir, tile_job),
+            PLUGIN_DIR,
+            job,
+            key=f"tile-{job['name']}-{os.path.basename(job['output'])}",
+            pure=False,
         )
         self._futures.append(future)
         return future

@@ -112,7 +112,11 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
             if clouds:
                 return point_cloud_refusal(self, name, clouds[0])
         entries = [entry for name in self.MESH_INPUTS for entry in mesh_entries(parameters.get(name))]
-        message = lying_mesh_header(entries) or number_or_crs_refusal(self, parameters, context)
+        message = (
+            lying_mesh_header(entries)
+            or number_or_crs_refusal(self, parameters, context)
+            or self._low_above_high(parameters, context)
+        )
         if message:
             return message
         try:
@@ -123,6 +127,22 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
 
     def check_settings(self, parameters, context):
         """Raise MeshError for a setting core would refuse; subclasses check theirs."""
+
+    def _low_above_high(self, parameters, context):
+        """A hysteresis low threshold above the threshold, which would quietly turn hysteresis off."""
+        if not (self.parameterDefinition("LOW_THRESHOLD") and self.parameterDefinition("THRESHOLD")):
+            return None
+        if any(parameters.get(name) in (None, "") for name in ("LOW_THRESHOLD", "THRESHOLD")):
+            return None  # a threshold left to the suggestion
+        low = self.parameterAsDouble(parameters, "LOW_THRESHOLD", context)
+        high = self.parameterAsDouble(parameters, "THRESHOLD", context)
+        if low <= high:
+            return None
+        return tr_format(
+            "The low threshold ({:g}°) lies above the threshold angle ({:g}°): give it below, or 0 for no hysteresis.",
+            low,
+            high,
+        )
 
     def input_given(self, parameters):
         return all(parameters.get(name) not in (None, "") for name in self.MESH_INPUTS)

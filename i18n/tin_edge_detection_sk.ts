@@ -241,6 +241,11 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <source>The low threshold ({:g}°) lies above the threshold angle ({:g}°): give it below, or 0 for no hysteresis.</source>
+      <translation>Nízky prah ({:g}°) leží nad prahovým uhlom ({:g}°): zadajte ho nižší, alebo 0 bez hysterézie.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/base.py" />
       <source>Canceled: nothing this run wrote is kept, and what was there before is unchanged.</source>
       <translation>Zrušené: nič, čo tento beh zapísal, sa neponechá a to, čo tu bolo predtým, zostáva nezmenené.</translation>
     </message>

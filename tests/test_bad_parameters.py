@@ -296,3 +296,25 @@ def test_a_wheelhouse_that_does_not_exist_is_refused_before_pip_runs(provider, t
 
     with pytest.raises(QgsProcessingException, match=r"The wheelhouse folder .*nowhere does not exist\.$"):
         processing.run("tinedges:installdependencies", {"WHEELHOUSE": str(tmp_path / "nowhere"), "REINSTALL": True})
+
+
+@pytest.mark.parametrize("algorithm", ["tinedges:detectedges", "tinedges:edgehierarchy"])
+def test_a_low_threshold_above_the_threshold_is_refused(provider, inputs, tmp_path, algorithm):
+    import processing
+    from qgis.core import QgsProcessingException
+
+    with pytest.raises(
+        QgsProcessingException, match=r"The low threshold \(60°\) lies above the threshold angle \(30°\)"
+    ):
+        processing.run(algorithm, params(algorithm, inputs, tmp_path, THRESHOLD=30.0, LOW_THRESHOLD=60.0))
+    assert os.listdir(tmp_path) == []
+
+
+def test_the_model_refuses_a_nan_threshold_before_its_first_step(provider, inputs, tmp_path):
+    import processing
+    from qgis.core import QgsProcessingException
+
+    outputs = {"ground_tin": str(tmp_path / "tin.ply"), "edges": str(tmp_path / "edges.gpkg")}
+    with pytest.raises(QgsProcessingException, match="must be a finite number, not nan"):
+        processing.run("tinedges:tinedgeworkflow", {"pointcloud": inputs["cloud"], "threshold": "nan", **outputs})
+    assert os.listdir(tmp_path) == []

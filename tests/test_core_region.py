@@ -462,3 +462,23 @@ def test_a_dask_worker_without_the_plugin_ends_the_run_in_seconds_saying_what_to
     with pytest.raises(TilesFailed, match=r"give every worker machine the plugin folder at .*elsewhere"):
         run_region(read_layout(str(tmp_path)), TileParams(), str(tmp_path / "out"), pool)
     assert time.monotonic() - started < 30
+
+
+def test_a_tile_without_ground_points_adds_nothing_and_the_rest_goes_on(tmp_path):
+    """Water: the tile holds points, none of the ground class; it is named, and the others are done."""
+    inner = np.arange(2.5, 100.0, 5.0)
+    gx, gy = np.meshgrid(inner, inner)
+    for number, code in enumerate((2, 9)):
+        xyz = np.column_stack([gx.ravel() + 500000 + 100 * number, gy.ravel() + 5000000, gx.ravel() * 0.1])
+        write_las(str(tmp_path / f"tile_{number}.las"), xyz, np.full(len(xyz), code))
+    seen = []
+    outcomes = run_region(
+        read_layout(str(tmp_path)),
+        TileParams(),
+        str(tmp_path / "out"),
+        LocalPool(find_interpreter(), 2),
+        log=seen.append,
+    )
+    assert [o.name for o in outcomes] == ["tile_0"] and outcomes[0].figures["points"] == 400
+    (water,) = [o for o in seen if o.error]
+    assert water.name == "tile_1" and "has no point of class" in water.error

@@ -30,6 +30,9 @@ class TilesFailed(MeshError):
     """Some tiles failed; the message lists each with its error. The others are done and in the manifest."""
 
 
+EMPTY_TILE = "has no point of class"  # core.pointcloud's words for a file without a point of the classes kept
+
+
 @dataclass(frozen=True)
 class TileOutcome:
     name: str
@@ -125,8 +128,10 @@ def _finish(future, name, todo, manifest, failures):
         future.result()
         figures = read_figures(job["output"])
     except Exception as exc:  # a tile's failure, of whatever kind, is reported and the others go on
-        failures[name] = str(exc).strip() or type(exc).__name__
-        return TileOutcome(name, job["output"], {}, error=failures[name])
+        error = str(exc).strip() or type(exc).__name__
+        if EMPTY_TILE not in error:  # a tile without the classes kept (water) adds nothing: the rest merges
+            failures[name] = error
+        return TileOutcome(name, job["output"], {}, error=error)
     manifest.record(name, signature, figures)
     return TileOutcome(name, job["output"], figures)
 

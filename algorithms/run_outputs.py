@@ -35,6 +35,8 @@ from qgis.PyQt import sip
 
 from ..core.errors import MeshError
 from ..core.files import (
+    NAME_MAX,
+    SIDE_FILE,
     TEMPORARY_PREFIX,
     check_replaceable,
     publish,
@@ -175,6 +177,19 @@ class RunOutputs:
                 raise MeshError(tr_format("{} is a file, not a folder: {}", definition.description(), target.path))
             if not is_folder:
                 check_replaceable(target.path)
+            name = os.path.basename(target.path)
+            if name.lower().endswith(MULTI_LAYER_EXTENSIONS) and len(name.encode()) > NAME_MAX - SIDE_FILE:
+                raise MeshError(
+                    tr_format(
+                        "{}: the file name {} is {} bytes long; a GeoPackage's may have {} at the most "
+                        "(SQLite adds '-journal' to it, within the {} bytes a file name may have).",
+                        definition.description(),
+                        name,
+                        len(name.encode()),
+                        NAME_MAX - SIDE_FILE,
+                        NAME_MAX,
+                    )
+                )
             if target.layer and os.path.isfile(real_target(target.path)):
                 refusal = openable_geopackage(target.path)
                 if refusal is not None:

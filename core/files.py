@@ -16,6 +16,8 @@ from .i18n import Message
 from .processes import process_alive
 
 TEMPORARY_PREFIX = ".tinedges-tmp-"
+NAME_MAX = 255  # bytes of a file name on the usual file systems
+SIDE_FILE = len("-journal")  # what SQLite adds to a GeoPackage's name for its journal
 _TEMPORARY = re.compile(re.escape(TEMPORARY_PREFIX) + r"(\d+)-")
 
 
@@ -26,9 +28,18 @@ def real_target(path):
 
 def temporary_name(path, suffix=""):
     """A fresh, unused name beside the file `path` names (beside a link's target), ending in
-    `path`'s own name and then `suffix` (for writers that insist on an extension)."""
+    `path`'s own name and then `suffix` (for writers that insist on an extension). Within the 255
+    bytes of a file name, with room for a journal's "-journal": a long name keeps its end (its extension)."""
     folder, name = os.path.split(real_target(path))
-    return os.path.join(folder, f"{TEMPORARY_PREFIX}{os.getpid()}-{secrets.token_hex(4)}-{name}{suffix}")
+    head = f"{TEMPORARY_PREFIX}{os.getpid()}-{secrets.token_hex(4)}-"
+    room = NAME_MAX - SIDE_FILE - len(head.encode()) - len(suffix.encode())
+    return os.path.join(folder, head + _name_end(name, room) + suffix)
+
+
+def _name_end(name, room):
+    """The end of `name` in at most `room` bytes of UTF-8, in whole characters."""
+    encoded = name.encode()
+    return name if len(encoded) <= room else encoded[len(encoded) - room :].decode("utf-8", errors="ignore")
 
 
 def temporary_sibling(path):

@@ -1196,6 +1196,11 @@
     </message>
     <message>
       <location filename="../algorithms/run_outputs.py" />
+      <source>{}: the file name {} is {} bytes long; a GeoPackage's may have {} at the most (SQLite adds '-journal' to it, within the {} bytes a file name may have).</source>
+      <translation>{}: názov súboru {} má {} bajtov; názov GeoPackage môže mať najviac {} (SQLite k nemu pridáva „-journal“ v rámci {} bajtov, ktoré môže mať názov súboru).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/run_outputs.py" />
       <source>{}: the folder {} cannot be created, {} is a file.</source>
       <translation>{}: priečinok {} nemožno vytvoriť, {} je súbor.</translation>
     </message>

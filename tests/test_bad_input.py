@@ -302,3 +302,20 @@ def test_a_rotated_dem_gives_its_cells_and_no_phantom_corners(provider, tmp_path
     expected = np.column_stack([x.ravel(), y.ravel(), heights.ravel()])
     np.testing.assert_allclose(np.unique(vertices, axis=0), np.unique(expected, axis=0), rtol=0, atol=1e-4)
     assert vertices[:, 2].min() >= 250.0
+
+
+def test_a_worker_that_cannot_write_says_so_in_one_sentence_without_its_traceback():
+    """A tile worker on a full disk (its result file): the message names the file and the reason."""
+    from tin_edge_detection.core.workers.launch import describe_failure
+
+    stderr = (
+        "Traceback (most recent call last):\n"
+        '  File "/plugin/core/workers/worker.py", line 140, in main\n'
+        "    run_job(job, progress, on_level)\n"
+        '  File "/plugin/core/files.py", line 98, in atomic_output\n'
+        "    handle.write(data)\n"
+        "OSError: [Errno 28] No space left on device: '/full/out/tile_0_0-abc.npz'\n"
+    )
+    assert describe_failure("/usr/bin/python3", 1, stderr) == (
+        "The worker process could not write or read /full/out/tile_0_0-abc.npz: No space left on device"
+    )

@@ -90,3 +90,17 @@ def test_only_the_temporaries_of_dead_processes_are_removed(tmp_path):
     removed = remove_stale_temporaries(str(tmp_path))
     assert sorted(removed) == sorted([stale_file.name, stale_folder.name])
     assert live.exists() and mine.exists() and all(path.exists() for path in users)
+
+
+@pytest.mark.parametrize("length", [220, 240, 255])
+def test_a_file_name_of_up_to_255_bytes_is_written_through_its_temporary_name(tmp_path, length):
+    """The temporary name adds its prefix: the name's end (its extension) is kept within the 255 bytes a
+    file system allows (less a journal's 8), and the file appears under the user's full name."""
+    name = "é" * ((length - 4) // 2) + "x" * ((length - 4) % 2) + ".ply"
+    assert len(name.encode()) == length
+    path = tmp_path / name
+    tmp = temporary_name(str(path), ".dxf")
+    assert len(os.path.basename(tmp).encode()) <= 255 - len("-journal") and tmp.endswith(".ply.dxf")
+    with atomic_output(str(path), "w") as handle:
+        handle.write("new")
+    assert os.listdir(tmp_path) == [name] and path.read_text() == "new"

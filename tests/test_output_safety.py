@@ -374,3 +374,19 @@ def test_a_full_disk_fails_with_the_path_and_publishes_nothing(provider, tmp_pat
     with pytest.raises(QgsProcessingException, match=rf"{re.escape(str(target))}.*No space left on device"):
         processing.run("tinedges:detectedges", params)
     assert os.listdir(small_disk) == ["kept.txt"]
+
+
+def test_a_geopackage_name_of_up_to_247_bytes_is_written_and_a_longer_one_refused(provider, files):
+    """SQLite adds '-journal' to a GeoPackage's name, within the 255 bytes a file name may have."""
+    import processing
+    from qgis.core import QgsProcessingException, QgsVectorLayer
+
+    longest = files["out"] / ("é" * 120 + "x.gpkg")  # 247 bytes of UTF-8
+    result = processing.run("tinedges:detectedges", {"INPUT": files["ply"], "THRESHOLD": 10.0, "EDGES": str(longest)})
+    assert QgsVectorLayer(result["EDGES"]).featureCount() == result["SELECTED_EDGES"] > 0
+    assert os.listdir(files["out"]) == [longest.name]
+    with pytest.raises(QgsProcessingException, match=r"is 248 bytes long; a GeoPackage's may have 247 at the most"):
+        processing.run(
+            "tinedges:detectedges", {"INPUT": files["ply"], "EDGES": str(files["out"] / ("é" * 121 + "x.gpkg"))}
+        )
+    assert os.listdir(files["out"]) == [longest.name]

@@ -12,6 +12,7 @@ which cancels: the child is killed, not interrupted halfway with a traceback.
 
 import json
 import os
+import re
 import signal
 import subprocess
 import threading
@@ -74,10 +75,18 @@ def no_console() -> Dict[str, int]:
     return {"creationflags": getattr(subprocess, "CREATE_NO_WINDOW", 0)} if os.name == "nt" else {}
 
 
+# the last line of a traceback of a file that could not be written or read: errno text and file
+_OS_ERROR = re.compile(r"^\w*(?:Error|Exception): \[Errno \d+\] ([^:]+): '(.+)'$")
+
+
 def describe_failure(interpreter: str, returncode: int, stderr: str) -> str:
-    """A user's message for a worker that exited non-zero, with its error output."""
+    """A user's message for a worker that exited non-zero, with its error output; one sentence for a file
+    it could not write or read (a full disk), without its traceback."""
     if returncode == EXIT_MESH_ERROR:
         return stderr.strip()
+    file_error = _OS_ERROR.match((stderr.strip().splitlines() or [""])[-1])
+    if file_error:
+        return f"The worker process could not write or read {file_error.group(2)}: {file_error.group(1)}"
     if returncode < 0:
         try:
             how = f"killed by signal {signal.Signals(-returncode).name}"

@@ -2223,6 +2223,11 @@
     </message>
     <message>
       <location filename="../core/region/layout.py" />
+      <source>The header of {} gives the bounds {}, which are not a box: the file is damaged, or was written without its bounds (rewrite it with its bounds, for example with PDAL)</source>
+      <translation>Hlavička súboru {} udáva hranice {}, ktoré nie sú obdĺžnik: súbor je poškodený alebo bol zapísaný bez hraníc (prepíšte ho s hranicami, napríklad pomocou PDAL)</translation>
+    </message>
+    <message>
+      <location filename="../core/region/layout.py" />
       <source>{} is not a virtual point cloud (a STAC JSON with features): {}</source>
       <translation>{} nie je virtuálne mračno bodov (STAC JSON s prvkami): {}</translation>
     </message>

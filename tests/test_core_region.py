@@ -482,3 +482,12 @@ def test_a_tile_without_ground_points_adds_nothing_and_the_rest_goes_on(tmp_path
     assert [o.name for o in outcomes] == ["tile_0"] and outcomes[0].figures["points"] == 400
     (water,) = [o for o in seen if o.error]
     assert water.name == "tile_1" and "has no point of class" in water.error
+
+
+def test_a_tile_whose_header_bounds_are_nan_is_named_as_damaged(tmp_path):
+    (path,) = square_tiles(str(tmp_path), n=1)
+    with open(path, "r+b") as handle:
+        handle.seek(187)  # LAS 1.4: the header's minimum x
+        handle.write(np.float64(np.nan).tobytes())
+    with pytest.raises(MeshError, match=r"^The header of sq_00\.las gives the bounds nan, .*which are not a box"):
+        read_layout(str(tmp_path))

@@ -56,7 +56,17 @@ def _header_tile(path):
             count = int(header.point_count)
     except Exception as exc:  # laspy raises several types on a bad header
         raise MeshError(Message("Cannot read the header of {}: {}", os.path.basename(path), exc)) from exc
-    return Tile(_tile_name(path), path, (float(x0), float(y0), float(x1), float(y1)), count)
+    bounds = (float(x0), float(y0), float(x1), float(y1))
+    if not (np.isfinite(bounds).all() and bounds[0] <= bounds[2] and bounds[1] <= bounds[3]):
+        raise MeshError(
+            Message(
+                "The header of {} gives the bounds {}, which are not a box: the file is damaged, or was written "
+                "without its bounds (rewrite it with its bounds, for example with PDAL)",
+                os.path.basename(path),
+                ", ".join(f"{value:g}" for value in bounds),
+            )
+        )
+    return Tile(_tile_name(path), path, bounds, count)
 
 
 def _tile_name(path):

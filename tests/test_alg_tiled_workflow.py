@@ -91,29 +91,38 @@ def test_level_one_of_the_region_is_the_single_runs_detection(tiled):
     assert sorted(keys) == sorted(single_run_edges(shared_sample(IGN), SEAM_PARAMS))
 
 
-def test_a_failed_tile_ends_the_run_with_its_name_and_no_layer(provider, tmp_path):
+def test_a_tile_without_ground_points_adds_nothing_and_the_others_are_merged(provider, tmp_path):
+    """Water: a tile with no point of the ground class is named in the log; the run merges the others
+    (a tile that fails otherwise ends the run: tests/test_core_region.py)."""
     import laspy
     import processing
-    from qgis.core import QgsProcessingException
+    from qgis.core import QgsProcessingFeedback, QgsVectorLayer
+
+    class Errors(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.errors = []
+
+        def reportError(self, text, fatal=False):  # noqa: N802 (QGIS API name)
+            self.errors.append(text)
 
     paths = split_las(shared_sample(IGN), str(tmp_path))
     unclassified = laspy.read(paths[3])
-    unclassified.classification[:] = 1  # no ground point left in this tile: it fails, its neighbours do not
+    unclassified.classification[:] = 1  # no ground point left in this tile
     unclassified.write(paths[3])
-    with pytest.raises(
-        QgsProcessingException,
-        match=r"1 of 4 tiles failed; nothing was merged\. tile_1_1: tile_1_1.laz has no point of class 2",
-    ):
-        processing.run(
-            "tinedges:tiledworkflow",
-            {
-                "INPUT": ";".join(paths),
-                "OUTPUT_FOLDER": str(tmp_path / "results"),
-                "EDGES": str(tmp_path / "edges.gpkg"),
-                "SUMMARY": str(tmp_path / "summary.csv"),
-            },
-        )
-    assert not (tmp_path / "edges.gpkg").exists()
+    feedback = Errors()
+    result = processing.run(
+        "tinedges:tiledworkflow",
+        {
+            "INPUT": ";".join(paths),
+            "OUTPUT_FOLDER": str(tmp_path / "results"),
+            "EDGES": str(tmp_path / "edges.gpkg"),
+            "SUMMARY": str(tmp_path / "summary.csv"),
+        },
+        feedback=feedback,
+    )
+    assert QgsVectorLayer(result["EDGES"]).featureCount() > 0
+    assert [e for e in feedback.errors if "tile_1_1" in e and "has no point of class 2" in e]
     assert (tmp_path / "results" / MANIFEST).exists()
 
 

@@ -119,7 +119,11 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
             if clouds:
                 return point_cloud_refusal(self, name, clouds[0])
         entries = [entry for name in self.MESH_INPUTS for entry in mesh_entries(parameters.get(name))]
-        message = lying_mesh_header(entries) or number_or_crs_refusal(self, parameters, context)
+        message = (
+            lying_mesh_header(entries)
+            or number_or_crs_refusal(self, parameters, context)
+            or self._low_above_high(parameters, context)
+        )
         if message:
             return message
         try:
@@ -130,6 +134,22 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
 
     def check_settings(self, parameters, context):
         """Raise MeshError for a setting core would refuse; subclasses check theirs."""
+
+    def _low_above_high(self, parameters, context):
+        """A hysteresis low threshold above the threshold, which would quietly turn hysteresis off."""
+        if not (self.parameterDefinition("LOW_THRESHOLD") and self.parameterDefinition("THRESHOLD")):
+            return None
+        if any(parameters.get(name) in (None, "") for name in ("LOW_THRESHOLD", "THRESHOLD")):
+            return None  # a threshold left to the suggestion
+        low = self.parameterAsDouble(parameters, "LOW_THRESHOLD", context)
+        high = self.parameterAsDouble(parameters, "THRESHOLD", context)
+        if low <= high:
+            return None
+        return tr_format(
+            "The low threshold ({:g}°) lies above the threshold angle ({:g}°): give it below, or 0 for no hysteresis.",
+            low,
+            high,
+        )
 
     def input_given(self, parameters):
         return all(parameters.get(name) not in (None, "") for name in self.MESH_INPUTS)
@@ -176,9 +196,8 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
             raise QgsProcessingException(self.tr("Not enough memory for this mesh.")) from exc
         except OSError as exc:  # a full disk, a folder that cannot be written
             outputs.discard()
-            raise QgsProcessingException(
-                tr_format("Cannot write or read {}: {}", exc.filename or "", exc.strerror or exc)
-            ) from exc
+            shown = outputs.user_path(exc.filename) if exc.filename else ", ".join(outputs.staged_paths())
+            raise QgsProcessingException(tr_format("Cannot write or read {}: {}", shown, exc.strerror or exc)) from exc
         except BaseException:
             outputs.discard()
             raise

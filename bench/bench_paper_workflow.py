@@ -23,7 +23,7 @@ MAX_SECONDS, MAX_PEAK_MIB = 180.0, 6e9 / 2**20
 
 def run_step(algorithm, params):
     """(seconds, peak MiB of the process tree) of one `qgis_process run`; raises with its error on failure."""
-    from tests.conftest import enable_plugin
+    from tests.helpers import enable_plugin
 
     args = ["qgis_process", "--json", "run", algorithm, "--", *(f"{k}={v}" for k, v in params.items())]
     start = time.perf_counter()

@@ -20,7 +20,7 @@ SHIFT = np.array([652_000.0, 6_862_000.0, 0.0])
 def truth_scene(size):
     """The Scene (tests.scenes) of a size × size m survey: terraces in the west, a quarry in the east, a road
     cut across both."""
-    from tests.scenes import Feature, Scene
+    from synthetic.scenes import Feature, Scene
 
     knots, x, z = [(0.2 * size - 1.0, 0.0)], 0.2 * size, 0.0
     while x < 0.5 * size:  # a riser every 25 m
@@ -42,7 +42,7 @@ def truth_scene(size):
 def truth_mesh(size, spacing, seed=5):
     """(vertices (n, 3) at national-grid coordinates, faces (m, 3) int32, breaklines Segments) of the survey as a
     grid TIN at `spacing`: 2 * (size / spacing)² faces."""
-    from tests.synthetic import grid_mesh
+    from synthetic import grid_mesh
     from tin_edge_detection.core.segments import Segments
 
     scene = truth_scene(size)

@@ -16,6 +16,8 @@ from .i18n import Message
 from .processes import process_alive
 
 TEMPORARY_PREFIX = ".tinedges-tmp-"
+NAME_MAX = 255  # bytes of a file name on the usual file systems
+SIDE_FILE = len("-journal")  # what SQLite adds to a GeoPackage's name for its journal
 _TEMPORARY = re.compile(re.escape(TEMPORARY_PREFIX) + r"(\d+)-")
 
 
@@ -26,9 +28,18 @@ def real_target(path):
 
 def temporary_name(path, suffix=""):
     """A fresh, unused name beside the file `path` names (beside a link's target), ending in
-    `path`'s own name and then `suffix` (for writers that insist on an extension)."""
+    `path`'s own name and then `suffix` (for writers that insist on an extension). Within the 255
+    bytes of a file name, with room for a journal's "-journal": a long name keeps its end (its extension)."""
     folder, name = os.path.split(real_target(path))
-    return os.path.join(folder, f"{TEMPORARY_PREFIX}{os.getpid()}-{secrets.token_hex(4)}-{name}{suffix}")
+    head = f"{TEMPORARY_PREFIX}{os.getpid()}-{secrets.token_hex(4)}-"
+    room = NAME_MAX - SIDE_FILE - len(head.encode()) - len(suffix.encode())
+    return os.path.join(folder, head + _name_end(name, room) + suffix)
+
+
+def _name_end(name, room):
+    """The end of `name` in at most `room` bytes of UTF-8, in whole characters."""
+    encoded = name.encode()
+    return name if len(encoded) <= room else encoded[len(encoded) - room :].decode("utf-8", errors="ignore")
 
 
 def temporary_sibling(path):
@@ -75,19 +86,33 @@ def remove_quietly(path):
         os.remove(path)
 
 
-def remove_stale_temporaries(folder):
-    """Remove the temporary files and folders that runs of processes no longer alive left in `folder`."""
+def remove_stale(folder, pattern=_TEMPORARY, folders_only=False):
+    """Remove what runs of processes no longer alive left in `folder`: the entries whose name `pattern`
+    matches from its start, with the owner's process id as its first group. Returns their names.
+
+    The one remover of a run's leftovers: staged outputs (.tinedges-tmp-<pid>-…), a worker's job folders
+    (core/workers/job_folder.py) and a package install's folders (core/workers/packages.py).
+    """
     try:
         names = os.listdir(folder)
     except OSError:
         return []
     stale = []
     for name in names:
-        match = _TEMPORARY.match(name)
-        if match and int(match.group(1)) != os.getpid() and not process_alive(int(match.group(1))):
-            remove_quietly(os.path.join(folder, name))
-            stale.append(name)
+        match = pattern.match(name)
+        path = os.path.join(folder, name)
+        if not match or int(match.group(1)) == os.getpid() or process_alive(int(match.group(1))):
+            continue
+        if folders_only and (os.path.islink(path) or not os.path.isdir(path)):
+            continue
+        remove_quietly(path)
+        stale.append(name)
     return stale
+
+
+def remove_stale_temporaries(folder):
+    """Remove the temporary files and folders that runs of processes no longer alive left in `folder`."""
+    return remove_stale(folder)
 
 
 @contextmanager

@@ -281,3 +281,219 @@ def test_no_scheduler_at_the_address_is_a_clear_error():
 
     with pytest.raises(MeshError, match="No Dask scheduler answers at tcp://127.0.0.1:1"):
         DaskPool("tcp://127.0.0.1:1", connect_seconds=1)
+
+
+def test_a_scheduler_address_with_a_port_that_is_no_number_is_a_clear_error():
+    pytest.importorskip("distributed")
+    from tin_edge_detection.core.region.cluster import DaskPool
+
+    with pytest.raises(MeshError, match=r"^tcp://127\.0\.0\.1:abc is not a Dask scheduler address such as"):
+        DaskPool("tcp://127.0.0.1:abc", connect_seconds=1)
+
+
+# ---------------------------------------------------------------- a manifest edited or broken by hand
+
+
+def _done_tile(folder):
+    """A manifest listing one finished tile 'a' whose result file holds its figures: (signature, manifest)."""
+    from tin_edge_detection.core.region.manifest import Manifest
+
+    (folder / "a.las").write_bytes(b"tile")
+    signature = [[str(folder / "a.las"), 4, os.stat(folder / "a.las").st_mtime_ns]]
+    manifest = Manifest(str(folder), {"threshold": 30.0})
+    figures = {"tile": "a", "points": 12}
+    np.savez(manifest.result_path("a"), figures=np.array(json.dumps(figures)))
+    manifest.record("a", signature, figures)
+    return signature, manifest
+
+
+def _edit_manifest(change):
+    def edit(folder, manifest):
+        data = json.loads((folder / MANIFEST).read_text())
+        change(data, manifest.key)
+        (folder / MANIFEST).write_text(json.dumps(data))
+
+    return edit
+
+
+def _put(content):
+    return lambda folder, manifest: (folder / MANIFEST).write_text(content)
+
+
+def _cut_result(size):
+    def cut(folder, manifest):
+        with open(manifest.result_path("a"), "r+b") as handle:
+            handle.truncate(size if size >= 0 else os.path.getsize(manifest.result_path("a")) // 2)
+
+    return cut
+
+
+BROKEN_MANIFESTS = {
+    "no tiles, as a list": _edit_manifest(lambda data, key: data["runs"][key].update(tiles=[])),
+    "a run that is a number": _edit_manifest(lambda data, key: data["runs"].update({key: 5})),
+    "empty figures": _edit_manifest(lambda data, key: data["runs"][key]["tiles"]["a"].update(figures={})),
+    "figures unlike the result's": _edit_manifest(
+        lambda data, key: data["runs"][key]["tiles"]["a"]["figures"].update(points=13)
+    ),
+    "a tile entry that is a string": _edit_manifest(lambda data, key: data["runs"][key]["tiles"].update(a="done")),
+    "the file a JSON list": _put("[1, 2]"),
+    "the file not JSON": _put("{runs"),
+    "the result truncated": _cut_result(-1),
+    "the result emptied": _cut_result(0),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BROKEN_MANIFESTS))
+def test_a_broken_manifest_or_result_means_the_tile_is_done_again(tmp_path, case):
+    from tin_edge_detection.core.region.manifest import Manifest
+
+    signature, manifest = _done_tile(tmp_path)
+    assert Manifest(str(tmp_path), {"threshold": 30.0}).done("a", signature)
+    BROKEN_MANIFESTS[case](tmp_path, manifest)
+    again = Manifest(str(tmp_path), {"threshold": 30.0})
+    assert not again.done("a", signature)
+    again.record("a", signature, {"tile": "a", "points": 12})  # and it can be written again
+    assert json.loads((tmp_path / MANIFEST).read_text())["runs"][again.key]["tiles"]["a"]["inputs"] == signature
+
+
+def _vpc_feature(**changes):
+    feature = {
+        "type": "Feature",
+        "id": "sq_00",
+        "properties": {"proj:bbox": [500002.5, 5000002.5, 500097.5, 5000097.5]},
+        "assets": {"data": {"href": "./sq_00.las", "roles": ["data"]}},
+    }
+    for key, value in changes.items():
+        where = feature["properties"] if key == "proj:bbox" else feature["assets"]["data"] if key == "href" else feature
+        where[key] = value
+    return feature
+
+
+BROKEN_VPCS = {
+    "a bbox of two numbers": {"features": [_vpc_feature(**{"proj:bbox": [1, 2]})]},
+    "a bbox that is a word": {"features": [_vpc_feature(**{"proj:bbox": "abc"})]},
+    "a bbox of NaN": {"features": [_vpc_feature(**{"proj:bbox": [float("nan")] * 4})]},
+    "a bbox turned inside out": {"features": [_vpc_feature(**{"proj:bbox": [3, 3, 1, 1]})]},
+    "an href that is a number": {"features": [_vpc_feature(href=5)]},
+    "features that are an object": {"features": {"a": _vpc_feature()}},
+    "a feature that is a number": {"features": [7]},
+    "assets that are a list": {"features": [_vpc_feature(assets=[1])]},
+    "no features": {"type": "FeatureCollection"},
+    "a JSON list": [1, 2],
+}
+
+
+@pytest.mark.parametrize("case", sorted(BROKEN_VPCS))
+def test_a_malformed_vpc_is_not_a_virtual_point_cloud(tmp_path, case):
+    square_tiles(str(tmp_path), n=1)
+    vpc = tmp_path / "region.vpc"
+    vpc.write_text(json.dumps(BROKEN_VPCS[case]))
+    with pytest.raises(MeshError, match=r"^region\.vpc is not a virtual point cloud \(a STAC JSON with features\): "):
+        read_layout(str(vpc))
+
+
+# ---------------------------------------------------------------- Dask as the README starts it
+
+
+def _free_port():
+    import socket
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+@pytest.fixture
+def dask_commands(tmp_path):
+    """`dask scheduler` and `dask worker` as the README gives them, on 127.0.0.1, started in / with no
+    PYTHONPATH: neither has the plugin on its path. Their address; both are stopped afterwards."""
+    import subprocess
+    import sys
+
+    pytest.importorskip("distributed")
+    dask = os.path.join(os.path.dirname(sys.executable), "dask")
+    address = f"tcp://127.0.0.1:{_free_port()}"
+    env = {key: value for key, value in os.environ.items() if key != "PYTHONPATH"}
+    log = open(tmp_path / "dask.log", "wb")
+    scheduler = subprocess.Popen(
+        [dask, "scheduler", "--host", "127.0.0.1", "--port", address.rsplit(":", 1)[1], "--no-dashboard"],
+        cwd="/",
+        env=env,
+        stdout=log,
+        stderr=log,
+    )
+    worker = subprocess.Popen(
+        [dask, "worker", address, "--nworkers", "1", "--nthreads", "1", "--no-dashboard", "--host", "127.0.0.1"],
+        cwd="/",
+        env=env,
+        stdout=log,
+        stderr=log,
+    )
+    try:
+        yield address
+    finally:
+        for process in (worker, scheduler):
+            process.terminate()
+            process.wait(timeout=30)
+        log.close()
+
+
+def _wait_for_a_worker(pool):
+    deadline = time.monotonic() + 60
+    while not pool.client.scheduler_info().get("workers") and time.monotonic() < deadline:
+        time.sleep(0.2)
+
+
+def test_tiles_run_on_dask_started_as_the_readme_says(tmp_path, dask_commands):
+    from tin_edge_detection.core.region.cluster import DaskPool
+
+    square_tiles(str(tmp_path), n=2)
+    pool = DaskPool(dask_commands, connect_seconds=30)
+    _wait_for_a_worker(pool)
+    outcomes = run_region(read_layout(str(tmp_path)), TileParams(), str(tmp_path / "out"), pool)
+    assert [o.name for o in outcomes] == ["sq_00", "sq_01", "sq_10", "sq_11"]
+    assert all(not o.error and o.figures["points"] == 400 for o in outcomes)
+
+
+def test_a_dask_worker_without_the_plugin_ends_the_run_in_seconds_saying_what_to_install(
+    tmp_path, dask_commands, monkeypatch
+):
+    from tin_edge_detection.core.region import cluster
+
+    square_tiles(str(tmp_path), n=1)
+    monkeypatch.setattr(cluster, "PLUGIN_DIR", str(tmp_path / "elsewhere" / "tin_edge_detection"))
+    pool = cluster.DaskPool(dask_commands, connect_seconds=30)
+    _wait_for_a_worker(pool)
+    started = time.monotonic()
+    with pytest.raises(TilesFailed, match=r"give every worker machine the plugin folder at .*elsewhere"):
+        run_region(read_layout(str(tmp_path)), TileParams(), str(tmp_path / "out"), pool)
+    assert time.monotonic() - started < 30
+
+
+def test_a_tile_without_ground_points_adds_nothing_and_the_rest_goes_on(tmp_path):
+    """Water: the tile holds points, none of the ground class; it is named, and the others are done."""
+    inner = np.arange(2.5, 100.0, 5.0)
+    gx, gy = np.meshgrid(inner, inner)
+    for number, code in enumerate((2, 9)):
+        xyz = np.column_stack([gx.ravel() + 500000 + 100 * number, gy.ravel() + 5000000, gx.ravel() * 0.1])
+        write_las(str(tmp_path / f"tile_{number}.las"), xyz, np.full(len(xyz), code))
+    seen = []
+    outcomes = run_region(
+        read_layout(str(tmp_path)),
+        TileParams(),
+        str(tmp_path / "out"),
+        LocalPool(find_interpreter(), 2),
+        log=seen.append,
+    )
+    assert [o.name for o in outcomes] == ["tile_0"] and outcomes[0].figures["points"] == 400
+    (water,) = [o for o in seen if o.error]
+    assert water.name == "tile_1" and "has no point of class" in water.error
+
+
+def test_a_tile_whose_header_bounds_are_nan_is_named_as_damaged(tmp_path):
+    (path,) = square_tiles(str(tmp_path), n=1)
+    with open(path, "r+b") as handle:
+        handle.seek(187)  # LAS 1.4: the header's minimum x
+        handle.write(np.float64(np.nan).tobytes())
+    with pytest.raises(MeshError, match=r"^The header of sq_00\.las gives the bounds nan, .*which are not a box"):
+        read_layout(str(tmp_path))

@@ -15,7 +15,7 @@ import time
 import pytest
 
 from synthetic import terrace_quarry_terrain
-from tests.corpus import OUTPUT_CASES, output_case_files
+from tests.corpus import OUTPUT_CASES, SAME_AS_INPUT, output_case_files
 from tests.helpers import enable_plugin, run_in_one_qgis, run_qgis_process
 from tin_edge_detection.core.files import TEMPORARY_PREFIX
 from tin_edge_detection.core.mesh_io import write_ply
@@ -31,8 +31,8 @@ def _gpkg(out):
 
 
 def _fingerprint(files):
-    """The name, size and digest of every file of the case, to show nothing changed."""
-    paths = [files["ply"], files["obj"], files["las"]] + [str(p) for p in files["out"].rglob("*")]
+    """The name, size and digest of every file of the case, inputs and outputs, to show nothing changed."""
+    paths = [str(p) for p in files["out"].parent.rglob("*")]
     return {p: hashlib.sha256(open(p, "rb").read()).hexdigest() for p in paths if os.path.isfile(p)}
 
 
@@ -67,6 +67,43 @@ def test_every_case_is_refused_as_qgis_process_runs_it(provider, tmp_path):
     for (case, case_files), (succeeded, _, log) in zip(cases.items(), outcomes):
         assert not succeeded and re.search(OUTPUT_CASES[case][2], log), f"{case}: {log[-400:]}"
         assert _fingerprint(case_files) == before[case], case
+
+
+def test_every_output_of_every_algorithm_refuses_every_input_it_is_given(provider, files):
+    """Every pair of a file input and an output of every algorithm of the provider, the model and any
+    algorithm added later included: the output named as the input (a path, a layer of a GeoPackage, a
+    project layer's id) is refused before any work."""
+    from qgis.core import QgsProcessingContext, QgsProject, QgsVectorLayer
+
+    from tin_edge_detection.algorithms.run_outputs import _INPUT_TYPES, outputs_refusal
+
+    project_layer = QgsVectorLayer(files["lines"] + "|layername=ref", "reference", "ogr")
+    QgsProject.instance().addMapLayer(project_layer)
+    context = QgsProcessingContext()
+    context.setProject(QgsProject.instance())
+    walked = set()
+    try:
+        for algorithm in provider.algorithms():
+            inputs = [d.name() for d in algorithm.parameterDefinitions() if d.type() in _INPUT_TYPES]
+            for output in algorithm.destinationParameterDefinitions():
+                if output.type() in ("sink", "vectorDestination"):  # a path without a vector format gets .gpkg
+                    det, ref = files["lines"] + "|layername=det", files["lines"] + "|layername=ref"
+                    cases = [(files["lines"], files["lines"]), (det, det), (project_layer.id(), ref)]
+                else:
+                    cases = [(files["ply"], files["ply"]), (files["obj"], files["obj"])]
+                for name in inputs:
+                    for given, written in cases:
+                        message = outputs_refusal(algorithm, {name: given, output.name(): written}, context)
+                        assert message and SAME_AS_INPUT in message, (algorithm.id(), name, output.name(), given)
+                        walked.add(algorithm.id())
+    finally:
+        QgsProject.instance().removeMapLayer(project_layer.id())
+    with_both = {
+        a.id()
+        for a in provider.algorithms()
+        if a.destinationParameterDefinitions() and any(d.type() in _INPUT_TYPES for d in a.parameterDefinitions())
+    }
+    assert walked == with_both and "tinedges:tinedgeworkflow" in walked and "tinedges:evaluateedges" in walked
 
 
 def test_two_layers_of_one_geopackage_are_two_outputs(provider, files):
@@ -318,3 +355,50 @@ def test_a_replaced_file_keeps_its_mode_and_a_link_stays_a_link(provider, files,
     assert tin.read_bytes().startswith(b"ply") and stat.S_IMODE(tin.stat().st_mode) == 0o600
     assert link.is_symlink() and obj_target.read_text().startswith("# written by TIN Edge Detection")
     assert not [p for p in files["out"].rglob(".*")]
+
+
+@pytest.fixture
+def small_disk(tmp_path):
+    """A 2 MB file system of its own (tmpfs), made and removed here; skips without root or mount."""
+    folder = tmp_path / "full"
+    folder.mkdir()
+    made = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=2m", "tmpfs", str(folder)], capture_output=True)
+    if made.returncode != 0:
+        pytest.skip(f"cannot mount a small file system: {made.stderr.decode(errors='replace').strip()}")
+    try:
+        yield folder
+    finally:
+        subprocess.run(["umount", str(folder)], check=True)
+
+
+@pytest.mark.parametrize("output", ["FACES", "EDGES"])
+def test_a_full_disk_fails_with_the_path_and_publishes_nothing(provider, tmp_path, small_disk, output):
+    """45,000 faces or their edges do not fit in 2 MB: the run fails in words and leaves the file system as it was."""
+    import processing
+    from qgis.core import QgsProcessingException
+
+    mesh = str(tmp_path / "terrain.ply")
+    write_ply(mesh, *terrace_quarry_terrain(size=150.0, spacing=1.0), "EPSG:32632")
+    kept = small_disk / "kept.txt"
+    kept.write_text("the user's")
+    target = small_disk / "big.gpkg"
+    params = {"INPUT": mesh, "THRESHOLD": 0.0, "EDGES": str(tmp_path / "edges.gpkg"), output: str(target)}
+    with pytest.raises(QgsProcessingException, match=rf"{re.escape(str(target))}.*No space left on device"):
+        processing.run("tinedges:detectedges", params)
+    assert os.listdir(small_disk) == ["kept.txt"]
+
+
+def test_a_geopackage_name_of_up_to_247_bytes_is_written_and_a_longer_one_refused(provider, files):
+    """SQLite adds '-journal' to a GeoPackage's name, within the 255 bytes a file name may have."""
+    import processing
+    from qgis.core import QgsProcessingException, QgsVectorLayer
+
+    longest = files["out"] / ("é" * 120 + "x.gpkg")  # 247 bytes of UTF-8
+    result = processing.run("tinedges:detectedges", {"INPUT": files["ply"], "THRESHOLD": 10.0, "EDGES": str(longest)})
+    assert QgsVectorLayer(result["EDGES"]).featureCount() == result["SELECTED_EDGES"] > 0
+    assert os.listdir(files["out"]) == [longest.name]
+    with pytest.raises(QgsProcessingException, match=r"is 248 bytes long; a GeoPackage's may have 247 at the most"):
+        processing.run(
+            "tinedges:detectedges", {"INPUT": files["ply"], "EDGES": str(files["out"] / ("é" * 121 + "x.gpkg"))}
+        )
+    assert os.listdir(files["out"]) == [longest.name]

@@ -31,8 +31,10 @@ def run_on_worker(plugin_dir: str, job: dict) -> dict:
         module = importlib.import_module(f"{package}.core.region.job")
     except ImportError as exc:
         raise RuntimeError(
-            f"This Dask worker cannot import the plugin from {plugin_dir} ({exc}): "
-            "it needs the plugin folder at the same path and the plugin's libraries"
+            f"This Dask worker cannot import the plugin from {plugin_dir} ({exc}): give every worker machine "
+            f"the plugin folder at {plugin_dir} (a shared file system) and, in the Python that runs "
+            "'dask worker', the plugin's libraries: pip install distributed numpy scipy laspy lazrs startinpy "
+            "pymeshlab fast-simplification"
         ) from exc
     return module.run_tile(job)
 
@@ -55,14 +57,24 @@ class DaskPool:
         cloudpickle.register_pickle_by_value(sys.modules[__name__])
         try:
             self.client = Client(address, timeout=connect_seconds, set_as_default=False)
+        except ValueError as exc:  # tcp://host:abc: distributed cannot parse it
+            raise MeshError(
+                Message("{} is not a Dask scheduler address such as tcp://192.168.1.10:8786: {}", address, exc)
+            ) from exc
         except (OSError, TimeoutError) as exc:
             raise MeshError(Message("No Dask scheduler answers at {}: {}", address, exc)) from exc
         self.workers = len(self.client.scheduler_info().get("workers", {}))
         self._futures = []
 
     def submit(self, job, progress):
+        # a lambda, which pickle cannot send by name: the task goes by value (cloudpickle), so that neither
+        # the scheduler nor a worker needs the plugin importable to read it (the scheduler reads task graphs)
         future = self.client.submit(
-            run_on_worker, PLUGIN_DIR, job, key=f"tile-{job['name']}-{os.path.basename(job['output'])}", pure=False
+            lambda plugin_dir, tile_job: run_on_worker(plugin_dir, tile_job),
+            PLUGIN_DIR,
+            job,
+            key=f"tile-{job['name']}-{os.path.basename(job['output'])}",
+            pure=False,
         )
         self._futures.append(future)
         return future
@@ -77,6 +89,7 @@ class DaskPool:
             time.sleep(LOOK_SECONDS)
 
     def close(self, cancel=False):
-        if cancel:
-            self.client.cancel(self._futures, force=True)
+        """Cancel every task of the run, however it ends (a worker still running one after a failure would
+        write its tile later), and disconnect."""
+        self.client.cancel(self._futures, force=True)
         self.client.close()

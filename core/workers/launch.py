@@ -5,17 +5,20 @@ its job as one line of JSON on stdin, and reports `PROGRESS <fraction>` and
 `LEVEL <number> <vertices> <faces>` lines on stdout; it is killed, and waited
 for, as soon as the run is canceled. It never outlives its parent: stdin stays
 open while the parent lives, and the child ends itself, removing its job's
-"scratch" folder, when that pipe closes (core/workers/worker.py).
+"scratch" folder, when that pipe closes (core/workers/worker.py). It runs in a
+session of its own, so that a Ctrl+C in the terminal reaches only the parent,
+which cancels: the child is killed, not interrupted halfway with a traceback.
 """
 
 import json
 import os
+import re
 import signal
 import subprocess
 import threading
 from typing import Callable, Dict, List, Mapping, Optional
 
-from ..errors import CancelCheck, Progress, check_canceled
+from ..errors import CancelCheck, Canceled, Progress, check_canceled
 from .packages import active_folders
 
 WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker.py")
@@ -72,10 +75,18 @@ def no_console() -> Dict[str, int]:
     return {"creationflags": getattr(subprocess, "CREATE_NO_WINDOW", 0)} if os.name == "nt" else {}
 
 
+# the last line of a traceback of a file that could not be written or read: errno text and file
+_OS_ERROR = re.compile(r"^\w*(?:Error|Exception): \[Errno \d+\] ([^:]+): '(.+)'$")
+
+
 def describe_failure(interpreter: str, returncode: int, stderr: str) -> str:
-    """A user's message for a worker that exited non-zero, with its error output."""
+    """A user's message for a worker that exited non-zero, with its error output; one sentence for a file
+    it could not write or read (a full disk), without its traceback."""
     if returncode == EXIT_MESH_ERROR:
         return stderr.strip()
+    file_error = _OS_ERROR.match((stderr.strip().splitlines() or [""])[-1])
+    if file_error:
+        return f"The worker process could not write or read {file_error.group(2)}: {file_error.group(1)}"
     if returncode < 0:
         try:
             how = f"killed by signal {signal.Signals(-returncode).name}"
@@ -136,6 +147,7 @@ def _start(interpreter, job):
             text=True,
             encoding="utf-8",
             errors="replace",
+            start_new_session=os.name != "nt",
             **no_console(),
         )
     except OSError as exc:
@@ -159,15 +171,19 @@ def _close(process):
 
 
 def _wait(process, protocol, is_canceled, poll_seconds):
-    """Dispatch the child's lines until it exits; Canceled as soon as is_canceled() is true."""
-    while True:
-        protocol.dispatch()
-        check_canceled(is_canceled)
-        try:
-            process.wait(timeout=poll_seconds)
-            return
-        except subprocess.TimeoutExpired:
-            continue
+    """Dispatch the child's lines until it exits; Canceled as soon as is_canceled() is true, or at a Ctrl+C
+    (Python's KeyboardInterrupt, where QGIS does not turn it into a cancel itself)."""
+    try:
+        while True:
+            protocol.dispatch()
+            check_canceled(is_canceled)
+            try:
+                process.wait(timeout=poll_seconds)
+                return
+            except subprocess.TimeoutExpired:
+                continue
+    except KeyboardInterrupt as exc:
+        raise Canceled() from exc
 
 
 def run_worker(

@@ -9,12 +9,19 @@ length near the data's edge bordered a triangle with a plan angle under 5°
 (1.5 % and 13 % inside); bench/RESULTS.md has every sample.
 
 The rule is the alpha shape's, with alpha taken from the data's own point
-spacing: a triangle is bad when the circle through its corners in plan has a
-radius over PEEL_ALPHA median edge lengths. A long triangle's radius is at
-least half its longest edge; a sliver's (a tiny angle opposite a long edge)
-is large. A mesh made elsewhere may be a decimated level, whose boundary is
-kept dense while its inside grows coarse: its boundary is lined with large
-needles (a short edge on the boundary, the apex far inside), real surface.
+spacing where the triangle lies: a triangle is bad when the circle through its
+corners in plan has a radius over PEEL_ALPHA times its local spacing (the lower
+quartile of the plan edges at each corner, the middle corner's). A long
+triangle's radius is at least half its longest edge; a sliver's (a tiny angle
+opposite a long edge) is large. Local, because one global median ate the
+sparse part of an uneven survey (ground under forest beside an open field):
+20 % of it at a density ratio of 20, 94 % at 40; now none of it further than
+one of its own spacings inside the outline, at ratios up to 100
+(tests/test_core_hull.py). Local also means that a tile's TIN with a halo peels
+its core as the region's TIN does.
+
+A mesh made elsewhere may be a decimated level, whose boundary is kept dense
+while its inside grows coarse: its boundary is lined with large needles (a short edge on the boundary, the apex far inside), real surface.
 There only flat triangles count as bad, those with a plan angle over
 PEEL_FLAT_ANGLE, as a sliver along the hull has (its apex nearly on its long
 side). Measured on the quarry's 520-face level: the radius alone peeled 45 %
@@ -35,7 +42,7 @@ import numpy as np
 from .dihedral import edge_adjacency
 from .geometry import plan_edge_lengths, plan_measures
 
-# circumradius limit in median edge lengths: a regular grid's triangles have 0.7, a jittered one's
+# circumradius limit in local point spacings: a regular grid's triangles have 0.7, a jittered one's
 # rarely 2. Measured at 30°: 2 and 3 left 1.4 % and 1.8 % of the IGN tile's selected length within 5 m
 # of its hull (41 % unpeeled), with the same interior edges; 2 peeled half as many faces again
 # (1,431 against 950 on the IGN tile), reaching further into the data
@@ -49,7 +56,7 @@ PEEL_FLAT_ANGLE = 150.0
 @dataclass(frozen=True)
 class Peel:
     keep: np.ndarray  # (m,) bool: the faces that stay
-    spacing: float  # the median plan edge length (map units)
+    spacing: float  # the median of the faces' local point spacings (map units), for the log
     alpha: float
 
     @property
@@ -58,8 +65,39 @@ class Peel:
 
     @property
     def radius(self):
-        """The circumradius above which a triangle reached from the hull is removed."""
+        """The circumradius above which a triangle of median local spacing reached from the hull is removed."""
         return self.alpha * self.spacing
+
+
+def vertex_spacing(lengths: np.ndarray, faces: np.ndarray, n_vertices: int) -> np.ndarray:
+    """(n,) float32: the lower quartile of the plan lengths of the edges at each vertex (0 on no face).
+
+    The lower quartile, not the median: a vertex on the rim of a gap or a bay has its short edges to
+    its neighbours and long ones across the gap, and only the short ones say how dense the points are;
+    the shortest alone would follow a close pair (overlapping flight strips).
+
+    lengths (m, 3) are the faces' plan edge lengths, column j joining corners j and j + 1: each edge is
+    counted at the corner it leaves, so in a consistently wound mesh an interior edge is counted once at
+    each end. One sort of int64 keys, the vertex id above a positive float32 length's bits (which sort
+    as the lengths do), instead of a sort per vertex.
+    """
+    keys = faces.ravel().astype(np.int64) << np.int64(32)
+    keys |= lengths.ravel().astype(np.float32).view(np.uint32).astype(np.int64)
+    keys.sort()
+    counts = np.bincount(keys >> np.int64(32), minlength=n_vertices)
+    quartile = np.cumsum(counts) - counts + (counts - 1) // 4
+    spacing = (keys[np.minimum(quartile, len(keys) - 1)] & np.int64(0xFFFFFFFF)).astype(np.uint32).view(np.float32)
+    return np.where(counts > 0, spacing, np.float32(0.0))
+
+
+def face_spacing(lengths: np.ndarray, faces: np.ndarray, n_vertices: int) -> np.ndarray:
+    """(m,) the local point spacing of each face: the middle of its three corners' vertex_spacing.
+
+    The middle one, so that neither a sliver fan's apex (all its edges long) nor a single close
+    pair of points decides it; in a sparse part of the survey it is that part's own spacing.
+    """
+    a, b, c = np.take(vertex_spacing(lengths, faces, n_vertices), faces).T
+    return np.maximum(np.minimum(a, b), np.minimum(np.maximum(a, b), c))
 
 
 def _reached_from_hull(faces, bad, n_vertices):
@@ -106,8 +144,9 @@ def largest_plan_angle(lengths: np.ndarray) -> np.ndarray:
 def peel_hull(
     vertices: np.ndarray, faces: np.ndarray, alpha: float = PEEL_ALPHA, flat_angle: Optional[float] = None
 ) -> Peel:
-    """Which faces stay once the hull's bad triangles are peeled: plan circumradius over alpha median
-    edges and, with flat_angle (for a mesh made elsewhere), largest plan angle over it (degrees).
+    """Which faces stay once the hull's bad triangles are peeled: plan circumradius over alpha times the
+    face's local point spacing (face_spacing) and, with flat_angle (for a mesh made elsewhere), largest
+    plan angle over it (degrees).
 
     vertices: (n, 3) float; faces: (m, 3) int. An edge on one face only is on
     the hull; an edge on more than two faces (non-manifold) counts as one too.
@@ -115,12 +154,13 @@ def peel_hull(
     that would lose every face (a few points, all in bad triangles) keeps them all.
     """
     lengths, radius = plan_measures(vertices, faces)
-    spacing = float(np.median(lengths, overwrite_input=True))  # partitioned in place: not needed after
+    local = face_spacing(lengths, faces, len(vertices))
     del lengths
-    bad = np.isfinite(radius) & (radius > alpha * spacing)
+    bad = np.isfinite(radius) & (radius > alpha * local)
     del radius
     if flat_angle is not None:
         suspects = np.flatnonzero(bad)  # few: the angle only where the radius is bad already
         bad[suspects] = largest_plan_angle(plan_edge_lengths(vertices, faces[suspects])) > flat_angle
     keep = ~(bad & _reached_from_hull(faces, bad, len(vertices)))
+    spacing = float(np.median(local)) if len(local) else 0.0
     return Peel(keep=keep if keep.any() else ~keep, spacing=spacing, alpha=alpha)

@@ -49,10 +49,10 @@ class Tin:
                 1,
                 Message(
                     "Peeled {:,} slivers and long triangles from the hull "
-                    "(plan circumradius over {:.3g}, {:g} median edge lengths)",
+                    "(plan circumradius over {:g} local point spacings, {:.3g} at the median spacing)",
                     self.hull_faces_removed,
-                    self.peel_radius,
                     PEEL_ALPHA,
+                    self.peel_radius,
                 ),
             )
         if self.long_faces_removed:

@@ -85,7 +85,7 @@ def vertex_spacing(lengths: np.ndarray, faces: np.ndarray, n_vertices: int) -> n
     keys |= lengths.ravel().astype(np.float32).view(np.uint32).astype(np.int64)
     keys.sort()
     counts = np.bincount(keys >> np.int64(32), minlength=n_vertices)
-    quartile = np.cumsum(counts) - counts + (counts - 1) // 4
+    quartile = np.cumsum(counts) - counts + counts // 4
     spacing = (keys[np.minimum(quartile, len(keys) - 1)] & np.int64(0xFFFFFFFF)).astype(np.uint32).view(np.float32)
     return np.where(counts > 0, spacing, np.float32(0.0))
 

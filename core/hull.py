@@ -21,7 +21,8 @@ one of its own spacings inside the outline, at ratios up to 100
 its core as the region's TIN does.
 
 A mesh made elsewhere may be a decimated level, whose boundary is kept dense
-while its inside grows coarse: its boundary is lined with large needles (a short edge on the boundary, the apex far inside), real surface.
+while its inside grows coarse: its boundary is lined with large needles (a
+short edge on the boundary, the apex far inside), real surface.
 There only flat triangles count as bad, those with a plan angle over
 PEEL_FLAT_ANGLE, as a sliver along the hull has (its apex nearly on its long
 side). Measured on the quarry's 520-face level: the radius alone peeled 45 %
@@ -51,6 +52,7 @@ PEEL_ALPHA = 3.0
 # 772 faces (the radius alone: 449 and 950), leaving 3.6 % and 2.1 % of the length near the hull (3.6 %,
 # 1.8 %); 120° peeled 5 % of the quarry's 520-face level, 170° left 5.1 % near the quarry's hull
 PEEL_FLAT_ANGLE = 150.0
+PEEL_ROUNDS = 8  # a bound on the rounds of peel_hull; the real samples need two or three
 
 
 @dataclass(frozen=True)
@@ -141,18 +143,8 @@ def largest_plan_angle(lengths: np.ndarray) -> np.ndarray:
     return np.degrees(np.arccos(np.clip(np.nan_to_num(cosine, nan=-1.0), -1.0, 1.0)))
 
 
-def peel_hull(
-    vertices: np.ndarray, faces: np.ndarray, alpha: float = PEEL_ALPHA, flat_angle: Optional[float] = None
-) -> Peel:
-    """Which faces stay once the hull's bad triangles are peeled: plan circumradius over alpha times the
-    face's local point spacing (face_spacing) and, with flat_angle (for a mesh made elsewhere), largest
-    plan angle over it (degrees).
-
-    vertices: (n, 3) float; faces: (m, 3) int. An edge on one face only is on
-    the hull; an edge on more than two faces (non-manifold) counts as one too.
-    A vertical face (no plan area: a wall of a 3D mesh) is never peeled; a mesh
-    that would lose every face (a few points, all in bad triangles) keeps them all.
-    """
+def _peel_once(vertices, faces, alpha, flat_angle):
+    """((m,) bool the bad faces reached from the hull, (m,) the faces' local spacing)."""
     lengths, radius = plan_measures(vertices, faces)
     local = face_spacing(lengths, faces, len(vertices))
     del lengths
@@ -161,6 +153,34 @@ def peel_hull(
     if flat_angle is not None:
         suspects = np.flatnonzero(bad)  # few: the angle only where the radius is bad already
         bad[suspects] = largest_plan_angle(plan_edge_lengths(vertices, faces[suspects])) > flat_angle
-    keep = ~(bad & _reached_from_hull(faces, bad, len(vertices)))
+    return bad & _reached_from_hull(faces, bad, len(vertices)), local
+
+
+def peel_hull(
+    vertices: np.ndarray, faces: np.ndarray, alpha: float = PEEL_ALPHA, flat_angle: Optional[float] = None
+) -> Peel:
+    """Which faces stay once the hull's bad triangles are peeled: plan circumradius over alpha times the
+    face's local point spacing (face_spacing) and, with flat_angle (for a mesh made elsewhere), largest
+    plan angle over it (degrees).
+
+    A peel takes the long edges off the hull's corners, so their spacing shrinks and a triangle behind
+    may turn bad: the peel is repeated on what stays until none goes (two or three rounds on the real
+    samples, at most PEEL_ROUNDS), so that peeling a peeled TIN again, as detection does to
+    triangulateground's output, takes nothing.
+
+    vertices: (n, 3) float; faces: (m, 3) int. An edge on one face only is on
+    the hull; an edge on more than two faces (non-manifold) counts as one too.
+    A vertical face (no plan area: a wall of a 3D mesh) is never peeled; a mesh
+    that would lose every face (a few points, all in bad triangles) keeps them all.
+    """
+    kept = np.arange(len(faces))
+    local = np.zeros(0)
+    for _ in range(PEEL_ROUNDS):
+        peeled, local = _peel_once(vertices, faces[kept], alpha, flat_angle)
+        if not peeled.any() or peeled.all():
+            break
+        kept = kept[~peeled]
+    keep = np.zeros(len(faces), dtype=bool)
+    keep[kept] = True
     spacing = float(np.median(local)) if len(local) else 0.0
-    return Peel(keep=keep if keep.any() else ~keep, spacing=spacing, alpha=alpha)
+    return Peel(keep=keep, spacing=spacing, alpha=alpha)

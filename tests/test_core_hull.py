@@ -141,3 +141,11 @@ def test_the_peel_follows_the_local_spacing_of_an_uneven_survey(ratio):
         assert area[east & keep].sum() >= 0.98 * area[east].sum()
     with_peel = rim_completeness(raw.vertices, raw.faces[keep], lines, sparse)
     assert with_peel >= 0.95 * rim_completeness(raw.vertices, raw.faces, lines, sparse)
+
+
+def test_a_peeled_tin_peels_no_further():
+    """The rounds run to a fixed point: detection's peel of triangulateground's output takes nothing."""
+    tin = triangulate(uneven_survey(40)[0])
+    assert tin.hull_faces_removed > 0
+    assert peel_hull(tin.vertices, tin.faces).removed == 0
+    assert peel_hull(tin.vertices, tin.faces, flat_angle=150.0).removed == 0

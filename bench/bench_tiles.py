@@ -141,12 +141,11 @@ def global_levels(folder, levels):
     from tin_edge_detection.core.dihedral import dihedral_angles
     from tin_edge_detection.core.levels import parse_levels
     from tin_edge_detection.core.pointcloud import read_class_points
-    from tin_edge_detection.core.region.job import DEFAULT_MAX_EDGE
     from tin_edge_detection.core.triangulate import triangulate
     from tin_edge_detection.core.workers.interpreter import find_interpreter
 
     points = np.concatenate([read_class_points(p).xyz for p in sorted(glob.glob(os.path.join(folder, "*.laz")))])
-    tin = triangulate(points, max_edge_length=DEFAULT_MAX_EDGE)
+    tin = triangulate(points)  # the defaults, as core.region.job triangulates a tile
     meshes = [(tin.vertices, tin.faces)] + decimate_in_worker(
         find_interpreter(), tin.vertices, tin.faces, parse_levels(levels)
     )

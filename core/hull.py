@@ -102,8 +102,9 @@ def face_spacing(lengths: np.ndarray, faces: np.ndarray, n_vertices: int) -> np.
     return np.maximum(np.minimum(a, b), np.minimum(np.maximum(a, b), c))
 
 
-def _reached_from_hull(faces, bad, n_vertices):
-    """(m,) bool: the bad faces joined to a bad face on the hull through bad faces across manifold edges.
+def _reached_from_hull(faces, bad, n_vertices, cut=None):
+    """(m,) bool: the bad faces joined to a bad face on the hull through bad faces across manifold edges;
+    with cut (n,) int, a hull edge whose two ends share a bit (lie along the same cut) is no start.
 
     Only faces with two corners on bad faces can share an edge with one, so the edges are paired among
     those alone, with the counts (hull, manifold, non-manifold) the whole mesh would give those edges.
@@ -123,7 +124,11 @@ def _reached_from_hull(faces, bad, n_vertices):
     adjacency = edge_adjacency(near_faces, n_vertices)
     paired = np.zeros(3 * len(near), dtype=bool)
     paired[adjacency.first] = paired[adjacency.second] = True
-    on_hull = ~paired.reshape(-1, 3).all(axis=1)
+    unpaired = ~paired.reshape(-1, 3)
+    if cut is not None:
+        on_cut = np.take(cut, near_faces)
+        unpaired &= (on_cut & np.roll(on_cut, -1, axis=1)) == 0  # slot j joins corners j and j + 1
+    on_hull = unpaired.any(axis=1)
     face_a, face_b = adjacency.first // 3, adjacency.second // 3
     both_bad = near_bad[face_a] & near_bad[face_b]
     m = len(near)
@@ -143,7 +148,7 @@ def largest_plan_angle(lengths: np.ndarray) -> np.ndarray:
     return np.degrees(np.arccos(np.clip(np.nan_to_num(cosine, nan=-1.0), -1.0, 1.0)))
 
 
-def _peel_once(vertices, faces, alpha, flat_angle):
+def _peel_once(vertices, faces, alpha, flat_angle, cut):
     """((m,) bool the bad faces reached from the hull, (m,) the faces' local spacing)."""
     lengths, radius = plan_measures(vertices, faces)
     local = face_spacing(lengths, faces, len(vertices))
@@ -153,11 +158,15 @@ def _peel_once(vertices, faces, alpha, flat_angle):
     if flat_angle is not None:
         suspects = np.flatnonzero(bad)  # few: the angle only where the radius is bad already
         bad[suspects] = largest_plan_angle(plan_edge_lengths(vertices, faces[suspects])) > flat_angle
-    return bad & _reached_from_hull(faces, bad, len(vertices)), local
+    return bad & _reached_from_hull(faces, bad, len(vertices), cut), local
 
 
 def peel_hull(
-    vertices: np.ndarray, faces: np.ndarray, alpha: float = PEEL_ALPHA, flat_angle: Optional[float] = None
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    alpha: float = PEEL_ALPHA,
+    flat_angle: Optional[float] = None,
+    cut: Optional[np.ndarray] = None,
 ) -> Peel:
     """Which faces stay once the hull's bad triangles are peeled: plan circumradius over alpha times the
     face's local point spacing (face_spacing) and, with flat_angle (for a mesh made elsewhere), largest
@@ -170,13 +179,16 @@ def peel_hull(
 
     vertices: (n, 3) float; faces: (m, 3) int. An edge on one face only is on
     the hull; an edge on more than two faces (non-manifold) counts as one too.
+    cut (n,) int, if given, holds a bit for each cut a vertex lies along: a hull
+    edge whose ends lie along the same cut starts no peel, since beyond it the
+    region has data (a tile's TIN, core/region/job.py).
     A vertical face (no plan area: a wall of a 3D mesh) is never peeled; a mesh
     that would lose every face (a few points, all in bad triangles) keeps them all.
     """
     kept = np.arange(len(faces))
     local = np.zeros(0)
     for _ in range(PEEL_ROUNDS):
-        peeled, local = _peel_once(vertices, faces[kept], alpha, flat_angle)
+        peeled, local = _peel_once(vertices, faces[kept], alpha, flat_angle, cut)
         if not peeled.any() or peeled.all():
             break
         kept = kept[~peeled]

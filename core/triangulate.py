@@ -17,6 +17,7 @@ from .hull import PEEL_ALPHA, peel_hull
 from .i18n import Message
 from .split_delaunay import SplitFailed, triangulate_split
 from .startin import finite_faces, insert_points, vertex_count, vertex_points
+from .tin_cleaning import DEFAULT_CLEANING
 
 DUPLICATE_RULES = ("lowest", "highest", "first")
 # below this many points the second process's start-up (about 0.15 s) outweighs what the split saves
@@ -166,16 +167,17 @@ def _long_faces(vertices, faces, max_edge_length):
 def triangulate(
     points: np.ndarray,
     duplicates: str = "lowest",
-    max_edge_length: float = 0.0,
+    max_edge_length: float = DEFAULT_CLEANING.max_edge_length,
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
     interpreter: Optional[str] = None,
-    peel_hull_faces: bool = True,
+    peel_hull_faces: bool = DEFAULT_CLEANING.peel_hull,
 ) -> Tin:
     """2.5D Delaunay TIN of (n, 3) points; max_edge_length > 0 drops faces with a longer XY edge.
 
     peel_hull_faces removes the hull's slivers and long triangles by the data's
-    own point spacing (core/hull.py), after the maximum edge length.
+    own point spacing (core/hull.py), after the maximum edge length; both are
+    core.tin_cleaning.CleaningOptions, whose defaults these are.
 
     The output vertices are the input rows themselves, so national-grid
     coordinates keep every digit; startinpy's exact predicates need no shift

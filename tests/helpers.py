@@ -204,22 +204,26 @@ def alive(pid):
 # ---------------------------------------------------------------- tiles (test_core_region, test_alg_tiled_workflow)
 
 IGN = "ignlidarhd_0292_6833_decimated_LA93.laz"
-# the seam test's triangulation: the defaults (50 m halo; hull slivers over 50 m dropped, in the single run too)
+QUARRY = "isprs_samp53_quarry_utm32.laz"
+# the seam test's triangulation: the defaults (50 m halo, the hull peeled, no maximum edge length), as the single run's
 SEAM_PARAMS = TileParams()
 
 
-def split_las(source, folder, parts=2):
-    """Write the file's points as parts x parts LAZ tiles cut at round coordinates; their paths."""
+def split_las(source, folder, parts=2, cuts=None):
+    """Write the file's points as parts x parts LAZ tiles cut at round coordinates; their paths.
+
+    cuts: ((x fractions), (y fractions)) of the bounds to cut at instead, for uneven tiles."""
     import laspy
 
     las = laspy.read(source)
     (x0, y0), (x1, y1) = las.header.mins[:2], las.header.maxs[:2]
-    xs = np.floor(np.linspace(x0, x1, parts + 1)[1:-1])
-    ys = np.floor(np.linspace(y0, y1, parts + 1)[1:-1])
+    fx, fy = cuts or (np.linspace(0, 1, parts + 1)[1:-1],) * 2
+    xs = np.floor(x0 + np.asarray(fx) * (x1 - x0))
+    ys = np.floor(y0 + np.asarray(fy) * (y1 - y0))
     column, row = np.searchsorted(xs, las.x, side="right"), np.searchsorted(ys, las.y, side="right")
     paths = []
-    for i in range(parts):
-        for j in range(parts):
+    for i in range(len(xs) + 1):
+        for j in range(len(ys) + 1):
             tile = laspy.LasData(las.header)
             tile.points = las.points[(column == i) & (row == j)]
             paths.append(os.path.join(folder, f"tile_{i}_{j}.laz"))
@@ -239,7 +243,9 @@ def single_run_edges(path, params):
     from tin_edge_detection.core.triangulate import triangulate
 
     tin = triangulate(
-        read_class_points(path, params.classes).xyz, max_edge_length=params.max_edge_length, peel_hull_faces=False
+        read_class_points(path, params.classes).xyz,
+        max_edge_length=params.max_edge_length,
+        peel_hull_faces=params.peel_hull,
     )  # as core.region.job triangulates a tile
     table = dihedral_angles(tin.vertices, tin.faces)
     mask = table.select(params.threshold, params.convexity)

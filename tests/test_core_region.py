@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from tests.conftest import shared_sample
-from tests.helpers import IGN, SEAM_PARAMS, edge_keys, single_run_edges, split_las
+from tests.helpers import IGN, QUARRY, SEAM_PARAMS, edge_keys, single_run_edges, split_las
 from tests.synthetic import write_las
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.pointcloud import read_class_points
@@ -158,8 +158,24 @@ def test_ign_sample_in_2x2_tiles_gives_exactly_the_single_runs_edges(ign_tiles, 
     crossing = [
         k for k in keys if (k[0][0] - cut_x) * (k[1][0] - cut_x) < 0 or (k[0][1] - cut_y) * (k[1][1] - cut_y) < 0
     ]
-    assert len(crossing) == 20  # edges across the cuts, each kept once (the single run has these 20 too)
+    assert len(crossing) == 15  # edges across the cuts, each kept once (the single run has these 15 too)
     assert all(o.figures["unverified_faces"] <= 2 for o in outcomes)
+
+
+@pytest.mark.parametrize("cuts", [((0.23, 0.61), (0.37, 0.72)), ((0.41, 0.8), (0.18, 0.55))])
+def test_the_quarry_in_uneven_3x3_tiles_gives_exactly_the_single_default_runs_edges(tmp_path, cuts):
+    """Peeled as the single run is, from the region's outline only (not from the cuts): 4,919 edges above 35°
+    either way (without the peel in the tiles, 295 more along the outline; peeling from the cuts too took a
+    gap the cut runs through)."""
+    source = shared_sample(QUARRY)
+    params = TileParams(threshold=35.0)
+    paths = split_las(source, str(tmp_path), cuts=cuts)
+    outcomes = run_region(read_layout(paths), params, str(tmp_path / "out"), LocalPool(find_interpreter(), 2))
+    keys, angles = region_edges(outcomes)
+    single = single_run_edges(source, params)
+    assert len(single) == 4919
+    assert len(keys) == len(set(keys)) and set(keys) == set(single)
+    assert np.allclose(angles, [single[k] for k in keys], atol=1e-9)
 
 
 def test_a_rerun_with_the_same_parameters_skips_every_tile(ign_tiles, tmp_path):

@@ -13,12 +13,13 @@ triangle over the core is such a one, the two TINs are the same over the core
 and so are the edges whose midpoint is in it, with the same angles. The tile
 counts the triangles over its core for which this is not shown
 (`unverified_faces`, a conservative count: it holds the slivers of the
-region's outer hull, whose huge circles reach past the halo). The count looks
-at the tile's own triangles only: along the region's outline the region's TIN
-holds long hull slivers that a tile's TIN, with another hull, lacks, so there
-exactness needs the maximum edge length that drops them (DEFAULT_MAX_EDGE). On
-IGN's 1 km² sample cut 2x2, the defaults give the region's edges exactly, with
-0 to 1 unverified faces per tile.
+region's outer hull, whose huge circles reach past the halo). The tile's TIN is
+cleaned as every route cleans (core/tin_cleaning.py: the maximum edge length, off by
+default, and the hull peel), and the peel judges each triangle by the spacing of its own
+corners (core/hull.py), so a tile peels its part of the region's outline as the region's
+TIN does, and its halo's outline lies where no edge is kept. With the defaults, a 3x3
+uneven cut of the quarry sample gives the single default run's edges
+(tests/test_core_region.py).
 """
 
 import json
@@ -30,12 +31,12 @@ from typing import Dict, Optional, Sequence, Tuple
 import numpy as np
 
 from ..errors import CancelCheck, MeshError, Progress, check_canceled
+from ..tin_cleaning import DEFAULT_CLEANING
 from .layout import in_core
 
 # metres: exact detection on IGN's sample cut 2x2, and with levels the edge density near the cuts within 8 % of
 # a global decimation's (bench/RESULTS.md)
 DEFAULT_HALO = 50.0
-DEFAULT_MAX_EDGE = 50.0  # metres in plan: drops the region's hull slivers and triangles across wide gaps
 RESULT_ARRAYS = ("start", "end", "angle_deg", "convexity", "face_a", "face_b", "level", "persistence")
 NO_PERSISTENCE = -1  # coarser levels' edges have no persistence of their own
 TASK = "region.job"  # this module, as the worker (core/workers/worker.py) finds it
@@ -47,7 +48,8 @@ class TileParams:
 
     classes: tuple = (2,)
     halo: float = DEFAULT_HALO
-    max_edge_length: float = DEFAULT_MAX_EDGE
+    max_edge_length: float = DEFAULT_CLEANING.max_edge_length
+    peel_hull: bool = DEFAULT_CLEANING.peel_hull
     threshold: float = 30.0
     convexity: str = "all"
     levels: str = ""  # decimation steps after the tile's TIN (core.levels.parse_levels); "" = none
@@ -203,6 +205,36 @@ def _write_meshes(job, meshes):
     return names
 
 
+def cut_vertices(vertices: np.ndarray, read_box: Sequence[float], region: Sequence[float], halo: float):
+    """(n,) uint8: a bit for each side of the read box that cuts through the region that the vertex lies
+    within half the halo of.
+
+    A tile's hull along a cut is no data edge: the peel starts from no hull edge whose ends lie along the
+    same cut, or a gap the cut runs through would be peeled into the core, where the region's TIN spans
+    it. A hull edge from one cut to another runs along the region's outline, and starts one.
+    """
+    near = np.zeros(len(vertices), dtype=np.uint8)
+    for axis in (0, 1):
+        if read_box[axis] > region[axis]:
+            near |= np.where(vertices[:, axis] < read_box[axis] + 0.5 * halo, 1 << axis, 0).astype(np.uint8)
+        if read_box[axis + 2] < region[axis + 2]:
+            near |= np.where(vertices[:, axis] > read_box[axis + 2] - 0.5 * halo, 4 << axis, 0).astype(np.uint8)
+    return near
+
+
+def _peeled(vertices, faces, job, params):
+    """(vertices, faces) of the tile's TIN peeled as core/tin_cleaning.py peels a triangulation, from the
+    region's outline only."""
+    from ..hull import peel_hull
+    from ..triangulate import drop_unused_vertices
+
+    if not params.peel_hull:
+        return vertices, faces
+    cut = cut_vertices(vertices, job["read_box"], job["region"], params.halo)
+    faces = faces[peel_hull(vertices, faces, cut=cut).keep]
+    return drop_unused_vertices(vertices, faces)[:2]
+
+
 def run_tile(job: dict, progress: Optional[Progress] = None, is_canceled: Optional[CancelCheck] = None) -> dict:
     """Process one tile job (see core.region.run.tile_job) into its result file; returns the tile's figures."""
     from ..files import atomic_output
@@ -213,12 +245,11 @@ def run_tile(job: dict, progress: Optional[Progress] = None, is_canceled: Option
     params = TileParams.from_job(job["params"])
     points, (own, halo) = read_halo_points(job["sources"], params.classes, job["read_box"], is_canceled)
     report(0.2)
-    # no hull peel: its radius comes from each TIN's median edge, which differs from tile to tile, and the
-    # tiles must give exactly the edges of one run on the whole (a region-wide radius would allow it)
     tin = triangulate(points, max_edge_length=params.max_edge_length, is_canceled=is_canceled, peel_hull_faces=False)
     del points
+    vertices, faces = _peeled(tin.vertices, tin.faces, job, params)
     report(0.4)
-    meshes = _levels(tin.vertices, tin.faces, params, is_canceled)
+    meshes = _levels(vertices, faces, params, is_canceled)
     report(0.7)
     measured = []
     for vertices, faces in meshes:
@@ -231,12 +262,12 @@ def run_tile(job: dict, progress: Optional[Progress] = None, is_canceled: Option
         "tile": job["name"],
         "points": own,
         "halo_points": halo,
-        "vertices": len(tin.vertices),
+        "vertices": len(vertices),
         "faces": [m["faces"] for m in measured],
         "interior_edges": [m["interior"] for m in measured],
         "edges": [len(c["angle_deg"]) for c in clipped],
         "tolerances": tolerances,
-        "unverified_faces": unverified_faces(tin.vertices, tin.faces, job["core"], job["read_box"], job["region"]),
+        "unverified_faces": unverified_faces(vertices, faces, job["core"], job["read_box"], job["region"]),
         "meshes": _write_meshes(job, meshes) if params.write_meshes and job.get("meshes") else [],
     }
     arrays = {name: np.concatenate([c[name] for c in clipped]) for name in RESULT_ARRAYS}

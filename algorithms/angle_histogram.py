@@ -27,9 +27,10 @@ from ..core.histogram import (
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.report import IMAGE_FORMATS, write_html, write_image
 from .base import TinEdgesAlgorithm, run_core, tr_noop
+from .cleaning import add_cleaning_inputs, cleaning_options, read_tin
 from .i18n import error_text, format_number, language, localise, tr_format
-from .inputs import check_mesh_input, mesh_entries, mesh_input_from
-from .parameters import MeshListInput, number_parameter
+from .inputs import MESH_CRS, check_mesh_input, mesh_entries, mesh_input_from
+from .parameters import MeshListInput, add_mesh_crs_input, number_parameter
 from .suggestions import SUGGESTION_CHOICES, add_method_input, chosen_method, method_help, method_label
 
 BIN_FIELDS = (
@@ -108,8 +109,8 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             "second axis), the threshold as a black dashed line and every suggested threshold; a last plot overlays "
             "the CDFs of all levels. Tables give the bins and, per level, the faces, interior edges, edges above "
             "the threshold, mean, median, 90th/95th/99th percentiles and the suggestions.<br><br>"
-            "The meshes are read, cleaned and measured exactly as <i>Detect edges</i> does, so the counts and the "
-            "percentage above a threshold equal its output for the same mesh. Bins are closed on the right, "
+            "The meshes are read, cleaned, peeled and measured exactly as <i>Detect edges</i> does, so the counts "
+            "and the percentage above a threshold equal its output for the same mesh. Bins are closed on the right, "
             "[0, w], (w, 2w], …, so the CDF at a bin end is the share of edges at or below that angle.<br><br>"
             "{}<br><br>"
             "Threshold suggestions, side by side because on real terrain they disagree:<ul>{}</ul>"
@@ -164,6 +165,15 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             number_parameter(self.TOP_PERCENT, self.tr("p of the top p % rule"), 5.0, 0.001, 99.999),
             self.tr("The share of the steepest edges that the top-p rule keeps, in percent (default 5)."),
             advanced=True,
+        )
+        add_cleaning_inputs(self)
+        add_mesh_crs_input(
+            self,
+            MESH_CRS,
+            self.tr(
+                "The CRS of the meshes' coordinates. Empty: each mesh layer's CRS, else the CRS stored in a PLY "
+                "written by this plugin, else the project CRS."
+            ),
         )
         self._add_outputs()
 
@@ -248,8 +258,9 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
 
     def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
         # Layers are looked up on the thread that owns them; each run has its own instance.
+        override = self.parameterAsCrs(parameters, MESH_CRS, context)
         self._meshes = [
-            mesh_input_from(_mesh_layer_or_path(value, context), context)
+            mesh_input_from(_mesh_layer_or_path(value, context), context, override)
             for value in mesh_entries(parameters.get(self.INPUT))
         ]
         return True
@@ -270,7 +281,8 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
                     os.path.basename(image_path),
                 )
             )
-        meshes = [check_mesh_input(self, mesh) for mesh in self._meshes]
+        meshes = [check_mesh_input(self, mesh, feedback) for mesh in self._meshes]
+        self._cleaning = cleaning_options(self, parameters, context)
         steps = QgsProcessingMultiStepFeedback(2 * len(meshes) + 1, feedback)
         levels = []
         for number, mesh in enumerate(meshes, start=1):
@@ -334,9 +346,11 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
     def _analyse(self, number, mesh, steps, settings):
         """The angle analysis of one level; settings: (bin width, threshold or None, k, p, method)."""
         steps.setCurrentStep(2 * number - 2)
-        vertices, faces, _ = self.read_mesh(steps, mesh.path)
+        tin = read_tin(steps, mesh.path, self._cleaning)
+        faces = tin.faces
         steps.setCurrentStep(2 * number - 1)
-        table = run_core(steps, dihedral_angles, vertices, faces)
+        table = run_core(steps, dihedral_angles, tin.vertices, faces)
+        del tin
         bin_width, threshold, mad_k, top_percent, method = settings
         try:
             return analyse_angles(

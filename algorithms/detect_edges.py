@@ -16,21 +16,20 @@ from qgis.PyQt.QtCore import QMetaType
 from ..core.dihedral import CONCAVE, CONVEX, CONVEXITIES, convexity_names, dihedral_angles
 from ..core.generalise import GENERALISE_TOLERANCE, generalise
 from ..core.geometry import index_dtype, plan_edge_lengths
-from ..core.hull import PEEL_FLAT_ANGLE, peel_hull
 from ..core.hysteresis import select_hysteresis
 from ..core.mesh_io import write_obj
 from ..core.polylines import merge_segments
 from ..core.strip import STRIP_HALF_WIDTH, select_across_strip
 from ..core.wkb import linestring_wkb, segments_wkb, triangles_wkb
 from .base import TinEdgesAlgorithm, run_core
+from .cleaning import add_cleaning_inputs, cleaning_options, read_tin
 from .i18n import tr_format
-from .inputs import check_mesh_input
+from .inputs import MESH_CRS, check_mesh_input, require_crs
 from .parameters import (
     add_edge_type_input,
     add_low_threshold_input,
     add_mesh_crs_input,
     add_mesh_input,
-    add_peel_hull_input,
     number_parameter,
 )
 from .sinks import make_fields, output_crs, transform_xyz, write_features
@@ -111,7 +110,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             "shared by more than two faces (non-manifold) are counted in the log.<br><br>"
             "Convex edges are crests and rims, concave edges valleys and toes of slopes. "
             "Results are written in the project CRS, or in the mesh's where the project's is geographic (in "
-            "degrees) or not set."
+            "degrees) or not set; a mesh without a CRS needs one given, or a projected project CRS."
         )
 
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
@@ -159,7 +158,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
                 GENERALISE_TOLERANCE,
             ),
         )
-        add_peel_hull_input(self, self.PEEL_HULL)
+        add_cleaning_inputs(self)
         add_mesh_crs_input(
             self,
             self.MESH_CRS,
@@ -221,20 +220,12 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             raise QgsProcessingException(self.tr("The threshold angle must lie between 0 and 180 degrees."))
         convexity = CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
         low = self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context)
-        mesh = check_mesh_input(self, self._mesh)
+        mesh = check_mesh_input(self, self._mesh, feedback)
         steps = QgsProcessingMultiStepFeedback(5, feedback)
-        vertices, faces, _ = self.read_mesh(steps, mesh.path)
-        if self.parameterAsBoolean(parameters, self.PEEL_HULL, context):
-            peel = peel_hull(vertices, faces, flat_angle=PEEL_FLAT_ANGLE)  # flat only: it may be decimated
-            if peel.removed:  # no copy of the faces where none is peeled
-                faces = faces[peel.keep]
-            feedback.pushInfo(
-                tr_format(
-                    "Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:.3g})",
-                    peel.removed,
-                    peel.radius,
-                )
-            )
+        tin = read_tin(steps, mesh.path, cleaning_options(self, parameters, context))
+        vertices, faces = tin.vertices, tin.faces
+        del tin
+        require_crs(self, mesh.crs, MESH_CRS)
         steps.setCurrentStep(1)
         table = run_core(steps, dihedral_angles, vertices, faces)
         del vertices, faces  # the table holds the vertices and its own oriented faces

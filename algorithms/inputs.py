@@ -3,7 +3,7 @@ and the refusals QGIS's own checks let through (NaN numbers, unknown CRSs, lying
 
 import math
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from qgis.core import (
     QgsCoordinateReferenceSystem,
@@ -18,7 +18,7 @@ from ..core.levels import parse_levels
 from ..core.mesh_header import check_mesh_header
 from ..core.mesh_io import MESH_EXTENSIONS, read_ply_crs
 from ..core.pointcloud import LAS_EXTENSIONS
-from .i18n import error_text, tr_format
+from .i18n import error_text, tr, tr_format
 from .sinks import projected_project_crs
 
 
@@ -158,8 +158,10 @@ def mesh_input_from(layer_or_path, context, crs_override=None):
     return MeshInput(path, crs, projected_project_crs(context))
 
 
-def check_mesh_input(algorithm, mesh):
-    """Validate the file in processAlgorithm (where exceptions reach the user intact)."""
+def check_mesh_input(algorithm, mesh, feedback=None):
+    """Validate the file in processAlgorithm (where exceptions reach the user intact). Its CRS is the given
+    one, else the one stored in a PLY, else the projected project CRS (said in feedback's log), else none:
+    require_crs stops such a run once the file has been read."""
     path = mesh.path
     if not path:
         raise QgsProcessingException(algorithm.tr("No input mesh was given."))
@@ -171,15 +173,46 @@ def check_mesh_input(algorithm, mesh):
         raise QgsProcessingException(
             tr_format("Unsupported mesh format: {}. Use PLY, OBJ, STL or OFF.", os.path.basename(path))
         )
-    if mesh.crs.isValid():
-        refuse_geographic(algorithm, mesh.crs)
-        return mesh
-    try:
-        crs = crs_from_text(read_ply_crs(path))
-    except OSError as exc:
-        raise QgsProcessingException(tr_format("Cannot read {}: {}", path, exc)) from exc
+    crs = mesh.crs
+    if not crs.isValid():
+        try:
+            crs = crs_from_text(read_ply_crs(path))
+        except OSError as exc:
+            raise QgsProcessingException(tr_format("Cannot read {}: {}", path, exc)) from exc
+    return replace(mesh, crs=data_or_project_crs(algorithm, crs, mesh.fallback_crs, feedback))
+
+
+MESH_CRS, CRS = "MESH_CRS", "CRS"  # the CRS parameters: of a mesh input (base.prepareAlgorithm reads it), of points
+
+
+def data_or_project_crs(algorithm, crs, project_crs, feedback):
+    """The CRS the run works in: the data's (given or stored), else the project's where it is projected, said
+    in the log; else none (require_crs). Never degrees."""
     refuse_geographic(algorithm, crs)
-    return MeshInput(path, crs if crs.isValid() else mesh.fallback_crs, mesh.fallback_crs)
+    if crs.isValid() or not project_crs.isValid():
+        return crs
+    if feedback is not None:
+        feedback.pushInfo(tr_format("The data has no CRS: the project's, {}, is used.", project_crs.authid()))
+    return project_crs
+
+
+def require_crs(algorithm, crs, parameter):
+    """Stop a run whose data has no CRS (and whose project has no projected one), in one sentence that says
+    how to give it: its outputs would hold metres in no CRS, which a GeoPackage labels as degrees."""
+    if not crs.isValid():
+        raise QgsProcessingException(no_crs_refusal(algorithm, parameter))
+    return crs
+
+
+def no_crs_refusal(algorithm, parameter):
+    definition = algorithm.parameterDefinition(parameter)
+    if definition is None:
+        return tr("The data has no CRS and the project's is not projected: set a projected CRS for the project.")
+    return tr_format(
+        "The data has no CRS and the project's is not projected: give the data's CRS in '{}' (for example "
+        "EPSG:2154), or set a projected CRS for the project.",
+        definition.description(),
+    )
 
 
 def refuse_geographic(algorithm, crs):

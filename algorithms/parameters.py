@@ -22,6 +22,7 @@ from ..core.hull import PEEL_ALPHA, PEEL_FLAT_ANGLE
 from ..core.i18n import tr_noop
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.pointcloud import LAS_EXTENSIONS
+from ..core.tin_cleaning import DEFAULT_CLEANING
 from .i18n import tr, tr_format
 from .inputs import is_file_path, is_las_path, mesh_entries
 
@@ -156,17 +157,45 @@ def add_mesh_crs_input(algorithm, name, help_text):
     algorithm.add(QgsProcessingParameterCrs(name, tr("Mesh CRS (override)"), optional=True), help_text, advanced=True)
 
 
-def add_peel_hull_input(algorithm, name):
-    """On by default: the rule of core/hull.py, which the triangulation and the detection share."""
+def add_points_crs_input(algorithm, name):
+    """The CRS of points that carry none (or a wrong one); inputs.data_or_project_crs says what happens without."""
     algorithm.add(
-        QgsProcessingParameterBoolean(name, tr("Peel slivers off the data's edge"), True),
+        QgsProcessingParameterCrs(name, tr("CRS of the points (override)"), optional=True),
+        tr(
+            "The CRS of the point coordinates. Empty: the CRS the data carries, else the project CRS where it is "
+            "projected; without either the run stops, since metres must not be labelled as degrees."
+        ),
+        advanced=True,
+    )
+
+
+def add_max_edge_input(algorithm, name):
+    """The maximum plan edge length of a triangulation (core.tin_cleaning.CleaningOptions)."""
+    algorithm.add(
+        number_parameter(
+            name, tr("Maximum triangle edge length (0 = off)"), DEFAULT_CLEANING.max_edge_length, 0.0, 1e9
+        ),
+        tr(
+            "Remove triangles with an edge longer than this, measured in plan view (X, Y) so that steep walls "
+            "stay: the long triangles across data gaps, as CloudCompare's maximum edge length or LAStools' "
+            "concavity do. In map units; 0 keeps every triangle (the peel below handles the data's edge)."
+        ),
+    )
+
+
+def add_peel_hull_input(algorithm, name):
+    """On by default: the rule of core/hull.py, which every route shares (core/tin_cleaning.py)."""
+    algorithm.add(
+        QgsProcessingParameterBoolean(name, tr("Peel slivers off the data's edge"), DEFAULT_CLEANING.peel_hull),
         tr_format(
             "A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and "
             "long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is "
-            "removed when the circle through its corners (in plan) has a radius over {:g} times the median edge "
-            "length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's "
-            "own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a "
-            "mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°).",
+            "removed when the circle through its corners (in plan) has a radius over {:g} times the local point "
+            "spacing (of the points at its corners, so that sparse ground beside dense ground stays), and so on "
+            "inwards while the triangles behind it are as bad (an alpha shape from the data's own spacing). A "
+            "data gap that touches the data's edge is removed; a gap inside the data stays spanned. The log says "
+            "how many were removed. In a mesh made elsewhere, which may be decimated, only flat ones go (an "
+            "angle over {:g}°).",
             PEEL_ALPHA,
             PEEL_FLAT_ANGLE,
         ),

@@ -35,21 +35,22 @@ def projected_project_crs(context):
 
 
 def output_crs(context, mesh_crs, feedback):
-    """Results go in the project CRS; where it is geographic or unset, in the mesh's, never in degrees."""
+    """Results go in the project CRS; where it is geographic or unset, in the mesh's, never in degrees and
+    never in none (a GeoPackage labels that as its undefined geographic SRS): the inputs' checks
+    (inputs.data_or_project_crs) have stopped such a run already."""
     project = context.project().crs() if context.project() else QgsCoordinateReferenceSystem()
     target = projected_project_crs(context)
     if target.isValid():
         return target
-    if mesh_crs.isValid():
-        feedback.pushInfo(
-            tr_format(
-                "The results are in the mesh's CRS, {}: the project's is {}.",
-                mesh_crs.authid() or mesh_crs.description(),
-                tr_format("geographic ({}), in degrees", project.authid()) if project.isValid() else tr("not set"),
-            )
+    if not mesh_crs.isValid() or mesh_crs.isGeographic():
+        raise QgsProcessingException(tr("Neither the data nor the project has a projected CRS: give the data's."))
+    feedback.pushInfo(
+        tr_format(
+            "The results are in the mesh's CRS, {}: the project's is {}.",
+            mesh_crs.authid() or mesh_crs.description(),
+            tr_format("geographic ({}), in degrees", project.authid()) if project.isValid() else tr("not set"),
         )
-    else:
-        feedback.pushWarning(tr("Neither the mesh nor the project has a projected CRS; the outputs have none."))
+    )
     return mesh_crs
 
 

@@ -21,17 +21,18 @@ from ..core.dihedral import CONVEXITIES, convexity_names
 from ..core.errors import MeshError
 from ..core.hierarchy import level_colour
 from ..core.levels import parse_levels
-from ..core.region.job import DEFAULT_HALO, DEFAULT_MAX_EDGE, NO_PERSISTENCE, TileParams, read_result
+from ..core.region.job import DEFAULT_HALO, NO_PERSISTENCE, TileParams, read_result
 from ..core.region.layout import read_layout, region_crs
 from ..core.region.run import LocalPool, local_workers, run_region
 from ..core.wkb import segments_wkb
 from ..core.workers.interpreter import find_interpreter
 from .base import TinEdgesAlgorithm, tr_noop
+from .cleaning import add_cleaning_inputs, cleaning_options
 from .i18n import number_list, tr_format
-from .inputs import crs_from_text, mesh_entries, refuse_geographic
-from .parameters import TileListInput, add_edge_type_input
+from .inputs import CRS, crs_from_text, data_or_project_crs, mesh_entries, require_crs
+from .parameters import TileListInput, add_edge_type_input, add_points_crs_input
 from .settings import configured_interpreter
-from .sinks import make_fields, output_crs, transform_xyz, write_features
+from .sinks import make_fields, output_crs, projected_project_crs, transform_xyz, write_features
 from .styles import LevelStyle
 
 EDGE_FIELDS = (
@@ -132,13 +133,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
                 "counts the triangles over a core whose circumcircle reaches past the halo."
             ),
         )
-        self.add(
-            self._number(self.MAX_EDGE, self.tr("Maximum edge length (m)"), DEFAULT_MAX_EDGE),
-            self.tr(
-                "Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep "
-                "all): long slivers along the region's outline and across gaps are not terrain."
-            ),
-        )
+        add_cleaning_inputs(self, triangulates=True)
         self.add(
             QgsProcessingParameterString(self.LEVELS, self.tr("Decimation levels after the TIN"), "", optional=True),
             self.tr(
@@ -160,6 +155,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             ),
             advanced=True,
         )
+        add_points_crs_input(self, CRS)
         self._add_execution_options()
         self._add_outputs()
 
@@ -251,10 +247,12 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         return classes
 
     def _params(self, parameters, context):
+        cleaning = cleaning_options(self, parameters, context)
         return TileParams(
             classes=self._classes(parameters, context),
             halo=self.parameterAsDouble(parameters, self.HALO, context),
-            max_edge_length=self.parameterAsDouble(parameters, self.MAX_EDGE, context),
+            max_edge_length=cleaning.max_edge_length,
+            peel_hull=cleaning.peel_hull,
             threshold=self.parameterAsDouble(parameters, self.THRESHOLD, context),
             convexity=CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)],
             levels=self.parameterAsString(parameters, self.LEVELS, context).strip(),
@@ -266,9 +264,11 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
         params = self._params(parameters, context)
         tiles = read_layout(self._tile_inputs)
-        crs = region_crs(tiles)
-        source_crs = crs_from_text(crs)
-        refuse_geographic(self, source_crs)
+        override = self.parameterAsCrs(parameters, CRS, context)
+        source_crs = override if override.isValid() else crs_from_text(region_crs(tiles))
+        source_crs = data_or_project_crs(self, source_crs, projected_project_crs(context), feedback)
+        source_crs = require_crs(self, source_crs, CRS)
+        crs = source_crs.toWkt(Qgis.CrsWktVariant.Preferred)
         feedback.pushInfo(tr_format("{} tiles, {:,} points in their headers", len(tiles), sum(t.points for t in tiles)))
         outcomes = self._run(parameters, context, feedback, tiles, params, folder, crs)
         target_crs = output_crs(context, source_crs, feedback)

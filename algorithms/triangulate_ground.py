@@ -37,9 +37,10 @@ from ..core.pointcloud import (
 )
 from ..core.triangulate import DUPLICATE_RULES, SPLIT_MIN_POINTS, grid_points, triangulate
 from .base import TinEdgesAlgorithm, helper_interpreter, run_core
+from .cleaning import add_cleaning_inputs, cleaning_options
 from .i18n import localise, tr_format
-from .inputs import crs_from_text, is_file_path, is_las_path, refuse_geographic
-from .parameters import PointCloudInput, add_peel_hull_input, number_parameter
+from .inputs import CRS, crs_from_text, data_or_project_crs, is_file_path, is_las_path, require_crs
+from .parameters import PointCloudInput, add_points_crs_input
 from .sinks import projected_project_crs
 from .styles import MeshLayerStyle
 
@@ -114,7 +115,8 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             "edge length also removes long triangles across data gaps. Coordinates stay in double "
             "precision.<br><br>"
             "The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the "
-            "PLY header), ready for the decimation and edge detection algorithms. The triangulation uses "
+            "PLY header; for data without one, the CRS given, else the projected project CRS, else the run "
+            "stops), ready for the decimation and edge detection algorithms. The triangulation uses "
             "startinpy. From 250,000 points on it runs on two cores: a second Python process (the one the "
             "decimation uses) triangulates the western part while QGIS triangulates the rest, and the halves "
             "are merged along the seam and checked; should that fail, one process does it all and the log "
@@ -195,15 +197,8 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
                 "the first in input order. The log reports how many were merged."
             ),
         )
-        self.add(
-            number_parameter(self.MAX_EDGE, self.tr("Maximum triangle edge length (0 = off)"), 0.0, 0.0),
-            self.tr(
-                "Remove triangles with an edge longer than this, measured in plan view (X, Y) so that steep walls "
-                "stay: the long, thin triangles along the outer boundary and across data gaps, as CloudCompare's "
-                "maximum edge length or LAStools' concavity do. In map units; 0 keeps every triangle."
-            ),
-        )
-        add_peel_hull_input(self, self.PEEL_HULL)
+        add_cleaning_inputs(self, triangulates=True)
+        add_points_crs_input(self, CRS)
 
     def _add_outputs(self):
         """The outputs: layers, files and the numbers a model can pass on."""
@@ -268,32 +263,33 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
     def process(self, parameters, context, feedback, outputs):
         output = self.parameterAsFileOutput(parameters, self.OUTPUT, context)
         duplicates = DUPLICATE_RULES[self.parameterAsEnum(parameters, self.DUPLICATES, context)]
-        max_edge = self.parameterAsDouble(parameters, self.MAX_EDGE, context)
-        peel = self.parameterAsBoolean(parameters, self.PEEL_HULL, context)
+        cleaning = cleaning_options(self, parameters, context)
+        override = self.parameterAsCrs(parameters, CRS, context)
+        if override.isValid():
+            self._crs = override
         steps = QgsProcessingMultiStepFeedback(3, feedback)
 
         xyz, points_read, crs = self._read(parameters, context, steps)
-        refuse_geographic(self, crs)
         feedback.pushInfo(tr_format("{:,} points read, {:,} kept", points_read, len(xyz)))
-        if not crs.isValid():
-            crs = projected_project_crs(context)
-            if crs.isValid():
-                feedback.pushWarning(tr_format("The input has no CRS; the project CRS {} is used.", crs.authid()))
-            else:
-                feedback.pushWarning(
-                    self.tr("Neither the input nor the project has a projected CRS; the TIN has none.")
-                )
+        crs = require_crs(self, data_or_project_crs(self, crs, projected_project_crs(context), feedback), CRS)
 
         steps.setCurrentStep(1)
         # many points are triangulated on two cores, half of them in a second process
         interpreter = helper_interpreter(self, feedback) if len(xyz) >= SPLIT_MIN_POINTS else None
-        tin = run_core(steps, triangulate, xyz, duplicates, max_edge, interpreter=interpreter, peel_hull_faces=peel)
+        tin = run_core(
+            steps,
+            triangulate,
+            xyz,
+            duplicates,
+            cleaning.max_edge_length,
+            interpreter=interpreter,
+            peel_hull_faces=cleaning.peel_hull,
+        )
         for line in tin.lines():
             feedback.pushInfo(localise(line))
 
         steps.setCurrentStep(2)
-        crs_wkt = crs.toWkt(Qgis.CrsWktVariant.Preferred) if crs.isValid() else None
-        write_ply(outputs.file(output), tin.vertices, tin.faces, crs_wkt)
+        write_ply(outputs.file(output), tin.vertices, tin.faces, crs.toWkt(Qgis.CrsWktVariant.Preferred))
         MeshLayerStyle.load(context, output, self.tr("Ground TIN"), crs, output_name=self.OUTPUT)
         steps.setProgress(100)
         return {
@@ -342,7 +338,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             raise QgsProcessingException(
                 self.tr("The point layer has no Z values: choose the field that holds the heights.")
             )
-        crs = source.sourceCrs()
+        crs = self._crs if self._crs.isValid() else source.sourceCrs()
         extent = self._extent(parameters, context, crs)
         request = QgsFeatureRequest()
         if z_field:

@@ -49,11 +49,13 @@ def run(params, feedback=None):
 
 
 def detect(path, threshold):
-    """detectedges on the mesh as the histogram measures it: the hull peel off."""
+    """detectedges on the mesh on defaults: the same cleaning pipeline as the histogram's (the peel on); a mesh
+    without a CRS in UTM."""
     import processing
 
     return processing.run(
-        "tinedges:detectedges", {"INPUT": path, "THRESHOLD": threshold, "PEEL_HULL": False, "EDGES": "TEMPORARY_OUTPUT"}
+        "tinedges:detectedges",
+        {"INPUT": path, "THRESHOLD": threshold, "MESH_CRS": "EPSG:32632", "EDGES": "TEMPORARY_OUTPUT"},
     )
 
 

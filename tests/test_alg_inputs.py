@@ -1,9 +1,10 @@
 """The input parameters as a desktop user meets them: required, preselected, pickable files, sane CRS."""
 
+import numpy as np
 import pytest
 
 from tests.corpus import small_terrain
-from tin_edge_detection.core.mesh_io import write_obj, write_ply
+from tin_edge_detection.core.mesh_io import read_ply_crs, write_obj, write_ply
 
 REQUIRED_MESH_INPUTS = [
     ("tinedges:detectedges", "INPUT"),
@@ -89,7 +90,9 @@ def test_an_obj_file_runs_through_the_required_input(provider, tmp_path):
 
     path = str(tmp_path / "terrain.obj")
     write_obj(path, *small_terrain())
-    result = processing.run("tinedges:detectedges", {"INPUT": path, "EDGES": str(tmp_path / "edges.gpkg")})
+    result = processing.run(
+        "tinedges:detectedges", {"INPUT": path, "MESH_CRS": "EPSG:32632", "EDGES": str(tmp_path / "edges.gpkg")}
+    )
     assert result["INTERIOR_EDGES"] == 341
 
 
@@ -135,14 +138,87 @@ def test_a_projected_project_crs_still_receives_the_results(provider, tmp_path):
     assert QgsVectorLayer(result["EDGES"]).crs().authid() == "EPSG:25832"
 
 
-def test_a_mesh_without_crs_is_not_labelled_with_a_geographic_project_crs(provider, tmp_path):
+NO_CRS = "The data has no CRS and the project's is not projected: give the data's CRS in '{}'"
+
+
+@pytest.mark.parametrize("project_crs", ["EPSG:4326", None])
+def test_a_mesh_without_crs_stops_in_one_sentence_where_the_project_has_no_projected_crs(
+    provider, tmp_path, project_crs
+):
+    """Not a GeoPackage in srs_id 0, its undefined geographic SRS: metres would be measured as degrees."""
     import processing
-    from qgis.core import QgsVectorLayer
+    from qgis.core import QgsProcessingException
 
     path = str(tmp_path / "terrain.obj")
     write_obj(path, *small_terrain())
-    result = processing.run(
-        "tinedges:detectedges", {"INPUT": path, "EDGES": str(tmp_path / "e.gpkg")}, context=project_context("EPSG:4326")
+    edges = tmp_path / "e.gpkg"
+    with pytest.raises(QgsProcessingException, match=NO_CRS.format("Mesh CRS \\(override\\)")):
+        processing.run(
+            "tinedges:detectedges", {"INPUT": path, "EDGES": str(edges)}, context=project_context(project_crs)
+        )
+    assert not edges.exists()
+
+
+def test_a_mesh_without_crs_takes_the_given_crs_else_the_projected_project_crs_and_says_so(provider, tmp_path):
+    import processing
+    from qgis.core import QgsProcessingFeedback, QgsVectorLayer
+
+    path = str(tmp_path / "terrain.obj")
+    write_obj(path, *small_terrain())
+    messages = []
+
+    class Recorder(QgsProcessingFeedback):
+        def pushInfo(self, text):  # noqa: N802 (QGIS API name)
+            messages.append(text)
+
+    given = processing.run(
+        "tinedges:detectedges",
+        {"INPUT": path, "MESH_CRS": "EPSG:32632", "EDGES": str(tmp_path / "given.gpkg")},
+        context=project_context("EPSG:4326"),
     )
-    crs = QgsVectorLayer(result["EDGES"]).crs()  # a GeoPackage reads "no CRS" back as undefined, not EPSG:4326
-    assert crs.authid() == "" and "Undefined" in crs.description()
+    assert QgsVectorLayer(given["EDGES"]).crs().authid() == "EPSG:32632"
+    project = processing.run(
+        "tinedges:detectedges",
+        {"INPUT": path, "EDGES": str(tmp_path / "project.gpkg")},
+        context=project_context("EPSG:2154"),
+        feedback=Recorder(),
+    )
+    assert QgsVectorLayer(project["EDGES"]).crs().authid() == "EPSG:2154"
+    assert "The data has no CRS: the project's, EPSG:2154, is used." in messages
+
+
+def test_a_las_without_crs_is_triangulated_in_the_given_crs_or_stops(provider, tmp_path):
+    """triangulateground has a CRS parameter for points that carry none."""
+    import processing
+    from qgis.core import QgsCoordinateReferenceSystem, QgsProcessingException
+
+    from tests.synthetic import terrace_quarry_terrain, write_las
+
+    las = str(tmp_path / "no_crs.las")
+    xyz = terrace_quarry_terrain(size=60.0)[0]
+    write_las(las, xyz, np.full(len(xyz), 2))
+    tin = tmp_path / "tin.ply"
+    with pytest.raises(QgsProcessingException, match=NO_CRS.format("CRS of the points \\(override\\)")):
+        processing.run("tinedges:triangulateground", {"INPUT": las, "OUTPUT": str(tin)}, context=project_context(None))
+    assert not tin.exists()
+    processing.run(
+        "tinedges:triangulateground",
+        {"INPUT": las, "CRS": "EPSG:32632", "OUTPUT": str(tin)},
+        context=project_context("EPSG:4326"),
+    )
+    stored = QgsCoordinateReferenceSystem.fromWkt(read_ply_crs(str(tin)))
+    assert stored.authid() == "EPSG:32632"
+
+
+@pytest.mark.parametrize(
+    "algorithm, name",
+    [
+        ("tinedges:triangulateground", "CRS"),
+        ("tinedges:detectedges", "MESH_CRS"),
+        ("tinedges:anglehistogram", "MESH_CRS"),
+        ("tinedges:decimatemesh", "MESH_CRS"),
+        ("tinedges:tiledworkflow", "CRS"),
+    ],
+)
+def test_every_algorithm_that_takes_points_or_a_mesh_has_a_crs_parameter(provider, algorithm, name):
+    assert definition(algorithm, name).type() == "crs"

@@ -5,9 +5,11 @@ road cut, a stream cut) is sampled as in SURVEYS (ground points per m², height 
 gaps, at national-grid coordinates), triangulated, decimated with the paper's levels
 and measured at every level: the edges each threshold method selects, against the
 scene's breaklines within a buffer of one point spacing (core.evaluate.match_lines:
-completeness, correctness, quality after Heipke et al. 1997). Methods: the paper's
-35°, each suggestion of the level's own angle histogram, and each of those as the
-high threshold of hysteresis (core.hysteresis, low = half of it). Measured: each
+completeness, correctness, quality after Heipke et al. 1997, and their F1, the
+harmonic mean of completeness and correctness, by which the defaults are chosen).
+Methods: fixed thresholds of 20° to 40° (the paper's 35° among them), each
+suggestion of the level's own angle histogram, and each of those as the high
+threshold of hysteresis (core.hysteresis, low = half of it). Measured: each
 level's selected edges, and the level-1 edges that persist to each level (core.hierarchy,
 the rule of tinedges:edgehierarchy). Printed: the means over scenes and surveys per
 method and level; per scene at level 1; and where each suggestion lands on the real
@@ -25,13 +27,14 @@ SURVEYS = ((2.0, 0.10), (8.0, 0.05), (20.0, 0.03))  # (points per m², noise σ 
 GAPS = 6
 LEVELS = "1000000, 0.2, 0.2, 0.2, 0.2"
 PAPER_THRESHOLD = 35.0
+FIXED_THRESHOLDS = (20.0, 25.0, 30.0, 35.0, 40.0)
 QUARRY = "isprs_samp53_quarry_utm32.laz"
 
 
 def methods():
     from tin_edge_detection.core.histogram import SUGGESTION_METHODS
 
-    names = ["35°"] + list(SUGGESTION_METHODS)
+    names = [f"{t:g}°" for t in FIXED_THRESHOLDS] + list(SUGGESTION_METHODS)
     return names + [f"{name} + hysteresis" for name in names]
 
 
@@ -39,7 +42,7 @@ def thresholds(analysis):
     """method -> (high, low or None) on one level."""
     from tin_edge_detection.core.hysteresis import low_threshold
 
-    single = {"35°": PAPER_THRESHOLD, **analysis.suggestions}
+    single = {**{f"{t:g}°": t for t in FIXED_THRESHOLDS}, **analysis.suggestions}
     both = {f"{name} + hysteresis": (high, low_threshold(high)) for name, high in single.items()}
     return {**{name: (high, None) for name, high in single.items()}, **both}
 
@@ -110,6 +113,20 @@ def print_means(results, names, part, title, first_level):
         row(name, *cells)
 
 
+def f1(match):
+    """The harmonic mean of completeness and correctness; 0 where nothing matched."""
+    c, r = match.completeness, match.correctness
+    return 2 * c * r / (c + r) if c + r > 0 else 0.0
+
+
+def print_f1(results, names, part, title, first_level):
+    levels = len(next(iter(results.values()))[part])
+    print(f"\n  mean F1 over scenes and surveys, {title}")
+    row("method", *[f"level {k}" for k in range(first_level, first_level + levels)])
+    for name in names:
+        row(name, *[f"{np.nanmean([f1(runs[part][k][name]) for runs in results.values()]):.3f}" for k in range(levels)])
+
+
 def print_level_one(results, names):
     print("\n  quality at level 1, per scene and survey")
     keys = list(results)
@@ -164,5 +181,7 @@ def main():
             )
     print_means(results, names, "level", "of each level's edges", 1)
     print_means(results, names, "persisting", "of the level-1 edges that persist to the level", 2)
+    print_f1(results, names, "level", "of each level's edges", 1)
+    print_f1(results, names, "persisting", "of the level-1 edges that persist to the level", 2)
     print_level_one(results, names)
     quarry_suggestions()

@@ -7,7 +7,10 @@ DEM made by TIN-linear interpolation of the same points (scipy's LinearNDInterpo
 tool's line length within one point spacing (the median TIN edge) of the other's lines; the slope
 change across the lines (planes fitted to the ground points either side, core of bench/lines.py)
 where both tools agree, where only one has a line, and at random places. A picture of both on a
-hillshade goes to docs/peer_<sample>.png (`BENCH_FIGURES=1`).
+hillshade goes to docs/peer_<sample>.png (`BENCH_FIGURES=1`). Then, with WhiteboxTools' lines at
+its length-matched threshold as the reference, the F1 (of completeness and correctness within one
+point spacing, core.evaluate) of every threshold method of bench_breaklines on the TIN, by which
+the defaults are chosen beside the synthetic truth.
 """
 
 import os
@@ -31,7 +34,7 @@ WHITEBOX_THRESHOLDS = (2.0, 4.0)
 
 
 def plugin_lines(path):
-    """((s, 2, 2) plan segments of the edges above THRESHOLD, spacing, seconds from the LAZ)."""
+    """(ground points, TIN, (s, 2, 2) plan segments of the edges above THRESHOLD, spacing, seconds from the LAZ)."""
     from tin_edge_detection.core.dihedral import dihedral_angles
     from tin_edge_detection.core.hull import PEEL_ALPHA
     from tin_edge_detection.core.pointcloud import read_class_points
@@ -45,7 +48,7 @@ def plugin_lines(path):
     pick = table.select(THRESHOLD)
     merge_segments(table.edge_vertices[pick], len(table.vertices))
     seconds = time.perf_counter() - start
-    return ground, tin.vertices[table.edge_vertices[pick]][:, :, :2], tin.peel_radius / PEEL_ALPHA, seconds
+    return ground, tin, tin.vertices[table.edge_vertices[pick]][:, :, :2], tin.peel_radius / PEEL_ALPHA, seconds
 
 
 def tin_linear_dem(ground):
@@ -193,12 +196,13 @@ def main():
         if not os.path.isfile(path):
             print(f"  {name}: not available, skipped")
             continue
-        ground, ours, spacing, plugin_seconds = plugin_lines(path)
+        ground, tin, ours, spacing, plugin_seconds = plugin_lines(path)
         tree = cKDTree(ground[:, :2])
         for threshold in WHITEBOX_THRESHOLDS:
             with tempfile.TemporaryDirectory() as folder:
                 theirs, dem_seconds, tool_seconds = whitebox_in_child(ground, EPSG[name], folder, threshold)
             compare(name, ground, tree, ours, theirs, spacing, (plugin_seconds, dem_seconds, tool_seconds), threshold)
+        f1_against(name, tin, theirs, spacing, threshold)
         if os.environ.get("BENCH_FIGURES"):  # with the last (length-matched) Whitebox threshold
             print(f"  figure: {figure(name, ours, theirs, tin_linear_dem(ground), threshold)}")
 
@@ -221,3 +225,18 @@ def compare(name, ground, tree, ours, theirs, spacing, seconds, threshold):
         f"    spacing {spacing:.2f} m; plugin {plan_lengths(ours).sum():,.0f} m of lines, "
         f"WhiteboxTools {plan_lengths(theirs).sum():,.0f} m"
     )
+
+
+def f1_against(name, tin, theirs, spacing, threshold):
+    """Each threshold method's F1 on the TIN with WhiteboxTools' lines (at `threshold`) as the reference."""
+    from tin_edge_detection.core.evaluate import match_lines
+    from tin_edge_detection.core.segments import Segments
+
+    from .bench_breaklines import f1, level_selections, methods
+
+    reference = Segments(theirs[:, 0], theirs[:, 1], np.zeros(len(theirs), dtype=np.int8))
+    selections, _ = level_selections(tin.vertices, tin.faces)
+    print(f"  {name}: F1 against WhiteboxTools at {threshold:g} (completeness / correctness / F1), the TIN")
+    for method in methods():
+        match = match_lines(selections[method], reference, spacing)
+        row(f"    {method}", f"{match.completeness:.2f}", f"{match.correctness:.2f}", f"{f1(match):.3f}")

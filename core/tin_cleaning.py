@@ -28,13 +28,6 @@ class CleaningOptions:
     peel_hull: bool = True  # the hull's slivers and long triangles (core/hull.py)
     max_edge_length: float = 0.0  # plan length over which a triangulated face is dropped; 0 = off
 
-    def as_job(self) -> dict:
-        return {"peel_hull": self.peel_hull, "max_edge_length": self.max_edge_length}
-
-    @classmethod
-    def from_job(cls, values: dict) -> "CleaningOptions":
-        return cls(**values)
-
 
 DEFAULT_CLEANING = CleaningOptions()
 
@@ -49,14 +42,18 @@ class CleanTin:
 
     def lines(self) -> List[Message]:
         """The cleaning and the peel as log lines."""
-        peel = Message(
-            "Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:g} local point "
-            "spacings, {:.3g} at the median spacing)",
-            self.peeled,
-            PEEL_ALPHA,
-            self.peel_radius,
-        )
-        return self.report.lines() + ([peel] if self.peel_radius else [])
+        return self.report.lines() + ([peel_line(self.peeled, self.peel_radius)] if self.peel_radius else [])
+
+
+def peel_line(peeled: int, radius: float) -> Message:
+    """The log line of a peel, on every route."""
+    return Message(
+        "Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:g} local point "
+        "spacings, {:.3g} at the median spacing)",
+        peeled,
+        PEEL_ALPHA,
+        radius,
+    )
 
 
 def peel_mesh(vertices: np.ndarray, faces: np.ndarray, options: CleaningOptions) -> Tuple[np.ndarray, int, float]:

@@ -13,11 +13,11 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
-from .hull import PEEL_ALPHA, peel_hull
+from .hull import peel_hull
 from .i18n import Message
 from .split_delaunay import SplitFailed, triangulate_split
 from .startin import finite_faces, insert_points, vertex_count, vertex_points
-from .tin_cleaning import DEFAULT_CLEANING
+from .tin_cleaning import DEFAULT_CLEANING, peel_line
 
 DUPLICATE_RULES = ("lowest", "highest", "first")
 # below this many points the second process's start-up (about 0.15 s) outweighs what the split saves
@@ -46,16 +46,7 @@ class Tin:
             Message("TIN: {:,} vertices, {:,} faces", len(self.vertices), len(self.faces)),
         ] + ([self.note] if self.note else [])
         if self.peel_radius:
-            text.insert(
-                1,
-                Message(
-                    "Peeled {:,} slivers and long triangles from the hull "
-                    "(plan circumradius over {:g} local point spacings, {:.3g} at the median spacing)",
-                    self.hull_faces_removed,
-                    PEEL_ALPHA,
-                    self.peel_radius,
-                ),
-            )
+            text.insert(1, peel_line(self.hull_faces_removed, self.peel_radius))
         if self.long_faces_removed:
             text.insert(1, Message("Removed {:,} faces with an edge over the maximum length", self.long_faces_removed))
         if self.orphaned_vertices:

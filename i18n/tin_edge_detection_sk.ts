@@ -20,8 +20,8 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>Histograms of the dihedral angles of one or more TINs — for example the levels of a decimation — to choose the threshold of &lt;i&gt;Detect edges&lt;/i&gt;, as the paper's Fig. 7–9 and Tab. 5 do. For each level the HTML report shows the relative frequency of the angles (bars), their cumulative distribution (line, second axis), the threshold as a black dashed line and every suggested threshold; a last plot overlays the CDFs of all levels. Tables give the bins and, per level, the faces, interior edges, edges above the threshold, mean, median, 90th/95th/99th percentiles and the suggestions.&lt;br&gt;&lt;br&gt;The meshes are read, cleaned and measured exactly as &lt;i&gt;Detect edges&lt;/i&gt; does, so the counts and the percentage above a threshold equal its output for the same mesh. Bins are closed on the right, [0, w], (w, 2w], …, so the CDF at a bin end is the share of edges at or below that angle.&lt;br&gt;&lt;br&gt;{}&lt;br&gt;&lt;br&gt;Threshold suggestions, side by side because on real terrain they disagree:&lt;ul&gt;{}&lt;/ul&gt;The default suggestion is Rosin's: the angle histogram of a terrain is unimodal — a peak of near-coplanar edges near 0° and a long tail of breaks — which is the case the method is made for; it reads the break from the data, needs no parameter and changes little between fine bin widths. Otsu assumes two classes, the MAD rule Gaussian noise and a k, the top-p rule fixes the share in advance. Edges above Rosin's threshold are unlikely to be noise; raise the threshold to keep only the most prominent breaklines (the paper chose 30° and 35°, which kept 4–6 % of the edges). The output &lt;i&gt;Suggested threshold&lt;/i&gt; (first level, chosen method) can feed &lt;i&gt;Detect edges&lt;/i&gt; in a model.</source>
-      <translation>Histogramy uhlov medzi normálami jednej alebo viacerých sietí TIN — napríklad úrovní decimácie — na výber prahovej hodnoty pre algoritmus &lt;i&gt;Detekcia hrán&lt;/i&gt;, ako v obr. 7–9 a Tab. 5 v článku. Pre každú úroveň zobrazuje správa HTML relatívnu početnosť uhlov (stĺpce), ich kumulatívnu distribučnú funkciu (čiara, druhá os), prahovú hodnotu ako čiernu prerušovanú čiaru a všetky navrhnuté prahové hodnoty; posledný graf prekrýva CDF všetkých úrovní. Tabuľky uvádzajú intervaly a pre každú úroveň trojuholníky, vnútorné hrany, hrany nad prahovou hodnotou, priemer, medián, 90./95./99. percentil a návrhy.&lt;br&gt;&lt;br&gt;Siete sa načítajú, vyčistia a zmerajú presne tak ako v algoritme &lt;i&gt;Detekcia hrán&lt;/i&gt;, takže počty a percento nad prahovou hodnotou sa zhodujú s jeho výstupom pre tú istú sieť. Intervaly sú sprava uzavreté, [0, w], (w, 2w], …, takže CDF na konci intervalu je podiel hrán s uhlom menším alebo rovným tomuto uhlu.&lt;br&gt;&lt;br&gt;{}&lt;br&gt;&lt;br&gt;Návrhy prahovej hodnoty sú uvedené vedľa seba, pretože na skutočnom teréne sa líšia:&lt;ul&gt;{}&lt;/ul&gt;Predvolený je Rosinov návrh: histogram uhlov terénu je unimodálny — maximum takmer koplanárnych hrán blízko 0° a dlhý chvost lomov terénu —, čo je presne prípad, pre ktorý je metóda určená; lom odčíta z dát, nepotrebuje parameter a pri jemných šírkach intervalov sa mení len málo. Otsu predpokladá dve triedy, pravidlo MAD gaussovský šum a k, pravidlo horných p % určuje podiel vopred. Hrany nad Rosinovou prahovou hodnotou sú sotva šum; ak chcete ponechať len najvýraznejšie lomové čiary, prahovú hodnotu zvýšte (článok zvolil 30° a 35°, čím sa ponechalo 4–6 % hrán). Výstup &lt;i&gt;Navrhnutá prahová hodnota&lt;/i&gt; (prvá úroveň, zvolená metóda) môže v modeli slúžiť ako vstup algoritmu &lt;i&gt;Detekcia hrán&lt;/i&gt;.</translation>
+      <source>Histograms of the dihedral angles of one or more TINs — for example the levels of a decimation — to choose the threshold of &lt;i&gt;Detect edges&lt;/i&gt;, as the paper's Fig. 7–9 and Tab. 5 do. For each level the HTML report shows the relative frequency of the angles (bars), their cumulative distribution (line, second axis), the threshold as a black dashed line and every suggested threshold; a last plot overlays the CDFs of all levels. Tables give the bins and, per level, the faces, interior edges, edges above the threshold, mean, median, 90th/95th/99th percentiles and the suggestions.&lt;br&gt;&lt;br&gt;The meshes are read, cleaned, peeled and measured exactly as &lt;i&gt;Detect edges&lt;/i&gt; does, so the counts and the percentage above a threshold equal its output for the same mesh. Bins are closed on the right, [0, w], (w, 2w], …, so the CDF at a bin end is the share of edges at or below that angle.&lt;br&gt;&lt;br&gt;{}&lt;br&gt;&lt;br&gt;Threshold suggestions, side by side because on real terrain they disagree:&lt;ul&gt;{}&lt;/ul&gt;The default suggestion is Rosin's: the angle histogram of a terrain is unimodal — a peak of near-coplanar edges near 0° and a long tail of breaks — which is the case the method is made for; it reads the break from the data, needs no parameter and changes little between fine bin widths. Otsu assumes two classes, the MAD rule Gaussian noise and a k, the top-p rule fixes the share in advance. Edges above Rosin's threshold are unlikely to be noise; raise the threshold to keep only the most prominent breaklines (the paper chose 30° and 35°, which kept 4–6 % of the edges). The output &lt;i&gt;Suggested threshold&lt;/i&gt; (first level, chosen method) can feed &lt;i&gt;Detect edges&lt;/i&gt; in a model.</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -82,6 +82,11 @@
       <location filename="../algorithms/angle_histogram.py" />
       <source>The share of the steepest edges that the top-p rule keeps, in percent (default 5).</source>
       <translation>Podiel najstrmších hrán, ktorý pravidlo horných p % ponechá, v percentách (predvolene 5).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/angle_histogram.py" />
+      <source>The CRS of the meshes' coordinates. Empty: each mesh layer's CRS, else the CRS stored in a PLY written by this plugin, else the project CRS.</source>
+      <translation>SRS súradníc sietí. Prázdne: SRS každej vrstvy siete, inak SRS uložený v súbore PLY zapísanom týmto zásuvným modulom, inak SRS projektu.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -256,6 +261,7 @@
     </message>
     <message>
       <location filename="../algorithms/base.py" />
+      <location filename="../algorithms/cleaning.py" />
       <location filename="../algorithms/triangulate_ground.py" />
       <source>Reading {}</source>
       <translation>Načítava sa {}</translation>
@@ -524,8 +530,8 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
-      <source>Finds terrain edges (breaklines such as terrace rims, quarry walls, road cuts and embankments) in a TIN. For every interior edge shared by two triangles it measures the angle between their normals (0° = coplanar) and keeps the edges above the threshold, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show as false 180° edges. The slivers and long triangles a Delaunay TIN spans along the data's edge are peeled off first, as the triangulation does. Boundary edges are never candidates; edges shared by more than two faces (non-manifold) are counted in the log.&lt;br&gt;&lt;br&gt;Convex edges are crests and rims, concave edges valleys and toes of slopes. Results are written in the project CRS, or in the mesh's where the project's is geographic (in degrees) or not set.</source>
-      <translation>Nájde terénne hrany (lomové čiary, napr. okraje terás, steny lomov, zárezy ciest a násypy) v TIN. Pre každú vnútornú hranu zdieľanú dvoma trojuholníkmi zmeria uhol medzi ich normálami (0° = koplanárne) a ponechá hrany nad prahovou hodnotou, ako v článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“.&lt;br&gt;&lt;br&gt;Sieť sa najprv vyčistí (duplicitné vrcholy sa zlúčia, duplicitné trojuholníky a trojuholníky s nulovou plochou sa vypustia) a každý trojuholník 2.5D terénu sa otočí lícom nahor, aby sa nesprávne orientované trojuholníky neprejavili ako falošné hrany s uhlom 180°. Úzke a dlhé trojuholníky, ktoré Delaunayova triangulácia vytvorí pozdĺž okraja údajov, sa najprv odstránia, ako to robí triangulácia. Hraničné hrany nikdy nie sú kandidátmi; hrany zdieľané viac ako dvoma trojuholníkmi (nevarietné hrany) sa uvedú v protokole.&lt;br&gt;&lt;br&gt;Konvexné hrany sú hrebene a okraje, konkávne hrany údolia a päty svahov. Výsledky sa zapíšu v SRS projektu, alebo v SRS siete, ak je SRS projektu geografický (v stupňoch) alebo nenastavený.</translation>
+      <source>Finds terrain edges (breaklines such as terrace rims, quarry walls, road cuts and embankments) in a TIN. For every interior edge shared by two triangles it measures the angle between their normals (0° = coplanar) and keeps the edges above the threshold, as in 'Edge detection using triangular network decimation'.&lt;br&gt;&lt;br&gt;The mesh is cleaned first (duplicate vertices merged, duplicate and zero-area faces dropped), and every face of a 2.5D terrain is turned to face up, so that wrongly wound faces do not show as false 180° edges. The slivers and long triangles a Delaunay TIN spans along the data's edge are peeled off first, as the triangulation does. Boundary edges are never candidates; edges shared by more than two faces (non-manifold) are counted in the log.&lt;br&gt;&lt;br&gt;Convex edges are crests and rims, concave edges valleys and toes of slopes. Results are written in the project CRS, or in the mesh's where the project's is geographic (in degrees) or not set; a mesh without a CRS needs one given, or a projected project CRS.</source>
+      <translation>Nájde terénne hrany (lomové čiary, napr. okraje terás, steny lomov, zárezy ciest a násypy) v TIN. Pre každú vnútornú hranu zdieľanú dvoma trojuholníkmi zmeria uhol medzi ich normálami (0° = koplanárne) a ponechá hrany nad prahovou hodnotou, ako v článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“.&lt;br&gt;&lt;br&gt;Sieť sa najprv vyčistí (duplicitné vrcholy sa zlúčia, duplicitné trojuholníky a trojuholníky s nulovou plochou sa vypustia) a každý trojuholník 2.5D terénu sa otočí lícom nahor, aby sa nesprávne orientované trojuholníky neprejavili ako falošné hrany s uhlom 180°. Úzke a dlhé trojuholníky, ktoré Delaunayova triangulácia vytvorí pozdĺž okraja údajov, sa najprv odstránia, ako to robí triangulácia. Hraničné hrany nikdy nie sú kandidátmi; hrany zdieľané viac ako dvoma trojuholníkmi (nevarietné hrany) sa uvedú v protokole.&lt;br&gt;&lt;br&gt;Konvexné hrany sú hrebene a okraje, konkávne hrany údolia a päty svahov. Výsledky sa zapíšu v SRS projektu, alebo v SRS siete, ak je SRS projektu geografický (v stupňoch) alebo nenastavený; sieť bez SRS potrebuje zadaný SRS alebo projektovaný SRS projektu.</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -647,11 +653,6 @@
       <location filename="../algorithms/detect_edges.py" />
       <source>The threshold angle must lie between 0 and 180 degrees.</source>
       <translation>Prahová hodnota uhla musí byť medzi 0 a 180 stupňami.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/detect_edges.py" />
-      <source>Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:.3g})</source>
-      <translation>Odstránených {:,} úzkych a dlhých trojuholníkov z okraja údajov (polomer opísanej kružnice v pôdoryse nad {:.3g})</translation>
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
@@ -991,6 +992,21 @@
     </message>
     <message>
       <location filename="../algorithms/inputs.py" />
+      <source>The data has no CRS: the project's, {}, is used.</source>
+      <translation>Údaje nemajú SRS: použije sa SRS projektu, {}.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>The data has no CRS and the project's is not projected: set a projected CRS for the project.</source>
+      <translation>Údaje nemajú SRS a SRS projektu nie je projektovaný: nastavte projektu projektovaný SRS.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>The data has no CRS and the project's is not projected: give the data's CRS in '{}' (for example EPSG:2154), or set a projected CRS for the project.</source>
+      <translation>Údaje nemajú SRS a SRS projektu nie je projektovaný: zadajte SRS údajov v parametri „{}“ (napríklad EPSG:2154) alebo nastavte projektu projektovaný SRS.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
       <source>The data is in a geographic CRS ({}), in degrees: with heights in metres, the angles between triangles would be meaningless. Reproject it to a projected CRS (for example the national grid or UTM, in metres) first.</source>
       <translation>Údaje sú v geografickom SRS ({}), v stupňoch: pri výškach v metroch by uhly medzi trojuholníkmi nemali zmysel. Najprv ich transformujte do projekčného SRS (napríklad národného súradnicového systému alebo UTM, v metroch).</translation>
     </message>
@@ -1121,13 +1137,33 @@
     </message>
     <message>
       <location filename="../algorithms/parameters.py" />
+      <source>CRS of the points (override)</source>
+      <translation>SRS bodov (vynútiť)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>The CRS of the point coordinates. Empty: the CRS the data carries, else the project CRS where it is projected; without either the run stops, since metres must not be labelled as degrees.</source>
+      <translation>SRS súradníc bodov. Prázdne: SRS uložený v údajoch, inak SRS projektu, ak je projektovaný; bez nich sa beh zastaví, lebo metre sa nesmú označiť ako stupne.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Maximum triangle edge length (0 = off)</source>
+      <translation>Maximálna dĺžka hrany trojuholníka (0 = vypnuté)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Remove triangles with an edge longer than this, measured in plan view (X, Y) so that steep walls stay: the long triangles across data gaps, as CloudCompare's maximum edge length or LAStools' concavity do. In map units; 0 keeps every triangle (the peel below handles the data's edge).</source>
+      <translation>Odstráni trojuholníky s hranou dlhšou ako táto hodnota, meranou v pôdoryse (X, Y), aby strmé steny zostali: dlhé trojuholníky cez medzery v údajoch, ako to robí maximálna dĺžka hrany v CloudCompare alebo concavity v LAStools. V mapových jednotkách; 0 ponechá všetky trojuholníky (okraj údajov rieši odlúpenie nižšie).</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
       <source>Peel slivers off the data's edge</source>
       <translation>Odstrániť úzke trojuholníky na okraji údajov</translation>
     </message>
     <message>
       <location filename="../algorithms/parameters.py" />
-      <source>A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is removed when the circle through its corners (in plan) has a radius over {:g} times the median edge length, and so on inwards while the triangles behind it are as bad (an alpha shape from the data's own point spacing). Gaps inside the data stay spanned; the log says how many were removed. In a mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°).</source>
-      <translation>Delaunayov TIN pokrýva konvexný obal svojich bodov, preto pozdĺž okraja údajov vytvára úzke a dlhé trojuholníky, ktorých strmé, náhodné uhly sa prejavia ako falošné lomové čiary. Zapnuté: trojuholník na okraji sa odstráni, keď kružnica cez jeho vrcholy (v pôdoryse) má polomer väčší ako {:g}-násobok mediánu dĺžky hrany, a tak ďalej dovnútra, kým sú trojuholníky za ním rovnako zlé (alfa tvar z vlastnej hustoty bodov). Medzery vnútri údajov zostanú pokryté; záznam uvedie, koľko sa ich odstránilo. V sieti vytvorenej inde, ktorá môže byť decimovaná, sa odstránia len ploché trojuholníky (uhol nad {:g}°).</translation>
+      <source>A Delaunay TIN covers the convex hull of its points, so along the data's edge it spans slivers and long triangles whose steep, arbitrary angles show as false breaklines. On: a triangle on the edge is removed when the circle through its corners (in plan) has a radius over {:g} times the local point spacing (of the points at its corners, so that sparse ground beside dense ground stays), and so on inwards while the triangles behind it are as bad (an alpha shape from the data's own spacing). A data gap that touches the data's edge is removed; a gap inside the data stays spanned. The log says how many were removed. In a mesh made elsewhere, which may be decimated, only flat ones go (an angle over {:g}°).</source>
+      <translation>Delaunayov TIN pokrýva konvexný obal svojich bodov, preto pozdĺž okraja údajov vytvára úzke a dlhé trojuholníky, ktorých strmé, náhodné uhly sa prejavia ako falošné lomové čiary. Zapnuté: trojuholník na okraji sa odstráni, keď kružnica cez jeho vrcholy (v pôdoryse) má polomer väčší ako {:g}-násobok miestnej vzdialenosti bodov (bodov v jeho vrcholoch, aby riedky terén vedľa hustého zostal), a tak ďalej dovnútra, kým sú trojuholníky za ním rovnako zlé (alfa tvar z vlastnej hustoty údajov). Medzera v údajoch, ktorá sa dotýka okraja údajov, sa odstráni; medzera vnútri údajov zostane pokrytá. Záznam uvedie, koľko sa ich odstránilo. V sieti vytvorenej inde, ktorá môže byť decimovaná, sa odstránia len ploché trojuholníky (uhol nad {:g}°).</translation>
     </message>
     <message>
       <location filename="../algorithms/run_outputs.py" />
@@ -1171,6 +1207,11 @@
     </message>
     <message>
       <location filename="../algorithms/sinks.py" />
+      <source>Neither the data nor the project has a projected CRS: give the data's.</source>
+      <translation>Údaje ani projekt nemajú projektovaný SRS: zadajte SRS údajov.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/sinks.py" />
       <source>The results are in the mesh's CRS, {}: the project's is {}.</source>
       <translation>Výsledky sú v SRS siete, {}: SRS projektu je {}.</translation>
     </message>
@@ -1183,11 +1224,6 @@
       <location filename="../algorithms/sinks.py" />
       <source>not set</source>
       <translation>nenastavený</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/sinks.py" />
-      <source>Neither the mesh nor the project has a projected CRS; the outputs have none.</source>
-      <translation>Sieť ani projekt nemajú projektovaný SRS; výstupy nebudú mať žiadny.</translation>
     </message>
     <message>
       <location filename="../algorithms/sinks.py" />
@@ -1248,16 +1284,6 @@
       <location filename="../algorithms/tiled_workflow.py" />
       <source>Each tile is triangulated with its neighbours' points up to this distance beyond its bounds, so that its triangles along the cuts are the region's own. 50 m is enough for IGN LiDAR HD ground points (the 2x2 test of a 1 km² sample gives the single run's edges exactly); raise it where gaps in the ground points (large buildings, water) are wider. The summary's unverified_faces counts the triangles over a core whose circumcircle reaches past the halo.</source>
       <translation>Každá dlaždica sa strianguluje s bodmi susedov do tejto vzdialenosti za jej hranicami, aby jej trojuholníky pozdĺž rezov boli tie isté ako v celej oblasti. Pre body terénu IGN LiDAR HD stačí 50 m (test 2x2 na vzorke 1 km² dáva presne hrany jedného behu); zväčšite ho tam, kde sú medzery v bodoch terénu (veľké budovy, voda) širšie. Hodnota unverified_faces v súhrne udáva počet trojuholníkov nad jadrom, ktorých opísaná kružnica siaha za presah.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/tiled_workflow.py" />
-      <source>Maximum edge length (m)</source>
-      <translation>Maximálna dĺžka hrany (m)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/tiled_workflow.py" />
-      <source>Triangles with a longer edge in plan are dropped, as in 'Triangulate ground points' (0 = keep all): long slivers along the region's outline and across gaps are not terrain.</source>
-      <translation>Trojuholníky s dlhšou hranou v pôdoryse sa vypustia ako v algoritme „Triangulácia bodov terénu“ (0 = ponechať všetky): dlhé úzke trojuholníky pozdĺž obrysu oblasti a cez medzery nie sú terén.</translation>
     </message>
     <message>
       <location filename="../algorithms/tiled_workflow.py" />
@@ -1396,8 +1422,8 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Builds a 2.5D Delaunay triangulation (TIN) of terrain points, the first step of 'Edge detection using triangular network decimation': from a LiDAR point cloud (LAS, LAZ or COPC) only the points of the chosen classes are used, by default ASPRS class 2 (ground). A vector point layer (Z from the geometry or a field) or a DEM raster band (one vertex per cell centre, no-data cells skipped) can be triangulated instead; give exactly one of the three inputs.&lt;br&gt;&lt;br&gt;Points with the same X and Y are merged into one vertex (keeping the lowest, the highest or the first). The slivers and long triangles that a Delaunay triangulation spans along the data's outer edge are peeled off by a rule taken from the data's own point spacing; an optional maximum edge length also removes long triangles across data gaps. Coordinates stay in double precision.&lt;br&gt;&lt;br&gt;The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the PLY header), ready for the decimation and edge detection algorithms. The triangulation uses startinpy. From 250,000 points on it runs on two cores: a second Python process (the one the decimation uses) triangulates the western part while QGIS triangulates the rest, and the halves are merged along the seam and checked; should that fail, one process does it all and the log says why.</source>
-      <translation>Vytvorí 2.5D Delaunayovu trianguláciu (TIN) bodov terénu, prvý krok článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“: z mračna bodov LiDAR (LAS, LAZ alebo COPC) sa použijú len body zvolených tried, predvolene trieda ASPRS 2 (terén). Namiesto toho možno triangulovať vektorovú bodovú vrstvu (Z z geometrie alebo z poľa) alebo pásmo rastra DMR (jeden vrchol na stred bunky, bunky bez údajov sa preskočia); zadajte práve jeden z troch vstupov.&lt;br&gt;&lt;br&gt;Body s rovnakými X a Y sa zlúčia do jedného vrcholu (ponechá sa najnižší, najvyšší alebo prvý). Úzke a dlhé trojuholníky, ktoré Delaunayova triangulácia vytvorí pozdĺž vonkajšieho okraja údajov, sa odstránia podľa pravidla odvodeného z vlastnej hustoty bodov; voliteľná maximálna dĺžka hrany odstráni aj dlhé trojuholníky cez medzery v údajoch. Súradnice zostávajú v dvojitej presnosti.&lt;br&gt;&lt;br&gt;Výsledkom je binárna sieť PLY, načítaná ako vrstva siete so SRS vstupu (zapísaným aj v hlavičke PLY), pripravená pre algoritmy decimácie a detekcie hrán. Trianguláciu vykonáva startinpy. Od 250 000 bodov pracuje na dvoch jadrách: druhý proces Pythonu (ten, ktorý používa decimácia) trianguluje západnú časť, kým QGIS trianguluje zvyšok, a obe polovice sa zlúčia pozdĺž švu a overia; ak to zlyhá, všetko spraví jeden proces a záznam uvedie prečo.</translation>
+      <source>Builds a 2.5D Delaunay triangulation (TIN) of terrain points, the first step of 'Edge detection using triangular network decimation': from a LiDAR point cloud (LAS, LAZ or COPC) only the points of the chosen classes are used, by default ASPRS class 2 (ground). A vector point layer (Z from the geometry or a field) or a DEM raster band (one vertex per cell centre, no-data cells skipped) can be triangulated instead; give exactly one of the three inputs.&lt;br&gt;&lt;br&gt;Points with the same X and Y are merged into one vertex (keeping the lowest, the highest or the first). The slivers and long triangles that a Delaunay triangulation spans along the data's outer edge are peeled off by a rule taken from the data's own point spacing; an optional maximum edge length also removes long triangles across data gaps. Coordinates stay in double precision.&lt;br&gt;&lt;br&gt;The result is a binary PLY mesh, loaded as a mesh layer with the input's CRS (also written in the PLY header; for data without one, the CRS given, else the projected project CRS, else the run stops), ready for the decimation and edge detection algorithms. The triangulation uses startinpy. From 250,000 points on it runs on two cores: a second Python process (the one the decimation uses) triangulates the western part while QGIS triangulates the rest, and the halves are merged along the seam and checked; should that fail, one process does it all and the log says why.</source>
+      <translation>Vytvorí 2.5D Delaunayovu trianguláciu (TIN) bodov terénu, prvý krok článku „Detekcia hrán pomocou zjednodušenia trojuholníkovej siete“: z mračna bodov LiDAR (LAS, LAZ alebo COPC) sa použijú len body zvolených tried, predvolene trieda ASPRS 2 (terén). Namiesto toho možno triangulovať vektorovú bodovú vrstvu (Z z geometrie alebo z poľa) alebo pásmo rastra DMR (jeden vrchol na stred bunky, bunky bez údajov sa preskočia); zadajte práve jeden z troch vstupov.&lt;br&gt;&lt;br&gt;Body s rovnakými X a Y sa zlúčia do jedného vrcholu (ponechá sa najnižší, najvyšší alebo prvý). Úzke a dlhé trojuholníky, ktoré Delaunayova triangulácia vytvorí pozdĺž vonkajšieho okraja údajov, sa odstránia podľa pravidla odvodeného z vlastnej hustoty bodov; voliteľná maximálna dĺžka hrany odstráni aj dlhé trojuholníky cez medzery v údajoch. Súradnice zostávajú v dvojitej presnosti.&lt;br&gt;&lt;br&gt;Výsledkom je binárna sieť PLY, načítaná ako vrstva siete so SRS vstupu (zapísaným aj v hlavičke PLY; pre údaje bez SRS zadaný SRS, inak projektovaný SRS projektu, inak sa beh zastaví), pripravená pre algoritmy decimácie a detekcie hrán. Trianguláciu vykonáva startinpy. Od 250 000 bodov pracuje na dvoch jadrách: druhý proces Pythonu (ten, ktorý používa decimácia) trianguluje západnú časť, kým QGIS trianguluje zvyšok, a obe polovice sa zlúčia pozdĺž švu a overia; ak to zlyhá, všetko spraví jeden proces a záznam uvedie prečo.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -1496,16 +1522,6 @@
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
-      <source>Maximum triangle edge length (0 = off)</source>
-      <translation>Maximálna dĺžka hrany trojuholníka (0 = vypnuté)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/triangulate_ground.py" />
-      <source>Remove triangles with an edge longer than this, measured in plan view (X, Y) so that steep walls stay: the long, thin triangles along the outer boundary and across data gaps, as CloudCompare's maximum edge length or LAStools' concavity do. In map units; 0 keeps every triangle.</source>
-      <translation>Odstráni trojuholníky s hranou dlhšou ako táto hodnota, meranou v pôdoryse (X, Y), aby strmé steny zostali: dlhé úzke trojuholníky pozdĺž vonkajšieho okraja a cez medzery v údajoch, ako to robí maximálna dĺžka hrany v CloudCompare alebo concavity v LAStools. V mapových jednotkách; 0 ponechá všetky trojuholníky.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/triangulate_ground.py" />
       <source>TIN mesh</source>
       <translation>Sieť TIN</translation>
     </message>
@@ -1564,16 +1580,6 @@
       <location filename="../algorithms/triangulate_ground.py" />
       <source>{:,} points read, {:,} kept</source>
       <translation>{:,} načítaných bodov, {:,} ponechaných</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/triangulate_ground.py" />
-      <source>The input has no CRS; the project CRS {} is used.</source>
-      <translation>Vstup nemá SRS; použije sa SRS projektu {}.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/triangulate_ground.py" />
-      <source>Neither the input nor the project has a projected CRS; the TIN has none.</source>
-      <translation>Vstup ani projekt nemajú projektovaný SRS; TIN nebude mať žiadny.</translation>
     </message>
     <message>
       <location filename="../algorithms/triangulate_ground.py" />
@@ -2342,6 +2348,11 @@
       <translation>Uhol cez pás vyžaduje 2.5D terén (nad každou polohou jeden trojuholník)</translation>
     </message>
     <message>
+      <location filename="../core/tin_cleaning.py" />
+      <source>Peeled {:,} slivers and long triangles off the data's edge (plan circumradius over {:g} local point spacings, {:.3g} at the median spacing)</source>
+      <translation>Z okraja údajov sa odlúpilo {:,} úzkych a dlhých trojuholníkov (polomer opísanej kružnice v pôdoryse nad {:g}-násobkom miestnej vzdialenosti bodov, {:.3g} pri mediáne vzdialenosti)</translation>
+    </message>
+    <message>
       <location filename="../core/triangulate.py" />
       <source>Triangulated on two cores (the western part of the points in a second Python process)</source>
       <translation>Triangulované na dvoch jadrách (západná časť bodov v druhom procese Pythonu)</translation>
@@ -2355,11 +2366,6 @@
       <location filename="../core/triangulate.py" />
       <source>TIN: {:,} vertices, {:,} faces</source>
       <translation>TIN: {:,} vrcholov, {:,} trojuholníkov</translation>
-    </message>
-    <message>
-      <location filename="../core/triangulate.py" />
-      <source>Peeled {:,} slivers and long triangles from the hull (plan circumradius over {:.3g}, {:g} median edge lengths)</source>
-      <translation>Z obalu sa odlúpilo {:,} úzkych a dlhých trojuholníkov (polomer opísanej kružnice v pôdoryse nad {:.3g}, {:g} mediánov dĺžky hrany)</translation>
     </message>
     <message>
       <location filename="../core/triangulate.py" />

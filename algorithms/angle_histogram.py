@@ -24,6 +24,7 @@ from ..core.histogram import (
     check_suggestion_parameters,
     check_threshold,
 )
+from ..core.hysteresis import low_threshold
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.report import IMAGE_FORMATS, write_html, write_image
 from .base import TinEdgesAlgorithm, run_core, tr_noop
@@ -224,6 +225,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         self.add_number_outputs(
             (
                 ("SUGGESTED_THRESHOLD", self.tr("Suggested threshold (first level, chosen method)")),
+                ("SUGGESTED_LOW_THRESHOLD", self.tr("Suggested low threshold for hysteresis (half the suggested)")),
                 ("THRESHOLD_USED", self.tr("Threshold marked and counted")),
                 ("PERCENT_ABOVE", self.tr("Edges above the threshold, first level (%)")),
                 ("LEVELS", self.tr("Levels")),
@@ -314,8 +316,18 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         if image_path:
             results[self.OUTPUT_IMAGE] = image_path
         first = levels[0]
+        feedback.pushInfo(
+            tr_format(
+                "Suggested for detection: threshold {:.4g}°, low threshold for hysteresis {:.4g}° (the first "
+                "level's {} suggestion and half of it).",
+                first.suggestions[method],
+                low_threshold(first.suggestions[method]),
+                method_label(method),
+            )
+        )
         results.update(
             SUGGESTED_THRESHOLD=first.suggestions[method],
+            SUGGESTED_LOW_THRESHOLD=low_threshold(first.suggestions[method]),
             THRESHOLD_USED=first.threshold,
             PERCENT_ABOVE=first.percent_above,
             LEVELS=len(levels),

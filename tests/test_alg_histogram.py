@@ -126,6 +126,7 @@ def test_without_a_threshold_the_first_levels_suggestion_is_counted(provider, le
     )
     angles, _ = core_angles(levels[0])
     assert otsu["SUGGESTED_THRESHOLD"] == otsu["SUGGESTED_OTSU"] == otsu["THRESHOLD_USED"]
+    assert otsu["SUGGESTED_LOW_THRESHOLD"] == 0.5 * otsu["SUGGESTED_OTSU"]  # proposed with the high one
     assert otsu["PERCENT_ABOVE"] == 100.0 * (angles > otsu["THRESHOLD_USED"]).sum() / len(angles)
     # one threshold for every level, as in the paper
     assert {row["threshold"] for row in features(otsu["SUMMARY"])} == {otsu["THRESHOLD_USED"]}

@@ -24,6 +24,8 @@ from .bench_hierarchy import decimated_levels
 from .common import SHARED_DATA, row
 
 SURVEYS = ((2.0, 0.10), (8.0, 0.05), (20.0, 0.03))  # (points per m², noise σ m)
+# BENCH_SURVEYS=2 (or 2,8): only the surveys of those densities, for a bounded run on a shared machine
+DENSITIES = tuple(float(d) for d in os.environ.get("BENCH_SURVEYS", "").split(",") if d)
 GAPS = 6
 LEVELS = "1000000, 0.2, 0.2, 0.2, 0.2"
 PAPER_THRESHOLD = 35.0
@@ -171,6 +173,8 @@ def main():
     results = {}
     for seed, scene in enumerate(SCENES):
         for density, noise in SURVEYS:
+            if DENSITIES and density not in DENSITIES:
+                continue
             results[scene.name, density, noise] = scene_scores(scene, density, noise, seed)
             first = results[scene.name, density, noise]["level"][0]
             best = max(names, key=lambda n: first[n].quality)

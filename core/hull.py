@@ -41,7 +41,7 @@ from typing import Optional
 import numpy as np
 
 from .dihedral import edge_adjacency
-from .geometry import plan_edge_lengths, plan_measures
+from .geometry import plan_measures
 
 # circumradius limit in local point spacings: a regular grid's triangles have 0.7, a jittered one's
 # rarely 2. Measured at 30°: 2 and 3 left 1.4 % and 1.8 % of the IGN tile's selected length within 5 m
@@ -92,13 +92,13 @@ def vertex_spacing(lengths: np.ndarray, faces: np.ndarray, n_vertices: int) -> n
     return np.where(counts > 0, spacing, np.float32(0.0))
 
 
-def face_spacing(lengths: np.ndarray, faces: np.ndarray, n_vertices: int) -> np.ndarray:
-    """(m,) the local point spacing of each face: the middle of its three corners' vertex_spacing.
+def middle_of_corners(spacing: np.ndarray, faces: np.ndarray) -> np.ndarray:
+    """(m,) the local point spacing of each face: the middle of its three corners' vertex_spacing (n,).
 
     The middle one, so that neither a sliver fan's apex (all its edges long) nor a single close
     pair of points decides it; in a sparse part of the survey it is that part's own spacing.
     """
-    a, b, c = np.take(vertex_spacing(lengths, faces, n_vertices), faces).T
+    a, b, c = np.take(spacing, faces).T
     return np.maximum(np.minimum(a, b), np.minimum(np.maximum(a, b), c))
 
 
@@ -148,19 +148,6 @@ def largest_plan_angle(lengths: np.ndarray) -> np.ndarray:
     return np.degrees(np.arccos(np.clip(np.nan_to_num(cosine, nan=-1.0), -1.0, 1.0)))
 
 
-def _peel_once(vertices, faces, alpha, flat_angle, cut):
-    """((m,) bool the bad faces reached from the hull, (m,) the faces' local spacing)."""
-    lengths, radius = plan_measures(vertices, faces)
-    local = face_spacing(lengths, faces, len(vertices))
-    del lengths
-    bad = np.isfinite(radius) & (radius > alpha * local)
-    del radius
-    if flat_angle is not None:
-        suspects = np.flatnonzero(bad)  # few: the angle only where the radius is bad already
-        bad[suspects] = largest_plan_angle(plan_edge_lengths(vertices, faces[suspects])) > flat_angle
-    return bad & _reached_from_hull(faces, bad, len(vertices), cut), local
-
-
 def peel_hull(
     vertices: np.ndarray,
     faces: np.ndarray,
@@ -169,7 +156,7 @@ def peel_hull(
     cut: Optional[np.ndarray] = None,
 ) -> Peel:
     """Which faces stay once the hull's bad triangles are peeled: plan circumradius over alpha times the
-    face's local point spacing (face_spacing) and, with flat_angle (for a mesh made elsewhere), largest
+    face's local point spacing (middle_of_corners) and, with flat_angle (for a mesh made elsewhere), largest
     plan angle over it (degrees).
 
     A peel takes the long edges off the hull's corners, so their spacing shrinks and a triangle behind
@@ -185,14 +172,33 @@ def peel_hull(
     A vertical face (no plan area: a wall of a 3D mesh) is never peeled; a mesh
     that would lose every face (a few points, all in bad triangles) keeps them all.
     """
+    lengths, radius = plan_measures(vertices, faces)
+    spacing = vertex_spacing(lengths, faces, len(vertices))
     kept = np.arange(len(faces))
     local = np.zeros(0)
     for _ in range(PEEL_ROUNDS):
-        peeled, local = _peel_once(vertices, faces[kept], alpha, flat_angle, cut)
+        local = middle_of_corners(spacing, faces[kept])
+        bad = np.isfinite(radius[kept]) & (radius[kept] > alpha * local)
+        if flat_angle is not None:
+            suspects = np.flatnonzero(bad)  # few: the angle only where the radius is bad already
+            bad[suspects] = largest_plan_angle(lengths[kept[suspects]]) > flat_angle
+        peeled = bad & _reached_from_hull(faces[kept], bad, len(vertices), cut)
         if not peeled.any() or peeled.all():
             break
+        spacing = _respaced(spacing, lengths, faces, kept, peeled)
         kept = kept[~peeled]
     keep = np.zeros(len(faces), dtype=bool)
     keep[kept] = True
-    spacing = float(np.median(local)) if len(local) else 0.0
-    return Peel(keep=keep, spacing=spacing, alpha=alpha)
+    return Peel(keep=keep, spacing=float(np.median(local)) if len(local) else 0.0, alpha=alpha)
+
+
+def _respaced(spacing, lengths, faces, kept, peeled):
+    """vertex_spacing (n,) after the faces kept[peeled] go: anew only at their corners, from the faces that
+    stay around those corners (a round's sort is then of a few faces, not the mesh)."""
+    touched = np.zeros(len(spacing), dtype=bool)
+    touched[faces[kept[peeled]].ravel()] = True
+    stay = kept[~peeled]
+    around = stay[np.take(touched, faces[stay]).any(axis=1)]
+    spacing = spacing.copy()
+    spacing[touched] = vertex_spacing(lengths[around], faces[around], len(spacing))[touched]
+    return spacing

@@ -30,7 +30,7 @@ from .base import TinEdgesAlgorithm, tr_noop
 from .cleaning import add_cleaning_inputs, cleaning_options
 from .i18n import number_list, tr_format
 from .inputs import CRS, crs_from_text, data_or_project_crs, mesh_entries, require_crs
-from .parameters import TileListInput, add_edge_type_input, add_points_crs_input
+from .parameters import TileListInput, add_edge_type_input, add_low_threshold_input, add_points_crs_input
 from .settings import configured_interpreter
 from .sinks import make_fields, output_crs, projected_project_crs, transform_xyz, write_features
 from .styles import LevelStyle
@@ -76,6 +76,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
         "EDGE_TYPE",
         "TOLERANCE",
     )
+    LOW_THRESHOLD = "LOW_THRESHOLD"
     WORKERS, SCHEDULER, OUTPUT_FOLDER, MESHES, EDGES, SUMMARY = (
         "WORKERS",
         "SCHEDULER",
@@ -146,6 +147,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             self._number(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 180.0),
             self.tr("Edges whose dihedral angle is larger than this are selected, at every level."),
         )
+        add_low_threshold_input(self, self.LOW_THRESHOLD)
         add_edge_type_input(self, self.EDGE_TYPE)
         self.add(
             self._number(self.TOLERANCE, self.tr("Persistence tolerance (m)"), 0.0),
@@ -254,6 +256,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             max_edge_length=cleaning.max_edge_length,
             peel_hull=cleaning.peel_hull,
             threshold=self.parameterAsDouble(parameters, self.THRESHOLD, context),
+            low_threshold=self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context),
             convexity=CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)],
             levels=self.parameterAsString(parameters, self.LEVELS, context).strip(),
             tolerance=self.parameterAsDouble(parameters, self.TOLERANCE, context),

@@ -239,6 +239,7 @@ def edge_keys(start, end):
 def single_run_edges(path, params):
     """The edges of one run on the whole file, as the tiles' parameters make them: {edge_keys key: angle}."""
     from tin_edge_detection.core.dihedral import dihedral_angles
+    from tin_edge_detection.core.hysteresis import select_hysteresis
     from tin_edge_detection.core.pointcloud import read_class_points
     from tin_edge_detection.core.triangulate import triangulate
 
@@ -248,7 +249,10 @@ def single_run_edges(path, params):
         peel_hull_faces=params.peel_hull,
     )  # as core.region.job triangulates a tile
     table = dihedral_angles(tin.vertices, tin.faces)
-    mask = table.select(params.threshold, params.convexity)
+    if params.low_threshold > 0:
+        mask = select_hysteresis(table, params.threshold, params.low_threshold, params.convexity)
+    else:
+        mask = table.select(params.threshold, params.convexity)
     ev = table.edge_vertices[mask]
     return dict(zip(edge_keys(tin.vertices[ev[:, 0]], tin.vertices[ev[:, 1]]), table.angle_deg[mask]))
 

@@ -162,18 +162,25 @@ def test_ign_sample_in_2x2_tiles_gives_exactly_the_single_runs_edges(ign_tiles, 
     assert all(o.figures["unverified_faces"] <= 2 for o in outcomes)
 
 
-@pytest.mark.parametrize("cuts", [((0.23, 0.61), (0.37, 0.72)), ((0.41, 0.8), (0.18, 0.55))])
-def test_the_quarry_in_uneven_3x3_tiles_gives_exactly_the_single_default_runs_edges(tmp_path, cuts):
+@pytest.mark.parametrize(
+    "cuts, low, count",
+    [
+        (((0.23, 0.61), (0.37, 0.72)), 0.0, 4919),
+        (((0.41, 0.8), (0.18, 0.55)), 0.0, 4919),
+        (((0.23, 0.61), (0.37, 0.72)), 17.5, 10931),
+    ],
+)
+def test_the_quarry_in_uneven_3x3_tiles_gives_exactly_the_single_default_runs_edges(tmp_path, cuts, low, count):
     """Peeled as the single run is, from the region's outline only (not from the cuts): 4,919 edges above 35°
     either way (without the peel in the tiles, 295 more along the outline; peeling from the cuts too took a
-    gap the cut runs through)."""
+    gap the cut runs through); with hysteresis down to 17.5°, 10,931, its chains inside the halo."""
     source = shared_sample(QUARRY)
-    params = TileParams(threshold=35.0)
+    params = TileParams(threshold=35.0, low_threshold=low)
     paths = split_las(source, str(tmp_path), cuts=cuts)
     outcomes = run_region(read_layout(paths), params, str(tmp_path / "out"), LocalPool(find_interpreter(), 2))
     keys, angles = region_edges(outcomes)
     single = single_run_edges(source, params)
-    assert len(single) == 4919
+    assert len(single) == count
     assert len(keys) == len(set(keys)) and set(keys) == set(single)
     assert np.allclose(angles, [single[k] for k in keys], atol=1e-9)
 

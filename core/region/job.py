@@ -51,6 +51,7 @@ class TileParams:
     max_edge_length: float = DEFAULT_CLEANING.max_edge_length
     peel_hull: bool = DEFAULT_CLEANING.peel_hull
     threshold: float = 30.0
+    low_threshold: float = 0.0  # hysteresis between it and the threshold (core.hysteresis); 0 = off
     convexity: str = "all"
     levels: str = ""  # decimation steps after the tile's TIN (core.levels.parse_levels); "" = none
     tolerance: float = 0.0  # persistence match distance (XY); 0 = core.hierarchy.default_tolerance
@@ -146,9 +147,13 @@ def _levels(vertices, faces, params, is_canceled):
 def _selected(vertices, faces, params, is_canceled):
     """The selected edges of one mesh as arrays, and its median edge length and interior edge count."""
     from ..dihedral import dihedral_angles
+    from ..hysteresis import select_hysteresis
 
     table = dihedral_angles(vertices, faces, is_canceled=is_canceled)
-    mask = table.select(params.threshold, params.convexity)
+    if params.low_threshold > 0:
+        mask = select_hysteresis(table, params.threshold, params.low_threshold, params.convexity)
+    else:
+        mask = table.select(params.threshold, params.convexity)
     ev = table.edge_vertices[mask]
     edges = {
         "start": vertices[ev[:, 0]],

@@ -115,12 +115,12 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             "[0, w], (w, 2w], …, so the CDF at a bin end is the share of edges at or below that angle.<br><br>"
             "{}<br><br>"
             "Threshold suggestions, side by side because on real terrain they disagree:<ul>{}</ul>"
-            "The default suggestion is Rosin's: the angle histogram of a terrain is unimodal — a peak of "
-            "near-coplanar edges near 0° and a long tail of breaks — which is the case the method is made for; it "
-            "reads the break from the data, needs no parameter and changes little between fine bin widths. Otsu "
-            "assumes two classes, the MAD rule Gaussian noise and a k, the top-p rule fixes the share in advance. "
-            "Edges above Rosin's threshold are unlikely to be noise; raise the threshold to keep only the most "
-            "prominent breaklines (the paper chose 30° and 35°, which kept 4–6 % of the edges). The output "
+            "The default suggestion is the top 5 %: against synthetic surveys with known breaklines it has the "
+            "best F1 of the suggestions over the decimation levels, and on the quarry sample it proposes the "
+            "paper's 35°. Rosin's threshold is the noise floor: below it lie the near-coplanar edges of smooth "
+            "ground and noise, above it breaklines and rough ground alike, so it bounds the threshold from below. "
+            "Otsu assumes two classes, the MAD rule Gaussian noise and a k. With the suggestion comes a low "
+            "threshold for hysteresis, half of it, which <i>Detect edges</i> uses by default. The output "
             "<i>Suggested threshold</i> (first level, chosen method) can feed <i>Detect edges</i> in a model.",
             self.row_limit_note(),
             methods,

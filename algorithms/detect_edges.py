@@ -16,7 +16,7 @@ from qgis.PyQt.QtCore import QMetaType
 from ..core.dihedral import CONCAVE, CONVEX, CONVEXITIES, convexity_names, dihedral_angles
 from ..core.generalise import GENERALISE_TOLERANCE, generalise
 from ..core.geometry import index_dtype, plan_edge_lengths
-from ..core.hysteresis import select_hysteresis
+from ..core.hysteresis import DEFAULT_THRESHOLD, select_hysteresis
 from ..core.mesh_io import write_obj
 from ..core.polylines import merge_segments
 from ..core.strip import STRIP_HALF_WIDTH, select_across_strip
@@ -30,6 +30,7 @@ from .parameters import (
     add_low_threshold_input,
     add_mesh_crs_input,
     add_mesh_input,
+    low_threshold_of,
     number_parameter,
 )
 from .sinks import make_fields, output_crs, transform_xyz, write_features
@@ -116,7 +117,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
     def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))
         self.add(
-            number_parameter(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 0.0, 180.0),
+            number_parameter(self.THRESHOLD, self.tr("Threshold angle (degrees)"), DEFAULT_THRESHOLD, 0.0, 180.0),
             self.tr(
                 "Edges whose dihedral angle is larger than this are selected. The paper used 30° for vineyard "
                 "terraces and 35° for a quarry; the angle histogram algorithm helps to choose."
@@ -219,7 +220,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         if not 0.0 <= threshold <= 180.0:
             raise QgsProcessingException(self.tr("The threshold angle must lie between 0 and 180 degrees."))
         convexity = CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)]
-        low = self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context)
+        low = low_threshold_of(self, parameters, self.LOW_THRESHOLD, context, threshold)
         mesh = check_mesh_input(self, self._mesh, feedback)
         steps = QgsProcessingMultiStepFeedback(5, feedback)
         tin = read_tin(steps, mesh.path, cleaning_options(self, parameters, context))
@@ -231,6 +232,8 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
         del vertices, faces  # the table holds the vertices and its own oriented faces
         self._log_table(table, feedback)
         across = self.parameterAsBoolean(parameters, self.ACROSS_STRIP, context)
+        if across:  # its own rule for one line per rounded rim; no hysteresis
+            low = 0.0
         selected = (
             select_hysteresis(table, threshold, low, convexity)
             if low > 0

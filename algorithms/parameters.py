@@ -19,6 +19,7 @@ from qgis.core import (
 )
 
 from ..core.hull import PEEL_ALPHA, PEEL_FLAT_ANGLE
+from ..core.hysteresis import HYSTERESIS_BY_DEFAULT, default_low_threshold
 from ..core.i18n import tr_noop
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.pointcloud import LAS_EXTENSIONS
@@ -141,9 +142,18 @@ def add_edge_type_input(algorithm, name):
 
 
 def add_low_threshold_input(algorithm, name, more_help=""):
-    """The low threshold of hysteresis (core.hysteresis); 0 keeps one threshold."""
+    """The low threshold of hysteresis (core.hysteresis): empty is the default rule, 0 keeps one threshold."""
     algorithm.add(
-        number_parameter(name, tr("Low threshold for hysteresis (degrees, 0 = off)"), 0.0, 0.0, 180.0),
+        number_parameter(
+            name,
+            tr("Low threshold for hysteresis (degrees; empty = half the threshold, 0 = off)"),
+            None,
+            0.0,
+            180.0,
+            optional=True,
+        )
+        if HYSTERESIS_BY_DEFAULT
+        else number_parameter(name, tr("Low threshold for hysteresis (degrees, 0 = off)"), 0.0, 0.0, 180.0),
         tr(
             "Above 0, the edges above the threshold are kept together with the edges above this low threshold "
             "that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a "
@@ -151,6 +161,13 @@ def add_low_threshold_input(algorithm, name, more_help=""):
         )
         + more_help,
     )
+
+
+def low_threshold_of(algorithm, parameters, name, context, threshold):
+    """The low threshold of a run (0 = off): the one given, else core.hysteresis.default_low_threshold."""
+    if parameters.get(name) in (None, ""):
+        return default_low_threshold(threshold)
+    return algorithm.parameterAsDouble(parameters, name, context)
 
 
 def add_mesh_crs_input(algorithm, name, help_text):

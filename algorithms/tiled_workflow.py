@@ -20,6 +20,7 @@ from qgis.PyQt.QtCore import QMetaType
 from ..core.dihedral import CONVEXITIES, convexity_names
 from ..core.errors import MeshError
 from ..core.hierarchy import level_colour
+from ..core.hysteresis import DEFAULT_THRESHOLD
 from ..core.levels import parse_levels
 from ..core.region.job import DEFAULT_HALO, NO_PERSISTENCE, TileParams, read_result
 from ..core.region.layout import read_layout, region_crs
@@ -30,7 +31,13 @@ from .base import TinEdgesAlgorithm, tr_noop
 from .cleaning import add_cleaning_inputs, cleaning_options
 from .i18n import number_list, tr_format
 from .inputs import CRS, crs_from_text, data_or_project_crs, mesh_entries, require_crs
-from .parameters import TileListInput, add_edge_type_input, add_low_threshold_input, add_points_crs_input
+from .parameters import (
+    TileListInput,
+    add_edge_type_input,
+    add_low_threshold_input,
+    add_points_crs_input,
+    low_threshold_of,
+)
 from .settings import configured_interpreter
 from .sinks import make_fields, output_crs, projected_project_crs, transform_xyz, write_features
 from .styles import LevelStyle
@@ -144,7 +151,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             ),
         )
         self.add(
-            self._number(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 180.0),
+            self._number(self.THRESHOLD, self.tr("Threshold angle (degrees)"), DEFAULT_THRESHOLD, 180.0),
             self.tr("Edges whose dihedral angle is larger than this are selected, at every level."),
         )
         add_low_threshold_input(self, self.LOW_THRESHOLD)
@@ -250,13 +257,14 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
 
     def _params(self, parameters, context):
         cleaning = cleaning_options(self, parameters, context)
+        threshold = self.parameterAsDouble(parameters, self.THRESHOLD, context)
         return TileParams(
             classes=self._classes(parameters, context),
             halo=self.parameterAsDouble(parameters, self.HALO, context),
             max_edge_length=cleaning.max_edge_length,
             peel_hull=cleaning.peel_hull,
-            threshold=self.parameterAsDouble(parameters, self.THRESHOLD, context),
-            low_threshold=self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context),
+            threshold=threshold,
+            low_threshold=low_threshold_of(self, parameters, self.LOW_THRESHOLD, context, threshold),
             convexity=CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)],
             levels=self.parameterAsString(parameters, self.LEVELS, context).strip(),
             tolerance=self.parameterAsDouble(parameters, self.TOLERANCE, context),

@@ -234,10 +234,11 @@ SUGGESTION_METHODS = {
             tr_noop("Rosin (unimodal)"),
             "Rosin (unimodal)",
             tr_noop(
-                "Rosin's unimodal method (Rosin 2001): a straight line from the histogram's peak to its last "
-                "non-empty bin; the bin lying furthest below that line is the corner where the mass of "
-                "near-coplanar edges (smooth ground and noise) gives way to the tail of breaks. The threshold is "
-                "that bin's end. No parameter; the same for any scale of the axes."
+                "Rosin's unimodal method (Rosin 2001), the noise floor: a straight line from the histogram's peak "
+                "to its last non-empty bin; the bin lying furthest below that line is the corner where the mass of "
+                "near-coplanar edges (smooth ground and noise) gives way to the tail. Edges below it are noise; "
+                "above it lie breaklines and the rougher ground alike (15° on the quarry sample, against the "
+                "paper's 35°), so it is a floor for the threshold rather than one. No parameter."
             ),
             "suggest_rosin",
             ("#d62728", "v", (0, (1.5, 1.5))),
@@ -284,7 +285,10 @@ SUGGESTION_METHODS = {
         ),
     )
 }
-DEFAULT_METHOD = "rosin"
+# chosen by F1 against the synthetic truth of bench/bench_breaklines.py (bench/RESULTS.md, issue 23): of the
+# suggestions, the top 5 % has the best mean F1 over the levels (0.355, Rosin 0.311); on the quarry it proposes
+# 35.1°, the paper's 35°, where Rosin proposes 15°, the noise floor
+DEFAULT_METHOD = "top_percent"
 
 
 @dataclass(frozen=True)

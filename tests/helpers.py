@@ -249,8 +249,8 @@ def single_run_edges(path, params):
         peel_hull_faces=params.peel_hull,
     )  # as core.region.job triangulates a tile
     table = dihedral_angles(tin.vertices, tin.faces)
-    if params.low_threshold > 0:
-        mask = select_hysteresis(table, params.threshold, params.low_threshold, params.convexity)
+    if params.low > 0:
+        mask = select_hysteresis(table, params.threshold, params.low, params.convexity)
     else:
         mask = table.select(params.threshold, params.convexity)
     ev = table.edge_vertices[mask]

@@ -42,7 +42,15 @@ def test_counts_equal_core(provider, terrain_ply, tmp_path, kind_index, kind):
     from qgis.core import QgsVectorLayer
 
     path, vertices, faces = terrain_ply
-    result = run({"INPUT": path, "THRESHOLD": 30.0, "EDGE_TYPE": kind_index, "EDGES": str(tmp_path / "e.gpkg")})
+    result = run(
+        {
+            "INPUT": path,
+            "THRESHOLD": 30.0,
+            "LOW_THRESHOLD": 0.0,
+            "EDGE_TYPE": kind_index,
+            "EDGES": str(tmp_path / "e.gpkg"),
+        }
+    )
     interior, selected = core_counts(vertices, faces, 30.0, kind)
     assert result["INTERIOR_EDGES"] == interior
     assert result["SELECTED_EDGES"] == selected > 0
@@ -65,6 +73,7 @@ def test_outputs_are_3d_and_match_the_mesh(provider, terrain_ply, tmp_path):
         {
             "INPUT": path,
             "THRESHOLD": 40.0,
+            "LOW_THRESHOLD": 0.0,
             "EDGES": str(tmp_path / "e.gpkg"),
             "FACES": str(tmp_path / "f.gpkg"),
             "OUTPUT_OBJ": str(tmp_path / "faces.obj"),
@@ -208,7 +217,9 @@ def test_qgis_process_writes_a_gpkg_that_reopens(provider, terrain_ply, tmp_path
 
     path, vertices, faces = terrain_ply
     output = tmp_path / "edges Rača.gpkg"
-    code, results, stderr = run_qgis_process("tinedges:detectedges", {"INPUT": path, "THRESHOLD": 35, "EDGES": output})
+    code, results, stderr = run_qgis_process(
+        "tinedges:detectedges", {"INPUT": path, "THRESHOLD": 35, "LOW_THRESHOLD": 0, "EDGES": output}
+    )
     assert code == 0, stderr
     _, selected = core_counts(vertices, faces, 35.0)
     assert results["SELECTED_EDGES"] == selected
@@ -253,10 +264,12 @@ def test_hysteresis_follows_a_fading_rim_and_leaves_a_weak_bump(provider, tmp_pa
     write_ply(path, vertices, faces, UTM32)
     table = dihedral_angles(vertices, faces)
     rim = np.isin(vertices[table.edge_vertices, 0], [20.0, 22.0]).all(axis=1)
-    single = run({"INPUT": path, "THRESHOLD": 20.0, "EDGES": "TEMPORARY_OUTPUT"})
+    single = run({"INPUT": path, "THRESHOLD": 20.0, "LOW_THRESHOLD": 0.0, "EDGES": "TEMPORARY_OUTPUT"})
     both = run({"INPUT": path, "THRESHOLD": 20.0, "LOW_THRESHOLD": 10.0, "EDGES": "TEMPORARY_OUTPUT"})
     assert single["SELECTED_EDGES"] == int((table.angle_deg > 20.0).sum())
     assert both["SELECTED_EDGES"] == int((rim & (table.angle_deg > 10.0)).sum()) > single["SELECTED_EDGES"]
+    by_default = run({"INPUT": path, "THRESHOLD": 20.0, "EDGES": "TEMPORARY_OUTPUT"})  # low: half the threshold
+    assert by_default["SELECTED_EDGES"] == both["SELECTED_EDGES"]
     assert int((table.angle_deg > 10.0).sum()) > both["SELECTED_EDGES"]  # the bump's edges stay out
 
 
@@ -299,6 +312,6 @@ def test_the_hull_peel_removes_a_sliver_fan_from_a_mesh_made_elsewhere(provider,
 def test_across_a_strip_finds_the_rounded_rim(provider, tmp_path):
     path = str(tmp_path / "rim.ply")
     write_ply(path, *synthetic.rounded_rim())
-    params = {"INPUT": path, "THRESHOLD": 25.0, "MESH_CRS": UTM32}
+    params = {"INPUT": path, "THRESHOLD": 25.0, "LOW_THRESHOLD": 0.0, "MESH_CRS": UTM32}
     assert run({**params, "EDGES": str(tmp_path / "edge.gpkg")})["SELECTED_EDGES"] == 0
     assert run({**params, "ACROSS_STRIP": True, "EDGES": str(tmp_path / "strip.gpkg")})["SELECTED_EDGES"] == 20

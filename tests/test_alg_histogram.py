@@ -11,7 +11,7 @@ from tests import synthetic
 from tests.conftest import qgis_process_env, run_qgis_process, shared_sample
 from tin_edge_detection.core.cleaning import read_clean_mesh
 from tin_edge_detection.core.dihedral import dihedral_angles
-from tin_edge_detection.core.histogram import analyse_angles
+from tin_edge_detection.core.histogram import DEFAULT_METHOD, analyse_angles
 from tin_edge_detection.core.mesh_io import write_obj, write_ply
 
 LEVEL_NAMES = ("terrain.ply", "coarse.obj", "coarser.stl")
@@ -55,7 +55,13 @@ def detect(path, threshold):
 
     return processing.run(
         "tinedges:detectedges",
-        {"INPUT": path, "THRESHOLD": threshold, "MESH_CRS": "EPSG:32632", "EDGES": "TEMPORARY_OUTPUT"},
+        {
+            "INPUT": path,
+            "THRESHOLD": threshold,
+            "LOW_THRESHOLD": 0.0,  # one threshold, as the histogram counts
+            "MESH_CRS": "EPSG:32632",
+            "EDGES": "TEMPORARY_OUTPUT",
+        },
     )
 
 
@@ -114,7 +120,7 @@ def test_levels_tables_and_counts_agree_with_detect_edges(provider, levels, tmp_
         assert row["suggest_top_p"] == pytest.approx(expected.suggestions["top_percent"])
         assert row["median"] == pytest.approx(np.median(angles))
     assert result["PERCENT_ABOVE"] == summary[0]["percent_above"]
-    assert result["SUGGESTED_THRESHOLD"] == result["SUGGESTED_ROSIN"] == summary[0]["suggest_rosin"]
+    assert result["SUGGESTED_THRESHOLD"] == result["SUGGESTED_TOP_PERCENT"] == summary[0]["suggest_top_p"]
     page = Figures(open(result["OUTPUT_HTML"], encoding="utf-8").read())
     assert page.figures == ["level", "level", "level", "overlay"]
     assert {"level-1-threshold", "level-2-threshold", "level-3-threshold", "overlay-threshold"} <= page.ids
@@ -182,6 +188,7 @@ def test_a_model_feeds_the_suggestion_into_detect_edges(provider, levels, tmp_pa
     edges.addParameterSources(
         "THRESHOLD", [QgsProcessingModelChildParameterSource.fromChildOutput("histogram", "SUGGESTED_THRESHOLD")]
     )
+    edges.addParameterSources("LOW_THRESHOLD", [static(0.0)])  # one threshold, as counted below
     output = QgsProcessingModelOutput("edges", "Edges")
     output.setChildId("edges")
     output.setChildOutputName("EDGES")
@@ -192,7 +199,7 @@ def test_a_model_feeds_the_suggestion_into_detect_edges(provider, levels, tmp_pa
 
     result = processing.run(model, {"edges": str(tmp_path / "edges.gpkg")})
     angles, faces = core_angles(levels[0])
-    suggestion = analyse_angles("terrain.ply", faces, angles, 1.0).suggestions["rosin"]
+    suggestion = analyse_angles("terrain.ply", faces, angles, 1.0).suggestions[DEFAULT_METHOD]
     assert QgsVectorLayer(result["edges"]).featureCount() == int((angles > suggestion).sum()) > 0
 
 
@@ -340,7 +347,7 @@ def test_the_method_choices_and_outputs_follow_the_suggestion_registry(provider)
     for algorithm in ("tinedges:anglehistogram", "tinedges:edgehierarchy"):
         choice = registry.algorithmById(algorithm).parameterDefinition("METHOD")
         assert choice.options() == labels
-        assert choice.defaultValue() == list(SUGGESTION_METHODS).index("rosin")
+        assert choice.defaultValue() == list(SUGGESTION_METHODS).index("top_percent")
     histogram = registry.algorithmById("tinedges:anglehistogram")
     outputs = {output.name() for output in histogram.outputDefinitions()}
     assert {method.output for method in SUGGESTION_METHODS.values()} <= outputs

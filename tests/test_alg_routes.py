@@ -42,11 +42,12 @@ def routes(provider, tmp_path_factory):
     return folder, cloud, tin, raw
 
 
-def detect(folder, mesh, name):
+def detect(folder, mesh, name, **options):
     import processing
 
     return processing.run(
-        "tinedges:detectedges", {"INPUT": mesh, "THRESHOLD": THRESHOLD, "EDGES": str(folder / f"{name}.gpkg")}
+        "tinedges:detectedges",
+        {"INPUT": mesh, "THRESHOLD": THRESHOLD, "EDGES": str(folder / f"{name}.gpkg"), **options},
     )
 
 
@@ -87,8 +88,8 @@ def test_the_single_default_run_and_the_tiles_give_the_same_edges(routes):
     import processing
 
     folder, cloud, tin, _ = routes
-    single = detect(folder, tin["OUTPUT"], "single")
-    assert single["SELECTED_EDGES"] == 4919
+    single = detect(folder, tin["OUTPUT"], "single")  # on defaults: hysteresis down to half the threshold
+    assert single["SELECTED_EDGES"] == 10931
     (folder / "tiles").mkdir()
     tiles = split_las(cloud, str(folder / "tiles"), cuts=((0.23, 0.61), (0.37, 0.72)))
     region = processing.run(
@@ -109,7 +110,7 @@ def test_the_single_default_run_and_the_tiles_give_the_same_edges(routes):
 
 def test_detection_histogram_and_hierarchy_measure_the_triangulated_tin_alike(routes):
     folder, cloud, tin, _ = routes
-    single = detect(folder, tin["OUTPUT"], "tin")
+    single = detect(folder, tin["OUTPUT"], "tin", LOW_THRESHOLD=0.0)  # one threshold, as the others count
     row = histogram(folder, tin["OUTPUT"], "tin")
     assert row["interior_edges"] == single["INTERIOR_EDGES"] and row["edges_above"] == single["SELECTED_EDGES"]
     edges = set(layer_edges(single["EDGES"]))
@@ -119,7 +120,7 @@ def test_detection_histogram_and_hierarchy_measure_the_triangulated_tin_alike(ro
 
 def test_a_tin_made_elsewhere_is_peeled_alike_by_detection_and_histogram(routes):
     folder, _, _, raw = routes
-    single = detect(folder, raw["OUTPUT"], "raw")
+    single = detect(folder, raw["OUTPUT"], "raw", LOW_THRESHOLD=0.0)
     row = histogram(folder, raw["OUTPUT"], "raw")
     assert row["interior_edges"] == single["INTERIOR_EDGES"] and row["edges_above"] == single["SELECTED_EDGES"]
 
@@ -130,5 +131,5 @@ def test_a_tin_made_elsewhere_is_peeled_alike_by_detection_and_histogram(routes)
 )
 def test_edge_hierarchy_peels_a_tin_made_elsewhere_as_detection_does(routes):
     folder, _, _, raw = routes
-    single = detect(folder, raw["OUTPUT"], "raw-detect")
+    single = detect(folder, raw["OUTPUT"], "raw-detect", LOW_THRESHOLD=0.0)
     assert set(hierarchy(folder, "raw-hierarchy", INPUT=raw["OUTPUT"])) == set(layer_edges(single["EDGES"]))

@@ -31,6 +31,7 @@ from typing import Dict, Optional, Sequence, Tuple
 import numpy as np
 
 from ..errors import CancelCheck, MeshError, Progress, check_canceled
+from ..hysteresis import DEFAULT_THRESHOLD, default_low_threshold
 from ..tin_cleaning import DEFAULT_CLEANING
 from .layout import in_core
 
@@ -50,12 +51,17 @@ class TileParams:
     halo: float = DEFAULT_HALO
     max_edge_length: float = DEFAULT_CLEANING.max_edge_length
     peel_hull: bool = DEFAULT_CLEANING.peel_hull
-    threshold: float = 30.0
-    low_threshold: float = 0.0  # hysteresis between it and the threshold (core.hysteresis); 0 = off
+    threshold: float = DEFAULT_THRESHOLD
+    low_threshold: Optional[float] = None  # hysteresis down to it (0 = off); None: core.hysteresis's default rule
     convexity: str = "all"
     levels: str = ""  # decimation steps after the tile's TIN (core.levels.parse_levels); "" = none
     tolerance: float = 0.0  # persistence match distance (XY); 0 = core.hierarchy.default_tolerance
     write_meshes: bool = False
+
+    @property
+    def low(self) -> float:
+        """The low threshold of hysteresis, 0 for none: the one given, else half the threshold by default."""
+        return default_low_threshold(self.threshold) if self.low_threshold is None else self.low_threshold
 
     def as_job(self) -> dict:
         return {**asdict(self), "classes": list(self.classes)}
@@ -150,8 +156,9 @@ def _selected(vertices, faces, params, is_canceled):
     from ..hysteresis import select_hysteresis
 
     table = dihedral_angles(vertices, faces, is_canceled=is_canceled)
-    if params.low_threshold > 0:
-        mask = select_hysteresis(table, params.threshold, params.low_threshold, params.convexity)
+    low = params.low
+    if low > 0:
+        mask = select_hysteresis(table, params.threshold, low, params.convexity)
     else:
         mask = table.select(params.threshold, params.convexity)
     ev = table.edge_vertices[mask]

@@ -20,8 +20,8 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
-      <source>Histograms of the dihedral angles of one or more TINs — for example the levels of a decimation — to choose the threshold of &lt;i&gt;Detect edges&lt;/i&gt;, as the paper's Fig. 7–9 and Tab. 5 do. For each level the HTML report shows the relative frequency of the angles (bars), their cumulative distribution (line, second axis), the threshold as a black dashed line and every suggested threshold; a last plot overlays the CDFs of all levels. Tables give the bins and, per level, the faces, interior edges, edges above the threshold, mean, median, 90th/95th/99th percentiles and the suggestions.&lt;br&gt;&lt;br&gt;The meshes are read, cleaned, peeled and measured exactly as &lt;i&gt;Detect edges&lt;/i&gt; does, so the counts and the percentage above a threshold equal its output for the same mesh. Bins are closed on the right, [0, w], (w, 2w], …, so the CDF at a bin end is the share of edges at or below that angle.&lt;br&gt;&lt;br&gt;{}&lt;br&gt;&lt;br&gt;Threshold suggestions, side by side because on real terrain they disagree:&lt;ul&gt;{}&lt;/ul&gt;The default suggestion is Rosin's: the angle histogram of a terrain is unimodal — a peak of near-coplanar edges near 0° and a long tail of breaks — which is the case the method is made for; it reads the break from the data, needs no parameter and changes little between fine bin widths. Otsu assumes two classes, the MAD rule Gaussian noise and a k, the top-p rule fixes the share in advance. Edges above Rosin's threshold are unlikely to be noise; raise the threshold to keep only the most prominent breaklines (the paper chose 30° and 35°, which kept 4–6 % of the edges). The output &lt;i&gt;Suggested threshold&lt;/i&gt; (first level, chosen method) can feed &lt;i&gt;Detect edges&lt;/i&gt; in a model.</source>
-      <translation type="unfinished" />
+      <source>Histograms of the dihedral angles of one or more TINs — for example the levels of a decimation — to choose the threshold of &lt;i&gt;Detect edges&lt;/i&gt;, as the paper's Fig. 7–9 and Tab. 5 do. For each level the HTML report shows the relative frequency of the angles (bars), their cumulative distribution (line, second axis), the threshold as a black dashed line and every suggested threshold; a last plot overlays the CDFs of all levels. Tables give the bins and, per level, the faces, interior edges, edges above the threshold, mean, median, 90th/95th/99th percentiles and the suggestions.&lt;br&gt;&lt;br&gt;The meshes are read, cleaned, peeled and measured exactly as &lt;i&gt;Detect edges&lt;/i&gt; does, so the counts and the percentage above a threshold equal its output for the same mesh. Bins are closed on the right, [0, w], (w, 2w], …, so the CDF at a bin end is the share of edges at or below that angle.&lt;br&gt;&lt;br&gt;{}&lt;br&gt;&lt;br&gt;Threshold suggestions, side by side because on real terrain they disagree:&lt;ul&gt;{}&lt;/ul&gt;The default suggestion is the top 5 %: against synthetic surveys with known breaklines it has the best F1 of the suggestions over the decimation levels, and on the quarry sample it proposes the paper's 35°. Rosin's threshold is the noise floor: below it lie the near-coplanar edges of smooth ground and noise, above it breaklines and rough ground alike, so it bounds the threshold from below. Otsu assumes two classes, the MAD rule Gaussian noise and a k. With the suggestion comes a low threshold for hysteresis, half of it, which &lt;i&gt;Detect edges&lt;/i&gt; uses by default. The output &lt;i&gt;Suggested threshold&lt;/i&gt; (first level, chosen method) can feed &lt;i&gt;Detect edges&lt;/i&gt; in a model.</source>
+      <translation>Histogramy uhlov medzi normálami jednej alebo viacerých sietí TIN — napríklad úrovní decimácie — na výber prahovej hodnoty pre algoritmus &lt;i&gt;Detekcia hrán&lt;/i&gt;, ako v obr. 7–9 a Tab. 5 v článku. Pre každú úroveň zobrazuje správa HTML relatívnu početnosť uhlov (stĺpce), ich kumulatívnu distribučnú funkciu (čiara, druhá os), prahovú hodnotu ako čiernu prerušovanú čiaru a všetky navrhnuté prahové hodnoty; posledný graf prekrýva CDF všetkých úrovní. Tabuľky uvádzajú intervaly a pre každú úroveň trojuholníky, vnútorné hrany, hrany nad prahovou hodnotou, priemer, medián, 90./95./99. percentil a návrhy.&lt;br&gt;&lt;br&gt;Siete sa načítajú, vyčistia, odlúpia a zmerajú presne tak ako v algoritme &lt;i&gt;Detekcia hrán&lt;/i&gt;, takže počty a percento nad prahovou hodnotou sa zhodujú s jeho výstupom pre tú istú sieť. Intervaly sú sprava uzavreté, [0, w], (w, 2w], …, takže CDF na konci intervalu je podiel hrán s uhlom menším alebo rovným tomuto uhlu.&lt;br&gt;&lt;br&gt;{}&lt;br&gt;&lt;br&gt;Návrhy prahovej hodnoty sú uvedené vedľa seba, pretože na skutočnom teréne sa líšia:&lt;ul&gt;{}&lt;/ul&gt;Predvolený je návrh horných 5 %: na syntetických meraniach so známymi lomovými čiarami má spomedzi návrhov najlepšie F1 naprieč úrovňami decimácie a na vzorke lomu navrhuje 35° ako článok. Rosinova prahová hodnota je hladina šumu: pod ňou ležia takmer koplanárne hrany hladkého terénu a šum, nad ňou lomové čiary aj drsný terén, preto ohraničuje prahovú hodnotu zdola. Otsu predpokladá dve triedy, pravidlo MAD gaussovský šum a k. S návrhom prichádza aj nízka prahová hodnota pre hysteréziu, jeho polovica, ktorú &lt;i&gt;Detekcia hrán&lt;/i&gt; predvolene používa. Výstup &lt;i&gt;Navrhnutá prahová hodnota&lt;/i&gt; (prvá úroveň, zvolená metóda) môže v modeli slúžiť ako vstup algoritmu &lt;i&gt;Detekcia hrán&lt;/i&gt;.</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -146,6 +146,11 @@
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
+      <source>Suggested low threshold for hysteresis (half the suggested)</source>
+      <translation>Navrhnutá nízka prahová hodnota pre hysteréziu (polovica navrhnutej)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/angle_histogram.py" />
       <source>Threshold marked and counted</source>
       <translation>Vyznačená a spočítaná prahová hodnota</translation>
     </message>
@@ -178,6 +183,11 @@
       <location filename="../algorithms/angle_histogram.py" />
       <source>Cannot write the report: {}</source>
       <translation>Správu nemožno zapísať: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/angle_histogram.py" />
+      <source>Suggested for detection: threshold {:.4g}°, low threshold for hysteresis {:.4g}° (the first level's {} suggestion and half of it).</source>
+      <translation>Návrh pre detekciu: prahová hodnota {:.4g}°, nízka prahová hodnota pre hysteréziu {:.4g}° (návrh {} prvej úrovne a jeho polovica).</translation>
     </message>
     <message>
       <location filename="../algorithms/angle_histogram.py" />
@@ -1122,6 +1132,11 @@
     </message>
     <message>
       <location filename="../algorithms/parameters.py" />
+      <source>Low threshold for hysteresis (degrees; empty = half the threshold, 0 = off)</source>
+      <translation>Nízka prahová hodnota pre hysteréziu (stupne; prázdne = polovica prahovej hodnoty, 0 = vypnuté)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
       <source>Low threshold for hysteresis (degrees, 0 = off)</source>
       <translation>Dolná prahová hodnota pre hysteréziu (stupne, 0 = vypnuté)</translation>
     </message>
@@ -1729,8 +1744,8 @@
     </message>
     <message>
       <location filename="../core/histogram.py" />
-      <source>Rosin's unimodal method (Rosin 2001): a straight line from the histogram's peak to its last non-empty bin; the bin lying furthest below that line is the corner where the mass of near-coplanar edges (smooth ground and noise) gives way to the tail of breaks. The threshold is that bin's end. No parameter; the same for any scale of the axes.</source>
-      <translation>Rosinova unimodálna metóda (Rosin 2001): priamka od maxima histogramu po jeho posledný neprázdny interval; interval, ktorý leží najďalej pod touto priamkou, je koleno, kde masa takmer koplanárnych hrán (hladký terén a šum) prechádza do chvosta lomov terénu. Prahová hodnota je koniec tohto intervalu. Bez parametra; rovnaká pri akejkoľvek mierke osí.</translation>
+      <source>Rosin's unimodal method (Rosin 2001), the noise floor: a straight line from the histogram's peak to its last non-empty bin; the bin lying furthest below that line is the corner where the mass of near-coplanar edges (smooth ground and noise) gives way to the tail. Edges below it are noise; above it lie breaklines and the rougher ground alike (15° on the quarry sample, against the paper's 35°), so it is a floor for the threshold rather than one. No parameter.</source>
+      <translation>Rosinova unimodálna metóda (Rosin 2001), hladina šumu: priamka od maxima histogramu po jeho posledný neprázdny interval; interval, ktorý leží najďalej pod touto priamkou, je koleno, kde masa takmer koplanárnych hrán (hladký terén a šum) prechádza do chvosta. Hrany pod ním sú šum; nad ním ležia lomové čiary aj drsnejší terén (15° na vzorke lomu oproti 35° v článku), preto je to spodná hranica prahovej hodnoty, nie prahová hodnota. Bez parametra.</translation>
     </message>
     <message>
       <location filename="../core/histogram.py" />

@@ -13,8 +13,8 @@ from .dihedral import EdgeTable
 LOW_RATIO = 0.5  # the low threshold as a share of the high one, when only the high one is given (Canny: 1/2..1/3)
 # The detection's defaults, chosen by F1 (bench/RESULTS.md, issue 23): 35° with hysteresis down to 17.5°. Against
 # the synthetic truth of bench/bench_breaklines.py it has the best F1 of all at the paper's level 3 (0.866) and for
-# the edges that persist to levels 3-5; against WhiteboxTools' lines on the real samples 0.860 and 0.644, where 30°
-# alone (the previous default) has 0.803 and 0.527; it gives up 0.05 at level 2 and 0.02 at level 4
+# the edges that persist to it; against WhiteboxTools' lines on the real samples 0.860 and 0.644, where 30° alone
+# (the previous default) has 0.803 and 0.527; it gives up 0.05 at level 2 and 0.02 at level 4
 DEFAULT_THRESHOLD = 35.0
 HYSTERESIS_BY_DEFAULT = True
 

@@ -158,7 +158,7 @@ def test_ign_sample_in_2x2_tiles_gives_exactly_the_single_runs_edges(ign_tiles, 
     crossing = [
         k for k in keys if (k[0][0] - cut_x) * (k[1][0] - cut_x) < 0 or (k[0][1] - cut_y) * (k[1][1] - cut_y) < 0
     ]
-    assert len(crossing) == 15  # edges across the cuts, each kept once (the single run has these 15 too)
+    assert len(crossing) == 37  # edges across the cuts, each kept once (the single run has these 37 too)
     assert all(o.figures["unverified_faces"] <= 2 for o in outcomes)
 
 

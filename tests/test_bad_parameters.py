@@ -65,7 +65,7 @@ NUMBER_CASES = [
         "tinedges:decimatemesh": ("QUALITY_THRESHOLD", "BOUNDARY_WEIGHT", "PLANAR_WEIGHT"),
         "tinedges:edgehierarchy": ("THRESHOLD", "LOW_THRESHOLD", "TOLERANCE"),
         "tinedges:triangulateground": ("MAX_EDGE_LENGTH",),
-        "tinedges:tiledworkflow": ("HALO", "MAX_EDGE_LENGTH", "THRESHOLD", "TOLERANCE", "WORKERS"),
+        "tinedges:tiledworkflow": ("HALO", "MAX_EDGE_LENGTH", "THRESHOLD", "LOW_THRESHOLD", "TOLERANCE", "WORKERS"),
     }[algorithm]
     for value in (float("nan"), float("inf"))
 ]
@@ -176,7 +176,7 @@ def test_obj_levels_are_read_by_core_without_qgis_trying_them(provider, tmp_path
     write_obj(obj, *small_terrain())
     for algorithm, run in (
         ("tinedges:anglehistogram", {"INPUT": obj, "OUTPUT_HTML": tmp_path / "report.html"}),
-        ("tinedges:detectedges", {"INPUT": obj, "EDGES": tmp_path / "edges.gpkg"}),
+        ("tinedges:detectedges", {"INPUT": obj, "MESH_CRS": "EPSG:32632", "EDGES": tmp_path / "edges.gpkg"}),
     ):
         code, _, stderr = run_qgis_process(algorithm, run)
         assert code == 0 and "Unable to load mesh" not in stderr, stderr[-500:]

@@ -20,6 +20,7 @@ from tests.corpus import (
     short_faces,
     small_terrain,
 )
+from tests.test_alg_inputs import project_context
 from tin_edge_detection.core.mesh_io import write_ply
 
 
@@ -133,16 +134,19 @@ def test_faces_of_fewer_than_three_corners_are_dropped_and_counted(provider, tmp
         def pushInfo(self, text):  # noqa: N802 (QGIS API name)
             messages.append(text)
 
-    source = short_faces(str(tmp_path / "short.ply"))
+    source = short_faces(str(tmp_path / "short.ply"))  # an ASCII PLY without a CRS: the project's is used
     out = tmp_path / "out"
     out.mkdir()
-    assert processing.run(algorithm, mesh_run(algorithm, source, out), feedback=Recorder())
+    run = mesh_run(algorithm, source, out)
+    assert processing.run(algorithm, run, context=project_context("EPSG:32632"), feedback=Recorder())
     assert "The file's 2 faces with fewer than three corners were dropped" in messages
 
 
 def test_qgis_process_counts_faces_of_fewer_than_three_corners(provider, tmp_path):
     source = short_faces(str(tmp_path / "short.ply"))
-    code, results, stderr = run_qgis_process("tinedges:detectedges", {"INPUT": source, "EDGES": tmp_path / "e.gpkg"})
+    code, results, stderr = run_qgis_process(
+        "tinedges:detectedges", {"INPUT": source, "MESH_CRS": "EPSG:32632", "EDGES": tmp_path / "e.gpkg"}
+    )
     assert code == 0, stderr[-500:]
     assert results["INTERIOR_EDGES"] == 341  # the 242 triangles of small_terrain, as without the short faces
 
@@ -160,7 +164,7 @@ def test_a_non_manifold_fan_is_measured_and_counted(provider, tmp_path):
     source = non_manifold_fan(str(tmp_path / "fan.ply"))
     result = processing.run(
         "tinedges:detectedges",
-        {"INPUT": source, "THRESHOLD": 30.0, "EDGES": str(tmp_path / "e.gpkg")},
+        {"INPUT": source, "THRESHOLD": 30.0, "MESH_CRS": "EPSG:32632", "EDGES": str(tmp_path / "e.gpkg")},
         feedback=Recorder(),
     )
     assert result["SELECTED_EDGES"] > 0

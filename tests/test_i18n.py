@@ -131,7 +131,7 @@ def test_a_slovak_report_reads_in_slovak_with_decimal_commas(provider, default_l
     result = processing.run("tinedges:anglehistogram", {**params, "OUTPUT_IMAGE": str(tmp_path / "figure.svg")})
     page = open(result["OUTPUT_HTML"], encoding="utf-8").read()
     assert '<html lang="sk">' in page and "<h1>Histogramy uhlov medzi normálami</h1>" in page
-    assert "<th>Vnútorné hrany</th>" in page and "<dt>Rosin (unimodálny) (predvolený)</dt>" in page
+    assert "<th>Vnútorné hrany</th>" in page and "<dt>Horných p % (predvolený)</dt>" in page
     assert "<th>medián + 3·1,4826·MAD</th>" in page
     percent = f"{result['PERCENT_ABOVE']:.2f}".replace(".", ",")
     assert f"<td>{percent}</td>" in page  # the table's % above

@@ -12,10 +12,10 @@ TILES, TILES_FAST = 2, 3  # the DECIMATION choices "In patches" and "In patches,
 
 @pytest.fixture(scope="module")
 def terrain_ply(tmp_path_factory):
-    """A 25,088-face terrain at national-grid coordinates."""
+    """A 25,088-face terrain at national-grid coordinates (S-JTSK, stored in the PLY: outputs need a CRS)."""
     vertices, faces = terrace_quarry_terrain(size=112.0, spacing=1.0)
     path = str(tmp_path_factory.mktemp("mesh") / "terrain.ply")
-    write_ply(path, vertices + [-6.0e5, -1.2e6, 0.0], faces)
+    write_ply(path, vertices + [-6.0e5, -1.2e6, 0.0], faces, "EPSG:5514")
     return path
 
 

@@ -24,12 +24,14 @@ from ..core.histogram import (
     check_suggestion_parameters,
     check_threshold,
 )
+from ..core.hysteresis import low_threshold
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.report import IMAGE_FORMATS, write_html, write_image
 from .base import TinEdgesAlgorithm, run_core, tr_noop
+from .cleaning import add_cleaning_inputs, cleaning_options, read_tin
 from .i18n import error_text, format_number, language, localise, tr_format
-from .inputs import check_mesh_input, mesh_entries, mesh_input_from
-from .parameters import MeshListInput, number_parameter
+from .inputs import MESH_CRS, check_mesh_input, mesh_entries, mesh_input_from
+from .parameters import MeshListInput, add_mesh_crs_input, number_parameter
 from .suggestions import SUGGESTION_CHOICES, add_method_input, chosen_method, method_help, method_label
 
 BIN_FIELDS = (
@@ -108,17 +110,17 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             "second axis), the threshold as a black dashed line and every suggested threshold; a last plot overlays "
             "the CDFs of all levels. Tables give the bins and, per level, the faces, interior edges, edges above "
             "the threshold, mean, median, 90th/95th/99th percentiles and the suggestions.<br><br>"
-            "The meshes are read, cleaned and measured exactly as <i>Detect edges</i> does, so the counts and the "
-            "percentage above a threshold equal its output for the same mesh. Bins are closed on the right, "
+            "The meshes are read, cleaned, peeled and measured exactly as <i>Detect edges</i> does, so the counts "
+            "and the percentage above a threshold equal its output for the same mesh. Bins are closed on the right, "
             "[0, w], (w, 2w], …, so the CDF at a bin end is the share of edges at or below that angle.<br><br>"
             "{}<br><br>"
             "Threshold suggestions, side by side because on real terrain they disagree:<ul>{}</ul>"
-            "The default suggestion is Rosin's: the angle histogram of a terrain is unimodal — a peak of "
-            "near-coplanar edges near 0° and a long tail of breaks — which is the case the method is made for; it "
-            "reads the break from the data, needs no parameter and changes little between fine bin widths. Otsu "
-            "assumes two classes, the MAD rule Gaussian noise and a k, the top-p rule fixes the share in advance. "
-            "Edges above Rosin's threshold are unlikely to be noise; raise the threshold to keep only the most "
-            "prominent breaklines (the paper chose 30° and 35°, which kept 4–6 % of the edges). The output "
+            "The default suggestion is the top 5 %: against synthetic surveys with known breaklines it has the "
+            "best F1 of the suggestions over the decimation levels, and on the quarry sample it proposes the "
+            "paper's 35°. Rosin's threshold is the noise floor: below it lie the near-coplanar edges of smooth "
+            "ground and noise, above it breaklines and rough ground alike, so it bounds the threshold from below. "
+            "Otsu assumes two classes, the MAD rule Gaussian noise and a k. With the suggestion comes a low "
+            "threshold for hysteresis, half of it, which <i>Detect edges</i> uses by default. The output "
             "<i>Suggested threshold</i> (first level, chosen method) can feed <i>Detect edges</i> in a model.",
             self.row_limit_note(),
             methods,
@@ -164,6 +166,15 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             number_parameter(self.TOP_PERCENT, self.tr("p of the top p % rule"), 5.0, 0.001, 99.999),
             self.tr("The share of the steepest edges that the top-p rule keeps, in percent (default 5)."),
             advanced=True,
+        )
+        add_cleaning_inputs(self)
+        add_mesh_crs_input(
+            self,
+            MESH_CRS,
+            self.tr(
+                "The CRS of the meshes' coordinates. Empty: each mesh layer's CRS, else the CRS stored in a PLY "
+                "written by this plugin, else the project CRS."
+            ),
         )
         self._add_outputs()
 
@@ -214,6 +225,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         self.add_number_outputs(
             (
                 ("SUGGESTED_THRESHOLD", self.tr("Suggested threshold (first level, chosen method)")),
+                ("SUGGESTED_LOW_THRESHOLD", self.tr("Suggested low threshold for hysteresis (half the suggested)")),
                 ("THRESHOLD_USED", self.tr("Threshold marked and counted")),
                 ("PERCENT_ABOVE", self.tr("Edges above the threshold, first level (%)")),
                 ("LEVELS", self.tr("Levels")),
@@ -248,8 +260,9 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
 
     def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
         # Layers are looked up on the thread that owns them; each run has its own instance.
+        override = self.parameterAsCrs(parameters, MESH_CRS, context)
         self._meshes = [
-            mesh_input_from(_mesh_layer_or_path(value, context), context)
+            mesh_input_from(_mesh_layer_or_path(value, context), context, override)
             for value in mesh_entries(parameters.get(self.INPUT))
         ]
         return True
@@ -270,7 +283,8 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
                     os.path.basename(image_path),
                 )
             )
-        meshes = [check_mesh_input(self, mesh) for mesh in self._meshes]
+        meshes = [check_mesh_input(self, mesh, feedback) for mesh in self._meshes]
+        self._cleaning = cleaning_options(self, parameters, context)
         steps = QgsProcessingMultiStepFeedback(2 * len(meshes) + 1, feedback)
         levels = []
         for number, mesh in enumerate(meshes, start=1):
@@ -302,8 +316,18 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         if image_path:
             results[self.OUTPUT_IMAGE] = image_path
         first = levels[0]
+        feedback.pushInfo(
+            tr_format(
+                "Suggested for detection: threshold {:.4g}°, low threshold for hysteresis {:.4g}° (the first "
+                "level's {} suggestion and half of it).",
+                first.suggestions[method],
+                low_threshold(first.suggestions[method]),
+                method_label(method),
+            )
+        )
         results.update(
             SUGGESTED_THRESHOLD=first.suggestions[method],
+            SUGGESTED_LOW_THRESHOLD=low_threshold(first.suggestions[method]),
             THRESHOLD_USED=first.threshold,
             PERCENT_ABOVE=first.percent_above,
             LEVELS=len(levels),
@@ -334,9 +358,11 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
     def _analyse(self, number, mesh, steps, settings):
         """The angle analysis of one level; settings: (bin width, threshold or None, k, p, method)."""
         steps.setCurrentStep(2 * number - 2)
-        vertices, faces, _ = self.read_mesh(steps, mesh.path)
+        tin = read_tin(steps, mesh.path, self._cleaning)
+        faces = tin.faces
         steps.setCurrentStep(2 * number - 1)
-        table = run_core(steps, dihedral_angles, vertices, faces)
+        table = run_core(steps, dihedral_angles, tin.vertices, faces)
+        del tin
         bin_width, threshold, mad_k, top_percent, method = settings
         try:
             return analyse_angles(

@@ -13,10 +13,11 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
-from .hull import PEEL_ALPHA, peel_hull
+from .hull import peel_hull
 from .i18n import Message
 from .split_delaunay import SplitFailed, triangulate_split
 from .startin import finite_faces, insert_points, vertex_count, vertex_points
+from .tin_cleaning import DEFAULT_CLEANING, peel_line
 
 DUPLICATE_RULES = ("lowest", "highest", "first")
 # below this many points the second process's start-up (about 0.15 s) outweighs what the split saves
@@ -45,16 +46,7 @@ class Tin:
             Message("TIN: {:,} vertices, {:,} faces", len(self.vertices), len(self.faces)),
         ] + ([self.note] if self.note else [])
         if self.peel_radius:
-            text.insert(
-                1,
-                Message(
-                    "Peeled {:,} slivers and long triangles from the hull "
-                    "(plan circumradius over {:.3g}, {:g} median edge lengths)",
-                    self.hull_faces_removed,
-                    self.peel_radius,
-                    PEEL_ALPHA,
-                ),
-            )
+            text.insert(1, peel_line(self.hull_faces_removed, self.peel_radius))
         if self.long_faces_removed:
             text.insert(1, Message("Removed {:,} faces with an edge over the maximum length", self.long_faces_removed))
         if self.orphaned_vertices:
@@ -166,16 +158,17 @@ def _long_faces(vertices, faces, max_edge_length):
 def triangulate(
     points: np.ndarray,
     duplicates: str = "lowest",
-    max_edge_length: float = 0.0,
+    max_edge_length: float = DEFAULT_CLEANING.max_edge_length,
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
     interpreter: Optional[str] = None,
-    peel_hull_faces: bool = True,
+    peel_hull_faces: bool = DEFAULT_CLEANING.peel_hull,
 ) -> Tin:
     """2.5D Delaunay TIN of (n, 3) points; max_edge_length > 0 drops faces with a longer XY edge.
 
     peel_hull_faces removes the hull's slivers and long triangles by the data's
-    own point spacing (core/hull.py), after the maximum edge length.
+    own point spacing (core/hull.py), after the maximum edge length; both are
+    core.tin_cleaning.CleaningOptions, whose defaults these are.
 
     The output vertices are the input rows themselves, so national-grid
     coordinates keep every digit; startinpy's exact predicates need no shift

@@ -208,7 +208,8 @@ def alive(pid):
 # ---------------------------------------------------------------- tiles (test_core_region, test_alg_tiled_workflow)
 
 IGN = "ignlidarhd_0292_6833_decimated_LA93.laz"
-# the seam test's triangulation: the defaults (50 m halo; hull slivers over 50 m dropped, in the single run too)
+QUARRY = "isprs_samp53_quarry_utm32.laz"
+# the seam test's triangulation: the defaults (50 m halo, the hull peeled, no maximum edge length), as the single run's
 SEAM_PARAMS = TileParams()
 
 
@@ -220,14 +221,20 @@ def edge_keys(start, end):
 def single_run_edges(path, params):
     """The edges of one run on the whole file, as the tiles' parameters make them: {edge_keys key: angle}."""
     from tin_edge_detection.core.dihedral import dihedral_angles
+    from tin_edge_detection.core.hysteresis import select_hysteresis
     from tin_edge_detection.core.pointcloud import read_class_points
     from tin_edge_detection.core.triangulate import triangulate
 
     tin = triangulate(
-        read_class_points(path, params.classes).xyz, max_edge_length=params.max_edge_length, peel_hull_faces=False
+        read_class_points(path, params.classes).xyz,
+        max_edge_length=params.max_edge_length,
+        peel_hull_faces=params.peel_hull,
     )  # as core.region.job triangulates a tile
     table = dihedral_angles(tin.vertices, tin.faces)
-    mask = table.select(params.threshold, params.convexity)
+    if params.low > 0:
+        mask = select_hysteresis(table, params.threshold, params.low, params.convexity)
+    else:
+        mask = table.select(params.threshold, params.convexity)
     ev = table.edge_vertices[mask]
     return dict(zip(edge_keys(tin.vertices[ev[:, 0]], tin.vertices[ev[:, 1]]), table.angle_deg[mask]))
 
@@ -358,3 +365,15 @@ def run_in_one_qgis(runs, memory_limit=None, timeout=600):
         os.unlink(handle.name)
     assert proc.returncode == 0, proc.stderr[-2000:]
     return [tuple(outcome) for outcome in json.loads(proc.stdout.strip().splitlines()[-1])]
+
+
+def project_context(crs):
+    """A processing context whose project has the CRS `crs` (None: no CRS)."""
+    from qgis.core import QgsCoordinateReferenceSystem, QgsProcessingContext, QgsProject
+
+    project = QgsProject()
+    project.setCrs(QgsCoordinateReferenceSystem(crs) if crs else QgsCoordinateReferenceSystem())
+    context = QgsProcessingContext()
+    context.setProject(project)
+    context.keep = project  # the context holds a bare pointer to it
+    return context

@@ -11,7 +11,7 @@ import synthetic
 from tests.helpers import qgis_process_env, run_qgis_process, shared_sample
 from tin_edge_detection.core.cleaning import read_clean_mesh
 from tin_edge_detection.core.dihedral import dihedral_angles
-from tin_edge_detection.core.histogram import analyse_angles
+from tin_edge_detection.core.histogram import DEFAULT_METHOD, analyse_angles
 from tin_edge_detection.core.mesh_io import write_obj, write_ply
 
 LEVEL_NAMES = ("terrain.ply", "coarse.obj", "coarser.stl")
@@ -49,11 +49,19 @@ def run(params, feedback=None):
 
 
 def detect(path, threshold):
-    """detectedges on the mesh as the histogram measures it: the hull peel off."""
+    """detectedges on the mesh on defaults: the same cleaning pipeline as the histogram's (the peel on); a mesh
+    without a CRS in UTM."""
     import processing
 
     return processing.run(
-        "tinedges:detectedges", {"INPUT": path, "THRESHOLD": threshold, "PEEL_HULL": False, "EDGES": "TEMPORARY_OUTPUT"}
+        "tinedges:detectedges",
+        {
+            "INPUT": path,
+            "THRESHOLD": threshold,
+            "LOW_THRESHOLD": 0.0,  # one threshold, as the histogram counts
+            "MESH_CRS": "EPSG:32632",
+            "EDGES": "TEMPORARY_OUTPUT",
+        },
     )
 
 
@@ -112,7 +120,7 @@ def test_levels_tables_and_counts_agree_with_detect_edges(provider, levels, tmp_
         assert row["suggest_top_p"] == pytest.approx(expected.suggestions["top_percent"])
         assert row["median"] == pytest.approx(np.median(angles))
     assert result["PERCENT_ABOVE"] == summary[0]["percent_above"]
-    assert result["SUGGESTED_THRESHOLD"] == result["SUGGESTED_ROSIN"] == summary[0]["suggest_rosin"]
+    assert result["SUGGESTED_THRESHOLD"] == result["SUGGESTED_TOP_PERCENT"] == summary[0]["suggest_top_p"]
     page = Figures(open(result["OUTPUT_HTML"], encoding="utf-8").read())
     assert page.figures == ["level", "level", "level", "overlay"]
     assert {"level-1-threshold", "level-2-threshold", "level-3-threshold", "overlay-threshold"} <= page.ids
@@ -124,6 +132,7 @@ def test_without_a_threshold_the_first_levels_suggestion_is_counted(provider, le
     )
     angles, _ = core_angles(levels[0])
     assert otsu["SUGGESTED_THRESHOLD"] == otsu["SUGGESTED_OTSU"] == otsu["THRESHOLD_USED"]
+    assert otsu["SUGGESTED_LOW_THRESHOLD"] == 0.5 * otsu["SUGGESTED_OTSU"]  # proposed with the high one
     assert otsu["PERCENT_ABOVE"] == 100.0 * (angles > otsu["THRESHOLD_USED"]).sum() / len(angles)
     # one threshold for every level, as in the paper
     assert {row["threshold"] for row in features(otsu["SUMMARY"])} == {otsu["THRESHOLD_USED"]}
@@ -179,6 +188,7 @@ def test_a_model_feeds_the_suggestion_into_detect_edges(provider, levels, tmp_pa
     edges.addParameterSources(
         "THRESHOLD", [QgsProcessingModelChildParameterSource.fromChildOutput("histogram", "SUGGESTED_THRESHOLD")]
     )
+    edges.addParameterSources("LOW_THRESHOLD", [static(0.0)])  # one threshold, as counted below
     output = QgsProcessingModelOutput("edges", "Edges")
     output.setChildId("edges")
     output.setChildOutputName("EDGES")
@@ -189,7 +199,7 @@ def test_a_model_feeds_the_suggestion_into_detect_edges(provider, levels, tmp_pa
 
     result = processing.run(model, {"edges": str(tmp_path / "edges.gpkg")})
     angles, faces = core_angles(levels[0])
-    suggestion = analyse_angles("terrain.ply", faces, angles, 1.0).suggestions["rosin"]
+    suggestion = analyse_angles("terrain.ply", faces, angles, 1.0).suggestions[DEFAULT_METHOD]
     assert QgsVectorLayer(result["edges"]).featureCount() == int((angles > suggestion).sum()) > 0
 
 
@@ -337,7 +347,7 @@ def test_the_method_choices_and_outputs_follow_the_suggestion_registry(provider)
     for algorithm in ("tinedges:anglehistogram", "tinedges:edgehierarchy"):
         choice = registry.algorithmById(algorithm).parameterDefinition("METHOD")
         assert choice.options() == labels
-        assert choice.defaultValue() == list(SUGGESTION_METHODS).index("rosin")
+        assert choice.defaultValue() == list(SUGGESTION_METHODS).index("top_percent")
     histogram = registry.algorithmById("tinedges:anglehistogram")
     outputs = {output.name() for output in histogram.outputDefinitions()}
     assert {method.output for method in SUGGESTION_METHODS.values()} <= outputs

@@ -36,9 +36,11 @@ def cleaning_options(algorithm, parameters, context):
     )
 
 
-def read_tin(feedback, path, options, **kwargs):
-    """A mesh read, cleaned and peeled (core.tin_cleaning.read_clean_tin), its cleaning in the log: a CleanTin."""
-    feedback.pushInfo(tr_format("Reading {}", path))
+def read_tin(feedback, path, options, shown=None, **kwargs):
+    """A mesh read, cleaned and peeled (core.tin_cleaning.read_clean_tin), its cleaning in the log: a CleanTin.
+
+    shown: the path the log names, where the file is read before it is published there (a staged level)."""
+    feedback.pushInfo(tr_format("Reading {}", shown or path))
     tin = run_core(feedback, read_clean_tin, path, options, **kwargs)
     for line in tin.lines():
         feedback.pushInfo(localise(line))

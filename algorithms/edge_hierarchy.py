@@ -18,16 +18,26 @@ from ..core.dihedral import CONVEXITIES, convexity_names
 from ..core.errors import check_canceled
 from ..core.hierarchy import BASELINES, MATCH_ANGLE_DEG, MATCH_SHARE, MAX_TOLERANCE_SPACINGS, level_colour
 from ..core.hierarchy_run import HierarchySettings, edge_hierarchy
+from ..core.hysteresis import DEFAULT_THRESHOLD
 from ..core.i18n import tr_noop
 from ..core.mesh_io import declared_faces
 from ..core.report import write_html
 from ..core.wkb import segments_wkb
 from .base import TinEdgesAlgorithm, run_core, run_step
+from .cleaning import add_cleaning_inputs, cleaning_options, read_tin
 from .decimate_mesh import add_decimation_parameter
 from .i18n import language, localise, tr_format
-from .inputs import check_mesh_input, levels_of, resolve_mesh_input
+from .inputs import MESH_CRS, check_mesh_input, levels_of, require_crs, resolve_mesh_input
 from .level_files import level_files_in, load_levels
-from .parameters import PointCloudInput, add_edge_type_input, add_low_threshold_input, add_mesh_input, number_parameter
+from .parameters import (
+    PointCloudInput,
+    add_edge_type_input,
+    add_low_threshold_input,
+    add_mesh_crs_input,
+    add_mesh_input,
+    low_threshold_of,
+    number_parameter,
+)
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle, MeshLayerStyle, tin_layer_name
 from .suggestions import add_method_input, chosen_method, method_help, method_label
@@ -136,7 +146,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             ),
         )
         self.add(
-            number_parameter(self.THRESHOLD, self.tr("Threshold angle (degrees)"), 30.0, 0.0, 180.0),
+            number_parameter(self.THRESHOLD, self.tr("Threshold angle (degrees)"), DEFAULT_THRESHOLD, 0.0, 180.0),
             self.tr("With one angle for every level: edges above it are detected (paper: 30–35°)."),
         )
         add_method_input(
@@ -153,6 +163,15 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             self.tr(" With suggested thresholds, each level's low threshold is half its suggestion instead."),
         )
         add_edge_type_input(self, self.EDGE_TYPE)
+        add_cleaning_inputs(self)
+        add_mesh_crs_input(
+            self,
+            MESH_CRS,
+            self.tr(
+                "The CRS of the mesh coordinates. Empty: the mesh layer's CRS, else the CRS stored in a PLY "
+                "written by this plugin, else the project CRS."
+            ),
+        )
         self.add(
             number_parameter(self.TOLERANCE, self.tr("Match tolerance (map units, 0 = automatic)"), 0.0, 0.0),
             tr_format(
@@ -229,11 +248,13 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         levels = levels_of(self, parameters, context)
         suggested = self.parameterAsEnum(parameters, self.THRESHOLD_MODE, context) == 1
         method = chosen_method(self, parameters, self.METHOD, context)
+        threshold = None if suggested else self.parameterAsDouble(parameters, self.THRESHOLD, context)
+        cleaning = cleaning_options(self, parameters, context)
         settings = HierarchySettings(
-            threshold=None if suggested else self.parameterAsDouble(parameters, self.THRESHOLD, context),
+            threshold=threshold,
             method=method,
             convexity=CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)],
-            low=self.parameterAsDouble(parameters, self.LOW_THRESHOLD, context),
+            low=self._low_threshold(parameters, context, threshold),
             tolerance=self.parameterAsDouble(parameters, self.TOLERANCE, context),
         )
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.LEVELS_FOLDER, context))
@@ -241,7 +262,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         staging = outputs.staging_folder(folder)
         report_path = self.parameterAsFileOutput(parameters, self.REPORT, context)
         steps = QgsProcessingMultiStepFeedback(4, feedback)
-        mesh = self._input_mesh(parameters, context, steps, outputs, folder, staging)
+        mesh = self._input_mesh(parameters, context, steps, outputs, (folder, staging), cleaning)
         check_canceled(steps.isCanceled)
 
         steps.setCurrentStep(1)
@@ -251,7 +272,13 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         found = run_core(
             steps,
             edge_hierarchy,
-            (self.read_mesh(steps, path)[:2] for path in level_files),
+            (
+                (tin.vertices, tin.faces)
+                for tin in (
+                    read_tin(steps, path, cleaning, os.path.join(folder, os.path.basename(path)))
+                    for path in level_files
+                )
+            ),
             len(level_files),
             settings,
             on_level=lambda level: feedback.pushInfo(self._level_line(level)),
@@ -300,14 +327,28 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             level.analysis.threshold,
         )
 
-    def _input_mesh(self, parameters, context, feedback, outputs, folder, staging):
-        """The mesh to decimate: the input, or the ground TIN of the point cloud, triangulated first."""
+    def _low_threshold(self, parameters, context, threshold):
+        """Detection's low threshold (empty: half the threshold); with suggested thresholds it is worked out
+        per level from each suggestion, so only whether hysteresis is on (above 0) matters here."""
+        return low_threshold_of(self, parameters, self.LOW_THRESHOLD, context, threshold or DEFAULT_THRESHOLD)
+
+    def _input_mesh(self, parameters, context, feedback, outputs, folders, cleaning):
+        """The mesh to decimate: the input, or the ground TIN of the point cloud, triangulated first with
+        the run's cleaning (the same peel as every other route)."""
+        folder, staging = folders
         if not parameters.get(self.POINT_CLOUD) or self._mesh.path:
-            return check_mesh_input(self, self._mesh)
+            mesh = check_mesh_input(self, self._mesh, feedback)
+            require_crs(self, mesh.crs, MESH_CRS)
+            return mesh
         feedback.pushInfo(self.tr("Triangulating the ground points of the point cloud"))
         staged = run_step(
             "tinedges:triangulateground",
-            {"INPUT": parameters[self.POINT_CLOUD], "OUTPUT": os.path.join(staging, GROUND_TIN)},
+            {
+                "INPUT": parameters[self.POINT_CLOUD],
+                "PEEL_HULL": cleaning.peel_hull,
+                "CRS": parameters.get(MESH_CRS),
+                "OUTPUT": os.path.join(staging, GROUND_TIN),
+            },
             context,
             feedback,
         )["OUTPUT"]

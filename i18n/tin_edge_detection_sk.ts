@@ -624,6 +624,7 @@
     </message>
     <message>
       <location filename="../algorithms/detect_edges.py" />
+      <location filename="../algorithms/edge_hierarchy.py" />
       <source>The CRS of the mesh coordinates. Empty: the mesh layer's CRS, else the CRS stored in a PLY written by this plugin, else the project CRS.</source>
       <translation>SRS súradníc siete. Prázdne: SRS vrstvy siete, inak SRS uložený v súbore PLY zapísanom týmto zásuvným modulom, inak SRS projektu.</translation>
     </message>

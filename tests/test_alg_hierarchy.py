@@ -111,8 +111,7 @@ def test_summary_matches_detect_edges_on_every_level(hierarchy, terraces):
     for row, path in zip(rows, files):
         single = processing.run(
             "tinedges:detectedges",
-            # as the hierarchy: one threshold, no peel (until it runs core/tin_cleaning.py)
-            {"INPUT": path, "THRESHOLD": 15.0, "LOW_THRESHOLD": 0.0, "PEEL_HULL": False, "EDGES": "TEMPORARY_OUTPUT"},
+            {"INPUT": path, "THRESHOLD": 15.0, "EDGES": "TEMPORARY_OUTPUT"},  # the same defaults: peel, hysteresis
         )
         assert int(row["interior_edges"]) == single["INTERIOR_EDGES"]
         assert int(row["edges_above"]) == single["SELECTED_EDGES"]
@@ -142,8 +141,8 @@ def test_suggested_thresholds_follow_each_level(provider, terraces, tmp_path):
     assert len(files) == len(rows) == 3
     for row, path in zip(rows, files):
         single = processing.run(
-            "tinedges:anglehistogram", {"INPUT": [path], "PEEL_HULL": False, "OUTPUT_HTML": "TEMPORARY_OUTPUT"}
-        )  # read as the hierarchy reads its levels (no peel until it runs core/tin_cleaning.py)
+            "tinedges:anglehistogram", {"INPUT": [path], "OUTPUT_HTML": "TEMPORARY_OUTPUT"}
+        )  # read as the hierarchy reads its levels: the same cleaning pipeline
         assert float(row["threshold"]) == pytest.approx(single["SUGGESTED_THRESHOLD"], abs=1e-6)
 
 
@@ -269,8 +268,6 @@ def test_quarry_hierarchy_matches_the_single_algorithms(provider, tmp_path):
             {
                 "INPUT": level_path,
                 "THRESHOLD": 35.0,
-                "LOW_THRESHOLD": 0.0,
-                "PEEL_HULL": False,
                 "EDGES": "TEMPORARY_OUTPUT",
             },
         )

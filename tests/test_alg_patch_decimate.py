@@ -33,11 +33,12 @@ def logged_run(algorithm, params):
     return processing.run(algorithm, params, feedback=feedback), feedback.lines
 
 
-def decimate(mesh, folder, levels, choice):
+def decimate(mesh, folder, levels, choice, **options):
     """tinedges:decimatemesh of mesh into folder/levels with the DECIMATION choice: (results, log lines)."""
     return logged_run(
         "tinedges:decimatemesh",
         {
+            **options,
             "INPUT": mesh,
             "LEVELS": levels,
             "DECIMATION": choice,
@@ -53,7 +54,9 @@ def boundary_points(vertices, faces):
 
 
 def test_decimatemesh_in_patches_says_so_and_reaches_the_targets(provider, terrain_ply, tmp_path):
-    result, log = decimate(terrain_ply, tmp_path, "2500, 0.5", PATCHES)
+    result, log = decimate(
+        terrain_ply, tmp_path, "2500, 0.5", PATCHES, PRESERVE_BOUNDARY=True
+    )  # the outline kept whole
     assert "Decimating in patches: patches were asked for" in log
     assert any(line.endswith("at once") and "patches (" in line for line in log)
     levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
@@ -62,7 +65,9 @@ def test_decimatemesh_in_patches_says_so_and_reaches_the_targets(provider, terra
 
 
 def test_decimatemesh_in_patches_with_the_fast_first_reduction_names_it(provider, terrain_ply, tmp_path):
-    result, log = decimate(terrain_ply, tmp_path, "2500, 0.5", PATCHES_FAST)
+    result, log = decimate(
+        terrain_ply, tmp_path, "2500, 0.5", PATCHES_FAST, PRESERVE_BOUNDARY=True
+    )  # the outline kept whole
     assert any(line.startswith("Each patch first reduced by fast-simplification 0.2.0") for line in log)
     levels = [read_mesh(path) for path in result["LEVEL_FILES"]]
     assert [len(faces) for _, faces in levels] == [2500, 1250]

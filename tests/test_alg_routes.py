@@ -113,7 +113,7 @@ def test_detection_histogram_and_hierarchy_measure_the_triangulated_tin_alike(ro
     single = detect(folder, tin["OUTPUT"], "tin", LOW_THRESHOLD=0.0)  # one threshold, as the others count
     row = histogram(folder, tin["OUTPUT"], "tin")
     assert row["interior_edges"] == single["INTERIOR_EDGES"] and row["edges_above"] == single["SELECTED_EDGES"]
-    edges = set(layer_edges(single["EDGES"]))
+    edges = set(layer_edges(detect(folder, tin["OUTPUT"], "tin-default")["EDGES"]))  # defaults, as the hierarchy
     assert set(hierarchy(folder, "from-mesh", INPUT=tin["OUTPUT"])) == edges
     assert set(hierarchy(folder, "from-points", POINT_CLOUD=cloud)) == edges
 
@@ -125,11 +125,7 @@ def test_a_tin_made_elsewhere_is_peeled_alike_by_detection_and_histogram(routes)
     assert row["interior_edges"] == single["INTERIOR_EDGES"] and row["edges_above"] == single["SELECTED_EDGES"]
 
 
-@pytest.mark.xfail(
-    reason="edgehierarchy reads its levels without the peel until core/tin_cleaning is wired into issue 21's rewrite",
-    strict=False,
-)
 def test_edge_hierarchy_peels_a_tin_made_elsewhere_as_detection_does(routes):
     folder, _, _, raw = routes
-    single = detect(folder, raw["OUTPUT"], "raw-detect", LOW_THRESHOLD=0.0)
+    single = detect(folder, raw["OUTPUT"], "raw-detect")  # the defaults, as the hierarchy
     assert set(hierarchy(folder, "raw-hierarchy", INPUT=raw["OUTPUT"])) == set(layer_edges(single["EDGES"]))

@@ -368,9 +368,9 @@ def test_a_crashing_worker_raises_with_its_stderr(tmp_path):
     assert os.listdir(work) == []
 
 
-def test_a_failing_job_raises_with_the_traceback(tmp_path):
+def test_a_failing_job_raises_one_sentence_that_names_the_file(tmp_path):
     job = {"input": str(tmp_path / "missing.npz"), "folder": str(tmp_path), "levels": [], "options": {}}
-    with pytest.raises(WorkerError, match=r"(?s)exit code 1.*missing\.npz"):
+    with pytest.raises(WorkerError, match=r"^The worker process could not write or read .*missing\.npz: No such file"):
         run_worker(find_interpreter(), job)
 
 

@@ -123,7 +123,7 @@ def test_the_model_opens_in_the_modeler_with_every_box(dialogs_ready, screenshot
     dialog = ModelerDialog.create(model)
     items = dialog.view().scene().items()
     kinds = (QgsModelParameterGraphicItem, QgsModelChildAlgorithmGraphicItem, QgsModelOutputGraphicItem)
-    assert [sum(isinstance(i, kind) for i in items) for kind in kinds] == [3, 4, 6]
+    assert [sum(isinstance(i, kind) for i in items) for kind in kinds] == [3, 2, 5]  # triangulate, hierarchy
     assert all(fits_on_one_line(i) for i in items if isinstance(i, kinds)), "a box's title wraps"
     assert os.path.getsize(save_modeler(dialog, screenshots, "modeler")) > 10_000
     dialog.close()
@@ -227,13 +227,12 @@ def test_the_models_results_show_the_edges_above_one_mesh(tmp_path):
         ("Mesh", True),  # the TIN
         ("Mesh", False),
         ("Mesh", False),
-        ("Vector", True),  # the two tables
-        ("Vector", True),
+        ("Vector", True),  # the level summary
     ]
     names = [layer["name"] for layer in layers]
     assert names[0] == "Hrany" and names[1] == "quarry_survey (TIN)"
     assert all(name.startswith(("Úroveň 1 (", "Úroveň 2 (")) for name in names[2:4]), names
-    assert sorted(names[4:]) == ["Súhrn histogramov", "Tabuľka úrovní"]
+    assert names[4:] == ["Súhrn úrovní"]
 
 
 def test_the_shipped_model_opens_in_the_modeler_from_its_context_menu(tmp_path):

@@ -11,7 +11,7 @@ if os.path.isdir(_EXT_LIBS) and _EXT_LIBS not in sys.path:
     sys.path.append(_EXT_LIBS)
 
 
-def classFactory(iface):  # noqa: N802 (QGIS API name)
+def classFactory(iface):
     from .plugin import TinEdgeDetectionPlugin
 
     return TinEdgeDetectionPlugin(iface)

@@ -33,11 +33,11 @@ class TinEdgeDetectionPlugin:
         self.install_offer = None
         self.translator = install_translator()
 
-    def initProcessing(self):  # noqa: N802 (QGIS API name)
+    def initProcessing(self):
         self.provider = TinEdgesProvider()
         QgsApplication.processingRegistry().addProvider(self.provider)
 
-    def initGui(self):  # noqa: N802
+    def initGui(self):
         self.initProcessing()
         self.install_offer = InstallOffer(self.iface.messageBar())
         if self.iface.mainWindow().isVisible():  # enabled while QGIS runs

@@ -126,7 +126,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
             methods,
         )
 
-    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+    def initAlgorithm(self, config=None):
         self.add(
             MeshListInput(self.INPUT, self.tr("Input TIN meshes (levels)")),
             self.tr(
@@ -258,7 +258,7 @@ class AngleHistogramAlgorithm(TinEdgesAlgorithm):
         method = chosen_method(self, parameters, self.METHOD, context)
         return bin_width, threshold, method, mad_k, top_percent
 
-    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def prepareAlgorithm(self, parameters, context, feedback):
         # Layers are looked up on the thread that owns them; each run has its own instance.
         override = self.parameterAsCrs(parameters, MESH_CRS, context)
         self._meshes = [

@@ -57,22 +57,22 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
     def tr(self, text):
         return tr(text)
 
-    def createInstance(self):  # noqa: N802 (QGIS API name)
+    def createInstance(self):
         return type(self)()
 
     def name(self):
         return self.NAME
 
-    def displayName(self):  # noqa: N802
+    def displayName(self):
         return self.display_name()
 
     def group(self):
         return tr(GROUPS[self.GROUP])
 
-    def groupId(self):  # noqa: N802
+    def groupId(self):
         return self.GROUP
 
-    def shortHelpString(self):  # noqa: N802
+    def shortHelpString(self):
         return self.short_help()
 
     def icon(self):
@@ -95,12 +95,12 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         for name, description in outputs:
             self.addOutput(QgsProcessingOutputNumber(name, description))
 
-    def canExecute(self):  # noqa: N802 (QGIS API name)
+    def canExecute(self):
         """Not while a pinned Python package is missing: the message says which and how to install them."""
         message = missing_message()
         return not message, message
 
-    def checkParameterValues(self, parameters, context):  # noqa: N802
+    def checkParameterValues(self, parameters, context):
         """Clear messages first; the mesh and point cloud parameters let the files core reads through."""
         message = self.refusal(parameters, context)
         if message:
@@ -154,7 +154,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
     def input_given(self, parameters):
         return all(parameters.get(name) not in (None, "") for name in self.MESH_INPUTS)
 
-    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def prepareAlgorithm(self, parameters, context, feedback):
         """The mesh input's file and CRS, looked up on the thread that owns the layers (each run has its
         own instance); the CRS override is the MESH_CRS parameter, where there is one."""
         crs = self.parameterAsCrs(parameters, "MESH_CRS", context) if self.parameterDefinition("MESH_CRS") else None
@@ -166,7 +166,7 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         mesh = getattr(self, "_mesh", None)
         return [mesh.path] if mesh is not None else []
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def processAlgorithm(self, parameters, context, feedback):
         outputs = RunOutputs(self, parameters, context)
         loading = set(context.layersToLoadOnCompletion())
         try:

@@ -122,7 +122,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             INTERPRETER_SETTING_LABEL,
         )
 
-    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+    def initAlgorithm(self, config=None):
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))
         self.add(
             QgsProcessingParameterString(self.LEVELS, self.tr("Level sequence"), "0.2"),
@@ -292,7 +292,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             ),
         )
 
-    def canExecute(self):  # noqa: N802 (QGIS API name)
+    def canExecute(self):
         ready = super().canExecute()
         if not ready[0]:
             return ready

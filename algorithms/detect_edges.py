@@ -114,7 +114,7 @@ class DetectEdgesAlgorithm(TinEdgesAlgorithm):
             "degrees) or not set; a mesh without a CRS needs one given, or a projected project CRS."
         )
 
-    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+    def initAlgorithm(self, config=None):
         add_mesh_input(self, self.INPUT, self.tr("Input TIN mesh"))
         self.add(
             number_parameter(self.THRESHOLD, self.tr("Threshold angle (degrees)"), DEFAULT_THRESHOLD, 0.0, 180.0),

@@ -112,7 +112,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             100 * MATCH_SHARE,
         )
 
-    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+    def initAlgorithm(self, config=None):
         add_mesh_input(self, self.INPUT, self.tr("Input, one of two: TIN mesh"), optional=True)
         self.add(
             PointCloudInput(self.POINT_CLOUD, self.tr("Input, one of two: point cloud to triangulate"), optional=True),
@@ -239,7 +239,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
     def input_paths(self):
         return [self._mesh.path, self._cloud_path]
 
-    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def prepareAlgorithm(self, parameters, context, feedback):
         cloud = parameters.get(self.POINT_CLOUD)
         self._cloud_path = cloud if isinstance(cloud, str) and os.path.isfile(cloud) else ""
         return super().prepareAlgorithm(parameters, context, feedback)

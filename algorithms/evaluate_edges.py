@@ -59,7 +59,7 @@ class EvaluateEdgesAlgorithm(TinEdgesAlgorithm):
             "spacing is the usual choice."
         )
 
-    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+    def initAlgorithm(self, config=None):
         line = [Qgis.ProcessingSourceType.VectorLine]
         self.add(
             QgsProcessingParameterFeatureSource(self.DETECTED, self.tr("Detected edges"), line),

@@ -34,7 +34,7 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
     def group(self):  # at the provider's top level: it belongs to no step of the workflow
         return ""
 
-    def groupId(self):  # noqa: N802 (QGIS API name)
+    def groupId(self):
         return ""
 
     def short_help(self):
@@ -45,10 +45,10 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
             ", ".join(pin.name for pin in packages.read_requirements()),
         )
 
-    def canExecute(self):  # noqa: N802 (QGIS API name): it is what makes the others executable
+    def canExecute(self):  # it is what makes the others executable
         return True, ""
 
-    def initAlgorithm(self, config=None):  # noqa: N802
+    def initAlgorithm(self, config=None):
         wheelhouse = QgsProcessingParameterFile(
             self.WHEELHOUSE,
             self.tr("Wheelhouse folder (offline install)"),
@@ -77,7 +77,7 @@ class InstallDependenciesAlgorithm(TinEdgesAlgorithm):
         if wheels and not os.path.isdir(wheels):
             raise MeshError(tr_format("The wheelhouse folder {} does not exist.", wheels))
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def processAlgorithm(self, parameters, context, feedback):
         folder = dependencies.packages_folder()
         pins = ", ".join(str(pin) for pin in packages.read_requirements())
         results = {self.FOLDER: folder, self.INSTALLED: pins}

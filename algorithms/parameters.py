@@ -34,12 +34,12 @@ class _CoreReadsFiles:
     EXTENSIONS = ()
     FILE_FILTER = ""
 
-    def checkValueIsAcceptable(self, value, context=None):  # noqa: N802 (QGIS API name)
+    def checkValueIsAcceptable(self, value, context=None):
         if self._reads(value) or is_file_path(value):
             return True
         return super().checkValueIsAcceptable(value, context)
 
-    def createFileFilter(self):  # noqa: N802
+    def createFileFilter(self):
         return ";;".join((tr(self.FILE_FILTER), super().createFileFilter()))
 
     def _reads(self, value):
@@ -47,10 +47,10 @@ class _CoreReadsFiles:
 
     # the history and the qgis_process command of a run: a path core reads is written as it is (QGIS would open
     # it to find its source: a LAS/LAZ file without PDAL as a mesh and with OGR, each printing an error)
-    def valueAsJsonObject(self, value, context):  # noqa: N802
+    def valueAsJsonObject(self, value, context):
         return value if self._reads(value) else super().valueAsJsonObject(value, context)
 
-    def valueAsString(self, value, context):  # noqa: N802
+    def valueAsString(self, value, context):
         return (value, True) if self._reads(value) else super().valueAsString(value, context)
 
     def clone(self):
@@ -69,7 +69,7 @@ class MeshInput(_CoreReadsFiles, QgsProcessingParameterMeshLayer):
     EXTENSIONS = MESH_EXTENSIONS
     FILE_FILTER = tr_noop("TIN meshes (*.ply *.obj *.stl *.off)")
 
-    def checkValueIsAcceptable(self, value, context=None):  # noqa: N802
+    def checkValueIsAcceptable(self, value, context=None):
         return not is_las_path(value) and super().checkValueIsAcceptable(value, context)
 
 
@@ -93,7 +93,7 @@ class _EntryList(_CoreReadsFiles):
         """An entry refused without being read."""
         return False
 
-    def checkValueIsAcceptable(self, value, context=None):  # noqa: N802
+    def checkValueIsAcceptable(self, value, context=None):
         entries = mesh_entries(value)
         if not entries:
             return bool(self.flags() & Qgis.ProcessingParameterFlag.Optional)

@@ -447,15 +447,15 @@ class _CountedSink:
     def __init__(self, sink, shown):
         self.sink, self.shown, self.count = sink, shown, 0
 
-    def addFeatures(self, features, *flags):  # noqa: N802 (QGIS API name)
+    def addFeatures(self, features, *flags):
         features = list(features)
         if not self.sink.addFeatures(features, *flags):
             raise MeshError(Message("Could not write {}: {}", self.shown, failure_reason(self.shown, self.lastError())))
         self.count += len(features)
         return True
 
-    def addFeature(self, feature, *flags):  # noqa: N802
+    def addFeature(self, feature, *flags):
         return self.addFeatures([feature], *flags)
 
-    def lastError(self):  # noqa: N802
+    def lastError(self):
         return self.sink.lastError()

@@ -85,7 +85,7 @@ class GraduatedStyle(QgsProcessingLayerPostProcessorInterface):
         super().__init__()
         self.field, self.breaks, self.width = field, breaks, width
 
-    def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
+    def postProcessLayer(self, layer, context, feedback):
         if not layer or not layer.isValid():
             return
         ramp = QgsStyle.defaultStyle().colorRamp("Reds") or QgsGradientColorRamp(QColor("#fcbba1"), QColor("#67000d"))
@@ -188,7 +188,7 @@ class MeshLayerStyle(QgsProcessingLayerPostProcessorInterface):
         self.crs = QgsCoordinateReferenceSystem(crs)
         self.rank = rank
 
-    def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
+    def postProcessLayer(self, layer, context, feedback):
         if layer is None or not layer.isValid():
             return
         if self.crs.isValid():
@@ -224,7 +224,7 @@ class LevelStyle(QgsProcessingLayerPostProcessorInterface):
         super().__init__()
         self.colours, self.width = colours, width  # {level: "#rrggbb"}, finest first
 
-    def postProcessLayer(self, layer, context, feedback):  # noqa: N802 (QGIS API name)
+    def postProcessLayer(self, layer, context, feedback):
         if layer is None or not layer.isValid():
             return
         categories = []

@@ -112,12 +112,12 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
     def input_given(self, parameters):
         return bool(mesh_entries(parameters.get(self.INPUT)))
 
-    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def prepareAlgorithm(self, parameters, context, feedback):
         """The tiles' paths, looked up on the thread that owns the layers (each run has its own instance)."""
         self._tile_inputs = [tile_input_path(entry, context) for entry in mesh_entries(parameters.get(self.INPUT))]
         return super().prepareAlgorithm(parameters, context, feedback)
 
-    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+    def initAlgorithm(self, config=None):
         self.add(
             TileListInput(self.INPUT, self.tr("Tiles")),
             self.tr(

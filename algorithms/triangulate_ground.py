@@ -123,7 +123,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             "says why."
         )
 
-    def initAlgorithm(self, config=None):  # noqa: N802 (QGIS API name)
+    def initAlgorithm(self, config=None):
         self.add(
             PointCloudInput(self.INPUT, self.tr("Input, one of three: point cloud (LAS, LAZ or COPC)"), optional=True),
             self.tr(
@@ -216,14 +216,14 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             )
         )
 
-    def checkParameterValues(self, parameters, context):  # noqa: N802
+    def checkParameterValues(self, parameters, context):
         """Exactly one of the three inputs."""
         given = [name for name in (self.INPUT, self.POINTS, self.DEM) if parameters.get(name) not in (None, "")]
         if len(given) != 1:
             return False, self.tr("Give exactly one input: a point cloud, a vector point layer or a DEM raster.")
         return super().checkParameterValues(parameters, context)
 
-    def prepareAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def prepareAlgorithm(self, parameters, context, feedback):
         # Runs on the thread that owns the layers; each run has its own instance.
         self._crs = QgsCoordinateReferenceSystem()
         self._input_path = ""  # the file read, which no output may replace

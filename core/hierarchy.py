@@ -20,7 +20,7 @@ def level_colour(level, levels):
     stops = np.array([s for s, _ in LEVEL_RAMP])
     rgb = np.array([[int(c[i : i + 2], 16) for i in (1, 3, 5)] for _, c in LEVEL_RAMP], float)
     channel = [np.interp(t, stops, rgb[:, k]) for k in range(3)]
-    return "#" + "".join(f"{int(round(v)):02x}" for v in channel)
+    return "#" + "".join(f"{round(v):02x}" for v in channel)
 
 
 MAX_TOLERANCE_SPACINGS = 5.0  # the automatic tolerance's bound, in finest median edges

@@ -20,7 +20,7 @@ class Message:
     localise(message), translated and with the numbers in the user's locale.
     """
 
-    __slots__ = ("template", "args")
+    __slots__ = ("args", "template")
 
     def __init__(self, template: str, *args: Any):
         self.template: str = template

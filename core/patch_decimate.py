@@ -376,7 +376,7 @@ def run_patches(
                 )
             except Canceled:
                 return
-            except Exception as exc:  # noqa: BLE001 (any failure of a patch fails the run, with its words)
+            except Exception as exc:  # any failure of a patch fails the run, with its words
                 failures.append((number, exc))
                 stop.set()
                 return

@@ -62,7 +62,7 @@ class ShippedModel(QgsProcessingModelAlgorithm):
                 output.setDescription(tr(output.description()))
             step.setModelOutputs(outputs)
 
-    def displayName(self):  # noqa: N802 (QGIS API name)
+    def displayName(self):
         """Translated where shown: the model's name and group stay the file's (the group is also its id)."""
         return tr(super().displayName())
 
@@ -72,12 +72,12 @@ class ShippedModel(QgsProcessingModelAlgorithm):
     def name(self):
         return re.sub(r"[^a-z0-9]", "", self.stem.lower())
 
-    def canExecute(self):  # noqa: N802 (QGIS API name)
+    def canExecute(self):
         """Not while its steps cannot run for lack of a Python package (QGIS does not ask them)."""
         message = missing_message()
         return (False, message) if message else super().canExecute()
 
-    def checkParameterValues(self, parameters, context):  # noqa: N802
+    def checkParameterValues(self, parameters, context):
         """Every step's settings and every output, before the first step runs: a step that refuses its
         settings after the others have written files would leave them behind."""
         ready, message = self.canExecute()  # qgis_process and processing.run do not ask canExecute()
@@ -107,7 +107,7 @@ class ShippedModel(QgsProcessingModelAlgorithm):
                 return f"{tr(step.description())}: {error_text(exc)}"
         return None
 
-    def processAlgorithm(self, parameters, context, feedback):  # noqa: N802
+    def processAlgorithm(self, parameters, context, feedback):
         """Outputs not given go to temporary files: the model itself would leave them out, and its steps would
         get no path (qgis_process and processing.run pass only what the user gave)."""
         temporary = {
@@ -131,10 +131,10 @@ class ShippedModel(QgsProcessingModelAlgorithm):
                 if not details.forceName:
                     details.name, details.forceName = output.description(), True
 
-    def createInstance(self):  # noqa: N802 (QGIS API name)
+    def createInstance(self):
         return ShippedModel(self.path)
 
-    def svgIconPath(self):  # noqa: N802
+    def svgIconPath(self):
         return os.path.join(ICONS_DIR, self.stem + ".svg")
 
     def icon(self):
@@ -162,7 +162,7 @@ def edit_model_action():
             super().__init__()
             self.name = tr("Edit Model…")
 
-        def isEnabled(self):  # noqa: N802 (Processing's API name)
+        def isEnabled(self):
             return isinstance(self.itemData, ShippedModel)
 
         def execute(self):

@@ -89,7 +89,7 @@ class TinEdgesProvider(QgsProcessingProvider):
             if name in ProcessingConfig.settings:
                 ProcessingConfig.removeSetting(name)
 
-    def loadAlgorithms(self):  # noqa: N802 (QGIS API name)
+    def loadAlgorithms(self):
         for algorithm in (
             DetectEdgesAlgorithm(),
             DecimateMeshAlgorithm(),
@@ -112,14 +112,14 @@ class TinEdgesProvider(QgsProcessingProvider):
     def name(self):
         return tr("TIN edge detection")
 
-    def longName(self):  # noqa: N802
+    def longName(self):
         return f"{self.name()} {self.versionInfo()}"
 
     def icon(self):
         return QIcon(ICON)
 
-    def svgIconPath(self):  # noqa: N802
+    def svgIconPath(self):
         return ICON
 
-    def versionInfo(self):  # noqa: N802
+    def versionInfo(self):
         return plugin_version()

@@ -118,7 +118,7 @@ def when_ready(canvas, then, polls=0):
     from qgis.PyQt.QtCore import QTimer
 
     scene = canvas.scene()
-    if polls > 10 and scene is not None and scene.totalPendingJobsCount() == 0 or polls > 600:
+    if (polls > 10 and scene is not None and scene.totalPendingJobsCount() == 0) or polls > 600:
         QTimer.singleShot(1500, then)  # a few frames after the last job
     else:
         QTimer.singleShot(200, lambda: when_ready(canvas, then, polls + 1))

@@ -100,7 +100,7 @@ def write_synthetic_las(
     rng = np.random.default_rng(seed + 1)
     ground, _ = terrace_quarry_terrain(size, spacing, noise, seed)
     ground[:, :2] += rng.uniform(-jitter, jitter, (len(ground), 2)) * spacing + np.asarray(origin, float)
-    canopy = rng.choice(len(ground), int(round(vegetation_fraction * len(ground))), replace=False)
+    canopy = rng.choice(len(ground), round(vegetation_fraction * len(ground)), replace=False)
     vegetation = ground[canopy] + np.column_stack(
         [
             rng.uniform(-0.4, 0.4, (len(canopy), 2)) * spacing,

@@ -465,7 +465,7 @@ def output_case_files(folder):
 
 def short_faces(path):
     """A usable ASCII PLY whose faces include one of two corners and one of none: both counted, both dropped."""
-    vertices, faces = small_terrain()
+    _vertices, faces = small_terrain()
     _edited(path, f"element face {len(faces)}", f"element face {len(faces) + 2}", ascii_ply=True)
     with open(path, "a", encoding="ascii") as handle:
         handle.write("2 0 1\n0\n")

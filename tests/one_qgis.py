@@ -21,10 +21,10 @@ def run(algorithm, parameters):
     class Log(QgsProcessingFeedback):
         text = ""
 
-        def reportError(self, error, fatal=False):  # noqa: N802 (QGIS API name)
+        def reportError(self, error, fatal=False):
             self.text += error + "\n"
 
-        def pushInfo(self, info):  # noqa: N802 (QGIS API name)
+        def pushInfo(self, info):
             self.text += info + "\n"
 
     feedback = Log()

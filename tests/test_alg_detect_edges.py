@@ -254,7 +254,7 @@ def test_a_mesh_file_path_is_not_loaded_as_a_layer(provider, terrain_ply):
     from tin_edge_detection.algorithms.inputs import resolve_mesh_input
 
     class NoLayers:
-        def parameterAsMeshLayer(self, *args):  # noqa: N802 (QGIS API name)
+        def parameterAsMeshLayer(self, *args):
             raise AssertionError("a file path was loaded as a mesh layer")
 
     mesh = resolve_mesh_input(NoLayers(), {"INPUT": terrain_ply[0]}, "INPUT", QgsProcessingContext())

@@ -103,7 +103,7 @@ def test_no_detected_line_finds_nothing_and_says_so(provider, layers):
             super().__init__()
             self.warnings = []
 
-        def pushWarning(self, text):  # noqa: N802 (QGIS API name)
+        def pushWarning(self, text):
             self.warnings.append(text)
 
     _, reference = layers

@@ -81,7 +81,7 @@ def test_rims_persist_to_the_coarsest_level_and_bumps_do_not(hierarchy, terraces
     assert result["PERSISTENT_EDGES"] >= kinds["rim", levels]
     # the baseline: random segments like the detected ones rarely persist
     rows = read_summary(result["SUMMARY"])
-    assert [float(r["persist_percent"]) for r in rows][0] == float(rows[0]["chance_percent"]) == 100.0
+    assert next(float(r["persist_percent"]) for r in rows) == float(rows[0]["chance_percent"]) == 100.0
     assert result["CHANCE_PERCENT"] == pytest.approx(float(rows[-1]["chance_percent"]))
     assert 0 < result["CHANCE_PERCENT"] < result["PERSISTENT_PERCENT"] / 5
     # and the two stricter baselines, per level: random level-1 TIN edges and bent level-1 edges
@@ -163,7 +163,7 @@ def test_edges_are_styled_by_level_in_2d_and_3d(provider, terraces, tmp_path):
     )
     project = QgsProject.instance()
     try:
-        edges = [layer for layer in project.mapLayers().values() if layer.source().startswith(result["EDGES"])][0]
+        edges = next(layer for layer in project.mapLayers().values() if layer.source().startswith(result["EDGES"]))
         renderer = edges.renderer()
         assert isinstance(renderer, QgsCategorizedSymbolRenderer) and renderer.classAttribute() == "level"
         colours = {int(c.value()): c.symbol().color().name() for c in renderer.categories()}

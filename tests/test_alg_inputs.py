@@ -95,7 +95,7 @@ def test_results_keep_the_mesh_crs_when_the_project_is_geographic_or_unset(provi
     messages = []
 
     class Recorder(QgsProcessingFeedback):
-        def pushInfo(self, text):  # noqa: N802 (QGIS API name)
+        def pushInfo(self, text):
             messages.append(text)
 
     for algorithm, extra in (
@@ -157,7 +157,7 @@ def test_a_mesh_without_crs_takes_the_given_crs_else_the_projected_project_crs_a
     messages = []
 
     class Recorder(QgsProcessingFeedback):
-        def pushInfo(self, text):  # noqa: N802 (QGIS API name)
+        def pushInfo(self, text):
             messages.append(text)
 
     given = processing.run(

@@ -24,9 +24,11 @@ def logged_run(algorithm, params):
     from qgis.core import QgsProcessingFeedback
 
     class Log(QgsProcessingFeedback):
-        lines = []
+        def __init__(self):
+            super().__init__()
+            self.lines = []
 
-        def pushInfo(self, info):  # noqa: N802 (QGIS API name)
+        def pushInfo(self, info):
             self.lines.append(info)
 
     feedback = Log()

@@ -109,7 +109,7 @@ def test_a_tile_without_ground_points_adds_nothing_and_the_others_are_merged(pro
             super().__init__()
             self.errors = []
 
-        def reportError(self, text, fatal=False):  # noqa: N802 (QGIS API name)
+        def reportError(self, text, fatal=False):
             self.errors.append(text)
 
     paths = split_las(shared_sample(IGN), str(tmp_path))

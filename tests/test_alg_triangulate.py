@@ -54,7 +54,7 @@ def test_point_cloud_file_to_ply_mesh(provider, survey, tmp_path):
     layer = mesh_layer(output)
     assert layer.dataProvider().vertexCount() == result["VERTICES"]
     assert layer.dataProvider().faceCount() == result["FACES"]
-    vertices, faces = read_mesh(output)
+    vertices, _faces = read_mesh(output)
     assert np.array_equal(np.unique(vertices, axis=0), np.unique(ground, axis=0))
     assert not [n for n in os.listdir(tmp_path) if n.startswith(".")]
 
@@ -68,10 +68,10 @@ def test_many_points_are_triangulated_on_two_cores(provider, survey, tmp_path, m
     messages = []
 
     class Recorder(QgsProcessingFeedback):
-        def pushInfo(self, text):  # noqa: N802 (QGIS API name)
+        def pushInfo(self, text):
             messages.append(text)
 
-    path, ground, _ = survey
+    path, _ground, _ = survey
     outputs = {}
     for threshold in (0, 10**9):  # split, then one process
         monkeypatch.setattr(triangulate_module, "SPLIT_MIN_POINTS", threshold)

@@ -149,7 +149,7 @@ def test_faces_of_fewer_than_three_corners_are_dropped_and_counted(provider, tmp
     messages = []
 
     class Recorder(QgsProcessingFeedback):
-        def pushInfo(self, text):  # noqa: N802 (QGIS API name)
+        def pushInfo(self, text):
             messages.append(text)
 
     source = short_faces(str(tmp_path / "short.ply"))  # an ASCII PLY without a CRS: the project's is used
@@ -176,7 +176,7 @@ def test_a_non_manifold_fan_is_measured_and_counted(provider, tmp_path):
     messages = []
 
     class Recorder(QgsProcessingFeedback):
-        def pushWarning(self, text):  # noqa: N802 (QGIS API name)
+        def pushWarning(self, text):
             messages.append(text)
 
     source = non_manifold_fan(str(tmp_path / "fan.ply"))
@@ -256,7 +256,7 @@ def test_a_las_header_that_announces_fewer_points_than_the_file_holds(provider, 
     warnings = []
 
     class Recorder(QgsProcessingFeedback):
-        def pushWarning(self, text):  # noqa: N802 (QGIS API name)
+        def pushWarning(self, text):
             warnings.append(text)
 
     cloud = las_claiming(str(tmp_path / "claims-100.las"), 100)

@@ -42,7 +42,7 @@ def disc_mesh(radius=50.0, spacing=1.0):
     """A hill on a disc: rings of points triangulated by Delaunay; the outer ring is the boundary."""
     points = [np.zeros((1, 2))]
     for r in np.arange(spacing, radius + spacing / 2, spacing):
-        n = int(round(2 * np.pi * r / spacing))
+        n = round(2 * np.pi * r / spacing)
         angle = (np.arange(n) + 0.5 * (round(r / spacing) % 2)) * 2 * np.pi / n
         points.append(np.column_stack([r * np.cos(angle), r * np.sin(angle)]))
     xy = np.vstack(points)

@@ -60,9 +60,8 @@ def test_a_symlink_is_written_through_to_its_target(tmp_path):
 def test_a_fifo_is_never_replaced(tmp_path):
     fifo = tmp_path / "pipe.ply"
     os.mkfifo(fifo)
-    with pytest.raises(MeshError, match="not a regular file"):
-        with atomic_output(str(fifo), "w") as handle:
-            handle.write("new")
+    with pytest.raises(MeshError, match="not a regular file"), atomic_output(str(fifo), "w") as handle:
+        handle.write("new")
     assert stat.S_ISFIFO(os.lstat(fifo).st_mode)
     assert sorted(os.listdir(tmp_path)) == ["pipe.ply"]
 

@@ -188,7 +188,7 @@ def test_bad_settings_are_clear_errors(call, message):
 
 
 def test_a_single_flat_bin_still_gives_suggestions():
-    table, faces = staircase()
+    _table, faces = staircase()
     flat = histogram.analyse_angles("flat", faces, np.zeros(10), 1.0)
     assert flat.suggestions["rosin"] == flat.suggestions["otsu"] == 1.0
     assert flat.suggestions["mad"] == flat.suggestions["top_percent"] == 0.0

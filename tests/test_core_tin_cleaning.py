@@ -25,6 +25,6 @@ def test_a_mesh_made_elsewhere_loses_its_hull_slivers_and_a_triangulated_one_not
 def test_the_defaults_live_in_one_place_and_reach_the_triangulation_and_the_tiles():
     from tin_edge_detection.core.region.job import TileParams
 
-    assert DEFAULT_CLEANING == CleaningOptions(peel_hull=True, max_edge_length=0.0)
+    assert CleaningOptions(peel_hull=True, max_edge_length=0.0) == DEFAULT_CLEANING
     params = TileParams()
     assert (params.peel_hull, params.max_edge_length) == (DEFAULT_CLEANING.peel_hull, DEFAULT_CLEANING.max_edge_length)

@@ -257,7 +257,7 @@ def test_progress_runs_from_start_to_end(tmp_path):
     cloud = read_class_points(path, chunk_points=200, progress=reading.append)
     triangulate(cloud.xyz, progress=triangulating.append)
     for seen in (reading, triangulating):
-        assert len(seen) >= 3 and seen == sorted(seen) and 0.0 < seen[0] and seen[-1] == 1.0
+        assert len(seen) >= 3 and seen == sorted(seen) and seen[0] > 0.0 and seen[-1] == 1.0
 
 
 def _write(path, content):

@@ -174,10 +174,10 @@ def test_at_start_up_the_offer_comes_after_qgis_s_own_messages(gui, bar, monkeyp
             super().__init__()
             self.window = QWidget()
 
-        def mainWindow(self):  # noqa: N802 (QGIS API name)
+        def mainWindow(self):
             return self.window
 
-        def messageBar(self):  # noqa: N802
+        def messageBar(self):
             return bar
 
     monkeypatch.setattr(gui.dependencies, "problems", lambda: [Problem(Requirement("laspy", "2.7.0"))])

@@ -127,7 +127,7 @@ def test_a_slovak_run_logs_core_lines_in_slovak(provider, default_locale, slovak
     messages = []
 
     class Recorder(QgsProcessingFeedback):
-        def pushInfo(self, text):  # noqa: N802 (QGIS API name)
+        def pushInfo(self, text):
             messages.append(text)
 
     group = default_locale(*SLOVAK).groupSeparator()

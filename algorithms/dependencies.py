@@ -1,12 +1,15 @@
 """The plugin's Python packages inside QGIS: their folder in the QGIS profile, the check behind every
-algorithm's canExecute(), and the install that the Install button and tinedges:installdependencies share."""
+algorithm's canExecute(), and the install that the Install button and tinedges:installdependencies share.
+
+A worker Python of another version than QGIS's (python3.13 beside a Python 3.14 QGIS, when pymeshlab has
+no wheel for QGIS's) gets the same pins in the profile's folder of its own version, installed by its own pip."""
 
 import os
 
 from qgis.core import QgsApplication
 
 from ..core.workers import packages
-from ..core.workers.interpreter import find_interpreter, python_version, running_version
+from ..core.workers.interpreter import find_interpreter, python_version, qgis_python, running_version
 from ..core.workers.launch import WorkerError, clean_environment
 from .i18n import tr_format
 from .settings import WHEELHOUSE_SETTING, configured_interpreter, setting_text
@@ -25,10 +28,29 @@ def activate():
     _PROBLEMS.clear()
 
 
+def other_worker():
+    """(the worker's Python, its (major, minor)) when it is another version than QGIS's, else None."""
+    try:
+        python = find_interpreter(configured_interpreter())
+    except WorkerError:
+        return None  # running a worker says what to install
+    found = python_version(python)
+    if found is None or found == running_version():
+        return None
+    return python, tuple(int(part) for part in found.strip("()").split(","))
+
+
 def problems():
-    """[core.workers.packages.Problem] of the pinned packages, checked once until the next activate()."""
+    """[core.workers.packages.Problem] of the pinned packages, checked once until the next activate():
+    QGIS's along its path, and an other_worker()'s in its folder."""
     if not _PROBLEMS:
-        _PROBLEMS.append(packages.check(packages.read_requirements()))
+        pins = packages.read_requirements()
+        found = packages.check(packages.pins_for(pins))
+        worker = other_worker()
+        if worker is not None:
+            folder = packages.version_folder(packages_folder(), worker[1])
+            found += [problem for problem in packages.check(pins, [folder]) if problem not in found]
+        _PROBLEMS.append(found)
     return _PROBLEMS[0]
 
 
@@ -55,7 +77,7 @@ def installer_python():
     """QGIS's own Python: the packages are for QGIS's process. The configured one only in its stead, and
     only when it is of QGIS's version (compiled wheels fit one version)."""
     try:
-        return find_interpreter()
+        return qgis_python()
     except WorkerError:
         configured = configured_interpreter()
         if configured and python_version(configured) == running_version():
@@ -64,21 +86,30 @@ def installer_python():
 
 
 def install(progress=None, is_canceled=None, on_line=None, wheelhouse=None):
-    """Install the pins with installer_python() into the profile's folder; returns pip's log.
+    """Install the pins with installer_python() into the profile's folder, and with an other_worker()'s Python
+    into the folder of its version; returns pip's log.
 
     wheelhouse: a folder of wheels to install from offline; None: the configured one (configured_wheelhouse()).
     Raises core.workers.packages.InstallError, core.workers.launch.WorkerError (no Python found) or Canceled.
     """
-    python = installer_python()
+    runs = [(installer_python(), packages.PYTHON_VERSION)]
+    worker = other_worker()
+    runs += [] if worker is None else [worker]
     wheels = configured_wheelhouse() if wheelhouse is None else wheelhouse
-    log = packages.install(
-        python,
-        packages_folder(),
-        packages.pip_environment(clean_environment()),
-        wheelhouse=wheels,
-        progress=progress,
-        is_canceled=is_canceled,
-        on_line=on_line,
-    )
+    report = progress or (lambda fraction: None)
+    logs = []
+    for number, (python, version) in enumerate(runs):
+        logs.append(
+            packages.install(
+                python,
+                packages.version_folder(packages_folder(), version),
+                packages.pip_environment(clean_environment()),
+                wheelhouse=wheels,
+                progress=lambda fraction, number=number: report((number + fraction) / len(runs)),
+                is_canceled=is_canceled,
+                on_line=on_line,
+                version=version,
+            )
+        )
     activate()
-    return log
+    return "".join(logs)

@@ -2412,6 +2412,16 @@
       <translation>Každý trojuholník má hranu dlhšiu ako {:g}: zvýšte maximálnu dĺžku hrany</translation>
     </message>
     <message>
+      <location filename="../core/workers/interpreter.py" />
+      <source>No Python {} interpreter was found beside QGIS's Python (prefix {}; tried {}): set the path of one in {}.</source>
+      <translation>Vedľa Pythonu QGIS sa nenašiel interpret Python {} (prefix {}; vyskúšané {}): nastavte cestu k nemu v {}.</translation>
+    </message>
+    <message>
+      <location filename="../core/workers/interpreter.py" />
+      <source>No Python that can run pymeshlab (Python {} to {}) was found beside QGIS's Python {} (tried {}): install python{} (on Debian and Ubuntu: apt install python{}), or set the path of a Python with pymeshlab in {}.</source>
+      <translation>Python, ktorý dokáže spustiť pymeshlab (Python {} až {}), sa nenašiel vedľa Pythonu QGIS {} (vyskúšané {}): nainštalujte python{} (v Debiane a Ubuntu: apt install python{}) alebo nastavte cestu k Pythonu s pymeshlab v {}.</translation>
+    </message>
+    <message>
       <location filename="../gui/install_dependencies.py" />
       <source>Installing the Python packages of TIN Edge Detection…</source>
       <translation>Inštalujú sa balíky Pythonu pre Detekciu hrán v TIN…</translation>

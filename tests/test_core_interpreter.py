@@ -6,8 +6,14 @@ import sys
 
 import pytest
 
-from tin_edge_detection.core.workers.interpreter import find_interpreter, interpreter_candidates, python_version
-from tin_edge_detection.core.workers.launch import WORKER, clean_environment
+from tin_edge_detection.core.workers import interpreter, packages
+from tin_edge_detection.core.workers.interpreter import (
+    find_interpreter,
+    interpreter_candidates,
+    python_version,
+    worker_versions,
+)
+from tin_edge_detection.core.workers.launch import WORKER, WorkerError, clean_environment
 
 
 def tree(root, *files):
@@ -98,3 +104,44 @@ def test_inside_qgis_here_the_python_beside_it_runs_the_real_worker():
     done = subprocess.run([chosen, WORKER, "--check"], capture_output=True, text=True, env=clean_environment())
     assert done.returncode == 0, done.stderr
     assert done.stdout.startswith("pymeshlab from ") and f"at {chosen}" in done.stdout
+
+
+def test_the_worker_takes_qgis_own_version_when_pymeshlab_has_a_wheel_for_it_else_the_newest_that_has(monkeypatch):
+    monkeypatch.setattr(packages, "PYMESHLAB_PYTHONS", ((3, 10), (3, 13)))
+    assert worker_versions((3, 12)) == [(3, 12), (3, 13), (3, 11), (3, 10)]
+    assert worker_versions((3, 14)) == [(3, 13), (3, 12), (3, 11), (3, 10)]
+
+
+def fake_debian(monkeypatch, tmp_path, versions, running):
+    """/usr/bin of a Debian QGIS whose Python is `running`, with python3.X of each version in `versions`."""
+    usr = tmp_path / "usr"
+    tree(usr, "bin/qgis", "bin/python3", *(f"bin/python3.{minor}" for minor in versions))
+    reported = {str(usr / "bin" / f"python3.{minor}"): str((3, minor)) for minor in versions}
+    reported[str(usr / "bin" / "python3")] = str((3, running))
+    monkeypatch.setattr(interpreter, "python_version", reported.get)
+    monkeypatch.setattr(interpreter, "running_version", lambda: str((3, running)))
+    monkeypatch.setattr(sys, "prefix", str(usr))
+    monkeypatch.setattr(sys, "base_prefix", str(usr))
+    monkeypatch.setattr(sys, "exec_prefix", str(usr))
+    monkeypatch.setattr(sys, "executable", str(usr / "bin" / "qgis"))
+    return usr / "bin"
+
+
+def test_beside_a_qgis_whose_python_pymeshlab_lacks_the_newest_python_it_has_runs_the_worker(monkeypatch, tmp_path):
+    """python3.13 beside a QGIS on Python 3.14 (here: this Python's version, one past pymeshlab's newest)."""
+    running = sys.version_info[1]
+    monkeypatch.setattr(packages, "PYMESHLAB_PYTHONS", ((3, 8), (3, running - 1)))
+    bin_folder = fake_debian(monkeypatch, tmp_path, [running - 3, running - 1, running], running)
+    assert find_interpreter() == str(bin_folder / f"python3.{running - 1}")
+
+
+def test_without_a_python_pymeshlab_has_a_wheel_for_one_sentence_says_what_to_install(monkeypatch, tmp_path):
+    running = sys.version_info[1]
+    monkeypatch.setattr(packages, "PYMESHLAB_PYTHONS", ((3, running - 2), (3, running - 1)))
+    fake_debian(monkeypatch, tmp_path, [running], running)
+    with pytest.raises(WorkerError) as raised:
+        find_interpreter()
+    message = str(raised.value)
+    assert message.startswith(f"No Python that can run pymeshlab (Python 3.{running - 2} to 3.{running - 1})")
+    assert f"install python3.{running - 1} (on Debian and Ubuntu: apt install python3.{running - 1})" in message
+    assert message.count(". ") == 0 and message.endswith(".")  # one sentence

@@ -7,6 +7,7 @@ import sys
 import pytest
 
 from tin_edge_detection.core.errors import Canceled
+from tin_edge_detection.core.workers import packages
 from tin_edge_detection.core.workers.packages import (
     REQUIREMENTS,
     InstallError,
@@ -15,12 +16,15 @@ from tin_edge_detection.core.workers.packages import (
     check,
     describe,
     folder_name,
+    holds_pymeshlab,
     install,
     packages_folder,
     parse_requirements,
+    pins_for,
     pip_command,
     pip_environment,
     read_requirements,
+    version_folder,
 )
 
 LASPY = Requirement("laspy", "2.7.0")
@@ -72,11 +76,37 @@ def test_names_compare_as_pip_normalises_them(tmp_path):
 
 
 def test_the_pip_command_pins_without_dependencies_and_goes_offline_with_a_wheelhouse():
-    online = pip_command("/q/python3", "/t", "/r.txt")
+    online = pip_command("/q/python3", "/t", [LASPY])
     assert online[:4] == ["/q/python3", "-m", "pip", "install"]
-    assert {"--no-deps", "--target", "/t", "-r", "/r.txt"} <= set(online) and "--no-index" not in online
-    offline = pip_command("/q/python3", "/t", "/r.txt", "/wheels")
+    assert {"--no-deps", "--target", "/t", "laspy==2.7.0"} <= set(online) and "--no-index" not in online
+    offline = pip_command("/q/python3", "/t", [LASPY], "/wheels")
     assert offline[-3:] == ["--no-index", "--find-links", "/wheels"]
+
+
+def test_a_python_pymeshlab_has_no_wheel_for_installs_the_other_pins(monkeypatch):
+    monkeypatch.setattr(packages, "PYMESHLAB_PYTHONS", ((3, 10), (3, 13)))
+    pins = read_requirements()
+    assert pins_for(pins, (3, 13)) == pins
+    assert [pin.name for pin in pins_for(pins, (3, 14))] == [
+        "trimesh",
+        "laspy",
+        "lazrs",
+        "startinpy",
+        "fast-simplification",
+    ]
+
+
+def test_the_wheelhouse_pymeshlab_wheels_are_for_pythons_it_is_said_to_hold(wheelhouse):
+    tags = [name.split("-")[2] for name in os.listdir(wheelhouse) if name.startswith("pymeshlab-")]
+    assert tags and all(holds_pymeshlab((3, int(tag[3:]))) for tag in tags)
+
+
+def test_a_folder_of_another_python_is_the_sibling_of_the_same_pins():
+    folder = packages_folder("/p/default", [LASPY], (3, 14))
+    sibling = version_folder(folder, (3, 13))
+    assert sibling == packages_folder("/p/default", [LASPY], (3, 13))
+    assert version_folder(sibling, (3, 14)) == folder
+    assert version_folder("/opt/ext-libs", (3, 13)) == "/opt/ext-libs"  # not a packages folder: as it is
 
 
 def test_pip_keeps_the_proxy_and_its_own_settings_but_nothing_else():

@@ -1,7 +1,10 @@
 """Finding the Python that runs the worker: QGIS's own executable is QGIS, not a Python.
 
 The provider's setting overrides the search; otherwise the first Python of
-QGIS's own version beside it is used.
+QGIS's own version beside it is used, when the pinned pymeshlab has a wheel for
+that version, else the newest Python beside it that it has one for (python3.13
+beside a Python 3.14 QGIS, say): only the worker imports pymeshlab, and it
+gets the packages of its own version (core.workers.packages).
 """
 
 import os
@@ -10,6 +13,8 @@ import sys
 from functools import cache
 from typing import List, Optional, Sequence, Tuple
 
+from ..i18n import Message
+from . import packages
 from .launch import WorkerError, clean_environment, no_console
 
 # the provider's Processing setting (Settings > Options > Processing > Providers), as stored in QGIS's settings
@@ -106,8 +111,34 @@ def _python_version(interpreter, stamp):
     return done.stdout.strip() if done.returncode == 0 else None
 
 
+def worker_versions(version: Optional[Tuple[int, int]] = None) -> List[Tuple[int, int]]:
+    """The Python versions a worker may have, best first: QGIS's own (version) when pymeshlab has a wheel for
+    it, then the others it has one for, newest first."""
+    version = tuple(sys.version_info[:2]) if version is None else tuple(version)
+    first, last = packages.PYMESHLAB_PYTHONS
+    others = [(first[0], minor) for minor in range(last[1], first[1] - 1, -1) if (first[0], minor) != version]
+    return ([version] if packages.holds_pymeshlab(version) else []) + others
+
+
+def qgis_python() -> str:
+    """The Python of QGIS's own version beside it: the one that installs the packages QGIS's process imports."""
+    found, tried = _search([tuple(sys.version_info[:2])])
+    if found is None:
+        raise WorkerError(
+            Message(
+                "No Python {} interpreter was found beside QGIS's Python (prefix {}; tried {}): set the path of "
+                "one in {}.",
+                _dotted(sys.version_info[:2]),
+                sys.prefix,
+                tried,
+                INTERPRETER_SETTING_LABEL,
+            )
+        )
+    return found
+
+
 def find_interpreter(override: str = "") -> str:
-    """The Python to run the worker: the override if set, else the first candidate of QGIS's own version."""
+    """The Python to run the worker: the override if set, else the first candidate of worker_versions()."""
     if override:
         if python_version(override) is None:
             raise WorkerError(
@@ -115,16 +146,39 @@ def find_interpreter(override: str = "") -> str:
                 "Correct the path or clear the setting to use the Python that runs QGIS."
             )
         return override
-    tried = []
-    for candidate in interpreter_candidates():
-        if os.path.isfile(candidate):
-            version = python_version(candidate)
-            if version == running_version():
-                return candidate
-            tried.append(f"{candidate} ({'does not run' if version is None else 'Python ' + version})")
-    raise WorkerError(
-        f"No Python {running_version()} interpreter was found beside QGIS's Python (prefix {sys.prefix}); tried: "
-        + (", ".join(tried) or "nothing")
-        + f". Set the path of a Python with pymeshlab in "
-        f"{INTERPRETER_SETTING_LABEL}."
-    )
+    versions = worker_versions()
+    found, tried = _search(versions)
+    if found is None:
+        first, last = packages.PYMESHLAB_PYTHONS
+        raise WorkerError(
+            Message(
+                "No Python that can run pymeshlab (Python {} to {}) was found beside QGIS's Python {} (tried {}): "
+                "install python{} (on Debian and Ubuntu: apt install python{}), or set the path of a Python with "
+                "pymeshlab in {}.",
+                _dotted(first),
+                _dotted(last),
+                _dotted(sys.version_info[:2]),
+                tried,
+                _dotted(versions[0]),
+                _dotted(versions[0]),
+                INTERPRETER_SETTING_LABEL,
+            )
+        )
+    return found
+
+
+def _dotted(version):
+    return f"{version[0]}.{version[1]}"
+
+
+def _search(versions):
+    """(the first existing candidate of the first version that has one, or None; what was tried, as text)."""
+    tried = {}
+    for version in versions:
+        for candidate in interpreter_candidates(version=tuple(version)):
+            if os.path.isfile(candidate):
+                found = python_version(candidate)
+                if found == str(tuple(version)):
+                    return candidate, ""
+                tried[candidate] = "does not run" if found is None else f"Python {found}"
+    return None, ", ".join(f"{path}: {how}" for path, how in tried.items()) or "nothing"

@@ -6,6 +6,10 @@ plugin folder (upgrading or reinstalling the plugin keeps it). The folder's name
 carries the Python version and a hash of the pins, so new pins or a new Python
 install beside the old ones. Nothing here imports the packages (pymeshlab must
 never be loaded where QGIS runs): versions come from their metadata.
+
+The worker may run on another Python than QGIS's (core.workers.interpreter: one
+that pymeshlab has a wheel for); it then gets the folder of its own version,
+which the same pip run of that Python fills.
 """
 
 import hashlib
@@ -38,6 +42,7 @@ _PIP_VARIABLES = (
     "REQUESTS_CA_BUNDLE",
     "PIP_",
 )
+_FOLDER = re.compile(re.escape(FOLDER_PREFIX) + r"py\d+-([0-9a-f]+)$")
 _PIN = re.compile(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==([^\s;#]+)$")
 _ACTIVE = []  # the folders activate() put on sys.path, for the worker child's command line
 
@@ -87,6 +92,20 @@ def read_requirements(path: str = REQUIREMENTS) -> List[Requirement]:
 
 
 PYTHON_VERSION = tuple(sys.version_info[:2])
+# the Python versions the pinned pymeshlab (requirements.txt) has wheels for, oldest and newest
+PYMESHLAB_PYTHONS = ((3, 10), (3, 14))
+MESHLAB = "pymeshlab"  # imported only in the worker: QGIS's own Python needs it only when it runs the worker too
+
+
+def holds_pymeshlab(version: Tuple[int, int]) -> bool:
+    """Whether the pinned pymeshlab installs on a Python of this (major, minor)."""
+    first, last = PYMESHLAB_PYTHONS
+    return first <= tuple(version) <= last
+
+
+def pins_for(requirements: Iterable[Requirement], version: Tuple[int, int] = PYTHON_VERSION) -> List[Requirement]:
+    """The pins a Python of this version installs: all of them, but pymeshlab only where it has a wheel."""
+    return [pin for pin in requirements if holds_pymeshlab(version) or canonical_name(pin.name) != MESHLAB]
 
 
 def folder_name(requirements: Iterable[Requirement], python_version: Tuple[int, int] = PYTHON_VERSION) -> str:
@@ -103,6 +122,14 @@ def packages_folder(
 ) -> str:
     """The folder of a QGIS profile (QgsApplication.qgisSettingsDirPath()) that holds the packages."""
     return os.path.join(profile_folder, "python", folder_name(requirements, python_version))
+
+
+def version_folder(folder: str, version: Tuple[int, int] = PYTHON_VERSION) -> str:
+    """The sibling of a packages folder that holds the same pins for a Python of another version."""
+    match = _FOLDER.match(os.path.basename(folder))
+    if match is None:
+        return folder
+    return os.path.join(os.path.dirname(folder), f"{FOLDER_PREFIX}py{version[0]}{version[1]}-{match.group(1)}")
 
 
 def canonical_name(name: str) -> str:
@@ -152,7 +179,7 @@ def active_folders() -> List[str]:
     return list(_ACTIVE)
 
 
-def pip_command(python: str, target: str, requirements_path: str = REQUIREMENTS, wheelhouse: str = "") -> List[str]:
+def pip_command(python: str, target: str, pins: Iterable[Requirement], wheelhouse: str = "") -> List[str]:
     """pip installing the exact pins into target, without their dependencies (numpy stays this Python's).
 
     With a wheelhouse it never reaches the network: --no-index --find-links.
@@ -169,8 +196,7 @@ def pip_command(python: str, target: str, requirements_path: str = REQUIREMENTS,
         "--no-deps",
         "--target",
         target,
-        "-r",
-        requirements_path,
+        *(str(pin) for pin in pins),
     ]
     return command + (["--no-index", "--find-links", wheelhouse] if wheelhouse else [])
 
@@ -191,20 +217,24 @@ def install(
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
     on_line: Optional[Callable[[str], None]] = None,
+    version: Optional[Tuple[int, int]] = None,
 ) -> str:
     """Install the pins into folder with pip run by python as a child process; returns pip's log.
+
+    version is python's (major, minor): it gets the pins_for() it, all pins when None.
 
     pip writes into a fresh sibling folder, which replaces folder only once pip
     succeeded: a failed or canceled run leaves the previous state. Progress is
     the share of packages collected. Raises InstallError (with pip's log) or Canceled.
     """
-    count = len(read_requirements(requirements_path))
+    pins = read_requirements(requirements_path)
+    pins = pins if version is None else pins_for(pins, version)
     parent = os.path.dirname(os.path.abspath(folder))
     os.makedirs(parent, exist_ok=True)
     staging = tempfile.mkdtemp(prefix=os.path.basename(folder) + ".partial-", dir=parent)
     try:
-        command = pip_command(python, staging, requirements_path, wheelhouse)
-        log = _run_pip(command, environment, count, progress or (lambda fraction: None), is_canceled, on_line)
+        command = pip_command(python, staging, pins, wheelhouse)
+        log = _run_pip(command, environment, len(pins), progress or (lambda fraction: None), is_canceled, on_line)
         _replace_folder(staging, folder)
     finally:
         shutil.rmtree(staging, ignore_errors=True)

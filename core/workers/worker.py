@@ -50,12 +50,15 @@ def _add_paths(package_folders):
     """The plugin's package, the package folders and ext-libs (pymeshlab, startinpy) on the path.
 
     They go after the interpreter's own paths, so that a pymeshlab installed
-    there wins over one built for another Python.
+    there wins over one built for another Python. A package folder of QGIS's
+    Python is taken as its sibling of this Python's version, which holds the
+    same pins built for this one (core.workers.packages.version_folder).
     """
     sys.path[:] = [p for p in sys.path if os.path.realpath(p or os.curdir) != os.path.realpath(HERE)]
-    for folder in (os.path.dirname(PLUGIN_DIR), *package_folders, os.path.join(PLUGIN_DIR, "ext-libs")):
-        if folder not in sys.path:
-            sys.path.append(folder)
+    sys.path.append(os.path.dirname(PLUGIN_DIR))
+    own = importlib.import_module(f"{os.path.basename(PLUGIN_DIR)}.core.workers.packages").version_folder
+    wanted = list(dict.fromkeys([*(own(folder) for folder in package_folders), os.path.join(PLUGIN_DIR, "ext-libs")]))
+    sys.path[:] = [p for p in sys.path if p not in wanted] + wanted  # the package's import added ext-libs
 
 
 def _import_core(task):

@@ -75,7 +75,9 @@ class TinEdgesProvider(QgsProcessingProvider):
             self.refreshAlgorithms()
 
     def unload(self):
-        QgsApplication.processingRegistry().providerAdded.disconnect(self._reload_models)
+        registry = QgsApplication.processingRegistry()
+        if registry is not None:  # None when QGIS (3.44) unloads the providers as it deletes the registry, at exit
+            registry.providerAdded.disconnect(self._reload_models)
         try:
             from processing.core.ProcessingConfig import ProcessingConfig
         except ImportError:

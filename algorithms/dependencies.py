@@ -2,7 +2,8 @@
 algorithm's canExecute(), and the install that the Install button and tinedges:installdependencies share.
 
 A worker Python of another version than QGIS's (python3.13 beside a Python 3.14 QGIS, when pymeshlab has
-no wheel for QGIS's) gets the same pins in the profile's folder of its own version, installed by its own pip."""
+no wheel for QGIS's) gets the same pins in the profile's folder of its own version, installed by its own pip,
+with numpy and scipy at QGIS's versions (QGIS's own are built for QGIS's Python only)."""
 
 import os
 
@@ -49,7 +50,8 @@ def problems():
         worker = other_worker()
         if worker is not None:
             folder = packages.version_folder(packages_folder(), worker[1])
-            found += [problem for problem in packages.check(pins, [folder]) if problem not in found]
+            wanted = packages.worker_pins(packages.pins_for(pins, worker[1]))
+            found += [problem for problem in packages.check(wanted, [folder]) if problem not in found]
         _PROBLEMS.append(found)
     return _PROBLEMS[0]
 
@@ -92,13 +94,15 @@ def install(progress=None, is_canceled=None, on_line=None, wheelhouse=None):
     wheelhouse: a folder of wheels to install from offline; None: the configured one (configured_wheelhouse()).
     Raises core.workers.packages.InstallError, core.workers.launch.WorkerError (no Python found) or Canceled.
     """
-    runs = [(installer_python(), packages.PYTHON_VERSION)]
+    pins = packages.read_requirements()
+    runs = [(installer_python(), packages.PYTHON_VERSION, packages.pins_for(pins))]
     worker = other_worker()
-    runs += [] if worker is None else [worker]
+    if worker is not None:
+        runs.append((*worker, packages.worker_pins(packages.pins_for(pins, worker[1]))))
     wheels = configured_wheelhouse() if wheelhouse is None else wheelhouse
     report = progress or (lambda fraction: None)
     logs = []
-    for number, (python, version) in enumerate(runs):
+    for number, (python, version, wanted) in enumerate(runs):
         logs.append(
             packages.install(
                 python,
@@ -108,7 +112,7 @@ def install(progress=None, is_canceled=None, on_line=None, wheelhouse=None):
                 progress=lambda fraction, number=number: report((number + fraction) / len(runs)),
                 is_canceled=is_canceled,
                 on_line=on_line,
-                version=version,
+                pins=wanted,
             )
         )
     activate()

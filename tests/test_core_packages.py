@@ -25,6 +25,7 @@ from tin_edge_detection.core.workers.packages import (
     pip_environment,
     read_requirements,
     version_folder,
+    worker_pins,
 )
 
 LASPY = Requirement("laspy", "2.7.0")
@@ -99,6 +100,17 @@ def test_a_python_pymeshlab_has_no_wheel_for_installs_the_other_pins(monkeypatch
 def test_the_wheelhouse_pymeshlab_wheels_are_for_pythons_it_is_said_to_hold(wheelhouse):
     tags = [name.split("-")[2] for name in os.listdir(wheelhouse) if name.startswith("pymeshlab-")]
     assert tags and all(holds_pymeshlab((3, int(tag[3:]))) for tag in tags)
+
+
+def test_a_worker_on_another_python_gets_numpy_and_scipy_at_qgis_versions(tmp_path):
+    fake_distribution(tmp_path, "numpy", "2.4.6")
+    fake_distribution(tmp_path, "scipy", "1.16.3")
+    fake_distribution(tmp_path, "matplotlib", "3.10.9")  # QGIS's process only
+    assert worker_pins([LASPY], [str(tmp_path)]) == [
+        LASPY,
+        Requirement("numpy", "2.4.6"),
+        Requirement("scipy", "1.16.3"),
+    ]
 
 
 def test_a_folder_of_another_python_is_the_sibling_of_the_same_pins():

@@ -108,6 +108,17 @@ def pins_for(requirements: Iterable[Requirement], version: Tuple[int, int] = PYT
     return [pin for pin in requirements if holds_pymeshlab(version) or canonical_name(pin.name) != MESHLAB]
 
 
+# QGIS's own packages (Debian's python3-numpy & co., OSGeo4W's …), built for QGIS's Python only
+QGIS_PACKAGES = ("numpy", "scipy")
+
+
+def worker_pins(requirements: Iterable[Requirement], paths: Optional[Iterable[str]] = None) -> List[Requirement]:
+    """The pins of a worker on another Python than QGIS's: requirements, and numpy and scipy at the versions
+    QGIS's Python has along paths (sys.path by default), so that both processes compute alike."""
+    versions = installed_versions(sys.path if paths is None else paths)
+    return [*requirements, *(Requirement(name, versions[name]) for name in QGIS_PACKAGES if name in versions)]
+
+
 def folder_name(requirements: Iterable[Requirement], python_version: Tuple[int, int] = PYTHON_VERSION) -> str:
     """tinedges-packages-py311-<hash of the pins>: compiled wheels only fit the Python they were built for."""
     pins = "\n".join(sorted(str(requirement).lower() for requirement in requirements))
@@ -217,18 +228,16 @@ def install(
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
     on_line: Optional[Callable[[str], None]] = None,
-    version: Optional[Tuple[int, int]] = None,
+    pins: Optional[Iterable[Requirement]] = None,
 ) -> str:
-    """Install the pins into folder with pip run by python as a child process; returns pip's log.
-
-    version is python's (major, minor): it gets the pins_for() it, all pins when None.
+    """Install the pins (those of requirements_path by default) into folder with pip run by python as a child
+    process; returns pip's log.
 
     pip writes into a fresh sibling folder, which replaces folder only once pip
     succeeded: a failed or canceled run leaves the previous state. Progress is
     the share of packages collected. Raises InstallError (with pip's log) or Canceled.
     """
-    pins = read_requirements(requirements_path)
-    pins = pins if version is None else pins_for(pins, version)
+    pins = read_requirements(requirements_path) if pins is None else list(pins)
     parent = os.path.dirname(os.path.abspath(folder))
     os.makedirs(parent, exist_ok=True)
     staging = tempfile.mkdtemp(prefix=os.path.basename(folder) + ".partial-", dir=parent)

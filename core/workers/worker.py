@@ -49,16 +49,19 @@ TASKS = {DECIMATE: False, "patch_decimate": False, "split_delaunay": True, "regi
 def _add_paths(package_folders):
     """The plugin's package, the package folders and ext-libs (pymeshlab, startinpy) on the path.
 
-    They go after the interpreter's own paths, so that a pymeshlab installed
-    there wins over one built for another Python. A package folder of QGIS's
-    Python is taken as its sibling of this Python's version, which holds the
-    same pins built for this one (core.workers.packages.version_folder).
+    A package folder of QGIS's Python is taken as its sibling of this Python's
+    version, which holds the same pins built for this one
+    (core.workers.packages.version_folder). The folders go first: a worker on
+    another Python than QGIS's takes numpy from its own folder, not from the
+    system's, which may be built for QGIS's Python only. ext-libs (a developer's
+    folder, for one Python) goes last.
     """
     sys.path[:] = [p for p in sys.path if os.path.realpath(p or os.curdir) != os.path.realpath(HERE)]
     sys.path.append(os.path.dirname(PLUGIN_DIR))
     own = importlib.import_module(f"{os.path.basename(PLUGIN_DIR)}.core.workers.packages").version_folder
-    wanted = list(dict.fromkeys([*(own(folder) for folder in package_folders), os.path.join(PLUGIN_DIR, "ext-libs")]))
-    sys.path[:] = [p for p in sys.path if p not in wanted] + wanted  # the package's import added ext-libs
+    folders, ext_libs = [own(folder) for folder in package_folders], os.path.join(PLUGIN_DIR, "ext-libs")
+    rest = [p for p in sys.path if p not in folders and p != ext_libs]  # the package's import added ext-libs
+    sys.path[:] = list(dict.fromkeys([*folders, *rest, ext_libs]))
 
 
 def _import_core(task):

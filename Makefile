@@ -79,3 +79,9 @@ deploy: package
 
 clean:
 	rm -rf build dist demo-output .pytest_cache
+
+# the whole suite inside a root of Debian's unstable suite, with its newest QGIS, Python and numpy, built once
+# under build/qgis-latest (or $TINEDGES_QGIS_LATEST_CACHE); needs root for chroot (scripts/qgis-latest.sh)
+.PHONY: test-qgis-latest
+test-qgis-latest:
+	bash scripts/qgis-latest.sh test

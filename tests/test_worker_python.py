@@ -62,3 +62,26 @@ def test_the_second_python_is_found_checked_and_decimates(qgis_python_without_py
     assert f"Decimating with pymeshlab in {qgis_python_without_pymeshlab}" in infos
     level_vertices, level_faces = read_mesh(result["LEVEL_FILES"][0])
     assert 0.45 * len(faces) <= len(level_faces) <= 0.5 * len(faces) and len(level_vertices) < len(vertices)
+
+
+def test_a_pymeshlab_without_its_filters_is_one_sentence_not_a_traceback(tmp_path):
+    """As pymeshlab on a system without libOpenGL.so.0: it imports, but MeshLab's filters did not load."""
+    import subprocess
+
+    from tin_edge_detection.core.workers.launch import EXIT_NO_FILTERS, WORKER, clean_environment, describe_failure
+
+    fake = tmp_path / "pymeshlab"
+    fake.mkdir()
+    (fake / "__init__.py").write_text(
+        "import sys\nprint('Cannot load library libfilter_meshing.so', file=sys.stderr)\nclass MeshSet:\n    pass\n"
+    )
+    done = subprocess.run(
+        [sys.executable, WORKER, "--check", "--path", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        env=clean_environment(),
+    )
+    assert done.returncode == EXIT_NO_FILTERS, done.stderr
+    message = describe_failure(sys.executable, done.returncode, done.stderr)
+    assert message.startswith(f"pymeshlab in {fake} (Python {sys.version.split()[0]})")
+    assert "MeshLab's filters" in message and "\n" not in message and "Traceback" not in done.stderr

@@ -23,6 +23,7 @@ WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker.py")
 # the worker's exit codes and the lines it prints on stdout
 EXIT_MESH_ERROR = 2
 EXIT_NO_PYMESHLAB = 3
+EXIT_NO_FILTERS = 5  # pymeshlab imported without MeshLab's filters; stderr says why, in a sentence
 PROGRESS = "PROGRESS"
 LEVEL = "LEVEL"
 # told a LEVEL line's number and counts (the decimation's: vertices, faces, faces removed, folded faces)
@@ -76,6 +77,8 @@ def describe_failure(interpreter: str, returncode: int, stderr: str) -> str:
     """A user's message for a worker that exited non-zero, with its error output."""
     if returncode == EXIT_MESH_ERROR:
         return stderr.strip()
+    if returncode == EXIT_NO_FILTERS:  # the worker's sentence comes last, after pymeshlab's own load errors
+        return stderr.strip().splitlines()[-1]
     if returncode < 0:
         try:
             how = f"killed by signal {signal.Signals(-returncode).name}"

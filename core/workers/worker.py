@@ -115,6 +115,19 @@ def _split_paths(args):
     return folders, rest
 
 
+def _no_filters(pymeshlab):
+    """The sentence for a pymeshlab whose filter libraries did not load (it printed each failure before it)."""
+    import ctypes.util
+
+    where = f"pymeshlab in {os.path.dirname(pymeshlab.__file__)} (Python {sys.version.split()[0]})"
+    if sys.platform.startswith("linux") and ctypes.util.find_library("OpenGL") is None:
+        return (
+            f"{where} cannot load MeshLab's filters without the system's OpenGL library (libOpenGL.so.0): "
+            "install it (on Debian and Ubuntu: apt install libopengl0) and run the algorithm again."
+        )
+    return f"{where} has not loaded MeshLab's filters: install it again (tinedges:installdependencies, Reinstall)."
+
+
 def main(args: List[str]) -> int:
     """Run the job the arguments or stdin give; the process's exit code."""
     package_folders, args = _split_paths(args)
@@ -133,6 +146,9 @@ def main(args: List[str]) -> int:
         except ImportError as exc:
             print(f"Python {sys.version.split()[0]} at {sys.executable}: {exc}", file=sys.stderr)
             return child.EXIT_NO_PYMESHLAB
+        if not hasattr(pymeshlab.MeshSet, "meshing_decimation_quadric_edge_collapse"):
+            print(_no_filters(pymeshlab), file=sys.stderr)
+            return child.EXIT_NO_FILTERS
         if job is None:
             print(
                 f"pymeshlab from {os.path.dirname(pymeshlab.__file__)} "

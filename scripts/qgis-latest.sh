@@ -21,7 +21,7 @@ suite=unstable
 keyring=/usr/share/keyrings/debian-archive-keyring.gpg
 # what a user of Debian's QGIS has, the worker Python beside it, and what the suite needs (make test's tools)
 packages="qgis python3-qgis qgis-providers xvfb xauth python3-pip python3-venv python3-scipy python3-matplotlib
-    python3.13 python3.13-venv qttools5-dev-tools zip unzip git ca-certificates"
+    python3.13 python3.13-venv libopengl0 qttools5-dev-tools zip unzip git ca-certificates"
 venv=/opt/tinedges-venv                   # the test tools, inside the root
 profile=/root/.local/share/QGIS/QGIS3/profiles/default
 apt_options=(-o Acquire::Check-Valid-Until=false -o Acquire::Retries=5 -o APT::Install-Recommends=false)

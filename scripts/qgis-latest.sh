@@ -13,6 +13,7 @@
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")/.." && pwd)
+. "$here/scripts/debian-source.sh"
 [ "$(id -u)" -eq 0 ] || exec sudo --preserve-env=TINEDGES_QGIS_LATEST_CACHE,PIP_INDEX_URL,PIP_CERT,HTTP_PROXY,HTTPS_PROXY \
     bash "$0" "$@"  # chroot and mount need root
 cache=${TINEDGES_QGIS_LATEST_CACHE:-$here/build/qgis-latest}
@@ -23,25 +24,16 @@ keyring=/usr/share/keyrings/debian-archive-keyring.gpg
 packages="qgis python3-qgis qgis-providers xvfb xauth python3-pip python3-venv python3-scipy python3-matplotlib
     python3.13 python3.13-venv libopengl0 qttools5-dev-tools zip unzip git ca-certificates"
 venv=/opt/tinedges-venv                   # the test tools, inside the root
-profile=/root/.local/share/QGIS/QGIS3/profiles/default
 apt_options=(-o Acquire::Check-Valid-Until=false -o Acquire::Retries=5 -o APT::Install-Recommends=false)
 shared=$(dirname "$here")/shared          # the real samples beside the repository (tests/conftest.py)
 
 log() { printf 'qgis-latest: %s\n' "$*" >&2; }
 
-# The Debian entry of the machine's own apt sources: its URI, so that no mirror is ever named here.
+# the URI of the machine's own Debian entry (scripts/debian-source.sh): no mirror is ever named here
 debian_uri() {
-    . /etc/os-release
-    local codename=${VERSION_CODENAME:-bookworm} uri=""
-    if [ -f /etc/apt/sources.list.d/debian.sources ]; then
-        uri=$(awk -v s="$codename" '
-            /^URIs:/ {u=$2} /^Suites:/ {for (i=2;i<=NF;i++) if ($i==s) ok=1}
-            /^$/ {if (ok && !found) {print u; found=1} ok=0}
-            END {if (ok && !found) print u}' /etc/apt/sources.list.d/debian.sources)
-    fi
-    if [ -z "$uri" ] && [ -f /etc/apt/sources.list ]; then
-        uri=$(awk -v s="$codename" '$1=="deb" && $3==s {print $2; exit}' /etc/apt/sources.list)
-    fi
+    local codename uri
+    codename=$(. /etc/os-release && echo "${VERSION_CODENAME:-bookworm}")
+    uri=$(debian_field URIs "$codename")
     [ -n "$uri" ] || { log "no Debian '$codename' entry in the apt sources to derive $suite from"; exit 1; }
     echo "$uri"
 }

@@ -5,6 +5,7 @@
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")/.." && pwd)
+. "$here/scripts/debian-source.sh"
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
 . /etc/os-release
@@ -25,20 +26,9 @@ PY
 # entry, so no mirror is ever named here.
 write_backports_source() {
     [ -f "$backports_list" ] && return 0
-    local uri="" keyring=""
-    if [ -f /etc/apt/sources.list.d/debian.sources ]; then
-        uri=$(awk -v s="$codename" '
-            /^URIs:/ {u=$2} /^Suites:/ {for (i=2;i<=NF;i++) if ($i==s) ok=1}
-            /^$/ {if (ok && !found) {print u; found=1} ok=0}
-            END {if (ok && !found) print u}' /etc/apt/sources.list.d/debian.sources)
-        keyring=$(awk -v s="$codename" '
-            /^Signed-By:/ {k=$2} /^Suites:/ {for (i=2;i<=NF;i++) if ($i==s) ok=1}
-            /^$/ {if (ok && !found) {print k; found=1} ok=0; k=""}
-            END {if (ok && !found) print k}' /etc/apt/sources.list.d/debian.sources)
-    fi
-    if [ -z "$uri" ] && [ -f /etc/apt/sources.list ]; then
-        uri=$(awk -v s="$codename" '$1=="deb" && $3==s {print $2; exit}' /etc/apt/sources.list)
-    fi
+    local uri keyring
+    uri=$(debian_field URIs "$codename")
+    keyring=$(debian_field Signed-By "$codename")
     if [ -z "$uri" ]; then
         echo "setup: no Debian '$codename' entry found in the apt sources to derive $backports from" >&2
         exit 1

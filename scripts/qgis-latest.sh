@@ -143,7 +143,10 @@ debootstrap_into() {  # debootstrap_into DIR URI: a minimal root, from nothing
 build_root() {
     local uri fresh=$cache/root.new
     uri=$(debian_uri)
-    command -v debootstrap >/dev/null || retry apt-get "${apt_options[@]}" install -y -q debootstrap
+    if ! command -v debootstrap >/dev/null; then
+        retry apt-get "${apt_options[@]}" update -q
+        retry apt-get "${apt_options[@]}" install -y -q debootstrap
+    fi
     log "building a root of Debian $suite in $root (a few minutes, about 3 GB)"
     remove "$fresh"
     mkdir -p "$cache"

@@ -52,7 +52,23 @@ def provider(qgis_processing):
     if registry.providerById("tinedges") is None:
         _KEEP_ALIVE.append(TinEdgesProvider())  # Python must hold the provider it registers
         registry.addProvider(_KEEP_ALIVE[-1])
+        _give_iface_a_layer_tree()
     yield registry.providerById("tinedges")
+
+
+def _give_iface_a_layer_tree():
+    """pytest-qgis's iface answers layerTreeView() with a mock; QGIS 3.44's processing.runAndLoadResults hands
+    it to C++ (QgsProcessingGuiUtils.addResultLayers), which takes only a real view: the project's tree."""
+    from qgis.core import QgsLayerTreeModel, QgsProject
+    from qgis.gui import QgsLayerTreeView
+    from qgis.utils import iface
+
+    if iface is None or isinstance(iface.layerTreeView(), QgsLayerTreeView):
+        return
+    view = QgsLayerTreeView()
+    view.setModel(QgsLayerTreeModel(QgsProject.instance().layerTreeRoot(), view))
+    _KEEP_ALIVE.append(view)
+    iface.layerTreeView = lambda: view
 
 
 @pytest.fixture

@@ -144,5 +144,6 @@ def test_a_mesh_without_crs_is_not_labelled_with_a_geographic_project_crs(provid
     result = processing.run(
         "tinedges:detectedges", {"INPUT": path, "EDGES": str(tmp_path / "e.gpkg")}, context=project_context("EPSG:4326")
     )
-    crs = QgsVectorLayer(result["EDGES"]).crs()  # a GeoPackage reads "no CRS" back as undefined, not EPSG:4326
-    assert crs.authid() == "" and "Undefined" in crs.description()
+    # a GeoPackage reads "no CRS" back as an undefined one (GDAL 3.6) or as none (GDAL 3.13), never EPSG:4326
+    crs = QgsVectorLayer(result["EDGES"]).crs()
+    assert crs.authid() == "" and (not crs.isValid() or "Undefined" in crs.description())

@@ -181,7 +181,8 @@ def test_the_worker_child_takes_the_package_folders_of_its_parent(tmp_path, monk
 
     fake = tmp_path / "packages" / "pymeshlab"
     fake.mkdir(parents=True)
-    (fake / "__init__.py").write_text("", encoding="utf-8")
+    meshset = "class MeshSet:\n    def meshing_decimation_quadric_edge_collapse(self):\n        pass\n"
+    (fake / "__init__.py").write_text(meshset, encoding="utf-8")  # as a pymeshlab whose filters loaded
     monkeypatch.setattr(packages, "_ACTIVE", [])
     monkeypatch.setattr(sys, "path", list(sys.path))
     packages.activate(str(tmp_path / "packages"))

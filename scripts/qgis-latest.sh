@@ -22,7 +22,7 @@ suite=unstable
 keyring=/usr/share/keyrings/debian-archive-keyring.gpg
 # what a user of Debian's QGIS has, the worker Python beside it, and what the suite needs (make test's tools)
 packages="qgis python3-qgis qgis-providers xvfb xauth python3-pip python3-venv python3-scipy python3-matplotlib
-    python3.13 python3.13-venv libopengl0 qttools5-dev-tools zip unzip git ca-certificates"
+    python3.13 python3.13-venv libopengl0 qttools5-dev-tools zip unzip git make ca-certificates"
 venv=/opt/tinedges-venv                   # the test tools, inside the root
 apt_options=(-o Acquire::Check-Valid-Until=false -o Acquire::Retries=5 -o APT::Install-Recommends=false)
 shared=$(dirname "$here")/shared          # the real samples beside the repository (tests/conftest.py)
@@ -188,6 +188,9 @@ mount_tree() {
     bind "$cache/qgis-settings" "$root$(readlink -m "$settings")"
     bind "$cache/wheelhouse" "$root$(readlink -m "$here/build/wheelhouse")"
     [ ! -d "$shared" ] || bind "$shared" "$root$shared" ro
+    local common  # a worktree's .git names the repository's, which make package (git archive) reads
+    common=$(git -C "$here" rev-parse --path-format=absolute --git-common-dir 2>/dev/null || true)
+    [ -z "$common" ] || [ "${common#"$here"/}" != "$common" ] || bind "$common" "$root$common" ro
 }
 
 qgis_in_root() {  # qgis_in_root COMMAND…: as QGIS and the tests run there (offscreen, the tree's plugin path)

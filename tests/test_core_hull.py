@@ -71,7 +71,8 @@ def test_a_bay_in_the_data_edge_is_emptied_but_for_its_corners():
     unpeeled = triangulate(grid[~notch], peel_hull_faces=False)
     tin = triangulate(grid[~notch])
     corners = tin.vertices[tin.faces][:, :, :2]
-    twice_area = np.abs(np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]))
+    u, v = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]  # np.cross of 2-D rows: deprecated in numpy 2
+    twice_area = np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0])
     half_cells = np.isclose(twice_area, 1.0)
     assert tin.hull_faces_removed == len(unpeeled.faces) - len(tin.faces) == 11
     assert half_cells.sum() == 1684

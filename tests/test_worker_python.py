@@ -56,7 +56,7 @@ def test_the_second_python_is_found_checked_and_decimates(qgis_python_without_py
 
     result = processing.run(
         "tinedges:decimatemesh",
-        {"INPUT": path, "LEVELS": "0.5", "OUTPUT_FOLDER": str(tmp_path / "levels")},
+        {"INPUT": path, "LEVELS": "0.5", "OUTPUT_FOLDER": str(tmp_path / "levels"), "TABLE": str(tmp_path / "t.csv")},
         feedback=Feedback(),
     )
     assert f"Decimating with pymeshlab in {qgis_python_without_pymeshlab}" in infos

@@ -26,6 +26,7 @@ WORKER = os.path.join(os.path.dirname(os.path.abspath(__file__)), "worker.py")
 # the worker's exit codes and the lines it prints on stdout
 EXIT_MESH_ERROR = 2
 EXIT_NO_PYMESHLAB = 3
+EXIT_NO_FILTERS = 5  # pymeshlab imported without MeshLab's filters; stderr says why, in a sentence
 PROGRESS = "PROGRESS"
 LEVEL = "LEVEL"
 # told a LEVEL line's number and counts (the decimation's: vertices, faces, faces removed, folded faces)
@@ -84,6 +85,8 @@ def describe_failure(interpreter: str, returncode: int, stderr: str) -> str:
     it could not write or read (a full disk), without its traceback."""
     if returncode == EXIT_MESH_ERROR:
         return stderr.strip()
+    if returncode == EXIT_NO_FILTERS:  # the worker's sentence comes last, after pymeshlab's own load errors
+        return stderr.strip().splitlines()[-1]
     file_error = _OS_ERROR.match((stderr.strip().splitlines() or [""])[-1])
     if file_error:
         return f"The worker process could not write or read {file_error.group(2)}: {file_error.group(1)}"

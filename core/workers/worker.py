@@ -49,13 +49,19 @@ TASKS = {DECIMATE: False, "patch_decimate": False, "split_delaunay": True, "regi
 def _add_paths(package_folders):
     """The plugin's package, the package folders and ext-libs (pymeshlab, startinpy) on the path.
 
-    They go after the interpreter's own paths, so that a pymeshlab installed
-    there wins over one built for another Python.
+    A package folder of QGIS's Python is taken as its sibling of this Python's
+    version, which holds the same pins built for this one
+    (core.workers.packages.version_folder). The folders go first: a worker on
+    another Python than QGIS's takes numpy from its own folder, not from the
+    system's, which may be built for QGIS's Python only. ext-libs (a developer's
+    folder, for one Python) goes last.
     """
     sys.path[:] = [p for p in sys.path if os.path.realpath(p or os.curdir) != os.path.realpath(HERE)]
-    for folder in (os.path.dirname(PLUGIN_DIR), *package_folders, os.path.join(PLUGIN_DIR, "ext-libs")):
-        if folder not in sys.path:
-            sys.path.append(folder)
+    sys.path.append(os.path.dirname(PLUGIN_DIR))
+    own = importlib.import_module(f"{os.path.basename(PLUGIN_DIR)}.core.workers.packages").version_folder
+    folders, ext_libs = [own(folder) for folder in package_folders], os.path.join(PLUGIN_DIR, "ext-libs")
+    rest = [p for p in sys.path if p not in folders and p != ext_libs]  # the package's import added ext-libs
+    sys.path[:] = list(dict.fromkeys([*folders, *rest, ext_libs]))
 
 
 def _import_core(task):
@@ -109,6 +115,19 @@ def _split_paths(args):
     return folders, rest
 
 
+def _no_filters(pymeshlab):
+    """The sentence for a pymeshlab whose filter libraries did not load (it printed each failure before it)."""
+    import ctypes.util
+
+    where = f"pymeshlab in {os.path.dirname(pymeshlab.__file__)} (Python {sys.version.split()[0]})"
+    if sys.platform.startswith("linux") and ctypes.util.find_library("OpenGL") is None:
+        return (
+            f"{where} cannot load MeshLab's filters without the system's OpenGL library (libOpenGL.so.0): "
+            "install it (on Debian and Ubuntu: apt install libopengl0) and run the algorithm again."
+        )
+    return f"{where} has not loaded MeshLab's filters: install it again (tinedges:installdependencies, Reinstall)."
+
+
 def main(args: List[str]) -> int:
     """Run the job the arguments or stdin give; the process's exit code."""
     package_folders, args = _split_paths(args)
@@ -127,6 +146,9 @@ def main(args: List[str]) -> int:
         except ImportError as exc:
             print(f"Python {sys.version.split()[0]} at {sys.executable}: {exc}", file=sys.stderr)
             return child.EXIT_NO_PYMESHLAB
+        if not hasattr(pymeshlab.MeshSet, "meshing_decimation_quadric_edge_collapse"):
+            print(_no_filters(pymeshlab), file=sys.stderr)
+            return child.EXIT_NO_FILTERS
         if job is None:
             print(
                 f"pymeshlab from {os.path.dirname(pymeshlab.__file__)} "

@@ -268,6 +268,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         steps.setCurrentStep(1)
         decimation = self.parameterAsEnum(parameters, self.DECIMATION, context)
         level_files = self._decimate(mesh, levels, decimation, (folder, staging), context, steps, outputs)
+        require_crs(self, mesh.crs, MESH_CRS)  # after the decimation has read the mesh, as detection after reading
         steps.setCurrentStep(2)
         found = run_core(
             steps,
@@ -337,9 +338,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         the run's cleaning (the same peel as every other route)."""
         folder, staging = folders
         if not parameters.get(self.POINT_CLOUD) or self._mesh.path:
-            mesh = check_mesh_input(self, self._mesh, feedback)
-            require_crs(self, mesh.crs, MESH_CRS)
-            return mesh
+            return check_mesh_input(self, self._mesh, feedback)
         feedback.pushInfo(self.tr("Triangulating the ground points of the point cloud"))
         staged = run_step(
             "tinedges:triangulateground",

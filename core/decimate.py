@@ -253,7 +253,7 @@ def check_pymeshlab(interpreter: str) -> None:
         return
     try:
         done = subprocess.run(
-            worker_command(interpreter, "--check"),
+            worker_command(interpreter, "--check", str(os.getpid())),
             capture_output=True,
             text=True,
             encoding="utf-8",

@@ -8,14 +8,27 @@ or an independent pymeshlab script run with /usr/bin/python3.
 import json
 import os
 import re
+import signal
 import subprocess
+import sys
+import time
 
 import numpy as np
 import pytest
 from scipy.spatial import Delaunay, cKDTree
 
 from synthetic import grid_mesh, terrace_quarry_terrain
-from tests.helpers import CRASHING_JOB, NO_PYMESHLAB, direct_pymeshlab, fake_python, hundred_k_mesh, worker_children
+from tests import PLUGIN_PATH
+from tests.helpers import (
+    CRASHING_JOB,
+    NO_PYMESHLAB,
+    alive,
+    direct_pymeshlab,
+    fake_python,
+    hundred_k_mesh,
+    worker_children,
+    worker_descendants,
+)
 from tin_edge_detection.core import decimate
 from tin_edge_detection.core.decimate import (
     BOUNDARY_WEIGHT,
@@ -147,6 +160,41 @@ def test_interpreter_is_found_beside_this_python_and_matches_its_version():
 def test_an_override_that_does_not_run_is_refused(tmp_path):
     with pytest.raises(WorkerError, match=re.escape(INTERPRETER_SETTING_LABEL) + " does not run"):
         find_interpreter(str(tmp_path / "no-python"))
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc"), reason="finds the processes in Linux's /proc")
+def test_the_pymeshlab_check_ends_with_the_process_that_started_it(tmp_path):
+    """A killed QGIS leaves no check behind, though the check has no job pipe to watch (the kernel ends it)."""
+    (tmp_path / "pymeshlab").mkdir()
+    (tmp_path / "pymeshlab" / "__init__.py").write_text("import time\ntime.sleep(60)\n")  # an import that lasts
+    slow = fake_python(
+        str(tmp_path),
+        "slow-import",
+        f'import runpy, sys; sys.path.insert(0, "{tmp_path}"); sys.argv = sys.argv[1:]; '
+        'runpy.run_path(sys.argv[0], run_name="__main__")',
+        check_too=True,
+    )
+    parent = subprocess.Popen(
+        [
+            sys.executable,
+            "-c",
+            f"from tin_edge_detection.core.decimate import check_pymeshlab; check_pymeshlab({slow!r})",
+        ],
+        env={**os.environ, "PYTHONPATH": PLUGIN_PATH},
+    )
+    deadline = time.monotonic() + 60
+    while not (checks := worker_descendants(parent.pid)) and time.monotonic() < deadline:
+        time.sleep(0.02)
+    time.sleep(0.5)  # the check is importing pymeshlab
+    parent.kill()
+    parent.wait()
+    killed = time.monotonic()
+    while any(map(alive, checks)) and time.monotonic() - killed < 1.0:
+        time.sleep(0.02)
+    outlived = [pid for pid in checks if alive(pid)]
+    for pid in outlived:  # no sleeper left behind by a failure
+        os.kill(pid, signal.SIGKILL)
+    assert checks and not outlived
 
 
 def test_worker_check_sees_pymeshlab_without_importing_qgis():

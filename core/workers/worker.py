@@ -10,7 +10,7 @@ The job is JSON (see core.decimate.decimate_in_worker and
 core.split_delaunay.triangulate_split), read from the first argument (the JSON
 text, or a file holding it) or else as the first line of stdin; its "task"
 names the core module whose run_job does it (the decimation when absent).
-`--check` only imports pymeshlab. `--path FOLDER` (repeatable) adds a folder of packages,
+`--check PARENT` only imports pymeshlab, for the process PARENT. `--path FOLDER` (repeatable) adds a folder of packages,
 such as the QGIS profile's (core.workers.packages). On stdout it prints `PROGRESS <fraction>` and
 `LEVEL <number> <counts…>` lines; errors go to stderr and the exit
 code is non-zero.
@@ -23,7 +23,9 @@ core/workers/job_folder.py, never a user's), and ends the process at once. It ru
 while the main thread is in MeshLab (pymeshlab releases the GIL); startinpy
 holds the GIL for a whole batch, so on Linux the kernel also kills such a
 task's child when its parent dies (PR_SET_PDEATHSIG), leaving the scratch
-folder to the next run.
+folder to the next run. A check has no job and no stdin from its parent: the
+kernel kills it with its parent too, which it names (`--check PARENT`) so that
+a parent dead before the check started is seen at once.
 """
 
 import importlib
@@ -94,6 +96,20 @@ def _die_with_parent(scratch, holds_gil):
             pass  # the watch still works, between startinpy's batches
 
 
+def _die_with(parent):
+    """--check: ended by the kernel with its parent on Linux (elsewhere it ends within seconds anyway)."""
+    if not sys.platform.startswith("linux"):
+        return
+    import ctypes
+
+    try:
+        ctypes.CDLL(None).prctl(PR_SET_PDEATHSIG, SIGKILL, 0, 0, 0)
+    except (OSError, AttributeError):
+        return
+    if os.getppid() != parent:  # it died before the call: nobody waits for this check
+        os._exit(EXIT_ORPHANED)
+
+
 def _read_job(args):
     if not args:
         job = json.loads(sys.stdin.readline())
@@ -131,8 +147,11 @@ def _no_filters(pymeshlab):
 def main(args: List[str]) -> int:
     """Run the job the arguments or stdin give; the process's exit code."""
     package_folders, args = _split_paths(args)
+    checking = args[:1] == ["--check"]
+    if checking:
+        _die_with(int(args[1]) if len(args) > 1 else os.getppid())
     _add_paths(package_folders)
-    job = None if args == ["--check"] else _read_job(args)
+    job = None if checking else _read_job(args)
     task = DECIMATE if job is None else job.get("task", DECIMATE)
     if task not in TASKS:
         print(f"Unknown task {task!r}: one of {', '.join(TASKS)}", file=sys.stderr)

@@ -12,7 +12,7 @@ from scipy.spatial import Delaunay
 
 from synthetic import terrace_quarry_terrain
 from tests import PLUGIN_PATH, ROOT
-from tin_edge_detection.core.decimate import EXT_LIBS
+from tin_edge_detection.core.decimate import BOUNDARY_WEIGHT, EXT_LIBS
 from tin_edge_detection.core.region.job import TileParams
 from tin_edge_detection.core.workers.interpreter import find_interpreter
 
@@ -89,6 +89,10 @@ def mesh_and_cloud(folder, mesh, cloud_size, cloud_spacing):
 
 
 # ---------------------------------------------------------------- the worker process
+
+
+# the plugin's default decimation as MeshLab's filter arguments, for the independent run (direct_pymeshlab)
+DEFAULT_QECD = {"preserveboundary": False, "boundaryweight": BOUNDARY_WEIGHT, "preservenormal": True}
 
 
 def direct_pymeshlab(tmp_path, vertices, faces, steps, **common):

@@ -12,6 +12,7 @@ import pytest
 from synthetic import terrace_quarry_terrain
 from tests.helpers import (
     CRASHING_JOB,
+    DEFAULT_QECD,
     NO_PYMESHLAB,
     direct_pymeshlab,
     fake_python,
@@ -24,7 +25,6 @@ from tests.helpers import (
 )
 from tin_edge_detection.algorithms.settings import INTERPRETER_SETTING
 from tin_edge_detection.core.cleaning import read_clean_mesh
-from tin_edge_detection.core.decimate import BOUNDARY_WEIGHT
 from tin_edge_detection.core.mesh_io import read_mesh, read_ply_crs, write_ply
 
 KROVAK = "EPSG:5514"
@@ -100,9 +100,7 @@ def test_levels_are_written_tabulated_and_loaded_in_order(provider, krovak_ply, 
         vertices,
         faces,
         [{"targetperc": 0.2}] * 2,
-        preserveboundary=False,
-        boundaryweight=BOUNDARY_WEIGHT,
-        preservenormal=True,
+        **DEFAULT_QECD,
     )
     counts = [(len(v), len(f)) for v, f in direct]
 

@@ -21,6 +21,7 @@ from synthetic import grid_mesh, terrace_quarry_terrain
 from tests import PLUGIN_PATH
 from tests.helpers import (
     CRASHING_JOB,
+    DEFAULT_QECD,
     NO_PYMESHLAB,
     alive,
     direct_pymeshlab,
@@ -31,7 +32,6 @@ from tests.helpers import (
 )
 from tin_edge_detection.core import decimate
 from tin_edge_detection.core.decimate import (
-    BOUNDARY_WEIGHT,
     EXT_LIBS,
     QecdOptions,
     check_pymeshlab,
@@ -253,9 +253,7 @@ def test_levels_match_a_direct_pymeshlab_call(tmp_path):
         vertices,
         faces,
         [{"targetperc": 0.2}] * 2,
-        preserveboundary=False,
-        boundaryweight=BOUNDARY_WEIGHT,
-        preservenormal=True,
+        **DEFAULT_QECD,
     )
     # with the outline weighted MeshLab leaves no back-to-back pair of faces here (with it locked it left
     # one at the second level: test_a_level_loses_both_sides_of_a_flap_and_one_of_a_duplicate)
@@ -373,9 +371,7 @@ def test_shifted_national_grid_coordinates_give_the_shifted_result(tmp_path):
             v,
             faces,
             [{"targetperc": 0.2}],
-            preserveboundary=False,
-            boundaryweight=BOUNDARY_WEIGHT,
-            preservenormal=True,
+            **DEFAULT_QECD,
         )[0]
         for v in (vertices, shifted)
     )

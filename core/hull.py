@@ -85,7 +85,7 @@ def vertex_spacing(lengths: np.ndarray, faces: np.ndarray, n_vertices: int) -> n
     """
     keys = faces.ravel().astype(np.int64) << np.int64(32)
     keys |= lengths.ravel().astype(np.float32).view(np.uint32).astype(np.int64)
-    keys.sort()
+    keys.sort(kind="stable")  # timsort: faster than quicksort on the runs a TIN's face order leaves
     counts = np.bincount(keys >> np.int64(32), minlength=n_vertices)
     quartile = np.cumsum(counts) - counts + counts // 4
     spacing = (keys[np.minimum(quartile, len(keys) - 1)] & np.int64(0xFFFFFFFF)).astype(np.uint32).view(np.float32)
@@ -102,9 +102,10 @@ def middle_of_corners(spacing: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return np.maximum(np.minimum(a, b), np.minimum(np.maximum(a, b), c))
 
 
-def _reached_from_hull(faces, bad, n_vertices, cut=None):
+def reached_from_hull(faces, bad, n_vertices, cut=None, alive=None):
     """(m,) bool: the bad faces joined to a bad face on the hull through bad faces across manifold edges;
-    with cut (n,) int, a hull edge whose two ends share a bit (lie along the same cut) is no start.
+    with cut (n,) int, a hull edge whose two ends share a bit (lie along the same cut) is no start; with
+    alive (m,) bool, only those faces are there (an earlier round peeled the rest; bad lies within alive).
 
     Only faces with two corners on bad faces can share an edge with one, so the edges are paired among
     those alone, with the counts (hull, manifold, non-manifold) the whole mesh would give those edges.
@@ -118,8 +119,9 @@ def _reached_from_hull(faces, bad, n_vertices, cut=None):
     on_bad = np.zeros(n_vertices, dtype=bool)
     on_bad[faces[bad].ravel()] = True
     hits = np.take(on_bad, faces)
-    near = np.flatnonzero((hits[:, 0] & hits[:, 1]) | (hits[:, 1] & hits[:, 2]) | (hits[:, 2] & hits[:, 0]))
+    near = (hits[:, 0] & hits[:, 1]) | (hits[:, 1] & hits[:, 2]) | (hits[:, 2] & hits[:, 0])
     del hits
+    near = np.flatnonzero(near if alive is None else near & alive)
     near_faces, near_bad = faces[near], bad[near]
     adjacency = edge_adjacency(near_faces, n_vertices)
     paired = np.zeros(3 * len(near), dtype=bool)
@@ -162,7 +164,8 @@ def peel_hull(
     A peel takes the long edges off the hull's corners, so their spacing shrinks and a triangle behind
     may turn bad: the peel is repeated on what stays until none goes (two or three rounds on the real
     samples, at most PEEL_ROUNDS), so that peeling a peeled TIN again, as detection does to
-    triangulateground's output, takes nothing.
+    triangulateground's output, takes nothing. A later round judges anew only the faces around those
+    just peeled, the only ones whose corners' spacing changed.
 
     vertices: (n, 3) float; faces: (m, 3) int. An edge on one face only is on
     the hull; an edge on more than two faces (non-manifold) counts as one too.
@@ -174,31 +177,38 @@ def peel_hull(
     """
     lengths, radius = plan_measures(vertices, faces)
     spacing = vertex_spacing(lengths, faces, len(vertices))
-    kept = np.arange(len(faces))
-    local = np.zeros(0)
+    local = middle_of_corners(spacing, faces)
+    bad = _bad(radius, local, lengths, alpha, flat_angle)
+    keep = np.ones(len(faces), dtype=bool)
     for _ in range(PEEL_ROUNDS):
-        local = middle_of_corners(spacing, faces[kept])
-        bad = np.isfinite(radius[kept]) & (radius[kept] > alpha * local)
-        if flat_angle is not None:
-            suspects = np.flatnonzero(bad)  # few: the angle only where the radius is bad already
-            bad[suspects] = largest_plan_angle(lengths[kept[suspects]]) > flat_angle
-        peeled = bad & _reached_from_hull(faces[kept], bad, len(vertices), cut)
-        if not peeled.any() or peeled.all():
+        peeled = reached_from_hull(faces, bad, len(vertices), cut, alive=keep)
+        count = int(peeled.sum())
+        if count == 0 or count == int(keep.sum()):
             break
-        spacing = _respaced(spacing, lengths, faces, kept, peeled)
-        kept = kept[~peeled]
-    keep = np.zeros(len(faces), dtype=bool)
-    keep[kept] = True
-    return Peel(keep=keep, spacing=float(np.median(local)) if len(local) else 0.0, alpha=alpha)
+        keep &= ~peeled
+        bad &= ~peeled
+        around = _respace(spacing, lengths, faces, keep, peeled)
+        local[around] = middle_of_corners(spacing, faces[around])
+        bad[around] = _bad(radius[around], local[around], lengths[around], alpha, flat_angle)
+    return Peel(keep=keep, spacing=float(np.median(local[keep])) if len(faces) else 0.0, alpha=alpha)
 
 
-def _respaced(spacing, lengths, faces, kept, peeled):
-    """vertex_spacing (n,) after the faces kept[peeled] go: anew only at their corners, from the faces that
-    stay around those corners (a round's sort is then of a few faces, not the mesh)."""
+def _bad(radius, local, lengths, alpha, flat_angle):
+    """(k,) bool: plan circumradius (k,) over alpha times the local spacing (k,) and, with flat_angle, the
+    largest plan angle of the (k, 3) plan lengths over it (computed only where the radius is bad: few)."""
+    bad = np.isfinite(radius) & (radius > alpha * local)
+    if flat_angle is not None:
+        suspects = np.flatnonzero(bad)
+        bad[suspects] = largest_plan_angle(lengths[suspects]) > flat_angle
+    return bad
+
+
+def _respace(spacing, lengths, faces, keep, peeled):
+    """Update vertex_spacing (n,) in place once the faces peeled (m,) bool went: anew only at their corners,
+    from the faces kept (m,) bool around them, so that a round sorts a few faces, not the mesh. Returns the
+    indices of those faces, the only ones whose local spacing changed."""
     touched = np.zeros(len(spacing), dtype=bool)
-    touched[faces[kept[peeled]].ravel()] = True
-    stay = kept[~peeled]
-    around = stay[np.take(touched, faces[stay]).any(axis=1)]
-    spacing = spacing.copy()
+    touched[faces[peeled].ravel()] = True
+    around = np.flatnonzero(keep & np.take(touched, faces).any(axis=1))
     spacing[touched] = vertex_spacing(lengths[around], faces[around], len(spacing))[touched]
-    return spacing
+    return around

@@ -209,6 +209,7 @@ def _respace(spacing, lengths, faces, keep, peeled):
     indices of those faces, the only ones whose local spacing changed."""
     touched = np.zeros(len(spacing), dtype=bool)
     touched[faces[peeled].ravel()] = True
-    around = np.flatnonzero(keep & np.take(touched, faces).any(axis=1))
+    hits = np.take(touched, faces)
+    around = np.flatnonzero(keep & (hits[:, 0] | hits[:, 1] | hits[:, 2]))
     spacing[touched] = vertex_spacing(lengths[around], faces[around], len(spacing))[touched]
     return around

@@ -180,22 +180,3 @@ def split_las(source, folder, parts=2, cuts=None):
             paths.append(os.path.join(folder, f"tile_{i}_{j}.laz"))
             tile.write(paths[-1])
     return paths
-
-
-def uneven_survey(ratio, spacing=1.0, width=100.0, height=140.0, seed=5):
-    """(n, 3) ground points of a survey twice `width` wide and `height` tall: jittered grids, `ratio` times
-    denser west of x = width (an open field) than east of it (ground under forest), and in the sparse part a
-    terrace: a wall one sparse spacing wide rising two at x = 1.5 width, its rim and toe running the full
-    height. Returns (points, sparse spacing, the rim's and the toe's x)."""
-    rng = np.random.default_rng(seed)
-    sparse = spacing * np.sqrt(ratio)
-
-    def jittered(x0, x1, step):
-        xs, ys = np.arange(x0 + step / 2, x1, step), np.arange(step / 2, height, step)
-        xy = np.stack(np.meshgrid(xs, ys), axis=-1).reshape(-1, 2)
-        return xy + rng.uniform(-0.3 * step, 0.3 * step, xy.shape)
-
-    xy = np.concatenate([jittered(0.0, width, spacing), jittered(width, 2 * width, sparse)])
-    toe = 1.5 * width
-    z = 2.0 * sparse * np.clip((xy[:, 0] - toe) / sparse, 0.0, 1.0)
-    return np.column_stack([xy, z]), sparse, (toe + sparse, toe)

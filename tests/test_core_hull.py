@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from synthetic import sliver_fan, uneven_survey
+from synthetic import sliver_fan
+from synthetic.uneven import peel_figures, uneven_survey
 from tin_edge_detection.core.geometry import plan_circumradius, plan_edge_lengths
 from tin_edge_detection.core.hull import largest_plan_angle, peel_hull
 from tin_edge_detection.core.triangulate import triangulate
@@ -100,48 +101,25 @@ def test_few_points_in_bad_triangles_keep_them():
     assert len(tin.faces) == 2
 
 
-def plan_areas_and_centres(vertices, faces):
-    corners = vertices[faces][:, :, :2]
-    e1, e2 = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]
-    return 0.5 * np.abs(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]), corners.mean(axis=1)
-
-
-def rim_completeness(vertices, faces, lines, buffer):
-    """Share of the terrace's rim and toe (every metre along them) within buffer of an edge above 30°."""
-    from tin_edge_detection.core.dihedral import dihedral_angles
-
-    table = dihedral_angles(vertices, faces)
-    middle = vertices[table.edge_vertices[table.select(30.0)]][:, :, :2].mean(axis=1)
-    along = np.arange(0.5, 140.0, 1.0)
-    found = 0
-    for x in lines:
-        near = middle[np.abs(middle[:, 0] - x) < buffer]
-        found += int((np.abs(along[:, None] - near[None, :, 1]).min(axis=1, initial=np.inf) <= buffer).sum())
-    return found / (len(lines) * len(along))
-
-
-@pytest.mark.parametrize("ratio", [2, 10, 25, 40, 100])
+@pytest.mark.parametrize("ratio", [2, 5, 10, 20, 25, 40, 60, 100])
 def test_the_peel_follows_the_local_spacing_of_an_uneven_survey(ratio):
-    """A field `ratio` times denser than the forest beside it: the forest stays, and so does its terrace.
+    """A field `ratio` times denser than the forest beside it: the forest stays, so does its terrace, and the
+    slivers its TIN spans beyond the forest's outermost points go.
 
-    With one global median edge the forest went from 25x on (32 % of it at 25x, 94 % at 40x, its rim then
-    lost). Each face now against the spacing of its own corners: nothing goes more than one sparse spacing
-    inside the outline, at most 2 % of the sparse part goes up to 25x (the bays of its jittered hull: a
-    uniform survey at the sparse spacing loses 2.2 % at 40x, 2.9 % at 100x, where the sparse part is only
-    10 spacings wide; this one 2.2 % and 5.4 %), and the terrace is found as without the peel.
+    With one global median edge the forest went from 20x on (30 % of it at 25x, 94 % at 40x, its terrace
+    then lost: bench/RESULTS.md). Each face against the spacing of its own corners: of the area inside the
+    forest's outline 0.012 % goes at 100x and none below, nothing more than one sparse spacing inside it,
+    while 55-80 % of the area beyond it goes (the rest: the outline's shallow bays, within the radius limit).
+    Measured over the convex hull instead, the share that stays falls to 94.5 % at 100x: the hull's slivers
+    beyond the outline counted as the forest.
     """
-    points, sparse, lines = uneven_survey(ratio)
-    raw = triangulate(points, peel_hull_faces=False)
-    keep = peel_hull(raw.vertices, raw.faces).keep
-    area, centre = plan_areas_and_centres(raw.vertices, raw.faces)
-    east = centre[:, 0] > 100.0
-    inner = east & (centre[:, 0] > 100 + sparse) & (centre[:, 0] < 200 - sparse)
-    inner &= (centre[:, 1] > sparse) & (centre[:, 1] < 140 - sparse)
-    assert area[inner & ~keep].sum() == 0.0
-    if ratio <= 25:
-        assert area[east & keep].sum() >= 0.98 * area[east].sum()
-    with_peel = rim_completeness(raw.vertices, raw.faces[keep], lines, sparse)
-    assert with_peel >= 0.95 * rim_completeness(raw.vertices, raw.faces, lines, sparse)
+    survey = uneven_survey(ratio)
+    raw = triangulate(survey.points, peel_hull_faces=False)
+    figures = peel_figures(survey, raw.vertices, raw.faces, peel_hull(raw.vertices, raw.faces).keep)
+    assert figures.kept >= 0.98
+    assert figures.inner_peeled == 0.0
+    assert figures.beyond_peeled >= 0.5
+    assert figures.terrace >= 0.95 * figures.terrace_unpeeled
 
 
 def test_a_peeled_tin_peels_no_further():

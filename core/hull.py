@@ -15,10 +15,15 @@ quartile of the plan edges at each corner, the middle corner's). A long
 triangle's radius is at least half its longest edge; a sliver's (a tiny angle
 opposite a long edge) is large. Local, because one global median ate the
 sparse part of an uneven survey (ground under forest beside an open field):
-20 % of it at a density ratio of 20, 94 % at 40; now none of it further than
-one of its own spacings inside the outline, at ratios up to 100
-(tests/test_core_hull.py). Local also means that a tile's TIN with a halo peels
-its core as the region's TIN does.
+30 % of its area at a density ratio of 25, 94 % at 40. Now at most 0.012 % of
+the area inside its outline goes at ratios up to 100, none further than one of
+its spacings inside, while the hull's slivers beyond its outermost points go
+(tests/test_core_hull.py, bench/bench_peel.py). A face between the parts
+with two corners in the dense one is bad by their spacing (63 of the 130
+faces along that border at 100x), but a face with two sparse corners, not
+bad, parts each fan of them from the next, so only the 8 at the hull go.
+Local also means that a tile's TIN with a halo peels its core as the region's
+TIN does.
 
 A mesh made elsewhere may be a decimated level, whose boundary is kept dense
 while its inside grows coarse: its boundary is lined with large needles (a

@@ -21,7 +21,7 @@ import numpy as np
 from .common import ROOT, SHARED_DATA, row, timed
 
 RATIOS = (2, 5, 10, 20, 25, 40, 60, 100)
-BEST_OF = 7
+BEST_OF = 21  # the machine is shared: fewer runs left the ratios varying by half
 SAMPLES = (
     "isprs_samp53_quarry_utm32.laz",
     "ignlidarhd_0292_6833_decimated_LA93.laz",

@@ -5,8 +5,15 @@ import pytest
 
 from synthetic import sliver_fan
 from synthetic.uneven import peel_figures, uneven_survey
-from tin_edge_detection.core.geometry import plan_circumradius, plan_edge_lengths
-from tin_edge_detection.core.hull import largest_plan_angle, peel_hull
+from tin_edge_detection.core.geometry import plan_circumradius, plan_edge_lengths, plan_measures
+from tin_edge_detection.core.hull import (
+    PEEL_ALPHA,
+    largest_plan_angle,
+    middle_of_corners,
+    peel_hull,
+    reached_from_hull,
+    vertex_spacing,
+)
 from tin_edge_detection.core.triangulate import triangulate
 
 
@@ -128,3 +135,31 @@ def test_a_peeled_tin_peels_no_further():
     assert tin.hull_faces_removed > 0
     assert peel_hull(tin.vertices, tin.faces).removed == 0
     assert peel_hull(tin.vertices, tin.faces, flat_angle=150.0).removed == 0
+
+
+def peel_from_scratch(vertices, faces, flat_angle):
+    """The peel as its rule reads, every round judged anew on every face that stays, until none goes."""
+    keep = np.ones(len(faces), dtype=bool)
+    while True:
+        kept = np.flatnonzero(keep)
+        lengths, radius = plan_measures(vertices, faces[kept])
+        local = middle_of_corners(vertex_spacing(lengths, faces[kept], len(vertices)), faces[kept])
+        bad = np.isfinite(radius) & (radius > PEEL_ALPHA * local)
+        if flat_angle is not None:
+            bad &= largest_plan_angle(lengths) > flat_angle
+        peeled = reached_from_hull(faces[kept], bad, len(vertices))
+        if not peeled.any():
+            return keep
+        keep[kept[peeled]] = False
+
+
+@pytest.mark.parametrize("flat_angle", [None, 150.0])
+@pytest.mark.parametrize("ratio", [1, 40, 100])
+def test_judging_only_the_faces_around_a_round_peels_as_judging_them_all(ratio, flat_angle):
+    """A later round judges anew only the faces around those just peeled; the faces that go are those of
+    judging every face each round (here 262 to 501 faces, 6 to 11 of them in a second round; without the
+    second round's judging, 0)."""
+    raw = triangulate(uneven_survey(ratio).points, peel_hull_faces=False)
+    keep = peel_hull(raw.vertices, raw.faces, flat_angle=flat_angle).keep
+    assert (~keep).sum() > 200
+    assert np.array_equal(keep, peel_from_scratch(raw.vertices, raw.faces, flat_angle))

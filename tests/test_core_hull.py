@@ -108,8 +108,10 @@ def test_few_points_in_bad_triangles_keep_them():
     assert len(tin.faces) == 2
 
 
-@pytest.mark.parametrize("ratio", [2, 5, 10, 20, 25, 40, 60, 100])
-def test_the_peel_follows_the_local_spacing_of_an_uneven_survey(ratio):
+@pytest.mark.parametrize(
+    "ratio, seed", [(2, 5), (5, 5), (10, 5), (20, 5), (25, 5), (40, 5), (60, 5), (100, 5), (100, 1), (100, 2), (100, 7)]
+)
+def test_the_peel_follows_the_local_spacing_of_an_uneven_survey(ratio, seed):
     """A field `ratio` times denser than the forest beside it: the forest stays, so does its terrace, and the
     slivers its TIN spans beyond the forest's outermost points go.
 
@@ -118,9 +120,10 @@ def test_the_peel_follows_the_local_spacing_of_an_uneven_survey(ratio):
     forest's outline 0.012 % goes at 100x and none below, nothing more than one sparse spacing inside it,
     while 55-80 % of the area beyond it goes (the rest: the outline's shallow bays, within the radius limit).
     Measured over the convex hull instead, the share that stays falls to 94.5 % at 100x: the hull's slivers
-    beyond the outline counted as the forest.
+    beyond the outline counted as the forest. Other jitters at 100x: 99.985 %, 99.996 % and 99.68 % of the
+    forest stays, 78 %, 54 % and 69 % of what lies beyond goes (seeds 1, 2, 7).
     """
-    survey = uneven_survey(ratio)
+    survey = uneven_survey(ratio, seed=seed)
     raw = triangulate(survey.points, peel_hull_faces=False)
     figures = peel_figures(survey, raw.vertices, raw.faces, peel_hull(raw.vertices, raw.faces).keep)
     assert figures.kept >= 0.98

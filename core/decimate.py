@@ -12,7 +12,7 @@ the decimation:
 
 import os
 import subprocess
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from typing import Dict, Iterator, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -25,6 +25,7 @@ from .geometry import local_frame
 from .hierarchy import default_tolerance
 from .levels import DecimationStep, expected_faces
 from .outline import outline, outline_deviation
+from .segments import Segments
 from .workers.interpreter import INTERPRETER_SETTING_LABEL
 from .workers.job_folder import job_folder
 from .workers.launch import (
@@ -80,13 +81,21 @@ class QecdOptions:
     post_clean: bool = True
     outline_rule: bool = True  # with the outline free: raise the weight while the outline strays (see above)
 
-    def filter_arguments(self, raises: int = 0) -> Dict[str, Union[bool, float]]:
-        """The arguments of pymeshlab's meshing_decimation_quadric_edge_collapse, the boundary weight
-        raised tenfold `raises` times."""
+    @property
+    def ruled(self) -> bool:
+        """Whether the outline rule applies: the outline free and the rule on."""
+        return not self.preserve_boundary and self.outline_rule
+
+    def raised(self, raises: int) -> "QecdOptions":
+        """These options with the boundary weight raised tenfold `raises` times (the outline rule's retries)."""
+        return replace(self, boundary_weight=self.boundary_weight * 10.0**raises)
+
+    def filter_arguments(self) -> Dict[str, Union[bool, float]]:
+        """The arguments of pymeshlab's meshing_decimation_quadric_edge_collapse."""
         return dict(
             qualitythr=float(self.quality_threshold),
             preserveboundary=bool(self.preserve_boundary),
-            boundaryweight=float(self.boundary_weight) * 10.0**raises,
+            boundaryweight=float(self.boundary_weight),
             preservenormal=bool(self.preserve_normal),
             preservetopology=bool(self.preserve_topology),
             optimalplacement=bool(self.optimal_placement),
@@ -117,14 +126,14 @@ def decimate_step(mesh_set, target: int, share: float, options: QecdOptions, ori
     lies farther than `allowed` from `original` (the input's outline, Segments)."""
     import pymeshlab
 
-    retry = not options.preserve_boundary and options.outline_rule
+    retry = options.ruled
     if retry:
         start = mesh_set.current_mesh()
         vertices, faces = start.vertex_matrix(), start.face_matrix()
     for raises in range(OUTLINE_RAISES + 1):
         # a non-zero targetperc makes MeshLab itself take that share of the current faces
         mesh_set.meshing_decimation_quadric_edge_collapse(
-            targetfacenum=target, targetperc=share, **options.filter_arguments(raises)
+            targetfacenum=target, targetperc=share, **options.raised(raises).filter_arguments()
         )
         if not retry or raises == OUTLINE_RAISES:
             return
@@ -133,6 +142,14 @@ def decimate_step(mesh_set, target: int, share: float, options: QecdOptions, ori
             return
         mesh_set.clear()
         mesh_set.add_mesh(pymeshlab.Mesh(vertex_matrix=vertices, face_matrix=faces))
+
+
+def held_outline(local: np.ndarray, faces: np.ndarray, origin: np.ndarray, reference: Optional[Segments]) -> Segments:
+    """The outline the levels are held to, in the local frame (vertices `local` (n, 3) = world - origin (3,)):
+    the reference (world coordinates) moved into it, or without one the input's own."""
+    if reference is None:
+        return outline(local, faces)
+    return Segments(reference.start - origin[:2], reference.end - origin[:2], reference.convexity)
 
 
 def clean_level(local: np.ndarray, faces: np.ndarray) -> Tuple[np.ndarray, np.ndarray, int]:
@@ -149,6 +166,7 @@ def decimate_levels(
     options: QecdOptions = QecdOptions(),
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
+    reference: Optional[Segments] = None,
 ) -> Iterator[Tuple[np.ndarray, np.ndarray, int]]:
     """Yield (vertices (n, 3) float64, faces (m, 3) int64, faces removed) of each level, each decimated
     from the one before it.
@@ -161,6 +179,8 @@ def decimate_levels(
     A step that asks for no fewer faces than it starts from leaves the mesh as it is.
     Progress comes once the mesh is in MeshLab, then per level (the filter is
     one blocking call), weighted by the faces each level starts from.
+    With the outline rule, each level's outline is held to `reference` (world coordinates; None: the
+    input's own outline): the patch route's levels 2…n start from a level 1 and keep to the TIN's outline.
     """
     import pymeshlab
 
@@ -168,8 +188,8 @@ def decimate_levels(
     origin, local = local_frame(np.asarray(vertices, dtype=np.float64))
     mesh_set = pymeshlab.MeshSet()
     mesh_set.add_mesh(pymeshlab.Mesh(vertex_matrix=local, face_matrix=np.asarray(faces, dtype=np.int32)))
-    rule = not options.preserve_boundary and options.outline_rule
-    original = outline(local, faces) if rule else None
+    rule = options.ruled
+    original = held_outline(local, faces, origin, reference) if rule else None
     allowed = allowed_deviations(local, np.asarray(faces), levels) if rule else [0.0] * len(levels)
     del local
     work = np.cumsum([len(faces)] + expected_faces(levels, len(faces))[:-1], dtype=np.float64)
@@ -204,6 +224,20 @@ def load_arrays(path: str) -> Tuple[np.ndarray, np.ndarray]:
         return data["vertices"], data["faces"].astype(np.int64)
 
 
+def save_outline(path: str, segments: Segments) -> None:
+    """An outline (Segments) as the worker reads it (load_outline)."""
+    with open(path, "wb") as handle:
+        np.savez(handle, start=segments.start, end=segments.end)
+
+
+def load_outline(path: Optional[str]) -> Optional[Segments]:
+    """The outline save_outline wrote; None without a path."""
+    if not path:
+        return None
+    with np.load(path) as data:
+        return Segments(data["start"], data["end"], np.zeros(len(data["start"]), dtype=np.int8))
+
+
 def level_path(folder: str, number: int) -> str:
     """The transfer file of level number (from 1) in the job's folder."""
     return os.path.join(folder, f"level-{number}.npz")
@@ -214,7 +248,7 @@ def run_job(job: dict, progress: Progress, on_level: OnLevel) -> None:
     vertices, faces = load_arrays(job["input"])
     levels = [DecimationStep(**spec) for spec in job["levels"]]
     options = QecdOptions(**job["options"])
-    decimated = decimate_levels(vertices, faces, levels, options, progress)
+    decimated = decimate_levels(vertices, faces, levels, options, progress, reference=load_outline(job.get("outline")))
     for number, (level_vertices, level_faces, removed) in enumerate(decimated, 1):
         save_arrays(level_path(job["folder"], number), level_vertices, level_faces)
         on_level(number, len(level_vertices), len(level_faces), removed, folded_faces(level_vertices, level_faces))
@@ -286,8 +320,10 @@ def decimate_in_worker(
     is_canceled: Optional[CancelCheck] = None,
     on_level: Optional[OnLevel] = None,
     temp_dir: Optional[str] = None,
+    reference: Optional[Segments] = None,
 ) -> List[Tuple[np.ndarray, np.ndarray]]:
-    """decimate_levels in a child process: a list of (vertices (n, 3), faces (m, 3) int64), one per level.
+    """decimate_levels in a child process: a list of (vertices (n, 3), faces (m, 3) int64), one per level;
+    `reference` as in decimate_levels.
 
     on_level(number, vertices, faces, faces removed by clean_level, folded faces) comes
     as each level is done.
@@ -304,5 +340,8 @@ def decimate_in_worker(
             "options": asdict(options),
         }
         save_arrays(job["input"], vertices, faces)
+        if reference is not None:
+            job["outline"] = os.path.join(folder, "outline.npz")
+            save_outline(job["outline"], reference)
         run_worker(interpreter, job, progress, is_canceled, on_level, describe=describe_decimation_failure)
         return [load_arrays(level_path(folder, number)) for number in range(1, len(levels) + 1)]

@@ -31,12 +31,20 @@ from typing import Callable, List, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .decimate import QecdOptions, decimate_in_worker, describe_decimation_failure, save_arrays
+from .decimate import (
+    OUTLINE_RAISES,
+    QecdOptions,
+    allowed_deviations,
+    decimate_in_worker,
+    describe_decimation_failure,
+    save_arrays,
+)
 from .errors import CancelCheck, Canceled, MeshError, Progress, check_canceled
 from .fast_simplify import ENGINE, engine_version, fast_reduce
 from .geometry import BLOCK, column_min
 from .i18n import Message
 from .levels import DecimationStep, expected_faces
+from .outline import outline, outline_deviation
 from .resources import BYTES_PER_FACE_FAST, BYTES_PER_FACE_MESHLAB, available_memory
 from .workers.launch import OnLevel, WorkerError, run_worker
 
@@ -561,21 +569,27 @@ def decimate_in_patches(
 ) -> List[Tuple[np.ndarray, np.ndarray]]:
     """decimate_in_worker's levels, the first made in patches (decimate_patches); the worker then cleans it (and
     finishes it over the whole mesh should the band along the cuts not have reached the target) and makes the
-    other levels from it."""
+    other levels from it. The outline rule as in the single pass: the patches again with a ten times heavier
+    outline while level 1's outline strays past its tolerance, and every later level held to the input's outline."""
     target = expected_faces(levels, len(faces))[0]
-    first = decimate_patches(
-        interpreter,
-        vertices,
-        faces,
-        target,
-        options,
-        _scaled(progress, 0.0, BAND_PROGRESS),
-        is_canceled,
-        temp_dir,
-        patches,
-        log,
-        fast,
-    )
+    reference = outline(vertices, faces) if options.ruled else None
+    allowed = allowed_deviations(vertices, faces, levels)[0] if options.ruled else 0.0
+    for raises in range(OUTLINE_RAISES + 1):
+        first = decimate_patches(
+            interpreter,
+            vertices,
+            faces,
+            target,
+            options.raised(raises),
+            _scaled(progress, 0.0, BAND_PROGRESS),
+            is_canceled,
+            temp_dir,
+            patches,
+            log,
+            fast,
+        )
+        if reference is None or raises == OUTLINE_RAISES or outline_deviation(reference, outline(*first)) <= allowed:
+            break
     return decimate_in_worker(
         interpreter,
         *first,
@@ -585,4 +599,5 @@ def decimate_in_patches(
         is_canceled,
         on_level,
         temp_dir,
+        reference,
     )

@@ -11,9 +11,10 @@ import pytest
 
 from synthetic import grid_mesh, terrace_quarry_terrain
 from tests.helpers import CRASHING_JOB, fake_python, worker_children
-from tin_edge_detection.core.decimate import QecdOptions, decimate_in_worker
+from tin_edge_detection.core.decimate import QecdOptions, allowed_deviations, decimate_in_worker
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.levels import DecimationStep
+from tin_edge_detection.core.outline import outline, outline_deviation
 from tin_edge_detection.core.patch_decimate import (
     AUTOMATIC_PATCHES_FACES,
     PATCHES,
@@ -132,6 +133,27 @@ def test_the_band_along_the_cuts_reaches_the_target_and_the_levels_follow(mesh, 
     assert TARGET * 0.99 <= counts[0] <= TARGET
     assert (TARGET // 2) * 0.99 <= counts[1] <= TARGET // 2
     assert boundary_segments(*levels[0]) == boundary_segments(*mesh)
+
+
+@pytest.mark.slow
+def test_in_patches_the_outline_rule_holds_every_level_to_the_inputs_outline(mesh):
+    """With a hundredth of the default outline weight, level 1 made in patches cuts 19 m into the 112 m square
+    and level 2 39 m, past their tolerances of 2.5 and 5.6 m; the rule's heavier retries, of the patches for
+    level 1 and in the worker for level 2 against the input's outline, keep both within and on target."""
+    steps = [DecimationStep(faces=TARGET), DecimationStep(share=0.2)]
+    allowed = allowed_deviations(*mesh, steps)
+    original = outline(*mesh)
+
+    def deviations(options):
+        levels = decimate_in_patches(find_interpreter(), *mesh, steps, options, patches=4)
+        return [outline_deviation(original, outline(*level)) for level in levels], [len(f) for _, f in levels]
+
+    light, _ = deviations(QecdOptions(boundary_weight=0.01, outline_rule=False))
+    ruled, counts = deviations(QecdOptions(boundary_weight=0.01))
+    assert allowed == pytest.approx([2.517, 5.629], abs=1e-3)
+    assert light[0] > 2 * allowed[0] and light[1] > 2 * allowed[1]
+    assert ruled[0] <= allowed[0] and ruled[1] <= allowed[1]
+    assert TARGET * 0.99 <= counts[0] <= TARGET and TARGET // 5 - 2 <= counts[1] <= TARGET // 5
 
 
 def test_the_band_pass_changes_nothing_away_from_the_cuts(mesh):

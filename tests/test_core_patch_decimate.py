@@ -218,7 +218,7 @@ def test_without_preserve_boundary_the_outline_is_decimated_as_in_a_single_pass_
     assert (matching_rows(vertices, mesh[0][cut]) >= 0).all()  # the cut vertices (the outline's ends too), bit for bit
 
 
-SMALL = AUTOMATIC_PATCHES_FACES - 1  # 7,999,999 faces, 3.7 GiB in MeshLab
+SMALL = AUTOMATIC_PATCHES_FACES - 1  # 7,999,999 faces, 3.9 GiB in MeshLab (524 bytes a face)
 
 
 @pytest.mark.parametrize(
@@ -235,7 +235,7 @@ SMALL = AUTOMATIC_PATCHES_FACES - 1  # 7,999,999 faces, 3.7 GiB in MeshLab
             LOCKED,
             2**30,
             PATCHES_FAST,
-            "would need about 3.7 GiB in MeshLab, but only 1.0 GiB",
+            "would need about 3.9 GiB in MeshLab, but only 1.0 GiB",
         ),
         (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(), 64 * 2**30, PATCHES_FAST, "from 8,000,000 faces on"),
         (AUTOMATIC_PATCHES_FACES, "automatic", QecdOptions(preserve_boundary=False), None, PATCHES_FAST, "8,000,000"),

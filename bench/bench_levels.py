@@ -3,14 +3,19 @@ its edges on real structure, stable under ±1 cm of jitter, and persistence agai
 
 The default route in core calls: a LAS/LAZ's ground points triangulated with the defaults of
 tinedges:triangulateground (hull peeled), the plugin's QecdOptions, the paper's levels
-'1000000, 0.2, 0.2, 0.2, 0.2' in MeshLab's single pass, edges above 35° at every level
-(core.hierarchy_run.edge_hierarchy, as tinedges:edgehierarchy). The OBJ sample is a mesh, read and cleaned as
-the algorithms read meshes; the DEM raster is not on this route and is left out.
+'1000000, 0.2, 0.2, 0.2, 0.2' in MeshLab's single pass, each level read back with the peel as
+tinedges:edgehierarchy reads its level files, edges above 35° with detection's default hysteresis
+at every level (core.hierarchy_run.edge_hierarchy, as tinedges:edgehierarchy). The OBJ sample is a
+mesh, read and cleaned as the algorithms read meshes; the DEM raster is not on this route and is left out.
 Targets (issue #21): every level within 1 % of its target (2 faces on levels of under 200); the outline
 deviation within the level's tolerance; at every level of 500 faces or more at least 75 % of the selected
-length within 3 m of a level-1 edge; with ±1 cm of z jitter at least 80 % of each level's length within
-the level's tolerance of the unjittered run; at level 5 of the quarry and the IGN tile detected ÷ uniform
-chance ≥ 10, ÷ random level-1 TIN edges ≥ 5, ÷ bent level-1 edges ≥ 3.
+length within 3 m of a level-1 edge; with ±1 cm of z jitter (each of JITTER_SEEDS) at least 80 % of each
+level's length within the level's tolerance of the unjittered run; at level 5 of the quarry and the IGN
+tile detected ÷ uniform chance ≥ 10, ÷ random level-1 TIN edges ≥ 5, ÷ bent level-1 edges ≥ 3.
+Two columns say why where a target is missed: "outline needs", the vertices of an outline within the
+level's tolerance of level 0's (Douglas-Peucker), against the outline edges the level keeps; "vertices
+kept", the share of a jittered level's vertices within its tolerance of the unjittered level's vertices.
+Only some samples: BENCH_LEVELS_SAMPLES=name,name; another low threshold: BENCH_LEVELS_LOW=degrees.
 """
 
 import os
@@ -24,6 +29,7 @@ THRESHOLD = 35.0
 STRUCTURE_DISTANCE = 3.0  # metres from a level-1 edge
 STRUCTURE_MIN_FACES, STRUCTURE_SHARE = 500, 0.75
 JITTER, STABLE_SHARE = 0.01, 0.8
+JITTER_SEEDS = (0, 1, 2, 3)  # one seed's figure varies by ±10 points at level 5 (bench/RESULTS.md)
 TARGET_SLACK, TARGET_SLACK_FACES = 0.01, 2
 RATIO_TARGETS = {"chance": 10.0, "tin_edges": 5.0, "bent": 3.0}
 RATIO_SAMPLES = ("isprs_samp53_quarry_utm32.laz", "ignlidarhd_0292_6833_decimated_LA93.laz")
@@ -53,18 +59,25 @@ def ground_tin(path):
 
 
 def levels_of(vertices, faces, options=None):
-    """The levels 1…n of the paper's sequence (MeshLab's single pass in the worker)."""
+    """The levels 1…n of the paper's sequence (MeshLab's single pass in the worker), each peeled as
+    tinedges:edgehierarchy reads its level files (core.tin_cleaning.read_clean_tin)."""
     from tin_edge_detection.core.decimate import QecdOptions, decimate_in_worker
     from tin_edge_detection.core.levels import parse_levels
+    from tin_edge_detection.core.tin_cleaning import DEFAULT_CLEANING, peel_mesh
     from tin_edge_detection.core.workers.interpreter import find_interpreter
 
-    return decimate_in_worker(find_interpreter(), vertices, faces, parse_levels(LEVELS), options or QecdOptions())
+    meshes = decimate_in_worker(find_interpreter(), vertices, faces, parse_levels(LEVELS), options or QecdOptions())
+    return [(v, peel_mesh(v, f, DEFAULT_CLEANING)[0]) for v, f in meshes]
 
 
 def hierarchy_of(meshes):
+    """The hierarchy at 35° with detection's default low threshold, as tinedges:edgehierarchy measures it."""
     from tin_edge_detection.core.hierarchy_run import HierarchySettings, edge_hierarchy
+    from tin_edge_detection.core.hysteresis import default_low_threshold
 
-    return edge_hierarchy(meshes, len(meshes), HierarchySettings(threshold=THRESHOLD))
+    low = float(os.environ.get("BENCH_LEVELS_LOW", default_low_threshold(THRESHOLD)))  # 0: 35° alone
+    settings = HierarchySettings(threshold=THRESHOLD, low=low)
+    return edge_hierarchy(meshes, len(meshes), settings)
 
 
 def outline_touching_share(vertices, faces, level):
@@ -90,6 +103,87 @@ def stability(reference, jittered):
     return [length_near(b.segments(), a.segments(), a.tolerance) for a, b in zip(reference.levels, jittered.levels)]
 
 
+def jittered(vertices, seed):
+    """(n, 3) the vertices with uniform ±JITTER in z."""
+    shake = np.random.default_rng(seed).uniform(-JITTER, JITTER, len(vertices))
+    return vertices + np.column_stack([np.zeros((len(vertices), 2)), shake])
+
+
+def vertices_kept(reference, shaken, tolerances):
+    """Per level: the share of the jittered level's vertices within the level's tolerance (plan) of a vertex of
+    the unjittered level: where the decimation itself moves, the edges cannot stay."""
+    from scipy.spatial import cKDTree
+
+    return [
+        float((cKDTree(a[:, :2]).query(b[:, :2])[0] <= tolerance).mean())
+        for (a, _), (b, _), tolerance in zip(reference, shaken, tolerances)
+    ]
+
+
+def stability_range(meshes, result, vertices, faces):
+    """Per level: (lowest, highest) over JITTER_SEEDS of the edges' stability and of vertices_kept."""
+    tolerances = [level.tolerance for level in result.levels]
+    edges, kept = [], []
+    for seed in JITTER_SEEDS:
+        shaken = levels_of(jittered(vertices, seed), faces)
+        edges.append(stability(result, hierarchy_of(shaken)))
+        kept.append(vertices_kept(meshes, shaken, tolerances))
+    return [list(zip(np.min(f, axis=0), np.max(f, axis=0))) for f in (edges, kept)]
+
+
+def outline_ring(vertices, faces):
+    """(r, 2) the outline's vertices in order around it, or None when it is not one loop."""
+    from tin_edge_detection.core.outline import outline
+
+    edge = outline(vertices, faces)
+    points, index = np.unique(np.concatenate([edge.start, edge.end]), axis=0, return_inverse=True)
+    pairs = index.reshape(2, -1).T
+    neighbours = {}
+    for a, b in pairs.tolist():
+        neighbours.setdefault(a, []).append(b)
+        neighbours.setdefault(b, []).append(a)
+    if any(len(n) != 2 for n in neighbours.values()):
+        return None
+    ring, previous = [pairs[0, 0]], None
+    while len(ring) <= len(pairs):
+        step = next(n for n in neighbours[ring[-1]] if n != previous)
+        if step == ring[0]:
+            break
+        previous = ring[-1]
+        ring.append(step)
+    return points[ring] if len(ring) == len(pairs) else None
+
+
+def douglas_peucker_count(points, distance):
+    """How many of the open polyline's points (p, 2) Douglas-Peucker keeps within `distance`."""
+    from tin_edge_detection.core.segments import point_segment_distance
+
+    keep, spans = 2, [(0, len(points) - 1)]
+    while spans:
+        i, j = spans.pop()
+        if j <= i + 1:
+            continue
+        inner = points[i + 1 : j]
+        gap = point_segment_distance(
+            inner, np.repeat(points[i : i + 1], len(inner), 0), np.repeat(points[j : j + 1], len(inner), 0)
+        )
+        far = int(np.argmax(gap))
+        if gap[far] > distance:
+            keep += 1
+            spans += [(i, i + 1 + far), (i + 1 + far, j)]
+    return keep
+
+
+def outline_needs(ring, distance):
+    """The vertices of an outline within `distance` of the ring (r, 2) by Douglas-Peucker from its two
+    farthest-apart points (an upper bound of the fewest); None without a ring."""
+    if ring is None:
+        return None
+    far = int(np.argmax(np.linalg.norm(ring - ring[0], axis=1)))
+    closed = np.vstack([ring[far:], ring[:1]])
+    return douglas_peucker_count(ring[: far + 1], distance) + douglas_peucker_count(closed, distance) - 2
+
+
 def targets(input_faces):
     from tin_edge_detection.core.levels import expected_faces, parse_levels
 
@@ -107,45 +201,51 @@ def sample(name):
     vertices, faces = ground_tin(os.path.join(SHARED_DATA, name))
     meshes = levels_of(vertices, faces)
     result = hierarchy_of(meshes)
-    rng = np.random.default_rng(0)
-    shaken = vertices + np.column_stack([np.zeros((len(vertices), 2)), rng.uniform(-JITTER, JITTER, len(vertices))])
-    stable = stability(result, hierarchy_of(levels_of(shaken, faces)))
+    stable, kept = stability_range(meshes, result, vertices, faces)
     original = outline(vertices, faces)
+    ring = outline_ring(vertices, faces)
     finest = result.levels[0].segments()
     print(f"\n  {name}: {len(faces):,} faces at level 0, {len(original):,} boundary edges; {LEVELS}, {THRESHOLD:g}°")
     row(
         "level: faces / target",
         "outline edges",
+        "outline needs",
         "outline dev m",
         "tolerance m",
         "edges",
         "≤3 m of L1 %",
         "on outline %",
         "jitter-stable %",
+        "vertices kept %",
         "persist %",
         *(f"÷ {key}" for key in BASELINES),
     )
     failures = []
-    for k, ((v, f), level, target, steady) in enumerate(zip(meshes, result.levels, targets(len(faces)), stable), 1):
+    for k, ((v, f), level, target, steady, held) in enumerate(
+        zip(meshes, result.levels, targets(len(faces)), stable, kept), 1
+    ):
+        needs = outline_needs(ring, level.tolerance)
         deviation = outline_deviation(original, outline(v, f))
         near = length_near(level.segments(), finest, STRUCTURE_DISTANCE)
         ratios = [result.persistence.ratio(key)[k - 1] for key in BASELINES]
         row(
             f"{k}: {len(f):,} / {target:,}",
             f"{len(outline(v, f)):,}",
+            "–" if needs is None else f"{needs:,}",
             f"{deviation:.2f}",
             f"{level.tolerance:.2f}",
             f"{len(level.angle):,}",
             f"{100 * near:.0f}",
             f"{100 * outline_touching_share(v, f, level):.0f}",
-            f"{100 * steady:.0f}",
+            f"{100 * steady[0]:.0f}–{100 * steady[1]:.0f}",
+            f"{100 * held[0]:.0f}–{100 * held[1]:.0f}",
             f"{100 * result.persistence.detected[k - 1]:.2f}",
             *(f"{r:.1f}" for r in ratios) if k > 1 else ("",) * len(ratios),
         )
         failures += [f"level {k} misses its target"] * (not on_target(len(f), target))
         failures += [f"level {k}'s outline strays past its tolerance"] * (deviation > level.tolerance)
         failures += [f"level {k}: edges off structure"] * (len(f) >= STRUCTURE_MIN_FACES and near < STRUCTURE_SHARE)
-        failures += [f"level {k} unstable under jitter"] * (steady < STABLE_SHARE)
+        failures += [f"level {k} unstable under jitter"] * (steady[0] < STABLE_SHARE)
     if name in RATIO_SAMPLES:
         failures += [
             f"level {len(meshes)}: detected ÷ {key} below {goal:g}"
@@ -156,7 +256,8 @@ def sample(name):
 
 
 def main():
-    for name in SAMPLES:
+    chosen = os.environ.get("BENCH_LEVELS_SAMPLES")  # names separated by commas: only those
+    for name in chosen.split(",") if chosen else SAMPLES:
         if not os.path.isfile(os.path.join(SHARED_DATA, name)):
             print(f"  {name} not in {SHARED_DATA}; skipped")
             continue

@@ -1,0 +1,38 @@
+"""What reading a level back with the hull peel does to it (issue #21): tinedges:edgehierarchy reads each
+level file it decimated as any mesh (core.tin_cleaning.read_clean_tin, the peel of flat long triangles),
+and on a coarse level one peeled triangle along the outline is a notch of a coarse edge's size.
+Per level of the default route (bench_levels): faces and outline deviation as decimated, then as read back."""
+
+import os
+
+from .bench_levels import LEVELS, SAMPLES, ground_tin
+from .common import SHARED_DATA, row
+
+
+def main():
+    from tin_edge_detection.core.decimate import decimate_in_worker
+    from tin_edge_detection.core.levels import parse_levels
+    from tin_edge_detection.core.outline import outline, outline_deviation
+    from tin_edge_detection.core.tin_cleaning import DEFAULT_CLEANING, peel_mesh
+    from tin_edge_detection.core.workers.interpreter import find_interpreter
+
+    chosen = os.environ.get("BENCH_LEVELS_SAMPLES")  # names separated by commas: only those
+    for name in chosen.split(",") if chosen else SAMPLES:
+        if not os.path.isfile(os.path.join(SHARED_DATA, name)):
+            print(f"  {name} not in {SHARED_DATA}; skipped")
+            continue
+        vertices, faces = ground_tin(os.path.join(SHARED_DATA, name))
+        original = outline(vertices, faces)
+        print(f"\n  {name}: {len(faces):,} faces at level 0; {LEVELS}")
+        row("level", "faces", "outline dev m", "read: faces", "peeled", "read: dev m")
+        levels = decimate_in_worker(find_interpreter(), vertices, faces, parse_levels(LEVELS))
+        for number, (v, f) in enumerate(levels, 1):
+            read, peeled, _ = peel_mesh(v, f, DEFAULT_CLEANING)
+            row(
+                f"{number}",
+                f"{len(f):,}",
+                f"{outline_deviation(original, outline(v, f)):.2f}",
+                f"{len(read):,}",
+                f"{peeled:,}",
+                f"{outline_deviation(original, outline(v, read)):.2f}",
+            )

@@ -250,13 +250,15 @@ def paper_route(xyz):
 
 
 @pytest.mark.realdata
+@pytest.mark.slow
 def test_quarry_levels_reach_their_targets_on_structure_stably_and_beat_every_baseline():
-    """Issue #21 on the quarry sample, the default route: every level within 1 % (or 2 faces) of its
-    target, at least 75 % of the selected length within 3 m of a level-1 edge at every level of 500 faces
-    or more, at least 80 % of each level's length within its tolerance of the run without ±1 cm of z
-    jitter, and at level 5 detected ÷ uniform chance, random TIN edges, bent edges ≥ 10, 5, 3.
-    Not met yet: level 5 (103 faces, 40 edges) keeps 64-73 % of its length under jitter (four seeds), as the
-    outline rule may take another weight for a jittered level; it is held at 60 % here against a relapse."""
+    """Issue #21 on the quarry sample, the default route's decimation at 35° without hysteresis: every level
+    within 1 % (or 2 faces) of its target, at least 75 % of the selected length within 3 m of a level-1 edge
+    at every level of 500 faces or more, at least 80 % of each level's length within its tolerance of the run
+    without ±1 cm of z jitter, and at level 5 detected ÷ uniform chance, random TIN edges, bent edges ≥ 10, 5, 3.
+    Not met at level 5 (104 faces, 48 edges): over four seeds it keeps 79-87 % of its length (seed 0 here:
+    87 %), since under the jitter only 53-64 % of its own vertices stay within its tolerance (bench/RESULTS.md,
+    2026-12-24); it is held at 60 % here against a relapse."""
     from tin_edge_detection.core.levels import expected_faces, parse_levels
     from tin_edge_detection.core.pointcloud import read_class_points
 

@@ -14,7 +14,9 @@ level's length within the level's tolerance of the unjittered run; at level 5 of
 tile detected ÷ uniform chance ≥ 10, ÷ random level-1 TIN edges ≥ 5, ÷ bent level-1 edges ≥ 3.
 Two columns say why where a target is missed: "outline needs", the vertices of an outline within the
 level's tolerance of level 0's (Douglas-Peucker), against the outline edges the level keeps; "vertices
-kept", the share of a jittered level's vertices within its tolerance of the unjittered level's vertices.
+kept", the share of a jittered level's vertices within its tolerance of the unjittered level's vertices;
+"weak unst/all", of the jittered runs' unstable length and of all their length, the share on edges below
+the threshold plus WEAK_MARGIN (near-threshold angles).
 Only some samples: BENCH_LEVELS_SAMPLES=name,name; another low threshold: BENCH_LEVELS_LOW=degrees.
 """
 
@@ -29,6 +31,7 @@ THRESHOLD = 35.0
 STRUCTURE_DISTANCE = 3.0  # metres from a level-1 edge
 STRUCTURE_MIN_FACES, STRUCTURE_SHARE = 500, 0.75
 JITTER, STABLE_SHARE = 0.01, 0.8
+WEAK_MARGIN = 5.0  # degrees: an edge below the threshold plus this is a weak one
 JITTER_SEEDS = (0, 1, 2, 3)  # one seed's figure varies by ±10 points at level 5 (bench/RESULTS.md)
 TARGET_SLACK, TARGET_SLACK_FACES = 0.01, 2
 RATIO_TARGETS = {"chance": 10.0, "tin_edges": 5.0, "bent": 3.0}
@@ -120,15 +123,38 @@ def vertices_kept(reference, shaken, tolerances):
     ]
 
 
+def weak_lengths(reference, shaken):
+    """Per level: (k, 4) the jittered run's length that is unstable (farther than the level's tolerance from
+    the unjittered run's edges) and all of it, each on weak edges (below THRESHOLD + WEAK_MARGIN) and in all."""
+    from tin_edge_detection.core.segments import near_pairs, piece_centres, pieces_of
+
+    figures = []
+    for a, b in zip(reference.levels, shaken.levels):
+        segments = b.segments()
+        lengths = segments.lengths()
+        pieces = pieces_of(segments, a.tolerance / 4.0)
+        points, owner = piece_centres(segments, pieces)
+        far = np.ones(len(points), dtype=bool)
+        far[near_pairs(points, a.segments(), a.tolerance)[0]] = False
+        unstable = np.bincount(owner[far], minlength=len(lengths)) * lengths / np.maximum(pieces, 1)
+        weak = b.angle < THRESHOLD + WEAK_MARGIN
+        figures.append([unstable[weak].sum(), unstable.sum(), lengths[weak].sum(), lengths.sum()])
+    return np.array(figures)
+
+
 def stability_range(meshes, result, vertices, faces):
-    """Per level: (lowest, highest) over JITTER_SEEDS of the edges' stability and of vertices_kept."""
+    """Per level: (lowest, highest) over JITTER_SEEDS of the edges' stability and of vertices_kept, and over all
+    seeds together (the share of the unstable length on weak edges, the share of all length on them)."""
     tolerances = [level.tolerance for level in result.levels]
-    edges, kept = [], []
+    edges, kept, weak = [], [], 0.0
     for seed in JITTER_SEEDS:
         shaken = levels_of(jittered(vertices, seed), faces)
-        edges.append(stability(result, hierarchy_of(shaken)))
+        found = hierarchy_of(shaken)
+        edges.append(stability(result, found))
         kept.append(vertices_kept(meshes, shaken, tolerances))
-    return [list(zip(np.min(f, axis=0), np.max(f, axis=0))) for f in (edges, kept)]
+        weak = weak + weak_lengths(result, found)
+    shares = list(zip(weak[:, 0] / np.maximum(weak[:, 1], 1e-12), weak[:, 2] / np.maximum(weak[:, 3], 1e-12)))
+    return [list(zip(np.min(f, axis=0), np.max(f, axis=0))) for f in (edges, kept)] + [shares]
 
 
 def outline_ring(vertices, faces):
@@ -201,7 +227,7 @@ def sample(name):
     vertices, faces = ground_tin(os.path.join(SHARED_DATA, name))
     meshes = levels_of(vertices, faces)
     result = hierarchy_of(meshes)
-    stable, kept = stability_range(meshes, result, vertices, faces)
+    stable, kept, weak = stability_range(meshes, result, vertices, faces)
     original = outline(vertices, faces)
     ring = outline_ring(vertices, faces)
     finest = result.levels[0].segments()
@@ -217,12 +243,13 @@ def sample(name):
         "on outline %",
         "jitter-stable %",
         "vertices kept %",
+        "weak unst/all %",
         "persist %",
         *(f"÷ {key}" for key in BASELINES),
     )
     failures = []
-    for k, ((v, f), level, target, steady, held) in enumerate(
-        zip(meshes, result.levels, targets(len(faces)), stable, kept), 1
+    for k, ((v, f), level, target, steady, held, faint) in enumerate(
+        zip(meshes, result.levels, targets(len(faces)), stable, kept, weak), 1
     ):
         needs = outline_needs(ring, level.tolerance)
         deviation = outline_deviation(original, outline(v, f))
@@ -239,6 +266,7 @@ def sample(name):
             f"{100 * outline_touching_share(v, f, level):.0f}",
             f"{100 * steady[0]:.0f}–{100 * steady[1]:.0f}",
             f"{100 * held[0]:.0f}–{100 * held[1]:.0f}",
+            f"{100 * faint[0]:.0f} / {100 * faint[1]:.0f}",
             f"{100 * result.persistence.detected[k - 1]:.2f}",
             *(f"{r:.1f}" for r in ratios) if k > 1 else ("",) * len(ratios),
         )

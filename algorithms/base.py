@@ -218,10 +218,11 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         """The algorithm's work: its results; every output goes through `outputs`."""
         raise NotImplementedError
 
-    def read_mesh(self, feedback, path, **kwargs):
+    def read_mesh(self, feedback, path, shown=None, **kwargs):
         """A mesh read and cleaned as every algorithm measures meshes, its cleaning in the log:
-        (vertices, faces, CleanReport)."""
-        feedback.pushInfo(tr_format("Reading {}", path))
+        (vertices, faces, CleanReport). shown: the path the log names, where the file is read before it is
+        published there."""
+        feedback.pushInfo(tr_format("Reading {}", shown or path))
         vertices, faces, report = run_core(feedback, read_clean_mesh, path, **kwargs)
         for line in report.lines():
             feedback.pushInfo(localise(line))

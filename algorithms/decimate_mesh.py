@@ -2,10 +2,9 @@
 
 pymeshlab cannot share a process with QGIS, so the decimation runs in a child
 Python (core/workers/worker.py); this algorithm only reads the mesh, hands it
-over through core.decimate and writes the levels.
+over through core.level_decimation (as edgehierarchy does) and writes the levels
+and their table.
 """
-
-import os
 
 from qgis.core import (
     Qgis,
@@ -13,36 +12,25 @@ from qgis.core import (
     QgsProcessingOutputFile,
     QgsProcessingOutputMultipleLayers,
     QgsProcessingParameterBoolean,
-    QgsProcessingParameterEnum,
     QgsProcessingParameterFeatureSink,
     QgsProcessingParameterFolderDestination,
     QgsProcessingParameterString,
-    QgsProcessingUtils,
 )
 from qgis.PyQt.QtCore import QMetaType
 
-from ..core.decimate import QecdOptions, check_pymeshlab, decimate_in_worker
+from ..core.decimate import QecdOptions, check_pymeshlab
 from ..core.dihedral import folded_faces
-from ..core.errors import check_canceled
 from ..core.fast_simplify import ENGINE, engine_version
-from ..core.i18n import tr_noop
-from ..core.levels import expected_faces
-from ..core.mesh_io import write_ply
+from ..core.level_decimation import LevelDecimation
 from ..core.outline import outline_figures
-from ..core.patch_decimate import DECIMATION_METHODS, PATCHES, PATCHES_FAST, SINGLE, choose_method, decimate_in_patches
-from ..core.resources import (
-    BYTES_PER_FACE_DECIMATE,
-    BYTES_PER_FACE_DECIMATE_PATCHES,
-    BYTES_PER_FACE_MESHLAB,
-    available_memory,
-    check_memory,
-)
+from ..core.patch_decimate import DECIMATION_METHODS, PATCHES, PATCHES_FAST
 from ..core.workers.interpreter import INTERPRETER_SETTING_LABEL, find_interpreter
 from ..core.workers.launch import WorkerError
 from .base import TinEdgesAlgorithm, run_core
-from .i18n import error_text, localise, number_list, tr_format
+from .decimation import add_decimation_parameter, decimator
+from .i18n import error_text, tr_format
 from .inputs import check_mesh_input, levels_of
-from .level_files import level_file, load_levels
+from .level_files import load_levels, write_levels
 from .parameters import add_mesh_crs_input, add_mesh_input, number_parameter
 from .settings import configured_interpreter
 
@@ -58,33 +46,6 @@ TABLE_FIELDS = (
     ("outline_deviation", QMetaType.Type.Double),
 )
 _DEFAULTS = QecdOptions()
-
-
-def add_decimation_parameter(algorithm, name):
-    """The choice between the single pass and patches (core/patch_decimate.py), as DECIMATION_METHODS orders them."""
-    tr = algorithm.tr
-    algorithm.add(
-        QgsProcessingParameterEnum(
-            name,
-            tr("Decimation"),
-            [tr("Automatic"), tr("Single pass"), tr("In patches"), tr("In patches, fast first reduction")],
-            defaultValue=0,
-        ),
-        tr(
-            "Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes "
-            "of memory a face. In patches: the mesh is cut into patches decimated side by side by MeshLab in "
-            "several processes (one per core, as the memory allows), each to its share of the first target with its "
-            "cut vertices kept, joined exactly along the cuts, and one last MeshLab pass along the cuts reaches the "
-            "exact target; it needs far less memory and uses every core, and its edges are the single pass's. In "
-            "patches, fast first reduction: fast-simplification's quadric decimation first takes each patch to a "
-            "quarter of its faces (never below eight times its share of the target), about five times faster than "
-            "MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. It needs a first level of at most "
-            "an eighth of the faces. Automatic: the single pass for meshes of up to "
-            "8 million faces that fit in the free memory, else patches, with the fast first reduction where the "
-            "first level keeps at most an eighth of the faces. An explicit choice is obeyed, or the run stops and "
-            "says why. The log and the level table say which was used and why."
-        ),
-    )
 
 
 class DecimateMeshAlgorithm(TinEdgesAlgorithm):
@@ -307,50 +268,23 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         levels_of(self, parameters, context)
 
     def process(self, parameters, context, feedback, outputs):
-        levels = levels_of(self, parameters, context)
-        interpreter = find_interpreter(configured_interpreter())
-        options = self._qecd_options(parameters, context)
+        decimation = self.decimation(parameters, context)
+        run_decimation = decimator(feedback, decimation)  # the worker's Python first: without it, nothing is read
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
         mesh = check_mesh_input(self, self._mesh)
         steps = QgsProcessingMultiStepFeedback(3, feedback)
-        requested = DECIMATION_METHODS[self.parameterAsEnum(parameters, self.DECIMATION, context)]
-        vertices, faces, report = self.read_mesh(
-            steps,
-            mesh.path,
-            bytes_per_face=(BYTES_PER_FACE_DECIMATE if requested == SINGLE else BYTES_PER_FACE_DECIMATE_PATCHES),
-        )
-        aims = expected_faces(levels, len(faces))
-        feedback.pushInfo(tr_format("Target face counts: {}", number_list(aims)))
-        method, why = self._method(requested, len(faces), levels, options)
-        how = tr_noop("Decimating in patches: {}") if method != SINGLE else tr_noop("Decimating in a single pass: {}")
-        feedback.pushInfo(tr_format(how, why))
-
+        vertices, faces, report = self.read_mesh(steps, mesh.path, bytes_per_face=decimation.bytes_per_face())
         steps.setCurrentStep(1)
-        feedback.pushInfo(tr_format("Decimating with pymeshlab in {}", interpreter))
-        cleaning = [(report.faces_in - report.faces_out, folded_faces(vertices, faces))]
-        in_patches = {}
-        if method in (PATCHES, PATCHES_FAST):
-            in_patches = dict(log=lambda message: feedback.pushInfo(localise(message)), fast=method == PATCHES_FAST)
-        decimated = run_core(
-            steps,
-            decimate_in_patches if in_patches else decimate_in_worker,
-            interpreter,
-            vertices,
-            faces,
-            levels,
-            options,
-            on_level=self._level_logger(levels, len(faces), cleaning, feedback),
-            # beside this session's processing folder, where the next session finds what a
-            # killed one left
-            temp_dir=os.path.dirname(os.path.normpath(QgsProcessingUtils.tempFolder())),
-            **in_patches,
-        )
+        decimated = run_core(steps, run_decimation, vertices, faces)
+        cleaning = [(report.faces_in - report.faces_out, folded_faces(vertices, faces)), *decimated.cleaning]
 
         steps.setCurrentStep(2)
-        paths = self._write_levels(outputs, folder, mesh, decimated, steps)
-        steps_given = ["original"] + [level.text for level in levels]
-        meshes = [(vertices, faces)] + decimated
-        engines = ["", self._first_engine(method)] + [self.tr("MeshLab QECD")] * (len(levels) - 1)
+        paths = write_levels(
+            outputs, folder, mesh, decimated.meshes, steps.isCanceled, lambda done: steps.setProgress(100.0 * done)
+        )
+        steps_given = ["original"] + [level.text for level in decimation.levels]
+        meshes = [(vertices, faces), *decimated.meshes]
+        engines = ["", self._first_engine(decimated.method)] + [self.tr("MeshLab QECD")] * (len(paths) - 1)
         outlines = run_core(steps, outline_figures, meshes)
         rows = [
             [k, step, engine, len(v), len(f), *counts, *figures]
@@ -359,8 +293,8 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             )
         ]
         table_id = outputs.table(self.TABLE, TABLE_FIELDS, rows)
-        load_levels(context, mesh, paths, [len(f) for _, f in decimated])
-        last_vertices, last_faces = decimated[-1]
+        load_levels(context, mesh, paths, [len(f) for _, f in decimated.meshes])
+        last_vertices, last_faces = decimated.meshes[-1]
         return {
             self.OUTPUT_FOLDER: folder,
             self.TABLE: table_id,
@@ -370,6 +304,14 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             self.LAST_VERTICES: len(last_vertices),
             self.LAST_FACES: len(last_faces),
         }
+
+    def decimation(self, parameters, context):
+        """The LevelDecimation the parameters ask for."""
+        return LevelDecimation(
+            levels_of(self, parameters, context),
+            self._qecd_options(parameters, context),
+            DECIMATION_METHODS[self.parameterAsEnum(parameters, self.DECIMATION, context)],
+        )
 
     def _qecd_options(self, parameters, context):
         """MeshLab's QECD settings as the parameters give them."""
@@ -381,75 +323,8 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             },
         )
 
-    def _level_logger(self, levels, input_faces, cleaning, feedback):
-        """The worker's on_level callback: each level in the log, what was cleaned after MeshLab appended to
-        `cleaning`, and a warning where a level missed its target."""
-        counts = [input_faces]
-
-        def log_level(number, n_vertices, n_faces, removed, folded):
-            level = levels[number - 1]
-            feedback.pushInfo(
-                tr_format(
-                    "Level {} ({}): {:,} faces, {:,} vertices; {:,} faces removed after MeshLab (back-to-back "
-                    "flaps, duplicates), {:,} folded faces (facing down)",
-                    number,
-                    level.text,
-                    n_faces,
-                    n_vertices,
-                    removed,
-                    folded,
-                )
-            )
-            cleaning.append((removed, folded))
-            target = level.target(counts[-1])
-            if target >= counts[-1]:
-                feedback.pushWarning(
-                    tr_format(
-                        "Level {} asks for {:,} faces, but the mesh it starts from has {:,}: it is left as it is.",
-                        number,
-                        target,
-                        counts[-1],
-                    )
-                )
-            elif n_faces > 1.01 * target:  # MeshLab otherwise stops at its target or just below it
-                feedback.pushWarning(
-                    tr_format(
-                        "Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may "
-                        "collapse (the preserved boundary or topology keeps the rest; with Preserve boundary "
-                        "on, a level keeps at least the outline's vertices).",
-                        number,
-                        n_faces,
-                        target,
-                    )
-                )
-            counts.append(n_faces)
-
-        return log_level
-
     def _first_engine(self, method):
         """How the first level was made, for the level table."""
         if method == PATCHES_FAST:
             return tr_format("{} {} in patches, then MeshLab QECD", ENGINE, engine_version())
         return self.tr("MeshLab QECD in patches, then along the cuts") if method == PATCHES else self.tr("MeshLab QECD")
-
-    def _method(self, requested, face_count, levels, options):
-        """(SINGLE, PATCHES or PATCHES_FAST, why); a choice that cannot be made is refused with the reason (a single
-        pass that cannot fit in the memory, a fast first reduction without room)."""
-        method, why = choose_method(face_count, levels, options, requested, available_memory())
-        if method == SINGLE:
-            check_memory(
-                face_count, BYTES_PER_FACE_MESHLAB, tr_format("MeshLab's single pass ({:,} faces)", face_count)
-            )
-        return method, why
-
-    def _write_levels(self, outputs, folder, mesh, decimated, feedback):
-        """One PLY per level, staged in `outputs` (published when the run completes): their paths."""
-        crs_wkt = mesh.crs.toWkt(Qgis.CrsWktVariant.Preferred) if mesh.crs.isValid() else None
-        paths = []
-        for number, (level_vertices, level_faces) in enumerate(decimated, 1):
-            check_canceled(feedback.isCanceled)
-            path = level_file(folder, mesh, number, len(level_faces))
-            write_ply(outputs.file(path), level_vertices, level_faces, crs_wkt)
-            paths.append(path)
-            feedback.setProgress(100.0 * number / len(decimated))
-        return paths

@@ -15,20 +15,20 @@ from qgis.core import (
 from qgis.PyQt.QtCore import QMetaType
 
 from ..core.dihedral import CONVEXITIES, convexity_names
-from ..core.errors import check_canceled
 from ..core.hierarchy import BASELINES, MATCH_ANGLE_DEG, MATCH_SHARE, MAX_TOLERANCE_SPACINGS, level_colour
-from ..core.hierarchy_run import HierarchySettings, edge_hierarchy
+from ..core.hierarchy_run import HierarchySettings, hierarchy_workflow
 from ..core.hysteresis import DEFAULT_THRESHOLD
 from ..core.i18n import tr_noop
-from ..core.mesh_io import declared_faces
+from ..core.level_decimation import LevelDecimation
+from ..core.patch_decimate import DECIMATION_METHODS
 from ..core.report import write_html
 from ..core.wkb import segments_wkb
 from .base import TinEdgesAlgorithm, run_core, run_step
-from .cleaning import add_cleaning_inputs, cleaning_options, read_tin
-from .decimate_mesh import add_decimation_parameter
+from .cleaning import add_cleaning_inputs, cleaning_options
+from .decimation import add_decimation_parameter, decimator
 from .i18n import language, localise, tr_format
 from .inputs import MESH_CRS, check_mesh_input, levels_of, require_crs, resolve_mesh_input
-from .level_files import level_files_in, load_levels
+from .level_files import load_levels, write_levels
 from .parameters import (
     PointCloudInput,
     add_edge_type_input,
@@ -43,6 +43,12 @@ from .styles import LevelStyle, MeshLayerStyle, tin_layer_name
 from .suggestions import add_method_input, chosen_method, method_help, method_label
 
 GROUND_TIN = "ground_tin.ply"
+LEVEL_NUMBERING = tr_noop(
+    "Levels are numbered as in the paper's Tab. 3: the TIN is level 0, and each step of the level sequence makes "
+    "the next level, 1…n, from the one before it. Each level is logged as it is decimated (its step, faces and "
+    "vertices), then as it is measured (its faces and the interior edges above its threshold), and last with "
+    "its match tolerance and the share of level-1 edges that persist to it, against the baselines."
+)
 EDGE_FIELDS = (
     ("level", QMetaType.Type.Int),
     ("angle_deg", QMetaType.Type.Double),
@@ -245,49 +251,44 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         return super().prepareAlgorithm(parameters, context, feedback)
 
     def process(self, parameters, context, feedback, outputs):
-        levels = levels_of(self, parameters, context)
-        suggested = self.parameterAsEnum(parameters, self.THRESHOLD_MODE, context) == 1
-        method = chosen_method(self, parameters, self.METHOD, context)
-        threshold = None if suggested else self.parameterAsDouble(parameters, self.THRESHOLD, context)
-        cleaning = cleaning_options(self, parameters, context)
-        settings = HierarchySettings(
-            threshold=threshold,
-            method=method,
-            convexity=CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)],
-            low=self._low_threshold(parameters, context, threshold),
-            tolerance=self.parameterAsDouble(parameters, self.TOLERANCE, context),
+        cleaning, settings = cleaning_options(self, parameters, context), self._settings(parameters, context)
+        decimation = LevelDecimation(
+            levels_of(self, parameters, context),
+            requested=DECIMATION_METHODS[self.parameterAsEnum(parameters, self.DECIMATION, context)],
         )
+        run_decimation = decimator(feedback, decimation)
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.LEVELS_FOLDER, context))
-        # the children write into a folder of this run's own; their files replace earlier ones only at the end
-        staging = outputs.staging_folder(folder)
         report_path = self.parameterAsFileOutput(parameters, self.REPORT, context)
-        steps = QgsProcessingMultiStepFeedback(4, feedback)
-        mesh = self._input_mesh(parameters, context, steps, outputs, (folder, staging), cleaning)
-        check_canceled(steps.isCanceled)
+        steps = QgsProcessingMultiStepFeedback(3, feedback)
+        feedback.pushInfo(self.tr(LEVEL_NUMBERING))
+        mesh = self._input_mesh(parameters, context, steps, outputs, folder, cleaning)
+        vertices, faces, _ = self.read_mesh(
+            steps, mesh.path, bytes_per_face=decimation.bytes_per_face(), shown=outputs.user_path(mesh.path)
+        )
+        require_crs(self, mesh.crs, MESH_CRS)  # once the mesh is read, as detection after reading
 
         steps.setCurrentStep(1)
-        decimation = self.parameterAsEnum(parameters, self.DECIMATION, context)
-        level_files = self._decimate(mesh, levels, decimation, (folder, staging), context, steps, outputs)
-        require_crs(self, mesh.crs, MESH_CRS)  # after the decimation has read the mesh, as detection after reading
-        steps.setCurrentStep(2)
+        level_paths = []  # staged as soon as they are made, published when the run completes
         found = run_core(
             steps,
-            edge_hierarchy,
-            (
-                (tin.vertices, tin.faces)
-                for tin in (
-                    read_tin(steps, path, cleaning, os.path.join(folder, os.path.basename(path)))
-                    for path in level_files
-                )
-            ),
-            len(level_files),
+            hierarchy_workflow,
+            vertices,
+            faces,
+            lambda v, f, progress, is_canceled: run_decimation(v, f, progress=progress, is_canceled=is_canceled).meshes,
             settings,
+            cleaning=cleaning,
             on_level=lambda level: feedback.pushInfo(self._level_line(level)),
+            log=lambda line: feedback.pushInfo(localise(line)),
             label=lambda number: tr_format("Level {}", number),
+            on_decimated=lambda levels: level_paths.extend(
+                write_levels(outputs, folder, mesh, levels, steps.isCanceled)
+            ),
         )
+        del vertices, faces
         for line in found.lines():
             feedback.pushInfo(localise(line))
-        steps.setCurrentStep(3)
+        load_levels(context, mesh, level_paths, [len(f) for _, f in found.meshes])
+        steps.setCurrentStep(2)
         edges_id = self._write_edges(outputs, context, found, mesh.crs, output_crs(context, mesh.crs, feedback), steps)
         results = {
             self.LEVELS_FOLDER: folder,
@@ -298,8 +299,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             write_html(
                 outputs.file(report_path),
                 [level.analysis for level in found.levels],
-                method,
-                self._report_settings(settings.threshold, method, settings.convexity),
+                settings.method,
+                self._report_settings(settings.threshold, settings.method, settings.convexity),
                 method_help(),
                 show=localise,
                 language=language(),
@@ -316,6 +317,18 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         )
         return results
 
+    def _settings(self, parameters, context):
+        """How each level's edges are selected and matched (the threshold None: each level's suggestion)."""
+        suggested = self.parameterAsEnum(parameters, self.THRESHOLD_MODE, context) == 1
+        threshold = None if suggested else self.parameterAsDouble(parameters, self.THRESHOLD, context)
+        return HierarchySettings(
+            threshold=threshold,
+            method=chosen_method(self, parameters, self.METHOD, context),
+            convexity=CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)],
+            low=self._low_threshold(parameters, context, threshold),
+            tolerance=self.parameterAsDouble(parameters, self.TOLERANCE, context),
+        )
+
     @staticmethod
     def _level_line(level):
         """A level in the log, as it is measured."""
@@ -324,8 +337,8 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             level.number,
             level.faces,
             len(level.angle),
-            level.analysis.interior_edges,
-            level.analysis.threshold,
+            level.interior_edges,
+            level.threshold,
         )
 
     def _low_threshold(self, parameters, context, threshold):
@@ -333,10 +346,10 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         per level from each suggestion, so only whether hysteresis is on (above 0) matters here."""
         return low_threshold_of(self, parameters, self.LOW_THRESHOLD, context, threshold or DEFAULT_THRESHOLD)
 
-    def _input_mesh(self, parameters, context, feedback, outputs, folders, cleaning):
+    def _input_mesh(self, parameters, context, feedback, outputs, folder, cleaning):
         """The mesh to decimate: the input, or the ground TIN of the point cloud, triangulated first with
-        the run's cleaning (the same peel as every other route)."""
-        folder, staging = folders
+        the run's cleaning (the same peel as every other route) into a staging folder of this run's own,
+        published into `folder` at the end."""
         if not parameters.get(self.POINT_CLOUD) or self._mesh.path:
             return check_mesh_input(self, self._mesh, feedback)
         feedback.pushInfo(self.tr("Triangulating the ground points of the point cloud"))
@@ -346,7 +359,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                 "INPUT": parameters[self.POINT_CLOUD],
                 "PEEL_HULL": cleaning.peel_hull,
                 "CRS": parameters.get(MESH_CRS),
-                "OUTPUT": os.path.join(staging, GROUND_TIN),
+                "OUTPUT": os.path.join(outputs.staging_folder(folder), GROUND_TIN),
             },
             context,
             feedback,
@@ -356,41 +369,6 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         mesh = check_mesh_input(self, resolve_mesh_input(self, {self.INPUT: staged}, self.INPUT, context))
         MeshLayerStyle.load(context, path, tin_layer_name(parameters[self.POINT_CLOUD], context.project()), mesh.crs)
         return mesh
-
-    def _decimate(self, mesh, levels, decimation, folders, context, feedback, outputs):
-        """The level files 1…n (staged), one per step; a first target at or above the input's size leaves the
-        mesh as it is. They are loaded under the names they will have in the folder. decimation: the choice of
-        decimatemesh's DECIMATION (single pass or tiles)."""
-        folder, staging = folders
-        input_faces = declared_faces(mesh.path)  # from the header, when it has one: only for the log
-        if input_faces and levels[0].faces and levels[0].faces >= input_faces:
-            feedback.pushInfo(
-                tr_format(
-                    "Level 1 is the input ({:,} faces): the first target of {:,} faces is not below it",
-                    input_faces,
-                    levels[0].faces,
-                )
-            )
-        run_step(
-            "tinedges:decimatemesh",
-            {
-                "INPUT": mesh.path,
-                "LEVELS": ", ".join(level.text for level in levels),
-                "MESH_CRS": mesh.crs if mesh.crs.isValid() else None,
-                "OUTPUT_FOLDER": staging,
-                "TABLE": "TEMPORARY_OUTPUT",
-                "DECIMATION": decimation,
-            },
-            context,
-            feedback,
-        )
-        check_canceled(feedback.isCanceled)
-        staged, face_counts = zip(*level_files_in(staging, mesh))
-        finals = [os.path.join(folder, os.path.basename(path)) for path in staged]
-        for path, final in zip(staged, finals):
-            outputs.adopt(path, final)
-        load_levels(context, mesh, finals, face_counts)
-        return list(staged)
 
     def _write_edges(self, outputs, context, found, mesh_crs, target_crs, feedback):
         fields = make_fields(EDGE_FIELDS)
@@ -424,10 +402,10 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                 level.number,
                 level.faces,
                 level.vertices,
-                level.analysis.interior_edges,
-                round(level.analysis.threshold, 6),
+                level.interior_edges,
+                round(level.threshold, 6),
                 len(level.angle),
-                100.0 * len(level.angle) / max(level.analysis.interior_edges, 1),
+                100.0 * len(level.angle) / max(level.interior_edges, 1),
                 round(level.tolerance, 4),
                 level.folded,
                 round(100.0 * float(shares.detected[k]), 4),

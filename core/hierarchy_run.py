@@ -1,20 +1,24 @@
-"""The edge hierarchy's workflow once the levels are made: every level measured, then the persistence of
-level 1's edges against its baselines, as one result.
+"""The edge hierarchy's workflow as one result: the TIN decimated into levels, every level measured, then the
+persistence of the first measured level's edges against its baselines.
 
-tinedges:edgehierarchy and bench/bench_levels.py call it the same way. What comes before it: the TIN
-is cleaned (core/cleaning.read_clean_mesh; on the point-cloud route the triangulation's hull peel,
-core/hull.py) and decimated into levels 1…n (core/decimate.py, core/patch_decimate.py). Levels are
-numbered as in the paper's Tab. 3: the TIN is level 0, each decimation step makes the next level.
+Every route runs it: tinedges:edgehierarchy (and the shipped model through it) measures levels 1…n, each
+cleaned and peeled as every route reads a mesh (core/tin_cleaning.py), with the decimation of
+core/level_decimation.py; a region's tile (core/region/job.py, tinedges:tiledworkflow) measures its TIN
+too, from level 0, decimating in its own worker process. bench/bench_levels.py measures levels it made
+with edge_hierarchy, the same function's second half. Levels are numbered as in the paper's Tab. 3: the
+TIN is level 0, each decimation step makes the next level.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from typing import Callable, Dict, Iterable, List, Optional, Tuple
 
 import numpy as np
 
+from .cleaning import clean_mesh
 from .dihedral import EdgeTable, dihedral_angles
 from .errors import CancelCheck, Progress, check_canceled
 from .hierarchy import (
+    BASELINES,
     CHANCE_SEED,
     Persistence,
     chance_segments,
@@ -27,6 +31,12 @@ from .histogram import DEFAULT_METHOD, LevelAnalysis, analyse_angles
 from .hysteresis import low_threshold, select_hysteresis
 from .i18n import Message, Text
 from .segments import Segments
+from .tin_cleaning import CleaningOptions, CleanTin, peel_mesh
+
+Mesh = Tuple[np.ndarray, np.ndarray]  # vertices (n, 3), faces (m, 3)
+# (vertices, faces, progress, is_canceled) -> levels 1…n, each decimated from the one before
+Decimate = Callable[[np.ndarray, np.ndarray, Optional[Progress], Optional[CancelCheck]], List[Mesh]]
+DECIMATION_SHARE = 0.5  # of the workflow's progress
 
 
 @dataclass(frozen=True)
@@ -43,22 +53,24 @@ class HierarchySettings:
 
 @dataclass
 class LevelEdges:
-    """One level's selected edges and figures (start, end (s, 3) world coordinates; angle, convexity (s,))."""
+    """One level's selected edges and figures (start, end (s, 3) world coordinates; angle, convexity, and the
+    faces on either side, face_a, face_b (s,)); its angle analysis where the summary is made."""
 
     number: int
-    analysis: LevelAnalysis
+    faces: int
     vertices: int
+    interior_edges: int
+    threshold: float
     folded: int
     start: np.ndarray
     end: np.ndarray
     angle: np.ndarray
     convexity: np.ndarray
+    face_a: np.ndarray
+    face_b: np.ndarray
     median_length: float
+    analysis: Optional[LevelAnalysis] = None
     tolerance: float = 0.0
-
-    @property
-    def faces(self) -> int:
-        return self.analysis.faces
 
     def segments(self) -> Segments:
         return Segments(self.start[:, :2], self.end[:, :2], self.convexity)
@@ -66,14 +78,17 @@ class LevelEdges:
 
 @dataclass
 class Hierarchy:
-    """Levels 1…n measured, and level 1's edges' persistence through them (Persistence.levels per level-1 edge)."""
+    """The levels measured (the first numbered 1, or 0 where the TIN is measured too), the first level's edges'
+    persistence through them (Persistence.levels per edge, in the levels' numbers) and the decimated levels
+    1…n as made, which the level files hold (empty where they were made elsewhere)."""
 
     levels: List[LevelEdges]
     persistence: Persistence
+    meshes: List[Mesh] = field(default_factory=list)
 
     def persistent(self) -> int:
-        """How many level-1 edges persist to the coarsest level."""
-        return int((self.persistence.levels == len(self.levels)).sum())
+        """How many edges of the first level persist to the coarsest level."""
+        return int((self.persistence.levels == self.levels[-1].number).sum())
 
     def lines(self) -> List[Message]:
         """The log: each level's tolerance and persistence against the baselines, then the count that persists."""
@@ -102,28 +117,38 @@ def measure_level(
     settings: HierarchySettings,
     is_canceled: Optional[CancelCheck] = None,
     label: Callable[[int], Text] = level_label,
+    summary: bool = True,
 ) -> Tuple[LevelEdges, EdgeTable, np.ndarray]:
-    """(the level's selected edges, its EdgeTable, the selection mask (k,)) of one level's mesh."""
+    """(the level's selected edges, its EdgeTable, the selection mask (k,)) of one level's mesh; its angle
+    analysis (histogram, suggestions) with the summary, or where the threshold is each level's suggestion."""
     table = dihedral_angles(vertices, faces, is_canceled=is_canceled)
-    analysis = analyse_angles(
-        label(number), len(faces), table.angle_deg, 1.0, settings.threshold, method=settings.method
-    )
+    analysis = None
+    if summary or settings.threshold is None:
+        analysis = analyse_angles(
+            label(number), len(faces), table.angle_deg, 1.0, settings.threshold, method=settings.method
+        )
+    threshold = analysis.threshold if analysis is not None else float(settings.threshold)
     if settings.low > 0:
-        low = settings.low if settings.threshold is not None else low_threshold(analysis.threshold)
-        selected = select_hysteresis(table, analysis.threshold, low, settings.convexity)
+        low = settings.low if settings.threshold is not None else low_threshold(threshold)
+        selected = select_hysteresis(table, threshold, low, settings.convexity)
     else:
-        selected = table.select(analysis.threshold, settings.convexity)
+        selected = table.select(threshold, settings.convexity)
     ev = table.edge_vertices[selected]
     level = LevelEdges(
         number=number,
-        analysis=analysis,
+        faces=len(faces),
         vertices=len(vertices),
+        interior_edges=table.interior_edges,
+        threshold=threshold,
         folded=table.folded_faces,
         start=vertices[ev[:, 0]],
         end=vertices[ev[:, 1]],
         angle=table.angle_deg[selected],
         convexity=table.convexity[selected],
+        face_a=table.face_a[selected].astype(np.int64),
+        face_b=table.face_b[selected].astype(np.int64),
         median_length=float(np.median(table.edge_lengths())),
+        analysis=analysis,
     )
     return level, table, selected
 
@@ -142,7 +167,7 @@ def level_one_baselines(
     finest = level.segments()
     ev = table.edge_vertices
     xy = table.vertices[:, :2]
-    bent = table.select(0.5 * level.analysis.threshold, settings.convexity) & ~selected
+    bent = table.select(0.5 * level.threshold, settings.convexity) & ~selected
     return {
         "chance": chance_segments(finest, vertices, faces, seed=settings.seed),
         "tin_edges": tin_edge_segments(
@@ -153,38 +178,100 @@ def level_one_baselines(
 
 
 def edge_hierarchy(
-    meshes: Iterable[Tuple[np.ndarray, np.ndarray]],
+    meshes: Iterable[Mesh],
     count: int,
     settings: HierarchySettings = HierarchySettings(),
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
     on_level: Optional[Callable[[LevelEdges], None]] = None,
     label: Callable[[int], Text] = level_label,
+    first: int = 1,
+    summary: bool = True,
 ) -> Hierarchy:
-    """Levels 1…count from `meshes` (an iterable of (vertices (n, 3), faces (m, 3)), level 1 first, taken one
-    at a time so that only one level's mesh is held), each level's tolerance, and level 1's persistence with
-    its baselines. on_level(level) comes as each level is measured. Progress: 0.8 over the levels, the rest
-    for the persistence."""
+    """The `count` levels of `meshes` (an iterable of (vertices (n, 3), faces (m, 3)), the finest first, taken
+    one at a time so that only one level's mesh is held) measured and numbered from `first`, each level's
+    tolerance, and the finest level's persistence. summary: each level's angle analysis and the persistence
+    of the baselines, as edgehierarchy's summary and report give them; without (a region's tiles, which keep
+    their edges and persistence alone), none is drawn. on_level(level) comes as each level is measured.
+    Progress: 0.8 over the levels, the rest for the persistence."""
     report = progress or (lambda fraction: None)
-    levels, baselines = [], {}
-    for number, (vertices, faces) in enumerate(meshes, 1):
+    levels, drawn = [], {}
+    for number, (vertices, faces) in enumerate(meshes, first):
         check_canceled(is_canceled)
-        level, table, selected = measure_level(number, vertices, faces, settings, is_canceled, label)
-        if number == 1:
-            baselines = level_one_baselines(level, table, selected, vertices, faces, settings)
+        level, table, selected = measure_level(number, vertices, faces, settings, is_canceled, label, summary)
+        if number == first:
+            drawn = (
+                level_one_baselines(level, table, selected, vertices, faces, settings)
+                if summary
+                else dict.fromkeys(BASELINES, level.segments().subset(np.zeros(0, dtype=np.int64)))
+            )
         del table, selected
         levels.append(level)
         if on_level is not None:
             on_level(level)
-        report(0.8 * number / count)
+        report(0.8 * len(levels) / count)
     finest = levels[0]
     for level in levels:
         level.tolerance = settings.tolerance or default_tolerance(finest.median_length, finest.faces, level.faces)
     found = edge_persistence(
         [level.segments() for level in levels],
         [level.tolerance for level in levels],
-        baselines,
+        drawn,
         lambda fraction: report(0.8 + 0.2 * fraction),
         is_canceled,
     )
-    return Hierarchy(levels, found)
+    return Hierarchy(levels, replace(found, levels=found.levels + (first - 1)))  # edge_persistence counts from 1
+
+
+def hierarchy_workflow(
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    decimate: Decimate,
+    settings: HierarchySettings = HierarchySettings(),
+    first: int = 1,
+    cleaning: Optional[CleaningOptions] = None,
+    summary: bool = True,
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+    on_level: Optional[Callable[[LevelEdges], None]] = None,
+    log: Optional[Callable[[Text], None]] = None,
+    label: Callable[[int], Text] = level_label,
+    on_decimated: Optional[Callable[[List[Mesh]], None]] = None,
+) -> Hierarchy:
+    """The whole workflow on a TIN (vertices (n, 3), faces (m, 3)): levels 1…n by `decimate`, then every level
+    measured from `first` (0: the TIN as well), each cleaned and peeled first when `cleaning` is given (as a
+    level is measured on reading its file), then the persistence of the first level's edges (edge_hierarchy,
+    with or without its summary). on_decimated(levels) comes once the levels are made, before they are
+    measured (edgehierarchy stages its level files there, so that what is measured is on disk, unpublished,
+    until the run completes); log(line) gets each level's cleaning. Progress: DECIMATION_SHARE for the
+    decimation, the rest after it."""
+    report = progress or (lambda fraction: None)
+    levels = decimate(vertices, faces, lambda fraction: report(DECIMATION_SHARE * fraction), is_canceled)
+    check_canceled(is_canceled)
+    if on_decimated is not None:
+        on_decimated(levels)
+    meshes = [(vertices, faces)] * (first == 0) + levels
+    found = edge_hierarchy(
+        (_cleaned(number, mesh, cleaning, log) for number, mesh in enumerate(meshes, first)) if cleaning else meshes,
+        len(meshes),
+        settings,
+        lambda fraction: report(DECIMATION_SHARE + (1 - DECIMATION_SHARE) * fraction),
+        is_canceled,
+        on_level,
+        label,
+        first,
+        summary,
+    )
+    found.meshes = levels
+    return found
+
+
+def _cleaned(number: int, mesh: Mesh, options: CleaningOptions, log: Optional[Callable[[Text], None]]) -> Mesh:
+    """Level `number` as core.tin_cleaning.read_clean_tin reads its file: its records cleaned, its hull peeled."""
+    vertices, faces, report = clean_mesh(*mesh)
+    faces, peeled, radius = peel_mesh(vertices, faces, options)
+    if log is not None:
+        log(Message("Measuring level {}, cleaned and peeled as its file is read:", number))
+        for line in CleanTin(vertices, faces, report, peeled, radius).lines():
+            log(line)
+    return vertices, faces

@@ -298,36 +298,6 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Decimation</source>
-      <translation>Decimácia</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>Automatic</source>
-      <translation>Automaticky</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>Single pass</source>
-      <translation>Jedným prechodom</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>In patches</source>
-      <translation>Po častiach</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>In patches, fast first reduction</source>
-      <translation>Po častiach, s rýchlym prvým zjednodušením</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes of memory a face. In patches: the mesh is cut into patches decimated side by side by MeshLab in several processes (one per core, as the memory allows), each to its share of the first target with its cut vertices kept, joined exactly along the cuts, and one last MeshLab pass along the cuts reaches the exact target; it needs far less memory and uses every core, and its edges are the single pass's. In patches, fast first reduction: fast-simplification's quadric decimation first takes each patch to a quarter of its faces (never below eight times its share of the target), about five times faster than MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. It needs a first level of at most an eighth of the faces. Automatic: the single pass for meshes of up to 8 million faces that fit in the free memory, else patches, with the fast first reduction where the first level keeps at most an eighth of the faces. An explicit choice is obeyed, or the run stops and says why. The log and the level table say which was used and why.</source>
-      <translation>Jedným prechodom: MeshLab decimuje celú sieť v jednom procese, ako v článku; potrebuje asi 500 bajtov pamäte na trojuholník. Po častiach: sieť sa rozreže na časti, ktoré MeshLab decimuje súbežne vo viacerých procesoch (jeden na jadro, ak to pamäť dovolí), každú na jej podiel prvého cieľa so zachovanými vrcholmi rezov, spoja sa presne pozdĺž rezov a posledný prechod MeshLabu pozdĺž rezov dosiahne presný cieľ; potrebuje oveľa menej pamäte, využije všetky jadrá a jej hrany sú hranami jedného prechodu. Po častiach, s rýchlym prvým zjednodušením: kvadrická decimácia knižnice fast-simplification najprv zmenší každú časť na štvrtinu jej trojuholníkov (nikdy nie pod osemnásobok jej podielu cieľa), asi päťkrát rýchlejšie ako MeshLab, a zvyšok urobí QECD MeshLabu; každá úroveň je z MeshLabu. Potrebuje prvú úroveň s najviac osminou trojuholníkov. Automaticky: jedným prechodom pri sieťach do 8 miliónov trojuholníkov, ktoré sa zmestia do voľnej pamäte, inak po častiach, s rýchlym prvým zjednodušením, ak prvá úroveň ponecháva najviac osminu trojuholníkov. Výslovná voľba sa dodrží, alebo sa výpočet zastaví a povie prečo. Protokol a tabuľka úrovní uvádzajú, čo sa použilo a prečo.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
       <source>Decimate mesh into levels (QECD)</source>
       <translation>Decimácia siete na úrovne (QECD)</translation>
     </message>
@@ -504,41 +474,6 @@
     </message>
     <message>
       <location filename="../algorithms/decimate_mesh.py" />
-      <source>Target face counts: {}</source>
-      <translation>Cieľové počty trojuholníkov: {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>Decimating in patches: {}</source>
-      <translation>Decimácia po častiach: {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>Decimating in a single pass: {}</source>
-      <translation>Decimácia jedným prechodom: {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>Decimating with pymeshlab in {}</source>
-      <translation>Decimácia pomocou pymeshlab v {}</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>Level {} ({}): {:,} faces, {:,} vertices; {:,} faces removed after MeshLab (back-to-back flaps, duplicates), {:,} folded faces (facing down)</source>
-      <translation>Úroveň {} ({}): {:,} trojuholníkov, {:,} vrcholov; {:,} trojuholníkov odstránených po spracovaní v MeshLab (dvojice priliehajúce rubom k sebe, duplicity), {:,} preložených trojuholníkov (otočených lícom nadol)</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>Level {} asks for {:,} faces, but the mesh it starts from has {:,}: it is left as it is.</source>
-      <translation>Úroveň {} požaduje {:,} trojuholníkov, ale sieť, z ktorej vychádza, ich má {:,}: ponechá sa bez zmeny.</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may collapse (the preserved boundary or topology keeps the rest; with Preserve boundary on, a level keeps at least the outline's vertices).</source>
-      <translation>Úroveň {} sa zastavila na {:,} trojuholníkoch, nad svojím cieľom {:,}: nezostala žiadna hrana, ktorú by bolo možné zlúčiť (zvyšok drží zachovaný okraj alebo topológia; pri zapnutom zachovaní okraja si úroveň ponechá aspoň vrcholy obrysu).</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/decimate_mesh.py" />
       <source>{} {} in patches, then MeshLab QECD</source>
       <translation>{} {} po častiach, potom QECD MeshLabu</translation>
     </message>
@@ -553,9 +488,34 @@
       <translation>QECD MeshLabu</translation>
     </message>
     <message>
-      <location filename="../algorithms/decimate_mesh.py" />
-      <source>MeshLab's single pass ({:,} faces)</source>
-      <translation>Jeden prechod MeshLabu ({:,} trojuholníkov)</translation>
+      <location filename="../algorithms/decimation.py" />
+      <source>Decimation</source>
+      <translation>Decimácia</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimation.py" />
+      <source>Automatic</source>
+      <translation>Automaticky</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimation.py" />
+      <source>Single pass</source>
+      <translation>Jedným prechodom</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimation.py" />
+      <source>In patches</source>
+      <translation>Po častiach</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimation.py" />
+      <source>In patches, fast first reduction</source>
+      <translation>Po častiach, s rýchlym prvým zjednodušením</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/decimation.py" />
+      <source>Single pass: MeshLab decimates the whole mesh in one process, as in the paper; it needs about 500 bytes of memory a face. In patches: the mesh is cut into patches decimated side by side by MeshLab in several processes (one per core, as the memory allows), each to its share of the first target with its cut vertices kept, joined exactly along the cuts, and one last MeshLab pass along the cuts reaches the exact target; it needs far less memory and uses every core, and its edges are the single pass's. In patches, fast first reduction: fast-simplification's quadric decimation first takes each patch to a quarter of its faces (never below eight times its share of the target), about five times faster than MeshLab, then MeshLab's QECD does the rest; every level is MeshLab's. It needs a first level of at most an eighth of the faces. Automatic: the single pass for meshes of up to 8 million faces that fit in the free memory, else patches, with the fast first reduction where the first level keeps at most an eighth of the faces. An explicit choice is obeyed, or the run stops and says why. The log and the level table say which was used and why.</source>
+      <translation>Jedným prechodom: MeshLab decimuje celú sieť v jednom procese, ako v článku; potrebuje asi 500 bajtov pamäte na trojuholník. Po častiach: sieť sa rozreže na časti, ktoré MeshLab decimuje súbežne vo viacerých procesoch (jeden na jadro, ak to pamäť dovolí), každú na jej podiel prvého cieľa so zachovanými vrcholmi rezov, spoja sa presne pozdĺž rezov a posledný prechod MeshLabu pozdĺž rezov dosiahne presný cieľ; potrebuje oveľa menej pamäte, využije všetky jadrá a jej hrany sú hranami jedného prechodu. Po častiach, s rýchlym prvým zjednodušením: kvadrická decimácia knižnice fast-simplification najprv zmenší každú časť na štvrtinu jej trojuholníkov (nikdy nie pod osemnásobok jej podielu cieľa), asi päťkrát rýchlejšie ako MeshLab, a zvyšok urobí QECD MeshLabu; každá úroveň je z MeshLabu. Potrebuje prvú úroveň s najviac osminou trojuholníkov. Automaticky: jedným prechodom pri sieťach do 8 miliónov trojuholníkov, ktoré sa zmestia do voľnej pamäte, inak po častiach, s rýchlym prvým zjednodušením, ak prvá úroveň ponecháva najviac osminu trojuholníkov. Výslovná voľba sa dodrží, alebo sa výpočet zastaví a povie prečo. Protokol a tabuľka úrovní uvádzajú, čo sa použilo a prečo.</translation>
     </message>
     <message>
       <location filename="../algorithms/dependencies.py" />
@@ -741,6 +701,11 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
+      <source>Levels are numbered as in the paper's Tab. 3: the TIN is level 0, and each step of the level sequence makes the next level, 1…n, from the one before it. Each level is logged as it is decimated (its step, faces and vertices), then as it is measured (its faces and the interior edges above its threshold), and last with its match tolerance and the share of level-1 edges that persist to it, against the baselines.</source>
+      <translation>Úrovne sú číslované ako v Tab. 3 článku: TIN je úroveň 0 a každý krok postupnosti úrovní vytvorí z predchádzajúcej úrovne ďalšiu, 1…n. Každá úroveň sa v protokole uvádza pri decimácii (jej krok, trojuholníky a vrcholy), potom pri meraní (jej trojuholníky a vnútorné hrany nad jej prahovou hodnotou) a nakoniec s toleranciou zhody a podielom hrán úrovne 1, ktoré do nej pretrvajú, v porovnaní so základmi.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/edge_hierarchy.py" />
       <source>No input was given: give a TIN mesh or a point cloud to triangulate.</source>
       <translation>Nebol zadaný vstup: zadajte sieť TIN alebo mračno bodov na trianguláciu.</translation>
     </message>
@@ -884,11 +849,6 @@
       <location filename="../algorithms/edge_hierarchy.py" />
       <source>Triangulating the ground points of the point cloud</source>
       <translation>Triangulácia bodov terénu z mračna bodov</translation>
-    </message>
-    <message>
-      <location filename="../algorithms/edge_hierarchy.py" />
-      <source>Level 1 is the input ({:,} faces): the first target of {:,} faces is not below it</source>
-      <translation>Úrovňou 1 je vstup ({:,} trojuholníkov): prvý cieľ {:,} trojuholníkov nie je menší</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -1819,6 +1779,11 @@
       <translation>{:,} z {:,} hrán úrovne 1 pretrvá po úroveň {}</translation>
     </message>
     <message>
+      <location filename="../core/hierarchy_run.py" />
+      <source>Measuring level {}, cleaned and peeled as its file is read:</source>
+      <translation>Meranie úrovne {}, vyčistenej a s odstránenými úzkymi trojuholníkmi na okraji, tak ako pri načítaní jej súboru:</translation>
+    </message>
+    <message>
       <location filename="../core/histogram.py" />
       <source>The bin width must be a positive number of degrees, not {:g}</source>
       <translation>Šírka triedy histogramu musí byť kladný počet stupňov, nie {:g}</translation>
@@ -1907,6 +1872,46 @@
       <location filename="../core/histogram.py" />
       <source>Unknown suggestion method '{}': use one of {}</source>
       <translation>Neznáma metóda návrhu '{}': použite jednu z metód {}</translation>
+    </message>
+    <message>
+      <location filename="../core/level_decimation.py" />
+      <source>MeshLab's single pass ({:,} faces)</source>
+      <translation>Jeden prechod MeshLabu ({:,} trojuholníkov)</translation>
+    </message>
+    <message>
+      <location filename="../core/level_decimation.py" />
+      <source>Target face counts: {}</source>
+      <translation>Cieľové počty trojuholníkov: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/level_decimation.py" />
+      <source>Decimating in a single pass: {}</source>
+      <translation>Decimácia jedným prechodom: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/level_decimation.py" />
+      <source>Decimating in patches: {}</source>
+      <translation>Decimácia po častiach: {}</translation>
+    </message>
+    <message>
+      <location filename="../core/level_decimation.py" />
+      <source>Decimating with pymeshlab in {}</source>
+      <translation>Decimácia pomocou pymeshlab v {}</translation>
+    </message>
+    <message>
+      <location filename="../core/level_decimation.py" />
+      <source>Level {} ({}): {:,} faces, {:,} vertices; {:,} faces removed after MeshLab (back-to-back flaps, duplicates), {:,} folded faces (facing down)</source>
+      <translation>Úroveň {} ({}): {:,} trojuholníkov, {:,} vrcholov; {:,} trojuholníkov odstránených po spracovaní v MeshLab (dvojice priliehajúce rubom k sebe, duplicity), {:,} preložených trojuholníkov (otočených lícom nadol)</translation>
+    </message>
+    <message>
+      <location filename="../core/level_decimation.py" />
+      <source>Level {} asks for {:,} faces, but the mesh it starts from has {:,}: it is left as it is.</source>
+      <translation>Úroveň {} požaduje {:,} trojuholníkov, ale sieť, z ktorej vychádza, ich má {:,}: ponechá sa bez zmeny.</translation>
+    </message>
+    <message>
+      <location filename="../core/level_decimation.py" />
+      <source>Level {} stopped at {:,} faces, above its target of {:,}: no edge is left that may collapse (the preserved boundary or topology keeps the rest; with Preserve boundary on, a level keeps at least the outline's vertices).</source>
+      <translation>Úroveň {} sa zastavila na {:,} trojuholníkoch, nad svojím cieľom {:,}: nezostala žiadna hrana, ktorú by bolo možné zlúčiť (zvyšok drží zachovaný okraj alebo topológia; pri zapnutom zachovaní okraja si úroveň ponechá aspoň vrcholy obrysu).</translation>
     </message>
     <message>
       <location filename="../core/levels.py" />

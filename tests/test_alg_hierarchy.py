@@ -275,3 +275,52 @@ def test_quarry_hierarchy_matches_the_single_algorithms(provider, tmp_path):
         assert int(row["interior_edges"]) == single["INTERIOR_EDGES"]
         above.append(single["SELECTED_EDGES"])
     assert above == sorted(above, reverse=True) and above[0] > above[-1]
+
+
+def log_feedback():
+    """A feedback that keeps the lines the run writes to its log (QGIS calls its methods, also through the
+    run's multi-step feedback: a subclass's, not an instance's attributes)."""
+    from qgis.core import QgsProcessingFeedback
+
+    class LogFeedback(QgsProcessingFeedback):
+        def __init__(self):
+            super().__init__()
+            self.lines = []
+
+        def pushInfo(self, text):
+            self.lines.append(text)
+
+        def pushWarning(self, text):
+            self.lines.append(text)
+
+    return LogFeedback()
+
+
+def test_the_log_explains_the_numbering_once_and_names_only_final_paths(provider, tmp_path):
+    """From a point cloud, whose TIN is staged first: one sentence says what 'Level 1' means, each level
+    measured is named once, and no line holds a temporary path or a Python dictionary."""
+    import processing
+
+    from tin_edge_detection.algorithms.edge_hierarchy import LEVEL_NUMBERING
+
+    cloud = str(tmp_path / "survey.laz")
+    synthetic.write_synthetic_las(cloud, size=200.0, spacing=2.0, origin=(450000.0, 5400000.0), epsg=32632)
+    log = log_feedback()
+    processing.run(
+        "tinedges:edgehierarchy",
+        {
+            "POINT_CLOUD": cloud,
+            "LEVELS": "0.5, 0.5",
+            "LEVELS_FOLDER": str(tmp_path / "levels"),
+            "EDGES": str(tmp_path / "edges.gpkg"),
+            "SUMMARY": "TEMPORARY_OUTPUT",
+        },
+        feedback=log,
+    )
+    ours = [line for line in log.lines if not line.startswith("Results: ")]  # QGIS's own, after the run
+    assert ours.count(LEVEL_NUMBERING) == 1 and ours[0] == LEVEL_NUMBERING
+    assert [line for line in ours if line.startswith("Measuring level")] == [
+        f"Measuring level {n}, cleaned and peeled as its file is read:" for n in (1, 2)
+    ]
+    assert f"Reading {tmp_path / 'levels' / 'ground_tin.ply'}" in ours
+    assert not [line for line in ours if ".tinedges-tmp" in line or "staging" in line or "{'" in line]

@@ -20,7 +20,7 @@ from tin_edge_detection.core.hierarchy import (
     sampled,
     tin_edge_segments,
 )
-from tin_edge_detection.core.hierarchy_run import HierarchySettings, edge_hierarchy
+from tin_edge_detection.core.hierarchy_run import HierarchySettings, edge_hierarchy, hierarchy_workflow
 from tin_edge_detection.core.segments import Segments
 
 BASELINE_NAMES = list(BASELINES)
@@ -213,12 +213,17 @@ def test_length_near_measures_the_share_of_length_within_the_distance():
     assert length_near(segment.subset(np.zeros(0, dtype=np.int64)), segment, 1.0) == 1.0
 
 
+def terrace_grid():
+    """(vertices, faces) of three risers of 2.5 m over 2 m on a 1 m grid of 120 x 80 m: 19,200 faces."""
+    x, y = np.arange(0.0, 121.0), np.arange(0.0, 81.0)
+    xx, _ = np.meshgrid(x, y)
+    return synthetic.grid_mesh(x, y, synthetic.step_profile(xx, synthetic.TERRACE_RISERS))
+
+
 def test_edge_hierarchy_measures_levels_and_baselines_on_a_known_terrace():
     """Three risers of 2.5 m over 2 m on a 1 m grid: their rims and toes are the only edges above 15°
     (51.3°: 6 lines of 80 edges), none lies between 7.5° and 15°, so the bent baseline is empty."""
-    x, y = np.arange(0.0, 121.0), np.arange(0.0, 81.0)
-    xx, _ = np.meshgrid(x, y)
-    mesh = synthetic.grid_mesh(x, y, synthetic.step_profile(xx, synthetic.TERRACE_RISERS))
+    mesh = terrace_grid()
     seen = []
     found = edge_hierarchy([mesh, mesh], 2, HierarchySettings(threshold=15.0), on_level=seen.append)
     assert [level.number for level in seen] == [1, 2] and [len(level.angle) for level in found.levels] == [480, 480]
@@ -232,6 +237,60 @@ def test_edge_hierarchy_measures_levels_and_baselines_on_a_known_terrace():
     # random edges of the grid lie on a rim far more often than random segments anywhere
     assert found.persistence.baselines["tin_edges"][1] > 0 and found.persistence.chance[1] > 0
     assert str(found.lines()[-1]) == "480 of 480 level-1 edges persist to level 2"
+
+
+def test_the_workflow_decimates_then_measures_from_level_1_or_from_the_tin_alike():
+    """The one function of every route: the decimation it is given, then edge_hierarchy's measure. From level
+    1 (edgehierarchy) with the summary; from the TIN, level 0, without it (a region's tile): the same edges,
+    persistence in the levels' own numbers, no baseline drawn and no angle analysis."""
+    mesh = terrace_grid()
+    given = []
+
+    def decimate(vertices, faces, progress, is_canceled):
+        given.append(len(faces))
+        progress(1.0)
+        return [mesh, mesh]
+
+    settings = HierarchySettings(threshold=15.0)
+    found = hierarchy_workflow(*mesh, decimate, settings)
+    alone = edge_hierarchy([mesh, mesh], 2, settings)
+    assert given == [19200] and len(found.meshes) == 2 and found.meshes[0] is mesh
+    assert [level.number for level in found.levels] == [1, 2] and found.persistent() == 480
+    assert found.persistence.levels.tolist() == alone.persistence.levels.tolist() == [2] * 480
+    assert found.persistence.drawn == alone.persistence.drawn == {"chance": 20_000, "tin_edges": 20_000, "bent": 0}
+    tile = hierarchy_workflow(*mesh, decimate, HierarchySettings(threshold=15.0, low=7.5), first=0, summary=False)
+    assert [level.number for level in tile.levels] == [0, 1, 2] and [len(lv.angle) for lv in tile.levels] == [480] * 3
+    assert tile.persistence.levels.tolist() == [2] * 480 and tile.persistent() == 480
+    assert (
+        tile.persistence.drawn == dict.fromkeys(BASELINES, 0) and tile.persistence.ratio("chance").tolist() == [0] * 3
+    )
+    assert all(level.analysis is None for level in tile.levels) and found.levels[0].analysis.edges_above == 480
+    assert np.array_equal(tile.levels[0].face_a, found.levels[0].face_a)
+    assert [level.tolerance for level in tile.levels] == [level.tolerance for level in found.levels[:1] * 3]
+
+
+def test_the_workflow_cleans_each_level_as_its_file_is_read():
+    """With the cleaning options, each level is cleaned and peeled before it is measured, as read_clean_tin
+    reads a level file: ten duplicated faces are dropped and said in the log, the edges are the clean mesh's."""
+    from tin_edge_detection.core.tin_cleaning import CleaningOptions
+
+    vertices, faces = terrace_grid()
+    doubled = (vertices, np.vstack([faces, faces[:10]]))
+    lines = []
+    found = hierarchy_workflow(
+        vertices,
+        faces,
+        lambda v, f, progress, is_canceled: [doubled],
+        HierarchySettings(threshold=15.0),
+        cleaning=CleaningOptions(),
+        log=lines.append,
+    )
+    assert found.levels[0].faces == 19200 and len(found.levels[0].angle) == 480
+    assert len(found.meshes[0][1]) == 19210  # the level as decimated, which its file holds
+    shown = [str(line) for line in lines]
+    assert shown[0] == "Measuring level 1, cleaned and peeled as its file is read:"
+    assert "10 duplicate faces" in shown[2] and shown[3] == "Mesh after cleaning: 9,801 vertices, 19,200 faces"
+    assert shown[4].startswith("Peeled 0 slivers")
 
 
 def paper_route(xyz):

@@ -84,8 +84,9 @@ def files_below(folder):
 
 
 def staged_levels(out):
-    """Whether the hierarchy's level files are staged: it measures them next, before anything is published."""
-    return lambda: bool(glob.glob(os.path.join(str(out), "levels", TEMPORARY + "*", "*.ply")))
+    """Whether the hierarchy's level files are staged (under temporary names beside their own): it measures the
+    levels next, before anything is published."""
+    return lambda: bool(glob.glob(os.path.join(str(out), "levels", TEMPORARY + "*.ply")))
 
 
 def leftover_job_folders(temp_dir):

@@ -163,6 +163,25 @@ def test_ign_sample_in_2x2_tiles_gives_exactly_the_single_runs_edges(ign_tiles, 
 
 
 @pytest.mark.slow
+def test_a_tiles_figures_are_its_tins_whatever_levels_follow(ign_tiles, tmp_path):
+    """A tile's vertices and unverified faces are its TIN's (level 0) with levels as without, and so are the
+    TIN's edges; the level adds its own edges, and the TIN's edges their persistence across it."""
+    _, paths, _ = ign_tiles
+    tiles = read_layout(paths)[:1]
+    (plain,) = run_region(tiles, TileParams(), str(tmp_path / "plain"), LocalPool(find_interpreter(), 1))
+    (level,) = run_region(tiles, TileParams(levels="0.2"), str(tmp_path / "level"), LocalPool(find_interpreter(), 1))
+    for name in ("vertices", "unverified_faces"):
+        assert level.figures[name] == plain.figures[name]
+    assert level.figures["faces"][0] == plain.figures["faces"][0] > 4.9 * level.figures["faces"][1]
+    assert level.figures["edges"][0] == plain.figures["edges"][0] and level.figures["edges"][1] > 0
+    (_, alone), (_, with_level) = read_result(plain.result), read_result(level.result)
+    tin = with_level["level"] == 0
+    assert np.array_equal(alone["start"], with_level["start"][tin]) and (alone["persistence"] == -1).all()
+    assert set(np.unique(with_level["persistence"][tin])) == {0, 1}  # 1: a match at level 1
+    assert (with_level["persistence"][~tin] == -1).all() and (with_level["level"][~tin] == 1).all()
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "cuts, low, count",
     [

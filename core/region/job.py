@@ -1,7 +1,8 @@
 """One tile of a region run: its points with a halo, TIN, optional levels, edges, persistence, clipped to its core.
 
 It runs in a plain Python (the plugin's worker child, core/workers/worker.py, or a
-Dask worker), never in QGIS's process, since the levels need pymeshlab. The
+Dask worker), never in QGIS's process, since the levels need pymeshlab. Levels,
+edges and persistence come from core/hierarchy_run.py, as on every route. The
 result is one .npz in the output folder, written atomically, holding the
 edges whose midpoint lies in the tile's core and the tile's figures.
 
@@ -30,7 +31,7 @@ from typing import Dict, Optional, Sequence, Tuple
 
 import numpy as np
 
-from ..errors import CancelCheck, MeshError, Progress, check_canceled
+from ..errors import CancelCheck, MeshError, Progress
 from ..hysteresis import DEFAULT_THRESHOLD, default_low_threshold
 from ..tin_cleaning import DEFAULT_CLEANING
 from .layout import in_core
@@ -134,66 +135,63 @@ def unverified_faces(
     return int(leaves.sum())
 
 
-def _levels(vertices, faces, params, is_canceled):
-    """[(vertices, faces)] of the tile's TIN, then of each decimation level (MeshLab's QECD, in this process)."""
-    meshes = [(vertices, faces)]
-    if not params.levels:
-        return meshes
-    from ..decimate import decimate_levels
+def _decimate(params):
+    """The tile's decimation for hierarchy_run.hierarchy_workflow: MeshLab's QECD in this process (a tile
+    already runs in a worker), none without levels."""
     from ..levels import parse_levels
 
-    try:
-        decimated = decimate_levels(vertices, faces, parse_levels(params.levels), is_canceled=is_canceled)
-        meshes += [(level_vertices, level_faces) for level_vertices, level_faces, _ in decimated]
-    except ImportError as exc:
-        raise MeshError(f"The decimation levels need pymeshlab in the Python that runs the tiles: {exc}") from exc
-    return meshes
+    steps = parse_levels(params.levels) if params.levels else ()
+
+    def decimate(vertices, faces, progress, is_canceled):
+        if not steps:
+            return []
+        from ..decimate import decimate_levels
+
+        try:
+            return [
+                (v, f)
+                for v, f, _ in decimate_levels(vertices, faces, steps, progress=progress, is_canceled=is_canceled)
+            ]
+        except ImportError as exc:
+            raise MeshError(f"The decimation levels need pymeshlab in the Python that runs the tiles: {exc}") from exc
+
+    return decimate
 
 
-def _selected(vertices, faces, params, is_canceled):
-    """The selected edges of one mesh as arrays, and its median edge length and interior edge count."""
-    from ..dihedral import dihedral_angles
-    from ..hysteresis import select_hysteresis
+def _hierarchy(vertices, faces, params, progress, is_canceled):
+    """The tile's TIN (level 0) and levels measured, and the TIN's edges' persistence (hierarchy_run, as every
+    route runs the hierarchy), without the summary's figures."""
+    from ..hierarchy_run import HierarchySettings, hierarchy_workflow
 
-    table = dihedral_angles(vertices, faces, is_canceled=is_canceled)
-    low = params.low
-    if low > 0:
-        mask = select_hysteresis(table, params.threshold, low, params.convexity)
-    else:
-        mask = table.select(params.threshold, params.convexity)
-    ev = table.edge_vertices[mask]
-    edges = {
-        "start": vertices[ev[:, 0]],
-        "end": vertices[ev[:, 1]],
-        "angle_deg": table.angle_deg[mask],
-        "convexity": table.convexity[mask],
-        "face_a": table.face_a[mask].astype(np.int64),
-        "face_b": table.face_b[mask].astype(np.int64),
-    }
-    return edges, float(np.median(table.edge_lengths())), table.interior_edges
+    settings = HierarchySettings(
+        threshold=params.threshold, convexity=params.convexity, low=params.low, tolerance=params.tolerance
+    )
+    return hierarchy_workflow(
+        vertices, faces, _decimate(params), settings, first=0, summary=False, progress=progress, is_canceled=is_canceled
+    )
 
 
-def _with_persistence(measured, params):
-    """Each level's edges with their level number, and the finest level's persistence across the others."""
-    from ..hierarchy import default_tolerance, persistence
-    from ..segments import Segments
-
-    finest, finest_faces = measured[0]["edges"], measured[0]["faces"]
-    tolerances = [
-        params.tolerance or default_tolerance(measured[0]["median"], finest_faces, m["faces"]) for m in measured[1:]
-    ]
-    levels = np.full(len(finest["angle_deg"]), NO_PERSISTENCE)
-    if len(measured) > 1:
-
-        def segments(edges):
-            return Segments(edges["start"][:, :2], edges["end"][:, :2], edges["convexity"])
-
-        levels = persistence(segments(finest), [segments(m["edges"]) for m in measured[1:]], tolerances, first=0)
-    for number, m in enumerate(measured):  # the TIN is level 0, as in the paper's Tab. 3
-        count = len(m["edges"]["angle_deg"])
-        m["edges"]["level"] = np.full(count, number)
-        m["edges"]["persistence"] = levels if number == 0 else np.full(count, NO_PERSISTENCE)
-    return tolerances
+def _edges(found):
+    """Each level's edges as RESULT_ARRAYS, with their level number (the TIN is level 0, as in the paper's
+    Tab. 3); the TIN's have their persistence across the levels, when there are levels."""
+    coarser = len(found.levels) > 1
+    edges = []
+    for level in found.levels:
+        count = len(level.angle)
+        persistence = found.persistence.levels if level.number == 0 and coarser else np.full(count, NO_PERSISTENCE)
+        edges.append(
+            {
+                "start": level.start,
+                "end": level.end,
+                "angle_deg": level.angle,
+                "convexity": level.convexity,
+                "face_a": level.face_a,
+                "face_b": level.face_b,
+                "level": np.full(count, level.number),
+                "persistence": persistence,
+            }
+        )
+    return edges
 
 
 def _clip(edges, core):
@@ -261,26 +259,21 @@ def run_tile(job: dict, progress: Optional[Progress] = None, is_canceled: Option
     del points
     vertices, faces = _peeled(tin.vertices, tin.faces, job, params)
     report(0.4)
-    meshes = _levels(vertices, faces, params, is_canceled)
-    report(0.7)
-    measured = []
-    for vertices, faces in meshes:
-        edges, median, interior = _selected(vertices, faces, params, is_canceled)
-        measured.append({"edges": edges, "median": median, "interior": interior, "faces": len(faces)})
-        check_canceled(is_canceled)
-    tolerances = _with_persistence(measured, params)
-    clipped = [_clip(m["edges"], job["core"]) for m in measured]
+    found = _hierarchy(vertices, faces, params, lambda fraction: report(0.4 + 0.55 * fraction), is_canceled)
+    clipped = [_clip(edges, job["core"]) for edges in _edges(found)]
     figures = {
         "tile": job["name"],
         "points": own,
         "halo_points": halo,
         "vertices": len(vertices),
-        "faces": [m["faces"] for m in measured],
-        "interior_edges": [m["interior"] for m in measured],
+        "faces": [level.faces for level in found.levels],
+        "interior_edges": [level.interior_edges for level in found.levels],
         "edges": [len(c["angle_deg"]) for c in clipped],
-        "tolerances": tolerances,
+        "tolerances": [level.tolerance for level in found.levels[1:]],
         "unverified_faces": unverified_faces(vertices, faces, job["core"], job["read_box"], job["region"]),
-        "meshes": _write_meshes(job, meshes) if params.write_meshes and job.get("meshes") else [],
+        "meshes": _write_meshes(job, [(vertices, faces), *found.meshes])
+        if params.write_meshes and job.get("meshes")
+        else [],
     }
     arrays = {name: np.concatenate([c[name] for c in clipped]) for name in RESULT_ARRAYS}
     figures["seconds"] = round(time.perf_counter() - started, 3)

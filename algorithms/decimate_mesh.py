@@ -268,7 +268,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
         levels_of(self, parameters, context)
 
     def process(self, parameters, context, feedback, outputs):
-        decimation = self.decimation(parameters, context)
+        decimation = self._decimation(parameters, context)
         run_decimation = decimator(feedback, decimation)  # the worker's Python first: without it, nothing is read
         folder = outputs.folder(self.parameterAsFileOutput(parameters, self.OUTPUT_FOLDER, context))
         mesh = check_mesh_input(self, self._mesh)
@@ -305,7 +305,7 @@ class DecimateMeshAlgorithm(TinEdgesAlgorithm):
             self.LAST_FACES: len(last_faces),
         }
 
-    def decimation(self, parameters, context):
+    def _decimation(self, parameters, context):
         """The LevelDecimation the parameters ask for."""
         return LevelDecimation(
             levels_of(self, parameters, context),

@@ -30,6 +30,7 @@ from .hierarchy import (
 from .histogram import DEFAULT_METHOD, LevelAnalysis, analyse_angles
 from .hysteresis import low_threshold, select_hysteresis
 from .i18n import Message, Text
+from .resources import BYTES_PER_FACE_DETECT, check_memory
 from .segments import Segments
 from .tin_cleaning import CleaningOptions, CleanTin, peel_mesh
 
@@ -252,7 +253,9 @@ def hierarchy_workflow(
         on_decimated(levels)
     meshes = [(vertices, faces)] * (first == 0) + levels
     found = edge_hierarchy(
-        (_cleaned(number, mesh, cleaning, log) for number, mesh in enumerate(meshes, first)) if cleaning else meshes,
+        (_cleaned(number, mesh, cleaning, log, label) for number, mesh in enumerate(meshes, first))
+        if cleaning
+        else meshes,
         len(meshes),
         settings,
         lambda fraction: report(DECIMATION_SHARE + (1 - DECIMATION_SHARE) * fraction),
@@ -266,8 +269,16 @@ def hierarchy_workflow(
     return found
 
 
-def _cleaned(number: int, mesh: Mesh, options: CleaningOptions, log: Optional[Callable[[Text], None]]) -> Mesh:
-    """Level `number` as core.tin_cleaning.read_clean_tin reads its file: its records cleaned, its hull peeled."""
+def _cleaned(
+    number: int,
+    mesh: Mesh,
+    options: CleaningOptions,
+    log: Optional[Callable[[Text], None]],
+    label: Callable[[int], Text],
+) -> Mesh:
+    """Level `number` as core.tin_cleaning.read_clean_tin reads its file: the memory its measure needs checked
+    first, its records cleaned, its hull peeled."""
+    check_memory(len(mesh[1]), BYTES_PER_FACE_DETECT, Message("{} ({:,} faces)", label(number), len(mesh[1])))
     vertices, faces, report = clean_mesh(*mesh)
     faces, peeled, radius = peel_mesh(vertices, faces, options)
     if log is not None:

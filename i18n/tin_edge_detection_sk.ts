@@ -1724,6 +1724,7 @@
     </message>
     <message>
       <location filename="../core/cleaning.py" />
+      <location filename="../core/hierarchy_run.py" />
       <source>{} ({:,} faces)</source>
       <translation>{} ({:,} trojuholníkov)</translation>
     </message>

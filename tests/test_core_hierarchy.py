@@ -293,6 +293,20 @@ def test_the_workflow_cleans_each_level_as_its_file_is_read():
     assert shown[4].startswith("Peeled 0 slivers")
 
 
+def test_the_workflow_checks_the_memory_of_each_level_it_measures_as_reading_its_file_does(monkeypatch):
+    from tin_edge_detection.core import resources
+    from tin_edge_detection.core.errors import MeshError
+    from tin_edge_detection.core.tin_cleaning import CleaningOptions
+
+    mesh = terrace_grid()
+    monkeypatch.setattr(resources, "available_memory", lambda: 19_200 * resources.BYTES_PER_FACE_DETECT - 1)
+    with pytest.raises(MeshError) as refused:
+        hierarchy_workflow(*mesh, lambda v, f, progress, is_canceled: [mesh], cleaning=CleaningOptions())
+    assert str(refused.value).startswith("Level 1 (19,200 faces) needs about 0.0 GiB of memory, but only")
+    monkeypatch.setattr(resources, "available_memory", lambda: 19_200 * resources.BYTES_PER_FACE_DETECT)
+    assert hierarchy_workflow(*mesh, lambda v, f, progress, is_canceled: [mesh], cleaning=CleaningOptions()).levels
+
+
 def paper_route(xyz):
     """Levels 1…5 of the default route (ground TIN, hull peeled; the paper's levels; 35°) of points (n, 3)."""
     from tin_edge_detection.core.cleaning import clean_mesh

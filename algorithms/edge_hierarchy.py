@@ -276,7 +276,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             faces,
             lambda v, f, progress, is_canceled: run_decimation(v, f, progress=progress, is_canceled=is_canceled).meshes,
             settings,
-            cleaning=cleaning,
+            clean_levels=True,
             on_level=lambda level: feedback.pushInfo(self._level_line(level)),
             log=lambda line: feedback.pushInfo(localise(line)),
             label=lambda number: tr_format("Level {}", number),

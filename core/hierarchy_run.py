@@ -1,12 +1,12 @@
 """The edge hierarchy's workflow as one result: the TIN decimated into levels, every level measured, then the
 persistence of the first measured level's edges against its baselines.
 
-Every route runs it: tinedges:edgehierarchy (and the shipped model through it) measures levels 1…n, each
-cleaned and peeled as every route reads a mesh (core/tin_cleaning.py), with the decimation of
-core/level_decimation.py; a region's tile (core/region/job.py, tinedges:tiledworkflow) measures its TIN
-too, from level 0, decimating in its own worker process. bench/bench_levels.py measures levels it made
-with edge_hierarchy, the same function's second half. Levels are numbered as in the paper's Tab. 3: the
-TIN is level 0, each decimation step makes the next level.
+Every route runs it: tinedges:edgehierarchy (and the shipped model through it) measures levels 1…n of the
+TIN cleaned and peeled as every route reads a mesh (core/tin_cleaning.py), each level's records cleaned
+(not peeled again), with the decimation of core/level_decimation.py; a region's tile (core/region/job.py,
+tinedges:tiledworkflow) measures its TIN too, from level 0, decimating in its own worker process.
+bench/bench_levels.py measures levels it made with edge_hierarchy, the same function's second half.
+Levels are numbered as in the paper's Tab. 3: the TIN is level 0, each decimation step makes the next level.
 """
 
 from dataclasses import dataclass, field, replace
@@ -32,7 +32,6 @@ from .hysteresis import low_threshold, select_hysteresis
 from .i18n import Message, Text
 from .resources import BYTES_PER_FACE_DETECT, check_memory
 from .segments import Segments
-from .tin_cleaning import CleaningOptions, CleanTin, peel_mesh
 
 Mesh = Tuple[np.ndarray, np.ndarray]  # vertices (n, 3), faces (m, 3)
 # (vertices, faces, progress, is_canceled) -> levels 1…n, each decimated from the one before
@@ -230,7 +229,7 @@ def hierarchy_workflow(
     decimate: Decimate,
     settings: HierarchySettings = HierarchySettings(),
     first: int = 1,
-    cleaning: Optional[CleaningOptions] = None,
+    clean_levels: bool = False,
     summary: bool = True,
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
@@ -240,8 +239,8 @@ def hierarchy_workflow(
     on_decimated: Optional[Callable[[List[Mesh]], None]] = None,
 ) -> Hierarchy:
     """The whole workflow on a TIN (vertices (n, 3), faces (m, 3)): levels 1…n by `decimate`, then every level
-    measured from `first` (0: the TIN as well), each cleaned and peeled first when `cleaning` is given (as a
-    level is measured on reading its file), then the persistence of the first level's edges (edge_hierarchy,
+    measured from `first` (0: the TIN as well), each level's records cleaned first with clean_levels (as
+    reading its file cleans them), then the persistence of the first level's edges (edge_hierarchy,
     with or without its summary). on_decimated(levels) comes once the levels are made, before they are
     measured (edgehierarchy stages its level files there, so that what is measured is on disk, unpublished,
     until the run completes); log(line) gets each level's cleaning. Progress: DECIMATION_SHARE for the
@@ -253,9 +252,7 @@ def hierarchy_workflow(
         on_decimated(levels)
     meshes = [(vertices, faces)] * (first == 0) + levels
     found = edge_hierarchy(
-        (_cleaned(number, mesh, cleaning, log, label) for number, mesh in enumerate(meshes, first))
-        if cleaning
-        else meshes,
+        (_cleaned(number, mesh, log, label) for number, mesh in enumerate(meshes, first)) if clean_levels else meshes,
         len(meshes),
         settings,
         lambda fraction: report(DECIMATION_SHARE + (1 - DECIMATION_SHARE) * fraction),
@@ -272,17 +269,17 @@ def hierarchy_workflow(
 def _cleaned(
     number: int,
     mesh: Mesh,
-    options: CleaningOptions,
     log: Optional[Callable[[Text], None]],
     label: Callable[[int], Text],
 ) -> Mesh:
-    """Level `number` as core.tin_cleaning.read_clean_tin reads its file: the memory its measure needs checked
-    first, its records cleaned, its hull peeled."""
+    """Level `number` as core.cleaning.read_clean_mesh reads its file: the memory its measure needs checked
+    first, its records cleaned. Its hull is not peeled again: it is decimated from the peeled TIN with its
+    outline held, and a peel of a coarse level takes real surface (one face moved the IGN tile's level-5
+    outline from 11 m to 59 m off the TIN's; bench/RESULTS.md, bench_level_peel)."""
     check_memory(len(mesh[1]), BYTES_PER_FACE_DETECT, Message("{} ({:,} faces)", label(number), len(mesh[1])))
     vertices, faces, report = clean_mesh(*mesh)
-    faces, peeled, radius = peel_mesh(vertices, faces, options)
     if log is not None:
-        log(Message("Measuring level {}, cleaned and peeled as its file is read:", number))
-        for line in CleanTin(vertices, faces, report, peeled, radius).lines():
+        log(Message("Measuring level {}, cleaned as its file is read (not peeled again):", number))
+        for line in report.lines():
             log(line)
     return vertices, faces

@@ -1781,8 +1781,8 @@
     </message>
     <message>
       <location filename="../core/hierarchy_run.py" />
-      <source>Measuring level {}, cleaned and peeled as its file is read:</source>
-      <translation>Meranie úrovne {}, vyčistenej a s odstránenými úzkymi trojuholníkmi na okraji, tak ako pri načítaní jej súboru:</translation>
+      <source>Measuring level {}, cleaned as its file is read (not peeled again):</source>
+      <translation>Meranie úrovne {}, vyčistenej tak ako pri načítaní jej súboru (úzke trojuholníky na okraji sa už znova neodstraňujú):</translation>
     </message>
     <message>
       <location filename="../core/histogram.py" />

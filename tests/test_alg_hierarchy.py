@@ -320,7 +320,7 @@ def test_the_log_explains_the_numbering_once_and_names_only_final_paths(provider
     ours = [line for line in log.lines if not line.startswith("Results: ")]  # QGIS's own, after the run
     assert ours.count(LEVEL_NUMBERING) == 1 and ours[0] == LEVEL_NUMBERING
     assert [line for line in ours if line.startswith("Measuring level")] == [
-        f"Measuring level {n}, cleaned and peeled as its file is read:" for n in (1, 2)
+        f"Measuring level {n}, cleaned as its file is read (not peeled again):" for n in (1, 2)
     ]
     assert f"Reading {tmp_path / 'levels' / 'ground_tin.ply'}" in ours
     assert not [line for line in ours if ".tinedges-tmp" in line or "staging" in line or "{'" in line]

@@ -270,10 +270,8 @@ def test_the_workflow_decimates_then_measures_from_level_1_or_from_the_tin_alike
 
 
 def test_the_workflow_cleans_each_level_as_its_file_is_read():
-    """With the cleaning options, each level is cleaned and peeled before it is measured, as read_clean_tin
-    reads a level file: ten duplicated faces are dropped and said in the log, the edges are the clean mesh's."""
-    from tin_edge_detection.core.tin_cleaning import CleaningOptions
-
+    """With clean_levels, each level's records are cleaned before it is measured, as read_clean_mesh reads a
+    level file: ten duplicated faces are dropped and said in the log, the edges are the clean mesh's."""
     vertices, faces = terrace_grid()
     doubled = (vertices, np.vstack([faces, faces[:10]]))
     lines = []
@@ -282,29 +280,47 @@ def test_the_workflow_cleans_each_level_as_its_file_is_read():
         faces,
         lambda v, f, progress, is_canceled: [doubled],
         HierarchySettings(threshold=15.0),
-        cleaning=CleaningOptions(),
+        clean_levels=True,
         log=lines.append,
     )
     assert found.levels[0].faces == 19200 and len(found.levels[0].angle) == 480
     assert len(found.meshes[0][1]) == 19210  # the level as decimated, which its file holds
     shown = [str(line) for line in lines]
-    assert shown[0] == "Measuring level 1, cleaned and peeled as its file is read:"
+    assert shown[0] == "Measuring level 1, cleaned as its file is read (not peeled again):"
     assert "10 duplicate faces" in shown[2] and shown[3] == "Mesh after cleaning: 9,801 vertices, 19,200 faces"
-    assert shown[4].startswith("Peeled 0 slivers")
+    assert len(shown) == 4
+
+
+def test_the_workflow_does_not_peel_the_levels_it_decimated():
+    """A level is decimated from the peeled TIN with its outline held: a flat triangle on its hull (174° in
+    plan, its circumradius 20 spacings), which the peel of a mesh made elsewhere takes, is measured."""
+    from tin_edge_detection.core.tin_cleaning import CleaningOptions, peel_mesh
+
+    vertices, faces = terrace_grid()
+    apex = len(vertices)  # 0.1 m outside the grid's edge y = 0, midway between x = 0 and x = 4
+    level = (np.vstack([vertices, [[2.0, -0.1, 0.0]]]), np.vstack([faces, [[0, apex, 4]]]))
+    assert peel_mesh(*level, CleaningOptions())[1] == 1
+    found = hierarchy_workflow(
+        vertices,
+        faces,
+        lambda v, f, progress, is_canceled: [level],
+        HierarchySettings(threshold=15.0),
+        clean_levels=True,
+    )
+    assert found.levels[0].faces == 19201
 
 
 def test_the_workflow_checks_the_memory_of_each_level_it_measures_as_reading_its_file_does(monkeypatch):
     from tin_edge_detection.core import resources
     from tin_edge_detection.core.errors import MeshError
-    from tin_edge_detection.core.tin_cleaning import CleaningOptions
 
     mesh = terrace_grid()
     monkeypatch.setattr(resources, "available_memory", lambda: 19_200 * resources.BYTES_PER_FACE_DETECT - 1)
     with pytest.raises(MeshError) as refused:
-        hierarchy_workflow(*mesh, lambda v, f, progress, is_canceled: [mesh], cleaning=CleaningOptions())
+        hierarchy_workflow(*mesh, lambda v, f, progress, is_canceled: [mesh], clean_levels=True)
     assert str(refused.value).startswith("Level 1 (19,200 faces) needs about 0.0 GiB of memory, but only")
     monkeypatch.setattr(resources, "available_memory", lambda: 19_200 * resources.BYTES_PER_FACE_DETECT)
-    assert hierarchy_workflow(*mesh, lambda v, f, progress, is_canceled: [mesh], cleaning=CleaningOptions()).levels
+    assert hierarchy_workflow(*mesh, lambda v, f, progress, is_canceled: [mesh], clean_levels=True).levels
 
 
 def paper_route(xyz):

@@ -22,9 +22,10 @@ from ..core.i18n import tr_noop
 from ..core.level_decimation import LevelDecimation
 from ..core.patch_decimate import DECIMATION_METHODS
 from ..core.report import write_html
+from ..core.resources import BYTES_PER_FACE_DETECT
 from ..core.wkb import segments_wkb
 from .base import TinEdgesAlgorithm, run_core, run_step
-from .cleaning import add_cleaning_inputs, cleaning_options
+from .cleaning import add_cleaning_inputs, cleaning_options, read_tin
 from .decimation import add_decimation_parameter, decimator
 from .i18n import language, localise, tr_format
 from .inputs import MESH_CRS, check_mesh_input, levels_of, require_crs, resolve_mesh_input
@@ -262,9 +263,15 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         steps = QgsProcessingMultiStepFeedback(3, feedback)
         feedback.pushInfo(self.tr(LEVEL_NUMBERING))
         mesh = self._input_mesh(parameters, context, steps, outputs, folder, cleaning)
-        vertices, faces, _ = self.read_mesh(
-            steps, mesh.path, bytes_per_face=decimation.bytes_per_face(), shown=outputs.user_path(mesh.path)
+        tin = read_tin(  # cleaned and peeled once, before the decimation: the levels are not peeled again
+            steps,
+            mesh.path,
+            cleaning,
+            shown=outputs.user_path(mesh.path),
+            bytes_per_face=max(decimation.bytes_per_face(), BYTES_PER_FACE_DETECT),  # the peel's, as detection's
         )
+        vertices, faces = tin.vertices, tin.faces
+        del tin
         require_crs(self, mesh.crs, MESH_CRS)  # once the mesh is read, as detection after reading
 
         steps.setCurrentStep(1)

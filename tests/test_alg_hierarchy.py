@@ -263,11 +263,12 @@ def test_quarry_hierarchy_matches_the_single_algorithms(provider, tmp_path):
     files = level_files(tmp_path / "levels")
     above = []
     for row, level_path in zip(rows, files):
-        single = processing.run(
+        single = processing.run(  # the TIN is peeled before the decimation, its levels are not peeled again
             "tinedges:detectedges",
             {
                 "INPUT": level_path,
                 "THRESHOLD": 35.0,
+                "PEEL_HULL": False,
                 "EDGES": "TEMPORARY_OUTPUT",
             },
         )

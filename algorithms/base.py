@@ -17,6 +17,7 @@ from ..core import ICON
 from ..core.cleaning import read_clean_mesh
 from ..core.errors import Canceled, MeshError, check_canceled
 from ..core.i18n import tr_noop
+from ..core.interrupt import sigint_cancels
 from ..core.workers.interpreter import find_interpreter
 from ..core.workers.launch import WorkerError
 from .dependencies import missing_message
@@ -172,7 +173,8 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         try:
             outputs.protect(self.input_paths())
             outputs.claim_parameters()
-            results = self.process(parameters, context, feedback, outputs)
+            with sigint_cancels(feedback.cancel):
+                results = self.process(parameters, context, feedback, outputs)
             check_canceled(feedback.isCanceled)
             outputs.commit()
             arrange_outputs(self, context, results)

@@ -8,6 +8,7 @@ or an independent pymeshlab script run with /usr/bin/python3.
 import json
 import os
 import re
+import signal
 import subprocess
 
 import numpy as np
@@ -356,6 +357,24 @@ def test_cancel_kills_the_worker_and_removes_the_transfer_files(tmp_path):
     assert not any(os.path.exists(f"/proc/{pid}") for pid in seen)
     assert worker_children() == []
     assert os.listdir(tmp_path) == []
+
+
+def test_a_ctrl_c_that_reaches_the_worker_leaves_it_to_its_parent(tmp_path):
+    """A SIGINT sent to the worker too (a kill of the whole session or cgroup) neither interrupts it with a
+    KeyboardInterrupt nor makes it "crash": a cancel of its parent's run ends it."""
+    vertices, faces = hundred_k_mesh()
+    interrupted = []
+
+    def progress(fraction):
+        for pid in worker_children()[: 1 - len(interrupted)]:  # once, as the MeshLab pass begins
+            os.kill(pid, signal.SIGINT)
+            interrupted.append(pid)
+
+    levels = decimate_in_worker(
+        find_interpreter(), vertices, faces, [DecimationStep(share=0.2)], progress=progress, temp_dir=str(tmp_path)
+    )
+    assert interrupted, "the worker never reported progress"
+    assert 0.19 * len(faces) <= len(levels[0][1]) <= 0.2 * len(faces)
 
 
 def test_a_crashing_worker_raises_with_its_stderr(tmp_path):

@@ -15,7 +15,7 @@ import time
 
 import pytest
 
-from synthetic import write_synthetic_las
+from synthetic import terrace_quarry_terrain, write_synthetic_las
 from tests.corpus import small_terrain
 from tests.helpers import alive, enable_plugin, hundred_k_mesh, qgis_process_env, worker_descendants
 from tin_edge_detection.core.mesh_io import write_ply
@@ -409,22 +409,64 @@ def test_a_reinstall_killed_while_the_old_install_is_removed_has_the_new_one_in_
 # ---------------------------------------------------------------- Ctrl+C
 
 
-def test_ctrl_c_during_a_meshlab_pass_cancels_with_the_cancel_message(provider, inputs, tmp_path):
-    """A terminal's Ctrl+C reaches the whole foreground process group: qgis_process cancels, and its worker,
-    in a session of its own, is killed by it rather than interrupted with a traceback. (How soon: the
-    worker may still finish its MeshLab pass first, which is left to do.)"""
+CTRL_C_LATENCY = 1.0  # seconds from the SIGINT to the worker's end
+EXIT_GRACE = 10.0  # and to qgis_process's exit, which closes QGIS first
+# whom the SIGINT reaches: qgis_process alone (kill -INT), or, as a kill of the whole session or cgroup, the
+# process group and the worker too (a terminal's Ctrl+C reaches only the group: the worker has a session of its own)
+CTRL_C_TARGETS = {
+    "qgis_process": lambda run, workers: run.process.send_signal(signal.SIGINT),
+    "the group and the worker": lambda run, workers: [
+        os.killpg(run.process.pid, signal.SIGINT),
+        *(os.kill(pid, signal.SIGINT) for pid in workers),
+    ],
+}
+
+
+IN_THE_PASS = 3.0  # CPU seconds of the worker: reading the mesh and handing it to MeshLab take under one
+
+
+def cpu_seconds(pid):
+    """The CPU time a process has used (Linux /proc), 0 once it is gone."""
+    try:
+        with open(f"/proc/{pid}/stat") as handle:
+            fields = handle.read().rsplit(")", 1)[1].split()
+    except (OSError, IndexError):
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+@pytest.fixture(scope="module")
+def long_pass_mesh(tmp_path_factory):
+    """A 500,000-face TIN: MeshLab's pass to 2 % of it takes tens of seconds here."""
+    path = str(tmp_path_factory.mktemp("long-pass") / "terrain.ply")
+    vertices, faces = terrace_quarry_terrain(size=500.0, spacing=1.0)
+    write_ply(path, vertices, faces, "EPSG:32632")
+    return path
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("target", sorted(CTRL_C_TARGETS))
+def test_ctrl_c_during_a_meshlab_pass_cancels_within_a_second(provider, long_pass_mesh, tmp_path, target):
+    """qgis_process turns a SIGINT into a cancel only when the progress next moves, after MeshLab's pass: the
+    run's own handler cancels at once (core/interrupt.py), and the worker is killed, not interrupted."""
     out, temp_dir = tmp_path / "out", tmp_path / "tmp"
     out.mkdir()
     temp_dir.mkdir()
-    params = {"INPUT": inputs["mesh"], "LEVELS": "0.02", "OUTPUT_FOLDER": out / "levels", "TABLE": out / "t.csv"}
+    params = {"INPUT": long_pass_mesh, "LEVELS": "0.02", "OUTPUT_FOLDER": out / "levels", "TABLE": out / "t.csv"}
     run = QgisProcessRun("tinedges:decimatemesh", params, temp_dir)
-    workers = run.wait_for(0, need_worker=True)
-    time.sleep(1.0)  # inside the pass
-    os.killpg(run.process.pid, signal.SIGINT)
+    in_the_pass = lambda: sum(map(cpu_seconds, worker_descendants(run.process.pid))) > IN_THE_PASS  # noqa: E731
+    workers = run.wait_for(0, need_worker=True, ready=in_the_pass)
+    assert all(map(alive, workers))
+    CTRL_C_TARGETS[target](run, workers)
+    sent = time.monotonic()
+    while any(map(alive, workers)) and time.monotonic() - sent < EXIT_GRACE:
+        time.sleep(0.01)
+    stopped = time.monotonic() - sent
     run.process.wait(timeout=60)
+    exited = time.monotonic() - sent
     run.reader.join()
     text = run.output.decode(errors="replace")
+    assert stopped < CTRL_C_LATENCY and exited < EXIT_GRACE, (stopped, exited)
     assert "Canceled: nothing this run wrote is kept" in text, text[-1500:]
     assert "Traceback" not in text and "SIGINT" not in text, text[-1500:]
-    assert not any(map(alive, workers))
     assert files_below(out) == []

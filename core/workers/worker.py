@@ -30,6 +30,7 @@ import importlib
 import json
 import os
 import shutil
+import signal
 import sys
 import threading
 from typing import List
@@ -98,6 +99,7 @@ def _read_job(args):
     if not args:
         job = json.loads(sys.stdin.readline())
         _die_with_parent(job.get("scratch"), TASKS.get(job.get("task", DECIMATE), False))
+        signal.signal(signal.SIGINT, signal.SIG_IGN)  # a Ctrl+C cancels the parent's run, which kills this child
         return job
     if args[0].lstrip().startswith("{"):
         return json.loads(args[0])

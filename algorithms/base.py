@@ -23,9 +23,11 @@ from ..core.workers.launch import WorkerError
 from .dependencies import missing_message
 from .i18n import error_text, localise, tr, tr_format
 from .inputs import (
+    geometry_type_refusal,
     is_las_path,
     lying_mesh_header,
     mesh_entries,
+    missing_point_cloud_refusal,
     number_or_crs_refusal,
     point_cloud_refusal,
     resolve_mesh_input,
@@ -122,6 +124,8 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         entries = [entry for name in self.MESH_INPUTS for entry in mesh_entries(parameters.get(name))]
         message = (
             lying_mesh_header(entries)
+            or missing_point_cloud_refusal(self, parameters, context)
+            or geometry_type_refusal(self, parameters, context)
             or number_or_crs_refusal(self, parameters, context)
             or self._low_above_high(parameters, context)
         )

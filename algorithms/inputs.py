@@ -6,14 +6,18 @@ import os
 from dataclasses import dataclass, replace
 
 from qgis.core import (
+    Qgis,
     QgsCoordinateReferenceSystem,
     QgsMeshLayer,
     QgsProcessingException,
+    QgsProcessingUtils,
     QgsProperty,
     QgsProviderRegistry,
+    QgsWkbTypes,
 )
 
 from ..core.errors import MeshError
+from ..core.i18n import tr_noop
 from ..core.levels import parse_levels
 from ..core.mesh_header import check_mesh_header
 from ..core.mesh_io import MESH_EXTENSIONS, read_ply_crs
@@ -108,6 +112,57 @@ def number_or_crs_refusal(algorithm, parameters, context):
                 definition.description(),
                 value,
             )
+    return None
+
+
+def missing_point_cloud_refusal(algorithm, parameters, context):
+    """A point cloud value that is neither a file nor a layer of the project, said with its path (the readers
+    would call it "not a LAS file"); else None."""
+    for definition in algorithm.parameterDefinitions():
+        value = parameters.get(definition.name())
+        if definition.type() != "pointcloud" or not isinstance(value, str) or not value.strip():
+            continue
+        if os.path.isdir(value):
+            return tr_format("{} is a folder, not a point cloud file.", value)
+        if not os.path.exists(value) and QgsProcessingUtils.mapLayerFromString(value, context, False) is None:
+            return tr_format("Point cloud file not found: {}", value)
+    return None
+
+
+_GEOMETRIES = {  # the vector layer types a source parameter may take alone, as geometry types
+    int(Qgis.ProcessingSourceType.VectorPoint): Qgis.GeometryType.Point,
+    int(Qgis.ProcessingSourceType.VectorLine): Qgis.GeometryType.Line,
+    int(Qgis.ProcessingSourceType.VectorPolygon): Qgis.GeometryType.Polygon,
+}
+_TAKES = {
+    Qgis.GeometryType.Point: tr_noop("'{}' takes a point layer, but {} is {}."),
+    Qgis.GeometryType.Line: tr_noop("'{}' takes a line layer, but {} is {}."),
+    Qgis.GeometryType.Polygon: tr_noop("'{}' takes a polygon layer, but {} is {}."),
+}
+_HOLDS = {
+    Qgis.GeometryType.Point: tr_noop("a point layer"),
+    Qgis.GeometryType.Line: tr_noop("a line layer"),
+    Qgis.GeometryType.Polygon: tr_noop("a polygon layer"),
+}
+_NO_GEOMETRY = tr_noop("a table without geometries")
+
+
+def geometry_type_refusal(algorithm, parameters, context):
+    """A vector input of another geometry type than its parameter takes (QGIS checks it only for layers, not
+    for paths), named; else None. One that does not load is left to QGIS's own message."""
+    for definition in algorithm.parameterDefinitions():
+        value = parameters.get(definition.name())
+        if definition.type() != "source" or value in (None, ""):
+            continue
+        wanted = {_GEOMETRIES.get(data_type) for data_type in definition.dataTypes()}
+        if len(wanted) != 1 or None in wanted:
+            continue
+        source = algorithm.parameterAsSource(parameters, definition.name(), context)
+        actual = None if source is None else QgsWkbTypes.geometryType(source.wkbType())
+        if actual is not None and actual not in wanted:
+            shown = value if isinstance(value, str) else source.sourceName()
+            holds = _HOLDS.get(actual, _NO_GEOMETRY)
+            return tr_format(_TAKES[wanted.pop()], definition.description(), shown, tr(holds))
     return None
 
 

@@ -1032,6 +1032,52 @@
     </message>
     <message>
       <location filename="../algorithms/inputs.py" />
+      <source>{} is a folder, not a point cloud file.</source>
+      <translation>{} je priečinok, nie súbor mračna bodov.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <location filename="../core/pointcloud.py" />
+      <source>Point cloud file not found: {}</source>
+      <translation>Súbor mračna bodov sa nenašiel: {}</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>'{}' takes a point layer, but {} is {}.</source>
+      <translation>'{}' očakáva bodovú vrstvu, ale {} je {}.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>'{}' takes a line layer, but {} is {}.</source>
+      <translation>'{}' očakáva líniovú vrstvu, ale {} je {}.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>'{}' takes a polygon layer, but {} is {}.</source>
+      <translation>'{}' očakáva polygónovú vrstvu, ale {} je {}.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>a point layer</source>
+      <translation>bodová vrstva</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>a line layer</source>
+      <translation>líniová vrstva</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>a polygon layer</source>
+      <translation>polygónová vrstva</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
+      <source>a table without geometries</source>
+      <translation>tabuľka bez geometrií</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/inputs.py" />
       <source>{} is a point cloud (LAS/LAZ), but '{}' takes a TIN mesh: a mesh layer or a PLY, OBJ, STL or OFF file. Triangulate the point cloud first with 'Triangulate ground points' (tinedges:triangulateground), or give it to 'Edge hierarchy across decimation levels' (tinedges:edgehierarchy), which triangulates it itself.</source>
       <translation>{} je mračno bodov (LAS/LAZ), ale '{}' očakáva sieť TIN: vrstvu siete alebo súbor PLY, OBJ, STL či OFF. Mračno bodov najprv triangulujte algoritmom 'Triangulácia bodov terénu' (tinedges:triangulateground) alebo ho zadajte algoritmu 'Hierarchia hrán naprieč úrovňami decimácie' (tinedges:edgehierarchy), ktorý ho trianguluje sám.</translation>
     </message>
@@ -2182,11 +2228,6 @@
       <location filename="../core/pointcloud.py" />
       <source>The file's header announces {0:,} points, but the file holds {1:,}: all {1:,} were read</source>
       <translation>Hlavička súboru ohlasuje {0:,} bodov, ale súbor obsahuje {1:,}: načítali sa všetky ({1:,})</translation>
-    </message>
-    <message>
-      <location filename="../core/pointcloud.py" />
-      <source>Point cloud file not found: {}</source>
-      <translation>Súbor mračna bodov sa nenašiel: {}</translation>
     </message>
     <message>
       <location filename="../core/pointcloud.py" />

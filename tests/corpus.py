@@ -427,6 +427,43 @@ OUTPUT_CASES = {
 }
 
 
+def _hierarchy_of_cloud(cloud, out):
+    return {
+        "POINT_CLOUD": cloud,
+        "LEVELS": "0.5",
+        "LEVELS_FOLDER": str(out / "levels"),
+        "EDGES": _gpkg(out),
+        "SUMMARY": str(out / "summary.csv"),
+    }
+
+
+# inputs other than meshes that must be refused before any work: {case: (algorithm, parameters from the files
+# of output_case_files, the whole sentence, on a line of its own, as a regex)}
+INPUT_CASES = {
+    "a point cloud file that does not exist": (
+        "tinedges:edgehierarchy",
+        lambda f: _hierarchy_of_cloud(str(f["out"] / "survey-missing.laz"), f["out"]),
+        r"(?m)^\s*Point cloud file not found: /\S+/out/survey-missing\.laz$",
+    ),
+    "a point cloud file that does not exist, to triangulate": (
+        "tinedges:triangulateground",
+        lambda f: {"INPUT": str(f["out"] / "survey-missing.las"), "OUTPUT": str(f["out"] / "tin.ply")},
+        r"(?m)^\s*Point cloud file not found: /\S+/out/survey-missing\.las$",
+    ),
+    "a folder as the point cloud": (
+        "tinedges:edgehierarchy",
+        lambda f: _hierarchy_of_cloud(str(f["out"]), f["out"]),
+        r"(?m)^\s*/\S+/out is a folder, not a point cloud file\.$",
+    ),
+    "a line layer as the vector points": (
+        "tinedges:triangulateground",
+        lambda f: {"POINTS": f["lines"] + "|layername=det", "OUTPUT": str(f["out"] / "tin.ply")},
+        r"(?m)^\s*'Input, one of three: vector points' takes a point layer, but /\S+/lines\.gpkg\|layername=det is "
+        r"a line layer\.$",
+    ),
+}
+
+
 def line_geopackage(path, layers):
     """A GeoPackage (EPSG:32632) of line layers: {name: [WKT]}."""
     from osgeo import ogr, osr

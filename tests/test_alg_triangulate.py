@@ -238,7 +238,7 @@ def test_dem_cells_become_vertices_and_nodata_is_skipped(provider, tmp_path):
             "misses the cells",
         ),
         (lambda d, s: {"POINTS": _point_layer(np.ones((3, 3)), with_z=False)}, "no Z values"),
-        (lambda d, s: {"INPUT": str(d / "absent.laz")}, "is not one"),
+        (lambda d, s: {"INPUT": str(d / "absent.laz")}, r"Point cloud file not found: .*absent\.laz"),
         (lambda d, s: {}, "exactly one input"),
         (lambda d, s: {"INPUT": s, "DEM": _geotiff(d / "dem.tif", np.ones((6, 7), np.float32))}, "exactly one input"),
     ],

@@ -11,10 +11,12 @@ import numpy as np
 import pytest
 
 from tests.corpus import (
+    INPUT_CASES,
     MESH_CASES,
     build_mesh_cases,
     las_claiming,
     non_manifold_fan,
+    output_case_files,
     rotated_geotiff,
     short_faces,
     small_terrain,
@@ -97,6 +99,26 @@ def test_every_case_is_refused_cleanly_as_qgis_process_runs_it(provider, tmp_pat
     for ((algorithm, case), (out, _)), (succeeded, _, log) in zip(runs.items(), outcomes):
         assert not succeeded and re.search(cases[case][1], log), f"{algorithm}, {case}: {log[-500:]}"
         assert os.listdir(out) == [], (algorithm, case)
+
+
+@pytest.mark.parametrize("case", sorted(INPUT_CASES))
+def test_a_missing_point_cloud_or_a_layer_of_other_geometries_is_named_before_any_work(provider, tmp_path, case):
+    import processing
+    from qgis.core import QgsProcessingException
+
+    algorithm, params, message = INPUT_CASES[case]
+    files = output_case_files(tmp_path / "case")
+    with pytest.raises(QgsProcessingException, match=message):
+        processing.run(algorithm, params(files))
+    assert os.listdir(files["out"]) == []
+
+
+def test_the_input_cases_are_refused_as_qgis_process_runs_them(provider, tmp_path):
+    cases = {case: output_case_files(tmp_path / case.replace(" ", "_")) for case in sorted(INPUT_CASES)}
+    outcomes = run_in_one_qgis([(INPUT_CASES[case][0], INPUT_CASES[case][1](f)) for case, f in cases.items()])
+    for (case, files), (succeeded, _, log) in zip(cases.items(), outcomes):
+        assert not succeeded and re.search(INPUT_CASES[case][2], log), f"{case}: {log[-400:]}"
+        assert os.listdir(files["out"]) == [], case
 
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)

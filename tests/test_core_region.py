@@ -315,6 +315,74 @@ def test_a_scheduler_address_with_a_port_that_is_no_number_is_a_clear_error():
         DaskPool("tcp://127.0.0.1:abc", connect_seconds=1)
 
 
+def test_a_result_counts_as_its_runs_only_while_the_run_touches_its_lease(tmp_path):
+    from tin_edge_detection.core.region.cluster import LEASE_SECONDS, lease_held
+
+    lease, result = tmp_path / "lease", tmp_path / "tile.npz"
+    lease.write_bytes(b"")
+    result.write_bytes(b"a result")
+    now = os.stat(result).st_mtime
+    assert lease_held(str(lease), str(result))
+    os.utime(lease, (now, now - LEASE_SECONDS - 1))  # the run was killed: nobody touched it since
+    assert not lease_held(str(lease), str(result))
+    lease.unlink()  # the run ended
+    assert not lease_held(str(lease), str(result))
+
+
+DASK_PARENT = """
+import sys
+sys.path.insert(0, sys.argv[1])
+from tin_edge_detection.core.region import cluster
+from tin_edge_detection.core.region.job import TileParams
+from tin_edge_detection.core.region.layout import read_layout
+from tin_edge_detection.core.region.run import run_region
+cluster.LEASE_SECONDS = 0.5  # goes with the task (by value): a result half a second after the kill is dropped
+run_region(read_layout(sys.argv[3]), TileParams(levels="0.2"), sys.argv[4], cluster.DaskPool(sys.argv[2]))
+"""
+
+
+@pytest.mark.slow
+def test_a_dask_task_still_running_when_its_run_is_killed_keeps_nothing(tmp_path):
+    """SIGKILL of the process that runs the schedule: nothing there cancels the task, which runs to its end on
+    the worker; it publishes no result, and keeps none under a temporary name either."""
+    import subprocess
+    import sys
+
+    distributed = pytest.importorskip("distributed")
+    from synthetic import write_synthetic_las
+    from tests import PLUGIN_PATH
+    from tin_edge_detection.core.files import TEMPORARY_PREFIX, remove_stale_temporaries
+
+    tiles, out = tmp_path / "tiles", tmp_path / "out"
+    tiles.mkdir()
+    write_synthetic_las(str(tiles / "big.las"), size=400.0, spacing=1.0, origin=(450000.0, 5400000.0), epsg=32632)
+    with (
+        distributed.LocalCluster(
+            n_workers=1, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+        ) as cluster,
+        distributed.Client(cluster) as observer,
+    ):
+
+        def executing():
+            return sum(observer.run(lambda dask_worker: len(dask_worker.state.executing)).values())
+
+        parent = subprocess.Popen(
+            [sys.executable, "-c", DASK_PARENT, PLUGIN_PATH, cluster.scheduler_address, str(tiles), str(out)]
+        )
+        deadline = time.monotonic() + 120
+        while not executing() and parent.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)
+        assert parent.poll() is None, "the run ended before its task ran"
+        parent.kill()
+        parent.wait()
+        while executing() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert not executing(), "the task still runs"
+    assert [name for name in os.listdir(out) if name.endswith(".npz")] == []
+    remove_stale_temporaries(str(out))  # the next run there removes the killed run's lease
+    assert [name for name in os.listdir(out) if name.startswith(TEMPORARY_PREFIX)] == []
+
+
 # ---------------------------------------------------------------- a manifest edited or broken by hand
 
 

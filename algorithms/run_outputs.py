@@ -46,6 +46,7 @@ from ..core.files import (
     temporary_name,
 )
 from ..core.i18n import Message
+from ..core.workers.job_folder import note_staging_folder, remove_stale_folders
 from .i18n import error_text, tr_format
 from .layer_copy import add_layer, check_layer, failure_reason, openable_geopackage, with_layer, write_lock
 from .sinks import make_fields, table_features
@@ -154,6 +155,7 @@ class RunOutputs:
         self._locks = []  # write locks of GeoPackages held until their copies are renamed
         self._shown = {}  # temporary path: the user's path, for messages
         self._created_folders = []
+        remove_stale_folders()  # what killed runs left, wherever this run writes (core/workers/job_folder.py)
 
     # -- before any work --------------------------------------------------------------------------------------
     def protect(self, entries):
@@ -274,6 +276,8 @@ class RunOutputs:
     def staging_folder(self, folder):
         """A temporary folder inside `folder` for a child algorithm's files, adopted one by one."""
         tmp = temporary_name(os.path.join(self.folder(folder), "staging"))
+        note = note_staging_folder(tmp)  # for the next run, should this process be killed before it removes tmp
+        self._staged.append((note, lambda planned: []))
         os.mkdir(tmp)
         self._staged.append((tmp, lambda planned: []))  # nothing to rename: removed once its files are published
         return tmp

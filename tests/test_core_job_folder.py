@@ -35,6 +35,30 @@ def test_the_next_run_removes_only_the_folders_of_dead_owners(tmp_path):
     assert remove_stale_folders(str(tmp_path)) == []
 
 
+def test_the_next_run_removes_the_staging_folder_a_dead_run_noted_and_never_a_users(tmp_path):
+    """A staging folder in a user's folder, noted in the temporary folder (algorithms/run_outputs.py)."""
+    temp_dir, user = tmp_path / "tmp", tmp_path / "levels"
+    temp_dir.mkdir()
+    user.mkdir()
+    dead = dead_pid()
+    staging = user / f".tinedges-tmp-{dead}-1a2b-staging"
+    staging.mkdir()
+    kept = user / "my levels"  # a note that names a user's folder (edited by hand): the folder stays
+    kept.mkdir()
+    live_staging = user / f".tinedges-tmp-{os.getpid()}-3c4d-staging"
+    live_staging.mkdir()
+    notes = {
+        f"tinedges-staged-{dead}-x1.txt": staging,
+        f"tinedges-staged-{dead}-x2.txt": kept,
+        f"tinedges-staged-{os.getpid()}-x3.txt": live_staging,
+    }
+    for name, folder in notes.items():
+        (temp_dir / name).write_text(str(folder))
+    assert sorted(remove_stale_folders(str(temp_dir))) == sorted(list(notes)[:2])
+    assert sorted(os.listdir(user)) == sorted([kept.name, live_staging.name])
+    assert os.listdir(temp_dir) == [list(notes)[2]]
+
+
 def test_process_alive():
     assert process_alive(os.getpid())
     assert not process_alive(dead_pid())

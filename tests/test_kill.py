@@ -88,6 +88,11 @@ def staged_levels(out):
     return lambda: bool(glob.glob(os.path.join(str(out), "levels", TEMPORARY + "*", "*.ply")))
 
 
+def staging_folders(out):
+    """The staging folders of runs (algorithms/run_outputs.py) below `out`."""
+    return glob.glob(os.path.join(str(out), "**", TEMPORARY + "*-staging"), recursive=True)
+
+
 def leftover_job_folders(temp_dir):
     return glob.glob(os.path.join(str(temp_dir), "**", "tinedges-*"), recursive=True)
 
@@ -158,6 +163,7 @@ def test_a_killed_run_leaves_no_worker_no_file_and_no_temporary_data(
     # also one that starts no worker
     detect_edges_with_temp_dir(inputs["small"], tmp_path / "next.gpkg", temp_dir)
     assert leftover_job_folders(temp_dir) == []
+    assert staging_folders(out) == [], "a staging folder of the killed run outlived the next run"
 
 
 def detect_edges_with_temp_dir(mesh, edges, temp_dir):

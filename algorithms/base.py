@@ -17,14 +17,17 @@ from ..core import ICON
 from ..core.cleaning import read_clean_mesh
 from ..core.errors import Canceled, MeshError, check_canceled
 from ..core.i18n import tr_noop
+from ..core.interrupt import sigint_cancels
 from ..core.workers.interpreter import find_interpreter
 from ..core.workers.launch import WorkerError
 from .dependencies import missing_message
 from .i18n import error_text, localise, tr, tr_format
 from .inputs import (
+    geometry_type_refusal,
     is_las_path,
     lying_mesh_header,
     mesh_entries,
+    missing_point_cloud_refusal,
     number_or_crs_refusal,
     point_cloud_refusal,
     resolve_mesh_input,
@@ -121,6 +124,8 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         entries = [entry for name in self.MESH_INPUTS for entry in mesh_entries(parameters.get(name))]
         message = (
             lying_mesh_header(entries)
+            or missing_point_cloud_refusal(self, parameters, context)
+            or geometry_type_refusal(self, parameters, context)
             or number_or_crs_refusal(self, parameters, context)
             or self._low_above_high(parameters, context)
         )
@@ -172,7 +177,8 @@ class TinEdgesAlgorithm(QgsProcessingAlgorithm):
         try:
             outputs.protect(self.input_paths())
             outputs.claim_parameters()
-            results = self.process(parameters, context, feedback, outputs)
+            with sigint_cancels(feedback.cancel):
+                results = self.process(parameters, context, feedback, outputs)
             check_canceled(feedback.isCanceled)
             outputs.commit()
             arrange_outputs(self, context, results)

@@ -97,7 +97,7 @@ def _die_with_parent(scratch, holds_gil):
             pass  # the watch still works, between startinpy's batches
 
 
-def _die_with(parent):
+def _check_dies_with(parent):
     """--check: ended by the kernel with its parent on Linux (elsewhere it ends within seconds anyway)."""
     if not sys.platform.startswith("linux"):
         return
@@ -151,7 +151,7 @@ def main(args: List[str]) -> int:
     package_folders, args = _split_paths(args)
     checking = args[:1] == ["--check"]
     if checking:
-        _die_with(int(args[1]) if len(args) > 1 else os.getppid())
+        _check_dies_with(int(args[1]) if len(args) > 1 else os.getppid())
     _add_paths(package_folders)
     job = None if checking else _read_job(args)
     task = DECIMATE if job is None else job.get("task", DECIMATE)

@@ -1,6 +1,7 @@
-"""What reading a level back with the hull peel does to it (issue #21): tinedges:edgehierarchy reads each
-level file it decimated as any mesh (core.tin_cleaning.read_clean_tin, the peel of flat long triangles),
-and on a coarse level one peeled triangle along the outline is a notch of a coarse edge's size.
+"""What reading a level back with the hull peel does to it (issue #21): a level file read as any mesh made
+elsewhere (core.tin_cleaning.read_clean_tin, the peel of flat long triangles) loses, on a coarse level, one
+triangle along the outline as a notch of a coarse edge's size; so tinedges:edgehierarchy, which read its level
+files so until 2026-12-24, measures its levels as decimated, from the TIN it peeled once.
 Per level of the default route (bench_levels): faces and outline deviation as decimated, then as read back."""
 
 import os

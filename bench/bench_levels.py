@@ -3,10 +3,11 @@ its edges on real structure, stable under ±1 cm of jitter, and persistence agai
 
 The default route in core calls: a LAS/LAZ's ground points triangulated with the defaults of
 tinedges:triangulateground (hull peeled), the plugin's QecdOptions, the paper's levels
-'1000000, 0.2, 0.2, 0.2, 0.2' in MeshLab's single pass, each level read back with the peel as
-tinedges:edgehierarchy reads its level files, edges above 35° with detection's default hysteresis
-at every level (core.hierarchy_run.edge_hierarchy, as tinedges:edgehierarchy). The OBJ sample is a
-mesh, read and cleaned as the algorithms read meshes; the DEM raster is not on this route and is left out.
+'1000000, 0.2, 0.2, 0.2, 0.2' in MeshLab's single pass, the levels measured as decimated (tinedges:
+edgehierarchy peels its TIN once, before the decimation, not its levels), edges above 35° with detection's
+default hysteresis at every level (core.hierarchy_run.edge_hierarchy, as tinedges:edgehierarchy). The OBJ
+sample is a mesh, read, cleaned and peeled as the algorithms read meshes; the DEM raster is not on this route
+and is left out.
 Targets (issue #21): every level within 1 % of its target (2 faces on levels of under 200); the outline
 deviation within the level's tolerance; at every level of 500 faces or more at least 75 % of the selected
 length within 3 m of a level-1 edge; with ±1 cm of z jitter (each of JITTER_SEEDS) at least 80 % of each
@@ -51,26 +52,26 @@ SAMPLES = (
 
 def ground_tin(path):
     """(vertices, faces) of the default route's level 0: the ground TIN of a point cloud, or a mesh as read."""
-    from tin_edge_detection.core.cleaning import clean_mesh, read_clean_mesh
+    from tin_edge_detection.core.cleaning import clean_mesh
     from tin_edge_detection.core.pointcloud import read_class_points
+    from tin_edge_detection.core.tin_cleaning import read_clean_tin
     from tin_edge_detection.core.triangulate import triangulate
 
     if path.endswith(".obj"):
-        return read_clean_mesh(path)[:2]
+        tin = read_clean_tin(path)
+        return tin.vertices, tin.faces
     tin = triangulate(read_class_points(path).xyz)
     return clean_mesh(tin.vertices, tin.faces)[:2]
 
 
 def levels_of(vertices, faces, options=None):
-    """The levels 1…n of the paper's sequence (MeshLab's single pass in the worker), each peeled as
-    tinedges:edgehierarchy reads its level files (core.tin_cleaning.read_clean_tin)."""
+    """The levels 1…n of the paper's sequence (MeshLab's single pass in the worker), not peeled again, as
+    tinedges:edgehierarchy measures them."""
     from tin_edge_detection.core.decimate import QecdOptions, decimate_in_worker
     from tin_edge_detection.core.levels import parse_levels
-    from tin_edge_detection.core.tin_cleaning import DEFAULT_CLEANING, peel_mesh
     from tin_edge_detection.core.workers.interpreter import find_interpreter
 
-    meshes = decimate_in_worker(find_interpreter(), vertices, faces, parse_levels(LEVELS), options or QecdOptions())
-    return [(v, peel_mesh(v, f, DEFAULT_CLEANING)[0]) for v, f in meshes]
+    return decimate_in_worker(find_interpreter(), vertices, faces, parse_levels(LEVELS), options or QecdOptions())
 
 
 def hierarchy_of(meshes):

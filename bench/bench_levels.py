@@ -285,9 +285,14 @@ def sample(name):
 
 
 def main():
+    from tin_edge_detection.core.errors import MeshError
+
     chosen = os.environ.get("BENCH_LEVELS_SAMPLES")  # names separated by commas: only those
     for name in chosen.split(",") if chosen else SAMPLES:
         if not os.path.isfile(os.path.join(SHARED_DATA, name)):
             print(f"  {name} not in {SHARED_DATA}; skipped")
             continue
-        sample(name)
+        try:
+            sample(name)
+        except MeshError as exc:  # a level of one or two faces (the OBJ's 1,670 at 0.2⁴) may have no angle
+            print(f"\n  {name}: not measured: {exc}")

@@ -29,8 +29,9 @@ $(PLUGIN_PATH)/$(PLUGIN):
 	mkdir -p $(PLUGIN_PATH)
 	ln -sfn $(ROOT) $@
 
+# the suite on every core (pytest-xdist): each test runs in one of the workers, the slow ones spread out
 test: lint setup $(PLUGIN_PATH)/$(PLUGIN) $(QM)
-	$(PY) -m pytest tests
+	$(PY) -m pytest -n auto tests
 
 # the core unit tests, without those marked slow (workers, large meshes, real samples): under a minute
 test-fast: setup $(PLUGIN_PATH)/$(PLUGIN)

@@ -285,7 +285,8 @@ case "${1:-test}" in
         prepare
         qgis_in_root bash -c 'cd "$1" && for ts in i18n/*.ts; do lrelease -silent "$ts" -qm "${ts%.ts}.qm"; done' \
             _ "$here"
-        qgis_in_root bash -c 'cd "$1" && shift && exec "$0" -m pytest "$@"' "$venv/bin/python" "$here" "${@:-tests}"
+        [ $# -gt 0 ] || set -- -n auto tests  # the whole suite on every core, as make test runs it
+        qgis_in_root bash -c 'cd "$1" && shift && exec "$0" -m pytest "$@"' "$venv/bin/python" "$here" "$@"
         ;;
     shell) prepare; qgis_in_root bash -c 'cd "$1" && exec bash -i' _ "$here" ;;
     run) shift; ensure_root; mount_tree; qgis_in_root bash -c 'cd "$0" && exec "$@"' "$here" "$@" ;;  # as is

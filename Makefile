@@ -71,7 +71,7 @@ package: $(QM)
 	rm -rf build/package && mkdir -p build/package/$(PLUGIN) dist
 	git archive --format=tar HEAD | tar -x -C build/package/$(PLUGIN)
 	cp $(QM) build/package/$(PLUGIN)/i18n/
-	cd build/package/$(PLUGIN) && rm -rf tests bench synthetic .ci scripts docs .gitignore .pre-commit-config.yaml Makefile \
+	cd build/package/$(PLUGIN) && rm -rf tests bench synthetic probes .ci scripts docs .gitignore .pre-commit-config.yaml Makefile \
 		requirements-test.txt pytest.ini ruff.toml i18n/*.ts
 	rm -f dist/$(PLUGIN)-$(VERSION).zip  # zip would add to an old archive, keeping files removed since
 	cd build/package && zip -qr $(ROOT)/dist/$(PLUGIN)-$(VERSION).zip $(PLUGIN)

@@ -13,53 +13,13 @@ import subprocess
 import tempfile
 import time
 
+from probes import alive, cpu_seconds, worker_descendants
+
 from .common import row
 
 FACES_SIZE = 1000.0  # metres of the terrain at 1 m spacing: 2,000,000 faces
 IN_THE_PASS = 5.0  # CPU seconds of the worker
 CANCELED = "Canceled: nothing this run wrote is kept"
-
-
-def _workers(root):
-    """The PIDs below `root` that run core/workers/worker.py (Linux /proc)."""
-    parents = {}
-    for entry in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            with open(f"/proc/{entry}/stat") as handle:
-                parents.setdefault(int(handle.read().rsplit(")", 1)[1].split()[1]), []).append(int(entry))
-        except (OSError, IndexError):
-            continue
-    below, stack = [], [root]
-    while stack:
-        children = parents.get(stack.pop(), [])
-        below += children
-        stack += children
-    return [pid for pid in below if b"worker.py" in _command(pid)]
-
-
-def _command(pid):
-    try:
-        with open(f"/proc/{pid}/cmdline", "rb") as handle:
-            return handle.read()
-    except OSError:
-        return b""
-
-
-def _cpu_seconds(pid):
-    try:
-        with open(f"/proc/{pid}/stat") as handle:
-            fields = handle.read().rsplit(")", 1)[1].split()
-    except (OSError, IndexError):
-        return 0.0
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
-
-
-def _alive(pid):
-    try:
-        with open(f"/proc/{pid}/stat") as handle:
-            return handle.read().rsplit(")", 1)[1].split()[0] != "Z"
-    except (OSError, IndexError):
-        return False
 
 
 def interrupt(mesh, folder, whom):
@@ -72,8 +32,8 @@ def interrupt(mesh, folder, whom):
     log = tempfile.TemporaryFile()
     run = subprocess.Popen(args, env=enable_plugin(), stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     workers = []
-    while run.poll() is None and sum(map(_cpu_seconds, workers)) <= IN_THE_PASS:
-        workers = _workers(run.pid)
+    while run.poll() is None and sum(map(cpu_seconds, workers)) <= IN_THE_PASS:
+        workers = worker_descendants(run.pid)
         time.sleep(0.05)
     sent = time.monotonic()
     if whom == "qgis_process":
@@ -82,7 +42,7 @@ def interrupt(mesh, folder, whom):
         os.killpg(run.pid, signal.SIGINT)
         for pid in workers:
             os.kill(pid, signal.SIGINT)
-    while any(map(_alive, workers)):
+    while any(map(alive, workers)):
         time.sleep(0.01)
     stopped = time.monotonic() - sent
     run.wait()

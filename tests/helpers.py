@@ -174,41 +174,6 @@ NO_PYMESHLAB = (
 )
 
 
-def _stat(pid):
-    """(parent pid, state letter) of a process, or None when it is gone."""
-    try:
-        with open(f"/proc/{pid}/stat") as handle:
-            fields = handle.read().rsplit(")", 1)[1].split()
-    except (OSError, IndexError):
-        return None
-    return int(fields[1]), fields[0]
-
-
-def worker_descendants(root):
-    """PIDs of the processes below `root` that run core/workers/worker.py."""
-    children = {}
-    for entry in filter(str.isdigit, os.listdir("/proc")):
-        stat = _stat(entry)
-        if stat:
-            children.setdefault(stat[0], []).append(int(entry))
-    found, stack = [], [root]
-    while stack:
-        for pid in children.get(stack.pop(), []):
-            stack.append(pid)
-            try:
-                with open(f"/proc/{pid}/cmdline", "rb") as handle:
-                    if b"worker.py" in handle.read():
-                        found.append(pid)
-            except OSError:
-                pass
-    return found
-
-
-def alive(pid):
-    stat = _stat(pid)
-    return stat is not None and stat[1] != "Z"  # a zombie has ended; only its exit status waits
-
-
 # ---------------------------------------------------------------- tiles (test_core_region, test_alg_tiled_workflow)
 
 IGN = "ignlidarhd_0292_6833_decimated_LA93.laz"

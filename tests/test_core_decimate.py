@@ -17,18 +17,17 @@ import numpy as np
 import pytest
 from scipy.spatial import Delaunay, cKDTree
 
+from probes import alive, worker_descendants
 from synthetic import grid_mesh, terrace_quarry_terrain
 from tests import PLUGIN_PATH
 from tests.helpers import (
     CRASHING_JOB,
     DEFAULT_QECD,
     NO_PYMESHLAB,
-    alive,
     direct_pymeshlab,
     fake_python,
     hundred_k_mesh,
     worker_children,
-    worker_descendants,
 )
 from tin_edge_detection.core import decimate
 from tin_edge_detection.core.decimate import (

@@ -9,7 +9,8 @@ import time
 
 import pytest
 
-from tests.helpers import PLUGIN_PATH, ROOT, alive, worker_descendants
+from probes import alive, worker_descendants
+from tests.helpers import PLUGIN_PATH, ROOT
 from tin_edge_detection.core.processes import process_alive
 from tin_edge_detection.core.workers.job_folder import job_folder, remove_stale_folders
 

@@ -15,9 +15,10 @@ import time
 
 import pytest
 
+from probes import alive, cpu_seconds, worker_descendants
 from synthetic import terrace_quarry_terrain, write_synthetic_las
 from tests.corpus import small_terrain
-from tests.helpers import alive, enable_plugin, hundred_k_mesh, qgis_process_env, worker_descendants
+from tests.helpers import enable_plugin, hundred_k_mesh, qgis_process_env
 from tin_edge_detection.core.mesh_io import write_ply
 
 pytestmark = pytest.mark.skipif(not os.path.isdir("/proc"), reason="finds the processes in Linux's /proc")
@@ -430,16 +431,6 @@ CTRL_C_TARGETS = {
 
 
 IN_THE_PASS = 3.0  # CPU seconds of the worker: reading the mesh and handing it to MeshLab take under one
-
-
-def cpu_seconds(pid):
-    """The CPU time a process has used (Linux /proc), 0 once it is gone."""
-    try:
-        with open(f"/proc/{pid}/stat") as handle:
-            fields = handle.read().rsplit(")", 1)[1].split()
-    except (OSError, IndexError):
-        return 0.0
-    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
 @pytest.fixture(scope="module")

@@ -151,6 +151,7 @@ def test_package_holds_the_plugin_without_tests(tmp_path):
         "tests/",
         "bench/",
         "synthetic/",
+        "probes/",
         "docs/",
         ".ci/",
         ".pre-commit-config.yaml",

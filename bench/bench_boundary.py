@@ -13,11 +13,9 @@ that tinedges:detectedges adds for meshes made elsewhere; on every sample, that 
 TIN, as detection sees a Delaunay TIN made elsewhere.
 """
 
-import os
-
 import numpy as np
 
-from .common import SHARED_DATA, row, timed
+from .common import available_samples, row, timed
 from .lines import (
     NEAR_BOUNDARY,
     SLIVER_DEG,
@@ -201,11 +199,7 @@ def main():
         "Δslope near/in",
         "interior same",
     )
-    for name in SAMPLES:
-        path = os.path.join(SHARED_DATA, name)
-        if not os.path.isfile(path):
-            print(f"  {name}: not available, skipped")
-            continue
+    for name, path in available_samples(SAMPLES):
         ground = read_class_points(path).xyz
         raw = triangulate(ground, peel_hull_faces=False)
         seconds, peeled = timed(triangulate, ground)

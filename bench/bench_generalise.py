@@ -6,11 +6,9 @@ vertices and plan length before and after, the turning (sum of absolute directio
 100 m, the zigzag), and the largest plan distance of a generalised line from its raw line.
 """
 
-import os
-
 import numpy as np
 
-from .common import SHARED_DATA, row, timed
+from .common import available_samples, row, timed
 from .lines import distance_to_segments, sample_segments
 
 SAMPLES = ("isprs_samp53_quarry_utm32.laz", "ignlidarhd_0292_6833_decimated_LA93.laz")
@@ -80,11 +78,7 @@ def main():
         "max departure",
         "seconds",
     )
-    for name in SAMPLES:
-        path = os.path.join(SHARED_DATA, name)
-        if not os.path.isfile(path):
-            print(f"  {name}: not available, skipped")
-            continue
+    for name, path in available_samples(SAMPLES):
         raw, spacing = merged_lines(path)
         tolerance = GENERALISE_TOLERANCE * spacing
         seconds, simplified = timed(generalise, raw, tolerance)

@@ -4,10 +4,8 @@ triangle along the outline as a notch of a coarse edge's size; so tinedges:edgeh
 files so until 2026-12-24, measures its levels as decimated, from the TIN it peeled once.
 Per level of the default route (bench_levels): faces and outline deviation as decimated, then as read back."""
 
-import os
-
 from .bench_levels import LEVELS, SAMPLES, ground_tin
-from .common import SHARED_DATA, row
+from .common import chosen_samples, row
 
 
 def main():
@@ -17,12 +15,8 @@ def main():
     from tin_edge_detection.core.tin_cleaning import DEFAULT_CLEANING, peel_mesh
     from tin_edge_detection.core.workers.interpreter import find_interpreter
 
-    chosen = os.environ.get("BENCH_LEVELS_SAMPLES")  # names separated by commas: only those
-    for name in chosen.split(",") if chosen else SAMPLES:
-        if not os.path.isfile(os.path.join(SHARED_DATA, name)):
-            print(f"  {name} not in {SHARED_DATA}; skipped")
-            continue
-        vertices, faces = ground_tin(os.path.join(SHARED_DATA, name))
+    for name, path in chosen_samples(SAMPLES):
+        vertices, faces = ground_tin(path)
         original = outline(vertices, faces)
         print(f"\n  {name}: {len(faces):,} faces at level 0; {LEVELS}")
         row("level", "faces", "outline dev m", "read: faces", "peeled", "read: dev m")

@@ -25,7 +25,7 @@ import os
 
 import numpy as np
 
-from .common import SHARED_DATA, row
+from .common import chosen_samples, row
 
 LEVELS = "1000000, 0.2, 0.2, 0.2, 0.2"
 THRESHOLD = 35.0
@@ -221,11 +221,11 @@ def on_target(faces, target):
     return abs(faces - target) <= max(TARGET_SLACK * target, TARGET_SLACK_FACES)
 
 
-def sample(name):
+def sample(name, path):
     from tin_edge_detection.core.hierarchy import BASELINES, length_near
     from tin_edge_detection.core.outline import outline, outline_deviation
 
-    vertices, faces = ground_tin(os.path.join(SHARED_DATA, name))
+    vertices, faces = ground_tin(path)
     meshes = levels_of(vertices, faces)
     result = hierarchy_of(meshes)
     stable, kept, weak = stability_range(meshes, result, vertices, faces)
@@ -287,12 +287,8 @@ def sample(name):
 def main():
     from tin_edge_detection.core.errors import MeshError
 
-    chosen = os.environ.get("BENCH_LEVELS_SAMPLES")  # names separated by commas: only those
-    for name in chosen.split(",") if chosen else SAMPLES:
-        if not os.path.isfile(os.path.join(SHARED_DATA, name)):
-            print(f"  {name} not in {SHARED_DATA}; skipped")
-            continue
+    for name, path in chosen_samples(SAMPLES):
         try:
-            sample(name)
+            sample(name, path)
         except MeshError as exc:  # a level of one or two faces (the OBJ's 1,670 at 0.2⁴) may have no angle
             print(f"\n  {name}: not measured: {exc}")

@@ -18,7 +18,7 @@ import os
 
 import numpy as np
 
-from .common import ROOT, SHARED_DATA, row, timed
+from .common import ROOT, available_samples, row, timed
 
 RATIOS = (2, 5, 10, 20, 25, 40, 60, 100)
 BEST_OF = 21  # the machine is shared: fewer runs left the ratios varying by half
@@ -149,11 +149,7 @@ def sample_costs():
         "local / global",
         *([f"{before} s", "same faces"] if before else []),
     )
-    for name in SAMPLES:
-        path = os.path.join(SHARED_DATA, name)
-        if not os.path.isfile(path):
-            print(f"  {name}: not available, skipped")
-            continue
+    for name, path in available_samples(SAMPLES):
         raw = triangulate(read_class_points(path).xyz, peel_hull_faces=False)
         seconds, keeps = best_seconds(functions, raw.vertices, raw.faces)
         row(

@@ -19,7 +19,7 @@ import time
 
 import numpy as np
 
-from .common import ROOT, SHARED_DATA, row, run_measured
+from .common import ROOT, available_samples, row, run_measured
 from .lines import distance_to_segments, plan_lengths, share_within, slope_change
 
 SAMPLES = ("isprs_samp53_quarry_utm32.laz", "ignlidarhd_0292_6833_decimated_LA93.laz")
@@ -191,11 +191,7 @@ def main():
         "Δ only theirs",
         "Δ random",
     )
-    for name in SAMPLES:
-        path = os.path.join(SHARED_DATA, name)
-        if not os.path.isfile(path):
-            print(f"  {name}: not available, skipped")
-            continue
+    for name, path in available_samples(SAMPLES):
         ground, tin, ours, spacing, plugin_seconds = plugin_lines(path)
         tree = cKDTree(ground[:, :2])
         for threshold in WHITEBOX_THRESHOLDS:

@@ -113,3 +113,19 @@ QgsApplication.processingRegistry().addProvider(provider)
 
 def row(label, *values):
     print(f"  {label:<48}" + "".join(f"{v:>16}" for v in values), flush=True)
+
+
+def available_samples(names):
+    """(name, path) of each real sample in SHARED_DATA, in order; one that is not there is said and left out."""
+    for name in names:
+        path = os.path.join(SHARED_DATA, name)
+        if os.path.isfile(path):
+            yield name, path
+        else:
+            print(f"  {name}: not in {SHARED_DATA}, skipped")
+
+
+def chosen_samples(names):
+    """available_samples of BENCH_LEVELS_SAMPLES (names separated by commas) if set, else of names."""
+    chosen = os.environ.get("BENCH_LEVELS_SAMPLES")
+    return available_samples(chosen.split(",") if chosen else names)

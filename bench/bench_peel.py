@@ -18,20 +18,11 @@ import os
 
 import numpy as np
 
+from .bench_boundary import SAMPLES  # the point clouds whose hull the peel is for
 from .common import ROOT, available_samples, row, timed
 
 RATIOS = (2, 5, 10, 20, 25, 40, 60, 100)
 BEST_OF = 21  # the machine is shared: fewer runs left the ratios varying by half
-SAMPLES = (
-    "isprs_samp53_quarry_utm32.laz",
-    "ignlidarhd_0292_6833_decimated_LA93.laz",
-    "isprs_samp61_embankment_utm32.laz",
-    "isprs_samp11_steepslope_buildings_utm32.laz",
-    "pdal_hexbin_crop_mountain.las",
-    "lidR_Topography.laz",
-    "ahn_small_startinpy.laz",
-    "ignlidarhd_dense_field_LA93.laz",
-)
 
 
 def global_median_keep(vertices, faces):

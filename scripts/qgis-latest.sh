@@ -258,6 +258,21 @@ from tin_edge_detection.core.workers import packages
 print(packages.packages_folder(sys.argv[2], packages.read_requirements()))
 ' "$here/build/qgis-plugins" "$settings/profiles/default")
     bind "$root$folder" "$root$(readlink -m "$here/ext-libs")" ro
+    share_packages_with_workers
+}
+
+# pytest-xdist's workers each have a QGIS profile of their own (pytest-qgis: .qgis-settings/gwN): each sees the
+# packages folders the Install filled in the profile (QGIS's Python's and the worker Python's), as links
+share_packages_with_workers() {
+    local python="$cache/qgis-settings/profiles/default/python" worker folder
+    for worker in $(seq 0 $(($(nproc) - 1))); do
+        mkdir -p "$cache/qgis-settings/gw$worker/profiles/default/python"
+        for folder in "$python"/tinedges-packages-*; do
+            [ -d "$folder" ] || continue
+            ln -sfn "../../../../profiles/default/python/$(basename "$folder")" \
+                "$cache/qgis-settings/gw$worker/profiles/default/python/$(basename "$folder")"
+        done
+    done
 }
 
 versions() {

@@ -86,9 +86,10 @@ def remove_quietly(path):
         os.remove(path)
 
 
-def remove_stale(folder, pattern=_TEMPORARY, folders_only=False):
+def remove_stale(folder, pattern=_TEMPORARY, folders_only=False, first=None):
     """Remove what runs of processes no longer alive left in `folder`: the entries whose name `pattern`
     matches from its start, with the owner's process id as its first group. Returns their names.
+    first(path, pid), if given, removes what an entry stands for before the entry goes (a note's folder).
 
     The one remover of a run's leftovers: staged outputs (.tinedges-tmp-<pid>-…), a worker's job folders
     (core/workers/job_folder.py) and a package install's folders (core/workers/packages.py).
@@ -105,6 +106,8 @@ def remove_stale(folder, pattern=_TEMPORARY, folders_only=False):
             continue
         if folders_only and (os.path.islink(path) or not os.path.isdir(path)):
             continue
+        if first is not None:
+            first(path, int(match.group(1)))
         remove_quietly(path)
         stale.append(name)
     return stale

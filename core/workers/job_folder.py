@@ -16,7 +16,6 @@ from contextlib import contextmanager
 from typing import Iterator, List, Optional
 
 from ..files import TEMPORARY_PREFIX, remove_quietly, remove_stale
-from ..processes import process_alive
 
 PREFIX = "tinedges-"
 _OWNED = re.compile(rf"^{PREFIX}[a-z]+-(\d+)-")
@@ -27,7 +26,7 @@ def remove_stale_folders(temp_dir: Optional[str] = None) -> List[str]:
     """Remove the job folders in temp_dir whose owner process is gone, and the staging folders its notes name;
     returns their names."""
     temp_dir = temp_dir or tempfile.gettempdir()
-    return remove_stale(temp_dir, _OWNED, folders_only=True) + _remove_noted(temp_dir)
+    return remove_stale(temp_dir, _OWNED, folders_only=True) + remove_stale(temp_dir, _NOTE, first=_remove_noted_folder)
 
 
 def note_staging_folder(folder: str, temp_dir: Optional[str] = None) -> str:
@@ -39,29 +38,16 @@ def note_staging_folder(folder: str, temp_dir: Optional[str] = None) -> str:
     return note
 
 
-def _remove_noted(temp_dir):
-    """The notes of processes no longer alive, removed with the folder each names: only a folder that is
-    named after that process as a temporary (.tinedges-tmp-<pid>-…), never a user's."""
+def _remove_noted_folder(note, owner):
+    """The folder a dead process's note names: only one named after that process as a temporary
+    (.tinedges-tmp-<pid>-…), never a user's."""
     try:
-        names = os.listdir(temp_dir)
-    except OSError:
-        return []
-    removed = []
-    for name in names:
-        match = _NOTE.match(name)
-        if not match or int(match.group(1)) == os.getpid() or process_alive(int(match.group(1))):
-            continue
-        note = os.path.join(temp_dir, name)
-        try:
-            with open(note, encoding="utf-8") as text:
-                folder = text.read()
-        except (OSError, UnicodeDecodeError):
-            folder = ""
-        if os.path.basename(folder).startswith(f"{TEMPORARY_PREFIX}{match.group(1)}-") and not os.path.islink(folder):
-            remove_quietly(folder)
-        remove_quietly(note)
-        removed.append(name)
-    return removed
+        with open(note, encoding="utf-8") as text:
+            folder = text.read()
+    except (OSError, UnicodeDecodeError):
+        return
+    if os.path.basename(folder).startswith(f"{TEMPORARY_PREFIX}{owner}-") and not os.path.islink(folder):
+        remove_quietly(folder)
 
 
 @contextmanager

@@ -10,8 +10,8 @@ PLUGIN_PATH := $(ROOT)/build/qgis-plugins
 QGIS_PROFILE ?= default
 QGIS_PROFILES_DIR ?= $(HOME)/.local/share/QGIS/QGIS3/profiles
 VERSION := $(shell sed -n 's/^version=//p' metadata.txt)
-# the venv's ruff (requirements-test.txt pins it), or one on PATH before make setup has made the venv
-RUFF := $(if $(wildcard $(VENV)/bin/ruff),$(VENV)/bin/ruff,ruff)
+# the venv's ruff, pinned in requirements-test.txt: a clean clone has no other (make setup installs it)
+RUFF := $(VENV)/bin/ruff
 export QT_QPA_PLATFORM := offscreen
 export QGIS_PLUGINPATH := $(PLUGIN_PATH)
 
@@ -30,7 +30,7 @@ $(PLUGIN_PATH)/$(PLUGIN):
 	ln -sfn $(ROOT) $@
 
 # the suite on every core (pytest-xdist): each test runs in one of the workers, the slow ones spread out
-test: lint setup $(PLUGIN_PATH)/$(PLUGIN) $(QM)
+test: setup lint $(PLUGIN_PATH)/$(PLUGIN) $(QM)
 	$(PY) -m pytest -n auto tests
 
 # the core unit tests, without those marked slow (workers, large meshes, real samples): under a minute
@@ -38,7 +38,7 @@ test-fast: setup $(PLUGIN_PATH)/$(PLUGIN)
 	$(PY) -m pytest -q -m "not slow" tests/test_core_*.py
 
 # ruff (ruff.toml): the code is formatted and lint-free, or the tests do not start; what .pre-commit-config.yaml runs
-lint:
+lint: $(VENV)/.ready
 	$(RUFF) format --check .
 	$(RUFF) check .
 

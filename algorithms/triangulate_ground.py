@@ -282,6 +282,7 @@ class TriangulateGroundAlgorithm(TinEdgesAlgorithm):
             cleaning.max_edge_length,
             interpreter=interpreter,
             peel_hull_faces=cleaning.peel_hull,
+            overwrite_points=True,  # xyz is read for this run alone: its rows become the TIN's vertices
         )
         for line in tin.lines():
             feedback.pushInfo(localise(line))

@@ -15,6 +15,15 @@ def index_dtype(count: int) -> type:
     return np.int32 if count < 2**31 - 1 else np.int64
 
 
+def take_rows(array: np.ndarray, rows: np.ndarray, overwrite: bool = False) -> np.ndarray:
+    """array[rows] (k, ...); with overwrite, written over array's first k rows and returned as that view,
+    so that no second copy outlives the call (the caller gives the array up)."""
+    if not overwrite:
+        return array[rows]
+    array[: len(rows)] = array[rows]
+    return array[: len(rows)]
+
+
 def blocks(count: int, size: int = CACHE_BLOCK) -> Iterator[slice]:
     """Consecutive slices of `size` rows covering `count` rows."""
     return (slice(lo, min(lo + size, count)) for lo in range(0, count, size))

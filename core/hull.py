@@ -46,7 +46,7 @@ from typing import Optional
 import numpy as np
 
 from .dihedral import edge_adjacency
-from .geometry import plan_measures
+from .geometry import BLOCK, plan_measures
 
 # circumradius limit in local point spacings: a regular grid's triangles have 0.7, a jittered one's
 # rarely 2. Measured at 30°: 2 and 3 left 1.4 % and 1.8 % of the IGN tile's selected length within 5 m
@@ -88,10 +88,14 @@ def vertex_spacing(lengths: np.ndarray, faces: np.ndarray, n_vertices: int) -> n
     each end. One sort of int64 keys, the vertex id above a positive float32 length's bits (which sort
     as the lengths do), instead of a sort per vertex.
     """
-    keys = faces.ravel().astype(np.int64) << np.int64(32)
-    keys |= lengths.ravel().astype(np.float32).view(np.uint32).astype(np.int64)
+    corners, plan = faces.ravel(), lengths.ravel()
+    keys = np.empty(len(corners), dtype=np.int64)  # one (3m,) array: at 32M faces each more is 768 MB
+    for lo in range(0, len(keys), BLOCK):
+        part = slice(lo, lo + BLOCK)
+        np.left_shift(corners[part], 32, out=keys[part], dtype=np.int64)
+        keys[part] |= plan[part].astype(np.float32).view(np.uint32)
     keys.sort(kind="stable")  # timsort: faster than quicksort on the runs a TIN's face order leaves
-    counts = np.bincount(keys >> np.int64(32), minlength=n_vertices)
+    counts = np.bincount(corners, minlength=n_vertices)
     quartile = np.cumsum(counts) - counts + counts // 4
     spacing = (keys[np.minimum(quartile, len(keys) - 1)] & np.int64(0xFFFFFFFF)).astype(np.uint32).view(np.float32)
     return np.where(counts > 0, spacing, np.float32(0.0))

@@ -206,10 +206,26 @@ def merge(vertices: np.ndarray, halves: Sequence[tuple], is_canceled: Optional[C
         rows = rows[passable[rows]]
         frontier = np.unique(neighbour_face[rows][~filled[neighbour_face[rows]]])
         check_canceled(is_canceled)
-    faces = np.concatenate([offset + kept.astype(np.int64) for offset, kept, _, _ in halves] + [band_faces[filled]])
+    faces = _joined([(offset, kept) for offset, kept, _, _ in halves] + [(0, band_faces[filled])])
     expected = 2 * count - 2 - hull_count  # Euler's formula for a triangulated point set
     if len(faces) != expected:
         raise SplitFailed(f"the merge has {len(faces):,} faces where a TIN of these points has {expected:,}")
+    return faces
+
+
+def _joined(parts: Sequence[Tuple[int, np.ndarray]]) -> np.ndarray:
+    """(m, 3) int64: the faces of each (offset, faces) part, their indices moved by the offset.
+
+    Filled in place: concatenating offset + kept.astype(int64) held two int64
+    copies of a half next to the whole (about 0.8 GB more at 32M faces).
+    """
+    faces = np.empty((sum(len(part) for _, part in parts), 3), dtype=np.int64)
+    start = 0
+    for offset, part in parts:
+        stop = start + len(part)
+        faces[start:stop] = part
+        faces[start:stop] += offset
+        start = stop
     return faces
 
 
@@ -219,10 +235,12 @@ def triangulate_split(
     progress: Optional[Progress] = None,
     is_canceled: Optional[CancelCheck] = None,
     temp_dir: Optional[str] = None,
-) -> Tuple[np.ndarray, np.ndarray]:
-    """(order (n,), faces (m, 3) int64): the TIN of vertices (n, 3) [order], its west half made by a child process.
+) -> np.ndarray:
+    """faces (m, 3) int64 of the TIN of vertices (n, 3), its west half made by a child process.
 
-    order puts the west half's vertices first, each half in its input order;
+    vertices are reordered in place, the west half's first, each half in its
+    former order: a reordered copy would live on beside them while both halves
+    triangulate (384 MB at 16M points). A failed split leaves them reordered.
     faces are counter-clockwise. vertices must be distinct in XY and in a
     spatially coherent order. Raises SplitFailed when the child cannot run or a
     check of the merge fails, and Canceled when is_canceled() turns true (the
@@ -231,11 +249,11 @@ def triangulate_split(
     report = progress or (lambda fraction: None)
     seam = seam_x(vertices)
     west = vertices[:, 0] < seam
-    order = np.concatenate([np.flatnonzero(west), np.flatnonzero(~west)])
     west_count = int(west.sum())
     if min(west_count, len(vertices) - west_count) < 3:
         raise SplitFailed("the points do not spread on both sides of a seam")
-    vertices = vertices[order]
+    vertices[:] = vertices[np.concatenate([np.flatnonzero(west), np.flatnonzero(~west)])]
+    del west
     margin = SEAM_MARGIN * max(np.ptp(vertices[:, 0]), np.ptp(vertices[:, 1]))
     try:
         west_half, east = _halves(vertices, west_count, seam, margin, interpreter, report, is_canceled, temp_dir)
@@ -244,7 +262,7 @@ def triangulate_split(
     if west_half[3] or east[3]:
         raise SplitFailed("startinpy merged points within the snap tolerance")
     report(0.85)
-    return order, merge(vertices, [(0, *west_half[:3]), (west_count, *east[:3])], is_canceled)
+    return merge(vertices, [(0, *west_half[:3]), (west_count, *east[:3])], is_canceled)
 
 
 def _halves(vertices, west_count, seam, margin, interpreter, report, is_canceled, temp_dir):

@@ -13,6 +13,7 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
+from .geometry import BLOCK, take_rows
 from .hull import peel_hull
 from .i18n import Message
 from .split_delaunay import SplitFailed, triangulate_split
@@ -136,8 +137,7 @@ def _delaunay(vertices, interpreter, progress, is_canceled):
     """
     if interpreter and len(vertices) >= SPLIT_MIN_POINTS:
         try:
-            order, faces = triangulate_split(vertices, interpreter, progress, is_canceled)
-            return vertices[order], faces, TWO_CORES
+            return vertices, triangulate_split(vertices, interpreter, progress, is_canceled), TWO_CORES
         except SplitFailed as exc:
             note = Message("Triangulated in one process: the split over two cores failed ({})", str(exc))
         return (*_insert(vertices, progress, is_canceled), note)
@@ -146,12 +146,14 @@ def _delaunay(vertices, interpreter, progress, is_canceled):
 
 def _long_faces(vertices, faces, max_edge_length):
     """Faces with an edge longer than max_edge_length in plan view (XY)."""
-    xy = vertices[:, :2]
+    x, y = vertices[:, 0], vertices[:, 1]
     limit = max_edge_length**2
     long_edge = np.zeros(len(faces), dtype=bool)
-    for i in range(3):
-        d = xy[faces[:, i]] - xy[faces[:, (i + 1) % 3]]
-        long_edge |= (d**2).sum(axis=1) > limit
+    for lo in range(0, len(faces), BLOCK):  # blocks bound the temporaries (four (m, 2) arrays at once)
+        block = faces[lo : lo + BLOCK]
+        for i in range(3):
+            a, b = block[:, i], block[:, (i + 1) % 3]
+            long_edge[lo : lo + BLOCK] |= (x[a] - x[b]) ** 2 + (y[a] - y[b]) ** 2 > limit
     return long_edge
 
 
@@ -163,6 +165,7 @@ def triangulate(
     is_canceled: Optional[CancelCheck] = None,
     interpreter: Optional[str] = None,
     peel_hull_faces: bool = DEFAULT_CLEANING.peel_hull,
+    overwrite_points: bool = False,
 ) -> Tin:
     """2.5D Delaunay TIN of (n, 3) points; max_edge_length > 0 drops faces with a longer XY edge.
 
@@ -174,7 +177,9 @@ def triangulate(
     coordinates keep every digit; startinpy's exact predicates need no shift
     to a local origin (measured: the same triangles, no slower). With a Python
     interpreter (core.workers.interpreter.find_interpreter), many points are triangulated
-    on two cores (core/split_delaunay.py).
+    on two cores (core/split_delaunay.py). overwrite_points lets the vertices
+    be written over the rows of points (as scipy's overwrite_a): a caller that
+    needs points no more saves a copy of them (384 MB at 16M points).
     """
     report = progress or (lambda fraction: None)
     points = np.asarray(points, dtype=np.float64)
@@ -191,7 +196,9 @@ def triangulate(
     if len(keep) < 3:
         raise MeshError(Message("A TIN needs at least 3 points at distinct XY positions; there are {}", len(keep)))
 
-    vertices, faces, note = _delaunay(points[keep], interpreter, lambda f: report(0.1 + 0.8 * f), is_canceled)
+    vertices = take_rows(points, keep, overwrite_points)
+    del keep
+    vertices, faces, note = _delaunay(vertices, interpreter, lambda f: report(0.1 + 0.8 * f), is_canceled)
     if len(faces) == 0:
         raise MeshError(Message("All {:,} points lie on one line in XY: they form no triangle", len(vertices)))
 

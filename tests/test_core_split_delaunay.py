@@ -85,6 +85,20 @@ def test_two_processes_give_the_one_process_tin(split_always, name):
     assert np.array_equal(np.unique(two.vertices, axis=0), np.unique(one.vertices, axis=0))
 
 
+@pytest.mark.parametrize("split", [False, True])
+def test_overwritten_points_hold_the_same_tin(split_always, split):
+    # with duplicates, so that the vertices are fewer than the points and the rows move
+    points = np.concatenate([jittered_grid(60, 50, seed=4, origin=SJTSK)] * 2)
+    interpreter = split_always if split else None
+    given = points.copy()
+    one = triangulate(points, interpreter=interpreter, peel_hull_faces=False)
+    assert np.array_equal(points, given)  # by default the caller's points stay as they were
+    two = triangulate(points, interpreter=interpreter, peel_hull_faces=False, overwrite_points=True)
+    assert two.note == one.note == (TWO_CORES if split else "")
+    assert np.shares_memory(two.vertices, points)  # no second copy of the points
+    assert np.array_equal(two.vertices, one.vertices) and np.array_equal(two.faces, one.faces)
+
+
 @pytest.mark.slow
 def test_cocircular_grid_is_triangulated_either_way(split_always):
     # exact cell centres: every quad is cocircular, so either diagonal is Delaunay and the

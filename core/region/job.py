@@ -255,7 +255,13 @@ def run_tile(job: dict, progress: Optional[Progress] = None, is_canceled: Option
     params = TileParams.from_job(job["params"])
     points, (own, halo) = read_halo_points(job["sources"], params.classes, job["read_box"], is_canceled)
     report(0.2)
-    tin = triangulate(points, max_edge_length=params.max_edge_length, is_canceled=is_canceled, peel_hull_faces=False)
+    tin = triangulate(
+        points,
+        max_edge_length=params.max_edge_length,
+        is_canceled=is_canceled,
+        peel_hull_faces=False,
+        overwrite_points=True,
+    )
     del points
     vertices, faces = _peeled(tin.vertices, tin.faces, job, params)
     report(0.4)

@@ -14,9 +14,8 @@ Target: worker / bare at most 1.10.
 import os
 import subprocess
 
-from .common import ROOT, row, run_measured, timed
+from .common import BENCH_DIR, row, run_measured, timed
 
-BENCH_DIR = os.path.join(ROOT, "build", "bench")
 CELLS = 707  # 2 * 707² = 999,698 faces
 TARGET_FACES = 200_000
 REPEATS = 3

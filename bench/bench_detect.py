@@ -15,9 +15,8 @@ import math
 import os
 import subprocess
 
-from .common import QGIS_PRELUDE, ROOT, row, run_measured
+from .common import BENCH_DIR, QGIS_PRELUDE, ROOT, row, run_measured
 
-BENCH_DIR = os.path.join(ROOT, "build", "bench")
 XXHASH_DIR = os.path.join(ROOT, "build", "bench-xxhash")
 XXHASH_VERSION = "4.1.0"
 SPACING = 1.0

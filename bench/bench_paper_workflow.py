@@ -13,8 +13,8 @@ import subprocess
 import threading
 import time
 
-from .bench_scale import BENCH_DIR, MAKE_SURVEY, SURVEY, made
-from .common import row, tree_rss
+from .bench_scale import MAKE_SURVEY, SURVEY, made
+from .common import BENCH_DIR, row, tree_rss
 
 LEVELS = "1000000, 0.2, 0.2, 0.2, 0.2"
 THRESHOLD = 30.0

@@ -21,9 +21,8 @@ import os
 
 import numpy as np
 
-from .common import ROOT, row, run_measured
+from .common import BENCH_DIR, row, run_measured
 
-BENCH_DIR = os.path.join(ROOT, "build", "bench")
 CASES = [(707, 200_000)]  # grid cells (2 * cells² faces), target faces
 LARGE_CASES = [(2000, 1_000_000)]
 SCALE_CASES = [(4000, 1_000_000)]

@@ -16,10 +16,9 @@ import os
 
 import numpy as np
 
-from .common import ROOT, row, run_measured_tree
+from .common import BENCH_DIR, row, run_measured_tree
 from .edge_truth import ANGLES, SCORED, truth_mesh
 
-BENCH_DIR = os.path.join(ROOT, "build", "bench")
 CASES = [(600.0, 0.5, 100_000)]  # size (m), spacing (m), first level's target: 2 * (size / spacing)² faces
 LARGE_CASES = [(1000.0, 0.5, 250_000)]
 SCALE_CASES = [(2000.0, 0.5, 1_000_000)]

@@ -15,9 +15,8 @@ figures go into bench/RESULTS.md by hand, with the date and the machine.
 import os
 import shutil
 
-from .common import QGIS_PRELUDE, ROOT, row, run_measured, run_measured_tree
+from .common import BENCH_DIR, QGIS_PRELUDE, row, run_measured, run_measured_tree
 
-BENCH_DIR = os.path.join(ROOT, "build", "bench")
 GRID = 4001  # 4001² vertices: 32,000,000 faces
 SURVEY = (2000.0, 0.5)  # 4001² = 16M ground points (plus 25 % vegetation) at 0.5 m
 MAX_RSS_MIB = 10e9 / 2**20

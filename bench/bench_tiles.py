@@ -27,9 +27,8 @@ import time
 
 import numpy as np
 
-from .common import QGIS_PRELUDE, ROOT, row, run_measured
+from .common import BENCH_DIR, QGIS_PRELUDE, row, run_measured
 
-BENCH_DIR = os.path.join(ROOT, "build", "bench")
 ORIGIN = (700000.0, 6600000.0)  # Lambert-93 (EPSG:2154), on the national 1 km grid
 EPSG = 2154
 TILE = 1000.0

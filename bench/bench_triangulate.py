@@ -19,9 +19,8 @@ BENCH_LARGE=1 adds 10M ground points (about 15 s to generate once, 1.5 minutes t
 
 import os
 
-from .common import QGIS_PRELUDE, ROOT, SHARED_DATA, row, run_measured
+from .common import BENCH_DIR, QGIS_PRELUDE, SHARED_DATA, row, run_measured
 
-BENCH_DIR = os.path.join(ROOT, "build", "bench")
 ORIGIN = (-600000.0, -1200000.0)  # S-JTSK (EPSG:5514)
 EPSG = 5514
 REPEATS = 3

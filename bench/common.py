@@ -8,6 +8,7 @@ import threading
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BENCH_DIR = os.path.join(ROOT, "build", "bench")  # the benchmarks' made inputs and their outputs
 PLUGIN_PATH = os.path.join(ROOT, "build", "qgis-plugins")
 # the real samples: ../shared/data beside the repository, or where TINEDGES_SHARED_DATA says
 SHARED_DATA = os.environ.get("TINEDGES_SHARED_DATA") or os.path.join(os.path.dirname(ROOT), "shared", "data")

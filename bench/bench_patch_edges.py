@@ -30,11 +30,11 @@ RUN_CODE = """
 import numpy as np
 from tin_edge_detection.core.decimate import decimate_in_worker
 from tin_edge_detection.core.workers.interpreter import find_interpreter
-from tin_edge_detection.core.levels import Level
+from tin_edge_detection.core.levels import DecimationStep
 from tin_edge_detection.core.patch_decimate import decimate_in_patches
 with np.load({path!r}) as data:
     vertices, faces = data["vertices"], data["faces"]
-levels = [Level(faces={target})] + [Level(share=s) for s in {shares!r}]
+levels = [DecimationStep(faces={target})] + [DecimationStep(share=s) for s in {shares!r}]
 interpreter, logs = find_interpreter(), []
 start = time.perf_counter()
 if {method!r} == "single":

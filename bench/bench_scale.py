@@ -13,6 +13,7 @@ figures go into bench/RESULTS.md by hand, with the date and the machine.
 """
 
 import os
+import re
 import shutil
 
 from .common import BENCH_DIR, QGIS_PRELUDE, row, run_measured, run_measured_tree
@@ -117,6 +118,17 @@ def show_targets(checks):
         row(label, f"{value:.{digits}f} {unit}", f"<= {limit:.{digits}f} {unit}", "PASS" if value <= limit else "FAIL")
 
 
+def level_faces(folder):
+    """The face count each level file in folder declares, in level order (#21: within 1 % of the paper's)."""
+    from tin_edge_detection.core.mesh_io import declared_faces
+
+    numbered = [(re.search(r"_level(\d+)_\d+faces\.ply$", name), name) for name in os.listdir(folder)]
+    return [
+        declared_faces(os.path.join(folder, name))
+        for match, name in sorted((int(match.group(1)), name) for match, name in numbered if match)
+    ]
+
+
 def paper_sizes():
     """The paper's two cases at their own sizes: peak memory of all processes together, and time."""
     tins = {
@@ -151,6 +163,7 @@ def paper_sizes():
         params = {"INPUT": tin, "LEVELS": PAPER_LEVELS, **outputs}
         _, peak, result = run_measured_tree(RUN.format(algorithm=algorithm, params=params))
         row(label, f"{result['seconds']:.1f}", f"{peak:.0f}", f"{shown} {result['outputs'][shown]:,}", "")
+        print(f"  levels' faces (their files): {', '.join(f'{n:,}' for n in level_faces(levels))}")
         checks.append((f"{label}: peak of all processes", peak, MAX_TREE_MIB, "MiB"))
         if max_seconds is not None:
             checks.append((f"{label}: seconds", result["seconds"], max_seconds, "s"))

@@ -59,13 +59,20 @@ def mesh_file(size, spacing):
     return path, len(faces), lines
 
 
+def result_file(method):
+    return os.path.join(BENCH_DIR, f"edge_truth_result_{method}.npz")
+
+
+def saved_levels(method):
+    """The levels [(vertices, faces), …] of the method's last run, as its child saved them."""
+    with np.load(result_file(method)) as data:
+        return [(data[f"v{k}"], data[f"f{k}"]) for k in range(len(LEVELS) + 1)]
+
+
 def run_method(path, method, target):
-    output = os.path.join(BENCH_DIR, f"edge_truth_result_{method}.npz")
-    code = RUN_CODE.format(path=path, method=method, target=target, shares=LEVELS, output=output)
+    code = RUN_CODE.format(path=path, method=method, target=target, shares=LEVELS, output=result_file(method))
     _, peak, result = run_measured_tree(code)
-    with np.load(output) as data:
-        levels = [(data[f"v{k}"], data[f"f{k}"]) for k in range(len(LEVELS) + 1)]
-    return result["seconds"], peak, result["log"], levels
+    return result["seconds"], peak, result["log"], saved_levels(method)
 
 
 def score_names():
@@ -73,12 +80,9 @@ def score_names():
 
 
 def run_case(size, spacing, target):
-    from .edge_truth import edge_scores
-
     path, faces, lines = mesh_file(size, spacing)
     print(f"\n{faces:,} faces -> {target:,}, then {', '.join(map(str, LEVELS))}", flush=True)
     runs = {method: run_method(path, method, target) for method in METHODS}
-    scores = {m: [edge_scores(v, f, lines) for v, f in run[3]] for m, run in runs.items()}
     row("run", "seconds", "/ single", "peak MiB, all", "level 1 faces")
     for method, (seconds, peak, _, levels) in runs.items():
         ratio = seconds / runs["single"][0]
@@ -86,6 +90,18 @@ def run_case(size, spacing, target):
     for method in METHODS[1:]:
         for line in runs[method][2]:
             print(f"  {method}: {line}")
+    show_scores({method: run[3] for method, run in runs.items()}, lines)
+
+
+def show_scores(levels, lines):
+    """Every level of each method {method: [(vertices, faces), …]} scored against the breaklines, and the targets.
+
+    The last run's levels score again without decimating: show_scores({m: saved_levels(m) for m in METHODS},
+    edge_truth.truth_lines(size)).
+    """
+    from .edge_truth import edge_scores
+
+    scores = {m: [edge_scores(v, f, lines) for v, f in method_levels] for m, method_levels in levels.items()}
     for level in range(len(LEVELS) + 1):
         row(f"level {level + 1}", *METHODS)
         for name in score_names():

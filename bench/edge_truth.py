@@ -43,7 +43,6 @@ def truth_mesh(size, spacing, seed=5):
     """(vertices (n, 3) at national-grid coordinates, faces (m, 3) int32, breaklines Segments) of the survey as a
     grid TIN at `spacing`: 2 * (size / spacing)² faces."""
     from synthetic import grid_mesh
-    from tin_edge_detection.core.segments import Segments
 
     scene = truth_scene(size)
     axis = np.arange(0.0, size + spacing / 2, spacing)
@@ -51,9 +50,16 @@ def truth_mesh(size, spacing, seed=5):
     z = scene.height(np.column_stack([xx.ravel(), yy.ravel()]))
     z += np.random.default_rng(seed).normal(0.0, NOISE, z.shape)
     vertices, faces = grid_mesh(axis, axis, z.reshape(xx.shape))
-    lines = scene.breaklines()
+    return vertices + SHIFT, faces.astype(np.int32), truth_lines(size)
+
+
+def truth_lines(size):
+    """The survey's breaklines as Segments at national-grid coordinates (without making its mesh)."""
+    from tin_edge_detection.core.segments import Segments
+
+    lines = truth_scene(size).breaklines()
     shift = SHIFT[:2]
-    return vertices + SHIFT, faces.astype(np.int32), Segments(lines.start + shift, lines.end + shift, lines.convexity)
+    return Segments(lines.start + shift, lines.end + shift, lines.convexity)
 
 
 def edge_scores(vertices, faces, breaklines):

@@ -7,10 +7,11 @@ has a detected line within the buffer, correctness the share of the detected
 length that has the reference within the buffer, and quality the matched
 detected length over the detected length plus the unmatched reference length.
 
-Memory stays bounded: the pieces are measured a chunk at a time, each chunk no
-larger than what its candidate pairs allow (a wide buffer puts every piece near
-every other), and a buffer so fine that the pieces would take too long and too much memory is
-refused, with the finest buffer that can be measured.
+Memory stays bounded: the pieces are measured a chunk at a time, each part of a
+chunk no larger than what its candidate pairs allow, counted in the other set's
+k-d tree (a wide buffer puts every piece near every other), and a buffer so fine
+that the pieces would take too long and too much memory is refused, with the
+finest buffer that can be measured.
 """
 
 from dataclasses import dataclass
@@ -20,7 +21,7 @@ import numpy as np
 
 from .errors import MeshError
 from .i18n import Message
-from .segments import Segments, near_pairs, piece_centres, pieces_of
+from .segments import SegmentIndex, Segments, piece_centres, pieces_of
 
 PIECES_LIMIT = 4_000_000  # pieces of both sets together: about a minute and 0.5 GB to measure
 CHUNK_PIECES = 1 << 20  # pieces measured at once
@@ -57,15 +58,15 @@ def _share(part: float, whole: float) -> float:
 def _within(lines: Segments, other: Segments, buffer: float) -> Tuple[float, np.ndarray, np.ndarray]:
     """(matched length, distances (q,) and lengths (q,) of the matched pieces) of `lines` near `other`."""
     pieces = pieces_of(lines, buffer / 4.0)
-    candidates = int(pieces_of(other, buffer / 2.0).sum()) if len(other) else 0  # near_pairs' centres of `other`
-    budget = max(1, min(CHUNK_PIECES, CHUNK_PAIRS // max(candidates, 1)))
+    index = SegmentIndex(other, buffer)
     lengths, matched, gaps, weights = lines.lengths(), 0.0, [], []
-    for chunk in _chunks(pieces, budget):
+    for chunk in _chunks(pieces, CHUNK_PIECES):
         centres, owner = piece_centres(lines.subset(chunk), pieces[chunk])
         weight = lengths[chunk][owner] / pieces[chunk][owner]
-        point, _, gap = near_pairs(centres, other, buffer)
         nearest = np.full(len(centres), np.inf)
-        np.minimum.at(nearest, point, gap)
+        for part in _chunks(index.candidates(centres), CHUNK_PAIRS):  # the pairs each part weighs, at the most
+            point, _, gap = index.near_pairs(centres[part])
+            np.minimum.at(nearest, part[point], gap)
         near = np.isfinite(nearest)
         matched += float(weight[near].sum())
         gaps.append(nearest[near])

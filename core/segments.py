@@ -52,22 +52,46 @@ def piece_centres(segments: Segments, pieces: np.ndarray) -> Tuple[np.ndarray, n
     return segments.start[owner] + t[:, None] * (segments.end - segments.start)[owner], owner
 
 
-def near_pairs(points: np.ndarray, segments: Segments, distance: float) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Every (point, segment) pair closer than `distance` in plan: (point (q,), segment (q,), distance (q,)).
+class SegmentIndex:
+    """Segments indexed for near_pairs: the centres of their pieces of at most distance / 2 in a k-d tree.
 
-    Two k-d trees give the candidates: the points against centres of pieces of at most distance / 2
-    (a point within `distance` of a segment lies within 1.25 × distance of a centre); the exact
-    point-to-segment distance decides.
+    Built once for many queries: a tree of the whole other set made again for each chunk of points
+    made evaluating 1M faces' edges quadratic (hours).
     """
-    from scipy.spatial import cKDTree
 
-    if len(points) == 0 or len(segments) == 0:
-        empty = np.zeros(0, dtype=np.int64)
-        return empty, empty, np.zeros(0)
-    centres, owner = piece_centres(segments, pieces_of(segments, distance / 2.0))
-    pairs = cKDTree(points).sparse_distance_matrix(cKDTree(centres), 1.25 * distance, output_type="ndarray")
-    key = np.unique(pairs["i"].astype(np.int64) * len(segments) + owner[pairs["j"]])
-    point, segment = np.divmod(key, len(segments))
-    gap = point_segment_distance(points[point], segments.start[segment], segments.end[segment])
-    near = gap <= distance
-    return point[near], segment[near], gap[near]
+    def __init__(self, segments: Segments, distance: float):
+        from scipy.spatial import cKDTree
+
+        self.segments, self.distance = segments, distance
+        self.centres, self.owner = piece_centres(segments, pieces_of(segments, distance / 2.0))
+        self.tree = cKDTree(self.centres) if len(segments) else None
+
+    def candidates(self, points: np.ndarray) -> np.ndarray:
+        """(k,) int: how many piece centres near_pairs weighs for each of points (k, 2), to bound its memory."""
+        if self.tree is None or len(points) == 0:
+            return np.zeros(len(points), dtype=np.int64)
+        return np.asarray(self.tree.query_ball_point(points, 1.25 * self.distance, return_length=True))
+
+    def near_pairs(self, points: np.ndarray) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Every (point, segment) pair closer than the distance in plan: (point (q,), segment (q,), distance (q,)).
+
+        The points against the piece centres (a point within the distance of a segment lies within
+        1.25 × distance of a centre); the exact point-to-segment distance decides.
+        """
+        from scipy.spatial import cKDTree
+
+        if len(points) == 0 or self.tree is None:
+            empty = np.zeros(0, dtype=np.int64)
+            return empty, empty, np.zeros(0)
+        count = len(self.segments)
+        pairs = cKDTree(points).sparse_distance_matrix(self.tree, 1.25 * self.distance, output_type="ndarray")
+        key = np.unique(pairs["i"].astype(np.int64) * count + self.owner[pairs["j"]])
+        point, segment = np.divmod(key, count)
+        gap = point_segment_distance(points[point], self.segments.start[segment], self.segments.end[segment])
+        near = gap <= self.distance
+        return point[near], segment[near], gap[near]
+
+
+def near_pairs(points: np.ndarray, segments: Segments, distance: float) -> Tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every (point, segment) pair closer than `distance` in plan, for one query: SegmentIndex.near_pairs."""
+    return SegmentIndex(segments, distance).near_pairs(points)

@@ -53,9 +53,12 @@ def test_measured_a_few_pieces_at_a_time_the_figures_are_those_of_one_go(monkeyp
     whole = match_lines(detected, reference, 1.5)
     monkeypatch.setattr(evaluate, "CHUNK_PIECES", 7)
     chunked = match_lines(detected, reference, 1.5)
+    monkeypatch.setattr(evaluate, "CHUNK_PAIRS", 20)  # parts of a chunk by their candidate pairs in the other's tree
+    parted = match_lines(detected, reference, 1.5)
     assert 0.05 < whole.completeness < 0.95
     for name in ("matched_reference", "matched_detected", "rms_offset"):
         assert getattr(chunked, name) == pytest.approx(getattr(whole, name), rel=1e-12), name
+        assert getattr(parted, name) == pytest.approx(getattr(whole, name), rel=1e-12), name
 
 
 def test_a_wide_buffer_over_thousands_of_lines_stays_within_memory():

@@ -46,7 +46,7 @@ from typing import Optional
 import numpy as np
 
 from .dihedral import edge_adjacency
-from .geometry import BLOCK, plan_measures
+from .geometry import BLOCK, blocks, plan_measures
 
 # circumradius limit in local point spacings: a regular grid's triangles have 0.7, a jittered one's
 # rarely 2. Measured at 30°: 2 and 3 left 1.4 % and 1.8 % of the IGN tile's selected length within 5 m
@@ -90,8 +90,7 @@ def vertex_spacing(lengths: np.ndarray, faces: np.ndarray, n_vertices: int) -> n
     """
     corners, plan = faces.ravel(), lengths.ravel()
     keys = np.empty(len(corners), dtype=np.int64)  # one (3m,) array: at 32M faces each more is 768 MB
-    for lo in range(0, len(keys), BLOCK):
-        part = slice(lo, lo + BLOCK)
+    for part in blocks(len(keys), BLOCK):
         np.left_shift(corners[part], 32, out=keys[part], dtype=np.int64)
         keys[part] |= plan[part].astype(np.float32).view(np.uint32)
     keys.sort(kind="stable")  # timsort: faster than quicksort on the runs a TIN's face order leaves

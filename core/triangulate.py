@@ -13,7 +13,7 @@ from typing import List, Optional, Sequence, Tuple
 import numpy as np
 
 from .errors import CancelCheck, MeshError, Progress, check_canceled
-from .geometry import BLOCK, take_rows
+from .geometry import BLOCK, blocks, take_rows
 from .hull import peel_hull
 from .i18n import Message
 from .split_delaunay import SplitFailed, triangulate_split
@@ -149,11 +149,10 @@ def _long_faces(vertices, faces, max_edge_length):
     x, y = vertices[:, 0], vertices[:, 1]
     limit = max_edge_length**2
     long_edge = np.zeros(len(faces), dtype=bool)
-    for lo in range(0, len(faces), BLOCK):  # blocks bound the temporaries (four (m, 2) arrays at once)
-        block = faces[lo : lo + BLOCK]
+    for block in blocks(len(faces), BLOCK):  # blocks bound the temporaries of the gathers
         for i in range(3):
-            a, b = block[:, i], block[:, (i + 1) % 3]
-            long_edge[lo : lo + BLOCK] |= (x[a] - x[b]) ** 2 + (y[a] - y[b]) ** 2 > limit
+            a, b = faces[block, i], faces[block, (i + 1) % 3]
+            long_edge[block] |= (x[a] - x[b]) ** 2 + (y[a] - y[b]) ** 2 > limit
     return long_edge
 
 

@@ -122,11 +122,12 @@ def level_faces(folder):
     """The face count each level file in folder declares, in level order (#21: within 1 % of the paper's)."""
     from tin_edge_detection.core.mesh_io import declared_faces
 
-    numbered = [(re.search(r"_level(\d+)_\d+faces\.ply$", name), name) for name in os.listdir(folder)]
-    return [
-        declared_faces(os.path.join(folder, name))
-        for match, name in sorted((int(match.group(1)), name) for match, name in numbered if match)
-    ]
+    numbered = []
+    for name in os.listdir(folder):
+        match = re.search(r"_level(\d+)_\d+faces\.ply$", name)
+        if match:
+            numbered.append((int(match.group(1)), name))
+    return [declared_faces(os.path.join(folder, name)) for _, name in sorted(numbered)]
 
 
 def paper_sizes():

@@ -269,20 +269,26 @@ def test_the_workflow_decimates_then_measures_from_level_1_or_from_the_tin_alike
     assert [level.tolerance for level in tile.levels] == [level.tolerance for level in found.levels[:1] * 3]
 
 
+def measured_as_read(vertices, faces, level, **kwargs):
+    """hierarchy_workflow at 15° of a TIN whose decimation gives the one level (vertices, faces), measured with
+    clean_levels as its file is read."""
+    return hierarchy_workflow(
+        vertices,
+        faces,
+        lambda v, f, progress, is_canceled: [level],
+        HierarchySettings(threshold=15.0),
+        clean_levels=True,
+        **kwargs,
+    )
+
+
 def test_the_workflow_cleans_each_level_as_its_file_is_read():
     """With clean_levels, each level's records are cleaned before it is measured, as read_clean_mesh reads a
     level file: ten duplicated faces are dropped and said in the log, the edges are the clean mesh's."""
     vertices, faces = terrace_grid()
     doubled = (vertices, np.vstack([faces, faces[:10]]))
     lines = []
-    found = hierarchy_workflow(
-        vertices,
-        faces,
-        lambda v, f, progress, is_canceled: [doubled],
-        HierarchySettings(threshold=15.0),
-        clean_levels=True,
-        log=lines.append,
-    )
+    found = measured_as_read(vertices, faces, doubled, log=lines.append)
     assert found.levels[0].faces == 19200 and len(found.levels[0].angle) == 480
     assert len(found.meshes[0][1]) == 19210  # the level as decimated, which its file holds
     shown = [str(line) for line in lines]
@@ -300,13 +306,7 @@ def test_the_workflow_does_not_peel_the_levels_it_decimated():
     apex = len(vertices)  # 0.1 m outside the grid's edge y = 0, midway between x = 0 and x = 4
     level = (np.vstack([vertices, [[2.0, -0.1, 0.0]]]), np.vstack([faces, [[0, apex, 4]]]))
     assert peel_mesh(*level, CleaningOptions())[1] == 1
-    found = hierarchy_workflow(
-        vertices,
-        faces,
-        lambda v, f, progress, is_canceled: [level],
-        HierarchySettings(threshold=15.0),
-        clean_levels=True,
-    )
+    found = measured_as_read(vertices, faces, level)
     assert found.levels[0].faces == 19201
 
 

@@ -239,14 +239,19 @@ def enable_plugin():
 
 @functools.cache
 def _enable_plugin_once():
+    """List, then enable if needed, under a lock: threads and xdist workers share one QGIS profile."""
+    import fcntl
     import subprocess
+    import tempfile
 
     env = qgis_process_env()
-    listing = subprocess.run(["qgis_process", "plugins"], env=env, capture_output=True, text=True).stdout
-    if "* tin_edge_detection" not in listing:
-        subprocess.run(
-            ["qgis_process", "plugins", "enable", "tin_edge_detection"], env=env, check=True, capture_output=True
-        )
+    with open(os.path.join(tempfile.gettempdir(), "tin_edge_detection-plugins-enable.lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        listing = subprocess.run(["qgis_process", "plugins"], env=env, capture_output=True, text=True).stdout
+        if "* tin_edge_detection" not in listing:
+            subprocess.run(
+                ["qgis_process", "plugins", "enable", "tin_edge_detection"], env=env, check=True, capture_output=True
+            )
 
 
 def run_qgis_process(algorithm, params, timeout=600, memory_limit=None):

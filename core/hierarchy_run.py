@@ -16,7 +16,7 @@ import numpy as np
 
 from .cleaning import clean_mesh
 from .dihedral import EdgeTable, dihedral_angles
-from .errors import CancelCheck, Progress, check_canceled
+from .errors import CancelCheck, MeshError, Progress, check_canceled
 from .hierarchy import (
     BASELINES,
     CHANCE_SEED,
@@ -122,6 +122,15 @@ def measure_level(
     """(the level's selected edges, its EdgeTable, the selection mask (k,)) of one level's mesh; its angle
     analysis (histogram, suggestions) with the summary, or where the threshold is each level's suggestion."""
     table = dihedral_angles(vertices, faces, is_canceled=is_canceled)
+    if table.interior_edges == 0:
+        raise MeshError(
+            Message(
+                "Level {} is too coarse: no two of its faces share an edge, so it has no angles to measure. "
+                "The level sequence goes too far for this TIN: end it earlier, or give larger steps; a level "
+                "should keep at least a few hundred faces.",
+                number,
+            )
+        )
     analysis = None
     if summary or settings.threshold is None:
         analysis = analyse_angles(

@@ -17,11 +17,14 @@ from .geometry import blocks, index_dtype
 from .i18n import Message
 from .mesh_header import check_mesh_header
 from .mesh_records import check_obj, first_fault, ply_short_faces, unreadable
+from .obj_arrays import read_obj
 from .ply_arrays import read_ply
 
 MESH_EXTENSIONS = (".ply", ".obj", ".stl", ".off")
 OBJ_ROWS = 200_000  # rows written between two cancel checks
 _CRS_COMMENT = re.compile(rb"^comment crs (.+)$", re.MULTILINE)
+# readers of the layouts that trimesh reads slowly (the plugin's PLY) or wrongly (an OBJ of many materials)
+_OWN_READERS = {".ply": read_ply, ".obj": read_obj}
 
 
 def read_mesh(path: str) -> Tuple[np.ndarray, np.ndarray]:
@@ -41,8 +44,8 @@ def read_mesh_records(path: str) -> Tuple[np.ndarray, np.ndarray, int]:
     header = check_mesh_header(path)
     short_faces = check_obj(path) if ext == ".obj" else 0
     name = os.path.basename(path)
-    own = read_ply(path) if ext == ".ply" else None
-    if own is not None:  # the plugin's own layout: read straight into the arrays, 7x faster than trimesh's parser
+    own = _OWN_READERS[ext](path) if ext in _OWN_READERS else None
+    if own is not None:
         vertices, faces = own
     else:
         vertices, faces, ply_short = _load(path)

@@ -1827,6 +1827,11 @@
     </message>
     <message>
       <location filename="../core/hierarchy_run.py" />
+      <source>Level {} is too coarse: no two of its faces share an edge, so it has no angles to measure. The level sequence goes too far for this TIN: end it earlier, or give larger steps; a level should keep at least a few hundred faces.</source>
+      <translation>Úroveň {} je príliš hrubá: žiadne dva jej trojuholníky nezdieľajú hranu, takže nemá uhly na meranie. Postupnosť úrovní ide pre tento TIN príliš ďaleko: ukončite ju skôr alebo zadajte väčšie kroky; úroveň by mala ponechať aspoň niekoľko stoviek trojuholníkov.</translation>
+    </message>
+    <message>
+      <location filename="../core/hierarchy_run.py" />
       <source>Measuring level {}, cleaned as its file is read (not peeled again):</source>
       <translation>Meranie úrovne {}, vyčistenej tak ako pri načítaní jej súboru (úzke trojuholníky na okraji sa už znova neodstraňujú):</translation>
     </message>

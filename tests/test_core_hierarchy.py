@@ -5,6 +5,7 @@ import pytest
 
 import synthetic
 from tests.helpers import shared_sample
+from tin_edge_detection.core.errors import MeshError
 from tin_edge_detection.core.hierarchy import (
     BASELINES,
     MATCH_ANGLE_DEG,
@@ -295,6 +296,17 @@ def test_the_workflow_cleans_each_level_as_its_file_is_read():
     assert shown[0] == "Measuring level 1, cleaned as its file is read (not peeled again):"
     assert "10 duplicate faces" in shown[2] and shown[3] == "Mesh after cleaning: 9,801 vertices, 19,200 faces"
     assert len(shown) == 4
+
+
+def test_a_level_without_interior_edges_is_named_with_the_fix():
+    """A sequence that goes too far for its TIN (the 1,672-face OBJ sample's fifth step gives 1 or 2 faces)
+    stops with the level's number and what to change, not the histogram's words about a mesh."""
+    vertices, faces = terrace_grid()
+    one_face = (vertices, faces[:1])
+    with pytest.raises(MeshError) as refused:
+        measured_as_read(vertices, faces, one_face)
+    assert str(refused.value).startswith("Level 1 is too coarse: no two of its faces share an edge")
+    assert "The level sequence goes too far for this TIN" in str(refused.value)
 
 
 def test_the_workflow_does_not_peel_the_levels_it_decimated():

@@ -18,9 +18,12 @@ level's tolerance of level 0's (Douglas-Peucker), against the outline edges the 
 kept", the share of a jittered level's vertices within its tolerance of the unjittered level's vertices;
 "weak unst/all", of the jittered runs' unstable length and of all their length, the share on edges below
 the threshold plus WEAK_MARGIN (near-threshold angles).
-Only some samples: BENCH_LEVELS_SAMPLES=name,name; another low threshold: BENCH_LEVELS_LOW=degrees.
+Only some samples: BENCH_LEVELS_SAMPLES=name,name; another low threshold: BENCH_LEVELS_LOW=degrees; other
+MeshLab options than the plugin's: BENCH_LEVELS_QECD=name=value,name=value (QecdOptions' fields, such as
+planar_quadric=True,optimal_placement=False).
 """
 
+import ast
 import os
 
 import numpy as np
@@ -64,14 +67,22 @@ def ground_tin(path):
     return clean_mesh(tin.vertices, tin.faces)[:2]
 
 
-def levels_of(vertices, faces, options=None):
+def qecd_options():
+    """The plugin's QecdOptions with BENCH_LEVELS_QECD's changes."""
+    from tin_edge_detection.core.decimate import QecdOptions
+
+    pairs = [item.split("=", 1) for item in os.environ.get("BENCH_LEVELS_QECD", "").split(",") if item]
+    return QecdOptions(**{name.strip(): ast.literal_eval(value.strip()) for name, value in pairs})
+
+
+def levels_of(vertices, faces):
     """The levels 1…n of the paper's sequence (MeshLab's single pass in the worker), not peeled again, as
     tinedges:edgehierarchy measures them."""
-    from tin_edge_detection.core.decimate import QecdOptions, decimate_in_worker
+    from tin_edge_detection.core.decimate import decimate_in_worker
     from tin_edge_detection.core.levels import parse_levels
     from tin_edge_detection.core.workers.interpreter import find_interpreter
 
-    return decimate_in_worker(find_interpreter(), vertices, faces, parse_levels(LEVELS), options or QecdOptions())
+    return decimate_in_worker(find_interpreter(), vertices, faces, parse_levels(LEVELS), qecd_options())
 
 
 def hierarchy_of(meshes):
@@ -287,8 +298,10 @@ def sample(name, path):
 def main():
     from tin_edge_detection.core.errors import MeshError
 
+    if os.environ.get("BENCH_LEVELS_QECD"):
+        print(f"  MeshLab's options: {qecd_options()}")
     for name, path in chosen_samples(SAMPLES):
         try:
             sample(name, path)
-        except MeshError as exc:  # a level of one or two faces (the OBJ's 1,670 at 0.2⁴) may have no angle
+        except MeshError as exc:  # the OBJ's 1,670 faces at 0.2⁴: a level of one or two faces
             print(f"\n  {name}: not measured: {exc}")

@@ -10,10 +10,11 @@ import numpy as np
 
 from .dihedral import edge_keys
 from .errors import CancelCheck, Progress, check_canceled
-from .geometry import CACHE_BLOCK, blocks
+from .geometry import blocks
 from .segments import Segments, piece_centres, pieces_of, point_segment_distance
 
 SAMPLES_PER_SPACING = 16  # outline sample points per median boundary edge of the original's outline
+SUSPECTS_AT_ONCE = 4096  # points measured against their near segments at a time
 
 
 def outline(vertices: np.ndarray, faces: np.ndarray) -> Segments:
@@ -29,39 +30,49 @@ def outline(vertices: np.ndarray, faces: np.ndarray) -> Segments:
     return Segments(xy[first], xy[second], np.zeros(len(first), dtype=np.int8))
 
 
-def _samples(segments: Segments, step: float) -> np.ndarray:
-    """(p, 2) the segments' end points and the centres of pieces at most `step` long: no point of a segment
-    lies farther than step / 4 from one of them."""
-    centres, _ = piece_centres(segments, pieces_of(segments, step))
-    return np.concatenate([segments.start, segments.end, centres])
+def _samples(segments: Segments, step: float) -> Tuple[np.ndarray, np.ndarray]:
+    """(points (p, 2), owner (p,)): the segments' end points and the centres of pieces at most `step` long,
+    each with its segment; no point of a segment lies farther than step / 2 from one of its own samples."""
+    centres, owner = piece_centres(segments, pieces_of(segments, step))
+    every = np.arange(len(segments))
+    return np.concatenate([segments.start, segments.end, centres]), np.concatenate([every, every, owner])
 
 
 def _farthest(points: np.ndarray, segments: Segments, step: float) -> float:
-    """The largest distance from the points (p, 2) to the nearest segment, exact: the distance to the
-    segments' samples (at most step / 4 too long) picks the few points that may be the farthest, and
-    their distance to every segment decides."""
+    """The largest distance from the points (p, 2) to the nearest segment, exact. The distance to the
+    segments' samples is at most step / 2 too long, so it picks the points that may be the farthest; for
+    each of them only the segments with a sample within that distance plus step / 2 can be the nearest.
+    Measuring every suspect against every segment was quadratic where two outlines coincide, as along a
+    straight edge: 100 s a level on the paper's 32M-face TIN, all of them suspects."""
     from scipy.spatial import cKDTree
 
-    rough = cKDTree(_samples(segments, step)).query(points)[0]
-    suspects = points[rough >= rough.max() - step / 4]
-    best = np.full(len(suspects), np.inf)
-    for block in blocks(len(segments), max(1, CACHE_BLOCK // max(len(suspects), 1))):
-        start, end = segments.start[block], segments.end[block]
-        pairs = np.repeat(suspects, len(start), axis=0)
-        gap = point_segment_distance(pairs, np.tile(start, (len(suspects), 1)), np.tile(end, (len(suspects), 1)))
-        best = np.minimum(best, gap.reshape(len(suspects), -1).min(axis=1))
-    return float(best.max())
+    samples, owner = _samples(segments, step)
+    tree = cKDTree(samples)
+    rough = tree.query(points)[0]
+    suspects = np.flatnonzero(rough >= rough.max() - step / 2)
+    farthest = 0.0
+    for block in blocks(len(suspects), SUSPECTS_AT_ONCE):
+        at = suspects[block]
+        near = tree.query_ball_point(points[at], rough[at] + step / 2)
+        counts = np.fromiter(map(len, near), dtype=np.int64, count=len(near))
+        pairs = np.unique(np.repeat(np.arange(len(at)), counts) * len(segments) + owner[np.concatenate(near)])
+        point, segment = np.divmod(pairs, len(segments))
+        gap = point_segment_distance(points[at][point], segments.start[segment], segments.end[segment])
+        best = np.full(len(at), np.inf)
+        np.minimum.at(best, point, gap)
+        farthest = max(farthest, float(best.max()))
+    return farthest
 
 
 def outline_deviation(original: Segments, level: Segments) -> float:
     """The plan Hausdorff distance between two outlines (Segments): each outline sampled at a sixteenth
     of the original's median boundary edge, its farthest sample's distance to the other outline exact;
-    so it is short of the true distance by at most a 64th of that edge. 0 when either has no outline
+    so it is short of the true distance by at most a 32nd of that edge. 0 when either has no outline
     (a closed mesh)."""
     if len(original) == 0 or len(level) == 0:
         return 0.0
     step = float(np.median(original.lengths())) / SAMPLES_PER_SPACING
-    return max(_farthest(_samples(original, step), level, step), _farthest(_samples(level, step), original, step))
+    return max(_farthest(_samples(original, step)[0], level, step), _farthest(_samples(level, step)[0], original, step))
 
 
 def outline_figures(

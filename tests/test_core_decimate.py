@@ -30,6 +30,7 @@ from tests.helpers import (
     worker_children,
 )
 from tin_edge_detection.core import decimate
+from tin_edge_detection.core import outline as outline_module
 from tin_edge_detection.core.decimate import (
     EXT_LIBS,
     QecdOptions,
@@ -39,6 +40,7 @@ from tin_edge_detection.core.decimate import (
 from tin_edge_detection.core.errors import Canceled, MeshError
 from tin_edge_detection.core.levels import DecimationStep, expected_faces, parse_levels
 from tin_edge_detection.core.outline import outline, outline_deviation, outline_figures
+from tin_edge_detection.core.segments import Segments, point_segment_distance
 from tin_edge_detection.core.workers.interpreter import (
     INTERPRETER_SETTING_LABEL,
     find_interpreter,
@@ -350,6 +352,33 @@ def test_outline_is_the_edges_on_one_face_and_its_deviation_a_plan_hausdorff_dis
     assert len(cut) == 3
     assert outline_deviation(square, cut) == pytest.approx(5 * np.sqrt(2), abs=1e-12)  # the corner is a sample
     assert outline_deviation(square, square) == 0.0
+
+
+@pytest.mark.parametrize("shift", [0.0, 1e-9, 0.3, 7.0])
+def test_outline_deviation_equals_every_sample_against_every_segment(shift):
+    """The deviation measures each suspect against the segments near it only; against all of them it is the
+    same, also where the outlines coincide (shift 0: every sample a suspect, as along a grid TIN's straight
+    outline) or nearly so."""
+    rng = np.random.default_rng(4)
+    angle = np.sort(rng.uniform(0, 2 * np.pi, 200))
+    ring = np.column_stack([np.cos(angle), np.sin(angle)]) * rng.uniform(90, 110, (200, 1))
+    original = Segments(ring, np.roll(ring, -1, axis=0), np.zeros(200, dtype=np.int8))
+    kept = ring[::7] + [shift, 0.0]
+    level = Segments(kept, np.roll(kept, -1, axis=0), np.zeros(len(kept), dtype=np.int8))
+    step = float(np.median(original.lengths())) / outline_module.SAMPLES_PER_SPACING
+
+    def brute(points, segments):
+        starts, ends = (np.repeat(end[None], len(points), axis=0) for end in (segments.start, segments.end))
+        pairs = np.repeat(points[:, None], len(segments), axis=1)
+        gaps = point_segment_distance(pairs.reshape(-1, 2), starts.reshape(-1, 2), ends.reshape(-1, 2))
+        return gaps.reshape(len(points), -1).min(axis=1).max()
+
+    expected = max(
+        brute(outline_module._samples(original, step)[0], level),
+        brute(outline_module._samples(level, step)[0], original),
+    )
+    assert outline_deviation(original, level) == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    assert outline_deviation(original, original) == pytest.approx(0.0, abs=1e-9)
 
 
 @pytest.mark.slow

@@ -38,15 +38,16 @@ def _samples(segments: Segments, step: float) -> Tuple[np.ndarray, np.ndarray]:
     return np.concatenate([segments.start, segments.end, centres]), np.concatenate([every, every, owner])
 
 
-def _farthest(points: np.ndarray, segments: Segments, step: float) -> float:
-    """The largest distance from the points (p, 2) to the nearest segment, exact. The distance to the
-    segments' samples is at most step / 2 too long, so it picks the points that may be the farthest; for
-    each of them only the segments with a sample within that distance plus step / 2 can be the nearest.
+def _farthest(points: np.ndarray, segments: Segments, sampled: Tuple[np.ndarray, np.ndarray], step: float) -> float:
+    """The largest distance from the points (p, 2) to the nearest segment, exact, with the segments'
+    _samples (`sampled`) at `step`. The distance to the samples is at most step / 2 too long, so it picks
+    the points that may be the farthest; for each of them only the segments with a sample within that
+    distance plus step / 2 can be the nearest.
     Measuring every suspect against every segment was quadratic where two outlines coincide, as along a
     straight edge: 100 s a level on the paper's 32M-face TIN, all of them suspects."""
     from scipy.spatial import cKDTree
 
-    samples, owner = _samples(segments, step)
+    samples, owner = sampled
     tree = cKDTree(samples)
     rough = tree.query(points)[0]
     suspects = np.flatnonzero(rough >= rough.max() - step / 2)
@@ -72,7 +73,8 @@ def outline_deviation(original: Segments, level: Segments) -> float:
     if len(original) == 0 or len(level) == 0:
         return 0.0
     step = float(np.median(original.lengths())) / SAMPLES_PER_SPACING
-    return max(_farthest(_samples(original, step)[0], level, step), _farthest(_samples(level, step)[0], original, step))
+    ours, theirs = _samples(original, step), _samples(level, step)
+    return max(_farthest(ours[0], level, theirs, step), _farthest(theirs[0], original, ours, step))
 
 
 def outline_figures(

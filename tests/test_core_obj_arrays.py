@@ -14,7 +14,7 @@ from tin_edge_detection.core.obj_arrays import read_obj
 def coloured_obj(path, vertices, faces, corner="{}//{}"):
     """An OBJ as MeshLab writes a TIN with a colour per face: normals, and a material before every face."""
     lines = ["mtllib ./mesh.obj.mtl"]
-    lines += [f"vn 0 0 1\nv {x!r} {y!r} {z!r} 1.0 0.5 0.0" for x, y, z in vertices]
+    lines += [f"vn 0 0 1\nv {x!r} {y!r} {z!r} 1.0 0.5 0.0" for x, y, z in vertices.tolist()]
     for k, face in enumerate(faces + 1):
         lines += [f"usemtl material_{k}", "f " + " ".join(corner.format(i, i, i) for i in face)]
     path.write_text("\n".join(lines) + "\n")

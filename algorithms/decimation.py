@@ -49,3 +49,13 @@ def decimator(feedback, decimation):
         # beside this session's processing folder, where the next session finds what a killed one left
         temp_dir=os.path.dirname(os.path.normpath(QgsProcessingUtils.tempFolder())),
     )
+
+
+def redecimator(decimation):
+    """decimation.again (levels 2…n from a level 1, for the stability check) with the configured worker
+    Python: a core.hierarchy_run.Redecimate."""
+    return functools.partial(
+        decimation.again,
+        find_interpreter(configured_interpreter()),
+        temp_dir=os.path.dirname(os.path.normpath(QgsProcessingUtils.tempFolder())),
+    )

@@ -26,7 +26,7 @@ from ..core.resources import BYTES_PER_FACE_DETECT
 from ..core.wkb import segments_wkb
 from .base import TinEdgesAlgorithm, run_core, run_step
 from .cleaning import add_cleaning_inputs, cleaning_options, read_tin
-from .decimation import add_decimation_parameter, decimator
+from .decimation import add_decimation_parameter, decimator, redecimator
 from .i18n import language, localise, tr_format
 from .inputs import MESH_CRS, check_mesh_input, levels_of, require_crs, resolve_mesh_input
 from .level_files import load_levels, write_levels
@@ -36,8 +36,10 @@ from .parameters import (
     add_low_threshold_input,
     add_mesh_crs_input,
     add_mesh_input,
+    add_stability_inputs,
     low_threshold_of,
     number_parameter,
+    stability_of,
 )
 from .sinks import make_fields, output_crs, transform_xyz, write_features
 from .styles import LevelStyle, MeshLayerStyle, tin_layer_name
@@ -66,6 +68,7 @@ SUMMARY_FIELDS = (
     ("edges_above", QMetaType.Type.LongLong),
     ("percent_above", QMetaType.Type.Double),
     ("tolerance", QMetaType.Type.Double),
+    ("unstable_edges", QMetaType.Type.LongLong),
     ("folded_faces", QMetaType.Type.LongLong),
     ("persist_percent", QMetaType.Type.Double),
     ("chance_percent", QMetaType.Type.Double),
@@ -192,6 +195,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             ),
             advanced=True,
         )
+        add_stability_inputs(self)
         self._add_outputs()
 
     def _add_outputs(self):
@@ -212,13 +216,14 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
         self.add(
             QgsProcessingParameterFeatureSink(self.SUMMARY, self.tr("Level summary"), Qgis.ProcessingSourceType.Vector),
             self.tr(
-                "One row per level (1…n): faces, vertices, interior edges, threshold, edges above it and their "
-                "percent, the match tolerance (the paper's Tab. 3 and 5), the folded faces (facing down: where "
-                "the decimation folded the surface over itself), the percent of level-1 edges that persist to "
-                "the level, the percent expected by chance, and detected ÷ each baseline: ratio_chance "
-                "(uniform chance), ratio_tin_edges (random level-1 TIN edges), ratio_bent (level-1 edges bent "
-                "between half the threshold and the threshold). A baseline of which none persists counts as "
-                "one persisting, so its ratio is a lower bound."
+                "One row per level (1…n): faces, vertices, interior edges, threshold, the edges above it that "
+                "are kept and their percent, the match tolerance (the paper's Tab. 3 and 5), the edges above "
+                "the threshold that the stability check left out (unstable_edges), the folded faces (facing "
+                "down: where the decimation folded the surface over itself), the percent of level-1 edges that "
+                "persist to the level, the percent expected by chance, and detected ÷ each baseline: "
+                "ratio_chance (uniform chance), ratio_tin_edges (random level-1 TIN edges), ratio_bent (level-1 "
+                "edges bent between half the threshold and the threshold). A baseline of which none persists "
+                "counts as one persisting, so its ratio is a lower bound."
             ),
         )
         self.add(
@@ -290,6 +295,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             on_decimated=lambda levels: level_paths.extend(
                 write_levels(outputs, folder, mesh, levels, steps.isCanceled)
             ),
+            redecimate=redecimator(decimation),
         )
         del vertices, faces
         for line in found.lines():
@@ -334,6 +340,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
             convexity=CONVEXITIES[self.parameterAsEnum(parameters, self.EDGE_TYPE, context)],
             low=self._low_threshold(parameters, context, threshold),
             tolerance=self.parameterAsDouble(parameters, self.TOLERANCE, context),
+            stability=stability_of(self, parameters, context),
         )
 
     @staticmethod
@@ -414,6 +421,7 @@ class EdgeHierarchyAlgorithm(TinEdgesAlgorithm):
                 len(level.angle),
                 100.0 * len(level.angle) / max(level.interior_edges, 1),
                 round(level.tolerance, 4),
+                level.unstable,
                 level.folded,
                 round(100.0 * float(shares.detected[k]), 4),
                 round(100.0 * float(shares.chance[k]), 4),

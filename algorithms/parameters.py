@@ -23,6 +23,7 @@ from ..core.hysteresis import HYSTERESIS_BY_DEFAULT, default_low_threshold
 from ..core.i18n import tr_noop
 from ..core.mesh_io import MESH_EXTENSIONS
 from ..core.pointcloud import LAS_EXTENSIONS
+from ..core.stability import DEFAULT_NOISE, DEFAULT_RUNS, SHAKEN_FACES, StabilityCheck
 from ..core.tin_cleaning import DEFAULT_CLEANING
 from .i18n import tr, tr_format
 from .inputs import is_file_path, is_las_path, mesh_entries
@@ -179,6 +180,52 @@ def low_threshold_of(algorithm, parameters, name, context, threshold):
     if parameters.get(name) in (None, ""):
         return default_low_threshold(threshold)
     return algorithm.parameterAsDouble(parameters, name, context)
+
+
+STABILITY_RUNS, STABILITY_NOISE = "STABILITY_RUNS", "STABILITY_NOISE"
+
+
+def add_stability_inputs(algorithm):
+    """The stability check of levels 2…n (core/stability.py): its runs and the z noise they add."""
+    algorithm.add(
+        QgsProcessingParameterNumber(
+            STABILITY_RUNS,
+            tr("Stability check: runs with z shaken (0 = off)"),
+            Qgis.ProcessingNumberParameterType.Integer,
+            DEFAULT_RUNS,
+            minValue=0,
+            maxValue=20,
+        ),
+        tr_format(
+            "MeshLab removes edges in the order of their cost, and on flat ground a centimetre of noise in z "
+            "changes that order, so a level of a few hundred faces can draw other edges from nearly the same "
+            "data. The check decimates the levels after level 1 this many times more from it, each time with z "
+            "moved at random by up to the noise below, and keeps at each of those levels only the edges that "
+            "at least half of the runs draw too (by the persistence rule's match). Level 1 is not checked. "
+            "Where level 1 has more than {:,} faces, the runs start from the first level that has no more, and "
+            "check the levels after it, so that a run costs a fraction of the decimation. The log and the "
+            "summary give how many edges each level left out. 0 keeps every edge of every level.",
+            SHAKEN_FACES,
+        ),
+        advanced=True,
+    )
+    algorithm.add(
+        number_parameter(STABILITY_NOISE, tr("Stability check: z noise (± map units)"), DEFAULT_NOISE, 0.0),
+        tr(
+            "How far the check moves each vertex of level 1 up or down, at most (uniformly). The default, 1 cm, "
+            "lies well inside the noise of airborne LiDAR, so an edge that a move this small takes away is not "
+            "structure of its level."
+        ),
+        advanced=True,
+    )
+
+
+def stability_of(algorithm, parameters, context):
+    """The stability check a run asks for."""
+    return StabilityCheck(
+        runs=algorithm.parameterAsInt(parameters, STABILITY_RUNS, context),
+        noise=algorithm.parameterAsDouble(parameters, STABILITY_NOISE, context),
+    )
 
 
 def add_mesh_crs_input(algorithm, name, help_text):

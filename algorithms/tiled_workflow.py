@@ -36,7 +36,9 @@ from .parameters import (
     add_edge_type_input,
     add_low_threshold_input,
     add_points_crs_input,
+    add_stability_inputs,
     low_threshold_of,
+    stability_of,
 )
 from .settings import configured_interpreter
 from .sinks import make_fields, output_crs, projected_project_crs, transform_xyz, write_features
@@ -165,6 +167,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             ),
             advanced=True,
         )
+        add_stability_inputs(self)
         add_points_crs_input(self, CRS)
         self._add_execution_options()
         self._add_outputs()
@@ -259,6 +262,7 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
     def _params(self, parameters, context):
         cleaning = cleaning_options(self, parameters, context)
         threshold = self.parameterAsDouble(parameters, self.THRESHOLD, context)
+        check = stability_of(self, parameters, context)
         return TileParams(
             classes=self._classes(parameters, context),
             halo=self.parameterAsDouble(parameters, self.HALO, context),
@@ -270,6 +274,8 @@ class TiledWorkflowAlgorithm(TinEdgesAlgorithm):
             levels=self.parameterAsString(parameters, self.LEVELS, context).strip(),
             tolerance=self.parameterAsDouble(parameters, self.TOLERANCE, context),
             write_meshes=self.parameterAsBoolean(parameters, self.MESHES, context),
+            stability_runs=check.runs,
+            stability_noise=check.noise,
         )
 
     def process(self, parameters, context, feedback, outputs):

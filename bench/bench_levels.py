@@ -5,7 +5,8 @@ The default route in core calls: a LAS/LAZ's ground points triangulated with the
 tinedges:triangulateground (hull peeled), the plugin's QecdOptions, the paper's levels
 '1000000, 0.2, 0.2, 0.2, 0.2' in MeshLab's single pass, the levels measured as decimated (tinedges:
 edgehierarchy peels its TIN once, before the decimation, not its levels), edges above 35° with detection's
-default hysteresis at every level (core.hierarchy_run.edge_hierarchy, as tinedges:edgehierarchy). The OBJ
+default hysteresis at every level and levels 2…n kept stable by the stability check's runs
+(core.hierarchy_run.edge_hierarchy, as tinedges:edgehierarchy). The OBJ
 sample is a mesh, read, cleaned and peeled as the algorithms read meshes; the DEM raster is not on this route
 and is left out.
 Targets (issue #21): every level within 1 % of its target (2 faces on levels of under 200); the outline
@@ -20,7 +21,9 @@ kept", the share of a jittered level's vertices within its tolerance of the unji
 the threshold plus WEAK_MARGIN (near-threshold angles).
 Only some samples: BENCH_LEVELS_SAMPLES=name,name; another low threshold: BENCH_LEVELS_LOW=degrees; other
 MeshLab options than the plugin's: BENCH_LEVELS_QECD=name=value,name=value (QecdOptions' fields, such as
-planar_quadric=True,optimal_placement=False).
+planar_quadric=True,optimal_placement=False); other runs of the stability check (core/stability.py, as
+tinedges:edgehierarchy runs it): BENCH_LEVELS_RUNS=count, 0 without it. "edges" are the edges kept,
+"unstable" those the check left out.
 """
 
 import ast
@@ -85,14 +88,24 @@ def levels_of(vertices, faces):
     return decimate_in_worker(find_interpreter(), vertices, faces, parse_levels(LEVELS), qecd_options())
 
 
-def hierarchy_of(meshes):
-    """The hierarchy at 35° with detection's default low threshold, as tinedges:edgehierarchy measures it."""
-    from tin_edge_detection.core.hierarchy_run import HierarchySettings, edge_hierarchy
+def hierarchy_of(vertices, faces, meshes):
+    """The hierarchy of the TIN (vertices (n, 3), faces (m, 3)) at 35° with detection's default low threshold
+    and the stability check, as tinedges:edgehierarchy measures it (BENCH_LEVELS_RUNS: other runs, 0 off)."""
+    import functools
+
+    from tin_edge_detection.core.hierarchy_run import HierarchySettings, edge_hierarchy, stability_runs
     from tin_edge_detection.core.hysteresis import default_low_threshold
+    from tin_edge_detection.core.level_decimation import LevelDecimation
+    from tin_edge_detection.core.levels import parse_levels
+    from tin_edge_detection.core.stability import DEFAULT_RUNS, StabilityCheck
+    from tin_edge_detection.core.workers.interpreter import find_interpreter
 
     low = float(os.environ.get("BENCH_LEVELS_LOW", default_low_threshold(THRESHOLD)))  # 0: 35° alone
-    settings = HierarchySettings(threshold=THRESHOLD, low=low)
-    return edge_hierarchy(meshes, len(meshes), settings)
+    check = StabilityCheck(runs=int(os.environ.get("BENCH_LEVELS_RUNS", DEFAULT_RUNS)))
+    again = functools.partial(LevelDecimation(parse_levels(LEVELS), qecd_options()).again, find_interpreter())
+    runs = stability_runs(vertices, faces, meshes, check, again)
+    settings = HierarchySettings(threshold=THRESHOLD, low=low, stability=check)
+    return edge_hierarchy(meshes, len(meshes), settings, runs=runs)
 
 
 def outline_touching_share(vertices, faces, level):
@@ -160,8 +173,9 @@ def stability_range(meshes, result, vertices, faces):
     tolerances = [level.tolerance for level in result.levels]
     edges, kept, weak = [], [], 0.0
     for seed in JITTER_SEEDS:
-        shaken = levels_of(jittered(vertices, seed), faces)
-        found = hierarchy_of(shaken)
+        moved = jittered(vertices, seed)
+        shaken = levels_of(moved, faces)
+        found = hierarchy_of(moved, faces, shaken)
         edges.append(stability(result, found))
         kept.append(vertices_kept(meshes, shaken, tolerances))
         weak = weak + weak_lengths(result, found)
@@ -238,7 +252,7 @@ def sample(name, path):
 
     vertices, faces = ground_tin(path)
     meshes = levels_of(vertices, faces)
-    result = hierarchy_of(meshes)
+    result = hierarchy_of(vertices, faces, meshes)
     stable, kept, weak = stability_range(meshes, result, vertices, faces)
     original = outline(vertices, faces)
     ring = outline_ring(vertices, faces)
@@ -251,6 +265,7 @@ def sample(name, path):
         "outline dev m",
         "tolerance m",
         "edges",
+        "unstable",
         "≤3 m of L1 %",
         "on outline %",
         "jitter-stable %",
@@ -274,6 +289,7 @@ def sample(name, path):
             f"{deviation:.2f}",
             f"{level.tolerance:.2f}",
             f"{len(level.angle):,}",
+            f"{level.unstable:,}",
             f"{100 * near:.0f}",
             f"{100 * outline_touching_share(v, f, level):.0f}",
             f"{100 * steady[0]:.0f}–{100 * steady[1]:.0f}",

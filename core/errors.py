@@ -19,3 +19,8 @@ def check_canceled(is_canceled: Optional[CancelCheck]) -> None:
     """Raise Canceled once is_canceled() is true; None never cancels."""
     if is_canceled is not None and is_canceled():
         raise Canceled("canceled")
+
+
+def scaled_progress(progress: Optional[Progress], lo: float, hi: float) -> Optional[Progress]:
+    """A part's progress (0..1) reported as lo..hi of the whole; None without a progress."""
+    return None if progress is None else (lambda fraction: progress(lo + (hi - lo) * fraction))

@@ -10,13 +10,13 @@ Levels are numbered as in the paper's Tab. 3: the TIN is level 0, each decimatio
 """
 
 from dataclasses import dataclass, field, replace
-from typing import Callable, Dict, Iterable, List, Optional, Tuple
+from typing import Callable, Dict, Iterable, List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from .cleaning import clean_mesh
 from .dihedral import EdgeTable, dihedral_angles
-from .errors import CancelCheck, MeshError, Progress, check_canceled
+from .errors import CancelCheck, MeshError, Progress, check_canceled, scaled_progress
 from .hierarchy import (
     BASELINES,
     CHANCE_SEED,
@@ -30,13 +30,19 @@ from .hierarchy import (
 from .histogram import DEFAULT_METHOD, LevelAnalysis, analyse_angles
 from .hysteresis import low_threshold, select_hysteresis
 from .i18n import Message, Text
+from .outline import outline
 from .resources import BYTES_PER_FACE_DETECT, check_memory
 from .segments import Segments
+from .stability import StabilityCheck, shaken_level, stable
 
 Mesh = Tuple[np.ndarray, np.ndarray]  # vertices (n, 3), faces (m, 3)
 # (vertices, faces, progress, is_canceled) -> levels 1…n, each decimated from the one before
 Decimate = Callable[[np.ndarray, np.ndarray, Optional[Progress], Optional[CancelCheck]], List[Mesh]]
+# (the number k of a level, its vertices, its faces, the TIN's outline, progress, is_canceled) -> levels k+1…n,
+# each decimated from the one before it, the outline held
+Redecimate = Callable[[int, np.ndarray, np.ndarray, Segments, Optional[Progress], Optional[CancelCheck]], List[Mesh]]
 DECIMATION_SHARE = 0.5  # of the workflow's progress
+STABILITY_SHARE = 0.3  # of the decimation's progress, for the stability check's runs
 
 
 @dataclass(frozen=True)
@@ -49,6 +55,7 @@ class HierarchySettings:
     low: float = 0.0  # hysteresis: the low threshold (with suggestions, any value > 0: half the suggestion); 0 off
     tolerance: float = 0.0  # plan match distance at every level; 0: hierarchy.default_tolerance per level
     seed: int = CHANCE_SEED  # of the baselines' random draws
+    stability: StabilityCheck = StabilityCheck()  # noqa: RUF009 (frozen); the coarse levels kept stable
 
 
 @dataclass
@@ -71,9 +78,29 @@ class LevelEdges:
     median_length: float
     analysis: Optional[LevelAnalysis] = None
     tolerance: float = 0.0
+    unstable: int = 0  # selected edges left out by the stability check (core/stability.py)
 
     def segments(self) -> Segments:
         return Segments(self.start[:, :2], self.end[:, :2], self.convexity)
+
+    def kept(self, index: np.ndarray) -> "LevelEdges":
+        """The level with only the selected edges at `index` (k,), the others counted as unstable."""
+        arrays = ("start", "end", "angle", "convexity", "face_a", "face_b")
+        return replace(
+            self, **{name: getattr(self, name)[index] for name in arrays}, unstable=len(self.angle) - len(index)
+        )
+
+
+@dataclass
+class StabilityRuns:
+    """The stability check's runs: per run, the levels first…n decimated again (Mesh each)."""
+
+    first: int = 2
+    levels: List[List[Mesh]] = field(default_factory=list)
+
+    def of(self, number: int) -> List[Mesh]:
+        """Every run's level `number`; none before `first`."""
+        return [run[number - self.first] for run in self.levels] if number >= self.first else []
 
 
 @dataclass
@@ -95,6 +122,17 @@ class Hierarchy:
         tolerances = [
             Message("level {}: match tolerance {:.2f} (map units)", level.number, level.tolerance)
             for level in self.levels[1:]
+        ]
+        tolerances += [
+            Message(
+                "level {}: {:,} of {:,} selected edges left out as unstable: fewer than half of the stability "
+                "check's runs (z shaken a little) draw them",
+                level.number,
+                level.unstable,
+                level.unstable + len(level.angle),
+            )
+            for level in self.levels
+            if level.unstable
         ]
         persistent = Message(
             "{:,} of {:,} level-1 edges persist to level {}",
@@ -196,18 +234,22 @@ def edge_hierarchy(
     label: Callable[[int], Text] = level_label,
     first: int = 1,
     summary: bool = True,
+    runs: StabilityRuns = StabilityRuns(),  # noqa: B008 (read only)
 ) -> Hierarchy:
     """The `count` levels of `meshes` (an iterable of (vertices (n, 3), faces (m, 3)), the finest first, taken
     one at a time so that only one level's mesh is held) measured and numbered from `first`, each level's
     tolerance, and the finest level's persistence. summary: each level's angle analysis and the persistence
     of the baselines, as edgehierarchy's summary and report give them; without (a region's tiles, which keep
     their edges and persistence alone), none is drawn. on_level(level) comes as each level is measured.
-    Progress: 0.8 over the levels, the rest for the persistence."""
+    runs: the stability check's levels (stability_runs); those levels keep the edges that at least half of
+    the runs draw too. Progress: 0.8 over the levels, the rest for the persistence."""
     report = progress or (lambda fraction: None)
-    levels, drawn = [], {}
+    levels, drawn, drawn_by_runs = [], {}, {}
     for number, (vertices, faces) in enumerate(meshes, first):
         check_canceled(is_canceled)
         level, table, selected = measure_level(number, vertices, faces, settings, is_canceled, label, summary)
+        if runs.of(number):
+            drawn_by_runs[number] = _runs_edges(number, runs.of(number), level, settings, is_canceled)
         if number == first:
             drawn = (
                 level_one_baselines(level, table, selected, vertices, faces, settings)
@@ -222,6 +264,12 @@ def edge_hierarchy(
     finest = levels[0]
     for level in levels:
         level.tolerance = settings.tolerance or default_tolerance(finest.median_length, finest.faces, level.faces)
+    levels = [
+        level.kept(stable(level.segments(), drawn_by_runs[level.number], level.tolerance))
+        if level.number in drawn_by_runs
+        else level
+        for level in levels
+    ]
     found = edge_persistence(
         [level.segments() for level in levels],
         [level.tolerance for level in levels],
@@ -230,6 +278,41 @@ def edge_hierarchy(
         is_canceled,
     )
     return Hierarchy(levels, replace(found, levels=found.levels + (first - 1)))  # edge_persistence counts from 1
+
+
+def _runs_edges(
+    number: int, meshes: Sequence[Mesh], level: LevelEdges, settings: HierarchySettings, is_canceled
+) -> List[Segments]:
+    """The selected edges of each run's level `number` (meshes), at the threshold the level itself took."""
+    low = settings.low if settings.threshold is not None else low_threshold(level.threshold)
+    fixed = replace(settings, threshold=level.threshold, low=low if settings.low > 0 else 0.0)
+    return [measure_level(number, *mesh, fixed, is_canceled, summary=False)[0].segments() for mesh in meshes]
+
+
+def stability_runs(
+    vertices: np.ndarray,
+    faces: np.ndarray,
+    levels: Sequence[Mesh],
+    check: StabilityCheck,
+    redecimate: Optional[Redecimate],
+    progress: Optional[Progress] = None,
+    is_canceled: Optional[CancelCheck] = None,
+) -> StabilityRuns:
+    """The stability check's runs: each decimates the levels after the shaken one (stability.shaken_level
+    among levels 1…n, `levels`) again from it with its z shaken (StabilityCheck.shaken), holding the TIN's
+    (vertices (n, 3), faces (m, 3)) outline; none where the check is off, no level follows the shaken one, or
+    the route gives no redecimate."""
+    start = shaken_level([len(f) for _, f in levels])
+    if redecimate is None or not check.on or start >= len(levels):
+        return StabilityRuns()
+    held, (level_vertices, level_faces) = outline(vertices, faces), levels[start - 1]
+    found = StabilityRuns(start + 1)
+    for run in range(check.runs):
+        check_canceled(is_canceled)
+        part = scaled_progress(progress, run / check.runs, (run + 1) / check.runs)
+        shaken = check.shaken(level_vertices, run)
+        found.levels.append(redecimate(start, shaken, level_faces, held, part, is_canceled))
+    return found
 
 
 def hierarchy_workflow(
@@ -246,19 +329,32 @@ def hierarchy_workflow(
     log: Optional[Callable[[Text], None]] = None,
     label: Callable[[int], Text] = level_label,
     on_decimated: Optional[Callable[[List[Mesh]], None]] = None,
+    redecimate: Optional[Redecimate] = None,
 ) -> Hierarchy:
     """The whole workflow on a TIN (vertices (n, 3), faces (m, 3)): levels 1…n by `decimate`, then every level
     measured from `first` (0: the TIN as well), each level's records cleaned first with clean_levels (as
     reading its file cleans them), then the persistence of the first level's edges (edge_hierarchy,
     with or without its summary). on_decimated(levels) comes once the levels are made, before they are
     measured (edgehierarchy stages its level files there, so that what is measured is on disk, unpublished,
-    until the run completes); log(line) gets each level's cleaning. Progress: DECIMATION_SHARE for the
-    decimation, the rest after it."""
+    until the run completes); log(line) gets each level's cleaning. redecimate: the levels after one again,
+    for the stability check (settings.stability; stability_runs), none without it. Progress:
+    DECIMATION_SHARE for the decimation (STABILITY_SHARE of it for the check's runs), the rest after it."""
     report = progress or (lambda fraction: None)
-    levels = decimate(vertices, faces, lambda fraction: report(DECIMATION_SHARE * fraction), is_canceled)
+    checked = redecimate is not None and settings.stability.on
+    own = DECIMATION_SHARE * (1 - STABILITY_SHARE * checked)
+    levels = decimate(vertices, faces, lambda fraction: report(own * fraction), is_canceled)
     check_canceled(is_canceled)
     if on_decimated is not None:
         on_decimated(levels)
+    runs = stability_runs(
+        vertices,
+        faces,
+        levels,
+        settings.stability,
+        redecimate,
+        scaled_progress(report, own, DECIMATION_SHARE),
+        is_canceled,
+    )
     meshes = [(vertices, faces)] * (first == 0) + levels
     found = edge_hierarchy(
         (_cleaned(number, mesh, log, label) for number, mesh in enumerate(meshes, first)) if clean_levels else meshes,
@@ -270,6 +366,7 @@ def hierarchy_workflow(
         label,
         first,
         summary,
+        runs,
     )
     found.meshes = levels
     return found

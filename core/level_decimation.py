@@ -23,6 +23,7 @@ from .resources import (
     available_memory,
     check_memory,
 )
+from .segments import Segments
 
 Log = Callable[[Text], None]
 
@@ -94,6 +95,32 @@ class LevelDecimation:
             **in_patches,
         )
         return result
+
+    def again(
+        self,
+        interpreter: str,
+        number: int,
+        vertices: np.ndarray,
+        faces: np.ndarray,
+        reference: Segments,
+        progress: Optional[Progress] = None,
+        is_canceled: Optional[CancelCheck] = None,
+        temp_dir: Optional[str] = None,
+    ) -> List[Tuple[np.ndarray, np.ndarray]]:
+        """Levels number+1…n once more from level `number` (vertices (n, 3), faces (m, 3)) in MeshLab's single
+        pass in the worker child, the TIN's outline (Segments) held, as the patch route makes its levels 2…n:
+        the stability check's runs (core/stability.py, hierarchy_run.stability_runs)."""
+        return decimate_in_worker(
+            interpreter,
+            vertices,
+            faces,
+            self.levels[number:],
+            self.options,
+            progress=progress,
+            is_canceled=is_canceled,
+            temp_dir=temp_dir,
+            reference=reference,
+        )
 
     def _level_reporter(self, input_faces: int, cleaning: List[Tuple[int, int]], log: Log, warn: Log):
         """The worker's on_level callback: each level logged, what was cleaned after MeshLab appended to

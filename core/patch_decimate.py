@@ -39,7 +39,7 @@ from .decimate import (
     describe_decimation_failure,
     save_arrays,
 )
-from .errors import CancelCheck, Canceled, MeshError, Progress, check_canceled
+from .errors import CancelCheck, Canceled, MeshError, Progress, check_canceled, scaled_progress
 from .fast_simplify import ENGINE, engine_version, fast_reduce
 from .geometry import BLOCK, column_min
 from .i18n import Message
@@ -430,10 +430,6 @@ def join_patches(vertices: np.ndarray, cut: np.ndarray, jobs: Sequence[dict]) ->
     return np.concatenate(parts_vertices), np.concatenate(parts_faces)
 
 
-def _scaled(progress: Optional[Progress], lo: float, hi: float) -> Optional[Progress]:
-    return None if progress is None else (lambda fraction: progress(lo + (hi - lo) * fraction))
-
-
 def cut_band(faces: np.ndarray, marked: np.ndarray, surplus: int) -> np.ndarray:
     """Whether (m,) each face (m, 3) lies within the band around the marked vertices (n,) bool: BAND_RINGS rings
     of faces, and more until the band holds BAND_SURPLUS times the surplus it is to lose (or the whole mesh)."""
@@ -523,7 +519,9 @@ def decimate_patches(
                     )
                 )
         started = time.perf_counter()
-        run_patches(interpreter, jobs, workers, _scaled(progress, 0.0, PATCH_PROGRESS / BAND_PROGRESS), is_canceled)
+        run_patches(
+            interpreter, jobs, workers, scaled_progress(progress, 0.0, PATCH_PROGRESS / BAND_PROGRESS), is_canceled
+        )
         joined_vertices, joined_faces = join_patches(vertices, cut, jobs)
         joined_cut = np.arange(len(joined_vertices)) < int(cut.sum())  # join_patches puts the cut vertices first
         patched = len(joined_faces)
@@ -537,7 +535,7 @@ def decimate_patches(
             target,
             options,
             folder,
-            _scaled(progress, PATCH_PROGRESS / BAND_PROGRESS, 1.0),
+            scaled_progress(progress, PATCH_PROGRESS / BAND_PROGRESS, 1.0),
             is_canceled,
         )
     if log is not None:
@@ -581,7 +579,7 @@ def decimate_in_patches(
             faces,
             target,
             options.raised(raises),
-            _scaled(progress, 0.0, BAND_PROGRESS),
+            scaled_progress(progress, 0.0, BAND_PROGRESS),
             is_canceled,
             temp_dir,
             patches,
@@ -595,7 +593,7 @@ def decimate_in_patches(
         *first,
         (DecimationStep(faces=target),) + tuple(levels[1:]),
         options,
-        _scaled(progress, BAND_PROGRESS, 1.0),
+        scaled_progress(progress, BAND_PROGRESS, 1.0),
         is_canceled,
         on_level,
         temp_dir,

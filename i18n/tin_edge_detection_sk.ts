@@ -806,8 +806,8 @@
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
-      <source>One row per level (1…n): faces, vertices, interior edges, threshold, edges above it and their percent, the match tolerance (the paper's Tab. 3 and 5), the folded faces (facing down: where the decimation folded the surface over itself), the percent of level-1 edges that persist to the level, the percent expected by chance, and detected ÷ each baseline: ratio_chance (uniform chance), ratio_tin_edges (random level-1 TIN edges), ratio_bent (level-1 edges bent between half the threshold and the threshold). A baseline of which none persists counts as one persisting, so its ratio is a lower bound.</source>
-      <translation>Jeden riadok na úroveň (1…n): trojuholníky, vrcholy, vnútorné hrany, prahová hodnota, hrany nad ňou a ich percento, tolerancia zhody (Tab. 3 a 5 v článku), preložené trojuholníky (otočené lícom nadol: kde decimácia preložila povrch sám cez seba), percento hrán úrovne 1, ktoré pretrvajú po danú úroveň, percento očakávané náhodou a pomer detegovaných k jednotlivým porovnávacím základom: ratio_chance (rovnomerná náhoda), ratio_tin_edges (náhodné hrany TIN úrovne 1), ratio_bent (hrany úrovne 1 zalomené medzi polovicou prahovej hodnoty a prahovou hodnotou). Základ, z ktorého nepretrvá nič, sa počíta ako jeden pretrvávajúci, takže jeho pomer je dolnou hranicou.</translation>
+      <source>One row per level (1…n): faces, vertices, interior edges, threshold, the edges above it that are kept and their percent, the match tolerance (the paper's Tab. 3 and 5), the edges above the threshold that the stability check left out (unstable_edges), the folded faces (facing down: where the decimation folded the surface over itself), the percent of level-1 edges that persist to the level, the percent expected by chance, and detected ÷ each baseline: ratio_chance (uniform chance), ratio_tin_edges (random level-1 TIN edges), ratio_bent (level-1 edges bent between half the threshold and the threshold). A baseline of which none persists counts as one persisting, so its ratio is a lower bound.</source>
+      <translation>Jeden riadok na úroveň (1…n): trojuholníky, vrcholy, vnútorné hrany, prahová hodnota, ponechané hrany nad ňou a ich percento, tolerancia zhody (Tab. 3 a 5 v článku), hrany nad prahovou hodnotou, ktoré kontrola stability vynechala (unstable_edges), preložené trojuholníky (otočené lícom nadol: kde decimácia preložila povrch sám cez seba), percento hrán úrovne 1, ktoré pretrvajú po danú úroveň, percento očakávané náhodou a pomer detegovaných k jednotlivým porovnávacím základom: ratio_chance (rovnomerná náhoda), ratio_tin_edges (náhodné hrany TIN úrovne 1), ratio_bent (hrany úrovne 1 zalomené medzi polovicou prahovej hodnoty a prahovou hodnotou). Základ, z ktorého nepretrvá nič, sa počíta ako jeden pretrvávajúci, takže jeho pomer je dolnou hranicou.</translation>
     </message>
     <message>
       <location filename="../algorithms/edge_hierarchy.py" />
@@ -1236,6 +1236,26 @@
       <location filename="../algorithms/parameters.py" />
       <source>Above 0, the edges above the threshold are kept together with the edges above this low threshold that connect to them through edges of the same convexity (hysteresis, as Canny's on images): a rim is followed through its weaker stretches, weak edges on their own stay out.</source>
       <translation>Pri hodnote nad 0 sa hrany nad prahovou hodnotou ponechajú spolu s hranami nad touto dolnou prahovou hodnotou, ktoré sa na ne napájajú cez hrany rovnakej konvexnosti (hysterézia ako v Cannyho detektore na obrazoch): okraj sa sleduje aj cez slabšie úseky, osamotené slabé hrany zostanú mimo.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Stability check: runs with z shaken (0 = off)</source>
+      <translation>Kontrola stability: behy s rozochveným z (0 = vypnuté)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>MeshLab removes edges in the order of their cost, and on flat ground a centimetre of noise in z changes that order, so a level of a few hundred faces can draw other edges from nearly the same data. The check decimates the levels after level 1 this many times more from it, each time with z moved at random by up to the noise below, and keeps at each of those levels only the edges that at least half of the runs draw too (by the persistence rule's match). Level 1 is not checked. Where level 1 has more than {:,} faces, the runs start from the first level that has no more, and check the levels after it, so that a run costs a fraction of the decimation. The log and the summary give how many edges each level left out. 0 keeps every edge of every level.</source>
+      <translation>MeshLab odstraňuje hrany v poradí ich ceny a na rovnom teréne centimeter šumu v z toto poradie zmení, takže úroveň s niekoľkými stovkami trojuholníkov môže z takmer rovnakých dát nakresliť iné hrany. Kontrola decimuje úrovne po úrovni 1 toľkokrát navyše z nej, zakaždým so z náhodne posunutým najviac o šum nižšie, a na každej z týchto úrovní ponechá len hrany, ktoré nakreslí aj aspoň polovica behov (podľa zhody pravidla pretrvávania). Úroveň 1 sa nekontroluje. Ak má úroveň 1 viac ako {:,} trojuholníkov, behy začínajú od prvej úrovne, ktorá ich nemá viac, a kontrolujú úrovne po nej, takže beh stojí len zlomok decimácie. Záznam a súhrn uvádzajú, koľko hrán každá úroveň vynechala. 0 ponechá všetky hrany všetkých úrovní.</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>Stability check: z noise (± map units)</source>
+      <translation>Kontrola stability: šum v z (± mapové jednotky)</translation>
+    </message>
+    <message>
+      <location filename="../algorithms/parameters.py" />
+      <source>How far the check moves each vertex of level 1 up or down, at most (uniformly). The default, 1 cm, lies well inside the noise of airborne LiDAR, so an edge that a move this small takes away is not structure of its level.</source>
+      <translation>O koľko kontrola najviac posunie každý vrchol úrovne 1 nahor alebo nadol (rovnomerne). Predvolený 1 cm leží hlboko pod šumom leteckého LiDAR-u, takže hrana, ktorú taký malý posun odstráni, nie je štruktúrou svojej úrovne.</translation>
     </message>
     <message>
       <location filename="../algorithms/parameters.py" />
@@ -1819,6 +1839,11 @@
       <location filename="../core/hierarchy_run.py" />
       <source>level {}: match tolerance {:.2f} (map units)</source>
       <translation>úroveň {}: tolerancia zhody {:.2f} (mapové jednotky)</translation>
+    </message>
+    <message>
+      <location filename="../core/hierarchy_run.py" />
+      <source>level {}: {:,} of {:,} selected edges left out as unstable: fewer than half of the stability check's runs (z shaken a little) draw them</source>
+      <translation>úroveň {}: {:,} z {:,} vybraných hrán vynechaných ako nestabilné: kreslí ich menej ako polovica behov kontroly stability (s mierne rozochveným z)</translation>
     </message>
     <message>
       <location filename="../core/hierarchy_run.py" />

@@ -114,12 +114,37 @@ def test_summary_matches_detect_edges_on_every_level(hierarchy, terraces):
             {"INPUT": path, "THRESHOLD": 15.0, "EDGES": "TEMPORARY_OUTPUT"},  # the same defaults: peel, hysteresis
         )
         assert int(row["interior_edges"]) == single["INTERIOR_EDGES"]
-        assert int(row["edges_above"]) == single["SELECTED_EDGES"]
-        assert float(row["percent_above"]) == pytest.approx(single["SELECTED_PERCENT"])
+        # the stability check leaves out some of a coarse level's edges, and says how many; none of level 1
+        kept, unstable = int(row["edges_above"]), int(row["unstable_edges"])
+        assert kept + unstable == single["SELECTED_EDGES"] and (unstable == 0 or row["level"] != "1")
+        assert float(row["percent_above"]) == pytest.approx(100.0 * kept / single["INTERIOR_EDGES"])
     faces = [int(r["faces"]) for r in rows]
     assert faces[0] == 19200 and faces[0] > faces[1] > faces[2]
     report = open(result["REPORT"], encoding="utf-8").read()
     assert report.count("<svg") >= 3
+
+
+def test_with_the_stability_check_off_every_level_has_detections_edges(provider, terraces, tmp_path):
+    """STABILITY_RUNS = 0: no edge is left out, and each level's edges are detection's on its file."""
+    import processing
+
+    result = processing.run(
+        "tinedges:edgehierarchy",
+        {
+            "INPUT": terraces[0],
+            "LEVELS": LEVELS,
+            "THRESHOLD": 15.0,
+            "STABILITY_RUNS": 0,
+            "LEVELS_FOLDER": str(tmp_path / "levels"),
+            "EDGES": "TEMPORARY_OUTPUT",
+            "SUMMARY": str(tmp_path / "summary.csv"),
+        },
+    )
+    rows = read_summary(result["SUMMARY"])
+    for row, path in zip(rows, level_files(tmp_path / "levels")):
+        single = processing.run("tinedges:detectedges", {"INPUT": path, "THRESHOLD": 15.0, "EDGES": "TEMPORARY_OUTPUT"})
+        assert int(row["edges_above"]) == single["SELECTED_EDGES"] and row["unstable_edges"] == "0"
+    assert len(rows) == 3
 
 
 def test_suggested_thresholds_follow_each_level(provider, terraces, tmp_path):
@@ -272,10 +297,13 @@ def test_quarry_hierarchy_matches_the_single_algorithms(provider, tmp_path):
                 "EDGES": "TEMPORARY_OUTPUT",
             },
         )
-        assert int(row["edges_above"]) == single["SELECTED_EDGES"]
+        # each level's edges are detection's on its file, less those the stability check left out
+        assert int(row["edges_above"]) + int(row["unstable_edges"]) == single["SELECTED_EDGES"]
         assert int(row["interior_edges"]) == single["INTERIOR_EDGES"]
         above.append(single["SELECTED_EDGES"])
     assert above == sorted(above, reverse=True) and above[0] > above[-1]
+    unstable = [int(row["unstable_edges"]) for row in rows]
+    assert unstable[0] == 0 and all(0 < n < 0.2 * a for n, a in zip(unstable[1:], above[1:])), unstable
 
 
 def log_feedback():

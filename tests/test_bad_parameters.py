@@ -62,9 +62,18 @@ NUMBER_CASES = [
         "tinedges:detectedges": ("THRESHOLD", "LOW_THRESHOLD", "MIN_LINE_LENGTH"),
         "tinedges:anglehistogram": ("BIN_WIDTH", "THRESHOLD", "MAD_K", "TOP_PERCENT"),
         "tinedges:decimatemesh": ("QUALITY_THRESHOLD", "BOUNDARY_WEIGHT", "PLANAR_WEIGHT"),
-        "tinedges:edgehierarchy": ("THRESHOLD", "LOW_THRESHOLD", "TOLERANCE"),
+        "tinedges:edgehierarchy": ("THRESHOLD", "LOW_THRESHOLD", "TOLERANCE", "STABILITY_RUNS", "STABILITY_NOISE"),
         "tinedges:triangulateground": ("MAX_EDGE_LENGTH",),
-        "tinedges:tiledworkflow": ("HALO", "MAX_EDGE_LENGTH", "THRESHOLD", "LOW_THRESHOLD", "TOLERANCE", "WORKERS"),
+        "tinedges:tiledworkflow": (
+            "HALO",
+            "MAX_EDGE_LENGTH",
+            "THRESHOLD",
+            "LOW_THRESHOLD",
+            "TOLERANCE",
+            "STABILITY_RUNS",
+            "STABILITY_NOISE",
+            "WORKERS",
+        ),
     }[algorithm]
     for value in (float("nan"), float("inf"))
 ]

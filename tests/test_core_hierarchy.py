@@ -21,7 +21,7 @@ from tin_edge_detection.core.hierarchy import (
     sampled,
     tin_edge_segments,
 )
-from tin_edge_detection.core.hierarchy_run import HierarchySettings, edge_hierarchy, hierarchy_workflow
+from tin_edge_detection.core.hierarchy_run import HierarchySettings, edge_hierarchy, hierarchy_workflow, stability_runs
 from tin_edge_detection.core.segments import Segments
 
 BASELINE_NAMES = list(BASELINES)
@@ -336,18 +336,25 @@ def test_the_workflow_checks_the_memory_of_each_level_it_measures_as_reading_its
 
 
 def paper_route(xyz):
-    """Levels 1…5 of the default route (ground TIN, hull peeled; the paper's levels; 35°) of points (n, 3)."""
+    """Levels 1…5 of the default route's decimation (the paper's levels, MeshLab's single pass, the stability
+    check's runs; 35°) of the ground TIN of points (n, 3)."""
+    import functools
+
     from tin_edge_detection.core.cleaning import clean_mesh
     from tin_edge_detection.core.decimate import decimate_in_worker
+    from tin_edge_detection.core.level_decimation import LevelDecimation
     from tin_edge_detection.core.levels import parse_levels
     from tin_edge_detection.core.triangulate import triangulate
     from tin_edge_detection.core.workers.interpreter import find_interpreter
 
     tin = triangulate(xyz)
     vertices, faces, _ = clean_mesh(tin.vertices, tin.faces)
-    levels = parse_levels("1000000, 0.2, 0.2, 0.2, 0.2")
-    meshes = decimate_in_worker(find_interpreter(), vertices, faces, levels)
-    return len(faces), meshes, edge_hierarchy(meshes, len(meshes), HierarchySettings(threshold=35.0))
+    decimation = LevelDecimation(parse_levels("1000000, 0.2, 0.2, 0.2, 0.2"))
+    meshes = decimate_in_worker(find_interpreter(), vertices, faces, decimation.levels)
+    again = functools.partial(decimation.again, find_interpreter())
+    settings = HierarchySettings(threshold=35.0)
+    runs = stability_runs(vertices, faces, meshes, settings.stability, again)
+    return len(faces), meshes, edge_hierarchy(meshes, len(meshes), settings, runs=runs)
 
 
 @pytest.mark.realdata
@@ -357,9 +364,9 @@ def test_quarry_levels_reach_their_targets_on_structure_stably_and_beat_every_ba
     within 1 % (or 2 faces) of its target, at least 75 % of the selected length within 3 m of a level-1 edge
     at every level of 500 faces or more, at least 80 % of each level's length within its tolerance of the run
     without ±1 cm of z jitter, and at level 5 detected ÷ uniform chance, random TIN edges, bent edges ≥ 10, 5, 3.
-    Not met at level 5 (104 faces, 48 edges): over four seeds it keeps 79-87 % of its length (seed 0 here:
-    87 %), since under the jitter only 53-64 % of its own vertices stay within its tolerance (bench/RESULTS.md,
-    2026-12-24); it is held at 60 % here against a relapse."""
+    Each level's edges are those the stability check keeps (core/stability.py). Without it, under jitter seed
+    5 here, level 5 (104 faces) keeps 78.7 % of its length (seeds 0-5: 79-91 %), since only about half of its
+    vertices stay within its tolerance (bench/RESULTS.md, 2026-12-24); with it, 94.1 % (89-96 %)."""
     from tin_edge_detection.core.levels import expected_faces, parse_levels
     from tin_edge_detection.core.pointcloud import read_class_points
 
@@ -372,8 +379,8 @@ def test_quarry_levels_reach_their_targets_on_structure_stably_and_beat_every_ba
         if level.faces >= 500:
             assert length_near(level.segments(), finest, 3.0) >= 0.75, level.number
     assert [found.persistence.ratio(name)[-1] >= goal for name, goal in zip(BASELINE_NAMES, (10, 5, 3))] == [True] * 3
-    shaken = xyz + np.column_stack([np.zeros((len(xyz), 2)), np.random.default_rng(0).uniform(-0.01, 0.01, len(xyz))])
+    shaken = xyz + np.column_stack([np.zeros((len(xyz), 2)), np.random.default_rng(5).uniform(-0.01, 0.01, len(xyz))])
     _, _, jittered = paper_route(shaken)
     for level, moved in zip(found.levels, jittered.levels):
         kept = length_near(moved.segments(), level.segments(), level.tolerance)
-        assert kept >= (0.8 if level.number < 5 else 0.6), level.number
+        assert kept >= 0.8, level.number

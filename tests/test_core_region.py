@@ -181,6 +181,25 @@ def test_a_tiles_figures_are_its_tins_whatever_levels_follow(ign_tiles, tmp_path
     assert (with_level["persistence"][~tin] == -1).all() and (with_level["level"][~tin] == 1).all()
 
 
+def test_a_tiles_levels_from_2_on_keep_the_edges_the_stability_check_keeps(ign_tiles, tmp_path):
+    """A tile's hierarchy runs the stability check as edgehierarchy does: the TIN (level 0) and level 1 keep
+    their edges; level 2 keeps some of its edges and no other ones (compared with the check off)."""
+    _, paths, _ = ign_tiles
+    tiles = read_layout(paths)[:1]
+    runs = {}
+    for name, params in (
+        ("checked", TileParams(levels="0.2, 0.2")),
+        ("plain", TileParams(levels="0.2, 0.2", stability_runs=0)),
+    ):
+        (runs[name],) = run_region(tiles, params, str(tmp_path / name), LocalPool(find_interpreter(), 1))
+    checked, plain = runs["checked"], runs["plain"]
+    assert checked.figures["edges"][:2] == plain.figures["edges"][:2]
+    assert 0 < checked.figures["edges"][2] < plain.figures["edges"][2]
+    (_, kept), (_, every) = read_result(checked.result), read_result(plain.result)
+    ends = {tuple(row) for row in np.hstack([every["start"], every["end"]])[every["level"] == 2]}
+    assert {tuple(row) for row in np.hstack([kept["start"], kept["end"]])[kept["level"] == 2]} < ends
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize(
     "cuts, low, count",

@@ -33,6 +33,7 @@ import numpy as np
 
 from ..errors import CancelCheck, MeshError, Progress
 from ..hysteresis import DEFAULT_THRESHOLD, default_low_threshold
+from ..stability import DEFAULT_NOISE, DEFAULT_RUNS, StabilityCheck
 from ..tin_cleaning import DEFAULT_CLEANING
 from .layout import in_core
 
@@ -58,6 +59,8 @@ class TileParams:
     levels: str = ""  # decimation steps after the tile's TIN (core.levels.parse_levels); "" = none
     tolerance: float = 0.0  # persistence match distance (XY); 0 = core.hierarchy.default_tolerance
     write_meshes: bool = False
+    stability_runs: int = DEFAULT_RUNS  # core/stability.py: levels 2…n decimated again this often (0 = off)
+    stability_noise: float = DEFAULT_NOISE  # ± z of those runs
 
     @property
     def low(self) -> float:
@@ -158,16 +161,43 @@ def _decimate(params):
     return decimate
 
 
+def _redecimate(params):
+    """The stability check's decimation of the levels after one (hierarchy_run.Redecimate), in this process."""
+    from ..decimate import decimate_levels
+    from ..levels import parse_levels
+
+    steps = parse_levels(params.levels) if params.levels else ()
+
+    def redecimate(number, vertices, faces, reference, progress, is_canceled):
+        rest = steps[number:]
+        found = decimate_levels(vertices, faces, rest, progress=progress, is_canceled=is_canceled, reference=reference)
+        return [(v, f) for v, f, _ in found]
+
+    return redecimate
+
+
 def _hierarchy(vertices, faces, params, progress, is_canceled):
     """The tile's TIN (level 0) and levels measured, and the TIN's edges' persistence (hierarchy_run, as every
     route runs the hierarchy), without the summary's figures."""
     from ..hierarchy_run import HierarchySettings, hierarchy_workflow
 
     settings = HierarchySettings(
-        threshold=params.threshold, convexity=params.convexity, low=params.low, tolerance=params.tolerance
+        threshold=params.threshold,
+        convexity=params.convexity,
+        low=params.low,
+        tolerance=params.tolerance,
+        stability=StabilityCheck(params.stability_runs, params.stability_noise),
     )
     return hierarchy_workflow(
-        vertices, faces, _decimate(params), settings, first=0, summary=False, progress=progress, is_canceled=is_canceled
+        vertices,
+        faces,
+        _decimate(params),
+        settings,
+        first=0,
+        summary=False,
+        progress=progress,
+        is_canceled=is_canceled,
+        redecimate=_redecimate(params),
     )
 
 

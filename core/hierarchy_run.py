@@ -156,9 +156,11 @@ def measure_level(
     is_canceled: Optional[CancelCheck] = None,
     label: Callable[[int], Text] = level_label,
     summary: bool = True,
+    threshold: Optional[float] = None,
 ) -> Tuple[LevelEdges, EdgeTable, np.ndarray]:
     """(the level's selected edges, its EdgeTable, the selection mask (k,)) of one level's mesh; its angle
-    analysis (histogram, suggestions) with the summary, or where the threshold is each level's suggestion."""
+    analysis (histogram, suggestions) with the summary, or where the threshold is each level's suggestion.
+    threshold: the one to take instead of the settings' (a checked level's runs take the level's own)."""
     table = dihedral_angles(vertices, faces, is_canceled=is_canceled)
     if table.interior_edges == 0:
         raise MeshError(
@@ -170,11 +172,12 @@ def measure_level(
             )
         )
     analysis = None
-    if summary or settings.threshold is None:
+    if summary or (settings.threshold is None and threshold is None):
         analysis = analyse_angles(
             label(number), len(faces), table.angle_deg, 1.0, settings.threshold, method=settings.method
         )
-    threshold = analysis.threshold if analysis is not None else float(settings.threshold)
+    if threshold is None:
+        threshold = analysis.threshold if analysis is not None else float(settings.threshold)
     if settings.low > 0:
         low = settings.low if settings.threshold is not None else low_threshold(threshold)
         selected = select_hysteresis(table, threshold, low, settings.convexity)
@@ -284,9 +287,10 @@ def _runs_edges(
     number: int, meshes: Sequence[Mesh], level: LevelEdges, settings: HierarchySettings, is_canceled
 ) -> List[Segments]:
     """The selected edges of each run's level `number` (meshes), at the threshold the level itself took."""
-    low = settings.low if settings.threshold is not None else low_threshold(level.threshold)
-    fixed = replace(settings, threshold=level.threshold, low=low if settings.low > 0 else 0.0)
-    return [measure_level(number, *mesh, fixed, is_canceled, summary=False)[0].segments() for mesh in meshes]
+    return [
+        measure_level(number, *mesh, settings, is_canceled, summary=False, threshold=level.threshold)[0].segments()
+        for mesh in meshes
+    ]
 
 
 def stability_runs(

@@ -138,42 +138,28 @@ def unverified_faces(
     return int(leaves.sum())
 
 
-def _decimate(params):
-    """The tile's decimation for hierarchy_run.hierarchy_workflow: MeshLab's QECD in this process (a tile
-    already runs in a worker), none without levels."""
+def _decimate_from(params):
+    """The tile's decimation, MeshLab's QECD in this process (a tile already runs in a worker): the levels
+    after level `number` (0: the tile's TIN) from that level, held to `reference` (None: its own outline), a
+    hierarchy_run.Redecimate; none without levels after it."""
     from ..levels import parse_levels
 
     steps = parse_levels(params.levels) if params.levels else ()
 
-    def decimate(vertices, faces, progress, is_canceled):
-        if not steps:
+    def decimate_from(number, vertices, faces, reference, progress, is_canceled):
+        if not steps[number:]:
             return []
         from ..decimate import decimate_levels
 
         try:
-            return [
-                (v, f)
-                for v, f, _ in decimate_levels(vertices, faces, steps, progress=progress, is_canceled=is_canceled)
-            ]
+            found = decimate_levels(
+                vertices, faces, steps[number:], progress=progress, is_canceled=is_canceled, reference=reference
+            )
+            return [(v, f) for v, f, _ in found]
         except ImportError as exc:
             raise MeshError(f"The decimation levels need pymeshlab in the Python that runs the tiles: {exc}") from exc
 
-    return decimate
-
-
-def _redecimate(params):
-    """The stability check's decimation of the levels after one (hierarchy_run.Redecimate), in this process."""
-    from ..decimate import decimate_levels
-    from ..levels import parse_levels
-
-    steps = parse_levels(params.levels) if params.levels else ()
-
-    def redecimate(number, vertices, faces, reference, progress, is_canceled):
-        rest = steps[number:]
-        found = decimate_levels(vertices, faces, rest, progress=progress, is_canceled=is_canceled, reference=reference)
-        return [(v, f) for v, f, _ in found]
-
-    return redecimate
+    return decimate_from
 
 
 def _hierarchy(vertices, faces, params, progress, is_canceled):
@@ -188,16 +174,17 @@ def _hierarchy(vertices, faces, params, progress, is_canceled):
         tolerance=params.tolerance,
         stability=StabilityCheck(params.stability_runs, params.stability_noise),
     )
+    decimate_from = _decimate_from(params)
     return hierarchy_workflow(
         vertices,
         faces,
-        _decimate(params),
+        lambda v, f, report, canceled: decimate_from(0, v, f, None, report, canceled),
         settings,
         first=0,
         summary=False,
         progress=progress,
         is_canceled=is_canceled,
-        redecimate=_redecimate(params),
+        redecimate=decimate_from,
     )
 
 

@@ -24,24 +24,28 @@ def terraces(tmp_path_factory):
     return path, bumps
 
 
-@pytest.fixture(scope="module")
-def hierarchy(provider, terraces, tmp_path_factory):
+def run_hierarchy(terraces, folder, **parameters):
+    """tinedges:edgehierarchy on the terraces at LEVELS, its levels and summary in `folder`, with `parameters`."""
     import processing
 
-    folder = tmp_path_factory.mktemp("hierarchy")
-    result = processing.run(
+    return processing.run(
         "tinedges:edgehierarchy",
         {
             "INPUT": terraces[0],
             "LEVELS": LEVELS,
-            "THRESHOLD": 15.0,
             "LEVELS_FOLDER": str(folder / "levels"),
-            "EDGES": str(folder / "edges.gpkg"),
+            "EDGES": "TEMPORARY_OUTPUT",
             "SUMMARY": str(folder / "summary.csv"),
-            "REPORT": str(folder / "report.html"),
+            **parameters,
         },
     )
-    return result, folder
+
+
+@pytest.fixture(scope="module")
+def hierarchy(provider, terraces, tmp_path_factory):
+    folder = tmp_path_factory.mktemp("hierarchy")
+    edges, report = str(folder / "edges.gpkg"), str(folder / "report.html")
+    return run_hierarchy(terraces, folder, THRESHOLD=15.0, EDGES=edges, REPORT=report), folder
 
 
 def level_files(folder):
@@ -128,19 +132,7 @@ def test_with_the_stability_check_off_every_level_has_detections_edges(provider,
     """STABILITY_RUNS = 0: no edge is left out, and each level's edges are detection's on its file."""
     import processing
 
-    result = processing.run(
-        "tinedges:edgehierarchy",
-        {
-            "INPUT": terraces[0],
-            "LEVELS": LEVELS,
-            "THRESHOLD": 15.0,
-            "STABILITY_RUNS": 0,
-            "LEVELS_FOLDER": str(tmp_path / "levels"),
-            "EDGES": "TEMPORARY_OUTPUT",
-            "SUMMARY": str(tmp_path / "summary.csv"),
-        },
-    )
-    rows = read_summary(result["SUMMARY"])
+    rows = read_summary(run_hierarchy(terraces, tmp_path, THRESHOLD=15.0, STABILITY_RUNS=0)["SUMMARY"])
     for row, path in zip(rows, level_files(tmp_path / "levels")):
         single = processing.run("tinedges:detectedges", {"INPUT": path, "THRESHOLD": 15.0, "EDGES": "TEMPORARY_OUTPUT"})
         assert int(row["edges_above"]) == single["SELECTED_EDGES"] and row["unstable_edges"] == "0"
@@ -150,18 +142,7 @@ def test_with_the_stability_check_off_every_level_has_detections_edges(provider,
 def test_suggested_thresholds_follow_each_level(provider, terraces, tmp_path):
     import processing
 
-    result = processing.run(
-        "tinedges:edgehierarchy",
-        {
-            "INPUT": terraces[0],
-            "LEVELS": LEVELS,
-            "THRESHOLD_MODE": 1,
-            "LEVELS_FOLDER": str(tmp_path / "levels"),
-            "EDGES": "TEMPORARY_OUTPUT",
-            "SUMMARY": str(tmp_path / "summary.csv"),
-        },
-    )
-    rows = read_summary(result["SUMMARY"])
+    rows = read_summary(run_hierarchy(terraces, tmp_path, THRESHOLD_MODE=1)["SUMMARY"])
     files = level_files(tmp_path / "levels")
     assert len(files) == len(rows) == 3
     for row, path in zip(rows, files):

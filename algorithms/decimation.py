@@ -52,8 +52,8 @@ def decimator(feedback, decimation):
 
 
 def redecimator(decimation):
-    """decimation.again (levels 2…n from a level 1, for the stability check) with the configured worker
-    Python: a core.hierarchy_run.Redecimate."""
+    """decimation.again (the levels after one, again from it, for the stability check) with the configured
+    worker Python: a core.hierarchy_run.Redecimate."""
     return functools.partial(
         decimation.again,
         find_interpreter(configured_interpreter()),

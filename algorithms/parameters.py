@@ -186,7 +186,7 @@ STABILITY_RUNS, STABILITY_NOISE = "STABILITY_RUNS", "STABILITY_NOISE"
 
 
 def add_stability_inputs(algorithm):
-    """The stability check of levels 2…n (core/stability.py): its runs and the z noise they add."""
+    """The stability check of the coarse levels (core/stability.py): its runs and the z noise they add."""
     algorithm.add(
         QgsProcessingParameterNumber(
             STABILITY_RUNS,

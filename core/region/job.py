@@ -59,7 +59,7 @@ class TileParams:
     levels: str = ""  # decimation steps after the tile's TIN (core.levels.parse_levels); "" = none
     tolerance: float = 0.0  # persistence match distance (XY); 0 = core.hierarchy.default_tolerance
     write_meshes: bool = False
-    stability_runs: int = DEFAULT_RUNS  # core/stability.py: levels 2…n decimated again this often (0 = off)
+    stability_runs: int = DEFAULT_RUNS  # core/stability.py: the coarse levels decimated again this often (0 = off)
     stability_noise: float = DEFAULT_NOISE  # ± z of those runs
 
     @property

@@ -5,7 +5,7 @@ The default route in core calls: a LAS/LAZ's ground points triangulated with the
 tinedges:triangulateground (hull peeled), the plugin's QecdOptions, the paper's levels
 '1000000, 0.2, 0.2, 0.2, 0.2' in MeshLab's single pass, the levels measured as decimated (tinedges:
 edgehierarchy peels its TIN once, before the decimation, not its levels), edges above 35° with detection's
-default hysteresis at every level and levels 2…n kept stable by the stability check's runs
+default hysteresis at every level and the coarse levels kept stable by the stability check's runs
 (core.hierarchy_run.edge_hierarchy, as tinedges:edgehierarchy). The OBJ
 sample is a mesh, read, cleaned and peeled as the algorithms read meshes; the DEM raster is not on this route
 and is left out.
